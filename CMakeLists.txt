@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+project(dcgplan VERSION 0.1.0 LANGUAGES CXX C)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DCGPLAN_BUILD_TESTS "Build the test suite" ON)
+option(DCGPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+set(DCGPLAN_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/robots" CACHE PATH
+    "Folder of third-party robot descriptions (Franka Panda, KUKA iiwa) used by some tests")
+
+# Our own code compiles without warnings; dependencies' headers are included as SYSTEM.
+add_library(dcgplan_warnings INTERFACE)
+target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet (btScalar = double); never mix with the float build.
+pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(valijson REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(app)
+
+if(DCGPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
