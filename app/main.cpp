@@ -1,10 +1,61 @@
-#include <CLI/CLI.hpp>
+// dcgplan: the command-line front end. Each subcommand lives in its own *_command.cpp file.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
+#include <iostream>
+
+#include "command.hpp"
+#include "dcgplan/core/error.hpp"
 #include "dcgplan/core/version.hpp"
 
+namespace dcgplan::app {
+
+int runReportingInputErrors(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.diagnostics()) std::cerr << d.format() << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace dcgplan::app
+
 int main(int argc, char** argv) {
-  CLI::App app{"dcgplan: planning manipulation in dynamic environments"};
+  using namespace dcgplan::app;
+  spdlog::set_default_logger(spdlog::stderr_color_mt("dcgplan"));
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+
+  CLI::App app{"dcgplan: planning manipulation in dynamic environments with constraint-based controllers"};
   app.set_version_flag("--version", std::string("dcgplan ") + dcgplan::kVersion);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "Log verbosity: trace, debug, info, warn, error, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+
+  CommandAction action;
+  addValidateCommand(app, action);
+  addModesCommand(app, action);
+  addRobotCommand(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and the hint to --help
+    return kExitBadInput;
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  if (!action) return kExitBadInput;
+  try {
+    return action();
+  } catch (const std::exception& e) {
+    spdlog::error("internal error: {}", e.what());
+    return kExitFailed;
+  }
 }

@@ -1,0 +1,33 @@
+// `dcgplan validate FILE...`: schema and semantic checks of scenario files, no planning.
+#include <iostream>
+
+#include "command.hpp"
+#include "dcgplan/modes/scenario_modes.hpp"
+#include "dcgplan/scenario/loader.hpp"
+
+namespace dcgplan::app {
+
+void addValidateCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* cmd = app.add_subcommand("validate", "Check scenario files (schema and semantics) without planning");
+  auto files = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("files", *files, "Scenario files (YAML)")->required();
+  cmd->callback([&action, files] {
+    action = [files] {
+      int status = kExitOk;
+      for (const std::string& file : *files) {
+        const int result = runReportingInputErrors([&] {
+          const Scenario scenario = loadScenario(file);
+          const ModeGraph graph = buildModeGraph(scenario);
+          std::cout << file << ": valid (scenario '" << scenario.name << "': " << scenario.robots.size()
+                    << " robots, " << scenario.surfaces.size() << " surfaces, " << scenario.obstacles.size()
+                    << " obstacles, " << graph.numModes() << " modes)\n";
+          return int{kExitOk};
+        });
+        if (result != kExitOk) status = result;
+      }
+      return status;
+    };
+  });
+}
+
+}  // namespace dcgplan::app

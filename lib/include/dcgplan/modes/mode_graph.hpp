@@ -1,0 +1,73 @@
+#pragma once
+// The dynamic constrained graph's discrete part: one mode per (support, cube face), where the
+// supports are the placement surfaces and the robots' grippers. Two modes are neighbours when the
+// cube can pass from one support to the other: the supports differ, at least one is a gripper,
+// and the faces differ (two supports cannot hold the same face).
+//
+// Faces are numbered by their outward normal in the cube's frame: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z,
+// 5 -z. For a surface the face is the one lying on it; for a gripper it is the face the palm
+// approaches (the fingers close on two faces orthogonal to it).
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dcgplan {
+
+inline constexpr int kNumFaces = 6;
+
+// "+x", "-x", "+y", "-y", "+z", "-z"
+std::string_view faceName(int face);
+// Outward unit normal of a face in the cube's frame.
+Eigen::Vector3d faceNormal(int face);
+// The face on the other side of the cube.
+inline int oppositeFace(int face) { return face ^ 1; }
+
+enum class SupportKind { kSurface, kGripper };
+
+struct Support {
+  std::string name;  // a surface's name, or the name of the robot whose gripper it is
+  SupportKind kind = SupportKind::kSurface;
+};
+
+struct Mode {
+  int support = 0;  // index into ModeGraph::supports()
+  int face = 0;
+  std::string name;  // "<support>:<face>", e.g. "table:-z", "A:+x"
+};
+
+class ModeGraph {
+ public:
+  // Modes are ordered support by support (in the given order), then face 0..5.
+  explicit ModeGraph(std::vector<Support> supports);
+
+  const std::vector<Support>& supports() const { return supports_; }
+  const std::vector<Mode>& modes() const { return modes_; }
+  int numModes() const { return static_cast<int>(modes_.size()); }
+  const Mode& mode(int index) const { return modes_.at(static_cast<std::size_t>(index)); }
+  const Support& supportOf(int mode_index) const { return supports_.at(static_cast<std::size_t>(mode(mode_index).support)); }
+  bool isGrasp(int mode_index) const { return supportOf(mode_index).kind == SupportKind::kGripper; }
+
+  // Index of the mode (support name, face), or -1.
+  int find(std::string_view support, int face) const;
+
+  bool adjacent(int a, int b) const { return adjacency_[static_cast<std::size_t>(a * numModes() + b)] != 0; }
+  const std::vector<int>& neighbours(int mode_index) const { return neighbours_.at(static_cast<std::size_t>(mode_index)); }
+  // Number of undirected edges.
+  int numEdges() const;
+
+  // Fewest mode switches from each mode to any mode in `targets` (-1 when unreachable).
+  std::vector<int> distancesTo(const std::vector<int>& targets) const;
+
+  // Graphviz DOT text of the graph: modes as nodes grouped by support, edges undirected.
+  std::string toDot(std::string_view graph_name) const;
+
+ private:
+  std::vector<Support> supports_;
+  std::vector<Mode> modes_;
+  std::vector<unsigned char> adjacency_;  // row-major numModes x numModes
+  std::vector<std::vector<int>> neighbours_;
+};
+
+}  // namespace dcgplan

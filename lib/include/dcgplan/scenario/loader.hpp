@@ -1,0 +1,22 @@
+#pragma once
+// Reading scenario files: YAML syntax, then the JSON Schema (schemas/scenario.schema.json), then
+// the semantic checks (names, files, URDFs, joint limits, the start state, the goal). Every
+// problem found is reported together as `FILE:LINE:COLUMN: key: message`.
+
+#include <filesystem>
+#include <string>
+
+#include "dcgplan/scenario/scenario.hpp"
+
+namespace dcgplan {
+
+// Throws dcgplan::InputError with all diagnostics when the file is not a valid scenario.
+Scenario loadScenario(const std::filesystem::path& file);
+
+// Same from text; `file` names it in messages and anchors relative paths.
+Scenario parseScenario(const std::string& yaml_text, const std::filesystem::path& file);
+
+// The JSON Schema the files are validated against (the text of schemas/scenario.schema.json).
+const std::string& scenarioSchema();
+
+}  // namespace dcgplan

@@ -1,0 +1,106 @@
+#pragma once
+// The immutable, fully resolved and checked description of a planning problem, as read from a
+// scenario file (see docs/scenario-format.md and schemas/scenario.schema.json). Every default is
+// filled in, every path is absolute and every robot's kinematic model is loaded.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dcgplan/core/pose.hpp"
+#include "dcgplan/kinematics/model.hpp"
+
+namespace dcgplan {
+
+struct RobotSpec {
+  std::string name;
+  std::filesystem::path urdf_path;  // absolute
+  std::string urdf_text;            // the URDF exactly as read
+  Pose base_pose = Pose::Identity();
+  std::string tool_link;
+  std::shared_ptr<const kinematics::KinematicModel> model;  // locked joints already applied
+  Eigen::VectorXd start;                 // one value per actuated joint (model->nq())
+  std::map<std::string, double, std::less<>> locked_joints;
+  // Limits per actuated joint as the planner uses them.
+  Eigen::VectorXd position_lower, position_upper, velocity_limit, acceleration_limit;
+};
+
+struct ObjectSpec {
+  std::string name = "cube";
+  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.06);
+  Pose start_pose = Pose::Identity();
+  std::string start_support;
+};
+
+struct SurfaceSpec {
+  static constexpr double kSlabThickness = 0.02;  // collision slab under the top face
+  std::string name;
+  Pose pose = Pose::Identity();  // centre of the top face; z axis = normal
+  Eigen::Vector2d extent = Eigen::Vector2d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+};
+
+struct ObstacleSpec {
+  enum class Shape { kBox, kMesh };
+  std::string name;
+  Shape shape = Shape::kBox;
+  Pose pose = Pose::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box
+  std::filesystem::path mesh_path;                 // mesh, absolute
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+};
+
+struct GoalSpec {
+  Eigen::Vector3d position_min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position_max = Eigen::Vector3d::Zero();
+  std::string support;  // empty: any surface
+};
+
+enum class SearchStrategy { kUniform, kInformed };
+
+struct PlannerParameters {
+  double time_limit = 60.0;
+  unsigned long long seed = 1;
+  SearchStrategy strategy = SearchStrategy::kInformed;
+};
+
+struct ControllerParameters {
+  double dt = 0.01;
+  double horizon = 5.0;
+  double collision_margin = 0.01;
+  double gripper_object_margin = 0.001;
+  double activation_distance = 0.1;
+  double kp = 100.0;
+  double kd = 20.0;
+  double switch_position_tolerance = 0.001;
+  double switch_angle_tolerance = 0.0087;
+  double switch_velocity_tolerance = 0.001;
+  double switch_angular_velocity_tolerance = 0.0087;
+};
+
+// The default acceleration limit of every joint (URDF has none), rad/s^2.
+inline constexpr double kDefaultAccelerationLimit = 8.0;
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;  // absolute path of the scenario file
+  std::string yaml_text;       // the file exactly as read
+  std::vector<std::filesystem::path> package_paths;  // absolute
+  std::vector<RobotSpec> robots;
+  ObjectSpec object;
+  std::vector<SurfaceSpec> surfaces;
+  std::vector<ObstacleSpec> obstacles;
+  GoalSpec goal;
+  PlannerParameters planner;
+  ControllerParameters controller;
+
+  const SurfaceSpec* findSurface(const std::string& name) const;
+  const RobotSpec* findRobot(const std::string& name) const;
+};
+
+}  // namespace dcgplan

@@ -1,0 +1,88 @@
+#include "dcgplan/modes/mode_graph.hpp"
+
+#include <deque>
+#include <stdexcept>
+
+namespace dcgplan {
+
+std::string_view faceName(int face) {
+  static constexpr std::string_view kNames[kNumFaces] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  if (face < 0 || face >= kNumFaces) throw std::out_of_range("cube face index out of range");
+  return kNames[face];
+}
+
+Eigen::Vector3d faceNormal(int face) {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  normal[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
+  return normal;
+}
+
+ModeGraph::ModeGraph(std::vector<Support> supports) : supports_(std::move(supports)) {
+  for (int s = 0; s < static_cast<int>(supports_.size()); ++s)
+    for (int face = 0; face < kNumFaces; ++face)
+      modes_.push_back({s, face, supports_[static_cast<std::size_t>(s)].name + ":" + std::string(faceName(face))});
+
+  const int n = numModes();
+  adjacency_.assign(static_cast<std::size_t>(n * n), 0);
+  neighbours_.assign(static_cast<std::size_t>(n), {});
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      const Mode& ma = modes_[static_cast<std::size_t>(a)];
+      const Mode& mb = modes_[static_cast<std::size_t>(b)];
+      const bool some_gripper = isGrasp(a) || isGrasp(b);
+      if (ma.support != mb.support && some_gripper && ma.face != mb.face) {
+        adjacency_[static_cast<std::size_t>(a * n + b)] = 1;
+        neighbours_[static_cast<std::size_t>(a)].push_back(b);
+      }
+    }
+  }
+}
+
+int ModeGraph::find(std::string_view support, int face) const {
+  for (int i = 0; i < numModes(); ++i)
+    if (supportOf(i).name == support && mode(i).face == face) return i;
+  return -1;
+}
+
+int ModeGraph::numEdges() const {
+  int directed = 0;
+  for (const auto& list : neighbours_) directed += static_cast<int>(list.size());
+  return directed / 2;
+}
+
+std::vector<int> ModeGraph::distancesTo(const std::vector<int>& targets) const {
+  std::vector<int> distance(static_cast<std::size_t>(numModes()), -1);
+  std::deque<int> queue;
+  for (int t : targets) {
+    distance.at(static_cast<std::size_t>(t)) = 0;
+    queue.push_back(t);
+  }
+  while (!queue.empty()) {  // the graph is undirected: a breadth-first search from the targets
+    const int m = queue.front();
+    queue.pop_front();
+    for (int next : neighbours(m)) {
+      if (distance[static_cast<std::size_t>(next)] >= 0) continue;
+      distance[static_cast<std::size_t>(next)] = distance[static_cast<std::size_t>(m)] + 1;
+      queue.push_back(next);
+    }
+  }
+  return distance;
+}
+
+std::string ModeGraph::toDot(std::string_view graph_name) const {
+  std::string out = "graph \"" + std::string(graph_name) + "\" {\n  node [shape=box, fontname=\"Helvetica\"];\n";
+  for (int s = 0; s < static_cast<int>(supports_.size()); ++s) {
+    const Support& support = supports_[static_cast<std::size_t>(s)];
+    out += "  subgraph \"cluster_" + support.name + "\" {\n    label=\"" + support.name +
+           (support.kind == SupportKind::kGripper ? " (gripper)" : " (surface)") + "\";\n";
+    for (int i = 0; i < numModes(); ++i)
+      if (mode(i).support == s) out += "    \"" + mode(i).name + "\";\n";
+    out += "  }\n";
+  }
+  for (int a = 0; a < numModes(); ++a)
+    for (int b : neighbours(a))
+      if (a < b) out += "  \"" + mode(a).name + "\" -- \"" + mode(b).name + "\";\n";
+  return out + "}\n";
+}
+
+}  // namespace dcgplan

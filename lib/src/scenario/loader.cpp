@@ -1,0 +1,380 @@
+#include "dcgplan/scenario/loader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "schema_validation.hpp"
+#include "yaml_document.hpp"
+
+namespace dcgplan {
+
+const SurfaceSpec* Scenario::findSurface(const std::string& name) const {
+  for (const SurfaceSpec& surface : surfaces)
+    if (surface.name == name) return &surface;
+  return nullptr;
+}
+
+const RobotSpec* Scenario::findRobot(const std::string& name) const {
+  for (const RobotSpec& robot : robots)
+    if (robot.name == name) return &robot;
+  return nullptr;
+}
+
+const std::string& scenarioSchema() { return scenario_detail::scenarioSchemaText(); }
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using scenario_detail::YamlDocument;
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+// Reads the schema-valid document into a Scenario, checking what the schema cannot express.
+// Problems go to `errors`; reading continues so that all of them are reported at once.
+class ScenarioReader {
+ public:
+  ScenarioReader(const YamlDocument& document, const fs::path& file, std::vector<Diagnostic>& errors)
+      : doc_(document), root_(document.root()), dir_(file.parent_path()), errors_(errors) {}
+
+  void read(Scenario& scenario) {
+    scenario.name = root_["name"].get<std::string>();
+    scenario.description = root_.value("description", std::string());
+    readPackagePaths(scenario);
+    readNames();
+    for (std::size_t i = 0; i < root_["robots"].size(); ++i)
+      scenario.robots.push_back(readRobot("/robots/" + std::to_string(i), scenario.package_paths));
+    for (std::size_t i = 0; i < root_["surfaces"].size(); ++i)
+      scenario.surfaces.push_back(readSurface("/surfaces/" + std::to_string(i)));
+    if (root_.contains("obstacles"))
+      for (std::size_t i = 0; i < root_["obstacles"].size(); ++i)
+        scenario.obstacles.push_back(readObstacle("/obstacles/" + std::to_string(i)));
+    scenario.object = readObject(scenario);
+    scenario.goal = readGoal(scenario);
+    scenario.planner = readPlanner();
+    scenario.controller = readController();
+  }
+
+ private:
+  void error(const std::string& pointer, std::string message, bool at_key = false) {
+    errors_.push_back(doc_.at(pointer, std::move(message), at_key));
+  }
+
+  const json& at(const std::string& pointer) const { return root_.at(json::json_pointer(pointer)); }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const std::string& pointer) const {
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = at(pointer)[static_cast<std::size_t>(i)].get<double>();
+    return v;
+  }
+
+  fs::path resolvePath(const std::string& relative) const {
+    return fs::absolute(dir_ / relative).lexically_normal();
+  }
+
+  Pose readPose(const std::string& pointer) {
+    const json& node = at(pointer);
+    Pose pose = Pose::Identity();
+    pose.translation() = vector<3>(pointer + "/position");
+    if (node.contains("rpy") && node.contains("quaternion_wxyz")) {
+      error(pointer + "/quaternion_wxyz", "give either rpy or quaternion_wxyz, not both", true);
+    } else if (node.contains("rpy")) {
+      pose.linear() = rotationFromRpy(vector<3>(pointer + "/rpy"));
+    } else if (node.contains("quaternion_wxyz")) {
+      const Eigen::Vector4d wxyz = vector<4>(pointer + "/quaternion_wxyz");
+      if (std::abs(wxyz.norm() - 1.0) > 1e-6) {
+        error(pointer + "/quaternion_wxyz", "quaternion is not normalised (norm " + formatNumber(wxyz.norm()) + ")");
+      } else {
+        pose.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+      }
+    }
+    return pose;
+  }
+
+  void readPackagePaths(Scenario& scenario) {
+    if (!root_.contains("package_paths")) return;
+    for (std::size_t i = 0; i < root_["package_paths"].size(); ++i) {
+      const std::string pointer = "/package_paths/" + std::to_string(i);
+      const fs::path path = resolvePath(at(pointer).get<std::string>());
+      if (!fs::is_directory(path)) error(pointer, "folder " + path.string() + " does not exist");
+      scenario.package_paths.push_back(path);
+    }
+  }
+
+  // Robots and surfaces are both supports of the cube and name modes: one namespace for both;
+  // obstacles have their own.
+  void readNames() {
+    std::map<std::string, std::string> supports;  // name -> pointer of its first use
+    auto check = [&](std::map<std::string, std::string>& seen, const char* list) {
+      if (!root_.contains(list)) return;
+      for (std::size_t i = 0; i < root_[list].size(); ++i) {
+        const std::string pointer = std::string("/") + list + "/" + std::to_string(i) + "/name";
+        const std::string name = at(pointer).get<std::string>();
+        auto [it, inserted] = seen.emplace(name, pointer);
+        if (!inserted)
+          error(pointer, "name '" + name + "' is already used by " + YamlDocument::dottedPath(it->second));
+      }
+    };
+    check(supports, "robots");
+    check(supports, "surfaces");
+    std::map<std::string, std::string> obstacles;
+    check(obstacles, "obstacles");
+  }
+
+  // One number for all joints, or one per joint.
+  Eigen::VectorXd perJoint(const std::string& pointer, int n, const std::string& what) {
+    const json& node = at(pointer);
+    if (node.is_number()) return Eigen::VectorXd::Constant(n, node.get<double>());
+    if (static_cast<int>(node.size()) != n) {
+      error(pointer, "expected one " + what + " or " + std::to_string(n) + " (one per actuated joint), got " +
+                         std::to_string(node.size()));
+      return Eigen::VectorXd::Constant(n, 1.0);
+    }
+    Eigen::VectorXd values(n);
+    for (int i = 0; i < n; ++i) values[i] = node[static_cast<std::size_t>(i)].get<double>();
+    return values;
+  }
+
+  RobotSpec readRobot(const std::string& pointer, const std::vector<fs::path>& package_paths) {
+    const json& node = at(pointer);
+    RobotSpec robot;
+    robot.name = node["name"].get<std::string>();
+    robot.base_pose = readPose(pointer + "/base_pose");
+    robot.tool_link = node["tool_link"].get<std::string>();
+    robot.urdf_path = resolvePath(node["urdf"].get<std::string>());
+    if (node.contains("locked_joints"))
+      for (const auto& [joint, value] : node["locked_joints"].items()) robot.locked_joints[joint] = value.get<double>();
+
+    if (!fs::is_regular_file(robot.urdf_path)) {
+      error(pointer + "/urdf", "URDF file " + robot.urdf_path.string() + " does not exist");
+      return robot;
+    }
+    {
+      std::ifstream in(robot.urdf_path, std::ios::binary);
+      robot.urdf_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    kinematics::ModelOptions options;
+    options.package_paths = package_paths;
+    options.locked_joints = robot.locked_joints;
+    try {
+      robot.model = std::make_shared<const kinematics::KinematicModel>(
+          kinematics::KinematicModel::fromUrdfString(robot.urdf_text, robot.urdf_path.parent_path(), options,
+                                                     robot.urdf_path.string()));
+    } catch (const InputError& e) {
+      for (const Diagnostic& d : e.diagnostics()) error(pointer + "/urdf", "cannot load the URDF: " + d.format());
+      return robot;
+    }
+    const kinematics::KinematicModel& model = *robot.model;
+    if (!model.findLink(robot.tool_link)) error(pointer + "/tool_link", "the URDF has no link '" + robot.tool_link + "'");
+
+    const int n = model.nq();
+    robot.position_lower = model.positionLower();
+    robot.position_upper = model.positionUpper();
+    robot.velocity_limit = model.velocityLimit();
+    robot.acceleration_limit = Eigen::VectorXd::Constant(n, kDefaultAccelerationLimit);
+    if (node.contains("limits")) {
+      if (node["limits"].contains("acceleration"))
+        robot.acceleration_limit = perJoint(pointer + "/limits/acceleration", n, "acceleration limit");
+      if (node["limits"].contains("velocity"))
+        robot.velocity_limit = perJoint(pointer + "/limits/velocity", n, "velocity limit");
+    }
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(robot.velocity_limit[i]) || robot.velocity_limit[i] <= 0)
+        error(pointer + "/urdf", "joint '" + model.jointNames()[i] +
+                                     "' has no positive velocity limit; give one in limits.velocity");
+
+    const json& start = node["start"];
+    if (static_cast<int>(start.size()) != n) {
+      std::string names;
+      for (const std::string& name : model.jointNames()) names += (names.empty() ? "" : ", ") + name;
+      error(pointer + "/start", "expected " + std::to_string(n) + " values (one per actuated joint: " + names +
+                                    "), got " + std::to_string(start.size()));
+      return robot;
+    }
+    robot.start.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const double value = start[static_cast<std::size_t>(i)].get<double>();
+      robot.start[i] = value;
+      if (value < robot.position_lower[i] || value > robot.position_upper[i])
+        error(pointer + "/start/" + std::to_string(i),
+              formatNumber(value) + " is outside the limits of joint '" + model.jointNames()[i] + "' [" +
+                  formatNumber(robot.position_lower[i]) + ", " + formatNumber(robot.position_upper[i]) + "]");
+    }
+    return robot;
+  }
+
+  SurfaceSpec readSurface(const std::string& pointer) {
+    SurfaceSpec surface;
+    surface.name = at(pointer + "/name").get<std::string>();
+    surface.pose = readPose(pointer + "/pose");
+    surface.extent = vector<2>(pointer + "/extent");
+    if (at(pointer).contains("velocity")) {
+      surface.velocity = vector<3>(pointer + "/velocity");
+      const double normal_speed = surface.velocity.dot(surface.pose.linear().col(2));
+      if (std::abs(normal_speed) > 1e-9)
+        error(pointer + "/velocity", "must lie in the surface's plane (its component along the normal is " +
+                                         formatNumber(normal_speed) + " m/s)");
+    }
+    return surface;
+  }
+
+  ObstacleSpec readObstacle(const std::string& pointer) {
+    const json& node = at(pointer);
+    ObstacleSpec obstacle;
+    obstacle.name = node["name"].get<std::string>();
+    obstacle.pose = readPose(pointer + "/pose");
+    const bool box = node.contains("box"), mesh = node.contains("mesh");
+    if (box == mesh) {
+      error(pointer, "give exactly one of 'box' and 'mesh'");
+    } else if (box) {
+      obstacle.shape = ObstacleSpec::Shape::kBox;
+      obstacle.size = vector<3>(pointer + "/box/size");
+    } else {
+      obstacle.shape = ObstacleSpec::Shape::kMesh;
+      obstacle.mesh_path = resolvePath(node["mesh"]["file"].get<std::string>());
+      if (node["mesh"].contains("scale")) obstacle.mesh_scale = vector<3>(pointer + "/mesh/scale");
+      if (!fs::is_regular_file(obstacle.mesh_path))
+        error(pointer + "/mesh/file", "mesh file " + obstacle.mesh_path.string() + " does not exist");
+    }
+    return obstacle;
+  }
+
+  ObjectSpec readObject(const Scenario& scenario) {
+    const std::string pointer = "/object";
+    ObjectSpec object;
+    object.name = at(pointer).value("name", std::string("cube"));
+    object.size = vector<3>(pointer + "/size");
+    object.start_pose = readPose(pointer + "/start_pose");
+    object.start_support = at(pointer + "/start_support").get<std::string>();
+    const SurfaceSpec* surface = scenario.findSurface(object.start_support);
+    if (!surface) {
+      error(pointer + "/start_support", "no surface is named '" + object.start_support + "'");
+      return object;
+    }
+    // Resting: one face's outward normal points against the surface normal (within 0.5 deg), the
+    // centre is half the object's height above the surface (within 0.5 mm) and inside its extent.
+    const Eigen::Vector3d normal = surface->pose.linear().col(2);
+    const Eigen::Matrix3d rotation = object.start_pose.linear();
+    int down_axis = 0;
+    double best = -2.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double alignment = std::abs(rotation.col(axis).dot(normal));
+      if (alignment > best) best = alignment, down_axis = axis;
+    }
+    const double tilt = std::acos(std::min(1.0, best));
+    if (tilt > 0.5 * M_PI / 180.0) {
+      error(pointer + "/start_pose", "the object is tilted by " + formatNumber(tilt * 180.0 / M_PI) +
+                                         " degrees: no face lies flat on '" + surface->name + "'");
+      return object;
+    }
+    const Eigen::Vector3d offset = surface->pose.inverse() * object.start_pose.translation();
+    const double expected_height = object.size[down_axis] / 2.0;
+    if (std::abs(offset.z() - expected_height) > 5e-4)
+      error(pointer + "/start_pose", "the object does not rest on '" + surface->name + "': its centre is " +
+                                         formatNumber(offset.z()) + " m above the surface, expected " +
+                                         formatNumber(expected_height));
+    if (std::abs(offset.x()) > surface->extent.x() / 2 || std::abs(offset.y()) > surface->extent.y() / 2)
+      error(pointer + "/start_pose", "the object's centre is outside the extent of '" + surface->name + "'");
+    return object;
+  }
+
+  GoalSpec readGoal(const Scenario& scenario) {
+    GoalSpec goal;
+    goal.position_min = vector<3>("/goal/position_min");
+    goal.position_max = vector<3>("/goal/position_max");
+    goal.support = at("/goal").value("support", std::string());
+    for (int i = 0; i < 3; ++i)
+      if (!(goal.position_max[i] > goal.position_min[i]))
+        error("/goal/position_max/" + std::to_string(i),
+              "the goal region is empty: " + formatNumber(goal.position_max[i]) + " is not greater than position_min[" +
+                  std::to_string(i) + "] = " + formatNumber(goal.position_min[i]));
+    if (!goal.support.empty() && !scenario.findSurface(goal.support))
+      error("/goal/support", "no surface is named '" + goal.support + "'");
+    return goal;
+  }
+
+  PlannerParameters readPlanner() {
+    PlannerParameters planner;
+    if (!root_.contains("planner")) return planner;
+    const json& node = root_["planner"];
+    planner.time_limit = node.value("time_limit", planner.time_limit);
+    planner.seed = node.value("seed", planner.seed);
+    if (node.value("strategy", std::string("informed")) == "uniform") planner.strategy = SearchStrategy::kUniform;
+    return planner;
+  }
+
+  ControllerParameters readController() {
+    ControllerParameters c;
+    if (!root_.contains("controller")) return c;
+    const json& node = root_["controller"];
+    c.dt = node.value("dt", c.dt);
+    c.horizon = node.value("horizon", c.horizon);
+    c.collision_margin = node.value("collision_margin", c.collision_margin);
+    c.gripper_object_margin = node.value("gripper_object_margin", c.gripper_object_margin);
+    c.activation_distance = node.value("activation_distance", c.activation_distance);
+    c.kp = node.value("kp", c.kp);
+    c.kd = node.value("kd", c.kd);
+    c.switch_position_tolerance = node.value("switch_position_tolerance", c.switch_position_tolerance);
+    c.switch_angle_tolerance = node.value("switch_angle_tolerance", c.switch_angle_tolerance);
+    c.switch_velocity_tolerance = node.value("switch_velocity_tolerance", c.switch_velocity_tolerance);
+    c.switch_angular_velocity_tolerance =
+        node.value("switch_angular_velocity_tolerance", c.switch_angular_velocity_tolerance);
+    if (c.kd * c.kd < 4.0 * c.kp)
+      error("/controller/kd", "must be at least 2*sqrt(kp) = " + formatNumber(2.0 * std::sqrt(c.kp)) +
+                                  " so that barriers do not overshoot, got " + formatNumber(c.kd));
+    if (c.horizon < c.dt) error("/controller/horizon", "must be at least one control period (dt)");
+    if (c.activation_distance <= c.collision_margin)
+      error("/controller/activation_distance", "must exceed collision_margin");
+    return c;
+  }
+
+  const YamlDocument& doc_;
+  const json& root_;
+  fs::path dir_;
+  std::vector<Diagnostic>& errors_;
+};
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
+  const std::string file_name = file.string();
+  std::vector<Diagnostic> errors;
+  if (yaml_text.find('\0') != std::string::npos) {
+    throw InputError(Diagnostic{file_name, 1, 1, "", "not a text file (it contains NUL bytes)"});
+  }
+  const YamlDocument document = YamlDocument::parse(yaml_text, file_name, errors);
+  if (!errors.empty()) throw InputError(std::move(errors));
+  if (document.root().is_null())
+    throw InputError(Diagnostic{file_name, 1, 1, "", "the file is empty: expected a scenario (a mapping with name, robots, ...)"});
+  if (!document.root().is_object())
+    throw InputError(Diagnostic{file_name, 1, 1, "", "expected a scenario (a mapping with name, robots, ...) at the top level"});
+
+  scenario_detail::validateAgainstSchema(document, errors);
+  if (!errors.empty()) throw InputError(std::move(errors));
+
+  Scenario scenario;
+  scenario.file = fs::absolute(file).lexically_normal();
+  scenario.yaml_text = yaml_text;
+  ScenarioReader(document, scenario.file, errors).read(scenario);
+  if (!errors.empty()) throw InputError(std::move(errors));
+  return scenario;
+}
+
+Scenario loadScenario(const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw InputError(Diagnostic{file.string(), 0, 0, "", "is a folder, not a scenario file"});
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(Diagnostic{file.string(), 0, 0, "", "cannot open the file"});
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return parseScenario(text, file);
+}
+
+}  // namespace dcgplan
