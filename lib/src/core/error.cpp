@@ -1,23 +1,26 @@
 #include "dcgplan/core/error.hpp"
 
+#include <sstream>
+
 namespace dcgplan {
 
 std::string Diagnostic::format() const {
-  std::string out;
+  std::ostringstream out;
   if (!file.empty()) {
-    out += file;
-    if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column > 0 ? column : 1);
-    out += ": ";
+    out << file;
+    if (line > 0) out << ':' << line << ':' << (column > 0 ? column : 1);
+    out << ": ";
   }
-  if (!key.empty()) out += key + ": ";
-  return out + message;
+  if (!key.empty()) out << key << ": ";
+  out << message;
+  return out.str();
 }
 
 namespace {
 std::string joinFormatted(const std::vector<Diagnostic>& diagnostics) {
-  std::string out;
-  for (const Diagnostic& d : diagnostics) out += (out.empty() ? "" : "\n") + d.format();
-  return out;
+  std::ostringstream out;
+  for (std::size_t i = 0; i < diagnostics.size(); ++i) out << (i == 0 ? "" : "\n") << diagnostics[i].format();
+  return out.str();
 }
 }  // namespace
 

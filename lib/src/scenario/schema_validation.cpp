@@ -1,6 +1,7 @@
 #include "schema_validation.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
@@ -19,14 +20,25 @@ const json& schemaDocument() {
 }
 
 const valijson::Schema& compiledSchema() {
-  static const valijson::Schema schema = [] {
-    valijson::Schema compiled;
+  static const std::unique_ptr<valijson::Schema> schema = [] {
+    auto compiled = std::make_unique<valijson::Schema>();
     valijson::SchemaParser parser;
     valijson::adapters::NlohmannJsonAdapter adapter(schemaDocument());
-    parser.populateSchema(adapter, compiled);
+    parser.populateSchema(adapter, *compiled);
     return compiled;
   }();
-  return schema;
+  return *schema;
+}
+
+// The unescaped tokens of a JSON pointer.
+std::vector<std::string> pointerTokens(const std::string& pointer) {
+  std::vector<std::string> tokens;
+  json::json_pointer parsed(pointer);
+  while (!parsed.empty()) {
+    tokens.insert(tokens.begin(), parsed.back());
+    parsed.pop_back();
+  }
+  return tokens;
 }
 
 const json* resolveRef(const json* node) {
@@ -40,7 +52,7 @@ const json* resolveRef(const json* node) {
 // The schema that applies to the value at `pointer` (nullptr when the schema has none).
 const json* schemaAt(const std::string& pointer) {
   const json* node = resolveRef(&schemaDocument());
-  for (const std::string& token : json::json_pointer(pointer.empty() ? "" : pointer)) {
+  for (const std::string& token : pointerTokens(pointer)) {
     if (!node) return nullptr;
     const json* next = nullptr;
     if (node->contains("properties") && (*node)["properties"].contains(token)) next = &(*node)["properties"][token];

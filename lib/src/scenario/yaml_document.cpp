@@ -152,10 +152,15 @@ std::string YamlDocument::dottedPath(const std::string& pointer) {
   while (start <= pointer.size() && !pointer.empty()) {
     std::size_t end = pointer.find('/', start);
     if (end == std::string::npos) end = pointer.size();
-    std::string token = pointer.substr(start, end - start);
-    // Unescape ~1 and ~0.
-    for (std::size_t i = 0; (i = token.find("~1", i)) != std::string::npos;) token.replace(i, 2, "/");
-    for (std::size_t i = 0; (i = token.find("~0", i)) != std::string::npos;) token.replace(i, 2, "~");
+    std::string token;  // unescaped: ~1 is '/', ~0 is '~'
+    for (std::size_t i = start; i < end; ++i) {
+      if (pointer[i] == '~' && i + 1 < end) {
+        token.push_back(pointer[i + 1] == '1' ? '/' : '~');
+        ++i;
+      } else {
+        token.push_back(pointer[i]);
+      }
+    }
     const bool is_index = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
     if (is_index) out += "[" + token + "]";
     else out += (out.empty() ? "" : ".") + token;
