@@ -1,0 +1,68 @@
+#pragma once
+// Signed distance between two convex shapes (Bullet GJK + EPA, double precision, zero margins).
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "dcgplan/core/pose.hpp"
+#include "dcgplan/geometry/shapes.hpp"
+
+class btConvexShape;
+
+namespace dcgplan::geometry {
+
+// A Bullet convex shape built from a Shape description, with every collision margin at 0 (spheres
+// and capsules are a point / segment whose Bullet "margin" is the radius itself: still exact).
+// Owned by one thread; not copyable.
+class ConvexShape {
+ public:
+  explicit ConvexShape(const Shape& description);
+  ~ConvexShape();
+  ConvexShape(ConvexShape&&) noexcept;
+  ConvexShape& operator=(ConvexShape&&) noexcept;
+  ConvexShape(const ConvexShape&) = delete;
+  ConvexShape& operator=(const ConvexShape&) = delete;
+
+  const Shape& description() const { return description_; }
+  const Aabb& localBounds() const { return local_bounds_; }
+  // World bounds at a pose (tight for boxes, spheres and cylinders; the rotated local box otherwise).
+  Aabb worldBounds(const Pose& pose) const;
+  const btConvexShape& bullet() const { return *shape_; }
+
+ private:
+  Shape description_;
+  Aabb local_bounds_;
+  std::unique_ptr<btConvexShape> shape_;
+};
+
+struct SignedDistance {
+  double distance = 0.0;  // > 0 separated, < 0 penetrating (minus the penetration depth)
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // witness on A's surface, world frame
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();  // witness on B's surface, world frame
+  // Unit normal from B towards A: moving A along it by -distance (or B against it) makes them
+  // just touch. point_a = point_b + distance * normal.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
+// Scratch objects for distance queries (simplex and penetration-depth solvers). Cheap; give each
+// thread its own.
+class DistanceSolver {
+ public:
+  DistanceSolver();
+  ~DistanceSolver();
+  DistanceSolver(const DistanceSolver&) = delete;
+  DistanceSolver& operator=(const DistanceSolver&) = delete;
+
+  SignedDistance compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
+                         const Pose& pose_b);
+
+  // How often GJK and EPA both failed and the fallback (centre-to-centre estimate) was used.
+  std::size_t fallbackCount() const { return fallbacks_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t fallbacks_ = 0;
+};
+
+}  // namespace dcgplan::geometry

@@ -1,0 +1,157 @@
+#pragma once
+// Dense strictly convex QP solver: the dual active-set method of Goldfarb and Idnani, with
+// Givens updates of its factors and warm start from a previous active set.
+//
+//   minimise    ½ xᵀ H x + cᵀ x                 x ∈ ℝⁿ, H (n×n) symmetric positive definite
+//   subject to  lb ≤ x ≤ ub                     lb, ub ∈ ℝⁿ   (entries may be ±inf)
+//               lA ≤ A x ≤ uA                   A (m×n), lA, uA ∈ ℝᵐ (entries may be ±inf)
+//
+// An equality is a row (or bound) with lower == upper. Constraint indices, used by the active set
+// and by the conflict report: 0 … n−1 are the bounds on x₀ … xₙ₋₁, n … n+m−1 are the rows of A.
+//
+// Multipliers (sign convention): at the solution
+//   H x + c = zb + Aᵀ zA,
+// with zb (n) the bound multipliers and zA (m) the row multipliers; an entry is ≥ 0 when its lower
+// side is active, ≤ 0 when its upper side is active, free for an equality, 0 when inactive.
+//
+// Typical use, one solver per controller: resize(n, maxRows) once, setHessian(H) whenever H
+// changes (it factorises H; the factor is reused by every solve), then solve() each control step,
+// passing the previous step's Result::activeSet as the warm start. After the first solve of a given
+// size, solve() performs no heap allocation (the Result's vectors keep their size as long as n and
+// m do). solve() never throws.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace dcgplan::qp {
+
+enum class Status : std::uint8_t {
+  Optimal,           // x is the minimiser (to the tolerances of Options)
+  Infeasible,        // no x satisfies the constraints; Result::conflicting names a conflicting subset
+  IterationLimit,    // Options::maxIterations active-set changes without reaching the optimum
+  NumericalFailure,  // a factor update broke down (non-finite values, lost independence)
+  InvalidInput,      // dimensions do not match, NaN in the data, or no valid Hessian was set
+};
+const char* toString(Status status);
+
+// Which side of a constraint is active. Equality: the constraint has lower == upper.
+enum class ActiveSide : std::uint8_t { Inactive, Lower, Upper, Equality };
+
+struct Options {
+  // Bound on active-set changes per solve; 0 selects 10 (n + m) + 10.
+  int maxIterations = 0;
+  // A constraint counts as satisfied when violated by at most primalTolerance (1 + |bound|), measured
+  // on rows scaled to unit Euclidean norm (rows are normalised internally, so scale does not matter).
+  double primalTolerance = 1e-10;
+  // A constraint whose normal, in the metric of H, has a component orthogonal to the span of the
+  // active normals smaller than this fraction of its length is treated as linearly dependent.
+  double dependenceTolerance = 1e-10;
+};
+
+struct Result {
+  Status status = Status::InvalidInput;
+  Eigen::VectorXd x;                    // n; for non-optimal statuses the last iterate
+  Eigen::VectorXd boundMultipliers;     // n, zb above
+  Eigen::VectorXd rowMultipliers;       // m, zA above
+  std::vector<ActiveSide> activeSet;    // n + m, bounds first; pass to the next solve as warm start
+  std::vector<int> conflicting;         // Infeasible: constraint indices that cannot hold together
+  int iterations = 0;                   // active-set changes after the (warm) initial set
+  double objective = 0.0;               // ½ xᵀHx + cᵀx
+};
+
+class Solver {
+ public:
+  Solver() = default;
+  Solver(int n, int maxRows) { resize(n, maxRows); }
+
+  // Sizes the workspace for n variables and up to maxRows rows of A. Allocates; call it once.
+  // Discards the Hessian.
+  void resize(int n, int maxRows);
+
+  // Factorises H (n×n, symmetric positive definite; only its lower triangle is read). Returns false,
+  // and leaves the solver without a Hessian, when H is not numerically positive definite or its size
+  // is not n. Resizes (and allocates) when H's size differs from the workspace's n.
+  bool setHessian(const Eigen::Ref<const Eigen::MatrixXd>& H);
+  bool hasHessian() const { return hessianValid_; }
+
+  // Solves the QP for the Hessian last set. A has m ≤ maxRows rows (more rows grow the workspace,
+  // which allocates); A may have zero rows. warmStart, if not empty, is an active set of size n + m
+  // (typically the previous Result::activeSet): its constraints are tried first, and stale or wrong
+  // entries (dependent, no longer dual feasible, or naming an infinite side) are dropped, so any warm
+  // start reaches the same optimum as a cold start. A warm start of the wrong size is ignored.
+  // The return value equals result.status.
+  Status solve(const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::MatrixXd>& A,
+               const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
+               const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+               Result& result, std::span<const ActiveSide> warmStart = {});
+
+  Options& options() { return options_; }
+  const Options& options() const { return options_; }
+  int variables() const { return n_; }
+  int maxRows() const { return maxRows_; }
+
+ private:
+  enum class Kind : std::uint8_t { Free, Inequality, Equality };
+
+  Status prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                          const Eigen::Ref<const Eigen::VectorXd>& lA,
+                          const Eigen::Ref<const Eigen::VectorXd>& uA,
+                          const Eigen::Ref<const Eigen::VectorXd>& lb,
+                          const Eigen::Ref<const Eigen::VectorXd>& ub);
+  void classify(int constraint, double lower, double upper);
+  Status setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
+                             std::span<const ActiveSide> warmStart);
+  void solveActiveSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c);
+  void growRows(int maxRows);
+  Status iterate();
+  void transformNormal(int constraint, double sign);  // d = Jᵀ (sign · normal)
+  bool appendToFactors(int constraint, double sign, double multiplier);  // uses d_; false: dependent
+  void removeFromFactors(int position);
+  double normalDotX(int constraint) const;
+  double rightHandSide(int constraint, double sign) const {
+    return sign > 0 ? lower_[constraint] : -upper_[constraint];
+  }
+  void reportConflict(int violated);
+  void writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status status, Result& result);
+
+  Options options_;
+  int n_ = 0;
+  int maxRows_ = 0;
+  int m_ = 0;
+  bool hessianValid_ = false;
+
+  Eigen::MatrixXd hessian_;          // n×n, kept for the objective value
+  Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L Lᵀ
+  Eigen::MatrixXd invLt_;            // L⁻ᵀ (upper triangular): the factor J of an empty active set
+
+  // Constraints, bounds first, rows scaled to unit norm: normals_ column j is row j of A / ‖row j‖.
+  Eigen::MatrixXd normals_;          // n × maxRows
+  Eigen::VectorXd rowScale_;         // maxRows, ‖row j‖
+  Eigen::VectorXd lower_, upper_;    // n + maxRows, scaled like the rows
+  std::vector<Kind> kind_;           // n + maxRows
+  std::vector<int> positionInActive_;  // n + maxRows, −1 when inactive
+
+  // Goldfarb–Idnani factors of the q active normals N (n×q, signed): with H = L Lᵀ and
+  // L⁻¹ N = Q [R; 0] (Q orthogonal), J = L⁻ᵀ Q. Then Jᵀ N = [R; 0]: the first q columns of J span
+  // the active normals' range, the others their null space, both orthonormal in the metric of H.
+  Eigen::MatrixXd J_;                // n×n
+  Eigen::MatrixXd R_;                // n×n, upper triangular in its leading q×q block
+  int activeCount_ = 0;              // q
+  std::vector<int> activeIndex_;     // n, constraint index of each active position
+  Eigen::VectorXd activeSign_;       // n, +1: lower side (normal +a), −1: upper side (normal −a)
+  Eigen::VectorXd multipliers_;      // n, ≥ 0 for inequalities (in the signed-normal convention)
+
+  Eigen::VectorXd x_;                // n, current iterate
+  Eigen::VectorXd d_;                // n, Jᵀ n_p
+  Eigen::VectorXd step_;             // n, primal direction J₂ d₂
+  Eigen::VectorXd dualStep_;         // n, R⁻¹ d₁
+  Eigen::VectorXd work_;             // n
+  Eigen::VectorXd rowValues_;        // maxRows, normals_ᵀ x
+  std::vector<int> conflict_;        // n + maxRows + 1 capacity
+  int iterations_ = 0;
+};
+
+}  // namespace dcgplan::qp

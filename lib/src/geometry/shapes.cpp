@@ -1,0 +1,150 @@
+#include "dcgplan/geometry/shapes.hpp"
+
+#include <LinearMath/btConvexHullComputer.h>
+
+#include <Eigen/SVD>
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "dcgplan/core/error.hpp"
+
+namespace dcgplan::geometry {
+
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+Aabb symmetric(const Eigen::Vector3d& half) { return {-half, half}; }
+
+[[noreturn]] void throwMeshError(const std::string& path, const std::string& message) {
+  Diagnostic d;
+  d.file = path;
+  d.message = message;
+  throw InputError(std::move(d));
+}
+
+void collectVertices(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+                     std::vector<Eigen::Vector3d>& out) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.emplace_back(p.x, p.y, p.z);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collectVertices(scene, *node.mChildren[c], transform, out);
+}
+
+}  // namespace
+
+Aabb localBounds(const Shape& shape) {
+  return std::visit(
+      Overloaded{
+          [](const Box& b) { return symmetric(0.5 * b.size); },
+          [](const Sphere& s) { return symmetric(Eigen::Vector3d::Constant(s.radius)); },
+          [](const Cylinder& c) { return symmetric(Eigen::Vector3d(c.radius, c.radius, 0.5 * c.length)); },
+          [](const Capsule& c) {
+            return symmetric(Eigen::Vector3d(c.radius, c.radius, 0.5 * c.length + c.radius));
+          },
+          [](const ConvexHull& h) {
+            Aabb box{Eigen::Vector3d::Constant(INFINITY), Eigen::Vector3d::Constant(-INFINITY)};
+            if (h.vertices) {
+              for (const Eigen::Vector3d& v : *h.vertices) {
+                box.min = box.min.cwiseMin(v);
+                box.max = box.max.cwiseMax(v);
+              }
+            }
+            return box;
+          },
+      },
+      shape);
+}
+
+PlacedShape surfaceSlab(double extent_x, double extent_y, double thickness) {
+  PlacedShape slab;
+  slab.shape = Box{Eigen::Vector3d(extent_x, extent_y, thickness)};
+  slab.offset = Pose::Identity();
+  slab.offset.translation() = Eigen::Vector3d(0.0, 0.0, -0.5 * thickness);
+  return slab;
+}
+
+ConvexHull convexHullOf(const std::vector<Eigen::Vector3d>& points, std::string source) {
+  const std::string what = source.empty() ? std::string("point set") : source;
+  if (points.size() < 4) throw std::invalid_argument(what + ": fewer than 4 points, no solid hull");
+  // Flat sets have no volume: reject them (a convex shape of zero thickness is not a solid).
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(scatter).singularValues();
+  if (!(sv(0) > 0.0) || sv(2) <= 1e-12 * sv(0)) throw std::invalid_argument(what + ": points are flat, no solid hull");
+
+  btConvexHullComputer computer;
+  computer.compute(points.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)),
+                   static_cast<int>(points.size()), 0.0, 0.0);
+  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>();
+  vertices->reserve(static_cast<std::size_t>(computer.vertices.size()));
+  for (int i = 0; i < computer.vertices.size(); ++i) {
+    const btVector3& v = computer.vertices[i];
+    vertices->emplace_back(v.x(), v.y(), v.z());
+  }
+  if (vertices->size() < 4) throw std::invalid_argument(what + ": degenerate hull");
+  return ConvexHull{std::move(vertices), std::move(source)};
+}
+
+ConvexHull MeshLoader::load(const std::string& path, const Eigen::Vector3d& scale) {
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  const std::string key = ec ? path : canonical.string();
+  if (!std::filesystem::is_regular_file(key, ec)) throwMeshError(path, "mesh file not found");
+  if (!(scale.array() != 0.0).all() || !scale.allFinite()) throwMeshError(path, "mesh scale must be finite and non-zero");
+
+  auto it = unscaled_.find(key);
+  if (it == unscaled_.end()) {
+    Assimp::Importer importer;
+    // ROS convention: meshes are z-up in their own frame; do not rotate COLLADA files to y-up.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+    const aiScene* scene = importer.ReadFile(key, aiProcess_JoinIdenticalVertices);
+    if (scene == nullptr || scene->mRootNode == nullptr) {
+      throwMeshError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
+    }
+    std::vector<Eigen::Vector3d> vertices;
+    collectVertices(*scene, *scene->mRootNode, aiMatrix4x4(), vertices);
+    for (const auto& v : vertices) {
+      if (!v.allFinite()) throwMeshError(path, "mesh has non-finite vertex coordinates");
+    }
+    try {
+      it = unscaled_.emplace(key, convexHullOf(vertices, key)).first;
+    } catch (const std::invalid_argument&) {
+      throwMeshError(path, std::string("mesh has no solid convex hull (") +
+                               std::to_string(vertices.size()) + " vertices)");
+    }
+  }
+  if (scale == Eigen::Vector3d::Ones()) return it->second;
+
+  std::ostringstream scaled_key;
+  scaled_key.precision(17);
+  scaled_key << key << '|' << scale.x() << ',' << scale.y() << ',' << scale.z();
+  auto sit = scaled_.find(scaled_key.str());
+  if (sit == scaled_.end()) {
+    auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(*it->second.vertices);
+    for (auto& v : *vertices) v = v.cwiseProduct(scale);  // a linear map keeps hull vertices
+    sit = scaled_.emplace(scaled_key.str(), ConvexHull{std::move(vertices), key}).first;
+  }
+  return sit->second;
+}
+
+}  // namespace dcgplan::geometry

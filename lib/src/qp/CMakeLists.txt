@@ -1,0 +1,1 @@
+dcgplan_module(qp SOURCES solver.cpp kkt.cpp DEPENDS Eigen3::Eigen)

@@ -1,0 +1,463 @@
+// Goldfarb–Idnani dual active-set method ("A numerically stable dual method for solving strictly
+// convex quadratic programs", Math. Programming 27, 1983), written for small dense problems.
+//
+// The method keeps an "S-pair": an active set of linearly independent constraints, held as
+// equalities, and the minimiser x of the objective on them, whose inequality multipliers are ≥ 0.
+// Starting from such a pair (the unconstrained minimum, or a warm active set) it repeatedly picks
+// the most violated constraint p and moves primal and dual variables together until p is satisfied
+// (a full step: p joins the active set) or an active inequality's multiplier reaches zero first (a
+// partial step: that constraint leaves). The dual objective grows monotonically; when p is linearly
+// dependent on active constraints whose multipliers can only grow, the problem is infeasible.
+//
+// Internally every constraint is "sign · normalᵀ x ≥ right-hand side": the lower side of a bound or
+// row has sign +1, the upper side sign −1. Rows are scaled to unit norm, so tolerances and the
+// choice of the most violated constraint do not depend on how the caller scaled them.
+
+#include "dcgplan/qp/solver.hpp"
+
+#include <Eigen/Jacobi>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dcgplan::qp {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Dual-step components below this are rounding noise (the dual step is scale free: it expresses
+// the new normal in the active normals, all of unit length).
+constexpr double kDualStepNoise = 1e-12;
+
+}  // namespace
+
+const char* toString(Status status) {
+  switch (status) {
+    case Status::Optimal: return "optimal";
+    case Status::Infeasible: return "infeasible";
+    case Status::IterationLimit: return "iteration limit";
+    case Status::NumericalFailure: return "numerical failure";
+    case Status::InvalidInput: return "invalid input";
+  }
+  return "unknown";
+}
+
+void Solver::resize(int n, int maxRows) {
+  n_ = std::max(n, 0);
+  hessianValid_ = false;
+  hessian_.setZero(n_, n_);
+  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
+  invLt_.setZero(n_, n_);
+  J_.setZero(n_, n_);
+  R_.setZero(n_, n_);
+  activeIndex_.assign(n_, -1);
+  activeSign_.setZero(n_);
+  multipliers_.setZero(n_);
+  x_.setZero(n_);
+  d_.setZero(n_);
+  step_.setZero(n_);
+  dualStep_.setZero(n_);
+  work_.setZero(n_);
+  activeCount_ = 0;
+  maxRows_ = -1;
+  growRows(std::max(maxRows, 0));
+}
+
+void Solver::growRows(int maxRows) {
+  if (maxRows == maxRows_) return;
+  maxRows_ = maxRows;
+  normals_.setZero(n_, maxRows_);
+  rowScale_.setOnes(maxRows_);
+  rowValues_.setZero(maxRows_);
+  const int total = n_ + maxRows_;
+  lower_.setZero(total);
+  upper_.setZero(total);
+  kind_.assign(total, Kind::Free);
+  positionInActive_.assign(total, -1);
+  conflict_.clear();
+  conflict_.reserve(total + 1);
+}
+
+bool Solver::setHessian(const Eigen::Ref<const Eigen::MatrixXd>& H) {
+  if (H.rows() != H.cols()) {
+    hessianValid_ = false;
+    return false;
+  }
+  if (H.rows() != n_) resize(static_cast<int>(H.rows()), maxRows_);
+  hessian_ = H.selfadjointView<Eigen::Lower>();
+  hessianValid_ = false;
+  if (!hessian_.allFinite()) return false;
+  llt_.compute(hessian_);
+  if (llt_.info() != Eigen::Success) return false;
+  // Reject factors whose pivots are negligible against the largest: H is not numerically definite.
+  const auto diagonal = llt_.matrixLLT().diagonal();
+  const double largest = diagonal.cwiseAbs().maxCoeff();
+  if (n_ > 0 && !(diagonal.minCoeff() > 1e-12 * largest)) return false;
+  invLt_.setIdentity();
+  llt_.matrixL().solveInPlace(invLt_);  // L⁻¹
+  invLt_.transposeInPlace();            // L⁻ᵀ
+  hessianValid_ = true;
+  return true;
+}
+
+void Solver::classify(int k, double lower, double upper) {
+  if (lower > upper) {  // crossed by rounding only (a real crossing is reported before)
+    lower = upper = 0.5 * (lower + upper);
+  }
+  lower_[k] = lower;
+  upper_[k] = upper;
+  if (lower == upper)
+    kind_[k] = Kind::Equality;
+  else if (lower == -kInfinity && upper == kInfinity)
+    kind_[k] = Kind::Free;
+  else
+    kind_[k] = Kind::Inequality;
+}
+
+Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lA,
+                                  const Eigen::Ref<const Eigen::VectorXd>& uA,
+                                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                                  const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  conflict_.clear();
+  const double tol = options_.primalTolerance;
+  auto crossed = [tol](double lower, double upper) {
+    return lower - upper > tol * (1.0 + std::max(std::abs(lower), std::abs(upper)));
+  };
+  for (int i = 0; i < n_; ++i) {
+    if (std::isnan(lb[i]) || std::isnan(ub[i])) return Status::InvalidInput;
+    if (crossed(lb[i], ub[i])) {
+      conflict_.push_back(i);
+      return Status::Infeasible;
+    }
+    classify(i, lb[i], ub[i]);
+  }
+  for (int j = 0; j < m_; ++j) {
+    const int k = n_ + j;
+    if (std::isnan(lA[j]) || std::isnan(uA[j])) return Status::InvalidInput;
+    const double norm = A.row(j).norm();
+    if (!std::isfinite(norm)) return Status::InvalidInput;
+    if (norm < std::numeric_limits<double>::min()) {
+      // A zero row constrains nothing, but 0 must lie within its bounds.
+      rowScale_[j] = 1.0;
+      normals_.col(j).setZero();
+      if (lA[j] > tol || uA[j] < -tol) {
+        conflict_.push_back(k);
+        return Status::Infeasible;
+      }
+      lower_[k] = lA[j];
+      upper_[k] = uA[j];
+      kind_[k] = Kind::Free;
+      continue;
+    }
+    const double lower = lA[j] / norm;
+    const double upper = uA[j] / norm;
+    if (crossed(lower, upper)) {
+      conflict_.push_back(k);
+      return Status::Infeasible;
+    }
+    rowScale_[j] = norm;
+    normals_.col(j) = A.row(j).transpose() / norm;
+    classify(k, lower, upper);
+  }
+  return Status::Optimal;
+}
+
+void Solver::transformNormal(int k, double sign) {
+  if (k < n_)
+    d_ = J_.row(k).transpose();  // Jᵀ eₖ: a bound's normal costs O(n), not O(n²)
+  else
+    d_.noalias() = J_.transpose() * normals_.col(k - n_);
+  if (sign < 0) d_ = -d_;
+}
+
+double Solver::normalDotX(int k) const {
+  return k < n_ ? x_[k] : normals_.col(k - n_).dot(x_);
+}
+
+bool Solver::appendToFactors(int constraint, double sign, double multiplier) {
+  const int q = activeCount_;
+  if (q >= n_) return false;
+  const double length = d_.norm();
+  // Rotate the null-space columns of J so that Jᵀ n has a single non-zero below position q.
+  Eigen::JacobiRotation<double> rotation;
+  for (int j = n_ - 1; j > q; --j) {
+    if (d_[j] == 0.0) continue;
+    if (d_[j - 1] == 0.0) {  // a quarter turn: a plain swap is cheaper and exact
+      J_.col(j - 1).swap(J_.col(j));
+      d_[j - 1] = d_[j];
+      d_[j] = 0.0;
+      continue;
+    }
+    double radius = 0.0;
+    rotation.makeGivens(d_[j - 1], d_[j], &radius);
+    d_[j - 1] = radius;
+    d_[j] = 0.0;
+    J_.applyOnTheRight(j - 1, j, rotation);
+  }
+  if (!(std::abs(d_[q]) > options_.dependenceTolerance * length)) return false;
+  R_.col(q).head(q + 1) = d_.head(q + 1);
+  activeIndex_[q] = constraint;
+  activeSign_[q] = sign;
+  multipliers_[q] = multiplier;
+  positionInActive_[constraint] = q;
+  activeCount_ = q + 1;
+  return true;
+}
+
+void Solver::removeFromFactors(int position) {
+  const int q = activeCount_;
+  positionInActive_[activeIndex_[position]] = -1;
+  for (int col = position; col + 1 < q; ++col) {
+    R_.col(col).head(col + 2) = R_.col(col + 1).head(col + 2);
+    activeIndex_[col] = activeIndex_[col + 1];
+    activeSign_[col] = activeSign_[col + 1];
+    multipliers_[col] = multipliers_[col + 1];
+    positionInActive_[activeIndex_[col]] = col;
+  }
+  // R is now upper Hessenberg from column `position` on: restore it with rotations of adjacent rows,
+  // applying the same rotations to the corresponding columns of J.
+  Eigen::JacobiRotation<double> rotation;
+  for (int col = position; col + 1 < q; ++col) {
+    const double below = R_(col + 1, col);
+    if (below == 0.0) continue;
+    double radius = 0.0;
+    rotation.makeGivens(R_(col, col), below, &radius);
+    R_(col, col) = radius;
+    R_(col + 1, col) = 0.0;
+    const int rest = q - 2 - col;  // columns right of col in the shrunk R
+    if (rest > 0) R_.block(col, col + 1, 2, rest).applyOnTheLeft(0, 1, rotation.adjoint());
+    J_.applyOnTheRight(col, col + 1, rotation);
+  }
+  activeCount_ = q - 1;
+}
+
+void Solver::solveActiveSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c) {
+  // With w = Jᵀc and v = R⁻ᵀ b: x = J₁ v − J₂ w₂ and multipliers u = R⁻¹ (v + w₁).
+  const int q = activeCount_;
+  work_.noalias() = J_.transpose() * c;
+  auto v = dualStep_.head(q);
+  for (int i = 0; i < q; ++i) v[i] = rightHandSide(activeIndex_[i], activeSign_[i]);
+  const auto Rq = R_.topLeftCorner(q, q);
+  Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(v);
+  x_.noalias() = -J_.rightCols(n_ - q) * work_.tail(n_ - q);
+  x_.noalias() += J_.leftCols(q) * v;
+  auto u = multipliers_.head(q);
+  u = v + work_.head(q);
+  Rq.triangularView<Eigen::Upper>().solveInPlace(u);
+}
+
+Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                   std::span<const ActiveSide> warmStart) {
+  J_ = invLt_;
+  activeCount_ = 0;
+  const int total = n_ + m_;
+  std::fill(positionInActive_.begin(), positionInActive_.begin() + total, -1);
+  // Equalities first: they are never dropped, so inequalities must not crowd them out. A dependent
+  // equality is skipped here; if it is inconsistent the iteration finds it violated and reports it.
+  for (int k = 0; k < total && activeCount_ < n_; ++k) {
+    if (kind_[k] != Kind::Equality) continue;
+    transformNormal(k, 1.0);
+    appendToFactors(k, 1.0, 0.0);
+  }
+  if (static_cast<int>(warmStart.size()) == total) {
+    for (int k = 0; k < total && activeCount_ < n_; ++k) {
+      if (kind_[k] != Kind::Inequality) continue;
+      double sign = 0.0;
+      if (warmStart[k] == ActiveSide::Lower && lower_[k] > -kInfinity) sign = 1.0;
+      if (warmStart[k] == ActiveSide::Upper && upper_[k] < kInfinity) sign = -1.0;
+      if (sign == 0.0) continue;
+      transformNormal(k, sign);
+      appendToFactors(k, sign, 0.0);
+    }
+  }
+  // Minimise on the initial set; drop inequalities with negative multipliers (a stale warm start)
+  // until the pair is dual feasible, the invariant the dual method starts from.
+  for (;;) {
+    solveActiveSubproblem(c);
+    int worst = -1;
+    double worstValue = 0.0;
+    for (int i = 0; i < activeCount_; ++i) {
+      if (kind_[activeIndex_[i]] != Kind::Inequality) continue;
+      if (multipliers_[i] < worstValue) {
+        worstValue = multipliers_[i];
+        worst = i;
+      }
+    }
+    if (worst < 0) break;
+    removeFromFactors(worst);
+  }
+  if (!x_.allFinite()) return Status::NumericalFailure;
+  return Status::Optimal;
+}
+
+void Solver::reportConflict(int violated) {
+  // Here n_p = Σ r_j n_j with r_j ≤ 0 for every active inequality: p together with the active
+  // constraints carrying a non-zero r_j admits no common point (a Farkas certificate).
+  conflict_.clear();
+  conflict_.push_back(violated);
+  for (int i = 0; i < activeCount_; ++i)
+    if (std::abs(dualStep_[i]) > kDualStepNoise) conflict_.push_back(activeIndex_[i]);
+  std::sort(conflict_.begin(), conflict_.end());
+}
+
+Status Solver::iterate() {
+  const int total = n_ + m_;
+  const int maxIterations =
+      options_.maxIterations > 0 ? options_.maxIterations : 10 * total + 10;
+  const double tol = options_.primalTolerance;
+  const double dependence2 = options_.dependenceTolerance * options_.dependenceTolerance;
+  for (;;) {
+    // Pick the most violated constraint (rows are unit norm, so violations compare directly).
+    rowValues_.head(m_).noalias() = normals_.leftCols(m_).transpose() * x_;
+    int violated = -1;
+    double sign = 0.0;
+    double worst = 0.0;
+    for (int k = 0; k < total; ++k) {
+      if (kind_[k] == Kind::Free || positionInActive_[k] >= 0) continue;
+      const double value = k < n_ ? x_[k] : rowValues_[k - n_];
+      if (value < lower_[k]) {
+        const double violation = lower_[k] - value;
+        if (violation > worst && violation > tol * (1.0 + std::abs(lower_[k]))) {
+          worst = violation;
+          violated = k;
+          sign = 1.0;
+        }
+      } else if (value > upper_[k]) {
+        const double violation = value - upper_[k];
+        if (violation > worst && violation > tol * (1.0 + std::abs(upper_[k]))) {
+          worst = violation;
+          violated = k;
+          sign = -1.0;
+        }
+      }
+    }
+    if (violated < 0) return Status::Optimal;
+
+    // Add `violated`, dropping blocking inequalities on the way.
+    double candidateMultiplier = 0.0;
+    for (;;) {
+      if (++iterations_ > maxIterations) return Status::IterationLimit;
+      const int q = activeCount_;
+      transformNormal(violated, sign);
+      const double length2 = d_.squaredNorm();
+      const double nullPart2 = d_.tail(n_ - q).squaredNorm();
+      const bool dependent = nullPart2 <= dependence2 * length2;
+
+      auto r = dualStep_.head(q);
+      r = d_.head(q);
+      R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);
+
+      // Partial step: the largest dual step keeping active inequality multipliers ≥ 0.
+      double partial = kInfinity;
+      int blocking = -1;
+      for (int i = 0; i < q; ++i) {
+        if (kind_[activeIndex_[i]] != Kind::Inequality || !(r[i] > kDualStepNoise)) continue;
+        const double ratio = std::max(multipliers_[i], 0.0) / r[i];
+        if (ratio < partial) {
+          partial = ratio;
+          blocking = i;
+        }
+      }
+
+      if (dependent) {
+        if (blocking < 0) {
+          reportConflict(violated);
+          return Status::Infeasible;
+        }
+        // Dual-only step: shift weight from the blocking constraint to `violated`, then drop it.
+        multipliers_.head(q) -= partial * r;
+        candidateMultiplier += partial;
+        removeFromFactors(blocking);
+        continue;
+      }
+
+      // Full step: the primal step along J₂ d₂ that makes `violated` hold with equality.
+      const double slack = sign * normalDotX(violated) - rightHandSide(violated, sign);
+      const double full = std::max(-slack / nullPart2, 0.0);
+      step_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
+      const double t = std::min(full, partial);
+      if (!std::isfinite(t)) return Status::NumericalFailure;
+      x_ += t * step_;
+      multipliers_.head(q) -= t * r;
+      candidateMultiplier += t;
+      if (full <= partial) {
+        if (!appendToFactors(violated, sign, candidateMultiplier)) return Status::NumericalFailure;
+        break;
+      }
+      removeFromFactors(blocking);
+    }
+  }
+}
+
+void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status status,
+                         Result& result) {
+  result.status = status;
+  result.iterations = iterations_;
+  result.x = x_;
+  result.boundMultipliers.setZero(n_);
+  result.rowMultipliers.setZero(m_);
+  result.activeSet.assign(n_ + m_, ActiveSide::Inactive);
+  for (int i = 0; i < activeCount_; ++i) {
+    const int k = activeIndex_[i];
+    const double value = multipliers_[i] * activeSign_[i];
+    if (k < n_)
+      result.boundMultipliers[k] = value;
+    else
+      result.rowMultipliers[k - n_] = value / rowScale_[k - n_];
+    result.activeSet[k] = kind_[k] == Kind::Equality ? ActiveSide::Equality
+                          : activeSign_[i] > 0       ? ActiveSide::Lower
+                                                     : ActiveSide::Upper;
+  }
+  result.conflicting.reserve(conflict_.capacity());
+  result.conflicting.assign(conflict_.begin(), conflict_.end());
+  if (status == Status::Infeasible) {
+    result.objective = kInfinity;
+  } else {
+    work_.noalias() = hessian_ * x_;
+    result.objective = 0.5 * x_.dot(work_) + c.dot(x_);
+  }
+}
+
+Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
+                     const Eigen::Ref<const Eigen::MatrixXd>& A,
+                     const Eigen::Ref<const Eigen::VectorXd>& lA,
+                     const Eigen::Ref<const Eigen::VectorXd>& uA,
+                     const Eigen::Ref<const Eigen::VectorXd>& lb,
+                     const Eigen::Ref<const Eigen::VectorXd>& ub, Result& result,
+                     std::span<const ActiveSide> warmStart) {
+  iterations_ = 0;
+  activeCount_ = 0;
+  conflict_.clear();
+  const auto m = static_cast<int>(A.rows());
+  const bool shapesMatch = c.size() == n_ && (m == 0 || A.cols() == n_) && lA.size() == m &&
+                           uA.size() == m && lb.size() == n_ && ub.size() == n_;
+  if (!hessianValid_ || !shapesMatch || !c.allFinite()) {
+    m_ = 0;
+    x_.setZero();
+    result.status = Status::InvalidInput;
+    result.iterations = 0;
+    result.x = x_;
+    result.boundMultipliers.setZero(n_);
+    result.rowMultipliers.setZero(m);
+    result.activeSet.assign(static_cast<std::size_t>(std::max(n_ + m, 0)), ActiveSide::Inactive);
+    result.conflicting.clear();
+    result.objective = 0.0;
+    return result.status;
+  }
+  if (m > maxRows_) growRows(m);  // allocates: size the workspace for the largest problem
+  m_ = m;
+
+  Status status = prepareConstraints(A, lA, uA, lb, ub);
+  if (status == Status::Optimal) status = setInitialActiveSet(c, warmStart);
+  else {
+    J_ = invLt_;
+    activeCount_ = 0;
+    solveActiveSubproblem(c);  // report the unconstrained minimiser alongside the failure
+  }
+  if (status == Status::Optimal) status = iterate();
+  if (status == Status::Optimal && !x_.allFinite()) status = Status::NumericalFailure;
+  writeResult(c, status, result);
+  return status;
+}
+
+}  // namespace dcgplan::qp

@@ -1,0 +1,3 @@
+dcgplan_test(test_qp
+  SOURCES test_qp_oracle.cpp test_qp_solver.cpp test_qp_allocation.cpp
+  LIBS dcgplan::qp)
