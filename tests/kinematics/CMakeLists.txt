@@ -1,0 +1,30 @@
+# Kinematics tests. KDL (orocos-kdl + kdl_parser) is a test-only reference; kdl_parser is found by
+# hand because its CMake package pulls in ROS tooling.
+find_package(orocos_kdl QUIET)
+find_library(KDL_PARSER_LIB kdl_parser)
+find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
+find_library(TINYXML_LIB tinyxml)
+find_library(TINYXML2_LIB tinyxml2)
+if(orocos_kdl_FOUND AND KDL_PARSER_LIB AND KDL_PARSER_INCLUDE_DIR AND TINYXML2_LIB)
+  set(DCGPLAN_HAVE_KDL ON)
+else()
+  set(DCGPLAN_HAVE_KDL OFF)
+  message(WARNING "dcgplan: orocos-kdl / kdl_parser not found: the KDL comparison tests are not built "
+                  "(install liborocos-kdl-dev libkdl-parser-dev)")
+endif()
+
+set(sources test_model.cpp test_algorithms.cpp)
+if(DCGPLAN_HAVE_KDL)
+  list(APPEND sources test_kdl.cpp)
+endif()
+# Tests on the third-party robots exist only when their folder does.
+if(DCGPLAN_HAVE_ROBOTS AND DCGPLAN_HAVE_KDL)
+  list(APPEND sources test_robots.cpp)
+endif()
+
+dcgplan_test(test_kinematics SOURCES ${sources} LIBS dcgplan::kinematics)
+if(DCGPLAN_HAVE_KDL)
+  target_include_directories(test_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR})
+  target_link_libraries(test_kinematics PRIVATE ${KDL_PARSER_LIB} ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
+                        ${TINYXML2_LIB} $<$<BOOL:${TINYXML_LIB}>:${TINYXML_LIB}>)
+endif()
