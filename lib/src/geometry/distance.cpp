@@ -75,6 +75,19 @@ std::unique_ptr<btConvexShape> makeBullet(const Shape& description) {
   return shape;
 }
 
+// A rotation matrix q with q * n = (0, |n|, 0).
+Eigen::Matrix3d rotationTakingToY(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d y = n.normalized();
+  const Eigen::Vector3d helper = std::abs(y.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d x = helper.cross(y).normalized();
+  const Eigen::Vector3d z = x.cross(y);
+  Eigen::Matrix3d q;
+  q.row(0) = x.transpose();
+  q.row(1) = y.transpose();
+  q.row(2) = z.transpose();
+  return q;
+}
+
 }  // namespace
 
 ConvexShape::ConvexShape(const Shape& description)
@@ -112,40 +125,165 @@ struct DistanceSolver::Impl {
   btGjkEpaPenetrationDepthSolver epa;
 };
 
-DistanceSolver::DistanceSolver() : impl_(std::make_unique<Impl>()) {}
+DistanceSolver::DistanceSolver() : impl_(std::make_unique<Impl>()) {
+  // The default (1e-4, a squared distance: 1 cm) stops GJK as soon as a new support point lies
+  // within 1 cm of a simplex vertex, which on curved surfaces leaves errors of several µm.
+  impl_->simplex.setEqualVertexThreshold(1e-16);
+}
+
+namespace {
+
+// Support point of a shape at a pose in a world direction (margins included: spheres, capsules).
+Eigen::Vector3d support(const btConvexShape& shape, const btTransform& pose, const Eigen::Vector3d& direction) {
+  const btVector3 local = shape.localGetSupportingVertex(toBt(direction) * pose.getBasis());
+  return toEigen(pose(local));
+}
+
+// Overlap of A and B along n (from B towards A): how far A must move along n to separate.
+double overlapAlong(const btConvexShape& a, const btTransform& ta, const btConvexShape& b, const btTransform& tb,
+                    const Eigen::Vector3d& n) {
+  return n.dot(support(b, tb, n)) - n.dot(support(a, ta, -n));
+}
+
+// The candidate directions that contain the exact separating / penetration axis for boxes and
+// spheres: the centre-to-centre direction, the axes of both shapes and their cross products.
+// Returns the one with the smallest overlap (starting from `n`, which is returned when no
+// candidate is better by more than 1e-12).
+Eigen::Vector3d leastOverlapAxis(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
+                                 const btTransform& tb, const Pose& pose_a, const Pose& pose_b,
+                                 const Eigen::Vector3d& n, double* overlap) {
+  Eigen::Vector3d best_n = n;
+  double best = overlapAlong(a, ta, b, tb, best_n);
+  auto consider = [&](Eigen::Vector3d d) {
+    const double len = d.norm();
+    if (len < 1e-9) return;
+    d /= len;
+    for (int s = 0; s < 2; ++s, d = -d) {
+      const double o = overlapAlong(a, ta, b, tb, d);
+      if (o < best - 1e-12) {
+        best = o;
+        best_n = d;
+      }
+    }
+  };
+  consider(pose_a.translation() - pose_b.translation());
+  for (int i = 0; i < 3; ++i) {
+    consider(pose_a.linear().col(i));
+    consider(pose_b.linear().col(i));
+    for (int j = 0; j < 3; ++j) consider(pose_a.linear().col(i).cross(pose_b.linear().col(j)));
+  }
+  *overlap = best;
+  return best_n;
+}
+
+}  // namespace
 DistanceSolver::~DistanceSolver() = default;
+
+SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
+                                   const Pose& pose_b, Eigen::Vector3d guess, bool* ok) {
+  // btGjkPairDetector always starts from the axis (0, 1, 0). Started far from the answer it can
+  // stop on a degenerate simplex several µm short on curved surfaces, so solve in a rotated frame
+  // whose y axis is the best guess of the normal, and repeat from the result while the
+  // support-function lower bound disagrees with the distance.
+  if (guess.norm() < 1e-12) guess = Eigen::Vector3d::UnitY();
+  const btTransform ta = toBt(pose_a), tb = toBt(pose_b);
+  SignedDistance result;
+  *ok = false;
+  for (int pass = 0; pass < 3; ++pass) {
+    const Eigen::Matrix3d q = rotationTakingToY(guess);
+    Pose qa = pose_a, qb = pose_b;
+    qa.linear() = q * pose_a.linear();
+    qa.translation() = q * pose_a.translation();
+    qb.linear() = q * pose_b.linear();
+    qb.translation() = q * pose_b.translation();
+
+    btGjkPairDetector detector(&a.bullet(), &b.bullet(), &impl_->simplex, &impl_->epa);
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = toBt(qa);
+    input.m_transformB = toBt(qb);
+    btPointCollector collector;
+    detector.getClosestPoints(input, collector, nullptr);
+    if (!collector.m_hasResult) break;
+    const Eigen::Vector3d normal = toEigen(collector.m_normalOnBInWorld);
+    const double length = normal.norm();
+    if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(collector.m_distance)) break;
+
+    SignedDistance r;
+    r.normal = q.transpose() * (normal / length);
+    r.distance = collector.m_distance;
+    r.point_b = q.transpose() * toEigen(collector.m_pointInWorld);
+    r.point_a = r.point_b + r.distance * r.normal;
+    if (r.distance < 0.0) {
+      result = r;
+      *ok = true;
+      break;
+    }
+    // Separated: any direction's support gap is a lower bound of the distance.
+    const double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
+    if (!*ok || r.distance < result.distance) result = r;
+    *ok = true;
+    if (result.distance - lower <= 1e-10) break;
+    guess = r.normal;
+  }
+  return result;
+}
 
 SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
                                        const Pose& pose_b) {
-  btGjkPairDetector detector(&a.bullet(), &b.bullet(), &impl_->simplex, &impl_->epa);
-  btGjkPairDetector::ClosestPointInput input;
-  input.m_transformA = toBt(pose_a);
-  input.m_transformB = toBt(pose_b);
-  btPointCollector collector;
-  detector.getClosestPoints(input, collector, nullptr);
-
-  SignedDistance result;
-  if (collector.m_hasResult) {
-    Eigen::Vector3d normal = toEigen(collector.m_normalOnBInWorld);
-    const double length = normal.norm();
-    if (length > 0.0 && std::isfinite(length) && std::isfinite(collector.m_distance)) {
-      result.normal = normal / length;
-      result.distance = collector.m_distance;
-      result.point_b = toEigen(collector.m_pointInWorld);
-      result.point_a = result.point_b + result.distance * result.normal;
-      return result;
-    }
+  const Eigen::Vector3d centre_a = pose_a * (0.5 * (a.localBounds().min + a.localBounds().max));
+  const Eigen::Vector3d centre_b = pose_b * (0.5 * (b.localBounds().min + b.localBounds().max));
+  bool ok = false;
+  SignedDistance r = gjk(a, pose_a, b, pose_b, centre_a - centre_b, &ok);
+  const btTransform ta = toBt(pose_a), tb = toBt(pose_b);
+  if (!ok) {
+    ++fallbacks_;  // not seen in the tests; the refinement below still gives a lower bound
+    r = SignedDistance{};
+    r.normal = (centre_a - centre_b).norm() > 1e-12 ? Eigen::Vector3d((centre_a - centre_b).normalized())
+                                                   : Eigen::Vector3d::UnitZ();
+    r.distance = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
   }
-  // Neither GJK nor EPA produced a usable answer (only seen for exactly coincident, identical
-  // shapes): report contact between the centres, which keeps a collision constraint active.
-  ++fallbacks_;
-  const Eigen::Vector3d ca = pose_a.translation();
-  const Eigen::Vector3d cb = pose_b.translation();
-  const Eigen::Vector3d diff = ca - cb;
-  result.normal = diff.norm() > 1e-12 ? Eigen::Vector3d(diff.normalized()) : Eigen::Vector3d::UnitZ();
-  result.distance = 0.0;
-  result.point_a = result.point_b = 0.5 * (ca + cb);
-  return result;
+  const double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
+  // Separated with a tight bound: GJK's answer is exact.
+  if (ok && r.distance >= 0.0 && r.distance - lower <= 1e-10) return r;
+
+  // Penetrating, touching with an arbitrary normal, or a failed query. EPA approximates curved
+  // Minkowski differences by an inscribed polytope (so its depth is a lower bound of the true
+  // depth) and can stop on a wrong face in symmetric configurations (identical boxes with
+  // coincident centres); touching shapes leave GJK with an arbitrary normal. The overlap along
+  // any direction is an upper bound of the depth: take the axis of least overlap among EPA's
+  // normal and the candidates, then move A out along it until the pair is just separated and let
+  // GJK (accurate when separated) refine the axis and find witness points inside the contact
+  // region; shifting back gives the penetration witnesses.
+  double overlap = 0.0;
+  Eigen::Vector3d n = leastOverlapAxis(a.bullet(), ta, b.bullet(), tb, pose_a, pose_b, r.normal, &overlap);
+  if (ok && r.distance >= 0.0 && -overlap <= lower + 1e-12) return r;  // no better axis: keep GJK's
+  constexpr double kClearance = 1e-3;
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    const double shift = overlap + kClearance;
+    Pose moved = pose_a;
+    moved.translation() += shift * n;
+    bool separated_ok = false;
+    const SignedDistance s = gjk(a, moved, b, pose_b, n, &separated_ok);
+    if (!separated_ok || s.distance < 0.0) break;
+    SignedDistance refined;
+    refined.point_b = s.point_b;
+    if (ok && r.distance >= 0.0) {
+      // Touching or separated: GJK's distance was right, only its normal was arbitrary.
+      refined.distance = r.distance;
+      refined.normal = s.normal;
+    } else {
+      refined.distance = -overlap;
+      refined.normal = n;
+    }
+    refined.point_a = refined.point_b + refined.distance * refined.normal;
+    r = refined;
+    // A better axis (curved shapes): iterate from the separated query's normal.
+    const double next = overlapAlong(a.bullet(), ta, b.bullet(), tb, s.normal);
+    if (!(next < overlap - 1e-12) || r.distance >= 0.0) break;
+    overlap = next;
+    n = s.normal;
+  }
+  return r;
 }
 
 }  // namespace dcgplan::geometry

@@ -60,6 +60,9 @@ class DistanceSolver {
   std::size_t fallbackCount() const { return fallbacks_; }
 
  private:
+  SignedDistance gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
+                     Eigen::Vector3d guess, bool* ok);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::size_t fallbacks_ = 0;
