@@ -9,3 +9,5 @@ dcgplan_module(scenario
   DEPENDS dcgplan::core dcgplan::kinematics Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_include_directories(dcgplan_scenario PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dcgplan_scenario PRIVATE yaml-cpp valijson)
+# GCC 12 reports a false -Wrestrict inside valijson's json_pointer helpers, inlined into this file.
+set_source_files_properties(schema_validation.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

@@ -104,7 +104,7 @@ class ScenarioReader {
     for (std::size_t i = 0; i < root_["package_paths"].size(); ++i) {
       const std::string pointer = "/package_paths/" + std::to_string(i);
       const fs::path path = resolvePath(at(pointer).get<std::string>());
-      if (!fs::is_directory(path)) error(pointer, "folder " + path.string() + " does not exist");
+      if (!fs::is_directory(path)) error(pointer, "folder '" + at(pointer).get<std::string>() + "' not found (looked for " + path.string() + ")");
       scenario.package_paths.push_back(path);
     }
   }
@@ -154,7 +154,8 @@ class ScenarioReader {
       for (const auto& [joint, value] : node["locked_joints"].items()) robot.locked_joints[joint] = value.get<double>();
 
     if (!fs::is_regular_file(robot.urdf_path)) {
-      error(pointer + "/urdf", "URDF file " + robot.urdf_path.string() + " does not exist");
+      error(pointer + "/urdf", "URDF file '" + node["urdf"].get<std::string>() + "' not found (looked for " +
+                                   robot.urdf_path.string() + ")");
       return robot;
     }
     {
@@ -242,7 +243,8 @@ class ScenarioReader {
       obstacle.mesh_path = resolvePath(node["mesh"]["file"].get<std::string>());
       if (node["mesh"].contains("scale")) obstacle.mesh_scale = vector<3>(pointer + "/mesh/scale");
       if (!fs::is_regular_file(obstacle.mesh_path))
-        error(pointer + "/mesh/file", "mesh file " + obstacle.mesh_path.string() + " does not exist");
+        error(pointer + "/mesh/file", "mesh file '" + node["mesh"]["file"].get<std::string>() + "' not found (looked for " +
+                                          obstacle.mesh_path.string() + ")");
     }
     return obstacle;
   }

@@ -144,8 +144,9 @@ bool describe(const YamlDocument& document, const std::string& pointer, const st
     return true;
   }
   if (starts("Object contains a property that could not be validated")) {
-    const std::size_t open = description.rfind(": '");
-    const std::string key = description.substr(open + 3, description.size() - open - 4);
+    // "...constraints: 'KEY'."
+    const std::size_t open = description.rfind(": '") + 3;
+    const std::string key = description.substr(open, description.rfind('\'') - open);
     const std::string child = pointer + "/" + key;
     out = document.at(child, unknownKeyMessage(key, schema), /*at_key=*/true);
     out.key = YamlDocument::dottedPath(pointer + "/" + key);

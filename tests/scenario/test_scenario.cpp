@@ -1,0 +1,192 @@
+// Loading the benchmark scenarios: every value the planner relies on, read back and checked.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/scenario/loader.hpp"
+
+using namespace dcgplan;
+
+namespace {
+
+std::filesystem::path benchmark(int k) {
+  return std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / ("benchmark" + std::to_string(k) + ".yaml");
+}
+
+const ObstacleSpec& obstacle(const Scenario& s, const std::string& name) {
+  for (const ObstacleSpec& o : s.obstacles)
+    if (o.name == name) return o;
+  FAIL("no obstacle " << name);
+  throw;
+}
+
+// z range of a box obstacle.
+std::pair<double, double> heightRange(const ObstacleSpec& o) {
+  return {o.pose.translation().z() - o.size.z() / 2, o.pose.translation().z() + o.size.z() / 2};
+}
+
+}  // namespace
+
+TEST_CASE("every benchmark scenario loads with two 7-DOF arms, a table and a belt") {
+  for (int k = 1; k <= 5; ++k) {
+    CAPTURE(k);
+    const Scenario s = loadScenario(benchmark(k));
+    CHECK(s.name == "benchmark" + std::to_string(k));
+    REQUIRE(s.robots.size() == 2);
+    for (const RobotSpec& robot : s.robots) {
+      REQUIRE(robot.model);
+      CHECK(robot.model->nq() == 7);
+      CHECK(robot.start.size() == 7);
+      CHECK((robot.start.array() >= robot.position_lower.array()).all());
+      CHECK((robot.start.array() <= robot.position_upper.array()).all());
+      CHECK(robot.acceleration_limit.isApprox(Eigen::VectorXd::Constant(7, kDefaultAccelerationLimit)));
+      CHECK(robot.urdf_path.is_absolute());
+      CHECK(!robot.urdf_text.empty());
+    }
+    CHECK(s.robots[0].base_pose.translation().isApprox(Eigen::Vector3d(-0.55, 0, 0)));
+    CHECK(s.robots[1].base_pose.translation().isApprox(Eigen::Vector3d(0.55, 0, 0)));
+    // Velocity limits of the iiwa 14 (deg/s), as in the URDF.
+    const Eigen::VectorXd expected_velocity =
+        (Eigen::VectorXd(7) << 85, 85, 100, 75, 130, 135, 135).finished() * M_PI / 180.0;
+    CHECK(s.robots[0].velocity_limit.isApprox(expected_velocity, 1e-6));
+
+    const SurfaceSpec* table = s.findSurface("table");
+    const SurfaceSpec* belt = s.findSurface("belt");
+    REQUIRE(table);
+    REQUIRE(belt);
+    // Table x in [-0.8, 0.8], y in [-0.6, 1.2]; belt x in [-1.1, -0.8], flush with the table.
+    CHECK(table->pose.translation().x() - table->extent.x() / 2 == Approx(-0.8));
+    CHECK(table->pose.translation().x() + table->extent.x() / 2 == Approx(0.8));
+    CHECK(table->pose.translation().y() - table->extent.y() / 2 == Approx(-0.6));
+    CHECK(table->pose.translation().y() + table->extent.y() / 2 == Approx(1.2));
+    CHECK(belt->pose.translation().x() - belt->extent.x() / 2 == Approx(-1.1));
+    CHECK(belt->pose.translation().x() + belt->extent.x() / 2 == Approx(-0.8));
+    CHECK(belt->pose.translation().z() == table->pose.translation().z());
+    CHECK(belt->velocity.isApprox(Eigen::Vector3d(0, k == 5 ? -0.05 : 0.0, 0)));
+
+    CHECK(s.object.size.isApprox(Eigen::Vector3d::Constant(0.06)));
+    CHECK(s.goal.support == "table");
+    CHECK(((s.goal.position_min + s.goal.position_max) / 2).head<2>().isApprox(Eigen::Vector2d(0.55, 0.55)));
+    CHECK((s.goal.position_max - s.goal.position_min).head<2>().isApprox(Eigen::Vector2d(0.1, 0.1)));
+    if (k == 5) {
+      CHECK(s.object.start_support == "belt");
+      CHECK(s.object.start_pose.translation().isApprox(Eigen::Vector3d(-0.95, 1.0, 0.03)));
+    } else {
+      CHECK(s.object.start_support == "table");
+      CHECK(s.object.start_pose.translation().isApprox(Eigen::Vector3d(-0.55, 0.55, 0.03)));
+    }
+
+    // Walls in the plane x = 0, 0.04 m thick, y in [-1.0, 1.5].
+    const std::size_t walls = k == 1 ? 0 : k == 2 ? 1 : 2;
+    REQUIRE(s.obstacles.size() == walls);
+    for (const ObstacleSpec& o : s.obstacles) {
+      CHECK(o.shape == ObstacleSpec::Shape::kBox);
+      CHECK(o.pose.translation().x() == 0.0);
+      CHECK(o.size.x() == Approx(0.04));
+      CHECK(o.pose.translation().y() - o.size.y() / 2 == Approx(-1.0));
+      CHECK(o.pose.translation().y() + o.size.y() / 2 == Approx(1.5));
+    }
+    if (k >= 2) {
+      const auto [low0, low1] = heightRange(obstacle(s, "lower_wall"));
+      CHECK(low0 == Approx(0.0).margin(1e-12));
+      CHECK(low1 == Approx(k == 4 ? 0.30 : 0.25));
+    }
+    if (k >= 3) {
+      const auto [high0, high1] = heightRange(obstacle(s, "upper_wall"));
+      CHECK(high0 == Approx(k == 4 ? 0.52 : 0.60));
+      CHECK(high1 == Approx(1.5));
+    }
+  }
+}
+
+TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are the code's") {
+  std::ifstream in(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "schemas" / "scenario.schema.json");
+  const std::string file_text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  CHECK(file_text == scenarioSchema());
+
+  const auto schema = nlohmann::json::parse(scenarioSchema());
+  const auto& controller = schema["definitions"]["controller"]["properties"];
+  const ControllerParameters c;
+  CHECK(controller["dt"]["default"].get<double>() == c.dt);
+  CHECK(controller["horizon"]["default"].get<double>() == c.horizon);
+  CHECK(controller["collision_margin"]["default"].get<double>() == c.collision_margin);
+  CHECK(controller["gripper_object_margin"]["default"].get<double>() == c.gripper_object_margin);
+  CHECK(controller["activation_distance"]["default"].get<double>() == c.activation_distance);
+  CHECK(controller["kp"]["default"].get<double>() == c.kp);
+  CHECK(controller["kd"]["default"].get<double>() == c.kd);
+  CHECK(controller["switch_position_tolerance"]["default"].get<double>() == c.switch_position_tolerance);
+  CHECK(controller["switch_angle_tolerance"]["default"].get<double>() == c.switch_angle_tolerance);
+  CHECK(controller["switch_velocity_tolerance"]["default"].get<double>() == c.switch_velocity_tolerance);
+  CHECK(controller["switch_angular_velocity_tolerance"]["default"].get<double>() ==
+        c.switch_angular_velocity_tolerance);
+  const auto& planner = schema["definitions"]["planner"]["properties"];
+  const PlannerParameters p;
+  CHECK(planner["time_limit"]["default"].get<double>() == p.time_limit);
+  CHECK(planner["seed"]["default"].get<unsigned long long>() == p.seed);
+  CHECK(planner["strategy"]["default"] == "informed");
+  CHECK(schema["definitions"]["limits"]["properties"]["acceleration"]["default"].get<double>() ==
+        kDefaultAccelerationLimit);
+  // Every property of every object in the schema is documented.
+  std::function<void(const nlohmann::json&, const std::string&)> documented = [&](const nlohmann::json& node,
+                                                                                 const std::string& path) {
+    if (!node.is_object()) return;
+    if (node.contains("properties"))
+      for (const auto& [name, child] : node["properties"].items()) {
+        INFO(path + "." + name);
+        CHECK((child.contains("description") || child.contains("$ref")));
+      }
+    for (const auto& [name, child] : node.items()) documented(child, path + "/" + name);
+  };
+  documented(schema, "");
+}
+
+TEST_CASE("parameters given in the file replace the defaults; poses accept rpy or a quaternion") {
+  std::ifstream in(benchmark(1));
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // A quarter turn about z, once as rpy and once as a quaternion.
+  const std::string rpy = "base_pose: {position: [-0.55, 0.0, 0.0], rpy: [0.0, 0.0, 1.5707963267948966]}";
+  const std::string quaternion =
+      "base_pose: {position: [0.55, 0.0, 0.0], quaternion_wxyz: [0.7071067811865476, 0.0, 0.0, 0.7071067811865476]}";
+  const std::string pose_a = "base_pose: {position: [-0.55, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}";
+  const std::string pose_b = "base_pose: {position: [0.55, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}";
+  text.replace(text.find(pose_a), pose_a.size(), rpy);
+  text.replace(text.find(pose_b), pose_b.size(), quaternion);
+  text += "planner: {time_limit: 12.5, seed: 7, strategy: uniform}\ncontroller: {dt: 0.005, kp: 64, kd: 16}\n";
+  const Scenario s = parseScenario(text, benchmark(1));
+  CHECK(s.robots[0].base_pose.linear().isApprox(s.robots[1].base_pose.linear(), 1e-12));
+  CHECK(s.robots[0].base_pose.linear().col(0).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  CHECK(s.planner.time_limit == 12.5);
+  CHECK(s.planner.seed == 7);
+  CHECK(s.planner.strategy == SearchStrategy::kUniform);
+  CHECK(s.controller.dt == 0.005);
+  CHECK(s.controller.kp == 64);
+  CHECK(s.controller.kd == 16);
+  CHECK(s.controller.horizon == ControllerParameters{}.horizon);
+  CHECK(s.yaml_text == text);
+}
+
+TEST_CASE("per-joint limit overrides must have one value per actuated joint") {
+  std::ifstream in(benchmark(1));
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string anchor = "    tool_link: tool\n";
+  text.insert(text.find(anchor) + anchor.size(), "    limits: {acceleration: [1, 2, 3, 4, 5, 6, 7], velocity: 0.5}\n");
+  const Scenario s = parseScenario(text, benchmark(1));
+  CHECK(s.robots[0].acceleration_limit.isApprox((Eigen::VectorXd(7) << 1, 2, 3, 4, 5, 6, 7).finished()));
+  CHECK(s.robots[0].velocity_limit.isApprox(Eigen::VectorXd::Constant(7, 0.5)));
+  CHECK(s.robots[1].acceleration_limit.isApprox(Eigen::VectorXd::Constant(7, kDefaultAccelerationLimit)));
+
+  text.replace(text.find("[1, 2, 3, 4, 5, 6, 7]"), 21, "[1, 2, 3]");
+  try {
+    parseScenario(text, benchmark(1));
+    FAIL("a 3-value acceleration list for a 7-joint arm was accepted");
+  } catch (const InputError& e) {
+    INFO(e.what());
+    REQUIRE(e.diagnostics().size() == 1);
+    CHECK(e.diagnostics()[0].key == "robots[0].limits.acceleration");
+    CHECK(e.diagnostics()[0].message ==
+          "expected one acceleration limit or 7 (one per actuated joint), got 3");
+  }
+}
