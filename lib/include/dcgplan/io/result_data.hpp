@@ -1,0 +1,131 @@
+#pragma once
+// The content of a result file (DESIGN.md §3, "Result file (HDF5)") as plain data: what the
+// planner fills in, what the writer stores and what the reader gives back to `info` and `verify`.
+// Matrices are N x columns, one row per sample; poses are x y z qw qx qy qz.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dcgplan {
+
+struct RobotWorldData {
+  std::string name;
+  Eigen::Matrix<double, 7, 1> base_pose = Eigen::Matrix<double, 7, 1>::Zero();  // of the URDF root
+  std::string tool_link;
+  std::vector<std::string> joint_names;  // actuated joints, root to tip
+  Eigen::VectorXd position_lower, position_upper, velocity_limit, acceleration_limit;
+  std::vector<std::string> locked_joints;
+  Eigen::VectorXd locked_values;
+  std::string urdf_path;  // absolute, as resolved
+  std::vector<std::string> package_paths;
+  std::string urdf;  // the URDF text
+};
+
+struct SurfaceWorldData {
+  std::string name;
+  Eigen::Matrix<double, 7, 1> pose = Eigen::Matrix<double, 7, 1>::Zero();  // centre of the top face
+  Eigen::Vector2d extent = Eigen::Vector2d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+};
+
+struct ObstacleWorldData {
+  std::string name;
+  std::string shape;  // "box" | "mesh"
+  Eigen::Matrix<double, 7, 1> pose = Eigen::Matrix<double, 7, 1>::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box
+  Eigen::MatrixXd vertices;                        // mesh: V x 3, scaled, in the obstacle frame
+  Eigen::Matrix<std::int32_t, Eigen::Dynamic, 3> faces;  // mesh: F x 3 vertex indices
+};
+
+struct WorldData {
+  std::vector<RobotWorldData> robots;
+  Eigen::Vector3d object_size = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal_position_min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal_position_max = Eigen::Vector3d::Zero();
+  std::string goal_support;  // "" for any surface
+  std::vector<SurfaceWorldData> surfaces;
+  std::vector<ObstacleWorldData> obstacles;
+};
+
+struct ModesData {
+  std::vector<std::string> name;
+  std::vector<std::string> support;  // a surface's name or the robot holding the cube
+  std::vector<std::int32_t> face;    // 0..5: +x -x +y -y +z -z
+  Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> adjacency;
+};
+
+// Totals of a run (/result attributes) plus where the time went.
+struct RunStatistics {
+  std::string status = "failed";  // "solved" | "time_limit" | "interrupted" | "failed"
+  double planning_time_s = 0.0;   // wall time until the first solution (or the end, if none)
+  double execution_time_s = 0.0;  // duration of the planned trajectory (NaN when not solved)
+  double first_solution_time_s = 0.0;
+  std::int64_t iterations = 0;
+  std::int64_t tree_nodes = 0;
+  std::int64_t controllers_simulated = 0;
+  std::int64_t control_steps = 0;
+  std::int64_t qp_solves = 0;
+  double qp_time_s = 0.0;
+  std::int64_t distance_queries = 0;
+  // Outcome of every simulated controller, counted by cause ("converged", "switched",
+  // "collision", "infeasible_qp", "cube_lost", "limit", "stalled", "hopeless", "timeout").
+  std::vector<std::string> outcome_names;
+  std::vector<std::int64_t> outcome_counts;
+};
+
+struct TrajectoryData {
+  std::vector<std::string> joint_names;  // "robot/joint", robots in scenario order
+  Eigen::VectorXd t;                     // N
+  Eigen::MatrixXd q, qd, u;              // N x J
+  Eigen::MatrixXd object_pose;           // N x 7
+  Eigen::MatrixXd object_twist;          // N x 6: vx vy vz wx wy wz (world, at the centre)
+  std::vector<std::int32_t> mode;        // N, index into ModesData
+  std::size_t size() const { return static_cast<std::size_t>(t.size()); }
+};
+
+struct PlanData {  // one row per controller on the solution path
+  std::vector<std::string> kind;  // "random" | "transition"
+  std::vector<std::int32_t> from_mode, to_mode;
+  Eigen::VectorXd t_start, t_end;
+  Eigen::MatrixXd target_q;  // K x J, NaN for transitions
+};
+
+struct TreeData {
+  std::vector<std::int64_t> parent;  // -1 for the root
+  std::vector<std::int32_t> mode;
+  Eigen::VectorXd t;
+  Eigen::MatrixXd q;            // Nn x J
+  Eigen::MatrixXd object_pose;  // Nn x 7
+};
+
+struct ProgressData {
+  std::vector<double> t_wall;
+  std::vector<std::int64_t> tree_nodes;
+  std::vector<double> best_execution_time;  // NaN until a solution exists
+};
+
+struct RunInfo {
+  std::string dcgplan_version;
+  std::string scenario_name;
+  std::uint64_t seed = 0;
+  std::int32_t threads = 1;
+  std::string command_line;
+  std::string created_utc;  // ISO 8601, e.g. 2026-12-12T20:15:00Z
+};
+
+struct ResultFile {
+  RunInfo info;
+  std::string scenario_yaml;  // the scenario exactly as read
+  WorldData world;
+  ModesData modes;
+  RunStatistics result;
+  TrajectoryData trajectory;
+  PlanData plan;
+  std::optional<TreeData> tree;  // --save-tree
+  ProgressData progress;
+};
+
+}  // namespace dcgplan

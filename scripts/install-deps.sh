@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every build, test and analysis dependency of dcgplan from Debian 12's packages.
+# Idempotent: packages already present are left alone. Uses sudo when not run as root.
+set -euo pipefail
+
+packages=(
+  # build
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev libyaml-cpp-dev
+  libcli11-dev libspdlog-dev libhdf5-dev hdf5-tools libvalijson-dev nlohmann-json3-dev
+  # tests and benchmarks
+  catch2 libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
+  # sweeps and offline analysis
+  python3 python3-h5py python3-numpy python3-matplotlib python3-yaml parallel
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
