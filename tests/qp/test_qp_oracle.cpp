@@ -132,20 +132,20 @@ void checkAgainstOracle(std::uint64_t seed, const GeneratorOptions& generator, T
   const std::optional<Eigen::VectorXd> expected = Oracle(p).solve();
   if (expected) {
     ++tally.feasible;
-    REQUIRE(toString(result.status) == std::string("optimal"));
+    REQUIRE(toString(result.status()) == std::string("optimal"));
     const double scale = std::max(1.0, expected->lpNorm<Eigen::Infinity>());
-    INFO("solver " << result.x.transpose() << "\noracle " << expected->transpose());
-    REQUIRE((result.x - *expected).lpNorm<Eigen::Infinity>() <= 1e-9 * scale);
+    INFO("solver " << result.x().transpose() << "\noracle " << expected->transpose());
+    REQUIRE((result.x() - *expected).lpNorm<Eigen::Infinity>() <= 1e-9 * scale);
     const KktResiduals kkt = residuals(p, result);
     INFO("stationarity " << kkt.stationarity << " primal " << kkt.primal << " dual " << kkt.dual
                          << " complementarity " << kkt.complementarity);
     REQUIRE(kkt.max() <= 1e-8 * scale);
   } else {
     ++tally.infeasible;
-    REQUIRE(toString(result.status) == std::string("infeasible"));
+    REQUIRE(toString(result.status()) == std::string("infeasible"));
     // The reported conflict must itself be infeasible.
-    REQUIRE(!result.conflicting.empty());
-    const Problem conflict = restrictedTo(p, result.conflicting);
+    REQUIRE(!result.conflicting().empty());
+    const Problem conflict = restrictedTo(p, result.conflicting());
     REQUIRE_FALSE(Oracle(conflict).solve().has_value());
   }
 }

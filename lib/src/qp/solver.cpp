@@ -89,9 +89,10 @@ bool Solver::setHessian(const Eigen::Ref<const Eigen::MatrixXd>& H) {
   llt_.compute(hessian_);
   if (llt_.info() != Eigen::Success) return false;
   // Reject factors whose pivots are negligible against the largest: H is not numerically definite.
-  const auto diagonal = llt_.matrixLLT().diagonal();
-  const double largest = diagonal.cwiseAbs().maxCoeff();
-  if (n_ > 0 && !(diagonal.minCoeff() > 1e-12 * largest)) return false;
+  if (n_ > 0) {
+    const auto diagonal = llt_.matrixLLT().diagonal();
+    if (!(diagonal.minCoeff() > 1e-12 * diagonal.maxCoeff())) return false;
+  }
   invLt_.setIdentity();
   llt_.matrixL().solveInPlace(invLt_);  // L⁻¹
   invLt_.transposeInPlace();            // L⁻ᵀ
@@ -121,6 +122,7 @@ Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
   conflict_.clear();
   const double tol = options_.primalTolerance;
   auto crossed = [tol](double lower, double upper) {
+    if (lower == kInfinity || upper == -kInfinity) return true;  // x ≥ +inf or x ≤ −inf
     return lower - upper > tol * (1.0 + std::max(std::abs(lower), std::abs(upper)));
   };
   for (int i = 0; i < n_; ++i) {
@@ -300,6 +302,21 @@ void Solver::reportConflict(int violated) {
   std::sort(conflict_.begin(), conflict_.end());
 }
 
+Status Solver::verifyFeasible() const {
+  // Active constraints hold by construction and the scan above ignores violations within rounding
+  // noise, unless the factors lost accuracy (nearly dependent normals, huge steps) or the iterate is
+  // so large that rounding exceeds the tolerance: then report failure rather than claim an optimum.
+  const double tol = options_.primalTolerance;
+  for (int k = 0; k < n_ + m_; ++k) {
+    if (kind_[k] == Kind::Free) continue;
+    const double value = k < n_ ? x_[k] : rowValues_[k - n_];  // x is unchanged since the scan
+    if (lower_[k] - value > tol * (1.0 + std::abs(lower_[k])) ||
+        value - upper_[k] > tol * (1.0 + std::abs(upper_[k])))
+      return Status::NumericalFailure;
+  }
+  return Status::Optimal;
+}
+
 Status Solver::iterate() {
   const int total = n_ + m_;
   const int maxIterations =
@@ -309,6 +326,8 @@ Status Solver::iterate() {
   for (;;) {
     // Pick the most violated constraint (rows are unit norm, so violations compare directly).
     rowValues_.head(m_).noalias() = normals_.leftCols(m_).transpose() * x_;
+    // Rounding bound of a unit-norm row's value: violations below it are noise, not information.
+    const double noise = 2.0 * n_ * std::numeric_limits<double>::epsilon() * x_.norm();
     int violated = -1;
     double sign = 0.0;
     double worst = 0.0;
@@ -317,21 +336,21 @@ Status Solver::iterate() {
       const double value = k < n_ ? x_[k] : rowValues_[k - n_];
       if (value < lower_[k]) {
         const double violation = lower_[k] - value;
-        if (violation > worst && violation > tol * (1.0 + std::abs(lower_[k]))) {
+        if (violation > worst && violation > tol * (1.0 + std::abs(lower_[k])) + noise) {
           worst = violation;
           violated = k;
           sign = 1.0;
         }
       } else if (value > upper_[k]) {
         const double violation = value - upper_[k];
-        if (violation > worst && violation > tol * (1.0 + std::abs(upper_[k]))) {
+        if (violation > worst && violation > tol * (1.0 + std::abs(upper_[k])) + noise) {
           worst = violation;
           violated = k;
           sign = -1.0;
         }
       }
     }
-    if (violated < 0) return Status::Optimal;
+    if (violated < 0) return verifyFeasible();
 
     // Add `violated`, dropping blocking inequalities on the way.
     double candidateMultiplier = 0.0;
@@ -391,30 +410,35 @@ Status Solver::iterate() {
 
 void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status status,
                          Result& result) {
-  result.status = status;
-  result.iterations = iterations_;
-  result.x = x_;
-  result.boundMultipliers.setZero(n_);
-  result.rowMultipliers.setZero(m_);
-  result.activeSet.assign(n_ + m_, ActiveSide::Inactive);
+  result.status_ = status;
+  result.iterations_ = iterations_;
+  result.x_ = x_;
+  result.boundMultipliers_.setZero(n_);
+  // reserve() first, so that later solves with up to maxRows rows reuse the storage.
+  result.rowMultipliers_.reserve(maxRows_);
+  result.rowMultipliers_.assign(m_, 0.0);
+  result.activeSet_.reserve(n_ + maxRows_);
+  result.activeSet_.assign(n_ + m_, ActiveSide::Inactive);
   for (int i = 0; i < activeCount_; ++i) {
     const int k = activeIndex_[i];
     const double value = multipliers_[i] * activeSign_[i];
     if (k < n_)
-      result.boundMultipliers[k] = value;
+      result.boundMultipliers_[k] = value;
     else
-      result.rowMultipliers[k - n_] = value / rowScale_[k - n_];
-    result.activeSet[k] = kind_[k] == Kind::Equality ? ActiveSide::Equality
-                          : activeSign_[i] > 0       ? ActiveSide::Lower
-                                                     : ActiveSide::Upper;
+      result.rowMultipliers_[k - n_] = value / rowScale_[k - n_];
+    result.activeSet_[k] = kind_[k] == Kind::Equality ? ActiveSide::Equality
+                           : activeSign_[i] > 0       ? ActiveSide::Lower
+                                                      : ActiveSide::Upper;
   }
-  result.conflicting.reserve(conflict_.capacity());
-  result.conflicting.assign(conflict_.begin(), conflict_.end());
+  result.conflicting_.reserve(n_ + maxRows_ + 1);
+  result.conflicting_.assign(conflict_.begin(), conflict_.end());
   if (status == Status::Infeasible) {
-    result.objective = kInfinity;
+    result.objective_ = kInfinity;
+  } else if (status == Status::InvalidInput) {
+    result.objective_ = 0.0;
   } else {
     work_.noalias() = hessian_ * x_;
-    result.objective = 0.5 * x_.dot(work_) + c.dot(x_);
+    result.objective_ = 0.5 * x_.dot(work_) + c.dot(x_);
   }
 }
 
@@ -434,15 +458,9 @@ Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
   if (!hessianValid_ || !shapesMatch || !c.allFinite()) {
     m_ = 0;
     x_.setZero();
-    result.status = Status::InvalidInput;
-    result.iterations = 0;
-    result.x = x_;
-    result.boundMultipliers.setZero(n_);
-    result.rowMultipliers.setZero(m);
-    result.activeSet.assign(static_cast<std::size_t>(std::max(n_ + m, 0)), ActiveSide::Inactive);
-    result.conflicting.clear();
-    result.objective = 0.0;
-    return result.status;
+    activeCount_ = 0;
+    writeResult(c, Status::InvalidInput, result);
+    return Status::InvalidInput;
   }
   if (m > maxRows_) growRows(m);  // allocates: size the workspace for the largest problem
   m_ = m;

@@ -16,9 +16,9 @@
 //
 // Typical use, one solver per controller: resize(n, maxRows) once, setHessian(H) whenever H
 // changes (it factorises H; the factor is reused by every solve), then solve() each control step,
-// passing the previous step's Result::activeSet as the warm start. After the first solve of a given
-// size, solve() performs no heap allocation (the Result's vectors keep their size as long as n and
-// m do). solve() never throws.
+// passing the previous step's Result::activeSet() as the warm start. After the first solve of a given
+// size, solve() performs no heap allocation, also when the number of rows varies up to maxRows.
+// solve() never throws.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -51,15 +51,34 @@ struct Options {
   double dependenceTolerance = 1e-10;
 };
 
-struct Result {
-  Status status = Status::InvalidInput;
-  Eigen::VectorXd x;                    // n; for non-optimal statuses the last iterate
-  Eigen::VectorXd boundMultipliers;     // n, zb above
-  Eigen::VectorXd rowMultipliers;       // m, zA above
-  std::vector<ActiveSide> activeSet;    // n + m, bounds first; pass to the next solve as warm start
-  std::vector<int> conflicting;         // Infeasible: constraint indices that cannot hold together
-  int iterations = 0;                   // active-set changes after the (warm) initial set
-  double objective = 0.0;               // ½ xᵀHx + cᵀx
+// The outcome of a solve. The solver fills it in place; its storage keeps its capacity when the
+// number of rows changes between solves, so reusing one Result keeps solves allocation free.
+class Result {
+ public:
+  Status status() const { return status_; }
+  const Eigen::VectorXd& x() const { return x_; }  // n; for non-optimal statuses the last iterate
+  const Eigen::VectorXd& boundMultipliers() const { return boundMultipliers_; }  // n, zb above
+  Eigen::Map<const Eigen::VectorXd> rowMultipliers() const {  // m, zA above
+    return {rowMultipliers_.data(), static_cast<Eigen::Index>(rowMultipliers_.size())};
+  }
+  // n + m sides, bounds first; pass it to the next solve as its warm start.
+  const std::vector<ActiveSide>& activeSet() const { return activeSet_; }
+  // Infeasible: sorted constraint indices that cannot hold together (a subset, as far as the method
+  // can tell: the violated constraint and the active ones it is a combination of).
+  const std::vector<int>& conflicting() const { return conflicting_; }
+  int iterations() const { return iterations_; }  // active-set changes after the initial set
+  double objective() const { return objective_; }  // ½ xᵀHx + cᵀx (+inf when infeasible)
+
+ private:
+  friend class Solver;
+  Status status_ = Status::InvalidInput;
+  Eigen::VectorXd x_;
+  Eigen::VectorXd boundMultipliers_;
+  std::vector<double> rowMultipliers_;
+  std::vector<ActiveSide> activeSet_;
+  std::vector<int> conflicting_;
+  int iterations_ = 0;
+  double objective_ = 0.0;
 };
 
 class Solver {
@@ -79,10 +98,10 @@ class Solver {
 
   // Solves the QP for the Hessian last set. A has m ≤ maxRows rows (more rows grow the workspace,
   // which allocates); A may have zero rows. warmStart, if not empty, is an active set of size n + m
-  // (typically the previous Result::activeSet): its constraints are tried first, and stale or wrong
+  // (typically the previous Result::activeSet()): its constraints are tried first, and stale or wrong
   // entries (dependent, no longer dual feasible, or naming an infinite side) are dropped, so any warm
   // start reaches the same optimum as a cold start. A warm start of the wrong size is ignored.
-  // The return value equals result.status.
+  // The return value equals result.status().
   Status solve(const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::MatrixXd>& A,
                const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
                const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
@@ -107,6 +126,7 @@ class Solver {
   void solveActiveSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c);
   void growRows(int maxRows);
   Status iterate();
+  Status verifyFeasible() const;
   void transformNormal(int constraint, double sign);  // d = Jᵀ (sign · normal)
   bool appendToFactors(int constraint, double sign, double multiplier);  // uses d_; false: dependent
   void removeFromFactors(int position);
