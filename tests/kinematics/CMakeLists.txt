@@ -28,3 +28,11 @@ if(DCGPLAN_HAVE_KDL)
   target_link_libraries(test_kinematics PRIVATE ${KDL_PARSER_LIB} ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
                         ${TINYXML2_LIB} $<$<BOOL:${TINYXML_LIB}>:${TINYXML_LIB}>)
 endif()
+
+# `dcgplan robot` checked by running the program (built first).
+if(TARGET dcgplan)
+  dcgplan_test(test_robot_command SOURCES test_robot_command.cpp LIBS dcgplan::kinematics nlohmann_json::nlohmann_json)
+  add_dependencies(test_robot_command dcgplan)
+  target_compile_definitions(test_robot_command PRIVATE DCGPLAN_EXECUTABLE="$<TARGET_FILE:dcgplan>"
+                             $<$<BOOL:${DCGPLAN_HAVE_ROBOTS}>:DCGPLAN_TEST_ROBOTS>)
+endif()
