@@ -1,3 +1,7 @@
+set(sources test_distance.cpp test_scene.cpp)
+if(DCGPLAN_HAVE_ROBOTS)
+  list(APPEND sources test_mesh.cpp)  # third-party meshes (Panda, iiwa)
+endif()
 dcgplan_test(test_geometry
-  SOURCES test_distance.cpp
+  SOURCES ${sources}
   LIBS dcgplan::geometry)

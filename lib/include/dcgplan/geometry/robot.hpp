@@ -1,0 +1,51 @@
+#pragma once
+// Robots in a collision scene: one body per link with collision geometry, the allowed-collision
+// matrix of the robot (rigid and adjacent links, pairs touching at the zero configuration) and the
+// mode-dependent exclusion of a gripper and the object it holds.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dcgplan/geometry/scene.hpp"
+#include "dcgplan/geometry/shapes.hpp"
+#include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/kinematics/model.hpp"
+
+namespace dcgplan::geometry {
+
+// URDF collision geometry -> shape (meshes through the loader: their convex hull, scaled).
+Shape shapeFromGeometry(const kinematics::Geometry& geometry, MeshLoader& loader);
+
+struct RobotBodies {
+  std::string prefix;                           // body names are prefix + link name
+  std::vector<std::optional<BodyId>> link_body;  // [link index] -> body, nullopt without geometry
+  std::vector<BodyId> bodies;                    // all bodies of the robot, in link order
+  std::vector<int> body_link;                    // [i] link index of bodies[i]
+};
+
+// Adds the robot's links as bodies and excludes their rigid (kRigid) and adjacent (kAdjacent)
+// pairs, using the model's topology: links joined by fixed joints only, or whose rigid bodies are
+// joined by exactly one movable joint.
+RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicModel& model,
+                     std::string_view prefix, MeshLoader& loader);
+
+// Excludes (kTouching) the robot's own pairs that are within `tolerance` at configuration q
+// (zero configuration when q is empty), computed with the signed distances. Returns them.
+std::vector<BodyPair> excludeTouchingSelfPairs(SceneDescription& description, const RobotBodies& robot,
+                                               const kinematics::KinematicModel& model,
+                                               const Eigen::VectorXd& q = {}, double tolerance = 1e-3);
+
+// Sets the poses of the robot's bodies from forward kinematics (data.link_pose).
+void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicData& data);
+
+// The bodies of the gripper: every link rigidly attached to `tool_link` (fingers, palm, flange).
+std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::KinematicModel& model, int tool_link);
+
+// Pairs (gripper body, object) to pass as DistanceQuery::also_excluded while the gripper holds the
+// object. Appends to `out` (no allocation when it has capacity).
+void appendHeldObjectPairs(std::span<const BodyId> gripper, BodyId object, std::vector<BodyPair>& out);
+
+}  // namespace dcgplan::geometry

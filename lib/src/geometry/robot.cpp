@@ -1,0 +1,87 @@
+#include "dcgplan/geometry/robot.hpp"
+
+#include <memory>
+
+namespace dcgplan::geometry {
+
+Shape shapeFromGeometry(const kinematics::Geometry& geometry, MeshLoader& loader) {
+  if (const auto* b = std::get_if<kinematics::Box>(&geometry)) return Box{b->size};
+  if (const auto* c = std::get_if<kinematics::Cylinder>(&geometry)) return Cylinder{c->radius, c->length};
+  if (const auto* s = std::get_if<kinematics::Sphere>(&geometry)) return Sphere{s->radius};
+  const auto& m = std::get<kinematics::Mesh>(geometry);
+  return loader.load(m.path.string(), m.scale);
+}
+
+RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicModel& model,
+                     std::string_view prefix, MeshLoader& loader) {
+  RobotBodies robot;
+  robot.prefix = std::string(prefix);
+  robot.link_body.assign(static_cast<std::size_t>(model.numLinks()), std::nullopt);
+  for (int l = 0; l < model.numLinks(); ++l) {
+    const kinematics::Link& link = model.link(l);
+    if (link.collisions.empty()) continue;
+    BodyDescription body;
+    body.name = robot.prefix + link.name;
+    for (const kinematics::CollisionShape& c : link.collisions) {
+      body.shapes.push_back(PlacedShape{shapeFromGeometry(c.geometry, loader), c.origin});
+    }
+    const BodyId id = description.addBody(std::move(body));
+    robot.link_body[static_cast<std::size_t>(l)] = id;
+    robot.bodies.push_back(id);
+    robot.body_link.push_back(l);
+  }
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+    for (std::size_t j = i + 1; j < robot.bodies.size(); ++j) {
+      const int la = robot.body_link[i], lb = robot.body_link[j];
+      if (model.rigidlyConnected(la, lb)) {
+        description.acm().exclude(robot.bodies[i], robot.bodies[j], Exclusion::kRigid);
+      } else if (model.adjacent(la, lb)) {
+        description.acm().exclude(robot.bodies[i], robot.bodies[j], Exclusion::kAdjacent);
+      }
+    }
+  }
+  return robot;
+}
+
+std::vector<BodyPair> excludeTouchingSelfPairs(SceneDescription& description, const RobotBodies& robot,
+                                               const kinematics::KinematicModel& model, const Eigen::VectorXd& q,
+                                               double tolerance) {
+  kinematics::KinematicData data(model);
+  const Eigen::VectorXd config = q.size() == 0 ? Eigen::VectorXd::Zero(model.nq()) : q;
+  kinematics::forwardKinematics(model, data, config);
+  // Only this robot's bodies matter: a scene of them alone, with the current exclusions.
+  auto own = std::make_shared<SceneDescription>();
+  for (BodyId id : robot.bodies) own->addBody(description.body(id));
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
+    for (std::size_t j = i + 1; j < robot.bodies.size(); ++j)
+      if (description.acm().excluded(robot.bodies[i], robot.bodies[j]))
+        own->acm().exclude(static_cast<BodyId>(i), static_cast<BodyId>(j));
+  CollisionScene scene(own);
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
+    scene.setPose(static_cast<BodyId>(i), data.link_pose[static_cast<std::size_t>(robot.body_link[i])]);
+  std::vector<BodyPair> touching;
+  for (const BodyPair& p : touchingPairs(scene, tolerance)) {
+    const BodyPair pair{robot.bodies[p.a], robot.bodies[p.b]};
+    description.acm().exclude(pair.a, pair.b, Exclusion::kTouching);
+    touching.push_back(pair);
+  }
+  return touching;
+}
+
+void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicData& data) {
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
+    scene.setPose(robot.bodies[i], data.link_pose[static_cast<std::size_t>(robot.body_link[i])]);
+}
+
+std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::KinematicModel& model, int tool_link) {
+  std::vector<BodyId> out;
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
+    if (model.rigidlyConnected(robot.body_link[i], tool_link)) out.push_back(robot.bodies[i]);
+  return out;
+}
+
+void appendHeldObjectPairs(std::span<const BodyId> gripper, BodyId object, std::vector<BodyPair>& out) {
+  for (BodyId g : gripper) out.push_back({g, object});
+}
+
+}  // namespace dcgplan::geometry
