@@ -22,7 +22,8 @@ if(DCGPLAN_HAVE_ROBOTS AND DCGPLAN_HAVE_KDL)
   list(APPEND sources test_robots.cpp)
 endif()
 
-dcgplan_test(test_kinematics SOURCES ${sources} LIBS dcgplan::kinematics)
+find_package(Threads REQUIRED)
+dcgplan_test(test_kinematics SOURCES ${sources} LIBS dcgplan::kinematics Threads::Threads)
 if(DCGPLAN_HAVE_KDL)
   target_include_directories(test_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR})
   target_link_libraries(test_kinematics PRIVATE ${KDL_PARSER_LIB} ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model

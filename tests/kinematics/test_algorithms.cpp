@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <thread>
 
 #include "kinematics_test_support.hpp"
 #include "synthetic_robot.hpp"
@@ -23,8 +24,9 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// noinline: GCC would otherwise pair an inlined free() with operator new and warn.
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 TEST_CASE("our arm: Jacobians and J̇q̇ match central differences of forward kinematics", "[kinematics][derivatives]") {
   const KinematicModel model = KinematicModel::fromUrdfFile(armUrdf());
@@ -138,4 +140,29 @@ TEST_CASE("forward kinematics, Jacobian and J̇q̇ do not allocate", "[kinematic
   }
   CHECK(g_allocations.load() == before);
   CHECK(sum.allFinite());
+}
+
+TEST_CASE("threads share one model, each with its own data", "[kinematics][threads]") {
+  const KinematicModel model = KinematicModel::fromUrdfString(syntheticUrdf(), ".", {}, "synthetic.urdf");
+  const int link = model.linkIndex("finger_b");
+  auto workload = [&](std::uint32_t seed, Matrix6Xd& sum) {
+    std::mt19937 rng(seed);
+    KinematicData data(model);
+    Matrix6Xd J(6, model.nq());
+    sum = Matrix6Xd::Zero(6, model.nq());
+    for (int i = 0; i < 2000; ++i) {
+      forwardKinematics(model, data, randomConfiguration(model, rng), randomVelocity(model, rng));
+      pointJacobian(model, data, link, Eigen::Vector3d(0.01, 0, 0), PointFrame::kLink, J);
+      sum += J;
+      sum.col(0) += pointBiasAcceleration(model, data, link, Eigen::Vector3d::Zero(), PointFrame::kLink);
+    }
+  };
+  constexpr int kThreads = 4;
+  std::vector<Matrix6Xd> serial(kThreads), parallel(kThreads);
+  for (int t = 0; t < kThreads; ++t) workload(static_cast<std::uint32_t>(100 + t), serial[static_cast<std::size_t>(t)]);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back(workload, static_cast<std::uint32_t>(100 + t), std::ref(parallel[static_cast<std::size_t>(t)]));
+  for (std::thread& t : threads) t.join();
+  for (int t = 0; t < kThreads; ++t) CHECK(serial[static_cast<std::size_t>(t)] == parallel[static_cast<std::size_t>(t)]);
 }
