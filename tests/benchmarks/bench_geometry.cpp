@@ -1,0 +1,91 @@
+// Signed distances of one control step in the benchmark-3 world (two arms with grippers, cube,
+// two walls, table and belt slabs) at the home configuration, activation distance 0.10 m.
+
+#include <benchmark/benchmark.h>
+
+#include "../geometry/scene_fixture.hpp"
+
+using namespace dcgplan;
+using namespace dcgplan::geometry;
+
+namespace {
+
+const std::string kArm = std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/robots/iiwa14_gripper.urdf";
+
+struct Setup {
+  testing::Benchmark3World world{kArm};
+  CollisionScene scene{world.description};
+  kinematics::KinematicData data_a{world.arm}, data_b{world.arm};
+  std::vector<PairDistance> out = std::vector<PairDistance>(scene.maxPairs());
+  std::vector<BodyPair> resting{{world.cube, world.table}};
+
+  Setup() {
+    const Eigen::VectorXd home = Eigen::VectorXd::Zero(world.arm.nq());
+    kinematics::forwardKinematics(world.arm, data_a, home, world.base_a);
+    kinematics::forwardKinematics(world.arm, data_b, home, world.base_b);
+  }
+  // Everything the geometry does in one step: pose all moving bodies, all distances.
+  std::size_t step() {
+    setRobotPoses(scene, world.a, data_a);
+    setRobotPoses(scene, world.b, data_b);
+    scene.setPose(world.cube, world.cubeStart());
+    return scene.computeDistances({0.10, resting}, out);
+  }
+};
+
+void BM_Benchmark3HomeAllDistances(benchmark::State& state) {
+  Setup s;
+  std::size_t pairs = 0;
+  for (auto _ : state) {
+    pairs = s.step();
+    benchmark::DoNotOptimize(s.out.data());
+  }
+  state.counters["pairs"] = static_cast<double>(pairs);
+  state.counters["narrow_phase"] = static_cast<double>(s.scene.lastNarrowPhaseCount());
+  state.counters["candidates"] = static_cast<double>(s.scene.maxPairs());
+}
+BENCHMARK(BM_Benchmark3HomeAllDistances);
+
+// The same without the broad phase: narrow phase on every candidate pair.
+void BM_Benchmark3HomeBruteForce(benchmark::State& state) {
+  Setup s;
+  s.step();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.scene.computeDistancesBruteForce({0.10, s.resting}, s.out));
+  }
+}
+BENCHMARK(BM_Benchmark3HomeBruteForce);
+
+void BM_BoxBoxSeparated(benchmark::State& state) {
+  ConvexShape a(Box{Eigen::Vector3d(0.1, 0.2, 0.3)}), b(Box{Eigen::Vector3d(0.4, 0.3, 0.2)});
+  DistanceSolver solver;
+  Pose pa = Pose::Identity();
+  pa.translation() = Eigen::Vector3d(0.4, 0.1, 0.05);
+  pa.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (auto _ : state) benchmark::DoNotOptimize(solver.compute(a, pa, b, Pose::Identity()));
+}
+BENCHMARK(BM_BoxBoxSeparated);
+
+void BM_CylinderCylinderSeparated(benchmark::State& state) {
+  ConvexShape a(Cylinder{0.06, 0.2}), b(Cylinder{0.065, 0.2});
+  DistanceSolver solver;
+  Pose pa = Pose::Identity();
+  pa.translation() = Eigen::Vector3d(0.15, 0.05, 0.3);
+  pa.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (auto _ : state) benchmark::DoNotOptimize(solver.compute(a, pa, b, Pose::Identity()));
+}
+BENCHMARK(BM_CylinderCylinderSeparated);
+
+void BM_BoxBoxPenetrating(benchmark::State& state) {
+  ConvexShape a(Box{Eigen::Vector3d(0.1, 0.2, 0.3)}), b(Box{Eigen::Vector3d(0.4, 0.3, 0.2)});
+  DistanceSolver solver;
+  Pose pa = Pose::Identity();
+  pa.translation() = Eigen::Vector3d(0.2, 0.05, 0.05);
+  pa.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (auto _ : state) benchmark::DoNotOptimize(solver.compute(a, pa, b, Pose::Identity()));
+}
+BENCHMARK(BM_BoxBoxPenetrating);
+
+}  // namespace
+
+BENCHMARK_MAIN();
