@@ -3,7 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include "dcgplan/core/error.hpp"
+#include "kinematics_test_support.hpp"
+#ifdef DCGPLAN_TEST_KDL
 #include "kdl_reference.hpp"
+#endif
 #include "synthetic_robot.hpp"
 
 using namespace dcgplan;
@@ -127,6 +130,7 @@ TEST_CASE("Panda and iiwa: Jacobians and J̇q̇ match central differences", "[ki
   }
 }
 
+#ifdef DCGPLAN_TEST_KDL
 TEST_CASE("Panda and iiwa agree with KDL at 200 random configurations", "[kinematics][robots][kdl]") {
   std::mt19937 rng(4242);
   struct Case {
@@ -145,3 +149,4 @@ TEST_CASE("Panda and iiwa agree with KDL at 200 random configurations", "[kinema
     CHECK(r.jacobian < 1e-9);
   }
 }
+#endif
