@@ -15,6 +15,7 @@
 
 #include "dcgplan/qp/solver.hpp"
 
+#include <Eigen/Householder>
 #include <Eigen/Jacobi>
 #include <algorithm>
 #include <cmath>
@@ -57,6 +58,7 @@ void Solver::resize(int n, int maxRows) {
   step_.setZero(n_);
   dualStep_.setZero(n_);
   work_.setZero(n_);
+  normal_.setZero(n_);
   activeCount_ = 0;
   maxRows_ = -1;
   growRows(std::max(maxRows, 0));
@@ -65,8 +67,8 @@ void Solver::resize(int n, int maxRows) {
 void Solver::growRows(int maxRows) {
   if (maxRows == maxRows_) return;
   maxRows_ = maxRows;
-  normals_.setZero(n_, maxRows_);
   rowScale_.setOnes(maxRows_);
+  inverseRowScale_.setOnes(maxRows_);
   rowValues_.setZero(maxRows_);
   const int total = n_ + maxRows_;
   lower_.setZero(total);
@@ -133,15 +135,21 @@ Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
     }
     classify(i, lb[i], ub[i]);
   }
+  // Row norms column by column: contiguous, vectorised reads of A.
+  auto norms = rowScale_.head(m_);
+  norms.setZero();
+  if (m_ > 0)
+    for (int i = 0; i < n_; ++i) norms += A.col(i).cwiseAbs2();
+  norms = norms.cwiseSqrt();
   for (int j = 0; j < m_; ++j) {
     const int k = n_ + j;
     if (std::isnan(lA[j]) || std::isnan(uA[j])) return Status::InvalidInput;
-    const double norm = A.row(j).norm();
+    const double norm = norms[j];
     if (!std::isfinite(norm)) return Status::InvalidInput;
     if (norm < std::numeric_limits<double>::min()) {
       // A zero row constrains nothing, but 0 must lie within its bounds.
       rowScale_[j] = 1.0;
-      normals_.col(j).setZero();
+      inverseRowScale_[j] = 0.0;
       if (lA[j] > tol || uA[j] < -tol) {
         conflict_.push_back(k);
         return Status::Infeasible;
@@ -151,52 +159,55 @@ Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
       kind_[k] = Kind::Free;
       continue;
     }
-    const double lower = lA[j] / norm;
-    const double upper = uA[j] / norm;
+    inverseRowScale_[j] = 1.0 / norm;
+    const double lower = lA[j] * inverseRowScale_[j];
+    const double upper = uA[j] * inverseRowScale_[j];
     if (crossed(lower, upper)) {
       conflict_.push_back(k);
       return Status::Infeasible;
     }
-    rowScale_[j] = norm;
-    normals_.col(j) = A.row(j).transpose() / norm;
     classify(k, lower, upper);
   }
   return Status::Optimal;
 }
 
 void Solver::transformNormal(int k, double sign) {
-  if (k < n_)
-    d_ = J_.row(k).transpose();  // Jᵀ eₖ: a bound's normal costs O(n), not O(n²)
-  else
-    d_.noalias() = J_.transpose() * normals_.col(k - n_);
-  if (sign < 0) d_ = -d_;
+  if (k < n_) {
+    d_ = sign * J_.row(k).transpose();  // Jᵀ eₖ: a bound's normal costs O(n), not O(n²)
+  } else {
+    normal_ = (sign * inverseRowScale_[k - n_]) * A_->row(k - n_).transpose();
+    d_.noalias() = J_.transpose() * normal_;
+  }
 }
 
 double Solver::normalDotX(int k) const {
-  return k < n_ ? x_[k] : normals_.col(k - n_).dot(x_);
+  return k < n_ ? x_[k] : A_->row(k - n_).dot(x_) * inverseRowScale_[k - n_];
 }
 
 bool Solver::appendToFactors(int constraint, double sign, double multiplier) {
   const int q = activeCount_;
   if (q >= n_) return false;
-  const double length = d_.norm();
-  // Rotate the null-space columns of J so that Jᵀ n has a single non-zero below position q.
-  Eigen::JacobiRotation<double> rotation;
-  for (int j = n_ - 1; j > q; --j) {
-    if (d_[j] == 0.0) continue;
-    if (d_[j - 1] == 0.0) {  // a quarter turn: a plain swap is cheaper and exact
-      J_.col(j - 1).swap(J_.col(j));
-      d_[j - 1] = d_[j];
-      d_[j] = 0.0;
-      continue;
+  // Transform the null-space columns of J so that Jᵀ n has a single non-zero below position q: a
+  // Householder reflection of d₂ (one pass over J₂), or a column swap when d₂ is already a
+  // multiple of a unit vector (common for bounds when H is diagonal).
+  auto tail = d_.tail(n_ - q);
+  const double nullNorm = tail.norm();
+  if (!(nullNorm > options_.dependenceTolerance * d_.norm())) return false;
+  int nonZeros = 0, last = 0;
+  for (int j = 0; j < tail.size(); ++j)
+    if (tail[j] != 0.0) ++nonZeros, last = j;
+  if (nonZeros == 1) {
+    if (last != 0) {
+      J_.col(q).swap(J_.col(q + last));
+      std::swap(tail[0], tail[last]);
     }
-    double radius = 0.0;
-    rotation.makeGivens(d_[j - 1], d_[j], &radius);
-    d_[j - 1] = radius;
-    d_[j] = 0.0;
-    J_.applyOnTheRight(j - 1, j, rotation);
+  } else {
+    double tau = 0.0, beta = 0.0;
+    tail.makeHouseholderInPlace(tau, beta);
+    J_.rightCols(n_ - q).applyHouseholderOnTheRight(tail.tail(n_ - q - 1), tau, work_.data());
+    tail.setZero();
+    tail[0] = beta;
   }
-  if (!(std::abs(d_[q]) > options_.dependenceTolerance * length)) return false;
   R_.col(q).head(q + 1) = d_.head(q + 1);
   activeIndex_[q] = constraint;
   activeSign_[q] = sign;
@@ -325,7 +336,8 @@ Status Solver::iterate() {
   const double dependence2 = options_.dependenceTolerance * options_.dependenceTolerance;
   for (;;) {
     // Pick the most violated constraint (rows are unit norm, so violations compare directly).
-    rowValues_.head(m_).noalias() = normals_.leftCols(m_).transpose() * x_;
+    rowValues_.head(m_).noalias() = *A_ * x_;
+    rowValues_.head(m_).array() *= inverseRowScale_.head(m_).array();
     // Rounding bound of a unit-norm row's value: violations below it are noise, not information.
     const double noise = 2.0 * n_ * std::numeric_limits<double>::epsilon() * x_.norm();
     int violated = -1;
@@ -464,6 +476,7 @@ Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
   }
   if (m > maxRows_) growRows(m);  // allocates: size the workspace for the largest problem
   m_ = m;
+  A_ = &A;
 
   Status status = prepareConstraints(A, lA, uA, lb, ub);
   if (status == Status::Optimal) status = setInitialActiveSet(c, warmStart);
@@ -475,6 +488,7 @@ Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
   if (status == Status::Optimal) status = iterate();
   if (status == Status::Optimal && !x_.allFinite()) status = Status::NumericalFailure;
   writeResult(c, status, result);
+  A_ = nullptr;
   return status;
 }
 

@@ -147,9 +147,11 @@ class Solver {
   Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L Lᵀ
   Eigen::MatrixXd invLt_;            // L⁻ᵀ (upper triangular): the factor J of an empty active set
 
-  // Constraints, bounds first, rows scaled to unit norm: normals_ column j is row j of A / ‖row j‖.
-  Eigen::MatrixXd normals_;          // n × maxRows
-  Eigen::VectorXd rowScale_;         // maxRows, ‖row j‖
+  // Constraints, bounds first. Row j of A is used as the unit normal A.row(j) / ‖A.row(j)‖ without
+  // being copied: A_ points at the caller's matrix during solve().
+  const Eigen::Ref<const Eigen::MatrixXd>* A_ = nullptr;
+  Eigen::VectorXd rowScale_;         // maxRows, ‖row j‖ (1 for a zero row)
+  Eigen::VectorXd inverseRowScale_;  // maxRows, 1 / ‖row j‖ (0 for a zero row)
   Eigen::VectorXd lower_, upper_;    // n + maxRows, scaled like the rows
   std::vector<Kind> kind_;           // n + maxRows
   std::vector<int> positionInActive_;  // n + maxRows, −1 when inactive
@@ -169,7 +171,8 @@ class Solver {
   Eigen::VectorXd step_;             // n, primal direction J₂ d₂
   Eigen::VectorXd dualStep_;         // n, R⁻¹ d₁
   Eigen::VectorXd work_;             // n
-  Eigen::VectorXd rowValues_;        // maxRows, normals_ᵀ x
+  Eigen::VectorXd normal_;           // n, a row's unit normal, gathered contiguously
+  Eigen::VectorXd rowValues_;        // maxRows, unit-normal rows times x
   std::vector<int> conflict_;        // n + maxRows + 1 capacity
   int iterations_ = 0;
 };
