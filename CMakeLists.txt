@@ -31,6 +31,9 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(valijson REQUIRED)
 
+# The library's modules in dependency order (lib/src/<module>, tests/<module>).
+set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io)
+
 add_subdirectory(lib)
 add_subdirectory(app)
 

@@ -5,7 +5,6 @@
 #   kinematics - URDF kinematic model, forward kinematics, Jacobians, bias accelerations
 #   geometry   - collision shapes and signed distances (Bullet)
 #   qp         - dense active-set QP solver with warm start
-set(DCGPLAN_MODULES core scenario modes kinematics geometry qp control planning io)
 
 # dcgplan_module(NAME SOURCES... [DEPENDS targets...]) defines dcgplan_NAME / dcgplan::NAME.
 function(dcgplan_module name)
