@@ -59,6 +59,12 @@ void Solver::resize(int n, int maxRows) {
   dualStep_.setZero(n_);
   work_.setZero(n_);
   normal_.setZero(n_);
+  initialFactors_.setZero(n_, n_);
+  scratch_.setZero(n_);
+  householderCoeffs_.setZero(n_);
+  inverseSqrtDiagonal_.setZero(n_);
+  hessianDiagonal_ = false;
+  factorsExplicit_ = false;
   activeCount_ = 0;
   maxRows_ = -1;
   growRows(std::max(maxRows, 0));
@@ -98,6 +104,9 @@ bool Solver::setHessian(const Eigen::Ref<const Eigen::MatrixXd>& H) {
   invLt_.setIdentity();
   llt_.matrixL().solveInPlace(invLt_);  // L⁻¹
   invLt_.transposeInPlace();            // L⁻ᵀ
+  // A diagonal H (the common controller weighting) makes L⁻¹ a scaling.
+  hessianDiagonal_ = hessian_.isDiagonal(0.0);
+  inverseSqrtDiagonal_ = invLt_.diagonal();
   hessianValid_ = true;
   return true;
 }
@@ -259,34 +268,107 @@ void Solver::solveActiveSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c) {
   Rq.triangularView<Eigen::Upper>().solveInPlace(u);
 }
 
+void Solver::applyInverseFactor(Eigen::Ref<Eigen::VectorXd> v) {
+  if (hessianDiagonal_)
+    v.array() *= inverseSqrtDiagonal_.array();
+  else {
+    scratch_.noalias() = invLt_.triangularView<Eigen::Upper>().transpose() * v;  // L⁻¹ v
+    v = scratch_;
+  }
+}
+
+void Solver::appendInitial(int k, double sign) {
+  // Left-looking Householder QR of L⁻¹ N, one column at a time: bring the new column up to date
+  // with the reflections so far, then reflect its part below row q onto row q.
+  const int q = activeCount_;
+  auto column = initialFactors_.col(q);
+  if (k < n_) {
+    column.setZero();
+    column[k] = sign;
+  } else {
+    column = (sign * inverseRowScale_[k - n_]) * A_->row(k - n_).transpose();
+  }
+  applyInverseFactor(column);
+  const double length = column.norm();
+  for (int j = 0; j < q; ++j)
+    column.tail(n_ - j).applyHouseholderOnTheLeft(initialFactors_.col(j).tail(n_ - j - 1),
+                                                  householderCoeffs_[j], work_.data());
+  auto tail = column.tail(n_ - q);
+  if (!(tail.norm() > options_.dependenceTolerance * length)) return;  // dependent: skip it
+  double beta = 0.0;
+  tail.makeHouseholderInPlace(householderCoeffs_[q], beta);
+  R_.col(q).head(q) = column.head(q);
+  R_(q, q) = beta;
+  activeIndex_[q] = k;
+  activeSign_[q] = sign;
+  multipliers_[q] = 0.0;
+  positionInActive_[k] = q;
+  activeCount_ = q + 1;
+}
+
+void Solver::solveInitialSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c) {
+  // The formulas of solveActiveSubproblem with J = L⁻ᵀ Q applied through its factors:
+  // h = Qᵀ L⁻¹ c, v = R⁻ᵀ b, x = L⁻ᵀ Q [v; −h₂], u = R⁻¹ (v + h₁).
+  const int q = activeCount_;
+  Eigen::VectorXd& h = step_;
+  h = c;
+  applyInverseFactor(h);
+  for (int j = 0; j < q; ++j)
+    h.tail(n_ - j).applyHouseholderOnTheLeft(initialFactors_.col(j).tail(n_ - j - 1),
+                                             householderCoeffs_[j], work_.data());
+  auto v = dualStep_.head(q);
+  for (int i = 0; i < q; ++i) v[i] = rightHandSide(activeIndex_[i], activeSign_[i]);
+  const auto Rq = R_.topLeftCorner(q, q);
+  Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(v);
+  auto u = multipliers_.head(q);
+  u = v + h.head(q);
+  Rq.triangularView<Eigen::Upper>().solveInPlace(u);
+  x_.head(q) = v;
+  x_.tail(n_ - q) = -h.tail(n_ - q);
+  for (int j = q - 1; j >= 0; --j)
+    x_.tail(n_ - j).applyHouseholderOnTheLeft(initialFactors_.col(j).tail(n_ - j - 1),
+                                              householderCoeffs_[j], work_.data());
+  if (hessianDiagonal_)
+    x_.array() *= inverseSqrtDiagonal_.array();
+  else {
+    scratch_.noalias() = invLt_.triangularView<Eigen::Upper>() * x_;
+    x_ = scratch_;
+  }
+}
+
+void Solver::formExplicitFactors() {
+  // J = L⁻ᵀ Q = L⁻ᵀ H₀ H₁ … H_{q−1}.
+  if (factorsExplicit_) return;
+  J_ = invLt_;
+  for (int j = 0; j < activeCount_; ++j)
+    J_.rightCols(n_ - j).applyHouseholderOnTheRight(initialFactors_.col(j).tail(n_ - j - 1),
+                                                    householderCoeffs_[j], work_.data());
+  factorsExplicit_ = true;
+}
+
 Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
                                    std::span<const ActiveSide> warmStart) {
-  J_ = invLt_;
+  // The initial set is factorised as a QR of L⁻¹ N kept in Householder form; J is formed only when
+  // the iteration needs it. A warm start that is already optimal never pays for J.
+  factorsExplicit_ = false;
   activeCount_ = 0;
   const int total = n_ + m_;
   std::fill(positionInActive_.begin(), positionInActive_.begin() + total, -1);
   // Equalities first: they are never dropped, so inequalities must not crowd them out. A dependent
   // equality is skipped here; if it is inconsistent the iteration finds it violated and reports it.
-  for (int k = 0; k < total && activeCount_ < n_; ++k) {
-    if (kind_[k] != Kind::Equality) continue;
-    transformNormal(k, 1.0);
-    appendToFactors(k, 1.0, 0.0);
-  }
+  for (int k = 0; k < total && activeCount_ < n_; ++k)
+    if (kind_[k] == Kind::Equality) appendInitial(k, 1.0);
   if (static_cast<int>(warmStart.size()) == total) {
     for (int k = 0; k < total && activeCount_ < n_; ++k) {
       if (kind_[k] != Kind::Inequality) continue;
-      double sign = 0.0;
-      if (warmStart[k] == ActiveSide::Lower && lower_[k] > -kInfinity) sign = 1.0;
-      if (warmStart[k] == ActiveSide::Upper && upper_[k] < kInfinity) sign = -1.0;
-      if (sign == 0.0) continue;
-      transformNormal(k, sign);
-      appendToFactors(k, sign, 0.0);
+      if (warmStart[k] == ActiveSide::Lower && lower_[k] > -kInfinity) appendInitial(k, 1.0);
+      if (warmStart[k] == ActiveSide::Upper && upper_[k] < kInfinity) appendInitial(k, -1.0);
     }
   }
-  // Minimise on the initial set; drop inequalities with negative multipliers (a stale warm start)
-  // until the pair is dual feasible, the invariant the dual method starts from.
+  solveInitialSubproblem(c);
+  // Drop inequalities with negative multipliers (a stale warm start) until the pair is dual
+  // feasible, the invariant the dual method starts from.
   for (;;) {
-    solveActiveSubproblem(c);
     int worst = -1;
     double worstValue = 0.0;
     for (int i = 0; i < activeCount_; ++i) {
@@ -297,7 +379,9 @@ Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
       }
     }
     if (worst < 0) break;
+    formExplicitFactors();
     removeFromFactors(worst);
+    solveActiveSubproblem(c);
   }
   if (!x_.allFinite()) return Status::NumericalFailure;
   return Status::Optimal;
@@ -365,6 +449,7 @@ Status Solver::iterate() {
     if (violated < 0) return verifyFeasible();
 
     // Add `violated`, dropping blocking inequalities on the way.
+    formExplicitFactors();
     double candidateMultiplier = 0.0;
     for (;;) {
       if (++iterations_ > maxIterations) return Status::IterationLimit;
@@ -482,6 +567,7 @@ Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
   if (status == Status::Optimal) status = setInitialActiveSet(c, warmStart);
   else {
     J_ = invLt_;
+    factorsExplicit_ = true;
     activeCount_ = 0;
     solveActiveSubproblem(c);  // report the unconstrained minimiser alongside the failure
   }

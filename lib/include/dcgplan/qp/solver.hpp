@@ -124,6 +124,10 @@ class Solver {
   Status setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
                              std::span<const ActiveSide> warmStart);
   void solveActiveSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c);
+  void applyInverseFactor(Eigen::Ref<Eigen::VectorXd> v);  // v ← L⁻¹ v
+  void appendInitial(int constraint, double sign);
+  void solveInitialSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c);
+  void formExplicitFactors();
   void growRows(int maxRows);
   Status iterate();
   Status verifyFeasible() const;
@@ -146,6 +150,8 @@ class Solver {
   Eigen::MatrixXd hessian_;          // n×n, kept for the objective value
   Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L Lᵀ
   Eigen::MatrixXd invLt_;            // L⁻ᵀ (upper triangular): the factor J of an empty active set
+  bool hessianDiagonal_ = false;     // then L⁻ᵀ = diag(inverseSqrtDiagonal_)
+  Eigen::VectorXd inverseSqrtDiagonal_;  // n, diagonal of L⁻ᵀ
 
   // Constraints, bounds first. Row j of A is used as the unit normal A.row(j) / ‖A.row(j)‖ without
   // being copied: A_ points at the caller's matrix during solve().
@@ -162,6 +168,12 @@ class Solver {
   Eigen::MatrixXd J_;                // n×n
   Eigen::MatrixXd R_;                // n×n, upper triangular in its leading q×q block
   int activeCount_ = 0;              // q
+  // The initial active set is factorised first as L⁻¹ N = H₀ … H_{q−1} [R; 0] (Householder
+  // reflections, essential parts below the diagonal of initialFactors_); J_ is formed from them
+  // only once the iteration needs it (factorsExplicit_).
+  Eigen::MatrixXd initialFactors_;   // n×n
+  Eigen::VectorXd householderCoeffs_;  // n
+  bool factorsExplicit_ = false;
   std::vector<int> activeIndex_;     // n, constraint index of each active position
   Eigen::VectorXd activeSign_;       // n, +1: lower side (normal +a), −1: upper side (normal −a)
   Eigen::VectorXd multipliers_;      // n, ≥ 0 for inequalities (in the signed-normal convention)
@@ -172,6 +184,7 @@ class Solver {
   Eigen::VectorXd dualStep_;         // n, R⁻¹ d₁
   Eigen::VectorXd work_;             // n
   Eigen::VectorXd normal_;           // n, a row's unit normal, gathered contiguously
+  Eigen::VectorXd scratch_;          // n, target of triangular products
   Eigen::VectorXd rowValues_;        // maxRows, unit-normal rows times x
   std::vector<int> conflict_;        // n + maxRows + 1 capacity
   int iterations_ = 0;
