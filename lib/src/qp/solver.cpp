@@ -29,6 +29,17 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // the new normal in the active normals, all of unit length).
 constexpr double kDualStepNoise = 1e-12;
 
+// v ← (I − τ [1; e] [1; e]ᵀ) v: one Householder reflection of a vector. Eigen's general
+// applyHouseholderOnTheLeft carries matrix machinery that dominates at these sizes.
+template <typename Vector, typename Essential>
+void reflect(Vector&& v, const Essential& essential, double tau) {
+  if (tau == 0.0) return;
+  const auto rest = v.size() - 1;
+  const double w = tau * (v[0] + essential.dot(v.tail(rest)));
+  v[0] -= w;
+  v.tail(rest) -= w * essential;
+}
+
 }  // namespace
 
 const char* toString(Status status) {
@@ -291,8 +302,7 @@ void Solver::appendInitial(int k, double sign) {
   applyInverseFactor(column);
   const double length = column.norm();
   for (int j = 0; j < q; ++j)
-    column.tail(n_ - j).applyHouseholderOnTheLeft(initialFactors_.col(j).tail(n_ - j - 1),
-                                                  householderCoeffs_[j], work_.data());
+    reflect(column.tail(n_ - j), initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j]);
   auto tail = column.tail(n_ - q);
   if (!(tail.norm() > options_.dependenceTolerance * length)) return;  // dependent: skip it
   double beta = 0.0;
@@ -314,8 +324,7 @@ void Solver::solveInitialSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c) 
   h = c;
   applyInverseFactor(h);
   for (int j = 0; j < q; ++j)
-    h.tail(n_ - j).applyHouseholderOnTheLeft(initialFactors_.col(j).tail(n_ - j - 1),
-                                             householderCoeffs_[j], work_.data());
+    reflect(h.tail(n_ - j), initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j]);
   auto v = dualStep_.head(q);
   for (int i = 0; i < q; ++i) v[i] = rightHandSide(activeIndex_[i], activeSign_[i]);
   const auto Rq = R_.topLeftCorner(q, q);
@@ -326,8 +335,7 @@ void Solver::solveInitialSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c) 
   x_.head(q) = v;
   x_.tail(n_ - q) = -h.tail(n_ - q);
   for (int j = q - 1; j >= 0; --j)
-    x_.tail(n_ - j).applyHouseholderOnTheLeft(initialFactors_.col(j).tail(n_ - j - 1),
-                                              householderCoeffs_[j], work_.data());
+    reflect(x_.tail(n_ - j), initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j]);
   if (hessianDiagonal_)
     x_.array() *= inverseSqrtDiagonal_.array();
   else {

@@ -1,6 +1,7 @@
 #pragma once
 // Dense strictly convex QP solver: the dual active-set method of Goldfarb and Idnani, with
-// Givens updates of its factors and warm start from a previous active set.
+// Householder/Givens updates of its factors (never a refactorisation per iteration) and warm start
+// from a previous active set.
 //
 //   minimise    ½ xᵀ H x + cᵀ x                 x ∈ ℝⁿ, H (n×n) symmetric positive definite
 //   subject to  lb ≤ x ≤ ub                     lb, ub ∈ ℝⁿ   (entries may be ±inf)
@@ -17,8 +18,12 @@
 // Typical use, one solver per controller: resize(n, maxRows) once, setHessian(H) whenever H
 // changes (it factorises H; the factor is reused by every solve), then solve() each control step,
 // passing the previous step's Result::activeSet() as the warm start. After the first solve of a given
-// size, solve() performs no heap allocation, also when the number of rows varies up to maxRows.
-// solve() never throws.
+// size, solve() performs no heap allocation, also when the number of rows varies up to maxRows,
+// provided the arguments bind to Eigen::Ref without a copy (Eigen::MatrixXd / VectorXd, or blocks
+// of them with unit inner stride). solve() never throws.
+//
+// Warm start: a dual method needs no primal starting point, so the warm start is the active set
+// alone; the minimiser on that set is computed from it. Stale entries cost iterations, not accuracy.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
