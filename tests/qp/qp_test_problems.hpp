@@ -64,6 +64,7 @@ struct GeneratorOptions {
   double duplicateShare = 0.1;    // chance that a row repeats an earlier one (scaled, maybe negated)
   double freeBoundShare = 0.3;    // chance that a variable has no bounds
   bool wildRowScales = true;      // rows scaled by 10^[-4, 4]
+  bool diagonalHessian = false;   // the controllers' weighting (a separate path in the solver)
 };
 
 // A random strictly convex problem. With guaranteeFeasible the point xf lies inside every side;
@@ -71,6 +72,7 @@ struct GeneratorOptions {
 inline Problem randomProblem(std::mt19937_64& rng, int n, int m, const GeneratorOptions& options = {}) {
   Problem p;
   p.H = randomSpd(rng, n);
+  if (options.diagonalHessian) p.H = Eigen::MatrixXd(p.H.diagonal().asDiagonal());
   p.c = 2.0 * gaussian(rng, n, 1);
   const Eigen::VectorXd xf = Eigen::VectorXd::NullaryExpr(n, [&] { return uniform(rng, -1.0, 1.0); });
   p.A = gaussian(rng, m, n);

@@ -120,7 +120,9 @@ void checkAgainstOracle(std::uint64_t seed, const GeneratorOptions& generator, T
   std::mt19937_64 rng(seed);
   const int n = uniformInt(rng, 1, 6);
   const int m = uniformInt(rng, 0, 8);
-  const Problem p = randomProblem(rng, n, m, generator);
+  GeneratorOptions options = generator;
+  options.diagonalHessian = seed % 3 == 0;
+  const Problem p = randomProblem(rng, n, m, options);
   std::vector<ActiveSide> warm;
   if (warmFromRandomSet) {
     for (int k = 0; k < n + m; ++k) warm.push_back(static_cast<ActiveSide>(uniformInt(rng, 0, 3)));

@@ -63,6 +63,7 @@ TEST_CASE("larger random problems satisfy the KKT conditions", "[qp]") {
     std::mt19937_64 rng(seed);
     const int n = uniformInt(rng, 20, 40);
     const int m = uniformInt(rng, 40, 80);
+    options.diagonalHessian = seed % 2 == 0;
     const Problem p = randomProblem(rng, n, m, options);
     INFO("seed " << seed << ", n " << n << ", m " << m);
     Solver solver;
@@ -232,6 +233,7 @@ TEST_CASE("warm starts from the right, stale or wrong active set reach the cold 
     std::mt19937_64 rng(seed);
     const int n = uniformInt(rng, 5, 30);
     const int m = uniformInt(rng, 5, 60);
+    options.diagonalHessian = seed % 2 == 0;
     const Problem p = randomProblem(rng, n, m, options);
     INFO("seed " << seed << ", n " << n << ", m " << m);
     Solver solver;
