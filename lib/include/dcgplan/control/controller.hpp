@@ -1,0 +1,77 @@
+#pragma once
+// Constraint-based controllers (DESIGN.md §1, CONTROL.md): at every control period one QP in the
+// joint accelerations u keeps the current mode's constraints (collision barriers, joint limits)
+// and, for a transition, steers towards the target mode's constraints through slack variables.
+//
+//   Controller random = Controller::random(target_q);          // randomController(σ)
+//   Controller move = Controller::transition(to_mode);          // transitionController(σ, σ')
+//   SimulationResult r = simulateController(system, worker, state, move);   // simulateController
+//
+// A Worker holds every mutable buffer (kinematics, collision scene, QP); give each thread one.
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "dcgplan/control/state.hpp"
+#include "dcgplan/control/system.hpp"
+
+namespace dcgplan::control {
+
+struct Controller {
+  enum class Kind : std::uint8_t { kRandom, kTransition };
+  Kind kind = Kind::kRandom;
+  Eigen::VectorXd target_q;  // random: the target configuration (J); joints to hold = start values
+  int target_mode = -1;      // transition
+
+  static Controller random(Eigen::VectorXd target) { return {Kind::kRandom, std::move(target), -1}; }
+  static Controller transition(int to_mode) { return {Kind::kTransition, {}, to_mode}; }
+};
+
+struct SimulationStatistics {
+  std::int64_t control_steps = 0;
+  std::int64_t qp_solves = 0;
+  double qp_time_s = 0.0;
+  std::int64_t distance_queries = 0;
+};
+
+struct SimulationResult {
+  Outcome outcome = Outcome::kTimeout;
+  State final_state;            // valid when producesState(outcome)
+  std::vector<Sample> samples;  // one per control step, from the start state (excluded: final)
+  SimulationStatistics statistics;
+};
+
+class Worker {
+ public:
+  explicit Worker(const System& system);
+  ~Worker();
+  Worker(const Worker&) = delete;
+  Worker& operator=(const Worker&) = delete;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// The start state of the scenario (mode, configuration, object pose at rest, t = 0).
+State startState(const System& system);
+
+// Integrates the closed loop from `start` until the controller ends (see Outcome). Deterministic:
+// the same inputs give bit-identical results. Set `record` to false to skip keeping samples.
+SimulationResult simulateController(const System& system, Worker& worker, const State& start,
+                                    const Controller& controller, bool record = true);
+
+// What is wrong with a state as a start state: "" when it is valid, else e.g. "A/link_3 and
+// obstacle/lower_wall are 0.004 m apart (margin 0.010)" or "A/joint_2 is outside its limits".
+std::string checkStartState(const System& system, Worker& worker, const State& state);
+
+// The grasp frame for robot `robot` holding face `face`, closing along the free cube axis nearest
+// to the tool's current orientation; `busy_axes` bit i set = cube axis i is used by another support
+// (a resting face, or the other gripper's palm and fingers). Returns false if no axis is free.
+bool chooseGraspFrame(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
+                      const Eigen::Matrix3d& tool_rotation, Eigen::Matrix3d& grasp_rotation_in_object);
+
+}  // namespace dcgplan::control

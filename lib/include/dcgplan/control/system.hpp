@@ -1,0 +1,83 @@
+#pragma once
+// The planning system built once from a scenario and shared (read-only) by all worker threads:
+// robots with their kinematic models, the stacked joint vector of all robots, the collision scene
+// description with its allowed-collision matrix, and the mode graph.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dcgplan/core/pose.hpp"
+#include "dcgplan/geometry/robot.hpp"
+#include "dcgplan/geometry/scene.hpp"
+#include "dcgplan/modes/mode_graph.hpp"
+#include "dcgplan/scenario/scenario.hpp"
+
+namespace dcgplan::control {
+
+struct RobotSystem {
+  const RobotSpec* spec = nullptr;
+  const kinematics::KinematicModel* model = nullptr;
+  int tool_link = -1;
+  int offset = 0;  // first index of this robot's joints in the stacked joint vector
+  int nq = 0;
+  geometry::RobotBodies bodies;
+  std::vector<geometry::BodyId> gripper;  // bodies rigidly attached to the tool link
+};
+
+class System {
+ public:
+  explicit System(const Scenario& scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  const ModeGraph& graph() const { return graph_; }
+  const std::vector<RobotSystem>& robots() const { return robots_; }
+  const RobotSystem& robot(int index) const { return robots_.at(static_cast<std::size_t>(index)); }
+  int numJoints() const { return num_joints_; }  // J: all robots' actuated joints
+  const std::vector<std::string>& jointNames() const { return joint_names_; }  // "robot/joint"
+
+  // Stacked limits (size J).
+  const Eigen::VectorXd& positionLower() const { return position_lower_; }
+  const Eigen::VectorXd& positionUpper() const { return position_upper_; }
+  const Eigen::VectorXd& velocityLimit() const { return velocity_limit_; }
+  const Eigen::VectorXd& accelerationLimit() const { return acceleration_limit_; }
+  const Eigen::VectorXd& startConfiguration() const { return start_q_; }
+
+  std::shared_ptr<const geometry::SceneDescription> sceneDescription() const { return scene_; }
+  geometry::BodyId objectBody() const { return object_body_; }
+  geometry::BodyId surfaceBody(int surface) const { return surface_bodies_.at(static_cast<std::size_t>(surface)); }
+  bool isGripperBody(geometry::BodyId body) const { return gripper_owner_.at(body) >= 0; }
+  bool isSurfaceBody(geometry::BodyId body) const { return surface_of_body_.at(body) >= 0; }
+  int surfaceOfBody(geometry::BodyId body) const { return surface_of_body_.at(body); }
+  // Robot index owning the body, -1 for the object and static bodies.
+  int robotOfBody(geometry::BodyId body) const { return robot_of_body_.at(body); }
+  int linkOfBody(geometry::BodyId body) const { return link_of_body_.at(body); }
+
+  // Mode queries. A mode's support is a surface (index into scenario().surfaces) or a robot.
+  bool isGrasp(int mode) const { return graph_.isGrasp(mode); }
+  int surfaceOfMode(int mode) const;  // -1 for grasp modes
+  int robotOfMode(int mode) const;    // -1 for placement modes
+  int startMode() const { return start_mode_; }
+  const std::vector<int>& goalModes() const { return goal_modes_; }
+  // Fewest mode switches from each mode to a goal mode.
+  const std::vector<int>& modeDistanceToGoal() const { return goal_distance_; }
+
+  // Whether an object centre lies in the goal region (the mode must be a goal mode too).
+  bool inGoalRegion(const Eigen::Vector3d& object_centre) const;
+
+ private:
+  const Scenario& scenario_;
+  ModeGraph graph_;
+  std::vector<RobotSystem> robots_;
+  int num_joints_ = 0;
+  std::vector<std::string> joint_names_;
+  Eigen::VectorXd position_lower_, position_upper_, velocity_limit_, acceleration_limit_, start_q_;
+  std::shared_ptr<geometry::SceneDescription> scene_;
+  geometry::BodyId object_body_ = 0;
+  std::vector<geometry::BodyId> surface_bodies_;
+  std::vector<int> gripper_owner_, surface_of_body_, robot_of_body_, link_of_body_;
+  int start_mode_ = 0;
+  std::vector<int> goal_modes_, goal_distance_;
+};
+
+}  // namespace dcgplan::control

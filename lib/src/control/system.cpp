@@ -1,0 +1,106 @@
+#include "dcgplan/control/system.hpp"
+
+#include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/modes/scenario_modes.hpp"
+
+namespace dcgplan::control {
+
+System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildModeGraph(scenario)) {
+  auto scene = std::make_shared<geometry::SceneDescription>();
+  geometry::MeshLoader loader;
+
+  for (const RobotSpec& spec : scenario.robots) {
+    RobotSystem robot;
+    robot.spec = &spec;
+    robot.model = spec.model.get();
+    robot.tool_link = spec.model->linkIndex(spec.tool_link);
+    robot.offset = num_joints_;
+    robot.nq = spec.model->nq();
+    robot.bodies = geometry::addRobot(*scene, *spec.model, spec.name + "/", loader);
+    geometry::excludeTouchingSelfPairs(*scene, robot.bodies, *spec.model);
+    robot.gripper = geometry::gripperBodies(robot.bodies, *spec.model, robot.tool_link);
+    num_joints_ += robot.nq;
+    for (const std::string& joint : spec.model->jointNames()) joint_names_.push_back(spec.name + "/" + joint);
+    robots_.push_back(std::move(robot));
+  }
+  auto stack = [&](auto member) {
+    Eigen::VectorXd v(num_joints_);
+    for (const RobotSystem& r : robots_) v.segment(r.offset, r.nq) = r.spec->*member;
+    return v;
+  };
+  position_lower_ = stack(&RobotSpec::position_lower);
+  position_upper_ = stack(&RobotSpec::position_upper);
+  velocity_limit_ = stack(&RobotSpec::velocity_limit);
+  acceleration_limit_ = stack(&RobotSpec::acceleration_limit);
+  start_q_ = stack(&RobotSpec::start);
+
+  object_body_ = scene->addBody({scenario.object.name, {{geometry::Box{scenario.object.size}, Pose::Identity()}}, false});
+  for (const SurfaceSpec& surface : scenario.surfaces) {
+    geometry::BodyDescription body{"surface/" + surface.name, {geometry::surfaceSlab(surface.extent.x(), surface.extent.y())}, true};
+    surface_bodies_.push_back(scene->addBody(std::move(body)));
+  }
+  std::vector<geometry::BodyId> obstacle_bodies;
+  for (const ObstacleSpec& obstacle : scenario.obstacles) {
+    geometry::Shape shape = obstacle.shape == ObstacleSpec::Shape::kBox
+                                ? geometry::Shape{geometry::Box{obstacle.size}}
+                                : geometry::Shape{loader.load(obstacle.mesh_path.string(), obstacle.mesh_scale)};
+    obstacle_bodies.push_back(scene->addBody({"obstacle/" + obstacle.name, {{shape, Pose::Identity()}}, true}));
+  }
+
+  const std::size_t bodies = scene->bodyCount();
+  gripper_owner_.assign(bodies, -1);
+  surface_of_body_.assign(bodies, -1);
+  robot_of_body_.assign(bodies, -1);
+  link_of_body_.assign(bodies, -1);
+  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+    const RobotSystem& robot = robots_[static_cast<std::size_t>(r)];
+    for (std::size_t i = 0; i < robot.bodies.bodies.size(); ++i) {
+      robot_of_body_[robot.bodies.bodies[i]] = r;
+      link_of_body_[robot.bodies.bodies[i]] = robot.bodies.body_link[i];
+    }
+    for (geometry::BodyId body : robot.gripper) gripper_owner_[body] = r;
+  }
+  for (std::size_t s = 0; s < surface_bodies_.size(); ++s) surface_of_body_[surface_bodies_[s]] = static_cast<int>(s);
+
+  // Pairs that touch in the start state and do not involve the object (a robot's base standing on
+  // the table) are never checked.
+  {
+    geometry::CollisionScene collision(scene);
+    for (const RobotSystem& robot : robots_) {
+      kinematics::KinematicData data(*robot.model);
+      kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq), robot.spec->base_pose);
+      geometry::setRobotPoses(collision, robot.bodies, data);
+    }
+    collision.setPose(object_body_, scenario.object.start_pose);
+    for (std::size_t s = 0; s < surface_bodies_.size(); ++s) collision.setPose(surface_bodies_[s], scenario.surfaces[s].pose);
+    for (std::size_t o = 0; o < obstacle_bodies.size(); ++o) collision.setPose(obstacle_bodies[o], scenario.obstacles[o].pose);
+    for (const geometry::BodyPair& pair : geometry::touchingPairs(collision, 1e-3))
+      if (pair.a != object_body_ && pair.b != object_body_) scene->acm().exclude(pair.a, pair.b, geometry::Exclusion::kTouching);
+  }
+  scene_ = scene;
+
+  const SurfaceSpec* start_surface = scenario.findSurface(scenario.object.start_support);
+  start_mode_ = graph_.find(start_surface->name, restingFace(scenario.object.start_pose, *start_surface));
+  for (int m = 0; m < graph_.numModes(); ++m) {
+    const int s = surfaceOfMode(m);
+    if (s >= 0 && (scenario.goal.support.empty() || scenario.surfaces[static_cast<std::size_t>(s)].name == scenario.goal.support))
+      goal_modes_.push_back(m);
+  }
+  goal_distance_ = graph_.distancesTo(goal_modes_);
+}
+
+int System::surfaceOfMode(int mode) const {
+  const int support = graph_.mode(mode).support;
+  return support < static_cast<int>(scenario_.surfaces.size()) ? support : -1;
+}
+
+int System::robotOfMode(int mode) const {
+  const int support = graph_.mode(mode).support - static_cast<int>(scenario_.surfaces.size());
+  return support >= 0 ? support : -1;
+}
+
+bool System::inGoalRegion(const Eigen::Vector3d& c) const {
+  return (c.array() >= scenario_.goal.position_min.array()).all() && (c.array() <= scenario_.goal.position_max.array()).all();
+}
+
+}  // namespace dcgplan::control

@@ -1,0 +1,1 @@
+dcgplan_test(test_control SOURCES test_controllers.cpp LIBS dcgplan::control)

@@ -1,0 +1,251 @@
+#include <catch2/catch.hpp>
+
+#include "dcgplan/control/controller.hpp"
+#include "dcgplan/control/inverse_kinematics.hpp"
+#include "dcgplan/geometry/robot.hpp"
+#include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/modes/mode_graph.hpp"
+#include "dcgplan/scenario/loader.hpp"
+
+using namespace dcgplan;
+using namespace dcgplan::control;
+
+namespace {
+
+Scenario benchmark(int k) {
+  return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / ("benchmark" + std::to_string(k) + ".yaml"));
+}
+
+Pose toolPose(const System& system, int robot, const Eigen::VectorXd& q) {
+  const RobotSystem& r = system.robot(robot);
+  kinematics::KinematicData data(*r.model);
+  kinematics::forwardKinematics(*r.model, data, q.segment(r.offset, r.nq), r.spec->base_pose);
+  return data.link_pose[static_cast<std::size_t>(r.tool_link)];
+}
+
+// Every sample of a segment within the position, velocity and acceleration limits.
+void checkLimits(const System& system, const std::vector<Sample>& samples) {
+  for (const Sample& s : samples) {
+    CHECK((s.q.array() >= system.positionLower().array()).all());
+    CHECK((s.q.array() <= system.positionUpper().array()).all());
+    CHECK((s.qd.cwiseAbs().array() <= system.velocityLimit().array() * (1 + 1e-9)).all());
+    CHECK((s.u.cwiseAbs().array() <= system.accelerationLimit().array() * (1 + 1e-9)).all());
+  }
+}
+
+Eigen::VectorXd ikTarget(const System& system, const Eigen::VectorXd& q, int robot, const Eigen::Vector3d& position,
+                         const Eigen::Vector3d& approach) {
+  const RobotSystem& r = system.robot(robot);
+  kinematics::KinematicData data(*r.model);
+  Eigen::VectorXd joints = q.segment(r.offset, r.nq);
+  IkTarget target{position, approach};
+  REQUIRE(solveIk(r, data, target, joints));
+  Eigen::VectorXd result = q;
+  result.segment(r.offset, r.nq) = joints;
+  return result;
+}
+
+// Tool frame in the object's frame must be one of the grasp frames of `face`, within 1 mm / 0.5 deg.
+void checkGraspPose(const Pose& tool, const Pose& object, int face) {
+  const Pose relative = object.inverse() * tool;
+  CHECK(relative.translation().norm() < 1e-3);
+  const Eigen::Vector3d approach = relative.linear().col(2);
+  CHECK(approach.dot(-faceNormal(face)) > std::cos(0.0087));
+  const Eigen::Vector3d closing = relative.linear().col(0);
+  CHECK(closing.cwiseAbs().maxCoeff() > std::cos(0.0087));
+}
+
+struct GraspedState {
+  State state;
+  std::vector<Sample> samples;
+};
+
+GraspedState graspFromTable(const System& system, Worker& worker, int face) {
+  const State start = startState(system);
+  REQUIRE(checkStartState(system, worker, start).empty());
+  const int mode = system.graph().find("A", face);
+  const SimulationResult grasp = simulateController(system, worker, start, Controller::transition(mode));
+  INFO("grasp outcome " << outcomeName(grasp.outcome) << " after " << grasp.samples.size() << " steps");
+  REQUIRE(grasp.outcome == Outcome::kSwitched);
+  REQUIRE(grasp.final_state.mode == mode);
+  return {grasp.final_state, grasp.samples};
+}
+
+}  // namespace
+
+TEST_CASE("benchmark 1: grasping the cube from the table switches with < 1 mm / 0.5 deg error") {
+  const Scenario scenario = benchmark(1);
+  const System system(scenario);
+  Worker worker(system);
+  const GraspedState grasped = graspFromTable(system, worker, 4);
+  checkGraspPose(toolPose(system, 0, grasped.state.q), grasped.state.object_pose, 4);
+  checkLimits(system, grasped.samples);
+  // Until the switch the cube rests where it started.
+  for (const Sample& s : grasped.samples) {
+    CHECK(s.mode == system.startMode());
+    CHECK(fromPoseVector(s.object_pose).isApprox(scenario.object.start_pose, 1e-12));
+  }
+  // The approach ends along the approach axis: over the last 5 cm the tool moves straight down.
+  const Eigen::Vector3d cube = scenario.object.start_pose.translation();
+  for (const Sample& s : grasped.samples) {
+    const Eigen::Vector3d p = toolPose(system, 0, s.q).translation();
+    if (p.z() - cube.z() < 0.05) CHECK((p - cube).head<2>().norm() < 2e-3);
+  }
+}
+
+TEST_CASE("benchmark 1: hand-over from A to B keeps every constraint and the cube in A's gripper") {
+  const Scenario scenario = benchmark(1);
+  const System system(scenario);
+  Worker worker(system);
+  const GraspedState grasped = graspFromTable(system, worker, 4);  // A's palm on +z
+
+  // Carry the cube to the middle, 0.45 m high, gripper pointing down.
+  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {0.0, 0.4, 0.45}, -Eigen::Vector3d::UnitZ());
+  const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
+  INFO("carry outcome " << outcomeName(carry.outcome));
+  REQUIRE(carry.outcome == Outcome::kConverged);
+  checkLimits(system, carry.samples);
+  for (const Sample& s : carry.samples) {  // the cube follows A's tool exactly
+    const Pose expected = toolPose(system, 0, s.q) * grasped.state.grasp;
+    CHECK((fromPoseVector(s.object_pose).translation() - expected.translation()).norm() < 1e-12);
+  }
+
+  const int handed = system.graph().find("B", 5);  // B's palm under the cube
+  const SimulationResult handover = simulateController(system, worker, carry.final_state, Controller::transition(handed));
+  INFO("hand-over outcome " << outcomeName(handover.outcome) << " after " << handover.samples.size() << " steps");
+  REQUIRE(handover.outcome == Outcome::kSwitched);
+  checkLimits(system, handover.samples);
+  const Pose grasp_a = grasped.state.grasp;
+  for (const Sample& s : handover.samples) {
+    CHECK(s.mode == grasped.state.mode);
+    const Pose expected = toolPose(system, 0, s.q) * grasp_a;
+    CHECK((fromPoseVector(s.object_pose).translation() - expected.translation()).norm() < 1e-12);
+  }
+  checkGraspPose(toolPose(system, 1, handover.final_state.q), handover.final_state.object_pose, 5);
+  CHECK(handover.final_state.mode == handed);
+}
+
+TEST_CASE("placing a grasped cube on the table ends at rest within 0.5 mm / 0.5 deg") {
+  const Scenario scenario = benchmark(1);
+  const System system(scenario);
+  Worker worker(system);
+  const GraspedState grasped = graspFromTable(system, worker, 4);
+  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.25, 0.5, 0.12}, -Eigen::Vector3d::UnitZ());
+  const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
+  REQUIRE(carry.outcome == Outcome::kConverged);
+  const int placed = system.graph().find("table", 5);
+  const SimulationResult place = simulateController(system, worker, carry.final_state, Controller::transition(placed));
+  INFO("placement outcome " << outcomeName(place.outcome) << " after " << place.samples.size() << " steps");
+  REQUIRE(place.outcome == Outcome::kSwitched);
+  checkLimits(system, place.samples);
+  const State& s = place.final_state;
+  CHECK(s.mode == placed);
+  // Resting: centre half an edge above the table, -z face down, at rest.
+  const Pose& cube = s.object_pose;
+  const Pose& before = fromPoseVector(place.samples.back().object_pose);
+  CHECK(std::abs(before.translation().z() - 0.03) < 5e-4);  // already there before the switch
+  CHECK(std::abs(cube.translation().z() - 0.03) < 1e-12);
+  CHECK(std::acos(std::min(1.0, cube.linear().col(2).dot(Eigen::Vector3d::UnitZ()))) < 0.0087);
+  CHECK(place.samples.back().object_twist.head<3>().norm() < 1e-3);
+  CHECK(s.object_twist.norm() == 0.0);
+  CHECK((cube.translation() - carry.final_state.object_pose.translation()).head<2>().norm() < 2e-3);  // straight down
+}
+
+TEST_CASE("benchmark 5: grasping the cube from the moving belt") {
+  const Scenario scenario = benchmark(5);
+  const System system(scenario);
+  Worker worker(system);
+  const State start = startState(system);
+  REQUIRE(checkStartState(system, worker, start).empty());
+  // Wait above the belt while it brings the cube closer.
+  const Eigen::VectorXd wait = ikTarget(system, start.q, 0, {-0.95, 0.55, 0.25}, -Eigen::Vector3d::UnitZ());
+  const SimulationResult waiting = simulateController(system, worker, start, Controller::random(wait));
+  REQUIRE(producesState(waiting.outcome));
+  const Eigen::Vector3d belt(0, -0.05, 0);
+  for (const Sample& s : waiting.samples) {  // the cube's motion is exactly the belt's
+    const Eigen::Vector3d expected = scenario.object.start_pose.translation() + belt * s.t;
+    CHECK((fromPoseVector(s.object_pose).translation() - expected).norm() < 1e-9);
+    CHECK((s.object_twist.head<3>() - belt).norm() == 0.0);
+  }
+  const int grasp_top = system.graph().find("A", 4);
+  const SimulationResult grasp = simulateController(system, worker, waiting.final_state, Controller::transition(grasp_top));
+  INFO("belt grasp outcome " << outcomeName(grasp.outcome) << " after " << grasp.samples.size() << " steps");
+  REQUIRE(grasp.outcome == Outcome::kSwitched);
+  checkLimits(system, grasp.samples);
+  for (const Sample& s : grasp.samples) {
+    const Eigen::Vector3d expected = scenario.object.start_pose.translation() + belt * s.t;
+    CHECK((fromPoseVector(s.object_pose).translation() - expected).norm() < 1e-9);
+  }
+  // Relative velocity at the switch: the gripper moves with the belt.
+  const State& s = grasp.final_state;
+  const RobotSystem& a = system.robot(0);
+  kinematics::KinematicData data(*a.model);
+  kinematics::forwardKinematics(*a.model, data, s.q.segment(a.offset, a.nq), s.qd.segment(a.offset, a.nq), a.spec->base_pose);
+  const Vector6d tool_twist = kinematics::pointVelocity(*a.model, data, a.tool_link, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink);
+  CHECK((tool_twist.head<3>() - belt).norm() < 1e-3);
+}
+
+TEST_CASE("benchmark 2: an arm driven towards a target behind the wall stops at the margin") {
+  const Scenario scenario = benchmark(2);
+  const System system(scenario);
+  Worker worker(system);
+  const State start = startState(system);
+  // A target for A low on B's side of the wall: the straight joint-space path goes through it.
+  const Eigen::VectorXd target = ikTarget(system, start.q, 0, {0.1, 0.35, 0.12}, -Eigen::Vector3d::UnitZ());
+  const SimulationResult run = simulateController(system, worker, start, Controller::random(target));
+  INFO("outcome " << outcomeName(run.outcome));
+  CHECK(run.outcome != Outcome::kCollision);
+  checkLimits(system, run.samples);
+  geometry::CollisionScene scene(system.sceneDescription());
+  const auto wall = *system.sceneDescription()->findBody("obstacle/lower_wall");
+  scene.setPose(wall, scenario.obstacles[0].pose);
+  const RobotSystem& a = system.robot(0);
+  kinematics::KinematicData data(*a.model);
+  double closest = 1e9;
+  for (const Sample& s : run.samples) {
+    kinematics::forwardKinematics(*a.model, data, s.q.segment(a.offset, a.nq), a.spec->base_pose);
+    geometry::setRobotPoses(scene, a.bodies, data);
+    for (geometry::BodyId body : a.bodies.bodies) closest = std::min(closest, scene.distance(body, wall).distance);
+  }
+  CHECK(closest >= scenario.controller.collision_margin - 1e-3);
+  CHECK(closest < scenario.controller.collision_margin + 0.02);  // it did get close: the barrier acted
+}
+
+TEST_CASE("simulation is deterministic: the same inputs give bit-identical segments") {
+  const Scenario scenario = benchmark(3);
+  const System system(scenario);
+  Worker worker_a(system), worker_b(system);
+  const State start = startState(system);
+  const Controller grasp = Controller::transition(system.graph().find("A", 4));
+  const SimulationResult first = simulateController(system, worker_a, start, grasp);
+  simulateController(system, worker_a, start, Controller::transition(system.graph().find("A", 0)));  // other history
+  const SimulationResult again = simulateController(system, worker_a, start, grasp);
+  const SimulationResult other = simulateController(system, worker_b, start, grasp);
+  for (const SimulationResult* r : {&again, &other}) {
+    REQUIRE(r->samples.size() == first.samples.size());
+    CHECK(r->outcome == first.outcome);
+    for (std::size_t i = 0; i < first.samples.size(); ++i) {
+      CHECK(r->samples[i].q == first.samples[i].q);
+      CHECK(r->samples[i].u == first.samples[i].u);
+      CHECK(r->samples[i].object_pose == first.samples[i].object_pose);
+    }
+  }
+}
+
+TEST_CASE("inverse kinematics reaches a pose above the table") {
+  const Scenario scenario = benchmark(1);
+  const System system(scenario);
+  const RobotSystem& robot = system.robot(1);
+  kinematics::KinematicData data(*robot.model);
+  Eigen::VectorXd q = system.startConfiguration().segment(robot.offset, robot.nq);
+  IkTarget target;
+  target.position = Eigen::Vector3d(0.0, 0.4, 0.45);
+  target.approach = Eigen::Vector3d::UnitZ();
+  REQUIRE(solveIk(robot, data, target, q));
+  kinematics::forwardKinematics(*robot.model, data, q, robot.spec->base_pose);
+  const Pose& tool = data.link_pose[static_cast<std::size_t>(robot.tool_link)];
+  CHECK((tool.translation() - target.position).norm() < 1e-3);
+  CHECK(tool.linear().col(2).dot(target.approach) > std::cos(0.01));
+  CHECK((q.array() >= robot.spec->position_lower.array()).all());
+  CHECK((q.array() <= robot.spec->position_upper.array()).all());
+}
