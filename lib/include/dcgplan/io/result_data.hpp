@@ -22,6 +22,7 @@ struct RobotWorldData {
   std::string urdf_path;  // absolute, as resolved
   std::vector<std::string> package_paths;
   std::string urdf;  // the URDF text
+  Eigen::VectorXd start;  // start configuration, one value per actuated joint (attr `start`)
 };
 
 struct SurfaceWorldData {
@@ -42,7 +43,11 @@ struct ObstacleWorldData {
 
 struct WorldData {
   std::vector<RobotWorldData> robots;
+  std::string object_name = "cube";
   Eigen::Vector3d object_size = Eigen::Vector3d::Zero();
+  // Start state of the object (attrs start_pose, start_support of /world/object).
+  Eigen::Matrix<double, 7, 1> object_start_pose = Eigen::Matrix<double, 7, 1>::Zero();
+  std::string object_start_support;
   Eigen::Vector3d goal_position_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_position_max = Eigen::Vector3d::Zero();
   std::string goal_support;  // "" for any surface

@@ -1,0 +1,751 @@
+#include "dcgplan/io/result_file.hpp"
+
+#include <H5Cpp.h>
+#include <unistd.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <system_error>
+
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/core/pose.hpp"
+#include "dcgplan/core/version.hpp"
+#include "hdf5_util.hpp"
+
+namespace dcgplan {
+
+namespace fs = std::filesystem;
+using namespace io;
+
+namespace {
+
+const std::vector<std::string> kPoseColumns = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+const std::vector<std::string> kTwistColumns = {"vx", "vy", "vz", "wx", "wy", "wz"};
+const std::vector<std::string> kXyzColumns = {"x", "y", "z"};
+const std::vector<std::string> kFaceColumns = {"v0", "v1", "v2"};
+
+// --------------------------------------------------------------------------------------------
+// Meshes of obstacles, loaded with assimp the way the geometry module does (ROS convention: the
+// mesh's own z-up frame is kept; node transforms applied), triangulated.
+
+void collectMesh(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, std::vector<Eigen::Vector3d>& v,
+                 std::vector<Eigen::Vector3i>& f) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
+    const int base = static_cast<int>(v.size());
+    for (unsigned k = 0; k < mesh.mNumVertices; ++k) {
+      const aiVector3D p = transform * mesh.mVertices[k];
+      v.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned k = 0; k < mesh.mNumFaces; ++k) {
+      const aiFace& face = mesh.mFaces[k];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      f.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                     base + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collectMesh(scene, *node.mChildren[c], transform, v, f);
+}
+
+void loadObstacleMesh(const ObstacleSpec& spec, ObstacleWorldData& out) {
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene =
+      importer.ReadFile(spec.mesh_path.string(), aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    Diagnostic d;
+    d.file = spec.mesh_path.string();
+    d.message = "obstacle '" + spec.name + "': cannot read mesh: " + importer.GetErrorString();
+    throw InputError(std::move(d));
+  }
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> faces;
+  collectMesh(*scene, *scene->mRootNode, aiMatrix4x4(), vertices, faces);
+  if (vertices.empty()) {
+    Diagnostic d;
+    d.file = spec.mesh_path.string();
+    d.message = "obstacle '" + spec.name + "': mesh has no vertices";
+    throw InputError(std::move(d));
+  }
+  out.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    out.vertices.row(static_cast<Eigen::Index>(i)) = vertices[i].cwiseProduct(spec.mesh_scale).transpose();
+  out.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t i = 0; i < faces.size(); ++i) out.faces.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
+}
+
+// --------------------------------------------------------------------------------------------
+// Size checks before writing.
+
+[[noreturn]] void sizeError(const std::string& what) { throw ResultWriteError("result data: " + what); }
+
+void checkRows(const std::string& name, Eigen::Index rows, Eigen::Index cols, std::size_t n, std::size_t c) {
+  if (static_cast<std::size_t>(rows) != n) {
+    sizeError(name + " has " + std::to_string(rows) + " rows, expected " + std::to_string(n));
+  }
+  if (n > 0 && static_cast<std::size_t>(cols) != c) {
+    sizeError(name + " has " + std::to_string(cols) + " columns, expected " + std::to_string(c));
+  }
+}
+
+void checkSizes(const ResultFile& r) {
+  const std::size_t J = r.trajectory.joint_names.size();
+  const TrajectoryData& tr = r.trajectory;
+  const std::size_t N = tr.size();
+  checkRows("/trajectory/q", tr.q.rows(), tr.q.cols(), N, J);
+  checkRows("/trajectory/qd", tr.qd.rows(), tr.qd.cols(), N, J);
+  checkRows("/trajectory/u", tr.u.rows(), tr.u.cols(), N, J);
+  checkRows("/trajectory/object_pose", tr.object_pose.rows(), tr.object_pose.cols(), N, 7);
+  checkRows("/trajectory/object_twist", tr.object_twist.rows(), tr.object_twist.cols(), N, 6);
+  if (tr.mode.size() != N) sizeError("/trajectory/mode has " + std::to_string(tr.mode.size()) + " entries, expected " + std::to_string(N));
+
+  const PlanData& p = r.plan;
+  const std::size_t K = p.kind.size();
+  if (p.from_mode.size() != K || p.to_mode.size() != K || static_cast<std::size_t>(p.t_start.size()) != K ||
+      static_cast<std::size_t>(p.t_end.size()) != K)
+    sizeError("/plan: kind, from_mode, to_mode, t_start and t_end must have the same length");
+  checkRows("/plan/target_q", p.target_q.rows(), p.target_q.cols(), K, J);
+
+  if (r.tree) {
+    const TreeData& t = *r.tree;
+    const std::size_t n = t.parent.size();
+    if (t.mode.size() != n || static_cast<std::size_t>(t.t.size()) != n)
+      sizeError("/tree: parent, mode and t must have the same length");
+    checkRows("/tree/q", t.q.rows(), t.q.cols(), n, J);
+    checkRows("/tree/object_pose", t.object_pose.rows(), t.object_pose.cols(), n, 7);
+  }
+  const ProgressData& g = r.progress;
+  if (g.tree_nodes.size() != g.t_wall.size() || g.best_execution_time.size() != g.t_wall.size())
+    sizeError("/progress: t_wall, tree_nodes and best_execution_time must have the same length");
+  if (r.result.outcome_names.size() != r.result.outcome_counts.size())
+    sizeError("/result: outcome_names and outcome_counts must have the same length");
+
+  const std::size_t M = r.modes.name.size();
+  if (r.modes.support.size() != M || r.modes.face.size() != M)
+    sizeError("/modes: name, support and face must have the same length");
+  if (static_cast<std::size_t>(r.modes.adjacency.rows()) != M || static_cast<std::size_t>(r.modes.adjacency.cols()) != M)
+    sizeError("/modes/adjacency must be M x M with M = " + std::to_string(M));
+
+  for (const RobotWorldData& robot : r.world.robots) {
+    const auto n = static_cast<Eigen::Index>(robot.joint_names.size());
+    const std::string where = "/world/robots/" + robot.name;
+    if (robot.position_lower.size() != n || robot.position_upper.size() != n || robot.velocity_limit.size() != n ||
+        robot.acceleration_limit.size() != n)
+      sizeError(where + ": one limit per actuated joint expected");
+    if (robot.start.size() != 0 && robot.start.size() != n) sizeError(where + ": start must have one value per joint");
+    if (robot.locked_values.size() != static_cast<Eigen::Index>(robot.locked_joints.size()))
+      sizeError(where + ": locked_joints and locked_values differ in length");
+  }
+  for (const ObstacleWorldData& o : r.world.obstacles) {
+    if (o.shape != "box" && o.shape != "mesh") sizeError("/world/obstacles/" + o.name + ": shape must be box or mesh");
+    if (o.shape == "mesh" && o.vertices.rows() > 0 && o.vertices.cols() != 3)
+      sizeError("/world/obstacles/" + o.name + "/vertices must be V x 3");
+  }
+}
+
+// --------------------------------------------------------------------------------------------
+// Writing.
+
+using h5::writeAttr;
+
+Eigen::VectorXd toVector(const Eigen::Matrix<double, 7, 1>& v) { return Eigen::VectorXd(v); }
+Eigen::VectorXd toVector(const Eigen::Vector3d& v) { return Eigen::VectorXd(v); }
+Eigen::VectorXd toVector(const Eigen::Vector2d& v) { return Eigen::VectorXd(v); }
+
+void writeWorld(H5::Group& root, const WorldData& world) {
+  H5::Group w = root.createGroup("world");
+
+  H5::Group robots = h5::createOrderedGroup(w, "robots");
+  std::vector<std::string> robot_names;
+  for (const RobotWorldData& r : world.robots) {
+    robot_names.push_back(r.name);
+    H5::Group g = robots.createGroup(r.name);
+    writeAttr(g, "base_pose", toVector(r.base_pose));
+    writeAttr(g, "tool_link", r.tool_link);
+    writeAttr(g, "joint_names", r.joint_names);
+    writeAttr(g, "position_lower", r.position_lower);
+    writeAttr(g, "position_upper", r.position_upper);
+    writeAttr(g, "velocity_limit", r.velocity_limit);
+    writeAttr(g, "acceleration_limit", r.acceleration_limit);
+    writeAttr(g, "locked_joints", r.locked_joints);
+    writeAttr(g, "locked_values", r.locked_values);
+    writeAttr(g, "urdf_path", r.urdf_path);
+    writeAttr(g, "package_paths", r.package_paths);
+    writeAttr(g, "start", r.start);
+    h5::writeString(g, "urdf", r.urdf);
+  }
+  writeAttr(robots, "names", robot_names);
+
+  H5::Group object = w.createGroup("object");
+  writeAttr(object, "size", toVector(world.object_size));
+  writeAttr(object, "name", world.object_name);
+  writeAttr(object, "start_pose", toVector(world.object_start_pose));
+  writeAttr(object, "start_support", world.object_start_support);
+
+  H5::Group goal = w.createGroup("goal");
+  writeAttr(goal, "position_min", toVector(world.goal_position_min));
+  writeAttr(goal, "position_max", toVector(world.goal_position_max));
+  writeAttr(goal, "support", world.goal_support);
+
+  H5::Group surfaces = h5::createOrderedGroup(w, "surfaces");
+  std::vector<std::string> surface_names;
+  for (const SurfaceWorldData& s : world.surfaces) {
+    surface_names.push_back(s.name);
+    H5::Group g = surfaces.createGroup(s.name);
+    writeAttr(g, "pose", toVector(s.pose));
+    writeAttr(g, "extent", toVector(s.extent));
+    writeAttr(g, "velocity", toVector(s.velocity));
+  }
+  writeAttr(surfaces, "names", surface_names);
+
+  H5::Group obstacles = h5::createOrderedGroup(w, "obstacles");
+  std::vector<std::string> obstacle_names;
+  for (const ObstacleWorldData& o : world.obstacles) {
+    obstacle_names.push_back(o.name);
+    H5::Group g = obstacles.createGroup(o.name);
+    writeAttr(g, "shape", o.shape);
+    writeAttr(g, "pose", toVector(o.pose));
+    if (o.shape == "box") {
+      writeAttr(g, "size", toVector(o.size));
+    } else {
+      h5::writeMatrix(g, "vertices", o.vertices, kXyzColumns);
+      const Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> faces = o.faces;
+      h5::writeMatrix(g, "faces", faces, kFaceColumns);
+    }
+  }
+  writeAttr(obstacles, "names", obstacle_names);
+}
+
+void writeModes(H5::Group& root, const ModesData& modes) {
+  H5::Group g = root.createGroup("modes");
+  h5::writeStrings(g, "name", modes.name);
+  h5::writeStrings(g, "support", modes.support);
+  h5::writeVector(g, "face", modes.face);
+  h5::writeMatrix(g, "adjacency", modes.adjacency, modes.name);
+}
+
+void writeResult(H5::Group& root, const RunStatistics& s) {
+  H5::Group g = root.createGroup("result");
+  writeAttr(g, "status", s.status);
+  writeAttr(g, "planning_time_s", s.planning_time_s);
+  writeAttr(g, "execution_time_s", s.execution_time_s);
+  writeAttr(g, "first_solution_time_s", s.first_solution_time_s);
+  writeAttr(g, "iterations", s.iterations);
+  writeAttr(g, "tree_nodes", s.tree_nodes);
+  writeAttr(g, "controllers_simulated", s.controllers_simulated);
+  writeAttr(g, "control_steps", s.control_steps);
+  writeAttr(g, "qp_solves", s.qp_solves);
+  writeAttr(g, "qp_time_s", s.qp_time_s);
+  writeAttr(g, "distance_queries", s.distance_queries);
+  h5::writeStrings(g, "outcome_names", s.outcome_names);
+  h5::writeVector(g, "outcome_counts", s.outcome_counts);
+}
+
+void writeTrajectory(H5::Group& root, const TrajectoryData& tr) {
+  H5::Group g = root.createGroup("trajectory");
+  writeAttr(g, "joint_names", tr.joint_names);
+  h5::writeVector(g, "t", tr.t);
+  h5::writeMatrix(g, "q", tr.q, tr.joint_names);
+  h5::writeMatrix(g, "qd", tr.qd, tr.joint_names);
+  h5::writeMatrix(g, "u", tr.u, tr.joint_names);
+  h5::writeMatrix(g, "object_pose", tr.object_pose, kPoseColumns);
+  h5::writeMatrix(g, "object_twist", tr.object_twist, kTwistColumns);
+  h5::writeVector(g, "mode", tr.mode);
+}
+
+void writePlan(H5::Group& root, const PlanData& p, const std::vector<std::string>& joint_names) {
+  H5::Group g = root.createGroup("plan");
+  h5::writeStrings(g, "kind", p.kind);
+  h5::writeVector(g, "from_mode", p.from_mode);
+  h5::writeVector(g, "to_mode", p.to_mode);
+  h5::writeVector(g, "t_start", p.t_start);
+  h5::writeVector(g, "t_end", p.t_end);
+  h5::writeMatrix(g, "target_q", p.target_q, joint_names);
+}
+
+void writeTree(H5::Group& root, const TreeData& t, const std::vector<std::string>& joint_names) {
+  H5::Group g = root.createGroup("tree");
+  h5::writeVector(g, "parent", t.parent);
+  h5::writeVector(g, "mode", t.mode);
+  h5::writeVector(g, "t", t.t);
+  h5::writeMatrix(g, "q", t.q, joint_names);
+  h5::writeMatrix(g, "object_pose", t.object_pose, kPoseColumns);
+}
+
+void writeProgress(H5::Group& root, const ProgressData& p) {
+  H5::Group g = root.createGroup("progress");
+  h5::writeVector(g, "t_wall", p.t_wall);
+  h5::writeVector(g, "tree_nodes", p.tree_nodes);
+  h5::writeVector(g, "best_execution_time", p.best_execution_time);
+}
+
+void writeAll(const fs::path& file, const ResultFile& r, const ResultWriteOptions& options) {
+  auto stage = [&](std::string_view name) {
+    if (options.hook) options.hook(name);
+  };
+  H5::H5File h5file(file.string(), H5F_ACC_EXCL);
+  {
+    H5::Group root = h5file.openGroup("/");
+    writeAttr(root, "format", kResultFormatName);
+    writeAttr(root, "format_version", std::int32_t{kResultFormatVersion});
+    writeAttr(root, "dcgplan_version", r.info.dcgplan_version);
+    writeAttr(root, "scenario_name", r.info.scenario_name);
+    writeAttr(root, "seed", std::uint64_t{r.info.seed});
+    writeAttr(root, "threads", std::int32_t{r.info.threads});
+    writeAttr(root, "command_line", r.info.command_line);
+    writeAttr(root, "created_utc", r.info.created_utc.empty() ? currentUtcTimestamp() : r.info.created_utc);
+    stage("/");
+    h5::writeString(root, "scenario", r.scenario_yaml);
+    stage("scenario");
+    writeWorld(root, r.world);
+    stage("world");
+    writeModes(root, r.modes);
+    stage("modes");
+    writeResult(root, r.result);
+    stage("result");
+    writeTrajectory(root, r.trajectory);
+    stage("trajectory");
+    writePlan(root, r.plan, r.trajectory.joint_names);
+    stage("plan");
+    if (r.tree) {
+      writeTree(root, *r.tree, r.trajectory.joint_names);
+      stage("tree");
+    }
+    writeProgress(root, r.progress);
+    stage("progress");
+  }
+  h5file.flush(H5F_SCOPE_GLOBAL);
+  h5file.close();
+  stage("close");
+}
+
+fs::path temporaryPath(const fs::path& target) {
+  static std::atomic<unsigned> counter{0};
+  std::random_device rd;
+  std::ostringstream name;
+  name << '.' << target.filename().string() << ".tmp-" << ::getpid() << '-' << counter++ << '-' << std::hex << rd();
+  return target.parent_path() / name.str();
+}
+
+// --------------------------------------------------------------------------------------------
+// Reading.
+
+[[noreturn]] void readFailure(const fs::path& path, const std::string& message) {
+  Diagnostic d;
+  d.file = path.string();
+  d.message = message;
+  throw InputError(std::move(d));
+}
+
+Eigen::Matrix<double, 7, 1> pose7(const H5::H5Object& obj, const std::string& name) {
+  return h5::readDoublesAttr(obj, name, 7);
+}
+Eigen::Vector3d vec3(const H5::H5Object& obj, const std::string& name) { return h5::readDoublesAttr(obj, name, 3); }
+
+std::vector<std::string> orderedMembers(const H5::Group& g) {
+  if (h5::hasAttr(g, "names")) return h5::readStringsAttr(g, "names");
+  return h5::memberNames(g);
+}
+
+WorldData readWorld(const H5::Group& root) {
+  WorldData world;
+  const H5::Group w = root.openGroup("world");
+  const H5::Group robots = w.openGroup("robots");
+  for (const std::string& name : orderedMembers(robots)) {
+    const H5::Group g = robots.openGroup(name);
+    RobotWorldData r;
+    r.name = name;
+    r.base_pose = pose7(g, "base_pose");
+    r.tool_link = h5::readStringAttr(g, "tool_link");
+    r.joint_names = h5::readStringsAttr(g, "joint_names");
+    const long n = static_cast<long>(r.joint_names.size());
+    r.position_lower = h5::readDoublesAttr(g, "position_lower", n);
+    r.position_upper = h5::readDoublesAttr(g, "position_upper", n);
+    r.velocity_limit = h5::readDoublesAttr(g, "velocity_limit", n);
+    r.acceleration_limit = h5::readDoublesAttr(g, "acceleration_limit", n);
+    r.locked_joints = h5::readStringsAttr(g, "locked_joints");
+    r.locked_values = h5::readDoublesAttr(g, "locked_values", static_cast<long>(r.locked_joints.size()));
+    r.urdf_path = h5::readStringAttr(g, "urdf_path");
+    r.package_paths = h5::readStringsAttr(g, "package_paths");
+    if (h5::hasAttr(g, "start")) r.start = h5::readDoublesAttr(g, "start");
+    r.urdf = h5::readString(g, "urdf");
+    world.robots.push_back(std::move(r));
+  }
+
+  const H5::Group object = w.openGroup("object");
+  world.object_size = vec3(object, "size");
+  if (h5::hasAttr(object, "name")) world.object_name = h5::readStringAttr(object, "name");
+  if (h5::hasAttr(object, "start_pose")) world.object_start_pose = pose7(object, "start_pose");
+  if (h5::hasAttr(object, "start_support")) world.object_start_support = h5::readStringAttr(object, "start_support");
+
+  const H5::Group goal = w.openGroup("goal");
+  world.goal_position_min = vec3(goal, "position_min");
+  world.goal_position_max = vec3(goal, "position_max");
+  world.goal_support = h5::readStringAttr(goal, "support");
+
+  const H5::Group surfaces = w.openGroup("surfaces");
+  for (const std::string& name : orderedMembers(surfaces)) {
+    const H5::Group g = surfaces.openGroup(name);
+    SurfaceWorldData s;
+    s.name = name;
+    s.pose = pose7(g, "pose");
+    s.extent = h5::readDoublesAttr(g, "extent", 2);
+    s.velocity = vec3(g, "velocity");
+    world.surfaces.push_back(std::move(s));
+  }
+
+  const H5::Group obstacles = w.openGroup("obstacles");
+  for (const std::string& name : orderedMembers(obstacles)) {
+    const H5::Group g = obstacles.openGroup(name);
+    ObstacleWorldData o;
+    o.name = name;
+    o.shape = h5::readStringAttr(g, "shape");
+    o.pose = pose7(g, "pose");
+    if (o.shape == "box") {
+      o.size = vec3(g, "size");
+    } else if (o.shape == "mesh") {
+      o.vertices = h5::readMatrix(g, "vertices", 3);
+      o.faces = h5::readMatrixInt32(g, "faces", 3);
+    } else {
+      throw h5::ReadError("/world/obstacles/" + name + ": shape '" + o.shape + "' is neither box nor mesh");
+    }
+    world.obstacles.push_back(std::move(o));
+  }
+  return world;
+}
+
+ModesData readModes(const H5::Group& root) {
+  ModesData m;
+  const H5::Group g = root.openGroup("modes");
+  m.name = h5::readStrings(g, "name");
+  m.support = h5::readStrings(g, "support");
+  m.face = h5::readInt32s(g, "face");
+  const long M = static_cast<long>(m.name.size());
+  m.adjacency = h5::readMatrixUint8(g, "adjacency", M);
+  if (m.support.size() != m.name.size() || m.face.size() != m.name.size() || m.adjacency.rows() != M)
+    throw h5::ReadError("/modes: name, support, face and adjacency differ in size");
+  return m;
+}
+
+RunStatistics readResult(const H5::Group& root) {
+  RunStatistics s;
+  const H5::Group g = root.openGroup("result");
+  s.status = h5::readStringAttr(g, "status");
+  s.planning_time_s = h5::readDoubleAttr(g, "planning_time_s");
+  s.execution_time_s = h5::readDoubleAttr(g, "execution_time_s");
+  s.first_solution_time_s = h5::readDoubleAttr(g, "first_solution_time_s");
+  s.iterations = h5::readInt64Attr(g, "iterations");
+  s.tree_nodes = h5::readInt64Attr(g, "tree_nodes");
+  s.controllers_simulated = h5::readInt64Attr(g, "controllers_simulated");
+  s.control_steps = h5::readInt64Attr(g, "control_steps");
+  s.qp_solves = h5::readInt64Attr(g, "qp_solves");
+  s.qp_time_s = h5::readDoubleAttr(g, "qp_time_s");
+  s.distance_queries = h5::readInt64Attr(g, "distance_queries");
+  if (g.nameExists("outcome_names")) {
+    s.outcome_names = h5::readStrings(g, "outcome_names");
+    s.outcome_counts = h5::readInt64s(g, "outcome_counts");
+    if (s.outcome_counts.size() != s.outcome_names.size())
+      throw h5::ReadError("/result: outcome_names and outcome_counts differ in length");
+  }
+  return s;
+}
+
+void checkLength(const std::string& what, std::size_t n, std::size_t expected) {
+  if (n != expected)
+    throw h5::ReadError(what + " has " + std::to_string(n) + " rows, expected " + std::to_string(expected));
+}
+
+TrajectoryData readTrajectory(const H5::Group& root) {
+  TrajectoryData tr;
+  const H5::Group g = root.openGroup("trajectory");
+  tr.joint_names = h5::readStringsAttr(g, "joint_names");
+  const long J = static_cast<long>(tr.joint_names.size());
+  tr.t = h5::readVector(g, "t");
+  const std::size_t N = tr.size();
+  tr.q = h5::readMatrix(g, "q", J);
+  tr.qd = h5::readMatrix(g, "qd", J);
+  tr.u = h5::readMatrix(g, "u", J);
+  tr.object_pose = h5::readMatrix(g, "object_pose", 7);
+  tr.object_twist = h5::readMatrix(g, "object_twist", 6);
+  tr.mode = h5::readInt32s(g, "mode");
+  checkLength("/trajectory/q", static_cast<std::size_t>(tr.q.rows()), N);
+  checkLength("/trajectory/qd", static_cast<std::size_t>(tr.qd.rows()), N);
+  checkLength("/trajectory/u", static_cast<std::size_t>(tr.u.rows()), N);
+  checkLength("/trajectory/object_pose", static_cast<std::size_t>(tr.object_pose.rows()), N);
+  checkLength("/trajectory/object_twist", static_cast<std::size_t>(tr.object_twist.rows()), N);
+  checkLength("/trajectory/mode", tr.mode.size(), N);
+  return tr;
+}
+
+PlanData readPlan(const H5::Group& root, long J) {
+  PlanData p;
+  const H5::Group g = root.openGroup("plan");
+  p.kind = h5::readStrings(g, "kind");
+  p.from_mode = h5::readInt32s(g, "from_mode");
+  p.to_mode = h5::readInt32s(g, "to_mode");
+  p.t_start = h5::readVector(g, "t_start");
+  p.t_end = h5::readVector(g, "t_end");
+  p.target_q = h5::readMatrix(g, "target_q", J);
+  const std::size_t K = p.kind.size();
+  checkLength("/plan/from_mode", p.from_mode.size(), K);
+  checkLength("/plan/to_mode", p.to_mode.size(), K);
+  checkLength("/plan/t_start", static_cast<std::size_t>(p.t_start.size()), K);
+  checkLength("/plan/t_end", static_cast<std::size_t>(p.t_end.size()), K);
+  checkLength("/plan/target_q", static_cast<std::size_t>(p.target_q.rows()), K);
+  return p;
+}
+
+TreeData readTree(const H5::Group& root, long J) {
+  TreeData t;
+  const H5::Group g = root.openGroup("tree");
+  t.parent = h5::readInt64s(g, "parent");
+  t.mode = h5::readInt32s(g, "mode");
+  t.t = h5::readVector(g, "t");
+  t.q = h5::readMatrix(g, "q", J);
+  t.object_pose = h5::readMatrix(g, "object_pose", 7);
+  const std::size_t n = t.parent.size();
+  checkLength("/tree/mode", t.mode.size(), n);
+  checkLength("/tree/t", static_cast<std::size_t>(t.t.size()), n);
+  checkLength("/tree/q", static_cast<std::size_t>(t.q.rows()), n);
+  checkLength("/tree/object_pose", static_cast<std::size_t>(t.object_pose.rows()), n);
+  return t;
+}
+
+ProgressData readProgress(const H5::Group& root) {
+  ProgressData p;
+  const H5::Group g = root.openGroup("progress");
+  p.t_wall = h5::readDoubles(g, "t_wall");
+  p.tree_nodes = h5::readInt64s(g, "tree_nodes");
+  p.best_execution_time = h5::readDoubles(g, "best_execution_time");
+  checkLength("/progress/tree_nodes", p.tree_nodes.size(), p.t_wall.size());
+  checkLength("/progress/best_execution_time", p.best_execution_time.size(), p.t_wall.size());
+  return p;
+}
+
+// Names the group that is missing instead of HDF5's generic message.
+void requireGroups(const H5::Group& root) {
+  for (const char* name : {"world", "world/robots", "world/object", "world/goal", "world/surfaces", "world/obstacles",
+                           "modes", "result", "trajectory", "plan", "progress"}) {
+    // nameExists needs the parents to exist: they are checked first, in this order.
+    if (!root.nameExists(name)) throw h5::ReadError(std::string("missing group /") + name);
+  }
+  if (!root.nameExists("scenario")) throw h5::ReadError("missing dataset /scenario");
+}
+
+}  // namespace
+
+// ----------------------------------------------------------------------------------------------
+
+WorldData makeWorldData(const Scenario& scenario) {
+  WorldData world;
+  for (const RobotSpec& spec : scenario.robots) {
+    RobotWorldData r;
+    r.name = spec.name;
+    r.base_pose = toPoseVector(spec.base_pose);
+    r.tool_link = spec.tool_link;
+    r.joint_names = spec.model->jointNames();
+    r.position_lower = spec.position_lower;
+    r.position_upper = spec.position_upper;
+    r.velocity_limit = spec.velocity_limit;
+    r.acceleration_limit = spec.acceleration_limit;
+    r.locked_values.resize(static_cast<Eigen::Index>(spec.locked_joints.size()));
+    Eigen::Index i = 0;
+    for (const auto& [joint, value] : spec.locked_joints) {
+      r.locked_joints.push_back(joint);
+      r.locked_values[i++] = value;
+    }
+    r.urdf_path = spec.urdf_path.string();
+    for (const fs::path& p : scenario.package_paths) r.package_paths.push_back(p.string());
+    r.urdf = spec.urdf_text;
+    r.start = spec.start;
+    world.robots.push_back(std::move(r));
+  }
+  world.object_name = scenario.object.name;
+  world.object_size = scenario.object.size;
+  world.object_start_pose = toPoseVector(scenario.object.start_pose);
+  world.object_start_support = scenario.object.start_support;
+  world.goal_position_min = scenario.goal.position_min;
+  world.goal_position_max = scenario.goal.position_max;
+  world.goal_support = scenario.goal.support;
+  for (const SurfaceSpec& spec : scenario.surfaces) {
+    SurfaceWorldData s;
+    s.name = spec.name;
+    s.pose = toPoseVector(spec.pose);
+    s.extent = spec.extent;
+    s.velocity = spec.velocity;
+    world.surfaces.push_back(std::move(s));
+  }
+  for (const ObstacleSpec& spec : scenario.obstacles) {
+    ObstacleWorldData o;
+    o.name = spec.name;
+    o.pose = toPoseVector(spec.pose);
+    if (spec.shape == ObstacleSpec::Shape::kBox) {
+      o.shape = "box";
+      o.size = spec.size;
+    } else {
+      o.shape = "mesh";
+      loadObstacleMesh(spec, o);
+    }
+    world.obstacles.push_back(std::move(o));
+  }
+  return world;
+}
+
+ModesData makeModesData(const ModeGraph& graph) {
+  ModesData m;
+  const int M = graph.numModes();
+  m.adjacency.setZero(M, M);
+  for (int i = 0; i < M; ++i) {
+    const Mode& mode = graph.mode(i);
+    m.name.push_back(mode.name);
+    m.support.push_back(graph.supportOf(i).name);
+    m.face.push_back(mode.face);
+    for (int j = 0; j < M; ++j) m.adjacency(i, j) = graph.adjacent(i, j) ? 1 : 0;
+  }
+  return m;
+}
+
+std::vector<std::string> trajectoryJointNames(const WorldData& world) {
+  std::vector<std::string> names;
+  for (const RobotWorldData& r : world.robots)
+    for (const std::string& j : r.joint_names) names.push_back(r.name + "/" + j);
+  return names;
+}
+
+std::string currentUtcTimestamp() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+ResultFile makeResultSkeleton(const Scenario& scenario, const ModeGraph& graph) {
+  ResultFile r;
+  r.info.dcgplan_version = kVersion;
+  r.info.scenario_name = scenario.name;
+  r.info.seed = scenario.planner.seed;
+  r.info.created_utc = currentUtcTimestamp();
+  r.scenario_yaml = scenario.yaml_text;
+  r.world = makeWorldData(scenario);
+  r.modes = makeModesData(graph);
+  r.trajectory.joint_names = trajectoryJointNames(r.world);
+  const auto J = static_cast<Eigen::Index>(r.trajectory.joint_names.size());
+  r.trajectory.q.resize(0, J);
+  r.trajectory.qd.resize(0, J);
+  r.trajectory.u.resize(0, J);
+  r.trajectory.object_pose.resize(0, 7);
+  r.trajectory.object_twist.resize(0, 6);
+  r.plan.target_q.resize(0, J);
+  return r;
+}
+
+void checkResultFileWritable(const fs::path& path) {
+  std::error_code ec;
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  auto bad = [&](const std::string& message) {
+    Diagnostic d;
+    d.file = path.string();
+    d.message = message;
+    throw InputError(std::move(d));
+  };
+  if (path.filename().empty()) bad("output file name is empty");
+  if (!fs::is_directory(folder, ec)) bad("cannot write result file: folder '" + folder.string() + "' does not exist");
+  if (fs::is_directory(path, ec)) bad("cannot write result file: it is a folder");
+  if (::access(folder.c_str(), W_OK) != 0) bad("cannot write result file: folder '" + folder.string() + "' is not writable");
+}
+
+void writeResultFile(const fs::path& path, const ResultFile& result, const ResultWriteOptions& options) {
+  checkSizes(result);
+  if (path.filename().empty()) throw ResultWriteError("cannot write result file: empty file name");
+  const fs::path temp = temporaryPath(path);
+  H5::Exception::dontPrint();
+  auto cleanup = [&] {
+    std::error_code ec;
+    fs::remove(temp, ec);
+  };
+  try {
+    writeAll(temp, result, options);
+  } catch (const H5::Exception& e) {
+    cleanup();
+    throw ResultWriteError("cannot write result file " + path.string() + ": " + e.getDetailMsg());
+  } catch (const std::exception& e) {
+    cleanup();
+    throw ResultWriteError("cannot write result file " + path.string() + ": " + e.what());
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    cleanup();
+    throw ResultWriteError("cannot write result file " + path.string() + ": " + ec.message());
+  }
+}
+
+ResultFile readResultFile(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) readFailure(path, "no such file");
+  if (fs::is_directory(path, ec)) readFailure(path, "is a folder, not a result file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) readFailure(path, "cannot open the file for reading");
+  }
+  H5::Exception::dontPrint();
+  htri_t is_hdf5 = 0;
+  H5E_BEGIN_TRY { is_hdf5 = H5Fis_hdf5(path.c_str()); }
+  H5E_END_TRY;
+  if (is_hdf5 <= 0) readFailure(path, "not an HDF5 file (a dcgplan result file is HDF5)");
+
+  try {
+    H5::H5File file(path.string(), H5F_ACC_RDONLY);
+    const H5::Group root = file.openGroup("/");
+    if (!h5::hasAttr(root, "format")) readFailure(path, "not a dcgplan result file (no root attribute 'format')");
+    const std::string format = h5::readStringAttr(root, "format");
+    if (format != kResultFormatName)
+      readFailure(path, "not a dcgplan result file (format is '" + format + "', expected '" + kResultFormatName + "')");
+    const std::int64_t version = h5::readInt64Attr(root, "format_version");
+    if (version != kResultFormatVersion)
+      readFailure(path, "result format_version " + std::to_string(version) + " is not supported (this dcgplan reads " +
+                            std::to_string(kResultFormatVersion) + ")");
+    requireGroups(root);
+
+    ResultFile r;
+    r.info.dcgplan_version = h5::readStringAttr(root, "dcgplan_version");
+    r.info.scenario_name = h5::readStringAttr(root, "scenario_name");
+    r.info.seed = h5::readUint64Attr(root, "seed");
+    r.info.threads = static_cast<std::int32_t>(h5::readInt64Attr(root, "threads"));
+    r.info.command_line = h5::readStringAttr(root, "command_line");
+    r.info.created_utc = h5::readStringAttr(root, "created_utc");
+    r.scenario_yaml = h5::readString(root, "scenario");
+    r.world = readWorld(root);
+    r.modes = readModes(root);
+    r.result = readResult(root);
+    r.trajectory = readTrajectory(root);
+    const long J = static_cast<long>(r.trajectory.joint_names.size());
+    r.plan = readPlan(root, J);
+    if (root.nameExists("tree")) r.tree = readTree(root, J);
+    r.progress = readProgress(root);
+    return r;
+  } catch (const InputError&) {
+    throw;
+  } catch (const h5::ReadError& e) {
+    readFailure(path, std::string("malformed result file: ") + e.what());
+  } catch (const H5::Exception& e) {
+    readFailure(path, "cannot read result file: " + e.getFuncName() + ": " + e.getDetailMsg());
+  }
+}
+
+}  // namespace dcgplan

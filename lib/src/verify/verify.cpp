@@ -1,0 +1,910 @@
+#include "dcgplan/verify/verify.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/core/pose.hpp"
+#include "dcgplan/geometry/distance.hpp"
+#include "dcgplan/geometry/shapes.hpp"
+#include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/kinematics/model.hpp"
+
+namespace dcgplan::verify {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, fmt);
+  const int n = std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  if (n < 0) return {};
+  if (static_cast<std::size_t>(n) < sizeof buf) return std::string(buf, static_cast<std::size_t>(n));
+  std::string big(static_cast<std::size_t>(n) + 1, '\0');
+  va_start(args, fmt);
+  std::vsnprintf(big.data(), big.size(), fmt, args);
+  va_end(args);
+  big.resize(static_cast<std::size_t>(n));
+  return big;
+}
+
+// Outward normal of a cube face in the cube's frame: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z.
+Eigen::Vector3d faceNormalOf(int face) {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  n[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
+  return n;
+}
+const char* faceLabel(int face) {
+  static const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  return (face >= 0 && face < 6) ? names[face] : "?";
+}
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+double rotationAngle(const Eigen::Matrix3d& r) { return Eigen::AngleAxisd(r).angle(); }
+
+Eigen::Quaterniond expMap(const Eigen::Vector3d& rotation_vector) {
+  const double angle = rotation_vector.norm();
+  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Violations, merged into runs of consecutive samples per (kind, subject).
+
+class Recorder {
+ public:
+  Recorder(const Options& options, const Eigen::VectorXd& t) : options_(options), t_(t) {}
+
+  template <class MessageFn>
+  void add(ViolationKind kind, const std::string& subject, long sample, double excess, MessageFn&& message) {
+    const int k = static_cast<int>(kind);
+    ++counts_[k];
+    const double t = (sample >= 0 && sample < t_.size()) ? t_[sample] : 0.0;
+    auto key = std::make_pair(k, subject);
+    auto it = open_.find(key);
+    if (it != open_.end()) {
+      Violation& v = runs_[k][it->second];
+      if (sample >= 0 && (v.last_sample == sample || v.last_sample + 1 == sample)) {
+        if (v.last_sample != sample) ++v.samples;
+        v.last_sample = sample;
+        v.t_last = t;
+        if (excess > v.worst_excess) {
+          v.worst_excess = excess;
+          v.worst_t = t;
+          v.message = message();
+        }
+        return;
+      }
+    }
+    if (runs_[k].size() >= options_.max_runs_per_kind) return;
+    Violation v;
+    v.kind = kind;
+    v.subject = subject;
+    v.first_sample = v.last_sample = sample;
+    v.t_first = v.t_last = v.worst_t = t;
+    v.samples = sample >= 0 ? 1 : 0;
+    v.worst_excess = excess;
+    v.message = message();
+    runs_[k].push_back(std::move(v));
+    open_[key] = runs_[k].size() - 1;
+  }
+
+  void finish(Report& report) {
+    for (int k = 0; k < kNumViolationKinds; ++k) {
+      report.counts[k] = counts_[k];
+      for (Violation& v : runs_[k]) report.violations.push_back(std::move(v));
+    }
+  }
+
+ private:
+  const Options& options_;
+  const Eigen::VectorXd& t_;
+  std::vector<Violation> runs_[kNumViolationKinds];
+  std::size_t counts_[kNumViolationKinds] = {};
+  std::map<std::pair<int, std::string>, std::size_t> open_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Collision bodies built from the stored world.
+
+struct ShapeInstance {
+  geometry::ConvexShape shape;
+  Pose offset;
+  Pose world = Pose::Identity();
+  geometry::Aabb bounds;
+};
+
+struct Body {
+  std::string name;
+  int robot = -1;  // robot link: robot index and link index
+  int link = -1;
+  int gripper_of = -1;  // robot whose tool link this body is rigidly attached to
+  int surface = -1;     // surface slab: surface index
+  bool is_static = false;
+  bool is_object = false;
+  std::vector<ShapeInstance> shapes;
+  geometry::Aabb bounds;
+
+  void setPose(const Pose& pose) {
+    bool first = true;
+    for (ShapeInstance& s : shapes) {
+      s.world = pose * s.offset;
+      s.bounds = s.shape.worldBounds(s.world);
+      if (first) {
+        bounds = s.bounds;
+        first = false;
+      } else {
+        bounds.min = bounds.min.cwiseMin(s.bounds.min);
+        bounds.max = bounds.max.cwiseMax(s.bounds.max);
+      }
+    }
+  }
+};
+
+bool boundsWithin(const geometry::Aabb& a, const geometry::Aabb& b, double margin) {
+  return (a.min.array() <= b.max.array() + margin).all() && (b.min.array() <= a.max.array() + margin).all();
+}
+
+struct PairCheck {
+  int a = 0, b = 0;
+  int object_gripper = -1;  // when one body is the object: the other body's gripper_of
+  int object_surface = -1;  // when one body is the object: the other body's surface
+  bool involves_object = false;
+};
+
+geometry::Shape shapeOf(const kinematics::Geometry& g, geometry::MeshLoader& loader) {
+  if (const auto* b = std::get_if<kinematics::Box>(&g)) return geometry::Box{b->size};
+  if (const auto* c = std::get_if<kinematics::Cylinder>(&g)) return geometry::Cylinder{c->radius, c->length};
+  if (const auto* s = std::get_if<kinematics::Sphere>(&g)) return geometry::Sphere{s->radius};
+  const auto& m = std::get<kinematics::Mesh>(g);
+  return loader.load(m.path.string(), m.scale);
+}
+
+struct RobotState {
+  const RobotWorldData* world = nullptr;
+  std::unique_ptr<kinematics::KinematicModel> model;
+  std::unique_ptr<kinematics::KinematicData> data;
+  Pose base = Pose::Identity();
+  int offset = 0;  // first column in the trajectory
+  int nq = 0;
+  int tool_link = -1;
+  std::vector<int> link_body;  // [link] body index or -1
+};
+
+struct ModeInfo {
+  bool valid = false;
+  bool grasp = false;
+  int surface = -1;
+  int robot = -1;
+  int face = 0;
+  std::string name;
+};
+
+class Verifier {
+ public:
+  Verifier(const ResultFile& file, const Options& options)
+      : file_(file), world_(file.world), tr_(file.trajectory), opt_(options), rec_(options, file.trajectory.t) {}
+
+  Report run() {
+    const auto start = std::chrono::steady_clock::now();
+    report_.samples = tr_.size();
+    report_.joints = tr_.joint_names.size();
+    if (setup() && checkTrajectoryPresent()) {
+      checkSamples();
+      checkGoal();
+    }
+    rec_.finish(report_);
+    report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(report_);
+  }
+
+ private:
+  // --- setup ----------------------------------------------------------------------------------
+
+  void structure(const std::string& subject, const std::string& message) {
+    rec_.add(ViolationKind::kStructure, subject, -1, 1.0, [&] { return message; });
+  }
+
+  bool setup() {
+    bool ok = true;
+    int offset = 0;
+    std::vector<std::string> expected_names;
+    for (const RobotWorldData& rw : world_.robots) {
+      RobotState r;
+      r.world = &rw;
+      kinematics::ModelOptions mo;
+      for (const std::string& p : rw.package_paths) mo.package_paths.emplace_back(p);
+      for (std::size_t i = 0; i < rw.locked_joints.size(); ++i) {
+        if (static_cast<Eigen::Index>(i) < rw.locked_values.size())
+          mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
+      }
+      const std::filesystem::path urdf_path(rw.urdf_path);
+      r.model = std::make_unique<kinematics::KinematicModel>(kinematics::KinematicModel::fromUrdfString(
+          rw.urdf, urdf_path.parent_path(), mo, rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path));
+      r.data = std::make_unique<kinematics::KinematicData>(*r.model);
+      r.base = fromPoseVector(rw.base_pose);
+      r.nq = r.model->nq();
+      r.offset = offset;
+      offset += r.nq;
+      if (r.model->jointNames() != rw.joint_names) {
+        structure(rw.name, "robot " + rw.name + ": the stored URDF's actuated joints differ from /world/robots/" + rw.name +
+                               " joint_names");
+        ok = false;
+      }
+      if (rw.position_lower.size() != r.nq || rw.position_upper.size() != r.nq || rw.velocity_limit.size() != r.nq ||
+          rw.acceleration_limit.size() != r.nq) {
+        structure(rw.name, "robot " + rw.name + ": limits do not have one value per actuated joint");
+        ok = false;
+      }
+      const std::optional<int> tool = r.model->findLink(rw.tool_link);
+      if (!tool) {
+        structure(rw.name, "robot " + rw.name + ": tool link '" + rw.tool_link + "' is not in its URDF");
+        ok = false;
+      } else {
+        r.tool_link = *tool;
+      }
+      for (const std::string& j : r.model->jointNames()) expected_names.push_back(rw.name + "/" + j);
+      robots_.push_back(std::move(r));
+    }
+    if (tr_.joint_names != expected_names) {
+      structure("trajectory", "/trajectory joint_names do not list the robots' actuated joints as robot/joint in order");
+      ok = false;
+    }
+    const auto J = static_cast<Eigen::Index>(expected_names.size());
+    const auto N = static_cast<Eigen::Index>(tr_.size());
+    if (tr_.q.rows() != N || tr_.qd.rows() != N || tr_.u.rows() != N || tr_.object_pose.rows() != N ||
+        tr_.object_twist.rows() != N || static_cast<Eigen::Index>(tr_.mode.size()) != N ||
+        (N > 0 && (tr_.q.cols() != J || tr_.qd.cols() != J || tr_.u.cols() != J || tr_.object_pose.cols() != 7 ||
+                   tr_.object_twist.cols() != 6))) {
+      structure("trajectory", "/trajectory datasets differ in size");
+      ok = false;
+    }
+    // Modes.
+    const ModesData& m = file_.modes;
+    for (std::size_t i = 0; i < m.name.size(); ++i) {
+      ModeInfo info;
+      info.name = m.name[i];
+      info.face = i < m.face.size() ? m.face[i] : -1;
+      const std::string support = i < m.support.size() ? m.support[i] : std::string();
+      for (std::size_t s = 0; s < world_.surfaces.size(); ++s)
+        if (world_.surfaces[s].name == support) info.surface = static_cast<int>(s);
+      for (std::size_t r = 0; r < world_.robots.size(); ++r)
+        if (world_.robots[r].name == support) info.robot = static_cast<int>(r);
+      info.grasp = info.robot >= 0;
+      info.valid = (info.surface >= 0) != (info.robot >= 0) && info.face >= 0 && info.face < 6;
+      if (!info.valid) {
+        structure("modes", "mode " + std::to_string(i) + " (" + info.name + "): support '" + support +
+                               "' is neither a surface nor a robot, or face out of range");
+      }
+      modes_.push_back(info);
+    }
+    if (static_cast<std::size_t>(m.adjacency.rows()) != m.name.size() ||
+        static_cast<std::size_t>(m.adjacency.cols()) != m.name.size()) {
+      structure("modes", "/modes/adjacency is not M x M");
+      ok = false;
+    }
+    if (world_.robots.size() > 31 || world_.surfaces.size() > 31) {
+      structure("world", "more than 31 robots or surfaces are not supported by the verifier");
+      ok = false;
+    }
+    if (ok) buildBodies();
+    return ok;
+  }
+
+  void buildBodies() {
+    geometry::MeshLoader loader;
+    for (std::size_t ri = 0; ri < robots_.size(); ++ri) {
+      RobotState& r = robots_[ri];
+      const kinematics::KinematicModel& model = *r.model;
+      r.link_body.assign(static_cast<std::size_t>(model.numLinks()), -1);
+      for (int l = 0; l < model.numLinks(); ++l) {
+        const kinematics::Link& link = model.link(l);
+        if (link.collisions.empty()) continue;
+        Body body;
+        body.name = r.world->name + "/" + link.name;
+        body.robot = static_cast<int>(ri);
+        body.link = l;
+        if (r.tool_link >= 0 && model.rigidlyConnected(l, r.tool_link)) body.gripper_of = static_cast<int>(ri);
+        for (const kinematics::CollisionShape& c : link.collisions)
+          body.shapes.push_back(ShapeInstance{geometry::ConvexShape(shapeOf(c.geometry, loader)), c.origin, Pose::Identity(), {}});
+        r.link_body[static_cast<std::size_t>(l)] = static_cast<int>(bodies_.size());
+        bodies_.push_back(std::move(body));
+      }
+    }
+    {
+      Body cube;
+      cube.name = world_.object_name.empty() ? "object" : world_.object_name;
+      cube.is_object = true;
+      cube.shapes.push_back(ShapeInstance{geometry::ConvexShape(geometry::Box{world_.object_size}), Pose::Identity(), Pose::Identity(), {}});
+      object_body_ = static_cast<int>(bodies_.size());
+      bodies_.push_back(std::move(cube));
+    }
+    for (std::size_t si = 0; si < world_.surfaces.size(); ++si) {
+      const SurfaceWorldData& s = world_.surfaces[si];
+      Body body;
+      body.name = s.name;
+      body.surface = static_cast<int>(si);
+      body.is_static = true;
+      const geometry::PlacedShape slab = geometry::surfaceSlab(s.extent.x(), s.extent.y(), geometry::kSurfaceSlabThickness);
+      body.shapes.push_back(ShapeInstance{geometry::ConvexShape(slab.shape), slab.offset, Pose::Identity(), {}});
+      body.setPose(fromPoseVector(s.pose));
+      bodies_.push_back(std::move(body));
+    }
+    for (const ObstacleWorldData& o : world_.obstacles) {
+      Body body;
+      body.name = o.name;
+      body.is_static = true;
+      if (o.shape == "box") {
+        body.shapes.push_back(ShapeInstance{geometry::ConvexShape(geometry::Box{o.size}), Pose::Identity(), Pose::Identity(), {}});
+      } else {
+        std::vector<Eigen::Vector3d> points;
+        for (Eigen::Index i = 0; i < o.vertices.rows(); ++i) points.emplace_back(o.vertices.row(i).transpose());
+        try {
+          body.shapes.push_back(ShapeInstance{geometry::ConvexShape(geometry::convexHullOf(points, o.name)), Pose::Identity(),
+                                              Pose::Identity(), {}});
+        } catch (const std::invalid_argument& e) {
+          structure(o.name, "obstacle " + o.name + ": " + e.what());
+          continue;
+        }
+      }
+      body.setPose(fromPoseVector(o.pose));
+      bodies_.push_back(std::move(body));
+    }
+    report_.bodies = bodies_.size();
+
+    // Static exclusions: two static bodies; links of one robot that are rigid or adjacent.
+    for (std::size_t a = 0; a < bodies_.size(); ++a) {
+      for (std::size_t b = a + 1; b < bodies_.size(); ++b) {
+        const Body& A = bodies_[a];
+        const Body& B = bodies_[b];
+        if (A.is_static && B.is_static) continue;
+        if (A.robot >= 0 && A.robot == B.robot) {
+          const kinematics::KinematicModel& model = *robots_[static_cast<std::size_t>(A.robot)].model;
+          if (model.rigidlyConnected(A.link, B.link)) {
+            report_.excluded_pairs.push_back({A.name, B.name, "rigid"});
+            continue;
+          }
+          if (model.adjacent(A.link, B.link)) {
+            report_.excluded_pairs.push_back({A.name, B.name, "adjacent"});
+            continue;
+          }
+        }
+        PairCheck p;
+        p.a = static_cast<int>(a);
+        p.b = static_cast<int>(b);
+        if (A.is_object || B.is_object) {
+          const Body& other = A.is_object ? B : A;
+          p.involves_object = true;
+          p.object_gripper = other.gripper_of;
+          p.object_surface = other.surface;
+        }
+        pairs_.push_back(p);
+      }
+    }
+  }
+
+  bool checkTrajectoryPresent() {
+    if (tr_.size() > 0) return true;
+    rec_.add(ViolationKind::kNoTrajectory, "trajectory", -1, 1.0, [&] {
+      return "the file holds no trajectory (status \"" + file_.result.status + "\"): nothing to verify";
+    });
+    return false;
+  }
+
+  // --- per sample -----------------------------------------------------------------------------
+
+  double tol(double limit) const { return opt_.limit_relative_tolerance * std::max(std::abs(limit), 1.0); }
+
+  void setMovingPoses(long k) {
+    for (RobotState& r : robots_) {
+      kinematics::forwardKinematics(*r.model, *r.data, tr_.q.row(k).segment(r.offset, r.nq).transpose(), r.base);
+      for (std::size_t l = 0; l < r.link_body.size(); ++l) {
+        const int b = r.link_body[l];
+        if (b >= 0) bodies_[static_cast<std::size_t>(b)].setPose(r.data->link_pose[l]);
+      }
+    }
+    bodies_[static_cast<std::size_t>(object_body_)].setPose(object_pose_);
+  }
+
+  double bodyDistance(const Body& A, const Body& B, double margin) {
+    double best = 1e300;
+    for (const ShapeInstance& sa : A.shapes) {
+      for (const ShapeInstance& sb : B.shapes) {
+        if (!boundsWithin(sa.bounds, sb.bounds, margin)) continue;
+        ++report_.distance_evaluations;
+        best = std::min(best, solver_.compute(sa.shape, sa.world, sb.shape, sb.world).distance);
+      }
+    }
+    return best;
+  }
+
+  void excludeTouchingAtStart() {
+    std::vector<PairCheck> kept;
+    kept.reserve(pairs_.size());
+    for (const PairCheck& p : pairs_) {
+      const Body& A = bodies_[static_cast<std::size_t>(p.a)];
+      const Body& B = bodies_[static_cast<std::size_t>(p.b)];
+      if (!p.involves_object && boundsWithin(A.bounds, B.bounds, opt_.touching_tolerance) &&
+          bodyDistance(A, B, opt_.touching_tolerance) <= opt_.touching_tolerance) {
+        report_.excluded_pairs.push_back({A.name, B.name, "touching at start"});
+        continue;
+      }
+      kept.push_back(p);
+    }
+    pairs_ = std::move(kept);
+    report_.checked_pairs = pairs_.size();
+  }
+
+  const ModeInfo* modeAt(long k) const {
+    if (k < 0 || k >= static_cast<long>(tr_.size())) return nullptr;
+    const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
+    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size() || !modes_[static_cast<std::size_t>(m)].valid) return nullptr;
+    return &modes_[static_cast<std::size_t>(m)];
+  }
+
+  void readObject(long k) {
+    const Eigen::Matrix<double, 7, 1> v = tr_.object_pose.row(k).transpose();
+    Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+    const double norm = q.norm();
+    if (!v.allFinite() || std::abs(norm - 1.0) > opt_.quaternion_norm_tolerance) {
+      rec_.add(ViolationKind::kQuaternion, "object_pose", k, std::abs(norm - 1.0), [&] {
+        return format("object_pose quaternion (%.6g %.6g %.6g %.6g) has norm %.9g, not 1", v[3], v[4], v[5], v[6], norm);
+      });
+    }
+    if (!(norm > 0.0) || !v.allFinite()) q = Eigen::Quaterniond::Identity();
+    object_quat_prev_ = object_quat_;
+    object_quat_ = q.normalized();
+    object_pose_ = Pose::Identity();
+    object_pose_.linear() = object_quat_.toRotationMatrix();
+    object_pose_.translation() = v.head<3>().allFinite() ? Eigen::Vector3d(v.head<3>()) : Eigen::Vector3d::Zero();
+  }
+
+  void checkTime(long k) {
+    const double t = tr_.t[k];
+    if (!std::isfinite(t)) {
+      rec_.add(ViolationKind::kTime, "t", k, 1.0, [&] { return format("t[%ld] is not finite", k); });
+    } else if (k > 0 && !(t > tr_.t[k - 1])) {
+      rec_.add(ViolationKind::kTime, "t", k, tr_.t[k - 1] - t, [&] {
+        return format("time not strictly increasing: t[%ld] = %.6f s after t[%ld] = %.6f s", k, t, k - 1, tr_.t[k - 1]);
+      });
+    }
+  }
+
+  void checkJoints(long k) {
+    const bool have_dt = k > 0 && tr_.t[k] > tr_.t[k - 1] && std::isfinite(tr_.t[k] - tr_.t[k - 1]);
+    const double dt = have_dt ? tr_.t[k] - tr_.t[k - 1] : 0.0;
+    for (const RobotState& r : robots_) {
+      const RobotWorldData& w = *r.world;
+      for (int j = 0; j < r.nq; ++j) {
+        const Eigen::Index c = r.offset + j;
+        const std::string& name = tr_.joint_names[static_cast<std::size_t>(c)];
+        const double q = tr_.q(k, c), qd = tr_.qd(k, c), u = tr_.u(k, c);
+        const double lo = w.position_lower[j], hi = w.position_upper[j];
+        if (!(q >= lo - tol(lo)) || !(q <= hi + tol(hi))) {
+          const double by = std::isfinite(q) ? std::max(lo - q, q - hi) : INFINITY;
+          rec_.add(ViolationKind::kPositionLimit, name, k, by, [&] {
+            return format("%s position %.4f rad outside [%.4f, %.4f] by %.4f", name.c_str(), q, lo, hi, by);
+          });
+        }
+        const double vmax = w.velocity_limit[j];
+        if (!(std::abs(qd) <= vmax + tol(vmax))) {
+          const double by = std::abs(qd) - vmax;
+          rec_.add(ViolationKind::kVelocityLimit, name, k, by, [&] {
+            return format("%s velocity %.3f rad/s exceeds limit %.3f by %.3f", name.c_str(), qd, vmax, by);
+          });
+        }
+        const double amax = w.acceleration_limit[j];
+        if (!(std::abs(u) <= amax + tol(amax))) {
+          const double by = std::abs(u) - amax;
+          rec_.add(ViolationKind::kAccelerationLimit, name, k, by, [&] {
+            return format("%s acceleration u %.3f rad/s^2 exceeds limit %.3f by %.3f", name.c_str(), u, amax, by);
+          });
+        }
+        if (have_dt) {
+          const double a = (qd - tr_.qd(k - 1, c)) / dt;
+          if (!(std::abs(a) <= amax + tol(amax))) {
+            const double by = std::abs(a) - amax;
+            rec_.add(ViolationKind::kAccelerationFromVelocity, name, k, by, [&] {
+              return format("%s acceleration from velocities (qd[k]-qd[k-1])/dt = %.3f rad/s^2 exceeds limit %.3f by %.3f",
+                            name.c_str(), a, amax, by);
+            });
+          }
+          const double step = q - tr_.q(k - 1, c);
+          const double predicted = 0.5 * dt * (qd + tr_.qd(k - 1, c));
+          const double err = std::abs(step - predicted);
+          if (!(err <= opt_.joint_continuity_tolerance)) {
+            rec_.add(ViolationKind::kJointContinuity, name, k, err, [&] {
+              return format("%s moved %.6f rad in one step, its velocities give %.6f: off by %.2e", name.c_str(), step,
+                            predicted, err);
+            });
+          }
+        }
+      }
+    }
+  }
+
+  void checkObjectContinuity(long k) {
+    if (k == 0) return;
+    const double dt = tr_.t[k] - tr_.t[k - 1];
+    if (!(dt > 0.0)) return;
+    const Eigen::Vector3d p1 = object_pose_.translation();
+    const Eigen::Vector3d p0 = tr_.object_pose.row(k - 1).head<3>().transpose();
+    const Eigen::Vector3d v0 = tr_.object_twist.row(k - 1).head<3>().transpose();
+    const Eigen::Vector3d v1 = tr_.object_twist.row(k).head<3>().transpose();
+    const Eigen::Vector3d w0 = tr_.object_twist.row(k - 1).tail<3>().transpose();
+    const Eigen::Vector3d w1 = tr_.object_twist.row(k).tail<3>().transpose();
+    const Eigen::Vector3d predicted = 0.5 * dt * (v0 + v1);
+    const double err = ((p1 - p0) - predicted).norm();
+    if (!(err <= opt_.object_position_continuity_tolerance)) {
+      rec_.add(ViolationKind::kObjectContinuity, "object position", k, err, [&] {
+        return format("cube moved %.4f m in one step, its velocity gives %.4f m: off by %.4f m (teleport)", (p1 - p0).norm(),
+                      predicted.norm(), err);
+      });
+    }
+    const Eigen::Quaterniond predicted_q = expMap(0.5 * dt * (w0 + w1)) * object_quat_prev_;
+    const double angle_err = predicted_q.angularDistance(object_quat_);
+    if (!(angle_err <= opt_.object_angle_continuity_tolerance)) {
+      rec_.add(ViolationKind::kObjectContinuity, "object orientation", k, angle_err, [&] {
+        return format("cube turned %.3f deg in one step, its angular velocity gives %.3f deg: off by %.3f deg",
+                      object_quat_prev_.angularDistance(object_quat_) * kRadToDeg, (0.5 * dt * (w0 + w1)).norm() * kRadToDeg,
+                      angle_err * kRadToDeg);
+      });
+    }
+  }
+
+  void checkStart() {
+    for (const RobotState& r : robots_) {
+      const RobotWorldData& w = *r.world;
+      if (w.start.size() != r.nq) continue;
+      for (int j = 0; j < r.nq; ++j) {
+        const Eigen::Index c = r.offset + j;
+        const double err = std::abs(tr_.q(0, c) - w.start[j]);
+        const double vel = std::abs(tr_.qd(0, c));
+        if (!(err <= opt_.start_position_tolerance)) {
+          const std::string& name = tr_.joint_names[static_cast<std::size_t>(c)];
+          rec_.add(ViolationKind::kStartState, name, 0, err, [&] {
+            return format("%s starts at %.6f rad, the scenario start is %.6f", name.c_str(), tr_.q(0, c), w.start[j]);
+          });
+        }
+        if (!(vel <= opt_.start_position_tolerance)) {
+          const std::string& name = tr_.joint_names[static_cast<std::size_t>(c)];
+          rec_.add(ViolationKind::kStartState, name + " velocity", 0, vel, [&] {
+            return format("%s starts with velocity %.6f rad/s, the scenario starts at rest", name.c_str(), tr_.qd(0, c));
+          });
+        }
+      }
+    }
+    const Eigen::Matrix<double, 7, 1>& s = world_.object_start_pose;
+    if (s.segment<4>(3).norm() > 0.0) {  // stored (files of other writers may lack it)
+      const Pose start = fromPoseVector(s);
+      const double dp = (object_pose_.translation() - start.translation()).norm();
+      const double da = Eigen::Quaterniond(start.linear()).angularDistance(object_quat_);
+      if (!(dp <= opt_.start_position_tolerance) || !(da <= opt_.start_angle_tolerance)) {
+        rec_.add(ViolationKind::kStartState, "object", 0, dp + da, [&] {
+          return format("cube starts %.2e m / %.2e deg away from the scenario's start pose", dp, da * kRadToDeg);
+        });
+      }
+    }
+    const ModeInfo* mode = modeAt(0);
+    if (mode != nullptr && !world_.object_start_support.empty()) {
+      const std::string support = mode->grasp ? world_.robots[static_cast<std::size_t>(mode->robot)].name
+                                              : world_.surfaces[static_cast<std::size_t>(mode->surface)].name;
+      if (support != world_.object_start_support) {
+        rec_.add(ViolationKind::kStartState, "mode", 0, 1.0, [&] {
+          return "first mode " + mode->name + " does not have the scenario's start support " + world_.object_start_support;
+        });
+      }
+    }
+  }
+
+  void checkMode(long k) {
+    const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
+    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size()) {
+      rec_.add(ViolationKind::kMode, "mode", k, 1.0, [&] { return format("mode index %d is not in /modes", m); });
+      return;
+    }
+    if (k == 0) return;
+    const std::int32_t prev = tr_.mode[static_cast<std::size_t>(k - 1)];
+    if (prev == m || prev < 0 || static_cast<std::size_t>(prev) >= modes_.size()) return;
+    if (file_.modes.adjacency(prev, m) == 0) {
+      rec_.add(ViolationKind::kMode, "mode switch", k, 1.0, [&] {
+        return "mode switch " + modes_[static_cast<std::size_t>(prev)].name + " -> " + modes_[static_cast<std::size_t>(m)].name +
+               " is not an edge of the mode graph";
+      });
+    }
+  }
+
+  void checkPlacement(long k, const ModeInfo& mode) {
+    const SurfaceWorldData& s = world_.surfaces[static_cast<std::size_t>(mode.surface)];
+    const Pose surface = fromPoseVector(s.pose);
+    const Eigen::Vector3d n = surface.linear().col(2);
+    const Eigen::Vector3d down = object_pose_.linear() * faceNormalOf(mode.face);
+    const Eigen::Vector3d rel = object_pose_.translation() - surface.translation();
+    const char* cube = world_.object_name.c_str();
+
+    const double tilt = angleBetween(down, -n);
+    if (!(tilt <= opt_.placement_tilt_tolerance)) {
+      rec_.add(ViolationKind::kPlacementTilt, s.name, k, tilt - opt_.placement_tilt_tolerance, [&] {
+        return format("%s on %s (face %s down): face tilted %.3f deg from the surface (tolerance %.2f)", cube, s.name.c_str(),
+                      faceLabel(mode.face), tilt * kRadToDeg, opt_.placement_tilt_tolerance * kRadToDeg);
+      });
+    }
+    const double height = rel.dot(n);
+    const double resting = 0.5 * world_.object_size[mode.face / 2];
+    const double dh = height - resting;
+    if (!(std::abs(dh) <= opt_.placement_height_tolerance)) {
+      rec_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(dh) - opt_.placement_height_tolerance, [&] {
+        return format("%s on %s: centre %.4f m above the surface, resting height %.4f m: %s by %.2f mm", cube, s.name.c_str(),
+                      height, resting, dh < 0 ? "sunk in" : "floating", std::abs(dh) * 1e3);
+      });
+    }
+    const Eigen::Vector3d local = surface.linear().transpose() * rel;
+    const double outside = std::max(std::abs(local.x()) - 0.5 * s.extent.x(), std::abs(local.y()) - 0.5 * s.extent.y());
+    if (!(outside <= opt_.placement_extent_tolerance)) {
+      rec_.add(ViolationKind::kPlacementExtent, s.name, k, outside, [&] {
+        return format("%s centre (%.3f, %.3f) is outside %s's extent by %.1f mm", cube, object_pose_.translation().x(),
+                      object_pose_.translation().y(), s.name.c_str(), outside * 1e3);
+      });
+    }
+    const Eigen::Vector3d v = tr_.object_twist.row(k).head<3>().transpose();
+    const Eigen::Vector3d w = tr_.object_twist.row(k).tail<3>().transpose();
+    const double slip = (v - s.velocity).norm();
+    if (!(slip <= opt_.placement_velocity_tolerance)) {
+      rec_.add(ViolationKind::kPlacementVelocity, s.name, k, slip - opt_.placement_velocity_tolerance, [&] {
+        return format("%s on %s moves at (%.4f, %.4f, %.4f) m/s, the surface at (%.4f, %.4f, %.4f): slips at %.1f mm/s", cube,
+                      s.name.c_str(), v.x(), v.y(), v.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), slip * 1e3);
+      });
+    }
+    const double spin = w.norm();
+    if (!(spin <= opt_.placement_spin_tolerance)) {
+      rec_.add(ViolationKind::kPlacementSpin, s.name, k, spin - opt_.placement_spin_tolerance, [&] {
+        return format("%s on %s turns at %.4f rad/s (tolerance %.4f)", cube, s.name.c_str(), spin, opt_.placement_spin_tolerance);
+      });
+    }
+  }
+
+  void checkGrasp(long k, const ModeInfo& mode) {
+    const RobotState& r = robots_[static_cast<std::size_t>(mode.robot)];
+    const Pose& tool = r.data->link_pose[static_cast<std::size_t>(r.tool_link)];
+    const Pose relative = tool.inverse() * object_pose_;
+    const char* cube = world_.object_name.c_str();
+    const char* robot = r.world->name.c_str();
+    const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
+    if (k == 0 || tr_.mode[static_cast<std::size_t>(k - 1)] != m || !grasp_reference_) {
+      grasp_reference_ = relative;
+      grasp_reference_t_ = tr_.t[k];
+    }
+    const double dp = (relative.translation() - grasp_reference_->translation()).norm();
+    const double da = rotationAngle(grasp_reference_->linear().transpose() * relative.linear());
+    if (!(dp <= opt_.grasp_position_tolerance) || !(da <= opt_.grasp_angle_tolerance)) {
+      const double excess = std::max(dp / opt_.grasp_position_tolerance, da / opt_.grasp_angle_tolerance) - 1.0;
+      rec_.add(ViolationKind::kGraspDrift, r.world->name, k, excess, [&] {
+        return format("%s held by %s moved %.2f mm / %.3f deg relative to the tool since the grasp began at t=%.3f s "
+                      "(tolerance %.1f mm / %.1f deg)",
+                      cube, robot, dp * 1e3, da * kRadToDeg, grasp_reference_t_, opt_.grasp_position_tolerance * 1e3,
+                      opt_.grasp_angle_tolerance * kRadToDeg);
+      });
+    }
+    // The tool frame is at the cube (inside it) and its z axis (out of the palm) goes into the face.
+    const Eigen::Vector3d tool_in_cube = object_pose_.inverse() * tool.translation();
+    const double outside = ((tool_in_cube.cwiseAbs() - 0.5 * world_.object_size).maxCoeff()) - opt_.grasp_reach_margin;
+    if (outside > 0.0) {
+      rec_.add(ViolationKind::kGraspGeometry, r.world->name + " reach", k, outside, [&] {
+        return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot, (outside + opt_.grasp_reach_margin) * 1e3);
+      });
+    }
+    const Eigen::Vector3d face_out = object_pose_.linear() * faceNormalOf(mode.face);
+    const double misalign = angleBetween(tool.linear().col(2), -face_out);
+    if (!(misalign <= opt_.grasp_alignment_tolerance)) {
+      rec_.add(ViolationKind::kGraspGeometry, r.world->name + " approach", k, misalign - opt_.grasp_alignment_tolerance, [&] {
+        return format("%s held by %s in mode %s: the palm axis is %.2f deg off the face %s (tolerance %.1f)", cube, robot,
+                      mode.name.c_str(), misalign * kRadToDeg, faceLabel(mode.face), opt_.grasp_alignment_tolerance * kRadToDeg);
+      });
+    }
+  }
+
+  void checkCollisions(long k) {
+    // Mode-dependent exclusions, from this sample's mode and its neighbours' (a switch sample
+    // belongs to both modes: at a hand-over both grippers hold the cube).
+    unsigned holding = 0, resting = 0;
+    for (long j = k - 1; j <= k + 1; ++j) {
+      const ModeInfo* m = modeAt(j);
+      if (m == nullptr) continue;
+      if (j != k && tr_.mode[static_cast<std::size_t>(j)] == tr_.mode[static_cast<std::size_t>(k)]) continue;
+      if (m->grasp) holding |= 1u << m->robot;
+      else resting |= 1u << m->surface;
+    }
+    const double margin = opt_.clearance_margin;
+    for (const PairCheck& p : pairs_) {
+      if (p.involves_object) {
+        if (p.object_gripper >= 0 && (holding & (1u << p.object_gripper))) continue;
+        if (p.object_surface >= 0 && (resting & (1u << p.object_surface))) continue;
+      }
+      const Body& A = bodies_[static_cast<std::size_t>(p.a)];
+      const Body& B = bodies_[static_cast<std::size_t>(p.b)];
+      if (!boundsWithin(A.bounds, B.bounds, margin)) continue;
+      const double d = bodyDistance(A, B, margin);
+      if (d < report_.min_distance) {
+        report_.min_distance = d;
+        report_.min_distance_pair = A.name + " | " + B.name;
+        report_.min_distance_t = tr_.t[k];
+      }
+      if (d < -opt_.penetration_tolerance) {
+        const std::string subject = A.name + " | " + B.name;
+        rec_.add(ViolationKind::kCollision, subject, k, -d - opt_.penetration_tolerance, [&] {
+          return format("%s and %s penetrate by %.1f mm (tolerance %.1f mm)", A.name.c_str(), B.name.c_str(), -d * 1e3,
+                        opt_.penetration_tolerance * 1e3);
+        });
+      }
+    }
+  }
+
+  void checkSamples() {
+    const long N = static_cast<long>(tr_.size());
+    for (long k = 0; k < N; ++k) {
+      checkTime(k);
+      readObject(k);
+      checkJoints(k);
+      checkObjectContinuity(k);
+      checkMode(k);
+      setMovingPoses(k);
+      if (k == 0) {
+        checkStart();
+        excludeTouchingAtStart();
+      }
+      const ModeInfo* mode = modeAt(k);
+      if (mode != nullptr) {
+        if (mode->grasp) checkGrasp(k, *mode);
+        else checkPlacement(k, *mode);
+      }
+      if (mode == nullptr || !mode->grasp) grasp_reference_.reset();
+      checkCollisions(k);
+    }
+  }
+
+  void checkGoal() {
+    const long k = static_cast<long>(tr_.size()) - 1;
+    const ModeInfo* mode = modeAt(k);
+    const double t = tr_.t[k];
+    if (mode == nullptr) return;  // reported as a mode violation
+    if (mode->grasp) {
+      rec_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
+        return format("final mode %s holds the cube in a gripper; the goal needs it resting on %s", mode->name.c_str(),
+                      world_.goal_support.empty() ? "a surface" : world_.goal_support.c_str());
+      });
+    } else if (!world_.goal_support.empty() &&
+               world_.surfaces[static_cast<std::size_t>(mode->surface)].name != world_.goal_support) {
+      rec_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
+        return "final mode " + mode->name + " rests on " + world_.surfaces[static_cast<std::size_t>(mode->surface)].name +
+               ", the goal support is " + world_.goal_support;
+      });
+    }
+    const Eigen::Vector3d p = object_pose_.translation();
+    const double outside =
+        std::max((world_.goal_position_min - p).maxCoeff(), (p - world_.goal_position_max).maxCoeff());
+    if (outside > 0.0) {
+      rec_.add(ViolationKind::kGoal, "goal region", k, outside, [&] {
+        return format("final cube centre (%.3f, %.3f, %.3f) at t=%.3f s is outside the goal box [%.3f %.3f %.3f]..[%.3f %.3f %.3f] "
+                      "by %.1f mm",
+                      p.x(), p.y(), p.z(), t, world_.goal_position_min.x(), world_.goal_position_min.y(),
+                      world_.goal_position_min.z(), world_.goal_position_max.x(), world_.goal_position_max.y(),
+                      world_.goal_position_max.z(), outside * 1e3);
+      });
+    }
+  }
+
+  const ResultFile& file_;
+  const WorldData& world_;
+  const TrajectoryData& tr_;
+  const Options& opt_;
+  Recorder rec_;
+  Report report_;
+  std::vector<RobotState> robots_;
+  std::vector<ModeInfo> modes_;
+  std::vector<Body> bodies_;
+  std::vector<PairCheck> pairs_;
+  int object_body_ = -1;
+  geometry::DistanceSolver solver_;
+  Pose object_pose_ = Pose::Identity();
+  Eigen::Quaterniond object_quat_ = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond object_quat_prev_ = Eigen::Quaterniond::Identity();
+  std::optional<Pose> grasp_reference_;
+  double grasp_reference_t_ = 0.0;
+};
+
+}  // namespace
+
+const char* kindName(ViolationKind kind) {
+  switch (kind) {
+    case ViolationKind::kStructure: return "structure";
+    case ViolationKind::kNoTrajectory: return "no_trajectory";
+    case ViolationKind::kTime: return "time";
+    case ViolationKind::kStartState: return "start_state";
+    case ViolationKind::kPositionLimit: return "position_limit";
+    case ViolationKind::kVelocityLimit: return "velocity_limit";
+    case ViolationKind::kAccelerationLimit: return "acceleration_limit";
+    case ViolationKind::kAccelerationFromVelocity: return "acceleration_from_velocity";
+    case ViolationKind::kJointContinuity: return "joint_continuity";
+    case ViolationKind::kObjectContinuity: return "object_continuity";
+    case ViolationKind::kQuaternion: return "quaternion";
+    case ViolationKind::kMode: return "mode";
+    case ViolationKind::kCollision: return "collision";
+    case ViolationKind::kPlacementHeight: return "placement_height";
+    case ViolationKind::kPlacementTilt: return "placement_tilt";
+    case ViolationKind::kPlacementExtent: return "placement_extent";
+    case ViolationKind::kPlacementVelocity: return "placement_velocity";
+    case ViolationKind::kPlacementSpin: return "placement_spin";
+    case ViolationKind::kGraspDrift: return "grasp_drift";
+    case ViolationKind::kGraspGeometry: return "grasp_geometry";
+    case ViolationKind::kGoal: return "goal";
+  }
+  return "?";
+}
+
+std::size_t Report::totalViolations() const {
+  std::size_t n = 0;
+  for (std::size_t c : counts) n += c;
+  return n;
+}
+
+Report verifyResult(const ResultFile& file, const Options& options) { return Verifier(file, options).run(); }
+
+std::string formatReport(const Report& report, std::size_t max_per_kind) {
+  std::ostringstream out;
+  out << format("checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu exact distances) in %.3f s\n",
+                report.samples, report.joints, report.bodies, report.checked_pairs, report.distance_evaluations,
+                report.seconds);
+  if (report.min_distance < 1e299)
+    out << format("closest approach: %.1f mm (%s at t=%.3f s)\n", report.min_distance * 1e3, report.min_distance_pair.c_str(),
+                  report.min_distance_t);
+  if (report.ok()) {
+    out << "OK: no violations\n";
+    return out.str();
+  }
+  out << format("FAILED: %zu violations\n", report.totalViolations());
+  std::size_t index = 0;
+  for (int k = 0; k < kNumViolationKinds; ++k) {
+    const std::size_t count = report.counts[k];
+    if (count == 0) continue;
+    std::size_t runs = 0;
+    std::size_t shown = 0;
+    std::ostringstream lines;
+    for (; index < report.violations.size() && static_cast<int>(report.violations[index].kind) == k; ++index) {
+      const Violation& v = report.violations[index];
+      ++runs;
+      if (shown >= max_per_kind) continue;
+      ++shown;
+      if (v.first_sample < 0) {
+        lines << "  " << v.message << "\n";
+      } else if (v.samples <= 1) {
+        lines << format("  t=%.3f s: ", v.t_first) << v.message << "\n";
+      } else {
+        lines << format("  t=%.3f-%.3f s (%zu samples), worst at t=%.3f s: ", v.t_first, v.t_last, v.samples, v.worst_t)
+              << v.message << "\n";
+      }
+    }
+    out << format("%s: %zu violating samples in %zu runs%s\n", kindName(static_cast<ViolationKind>(k)), count, runs,
+                  runs > shown ? format(" (first %zu shown)", shown).c_str() : "");
+    out << lines.str();
+  }
+  return out.str();
+}
+
+}  // namespace dcgplan::verify
