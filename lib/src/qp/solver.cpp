@@ -73,6 +73,7 @@ void Solver::resize(int n, int maxRows) {
   initialFactors_.setZero(n_, n_);
   scratch_.setZero(n_);
   householderCoeffs_.setZero(n_);
+  swapWith_.assign(n_, -1);
   inverseSqrtDiagonal_.setZero(n_);
   hessianDiagonal_ = false;
   factorsExplicit_ = false;
@@ -288,9 +289,17 @@ void Solver::applyInverseFactor(Eigen::Ref<Eigen::VectorXd> v) {
   }
 }
 
+void Solver::applyInitialTransformation(int j, Eigen::Ref<Eigen::VectorXd> v) const {
+  if (swapWith_[j] >= 0)
+    std::swap(v[j], v[swapWith_[j]]);
+  else
+    reflect(v.tail(n_ - j), initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j]);
+}
+
 void Solver::appendInitial(int k, double sign) {
-  // Left-looking Householder QR of L⁻¹ N, one column at a time: bring the new column up to date
-  // with the reflections so far, then reflect its part below row q onto row q.
+  // Left-looking QR of L⁻¹ N, one column at a time: bring the new column up to date with the
+  // transformations so far, then map its part below row q onto row q, by a swap when that part has
+  // a single non-zero (a bound with diagonal H), else by a Householder reflection.
   const int q = activeCount_;
   auto column = initialFactors_.col(q);
   if (k < n_) {
@@ -301,12 +310,21 @@ void Solver::appendInitial(int k, double sign) {
   }
   applyInverseFactor(column);
   const double length = column.norm();
-  for (int j = 0; j < q; ++j)
-    reflect(column.tail(n_ - j), initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j]);
+  for (int j = 0; j < q; ++j) applyInitialTransformation(j, column);
   auto tail = column.tail(n_ - q);
   if (!(tail.norm() > options_.dependenceTolerance * length)) return;  // dependent: skip it
+  int nonZeros = 0, last = 0;
+  for (int j = 0; j < tail.size(); ++j)
+    if (tail[j] != 0.0) ++nonZeros, last = j;
   double beta = 0.0;
-  tail.makeHouseholderInPlace(householderCoeffs_[q], beta);
+  if (nonZeros == 1) {
+    swapWith_[q] = q + last;
+    beta = tail[last];
+    tail.setZero();
+  } else {
+    swapWith_[q] = -1;
+    tail.makeHouseholderInPlace(householderCoeffs_[q], beta);
+  }
   R_.col(q).head(q) = column.head(q);
   R_(q, q) = beta;
   activeIndex_[q] = k;
@@ -323,8 +341,7 @@ void Solver::solveInitialSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c) 
   Eigen::VectorXd& h = step_;
   h = c;
   applyInverseFactor(h);
-  for (int j = 0; j < q; ++j)
-    reflect(h.tail(n_ - j), initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j]);
+  for (int j = 0; j < q; ++j) applyInitialTransformation(j, h);
   auto v = dualStep_.head(q);
   for (int i = 0; i < q; ++i) v[i] = rightHandSide(activeIndex_[i], activeSign_[i]);
   const auto Rq = R_.topLeftCorner(q, q);
@@ -334,23 +351,26 @@ void Solver::solveInitialSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c) 
   Rq.triangularView<Eigen::Upper>().solveInPlace(u);
   x_.head(q) = v;
   x_.tail(n_ - q) = -h.tail(n_ - q);
-  for (int j = q - 1; j >= 0; --j)
-    reflect(x_.tail(n_ - j), initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j]);
-  if (hessianDiagonal_)
+  for (int j = q - 1; j >= 0; --j) applyInitialTransformation(j, x_);
+  if (hessianDiagonal_) {
     x_.array() *= inverseSqrtDiagonal_.array();
-  else {
+  } else {
     scratch_.noalias() = invLt_.triangularView<Eigen::Upper>() * x_;
     x_ = scratch_;
   }
 }
 
 void Solver::formExplicitFactors() {
-  // J = L⁻ᵀ Q = L⁻ᵀ H₀ H₁ … H_{q−1}.
+  // J = L⁻ᵀ Q = L⁻ᵀ T₀ T₁ … T_{q−1}, each T a swap or a reflection.
   if (factorsExplicit_) return;
   J_ = invLt_;
-  for (int j = 0; j < activeCount_; ++j)
-    J_.rightCols(n_ - j).applyHouseholderOnTheRight(initialFactors_.col(j).tail(n_ - j - 1),
-                                                    householderCoeffs_[j], work_.data());
+  for (int j = 0; j < activeCount_; ++j) {
+    if (swapWith_[j] >= 0)
+      J_.col(j).swap(J_.col(swapWith_[j]));
+    else
+      J_.rightCols(n_ - j).applyHouseholderOnTheRight(initialFactors_.col(j).tail(n_ - j - 1),
+                                                      householderCoeffs_[j], work_.data());
+  }
   factorsExplicit_ = true;
 }
 
@@ -362,17 +382,22 @@ Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
   activeCount_ = 0;
   const int total = n_ + m_;
   std::fill(positionInActive_.begin(), positionInActive_.begin() + total, -1);
-  // Equalities first: they are never dropped, so inequalities must not crowd them out. A dependent
-  // equality is skipped here; if it is inconsistent the iteration finds it violated and reports it.
-  for (int k = 0; k < total && activeCount_ < n_; ++k)
-    if (kind_[k] == Kind::Equality) appendInitial(k, 1.0);
-  if (static_cast<int>(warmStart.size()) == total) {
-    for (int k = 0; k < total && activeCount_ < n_; ++k) {
+  // Bounds first (with diagonal H they factorise as mere swaps), then rows; within each, equalities
+  // before warm-start inequalities. A constraint dependent on those before it is skipped: if it is
+  // then violated, the iteration adds it (exchanging it for an inequality) or reports a conflict.
+  const bool warm = static_cast<int>(warmStart.size()) == total;
+  auto appendRange = [&](int begin, int end) {
+    for (int k = begin; k < end && activeCount_ < n_; ++k)
+      if (kind_[k] == Kind::Equality) appendInitial(k, 1.0);
+    if (!warm) return;
+    for (int k = begin; k < end && activeCount_ < n_; ++k) {
       if (kind_[k] != Kind::Inequality) continue;
       if (warmStart[k] == ActiveSide::Lower && lower_[k] > -kInfinity) appendInitial(k, 1.0);
       if (warmStart[k] == ActiveSide::Upper && upper_[k] < kInfinity) appendInitial(k, -1.0);
     }
-  }
+  };
+  appendRange(0, n_);
+  appendRange(n_, total);
   solveInitialSubproblem(c);
   // Drop inequalities with negative multipliers (a stale warm start) until the pair is dual
   // feasible, the invariant the dual method starts from.

@@ -131,6 +131,7 @@ class Solver {
   void solveActiveSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c);
   void applyInverseFactor(Eigen::Ref<Eigen::VectorXd> v);  // v ← L⁻¹ v
   void appendInitial(int constraint, double sign);
+  void applyInitialTransformation(int j, Eigen::Ref<Eigen::VectorXd> v) const;  // v ← T_j v
   void solveInitialSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c);
   void formExplicitFactors();
   void growRows(int maxRows);
@@ -173,11 +174,13 @@ class Solver {
   Eigen::MatrixXd J_;                // n×n
   Eigen::MatrixXd R_;                // n×n, upper triangular in its leading q×q block
   int activeCount_ = 0;              // q
-  // The initial active set is factorised first as L⁻¹ N = H₀ … H_{q−1} [R; 0] (Householder
-  // reflections, essential parts below the diagonal of initialFactors_); J_ is formed from them
-  // only once the iteration needs it (factorsExplicit_).
+  // The initial active set is factorised first as L⁻¹ N = T₀ … T_{q−1} [R; 0], each T_j a swap of
+  // entries j and swapWith_[j] or a Householder reflection (essential part below the diagonal of
+  // initialFactors_, coefficient householderCoeffs_[j]); J_ is formed from them only once the
+  // iteration needs it (factorsExplicit_).
   Eigen::MatrixXd initialFactors_;   // n×n
   Eigen::VectorXd householderCoeffs_;  // n
+  std::vector<int> swapWith_;        // n, −1 for a reflection
   bool factorsExplicit_ = false;
   std::vector<int> activeIndex_;     // n, constraint index of each active position
   Eigen::VectorXd activeSign_;       // n, +1: lower side (normal +a), −1: upper side (normal −a)
