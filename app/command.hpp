@@ -15,6 +15,10 @@ enum ExitCode : int { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInte
 void addValidateCommand(CLI::App& app, CommandAction& action);
 void addModesCommand(CLI::App& app, CommandAction& action);
 void addRobotCommand(CLI::App& app, CommandAction& action);
+void addRunCommand(CLI::App& app, CommandAction& action);
+
+// The command line as typed (arguments joined with spaces), for the result file.
+const std::string& commandLine();
 
 // Runs `body`, turning dcgplan::InputError into printed diagnostics and exit code 2.
 int runReportingInputErrors(const std::function<int()>& body);

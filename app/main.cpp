@@ -10,6 +10,12 @@
 
 namespace dcgplan::app {
 
+namespace {
+std::string g_command_line;
+}  // namespace
+
+const std::string& commandLine() { return g_command_line; }
+
 int runReportingInputErrors(const std::function<int()>& body) {
   try {
     return body();
@@ -29,11 +35,14 @@ int main(int argc, char** argv) {
   CLI::App app{"dcgplan: planning manipulation in dynamic environments with constraint-based controllers"};
   app.set_version_flag("--version", std::string("dcgplan ") + dcgplan::kVersion);
   app.require_subcommand(1);
+  app.fallthrough();  // --log-level is accepted after the subcommand too
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "Log verbosity: trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
 
+  for (int i = 0; i < argc; ++i) g_command_line += (i ? " " : "") + std::string(argv[i]);
   CommandAction action;
+  addRunCommand(app, action);
   addValidateCommand(app, action);
   addModesCommand(app, action);
   addRobotCommand(app, action);

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "dcgplan/control/inverse_kinematics.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
 #include "dcgplan/qp/solver.hpp"
@@ -26,6 +27,7 @@ const char* outcomeName(Outcome outcome) {
     case Outcome::kHopeless: return "hopeless";
     case Outcome::kTimeout: return "timeout";
     case Outcome::kNoGrasp: return "no_grasp";
+    case Outcome::kUnreachable: return "unreachable";
   }
   return "unknown";
 }
@@ -45,8 +47,8 @@ constexpr double kPlacementContactMargin = -0.0005;  // m: the cube may touch th
 constexpr double kPlacementHeightTolerance = 0.00025;  // m, switch into a placement mode
 constexpr double kPlacementTiltTolerance = 0.0044;     // rad (0.25 degrees)
 constexpr double kPlacementVelocityTolerance = 0.0008; // m/s
-constexpr double kJointKp = 16.0, kJointKd = 8.0;      // random controller's joint-space PD
-constexpr double kMaxJointError = 0.35;                // rad, clamps the PD pull
+constexpr double kJointKp = 25.0, kJointKd = 10.0;     // random controller's joint-space PD
+constexpr double kMaxJointError = 0.5;                 // rad, clamps the PD pull
 constexpr double kTransitionDamping = 4.0;             // 1/s, reference -kd qd in transitions
 constexpr double kLimitMargin = 0.01;                  // rad kept from joint position limits
 constexpr double kBrakingFraction = 0.5;               // of the acceleration limit, for braking
@@ -55,6 +57,8 @@ constexpr double kHopelessShrink = 0.9;                // residual must fall bel
 constexpr double kStallWindow = 0.5;                   // s
 constexpr double kConvergedJointError = 0.01;          // rad
 constexpr double kConvergedJointVelocity = 0.02;       // rad/s
+
+const IkOptions kReachCheck{60, 2e-3, 0.02, 0.05, 0.02};
 
 Eigen::Vector3d rotationError(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& desired) {
   const Eigen::AngleAxisd aa(actual * desired.transpose());
@@ -366,6 +370,16 @@ class Simulation {
                                        .link_pose[static_cast<std::size_t>(robot.tool_link)].linear();
       if (!chooseGraspFrame(target_.face, busy, state_.object_pose.linear(), tool, target_.grasp_rotation)) {
         outcome = Outcome::kNoGrasp;
+        return false;
+      }
+      // Fail fast: a grasp pose out of reach makes the transition hopeless from the start.
+      IkTarget reach;
+      reach.full_orientation = true;
+      reach.rotation = state_.object_pose.linear() * target_.grasp_rotation;
+      reach.position = state_.object_pose.translation() + state_.object_twist.head<3>() * 1.0;  // where it will be
+      Eigen::VectorXd joints = state_.q.segment(robot.offset, robot.nq);
+      if (!solveIk(robot, w.kinematics[static_cast<std::size_t>(target_.robot)], reach, joints, kReachCheck)) {
+        outcome = Outcome::kUnreachable;
         return false;
       }
       phase_ = 0;

@@ -5,13 +5,15 @@ namespace dcgplan::control {
 bool solveIk(const RobotSystem& robot, kinematics::KinematicData& data, const IkTarget& target, Eigen::VectorXd& q,
              const IkOptions& options) {
   const kinematics::KinematicModel& model = *robot.model;
-  const bool orient = target.approach.squaredNorm() > 0;
+  const bool full = target.full_orientation;
+  const bool orient = !full && target.approach.squaredNorm() > 0;
   const Eigen::Vector3d approach = orient ? Eigen::Vector3d(target.approach.normalized()) : Eigen::Vector3d::Zero();
   const Eigen::VectorXd lower = robot.spec->position_lower.array() + options.limit_margin;
   const Eigen::VectorXd upper = robot.spec->position_upper.array() - options.limit_margin;
   kinematics::Matrix6Xd J(6, robot.nq);
-  Eigen::MatrixXd task(orient ? 5 : 3, robot.nq);
-  Eigen::VectorXd error(orient ? 5 : 3);
+  const int rows = full ? 6 : orient ? 5 : 3;
+  Eigen::MatrixXd task(rows, robot.nq);
+  Eigen::VectorXd error(rows);
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     kinematics::forwardKinematics(model, data, q, robot.spec->base_pose);
     const Pose& tool = data.link_pose[static_cast<std::size_t>(robot.tool_link)];
@@ -20,7 +22,12 @@ bool solveIk(const RobotSystem& robot, kinematics::KinematicData& data, const Ik
     task.topRows<3>() = J.topRows<3>();
     error.head<3>() = position_error;
     double angle = 0.0;
-    if (orient) {
+    if (full) {
+      const Eigen::AngleAxisd rotation(target.rotation * tool.linear().transpose());
+      angle = rotation.angle();
+      task.bottomRows<3>() = J.bottomRows<3>();
+      error.tail<3>() = rotation.angle() * rotation.axis();
+    } else if (orient) {
       // Only the approach axis matters: rotate the tool's z onto it (two angular rows, the ones
       // orthogonal to the current z axis).
       const Eigen::Vector3d z = tool.linear().col(2);

@@ -4,6 +4,7 @@
 // and by tests; collisions are left to the controllers that then steer towards the result.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "dcgplan/control/system.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
@@ -14,6 +15,9 @@ struct IkTarget {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // of the tool frame's origin, world
   // Desired world direction of the tool's z axis (the approach axis); zero: any orientation.
   Eigen::Vector3d approach = Eigen::Vector3d::Zero();
+  // Desired world orientation of the whole tool frame (overrides approach when set).
+  bool full_orientation = false;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
 struct IkOptions {

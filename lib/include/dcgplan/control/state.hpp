@@ -46,8 +46,9 @@ enum class Outcome : std::uint8_t {
   kHopeless,      // a transition's residual stopped shrinking
   kTimeout,       // the horizon ran out
   kNoGrasp,       // no grasp variant with free finger faces exists for this transition
+  kUnreachable,   // the grasp pose is out of the robot's reach (inverse kinematics fails)
 };
-inline constexpr int kNumOutcomes = 10;
+inline constexpr int kNumOutcomes = 11;
 const char* outcomeName(Outcome outcome);  // "converged", "stalled", ..., snake_case
 inline bool producesState(Outcome o) { return o == Outcome::kConverged || o == Outcome::kStalled || o == Outcome::kSwitched; }
 

@@ -1,0 +1,117 @@
+// `dcgplan run SCENARIO`: plan, then write the result file (atomically) and print a summary.
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <thread>
+
+#include "command.hpp"
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/control/controller.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/planning/planner.hpp"
+#include "dcgplan/scenario/loader.hpp"
+
+namespace dcgplan::app {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+
+struct RunOptions {
+  std::string scenario;
+  std::string output;
+  std::optional<std::uint64_t> seed;
+  int threads = 0;
+  std::optional<double> time_limit;
+  std::optional<std::string> strategy;
+  std::string targets = "informed";
+  double optimize = 0.0;
+  bool save_tree = false;
+  std::string command_line;
+};
+
+int run(const RunOptions& o) {
+  const Scenario scenario = loadScenario(o.scenario);
+  const control::System system(scenario);
+  {
+    control::Worker worker(system);
+    const std::string problem = control::checkStartState(system, worker, control::startState(system));
+    if (!problem.empty()) {
+      throw InputError(Diagnostic{o.scenario, 0, 0, "", "invalid start state: " + problem});
+    }
+  }
+  planning::PlannerOptions options;
+  options.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.seed = o.seed.value_or(scenario.planner.seed);
+  options.time_limit = o.time_limit.value_or(scenario.planner.time_limit);
+  const std::string strategy = o.strategy.value_or(scenario.planner.strategy == SearchStrategy::kUniform ? "uniform" : "informed");
+  options.selection = strategy == "uniform" ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
+  options.targets = o.targets == "uniform" ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
+  options.optimize_seconds = o.optimize;
+  options.save_tree = o.save_tree;
+  options.stop = &g_interrupted;
+  options.on_progress = [](const planning::ProgressSample& p) {
+    if (std::isnan(p.best_execution_time))
+      spdlog::info("{:6.1f} s  {:6d} nodes  {:2d} modes reached  {:7.1f} nodes/s  no solution yet", p.t_wall, p.tree_nodes,
+                   p.modes_reached, p.nodes_per_second);
+    else
+      spdlog::info("{:6.1f} s  {:6d} nodes  {:2d} modes reached  {:7.1f} nodes/s  best execution time {:.2f} s", p.t_wall,
+                   p.tree_nodes, p.modes_reached, p.nodes_per_second, p.best_execution_time);
+  };
+  const std::filesystem::path output = o.output.empty() ? std::filesystem::path(scenario.name + ".h5") : std::filesystem::path(o.output);
+
+  spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}", scenario.name, options.threads,
+               options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategy, o.targets);
+  g_interrupted.store(false);
+  auto previous = std::signal(SIGINT, onInterrupt);
+  planning::PlanOutcome outcome = planning::plan(system, options);
+  std::signal(SIGINT, previous);
+
+  ResultFile result = makeResultSkeleton(scenario, system.graph());
+  result.info.seed = options.seed;
+  result.info.threads = options.threads;
+  result.info.command_line = o.command_line;
+  result.result = outcome.statistics;
+  result.trajectory = std::move(outcome.trajectory);
+  result.plan = std::move(outcome.plan);
+  result.tree = std::move(outcome.tree);
+  result.progress = std::move(outcome.progress);
+  writeResultFile(output, result);
+
+  const RunStatistics& s = result.result;
+  if (s.status == "solved" || !std::isnan(s.execution_time_s))
+    spdlog::info("{}: planning time {:.3f} s, execution time {:.2f} s, {} controllers on the path, {} tree nodes -> {}", s.status,
+                 s.planning_time_s, s.execution_time_s, result.plan.kind.size(), s.tree_nodes, output.string());
+  else
+    spdlog::warn("{}: no solution after {:.1f} s ({} tree nodes) -> {}", s.status, s.planning_time_s, s.tree_nodes, output.string());
+  if (s.status == "interrupted") return kExitInterrupted;
+  return s.status == "solved" ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* cmd = app.add_subcommand("run", "Plan: search controllers until the cube reaches the goal, write the result (HDF5)");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("-o,--output", o->output, "Result file (default: <scenario name>.h5 in the current folder)");
+  cmd->add_option("--seed", o->seed, "Seed of the random number generators (default: the scenario's, else 1)");
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--time-limit", o->time_limit, "Wall-clock limit in seconds (default: the scenario's, else 60)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--strategy", o->strategy, "Node selection: informed (default) or uniform (the paper's)")
+      ->check(CLI::IsMember({"uniform", "informed"}));
+  cmd->add_option("--targets", o->targets, "Random-controller targets: informed (default) or uniform (the paper's)")
+      ->check(CLI::IsMember({"uniform", "informed"}));
+  cmd->add_option("--optimize", o->optimize, "After the first solution keep searching this many seconds for a faster one")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--save-tree", o->save_tree, "Store the whole search tree in /tree");
+  cmd->callback([&action, o] {
+    o->command_line = commandLine();
+    action = [o] { return runReportingInputErrors([&] { return run(*o); }); };
+  });
+}
+
+}  // namespace dcgplan::app

@@ -1,0 +1,62 @@
+#pragma once
+// The kinodynamic tree search of DESIGN.md §1 (buildSearchTree): pick a node (sampleWeighted),
+// simulate a random controller in its mode and a transition controller to every neighbouring
+// mode, add the states they reach; stop at the first node in the goal region, or keep improving
+// the execution time for a while (--optimize). The search sees the system only through
+// control::simulateController and the goal test.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "dcgplan/control/controller.hpp"
+#include "dcgplan/control/system.hpp"
+#include "dcgplan/io/result_data.hpp"
+
+namespace dcgplan::planning {
+
+// How sampleWeighted picks the node to expand.
+enum class NodeSelection {
+  kUniform,   // every node equally likely (the paper's choice)
+  kInformed,  // weight exp(-d) / (1 + expansions), d = mode switches still needed to the goal
+};
+// How a random controller's target configuration is chosen.
+enum class TargetSampling {
+  kUniform,   // uniform within the joint limits (the paper's choice)
+  kInformed,  // mostly task-space targets solved by IK: the held cube above the goal or between
+              // the robots, a free gripper near (or ahead of) a resting cube; uniform otherwise
+};
+
+struct ProgressSample {
+  double t_wall = 0.0;
+  std::int64_t tree_nodes = 0;
+  int modes_reached = 0;
+  double nodes_per_second = 0.0;
+  double best_execution_time = 0.0;  // NaN without a solution
+};
+
+struct PlannerOptions {
+  int threads = 1;
+  std::uint64_t seed = 1;
+  double time_limit = 60.0;       // s of wall time
+  double optimize_seconds = 0.0;  // after the first solution, keep searching this long
+  NodeSelection selection = NodeSelection::kInformed;
+  TargetSampling targets = TargetSampling::kInformed;
+  bool save_tree = false;
+  const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
+  std::function<void(const ProgressSample&)> on_progress;  // about once a second
+};
+
+struct PlanOutcome {
+  RunStatistics statistics;  // status: solved, time_limit, interrupted, failed
+  TrajectoryData trajectory;
+  PlanData plan;
+  std::optional<TreeData> tree;
+  ProgressData progress;
+};
+
+PlanOutcome plan(const control::System& system, const PlannerOptions& options);
+
+}  // namespace dcgplan::planning

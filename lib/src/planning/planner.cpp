@@ -1,0 +1,316 @@
+#include "dcgplan/planning/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "target_sampler.hpp"
+
+namespace dcgplan::planning {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMinRandomDuration = 0.1;  // s: shorter random motions add no new node
+// Informed selection: weight exp(-cost_to_go) / (1 + expansions), and a share of uniform picks so
+// that no part of the tree starves.
+constexpr double kUniformShare = 0.2;
+constexpr double kCostPerMeter = 2.0;  // of the cube's distance to the goal region's centre
+
+struct Node {
+  control::State state;
+  std::int64_t parent = -1;
+  control::Controller edge;  // the controller that reached this node from its parent
+  int expansions = 0;
+  double cost_to_go = 0.0;   // heuristic of the informed selection, set when added
+};
+
+// What one worker counted; merged at the end.
+struct Counters {
+  std::int64_t iterations = 0, controllers = 0, control_steps = 0, qp_solves = 0, distance_queries = 0;
+  double qp_time_s = 0.0;
+  std::array<std::int64_t, control::kNumOutcomes> outcomes{};
+
+  void add(const control::SimulationResult& r) {
+    ++controllers;
+    control_steps += r.statistics.control_steps;
+    qp_solves += r.statistics.qp_solves;
+    qp_time_s += r.statistics.qp_time_s;
+    distance_queries += r.statistics.distance_queries;
+    ++outcomes[static_cast<std::size_t>(r.outcome)];
+  }
+  void merge(const Counters& o) {
+    iterations += o.iterations, controllers += o.controllers, control_steps += o.control_steps;
+    qp_solves += o.qp_solves, distance_queries += o.distance_queries, qp_time_s += o.qp_time_s;
+    for (std::size_t i = 0; i < outcomes.size(); ++i) outcomes[i] += o.outcomes[i];
+  }
+};
+
+class Search {
+ public:
+  Search(const control::System& system, const PlannerOptions& options)
+      : system_(system), options_(options), mode_reached_(static_cast<std::size_t>(system.graph().numModes()), 0) {
+    Node root;
+    root.state = control::startState(system);
+    addNode(std::move(root));
+  }
+
+  PlanOutcome run() {
+    start_ = Clock::now();
+    const int threads = std::max(1, options_.threads);
+    std::vector<Counters> counters(static_cast<std::size_t>(threads));
+    std::vector<std::thread> workers;
+    for (int id = 1; id < threads; ++id) workers.emplace_back([this, id, &counters] { work(id, counters[static_cast<std::size_t>(id)]); });
+    // Worker 0 is this thread; progress is sampled between its controllers and by the others.
+    work(0, counters[0]);
+    for (std::thread& t : workers) t.join();
+    sampleProgress(true);
+    for (std::size_t i = 1; i < counters.size(); ++i) counters[0].merge(counters[i]);
+    return finish(counters[0]);
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  bool shouldStop() {
+    if (options_.stop && options_.stop->load()) {
+      interrupted_ = true;
+      return true;
+    }
+    if (elapsed() >= options_.time_limit) return true;
+    std::lock_guard lock(mutex_);
+    return best_node_ >= 0 && elapsed() >= first_solution_time_ + options_.optimize_seconds;
+  }
+
+  void work(int id, Counters& counters) {
+    control::Worker worker(system_);
+    TargetSampler sampler(system_, options_.targets);
+    std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
+    while (!shouldStop()) {
+      if (id == 0) sampleProgress(false);
+      const auto [index, state] = select(rng);
+      ++counters.iterations;
+      const control::Controller random = control::Controller::random(sampler.sample(state, rng));
+      const control::SimulationResult moved = control::simulateController(system_, worker, state, random, false);
+      counters.add(moved);
+      if (control::producesState(moved.outcome) && moved.final_state.t - state.t >= kMinRandomDuration)
+        addNode({moved.final_state, index, random, 0});
+      for (int next : system_.graph().neighbours(state.mode)) {
+        if (shouldStop()) break;
+        if (id == 0) sampleProgress(false);
+        const control::Controller transition = control::Controller::transition(next);
+        const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
+        counters.add(switched);
+        if (switched.outcome == control::Outcome::kSwitched) addNode({switched.final_state, index, transition, 0});
+      }
+    }
+  }
+
+  // sampleWeighted(N): returns the node's index and a copy of its state.
+  std::pair<std::int64_t, control::State> select(std::mt19937_64& rng) {
+    std::lock_guard lock(mutex_);
+    std::int64_t chosen = 0;
+    const auto n = static_cast<std::int64_t>(nodes_.size());
+    if (options_.selection == NodeSelection::kUniform || std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
+      chosen = std::uniform_int_distribution<std::int64_t>(0, n - 1)(rng);
+    } else {
+      weights_.resize(static_cast<std::size_t>(n));
+      double total = 0.0;
+      for (std::int64_t i = 0; i < n; ++i) {
+        const Node& node = nodes_[static_cast<std::size_t>(i)];
+        total += std::exp(-node.cost_to_go) / (1.0 + node.expansions);
+        weights_[static_cast<std::size_t>(i)] = total;
+      }
+      const double pick = std::uniform_real_distribution<double>(0.0, total)(rng);
+      chosen = std::lower_bound(weights_.begin(), weights_.end(), pick) - weights_.begin();
+      chosen = std::min(chosen, n - 1);
+    }
+    Node& node = nodes_[static_cast<std::size_t>(chosen)];
+    ++node.expansions;
+    return {chosen, node.state};
+  }
+
+  // Mode switches still needed (0 in the goal; a placement elsewhere needs a grasp and a new
+  // placement) plus the cube's distance to the goal region.
+  double costToGo(const control::State& state, bool goal) const {
+    if (goal) return 0.0;
+    const int surface = system_.surfaceOfMode(state.mode);
+    const double switches = surface >= 0 ? std::max(2, system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)])
+                                         : system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)];
+    const Eigen::Vector3d centre = (system_.scenario().goal.position_min + system_.scenario().goal.position_max) / 2;
+    return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm();
+  }
+
+  void addNode(Node node) {
+    std::lock_guard lock(mutex_);
+    const auto index = static_cast<std::int64_t>(nodes_.size());
+    mode_reached_[static_cast<std::size_t>(node.state.mode)] = 1;
+    const bool goal = std::find(system_.goalModes().begin(), system_.goalModes().end(), node.state.mode) !=
+                          system_.goalModes().end() &&
+                      system_.inGoalRegion(node.state.object_pose.translation());
+    node.cost_to_go = costToGo(node.state, goal);
+    if (goal && node.state.t < best_time_) {
+      if (best_node_ < 0) first_solution_time_ = elapsed();
+      best_node_ = index;
+      best_time_ = node.state.t;
+    }
+    nodes_.push_back(std::move(node));
+  }
+
+  void sampleProgress(bool final) {
+    const double now = elapsed();
+    if (!final && now < next_progress_) return;
+    next_progress_ = now + 1.0;
+    ProgressSample sample;
+    {
+      std::lock_guard lock(mutex_);
+      sample.t_wall = now;
+      sample.tree_nodes = static_cast<std::int64_t>(nodes_.size());
+      sample.modes_reached = static_cast<int>(std::count(mode_reached_.begin(), mode_reached_.end(), 1));
+      sample.best_execution_time = best_node_ >= 0 ? best_time_ : kNaN;
+    }
+    sample.nodes_per_second = now > 0 ? static_cast<double>(sample.tree_nodes) / now : 0.0;
+    progress_.t_wall.push_back(sample.t_wall);
+    progress_.tree_nodes.push_back(sample.tree_nodes);
+    progress_.best_execution_time.push_back(sample.best_execution_time);
+    if (options_.on_progress && !final) options_.on_progress(sample);
+  }
+
+  PlanOutcome finish(const Counters& counters) {
+    PlanOutcome out;
+    RunStatistics& s = out.statistics;
+    const double total = elapsed();
+    s.status = interrupted_ ? "interrupted" : best_node_ >= 0 ? "solved" : total >= options_.time_limit ? "time_limit" : "failed";
+    s.first_solution_time_s = best_node_ >= 0 ? first_solution_time_ : kNaN;
+    s.planning_time_s = best_node_ >= 0 && options_.optimize_seconds <= 0 ? first_solution_time_ : total;
+    s.execution_time_s = best_node_ >= 0 ? best_time_ : kNaN;
+    s.iterations = counters.iterations;
+    s.tree_nodes = static_cast<std::int64_t>(nodes_.size());
+    s.controllers_simulated = counters.controllers;
+    s.control_steps = counters.control_steps;
+    s.qp_solves = counters.qp_solves;
+    s.qp_time_s = counters.qp_time_s;
+    s.distance_queries = counters.distance_queries;
+    for (int i = 0; i < control::kNumOutcomes; ++i) {
+      s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(i)));
+      s.outcome_counts.push_back(counters.outcomes[static_cast<std::size_t>(i)]);
+    }
+    const int J = system_.numJoints();
+    out.trajectory.joint_names = system_.jointNames();
+    out.trajectory.t.resize(0);
+    out.trajectory.q.resize(0, J);
+    out.trajectory.qd.resize(0, J);
+    out.trajectory.u.resize(0, J);
+    out.trajectory.object_pose.resize(0, 7);
+    out.trajectory.object_twist.resize(0, 6);
+    out.plan.t_start.resize(0);
+    out.plan.t_end.resize(0);
+    out.plan.target_q.resize(0, J);
+    if (best_node_ >= 0) assemble(out);
+    if (options_.save_tree) out.tree = tree();
+    out.progress = progress_;
+    return out;
+  }
+
+  // Re-simulates the controllers on the path to the best node (simulation is deterministic) and
+  // concatenates their samples into the executed trajectory.
+  void assemble(PlanOutcome& out) {
+    std::vector<std::int64_t> path;
+    for (std::int64_t i = best_node_; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) path.push_back(i);
+    std::reverse(path.begin(), path.end());
+    control::Worker worker(system_);
+    std::vector<control::Sample> samples;
+    const int J = system_.numJoints();
+    const auto K = static_cast<Eigen::Index>(path.size() - 1);
+    out.plan.t_start.resize(K);
+    out.plan.t_end.resize(K);
+    out.plan.target_q.resize(K, J);
+    control::State state = nodes_[static_cast<std::size_t>(path.front())].state;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      const Node& node = nodes_[static_cast<std::size_t>(path[k])];
+      control::SimulationResult r = control::simulateController(system_, worker, state, node.edge, true);
+      const auto row = static_cast<Eigen::Index>(k - 1);
+      const bool random = node.edge.kind == control::Controller::Kind::kRandom;
+      out.plan.kind.emplace_back(random ? "random" : "transition");
+      out.plan.from_mode.push_back(state.mode);
+      out.plan.to_mode.push_back(r.final_state.mode);
+      out.plan.t_start[row] = state.t;
+      out.plan.t_end[row] = r.final_state.t;
+      if (random) out.plan.target_q.row(row) = node.edge.target_q.transpose();
+      else out.plan.target_q.row(row).setConstant(kNaN);
+      samples.insert(samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
+      state = r.final_state;
+    }
+    control::Sample last;  // the final state, at rest on the goal surface
+    last.t = state.t;
+    last.mode = state.mode;
+    last.q = state.q;
+    last.qd = state.qd;
+    last.u = Eigen::VectorXd::Zero(J);
+    last.object_pose = toPoseVector(state.object_pose);
+    last.object_twist = state.object_twist;
+    samples.push_back(std::move(last));
+
+    const auto N = static_cast<Eigen::Index>(samples.size());
+    TrajectoryData& t = out.trajectory;
+    t.t.resize(N);
+    t.q.resize(N, J);
+    t.qd.resize(N, J);
+    t.u.resize(N, J);
+    t.object_pose.resize(N, 7);
+    t.object_twist.resize(N, 6);
+    t.mode.resize(static_cast<std::size_t>(N));
+    for (Eigen::Index i = 0; i < N; ++i) {
+      const control::Sample& s = samples[static_cast<std::size_t>(i)];
+      t.t[i] = s.t;
+      t.q.row(i) = s.q.transpose();
+      t.qd.row(i) = s.qd.transpose();
+      t.u.row(i) = s.u.transpose();
+      t.object_pose.row(i) = s.object_pose.transpose();
+      t.object_twist.row(i) = s.object_twist.transpose();
+      t.mode[static_cast<std::size_t>(i)] = s.mode;
+    }
+  }
+
+  TreeData tree() const {
+    TreeData tree;
+    const auto n = static_cast<Eigen::Index>(nodes_.size());
+    tree.t.resize(n);
+    tree.q.resize(n, system_.numJoints());
+    tree.object_pose.resize(n, 7);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Node& node = nodes_[static_cast<std::size_t>(i)];
+      tree.parent.push_back(node.parent);
+      tree.mode.push_back(node.state.mode);
+      tree.t[i] = node.state.t;
+      tree.q.row(i) = node.state.q.transpose();
+      tree.object_pose.row(i) = toPoseVector(node.state.object_pose).transpose();
+    }
+    return tree;
+  }
+
+  const control::System& system_;
+  const PlannerOptions& options_;
+  std::mutex mutex_;
+  std::deque<Node> nodes_;
+  std::vector<double> weights_;
+  std::vector<char> mode_reached_;
+  std::int64_t best_node_ = -1;
+  double best_time_ = std::numeric_limits<double>::infinity();
+  double first_solution_time_ = kNaN;
+  std::atomic<bool> interrupted_{false};
+  Clock::time_point start_;
+  double next_progress_ = 1.0;
+  ProgressData progress_;
+};
+
+}  // namespace
+
+PlanOutcome plan(const control::System& system, const PlannerOptions& options) { return Search(system, options).run(); }
+
+}  // namespace dcgplan::planning
