@@ -157,15 +157,21 @@ TEST_CASE("benchmark 5: grasping the cube from the moving belt") {
   Worker worker(system);
   const State start = startState(system);
   REQUIRE(checkStartState(system, worker, start).empty());
-  // Wait above the belt while it brings the cube closer.
-  const Eigen::VectorXd wait = ikTarget(system, start.q, 0, {-0.95, 0.55, 0.25}, -Eigen::Vector3d::UnitZ());
-  const SimulationResult waiting = simulateController(system, worker, start, Controller::random(wait));
-  REQUIRE(producesState(waiting.outcome));
+  // Move between two poses above the belt while it brings the cube into reach.
+  const Eigen::VectorXd wait_a = ikTarget(system, start.q, 0, {-0.95, 0.55, 0.25}, -Eigen::Vector3d::UnitZ());
+  const Eigen::VectorXd wait_b = ikTarget(system, start.q, 0, {-0.85, 0.45, 0.35}, -Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d belt(0, -0.05, 0);
-  for (const Sample& s : waiting.samples) {  // the cube's motion is exactly the belt's
-    const Eigen::Vector3d expected = scenario.object.start_pose.translation() + belt * s.t;
-    CHECK((fromPoseVector(s.object_pose).translation() - expected).norm() < 1e-9);
-    CHECK((s.object_twist.head<3>() - belt).norm() == 0.0);
+  SimulationResult waiting;
+  waiting.final_state = start;
+  for (int k = 0; waiting.final_state.object_pose.translation().y() > 0.7; ++k) {
+    REQUIRE(k < 20);
+    waiting = simulateController(system, worker, waiting.final_state, Controller::random(k % 2 ? wait_b : wait_a));
+    REQUIRE(producesState(waiting.outcome));
+    for (const Sample& s : waiting.samples) {  // the cube's motion is exactly the belt's
+      const Eigen::Vector3d expected = scenario.object.start_pose.translation() + belt * s.t;
+      CHECK((fromPoseVector(s.object_pose).translation() - expected).norm() < 1e-9);
+      CHECK((s.object_twist.head<3>() - belt).norm() == 0.0);
+    }
   }
   const int grasp_top = system.graph().find("A", 4);
   const SimulationResult grasp = simulateController(system, worker, waiting.final_state, Controller::transition(grasp_top));

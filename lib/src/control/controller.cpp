@@ -376,9 +376,16 @@ class Simulation {
       IkTarget reach;
       reach.full_orientation = true;
       reach.rotation = state_.object_pose.linear() * target_.grasp_rotation;
-      reach.position = state_.object_pose.translation() + state_.object_twist.head<3>() * 1.0;  // where it will be
-      Eigen::VectorXd joints = state_.q.segment(robot.offset, robot.nq);
-      if (!solveIk(robot, w.kinematics[static_cast<std::size_t>(target_.robot)], reach, joints, kReachCheck)) {
+      // A cube on a moving surface counts as reachable if it will be within the horizon.
+      const bool moving = state_.object_twist.head<3>().squaredNorm() > 0 && holder < 0;
+      bool reachable = false;
+      for (double ahead : {0.0, 1.0, 2.0, 3.0, 4.0}) {
+        if (ahead > 0 && (!moving || ahead > params_.horizon)) break;
+        reach.position = state_.object_pose.translation() + state_.object_twist.head<3>() * ahead;
+        Eigen::VectorXd joints = state_.q.segment(robot.offset, robot.nq);
+        if ((reachable = solveIk(robot, w.kinematics[static_cast<std::size_t>(target_.robot)], reach, joints, kReachCheck))) break;
+      }
+      if (!reachable) {
         outcome = Outcome::kUnreachable;
         return false;
       }
