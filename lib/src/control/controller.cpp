@@ -58,6 +58,7 @@ constexpr double kStallWindow = 0.5;                   // s
 constexpr double kConvergedJointError = 0.01;          // rad
 constexpr double kConvergedJointVelocity = 0.02;       // rad/s
 
+constexpr double kDistanceAccuracy = 1e-5;  // m, of the barriers' signed distances
 const IkOptions kReachCheck{60, 2e-3, 0.02, 0.05, 0.02};
 
 Eigen::Vector3d rotationError(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& desired) {
@@ -113,6 +114,7 @@ struct Worker::Impl {
       jacobian.emplace_back(6, robot.nq);
     }
     pairs.resize(scene.maxPairs());
+    scene.setAccuracy(kDistanceAccuracy);
     excluded.reserve(64);
     const int J = s.numJoints();
     u_ref.resize(J);
@@ -138,6 +140,7 @@ struct Worker::Impl {
 
   // Forward kinematics of all robots, the object's pose and twist, and the distances.
   void evaluate(State& state, int target_surface) {
+    const auto start = std::chrono::steady_clock::now();
     for (std::size_t r = 0; r < kinematics.size(); ++r) {
       const RobotSystem& robot = system.robots()[r];
       kinematics::forwardKinematics(*robot.model, kinematics[r], state.q.segment(robot.offset, robot.nq),
@@ -170,8 +173,14 @@ struct Worker::Impl {
     geometry::DistanceQuery query;
     query.activation_distance = system.scenario().controller.activation_distance;
     query.also_excluded = excluded;
+    const auto kinematics_done = std::chrono::steady_clock::now();
     pair_count = scene.computeDistances(query, pairs);
+    kinematics_time_s += std::chrono::duration<double>(kinematics_done - start).count();
+    distance_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - kinematics_done).count();
   }
+
+  // Time spent in evaluate() since the worker was made, for the statistics.
+  double kinematics_time_s = 0.0, distance_time_s = 0.0;
 
   static geometry::BodyPair orderedPair(BodyId a, BodyId b) { return a < b ? geometry::BodyPair{a, b} : geometry::BodyPair{b, a}; }
 
@@ -291,6 +300,7 @@ class Simulation {
 
   SimulationResult run() {
     SimulationResult result;
+    const double kinematics_before = w_.kinematics_time_s, distance_before = w_.distance_time_s;
     const int max_steps = static_cast<int>(std::ceil(params_.horizon / params_.dt - 1e-9));
     if (record_) result.samples.reserve(static_cast<std::size_t>(max_steps) + 1);
     if (controller_.kind == Controller::Kind::kTransition && !prepareTransition(result.outcome)) return result;
@@ -336,6 +346,8 @@ class Simulation {
       integrate(u);
       ++result.statistics.control_steps;
     }
+    result.statistics.kinematics_time_s = w_.kinematics_time_s - kinematics_before;
+    result.statistics.distance_time_s = w_.distance_time_s - distance_before;
     return result;
   }
 

@@ -222,7 +222,7 @@ SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, con
     const double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
     if (!*ok || r.distance < result.distance) result = r;
     *ok = true;
-    if (result.distance - lower <= 1e-10) break;
+    if (result.distance - lower <= accuracy_) break;
     guess = r.normal;
   }
   return result;
@@ -244,7 +244,7 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
   }
   const double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
   // Separated with a tight bound: GJK's answer is exact.
-  if (ok && r.distance >= 0.0 && r.distance - lower <= 1e-10) return r;
+  if (ok && r.distance >= 0.0 && r.distance - lower <= accuracy_) return r;
 
   // Penetrating, touching with an arbitrary normal, or a failed query. EPA approximates curved
   // Minkowski differences by an inscribed polytope (so its depth is a lower bound of the true

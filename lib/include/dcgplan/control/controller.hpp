@@ -33,6 +33,8 @@ struct SimulationStatistics {
   std::int64_t qp_solves = 0;
   double qp_time_s = 0.0;
   std::int64_t distance_queries = 0;
+  double kinematics_time_s = 0.0;  // forward kinematics of all robots and the object
+  double distance_time_s = 0.0;    // the collision scene's distance queries
 };
 
 struct SimulationResult {

@@ -59,6 +59,12 @@ class DistanceSolver {
   // How often GJK and EPA both failed and the fallback (centre-to-centre estimate) was used.
   std::size_t fallbackCount() const { return fallbacks_; }
 
+  // How far a separated distance may exceed its proven lower bound before GJK is run again from a
+  // better start (m). The default gives exact distances; controllers trade it for speed (1e-5 m
+  // is far below any margin they keep).
+  void setAccuracy(double accuracy) { accuracy_ = accuracy; }
+  double accuracy() const { return accuracy_; }
+
  private:
   SignedDistance gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
                      Eigen::Vector3d guess, bool* ok);
@@ -66,6 +72,7 @@ class DistanceSolver {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::size_t fallbacks_ = 0;
+  double accuracy_ = 1e-10;
 };
 
 }  // namespace dcgplan::geometry

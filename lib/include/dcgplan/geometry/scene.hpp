@@ -137,6 +137,8 @@ class CollisionScene {
   // Narrow-phase shape pairs evaluated by the last computeDistances call.
   std::size_t lastNarrowPhaseCount() const { return last_narrow_phase_; }
   std::size_t fallbackCount() const { return solver_.fallbackCount(); }
+  // See DistanceSolver::setAccuracy.
+  void setAccuracy(double accuracy) { solver_.setAccuracy(accuracy); }
 
  private:
   struct ShapeInstance {
