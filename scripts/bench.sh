@@ -1,0 +1,444 @@
+#!/usr/bin/env bash
+# bench.sh: benchmark sweeps of dcgplan (scenarios x strategies x threads x seeds), one
+# `dcgplan run` per job, run with GNU parallel on this machine or as a Slurm job array, and
+# collected into <run folder>/summary.csv with `dcgplan info --csv`. See docs/benchmarking.md.
+set -euo pipefail
+
+readonly PROG=bench.sh
+SCRIPT_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+readonly SCRIPT_DIR
+readonly REPO_DIR=${SCRIPT_DIR%/scripts}
+ORIGINAL_ARGS=("$@")
+
+usage() {
+  cat <<'EOF'
+Usage: scripts/bench.sh [OPTIONS] [-- DCGPLAN_RUN_FLAGS...]
+       scripts/bench.sh --collect RUN_FOLDER
+
+Runs a benchmark sweep: every scenario x strategy x thread count x seed is one job, one
+`dcgplan run`. Jobs run in parallel with GNU parallel (or, with --slurm, as a Slurm job array).
+Each job writes JOB.h5 (the result), JOB.log (dcgplan's stderr) and JOB.rc (its exit code) into
+the run folder; afterwards the `dcgplan info --csv` rows of all results are collected into
+RUN_FOLDER/summary.csv. Analyse it with scripts/report.py RUN_FOLDER.
+
+Sweep axes:
+  --scenarios "FILE..."   Scenario files, space-separated
+                          (default: scenarios/benchmark1.yaml ... benchmark5.yaml of the repository)
+  --seeds FIRST-LAST      Seeds, inclusive range, or a single seed N (default: 1-10)
+  --strategies "S..."     Node-selection strategies, each passed as `--strategy S`
+                          (informed, uniform; default: none, i.e. dcgplan's default). Job names
+                          then include the strategy.
+  --threads "N..."        Worker threads per job; several values make another axis (default: 1)
+
+Execution:
+  --jobs N                Jobs run at the same time (default: cores / threads, at least 1)
+  --time-limit S          Passed to every job as --time-limit S (default: the scenario's, else 60)
+  --label NAME            Run folder name suffix (default: sweep)
+  --out DIR               Run folder (default: results/<YYYY-MM-DD>-<label> in the current folder)
+  --resume                Use an existing run folder: skip jobs that already have a result
+                          (JOB.h5 whose exit code was 0 or 1); jobs interrupted or failed before
+                          are run again. Without --resume an existing run folder is refused.
+  --slurm                 Do not run anything here: write RUN_FOLDER/slurm.sh, a Slurm job-array
+                          script with one array task per pending job (same commands), and print
+                          how to submit it. Collect afterwards with --collect RUN_FOLDER.
+  --submit                With --slurm: also submit it with sbatch, plus a collect job that runs
+                          after the array has finished (sbatch --dependency=afterany).
+  --sbatch-args "ARGS"    Extra options for sbatch with --submit (e.g. "--partition=short")
+  --collect RUN_FOLDER    Only (re)collect RUN_FOLDER/summary.csv from the results present
+  --dry-run               Write the run folder and job list, print the commands, run nothing
+  -h, --help              This help
+  -- FLAGS...             Everything after -- is passed to every `dcgplan run`
+                          (e.g. -- --targets uniform --optimize 5)
+
+dcgplan: $DCGPLAN if set, else `dcgplan` on PATH, else the build's (build/app/dcgplan).
+
+Files in the run folder: jobs.tsv (job name, scenario, seed, threads, strategy), jobs.txt (the
+command of every job), run-job.sh (the job wrapper), sweep.txt (how the sweep was started),
+parallel-joblog.tsv, slurm.sh (with --slurm), summary.csv (dcgplan info --csv columns plus
+strategy, job, exit_code).
+
+Exit status: 0 every job ran and has a result (whether it found a solution within the time limit
+or not: both are data), 1 some job failed (no result: see its JOB.log), 2 bad usage or a scenario
+that does not validate, 130 interrupted (results so far are still collected; finish with --resume).
+EOF
+}
+
+die_usage() {
+  echo "$PROG: error: $*" >&2
+  echo "Try '$PROG --help'." >&2
+  exit 2
+}
+
+die() {
+  echo "$PROG: error: $*" >&2
+  exit "${2:-1}"
+}
+
+is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
+
+# A file-name-safe version of a string (job names and CSV fields).
+sanitize() { printf '%s' "$1" | tr -c 'A-Za-z0-9._+-' '_'; }
+
+find_dcgplan() {
+  if [[ -n ${DCGPLAN:-} ]]; then
+    [[ -x $DCGPLAN ]] || die "DCGPLAN=$DCGPLAN is not an executable" 2
+    DCGPLAN_BIN=$(realpath "$DCGPLAN")
+  elif command -v dcgplan >/dev/null 2>&1; then
+    DCGPLAN_BIN=$(realpath "$(command -v dcgplan)")
+  elif [[ -x $REPO_DIR/build/app/dcgplan ]]; then
+    DCGPLAN_BIN=$REPO_DIR/build/app/dcgplan
+  else
+    die "no dcgplan: not on PATH and not built ($REPO_DIR/build/app/dcgplan); build it with scripts/build.sh or set DCGPLAN" 2
+  fi
+}
+
+# ---------------------------------------------------------------------------------------------
+# collect RUN_FOLDER: summary.csv from the results of the jobs in jobs.tsv.
+# Sets COLLECT_MISSING to the number of jobs without a result.
+collect() {
+  local run=$1
+  [[ -f $run/jobs.tsv ]] || die "$run is not a run folder (no jobs.tsv)" 2
+  local tmp=$run/.summary.rows.tmp header="" n_rows=0 line out name _scen _seed _threads strategy rc
+  COLLECT_MISSING=0
+  : >"$tmp"
+  while IFS=$'\t' read -r name _scen _seed _threads strategy; do
+    [[ $name == job ]] && continue  # the header
+    if [[ ! -f $run/$name.h5 ]]; then
+      echo "$PROG: warning: job $name has no result ($run/$name.h5); see $run/$name.log" >&2
+      COLLECT_MISSING=$((COLLECT_MISSING + 1))
+      continue
+    fi
+    rc=$(cat "$run/$name.rc" 2>/dev/null || echo "")
+    if ! out=$("$DCGPLAN_BIN" info --csv "$run/$name.h5" 2>"$run/.info.err"); then
+      echo "$PROG: warning: 'dcgplan info --csv $run/$name.h5' failed: $(cat "$run/.info.err")" >&2
+      COLLECT_MISSING=$((COLLECT_MISSING + 1))
+      continue
+    fi
+    local first=1
+    while IFS= read -r line; do
+      line=${line%$'\r'}
+      [[ -z $line ]] && continue
+      if [[ $first == 1 && $line == scenario,* ]]; then
+        if [[ -z $header ]]; then
+          header=$line
+        elif [[ $line != "$header" ]]; then
+          die "dcgplan info --csv: the header of $name.h5 differs from the others' (mixed versions?)"
+        fi
+        first=0
+        continue
+      fi
+      first=0
+      printf '%s,%s,%s,%s\n' "$line" "$strategy" "$name" "$rc" >>"$tmp"
+      n_rows=$((n_rows + 1))
+    done <<<"$out"
+  done <"$run/jobs.tsv"
+  rm -f "$run/.info.err"
+  if [[ -z $header ]]; then
+    # No result at all: the header documented for `dcgplan info --csv`.
+    header="scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,distance_queries,plan_controllers,dcgplan_version,file"
+  fi
+  { printf '%s,strategy,job,exit_code\n' "$header"; cat "$tmp"; } >"$run/summary.csv.tmp"
+  mv "$run/summary.csv.tmp" "$run/summary.csv"
+  rm -f "$tmp"
+  echo "$PROG: $n_rows results collected into $run/summary.csv" \
+    "($COLLECT_MISSING without a result)"
+}
+
+# ---------------------------------------------------------------------------------------------
+scenarios=()
+seeds=1-10
+strategies=()
+threads_list=(1)
+jobs=""
+time_limit=""
+label=sweep
+out=""
+resume=0
+slurm=0
+submit=0
+sbatch_args=""
+collect_dir=""
+dry_run=0
+passthrough=()
+
+need_value() { [[ $# -ge 2 ]] || die_usage "$1 needs a value"; }
+
+while [[ $# -gt 0 ]]; do
+  opt=$1
+  # --opt=value
+  if [[ $opt == --*=* ]]; then
+    set -- "${opt%%=*}" "${opt#*=}" "${@:2}"
+    opt=$1
+  fi
+  case $opt in
+    -h | --help) usage; exit 0 ;;
+    --scenarios) need_value "$@"; read -r -a scenarios <<<"$2"; shift 2 ;;
+    --seeds) need_value "$@"; seeds=$2; shift 2 ;;
+    --strategies) need_value "$@"; read -r -a strategies <<<"$2"; shift 2 ;;
+    --threads) need_value "$@"; read -r -a threads_list <<<"$2"; shift 2 ;;
+    --jobs) need_value "$@"; jobs=$2; shift 2 ;;
+    --time-limit) need_value "$@"; time_limit=$2; shift 2 ;;
+    --label) need_value "$@"; label=$2; shift 2 ;;
+    --out) need_value "$@"; out=$2; shift 2 ;;
+    --resume) resume=1; shift ;;
+    --slurm) slurm=1; shift ;;
+    --submit) submit=1; shift ;;
+    --sbatch-args) need_value "$@"; sbatch_args=$2; shift 2 ;;
+    --collect) need_value "$@"; collect_dir=$2; shift 2 ;;
+    --dry-run) dry_run=1; shift ;;
+    --) shift; passthrough=("$@"); break ;;
+    *) die_usage "unknown option '$opt'" ;;
+  esac
+done
+
+find_dcgplan
+
+if [[ -n $collect_dir ]]; then
+  [[ -d $collect_dir ]] || die "no run folder $collect_dir" 2
+  collect "$(realpath "$collect_dir")"
+  [[ $COLLECT_MISSING -eq 0 ]] || exit 1
+  exit 0
+fi
+
+# ---- check the options
+if [[ ${#scenarios[@]} -eq 0 ]]; then
+  scenarios=("$REPO_DIR"/scenarios/benchmark{1,2,3,4,5}.yaml)
+fi
+if [[ $seeds =~ ^([0-9]+)-([0-9]+)$ ]]; then
+  seed_first=${BASH_REMATCH[1]}
+  seed_last=${BASH_REMATCH[2]}
+elif is_uint "$seeds"; then
+  seed_first=$seeds
+  seed_last=$seeds
+else
+  die_usage "--seeds wants FIRST-LAST or N, not '$seeds'"
+fi
+# Base 10 even with leading zeros.
+seed_first=$((10#$seed_first))
+seed_last=$((10#$seed_last))
+[[ $seed_first -le $seed_last ]] || die_usage "--seeds $seeds: FIRST is larger than LAST"
+[[ ${#threads_list[@]} -gt 0 ]] || die_usage "--threads needs at least one value"
+max_threads=0
+for t in "${threads_list[@]}"; do
+  if ! is_uint "$t" || [[ $t -lt 1 ]]; then die_usage "--threads wants positive integers, not '$t'"; fi
+  if [[ $t -gt $max_threads ]]; then max_threads=$t; fi
+done
+for s in "${strategies[@]}"; do
+  [[ $s == informed || $s == uniform ]] || die_usage "--strategies: unknown strategy '$s' (informed, uniform)"
+done
+if [[ -n $time_limit ]]; then
+  [[ $time_limit =~ ^[0-9]*\.?[0-9]+$ ]] || die_usage "--time-limit wants seconds, not '$time_limit'"
+fi
+if [[ -z $jobs ]]; then
+  jobs=$(($(nproc) / max_threads))
+  [[ $jobs -ge 1 ]] || jobs=1
+fi
+if ! is_uint "$jobs" || [[ $jobs -lt 1 ]]; then die_usage "--jobs wants a positive integer, not '$jobs'"; fi
+[[ $submit -eq 0 || $slurm -eq 1 ]] || die_usage "--submit needs --slurm"
+[[ -n $label && $label != */* ]] || die_usage "--label wants a name without '/'"
+if [[ ${#strategies[@]} -gt 0 ]]; then
+  for f in "${passthrough[@]}"; do
+    if [[ $f == --strategy || $f == --strategy=* ]]; then
+      die_usage "--strategies and '-- --strategy' together: use one of them"
+    fi
+  done
+fi
+for f in "${passthrough[@]}"; do
+  case $f in
+    -o | --output | --output=* | --seed | --seed=* | --threads | --threads=*)
+      die_usage "'-- $f': the sweep sets $f itself (see --seeds, --threads)" ;;
+  esac
+done
+
+scenario_paths=()
+for s in "${scenarios[@]}"; do
+  [[ -f $s ]] || die "no scenario file '$s'" 2
+  scenario_paths+=("$(realpath "$s")")
+done
+# Refuse bad scenarios before starting dozens of jobs that would all fail.
+if ! "$DCGPLAN_BIN" validate "${scenario_paths[@]}" >/dev/null; then
+  die "a scenario does not validate (see above): nothing was run" 2
+fi
+
+# The strategy column of summary.csv: the --strategies value, else a --strategy among the
+# passed-through flags, else "default".
+default_strategy=default
+for ((i = 0; i < ${#passthrough[@]}; i++)); do
+  case ${passthrough[i]} in
+    --strategy) default_strategy=${passthrough[i + 1]:-default} ;;
+    --strategy=*) default_strategy=${passthrough[i]#--strategy=} ;;
+  esac
+done
+
+# ---- the run folder
+if [[ -z $out ]]; then
+  out=results/$(date +%Y-%m-%d)-$label
+fi
+if [[ -e $out ]]; then
+  if [[ $resume -eq 0 ]]; then
+    die "run folder $out already exists: use --resume to complete it (jobs with a result are skipped), or choose another with --out or --label" 2
+  fi
+  [[ -d $out ]] || die "$out exists and is not a folder" 2
+fi
+mkdir -p "$out"
+run=$(realpath "$out")
+
+# The job wrapper: stderr into JOB.log, the exit code into JOB.rc; "no solution" is data.
+cat >"$run/run-job.sh" <<'EOF'
+#!/usr/bin/env bash
+# run-job.sh JOB COMMAND...: one job of a dcgplan sweep (written by scripts/bench.sh).
+# Runs COMMAND with its stderr in JOB.log and its exit code in JOB.rc next to this script.
+# Exits 0 when dcgplan ran (exit 0: solved, 1: no solution within the time limit), else with
+# dcgplan's exit code.
+set -uo pipefail
+dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+job=$1
+shift
+rm -f "$dir/$job.rc"
+start=$SECONDS
+"$@" 2>"$dir/$job.log"
+rc=$?
+echo "$rc" >"$dir/$job.rc"
+case $rc in
+  0) what="solved" ;;
+  1) what="no solution" ;;
+  130) what="interrupted" ;;
+  *) what="FAILED (see $dir/$job.log)" ;;
+esac
+echo "$job: $what, exit $rc, $((SECONDS - start)) s"
+case $rc in
+  0 | 1) exit 0 ;;
+  *) exit "$rc" ;;
+esac
+EOF
+chmod +x "$run/run-job.sh"
+
+{
+  printf '# %s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  printf '%q ' "$0" "${ORIGINAL_ARGS[@]}"
+  printf '\n# dcgplan: %s (%s)\n' "$DCGPLAN_BIN" "$("$DCGPLAN_BIN" --version 2>/dev/null || echo unknown)"
+} >>"$run/sweep.txt" 2>/dev/null || true
+
+# ---- the jobs
+job_names=()
+job_cmds=()
+pending=()
+printf 'job\tscenario\tseed\tthreads\tstrategy\n' >"$run/jobs.tsv.tmp"
+: >"$run/jobs.txt.tmp"
+strategy_axis=("${strategies[@]}")
+[[ ${#strategy_axis[@]} -gt 0 ]] || strategy_axis=("")
+for scen in "${scenario_paths[@]}"; do
+  base=$(sanitize "$(basename "${scen%.*}")")
+  for strategy in "${strategy_axis[@]}"; do
+    for t in "${threads_list[@]}"; do
+      for ((seed = seed_first; seed <= seed_last; seed++)); do
+        name=$base${strategy:+-$strategy}-t$t-s$seed
+        cmd=("$run/run-job.sh" "$name" "$DCGPLAN_BIN" run "$scen" -o "$run/$name.h5"
+          --seed "$seed" --threads "$t")
+        if [[ -n $time_limit ]]; then cmd+=(--time-limit "$time_limit"); fi
+        if [[ -n $strategy ]]; then cmd+=(--strategy "$strategy"); fi
+        cmd+=("${passthrough[@]}")
+        line=$(printf '%q ' "${cmd[@]}")
+        line=${line% }
+        for n in "${job_names[@]}"; do
+          [[ $n != "$name" ]] || die_usage "two jobs named $name (scenario files with the same name?)"
+        done
+        job_names+=("$name")
+        job_cmds+=("$line")
+        printf '%s\t%s\t%s\t%s\t%s\n' "$name" "$scen" "$seed" "$t" \
+          "$(sanitize "${strategy:-$default_strategy}")" >>"$run/jobs.tsv.tmp"
+        printf '%s\n' "$line" >>"$run/jobs.txt.tmp"
+        # Done: a result whose exit code says it ran to the end (0 or 1).
+        rc=$(cat "$run/$name.rc" 2>/dev/null || echo "")
+        if [[ -f $run/$name.h5 && ( -z $rc || $rc == 0 || $rc == 1 ) ]]; then
+          continue
+        fi
+        pending+=("$line")
+      done
+    done
+  done
+done
+mv "$run/jobs.tsv.tmp" "$run/jobs.tsv"
+mv "$run/jobs.txt.tmp" "$run/jobs.txt"
+n_total=${#job_names[@]}
+n_pending=${#pending[@]}
+echo "$PROG: run folder $run: $n_total jobs, $((n_total - n_pending)) already have a result, $n_pending to run"
+
+# ---- Slurm
+if [[ $slurm -eq 1 ]]; then
+  if [[ -n $time_limit ]]; then
+    # Twice the planning limit plus five minutes for loading, writing and the optimisation phase.
+    minutes=$(awk -v s="$time_limit" 'BEGIN { m = int((2 * s + 59) / 60) + 5; print m }')
+  else
+    minutes=30
+  fi
+  # shellcheck disable=SC2016 # $SLURM_ARRAY_TASK_ID is expanded by the job script
+  {
+    echo '#!/usr/bin/env bash'
+    echo "#SBATCH --job-name=dcgplan-$(sanitize "$label")"
+    echo "#SBATCH --array=1-$n_pending"
+    echo "#SBATCH --ntasks=1"
+    echo "#SBATCH --cpus-per-task=$max_threads"
+    echo "#SBATCH --time=$minutes"
+    echo "#SBATCH --output=$run/slurm-%A_%a.out"
+    echo "# A dcgplan sweep as a Slurm job array, written by scripts/bench.sh: array task i runs"
+    echo "# the i-th job that had no result yet. After all tasks: scripts/bench.sh --collect $run"
+    echo 'set -euo pipefail'
+    echo 'case "${SLURM_ARRAY_TASK_ID:?submit this script with sbatch}" in'
+    for ((i = 0; i < n_pending; i++)); do
+      echo "  $((i + 1))) exec ${pending[i]} ;;"
+    done
+    echo '  *) echo "slurm.sh: no job for array task $SLURM_ARRAY_TASK_ID" >&2; exit 2 ;;'
+    echo 'esac'
+  } >"$run/slurm.sh"
+  chmod +x "$run/slurm.sh"
+  if [[ $n_pending -eq 0 ]]; then
+    echo "$PROG: nothing to run: every job has a result; collecting"
+    collect "$run"
+    exit 0
+  fi
+  echo "$PROG: wrote $run/slurm.sh ($n_pending array tasks)"
+  if [[ $submit -eq 1 ]]; then
+    command -v sbatch >/dev/null 2>&1 || die "--submit: sbatch is not on PATH" 2
+    read -r -a extra <<<"$sbatch_args"
+    array_id=$(sbatch --parsable "${extra[@]}" "$run/slurm.sh")
+    array_id=${array_id%%;*}
+    echo "$PROG: submitted job array $array_id"
+    collect_id=$(sbatch --parsable "${extra[@]}" --dependency="afterany:$array_id" \
+      --job-name="dcgplan-$(sanitize "$label")-collect" --output="$run/slurm-collect-%j.out" \
+      --wrap="DCGPLAN=$(printf '%q' "$DCGPLAN_BIN") $(printf '%q' "$SCRIPT_DIR/bench.sh") --collect $(printf '%q' "$run")")
+    echo "$PROG: submitted collect job ${collect_id%%;*} (runs after the array): $run/summary.csv"
+  else
+    echo "$PROG: submit it with: sbatch $run/slurm.sh"
+    echo "$PROG: then, when all tasks are done: $SCRIPT_DIR/bench.sh --collect $run"
+  fi
+  exit 0
+fi
+
+if [[ $dry_run -eq 1 ]]; then
+  printf '%s\n' "${pending[@]}"
+  exit 0
+fi
+
+# ---- run here with GNU parallel
+command -v parallel >/dev/null 2>&1 || die "GNU parallel is not installed (Debian package 'parallel')" 2
+interrupted=0
+trap 'interrupted=1' INT TERM
+parallel_rc=0
+if [[ $n_pending -gt 0 ]]; then
+  echo "$PROG: running $n_pending jobs, $jobs at a time, with ${DCGPLAN_BIN}"
+  printf '%s\n' "${pending[@]}" |
+    PARALLEL_SHELL=/bin/bash parallel --will-cite --jobs "$jobs" --joblog "+$run/parallel-joblog.tsv" ||
+    parallel_rc=$?
+fi
+trap - INT TERM
+collect "$run"
+if [[ $interrupted -eq 1 ]]; then
+  echo "$PROG: interrupted; finish the sweep with --resume --out $run" >&2
+  exit 130
+fi
+if [[ $parallel_rc -ne 0 || $COLLECT_MISSING -gt 0 ]]; then
+  echo "$PROG: some jobs failed (see their .log files in $run)" >&2
+  exit 1
+fi
+exit 0
