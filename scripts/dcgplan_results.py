@@ -1,0 +1,417 @@
+"""Reading and plotting dcgplan results: summary.csv of a sweep (scripts/bench.sh) and HDF5 result
+files (layout: DESIGN.md section 3, docs/result-format.md).
+
+Used by scripts/report.py and scripts/plot_result.py; importable on its own (numpy, h5py and
+matplotlib from Debian's python3-numpy, python3-h5py, python3-matplotlib).
+"""
+
+import csv
+import math
+import os
+import re
+import statistics
+
+import matplotlib
+
+matplotlib.use("Agg")  # headless: PNG files only
+import h5py  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+# summary.csv columns read as numbers (the others stay strings).
+NUMERIC_COLUMNS = {
+    "seed", "threads", "planning_time_s", "execution_time_s", "first_solution_time_s",
+    "iterations", "tree_nodes", "controllers_simulated", "control_steps", "qp_solves",
+    "qp_time_s", "distance_queries", "plan_controllers", "exit_code",
+}
+
+
+# ---------------------------------------------------------------------------------------------
+# summary.csv and the table
+
+
+def parse_number(text):
+    """A CSV field as float; empty, "nan", "NaN" and anything unparsable are NaN."""
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def read_summary(path):
+    """The rows of a summary.csv as dicts; numeric columns as floats (NaN when empty)."""
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    for row in rows:
+        for key in NUMERIC_COLUMNS & row.keys():
+            row[key] = parse_number(row[key])
+        row.setdefault("strategy", "default")
+        row["strategy"] = row["strategy"] or "default"
+    return rows
+
+
+def natural_key(text):
+    """Sort key that orders benchmark2 before benchmark10."""
+    return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", str(text))]
+
+
+def group_key(row):
+    return (row["scenario"], row["strategy"], row["threads"])
+
+
+def sort_key(key):
+    scenario, strategy, threads = key
+    return (natural_key(scenario), natural_key(strategy), threads)
+
+
+def summarize(values):
+    """mean, standard error of the mean, median of a list of numbers (None where undefined)."""
+    if not values:
+        return None, None, None
+    mean = statistics.fmean(values)
+    sem = statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else None
+    return mean, sem, statistics.median(values)
+
+
+def table_groups(rows):
+    """Per (scenario, strategy, threads), in table order: a dict with n, solved, and
+    planning/execution time statistics over the solved runs."""
+    groups = {}
+    for row in rows:
+        groups.setdefault(group_key(row), []).append(row)
+    out = []
+    for key in sorted(groups, key=sort_key):
+        members = groups[key]
+        solved = [r for r in members if r["status"] == "solved"]
+        out.append({
+            "scenario": key[0], "strategy": key[1], "threads": key[2],
+            "n": len(members), "solved": len(solved),
+            "planning": summarize([r["planning_time_s"] for r in solved]),
+            "execution": summarize([r["execution_time_s"] for r in solved]),
+            "rows": members,
+        })
+    return out
+
+
+def fmt_mean_sem(stats):
+    mean, sem, _ = stats
+    if mean is None:
+        return "–"
+    return f"{mean:.2f} [{sem:.2f}]" if sem is not None else f"{mean:.2f} [–]"
+
+
+def fmt_median(stats):
+    return "–" if stats[2] is None else f"{stats[2]:.2f}"
+
+
+def markdown_table(groups):
+    """The paper's layout as a Markdown table: a row per benchmark (and strategy / thread count
+    when the sweep varies them)."""
+    strategies = {g["strategy"] for g in groups}
+    threads = {g["threads"] for g in groups}
+    show_strategy = len(strategies) > 1 or strategies - {"default"}
+    show_threads = len(threads) > 1
+    head = ["benchmark"]
+    if show_strategy:
+        head.append("strategy")
+    if show_threads:
+        head.append("threads")
+    head += ["planning time [s]", "median", "execution time [s]", "median", "success", "n"]
+    lines = ["| " + " | ".join(head) + " |",
+             "|" + "|".join(["---"] * (len(head) - 6) + ["--:"] * 6) + "|"]
+    for g in groups:
+        cells = [g["scenario"]]
+        if show_strategy:
+            cells.append(g["strategy"])
+        if show_threads:
+            cells.append(f"{g['threads']:g}")
+        rate = 100.0 * g["solved"] / g["n"]
+        cells += [fmt_mean_sem(g["planning"]), fmt_median(g["planning"]),
+                  fmt_mean_sem(g["execution"]), fmt_median(g["execution"]),
+                  f"{rate:.0f} % ({g['solved']}/{g['n']})", str(g["n"])]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def result_path(row, run_folder):
+    """The result file of a summary row; when the run folder was moved, the file next to
+    summary.csv with the same name."""
+    path = row.get("file", "")
+    if path and os.path.isfile(path):
+        return path
+    for candidate in (os.path.join(run_folder, os.path.basename(path)) if path else None,
+                      os.path.join(run_folder, row.get("job", "") + ".h5")):
+        if candidate and os.path.isfile(candidate):
+            return candidate
+    return None
+
+
+# ---------------------------------------------------------------------------------------------
+# result files
+
+
+def _strings(values):
+    return [v.decode("utf-8") if isinstance(v, bytes) else str(v) for v in values]
+
+
+def _attr_str(attrs, key, default=""):
+    v = attrs.get(key, default)
+    return v.decode("utf-8") if isinstance(v, bytes) else str(v)
+
+
+def load_result(path):
+    """The parts of a result file the plots use, as plain numpy arrays and lists."""
+    with h5py.File(path, "r") as f:
+        traj = f["trajectory"]
+        res = {
+            "path": path,
+            "scenario": _attr_str(f.attrs, "scenario_name"),
+            "seed": int(f.attrs.get("seed", 0)),
+            "status": _attr_str(f["result"].attrs, "status"),
+            "execution_time_s": float(f["result"].attrs.get("execution_time_s", math.nan)),
+            "planning_time_s": float(f["result"].attrs.get("planning_time_s", math.nan)),
+            "joint_names": _strings(traj.attrs.get("joint_names", [])),
+            "t": traj["t"][()],
+            "q": traj["q"][()],
+            "object_pose": traj["object_pose"][()],
+            "mode": traj["mode"][()],
+            "mode_names": _strings(f["modes/name"][()]),
+            "object_size": np.asarray(f["world/object"].attrs.get("size", [0, 0, 0])),
+            "plan": {k: f["plan"][k][()] for k in ("t_start", "t_end", "from_mode", "to_mode")},
+            "plan_kind": _strings(f["plan/kind"][()]),
+            "progress": {k: f["progress"][k][()]
+                         for k in ("t_wall", "tree_nodes", "best_execution_time")},
+        }
+        surfaces = {}
+        if "world/surfaces" in f:
+            for name, g in f["world/surfaces"].items():
+                surfaces[name] = float(np.asarray(g.attrs.get("pose", [0, 0, 0]))[2])
+        res["surface_heights"] = surfaces
+    if not res["joint_names"]:
+        res["joint_names"] = [f"q{i}" for i in range(res["q"].shape[1] if res["q"].ndim == 2 else 0)]
+    return res
+
+
+def load_progress(path):
+    with h5py.File(path, "r") as f:
+        return {k: f["progress"][k][()] for k in ("t_wall", "tree_nodes", "best_execution_time")}
+
+
+def mode_segments(t, mode):
+    """[(t_begin, t_end, mode index)] of the constant-mode stretches of a trajectory."""
+    segments = []
+    if len(t) == 0:
+        return segments
+    start = 0
+    for i in range(1, len(t) + 1):
+        if i == len(t) or mode[i] != mode[start]:
+            end_t = t[i] if i < len(t) else t[-1]
+            segments.append((float(t[start]), float(end_t), int(mode[start])))
+            start = i
+    return segments
+
+
+def _title(res):
+    return (f"{res['scenario']}, seed {res['seed']}: {res['status']}, execution "
+            f"{res['execution_time_s']:.2f} s, planned in {res['planning_time_s']:.2f} s")
+
+
+def _mode_changes(ax, res):
+    for t0, _, _ in mode_segments(res["t"], res["mode"])[1:]:
+        ax.axvline(t0, color="0.6", linestyle=":", linewidth=0.8)
+
+
+def plot_joints(res, path):
+    """Joint positions over time, one panel per robot."""
+    robots = []
+    for i, name in enumerate(res["joint_names"]):
+        robot = name.split("/", 1)[0] if "/" in name else ""
+        if not robots or robots[-1][0] != robot:
+            robots.append((robot, []))
+        robots[-1][1].append(i)
+    fig, axes = plt.subplots(len(robots), 1, sharex=True, squeeze=False,
+                             figsize=(9, 2.6 * len(robots) + 0.6))
+    for ax, (robot, cols) in zip(axes[:, 0], robots):
+        for c in cols:
+            label = res["joint_names"][c].split("/", 1)[-1]
+            ax.plot(res["t"], res["q"][:, c], label=label, linewidth=1.2)
+        _mode_changes(ax, res)
+        ax.set_ylabel(f"{robot} q [rad]" if robot else "q [rad]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8, frameon=False)
+    axes[-1, 0].set_xlabel("t [s] (dotted: mode changes)")
+    axes[0, 0].set_title(_title(res), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_cube_height(res, path):
+    """Height of the cube's centre over time, with the resting heights on the surfaces."""
+    fig, ax = plt.subplots(figsize=(9, 3.2))
+    z = res["object_pose"][:, 2] if len(res["t"]) else np.array([])
+    ax.plot(res["t"], z, color="tab:blue", linewidth=1.5, label="cube centre z")
+    half = float(res["object_size"][2]) / 2 if len(res["object_size"]) == 3 else 0.0
+    for k, (name, height) in enumerate(sorted(res["surface_heights"].items())):
+        ax.axhline(height + half, color=f"C{k + 1}", linestyle="--", linewidth=0.8,
+                   label=f"resting on {name}")
+    names = res["mode_names"]
+    for t0, t1, m in mode_segments(res["t"], res["mode"]):
+        name = names[m] if 0 <= m < len(names) else str(m)
+        held = not any(name.startswith(s + ":") for s in res["surface_heights"])
+        if held:
+            ax.axvspan(t0, t1, color="tab:orange", alpha=0.12, linewidth=0)
+    _mode_changes(ax, res)
+    ax.set_xlabel("t [s] (shaded: cube held by a gripper)")
+    ax.set_ylabel("z [m]")
+    ax.set_title(_title(res), fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_mode_timeline(res, path):
+    """Which mode the system is in over time, and the plan's controllers below it."""
+    segments = mode_segments(res["t"], res["mode"])
+    names = res["mode_names"]
+    visited = []
+    for _, _, m in segments:
+        if m not in visited:
+            visited.append(m)
+    rows = len(visited) + 1
+    fig, ax = plt.subplots(figsize=(9, 0.45 * rows + 1.4))
+    for t0, t1, m in segments:
+        y = rows - 1 - visited.index(m)
+        ax.broken_barh([(t0, max(t1 - t0, 1e-9))], (y - 0.35, 0.7), color=f"C{visited.index(m) % 10}")
+    plan = res["plan"]
+    for k, (t0, t1) in enumerate(zip(plan["t_start"], plan["t_end"])):
+        kind = res["plan_kind"][k] if k < len(res["plan_kind"]) else ""
+        color = "0.55" if kind == "random" else "black"
+        ax.broken_barh([(float(t0), float(t1 - t0))], (-0.3, 0.6), color=color,
+                       edgecolor="white", linewidth=0.8)
+    labels = ["plan: random (grey) / transition (black)"]
+    labels += [names[m] if 0 <= m < len(names) else str(m) for m in reversed(visited)]
+    ax.set_yticks(range(rows))
+    ax.set_yticklabels(labels, fontsize=8)
+    ax.set_ylim(-0.6, rows - 0.4)
+    ax.set_xlabel("t [s]")
+    ax.set_title(_title(res), fontsize=10)
+    ax.grid(True, axis="x", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_result_file(path, out_dir, prefix=None):
+    """The per-result plots of one result file. Returns the PNG paths, or raises ValueError when
+    the file holds no trajectory (no solution)."""
+    res = load_result(path)
+    if len(res["t"]) == 0:
+        raise ValueError(f"{path}: no trajectory (status {res['status']}): nothing to plot")
+    if prefix is None:
+        prefix = os.path.splitext(os.path.basename(path))[0]
+    os.makedirs(out_dir, exist_ok=True)
+    outputs = []
+    for suffix, fn in (("joints", plot_joints), ("cube_height", plot_cube_height),
+                       ("modes", plot_mode_timeline)):
+        out = os.path.join(out_dir, f"{prefix}-{suffix}.png")
+        fn(res, out)
+        outputs.append(out)
+    return outputs
+
+
+# ---------------------------------------------------------------------------------------------
+# sweep plots
+
+
+def _group_label(g, show_strategy, show_threads):
+    parts = [g["scenario"]]
+    if show_strategy:
+        parts.append(g["strategy"])
+    if show_threads:
+        parts.append(f"{g['threads']:g} thr")
+    return "\n".join(parts)
+
+
+def plot_planning_times(groups, path):
+    """Planning time distribution per benchmark and strategy: box plot of the solved runs,
+    every run a dot (crosses: no solution within the limit, drawn at the time they ran)."""
+    strategies = {g["strategy"] for g in groups}
+    show_strategy = len(strategies) > 1 or bool(strategies - {"default"})
+    show_threads = len({g["threads"] for g in groups}) > 1
+    strategy_colors = {s: f"C{i}" for i, s in enumerate(sorted(strategies, key=natural_key))}
+    fig, ax = plt.subplots(figsize=(max(5.0, 1.1 * len(groups) + 2), 4.2))
+    rng = np.random.default_rng(0)
+    for i, g in enumerate(groups):
+        solved = [r["planning_time_s"] for r in g["rows"] if r["status"] == "solved"]
+        failed = [r["planning_time_s"] for r in g["rows"] if r["status"] != "solved"]
+        color = strategy_colors[g["strategy"]]
+        if solved:
+            ax.boxplot([solved], positions=[i], widths=0.5, showfliers=False,
+                       medianprops={"color": color}, boxprops={"color": color},
+                       whiskerprops={"color": color}, capprops={"color": color})
+            ax.scatter(i + rng.uniform(-0.15, 0.15, len(solved)), solved, s=14, color=color,
+                       alpha=0.8, zorder=3)
+        if failed:
+            ax.scatter(i + rng.uniform(-0.15, 0.15, len(failed)), failed, s=22, marker="x",
+                       color="tab:red", zorder=3)
+    ax.set_xticks(range(len(groups)))
+    ax.set_xticklabels([_group_label(g, show_strategy, show_threads) for g in groups], fontsize=8)
+    ax.set_xlim(-0.6, len(groups) - 0.4)
+    ax.set_ylim(bottom=0)
+    ax.set_ylabel("planning time [s]")
+    ax.set_title("Planning time per run\n(dots: solved; red crosses: no solution within the limit)",
+                 fontsize=9)
+    ax.grid(True, axis="y", alpha=0.3)
+    if show_strategy:
+        for s, c in strategy_colors.items():
+            ax.plot([], [], "o", color=c, label=s)
+        ax.legend(fontsize=8, title="strategy", title_fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_tree_growth(groups, run_folder, path):
+    """Tree nodes over wall time from /progress, one panel per benchmark, a line per run
+    (coloured by strategy); a dot where the run found its first solution."""
+    scenarios = sorted({g["scenario"] for g in groups}, key=natural_key)
+    strategies = sorted({g["strategy"] for g in groups}, key=natural_key)
+    colors = {s: f"C{i}" for i, s in enumerate(strategies)}
+    cols = min(3, len(scenarios)) or 1
+    nrows = max(1, math.ceil(len(scenarios) / cols))
+    fig, axes = plt.subplots(nrows, cols, squeeze=False, figsize=(4.2 * cols, 3.2 * nrows))
+    for ax in axes.flat[len(scenarios):]:
+        ax.set_visible(False)
+    for g in groups:
+        ax = axes.flat[scenarios.index(g["scenario"])]
+        for r in g["rows"]:
+            file = result_path(r, run_folder)
+            if file is None:
+                continue
+            p = load_progress(file)
+            if len(p["t_wall"]) == 0:
+                continue
+            t = np.concatenate([[0.0], p["t_wall"]])
+            n = np.concatenate([[1], p["tree_nodes"]])  # the root at t = 0
+            ax.plot(t, n, color=colors[g["strategy"]], linewidth=1, alpha=0.8)
+            finite = np.flatnonzero(np.isfinite(p["best_execution_time"]))
+            if finite.size:
+                k = finite[0]
+                ax.plot(p["t_wall"][k], p["tree_nodes"][k], "o", color=colors[g["strategy"]],
+                        markersize=4)
+    for ax, s in zip(axes.flat, scenarios):
+        ax.set_title(s, fontsize=10)
+        ax.set_xlabel("wall time [s]")
+        ax.set_ylabel("tree nodes")
+        ax.grid(True, alpha=0.3)
+    if len(strategies) > 1 or strategies != ["default"]:
+        for s in strategies:
+            axes.flat[0].plot([], [], color=colors[s], label=s)
+        axes.flat[0].legend(fontsize=8, title="strategy", title_fontsize=8)
+    fig.suptitle("Search tree growth (dots: first solution)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""report.py RUN_FOLDER: the table of a benchmark sweep (scripts/bench.sh) in the paper's layout,
+as Markdown on stdout, and PNG plots in the run folder.
+
+Table, per benchmark (and strategy, and thread count when the sweep varies them): planning time
+and execution time of the solved runs as mean [standard error of the mean] and median, the success
+rate (runs that found a solution within the time limit) and the number of runs n.
+
+Plots written into RUN_FOLDER:
+  planning_time.png          planning-time distribution per benchmark and strategy
+  tree_growth.png            search-tree nodes over wall time (/progress of every result)
+  JOB-joints.png, JOB-cube_height.png, JOB-modes.png
+                             one solved result: joint trajectories, the cube's height, modes
+The table and links to the plots are also written to RUN_FOLDER/report.md.
+
+Uses /usr/bin/python3 (Debian's numpy, h5py, matplotlib); see docs/benchmarking.md.
+"""
+
+import argparse
+import os
+import sys
+
+import dcgplan_results as dr
+
+
+def pick_example(groups, run_folder, wanted):
+    """The result file for the per-result plots: --example (a job name or a file), else the
+    first solved run in table order."""
+    if wanted:
+        if os.path.isfile(wanted):
+            return wanted
+        candidate = os.path.join(run_folder, wanted if wanted.endswith(".h5") else wanted + ".h5")
+        if os.path.isfile(candidate):
+            return candidate
+        raise SystemExit(f"report.py: error: --example {wanted}: no such job or file")
+    for g in groups:
+        for r in sorted(g["rows"], key=lambda r: r["seed"]):
+            if r["status"] == "solved":
+                path = dr.result_path(r, run_folder)
+                if path:
+                    return path
+    return None
+
+
+def main():
+    parser = argparse.ArgumentParser(
+        description="Table (Markdown, on stdout) and plots (PNG, into the run folder) of a "
+                    "dcgplan benchmark sweep.")
+    parser.add_argument("run_folder", help="run folder of scripts/bench.sh (with summary.csv)")
+    parser.add_argument("--example", metavar="JOB|FILE",
+                        help="result for the per-result plots (default: the first solved run)")
+    parser.add_argument("--no-plots", action="store_true", help="only the table")
+    args = parser.parse_args()
+
+    run = args.run_folder
+    summary = os.path.join(run, "summary.csv")
+    if not os.path.isfile(summary):
+        print(f"report.py: error: no {summary} (collect it with scripts/bench.sh --collect {run})",
+              file=sys.stderr)
+        return 2
+    rows = dr.read_summary(summary)
+    groups = dr.table_groups(rows)
+    table = dr.markdown_table(groups)
+    versions = sorted({r.get("dcgplan_version", "") for r in rows} - {""})
+    threads = sorted({r["threads"] for r in rows})
+    note = (f"Planning and execution time in seconds over the solved runs: mean [standard error "
+            f"of the mean] and median; success: runs that found a solution within the time "
+            f"limit; n: runs. {len(rows)} runs")
+    if len(threads) == 1:
+        note += f", {threads[0]:g} thread{'s' if threads[0] != 1 else ''} per run"
+    if versions:
+        note += ", dcgplan " + ", ".join(versions)
+    note += "."
+    print(table)
+    print()
+    print(note)
+    if not rows:
+        print("report.py: warning: summary.csv has no rows", file=sys.stderr)
+        return 1
+
+    plots = []
+    if not args.no_plots:
+        out = os.path.join(run, "planning_time.png")
+        dr.plot_planning_times(groups, out)
+        plots.append(out)
+        out = os.path.join(run, "tree_growth.png")
+        dr.plot_tree_growth(groups, run, out)
+        plots.append(out)
+        example = pick_example(groups, run, args.example)
+        if example is None:
+            print("report.py: no solved run: no per-result plots", file=sys.stderr)
+        else:
+            try:
+                plots += dr.plot_result_file(example, run)
+            except ValueError as e:
+                print(f"report.py: {e}", file=sys.stderr)
+        for p in plots:
+            print(f"report.py: wrote {p}", file=sys.stderr)
+
+    with open(os.path.join(run, "report.md.tmp"), "w", encoding="utf-8") as f:
+        f.write(table + "\n\n" + note + "\n")
+        for p in plots:
+            name = os.path.basename(p)
+            f.write(f"\n![{os.path.splitext(name)[0]}]({name})\n")
+    os.replace(os.path.join(run, "report.md.tmp"), os.path.join(run, "report.md"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
