@@ -16,6 +16,8 @@ void addValidateCommand(CLI::App& app, CommandAction& action);
 void addModesCommand(CLI::App& app, CommandAction& action);
 void addRobotCommand(CLI::App& app, CommandAction& action);
 void addRunCommand(CLI::App& app, CommandAction& action);
+void addInfoCommand(CLI::App& app, CommandAction& action);
+void addVerifyCommand(CLI::App& app, CommandAction& action);
 
 // The command line as typed (arguments joined with spaces), for the result file.
 const std::string& commandLine();

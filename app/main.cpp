@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   addValidateCommand(app, action);
   addModesCommand(app, action);
   addRobotCommand(app, action);
+  addInfoCommand(app, action);
+  addVerifyCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,223 @@
+// `dcgplan info OUT.h5 [--csv|--json]`: summary of a result file.
+//
+// --csv prints one header line and one row with these columns, in this order (stable; see
+// docs/result-format.md): scenario, seed, threads, status, planning_time_s, execution_time_s,
+// first_solution_time_s, iterations, tree_nodes, controllers_simulated, control_steps, qp_solves,
+// qp_time_s, distance_queries, plan_controllers, dcgplan_version, file.
+// --json prints the same as one object (NaN as null) plus "outcomes" {cause: count}.
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <variant>
+
+#include "command.hpp"
+#include "dcgplan/io/result_file.hpp"
+
+namespace dcgplan::app {
+
+namespace {
+
+using Value = std::variant<std::string, std::int64_t, std::uint64_t, double>;
+
+std::vector<std::pair<std::string, Value>> summaryFields(const ResultFile& r, const std::string& file) {
+  const RunStatistics& s = r.result;
+  return {
+      {"scenario", r.info.scenario_name},
+      {"seed", r.info.seed},
+      {"threads", std::int64_t{r.info.threads}},
+      {"status", s.status},
+      {"planning_time_s", s.planning_time_s},
+      {"execution_time_s", s.execution_time_s},
+      {"first_solution_time_s", s.first_solution_time_s},
+      {"iterations", s.iterations},
+      {"tree_nodes", s.tree_nodes},
+      {"controllers_simulated", s.controllers_simulated},
+      {"control_steps", s.control_steps},
+      {"qp_solves", s.qp_solves},
+      {"qp_time_s", s.qp_time_s},
+      {"distance_queries", s.distance_queries},
+      {"plan_controllers", static_cast<std::int64_t>(r.plan.kind.size())},
+      {"dcgplan_version", r.info.dcgplan_version},
+      {"file", file},
+  };
+}
+
+// Shortest text that reads back as the same double; nan, inf, -inf for the special values.
+std::string shortest(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string csvValue(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> std::string {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::string>) return csvField(x);
+        else if constexpr (std::is_same_v<T, double>) return shortest(x);
+        else return std::to_string(x);
+      },
+      v);
+}
+
+void printCsv(const ResultFile& r, const std::string& file) {
+  const auto fields = summaryFields(r, file);
+  std::string header, row;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) {
+      header += ',';
+      row += ',';
+    }
+    header += fields[i].first;
+    row += csvValue(fields[i].second);
+  }
+  std::cout << header << '\n' << row << '\n';
+}
+
+void printJson(const ResultFile& r, const std::string& file) {
+  nlohmann::ordered_json out;
+  for (const auto& [key, value] : summaryFields(r, file)) {
+    std::visit(
+        [&](const auto& x) {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, double>) {
+            if (std::isfinite(x)) out[key] = x;
+            else out[key] = nullptr;
+          } else {
+            out[key] = x;
+          }
+        },
+        value);
+  }
+  nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < r.result.outcome_names.size(); ++i) outcomes[r.result.outcome_names[i]] = r.result.outcome_counts[i];
+  out["outcomes"] = outcomes;
+  std::cout << out.dump(2) << '\n';
+}
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "n/a" : (v > 0 ? "inf" : "-inf");
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string modeName(const ResultFile& r, std::int32_t m) {
+  if (m >= 0 && static_cast<std::size_t>(m) < r.modes.name.size()) return r.modes.name[static_cast<std::size_t>(m)];
+  return "#" + std::to_string(m);
+}
+
+void printHuman(const ResultFile& r, const std::string& file) {
+  const RunStatistics& s = r.result;
+  std::ostream& o = std::cout;
+  o << file << ": " << r.info.scenario_name << ", status " << s.status << "\n";
+  o << "  run:        seed " << r.info.seed << ", " << r.info.threads << " thread" << (r.info.threads == 1 ? "" : "s")
+    << ", dcgplan " << r.info.dcgplan_version << ", created " << r.info.created_utc << "\n";
+  if (!r.info.command_line.empty()) o << "  command:    " << r.info.command_line << "\n";
+  o << "  planning:   " << fixed(s.planning_time_s, 3) << " s (first solution at " << fixed(s.first_solution_time_s, 3)
+    << " s)\n";
+  o << "  execution:  " << fixed(s.execution_time_s, 3) << " s\n";
+  o << "  search:     " << s.iterations << " iterations, " << s.tree_nodes << " tree nodes, " << s.controllers_simulated
+    << " controllers simulated, " << s.control_steps << " control steps\n";
+  o << "  cost:       " << s.qp_solves << " QP solves (" << fixed(s.qp_time_s, 3) << " s), " << s.distance_queries
+    << " distance queries\n";
+  if (!s.outcome_names.empty()) {
+    std::int64_t total = 0;
+    for (std::int64_t c : s.outcome_counts) total += c;
+    std::size_t width = 0;
+    for (const std::string& n : s.outcome_names) width = std::max(width, n.size());
+    o << "  outcomes of the simulated controllers (" << total << "):\n";
+    for (std::size_t i = 0; i < s.outcome_names.size(); ++i) {
+      const std::int64_t c = s.outcome_counts[i];
+      const int bar = total > 0 ? static_cast<int>(std::lround(40.0 * static_cast<double>(c) / static_cast<double>(total))) : 0;
+      o << "    " << std::left << std::setw(static_cast<int>(width)) << s.outcome_names[i] << std::right << std::setw(10) << c
+        << std::setw(7) << fixed(total > 0 ? 100.0 * static_cast<double>(c) / static_cast<double>(total) : 0.0, 1) << "%  "
+        << std::string(static_cast<std::size_t>(bar), '#') << "\n";
+    }
+  }
+  const TrajectoryData& tr = r.trajectory;
+  if (tr.size() > 0) {
+    o << "  trajectory: " << tr.size() << " samples, " << tr.joint_names.size() << " joints, t = " << fixed(tr.t[0], 3)
+      << " .. " << fixed(tr.t[tr.t.size() - 1], 3) << " s\n";
+    o << "  mode sequence:";
+    std::size_t begin = 0;
+    for (std::size_t k = 1; k <= tr.size(); ++k) {
+      if (k < tr.size() && tr.mode[k] == tr.mode[begin]) continue;
+      const double t0 = tr.t[static_cast<Eigen::Index>(begin)];
+      const double t1 = tr.t[static_cast<Eigen::Index>(k - 1)];
+      o << (begin == 0 ? " " : " -> ") << modeName(r, tr.mode[begin]) << " [" << fixed(t0, 2) << "-" << fixed(t1, 2) << " s]";
+      begin = k;
+    }
+    o << "\n";
+  } else {
+    o << "  trajectory: none\n";
+  }
+  const PlanData& p = r.plan;
+  if (!p.kind.empty()) {
+    std::size_t width = 4;
+    for (std::size_t i = 0; i < p.kind.size(); ++i)
+      width = std::max({width, modeName(r, p.from_mode[i]).size(), modeName(r, p.to_mode[i]).size()});
+    const int w = static_cast<int>(width) + 2;
+    o << "  plan: " << p.kind.size() << " controllers\n";
+    o << "    " << std::right << std::setw(4) << "#" << "  " << std::left << std::setw(12) << "kind" << std::setw(w) << "from"
+      << std::setw(w) << "to" << std::right << std::setw(10) << "t_start" << std::setw(10) << "t_end" << "\n";
+    for (std::size_t i = 0; i < p.kind.size(); ++i) {
+      o << "    " << std::right << std::setw(4) << i << "  " << std::left << std::setw(12) << p.kind[i] << std::setw(w)
+        << modeName(r, p.from_mode[i]) << std::setw(w) << modeName(r, p.to_mode[i]) << std::right << std::setw(10)
+        << fixed(p.t_start[static_cast<Eigen::Index>(i)], 3) << std::setw(10) << fixed(p.t_end[static_cast<Eigen::Index>(i)], 3)
+        << "\n";
+    }
+  } else {
+    o << "  plan: none\n";
+  }
+  if (r.tree) o << "  tree:       " << r.tree->parent.size() << " nodes stored\n";
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* cmd = app.add_subcommand("info", "Summarise a result file (status, times, counts, the plan)");
+  struct Options {
+    std::string file;
+    bool csv = false;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  cmd->add_option("result", options->file, "Result file (HDF5) written by dcgplan run")->required();
+  auto* csv = cmd->add_flag("--csv", options->csv,
+                            "One CSV header line and one row: scenario, seed, threads, status, planning_time_s, "
+                            "execution_time_s, first_solution_time_s, iterations, tree_nodes, controllers_simulated, "
+                            "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file");
+  auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes");
+  csv->excludes(json);
+  cmd->callback([&action, options] {
+    action = [options] {
+      return runReportingInputErrors([&] {
+        const ResultFile result = readResultFile(options->file);
+        if (options->csv) printCsv(result, options->file);
+        else if (options->json) printJson(result, options->file);
+        else printHuman(result, options->file);
+        return int{kExitOk};
+      });
+    };
+  });
+}
+
+}  // namespace dcgplan::app

@@ -1,0 +1,43 @@
+// `dcgplan verify OUT.h5`: independent re-check of the stored trajectory against the stored world
+// (DESIGN.md §5). Exit 0 when every check passes, 1 on any violation, 2 for a bad file.
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/verify/verify.hpp"
+
+namespace dcgplan::app {
+
+void addVerifyCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* cmd = app.add_subcommand("verify", "Re-check a result's trajectory: limits, collisions, contacts, goal");
+  struct Options {
+    std::string file;
+    std::size_t max_per_kind = 5;
+    bool exclusions = false;
+  };
+  auto options = std::make_shared<Options>();
+  cmd->add_option("result", options->file, "Result file (HDF5) written by dcgplan run")->required();
+  cmd->add_option("--max-per-kind", options->max_per_kind, "Violation runs printed per kind (all are counted)")
+      ->capture_default_str();
+  cmd->add_flag("--list-exclusions", options->exclusions,
+                "Also list the body pairs never checked (rigid, adjacent, touching at the start)");
+  cmd->callback([&action, options] {
+    action = [options] {
+      return runReportingInputErrors([&] {
+        const ResultFile result = readResultFile(options->file);
+        const verify::Report report = verify::verifyResult(result);
+        std::cout << options->file << ": " << result.info.scenario_name << " (status " << result.result.status << ")\n";
+        if (options->exclusions) {
+          std::cout << "excluded pairs (" << report.excluded_pairs.size() << "):\n";
+          for (const verify::ExcludedPair& p : report.excluded_pairs)
+            std::cout << "  " << p.a << " | " << p.b << ": " << p.reason << "\n";
+        }
+        std::cout << verify::formatReport(report, options->max_per_kind);
+        return int{report.ok() ? kExitOk : kExitFailed};
+      });
+    };
+  });
+}
+
+}  // namespace dcgplan::app
