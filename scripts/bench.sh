@@ -380,7 +380,7 @@ if [[ $slurm -eq 1 ]]; then
     echo "#SBATCH --ntasks=1"
     echo "#SBATCH --cpus-per-task=$max_threads"
     echo "#SBATCH --time=$minutes"
-    echo "#SBATCH --output=$run/slurm-%A_%a.out"
+    echo "#SBATCH --output=\"$run/slurm-%A_%a.out\""
     echo "# A dcgplan sweep as a Slurm job array, written by scripts/bench.sh: array task i runs"
     echo "# the i-th job that had no result yet. After all tasks: scripts/bench.sh --collect $run"
     echo 'set -euo pipefail'

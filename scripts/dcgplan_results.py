@@ -75,9 +75,11 @@ def summarize(values):
 
 def table_groups(rows):
     """Per (scenario, strategy, threads), in table order: a dict with n, solved, and
-    planning/execution time statistics over the solved runs."""
+    planning/execution time statistics over the solved runs. Interrupted runs are left out."""
     groups = {}
     for row in rows:
+        if row["status"] == "interrupted":
+            continue  # did not run its course: neither a success nor a failure
         groups.setdefault(group_key(row), []).append(row)
     out = []
     for key in sorted(groups, key=sort_key):

@@ -66,6 +66,9 @@ def main():
     note = (f"Planning and execution time in seconds over the solved runs: mean [standard error "
             f"of the mean] and median; success: runs that found a solution within the time "
             f"limit; n: runs. {len(rows)} runs")
+    interrupted = sum(1 for r in rows if r["status"] == "interrupted")
+    if interrupted:
+        note += f" ({interrupted} interrupted left out: finish them with bench.sh --resume)"
     if len(threads) == 1:
         note += f", {threads[0]:g} thread{'s' if threads[0] != 1 else ''} per run"
     if versions:

@@ -22,7 +22,7 @@ function(dcgplan_test name)
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}:")
 endfunction()
 
-foreach(module IN LISTS DCGPLAN_MODULES ITEMS cli)
+foreach(module IN LISTS DCGPLAN_MODULES ITEMS cli scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

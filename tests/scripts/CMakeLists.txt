@@ -1,0 +1,19 @@
+# Tests of the benchmarking workflow (scripts/bench.sh, scripts/report.py, scripts/plot_result.py):
+# shell scripts run against the built dcgplan. They need bash, GNU parallel and /usr/bin/python3
+# with numpy, h5py and matplotlib (scripts/install-deps.sh); a test whose tools are missing is
+# reported as skipped (exit 77).
+set(DCGPLAN_SCRIPT_TESTS
+  bench_usage        # --help, option errors, refusing an existing run folder
+  bench_slurm        # the Slurm job-array script: array range, command lines, a task run locally, --submit
+  bench_sweep        # a real 2 x 2 sweep: summary.csv, logs, table against the CSV, plots, --resume
+  report_synthetic)  # table statistics and plots on hand-made CSV rows and result files
+
+foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)
+  add_test(NAME scripts:${test}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${test}.sh
+            $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
+  set_tests_properties(scripts:${test} PROPERTIES
+    TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS scripts)
+endforeach()
+# Two jobs in parallel, one planner thread each.
+set_tests_properties(scripts:bench_sweep PROPERTIES PROCESSORS 2)

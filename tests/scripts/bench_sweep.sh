@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# A real sweep: 2 scenarios x 2 seeds, 3 s time limit, 1 thread per job, 2 jobs in parallel.
+# Every job leaves result, log and exit code; summary.csv has a row per job that agrees with the
+# result files; report.py's table agrees with statistics computed from summary.csv; the plots are
+# valid PNGs; --resume runs nothing when everything has a result, and only the missing and the
+# interrupted jobs when the sweep grows; a job that fails (bad flags) makes the sweep exit 1.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" "$@"
+need_parallel
+need_python
+need_info_csv
+B1=$SRC/scenarios/benchmark1.yaml
+B2=$SRC/scenarios/benchmark2.yaml
+run=$WORK/sweep
+jobs=(benchmark1-t1-s1 benchmark1-t1-s2 benchmark2-t1-s1 benchmark2-t1-s2)
+
+expect_rc 0 "$BENCH" --scenarios "$B1 $B2" --seeds 1-2 --threads 1 --jobs 2 --time-limit 3 --out "$run"
+grep -q "4 jobs, 0 already have a result, 4 to run" "$WORK/last.out" || fail "job count"
+[[ $(grep -cE ': (solved|no solution), exit [01], ' "$WORK/last.out") -eq 4 ]] || fail "4 job lines"
+for j in "${jobs[@]}"; do
+  [[ -f $run/$j.h5 ]] || fail "$j: no result"
+  grep -q "planning benchmark" "$run/$j.log" || fail "$j: dcgplan's stderr is not in $j.log"
+  [[ $(cat "$run/$j.rc") =~ ^[01]$ ]] || fail "$j: exit code $(cat "$run/$j.rc")"
+done
+[[ $(grep -c run-job.sh "$run/parallel-joblog.tsv") -eq 4 ]] || fail "joblog has not 4 jobs"
+
+# summary.csv: the documented columns plus strategy, job, exit_code; a row per job, agreeing with
+# the result files.
+cat >"$WORK/check_summary.py" <<'PY'
+import csv, math, sys
+import h5py
+run, jobs = sys.argv[1], sys.argv[2:]
+head = ("scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,"
+        "iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,"
+        "distance_queries,plan_controllers,dcgplan_version,file,strategy,job,exit_code").split(",")
+with open(f"{run}/summary.csv", newline="") as f:
+    reader = csv.DictReader(f)
+    assert reader.fieldnames == head, f"header {reader.fieldnames}"
+    rows = list(reader)
+assert [r["job"] for r in rows] == jobs, [r["job"] for r in rows]
+for r in rows:
+    j = r["job"]
+    assert r["scenario"] == j.split("-")[0] and r["seed"] == j.rsplit("-s", 1)[1], j
+    assert r["threads"] == "1" and r["strategy"] == "default", r
+    assert r["status"] in ("solved", "time_limit"), r["status"]
+    assert (r["status"] == "solved") == (r["exit_code"] == "0"), r
+    assert open(f"{run}/{j}.rc").read().strip() == r["exit_code"]
+    with h5py.File(f"{run}/{j}.h5") as h:
+        a = h["result"].attrs
+        assert a["status"] == r["status"], j
+        for k in ("planning_time_s", "execution_time_s", "tree_nodes", "iterations"):
+            want, got = float(a[k]), float(r[k]) if r[k] not in ("", "nan", "NaN") else math.nan
+            assert (math.isnan(want) and math.isnan(got)) or abs(want - got) <= 1e-6 * max(1, abs(want)), (j, k, want, got)
+print(f"check_summary: {len(rows)} rows agree with the result files")
+PY
+check "summary.csv against the results" "$PY" "$WORK/check_summary.py" "$run" "${jobs[@]}"
+
+# The report: table against the CSV, plots.
+expect_rc 0 "$PY" "$REPORT" "$run"
+cp "$WORK/last.out" "$WORK/report.txt"
+check "table against summary.csv" "$PY" "$HERE/check_report.py" "$run/summary.csv" "$WORK/report.txt"
+pngs=("$run/planning_time.png" "$run/tree_growth.png")
+if grep -q ',solved,' "$run/summary.csv"; then
+  example=$(grep -l '^0$' "$run"/*.rc | head -1)
+  example=$(basename "$example" .rc)
+  pngs+=("$run/$example-joints.png" "$run/$example-cube_height.png" "$run/$example-modes.png")
+else
+  echo "note: no job solved within 3 s: the per-result plots are tested by report_synthetic"
+fi
+check "valid PNGs" "$PY" "$HERE/check_png.py" "${pngs[@]}"
+
+# --resume with everything done: nothing runs, nothing changes.
+touch "$WORK/marker"
+sleep 1
+expect_rc 0 "$BENCH" --scenarios "$B1 $B2" --seeds 1-2 --threads 1 --jobs 2 --time-limit 3 --out "$run" --resume
+grep -q "4 jobs, 4 already have a result, 0 to run" "$WORK/last.out" || fail "resume count"
+[[ -z $(find "$run" -name '*.h5' -newer "$WORK/marker") ]] || fail "--resume ran jobs again"
+[[ $(grep -c run-job.sh "$run/parallel-joblog.tsv") -eq 4 ]] || fail "--resume started jobs"
+
+# Without --resume the folder is refused.
+expect_rc 2 "$BENCH" --scenarios "$B1 $B2" --seeds 1-2 --threads 1 --time-limit 3 --out "$run"
+grep -q "already exists: use --resume" "$WORK/last.err" || fail "no clear refusal"
+
+# Grow the sweep to seeds 1-3, one job marked interrupted: exactly those 3 jobs run.
+echo 130 >"$run/benchmark1-t1-s1.rc"
+expect_rc 0 "$BENCH" --scenarios "$B1 $B2" --seeds 1-3 --threads 1 --jobs 2 --time-limit 2 --out "$run" --resume
+grep -q "6 jobs, 3 already have a result, 3 to run" "$WORK/last.out" || fail "grown resume count"
+ran=$(find "$run" -name '*.h5' -newer "$WORK/marker" -printf '%f\n' | sort | tr '\n' ' ')
+[[ $ran == "benchmark1-t1-s1.h5 benchmark1-t1-s3.h5 benchmark2-t1-s3.h5 " ]] || fail "resume ran: $ran"
+check "grown summary.csv" "$PY" "$WORK/check_summary.py" "$run" \
+  benchmark1-t1-s1 benchmark1-t1-s2 benchmark1-t1-s3 benchmark2-t1-s1 benchmark2-t1-s2 benchmark2-t1-s3
+expect_rc 0 "$PY" "$REPORT" --no-plots "$run"
+cp "$WORK/last.out" "$WORK/report2.txt"
+check "grown table against summary.csv" "$PY" "$HERE/check_report.py" "$run/summary.csv" "$WORK/report2.txt"
+
+# A job that fails (dcgplan refuses its flags) is a failure of the sweep: exit 1, its log kept.
+expect_rc 1 "$BENCH" --scenarios "$B1" --seeds 1 --threads 1 --out "$WORK/bad" -- --optimize -1
+grep -q "FAILED" "$WORK/last.out" || fail "the failed job is not reported"
+[[ $(cat "$WORK/bad/benchmark1-t1-s1.rc") -eq 2 ]] || fail "exit code 2 not recorded"
+[[ -s $WORK/bad/benchmark1-t1-s1.log ]] || fail "the failed job's log is empty"
+grep -q "benchmark1-t1-s1 has no result" "$WORK/last.err" || fail "missing result not reported"
+[[ $(wc -l <"$WORK/bad/summary.csv") -eq 1 ]] || fail "summary.csv of a failed sweep"
+echo "PASS"
