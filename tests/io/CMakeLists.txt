@@ -1,3 +1,10 @@
 dcgplan_test(test_io
   SOURCES test_result_file.cpp
   LIBS dcgplan::io dcgplan::kinematics hdf5::hdf5_cpp hdf5::hdf5)
+
+# `dcgplan info` checked by running the program (built first).
+if(TARGET dcgplan)
+  dcgplan_test(test_info_command SOURCES test_info_command.cpp LIBS dcgplan::io nlohmann_json::nlohmann_json)
+  add_dependencies(test_info_command dcgplan)
+  target_compile_definitions(test_info_command PRIVATE DCGPLAN_EXECUTABLE="$<TARGET_FILE:dcgplan>")
+endif()

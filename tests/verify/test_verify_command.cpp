@@ -1,0 +1,55 @@
+// `dcgplan verify`: exit codes 0 (clean), 1 (violations) and 2 (bad file) and the printed report.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "../io/run_program.hpp"
+#include "../io/synthetic_result.hpp"
+
+using namespace dcgplan;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("dcgplan-test-verify-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+}  // namespace
+
+TEST_CASE("verify: 0 for a clean file, 1 with the violations printed, 2 for a bad file", "[verify][cli]") {
+  TempDir dir;
+  testing::Synthetic s = testing::benchmark1Clean();
+  const std::string clean = (dir.path / "clean.h5").string();
+  writeResultFile(clean, s.result);
+  testing::ProgramRun run = testing::runDcgplan({"verify", clean});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 0);
+  CHECK_THAT(run.out, Contains("OK: no violations"));
+
+  const int c = testing::column(s.result, "A/joint_4");
+  for (Eigen::Index k = 50; k < 60; ++k) s.result.trajectory.qd(k, c) = 1.41;
+  const std::string bad = (dir.path / "bad.h5").string();
+  writeResultFile(bad, s.result);
+  run = testing::runDcgplan({"verify", bad, "--max-per-kind", "1"});
+  INFO(run.out);
+  CHECK(run.exit_code == 1);
+  CHECK_THAT(run.out, Contains("A/joint_4 velocity 1.410 rad/s exceeds limit 1.309 by 0.101"));
+  CHECK_THAT(run.out, Contains("velocity_limit: 10 violating samples"));
+  CHECK_THAT(run.out, Contains("joint_continuity"));
+
+  run = testing::runDcgplan({"verify", (dir.path / "nope.h5").string()});
+  CHECK(run.exit_code == 2);
+  run = testing::runDcgplan({"verify", clean, "--list-exclusions"});
+  CHECK(run.exit_code == 0);
+  CHECK_THAT(run.out, Contains("A/base_link | table: touching at start"));
+}
