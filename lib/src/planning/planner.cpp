@@ -7,6 +7,7 @@
 #include <mutex>
 #include <random>
 #include <thread>
+#include <tuple>
 
 #include "target_sampler.hpp"
 
@@ -93,13 +94,16 @@ class Search {
     std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     while (!shouldStop()) {
       if (id == 0) sampleProgress(false);
-      const auto [index, state] = select(rng);
+      const auto [index, state, first_expansion] = select(rng);
       ++counters.iterations;
       const control::Controller random = control::Controller::random(sampler.sample(state, rng));
       const control::SimulationResult moved = control::simulateController(system_, worker, state, random, false);
       counters.add(moved);
       if (control::producesState(moved.outcome) && moved.final_state.t - state.t >= kMinRandomDuration)
         addNode({moved.final_state, index, random, 0});
+      // Transition controllers are deterministic: from the same state they always end the same
+      // way, so they are simulated on a node's first expansion only (the paper's loop repeats them).
+      if (!first_expansion) continue;
       for (int next : system_.graph().neighbours(state.mode)) {
         if (shouldStop()) break;
         if (id == 0) sampleProgress(false);
@@ -111,8 +115,9 @@ class Search {
     }
   }
 
-  // sampleWeighted(N): returns the node's index and a copy of its state.
-  std::pair<std::int64_t, control::State> select(std::mt19937_64& rng) {
+  // sampleWeighted(N): returns the node's index, a copy of its state and whether this is its
+  // first expansion.
+  std::tuple<std::int64_t, control::State, bool> select(std::mt19937_64& rng) {
     std::lock_guard lock(mutex_);
     std::int64_t chosen = 0;
     const auto n = static_cast<std::int64_t>(nodes_.size());
@@ -131,8 +136,7 @@ class Search {
       chosen = std::min(chosen, n - 1);
     }
     Node& node = nodes_[static_cast<std::size_t>(chosen)];
-    ++node.expansions;
-    return {chosen, node.state};
+    return {chosen, node.state, node.expansions++ == 0};
   }
 
   // Mode switches still needed (0 in the goal; a placement elsewhere needs a grasp and a new

@@ -550,9 +550,19 @@ class Verifier {
     const Eigen::Vector3d v1 = tr_.object_twist.row(k).head<3>().transpose();
     const Eigen::Vector3d w0 = tr_.object_twist.row(k - 1).tail<3>().transpose();
     const Eigen::Vector3d w1 = tr_.object_twist.row(k).tail<3>().transpose();
+    // Releasing onto a surface, the cube may settle (be put exactly at rest) within the placement
+    // tolerances.
+    const ModeInfo* before = modeAt(k - 1);
+    const ModeInfo* after = modeAt(k);
+    const bool release = before != nullptr && after != nullptr && before->grasp && !after->grasp;
+    const double position_tolerance = release ? std::max(opt_.object_position_continuity_tolerance,
+                                                         opt_.release_settle_position_tolerance)
+                                              : opt_.object_position_continuity_tolerance;
+    const double angle_tolerance = release ? std::max(opt_.object_angle_continuity_tolerance, opt_.release_settle_angle_tolerance)
+                                           : opt_.object_angle_continuity_tolerance;
     const Eigen::Vector3d predicted = 0.5 * dt * (v0 + v1);
     const double err = ((p1 - p0) - predicted).norm();
-    if (!(err <= opt_.object_position_continuity_tolerance)) {
+    if (!(err <= position_tolerance)) {
       rec_.add(ViolationKind::kObjectContinuity, "object position", k, err, [&] {
         return format("cube moved %.4f m in one step, its velocity gives %.4f m: off by %.4f m (teleport)", (p1 - p0).norm(),
                       predicted.norm(), err);
@@ -560,7 +570,7 @@ class Verifier {
     }
     const Eigen::Quaterniond predicted_q = expMap(0.5 * dt * (w0 + w1)) * object_quat_prev_;
     const double angle_err = predicted_q.angularDistance(object_quat_);
-    if (!(angle_err <= opt_.object_angle_continuity_tolerance)) {
+    if (!(angle_err <= angle_tolerance)) {
       rec_.add(ViolationKind::kObjectContinuity, "object orientation", k, angle_err, [&] {
         return format("cube turned %.3f deg in one step, its angular velocity gives %.3f deg: off by %.3f deg",
                       object_quat_prev_.angularDistance(object_quat_) * kRadToDeg, (0.5 * dt * (w0 + w1)).norm() * kRadToDeg,

@@ -15,7 +15,8 @@
 // - time strictly increasing; the first sample is the scenario start (q, object pose, support);
 // - joint positions, velocities and accelerations (u, and (qd[k]-qd[k-1])/dt) within the limits;
 // - continuity: |q[k]-q[k-1]-dt (qd[k-1]+qd[k])/2| small, the same for the cube's position with
-//   its linear velocity and its orientation with its angular velocity (no teleporting);
+//   its linear velocity and its orientation with its angular velocity (no teleporting; at the step
+//   from a grasp to a placement the cube may settle onto the surface within 0.5 mm / 0.5 deg);
 // - mode indices valid; a mode change follows an edge of /modes/adjacency;
 // - signed distance >= -1 mm between all non-excluded body pairs (surfaces as 0.02 m slabs);
 // - placement mode: the cube rests on its face (height, tilt), centre inside the extent, moves
@@ -92,6 +93,10 @@ struct Options {
   double joint_continuity_tolerance = 1e-5;     // rad (or m) per step
   double object_position_continuity_tolerance = 1e-4;  // m per step
   double object_angle_continuity_tolerance = 1e-3;     // rad per step
+  // At the step where a grasp ends in a placement the cube may settle onto the surface by this
+  // much (the planner puts it exactly at rest; DESIGN.md §5 allows 0.5 mm / 0.5 deg from resting).
+  double release_settle_position_tolerance = 5e-4;
+  double release_settle_angle_tolerance = 0.5 * 3.14159265358979323846 / 180.0;
   double start_position_tolerance = 1e-6;       // joint values (rad) and object position (m)
   double start_angle_tolerance = 1e-5;          // object orientation (rad)
   double quaternion_norm_tolerance = 1e-6;
