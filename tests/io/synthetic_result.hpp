@@ -166,4 +166,150 @@ inline Synthetic benchmark1Clean() {
   return s;
 }
 
+
+// Robot `robot_index`'s configuration (its own joints) that puts the tool frame at `target`, by
+// damped least squares from `seed` (test fixture only; throws if it does not converge).
+inline Eigen::VectorXd toolIk(const ResultFile& r, int robot_index, const Pose& target, Eigen::VectorXd q) {
+  const RobotWorldData& robot = r.world.robots[static_cast<std::size_t>(robot_index)];
+  const auto model = kinematics::KinematicModel::fromUrdfString(robot.urdf, std::filesystem::path(robot.urdf_path).parent_path());
+  kinematics::KinematicData data(model);
+  const int tool = model.linkIndex(robot.tool_link);
+  kinematics::Matrix6Xd J(6, model.nq());
+  for (int it = 0; it < 500; ++it) {
+    kinematics::forwardKinematics(model, data, q, fromPoseVector(robot.base_pose));
+    const Pose& x = data.link_pose[static_cast<std::size_t>(tool)];
+    kinematics::Vector6d e;
+    e.head<3>() = target.translation() - x.translation();
+    const Eigen::AngleAxisd aa(target.linear() * x.linear().transpose());
+    e.tail<3>() = aa.angle() * aa.axis();
+    if (e.norm() < 1e-12) return q;
+    kinematics::pointJacobian(model, data, tool, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink, J);
+    const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity();
+    q += J.transpose() * JJt.ldlt().solve(e);
+  }
+  throw std::runtime_error("toolIk did not converge");
+}
+
+// A trajectory built move by move: each move goes from the current configuration to a target
+// with a triangular velocity profile (exact double integration), then holds; every sample gets
+// the mode of its move.
+struct MotionBuilder {
+  ResultFile& r;
+  double dt = 0.01;
+  std::vector<Eigen::VectorXd> q, qd, u;
+  std::vector<int> mode;
+
+  MotionBuilder(ResultFile& result, int start_mode) : r(result) {
+    const Eigen::VectorXd q0 = startConfiguration(r);
+    q.push_back(q0);
+    qd.push_back(Eigen::VectorXd::Zero(q0.size()));
+    u.push_back(Eigen::VectorXd::Zero(q0.size()));
+    mode.push_back(start_mode);
+  }
+
+  // Moves to `target` (all joints) in 2 * ramp steps, then holds `hold` steps, in mode `m`.
+  void move(const Eigen::VectorXd& target, int ramp, int hold, int m) {
+    const double T = ramp * dt;
+    const Eigen::VectorXd a = (target - q.back()) / (T * T);
+    for (int k = 0; k < 2 * ramp + hold; ++k) {
+      const Eigen::VectorXd uk = k < ramp ? a : (k < 2 * ramp ? Eigen::VectorXd(-a) : Eigen::VectorXd::Zero(a.size()));
+      u.back() = uk;
+      Eigen::VectorXd qn = q.back() + dt * qd.back() + 0.5 * dt * dt * uk;
+      Eigen::VectorXd qdn = qd.back() + dt * uk;
+      if (k == 2 * ramp - 1) qdn.setZero();
+      q.push_back(qn);
+      qd.push_back(qdn);
+      u.push_back(Eigen::VectorXd::Zero(a.size()));
+      mode.push_back(m);
+    }
+  }
+
+  // Writes the trajectory; the cube rests where it is in placement modes and is carried rigidly
+  // (grasp captured at the first grasp sample) in grasp modes of robot `robot_index`. At a
+  // release it is put exactly at rest on the surface (height and tilt), as the planner does.
+  void finish(int robot_index) {
+    TrajectoryData& tr = r.trajectory;
+    const auto N = static_cast<Eigen::Index>(q.size());
+    const auto J = q.front().size();
+    tr.t.resize(N);
+    tr.q.resize(N, J);
+    tr.qd.resize(N, J);
+    tr.u.resize(N, J);
+    tr.object_pose.resize(N, 7);
+    tr.object_twist.setZero(N, 6);
+    tr.mode.assign(static_cast<std::size_t>(N), 0);
+    for (Eigen::Index k = 0; k < N; ++k) {
+      tr.t[k] = static_cast<double>(k) * dt;
+      tr.q.row(k) = q[static_cast<std::size_t>(k)].transpose();
+      tr.qd.row(k) = qd[static_cast<std::size_t>(k)].transpose();
+      tr.u.row(k) = u[static_cast<std::size_t>(k)].transpose();
+      tr.mode[static_cast<std::size_t>(k)] = mode[static_cast<std::size_t>(k)];
+    }
+    Pose cube = fromPoseVector(r.world.object_start_pose);
+    Pose grasp = Pose::Identity();
+    for (Eigen::Index k = 0; k < N; ++k) {
+      const int m = tr.mode[static_cast<std::size_t>(k)];
+      const bool held = r.modes.support[static_cast<std::size_t>(m)] == r.world.robots[static_cast<std::size_t>(robot_index)].name;
+      const bool was_held = k > 0 && r.modes.support[static_cast<std::size_t>(tr.mode[static_cast<std::size_t>(k - 1)])] ==
+                                         r.world.robots[static_cast<std::size_t>(robot_index)].name;
+      if (held) {
+        const ToolState tool = toolState(r, robot_index, k);
+        if (!was_held) grasp = tool.pose.inverse() * cube;
+        cube = tool.pose * grasp;
+        tr.object_twist.row(k) << (tool.v + tool.w.cross(cube.translation() - tool.pose.translation())).transpose(),
+            tool.w.transpose();
+      } else if (was_held) {
+        // Settle on the surface: the face of the mode flat, at its resting height (table top z = 0).
+        const int face = r.modes.face[static_cast<std::size_t>(m)];
+        const Eigen::Vector3d down = cube.linear() * faceNormal(face);
+        cube.linear() = Eigen::Quaterniond::FromTwoVectors(down, -Eigen::Vector3d::UnitZ()).toRotationMatrix() * cube.linear();
+        cube.translation().z() = 0.5 * r.world.object_size[face / 2];
+      }
+      tr.object_pose.row(k) = toPoseVector(cube).transpose();
+    }
+  }
+};
+
+// Benchmark 1: A picks the cube from the table (palm on its +z face, fingers closing along x),
+// lifts it 8 cm, puts it down 10 cm further along +y and withdraws; B stands still. The cube is
+// released `release_height` above its resting height, so it settles by that much. The goal box is
+// moved around the final cube.
+inline Synthetic pickAndPlace(double release_height = 0.0) {
+  Synthetic s = skeleton("benchmark1");
+  ResultFile& r = s.result;
+  const Pose cube = fromPoseVector(r.world.object_start_pose);
+  auto toolAt = [&](const Eigen::Vector3d& p) {
+    Pose t = Pose::Identity();
+    t.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // z down
+    t.translation() = p;
+    return t;
+  };
+  const Eigen::VectorXd start = startConfiguration(r);
+  auto withA = [&](const Eigen::VectorXd& qa) {
+    Eigen::VectorXd q = start;
+    q.head(7) = qa;
+    return q;
+  };
+  const Eigen::Vector3d c0 = cube.translation();
+  const Eigen::Vector3d up(0, 0, 0.08), shift(0, 0.10, 0);
+  const Eigen::VectorXd pre = withA(toolIk(r, 0, toolAt(c0 + up), start.head(7)));
+  const Eigen::VectorXd at = withA(toolIk(r, 0, toolAt(c0), pre.head(7)));
+  const Eigen::VectorXd lifted = withA(toolIk(r, 0, toolAt(c0 + up + shift), at.head(7)));
+  const Eigen::VectorXd down =
+      withA(toolIk(r, 0, toolAt(c0 + shift + Eigen::Vector3d(0, 0, release_height)), lifted.head(7)));
+  const Eigen::VectorXd away = withA(toolIk(r, 0, toolAt(c0 + up + shift), down.head(7)));
+  const int table = modeIndex(r, "table:-z");
+  const int held = modeIndex(r, "A:+z");
+  MotionBuilder b(r, table);
+  b.move(pre, 100, 5, table);
+  b.move(at, 40, 5, table);
+  b.move(at, 0, 1, held);  // the switch: at rest, in the grasp mode
+  b.move(lifted, 60, 5, held);
+  b.move(down, 60, 5, held);
+  b.move(down, 0, 1, table);  // released
+  b.move(away, 40, 10, table);
+  b.finish(0);
+  goalAroundFinalCube(r);
+  return s;
+}
 }  // namespace dcgplan::testing

@@ -276,6 +276,31 @@ TEST_CASE("a grasp far from the tool or at the wrong face is reported", "[verify
   CHECK(report.count(ViolationKind::kObjectContinuity) == 0);
 }
 
+TEST_CASE("a pick and place with the arm passes; a release from too high is a jump", "[verify]") {
+  const testing::Synthetic s = testing::pickAndPlace(0.0003);  // settles by 0.3 mm
+  const verify::Report report = verify::verifyResult(s.result);
+  INFO(describe(report));
+  CHECK(report.ok());
+  // The fingers come within millimetres of the cube and the table: distances were measured.
+  CHECK(report.min_distance < 0.006);
+
+  const testing::Synthetic high = testing::pickAndPlace(0.002);  // a 2 mm drop
+  const verify::Report dropped = verify::verifyResult(high.result);
+  INFO(describe(dropped));
+  CHECK(dropped.count(ViolationKind::kObjectContinuity) == 1);
+  CHECK(onlyKinds(dropped, {ViolationKind::kObjectContinuity}));
+
+  // Without the grasp mode the cube would fly with the gripper: the placement checks catch it.
+  testing::Synthetic wrong = testing::pickAndPlace(0.0);
+  const int table = testing::modeIndex(wrong.result, "table:-z");
+  std::fill(wrong.result.trajectory.mode.begin(), wrong.result.trajectory.mode.end(), table);
+  const verify::Report flying = verify::verifyResult(wrong.result);
+  CHECK(flying.count(ViolationKind::kPlacementHeight) > 0);
+  CHECK(flying.count(ViolationKind::kPlacementVelocity) > 0);
+  CHECK(onlyKinds(flying, {ViolationKind::kPlacementHeight, ViolationKind::kPlacementVelocity,
+                           ViolationKind::kPlacementSpin, ViolationKind::kPlacementTilt}));
+}
+
 TEST_CASE("time, start state, modes and the goal", "[verify]") {
   testing::Synthetic s = testing::benchmark1Clean();
   s.result.trajectory.t[30] = s.result.trajectory.t[29];
