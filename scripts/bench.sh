@@ -96,7 +96,7 @@ find_dcgplan() {
 # collect RUN_FOLDER: summary.csv from the results of the jobs in jobs.tsv.
 # Sets COLLECT_MISSING to the number of jobs without a result.
 collect() {
-  local run=$1
+  local run=$1 quiet=${2:-0}
   [[ -f $run/jobs.tsv ]] || die "$run is not a run folder (no jobs.tsv)" 2
   local tmp=$run/.summary.rows.tmp header="" n_rows=0 line out name _scen _seed _threads strategy rc
   COLLECT_MISSING=0
@@ -104,7 +104,9 @@ collect() {
   while IFS=$'\t' read -r name _scen _seed _threads strategy; do
     [[ $name == job ]] && continue  # the header
     if [[ ! -f $run/$name.h5 ]]; then
-      echo "$PROG: warning: job $name has no result ($run/$name.h5); see $run/$name.log" >&2
+      if [[ $quiet -eq 0 ]]; then
+        echo "$PROG: warning: job $name has no result ($run/$name.h5); see $run/$name.log" >&2
+      fi
       COLLECT_MISSING=$((COLLECT_MISSING + 1))
       continue
     fi
@@ -421,6 +423,9 @@ if [[ $dry_run -eq 1 ]]; then
 fi
 
 # ---- run here with GNU parallel
+# Ctrl-C reaches this script and parallel; parallel passes SIGINT on to the running jobs (each in
+# its own process group), which then write their result with status "interrupted" and exit 130;
+# --resume runs them again.
 command -v parallel >/dev/null 2>&1 || die "GNU parallel is not installed (Debian package 'parallel')" 2
 interrupted=0
 trap 'interrupted=1' INT TERM
@@ -428,11 +433,12 @@ parallel_rc=0
 if [[ $n_pending -gt 0 ]]; then
   echo "$PROG: running $n_pending jobs, $jobs at a time, with ${DCGPLAN_BIN}"
   printf '%s\n' "${pending[@]}" |
-    PARALLEL_SHELL=/bin/bash parallel --will-cite --jobs "$jobs" --joblog "+$run/parallel-joblog.tsv" ||
+    PARALLEL_SHELL=/bin/bash parallel --will-cite --jobs "$jobs" --joblog "+$run/parallel-joblog.tsv" \
+      --termseq INT,15000,TERM,2000,KILL,25 ||
     parallel_rc=$?
 fi
 trap - INT TERM
-collect "$run"
+collect "$run" "$interrupted"
 if [[ $interrupted -eq 1 ]]; then
   echo "$PROG: interrupted; finish the sweep with --resume --out $run" >&2
   exit 130

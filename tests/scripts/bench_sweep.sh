@@ -3,7 +3,8 @@
 # Every job leaves result, log and exit code; summary.csv has a row per job that agrees with the
 # result files; report.py's table agrees with statistics computed from summary.csv; the plots are
 # valid PNGs; --resume runs nothing when everything has a result, and only the missing and the
-# interrupted jobs when the sweep grows; a job that fails (bad flags) makes the sweep exit 1.
+# interrupted jobs when the sweep grows; Ctrl-C leaves an "interrupted" result, exit 130, and
+# --resume completes it; a job that fails (bad flags) makes the sweep exit 1.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" "$@"
 need_parallel
 need_python
@@ -91,6 +92,34 @@ check "grown summary.csv" "$PY" "$WORK/check_summary.py" "$run" \
 expect_rc 0 "$PY" "$REPORT" --no-plots "$run"
 cp "$WORK/last.out" "$WORK/report2.txt"
 check "grown table against summary.csv" "$PY" "$HERE/check_report.py" "$run/summary.csv" "$WORK/report2.txt"
+
+# Ctrl-C (SIGINT to the sweep's process group, as a terminal sends it): the running job writes
+# its result with status "interrupted" and exit code 130, no further job starts, the sweep exits
+# 130 after collecting, the report leaves the run out, and --resume runs it again.
+int=$WORK/interrupted
+set -m  # the sweep in its own process group, with SIGINT not ignored
+"$BENCH" --scenarios "$B1" --seeds 1-2 --threads 1 --jobs 1 --time-limit 60 --out "$int" \
+  >"$WORK/int.out" 2>&1 &
+pid=$!
+set +m
+for _ in $(seq 150); do
+  grep -q "planning benchmark1" "$int/benchmark1-t1-s1.log" 2>/dev/null && break
+  sleep 0.1
+done
+sleep 1
+kill -INT -- "-$pid"
+rc=0
+wait "$pid" || rc=$?
+[[ $rc -eq 130 ]] || { cat "$WORK/int.out" >&2; fail "interrupted sweep: exit $rc, expected 130"; }
+[[ $(cat "$int/benchmark1-t1-s1.rc") -eq 130 ]] || fail "interrupted job: exit code not 130"
+[[ ! -e $int/benchmark1-t1-s2.log ]] || fail "a job started after the interrupt"
+grep -q "finish the sweep with --resume" "$WORK/int.out" || fail "no hint to resume"
+grep -q ",interrupted,.*,benchmark1-t1-s1,130\$" "$int/summary.csv" || fail "interrupted row"
+expect_rc 0 "$PY" "$REPORT" --no-plots "$int"
+grep -q "1 runs (1 interrupted left out" "$WORK/last.out" || fail "report counts the interrupted run"
+expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1-2 --threads 1 --jobs 2 --time-limit 1 --out "$int" --resume
+grep -q "2 jobs, 0 already have a result, 2 to run" "$WORK/last.out" || fail "resume after interrupt"
+! grep -q ",interrupted," "$int/summary.csv" || fail "still interrupted after --resume"
 
 # A job that fails (dcgplan refuses its flags) is a failure of the sweep: exit 1, its log kept.
 expect_rc 1 "$BENCH" --scenarios "$B1" --seeds 1 --threads 1 --out "$WORK/bad" -- --optimize -1
