@@ -271,9 +271,9 @@ std::string checkStartState(const System& system, Worker& worker, const State& s
     const double margin = std::min(w.requiredMargin(pair.a, pair.b, -1), system.scenario().controller.gripper_object_margin);
     if (pair.result.distance < margin) {
       std::ostringstream out;
-      out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name
-          << " are " << (pair.result.distance < 0 ? "in collision (penetration " : "too close (") << std::abs(pair.result.distance)
-          << " m; the margin is " << margin << " m)";
+      out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
+      if (pair.result.distance < 0) out << " are in collision (penetration " << -pair.result.distance << " m)";
+      else out << " are " << pair.result.distance << " m apart (at least " << margin << " m needed)";
       return out.str();
     }
   }

@@ -5,6 +5,10 @@
 
 namespace dcgplan::control {
 
+namespace {
+constexpr double kTouchingTolerance = 1e-3;  // m: |distance| below this at the start is "touching"
+}  // namespace
+
 System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildModeGraph(scenario)) {
   auto scene = std::make_shared<geometry::SceneDescription>();
   geometry::MeshLoader loader;
@@ -63,7 +67,7 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
   for (std::size_t s = 0; s < surface_bodies_.size(); ++s) surface_of_body_[surface_bodies_[s]] = static_cast<int>(s);
 
   // Pairs that touch in the start state and do not involve the object (a robot's base standing on
-  // the table) are never checked.
+  // the table) are never checked. Deeper overlaps stay checked: the start state is then invalid.
   {
     geometry::CollisionScene collision(scene);
     for (const RobotSystem& robot : robots_) {
@@ -74,8 +78,9 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
     collision.setPose(object_body_, scenario.object.start_pose);
     for (std::size_t s = 0; s < surface_bodies_.size(); ++s) collision.setPose(surface_bodies_[s], scenario.surfaces[s].pose);
     for (std::size_t o = 0; o < obstacle_bodies.size(); ++o) collision.setPose(obstacle_bodies[o], scenario.obstacles[o].pose);
-    for (const geometry::BodyPair& pair : geometry::touchingPairs(collision, 1e-3))
-      if (pair.a != object_body_ && pair.b != object_body_) scene->acm().exclude(pair.a, pair.b, geometry::Exclusion::kTouching);
+    for (const geometry::BodyPair& pair : geometry::touchingPairs(collision, kTouchingTolerance))
+      if (pair.a != object_body_ && pair.b != object_body_ && collision.distance(pair.a, pair.b).distance >= -kTouchingTolerance)
+        scene->acm().exclude(pair.a, pair.b, geometry::Exclusion::kTouching);
   }
   scene_ = scene;
 

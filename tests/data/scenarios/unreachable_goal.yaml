@@ -1,0 +1,21 @@
+# yaml-language-server: $schema=../../../schemas/scenario.schema.json
+# The goal lies beyond the arm's reach: the planner can only run out of time.
+name: unreachable_goal
+robots:
+  - name: A
+    urdf: ../../../scenarios/robots/iiwa14_gripper.urdf
+    base_pose: {position: [-0.55, 0.0, 0.0]}
+    tool_link: tool
+    start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0]
+object:
+  size: [0.06, 0.06, 0.06]
+  start_pose: {position: [-0.55, 0.5, 0.03]}
+  start_support: table
+surfaces:
+  - name: table
+    pose: {position: [0.0, 0.3, 0.0]}
+    extent: [2.2, 1.8]
+goal:
+  support: table
+  position_min: [0.9, 0.45, 0.0]
+  position_max: [1.0, 0.55, 0.1]

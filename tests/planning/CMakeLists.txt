@@ -1,0 +1,1 @@
+dcgplan_test(test_planning SOURCES test_planner.cpp LIBS dcgplan::planning)

@@ -1,0 +1,152 @@
+// The planner end to end on small problems (seconds, not minutes).
+#include <catch2/catch.hpp>
+#include <thread>
+
+#include "dcgplan/planning/planner.hpp"
+#include "dcgplan/scenario/loader.hpp"
+
+using namespace dcgplan;
+
+namespace {
+
+Scenario scenario(const std::string& name) {
+  return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "scenarios" / (name + ".yaml"));
+}
+
+planning::PlannerOptions options(int threads, std::uint64_t seed, double time_limit = 20.0) {
+  planning::PlannerOptions o;
+  o.threads = threads;
+  o.seed = seed;
+  o.time_limit = time_limit;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("one arm moves the cube into the goal region") {
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  const planning::PlanOutcome out = planning::plan(system, options(1, 1));
+  REQUIRE(out.statistics.status == "solved");
+  const TrajectoryData& t = out.trajectory;
+  const auto N = static_cast<Eigen::Index>(t.size());
+  REQUIRE(N > 10);
+  CHECK(t.q.rows() == N);
+  CHECK(t.q.cols() == system.numJoints());
+  CHECK(t.joint_names == system.jointNames());
+  // Starts at the scenario's start, at t = 0, and time advances by dt.
+  CHECK(t.t[0] == 0.0);
+  CHECK(t.q.row(0).transpose() == system.startConfiguration());
+  CHECK(t.mode.front() == system.startMode());
+  for (Eigen::Index i = 1; i < N; ++i) CHECK(t.t[i] - t.t[i - 1] == Approx(s.controller.dt).margin(1e-9));
+  // Ends resting in the goal region, the cube's centre inside the box.
+  const Eigen::Vector3d final_centre = t.object_pose.row(N - 1).head<3>().transpose();
+  CHECK(system.inGoalRegion(final_centre));
+  CHECK(std::find(system.goalModes().begin(), system.goalModes().end(), t.mode.back()) != system.goalModes().end());
+  CHECK(out.statistics.execution_time_s == Approx(t.t[N - 1]));
+  // Consecutive modes are equal or neighbours in the mode graph; the plan's rows chain up.
+  for (std::size_t i = 1; i < t.mode.size(); ++i)
+    if (t.mode[i] != t.mode[i - 1]) CHECK(system.graph().adjacent(t.mode[i - 1], t.mode[i]));
+  const PlanData& p = out.plan;
+  REQUIRE(!p.kind.empty());
+  CHECK(p.t_start[0] == 0.0);
+  for (std::size_t k = 0; k < p.kind.size(); ++k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    if (k > 0) CHECK(p.t_start[row] == p.t_end[row - 1]);
+    if (p.kind[k] == "random") {
+      CHECK(p.from_mode[k] == p.to_mode[k]);
+      CHECK(p.target_q.row(row).allFinite());
+    } else {
+      CHECK(p.kind[k] == "transition");
+      CHECK(system.graph().adjacent(p.from_mode[k], p.to_mode[k]));
+      CHECK(p.target_q.row(row).array().isNaN().all());
+    }
+  }
+  CHECK(p.t_end[static_cast<Eigen::Index>(p.kind.size() - 1)] == Approx(out.statistics.execution_time_s));
+  // Statistics add up.
+  std::int64_t outcomes = 0;
+  for (std::int64_t c : out.statistics.outcome_counts) outcomes += c;
+  CHECK(outcomes == out.statistics.controllers_simulated);
+  CHECK(out.statistics.qp_solves == out.statistics.control_steps);
+  CHECK(out.statistics.tree_nodes >= static_cast<std::int64_t>(p.kind.size()) + 1);
+  CHECK(out.statistics.first_solution_time_s <= out.statistics.planning_time_s + 1e-9);
+  CHECK(!out.tree.has_value());
+}
+
+TEST_CASE("one thread and a fixed seed give bit-identical plans") {
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  planning::PlannerOptions o = options(1, 7);
+  o.save_tree = true;
+  const planning::PlanOutcome a = planning::plan(system, o);
+  const planning::PlanOutcome b = planning::plan(system, o);
+  REQUIRE(a.statistics.status == "solved");
+  CHECK(a.trajectory.q == b.trajectory.q);
+  CHECK(a.trajectory.u == b.trajectory.u);
+  CHECK(a.trajectory.object_pose == b.trajectory.object_pose);
+  CHECK(a.statistics.tree_nodes == b.statistics.tree_nodes);
+  CHECK(a.statistics.control_steps == b.statistics.control_steps);
+  REQUIRE(a.tree.has_value());
+  CHECK(a.tree->parent == b.tree->parent);
+  CHECK(static_cast<std::int64_t>(a.tree->parent.size()) == a.statistics.tree_nodes);
+  CHECK(a.tree->parent[0] == -1);
+  for (std::size_t i = 1; i < a.tree->parent.size(); ++i) CHECK(a.tree->parent[i] < static_cast<std::int64_t>(i));
+  // Another seed explores differently.
+  const planning::PlanOutcome c = planning::plan(system, options(1, 8));
+  CHECK((c.statistics.control_steps != a.statistics.control_steps || c.trajectory.size() != a.trajectory.size()));
+}
+
+TEST_CASE("two threads solve the small problem too, and so does uniform node selection") {
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  planning::PlannerOptions o = options(2, 3);
+  CHECK(planning::plan(system, o).statistics.status == "solved");
+  o.threads = 1;
+  o.selection = planning::NodeSelection::kUniform;
+  CHECK(planning::plan(system, o).statistics.status == "solved");
+}
+
+TEST_CASE("an unreachable goal ends at the time limit with an empty trajectory") {
+  const Scenario s = scenario("unreachable_goal");
+  const control::System system(s);
+  const planning::PlanOutcome out = planning::plan(system, options(2, 1, 1.5));
+  CHECK(out.statistics.status == "time_limit");
+  CHECK(out.trajectory.size() == 0);
+  CHECK(out.trajectory.q.cols() == system.numJoints());
+  CHECK(out.plan.kind.empty());
+  CHECK(std::isnan(out.statistics.execution_time_s));
+  CHECK(out.statistics.planning_time_s >= 1.5);
+  CHECK(out.statistics.planning_time_s < 4.0);
+  CHECK(!out.progress.t_wall.empty());
+}
+
+TEST_CASE("a stop request ends the search as interrupted") {
+  const Scenario s = scenario("unreachable_goal");
+  const control::System system(s);
+  std::atomic<bool> stop{false};
+  planning::PlannerOptions o = options(2, 1, 30.0);
+  o.stop = &stop;
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop.store(true);
+  });
+  const planning::PlanOutcome out = planning::plan(system, o);
+  stopper.join();
+  CHECK(out.statistics.status == "interrupted");
+  CHECK(out.statistics.planning_time_s < 5.0);
+  CHECK(out.statistics.tree_nodes >= 1);
+}
+
+TEST_CASE("optimizing keeps searching and never returns a slower plan") {
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  const planning::PlanOutcome first = planning::plan(system, options(1, 2));
+  planning::PlannerOptions o = options(1, 2);
+  o.optimize_seconds = 1.0;
+  const planning::PlanOutcome better = planning::plan(system, o);
+  REQUIRE(first.statistics.status == "solved");
+  REQUIRE(better.statistics.status == "solved");
+  CHECK(better.statistics.execution_time_s <= first.statistics.execution_time_s);
+  CHECK(better.statistics.first_solution_time_s == Approx(first.statistics.first_solution_time_s).epsilon(0.5));
+  CHECK(better.statistics.planning_time_s >= better.statistics.first_solution_time_s + 0.9);
+}
