@@ -61,6 +61,7 @@ int run(const RunOptions& o) {
                    p.tree_nodes, p.modes_reached, p.nodes_per_second, p.best_execution_time);
   };
   const std::filesystem::path output = o.output.empty() ? std::filesystem::path(scenario.name + ".h5") : std::filesystem::path(o.output);
+  checkResultFileWritable(output);  // fail before planning, not after
 
   spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}", scenario.name, options.threads,
                options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategy, o.targets);
@@ -78,7 +79,12 @@ int run(const RunOptions& o) {
   result.plan = std::move(outcome.plan);
   result.tree = std::move(outcome.tree);
   result.progress = std::move(outcome.progress);
-  writeResultFile(output, result);
+  try {
+    writeResultFile(output, result);
+  } catch (const ResultWriteError& e) {
+    spdlog::error("cannot write {}: {}", output.string(), e.what());
+    return kExitFailed;
+  }
 
   const RunStatistics& s = result.result;
   if (s.status == "solved" || !std::isnan(s.execution_time_s))

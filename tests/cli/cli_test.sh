@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# cli_test.sh CHECK DCGPLAN SOURCE_DIR: one group of command-line checks; exits non-zero on the
+# first failed expectation, saying which.
+set -uo pipefail
+check=$1 dcgplan=$2 src=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# expect CODE CMD...: runs CMD with stdout/stderr to out/err, checks its exit code.
+expect() {
+  local want=$1; shift
+  "$@" >out 2>err
+  local got=$?
+  [ "$got" -eq "$want" ] || { cat out err >&2; fail "'$*' exited $got, expected $want"; }
+}
+contains() { grep -qF -- "$2" "$1" || { cat "$1" >&2; fail "$1 does not contain '$2'"; }; }
+attr() { h5dump -a "$2" "$1" | grep -o '"[^"]*"' | tail -1 | tr -d '"'; }
+
+case $check in
+usage)
+  expect 0 "$dcgplan" --help;          contains out "Subcommands:"
+  expect 0 "$dcgplan" --version;       contains out "dcgplan 0."
+  expect 2 "$dcgplan";                 contains err "subcommand"
+  expect 2 "$dcgplan" frobnicate
+  expect 2 "$dcgplan" run;             contains err "scenario"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --no-such-option
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads -3
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --strategy greedy
+  expect 0 "$dcgplan" run --help;      contains out "--time-limit"
+  [ -z "$(ls)" ] || [ "$(ls)" = "$(printf 'err\nout')" ] || fail "usage errors left files: $(ls)"
+  ;;
+validate)
+  expect 0 "$dcgplan" validate "$src"/scenarios/benchmark*.yaml
+  [ "$(grep -c ': valid' out)" -eq 5 ] || fail "expected 5 valid scenarios"
+  expect 2 "$dcgplan" validate "$src/tests/data/invalid/several-errors.yaml"
+  [ "$(wc -l <err)" -eq 3 ] || fail "expected the 3 errors of several-errors.yaml together"
+  contains err "several-errors.yaml:3:1: colour: unknown key 'colour'"
+  expect 2 "$dcgplan" validate "$src/scenarios/benchmark1.yaml" "$src/tests/data/invalid/empty-file.yaml"
+  contains out "benchmark1.yaml: valid"
+  contains err "empty-file.yaml:1:1: the file is empty"
+  expect 2 "$dcgplan" validate "$work/does-not-exist.yaml"; contains err "cannot open the file"
+  ;;
+modes)
+  expect 0 "$dcgplan" modes "$src/scenarios/benchmark1.yaml"
+  contains out "benchmark1: 24 modes, 150 edges"
+  [ "$(grep -cE '^[0-9]+ ' out)" -eq 24 ] || fail "expected 24 mode rows"
+  expect 0 "$dcgplan" modes "$src/scenarios/benchmark1.yaml" --dot
+  [ "$(grep -c ' -- ' out)" -eq 150 ] || fail "expected 150 DOT edges"
+  contains out 'graph "benchmark1" {'
+  ;;
+run)
+  expect 0 "$dcgplan" run "$src/tests/data/scenarios/one_arm.yaml" --threads 1 --seed 1
+  [ -f one_arm.h5 ] || fail "the default output name is <scenario name>.h5"
+  [ "$(attr one_arm.h5 /result/status)" = solved ] || fail "status is not solved"
+  [ "$(attr one_arm.h5 /format)" = dcgplan-result ] || fail "format attribute missing"
+  expect 0 "$dcgplan" verify one_arm.h5
+  expect 0 "$dcgplan" info one_arm.h5 --csv
+  [ "$(wc -l <out)" -eq 2 ] || fail "info --csv prints a header and one row"
+  contains out "one_arm,1,1,solved,"
+  # Same seed, one thread: the same trajectory.
+  expect 0 "$dcgplan" run "$src/tests/data/scenarios/one_arm.yaml" --threads 1 --seed 1 -o again.h5
+  cmp <(h5dump -d /trajectory/q one_arm.h5 | tail -n +3) <(h5dump -d /trajectory/q again.h5 | tail -n +3) >/dev/null ||
+    fail "two runs with the same seed differ"
+  # Time limit without a solution: exit 1, file written, status time_limit.
+  expect 1 "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" --time-limit 1 -o limit.h5
+  [ "$(attr limit.h5 /result/status)" = time_limit ] || fail "status is not time_limit"
+  # A start in collision is bad input: exit 2, the pair named, no file.
+  expect 2 "$dcgplan" run "$src/tests/data/scenarios/start_in_collision.yaml" -o bad.h5
+  contains err "invalid start state: A/link_7 and obstacle/crate are in collision"
+  [ ! -e bad.h5 ] || fail "a refused run wrote a file"
+  # An output folder that does not exist: refused before planning.
+  expect 2 "$dcgplan" run "$src/tests/data/scenarios/one_arm.yaml" -o "$work/no/such/folder/x.h5"
+  # A bad scenario: exit 2, no file.
+  expect 2 "$dcgplan" run "$src/tests/data/invalid/negative-size.yaml" -o bad.h5
+  [ ! -e bad.h5 ] || fail "a refused run wrote a file"
+  ;;
+interrupt)
+  # Ctrl-C: the result is written with status "interrupted", exit code 130.
+  "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" --time-limit 60 -o stopped.h5 >out 2>err &
+  pid=$!
+  sleep 1.5
+  kill -INT "$pid"
+  wait "$pid"
+  code=$?
+  [ "$code" -eq 130 ] || { cat err >&2; fail "interrupted run exited $code, expected 130"; }
+  [ "$(attr stopped.h5 /result/status)" = interrupted ] || fail "status is not interrupted"
+  # Killed outright: nothing under the final name, no temporary file left in the folder.
+  "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" --time-limit 60 -o killed.h5 >out 2>err &
+  pid=$!
+  sleep 1.5
+  kill -KILL "$pid"
+  wait "$pid" 2>/dev/null
+  [ ! -e killed.h5 ] || fail "a killed run left killed.h5"
+  ls -a | grep -q 'killed' && fail "a killed run left a temporary file: $(ls -a)"
+  ;;
+*) fail "unknown check $check" ;;
+esac
+echo "cli $check: OK"
