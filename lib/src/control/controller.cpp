@@ -44,6 +44,7 @@ constexpr double kSlackWeight = 1e4;            // target-mode rows, relative to
 constexpr double kCollisionSlackWeight = 1e7;   // one slack on all barriers keeps the QP feasible
 constexpr double kFailDistance = -0.0008;       // m: below this a controller fails (verify: -1 mm)
 constexpr double kPlacementContactMargin = -0.0005;  // m: the cube may touch the surface it goes onto
+constexpr double kMaxPlacementTilt = 0.9;            // rad (about 50 degrees)
 constexpr double kPlacementHeightTolerance = 0.00025;  // m, switch into a placement mode
 constexpr double kPlacementTiltTolerance = 0.0044;     // rad (0.25 degrees)
 constexpr double kPlacementVelocityTolerance = 0.0008; // m/s
@@ -411,6 +412,14 @@ class Simulation {
         return false;
       }
       target_.half_height = system_.scenario().object.size[axisOfFace(target_.face)] / 2.0;
+      // Fail fast: the placement only corrects small tilts; a face far from pointing down would
+      // need a regrasp, not a wrist rotation under constraints.
+      const SurfaceSpec& onto = surfaceSpec(target_.surface);
+      const Eigen::Vector3d face_normal = state_.object_pose.linear() * faceNormal(target_.face);
+      if (face_normal.dot(-onto.pose.linear().col(2)) < std::cos(kMaxPlacementTilt)) {
+        outcome = Outcome::kHopeless;
+        return false;
+      }
       // In-plane motion is damped during a placement: the cube must already be above the surface.
       const SurfaceSpec& surface = surfaceSpec(target_.surface);
       const Eigen::Vector3d local = surface.pose.inverse() * state_.object_pose.translation();

@@ -84,7 +84,17 @@ bool TargetSampler::heldObjectTo(const control::State& state, int robot, bool to
     object_position = Eigen::Vector3d(middle.x() + uniformIn(rng, -0.3, 0.3), start_object.y() + uniformIn(rng, -0.5, 0.2),
                                       middle.z() + uniformIn(rng, 0.2, 0.6));
     const Pose& tool = state.object_pose * tool_in_object;
-    target.approach = tool.linear().col(2);  // keep the gripper's approach direction
+    target.approach = tool.linear().col(2);  // keep the gripper's approach direction, or
+    if (scenario.robots.size() > 1 && uniformIn(rng, 0.0, 1.0) < 0.6) {
+      // point it at another robot: the face opposite the palm then faces that robot, which can
+      // take it with a horizontal approach of its own.
+      const int other = (robot + 1 + static_cast<int>(uniformIn(rng, 0.0, 0.999) * (scenario.robots.size() - 1))) %
+                        static_cast<int>(scenario.robots.size());
+      Eigen::Vector3d towards = scenario.robots[static_cast<std::size_t>(other)].base_pose.translation() -
+                                scenario.robots[static_cast<std::size_t>(robot)].base_pose.translation();
+      towards.z() = 0.0;
+      if (towards.norm() > 1e-9) target.approach = towards.normalized();
+    }
     target.position = object_position + (tool.translation() - state.object_pose.translation());
   }
   return solve(robot, target, q);
