@@ -254,9 +254,12 @@ def plot_cube_height(res, path):
     z = res["object_pose"][:, 2] if len(res["t"]) else np.array([])
     ax.plot(res["t"], z, color="tab:blue", linewidth=1.5, label="cube centre z")
     half = float(res["object_size"][2]) / 2 if len(res["object_size"]) == 3 else 0.0
-    for k, (name, height) in enumerate(sorted(res["surface_heights"].items())):
+    by_height = {}
+    for name, height in sorted(res["surface_heights"].items()):
+        by_height.setdefault(round(height, 6), []).append(name)
+    for k, (height, names) in enumerate(sorted(by_height.items())):
         ax.axhline(height + half, color=f"C{k + 1}", linestyle="--", linewidth=0.8,
-                   label=f"resting on {name}")
+                   label="resting on " + ", ".join(names))
     names = res["mode_names"]
     for t0, t1, m in mode_segments(res["t"], res["mode"]):
         name = names[m] if 0 <= m < len(names) else str(m)
