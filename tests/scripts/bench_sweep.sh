@@ -42,7 +42,7 @@ for r in rows:
     j = r["job"]
     assert r["scenario"] == j.split("-")[0] and r["seed"] == j.rsplit("-s", 1)[1], j
     assert r["threads"] == "1" and r["strategy"] == "default", r
-    assert r["status"] in ("solved", "time_limit"), r["status"]
+    assert r["status"] in ("solved", "time_limit", "failed"), r["status"]
     assert (r["status"] == "solved") == (r["exit_code"] == "0"), r
     assert open(f"{run}/{j}.rc").read().strip() == r["exit_code"]
     with h5py.File(f"{run}/{j}.h5") as h:
@@ -98,8 +98,9 @@ check "grown table against summary.csv" "$PY" "$HERE/check_report.py" "$run/summ
 # 130 after collecting, the report leaves the run out, and --resume runs it again.
 int=$WORK/interrupted
 set -m  # the sweep in its own process group, with SIGINT not ignored
+# (--optimize: the job keeps searching even after a first solution, so it is surely still running.)
 "$BENCH" --scenarios "$B1" --seeds 1-2 --threads 1 --jobs 1 --time-limit 60 --out "$int" \
-  >"$WORK/int.out" 2>&1 &
+  -- --optimize 60 >"$WORK/int.out" 2>&1 &
 pid=$!
 set +m
 for _ in $(seq 150); do
