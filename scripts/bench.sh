@@ -323,7 +323,7 @@ chmod +x "$run/run-job.sh"
 
 # ---- the jobs
 job_names=()
-job_cmds=()
+declare -A seen_names=()
 pending=()
 printf 'job\tscenario\tseed\tthreads\tstrategy\n' >"$run/jobs.tsv.tmp"
 : >"$run/jobs.txt.tmp"
@@ -342,11 +342,10 @@ for scen in "${scenario_paths[@]}"; do
         cmd+=("${passthrough[@]}")
         line=$(printf '%q ' "${cmd[@]}")
         line=${line% }
-        for n in "${job_names[@]}"; do
-          [[ $n != "$name" ]] || die_usage "two jobs named $name (scenario files with the same name?)"
-        done
+        [[ -z ${seen_names[$name]:-} ]] ||
+          die_usage "two jobs named $name (scenario files with the same name?)"
+        seen_names[$name]=1
         job_names+=("$name")
-        job_cmds+=("$line")
         printf '%s\t%s\t%s\t%s\t%s\n' "$name" "$scen" "$seed" "$t" \
           "$(sanitize "${strategy:-$default_strategy}")" >>"$run/jobs.tsv.tmp"
         printf '%s\n' "$line" >>"$run/jobs.txt.tmp"
@@ -374,6 +373,11 @@ if [[ $slurm -eq 1 ]]; then
   else
     minutes=30
   fi
+  if [[ $n_pending -eq 0 ]]; then
+    echo "$PROG: nothing to run: every job has a result; collecting"
+    collect "$run"
+    exit 0
+  fi
   # shellcheck disable=SC2016 # $SLURM_ARRAY_TASK_ID is expanded by the job script
   {
     echo '#!/usr/bin/env bash'
@@ -394,11 +398,6 @@ if [[ $slurm -eq 1 ]]; then
     echo 'esac'
   } >"$run/slurm.sh"
   chmod +x "$run/slurm.sh"
-  if [[ $n_pending -eq 0 ]]; then
-    echo "$PROG: nothing to run: every job has a result; collecting"
-    collect "$run"
-    exit 0
-  fi
   echo "$PROG: wrote $run/slurm.sh ($n_pending array tasks)"
   if [[ $submit -eq 1 ]]; then
     command -v sbatch >/dev/null 2>&1 || die "--submit: sbatch is not on PATH" 2

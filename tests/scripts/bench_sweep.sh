@@ -89,6 +89,10 @@ ran=$(find "$run" -name '*.h5' -newer "$WORK/marker" -printf '%f\n' | sort | tr 
 [[ $ran == "benchmark1-t1-s1.h5 benchmark1-t1-s3.h5 benchmark2-t1-s3.h5 " ]] || fail "resume ran: $ran"
 check "grown summary.csv" "$PY" "$WORK/check_summary.py" "$run" \
   benchmark1-t1-s1 benchmark1-t1-s2 benchmark1-t1-s3 benchmark2-t1-s1 benchmark2-t1-s2 benchmark2-t1-s3
+# --slurm on a complete sweep: nothing to submit, no array script.
+expect_rc 0 "$BENCH" --scenarios "$B1 $B2" --seeds 1-3 --threads 1 --time-limit 2 --out "$run" --resume --slurm
+grep -q "nothing to run" "$WORK/last.out" || fail "--slurm on a complete sweep"
+[[ ! -e $run/slurm.sh ]] || fail "an empty job array was written"
 expect_rc 0 "$PY" "$REPORT" --no-plots "$run"
 cp "$WORK/last.out" "$WORK/report2.txt"
 check "grown table against summary.csv" "$PY" "$HERE/check_report.py" "$run/summary.csv" "$WORK/report2.txt"
