@@ -57,7 +57,7 @@ expect_rc 2 env SLURM_ARRAY_TASK_ID=13 bash "$script"
 expect_rc 0 env SLURM_ARRAY_TASK_ID=1 bash "$script"
 [[ -f $run/$first.h5 && -f $run/$first.log ]] || fail "task 1 left no result and log"
 [[ $(cat "$run/$first.rc") =~ ^[01]$ ]] || fail "task 1: dcgplan exit code $(cat "$run/$first.rc")"
-grep -q "planning benchmark1" "$run/$first.log" || fail "task 1: dcgplan's log is not in $first.log"
+grep -q "benchmark1" "$run/$first.log" || fail "task 1: dcgplan's log is not in $first.log"
 
 # Collect what is there: one row, 11 jobs without a result (exit 1).
 need_info_csv

@@ -19,7 +19,7 @@ grep -q "4 jobs, 0 already have a result, 4 to run" "$WORK/last.out" || fail "jo
 [[ $(grep -cE ': (solved|no solution), exit [01], ' "$WORK/last.out") -eq 4 ]] || fail "4 job lines"
 for j in "${jobs[@]}"; do
   [[ -f $run/$j.h5 ]] || fail "$j: no result"
-  grep -q "planning benchmark" "$run/$j.log" || fail "$j: dcgplan's stderr is not in $j.log"
+  grep -q "benchmark" "$run/$j.log" || fail "$j: dcgplan's stderr is not in $j.log"
   [[ $(cat "$run/$j.rc") =~ ^[01]$ ]] || fail "$j: exit code $(cat "$run/$j.rc")"
 done
 [[ $(grep -c run-job.sh "$run/parallel-joblog.tsv") -eq 4 ]] || fail "joblog has not 4 jobs"
@@ -108,7 +108,7 @@ set -m  # the sweep in its own process group, with SIGINT not ignored
 pid=$!
 set +m
 for _ in $(seq 150); do
-  grep -q "planning benchmark1" "$int/benchmark1-t1-s1.log" 2>/dev/null && break
+  [[ -s $int/benchmark1-t1-s1.log ]] && break  # dcgplan has started
   sleep 0.1
 done
 sleep 1

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # bench.sh: --help documents every option; bad options, seeds, thread counts, strategies and
 # scenarios are refused with exit 2 before anything runs; an existing run folder is refused
-# without --resume; the default run folder is results/<date>-<label>.
+# without --resume; the default run folder is results/<date>-<label>; without $DCGPLAN the
+# dcgplan on PATH is used.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" "$@"
 B1=$SRC/scenarios/benchmark1.yaml
 
@@ -47,4 +48,10 @@ run=$WORK/results/$(date +%Y-%m-%d)-tiny
 [[ -f $run/jobs.tsv ]] || fail "no default run folder $run"
 [[ $(wc -l <"$run/jobs.tsv") -eq 3 ]] || fail "jobs.tsv of 2 jobs has not 3 lines"
 (cd "$WORK" && expect_rc 2 "$BENCH" --scenarios "$B1" --seeds 2-3 --label tiny --dry-run)
+# Without $DCGPLAN, the dcgplan on PATH is used.
+mkdir -p "$WORK/bin"
+printf '#!/bin/sh\nexec %q "$@"\n' "$DCGPLAN" >"$WORK/bin/dcgplan"
+chmod +x "$WORK/bin/dcgplan"
+(unset DCGPLAN; PATH=$WORK/bin:$PATH expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1 --out "$WORK/on-path" --dry-run)
+grep -qF " $WORK/bin/dcgplan run " "$WORK/on-path/jobs.txt" || fail "the dcgplan on PATH is not used"
 echo "PASS"
