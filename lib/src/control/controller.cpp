@@ -53,7 +53,7 @@ constexpr double kMaxJointError = 0.5;                 // rad, clamps the PD pul
 constexpr double kTransitionDamping = 4.0;             // 1/s, reference -kd qd in transitions
 constexpr double kLimitMargin = 0.01;                  // rad kept from joint position limits
 constexpr double kBrakingFraction = 0.5;               // of the acceleration limit, for braking
-constexpr double kHopelessWindow = 1.0;                // s
+constexpr double kHopelessWindow = 0.5;                // s
 constexpr double kHopelessShrink = 0.9;                // residual must fall below this fraction
 constexpr double kStallWindow = 0.5;                   // s
 constexpr double kConvergedJointError = 0.01;          // rad
@@ -685,9 +685,12 @@ class Simulation {
       const double position = error_.head<3>().norm(), angle = error_.tail<3>().norm();
       if (phase_ == 0) {
         if (position < kPreGraspTolerance && angle < kPreGraspAngleTolerance) {
+          // The final approach starts; its residual (to the grasp pose) starts a new window at the
+          // next step, when it is first computed.
           phase_ = 1;
           window_start_t_ = state_.t;
           window_start_residual_ = std::numeric_limits<double>::infinity();
+          return std::nullopt;
         }
       } else if (position < params_.switch_position_tolerance && angle < params_.switch_angle_tolerance &&
                  error_rate_.head<3>().norm() < params_.switch_velocity_tolerance &&

@@ -7,6 +7,8 @@ namespace dcgplan::planning {
 namespace {
 
 constexpr double kLimitMargin = 0.1;  // rad: uniform targets stay this far inside the limits
+constexpr int kHandOverAttempts = 6;
+constexpr double kHandOverStandOff = 0.12;  // m: the taker waits this far out along the face normal
 
 double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
@@ -42,11 +44,12 @@ bool TargetSampler::solve(int robot, const control::IkTarget& target, Eigen::Vec
 // the gripper leaves free, random yaw) or to a random point between the robots.
 bool TargetSampler::heldObjectTo(const control::State& state, int robot, bool to_goal, std::mt19937_64& rng,
                                  Eigen::VectorXd& q) {
+  if (!to_goal) return handOverPose(state, robot, rng, q);
   const Scenario& scenario = system_.scenario();
   const Pose tool_in_object = state.grasp.inverse();
   control::IkTarget target;
   Eigen::Vector3d object_position;
-  if (to_goal) {
+  {
     const Eigen::Matrix3d object_to_tool = tool_in_object.linear();
     const int palm_axis = [&] {
       int axis = 0;
@@ -75,29 +78,67 @@ bool TargetSampler::heldObjectTo(const control::State& state, int robot, bool to
     target.full_orientation = true;
     target.rotation = object_rotation * tool_in_object.linear();
     target.position = object_position + object_rotation * tool_in_object.translation();
-  } else {
-    // Between the robots' bases, in front of them, high enough for a hand-over.
-    Eigen::Vector3d middle = Eigen::Vector3d::Zero();
-    for (const RobotSpec& r : scenario.robots) middle += r.base_pose.translation();
-    middle /= static_cast<double>(scenario.robots.size());
-    const Eigen::Vector3d start_object = scenario.object.start_pose.translation();
-    object_position = Eigen::Vector3d(middle.x() + uniformIn(rng, -0.3, 0.3), start_object.y() + uniformIn(rng, -0.5, 0.2),
-                                      middle.z() + uniformIn(rng, 0.2, 0.6));
-    const Pose& tool = state.object_pose * tool_in_object;
-    target.approach = tool.linear().col(2);  // keep the gripper's approach direction, or
-    if (scenario.robots.size() > 1 && uniformIn(rng, 0.0, 1.0) < 0.6) {
-      // point it at another robot: the face opposite the palm then faces that robot, which can
-      // take it with a horizontal approach of its own.
-      const int other = (robot + 1 + static_cast<int>(uniformIn(rng, 0.0, 0.999) * (scenario.robots.size() - 1))) %
-                        static_cast<int>(scenario.robots.size());
-      Eigen::Vector3d towards = scenario.robots[static_cast<std::size_t>(other)].base_pose.translation() -
-                                scenario.robots[static_cast<std::size_t>(robot)].base_pose.translation();
+    return solve(robot, target, q);
+  }
+}
+
+// The held object between the robots' bases, in front of them, high enough for a hand-over,
+// where another robot can grasp a free face: the holder goes there and the other robot to a pose
+// just outside its grasp, so the hand-over transition that follows is short.
+bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
+  const Scenario& scenario = system_.scenario();
+  const int robots = static_cast<int>(scenario.robots.size());
+  if (robots < 2) return false;
+  const Pose tool_in_object = state.grasp.inverse();
+  int palm_axis = 0, closing_axis = 0;
+  tool_in_object.linear().col(2).cwiseAbs().maxCoeff(&palm_axis);
+  tool_in_object.linear().col(0).cwiseAbs().maxCoeff(&closing_axis);
+  const unsigned busy = (1u << palm_axis) | (1u << closing_axis);
+  const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
+  const control::RobotSystem& taker = system_.robot(other);
+  const control::RobotSystem& holder = system_.robot(robot);
+
+  Eigen::Vector3d middle = Eigen::Vector3d::Zero();
+  for (const RobotSpec& r : scenario.robots) middle += r.base_pose.translation();
+  middle /= static_cast<double>(robots);
+  const Eigen::Vector3d start_object = scenario.object.start_pose.translation();
+  const Pose tool = state.object_pose * tool_in_object;
+  for (int attempt = 0; attempt < kHandOverAttempts; ++attempt) {
+    control::IkTarget target;
+    const Eigen::Vector3d object_position(middle.x() + uniformIn(rng, -0.3, 0.3), start_object.y() + uniformIn(rng, -0.5, 0.2),
+                                          middle.z() + uniformIn(rng, 0.2, 0.6));
+    target.approach = tool.linear().col(2);  // keep the gripper's approach direction, or point it
+    if (uniformIn(rng, 0.0, 1.0) < 0.6) {    // at the other robot: the face opposite the palm faces it
+      Eigen::Vector3d towards = taker.spec->base_pose.translation() - holder.spec->base_pose.translation();
       towards.z() = 0.0;
       if (towards.norm() > 1e-9) target.approach = towards.normalized();
     }
     target.position = object_position + (tool.translation() - state.object_pose.translation());
+    Eigen::VectorXd candidate = q;
+    if (!solve(robot, target, candidate)) continue;
+    // Where the object would be, and a free face the taker can reach there.
+    auto& holder_data = data_[static_cast<std::size_t>(robot)];
+    kinematics::forwardKinematics(*holder.model, holder_data, candidate.segment(holder.offset, holder.nq), holder.spec->base_pose);
+    const Pose object = holder_data.link_pose[static_cast<std::size_t>(holder.tool_link)] * state.grasp;
+    auto& taker_data = data_[static_cast<std::size_t>(other)];
+    kinematics::forwardKinematics(*taker.model, taker_data, candidate.segment(taker.offset, taker.nq), taker.spec->base_pose);
+    const Eigen::Matrix3d taker_tool = taker_data.link_pose[static_cast<std::size_t>(taker.tool_link)].linear();
+    for (int face = 0; face < kNumFaces; ++face) {
+      if ((busy >> (face / 2)) & 1u && face / 2 != palm_axis) continue;
+      if (face / 2 == palm_axis && tool_in_object.linear().col(2).dot(faceNormal(face)) < 0) continue;  // the palm's face
+      Eigen::Matrix3d grasp_rotation;
+      if (!control::chooseGraspFrame(face, busy, object.linear(), taker_tool, grasp_rotation)) continue;
+      control::IkTarget pre;
+      pre.full_orientation = true;
+      pre.rotation = object.linear() * grasp_rotation;
+      pre.position = object.translation() + kHandOverStandOff * (object.linear() * faceNormal(face));
+      if (solve(other, pre, candidate)) {
+        q = candidate;
+        return true;
+      }
+    }
   }
-  return solve(robot, target, q);
+  return false;
 }
 
 // A free gripper above a resting object (ahead of it on a moving surface), pointing down.
