@@ -16,6 +16,7 @@ function(dcgplan_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain dcgplan_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_definitions(${name} PRIVATE
     DCGPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DCGPLAN_ROBOTS_DIR="${DCGPLAN_ROBOTS_DIR}")

@@ -1,4 +1,5 @@
 // `dcgplan info`: runs the built program on result files written by the library.
+#include "temp_dir.hpp"
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -14,18 +15,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("dcgplan-test-info-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 // Splits one CSV line (fields may be quoted, with "" for a quote).
 std::vector<std::string> splitCsv(const std::string& line) {
@@ -96,9 +85,9 @@ const std::vector<std::string> kColumns = {
 }  // namespace
 
 TEST_CASE("info --csv: one header line and one row, values as stored", "[io][cli]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-info"};
   const ResultFile r = solvedResult();
-  const std::string file = (dir.path / "solved.h5").string();
+  const std::string file = (dir.path() / "solved.h5").string();
   writeResultFile(file, r);
   const testing::ProgramRun run = testing::runDcgplan({"info", file, "--csv"});
   INFO(run.err);
@@ -129,12 +118,12 @@ TEST_CASE("info --csv: one header line and one row, values as stored", "[io][cli
 }
 
 TEST_CASE("info --csv of a failed run: NaN as nan, the same header", "[io][cli]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-info"};
   ResultFile r = testing::skeleton("benchmark1").result;
   r.result.status = "time_limit";
   r.result.execution_time_s = std::numeric_limits<double>::quiet_NaN();
   r.result.first_solution_time_s = std::numeric_limits<double>::quiet_NaN();
-  const std::string file = (dir.path / "failed.h5").string();
+  const std::string file = (dir.path() / "failed.h5").string();
   writeResultFile(file, r);
   const testing::ProgramRun run = testing::runDcgplan({"info", "--csv", file});
   REQUIRE(run.exit_code == 0);
@@ -148,8 +137,8 @@ TEST_CASE("info --csv of a failed run: NaN as nan, the same header", "[io][cli]"
 }
 
 TEST_CASE("info --json: the same fields as an object", "[io][cli]") {
-  TempDir dir;
-  const std::string file = (dir.path / "solved.h5").string();
+  TempDir dir{"dcgplan-test-info"};
+  const std::string file = (dir.path() / "solved.h5").string();
   writeResultFile(file, solvedResult());
   const testing::ProgramRun run = testing::runDcgplan({"info", file, "--json"});
   REQUIRE(run.exit_code == 0);
@@ -166,15 +155,15 @@ TEST_CASE("info --json: the same fields as an object", "[io][cli]") {
 
   ResultFile failed = testing::skeleton("benchmark1").result;
   failed.result.execution_time_s = std::numeric_limits<double>::quiet_NaN();
-  writeResultFile(dir.path / "failed.h5", failed);
-  const testing::ProgramRun f = testing::runDcgplan({"info", (dir.path / "failed.h5").string(), "--json"});
+  writeResultFile(dir.path() / "failed.h5", failed);
+  const testing::ProgramRun f = testing::runDcgplan({"info", (dir.path() / "failed.h5").string(), "--json"});
   REQUIRE(f.exit_code == 0);
   CHECK(nlohmann::json::parse(f.out)["execution_time_s"].is_null());
 }
 
 TEST_CASE("info: the human summary names status, times, outcomes and the mode sequence", "[io][cli]") {
-  TempDir dir;
-  const std::string file = (dir.path / "solved.h5").string();
+  TempDir dir{"dcgplan-test-info"};
+  const std::string file = (dir.path() / "solved.h5").string();
   writeResultFile(file, solvedResult());
   const testing::ProgramRun run = testing::runDcgplan({"info", file});
   REQUIRE(run.exit_code == 0);
@@ -187,18 +176,18 @@ TEST_CASE("info: the human summary names status, times, outcomes and the mode se
 }
 
 TEST_CASE("info: a bad file is exit code 2 with a message", "[io][cli]") {
-  TempDir dir;
-  testing::ProgramRun run = testing::runDcgplan({"info", (dir.path / "missing.h5").string()});
+  TempDir dir{"dcgplan-test-info"};
+  testing::ProgramRun run = testing::runDcgplan({"info", (dir.path() / "missing.h5").string()});
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.err, Contains("no such file"));
   {
-    std::ofstream text(dir.path / "text.h5");
+    std::ofstream text(dir.path() / "text.h5");
     text << "hello\n";
   }
-  run = testing::runDcgplan({"info", (dir.path / "text.h5").string(), "--csv"});
+  run = testing::runDcgplan({"info", (dir.path() / "text.h5").string(), "--csv"});
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.err, Contains("not an HDF5 file"));
   CHECK(run.out.empty());
-  run = testing::runDcgplan({"info", (dir.path / "text.h5").string(), "--csv", "--json"});
+  run = testing::runDcgplan({"info", (dir.path() / "text.h5").string(), "--csv", "--json"});
   CHECK(run.exit_code == 2);
 }

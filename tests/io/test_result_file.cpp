@@ -1,5 +1,6 @@
 // Result file (DESIGN.md §3): field-by-field round trip, the layout as seen by the plain HDF5 C
 // API (names, types, `columns` attributes), empty datasets, the atomic write and reader errors.
+#include "temp_dir.hpp"
 #include <H5Cpp.h>
 #include <hdf5.h>
 #include <unistd.h>
@@ -21,23 +22,6 @@ namespace fs = std::filesystem;
 namespace {
 
 // A fresh folder under the system temp dir, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("dcgplan-test-io-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    return names;
-  }
-};
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
@@ -373,9 +357,9 @@ TEST_CASE("skeleton: the world and modes of benchmark 2 as the planner uses them
 }
 
 TEST_CASE("skeleton: a mesh obstacle is stored as scaled vertices and triangles", "[io]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-io"};
   {
-    std::ofstream obj(dir.path / "rock.obj");
+    std::ofstream obj(dir.path() / "rock.obj");
     obj << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
   }
   std::ifstream in(testing::scenarioPath("benchmark1"));
@@ -389,7 +373,7 @@ TEST_CASE("skeleton: a mesh obstacle is stored as scaled vertices and triangles"
   const std::size_t at = yaml.find("obstacles: []\n");
   REQUIRE(at != std::string::npos);
   yaml.replace(at, 14, obstacles);
-  const Scenario scenario = parseScenario(yaml, dir.path / "rock.yaml");
+  const Scenario scenario = parseScenario(yaml, dir.path() / "rock.yaml");
   const WorldData world = makeWorldData(scenario);
   REQUIRE(world.obstacles.size() == 1);
   const ObstacleWorldData& o = world.obstacles[0];
@@ -402,9 +386,9 @@ TEST_CASE("skeleton: a mesh obstacle is stored as scaled vertices and triangles"
 }
 
 TEST_CASE("round trip: every field written is read back unchanged", "[io]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-io"};
   const ResultFile written = fullResult();
-  const fs::path file = dir.path / "full.h5";
+  const fs::path file = dir.path() / "full.h5";
   writeResultFile(file, written);
   REQUIRE(fs::exists(file));
   CHECK(dir.entries() == std::vector<std::string>{"full.h5"});
@@ -416,8 +400,8 @@ TEST_CASE("round trip: every field written is read back unchanged", "[io]") {
 }
 
 TEST_CASE("layout: names, types and columns as DESIGN.md §3 says (plain HDF5 C API)", "[io]") {
-  TempDir dir;
-  const fs::path file = dir.path / "layout.h5";
+  TempDir dir{"dcgplan-test-io"};
+  const fs::path file = dir.path() / "layout.h5";
   writeResultFile(file, fullResult());
   const Inspector ins = inspect(file);
   INFO([&] {
@@ -507,12 +491,12 @@ TEST_CASE("layout: names, types and columns as DESIGN.md §3 says (plain HDF5 C 
 }
 
 TEST_CASE("empty trajectory, plan and progress of a failed run round-trip with their column counts", "[io]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-io"};
   ResultFile r = testing::skeleton("benchmark1").result;
   r.result.status = "time_limit";
   r.result.execution_time_s = std::numeric_limits<double>::quiet_NaN();
   r.result.planning_time_s = 60.0;
-  const fs::path file = dir.path / "failed.h5";
+  const fs::path file = dir.path() / "failed.h5";
   writeResultFile(file, r);
   const ResultFile back = readResultFile(file);
   requireSameResult(r, back);
@@ -536,14 +520,14 @@ TEST_CASE("empty trajectory, plan and progress of a failed run round-trip with t
   ResultFile untouched = r;
   untouched.trajectory.q = Eigen::MatrixXd();
   untouched.trajectory.object_pose = Eigen::MatrixXd();
-  writeResultFile(dir.path / "untouched.h5", untouched);
-  CHECK(readResultFile(dir.path / "untouched.h5").trajectory.q.cols() == 14);
+  writeResultFile(dir.path() / "untouched.h5", untouched);
+  CHECK(readResultFile(dir.path() / "untouched.h5").trajectory.q.cols() == 14);
 }
 
 TEST_CASE("atomic write: a failure mid-write leaves no file under the final name and no temporary", "[io]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-io"};
   const ResultFile r = fullResult();
-  const fs::path file = dir.path / "out.h5";
+  const fs::path file = dir.path() / "out.h5";
   for (const char* stage : {"/", "world", "trajectory", "progress", "close"}) {
     INFO(stage);
     ResultWriteOptions options;
@@ -579,29 +563,29 @@ TEST_CASE("atomic write: a failure mid-write leaves no file under the final name
 }
 
 TEST_CASE("atomic write: unwritable targets fail cleanly", "[io]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-io"};
   const ResultFile r = testing::skeleton("benchmark1").result;
-  CHECK_THROWS_AS(writeResultFile(dir.path / "missing-folder" / "out.h5", r), ResultWriteError);
+  CHECK_THROWS_AS(writeResultFile(dir.path() / "missing-folder" / "out.h5", r), ResultWriteError);
   CHECK(dir.entries().empty());
-  CHECK_THROWS_AS(checkResultFileWritable(dir.path / "missing-folder" / "out.h5"), InputError);
+  CHECK_THROWS_AS(checkResultFileWritable(dir.path() / "missing-folder" / "out.h5"), InputError);
 
   // The target is a folder: the rename fails, the temporary is removed, the folder stays.
-  fs::create_directory(dir.path / "taken.h5");
-  CHECK_THROWS_AS(writeResultFile(dir.path / "taken.h5", r), ResultWriteError);
+  fs::create_directory(dir.path() / "taken.h5");
+  CHECK_THROWS_AS(writeResultFile(dir.path() / "taken.h5", r), ResultWriteError);
   CHECK(dir.entries() == std::vector<std::string>{"taken.h5"});
-  CHECK(fs::is_directory(dir.path / "taken.h5"));
-  CHECK_THROWS_AS(checkResultFileWritable(dir.path / "taken.h5"), InputError);
-  CHECK_NOTHROW(checkResultFileWritable(dir.path / "fine.h5"));
+  CHECK(fs::is_directory(dir.path() / "taken.h5"));
+  CHECK_THROWS_AS(checkResultFileWritable(dir.path() / "taken.h5"), InputError);
+  CHECK_NOTHROW(checkResultFileWritable(dir.path() / "fine.h5"));
 
   // Inconsistent sizes are refused before anything is created.
   ResultFile bad = r;
   bad.trajectory.t = Eigen::VectorXd::Zero(3);
-  CHECK_THROWS_AS(writeResultFile(dir.path / "bad.h5", bad), ResultWriteError);
+  CHECK_THROWS_AS(writeResultFile(dir.path() / "bad.h5", bad), ResultWriteError);
   CHECK(dir.entries() == std::vector<std::string>{"taken.h5"});
 }
 
 TEST_CASE("reader: clear errors for missing, non-HDF5 and foreign files", "[io]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-io"};
   auto message = [](const fs::path& p) {
     try {
       readResultFile(p);
@@ -610,41 +594,41 @@ TEST_CASE("reader: clear errors for missing, non-HDF5 and foreign files", "[io]"
     }
     return std::string("no error");
   };
-  CHECK_THAT(message(dir.path / "nope.h5"), Catch::Contains("no such file"));
+  CHECK_THAT(message(dir.path() / "nope.h5"), Catch::Contains("no such file"));
   {
-    std::ofstream text(dir.path / "text.h5");
+    std::ofstream text(dir.path() / "text.h5");
     text << "this is not HDF5\n";
   }
-  CHECK_THAT(message(dir.path / "text.h5"), Catch::Contains("not an HDF5 file"));
+  CHECK_THAT(message(dir.path() / "text.h5"), Catch::Contains("not an HDF5 file"));
   {
-    H5::H5File f((dir.path / "foreign.h5").string(), H5F_ACC_TRUNC);
+    H5::H5File f((dir.path() / "foreign.h5").string(), H5F_ACC_TRUNC);
     f.createGroup("/data");
   }
-  CHECK_THAT(message(dir.path / "foreign.h5"), Catch::Contains("not a dcgplan result file"));
+  CHECK_THAT(message(dir.path() / "foreign.h5"), Catch::Contains("not a dcgplan result file"));
   {
-    H5::H5File f((dir.path / "other.h5").string(), H5F_ACC_TRUNC);
+    H5::H5File f((dir.path() / "other.h5").string(), H5F_ACC_TRUNC);
     H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
     f.openGroup("/").createAttribute("format", t, H5::DataSpace(H5S_SCALAR)).write(t, std::string("something-else"));
   }
-  CHECK_THAT(message(dir.path / "other.h5"), Catch::Contains("format is 'something-else'"));
+  CHECK_THAT(message(dir.path() / "other.h5"), Catch::Contains("format is 'something-else'"));
 
   // A result file with a part removed names the part.
-  writeResultFile(dir.path / "cut.h5", testing::skeleton("benchmark1").result);
+  writeResultFile(dir.path() / "cut.h5", testing::skeleton("benchmark1").result);
   {
-    H5::H5File f((dir.path / "cut.h5").string(), H5F_ACC_RDWR);
+    H5::H5File f((dir.path() / "cut.h5").string(), H5F_ACC_RDWR);
     f.unlink("/trajectory/qd");
   }
-  CHECK_THAT(message(dir.path / "cut.h5"), Catch::Contains("/trajectory/qd"));
+  CHECK_THAT(message(dir.path() / "cut.h5"), Catch::Contains("/trajectory/qd"));
   // A newer format version is refused.
-  writeResultFile(dir.path / "newer.h5", testing::skeleton("benchmark1").result);
+  writeResultFile(dir.path() / "newer.h5", testing::skeleton("benchmark1").result);
   {
-    H5::H5File f((dir.path / "newer.h5").string(), H5F_ACC_RDWR);
+    H5::H5File f((dir.path() / "newer.h5").string(), H5F_ACC_RDWR);
     H5::Group root = f.openGroup("/");
     root.removeAttr("format_version");
     const int v = 2;
     root.createAttribute("format_version", H5::PredType::STD_I32LE, H5::DataSpace(H5S_SCALAR)).write(H5::PredType::NATIVE_INT, &v);
   }
-  CHECK_THAT(message(dir.path / "newer.h5"), Catch::Contains("format_version 2"));
+  CHECK_THAT(message(dir.path() / "newer.h5"), Catch::Contains("format_version 2"));
 }
 
 TEST_CASE("h5py reads the file without dcgplan", "[io][python]") {
@@ -652,13 +636,13 @@ TEST_CASE("h5py reads the file without dcgplan", "[io][python]") {
     WARN("/usr/bin/python3 with h5py not available: skipped");
     return;
   }
-  TempDir dir;
-  writeResultFile(dir.path / "full.h5", fullResult());
+  TempDir dir{"dcgplan-test-io"};
+  writeResultFile(dir.path() / "full.h5", fullResult());
   ResultFile failed = testing::skeleton("benchmark1").result;
   failed.result.status = "time_limit";
-  writeResultFile(dir.path / "failed.h5", failed);
+  writeResultFile(dir.path() / "failed.h5", failed);
   const std::string script = std::string(DCGPLAN_SOURCE_DIR) + "/tests/io/read_with_h5py.py";
-  const std::string command = "/usr/bin/python3 " + script + " " + (dir.path / "full.h5").string() + " " +
-                              (dir.path / "failed.h5").string();
+  const std::string command = "/usr/bin/python3 " + script + " " + (dir.path() / "full.h5").string() + " " +
+                              (dir.path() / "failed.h5").string();
   CHECK(std::system(command.c_str()) == 0);
 }

@@ -3,6 +3,7 @@
 // skew axis, revolute about a skew axis, fixed, two mimic joints (prismatic and revolute) and a
 // second branch from the root. Sibling joints appear in the file out of name order on purpose.
 
+#include "temp_dir.hpp"
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -70,33 +71,7 @@ inline std::string syntheticUrdf(const std::string& camera_collision = "") {
 )";
 }
 
-// A fresh temporary folder, removed at the end of the scope.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "dcgplan-kin-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
 
-  // Writes `text` to path()/relative (creating folders); returns the absolute path.
-  std::filesystem::path write(const std::string& relative, const std::string& text) const {
-    const std::filesystem::path p = path_ / relative;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
-  }
-
- private:
-  std::filesystem::path path_;
-};
 
 // Sets an environment variable for the scope, restoring the previous value afterwards.
 class ScopedEnv {

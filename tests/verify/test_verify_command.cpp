@@ -1,4 +1,5 @@
 // `dcgplan verify`: exit codes 0 (clean), 1 (violations) and 2 (bad file) and the printed report.
+#include "temp_dir.hpp"
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -14,24 +15,12 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("dcgplan-test-verify-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 }  // namespace
 
 TEST_CASE("verify: 0 for a clean file, 1 with the violations printed, 2 for a bad file", "[verify][cli]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-verify"};
   testing::Synthetic s = testing::benchmark1Clean();
-  const std::string clean = (dir.path / "clean.h5").string();
+  const std::string clean = (dir.path() / "clean.h5").string();
   writeResultFile(clean, s.result);
   testing::ProgramRun run = testing::runDcgplan({"verify", clean});
   INFO(run.out << run.err);
@@ -40,7 +29,7 @@ TEST_CASE("verify: 0 for a clean file, 1 with the violations printed, 2 for a ba
 
   const int c = testing::column(s.result, "A/joint_4");
   for (Eigen::Index k = 50; k < 60; ++k) s.result.trajectory.qd(k, c) = 1.41;
-  const std::string bad = (dir.path / "bad.h5").string();
+  const std::string bad = (dir.path() / "bad.h5").string();
   writeResultFile(bad, s.result);
   run = testing::runDcgplan({"verify", bad, "--max-per-kind", "1"});
   INFO(run.out);
@@ -49,7 +38,7 @@ TEST_CASE("verify: 0 for a clean file, 1 with the violations printed, 2 for a ba
   CHECK_THAT(run.out, Contains("velocity_limit: 10 violating samples"));
   CHECK_THAT(run.out, Contains("joint_continuity"));
 
-  run = testing::runDcgplan({"verify", (dir.path / "nope.h5").string()});
+  run = testing::runDcgplan({"verify", (dir.path() / "nope.h5").string()});
   CHECK(run.exit_code == 2);
   run = testing::runDcgplan({"verify", clean, "--list-exclusions"});
   CHECK(run.exit_code == 0);
@@ -57,7 +46,7 @@ TEST_CASE("verify: 0 for a clean file, 1 with the violations printed, 2 for a ba
 }
 
 TEST_CASE("verify: a 3000-sample result of two moving arms is checked in well under a second", "[verify][cli][speed]") {
-  TempDir dir;
+  TempDir dir{"dcgplan-test-verify"};
   testing::Synthetic s = testing::skeleton("benchmark3");
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(14);
   for (int j = 0; j < 7; ++j) {
@@ -67,7 +56,7 @@ TEST_CASE("verify: a 3000-sample result of two moving arms is checked in well un
   testing::setJointMotion(s.result, delta, 1400, 199);
   testing::setCubeResting(s.result);
   testing::goalAroundFinalCube(s.result);
-  const std::string file = (dir.path / "long.h5").string();
+  const std::string file = (dir.path() / "long.h5").string();
   writeResultFile(file, s.result);
   const auto start = std::chrono::steady_clock::now();
   const testing::ProgramRun run = testing::runDcgplan({"verify", file});

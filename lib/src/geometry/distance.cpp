@@ -1,3 +1,4 @@
+#include "dcgplan/core/overloaded.hpp"
 #include "dcgplan/geometry/distance.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
@@ -18,13 +19,6 @@ static_assert(sizeof(btScalar) == sizeof(double), "dcgplan needs the double-prec
 namespace dcgplan::geometry {
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d toEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }

@@ -1,3 +1,4 @@
+#include "dcgplan/core/overloaded.hpp"
 #include "dcgplan/geometry/shapes.hpp"
 
 #include <LinearMath/btConvexHullComputer.h>
@@ -17,13 +18,6 @@
 namespace dcgplan::geometry {
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 Aabb symmetric(const Eigen::Vector3d& half) { return {-half, half}; }
 
