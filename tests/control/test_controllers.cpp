@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
@@ -43,6 +44,37 @@ Eigen::VectorXd ikTarget(const System& system, const Eigen::VectorXd& q, int rob
   Eigen::VectorXd result = q;
   result.segment(r.offset, r.nq) = joints;
   return result;
+}
+
+// Smallest signed distance over the samples between bodies the controllers must keep apart
+// (all candidate pairs but the cube with the gripper holding it and with the surface it rests on).
+double smallestDistance(const System& system, const std::vector<Sample>& samples) {
+  geometry::CollisionScene scene(system.sceneDescription());
+  const Scenario& s = system.scenario();
+  for (std::size_t i = 0; i < s.surfaces.size(); ++i) scene.setPose(system.surfaceBody(static_cast<int>(i)), s.surfaces[i].pose);
+  for (const ObstacleSpec& o : s.obstacles) scene.setPose(*system.sceneDescription()->findBody("obstacle/" + o.name), o.pose);
+  std::vector<kinematics::KinematicData> data;
+  for (const RobotSystem& r : system.robots()) data.emplace_back(*r.model);
+  std::vector<geometry::PairDistance> pairs(scene.maxPairs());
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const Sample& sample : samples) {
+    for (std::size_t r = 0; r < data.size(); ++r) {
+      const RobotSystem& robot = system.robots()[r];
+      kinematics::forwardKinematics(*robot.model, data[r], sample.q.segment(robot.offset, robot.nq), robot.spec->base_pose);
+      geometry::setRobotPoses(scene, robot.bodies, data[r]);
+    }
+    scene.setPose(system.objectBody(), fromPoseVector(sample.object_pose));
+    std::vector<geometry::BodyPair> excluded;
+    const int holder = system.robotOfMode(sample.mode);
+    if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
+    else {
+      const geometry::BodyId a = system.objectBody(), b = system.surfaceBody(system.surfaceOfMode(sample.mode));
+      excluded.push_back(a < b ? geometry::BodyPair{a, b} : geometry::BodyPair{b, a});
+    }
+    const std::size_t n = scene.computeDistances({1.0, excluded}, pairs);
+    for (std::size_t i = 0; i < n; ++i) smallest = std::min(smallest, pairs[i].result.distance);
+  }
+  return smallest;
 }
 
 // Tool frame in the object's frame must be one of the grasp frames of `face`, within 1 mm / 0.5 deg.
@@ -123,6 +155,10 @@ TEST_CASE("benchmark 1: hand-over from A to B keeps every constraint and the cub
   }
   checkGraspPose(toolPose(system, 1, handover.final_state.q), handover.final_state.object_pose, 5);
   CHECK(handover.final_state.mode == handed);
+  // No collision along the way (the tolerance of DESIGN.md §5: -1 mm; the cube lifts off the
+  // table at distance 0).
+  for (const std::vector<Sample>* segment : {&grasped.samples, &carry.samples, &handover.samples})
+    CHECK(smallestDistance(system, *segment) >= -1e-3);
 }
 
 TEST_CASE("placing a grasped cube on the table ends at rest within 0.5 mm / 0.5 deg") {
