@@ -28,6 +28,7 @@ struct RunOptions {
   std::optional<std::string> strategy;
   std::string targets = "informed";
   double optimize = 0.0;
+  double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
   std::string command_line;
 };
@@ -50,6 +51,7 @@ int run(const RunOptions& o) {
   options.selection = strategy == "uniform" ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
   options.targets = o.targets == "uniform" ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
   options.optimize_seconds = o.optimize;
+  options.time_weight = o.time_weight;
   options.save_tree = o.save_tree;
   options.stop = &g_interrupted;
   options.on_progress = [](const planning::ProgressSample& p) {
@@ -112,6 +114,9 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--targets", o->targets, "Random-controller targets: informed (default) or uniform (the paper's)")
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_option("--optimize", o->optimize, "After the first solution keep searching this many seconds for a faster one")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--time-weight", o->time_weight,
+                  "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--save-tree", o->save_tree, "Store the whole search tree in /tree");
   cmd->callback([&action, o] {

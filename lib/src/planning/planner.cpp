@@ -147,7 +147,7 @@ class Search {
     const double switches = surface >= 0 ? std::max(2, system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)])
                                          : system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)];
     const Eigen::Vector3d centre = (system_.scenario().goal.position_min + system_.scenario().goal.position_max) / 2;
-    return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm();
+    return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm() + options_.time_weight * state.t;
   }
 
   void addNode(Node node) {

@@ -20,7 +20,8 @@ namespace dcgplan::planning {
 // How sampleWeighted picks the node to expand.
 enum class NodeSelection {
   kUniform,   // every node equally likely (the paper's choice)
-  kInformed,  // weight exp(-d) / (1 + expansions), d = mode switches still needed to the goal
+  kInformed,  // weight exp(-c) / (1 + expansions), c = mode switches still needed, the cube's
+              // distance to the goal and the node's time (see docs/planner.md)
 };
 // How a random controller's target configuration is chosen.
 enum class TargetSampling {
@@ -43,6 +44,9 @@ struct PlannerOptions {
   double time_limit = 60.0;       // s of wall time
   double optimize_seconds = 0.0;  // after the first solution, keep searching this long
   NodeSelection selection = NodeSelection::kInformed;
+  // Informed selection: cost per second of a node's time, added to its cost-to-go. Higher values
+  // favour plans that are faster to execute, at some cost in planning time.
+  double time_weight = 0.15;
   TargetSampling targets = TargetSampling::kInformed;
   bool save_tree = false;
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
