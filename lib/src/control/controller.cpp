@@ -140,7 +140,7 @@ struct Worker::Impl {
   // --- per-step evaluation -------------------------------------------------------------------
 
   // Forward kinematics of all robots, the object's pose and twist, and the distances.
-  void evaluate(State& state, int target_surface) {
+  void evaluate(State& state) {
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t r = 0; r < kinematics.size(); ++r) {
       const RobotSystem& robot = system.robots()[r];
@@ -170,7 +170,6 @@ struct Worker::Impl {
     excluded.clear();
     if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
     else excluded.push_back(orderedPair(system.objectBody(), system.surfaceBody(system.surfaceOfMode(state.mode))));
-    (void)target_surface;
     geometry::DistanceQuery query;
     query.activation_distance = system.scenario().controller.activation_distance;
     query.also_excluded = excluded;
@@ -266,7 +265,7 @@ std::string checkStartState(const System& system, Worker& worker, const State& s
     }
   }
   State evaluated = state;
-  w.evaluate(evaluated, -1);
+  w.evaluate(evaluated);
   for (std::size_t i = 0; i < w.pair_count; ++i) {
     const auto& pair = w.pairs[i];
     const double margin = std::min(w.requiredMargin(pair.a, pair.b, -1), system.scenario().controller.gripper_object_margin);
@@ -297,7 +296,7 @@ class Simulation {
  public:
   Simulation(const System& system, Worker::Impl& worker, const State& start, const Controller& controller, bool record)
       : system_(system), w_(worker), controller_(controller), record_(record), state_(start),
-        params_(system.scenario().controller), J_(system.numJoints()) {}
+        params_(system.scenario().controller), J_(system.numJoints()), jac_a_(3, J_), jac_b_(3, J_), row_u_(J_) {}
 
   SimulationResult run() {
     SimulationResult result;
@@ -308,7 +307,7 @@ class Simulation {
     setupQp();
 
     for (int step = 0;; ++step) {
-      w_.evaluate(state_, target_.surface);
+      w_.evaluate(state_);
       ++result.statistics.distance_queries;
       if (auto failure = checkFailure()) {
         result.outcome = *failure;
@@ -378,7 +377,7 @@ class Simulation {
       }
       const RobotSystem& robot = system_.robot(target_.robot);
       Worker::Impl& w = w_;
-      w.evaluate(state_, -1);
+      w.evaluate(state_);
       const Eigen::Matrix3d tool = w.kinematics[static_cast<std::size_t>(target_.robot)]
                                        .link_pose[static_cast<std::size_t>(robot.tool_link)].linear();
       if (!chooseGraspFrame(target_.face, busy, state_.object_pose.linear(), tool, target_.grasp_rotation)) {
@@ -435,10 +434,8 @@ class Simulation {
 
   const SurfaceSpec& surfaceSpec(int index) const { return system_.scenario().surfaces[static_cast<std::size_t>(index)]; }
 
-  int slackCount() const {
-    if (controller_.kind == Controller::Kind::kRandom) return 1;
-    return target_.grasp ? 7 : 7;  // 6 target rows (+1 barrier slack)
-  }
+  // The barrier slack, plus one per target-mode row (6 for a grasp and for a placement).
+  int slackCount() const { return controller_.kind == Controller::Kind::kRandom ? 1 : 7; }
 
   void setupQp() {
     n_ = J_ + slackCount();
@@ -454,10 +451,8 @@ class Simulation {
     w_.c.resize(n_);
     w_.lb.resize(n_);
     w_.ub.resize(n_);
-    best_residual_ = std::numeric_limits<double>::infinity();
     window_start_t_ = state_.t;
     window_start_residual_ = std::numeric_limits<double>::infinity();
-    hold_q_ = state_.q;
   }
 
   // --- one QP per step ------------------------------------------------------------------------
@@ -598,10 +593,8 @@ class Simulation {
       // within the remaining range at a fraction of the acceleration limit.
       const double brake = kBrakingFraction * amax[i];
       const double room_up = std::max(0.0, upper[i] - kLimitMargin - q);
-      const double room_down = std::max(0.0, q - lower[i] + kLimitMargin);
       const double v_up = std::min(vmax[i], std::sqrt(2.0 * brake * room_up));
       const double v_down = std::min(vmax[i], std::sqrt(2.0 * brake * std::max(0.0, q - (lower[i] + kLimitMargin))));
-      (void)room_down;
       double lo = std::max(-amax[i], (-v_down - qd) / dt);
       double hi = std::min(amax[i], (v_up - qd) / dt);
       lo = std::min(lo, amax[i]);   // never ask for more than the actuator can give:
@@ -729,7 +722,7 @@ class Simulation {
     const Pose& tool = w_.kinematics[static_cast<std::size_t>(target_.robot)].link_pose[static_cast<std::size_t>(robot.tool_link)];
     state_.grasp = tool.inverse() * state_.object_pose;  // captured now: no jump at the switch
     state_.mode = controller_.target_mode;
-    w_.evaluate(state_, -1);  // the object's twist now follows the gripper
+    w_.evaluate(state_);  // the object's twist now follows the gripper
   }
 
   void switchToPlacement() {
@@ -759,27 +752,17 @@ class Simulation {
   TransitionTarget target_;
   int phase_ = 0;
   Vector6d error_ = Vector6d::Zero(), error_rate_ = Vector6d::Zero();
-  double best_residual_ = 0.0, window_start_t_ = 0.0, window_start_residual_ = 0.0;
-  Eigen::VectorXd hold_q_;
-  Eigen::MatrixXd jac_a_{3, 0}, jac_b_{3, 0};
+  double window_start_t_ = 0.0, window_start_residual_ = 0.0;
+  Eigen::MatrixXd jac_a_, jac_b_;  // 3 x J: witness-point Jacobians of a pair
   Eigen::RowVectorXd row_u_;
   Eigen::Vector3d vel_a_, vel_b_, bias_a_, bias_b_;
-
- public:
-  void allocate() {
-    jac_a_.resize(3, J_);
-    jac_b_.resize(3, J_);
-    row_u_.resize(J_);
-  }
 };
 
 }  // namespace
 
 SimulationResult simulateController(const System& system, Worker& worker, const State& start, const Controller& controller,
                                     bool record) {
-  Simulation simulation(system, worker.impl(), start, controller, record);
-  simulation.allocate();
-  return simulation.run();
+  return Simulation(system, worker.impl(), start, controller, record).run();
 }
 
 }  // namespace dcgplan::control
