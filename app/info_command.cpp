@@ -9,9 +9,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <variant>
 
@@ -124,6 +126,33 @@ std::string modeName(const ResultFile& r, std::int32_t m) {
   return "#" + std::to_string(m);
 }
 
+// The mode pairs whose controllers cost the most simulations, with how they ended: where a
+// planner spends its effort, and on what kind of failure.
+void printBusiestModePairs(std::ostream& o, const ResultFile& r) {
+  const RunStatistics& s = r.result;
+  const auto rows = s.mode_pair_outcomes.rows();
+  if (rows == 0) return;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(rows));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return s.mode_pair_outcomes.row(a).sum() > s.mode_pair_outcomes.row(b).sum();
+  });
+  o << "  busiest mode pairs (controllers simulated, then their most frequent outcomes):\n";
+  for (std::size_t k = 0; k < std::min<std::size_t>(5, order.size()); ++k) {
+    const Eigen::Index i = order[k];
+    const std::string pair =
+        modeName(r, s.mode_pair_from[static_cast<std::size_t>(i)]) + " -> " + modeName(r, s.mode_pair_to[static_cast<std::size_t>(i)]);
+    o << "    " << std::left << std::setw(24) << pair << std::right << std::setw(7) << s.mode_pair_outcomes.row(i).sum() << "  ";
+    std::vector<std::pair<std::int32_t, std::size_t>> outcomes;
+    for (std::size_t c = 0; c < s.outcome_names.size(); ++c)
+      if (s.mode_pair_outcomes(i, static_cast<Eigen::Index>(c)) > 0) outcomes.emplace_back(s.mode_pair_outcomes(i, static_cast<Eigen::Index>(c)), c);
+    std::sort(outcomes.rbegin(), outcomes.rend());
+    for (std::size_t c = 0; c < std::min<std::size_t>(3, outcomes.size()); ++c)
+      o << (c ? ", " : "") << s.outcome_names[outcomes[c].second] << " " << outcomes[c].first;
+    o << "\n";
+  }
+}
+
 void printHuman(const ResultFile& r, const std::string& file) {
   const RunStatistics& s = r.result;
   std::ostream& o = std::cout;
@@ -152,6 +181,7 @@ void printHuman(const ResultFile& r, const std::string& file) {
         << std::string(static_cast<std::size_t>(bar), '#') << "\n";
     }
   }
+  printBusiestModePairs(o, r);
   const TrajectoryData& tr = r.trajectory;
   if (tr.size() > 0) {
     o << "  trajectory: " << tr.size() << " samples, " << tr.joint_names.size() << " joints, t = " << fixed(tr.t[0], 3)

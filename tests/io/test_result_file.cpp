@@ -131,6 +131,9 @@ void requireSameResult(const ResultFile& a, const ResultFile& b) {
   CHECK(s.distance_queries == t.distance_queries);
   requireSameStd(s.outcome_names, t.outcome_names, "outcome_names");
   requireSameStd(s.outcome_counts, t.outcome_counts, "outcome_counts");
+  requireSameStd(s.mode_pair_from, t.mode_pair_from, "mode_pair_from");
+  requireSameStd(s.mode_pair_to, t.mode_pair_to, "mode_pair_to");
+  requireSameMatrix(s.mode_pair_outcomes, t.mode_pair_outcomes, "mode_pair_outcomes");
 
   requireSameStd(a.trajectory.joint_names, b.trajectory.joint_names, "trajectory joint_names");
   requireSameVector(a.trajectory.t, b.trajectory.t, "t");
@@ -197,6 +200,10 @@ ResultFile fullResult() {
   r.result.distance_queries = 4321;
   r.result.outcome_names = {"converged", "switched", "collision", "infeasible_qp", "timeout"};
   r.result.outcome_counts = {400, 89, 250, 0, 50};
+  r.result.mode_pair_from = {5, 5, 16};
+  r.result.mode_pair_to = {5, 16, 22};
+  r.result.mode_pair_outcomes.resize(3, 5);
+  r.result.mode_pair_outcomes << 300, 0, 100, 0, 10, 100, 80, 150, 0, 40, 0, 9, 0, 0, 0;
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.plan.kind = {"random", "transition", "random"};

@@ -67,6 +67,15 @@ TEST_CASE("one arm moves the cube into the goal region") {
   std::int64_t outcomes = 0;
   for (std::int64_t c : out.statistics.outcome_counts) outcomes += c;
   CHECK(outcomes == out.statistics.controllers_simulated);
+  // Per mode pair: the columns add up to the totals; every row is a random controller (from ==
+  // to) or a transition along an edge of the mode graph.
+  const RunStatistics& st = out.statistics;
+  REQUIRE(st.mode_pair_outcomes.cols() == static_cast<Eigen::Index>(st.outcome_names.size()));
+  REQUIRE(st.mode_pair_outcomes.rows() == static_cast<Eigen::Index>(st.mode_pair_from.size()));
+  for (Eigen::Index k = 0; k < st.mode_pair_outcomes.cols(); ++k)
+    CHECK(st.mode_pair_outcomes.col(k).cast<std::int64_t>().sum() == st.outcome_counts[static_cast<std::size_t>(k)]);
+  for (std::size_t i = 0; i < st.mode_pair_from.size(); ++i)
+    CHECK((st.mode_pair_from[i] == st.mode_pair_to[i] || system.graph().adjacent(st.mode_pair_from[i], st.mode_pair_to[i])));
   CHECK(out.statistics.qp_solves == out.statistics.control_steps);
   CHECK(out.statistics.tree_nodes >= static_cast<std::int64_t>(p.kind.size()) + 1);
   CHECK(out.statistics.first_solution_time_s <= out.statistics.planning_time_s + 1e-9);

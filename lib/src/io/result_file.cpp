@@ -129,6 +129,11 @@ void checkSizes(const ResultFile& r) {
     sizeError("/progress: t_wall, tree_nodes and best_execution_time must have the same length");
   if (r.result.outcome_names.size() != r.result.outcome_counts.size())
     sizeError("/result: outcome_names and outcome_counts must have the same length");
+  if (r.result.mode_pair_from.size() != r.result.mode_pair_to.size() ||
+      static_cast<Eigen::Index>(r.result.mode_pair_from.size()) != r.result.mode_pair_outcomes.rows() ||
+      (r.result.mode_pair_outcomes.rows() > 0 &&
+       r.result.mode_pair_outcomes.cols() != static_cast<Eigen::Index>(r.result.outcome_names.size())))
+    sizeError("/result: mode_pair_from, mode_pair_to and mode_pair_outcomes (rows x outcomes) must agree");
 
   const std::size_t M = r.modes.name.size();
   if (r.modes.support.size() != M || r.modes.face.size() != M)
@@ -249,6 +254,11 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   writeAttr(g, "distance_queries", s.distance_queries);
   h5::writeStrings(g, "outcome_names", s.outcome_names);
   h5::writeVector(g, "outcome_counts", s.outcome_counts);
+  h5::writeVector(g, "mode_pair_from", s.mode_pair_from);
+  h5::writeVector(g, "mode_pair_to", s.mode_pair_to);
+  Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> counts = s.mode_pair_outcomes;
+  if (counts.rows() == 0) counts.resize(0, static_cast<Eigen::Index>(s.outcome_names.size()));
+  h5::writeMatrix(g, "mode_pair_outcomes", counts, s.outcome_names);
 }
 
 void writeTrajectory(H5::Group& root, const TrajectoryData& tr) {
@@ -456,6 +466,14 @@ RunStatistics readResult(const H5::Group& root) {
     s.outcome_counts = h5::readInt64s(g, "outcome_counts");
     if (s.outcome_counts.size() != s.outcome_names.size())
       throw h5::ReadError("/result: outcome_names and outcome_counts differ in length");
+    if (g.nameExists("mode_pair_outcomes")) {
+      s.mode_pair_from = h5::readInt32s(g, "mode_pair_from");
+      s.mode_pair_to = h5::readInt32s(g, "mode_pair_to");
+      s.mode_pair_outcomes = h5::readMatrixInt32(g, "mode_pair_outcomes", static_cast<long>(s.outcome_names.size()));
+      if (s.mode_pair_from.size() != s.mode_pair_to.size() ||
+          static_cast<Eigen::Index>(s.mode_pair_from.size()) != s.mode_pair_outcomes.rows())
+        throw h5::ReadError("/result: mode_pair_from, mode_pair_to and mode_pair_outcomes differ in length");
+    }
   }
   return s;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -36,8 +37,10 @@ struct Counters {
   std::int64_t iterations = 0, controllers = 0, control_steps = 0, qp_solves = 0, distance_queries = 0;
   double qp_time_s = 0.0;
   std::array<std::int64_t, control::kNumOutcomes> outcomes{};
+  std::map<std::pair<int, int>, std::array<std::int32_t, control::kNumOutcomes>> by_mode_pair;
 
-  void add(const control::SimulationResult& r) {
+  void add(const control::SimulationResult& r, int from_mode, int to_mode) {
+    ++by_mode_pair[{from_mode, to_mode}][static_cast<std::size_t>(r.outcome)];
     ++controllers;
     control_steps += r.statistics.control_steps;
     qp_solves += r.statistics.qp_solves;
@@ -49,6 +52,8 @@ struct Counters {
     iterations += o.iterations, controllers += o.controllers, control_steps += o.control_steps;
     qp_solves += o.qp_solves, distance_queries += o.distance_queries, qp_time_s += o.qp_time_s;
     for (std::size_t i = 0; i < outcomes.size(); ++i) outcomes[i] += o.outcomes[i];
+    for (const auto& [pair, counts] : o.by_mode_pair)
+      for (std::size_t i = 0; i < counts.size(); ++i) by_mode_pair[pair][i] += counts[i];
   }
 };
 
@@ -98,7 +103,7 @@ class Search {
       ++counters.iterations;
       const control::Controller random = control::Controller::random(sampler.sample(state, rng));
       const control::SimulationResult moved = control::simulateController(system_, worker, state, random, false);
-      counters.add(moved);
+      counters.add(moved, state.mode, state.mode);
       if (control::producesState(moved.outcome) && moved.final_state.t - state.t >= kMinRandomDuration)
         addNode({moved.final_state, index, random, 0});
       // Transition controllers are deterministic: from the same state they always end the same
@@ -109,7 +114,7 @@ class Search {
         if (id == 0) sampleProgress(false);
         const control::Controller transition = control::Controller::transition(next);
         const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
-        counters.add(switched);
+        counters.add(switched, state.mode, next);
         if (switched.outcome == control::Outcome::kSwitched) addNode({switched.final_state, index, transition, 0});
       }
     }
@@ -203,6 +208,14 @@ class Search {
     for (int i = 0; i < control::kNumOutcomes; ++i) {
       s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(i)));
       s.outcome_counts.push_back(counters.outcomes[static_cast<std::size_t>(i)]);
+    }
+    s.mode_pair_outcomes.resize(static_cast<Eigen::Index>(counters.by_mode_pair.size()), control::kNumOutcomes);
+    Eigen::Index row = 0;
+    for (const auto& [pair, counts] : counters.by_mode_pair) {
+      s.mode_pair_from.push_back(pair.first);
+      s.mode_pair_to.push_back(pair.second);
+      for (int i = 0; i < control::kNumOutcomes; ++i) s.mode_pair_outcomes(row, i) = counts[static_cast<std::size_t>(i)];
+      ++row;
     }
     const int J = system_.numJoints();
     out.trajectory.joint_names = system_.jointNames();

@@ -79,6 +79,11 @@ struct RunStatistics {
   // "collision", "infeasible_qp", "cube_lost", "limit", "stalled", "hopeless", "timeout").
   std::vector<std::string> outcome_names;
   std::vector<std::int64_t> outcome_counts;
+  // The same per mode pair: row i counts the controllers simulated from mode
+  // mode_pair_from[i] towards mode_pair_to[i] (equal for random controllers), one column per
+  // entry of outcome_names. Only pairs that were tried have a row.
+  std::vector<std::int32_t> mode_pair_from, mode_pair_to;
+  Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> mode_pair_outcomes;
 };
 
 struct TrajectoryData {
