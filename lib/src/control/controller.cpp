@@ -2,18 +2,13 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <sstream>
 
+#include "dcgplan/control/grasp.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
-#include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
-#include "dcgplan/qp/solver.hpp"
+#include "worker_impl.hpp"
 
 namespace dcgplan::control {
-
-using geometry::BodyId;
-using kinematics::PointFrame;
 
 const char* outcomeName(Outcome outcome) {
   switch (outcome) {
@@ -34,34 +29,6 @@ const char* outcomeName(Outcome outcome) {
 
 namespace {
 
-// Tuning that is not a scenario parameter (CONTROL.md gives the reasoning).
-constexpr double kPreGraspDistance = 0.08;      // m out along the approach axis
-constexpr double kPreGraspTolerance = 0.004;    // m, then the straight final approach starts
-constexpr double kPreGraspAngleTolerance = 0.05;
-constexpr double kMaxPositionError = 0.08;      // m: PD errors are clamped so approaches are
-constexpr double kMaxAngleError = 0.4;          // rad  straight and speeds bounded (Kp/Kd * max)
-constexpr double kSlackWeight = 1e4;            // target-mode rows, relative to the input weight 1
-constexpr double kCollisionSlackWeight = 1e7;   // one slack on all barriers keeps the QP feasible
-constexpr double kFailDistance = -0.0008;       // m: below this a controller fails (verify: -1 mm)
-constexpr double kPlacementContactMargin = -0.0005;  // m: the cube may touch the surface it goes onto
-constexpr double kMaxPlacementTilt = 0.9;            // rad (about 50 degrees)
-constexpr double kPlacementHeightTolerance = 0.00025;  // m, switch into a placement mode
-constexpr double kPlacementTiltTolerance = 0.0044;     // rad (0.25 degrees)
-constexpr double kPlacementVelocityTolerance = 0.0008; // m/s
-constexpr double kJointKp = 25.0, kJointKd = 10.0;     // random controller's joint-space PD
-constexpr double kMaxJointError = 0.5;                 // rad, clamps the PD pull
-constexpr double kTransitionDamping = 4.0;             // 1/s, reference -kd qd in transitions
-constexpr double kLimitMargin = 0.01;                  // rad kept from joint position limits
-constexpr double kBrakingFraction = 0.5;               // of the acceleration limit, for braking
-constexpr double kHopelessWindow = 0.5;                // s
-constexpr double kHopelessShrink = 0.9;                // residual must fall below this fraction
-constexpr double kStallWindow = 0.5;                   // s
-constexpr double kConvergedJointError = 0.01;          // rad
-constexpr double kConvergedJointVelocity = 0.02;       // rad/s
-
-constexpr double kDistanceAccuracy = 1e-5;  // m, of the barriers' signed distances
-const IkOptions kReachCheck{60, 2e-3, 0.02, 0.05, 0.02};
-
 Eigen::Vector3d rotationError(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& desired) {
   const Eigen::AngleAxisd aa(actual * desired.transpose());
   return aa.angle() * aa.axis();
@@ -74,211 +41,7 @@ Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max_norm) {
 
 int axisOfFace(int face) { return face / 2; }
 
-// The palm face and closing axis of a grasp given as the object's pose in the tool frame.
-void graspFaces(const Pose& grasp, int& palm_face, int& closing_axis) {
-  const Eigen::Matrix3d tool_in_object = grasp.linear().transpose();
-  const Eigen::Vector3d approach = tool_in_object.col(2);  // = -normal of the palm face
-  const Eigen::Vector3d closing = tool_in_object.col(0);
-  int axis = 0;
-  approach.cwiseAbs().maxCoeff(&axis);
-  palm_face = 2 * axis + (approach[axis] < 0 ? 0 : 1);  // approach = -n  =>  n = -approach
-  closing.cwiseAbs().maxCoeff(&closing_axis);
-}
-
 }  // namespace
-
-bool chooseGraspFrame(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
-                      const Eigen::Matrix3d& tool_rotation, Eigen::Matrix3d& grasp_rotation_in_object) {
-  const Eigen::Vector3d approach = -faceNormal(face);
-  double best = 1e9;
-  bool found = false;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (axis == axisOfFace(face) || (busy_axes >> axis) & 1u) continue;
-    for (double sign : {1.0, -1.0}) {
-      Eigen::Matrix3d frame;
-      frame.col(0) = sign * Eigen::Vector3d::Unit(axis);
-      frame.col(2) = approach;
-      frame.col(1) = frame.col(2).cross(frame.col(0));
-      const double angle = Eigen::AngleAxisd(tool_rotation.transpose() * object_rotation * frame).angle();
-      if (angle < best) best = angle, grasp_rotation_in_object = frame, found = true;
-    }
-  }
-  return found;
-}
-
-// ---------------------------------------------------------------------------------------------
-
-struct Worker::Impl {
-  explicit Impl(const System& s) : system(s), scene(s.sceneDescription()) {
-    for (const RobotSystem& robot : s.robots()) {
-      kinematics.emplace_back(*robot.model);
-      jacobian.emplace_back(6, robot.nq);
-    }
-    pairs.resize(scene.maxPairs());
-    scene.setAccuracy(kDistanceAccuracy);
-    excluded.reserve(64);
-    const int J = s.numJoints();
-    u_ref.resize(J);
-    lb_u.resize(J);
-    ub_u.resize(J);
-  }
-
-  const System& system;
-  std::vector<kinematics::KinematicData> kinematics;  // per robot
-  std::vector<kinematics::Matrix6Xd> jacobian;        // per robot, 6 x nq scratch
-  geometry::CollisionScene scene;
-  std::vector<geometry::PairDistance> pairs;
-  std::size_t pair_count = 0;
-  std::vector<geometry::BodyPair> excluded;
-  std::map<int, qp::Solver> solvers;  // by number of variables
-  qp::Result result;
-  std::vector<qp::ActiveSide> warm;
-  Eigen::MatrixXd A;
-  Eigen::VectorXd lA, uA, lb, ub, c, u_ref, lb_u, ub_u;
-  int rows = 0;
-
-  // --- per-step evaluation -------------------------------------------------------------------
-
-  // Forward kinematics of all robots, the object's pose and twist, and the distances.
-  void evaluate(State& state) {
-    const auto start = std::chrono::steady_clock::now();
-    for (std::size_t r = 0; r < kinematics.size(); ++r) {
-      const RobotSystem& robot = system.robots()[r];
-      kinematics::forwardKinematics(*robot.model, kinematics[r], state.q.segment(robot.offset, robot.nq),
-                                    state.qd.segment(robot.offset, robot.nq), robot.spec->base_pose);
-      geometry::setRobotPoses(scene, robot.bodies, kinematics[r]);
-    }
-    const int holder = system.robotOfMode(state.mode);
-    if (holder >= 0) {
-      const RobotSystem& robot = system.robot(holder);
-      const auto& data = kinematics[static_cast<std::size_t>(holder)];
-      state.object_pose = data.link_pose[static_cast<std::size_t>(robot.tool_link)] * state.grasp;
-      state.object_twist = kinematics::pointVelocity(*robot.model, data, robot.tool_link,
-                                                     state.object_pose.translation(), PointFrame::kWorld);
-    } else {
-      const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))];
-      state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
-    }
-    scene.setPose(system.objectBody(), state.object_pose);
-    for (std::size_t s = 0; s < system.scenario().surfaces.size(); ++s)
-      scene.setPose(system.surfaceBody(static_cast<int>(s)), system.scenario().surfaces[s].pose);
-    for (std::size_t o = 0; o < system.scenario().obstacles.size(); ++o) {
-      const auto id = system.sceneDescription()->findBody("obstacle/" + system.scenario().obstacles[o].name);
-      scene.setPose(*id, system.scenario().obstacles[o].pose);
-    }
-
-    excluded.clear();
-    if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
-    else excluded.push_back(orderedPair(system.objectBody(), system.surfaceBody(system.surfaceOfMode(state.mode))));
-    geometry::DistanceQuery query;
-    query.activation_distance = system.scenario().controller.activation_distance;
-    query.also_excluded = excluded;
-    const auto kinematics_done = std::chrono::steady_clock::now();
-    pair_count = scene.computeDistances(query, pairs);
-    kinematics_time_s += std::chrono::duration<double>(kinematics_done - start).count();
-    distance_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - kinematics_done).count();
-  }
-
-  // Time spent in evaluate() since the worker was made, for the statistics.
-  double kinematics_time_s = 0.0, distance_time_s = 0.0;
-
-  static geometry::BodyPair orderedPair(BodyId a, BodyId b) { return a < b ? geometry::BodyPair{a, b} : geometry::BodyPair{b, a}; }
-
-  double smallestDistance(std::string* which = nullptr) const {
-    double smallest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < pair_count; ++i) {
-      if (pairs[i].result.distance < smallest) {
-        smallest = pairs[i].result.distance;
-        if (which)
-          *which = system.sceneDescription()->body(pairs[i].a).name + " and " + system.sceneDescription()->body(pairs[i].b).name;
-      }
-    }
-    return smallest;
-  }
-
-  // Linear Jacobian (3 x J, into `row_block`), velocity and bias acceleration of a point on a
-  // body. Static bodies and a resting object contribute no input dependence.
-  void pointTerms(const State& state, BodyId body, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> row_block,
-                  Eigen::Vector3d& velocity, Eigen::Vector3d& bias) {
-    row_block.setZero();
-    velocity.setZero();
-    bias.setZero();
-    int robot_index = system.robotOfBody(body);
-    int link = robot_index >= 0 ? system.linkOfBody(body) : -1;
-    if (body == system.objectBody()) {
-      robot_index = system.robotOfMode(state.mode);
-      if (robot_index < 0) {
-        velocity = state.object_twist.head<3>();
-        return;
-      }
-      link = system.robot(robot_index).tool_link;
-    }
-    if (robot_index < 0) return;  // static
-    const RobotSystem& robot = system.robot(robot_index);
-    const auto& data = kinematics[static_cast<std::size_t>(robot_index)];
-    auto& J = jacobian[static_cast<std::size_t>(robot_index)];
-    kinematics::pointJacobian(*robot.model, data, link, point, PointFrame::kWorld, J);
-    row_block.middleCols(robot.offset, robot.nq) = J.topRows<3>();
-    velocity = J.topRows<3>() * state.qd.segment(robot.offset, robot.nq);
-    bias = kinematics::pointBiasAcceleration(*robot.model, data, link, point, PointFrame::kWorld).head<3>();
-  }
-
-  double requiredMargin(BodyId a, BodyId b, int target_surface) const {
-    const auto& params = system.scenario().controller;
-    const BodyId object = system.objectBody();
-    if (a == object || b == object) {
-      const BodyId other = a == object ? b : a;
-      if (target_surface >= 0 && other == system.surfaceBody(target_surface)) return kPlacementContactMargin;
-      if (system.isGripperBody(other)) return params.gripper_object_margin;
-      return params.collision_margin;
-    }
-    const bool gripper_a = system.isGripperBody(a), gripper_b = system.isGripperBody(b);
-    if ((gripper_a && (gripper_b || system.isSurfaceBody(b))) || (gripper_b && system.isSurfaceBody(a)))
-      return params.gripper_object_margin;
-    return params.collision_margin;
-  }
-};
-
-Worker::Worker(const System& system) : impl_(std::make_unique<Impl>(system)) {}
-Worker::~Worker() = default;
-
-State startState(const System& system) {
-  State state;
-  state.mode = system.startMode();
-  state.q = system.startConfiguration();
-  state.qd = Eigen::VectorXd::Zero(system.numJoints());
-  state.t = 0.0;
-  state.object_pose = system.scenario().object.start_pose;
-  return state;
-}
-
-std::string checkStartState(const System& system, Worker& worker, const State& state) {
-  Worker::Impl& w = worker.impl();
-  const Eigen::VectorXd& lower = system.positionLower();
-  const Eigen::VectorXd& upper = system.positionUpper();
-  for (int i = 0; i < system.numJoints(); ++i) {
-    if (state.q[i] < lower[i] || state.q[i] > upper[i]) {
-      std::ostringstream out;
-      out << system.jointNames()[static_cast<std::size_t>(i)] << " = " << state.q[i] << " is outside its limits ["
-          << lower[i] << ", " << upper[i] << "]";
-      return out.str();
-    }
-  }
-  State evaluated = state;
-  w.evaluate(evaluated);
-  for (std::size_t i = 0; i < w.pair_count; ++i) {
-    const auto& pair = w.pairs[i];
-    const double margin = std::min(w.requiredMargin(pair.a, pair.b, -1), system.scenario().controller.gripper_object_margin);
-    if (pair.result.distance < margin) {
-      std::ostringstream out;
-      out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
-      if (pair.result.distance < 0) out << " are in collision (penetration " << -pair.result.distance << " m)";
-      else out << " are " << pair.result.distance << " m apart (at least " << margin << " m needed)";
-      return out.str();
-    }
-  }
-  return "";
-}
 
 namespace {
 

@@ -1,5 +1,6 @@
 #include "target_sampler.hpp"
 
+#include "dcgplan/control/grasp.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
 
 namespace dcgplan::planning {
@@ -50,19 +51,7 @@ bool TargetSampler::heldObjectTo(const control::State& state, int robot, bool to
   control::IkTarget target;
   Eigen::Vector3d object_position;
   {
-    const Eigen::Matrix3d object_to_tool = tool_in_object.linear();
-    const int palm_axis = [&] {
-      int axis = 0;
-      object_to_tool.col(2).cwiseAbs().maxCoeff(&axis);
-      return axis;
-    }();
-    int closing_axis = 0;
-    object_to_tool.col(0).cwiseAbs().maxCoeff(&closing_axis);
-    std::vector<int> faces;
-    for (int face = 0; face < kNumFaces; ++face) {
-      const bool palm_side = face / 2 == palm_axis && object_to_tool.col(2).dot(faceNormal(face)) < 0;
-      if (face / 2 != closing_axis && !palm_side) faces.push_back(face);
-    }
+    const std::vector<int> faces = control::freeFaces(state.grasp);
     if (faces.empty()) return false;
     const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
     const Eigen::Vector3d lo = scenario.goal.position_min, hi = scenario.goal.position_max;
@@ -90,10 +79,9 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
   const int robots = static_cast<int>(scenario.robots.size());
   if (robots < 2) return false;
   const Pose tool_in_object = state.grasp.inverse();
-  int palm_axis = 0, closing_axis = 0;
-  tool_in_object.linear().col(2).cwiseAbs().maxCoeff(&palm_axis);
-  tool_in_object.linear().col(0).cwiseAbs().maxCoeff(&closing_axis);
-  const unsigned busy = (1u << palm_axis) | (1u << closing_axis);
+  int palm_face = 0, closing_axis = 0;
+  control::graspFaces(state.grasp, palm_face, closing_axis);
+  const unsigned busy = (1u << control::axisOfFace(palm_face)) | (1u << closing_axis);
   const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
   const control::RobotSystem& taker = system_.robot(other);
   const control::RobotSystem& holder = system_.robot(robot);
@@ -123,9 +111,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
     auto& taker_data = data_[static_cast<std::size_t>(other)];
     kinematics::forwardKinematics(*taker.model, taker_data, candidate.segment(taker.offset, taker.nq), taker.spec->base_pose);
     const Eigen::Matrix3d taker_tool = taker_data.link_pose[static_cast<std::size_t>(taker.tool_link)].linear();
-    for (int face = 0; face < kNumFaces; ++face) {
-      if ((busy >> (face / 2)) & 1u && face / 2 != palm_axis) continue;
-      if (face / 2 == palm_axis && tool_in_object.linear().col(2).dot(faceNormal(face)) < 0) continue;  // the palm's face
+    for (int face : control::freeFaces(state.grasp)) {
       Eigen::Matrix3d grasp_rotation;
       if (!control::chooseGraspFrame(face, busy, object.linear(), taker_tool, grasp_rotation)) continue;
       control::IkTarget pre;

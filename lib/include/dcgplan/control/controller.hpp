@@ -70,10 +70,4 @@ SimulationResult simulateController(const System& system, Worker& worker, const 
 // obstacle/lower_wall are 0.004 m apart (margin 0.010)" or "A/joint_2 is outside its limits".
 std::string checkStartState(const System& system, Worker& worker, const State& state);
 
-// The grasp frame for robot `robot` holding face `face`, closing along the free cube axis nearest
-// to the tool's current orientation; `busy_axes` bit i set = cube axis i is used by another support
-// (a resting face, or the other gripper's palm and fingers). Returns false if no axis is free.
-bool chooseGraspFrame(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
-                      const Eigen::Matrix3d& tool_rotation, Eigen::Matrix3d& grasp_rotation_in_object);
-
 }  // namespace dcgplan::control

@@ -1,0 +1,35 @@
+#pragma once
+// Tuning of the controllers that is not a scenario parameter (docs/planner.md gives the reasoning).
+
+#include "dcgplan/control/inverse_kinematics.hpp"
+
+namespace dcgplan::control::tuning {
+
+inline constexpr double kPreGraspDistance = 0.08;      // m out along the approach axis
+inline constexpr double kPreGraspTolerance = 0.004;    // m, then the straight final approach starts
+inline constexpr double kPreGraspAngleTolerance = 0.05;
+inline constexpr double kMaxPositionError = 0.08;      // m: PD errors are clamped so approaches are
+inline constexpr double kMaxAngleError = 0.4;          // rad  straight and speeds bounded (Kp/Kd * max)
+inline constexpr double kSlackWeight = 1e4;            // target-mode rows, relative to the input weight 1
+inline constexpr double kCollisionSlackWeight = 1e7;   // one slack on all barriers keeps the QP feasible
+inline constexpr double kFailDistance = -0.0008;       // m: below this a controller fails (verify: -1 mm)
+inline constexpr double kPlacementContactMargin = -0.0005;  // m: the cube may touch the surface it goes onto
+inline constexpr double kMaxPlacementTilt = 0.9;            // rad (about 50 degrees)
+inline constexpr double kPlacementHeightTolerance = 0.00025;  // m, switch into a placement mode
+inline constexpr double kPlacementTiltTolerance = 0.0044;     // rad (0.25 degrees)
+inline constexpr double kPlacementVelocityTolerance = 0.0008; // m/s
+inline constexpr double kJointKp = 25.0, kJointKd = 10.0;     // random controller's joint-space PD
+inline constexpr double kMaxJointError = 0.5;                 // rad, clamps the PD pull
+inline constexpr double kTransitionDamping = 4.0;             // 1/s, reference -kd qd in transitions
+inline constexpr double kLimitMargin = 0.01;                  // rad kept from joint position limits
+inline constexpr double kBrakingFraction = 0.5;               // of the acceleration limit, for braking
+inline constexpr double kHopelessWindow = 0.5;                // s
+inline constexpr double kHopelessShrink = 0.9;                // residual must fall below this fraction
+inline constexpr double kStallWindow = 0.5;                   // s
+inline constexpr double kConvergedJointError = 0.01;          // rad
+inline constexpr double kConvergedJointVelocity = 0.02;       // rad/s
+
+inline constexpr double kDistanceAccuracy = 1e-5;  // m, of the barriers' signed distances
+inline const IkOptions kReachCheck{60, 2e-3, 0.02, 0.05, 0.02};
+
+}  // namespace dcgplan::control::tuning

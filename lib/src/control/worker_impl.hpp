@@ -1,0 +1,150 @@
+#pragma once
+// The mutable buffers of a worker (kinematics, collision scene, QP solvers) and the evaluation of
+// a state each control step: forward kinematics, the object's pose and twist, the distances.
+
+#include <chrono>
+#include <map>
+
+#include "dcgplan/control/controller.hpp"
+#include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/qp/solver.hpp"
+#include "tuning.hpp"
+
+namespace dcgplan::control {
+
+using geometry::BodyId;
+using kinematics::PointFrame;
+using namespace tuning;
+
+struct Worker::Impl {
+  explicit Impl(const System& s) : system(s), scene(s.sceneDescription()) {
+    for (const RobotSystem& robot : s.robots()) {
+      kinematics.emplace_back(*robot.model);
+      jacobian.emplace_back(6, robot.nq);
+    }
+    pairs.resize(scene.maxPairs());
+    scene.setAccuracy(kDistanceAccuracy);
+    excluded.reserve(64);
+    const int J = s.numJoints();
+    u_ref.resize(J);
+    lb_u.resize(J);
+    ub_u.resize(J);
+  }
+
+  const System& system;
+  std::vector<kinematics::KinematicData> kinematics;  // per robot
+  std::vector<kinematics::Matrix6Xd> jacobian;        // per robot, 6 x nq scratch
+  geometry::CollisionScene scene;
+  std::vector<geometry::PairDistance> pairs;
+  std::size_t pair_count = 0;
+  std::vector<geometry::BodyPair> excluded;
+  std::map<int, qp::Solver> solvers;  // by number of variables
+  qp::Result result;
+  std::vector<qp::ActiveSide> warm;
+  Eigen::MatrixXd A;
+  Eigen::VectorXd lA, uA, lb, ub, c, u_ref, lb_u, ub_u;
+  int rows = 0;
+
+  // --- per-step evaluation -------------------------------------------------------------------
+
+  // Forward kinematics of all robots, the object's pose and twist, and the distances.
+  void evaluate(State& state) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t r = 0; r < kinematics.size(); ++r) {
+      const RobotSystem& robot = system.robots()[r];
+      kinematics::forwardKinematics(*robot.model, kinematics[r], state.q.segment(robot.offset, robot.nq),
+                                    state.qd.segment(robot.offset, robot.nq), robot.spec->base_pose);
+      geometry::setRobotPoses(scene, robot.bodies, kinematics[r]);
+    }
+    const int holder = system.robotOfMode(state.mode);
+    if (holder >= 0) {
+      const RobotSystem& robot = system.robot(holder);
+      const auto& data = kinematics[static_cast<std::size_t>(holder)];
+      state.object_pose = data.link_pose[static_cast<std::size_t>(robot.tool_link)] * state.grasp;
+      state.object_twist = kinematics::pointVelocity(*robot.model, data, robot.tool_link,
+                                                     state.object_pose.translation(), PointFrame::kWorld);
+    } else {
+      const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))];
+      state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
+    }
+    scene.setPose(system.objectBody(), state.object_pose);
+    for (std::size_t s = 0; s < system.scenario().surfaces.size(); ++s)
+      scene.setPose(system.surfaceBody(static_cast<int>(s)), system.scenario().surfaces[s].pose);
+    for (std::size_t o = 0; o < system.scenario().obstacles.size(); ++o) {
+      const auto id = system.sceneDescription()->findBody("obstacle/" + system.scenario().obstacles[o].name);
+      scene.setPose(*id, system.scenario().obstacles[o].pose);
+    }
+
+    excluded.clear();
+    if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
+    else excluded.push_back(orderedPair(system.objectBody(), system.surfaceBody(system.surfaceOfMode(state.mode))));
+    geometry::DistanceQuery query;
+    query.activation_distance = system.scenario().controller.activation_distance;
+    query.also_excluded = excluded;
+    const auto kinematics_done = std::chrono::steady_clock::now();
+    pair_count = scene.computeDistances(query, pairs);
+    kinematics_time_s += std::chrono::duration<double>(kinematics_done - start).count();
+    distance_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - kinematics_done).count();
+  }
+
+  // Time spent in evaluate() since the worker was made, for the statistics.
+  double kinematics_time_s = 0.0, distance_time_s = 0.0;
+
+  static geometry::BodyPair orderedPair(BodyId a, BodyId b) { return a < b ? geometry::BodyPair{a, b} : geometry::BodyPair{b, a}; }
+
+  double smallestDistance(std::string* which = nullptr) const {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < pair_count; ++i) {
+      if (pairs[i].result.distance < smallest) {
+        smallest = pairs[i].result.distance;
+        if (which)
+          *which = system.sceneDescription()->body(pairs[i].a).name + " and " + system.sceneDescription()->body(pairs[i].b).name;
+      }
+    }
+    return smallest;
+  }
+
+  // Linear Jacobian (3 x J, into `row_block`), velocity and bias acceleration of a point on a
+  // body. Static bodies and a resting object contribute no input dependence.
+  void pointTerms(const State& state, BodyId body, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> row_block,
+                  Eigen::Vector3d& velocity, Eigen::Vector3d& bias) {
+    row_block.setZero();
+    velocity.setZero();
+    bias.setZero();
+    int robot_index = system.robotOfBody(body);
+    int link = robot_index >= 0 ? system.linkOfBody(body) : -1;
+    if (body == system.objectBody()) {
+      robot_index = system.robotOfMode(state.mode);
+      if (robot_index < 0) {
+        velocity = state.object_twist.head<3>();
+        return;
+      }
+      link = system.robot(robot_index).tool_link;
+    }
+    if (robot_index < 0) return;  // static
+    const RobotSystem& robot = system.robot(robot_index);
+    const auto& data = kinematics[static_cast<std::size_t>(robot_index)];
+    auto& J = jacobian[static_cast<std::size_t>(robot_index)];
+    kinematics::pointJacobian(*robot.model, data, link, point, PointFrame::kWorld, J);
+    row_block.middleCols(robot.offset, robot.nq) = J.topRows<3>();
+    velocity = J.topRows<3>() * state.qd.segment(robot.offset, robot.nq);
+    bias = kinematics::pointBiasAcceleration(*robot.model, data, link, point, PointFrame::kWorld).head<3>();
+  }
+
+  double requiredMargin(BodyId a, BodyId b, int target_surface) const {
+    const auto& params = system.scenario().controller;
+    const BodyId object = system.objectBody();
+    if (a == object || b == object) {
+      const BodyId other = a == object ? b : a;
+      if (target_surface >= 0 && other == system.surfaceBody(target_surface)) return kPlacementContactMargin;
+      if (system.isGripperBody(other)) return params.gripper_object_margin;
+      return params.collision_margin;
+    }
+    const bool gripper_a = system.isGripperBody(a), gripper_b = system.isGripperBody(b);
+    if ((gripper_a && (gripper_b || system.isSurfaceBody(b))) || (gripper_b && system.isSurfaceBody(a)))
+      return params.gripper_object_margin;
+    return params.collision_margin;
+  }
+};
+
+}  // namespace dcgplan::control
