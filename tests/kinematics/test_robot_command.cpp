@@ -3,13 +3,13 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "kinematics_test_support.hpp"
+#include "run_program.hpp"
 #include "synthetic_robot.hpp"
 
 using namespace dcgplan;
@@ -19,44 +19,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
-  }
-  q += '\'';
-  return q;
-}
-
-Run runDcgplan(const std::vector<std::string>& args) {
-  TempDir tmp;
-  std::string command = shellQuote(DCGPLAN_EXECUTABLE);
-  for (const std::string& a : args) {
-    command += ' ';
-    command += shellQuote(a);
-  }
-  command += " 2>";
-  command += shellQuote((tmp.path() / "stderr").string());
-  Run run;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(tmp.path() / "stderr");
-  std::ostringstream s;
-  s << err.rdbuf();
-  run.err = s.str();
-  return run;
-}
+using Run = dcgplan::testing::ProgramRun;
+using dcgplan::testing::runDcgplan;
 
 // Checks the --json output against the library for the given model, tip and q.
 void checkJson(const Run& run, const KinematicModel& model, const std::string& tip, const Eigen::VectorXd& q) {

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <random>
 
-#include "../io/run_program.hpp"
+#include "run_program.hpp"
 #include "../io/synthetic_result.hpp"
 
 using namespace dcgplan;

@@ -6,10 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "temp_dir.hpp"
 
 namespace dcgplan::testing {
 
@@ -28,16 +29,14 @@ inline std::string shellQuote(const std::string& s) {
 }
 
 inline ProgramRun runDcgplan(const std::vector<std::string>& args) {
-  std::random_device rd;
-  const std::filesystem::path err_file =
-      std::filesystem::temp_directory_path() / ("dcgplan-test-stderr-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+  const TempDir tmp("dcgplan-test-run");
   std::string command = shellQuote(DCGPLAN_EXECUTABLE);
   for (const std::string& a : args) {
     command += ' ';
     command += shellQuote(a);
   }
   command += " 2>";
-  command += shellQuote(err_file.string());
+  command += shellQuote((tmp.path() / "stderr").string());
   ProgramRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
@@ -46,12 +45,10 @@ inline ProgramRun runDcgplan(const std::vector<std::string>& args) {
   while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
+  std::ifstream in(tmp.path() / "stderr");
   std::stringstream ss;
   ss << in.rdbuf();
   run.err = ss.str();
-  std::error_code ec;
-  std::filesystem::remove(err_file, ec);
   return run;
 }
 
