@@ -166,6 +166,20 @@ inline Synthetic benchmark1Clean() {
   return s;
 }
 
+// Both arms of benchmark 3 sweep every joint back and forth for 30 s (3000 samples) while the cube
+// rests on the table; passes every check. A long trajectory for verify's tests and benchmark.
+inline Synthetic benchmark3LongSweep() {
+  Synthetic s = skeleton("benchmark3");
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(14);
+  for (int j = 0; j < 7; ++j) {
+    delta[j] = 0.3 * ((j % 2) ? -1 : 1);
+    delta[7 + j] = -0.2 * ((j % 2) ? 1 : -1);
+  }
+  setJointMotion(s.result, delta, 1400, 199);
+  setCubeResting(s.result);
+  goalAroundFinalCube(s.result);
+  return s;
+}
 
 // Robot `robot_index`'s configuration (its own joints) that puts the tool frame at `target`, by
 // damped least squares from `seed` (test fixture only; throws if it does not converge).
