@@ -5,6 +5,10 @@
 #   kinematics - URDF kinematic model, forward kinematics, Jacobians, bias accelerations
 #   geometry   - collision shapes and signed distances (Bullet)
 #   qp         - dense active-set QP solver with warm start
+#   control    - the system, constraint-based controllers, simulateController, inverse kinematics
+#   planning   - the tree search
+#   io         - the HDF5 result file
+#   verify     - the independent trajectory checker
 
 # dcgplan_module(NAME SOURCES... [DEPENDS targets...]) defines dcgplan_NAME / dcgplan::NAME.
 function(dcgplan_module name)
