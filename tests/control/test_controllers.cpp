@@ -51,9 +51,7 @@ Eigen::VectorXd ikTarget(const System& system, const Eigen::VectorXd& q, int rob
 // (all candidate pairs but the cube with the gripper holding it and with the surface it rests on).
 double smallestDistance(const System& system, const std::vector<Sample>& samples) {
   geometry::CollisionScene scene(system.sceneDescription());
-  const Scenario& s = system.scenario();
-  for (std::size_t i = 0; i < s.surfaces.size(); ++i) scene.setPose(system.surfaceBody(static_cast<int>(i)), s.surfaces[i].pose);
-  for (const ObstacleSpec& o : s.obstacles) scene.setPose(*system.sceneDescription()->findBody("obstacle/" + o.name), o.pose);
+  system.placeStaticBodies(scene);
   std::vector<kinematics::KinematicData> data;
   for (const RobotSystem& r : system.robots()) data.emplace_back(*r.model);
   std::vector<geometry::PairDistance> pairs(scene.maxPairs());
@@ -240,8 +238,8 @@ TEST_CASE("benchmark 2: an arm driven towards a target behind the wall stops at 
   CHECK(run.outcome != Outcome::kCollision);
   checkLimits(system, run.samples);
   geometry::CollisionScene scene(system.sceneDescription());
-  const auto wall = *system.sceneDescription()->findBody("obstacle/lower_wall");
-  scene.setPose(wall, scenario.obstacles[0].pose);
+  const geometry::BodyId wall = system.obstacleBody(0);  // lower_wall
+  system.placeStaticBodies(scene);
   const RobotSystem& a = system.robot(0);
   kinematics::KinematicData data(*a.model);
   double closest = 1e9;
@@ -301,8 +299,8 @@ TEST_CASE("barrier rows: the witness-point Jacobians give the rate of the signed
   const RobotSystem& a = system.robot(0);
   kinematics::KinematicData data(*a.model);
   geometry::CollisionScene scene(system.sceneDescription());
-  const auto wall = *system.sceneDescription()->findBody("obstacle/lower_wall");
-  scene.setPose(wall, scenario.obstacles[0].pose);
+  const geometry::BodyId wall = system.obstacleBody(0);  // lower_wall
+  system.placeStaticBodies(scene);
   std::mt19937_64 rng(11);
   std::normal_distribution<double> normal(0.0, 1.0);
   const Eigen::VectorXd start = system.startConfiguration().segment(a.offset, a.nq);

@@ -43,12 +43,11 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
     geometry::BodyDescription body{"surface/" + surface.name, {geometry::surfaceSlab(surface.extent.x(), surface.extent.y())}, true};
     surface_bodies_.push_back(scene->addBody(std::move(body)));
   }
-  std::vector<geometry::BodyId> obstacle_bodies;
   for (const ObstacleSpec& obstacle : scenario.obstacles) {
     geometry::Shape shape = obstacle.shape == ObstacleSpec::Shape::kBox
                                 ? geometry::Shape{geometry::Box{obstacle.size}}
                                 : geometry::Shape{loader.load(obstacle.mesh_path.string(), obstacle.mesh_scale)};
-    obstacle_bodies.push_back(scene->addBody({"obstacle/" + obstacle.name, {{shape, Pose::Identity()}}, true}));
+    obstacle_bodies_.push_back(scene->addBody({"obstacle/" + obstacle.name, {{shape, Pose::Identity()}}, true}));
   }
 
   const std::size_t bodies = scene->bodyCount();
@@ -76,8 +75,7 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
       geometry::setRobotPoses(collision, robot.bodies, data);
     }
     collision.setPose(object_body_, scenario.object.start_pose);
-    for (std::size_t s = 0; s < surface_bodies_.size(); ++s) collision.setPose(surface_bodies_[s], scenario.surfaces[s].pose);
-    for (std::size_t o = 0; o < obstacle_bodies.size(); ++o) collision.setPose(obstacle_bodies[o], scenario.obstacles[o].pose);
+    placeStaticBodies(collision);
     for (const geometry::BodyPair& pair : geometry::touchingPairs(collision, kTouchingTolerance))
       if (pair.a != object_body_ && pair.b != object_body_ && collision.distance(pair.a, pair.b).distance >= -kTouchingTolerance)
         scene->acm().exclude(pair.a, pair.b, geometry::Exclusion::kTouching);
@@ -92,6 +90,11 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
       goal_modes_.push_back(m);
   }
   goal_distance_ = graph_.distancesTo(goal_modes_);
+}
+
+void System::placeStaticBodies(geometry::CollisionScene& scene) const {
+  for (std::size_t s = 0; s < surface_bodies_.size(); ++s) scene.setPose(surface_bodies_[s], scenario_.surfaces[s].pose);
+  for (std::size_t o = 0; o < obstacle_bodies_.size(); ++o) scene.setPose(obstacle_bodies_[o], scenario_.obstacles[o].pose);
 }
 
 int System::surfaceOfMode(int mode) const {

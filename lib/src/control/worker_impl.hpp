@@ -24,6 +24,7 @@ struct Worker::Impl {
     }
     pairs.resize(scene.maxPairs());
     scene.setAccuracy(kDistanceAccuracy);
+    s.placeStaticBodies(scene);
     excluded.reserve(64);
     const int J = s.numJoints();
     u_ref.resize(J);
@@ -68,12 +69,6 @@ struct Worker::Impl {
       state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
     }
     scene.setPose(system.objectBody(), state.object_pose);
-    for (std::size_t s = 0; s < system.scenario().surfaces.size(); ++s)
-      scene.setPose(system.surfaceBody(static_cast<int>(s)), system.scenario().surfaces[s].pose);
-    for (std::size_t o = 0; o < system.scenario().obstacles.size(); ++o) {
-      const auto id = system.sceneDescription()->findBody("obstacle/" + system.scenario().obstacles[o].name);
-      scene.setPose(*id, system.scenario().obstacles[o].pose);
-    }
 
     excluded.clear();
     if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);

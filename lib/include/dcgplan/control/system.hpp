@@ -46,6 +46,9 @@ class System {
   std::shared_ptr<const geometry::SceneDescription> sceneDescription() const { return scene_; }
   geometry::BodyId objectBody() const { return object_body_; }
   geometry::BodyId surfaceBody(int surface) const { return surface_bodies_.at(static_cast<std::size_t>(surface)); }
+  geometry::BodyId obstacleBody(int obstacle) const { return obstacle_bodies_.at(static_cast<std::size_t>(obstacle)); }
+  // Sets the poses of the bodies that never move (surfaces, obstacles) in a worker's scene.
+  void placeStaticBodies(geometry::CollisionScene& scene) const;
   bool isGripperBody(geometry::BodyId body) const { return gripper_owner_.at(body) >= 0; }
   bool isSurfaceBody(geometry::BodyId body) const { return surface_of_body_.at(body) >= 0; }
   int surfaceOfBody(geometry::BodyId body) const { return surface_of_body_.at(body); }
@@ -74,7 +77,7 @@ class System {
   Eigen::VectorXd position_lower_, position_upper_, velocity_limit_, acceleration_limit_, start_q_;
   std::shared_ptr<geometry::SceneDescription> scene_;
   geometry::BodyId object_body_ = 0;
-  std::vector<geometry::BodyId> surface_bodies_;
+  std::vector<geometry::BodyId> surface_bodies_, obstacle_bodies_;
   std::vector<int> gripper_owner_, surface_of_body_, robot_of_body_, link_of_body_;
   int start_mode_ = 0;
   std::vector<int> goal_modes_, goal_distance_;
