@@ -23,6 +23,13 @@ function(dcgplan_test name)
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}:")
 endfunction()
 
+# dcgplan_count_allocations(TARGET): the test counts heap allocations (tests/common/allocation_counter.hpp);
+# Eigen calls malloc directly, so malloc is wrapped at link time.
+function(dcgplan_count_allocations target)
+  target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common/allocation_counter.cpp)
+  target_link_options(${target} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+endfunction()
+
 foreach(module IN LISTS DCGPLAN_MODULES ITEMS cli scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

@@ -2,6 +2,7 @@
 #include <limits>
 #include <random>
 
+#include "allocation_counter.hpp"
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
 #include "dcgplan/geometry/robot.hpp"
@@ -333,4 +334,35 @@ TEST_CASE("barrier rows: the witness-point Jacobians give the rate of the signed
     }
   }
   CHECK(checked >= 10);
+}
+
+TEST_CASE("a control step does not allocate: a controller's allocations do not grow with its length") {
+  // Whatever a simulation allocates once (its state, its result) is the same for a short and a
+  // long one; anything allocated per step would make the long one allocate more.
+  const Scenario scenario = benchmark(3);
+  const System system(scenario);
+  Worker worker(system);
+  const State start = startState(system);
+  const Controller grasp = Controller::transition(system.graph().find("A", 4));
+  const Eigen::VectorXd near = ikTarget(system, start.q, 0, {-0.5, 0.45, 0.35}, -Eigen::Vector3d::UnitZ());
+  const Eigen::VectorXd far = ikTarget(system, start.q, 0, {-0.2, 0.3, 0.3}, -Eigen::Vector3d::UnitZ());
+  simulateController(system, worker, start, grasp, false);  // warm-up: solvers and buffers sized
+  simulateController(system, worker, start, Controller::random(far), false);
+  auto allocationsOf = [&](const Controller& c, std::int64_t& steps) {
+    const dcgplan::testing::AllocationCounter counter;
+    const SimulationResult r = simulateController(system, worker, start, c, false);
+    steps = r.statistics.control_steps;
+    return counter.count();
+  };
+  std::int64_t short_steps = 0, long_steps = 0, grasp_steps = 0;
+  const long short_run = allocationsOf(Controller::random(near), short_steps);
+  const long long_run = allocationsOf(Controller::random(far), long_steps);
+  const long grasp_run = allocationsOf(grasp, grasp_steps);
+  INFO("short " << short_steps << " steps: " << short_run << ", long " << long_steps << " steps: " << long_run
+                << ", grasp " << grasp_steps << " steps: " << grasp_run);
+  REQUIRE(long_steps > short_steps + 30);
+  CHECK(long_run == short_run);
+  // A transition allocates a little more once (its reach check), still far from one per step.
+  REQUIRE(grasp_steps > 100);
+  CHECK(grasp_run < grasp_steps / 3);
 }

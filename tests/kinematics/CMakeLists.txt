@@ -24,6 +24,7 @@ endif()
 
 find_package(Threads REQUIRED)
 dcgplan_test(test_kinematics SOURCES ${sources} LIBS dcgplan::kinematics Threads::Threads)
+dcgplan_count_allocations(test_kinematics)
 if(DCGPLAN_HAVE_KDL)
   target_compile_definitions(test_kinematics PRIVATE DCGPLAN_TEST_KDL)
   target_include_directories(test_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR})

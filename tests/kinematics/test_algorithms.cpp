@@ -7,6 +7,7 @@
 #include <new>
 #include <thread>
 
+#include "allocation_counter.hpp"
 #include "kinematics_test_support.hpp"
 #include "synthetic_robot.hpp"
 
@@ -16,17 +17,6 @@ using namespace dcgplan::kinematics::test;
 using Catch::Matchers::Contains;
 
 // Counts heap allocations of this test program, to prove the hot path allocates nothing.
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-// noinline: GCC would otherwise pair an inlined free() with operator new and warn.
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 TEST_CASE("our arm: Jacobians and J̇q̇ match central differences of forward kinematics", "[kinematics][derivatives]") {
   const KinematicModel model = KinematicModel::fromUrdfFile(armUrdf());
@@ -126,7 +116,7 @@ TEST_CASE("forward kinematics, Jacobian and J̇q̇ do not allocate", "[kinematic
   Eigen::Matrix<double, Eigen::Dynamic, 1> buffer(14);
   buffer << q, qd;
   const Pose base = someBasePose();
-  const long before = g_allocations.load();
+  const testing::AllocationCounter counter;
   Vector6d sum = Vector6d::Zero();
   for (int i = 0; i < 10; ++i) {
     forwardKinematics(model, data, q, qd, base);
@@ -138,7 +128,7 @@ TEST_CASE("forward kinematics, Jacobian and J̇q̇ do not allocate", "[kinematic
     sum += pointBiasAcceleration(model, data, tool, Eigen::Vector3d::Zero(), PointFrame::kLink);
     sum += pointVelocity(model, data, tool, Eigen::Vector3d::Zero(), PointFrame::kWorld);
   }
-  CHECK(g_allocations.load() == before);
+  CHECK(counter.count() == 0);
   CHECK(sum.allFinite());
 }
 

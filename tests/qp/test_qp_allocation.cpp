@@ -1,63 +1,26 @@
-// Solves after warm-up must not touch the heap. Both allocation paths are counted: operator new
-// (replaced below) and malloc, which Eigen calls directly (wrapped at link time with
-// -Wl,--wrap=malloc, see CMakeLists.txt).
+// Solves after warm-up must not touch the heap (operator new and malloc, which Eigen calls
+// directly, are both counted: tests/common/allocation_counter.hpp).
 
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "qp_test_problems.hpp"
 
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-void noteAllocation() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-extern "C" {
-void* __real_malloc(std::size_t size);
-void* __real_calloc(std::size_t count, std::size_t size);
-void* __real_realloc(void* pointer, std::size_t size);
-void* __wrap_malloc(std::size_t size) {
-  noteAllocation();
-  return __real_malloc(size);
-}
-void* __wrap_calloc(std::size_t count, std::size_t size) {
-  noteAllocation();
-  return __real_calloc(count, size);
-}
-void* __wrap_realloc(void* pointer, std::size_t size) {
-  noteAllocation();
-  return __real_realloc(pointer, size);
-}
-}
-
-void* operator new(std::size_t size) {
-  noteAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace dcgplan::qp::test {
 
 TEST_CASE("the counters see allocations", "[qp][allocation]") {
-  counting = true;
-  allocations = 0;
-  auto* vector = new std::vector<int>(10);
-  Eigen::VectorXd eigen(100);
-  eigen.setZero();
-  counting = false;
-  delete vector;
+  long allocations = 0;
+  {
+    const testing::AllocationCounter counter;
+    auto* vector = new std::vector<int>(10);
+    Eigen::VectorXd eigen(100);
+    eigen.setZero();
+    allocations = counter.count();
+    delete vector;
+  }
   CHECK(allocations >= 3);  // the vector object, its buffer, Eigen's buffer (malloc)
 }
 
@@ -74,8 +37,7 @@ TEST_CASE("solves of a fixed size do not allocate after the first", "[qp][alloca
   std::vector<ActiveSide> warm = result.activeSet();
 
   int infeasible = 0, optimal = 0, warmIterations = 0;
-  counting = true;
-  allocations = 0;
+  const testing::AllocationCounter counter;
   for (int round = 0; round < 3; ++round) {
     for (const Problem& p : problems) {
       // Cold, then warm from the previous problem's active set (same H throughout: the factor is
@@ -91,8 +53,7 @@ TEST_CASE("solves of a fixed size do not allocate after the first", "[qp][alloca
       solver.solve(p.c, p.A, p.lA, p.uA, p.lb, p.ub, result);
     }
   }
-  counting = false;
-  CHECK(allocations == 0);
+  CHECK(counter.count() == 0);
   CHECK(optimal > 0);
   CHECK(warmIterations > 0);
 }

@@ -59,7 +59,7 @@ class Simulation {
  public:
   Simulation(const System& system, Worker::Impl& worker, const State& start, const Controller& controller, bool record)
       : system_(system), w_(worker), controller_(controller), record_(record), state_(start),
-        params_(system.scenario().controller), J_(system.numJoints()), jac_a_(3, J_), jac_b_(3, J_), row_u_(J_) {}
+        params_(system.scenario().controller), J_(system.numJoints()), jac_a_(3, J_), jac_b_(3, J_), task_rows_(6, J_), row_u_(J_) {}
 
   SimulationResult run() {
     SimulationResult result;
@@ -242,7 +242,8 @@ class Simulation {
       const Eigen::Vector3d& n = pair.result.normal;
       w_.pointTerms(state_, pair.a, pair.result.point_a, jac_a_, vel_a_, bias_a_);
       w_.pointTerms(state_, pair.b, pair.result.point_b, jac_b_, vel_b_, bias_b_);
-      row_u_ = n.transpose() * (jac_a_ - jac_b_);
+      jac_a_ -= jac_b_;
+      row_u_.noalias() = n.transpose() * jac_a_;
       if (row_u_.cwiseAbs().maxCoeff() < 1e-12) continue;  // nothing the robots can do about it
       const double d_min = w_.requiredMargin(pair.a, pair.b, target_.surface);
       const double d_dot = n.dot(vel_a_ - vel_b_);
@@ -268,7 +269,8 @@ class Simulation {
     kinematics::pointJacobian(*robot.model, data, robot.tool_link, Eigen::Vector3d::Zero(), PointFrame::kLink, Jt);
     const Vector6d V_t = Jt * state_.qd.segment(robot.offset, robot.nq);
     const Vector6d bias_t = kinematics::pointBiasAcceleration(*robot.model, data, robot.tool_link, Eigen::Vector3d::Zero(), PointFrame::kLink);
-    Eigen::Matrix<double, 6, Eigen::Dynamic> rows = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, J_);
+    Eigen::MatrixXd& rows = task_rows_;  // 6 x J
+    rows.setZero();
     rows.middleCols(robot.offset, robot.nq) = Jt;
 
     Vector6d V_d = Vector6d::Zero(), a_d = Vector6d::Zero();
@@ -327,9 +329,9 @@ class Simulation {
     const auto Jang = Jo.bottomRows<3>();
     const double kp = params_.kp, kd = params_.kd;
     int slack = 0;
-    auto row = [&](const Eigen::RowVectorXd& coefficients, double rhs) {
+    auto row = [&](const auto& coefficients, double rhs) {
       const int r = addRow();
-      w_.A.row(r).segment(robot.offset, robot.nq) = coefficients;
+      w_.A.row(r).segment(robot.offset, robot.nq).noalias() = coefficients;
       w_.A(r, J_ + slack++) = -1.0;
       w_.lA[r] = w_.uA[r] = rhs;
     };
@@ -517,6 +519,7 @@ class Simulation {
   Vector6d error_ = Vector6d::Zero(), error_rate_ = Vector6d::Zero();
   double window_start_t_ = 0.0, window_start_residual_ = 0.0;
   Eigen::MatrixXd jac_a_, jac_b_;  // 3 x J: witness-point Jacobians of a pair
+  Eigen::MatrixXd task_rows_;      // 6 x J: a grasp's rows before they go into the QP
   Eigen::RowVectorXd row_u_;
   Eigen::Vector3d vel_a_, vel_b_, bias_a_, bias_b_;
 };
