@@ -1,5 +1,5 @@
 // `dcgplan verify OUT.h5`: independent re-check of the stored trajectory against the stored world
-// (DESIGN.md §5). Exit 0 when every check passes, 1 on any violation, 2 for a bad file.
+// (docs/result-format.md). Exit 0 when every check passes, 1 on any violation, 2 for a bad file.
 #include <iostream>
 #include <memory>
 

@@ -1,5 +1,5 @@
 """Reading and plotting dcgplan results: summary.csv of a sweep (scripts/bench.sh) and HDF5 result
-files (layout: DESIGN.md section 3, docs/result-format.md).
+files (layout: docs/result-format.md).
 
 Used by scripts/report.py and scripts/plot_result.py; importable on its own (numpy, h5py and
 matplotlib from Debian's python3-numpy, python3-h5py, python3-matplotlib).

@@ -1,4 +1,4 @@
-// QP solve times on controller-shaped problems (CONTROL.md, "The QP each step").
+// QP solve times on controller-shaped problems (docs/planner.md, "Controllers").
 //
 // x = [u (14 joint accelerations); ε (6 slacks)], H = diag(W, ρ W_ε), constant per controller.
 // 40 rows: 6 target-mode equalities with slack columns (J_t u − ε = rhs, a grasp being approached),

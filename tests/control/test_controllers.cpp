@@ -155,7 +155,7 @@ TEST_CASE("benchmark 1: hand-over from A to B keeps every constraint and the cub
   }
   checkGraspPose(toolPose(system, 1, handover.final_state.q), handover.final_state.object_pose, 5);
   CHECK(handover.final_state.mode == handed);
-  // No collision along the way (the tolerance of DESIGN.md §5: -1 mm; the cube lifts off the
+  // No collision along the way (the tolerance of dcgplan verify: -1 mm; the cube lifts off the
   // table at distance 0).
   for (const std::vector<Sample>* segment : {&grasped.samples, &carry.samples, &handover.samples})
     CHECK(smallestDistance(system, *segment) >= -1e-3);

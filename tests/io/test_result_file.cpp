@@ -1,4 +1,4 @@
-// Result file (DESIGN.md §3): field-by-field round trip, the layout as seen by the plain HDF5 C
+// Result file (docs/result-format.md): field-by-field round trip, the layout as seen by the plain HDF5 C
 // API (names, types, `columns` attributes), empty datasets, the atomic write and reader errors.
 #include "temp_dir.hpp"
 #include <H5Cpp.h>
@@ -406,7 +406,7 @@ TEST_CASE("round trip: every field written is read back unchanged", "[io]") {
   CHECK(read.world.obstacles[1].name == "tetra");  // order kept
 }
 
-TEST_CASE("layout: names, types and columns as DESIGN.md §3 says (plain HDF5 C API)", "[io]") {
+TEST_CASE("layout: names, types and columns as docs/result-format.md says (plain HDF5 C API)", "[io]") {
   TempDir dir{"dcgplan-test-io"};
   const fs::path file = dir.path() / "layout.h5";
   writeResultFile(file, fullResult());

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """make_result.py OUT.h5 [--unsolved] [--scenario NAME] [--seed N]: a small hand-made result file
-in the layout of DESIGN.md section 3 (two robots with two joints each; the cube is picked from the
+in the layout of docs/result-format.md (two robots with two joints each; the cube is picked from the
 table, lifted to 0.3 m and put down again), for testing the plotting scripts without planning."""
 import argparse
 

@@ -1,4 +1,4 @@
-// dcgplan verify (DESIGN.md §5): a physically consistent synthetic trajectory passes with no
+// dcgplan verify (docs/result-format.md): a physically consistent synthetic trajectory passes with no
 // violation; deliberately corrupted copies are caught with the right kind of violation.
 #include <catch2/catch.hpp>
 #include <chrono>

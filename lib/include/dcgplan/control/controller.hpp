@@ -1,5 +1,5 @@
 #pragma once
-// Constraint-based controllers (DESIGN.md §1, CONTROL.md): at every control period one QP in the
+// Constraint-based controllers (docs/planner.md): at every control period one QP in the
 // joint accelerations u keeps the current mode's constraints (collision barriers, joint limits)
 // and, for a transition, steers towards the target mode's constraints through slack variables.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The hybrid state s = (σ, q, q̇, t) of DESIGN.md §1 and the trajectory samples the controllers
+// The hybrid state s = (σ, q, q̇, t) of docs/planner.md and the trajectory samples the controllers
 // produce.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// The content of a result file (DESIGN.md §3, "Result file (HDF5)") as plain data: what the
+// The content of a result file (docs/result-format.md) as plain data: what the
 // planner fills in, what the writer stores and what the reader gives back to `info` and `verify`.
 // Matrices are N x columns, one row per sample; poses are x y z qw qx qy qz.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Writing and reading result files (DESIGN.md §3 "Result file (HDF5)", docs/result-format.md).
+// Writing and reading result files (docs/result-format.md).
 //
 //   ResultFile result = makeResultSkeleton(scenario, graph);   // /scenario, /world, /modes, names
 //   result.info.seed = ...; result.result = stats; result.trajectory.t = ...;

@@ -1,5 +1,5 @@
 #pragma once
-// The kinodynamic tree search of DESIGN.md §1 (buildSearchTree): pick a node (sampleWeighted),
+// The kinodynamic tree search of docs/planner.md (buildSearchTree): pick a node (sampleWeighted),
 // simulate a random controller in its mode and a transition controller to every neighbouring
 // mode, add the states they reach; stop at the first node in the goal region, or keep improving
 // the execution time for a while (--optimize). The search sees the system only through

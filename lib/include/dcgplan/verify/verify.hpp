@@ -1,5 +1,5 @@
 #pragma once
-// Independent re-check of a planned trajectory (DESIGN.md §5 "What correct means").
+// Independent re-check of a planned trajectory (the checks are listed in docs/result-format.md, "dcgplan verify").
 //
 // Uses only what the result file stores about the problem (/world, /modes) and the trajectory
 // itself (/trajectory): kinematic models are rebuilt from the stored URDF text, the collision
@@ -94,7 +94,7 @@ struct Options {
   double object_position_continuity_tolerance = 1e-4;  // m per step
   double object_angle_continuity_tolerance = 1e-3;     // rad per step
   // At the step where a grasp ends in a placement the cube may settle onto the surface by this
-  // much (the planner puts it exactly at rest; DESIGN.md §5 allows 0.5 mm / 0.5 deg from resting).
+  // much (the planner puts it exactly at rest; the checks allow 0.5 mm / 0.5 deg from resting).
   double release_settle_position_tolerance = 5e-4;
   double release_settle_angle_tolerance = 0.5 * 3.14159265358979323846 / 180.0;
   double start_position_tolerance = 1e-6;       // joint values (rad) and object position (m)
