@@ -153,32 +153,34 @@ inline void goalAroundFinalCube(ResultFile& r) {
   r.world.goal_position_max = p + Eigen::Vector3d::Constant(0.01);
 }
 
-// Arm A turns joint_1 by -0.5 rad and joint_4 by -0.2 rad in 1 s and holds 0.5 s; B stands still;
-// the cube rests on the table. 151 samples, passes every check.
-inline Synthetic benchmark1Clean() {
-  Synthetic s = skeleton("benchmark1");
-  Eigen::VectorXd delta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.result.trajectory.joint_names.size()));
-  delta[column(s.result, "A/joint_1")] = -0.5;
-  delta[column(s.result, "A/joint_4")] = -0.2;
-  setJointMotion(s.result, delta, 50, 50);
+// The joints of `scenario_name` move by `delta` (ramp and hold as setJointMotion) while the cube
+// rests on its start surface; the goal is put around the cube's final position.
+inline Synthetic restingCubeMotion(const std::string& scenario_name, const Eigen::VectorXd& delta, int ramp, int hold) {
+  Synthetic s = skeleton(scenario_name);
+  setJointMotion(s.result, delta, ramp, hold);
   setCubeResting(s.result);
   goalAroundFinalCube(s.result);
   return s;
 }
 
+// Arm A turns joint_1 by -0.5 rad and joint_4 by -0.2 rad in 1 s and holds 0.5 s; B stands still;
+// the cube rests on the table. 151 samples, passes every check.
+inline Synthetic benchmark1Clean() {
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(14);
+  delta[0] = -0.5;  // A/joint_1
+  delta[3] = -0.2;  // A/joint_4
+  return restingCubeMotion("benchmark1", delta, 50, 50);
+}
+
 // Both arms of benchmark 3 sweep every joint back and forth for 30 s (3000 samples) while the cube
 // rests on the table; passes every check. A long trajectory for verify's tests and benchmark.
 inline Synthetic benchmark3LongSweep() {
-  Synthetic s = skeleton("benchmark3");
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(14);
   for (int j = 0; j < 7; ++j) {
     delta[j] = 0.3 * ((j % 2) ? -1 : 1);
     delta[7 + j] = -0.2 * ((j % 2) ? 1 : -1);
   }
-  setJointMotion(s.result, delta, 1400, 199);
-  setCubeResting(s.result);
-  goalAroundFinalCube(s.result);
-  return s;
+  return restingCubeMotion("benchmark3", delta, 1400, 199);
 }
 
 // Robot `robot_index`'s configuration (its own joints) that puts the tool frame at `target`, by

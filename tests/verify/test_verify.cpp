@@ -83,12 +83,9 @@ TEST_CASE("a joint beyond its position limit is reported", "[verify]") {
 TEST_CASE("a velocity beyond its limit is reported with the amount", "[verify]") {
   // A consistent motion that is too fast: joint_1 turns 2.4 rad in 1.2 s at 6.7 rad/s^2 (within
   // the acceleration limit 8), peaking at 4 rad/s (limit 85 deg/s = 1.48 rad/s).
-  testing::Synthetic s = testing::skeleton("benchmark1");
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(14);
-  delta[testing::column(s.result, "A/joint_1")] = -2.4;
-  testing::setJointMotion(s.result, delta, 60, 10);
-  testing::setCubeResting(s.result);
-  testing::goalAroundFinalCube(s.result);
+  delta[0] = -2.4;  // A/joint_1
+  const testing::Synthetic s = testing::restingCubeMotion("benchmark1", delta, 60, 10);
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));
   CHECK(report.count(ViolationKind::kVelocityLimit) > 0);
@@ -153,13 +150,10 @@ TEST_CASE("a cube that teleports is reported", "[verify]") {
 }
 
 TEST_CASE("an arm driven through the lower wall of benchmark 2 is reported", "[verify]") {
-  testing::Synthetic s = testing::skeleton("benchmark2");
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(14);
-  delta[testing::column(s.result, "A/joint_1")] = -1.5708;  // from facing +y to facing +x, the wall
-  delta[testing::column(s.result, "A/joint_2")] = 0.7;      // and down
-  testing::setJointMotion(s.result, delta, 120, 20);
-  testing::setCubeResting(s.result);
-  testing::goalAroundFinalCube(s.result);
+  delta[0] = -1.5708;  // A/joint_1: from facing +y to facing +x, the wall
+  delta[1] = 0.7;      // A/joint_2: and down
+  const testing::Synthetic s = testing::restingCubeMotion("benchmark2", delta, 120, 20);
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));
   REQUIRE(report.count(ViolationKind::kCollision) > 0);
@@ -173,10 +167,7 @@ TEST_CASE("an arm driven through the lower wall of benchmark 2 is reported", "[v
   CHECK(report.min_distance < -0.01);
 
   // The same motion in benchmark 1 (no wall) is clean.
-  testing::Synthetic free = testing::skeleton("benchmark1");
-  testing::setJointMotion(free.result, delta, 120, 20);
-  testing::setCubeResting(free.result);
-  testing::goalAroundFinalCube(free.result);
+  const testing::Synthetic free = testing::restingCubeMotion("benchmark1", delta, 120, 20);
   const verify::Report clean = verify::verifyResult(free.result);
   INFO(describe(clean));
   CHECK(clean.ok());
