@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "dcgplan/modes/scenario_modes.hpp"
+#include "dcgplan/control/system.hpp"
 #include "dcgplan/scenario/loader.hpp"
 
 namespace dcgplan::app {
@@ -17,7 +17,8 @@ void addValidateCommand(CLI::App& app, CommandAction& action) {
       for (const std::string& file : *files) {
         const int result = runReportingInputErrors([&] {
           const Scenario scenario = loadScenario(file);
-          const ModeGraph graph = buildModeGraph(scenario);
+          const control::System system(scenario);  // the checks of the planning system (grasps)
+          const ModeGraph& graph = system.graph();
           std::cout << file << ": valid (scenario '" << scenario.name << "': " << scenario.robots.size()
                     << " robots, " << scenario.surfaces.size() << " surfaces, " << scenario.obstacles.size()
                     << " obstacles, " << graph.numModes() << " modes)\n";

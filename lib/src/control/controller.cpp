@@ -23,6 +23,7 @@ const char* outcomeName(Outcome outcome) {
     case Outcome::kTimeout: return "timeout";
     case Outcome::kNoGrasp: return "no_grasp";
     case Outcome::kUnreachable: return "unreachable";
+    case Outcome::kVerifyFailed: return "verify_failed";
   }
   return "unknown";
 }
@@ -39,8 +40,6 @@ Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max_norm) {
   return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
 }
 
-int axisOfFace(int face) { return face / 2; }
-
 }  // namespace
 
 namespace {
@@ -52,6 +51,7 @@ struct TransitionTarget {
   int surface = -1;   // placement: the surface
   int face = 0;
   Eigen::Matrix3d grasp_rotation = Eigen::Matrix3d::Identity();  // tool frame in the object frame
+  GraspFit fit;              // grasp: tool origin offset and pre-grasp stand-off along the face normal
   double half_height = 0.0;  // placement: half the object's size along the face normal
 };
 
@@ -139,6 +139,7 @@ class Simulation {
         busy |= 1u << axisOfFace(system_.graph().mode(state_.mode).face);
       }
       const RobotSystem& robot = system_.robot(target_.robot);
+      busy |= robot.grasps.unfitClosingAxes(target_.face);  // the box does not fit between the fingers
       Worker::Impl& w = w_;
       w.evaluate(state_);
       const Eigen::Matrix3d tool = w.kinematics[static_cast<std::size_t>(target_.robot)]
@@ -147,16 +148,22 @@ class Simulation {
         outcome = Outcome::kNoGrasp;
         return false;
       }
+      {
+        int closing_axis = 0;
+        target_.grasp_rotation.col(0).cwiseAbs().maxCoeff(&closing_axis);
+        target_.fit = robot.grasps.fit(axisOfFace(target_.face), closing_axis);
+      }
       // Fail fast: a grasp pose out of reach makes the transition hopeless from the start.
       IkTarget reach;
       reach.full_orientation = true;
       reach.rotation = state_.object_pose.linear() * target_.grasp_rotation;
+      const Eigen::Vector3d tool_from_centre = target_.fit.offset * (state_.object_pose.linear() * faceNormal(target_.face));
       // A cube on a moving surface counts as reachable if it will be within the horizon.
       const bool moving = state_.object_twist.head<3>().squaredNorm() > 0 && holder < 0;
       bool reachable = false;
       for (double ahead : {0.0, 1.0, 2.0, 3.0, 4.0}) {
         if (ahead > 0 && (!moving || ahead > params_.horizon)) break;
-        reach.position = state_.object_pose.translation() + state_.object_twist.head<3>() * ahead;
+        reach.position = state_.object_pose.translation() + tool_from_centre + state_.object_twist.head<3>() * ahead;
         Eigen::VectorXd joints = state_.q.segment(robot.offset, robot.nq);
         if ((reachable = solveIk(robot, w.kinematics[static_cast<std::size_t>(target_.robot)], reach, joints, kReachCheck))) break;
       }
@@ -262,7 +269,7 @@ class Simulation {
     const Pose& tool = data.link_pose[static_cast<std::size_t>(robot.tool_link)];
     const Eigen::Matrix3d R_d = state_.object_pose.linear() * target_.grasp_rotation;
     const Eigen::Vector3d out = -R_d.col(2);  // the face normal in the world
-    const double offset = phase_ == 0 ? kPreGraspDistance : 0.0;
+    const double offset = target_.fit.offset + (phase_ == 0 ? target_.fit.pre_grasp : 0.0);
     const Eigen::Vector3d p_d = state_.object_pose.translation() + offset * out;
 
     kinematics::Matrix6Xd& Jt = w_.jacobian[static_cast<std::size_t>(target_.robot)];

@@ -2,9 +2,59 @@
 
 #include <Eigen/Geometry>
 
+#include "dcgplan/geometry/distance.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
+#include "tuning.hpp"
 
 namespace dcgplan::control {
+
+GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size) {
+  if (gripper.empty()) return;
+  std::vector<geometry::ConvexShape> shapes;
+  for (const geometry::PlacedShape& s : gripper) shapes.emplace_back(s.shape);
+  double tip = -INFINITY;  // how far the gripper reaches along the approach axis (tool z)
+  for (const geometry::PlacedShape& s : gripper) tip = std::max(tip, geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()));
+  geometry::DistanceSolver solver;
+  constexpr double kStep = 0.0005;
+  for (int palm = 0; palm < 3; ++palm) {
+    for (int closing = 0; closing < 3; ++closing) {
+      if (palm == closing) continue;
+      const int third = 3 - palm - closing;
+      const Eigen::Vector3d extent(box_size[closing], box_size[third], box_size[palm]);  // in the tool frame
+      const double half = extent.z() / 2;
+      const geometry::ConvexShape box(geometry::Box{extent});
+      // The box centre lies at z = d in the tool frame (tool origin = centre + d * face normal).
+      const double shallowest = tip + half - std::min(kMinFingerOverlap, half);
+      for (double d = tip - half + kGraspTipClearance; d <= shallowest + 1e-12; d += kStep) {
+        Pose at = Pose::Identity();
+        at.translation() = Eigen::Vector3d(0, 0, d);
+        bool clear = true;
+        for (std::size_t i = 0; i < shapes.size() && clear; ++i)
+          clear = solver.compute(box, at, shapes[i], gripper[i].offset).distance >= kGraspSideClearance;
+        if (!clear) continue;
+        GraspFit& fit = fits_[static_cast<std::size_t>(3 * palm + closing)];
+        fit.fits = true;
+        fit.offset = std::round(d * 1e6) / 1e6;  // micrometres: the same offset for the same geometry
+        // Out far enough that the fingertips clear the face before the straight final approach.
+        fit.pre_grasp = std::max(tuning::kPreGraspDistance, tip - (d - half) + tuning::kPreGraspFingerClearance);
+        break;
+      }
+    }
+  }
+}
+
+unsigned GripperGrasps::unfitClosingAxes(int face) const {
+  unsigned bits = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    if (axis != face / 2 && !fit(face / 2, axis).fits) bits |= 1u << axis;
+  return bits;
+}
+
+bool GripperGrasps::canGraspAny() const {
+  for (const GraspFit& f : fits_)
+    if (f.fits) return true;
+  return false;
+}
 
 bool chooseGraspFrame(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
                       const Eigen::Matrix3d& tool_rotation, Eigen::Matrix3d& grasp_rotation_in_object) {

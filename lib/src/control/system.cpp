@@ -1,5 +1,9 @@
 #include "dcgplan/control/system.hpp"
 
+#include <algorithm>
+#include <sstream>
+
+#include "dcgplan/core/error.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
 
@@ -21,7 +25,6 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
     robot.offset = num_joints_;
     robot.nq = spec.model->nq();
     robot.bodies = geometry::addRobot(*scene, *spec.model, spec.name + "/", loader);
-    geometry::excludeTouchingSelfPairs(*scene, robot.bodies, *spec.model);
     robot.gripper = geometry::gripperBodies(robot.bodies, *spec.model, robot.tool_link);
     num_joints_ += robot.nq;
     for (const std::string& joint : spec.model->jointNames()) joint_names_.push_back(spec.name + "/" + joint);
@@ -65,8 +68,8 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
   }
   for (std::size_t s = 0; s < surface_bodies_.size(); ++s) surface_of_body_[surface_bodies_[s]] = static_cast<int>(s);
 
-  // Pairs that touch in the start state and do not involve the object (a robot's base standing on
-  // the table) are never checked. Deeper overlaps stay checked: the start state is then invalid.
+  // Pairs that touch in the start state (a robot's base on the table) are never checked: the same
+  // rule as the verifier's.
   {
     geometry::CollisionScene collision(scene);
     for (const RobotSystem& robot : robots_) {
@@ -76,10 +79,10 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
     }
     collision.setPose(object_body_, scenario.object.start_pose);
     placeStaticBodies(collision);
-    for (const geometry::BodyPair& pair : geometry::touchingPairs(collision, kTouchingTolerance))
-      if (pair.a != object_body_ && pair.b != object_body_ && collision.distance(pair.a, pair.b).distance >= -kTouchingTolerance)
-        scene->acm().exclude(pair.a, pair.b, geometry::Exclusion::kTouching);
+    const geometry::BodyId mode_dependent[] = {object_body_};
+    geometry::excludeTouchingPairs(*scene, collision, mode_dependent, kTouchingTolerance);
   }
+  fitGrippers(*scene);
   scene_ = scene;
 
   const SurfaceSpec* start_surface = scenario.findSurface(scenario.object.start_support);
@@ -90,6 +93,29 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
       goal_modes_.push_back(m);
   }
   goal_distance_ = graph_.distancesTo(goal_modes_);
+}
+
+// The gripper's shapes in the tool frame (they are rigid to it: any configuration gives the same).
+void System::fitGrippers(const geometry::SceneDescription& scene) {
+  std::string names;
+  for (RobotSystem& robot : robots_) {
+    kinematics::KinematicData data(*robot.model);
+    kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq));
+    const Pose tool_inverse = data.link_pose[static_cast<std::size_t>(robot.tool_link)].inverse();
+    std::vector<geometry::PlacedShape> gripper;
+    for (geometry::BodyId body : robot.gripper)
+      for (const geometry::PlacedShape& shape : scene.body(body).shapes)
+        gripper.push_back({shape.shape, tool_inverse * data.link_pose[static_cast<std::size_t>(linkOfBody(body))] * shape.offset});
+    robot.grasps = GripperGrasps(gripper, scenario_.object.size);
+    names += (names.empty() ? "" : ", ") + robot.spec->name;
+  }
+  if (std::none_of(robots_.begin(), robots_.end(), [](const RobotSystem& r) { return r.grasps.canGraspAny(); })) {
+    std::ostringstream message;
+    message << "no robot can grasp the " << scenario_.object.size.x() << " x " << scenario_.object.size.y() << " x "
+            << scenario_.object.size.z() << " m box: no pair of opposite faces fits between the fingers of " << names
+            << " with " << kGraspSideClearance * 1000 << " mm clearance";
+    throw InputError(Diagnostic{scenario_.file.string(), 0, 0, "object.size", message.str()});
+  }
 }
 
 void System::placeStaticBodies(geometry::CollisionScene& scene) const {

@@ -5,7 +5,8 @@
 
 namespace dcgplan::control::tuning {
 
-inline constexpr double kPreGraspDistance = 0.08;      // m out along the approach axis
+inline constexpr double kPreGraspDistance = 0.08;      // m out along the approach axis, at least
+inline constexpr double kPreGraspFingerClearance = 0.025;  // m between fingertips and face at pre-grasp
 inline constexpr double kPreGraspTolerance = 0.004;    // m, then the straight final approach starts
 inline constexpr double kPreGraspAngleTolerance = 0.05;
 inline constexpr double kMaxPositionError = 0.08;      // m: PD errors are clamped so approaches are

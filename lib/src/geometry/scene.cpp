@@ -195,4 +195,16 @@ std::vector<BodyPair> touchingPairs(CollisionScene& scene, double tolerance) {
   return out;
 }
 
+std::vector<BodyPair> excludeTouchingPairs(SceneDescription& description, CollisionScene& scene,
+                                           std::span<const BodyId> mode_dependent, double tolerance) {
+  auto involved = [&](BodyId body) { return std::find(mode_dependent.begin(), mode_dependent.end(), body) != mode_dependent.end(); };
+  std::vector<BodyPair> excluded;
+  for (const BodyPair& pair : touchingPairs(scene, tolerance)) {
+    if (involved(pair.a) || involved(pair.b) || scene.distance(pair.a, pair.b).distance < -tolerance) continue;
+    description.acm().exclude(pair.a, pair.b, Exclusion::kTouching);
+    excluded.push_back(pair);
+  }
+  return excluded;
+}
+
 }  // namespace dcgplan::geometry

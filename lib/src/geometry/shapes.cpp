@@ -66,6 +66,25 @@ Aabb localBounds(const Shape& shape) {
       shape);
 }
 
+double supportAlong(const Shape& shape, const Pose& pose, const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d local = pose.linear().transpose() * direction;  // direction in the shape frame
+  const double centre = direction.dot(pose.translation());
+  return std::visit(Overloaded{
+                        [&](const Box& b) { return centre + 0.5 * b.size.dot(local.cwiseAbs()); },
+                        [&](const Sphere& s) { return centre + s.radius; },
+                        [&](const Cylinder& c) {
+                          return centre + 0.5 * c.length * std::abs(local.z()) + c.radius * local.head<2>().norm();
+                        },
+                        [&](const Capsule& c) { return centre + 0.5 * c.length * std::abs(local.z()) + c.radius; },
+                        [&](const ConvexHull& h) {
+                          double best = -INFINITY;
+                          for (const Eigen::Vector3d& v : *h.vertices) best = std::max(best, local.dot(v));
+                          return centre + best;
+                        },
+                    },
+                    shape);
+}
+
 PlacedShape surfaceSlab(double extent_x, double extent_y, double thickness) {
   PlacedShape slab;
   slab.shape = Box{Eigen::Vector3d(extent_x, extent_y, thickness)};

@@ -10,6 +10,8 @@
 #include <thread>
 #include <tuple>
 
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/verify/verify.hpp"
 #include "target_sampler.hpp"
 
 namespace dcgplan::planning {
@@ -30,6 +32,14 @@ struct Node {
   control::Controller edge;  // the controller that reached this node from its parent
   int expansions = 0;
   double cost_to_go = 0.0;   // heuristic of the informed selection, set when added
+  bool discarded = false;    // on a plan that failed verification: never expanded again
+};
+
+// A plan: the controllers on the path to a goal node, re-simulated and recorded.
+struct Solution {
+  TrajectoryData trajectory;
+  PlanData plan;
+  std::vector<std::int64_t> path;  // node indices from the root to the goal node
 };
 
 // What one worker counted; merged at the end.
@@ -39,6 +49,11 @@ struct Counters {
   std::array<std::int64_t, control::kNumOutcomes> outcomes{};
   std::map<std::pair<int, int>, std::array<std::int32_t, control::kNumOutcomes>> by_mode_pair;
 
+  void countVerifyFailure(int from_mode, int to_mode) {
+    constexpr auto kFailed = static_cast<std::size_t>(control::Outcome::kVerifyFailed);
+    ++by_mode_pair[{from_mode, to_mode}][kFailed];
+    ++outcomes[kFailed];
+  }
   void add(const control::SimulationResult& r, int from_mode, int to_mode) {
     ++by_mode_pair[{from_mode, to_mode}][static_cast<std::size_t>(r.outcome)];
     ++controllers;
@@ -61,6 +76,7 @@ class Search {
  public:
   Search(const control::System& system, const PlannerOptions& options)
       : system_(system), options_(options), mode_reached_(static_cast<std::size_t>(system.graph().numModes()), 0) {
+    if (options.verify_solutions) verify_world_ = makeResultSkeleton(system.scenario(), system.graph());
     Node root;
     root.state = control::startState(system);
     addNode(std::move(root));
@@ -105,7 +121,7 @@ class Search {
       const control::SimulationResult moved = control::simulateController(system_, worker, state, random, false);
       counters.add(moved, state.mode, state.mode);
       if (control::producesState(moved.outcome) && moved.final_state.t - state.t >= kMinRandomDuration)
-        addNode({moved.final_state, index, random, 0});
+        considerSolution(addNode({moved.final_state, index, random, 0}), counters);
       // Transition controllers are deterministic: from the same state they always end the same
       // way, so they are simulated on a node's first expansion only (the paper's loop repeats them).
       if (!first_expansion) continue;
@@ -115,7 +131,8 @@ class Search {
         const control::Controller transition = control::Controller::transition(next);
         const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
         counters.add(switched, state.mode, next);
-        if (switched.outcome == control::Outcome::kSwitched) addNode({switched.final_state, index, transition, 0});
+        if (switched.outcome == control::Outcome::kSwitched)
+          considerSolution(addNode({switched.final_state, index, transition, 0}), counters);
       }
     }
   }
@@ -127,13 +144,14 @@ class Search {
     std::int64_t chosen = 0;
     const auto n = static_cast<std::int64_t>(nodes_.size());
     if (options_.selection == NodeSelection::kUniform || std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
-      chosen = std::uniform_int_distribution<std::int64_t>(0, n - 1)(rng);
+      do chosen = std::uniform_int_distribution<std::int64_t>(0, n - 1)(rng);
+      while (nodes_[static_cast<std::size_t>(chosen)].discarded);  // the root never is
     } else {
       weights_.resize(static_cast<std::size_t>(n));
       double total = 0.0;
       for (std::int64_t i = 0; i < n; ++i) {
         const Node& node = nodes_[static_cast<std::size_t>(i)];
-        total += std::exp(-node.cost_to_go) / (1.0 + node.expansions);
+        if (!node.discarded) total += std::exp(-node.cost_to_go) / (1.0 + node.expansions);
         weights_[static_cast<std::size_t>(i)] = total;
       }
       const double pick = std::uniform_real_distribution<double>(0.0, total)(rng);
@@ -155,20 +173,82 @@ class Search {
     return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm() + options_.time_weight * state.t;
   }
 
-  void addNode(Node node) {
+  // Adds a node; returns its index if it is a goal node faster than the best solution so far (a
+  // candidate to verify), else -1.
+  std::int64_t addNode(Node node) {
     std::lock_guard lock(mutex_);
     const auto index = static_cast<std::int64_t>(nodes_.size());
+    if (node.parent >= 0 && nodes_[static_cast<std::size_t>(node.parent)].discarded) node.discarded = true;
     mode_reached_[static_cast<std::size_t>(node.state.mode)] = 1;
     const bool goal = std::find(system_.goalModes().begin(), system_.goalModes().end(), node.state.mode) !=
                           system_.goalModes().end() &&
                       system_.inGoalRegion(node.state.object_pose.translation());
     node.cost_to_go = costToGo(node.state, goal);
-    if (goal && node.state.t < best_time_) {
-      if (best_node_ < 0) first_solution_time_ = elapsed();
-      best_node_ = index;
-      best_time_ = node.state.t;
-    }
+    const bool candidate = goal && !node.discarded && node.state.t < best_time_;
     nodes_.push_back(std::move(node));
+    return candidate ? index : -1;
+  }
+
+  // Re-simulates the plan to a candidate goal node and, unless verification is off, checks it
+  // with the verifier (outside the lock: other workers go on). A plan that passes becomes the best
+  // solution if it still is the fastest; one that fails discards the controller where it first
+  // fails, with everything below it.
+  void considerSolution(std::int64_t goal_node, Counters& counters) {
+    if (goal_node < 0) return;
+    Solution solution = assemble(goal_node);
+    std::int64_t failed_node = -1;
+    if (options_.verify_solutions) {
+      ResultFile file = *verify_world_;  // a copy: workers verify at the same time
+      file.trajectory = std::move(solution.trajectory);
+      const verify::Report report = verify::verifyResult(file);
+      solution.trajectory = std::move(file.trajectory);
+      if (!report.ok()) {
+        failed_node = firstFailingNode(solution, report);
+        if (options_.on_verify_failure) options_.on_verify_failure(firstFinding(report));
+      }
+    }
+    std::lock_guard lock(mutex_);
+    if (failed_node >= 0) {
+      discardSubtree(failed_node);
+      const Node& failed = nodes_[static_cast<std::size_t>(failed_node)];
+      const Node& parent = nodes_[static_cast<std::size_t>(failed.parent)];
+      const int to = failed.edge.kind == control::Controller::Kind::kTransition ? failed.edge.target_mode : parent.state.mode;
+      counters.countVerifyFailure(parent.state.mode, to);
+      return;
+    }
+    const double t = nodes_[static_cast<std::size_t>(goal_node)].state.t;
+    if (t >= best_time_) return;  // another worker found a faster plan meanwhile
+    if (best_node_ < 0) first_solution_time_ = elapsed();
+    best_node_ = goal_node;
+    best_time_ = t;
+    best_ = std::move(solution);
+  }
+
+  // The node whose incoming controller holds the first violating sample (the goal node for
+  // findings not tied to a sample).
+  static std::int64_t firstFailingNode(const Solution& solution, const verify::Report& report) {
+    long first = std::numeric_limits<long>::max();
+    for (const verify::Violation& v : report.violations)
+      if (v.first_sample >= 0) first = std::min(first, v.first_sample);
+    if (first == std::numeric_limits<long>::max()) return solution.path.back();
+    const double t = solution.trajectory.t[std::min<Eigen::Index>(first, solution.trajectory.t.size() - 1)];
+    for (Eigen::Index k = 0; k < solution.plan.t_end.size(); ++k)
+      if (t < solution.plan.t_end[k]) return solution.path[static_cast<std::size_t>(k + 1)];
+    return solution.path.back();
+  }
+
+  static std::string firstFinding(const verify::Report& report) {
+    const verify::Violation* first = nullptr;
+    for (const verify::Violation& v : report.violations)
+      if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
+    return first ? std::string(verify::kindName(first->kind)) + ": " + first->message : "no violation recorded";
+  }
+
+  // Children always come after their parents, so one pass over the later nodes finds the subtree.
+  void discardSubtree(std::int64_t root) {
+    nodes_[static_cast<std::size_t>(root)].discarded = true;
+    for (std::size_t i = static_cast<std::size_t>(root) + 1; i < nodes_.size(); ++i)
+      if (nodes_[i].parent >= 0 && nodes_[static_cast<std::size_t>(nodes_[i].parent)].discarded) nodes_[i].discarded = true;
   }
 
   void sampleProgress(bool final) {
@@ -228,38 +308,47 @@ class Search {
     out.plan.t_start.resize(0);
     out.plan.t_end.resize(0);
     out.plan.target_q.resize(0, J);
-    if (best_node_ >= 0) assemble(out);
+    if (best_node_ >= 0) {
+      out.trajectory = std::move(best_.trajectory);
+      out.plan = std::move(best_.plan);
+    }
     if (options_.save_tree) out.tree = tree();
     out.progress = progress_;
     return out;
   }
 
-  // Re-simulates the controllers on the path to the best node (simulation is deterministic) and
+  // Re-simulates the controllers on the path to a node (simulation is deterministic) and
   // concatenates their samples into the executed trajectory.
-  void assemble(PlanOutcome& out) {
-    std::vector<std::int64_t> path;
-    for (std::int64_t i = best_node_; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) path.push_back(i);
-    std::reverse(path.begin(), path.end());
+  Solution assemble(std::int64_t goal_node) {
+    Solution solution;
+    std::vector<control::Controller> edges;
+    control::State state;
+    {  // the path, copied under the lock (other workers add nodes meanwhile)
+      std::lock_guard lock(mutex_);
+      for (std::int64_t i = goal_node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) solution.path.push_back(i);
+      std::reverse(solution.path.begin(), solution.path.end());
+      for (std::size_t k = 1; k < solution.path.size(); ++k) edges.push_back(nodes_[static_cast<std::size_t>(solution.path[k])].edge);
+      state = nodes_[static_cast<std::size_t>(solution.path.front())].state;
+    }
     control::Worker worker(system_);
     std::vector<control::Sample> samples;
     const int J = system_.numJoints();
-    const auto K = static_cast<Eigen::Index>(path.size() - 1);
-    out.plan.t_start.resize(K);
-    out.plan.t_end.resize(K);
-    out.plan.target_q.resize(K, J);
-    control::State state = nodes_[static_cast<std::size_t>(path.front())].state;
-    for (std::size_t k = 1; k < path.size(); ++k) {
-      const Node& node = nodes_[static_cast<std::size_t>(path[k])];
-      control::SimulationResult r = control::simulateController(system_, worker, state, node.edge, true);
-      const auto row = static_cast<Eigen::Index>(k - 1);
-      const bool random = node.edge.kind == control::Controller::Kind::kRandom;
-      out.plan.kind.emplace_back(random ? "random" : "transition");
-      out.plan.from_mode.push_back(state.mode);
-      out.plan.to_mode.push_back(r.final_state.mode);
-      out.plan.t_start[row] = state.t;
-      out.plan.t_end[row] = r.final_state.t;
-      if (random) out.plan.target_q.row(row) = node.edge.target_q.transpose();
-      else out.plan.target_q.row(row).setConstant(kNaN);
+    const auto K = static_cast<Eigen::Index>(edges.size());
+    PlanData& plan = solution.plan;
+    plan.t_start.resize(K);
+    plan.t_end.resize(K);
+    plan.target_q.resize(K, J);
+    for (Eigen::Index row = 0; row < K; ++row) {
+      const control::Controller& edge = edges[static_cast<std::size_t>(row)];
+      control::SimulationResult r = control::simulateController(system_, worker, state, edge, true);
+      const bool random = edge.kind == control::Controller::Kind::kRandom;
+      plan.kind.emplace_back(random ? "random" : "transition");
+      plan.from_mode.push_back(state.mode);
+      plan.to_mode.push_back(r.final_state.mode);
+      plan.t_start[row] = state.t;
+      plan.t_end[row] = r.final_state.t;
+      if (random) plan.target_q.row(row) = edge.target_q.transpose();
+      else plan.target_q.row(row).setConstant(kNaN);
       samples.insert(samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
       state = r.final_state;
     }
@@ -274,7 +363,8 @@ class Search {
     samples.push_back(std::move(last));
 
     const auto N = static_cast<Eigen::Index>(samples.size());
-    TrajectoryData& t = out.trajectory;
+    TrajectoryData& t = solution.trajectory;
+    t.joint_names = system_.jointNames();
     t.t.resize(N);
     t.q.resize(N, J);
     t.qd.resize(N, J);
@@ -292,6 +382,7 @@ class Search {
       t.object_twist.row(i) = s.object_twist.transpose();
       t.mode[static_cast<std::size_t>(i)] = s.mode;
     }
+    return solution;
   }
 
   TreeData tree() const {
@@ -319,6 +410,8 @@ class Search {
   std::vector<char> mode_reached_;
   std::int64_t best_node_ = -1;
   double best_time_ = std::numeric_limits<double>::infinity();
+  Solution best_;                            // the best verified plan
+  std::optional<ResultFile> verify_world_;   // the world as the verifier sees it (no trajectory)
   double first_solution_time_ = kNaN;
   std::atomic<bool> interrupted_{false};
   Clock::time_point start_;

@@ -10,13 +10,80 @@ namespace {
 constexpr double kLimitMargin = 0.1;  // rad: uniform targets stay this far inside the limits
 constexpr int kHandOverAttempts = 6;
 constexpr double kHandOverStandOff = 0.12;  // m: the taker waits this far out along the face normal
+constexpr int kHandOverPointAttempts = 50;
+constexpr double kHandOverReachShare = 0.9;     // of each robot's reach: the hand-over region
+constexpr double kHandOverMinReachShare = 0.3;  // ... and not closer to a shoulder than this
+constexpr double kHandOverSpread = 0.2;         // m, horizontally around the cube's way to the goal
+constexpr double kHandOverHeightShare = 0.5;    // of the height from the floor to the common reach
 
 double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
 }  // namespace
 
 TargetSampler::TargetSampler(const control::System& system, TargetSampling mode) : system_(system), mode_(mode) {
-  for (const control::RobotSystem& robot : system.robots()) data_.emplace_back(*robot.model);
+  for (const control::RobotSystem& robot : system.robots()) {
+    data_.emplace_back(*robot.model);
+    // Links are rigid: the distances between successive joints on the way to the tool are the
+    // same in every configuration; their sum bounds how far the tool gets from the shoulder.
+    kinematics::KinematicData& data = data_.back();
+    kinematics::forwardKinematics(*robot.model, data, system.startConfiguration().segment(robot.offset, robot.nq),
+                                  robot.spec->base_pose);
+    std::vector<Eigen::Vector3d> chain;
+    for (int joint : robot.model->supportingJoints(robot.tool_link))
+      chain.push_back(data.link_pose[static_cast<std::size_t>(robot.model->joint(joint).child_link)].translation());
+    chain.push_back(data.link_pose[static_cast<std::size_t>(robot.tool_link)].translation());
+    const std::size_t shoulder = chain.size() > 2 ? 1 : 0;
+    Reach reach{chain[shoulder], 0.0};
+    for (std::size_t i = shoulder + 1; i < chain.size(); ++i) reach.radius += (chain[i] - chain[i - 1]).norm();
+    reach_.push_back(reach);
+  }
+  const Scenario& scenario = system.scenario();
+  highest_surface_ = -INFINITY;
+  for (const SurfaceSpec& surface : scenario.surfaces) highest_surface_ = std::max(highest_surface_, surface.pose.translation().z());
+  const auto& description = *system.sceneDescription();
+  for (std::size_t o = 0; o < scenario.obstacles.size(); ++o) {
+    for (const geometry::PlacedShape& shape : description.body(system.obstacleBody(static_cast<int>(o))).shapes) {
+      obstacles_.emplace_back(shape.shape);
+      obstacle_poses_.push_back(scenario.obstacles[o].pose * shape.offset);
+    }
+  }
+}
+
+bool TargetSampler::sampleHandOverPoint(const control::State& state, const control::RobotSystem& holder,
+                                        const control::RobotSystem& taker, std::mt19937_64& rng, Eigen::Vector3d& point) {
+  // Well inside both reaches (a stretched arm has no dexterity left), and not so close to a
+  // shoulder that the arm folds onto itself.
+  const Reach& a = reach_[static_cast<std::size_t>(&holder - system_.robots().data())];
+  const Reach& b = reach_[static_cast<std::size_t>(&taker - system_.robots().data())];
+  const double ra = kHandOverReachShare * a.radius, rb = kHandOverReachShare * b.radius;
+  const Scenario& scenario = system_.scenario();
+  // Room for the cube and the taker's fingers around it: half the cube's diagonal plus a margin,
+  // and above the surfaces the stand-off of the taker's approach from below.
+  const double room = 0.5 * scenario.object.size.norm() + scenario.controller.collision_margin;
+  const double floor = highest_surface_ + room + kHandOverStandOff;
+  // On the way of the cube: near the segment from where it is to the goal, spread over the
+  // lower part of the common reach.
+  const Eigen::Vector3d goal = (scenario.goal.position_min + scenario.goal.position_max) / 2;
+  const Eigen::Vector3d from = state.object_pose.translation();
+  const double height = std::min(a.shoulder.z() + ra, b.shoulder.z() + rb) - floor;
+  if (height <= 0.0) return false;
+  const geometry::ConvexShape ball(geometry::Sphere{room});
+  for (int attempt = 0; attempt < kHandOverPointAttempts; ++attempt) {
+    const Eigen::Vector2d along = from.head<2>() + uniformIn(rng, 0.2, 0.8) * (goal - from).head<2>();
+    const Eigen::Vector3d p(along.x() + uniformIn(rng, -kHandOverSpread, kHandOverSpread),
+                            along.y() + uniformIn(rng, -kHandOverSpread, kHandOverSpread),
+                            floor + uniformIn(rng, 0.0, kHandOverHeightShare) * height);
+    if ((p - a.shoulder).norm() > ra || (p - b.shoulder).norm() > rb) continue;
+    if ((p - a.shoulder).norm() < kHandOverMinReachShare * a.radius || (p - b.shoulder).norm() < kHandOverMinReachShare * b.radius) continue;
+    Pose at = Pose::Identity();
+    at.translation() = p;
+    bool free = true;
+    for (std::size_t o = 0; o < obstacles_.size() && free; ++o) free = distance_.compute(ball, at, obstacles_[o], obstacle_poses_[o]).distance > 0.0;
+    if (!free) continue;
+    point = p;
+    return true;
+  }
+  return false;
 }
 
 Eigen::VectorXd TargetSampler::uniform(const control::State& state, std::mt19937_64& rng) {
@@ -86,15 +153,11 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
   const control::RobotSystem& taker = system_.robot(other);
   const control::RobotSystem& holder = system_.robot(robot);
 
-  Eigen::Vector3d middle = Eigen::Vector3d::Zero();
-  for (const RobotSpec& r : scenario.robots) middle += r.base_pose.translation();
-  middle /= static_cast<double>(robots);
-  const Eigen::Vector3d start_object = scenario.object.start_pose.translation();
   const Pose tool = state.object_pose * tool_in_object;
   for (int attempt = 0; attempt < kHandOverAttempts; ++attempt) {
     control::IkTarget target;
-    const Eigen::Vector3d object_position(middle.x() + uniformIn(rng, -0.3, 0.3), start_object.y() + uniformIn(rng, -0.5, 0.2),
-                                          middle.z() + uniformIn(rng, 0.2, 0.6));
+    Eigen::Vector3d object_position;
+    if (!sampleHandOverPoint(state, holder, taker, rng, object_position)) return false;
     target.approach = tool.linear().col(2);  // keep the gripper's approach direction, or point it
     if (uniformIn(rng, 0.0, 1.0) < 0.6) {    // at the other robot: the face opposite the palm faces it
       Eigen::Vector3d towards = taker.spec->base_pose.translation() - holder.spec->base_pose.translation();
@@ -113,11 +176,15 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
     const Eigen::Matrix3d taker_tool = taker_data.link_pose[static_cast<std::size_t>(taker.tool_link)].linear();
     for (int face : control::freeFaces(state.grasp)) {
       Eigen::Matrix3d grasp_rotation;
-      if (!control::chooseGraspFrame(face, busy, object.linear(), taker_tool, grasp_rotation)) continue;
+      if (!control::chooseGraspFrame(face, busy | taker.grasps.unfitClosingAxes(face), object.linear(), taker_tool, grasp_rotation))
+        continue;
+      int closing_axis = 0;
+      grasp_rotation.col(0).cwiseAbs().maxCoeff(&closing_axis);
+      const control::GraspFit& fit = taker.grasps.fit(control::axisOfFace(face), closing_axis);
       control::IkTarget pre;
       pre.full_orientation = true;
       pre.rotation = object.linear() * grasp_rotation;
-      pre.position = object.translation() + kHandOverStandOff * (object.linear() * faceNormal(face));
+      pre.position = object.translation() + (fit.offset + std::max(kHandOverStandOff, fit.pre_grasp)) * (object.linear() * faceNormal(face));
       if (solve(other, pre, candidate)) {
         q = candidate;
         return true;

@@ -5,6 +5,7 @@
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
+#include "dcgplan/geometry/distance.hpp"
 #include "dcgplan/planning/planner.hpp"
 
 namespace dcgplan::planning {
@@ -23,9 +24,24 @@ class TargetSampler {
   bool gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool solve(int robot, const control::IkTarget& target, Eigen::VectorXd& q);
 
+  // Where a hand-over can happen, from the scenario alone: inside every robot's reach, above the
+  // surfaces, with room for the cube and an approaching gripper between the obstacles.
+  bool sampleHandOverPoint(const control::State& state, const control::RobotSystem& holder, const control::RobotSystem& taker,
+                           std::mt19937_64& rng, Eigen::Vector3d& point);
+
+  struct Reach {
+    Eigen::Vector3d shoulder;  // world position of the second joint on the way to the tool
+    double radius = 0.0;       // upper bound of the tool's distance from the shoulder
+  };
+
   const control::System& system_;
   TargetSampling mode_;
   std::vector<kinematics::KinematicData> data_;
+  std::vector<Reach> reach_;  // per robot
+  double highest_surface_ = 0.0;
+  std::vector<geometry::ConvexShape> obstacles_;
+  std::vector<Pose> obstacle_poses_;
+  geometry::DistanceSolver distance_;
 };
 
 }  // namespace dcgplan::planning

@@ -149,13 +149,24 @@ class ScenarioReader {
     robot.name = node["name"].get<std::string>();
     robot.base_pose = readPose(pointer + "/base_pose");
     robot.tool_link = node["tool_link"].get<std::string>();
-    robot.urdf_path = resolvePath(node["urdf"].get<std::string>());
     if (node.contains("locked_joints"))
       for (const auto& [joint, value] : node["locked_joints"].items()) robot.locked_joints[joint] = value.get<double>();
 
+    // A path relative to the scenario file, or package://NAME/... like the URDF's own meshes.
+    const std::string urdf = node["urdf"].get<std::string>();
+    if (urdf.starts_with("package://")) {
+      std::string why;
+      const std::optional<fs::path> resolved = kinematics::PackageResolver(package_paths).resolve(urdf, dir_, &why);
+      if (!resolved) {
+        error(pointer + "/urdf", "URDF '" + urdf + "' not found: " + why);
+        return robot;
+      }
+      robot.urdf_path = *resolved;
+    } else {
+      robot.urdf_path = resolvePath(urdf);
+    }
     if (!fs::is_regular_file(robot.urdf_path)) {
-      error(pointer + "/urdf", "URDF file '" + node["urdf"].get<std::string>() + "' not found (looked for " +
-                                   robot.urdf_path.string() + ")");
+      error(pointer + "/urdf", "URDF file '" + urdf + "' not found (looked for " + robot.urdf_path.string() + ")");
       return robot;
     }
     {

@@ -16,6 +16,8 @@
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/distance.hpp"
+#include "dcgplan/geometry/robot.hpp"
+#include "dcgplan/geometry/scene.hpp"
 #include "dcgplan/geometry/shapes.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
@@ -122,60 +124,8 @@ class Recorder {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Collision bodies built from the stored world.
-
-struct ShapeInstance {
-  geometry::ConvexShape shape;
-  Pose offset;
-  Pose world = Pose::Identity();
-  geometry::Aabb bounds;
-};
-
-struct Body {
-  std::string name;
-  int robot = -1;  // robot link: robot index and link index
-  int link = -1;
-  int gripper_of = -1;  // robot whose tool link this body is rigidly attached to
-  int surface = -1;     // surface slab: surface index
-  bool is_static = false;
-  bool is_object = false;
-  std::vector<ShapeInstance> shapes;
-  geometry::Aabb bounds;
-
-  void setPose(const Pose& pose) {
-    bool first = true;
-    for (ShapeInstance& s : shapes) {
-      s.world = pose * s.offset;
-      s.bounds = s.shape.worldBounds(s.world);
-      if (first) {
-        bounds = s.bounds;
-        first = false;
-      } else {
-        bounds.min = bounds.min.cwiseMin(s.bounds.min);
-        bounds.max = bounds.max.cwiseMax(s.bounds.max);
-      }
-    }
-  }
-};
-
-bool boundsWithin(const geometry::Aabb& a, const geometry::Aabb& b, double margin) {
-  return (a.min.array() <= b.max.array() + margin).all() && (b.min.array() <= a.max.array() + margin).all();
-}
-
-struct PairCheck {
-  int a = 0, b = 0;
-  int object_gripper = -1;  // when one body is the object: the other body's gripper_of
-  int object_surface = -1;  // when one body is the object: the other body's surface
-  bool involves_object = false;
-};
-
-geometry::Shape shapeOf(const kinematics::Geometry& g, geometry::MeshLoader& loader) {
-  if (const auto* b = std::get_if<kinematics::Box>(&g)) return geometry::Box{b->size};
-  if (const auto* c = std::get_if<kinematics::Cylinder>(&g)) return geometry::Cylinder{c->radius, c->length};
-  if (const auto* s = std::get_if<kinematics::Sphere>(&g)) return geometry::Sphere{s->radius};
-  const auto& m = std::get<kinematics::Mesh>(g);
-  return loader.load(m.path.string(), m.scale);
-}
+// Collision bodies built from the stored world, with the geometry module's scene: the same shapes
+// and the same rule for the pairs that are never checked as the controllers' barriers.
 
 struct RobotState {
   const RobotWorldData* world = nullptr;
@@ -185,7 +135,8 @@ struct RobotState {
   int offset = 0;  // first column in the trajectory
   int nq = 0;
   int tool_link = -1;
-  std::vector<int> link_body;  // [link] body index or -1
+  geometry::RobotBodies bodies;
+  std::vector<geometry::BodyId> gripper;  // bodies rigidly attached to the tool link
 };
 
 struct ModeInfo {
@@ -308,96 +259,77 @@ class Verifier {
     return ok;
   }
 
+  // Names as the world stores them; a name used twice gets its kind as a prefix.
+  std::string uniqueName(const std::string& name, const char* kind) const {
+    return description_->findBody(name) ? std::string(kind) + "/" + name : name;
+  }
+
   void buildBodies() {
     geometry::MeshLoader loader;
-    for (std::size_t ri = 0; ri < robots_.size(); ++ri) {
-      RobotState& r = robots_[ri];
-      const kinematics::KinematicModel& model = *r.model;
-      r.link_body.assign(static_cast<std::size_t>(model.numLinks()), -1);
-      for (int l = 0; l < model.numLinks(); ++l) {
-        const kinematics::Link& link = model.link(l);
-        if (link.collisions.empty()) continue;
-        Body body;
-        body.name = r.world->name + "/" + link.name;
-        body.robot = static_cast<int>(ri);
-        body.link = l;
-        if (r.tool_link >= 0 && model.rigidlyConnected(l, r.tool_link)) body.gripper_of = static_cast<int>(ri);
-        for (const kinematics::CollisionShape& c : link.collisions)
-          body.shapes.push_back(ShapeInstance{geometry::ConvexShape(shapeOf(c.geometry, loader)), c.origin, Pose::Identity(), {}});
-        r.link_body[static_cast<std::size_t>(l)] = static_cast<int>(bodies_.size());
-        bodies_.push_back(std::move(body));
-      }
+    description_ = std::make_shared<geometry::SceneDescription>();
+    for (RobotState& r : robots_) {
+      r.bodies = geometry::addRobot(*description_, *r.model, r.world->name + "/", loader);
+      if (r.tool_link >= 0) r.gripper = geometry::gripperBodies(r.bodies, *r.model, r.tool_link);
     }
-    {
-      Body cube;
-      cube.name = world_.object_name.empty() ? "object" : world_.object_name;
-      cube.is_object = true;
-      cube.shapes.push_back(ShapeInstance{geometry::ConvexShape(geometry::Box{world_.object_size}), Pose::Identity(), Pose::Identity(), {}});
-      object_body_ = static_cast<int>(bodies_.size());
-      bodies_.push_back(std::move(cube));
-    }
-    for (std::size_t si = 0; si < world_.surfaces.size(); ++si) {
-      const SurfaceWorldData& s = world_.surfaces[si];
-      Body body;
-      body.name = s.name;
-      body.surface = static_cast<int>(si);
-      body.is_static = true;
+    const std::string object_name = world_.object_name.empty() ? "object" : world_.object_name;
+    object_body_ = description_->addBody({uniqueName(object_name, "object"), {{geometry::Box{world_.object_size}, Pose::Identity()}}, false});
+    for (const SurfaceWorldData& s : world_.surfaces) {
       const geometry::PlacedShape slab = geometry::surfaceSlab(s.extent.x(), s.extent.y(), geometry::kSurfaceSlabThickness);
-      body.shapes.push_back(ShapeInstance{geometry::ConvexShape(slab.shape), slab.offset, Pose::Identity(), {}});
-      body.setPose(fromPoseVector(s.pose));
-      bodies_.push_back(std::move(body));
+      surface_bodies_.push_back(description_->addBody({uniqueName(s.name, "surface"), {slab}, true}));
+      static_poses_.push_back(fromPoseVector(s.pose));
     }
     for (const ObstacleWorldData& o : world_.obstacles) {
-      Body body;
-      body.name = o.name;
-      body.is_static = true;
-      if (o.shape == "box") {
-        body.shapes.push_back(ShapeInstance{geometry::ConvexShape(geometry::Box{o.size}), Pose::Identity(), Pose::Identity(), {}});
-      } else {
+      geometry::Shape shape = geometry::Box{o.size};
+      if (o.shape != "box") {
         std::vector<Eigen::Vector3d> points;
         for (Eigen::Index i = 0; i < o.vertices.rows(); ++i) points.emplace_back(o.vertices.row(i).transpose());
         try {
-          body.shapes.push_back(ShapeInstance{geometry::ConvexShape(geometry::convexHullOf(points, o.name)), Pose::Identity(),
-                                              Pose::Identity(), {}});
+          shape = geometry::convexHullOf(points, o.name);
         } catch (const std::invalid_argument& e) {
           structure(o.name, "obstacle " + o.name + ": " + e.what());
           continue;
         }
       }
-      body.setPose(fromPoseVector(o.pose));
-      bodies_.push_back(std::move(body));
-    }
-    report_.bodies = bodies_.size();
-
-    // Static exclusions: two static bodies; links of one robot that are rigid or adjacent.
-    for (std::size_t a = 0; a < bodies_.size(); ++a) {
-      for (std::size_t b = a + 1; b < bodies_.size(); ++b) {
-        const Body& A = bodies_[a];
-        const Body& B = bodies_[b];
-        if (A.is_static && B.is_static) continue;
-        if (A.robot >= 0 && A.robot == B.robot) {
-          const kinematics::KinematicModel& model = *robots_[static_cast<std::size_t>(A.robot)].model;
-          if (model.rigidlyConnected(A.link, B.link)) {
-            report_.excluded_pairs.push_back({A.name, B.name, "rigid"});
-            continue;
-          }
-          if (model.adjacent(A.link, B.link)) {
-            report_.excluded_pairs.push_back({A.name, B.name, "adjacent"});
-            continue;
-          }
-        }
-        PairCheck p;
-        p.a = static_cast<int>(a);
-        p.b = static_cast<int>(b);
-        if (A.is_object || B.is_object) {
-          const Body& other = A.is_object ? B : A;
-          p.involves_object = true;
-          p.object_gripper = other.gripper_of;
-          p.object_surface = other.surface;
-        }
-        pairs_.push_back(p);
+      try {
+        description_->addBody({uniqueName(o.name, "obstacle"), {{shape, Pose::Identity()}}, true});
+      } catch (const std::invalid_argument& e) {
+        structure(o.name, "obstacle " + o.name + ": " + e.what());
+        continue;
       }
+      static_poses_.push_back(fromPoseVector(o.pose));
     }
+    report_.bodies = description_->bodyCount();
+  }
+
+  // Excludes the pairs touching at the start (the shared rule), then makes the scene that checks
+  // every sample. Needs the first sample's poses (kinematics and object already read).
+  void prepareCollisionScene() {
+    {
+      geometry::CollisionScene start(description_);
+      placeBodies(start);
+      const geometry::BodyId mode_dependent[] = {object_body_};
+      geometry::excludeTouchingPairs(*description_, start, mode_dependent, opt_.touching_tolerance);
+    }
+    for (const geometry::BodyPair& pair : description_->acm().excludedPairs()) {
+      const geometry::Exclusion reason = description_->acm().reason(pair.a, pair.b);
+      const char* why = reason == geometry::Exclusion::kRigid      ? "rigid"
+                        : reason == geometry::Exclusion::kAdjacent ? "adjacent"
+                        : reason == geometry::Exclusion::kTouching ? "touching at start"
+                                                                   : nullptr;
+      if (why) report_.excluded_pairs.push_back({description_->body(pair.a).name, description_->body(pair.b).name, why});
+    }
+    scene_.emplace(description_);
+    distances_.resize(scene_->maxPairs());
+    report_.checked_pairs = scene_->maxPairs();
+  }
+
+  // The poses of every body at the current sample: robots (forward kinematics already computed),
+  // the object, the static bodies.
+  void placeBodies(geometry::CollisionScene& scene) const {
+    for (const RobotState& r : robots_) geometry::setRobotPoses(scene, r.bodies, *r.data);
+    scene.setPose(object_body_, object_pose_);
+    const std::size_t first_static = static_cast<std::size_t>(object_body_) + 1;
+    for (std::size_t i = 0; i < static_poses_.size(); ++i) scene.setPose(static_cast<geometry::BodyId>(first_static + i), static_poses_[i]);
   }
 
   bool checkTrajectoryPresent() {
@@ -412,44 +344,9 @@ class Verifier {
 
   double tol(double limit) const { return opt_.limit_relative_tolerance * std::max(std::abs(limit), 1.0); }
 
-  void setMovingPoses(long k) {
-    for (RobotState& r : robots_) {
+  void computeKinematics(long k) {
+    for (RobotState& r : robots_)
       kinematics::forwardKinematics(*r.model, *r.data, tr_.q.row(k).segment(r.offset, r.nq).transpose(), r.base);
-      for (std::size_t l = 0; l < r.link_body.size(); ++l) {
-        const int b = r.link_body[l];
-        if (b >= 0) bodies_[static_cast<std::size_t>(b)].setPose(r.data->link_pose[l]);
-      }
-    }
-    bodies_[static_cast<std::size_t>(object_body_)].setPose(object_pose_);
-  }
-
-  double bodyDistance(const Body& A, const Body& B, double margin) {
-    double best = 1e300;
-    for (const ShapeInstance& sa : A.shapes) {
-      for (const ShapeInstance& sb : B.shapes) {
-        if (!boundsWithin(sa.bounds, sb.bounds, margin)) continue;
-        ++report_.distance_evaluations;
-        best = std::min(best, solver_.compute(sa.shape, sa.world, sb.shape, sb.world).distance);
-      }
-    }
-    return best;
-  }
-
-  void excludeTouchingAtStart() {
-    std::vector<PairCheck> kept;
-    kept.reserve(pairs_.size());
-    for (const PairCheck& p : pairs_) {
-      const Body& A = bodies_[static_cast<std::size_t>(p.a)];
-      const Body& B = bodies_[static_cast<std::size_t>(p.b)];
-      if (!p.involves_object && boundsWithin(A.bounds, B.bounds, opt_.touching_tolerance) &&
-          bodyDistance(A, B, opt_.touching_tolerance) <= opt_.touching_tolerance) {
-        report_.excluded_pairs.push_back({A.name, B.name, "touching at start"});
-        continue;
-      }
-      kept.push_back(p);
-    }
-    pairs_ = std::move(kept);
-    report_.checked_pairs = pairs_.size();
   }
 
   const ModeInfo* modeAt(long k) const {
@@ -741,25 +638,30 @@ class Verifier {
       if (m->grasp) holding |= 1u << m->robot;
       else resting |= 1u << m->surface;
     }
-    const double margin = opt_.clearance_margin;
-    for (const PairCheck& p : pairs_) {
-      if (p.involves_object) {
-        if (p.object_gripper >= 0 && (holding & (1u << p.object_gripper))) continue;
-        if (p.object_surface >= 0 && (resting & (1u << p.object_surface))) continue;
-      }
-      const Body& A = bodies_[static_cast<std::size_t>(p.a)];
-      const Body& B = bodies_[static_cast<std::size_t>(p.b)];
-      if (!boundsWithin(A.bounds, B.bounds, margin)) continue;
-      const double d = bodyDistance(A, B, margin);
+    mode_excluded_.clear();
+    for (std::size_t r = 0; r < robots_.size(); ++r)
+      if (holding & (1u << r)) geometry::appendHeldObjectPairs(robots_[r].gripper, object_body_, mode_excluded_);
+    for (std::size_t s = 0; s < surface_bodies_.size(); ++s)
+      if (resting & (1u << s)) mode_excluded_.push_back({object_body_, surface_bodies_[s]});
+    placeBodies(*scene_);
+    geometry::DistanceQuery query;
+    query.activation_distance = opt_.clearance_margin;
+    query.also_excluded = mode_excluded_;
+    const std::size_t n = scene_->computeDistances(query, distances_);
+    report_.distance_evaluations += scene_->lastNarrowPhaseCount();
+    for (std::size_t i = 0; i < n; ++i) {
+      const geometry::PairDistance& pair = distances_[i];
+      const double d = pair.result.distance;
+      const std::string& a = description_->body(pair.a).name;
+      const std::string& b = description_->body(pair.b).name;
       if (d < report_.min_distance) {
         report_.min_distance = d;
-        report_.min_distance_pair = A.name + " | " + B.name;
+        report_.min_distance_pair = a + " | " + b;
         report_.min_distance_t = tr_.t[k];
       }
       if (d < -opt_.penetration_tolerance) {
-        const std::string subject = A.name + " | " + B.name;
-        rec_.add(ViolationKind::kCollision, subject, k, -d - opt_.penetration_tolerance, [&] {
-          return format("%s and %s penetrate by %.1f mm (tolerance %.1f mm)", A.name.c_str(), B.name.c_str(), -d * 1e3,
+        rec_.add(ViolationKind::kCollision, a + " | " + b, k, -d - opt_.penetration_tolerance, [&] {
+          return format("%s and %s penetrate by %.1f mm (tolerance %.1f mm)", a.c_str(), b.c_str(), -d * 1e3,
                         opt_.penetration_tolerance * 1e3);
         });
       }
@@ -774,10 +676,10 @@ class Verifier {
       checkJoints(k);
       checkObjectContinuity(k);
       checkMode(k);
-      setMovingPoses(k);
+      computeKinematics(k);
       if (k == 0) {
         checkStart();
-        excludeTouchingAtStart();
+        prepareCollisionScene();
       }
       const ModeInfo* mode = modeAt(k);
       if (mode != nullptr) {
@@ -828,10 +730,13 @@ class Verifier {
   Report report_;
   std::vector<RobotState> robots_;
   std::vector<ModeInfo> modes_;
-  std::vector<Body> bodies_;
-  std::vector<PairCheck> pairs_;
-  int object_body_ = -1;
-  geometry::DistanceSolver solver_;
+  std::shared_ptr<geometry::SceneDescription> description_;
+  std::optional<geometry::CollisionScene> scene_;  // made at the first sample
+  std::vector<geometry::PairDistance> distances_;
+  std::vector<geometry::BodyPair> mode_excluded_;
+  geometry::BodyId object_body_ = 0;
+  std::vector<geometry::BodyId> surface_bodies_;
+  std::vector<Pose> static_poses_;  // surfaces, then obstacles: the bodies after the object
   Pose object_pose_ = Pose::Identity();
   Eigen::Quaterniond object_quat_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond object_quat_prev_ = Eigen::Quaterniond::Identity();

@@ -2,11 +2,48 @@
 // Grasp frames on the cube: which face the palm takes and along which cube axis the fingers close.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "dcgplan/core/pose.hpp"
+#include "dcgplan/geometry/shapes.hpp"
 
 namespace dcgplan::control {
+
+// Where a gripper holds the box with its palm on a face of one cube axis and the fingers closing
+// along another.
+struct GraspFit {
+  bool fits = false;        // the box fits between the fingers with clearance
+  double offset = 0.0;      // m: tool origin from the cube centre, along the palm face's outward normal
+  double pre_grasp = 0.0;   // m: the pre-grasp pose lies this far farther out along that normal
+};
+
+// How a robot's gripper can hold the box, derived from the collision geometry of the bodies rigidly
+// attached to its tool link (fingers, palm, flange) and from the box's size, never from a
+// particular cube: for every pair (palm axis, closing axis) of cube axes the box, placed in the
+// tool frame (x = closing, z = approach), must keep a clearance from all gripper geometry, the
+// fingertips must stay above the face opposite the palm (so they never touch the surface the box
+// is put on), and the fingers must cover part of the side faces. Among the depths that satisfy
+// this the deepest is taken (docs/planner.md, "Grasps").
+class GripperGrasps {
+ public:
+  GripperGrasps() = default;
+  // `gripper`: the shapes of the gripper's bodies with their poses in the tool frame.
+  GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size);
+
+  const GraspFit& fit(int palm_axis, int closing_axis) const { return fits_[static_cast<std::size_t>(3 * palm_axis + closing_axis)]; }
+  // Bit i set: the box does not fit with the palm on `face` and the fingers closing along axis i.
+  unsigned unfitClosingAxes(int face) const;
+  bool canGraspAny() const;
+
+ private:
+  std::array<GraspFit, 9> fits_{};
+};
+
+// Clearances of the grasp geometry (m).
+inline constexpr double kGraspSideClearance = 0.003;  // box to fingers and palm while held
+inline constexpr double kGraspTipClearance = 0.005;   // fingertips above the face opposite the palm
+inline constexpr double kMinFingerOverlap = 0.02;     // fingers along the side faces (at most half the edge)
 
 // The grasp frame (tool frame in the object frame) for a palm on face `face`, closing along the
 // free cube axis nearest to the tool's current orientation; `busy_axes` bit i set = cube axis i is

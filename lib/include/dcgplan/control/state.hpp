@@ -47,8 +47,9 @@ enum class Outcome : std::uint8_t {
   kTimeout,       // the horizon ran out
   kNoGrasp,       // no grasp variant with free finger faces exists for this transition
   kUnreachable,   // the grasp pose is out of the robot's reach (inverse kinematics fails)
+  kVerifyFailed,  // counted by the planner: a plan through this controller failed verification
 };
-inline constexpr int kNumOutcomes = 11;
+inline constexpr int kNumOutcomes = 12;
 const char* outcomeName(Outcome outcome);  // "converged", "stalled", ..., snake_case
 inline bool producesState(Outcome o) { return o == Outcome::kConverged || o == Outcome::kStalled || o == Outcome::kSwitched; }
 

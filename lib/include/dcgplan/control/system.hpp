@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dcgplan/control/grasp.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/robot.hpp"
 #include "dcgplan/geometry/scene.hpp"
@@ -23,10 +24,13 @@ struct RobotSystem {
   int nq = 0;
   geometry::RobotBodies bodies;
   std::vector<geometry::BodyId> gripper;  // bodies rigidly attached to the tool link
+  GripperGrasps grasps;                   // how the gripper holds the scenario's box
 };
 
 class System {
  public:
+  // Throws InputError when no robot's gripper can hold the box (no pair of opposite faces fits
+  // between its fingers).
   explicit System(const Scenario& scenario);
 
   const Scenario& scenario() const { return scenario_; }
@@ -69,6 +73,8 @@ class System {
   bool inGoalRegion(const Eigen::Vector3d& object_centre) const;
 
  private:
+  void fitGrippers(const geometry::SceneDescription& scene);
+
   const Scenario& scenario_;
   ModeGraph graph_;
   std::vector<RobotSystem> robots_;

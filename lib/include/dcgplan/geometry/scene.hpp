@@ -175,4 +175,15 @@ class CollisionScene {
 // `tolerance`: the pairs "touching at the reference configuration" to exclude.
 std::vector<BodyPair> touchingPairs(CollisionScene& scene, double tolerance = 1e-3);
 
+// The one rule for which pairs a scene never checks, shared by the controllers' barriers and the
+// verifier: besides rigid and adjacent links (addRobot) and two static bodies, the pairs that touch
+// in the start state, i.e. whose signed distance at the scene's current poses lies within
+// +-tolerance (a robot's base standing on the table, links of a real arm whose meshes meet at a
+// joint). Pairs involving a body in `mode_dependent` (the cube: its contacts depend on the mode)
+// are kept, and so are deeper overlaps, so that an invalid start is reported rather than hidden.
+// Excludes them in `description` (Exclusion::kTouching) and returns them. `scene` must have been
+// made from `description` and hold the start poses.
+std::vector<BodyPair> excludeTouchingPairs(SceneDescription& description, CollisionScene& scene,
+                                           std::span<const BodyId> mode_dependent, double tolerance = 1e-3);
+
 }  // namespace dcgplan::geometry

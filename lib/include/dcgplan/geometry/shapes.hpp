@@ -52,6 +52,10 @@ struct Aabb {
 // Exact bounds of a shape in its own frame.
 Aabb localBounds(const Shape& shape);
 
+// How far a shape placed at `pose` reaches along a unit direction: max over its points of
+// direction . p (exact for every kind of shape).
+double supportAlong(const Shape& shape, const Pose& pose, const Eigen::Vector3d& direction);
+
 // A shape with its pose in the frame of the body that carries it.
 struct PlacedShape {
   Shape shape;

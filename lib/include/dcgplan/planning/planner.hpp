@@ -49,6 +49,12 @@ struct PlannerOptions {
   double time_weight = 0.15;
   TargetSampling targets = TargetSampling::kInformed;
   bool save_tree = false;
+  // Success means verified: every candidate solution is re-simulated and checked with the checks
+  // of `dcgplan verify` (verify::verifyResult) before it counts. A plan that fails is not a
+  // solution: the controller where it first fails is discarded with its subtree (counted as the
+  // outcome verify_failed) and the search goes on.
+  bool verify_solutions = true;
+  std::function<void(const std::string&)> on_verify_failure;  // the verifier's first finding, per rejected plan
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
   std::function<void(const ProgressSample&)> on_progress;  // about once a second
 };
