@@ -2,8 +2,10 @@
 #include <catch2/catch.hpp>
 #include <thread>
 
+#include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/verify/verify.hpp"
 
 using namespace dcgplan;
 
@@ -157,4 +159,49 @@ TEST_CASE("optimizing keeps searching and never returns a slower plan") {
   REQUIRE(better.statistics.status == "solved");
   CHECK(better.statistics.execution_time_s <= first.statistics.execution_time_s);
   CHECK(better.statistics.planning_time_s >= better.statistics.first_solution_time_s + 0.9);
+}
+
+TEST_CASE("a plan that fails verification is never a solution: it is discarded and the search goes on") {
+  const Scenario s = scenario("lid_over_goal");
+  control::System system(s);
+  // Fault injection: no barrier keeps anything out of the lid over the goal, so the controllers
+  // reach the goal through it; the verifier still checks the lid.
+  const geometry::BodyId lid = system.obstacleBody(0);
+  std::vector<geometry::BodyPair> through_lid;
+  for (geometry::BodyId body = 0; body < system.sceneDescription()->bodyCount(); ++body)
+    if (body != lid) through_lid.push_back({std::min(body, lid), std::max(body, lid)});
+  system.ignoreInBarriersForTesting(through_lid);
+
+  planning::PlannerOptions o = options(1, 1, 15.0);
+  std::vector<std::string> findings;
+  o.on_verify_failure = [&](const std::string& finding) { findings.push_back(finding); };
+  const planning::PlanOutcome out = planning::plan(system, o);
+
+  const RunStatistics& r = out.statistics;
+  const auto named = std::find(r.outcome_names.begin(), r.outcome_names.end(), "verify_failed");
+  REQUIRE(named != r.outcome_names.end());
+  const std::int64_t rejected = r.outcome_counts[static_cast<std::size_t>(named - r.outcome_names.begin())];
+  CHECK(rejected >= 1);
+  CHECK(findings.size() == static_cast<std::size_t>(rejected));
+  for (const std::string& f : findings) CHECK_THAT(f, Catch::Contains("collision") && Catch::Contains("lid"));
+  // Whatever the search ends with, a reported solution passes the verifier.
+  if (r.status == "solved") {
+    ResultFile file = makeResultSkeleton(s, system.graph());
+    file.trajectory = out.trajectory;
+    CHECK(verify::verifyResult(file).ok());
+  } else {
+    CHECK(out.trajectory.size() == 0);
+  }
+}
+
+TEST_CASE("with verification, a reported solution passes the verifier") {
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  const planning::PlanOutcome out = planning::plan(system, options(2, 3));
+  REQUIRE(out.statistics.status == "solved");
+  ResultFile file = makeResultSkeleton(s, system.graph());
+  file.trajectory = out.trajectory;
+  const verify::Report report = verify::verifyResult(file);
+  INFO(verify::formatReport(report));
+  CHECK(report.ok());
 }

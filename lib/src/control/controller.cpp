@@ -128,7 +128,7 @@ class Simulation {
       unsigned busy = 0;
       if (holder >= 0) {
         int palm_face = 0, closing_axis = 0;
-        graspFaces(state_.grasp, palm_face, closing_axis);
+        graspFaces(state_.grasp, system_.robot(holder).grasps, palm_face, closing_axis);
         if (axisOfFace(target_.face) == closing_axis) {
           outcome = Outcome::kNoGrasp;  // the palm would land on the other gripper's finger
           return false;
@@ -139,20 +139,17 @@ class Simulation {
         busy |= 1u << axisOfFace(system_.graph().mode(state_.mode).face);
       }
       const RobotSystem& robot = system_.robot(target_.robot);
-      busy |= robot.grasps.unfitClosingAxes(target_.face);  // the box does not fit between the fingers
       Worker::Impl& w = w_;
       w.evaluate(state_);
       const Eigen::Matrix3d tool = w.kinematics[static_cast<std::size_t>(target_.robot)]
                                        .link_pose[static_cast<std::size_t>(robot.tool_link)].linear();
-      if (!chooseGraspFrame(target_.face, busy, state_.object_pose.linear(), tool, target_.grasp_rotation)) {
+      const std::optional<GraspChoice> choice = chooseGrasp(target_.face, busy, state_.object_pose.linear(), tool, robot.grasps);
+      if (!choice) {
         outcome = Outcome::kNoGrasp;
         return false;
       }
-      {
-        int closing_axis = 0;
-        target_.grasp_rotation.col(0).cwiseAbs().maxCoeff(&closing_axis);
-        target_.fit = robot.grasps.fit(axisOfFace(target_.face), closing_axis);
-      }
+      target_.grasp_rotation = choice->tool_in_object;
+      target_.fit = choice->fit;
       // Fail fast: a grasp pose out of reach makes the transition hopeless from the start.
       IkTarget reach;
       reach.full_orientation = true;
@@ -175,7 +172,7 @@ class Simulation {
     } else {
       target_.surface = system_.surfaceOfMode(to);
       int palm_face = 0, closing_axis = 0;
-      graspFaces(state_.grasp, palm_face, closing_axis);
+      graspFaces(state_.grasp, system_.robot(holder).grasps, palm_face, closing_axis);
       if (axisOfFace(target_.face) == closing_axis) {
         outcome = Outcome::kNoGrasp;  // the fingers would be under the cube
         return false;

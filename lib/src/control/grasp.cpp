@@ -14,13 +14,26 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, 
   for (const geometry::PlacedShape& s : gripper) shapes.emplace_back(s.shape);
   double tip = -INFINITY;  // how far the gripper reaches along the approach axis (tool z)
   for (const geometry::PlacedShape& s : gripper) tip = std::max(tip, geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()));
+  // The fingertips (shapes reaching within 1 cm of the tip) lie on both sides of the tool's
+  // centre line along the closing axis: an interval along x (or y) that excludes 0.
+  int beside[2] = {0, 0};
+  for (const geometry::PlacedShape& s : gripper) {
+    if (geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()) < tip - 0.01) continue;
+    for (int axis = 0; axis < 2; ++axis) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+      if (geometry::supportAlong(s.shape, s.offset, e) < 0.0 || geometry::supportAlong(s.shape, s.offset, -e) < 0.0) ++beside[axis];
+    }
+  }
+  if (beside[1] > beside[0]) closing_direction_ = Eigen::Vector3d::UnitY();
+  const bool closes_along_y = closing_direction_.y() > 0.5;
   geometry::DistanceSolver solver;
   constexpr double kStep = 0.0005;
   for (int palm = 0; palm < 3; ++palm) {
     for (int closing = 0; closing < 3; ++closing) {
       if (palm == closing) continue;
       const int third = 3 - palm - closing;
-      const Eigen::Vector3d extent(box_size[closing], box_size[third], box_size[palm]);  // in the tool frame
+      const Eigen::Vector3d extent = closes_along_y ? Eigen::Vector3d(box_size[third], box_size[closing], box_size[palm])
+                                                    : Eigen::Vector3d(box_size[closing], box_size[third], box_size[palm]);  // tool frame
       const double half = extent.z() / 2;
       const geometry::ConvexShape box(geometry::Box{extent});
       // The box centre lies at z = d in the tool frame (tool origin = centre + d * face normal).
@@ -56,11 +69,16 @@ bool GripperGrasps::canGraspAny() const {
   return false;
 }
 
-bool chooseGraspFrame(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
-                      const Eigen::Matrix3d& tool_rotation, Eigen::Matrix3d& grasp_rotation_in_object) {
+std::optional<GraspChoice> chooseGrasp(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
+                                       const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper) {
+  busy_axes |= gripper.unfitClosingAxes(face);
+  // Canonical grasp frame (x = closing, z = approach) to tool frame: a turn about z that takes
+  // the gripper's closing direction onto x.
+  const Eigen::Vector3d& closing = gripper.closingDirection();
+  const Eigen::Matrix3d canonical_to_tool = Eigen::AngleAxisd(-std::atan2(closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d approach = -faceNormal(face);
-  double best = 1e9;
-  bool found = false;
+  std::optional<GraspChoice> best;
+  double best_angle = 1e9;
   for (int axis = 0; axis < 3; ++axis) {
     if (axis == axisOfFace(face) || (busy_axes >> axis) & 1u) continue;
     for (double sign : {1.0, -1.0}) {
@@ -68,26 +86,27 @@ bool chooseGraspFrame(int face, unsigned busy_axes, const Eigen::Matrix3d& objec
       frame.col(0) = sign * Eigen::Vector3d::Unit(axis);
       frame.col(2) = approach;
       frame.col(1) = frame.col(2).cross(frame.col(0));
-      const double angle = Eigen::AngleAxisd(tool_rotation.transpose() * object_rotation * frame).angle();
-      if (angle < best) best = angle, grasp_rotation_in_object = frame, found = true;
+      const Eigen::Matrix3d tool_in_object = frame * canonical_to_tool;
+      const double angle = Eigen::AngleAxisd(tool_rotation.transpose() * object_rotation * tool_in_object).angle();
+      if (angle < best_angle) best_angle = angle, best = GraspChoice{tool_in_object, axis, gripper.fit(axisOfFace(face), axis)};
     }
   }
-  return found;
+  return best;
 }
 
-void graspFaces(const Pose& grasp, int& palm_face, int& closing_axis) {
+void graspFaces(const Pose& grasp, const GripperGrasps& gripper, int& palm_face, int& closing_axis) {
   const Eigen::Matrix3d tool_in_object = grasp.linear().transpose();
   const Eigen::Vector3d approach = tool_in_object.col(2);  // = -normal of the palm face
-  const Eigen::Vector3d closing = tool_in_object.col(0);
+  const Eigen::Vector3d closing = tool_in_object * gripper.closingDirection();
   int axis = 0;
   approach.cwiseAbs().maxCoeff(&axis);
   palm_face = 2 * axis + (approach[axis] < 0 ? 0 : 1);  // approach = -n  =>  n = -approach
   closing.cwiseAbs().maxCoeff(&closing_axis);
 }
 
-std::vector<int> freeFaces(const Pose& grasp) {
+std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper) {
   int palm_face = 0, closing_axis = 0;
-  graspFaces(grasp, palm_face, closing_axis);
+  graspFaces(grasp, gripper, palm_face, closing_axis);
   std::vector<int> faces;
   for (int face = 0; face < kNumFaces; ++face)
     if (face != palm_face && axisOfFace(face) != closing_axis) faces.push_back(face);

@@ -118,7 +118,7 @@ bool TargetSampler::heldObjectTo(const control::State& state, int robot, bool to
   control::IkTarget target;
   Eigen::Vector3d object_position;
   {
-    const std::vector<int> faces = control::freeFaces(state.grasp);
+    const std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
     if (faces.empty()) return false;
     const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
     const Eigen::Vector3d lo = scenario.goal.position_min, hi = scenario.goal.position_max;
@@ -147,7 +147,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
   if (robots < 2) return false;
   const Pose tool_in_object = state.grasp.inverse();
   int palm_face = 0, closing_axis = 0;
-  control::graspFaces(state.grasp, palm_face, closing_axis);
+  control::graspFaces(state.grasp, system_.robot(robot).grasps, palm_face, closing_axis);
   const unsigned busy = (1u << control::axisOfFace(palm_face)) | (1u << closing_axis);
   const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
   const control::RobotSystem& taker = system_.robot(other);
@@ -158,11 +158,15 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
     control::IkTarget target;
     Eigen::Vector3d object_position;
     if (!sampleHandOverPoint(state, holder, taker, rng, object_position)) return false;
-    target.approach = tool.linear().col(2);  // keep the gripper's approach direction, or point it
-    if (uniformIn(rng, 0.0, 1.0) < 0.6) {    // at the other robot: the face opposite the palm faces it
+    target.approach = tool.linear().col(2);  // keep the gripper's approach direction, or turn a
+    if (uniformIn(rng, 0.0, 1.0) < 0.6) {    // face the taker can grasp towards it
       Eigen::Vector3d towards = taker.spec->base_pose.translation() - holder.spec->base_pose.translation();
       towards.z() = 0.0;
-      if (towards.norm() > 1e-9) target.approach = towards.normalized();
+      const int face = faceForTaker(state.grasp, holder, taker, busy, rng);
+      if (towards.norm() > 1e-9 && face >= 0) {
+        target.approach = towards.normalized();
+        target.tool_axis = state.grasp.linear() * faceNormal(face);
+      }
     }
     target.position = object_position + (tool.translation() - state.object_pose.translation());
     Eigen::VectorXd candidate = q;
@@ -174,16 +178,13 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
     auto& taker_data = data_[static_cast<std::size_t>(other)];
     kinematics::forwardKinematics(*taker.model, taker_data, candidate.segment(taker.offset, taker.nq), taker.spec->base_pose);
     const Eigen::Matrix3d taker_tool = taker_data.link_pose[static_cast<std::size_t>(taker.tool_link)].linear();
-    for (int face : control::freeFaces(state.grasp)) {
-      Eigen::Matrix3d grasp_rotation;
-      if (!control::chooseGraspFrame(face, busy | taker.grasps.unfitClosingAxes(face), object.linear(), taker_tool, grasp_rotation))
-        continue;
-      int closing_axis = 0;
-      grasp_rotation.col(0).cwiseAbs().maxCoeff(&closing_axis);
-      const control::GraspFit& fit = taker.grasps.fit(control::axisOfFace(face), closing_axis);
+    for (int face : control::freeFaces(state.grasp, holder.grasps)) {
+      const std::optional<control::GraspChoice> choice = control::chooseGrasp(face, busy, object.linear(), taker_tool, taker.grasps);
+      if (!choice) continue;
+      const control::GraspFit& fit = choice->fit;
       control::IkTarget pre;
       pre.full_orientation = true;
-      pre.rotation = object.linear() * grasp_rotation;
+      pre.rotation = object.linear() * choice->tool_in_object;
       pre.position = object.translation() + (fit.offset + std::max(kHandOverStandOff, fit.pre_grasp)) * (object.linear() * faceNormal(face));
       if (solve(other, pre, candidate)) {
         q = candidate;
@@ -192,6 +193,22 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
     }
   }
   return false;
+}
+
+// A face of the held object that the taker can grasp: the one opposite the holder's palm when it
+// can (the shortest hand-over), else a random one; -1 if none.
+int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker,
+                                unsigned busy, std::mt19937_64& rng) const {
+  int palm_face = 0, closing_axis = 0;
+  control::graspFaces(grasp, holder.grasps, palm_face, closing_axis);
+  auto graspable = [&](int face) { return (busy | taker.grasps.unfitClosingAxes(face) | (1u << control::axisOfFace(face))) != 7u; };
+  const int opposite = palm_face ^ 1;
+  if (graspable(opposite)) return opposite;
+  std::vector<int> faces;
+  for (int face : control::freeFaces(grasp, holder.grasps))
+    if (graspable(face)) faces.push_back(face);
+  if (faces.empty()) return -1;
+  return faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
 }
 
 // A free gripper above a resting object (ahead of it on a moving surface), pointing down.

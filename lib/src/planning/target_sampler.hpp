@@ -21,6 +21,8 @@ class TargetSampler {
   Eigen::VectorXd uniform(const control::State& state, std::mt19937_64& rng);
   bool heldObjectTo(const control::State& state, int robot, bool to_goal, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool handOverPose(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
+  int faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker, unsigned busy,
+                   std::mt19937_64& rng) const;
   bool gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool solve(int robot, const control::IkTarget& target, Eigen::VectorXd& q);
 

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "dcgplan/core/pose.hpp"
@@ -32,12 +33,16 @@ class GripperGrasps {
   GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size);
 
   const GraspFit& fit(int palm_axis, int closing_axis) const { return fits_[static_cast<std::size_t>(3 * palm_axis + closing_axis)]; }
+  // The tool-frame axis along which the fingers close: x or y, whichever separates the fingertips
+  // (our arm closes along x, the Panda's hand along y).
+  const Eigen::Vector3d& closingDirection() const { return closing_direction_; }
   // Bit i set: the box does not fit with the palm on `face` and the fingers closing along axis i.
   unsigned unfitClosingAxes(int face) const;
   bool canGraspAny() const;
 
  private:
   std::array<GraspFit, 9> fits_{};
+  Eigen::Vector3d closing_direction_ = Eigen::Vector3d::UnitX();
 };
 
 // Clearances of the grasp geometry (m).
@@ -45,19 +50,27 @@ inline constexpr double kGraspSideClearance = 0.003;  // box to fingers and palm
 inline constexpr double kGraspTipClearance = 0.005;   // fingertips above the face opposite the palm
 inline constexpr double kMinFingerOverlap = 0.02;     // fingers along the side faces (at most half the edge)
 
-// The grasp frame (tool frame in the object frame) for a palm on face `face`, closing along the
-// free cube axis nearest to the tool's current orientation; `busy_axes` bit i set = cube axis i is
-// used by another support (a resting face, or the other gripper's palm and fingers). Returns false
-// if no axis is free.
-bool chooseGraspFrame(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
-                      const Eigen::Matrix3d& tool_rotation, Eigen::Matrix3d& grasp_rotation_in_object);
+// A grasp chosen for a palm on a face: the tool frame in the object frame, the cube axis the
+// fingers close along, and where the tool sits.
+struct GraspChoice {
+  Eigen::Matrix3d tool_in_object = Eigen::Matrix3d::Identity();
+  int closing_axis = 0;
+  GraspFit fit;
+};
+
+// The grasp for a palm on face `face`, closing along the free cube axis nearest to the tool's
+// current orientation that the box fits across; `busy_axes` bit i set = cube axis i is used by
+// another support (a resting face, or the other gripper's palm and fingers). Nothing if no axis
+// is free.
+std::optional<GraspChoice> chooseGrasp(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
+                                       const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper);
 
 // The palm face and the closing axis (0 x, 1 y, 2 z) of a grasp given as the object's pose in the
-// tool frame.
-void graspFaces(const Pose& grasp, int& palm_face, int& closing_axis);
+// tool frame of `gripper`.
+void graspFaces(const Pose& grasp, const GripperGrasps& gripper, int& palm_face, int& closing_axis);
 
 // The faces a held object leaves free for another support: all but the palm's and the fingers'.
-std::vector<int> freeFaces(const Pose& grasp);
+std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper);
 
 inline int axisOfFace(int face) { return face / 2; }
 

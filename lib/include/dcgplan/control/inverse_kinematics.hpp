@@ -15,6 +15,8 @@ struct IkTarget {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // of the tool frame's origin, world
   // Desired world direction of the tool's z axis (the approach axis); zero: any orientation.
   Eigen::Vector3d approach = Eigen::Vector3d::Zero();
+  // The tool-frame axis that `approach` is for (another one, e.g. to turn a held box's face).
+  Eigen::Vector3d tool_axis = Eigen::Vector3d::UnitZ();
   // Desired world orientation of the whole tool frame (overrides approach when set).
   bool full_orientation = false;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();

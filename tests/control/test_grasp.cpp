@@ -1,0 +1,142 @@
+// How a gripper holds boxes of any size (control/grasp.hpp), against the analytic geometry of our
+// arm's gripper (scripts/gen_arm_urdf.py): a palm 0.02 m thick, two fingers 0.06 m long whose
+// inner faces are 0.07 m apart, and the tool frame 0.035 m out from the palm face.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <iterator>
+
+#include "dcgplan/control/grasp.hpp"
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/control/system.hpp"
+#include "dcgplan/scenario/loader.hpp"
+#include "temp_dir.hpp"
+
+using namespace dcgplan;
+using namespace dcgplan::control;
+
+namespace {
+
+// In the tool frame: the palm face at z = -0.035, the fingertips at z = +0.025, the fingers'
+// inner faces at x = +-0.035.
+constexpr double kPalmFace = -0.035, kTip = 0.025, kInnerFace = 0.035;
+
+std::vector<geometry::PlacedShape> ourGripper() {
+  auto box = [](Eigen::Vector3d size, Eigen::Vector3d centre) {
+    Pose pose = Pose::Identity();
+    pose.translation() = centre;
+    return geometry::PlacedShape{geometry::Box{size}, pose};
+  };
+  return {box({0.11, 0.04, 0.02}, {0, 0, kPalmFace - 0.01}),
+          box({0.02, 0.03, 0.06}, {kInnerFace + 0.01, 0, kTip - 0.03}),
+          box({0.02, 0.03, 0.06}, {-kInnerFace - 0.01, 0, kTip - 0.03})};
+}
+
+// The deepest grasp by the rules, written out for this gripper: fingertips kGraspTipClearance
+// above the far face, the near face at least kGraspSideClearance from the palm.
+double expectedOffset(double depth_along_approach) {
+  const double half = depth_along_approach / 2;
+  return std::max(kTip - half + kGraspTipClearance, kPalmFace + kGraspSideClearance + half);
+}
+
+}  // namespace
+
+TEST_CASE("cubes that fit between the fingers are held deeper the smaller they are") {
+  for (double edge : {0.04, 0.05, 0.06}) {
+    const GripperGrasps grasps(ourGripper(), Eigen::Vector3d::Constant(edge));
+    INFO("edge " << edge);
+    CHECK(grasps.canGraspAny());
+    for (int palm = 0; palm < 3; ++palm)
+      for (int closing = 0; closing < 3; ++closing) {
+        if (palm == closing) continue;
+        const GraspFit& fit = grasps.fit(palm, closing);
+        REQUIRE(fit.fits);
+        // Found on a 0.5 mm grid from the fingertip bound.
+        CHECK(fit.offset == Approx(expectedOffset(edge)).margin(5e-4));
+        CHECK(fit.offset >= expectedOffset(edge) - 1e-9);
+        // Pre-grasp: the fingertips 25 mm out from the face, and at least the default 8 cm.
+        CHECK(fit.pre_grasp == Approx(std::max(0.08, kTip - (fit.offset - edge / 2) + 0.025)));
+      }
+  }
+  // The benchmarks' 6 cm cube sits exactly at the tool frame, as the arm was designed.
+  CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.06)).fit(2, 0).offset == 0.0);
+}
+
+TEST_CASE("a box wider than the opening minus the clearance is not grasped across that width") {
+  const GripperGrasps seven(ourGripper(), Eigen::Vector3d::Constant(0.07));
+  CHECK_FALSE(seven.canGraspAny());
+  // 2 * (0.035 - 0.003) = 0.064 m is the widest that fits.
+  CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.0635)).canGraspAny());
+  CHECK_FALSE(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.0645)).canGraspAny());
+
+  const GripperGrasps box(ourGripper(), Eigen::Vector3d(0.04, 0.06, 0.10));
+  for (int palm = 0; palm < 3; ++palm) {
+    CHECK_FALSE(box.fit(palm, 2).fits);  // never across the 0.10 m edge
+    for (int closing = 0; closing < 2; ++closing)
+      if (closing != palm) CHECK(box.fit(palm, closing).fits);
+  }
+  // The palm on an end face: the 0.10 m edge along the approach; the palm clearance decides.
+  CHECK(box.fit(2, 0).offset == Approx(expectedOffset(0.10)).margin(5e-4));
+  CHECK(box.fit(2, 0).offset > 0.0);
+  CHECK(box.unfitClosingAxes(4) == 0u);      // palm on +z: closing along x and y both fit
+  CHECK(box.unfitClosingAxes(0) == 0b100u);  // palm on +x: not across the 0.10 m edge (z)
+}
+
+TEST_CASE("the system derives the grasps from the URDF's collision geometry") {
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  for (const char* name : {"cube_40mm", "cube_50mm"}) {
+    const Scenario scenario = loadScenario(source / "tests" / "data" / "generality" / (std::string(name) + ".yaml"));
+    const System system(scenario);
+    const GripperGrasps reference(ourGripper(), scenario.object.size);
+    for (const RobotSystem& robot : system.robots())
+      for (int palm = 0; palm < 3; ++palm)
+        for (int closing = 0; closing < 3; ++closing) {
+          if (palm == closing) continue;
+          CHECK(robot.grasps.fit(palm, closing).fits == reference.fit(palm, closing).fits);
+          CHECK(robot.grasps.fit(palm, closing).offset == Approx(reference.fit(palm, closing).offset).margin(1e-6));
+        }
+  }
+}
+
+TEST_CASE("a box no robot can grasp is refused before planning") {
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  std::ifstream in(source / "tests" / "data" / "generality" / "cube_50mm.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  };
+  replace("size: [0.05, 0.05, 0.05]", "size: [0.07, 0.07, 0.07]");
+  replace("0.55, 0.025]", "0.55, 0.035]");
+  replace("../../../scenarios/robots/", (source / "scenarios" / "robots").string() + "/");
+  TempDir dir;
+  const Scenario scenario = loadScenario(dir.write("wide.yaml", text));
+  try {
+    const System system(scenario);
+    FAIL("a 7 cm cube was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("object.size") && Catch::Contains("no robot can grasp") && Catch::Contains("A, B"));
+  }
+}
+
+TEST_CASE("the closing direction is found from where the fingertips are: x for our arm, y when turned") {
+  CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.05)).closingDirection() == Eigen::Vector3d::UnitX());
+  // The same gripper turned by 90 degrees about the approach axis closes along the tool's y.
+  std::vector<geometry::PlacedShape> turned = ourGripper();
+  Pose turn = Pose::Identity();
+  turn.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (geometry::PlacedShape& s : turned) s.offset = turn * s.offset;
+  const Eigen::Vector3d box(0.04, 0.06, 0.10);
+  const GripperGrasps straight(ourGripper(), box), rotated(turned, box);
+  CHECK(rotated.closingDirection() == Eigen::Vector3d::UnitY());
+  for (int palm = 0; palm < 3; ++palm)
+    for (int closing = 0; closing < 3; ++closing) {
+      if (palm == closing) continue;
+      CHECK(rotated.fit(palm, closing).fits == straight.fit(palm, closing).fits);
+      CHECK(rotated.fit(palm, closing).offset == Approx(straight.fit(palm, closing).offset).margin(1e-9));
+    }
+  // The chosen grasp puts the tool's closing direction along the cube's closing axis.
+  const std::optional<GraspChoice> choice = chooseGrasp(4, 0u, Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), rotated);
+  REQUIRE(choice);
+  const Eigen::Vector3d closing_in_object = choice->tool_in_object * rotated.closingDirection();
+  CHECK(std::abs(closing_in_object[choice->closing_axis]) == Approx(1.0));
+  CHECK(choice->tool_in_object.col(2).isApprox(-Eigen::Vector3d::UnitZ()));  // palm on +z: approach along -z
+}
