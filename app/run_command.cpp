@@ -62,6 +62,9 @@ int run(const RunOptions& o) {
       spdlog::info("{:6.1f} s  {:6d} nodes  {:2d} modes reached  {:7.1f} nodes/s  best execution time {:.2f} s", p.t_wall,
                    p.tree_nodes, p.modes_reached, p.nodes_per_second, p.best_execution_time);
   };
+  options.on_verify_failure = [](const std::string& finding) {
+    spdlog::warn("a plan failed verification and was discarded ({}); searching on", finding);
+  };
   const std::filesystem::path output = o.output.empty() ? std::filesystem::path(scenario.name + ".h5") : std::filesystem::path(o.output);
   checkResultFileWritable(output);  // fail before planning, not after
 

@@ -105,6 +105,16 @@ Aabb ConvexShape::worldBounds(const Pose& pose) const {
     half = (0.5 * c->length * r.col(2).cwiseAbs()).array() + c->radius;
   } else if (const auto* s = std::get_if<Sphere>(&description_)) {
     half.setConstant(s->radius);
+  } else if (const auto* h = std::get_if<ConvexHull>(&description_)) {
+    // Exact: the extremes of the hull's vertices (the rotated local box can be far larger, and
+    // every overlap of loose boxes costs a narrow-phase query).
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+    for (const Eigen::Vector3d& v : *h->vertices) {
+      const Eigen::Vector3d w = r * v;
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+    return {t + lo, t + hi};
   } else {
     const Eigen::Vector3d local_centre = 0.5 * (local_bounds_.min + local_bounds_.max);
     const Eigen::Vector3d local_half = 0.5 * (local_bounds_.max - local_bounds_.min);

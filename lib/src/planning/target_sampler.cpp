@@ -11,10 +11,12 @@ constexpr double kLimitMargin = 0.1;  // rad: uniform targets stay this far insi
 constexpr int kHandOverAttempts = 6;
 constexpr double kHandOverStandOff = 0.12;  // m: the taker waits this far out along the face normal
 constexpr int kHandOverPointAttempts = 50;
+constexpr int kRelayAttempts = 20;
+constexpr double kRelayReachShare = 0.8;  // of both robots' reach: where a relay placement goes
 constexpr double kHandOverReachShare = 0.9;     // of each robot's reach: the hand-over region
 constexpr double kHandOverMinReachShare = 0.3;  // ... and not closer to a shoulder than this
-constexpr double kHandOverSpread = 0.2;         // m, horizontally around the cube's way to the goal
-constexpr double kHandOverHeightShare = 0.5;    // of the height from the floor to the common reach
+constexpr double kHandOverSpread = 0.15;        // m, horizontally around the cube's way to the goal
+constexpr double kHandOverHeightShare = 0.4;    // of the height from the floor to the common reach
 
 double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
@@ -69,7 +71,7 @@ bool TargetSampler::sampleHandOverPoint(const control::State& state, const contr
   if (height <= 0.0) return false;
   const geometry::ConvexShape ball(geometry::Sphere{room});
   for (int attempt = 0; attempt < kHandOverPointAttempts; ++attempt) {
-    const Eigen::Vector2d along = from.head<2>() + uniformIn(rng, 0.2, 0.8) * (goal - from).head<2>();
+    const Eigen::Vector2d along = from.head<2>() + uniformIn(rng, 0.3, 0.7) * (goal - from).head<2>();
     const Eigen::Vector3d p(along.x() + uniformIn(rng, -kHandOverSpread, kHandOverSpread),
                             along.y() + uniformIn(rng, -kHandOverSpread, kHandOverSpread),
                             floor + uniformIn(rng, 0.0, kHandOverHeightShare) * height);
@@ -108,34 +110,74 @@ bool TargetSampler::solve(int robot, const control::IkTarget& target, Eigen::Vec
   return true;
 }
 
-// The held object to a point above the goal region (resting face chosen at random among those
-// the gripper leaves free, random yaw) or to a random point between the robots.
-bool TargetSampler::heldObjectTo(const control::State& state, int robot, bool to_goal, std::mt19937_64& rng,
-                                 Eigen::VectorXd& q) {
-  if (!to_goal) return handOverPose(state, robot, rng, q);
-  const Scenario& scenario = system_.scenario();
+// The held object just above a point of a surface: a face the gripper leaves free down, random
+// yaw, so that a placement transition from there is short.
+bool TargetSampler::placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
+                                    std::mt19937_64& rng, Eigen::VectorXd& q) {
+  const std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
+  if (faces.empty()) return false;
+  const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
+  const double half = system_.scenario().object.size[face / 2] / 2.0;
+  const Eigen::Vector3d object_position(xy.x(), xy.y(), surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
+  const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(faceNormal(face), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d object_rotation = Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
   const Pose tool_in_object = state.grasp.inverse();
   control::IkTarget target;
-  Eigen::Vector3d object_position;
-  {
-    const std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
-    if (faces.empty()) return false;
-    const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
-    const Eigen::Vector3d lo = scenario.goal.position_min, hi = scenario.goal.position_max;
-    const SurfaceSpec* surface = scenario.goal.support.empty() ? &scenario.surfaces.front() : scenario.findSurface(scenario.goal.support);
-    const double half = scenario.object.size[face / 2] / 2.0;
-    const Eigen::Vector3d centre = (lo + hi) / 2, span = (hi - lo) / 2;
-    object_position = Eigen::Vector3d(centre.x() + uniformIn(rng, -0.6, 0.6) * span.x(),
-                                      centre.y() + uniformIn(rng, -0.6, 0.6) * span.y(),
-                                      surface->pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
-    const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(faceNormal(face), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Matrix3d object_rotation =
-        Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
-    target.full_orientation = true;
-    target.rotation = object_rotation * tool_in_object.linear();
-    target.position = object_position + object_rotation * tool_in_object.translation();
-    return solve(robot, target, q);
+  target.full_orientation = true;
+  target.rotation = object_rotation * tool_in_object.linear();
+  target.position = object_position + object_rotation * tool_in_object.translation();
+  return solve(robot, target, q);
+}
+
+// The held object above the goal region.
+bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
+  const Scenario& scenario = system_.scenario();
+  const SurfaceSpec* surface = scenario.goal.support.empty() ? surfaceUnder(((scenario.goal.position_min + scenario.goal.position_max) / 2).head<2>())
+                                                             : scenario.findSurface(scenario.goal.support);
+  if (surface == nullptr) return false;
+  const Eigen::Vector3d centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
+  const Eigen::Vector3d span = (scenario.goal.position_max - scenario.goal.position_min) / 2;
+  const Eigen::Vector2d xy(centre.x() + uniformIn(rng, -0.6, 0.6) * span.x(), centre.y() + uniformIn(rng, -0.6, 0.6) * span.y());
+  return placeHeldObject(state, robot, xy, *surface, rng, q);
+}
+
+// The held object above a surface where it and another robot both reach well: a relay placement,
+// for when no hand-over is possible (no free face fits the other gripper) or the arms cannot
+// reach around an obstacle together.
+bool TargetSampler::heldObjectToRelay(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
+  const int robots = static_cast<int>(reach_.size());
+  if (robots < 2) return false;
+  const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
+  // The discs that the two reaches cut from the plane of the highest surface.
+  const Reach& a = reach_[static_cast<std::size_t>(robot)];
+  const Reach& b = reach_[static_cast<std::size_t>(other)];
+  auto disc = [&](const Reach& r) {
+    const double radius = kRelayReachShare * r.radius, drop = r.shoulder.z() - highest_surface_;
+    return radius > std::abs(drop) ? std::sqrt(radius * radius - drop * drop) : 0.0;
+  };
+  const double ra = disc(a), rb = disc(b);
+  const Eigen::Array2d lo = (a.shoulder.head<2>().array() - ra).max(b.shoulder.head<2>().array() - rb);
+  const Eigen::Array2d hi = (a.shoulder.head<2>().array() + ra).min(b.shoulder.head<2>().array() + rb);
+  if ((lo > hi).any()) return false;
+  for (int attempt = 0; attempt < kRelayAttempts; ++attempt) {
+    const Eigen::Vector2d xy(uniformIn(rng, lo.x(), hi.x()), uniformIn(rng, lo.y(), hi.y()));
+    if ((xy - a.shoulder.head<2>()).norm() > ra || (xy - b.shoulder.head<2>()).norm() > rb) continue;
+    if (const SurfaceSpec* surface = surfaceUnder(xy)) return placeHeldObject(state, robot, xy, *surface, rng, q);
   }
+  return false;
+}
+
+// The highest surface whose extent holds the point (with room for the box), or nothing.
+const SurfaceSpec* TargetSampler::surfaceUnder(const Eigen::Vector2d& xy) const {
+  const Scenario& scenario = system_.scenario();
+  const double margin = scenario.object.size.maxCoeff() / 2;
+  const SurfaceSpec* best = nullptr;
+  for (const SurfaceSpec& surface : scenario.surfaces) {
+    const Eigen::Vector3d local = surface.pose.inverse() * Eigen::Vector3d(xy.x(), xy.y(), surface.pose.translation().z());
+    if (std::abs(local.x()) > surface.extent.x() / 2 - margin || std::abs(local.y()) > surface.extent.y() / 2 - margin) continue;
+    if (best == nullptr || surface.pose.translation().z() > best->pose.translation().z()) best = &surface;
+  }
+  return best;
 }
 
 // The held object between the robots' bases, in front of them, high enough for a hand-over,
@@ -211,6 +253,20 @@ int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& h
   return faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
 }
 
+// Whether another robot's gripper can take the held object at some free face.
+bool TargetSampler::canHandOver(const control::State& state, int holder) const {
+  const control::RobotSystem& h = system_.robot(holder);
+  int palm_face = 0, closing_axis = 0;
+  control::graspFaces(state.grasp, h.grasps, palm_face, closing_axis);
+  const unsigned busy = (1u << control::axisOfFace(palm_face)) | (1u << closing_axis);
+  for (const control::RobotSystem& taker : system_.robots()) {
+    if (&taker == &h) continue;
+    for (int face : control::freeFaces(state.grasp, h.grasps))
+      if ((busy | taker.grasps.unfitClosingAxes(face) | (1u << control::axisOfFace(face))) != 7u) return true;
+  }
+  return false;
+}
+
 // A free gripper above a resting object (ahead of it on a moving surface), pointing down.
 bool TargetSampler::gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
   control::IkTarget target;
@@ -228,8 +284,11 @@ Eigen::VectorXd TargetSampler::sample(const control::State& state, std::mt19937_
   const int holder = system_.robotOfMode(state.mode);
   const int robots = static_cast<int>(system_.robots().size());
   if (holder >= 0) {
-    if (choice < 0.35 && heldObjectTo(state, holder, true, rng, q)) return q;
-    if (choice < 0.7 && choice >= 0.35 && heldObjectTo(state, holder, false, rng, q)) return q;
+    if (choice < 0.35 && heldObjectToGoal(state, holder, rng, q)) return q;
+    // A hand-over, or, without a face another gripper could take, a relay placement.
+    if (choice >= 0.35 && choice < 0.7) {
+      if (canHandOver(state, holder) ? handOverPose(state, holder, rng, q) : heldObjectToRelay(state, holder, rng, q)) return q;
+    }
   } else if (choice < 0.6) {
     const int robot = std::uniform_int_distribution<int>(0, robots - 1)(rng);
     if (gripperNearObject(state, robot, rng, q)) return q;

@@ -19,7 +19,12 @@ class TargetSampler {
 
  private:
   Eigen::VectorXd uniform(const control::State& state, std::mt19937_64& rng);
-  bool heldObjectTo(const control::State& state, int robot, bool to_goal, std::mt19937_64& rng, Eigen::VectorXd& q);
+  bool placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
+                       std::mt19937_64& rng, Eigen::VectorXd& q);
+  bool heldObjectToGoal(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
+  bool heldObjectToRelay(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
+  const SurfaceSpec* surfaceUnder(const Eigen::Vector2d& xy) const;
+  bool canHandOver(const control::State& state, int holder) const;
   bool handOverPose(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   int faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker, unsigned busy,
                    std::mt19937_64& rng) const;

@@ -25,7 +25,7 @@ class ConvexShape {
 
   const Shape& description() const { return description_; }
   const Aabb& localBounds() const { return local_bounds_; }
-  // World bounds at a pose (tight for boxes, spheres and cylinders; the rotated local box otherwise).
+  // World bounds at a pose (tight for every kind of shape; a hull's from its vertices).
   Aabb worldBounds(const Pose& pose) const;
   const btConvexShape& bullet() const { return *shape_; }
 
