@@ -24,8 +24,6 @@ struct Benchmark3World {
     MeshLoader loader;
     a = addRobot(*description, arm, "A/", loader);
     b = addRobot(*description, arm, "B/", loader);
-    excludeTouchingSelfPairs(*description, a, arm);
-    excludeTouchingSelfPairs(*description, b, arm);
     base_a.translation() = Eigen::Vector3d(-0.55, 0, 0);
     base_b.translation() = Eigen::Vector3d(0.55, 0, 0);
     cube = description->addBody({"cube", {{Box{Eigen::Vector3d::Constant(0.06)}, Pose::Identity()}}, false});

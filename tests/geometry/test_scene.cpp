@@ -44,7 +44,14 @@ TEST_CASE("allowed-collision matrix of our arm", "[scene][acm]") {
   MeshLoader loader;
   const RobotBodies robot = addRobot(*description, model, "", loader);
   REQUIRE(robot.bodies.size() == 11);  // base, 7 links, gripper, two fingers (the tool has no shape)
-  const auto touching = excludeTouchingSelfPairs(*description, robot, model);
+  std::vector<BodyPair> touching;
+  {
+    CollisionScene at_zero(description);
+    kinematics::KinematicData zero(model);
+    kinematics::forwardKinematics(model, zero, Eigen::VectorXd::Zero(model.nq()));
+    setRobotPoses(at_zero, robot, zero);
+    touching = excludeTouchingPairs(*description, at_zero, {});
+  }
 
   SECTION("every exclusion is rigid or adjacent: contact at zero adds nothing else") {
     CHECK(touching.empty());

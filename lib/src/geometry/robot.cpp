@@ -43,31 +43,6 @@ RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicM
   return robot;
 }
 
-std::vector<BodyPair> excludeTouchingSelfPairs(SceneDescription& description, const RobotBodies& robot,
-                                               const kinematics::KinematicModel& model, const Eigen::VectorXd& q,
-                                               double tolerance) {
-  kinematics::KinematicData data(model);
-  const Eigen::VectorXd config = q.size() == 0 ? Eigen::VectorXd::Zero(model.nq()) : q;
-  kinematics::forwardKinematics(model, data, config);
-  // Only this robot's bodies matter: a scene of them alone, with the current exclusions.
-  auto own = std::make_shared<SceneDescription>();
-  for (BodyId id : robot.bodies) own->addBody(description.body(id));
-  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
-    for (std::size_t j = i + 1; j < robot.bodies.size(); ++j)
-      if (description.acm().excluded(robot.bodies[i], robot.bodies[j]))
-        own->acm().exclude(static_cast<BodyId>(i), static_cast<BodyId>(j));
-  CollisionScene scene(own);
-  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
-    scene.setPose(static_cast<BodyId>(i), data.link_pose[static_cast<std::size_t>(robot.body_link[i])]);
-  std::vector<BodyPair> touching;
-  for (const BodyPair& p : touchingPairs(scene, tolerance)) {
-    const BodyPair pair{robot.bodies[p.a], robot.bodies[p.b]};
-    description.acm().exclude(pair.a, pair.b, Exclusion::kTouching);
-    touching.push_back(pair);
-  }
-  return touching;
-}
-
 void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicData& data) {
   for (std::size_t i = 0; i < robot.bodies.size(); ++i)
     scene.setPose(robot.bodies[i], data.link_pose[static_cast<std::size_t>(robot.body_link[i])]);

@@ -1,7 +1,8 @@
 #pragma once
 // Robots in a collision scene: one body per link with collision geometry, the allowed-collision
-// matrix of the robot (rigid and adjacent links, pairs touching at the zero configuration) and the
-// mode-dependent exclusion of a gripper and the object it holds.
+// matrix of the robot (rigid and adjacent links; pairs touching at the start are excluded by
+// excludeTouchingPairs, scene.hpp) and the mode-dependent exclusion of a gripper and the object
+// it holds.
 
 #include <Eigen/Core>
 #include <optional>
@@ -31,12 +32,6 @@ struct RobotBodies {
 // joined by exactly one movable joint.
 RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicModel& model,
                      std::string_view prefix, MeshLoader& loader);
-
-// Excludes (kTouching) the robot's own pairs that are within `tolerance` at configuration q
-// (zero configuration when q is empty), computed with the signed distances. Returns them.
-std::vector<BodyPair> excludeTouchingSelfPairs(SceneDescription& description, const RobotBodies& robot,
-                                               const kinematics::KinematicModel& model,
-                                               const Eigen::VectorXd& q = {}, double tolerance = 1e-3);
 
 // Sets the poses of the robot's bodies from forward kinematics (data.link_pose).
 void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicData& data);
