@@ -7,6 +7,7 @@
 
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/scenario/loader.hpp"
+#include "temp_dir.hpp"
 
 using namespace dcgplan;
 
@@ -189,4 +190,22 @@ TEST_CASE("per-joint limit overrides must have one value per actuated joint") {
     CHECK(e.diagnostics()[0].message ==
           "expected one acceleration limit or 7 (one per actuated joint), got 3");
   }
+}
+
+TEST_CASE("a file larger than the limit is refused unread, one at the limit is parsed") {
+  TempDir dir;
+  // A comment line padded to exactly the limit, then one byte more.
+  std::string text = "# " + std::string(kMaxScenarioBytes - 3, 'x') + "\n";
+  REQUIRE(text.size() == kMaxScenarioBytes);
+  auto message = [](const std::filesystem::path& file) {
+    try {
+      loadScenario(file);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // At the limit the YAML is read: an empty document is refused as empty, not as too large.
+  CHECK_THAT(message(dir.write("at_limit.yaml", text)), Catch::Contains("the file is empty"));
+  CHECK_THAT(message(dir.write("over_limit.yaml", text + "#")), Catch::Contains("1:1: larger than 1 MiB"));
 }

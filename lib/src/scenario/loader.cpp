@@ -386,7 +386,13 @@ Scenario loadScenario(const fs::path& file) {
   if (fs::is_directory(file, ec)) throw InputError(Diagnostic{file.string(), 0, 0, "", "is a folder, not a scenario file"});
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(Diagnostic{file.string(), 0, 0, "", "cannot open the file"});
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // Read at most one byte more than the limit: a huge file (or /dev/zero) is refused, not read.
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxScenarioBytes)
+    throw InputError(Diagnostic{file.string(), 1, 1, "",
+                                "larger than " + std::to_string(kMaxScenarioBytes / (1024 * 1024)) + " MiB: not a scenario file"});
   return parseScenario(text, file);
 }
 

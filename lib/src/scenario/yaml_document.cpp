@@ -25,19 +25,32 @@ std::string escapePointerToken(const std::string& token) {
 
 }  // namespace
 
+// The conversion went over a limit (kMaxValues, kMaxDepth): the document is refused at `mark`.
+struct LimitExceeded {
+  Mark mark;
+  std::string pointer, message;
+};
+
 class YamlToJson {
  public:
   YamlToJson(YamlDocument& document, std::vector<Diagnostic>& diagnostics)
       : document_(document), diagnostics_(diagnostics) {}
 
-  nlohmann::json convert(const YAML::Node& node, const std::string& pointer) {
+  nlohmann::json convert(const YAML::Node& node, const std::string& pointer, int depth = 0) {
+    // Aliases are expanded here: nine levels of nine references to the level below are a 1 KB
+    // file and 387 million values. Count every value as it is made, and the nesting.
+    if (++values_ > kMaxYamlValues)
+      throw LimitExceeded{toMark(node.Mark()), pointer,
+                          "more than " + std::to_string(kMaxYamlValues) + " values (with aliases expanded): not a scenario"};
+    if (depth > kMaxYamlDepth)
+      throw LimitExceeded{toMark(node.Mark()), pointer, "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep"};
     document_.value_marks_[pointer] = toMark(node.Mark());
     switch (node.Type()) {
-      case YAML::NodeType::Map: return convertMap(node, pointer);
+      case YAML::NodeType::Map: return convertMap(node, pointer, depth);
       case YAML::NodeType::Sequence: {
         nlohmann::json array = nlohmann::json::array();
         std::size_t index = 0;
-        for (const YAML::Node& item : node) array.push_back(convert(item, pointer + "/" + std::to_string(index++)));
+        for (const YAML::Node& item : node) array.push_back(convert(item, pointer + "/" + std::to_string(index++), depth + 1));
         return array;
       }
       case YAML::NodeType::Scalar: return convertScalar(node, pointer);
@@ -48,7 +61,7 @@ class YamlToJson {
   }
 
  private:
-  nlohmann::json convertMap(const YAML::Node& node, const std::string& pointer) {
+  nlohmann::json convertMap(const YAML::Node& node, const std::string& pointer, int depth) {
     nlohmann::json object = nlohmann::json::object();
     for (const auto& member : node) {
       const YAML::Node& key = member.first;
@@ -63,7 +76,7 @@ class YamlToJson {
         continue;
       }
       document_.key_marks_[child] = toMark(key.Mark());
-      object[name] = convert(member.second, child);
+      object[name] = convert(member.second, child, depth + 1);
     }
     return object;
   }
@@ -107,6 +120,7 @@ class YamlToJson {
 
   YamlDocument& document_;
   std::vector<Diagnostic>& diagnostics_;
+  std::size_t values_ = 0;
 };
 
 YamlDocument YamlDocument::parse(const std::string& text, const std::string& file,
@@ -122,7 +136,15 @@ YamlDocument YamlDocument::parse(const std::string& text, const std::string& fil
   }
   document.value_marks_[""] = {1, 1};
   YamlToJson converter(document, diagnostics);
-  document.root_ = converter.convert(root, "");
+  try {
+    document.root_ = converter.convert(root, "");
+  } catch (const LimitExceeded& e) {
+    // Named by the top-level key under which it happened (the full path may be thousands long).
+    const std::string top = e.pointer.substr(0, e.pointer.find('/', 1));
+    diagnostics.push_back({file, e.mark.line, e.mark.column, dottedPath(top), e.message});
+    document.root_ = nullptr;
+    return document;
+  }
   document.value_marks_[""] = {1, 1};
   return document;
 }

@@ -17,6 +17,10 @@ struct Mark {
   int column = 0;  // 1-based
 };
 
+// Limits of a scenario document (docs/scenario-format.md, "Limits").
+inline constexpr std::size_t kMaxYamlValues = 100000;  // values after expanding aliases
+inline constexpr int kMaxYamlDepth = 64;               // nesting of mappings and sequences
+
 class YamlDocument {
  public:
   // Parses `text` (the content of `file`). Syntax errors, duplicate keys and non-finite numbers

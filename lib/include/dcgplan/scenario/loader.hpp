@@ -3,12 +3,16 @@
 // the semantic checks (names, files, URDFs, joint limits, the start state, the goal). Every
 // problem found is reported together as `FILE:LINE:COLUMN: key: message`.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
 #include "dcgplan/scenario/scenario.hpp"
 
 namespace dcgplan {
+
+// Scenario files larger than this are refused unread (docs/scenario-format.md, "Limits").
+inline constexpr std::size_t kMaxScenarioBytes = 1024 * 1024;
 
 // Throws dcgplan::InputError with all diagnostics when the file is not a valid scenario.
 Scenario loadScenario(const std::filesystem::path& file);
