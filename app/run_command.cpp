@@ -108,7 +108,16 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RunOptions>();
   cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("-o,--output", o->output, "Result file (default: <scenario name>.h5 in the current folder)");
-  cmd->add_option("--seed", o->seed, "Seed of the random number generators (default: the scenario's, else 1)");
+  // CLI11 would take "-3" as 2^64 - 3 for an unsigned option.
+  const CLI::Validator unsigned_integer(
+      [](std::string& value) {
+        return !value.empty() && value.find_first_not_of("0123456789") == std::string::npos
+                   ? std::string()
+                   : "must be a non-negative integer, got '" + value + "'";
+      },
+      "UINT");
+  cmd->add_option("--seed", o->seed, "Seed of the random number generators (default: the scenario's, else 1)")
+      ->check(unsigned_integer);
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock limit in seconds (default: the scenario's, else 60)")
       ->check(CLI::PositiveNumber);
