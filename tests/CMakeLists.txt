@@ -11,6 +11,29 @@ else()
                  "tests on third-party robots (Panda, iiwa) are not registered")
 endif()
 
+# A Python interpreter with h5py and numpy for the tests that read result files as users do
+# (Debian's /usr/bin/python3 first: the first python3 on PATH may be another one without them).
+# Without one those tests fail under CI=true and warn otherwise; they never pass by skipping in CI.
+if(NOT DEFINED DCGPLAN_PYTHON)
+  set(DCGPLAN_PYTHON "")
+  find_program(DCGPLAN_PYTHON_ON_PATH NAMES python3)
+  foreach(candidate /usr/bin/python3 ${DCGPLAN_PYTHON_ON_PATH})
+    if(EXISTS ${candidate})
+      execute_process(COMMAND ${candidate} -c "import h5py, numpy" RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
+      if(status EQUAL 0)
+        set(DCGPLAN_PYTHON ${candidate})
+        break()
+      endif()
+    endif()
+  endforeach()
+  set(DCGPLAN_PYTHON "${DCGPLAN_PYTHON}" CACHE FILEPATH "Python with h5py and numpy for the tests")
+endif()
+if(DCGPLAN_PYTHON)
+  message(STATUS "dcgplan: Python with h5py for the tests: ${DCGPLAN_PYTHON}")
+else()
+  message(WARNING "dcgplan: no Python with h5py and numpy found (install python3-h5py): the h5py tests fail under CI=true")
+endif()
+
 # dcgplan_test(NAME SOURCES... LIBS targets...): a Catch2 executable registered with ctest.
 function(dcgplan_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -19,7 +42,8 @@ function(dcgplan_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_definitions(${name} PRIVATE
     DCGPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DCGPLAN_ROBOTS_DIR="${DCGPLAN_ROBOTS_DIR}")
+    DCGPLAN_ROBOTS_DIR="${DCGPLAN_ROBOTS_DIR}"
+    DCGPLAN_PYTHON="${DCGPLAN_PYTHON}")
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}:")
 endfunction()
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -318,7 +319,13 @@ AttrInfo attrInfo(const fs::path& file, const std::string& object, const std::st
   return info;
 }
 
-bool pythonWithH5py() { return std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0; }
+// The interpreter found at configure time ("" when none has h5py).
+const std::string kPython = DCGPLAN_PYTHON;
+
+bool underCi() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string(ci) == "true";
+}
 
 }  // namespace
 
@@ -639,8 +646,10 @@ TEST_CASE("reader: clear errors for missing, non-HDF5 and foreign files", "[io]"
 }
 
 TEST_CASE("h5py reads the file without dcgplan", "[io][python]") {
-  if (!pythonWithH5py()) {
-    WARN("/usr/bin/python3 with h5py not available: skipped");
+  if (kPython.empty()) {
+    // In CI a missing prerequisite is a failure, never a pass.
+    if (underCi()) FAIL("no Python with h5py and numpy was found at configure time (install python3-h5py)");
+    WARN("no Python with h5py and numpy was found at configure time: not run");
     return;
   }
   TempDir dir{"dcgplan-test-io"};
@@ -649,7 +658,7 @@ TEST_CASE("h5py reads the file without dcgplan", "[io][python]") {
   failed.result.status = "time_limit";
   writeResultFile(dir.path() / "failed.h5", failed);
   const std::string script = std::string(DCGPLAN_SOURCE_DIR) + "/tests/io/read_with_h5py.py";
-  const std::string command = "/usr/bin/python3 " + script + " " + (dir.path() / "full.h5").string() + " " +
+  const std::string command = kPython + " " + script + " " + (dir.path() / "full.h5").string() + " " +
                               (dir.path() / "failed.h5").string();
   CHECK(std::system(command.c_str()) == 0);
 }
