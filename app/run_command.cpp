@@ -36,13 +36,7 @@ struct RunOptions {
 int run(const RunOptions& o) {
   const Scenario scenario = loadScenario(o.scenario);
   const control::System system(scenario);
-  {
-    control::Worker worker(system);
-    const std::string problem = control::checkStartState(system, worker, control::startState(system));
-    if (!problem.empty()) {
-      throw InputError(Diagnostic{o.scenario, 0, 0, "", "invalid start state: " + problem});
-    }
-  }
+  if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system)) throw InputError(*problem);
   planning::PlannerOptions options;
   options.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.seed = o.seed.value_or(scenario.planner.seed);

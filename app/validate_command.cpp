@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "dcgplan/control/system.hpp"
+#include "dcgplan/control/controller.hpp"
 #include "dcgplan/scenario/loader.hpp"
 
 namespace dcgplan::app {
@@ -18,6 +18,7 @@ void addValidateCommand(CLI::App& app, CommandAction& action) {
         const int result = runReportingInputErrors([&] {
           const Scenario scenario = loadScenario(file);
           const control::System system(scenario);  // the checks of the planning system (grasps)
+          if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system)) throw InputError(*problem);
           const ModeGraph& graph = system.graph();
           std::cout << file << ": valid (scenario '" << scenario.name << "': " << scenario.robots.size()
                     << " robots, " << scenario.surfaces.size() << " surfaces, " << scenario.obstacles.size()

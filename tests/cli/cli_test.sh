@@ -69,7 +69,12 @@ run)
   [ "$(attr limit.h5 /result/status)" = time_limit ] || fail "status is not time_limit"
   # A start in collision is bad input: exit 2, the pair named, no file.
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/start_in_collision.yaml" -o bad.h5
-  contains err "invalid start state: A/link_7 and obstacle/crate are in collision"
+  contains err "start_in_collision.yaml:9:12: robots[0].start: invalid start state: A/link_7 and obstacle/crate are in collision"
+  # validate checks the start state as run does, with the same message
+  expect 2 "$dcgplan" validate "$src/tests/data/scenarios/start_in_collision.yaml"
+  contains err "start_in_collision.yaml:9:12: robots[0].start: invalid start state: A/link_7 and obstacle/crate are in collision"
+  expect 2 "$dcgplan" validate "$src/tests/data/scenarios/cube_in_obstacle.yaml"
+  contains err "cube_in_obstacle.yaml:11:15: object.start_pose: invalid start state: cube and obstacle/block are in collision"
   [ ! -e bad.h5 ] || fail "a refused run wrote a file"
   # An output folder that does not exist: refused before planning.
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/one_arm.yaml" -o "$work/no/such/folder/x.h5"

@@ -1,3 +1,4 @@
+#include <optional>
 #include <sstream>
 
 #include "worker_impl.hpp"
@@ -17,7 +18,14 @@ State startState(const System& system) {
   return state;
 }
 
-std::string checkStartState(const System& system, Worker& worker, const State& state) {
+namespace {
+
+struct StartProblem {
+  std::string message;
+  std::string pointer;  // the scenario value responsible (JSON pointer)
+};
+
+std::optional<StartProblem> findStartProblem(const System& system, Worker& worker, const State& state) {
   Worker::Impl& w = worker.impl();
   const Eigen::VectorXd& lower = system.positionLower();
   const Eigen::VectorXd& upper = system.positionUpper();
@@ -26,7 +34,9 @@ std::string checkStartState(const System& system, Worker& worker, const State& s
       std::ostringstream out;
       out << system.jointNames()[static_cast<std::size_t>(i)] << " = " << state.q[i] << " is outside its limits ["
           << lower[i] << ", " << upper[i] << "]";
-      return out.str();
+      int robot = 0;
+      while (robot + 1 < static_cast<int>(system.robots().size()) && system.robot(robot + 1).offset <= i) ++robot;
+      return StartProblem{out.str(), "/robots/" + std::to_string(robot) + "/start/" + std::to_string(i - system.robot(robot).offset)};
     }
   }
   State evaluated = state;
@@ -39,10 +49,31 @@ std::string checkStartState(const System& system, Worker& worker, const State& s
       out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
       if (pair.result.distance < 0) out << " are in collision (penetration " << -pair.result.distance << " m)";
       else out << " are " << pair.result.distance << " m apart (at least " << margin << " m needed)";
-      return out.str();
+      // Said at the value that places the moving body: the cube's start pose, else the start of
+      // the (first) robot involved.
+      std::string pointer = "/object/start_pose";
+      if (pair.a != system.objectBody() && pair.b != system.objectBody()) {
+        const int robot = system.robotOfBody(pair.a) >= 0 ? system.robotOfBody(pair.a) : system.robotOfBody(pair.b);
+        pointer = "/robots/" + std::to_string(std::max(robot, 0)) + "/start";
+      }
+      return StartProblem{out.str(), pointer};
     }
   }
-  return "";
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string checkStartState(const System& system, Worker& worker, const State& state) {
+  const std::optional<StartProblem> problem = findStartProblem(system, worker, state);
+  return problem ? problem->message : std::string();
+}
+
+std::optional<Diagnostic> startStateDiagnostic(const System& system) {
+  Worker worker(system);
+  const std::optional<StartProblem> problem = findStartProblem(system, worker, startState(system));
+  if (!problem) return std::nullopt;
+  return system.scenario().diagnosticAt(problem->pointer, "invalid start state: " + problem->message);
 }
 
 }  // namespace dcgplan::control

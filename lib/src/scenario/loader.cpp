@@ -22,6 +22,19 @@ const RobotSpec* Scenario::findRobot(const std::string& name) const {
   return nullptr;
 }
 
+Diagnostic Scenario::diagnosticAt(const std::string& pointer, std::string message) const {
+  std::pair<int, int> mark{0, 0};
+  for (std::string p = pointer;; p = p.substr(0, p.rfind('/'))) {
+    if (auto it = source_marks.find(p); it != source_marks.end()) {
+      mark = it->second;
+      break;
+    }
+    if (p.empty()) break;
+  }
+  return {display_name.empty() ? file.string() : display_name, mark.first, mark.second,
+          scenario_detail::YamlDocument::dottedPath(pointer), std::move(message)};
+}
+
 const std::string& scenarioSchema() { return scenario_detail::scenarioSchemaText(); }
 
 namespace {
@@ -309,8 +322,38 @@ class ScenarioReader {
         error("/goal/position_max/" + std::to_string(i),
               "the goal region is empty: " + formatNumber(goal.position_max[i]) + " is not greater than position_min[" +
                   std::to_string(i) + "] = " + formatNumber(goal.position_min[i]));
-    if (!goal.support.empty() && !scenario.findSurface(goal.support))
+    if (!goal.support.empty() && !scenario.findSurface(goal.support)) {
       error("/goal/support", "no surface is named '" + goal.support + "'");
+      return goal;
+    }
+    // The cube can rest in the region: on the support (or some surface), its centre inside the
+    // box at the resting height of one of its faces and over the surface's extent. (Checked for
+    // horizontal surfaces; a tilted one is taken as it is.)
+    bool on_a_surface = false;
+    for (const SurfaceSpec& surface : scenario.surfaces) {
+      if (!goal.support.empty() && surface.name != goal.support) continue;
+      if (surface.pose.linear().col(2).z() < 1.0 - 1e-9) {
+        on_a_surface = true;
+        break;
+      }
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = Eigen::Vector2d::Constant(-INFINITY);
+      for (double x : {goal.position_min.x(), goal.position_max.x()})
+        for (double y : {goal.position_min.y(), goal.position_max.y()}) {
+          const Eigen::Vector2d local = (surface.pose.inverse() * Eigen::Vector3d(x, y, surface.pose.translation().z())).head<2>();
+          lo = lo.cwiseMin(local);
+          hi = hi.cwiseMax(local);
+        }
+      const Eigen::Vector2d half = surface.extent / 2;
+      if ((lo.array() > half.array()).any() || (hi.array() < -half.array()).any()) continue;
+      for (int axis = 0; axis < 3; ++axis) {
+        const double rest = surface.pose.translation().z() + scenario.object.size[axis] / 2;
+        if (rest >= goal.position_min.z() - 1e-9 && rest <= goal.position_max.z() + 1e-9) on_a_surface = true;
+      }
+    }
+    if (!on_a_surface)
+      error("/goal", goal.support.empty() ? "the cube cannot rest in the goal region on any surface (no face's resting height lies inside it)"
+                                          : "the cube cannot rest in the goal region on '" + goal.support +
+                                                "' (no face's resting height lies inside it, or the region is off the surface)");
     return goal;
   }
 
@@ -375,9 +418,11 @@ Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
 
   Scenario scenario;
   scenario.file = fs::absolute(file).lexically_normal();
+  scenario.display_name = file_name;
   scenario.yaml_text = yaml_text;
   ScenarioReader(document, scenario.file, errors).read(scenario);
   if (!errors.empty()) throw InputError(std::move(errors));
+  for (const auto& [pointer, mark] : document.valueMarks()) scenario.source_marks[pointer] = {mark.line, mark.column};
   return scenario;
 }
 

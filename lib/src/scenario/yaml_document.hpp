@@ -34,6 +34,7 @@ class YamlDocument {
   // Where the value at a JSON pointer ("/robots/0/start") starts; the nearest enclosing value
   // that has a mark if the pointer itself has none (a missing key).
   Mark valueMark(const std::string& pointer) const;
+  const std::map<std::string, Mark>& valueMarks() const { return value_marks_; }
   // Where the key of the member at `pointer` starts (falls back to the value's mark).
   Mark keyMark(const std::string& pointer) const;
 

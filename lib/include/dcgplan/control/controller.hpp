@@ -10,6 +10,7 @@
 // A Worker holds every mutable buffer (kinematics, collision scene, QP); give each thread one.
 
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -69,5 +70,10 @@ SimulationResult simulateController(const System& system, Worker& worker, const 
 // What is wrong with a state as a start state: "" when it is valid, else e.g. "A/link_3 and
 // obstacle/lower_wall are 0.004 m apart (margin 0.010)" or "A/joint_2 is outside its limits".
 std::string checkStartState(const System& system, Worker& worker, const State& state);
+
+// The scenario's start state checked the same way, as a diagnostic at the scenario value that is
+// wrong (robots[i].start[j], robots[i].start or object.start_pose): what `validate` and `run`
+// report before any planning.
+std::optional<Diagnostic> startStateDiagnostic(const System& system);
 
 }  // namespace dcgplan::control

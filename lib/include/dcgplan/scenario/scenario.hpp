@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dcgplan/core/error.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/kinematics/model.hpp"
 
@@ -89,6 +90,7 @@ struct Scenario {
   std::string name;
   std::string description;
   std::filesystem::path file;  // absolute path of the scenario file
+  std::string display_name;    // the file as it was named (in messages)
   std::string yaml_text;       // the file exactly as read
   std::vector<std::filesystem::path> package_paths;  // absolute
   std::vector<RobotSpec> robots;
@@ -99,8 +101,15 @@ struct Scenario {
   PlannerParameters planner;
   ControllerParameters controller;
 
+  // Where each value starts in the file (JSON pointer, e.g. "/robots/0/start" -> line, column),
+  // so that checks after loading can still say FILE:LINE:COLUMN.
+  std::map<std::string, std::pair<int, int>> source_marks;
+
   const SurfaceSpec* findSurface(const std::string& name) const;
   const RobotSpec* findRobot(const std::string& name) const;
+  // A diagnostic at the value of `pointer` (or the nearest enclosing one that has a mark), with
+  // its dotted key (robots[0].start).
+  Diagnostic diagnosticAt(const std::string& pointer, std::string message) const;
 };
 
 }  // namespace dcgplan
