@@ -626,6 +626,15 @@ TEST_CASE("reader: clear errors for missing, non-HDF5 and foreign files", "[io]"
   }
   CHECK_THAT(message(dir.path() / "other.h5"), Catch::Contains("format is 'something-else'"));
 
+  // The first 20 kB of a real result file: the HDF5 signature, then nothing where the rest was.
+  writeResultFile(dir.path() / "whole.h5", fullResult());
+  {
+    std::ifstream in(dir.path() / "whole.h5", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    REQUIRE(bytes.size() > 20000);
+    std::ofstream(dir.path() / "truncated.h5", std::ios::binary) << bytes.substr(0, 20000);
+  }
+  CHECK_THAT(message(dir.path() / "truncated.h5"), Catch::Contains("truncated or damaged"));
   // A result file with a part removed names the part.
   writeResultFile(dir.path() / "cut.h5", testing::skeleton("benchmark1").result);
   {

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <ctime>
 #include <fstream>
 #include <random>
@@ -728,7 +729,14 @@ ResultFile readResultFile(const fs::path& path) {
   if (is_hdf5 <= 0) readFailure(path, "not an HDF5 file (a dcgplan result file is HDF5)");
 
   try {
-    H5::H5File file(path.string(), H5F_ACC_RDONLY);
+    std::optional<H5::H5File> opened;
+    try {
+      opened.emplace(path.string(), H5F_ACC_RDONLY);
+    } catch (const H5::Exception&) {
+      // The signature is there but the file cannot be opened: cut off while copying, or damaged.
+      readFailure(path, "cannot open it as HDF5: the file is truncated or damaged");
+    }
+    H5::H5File& file = *opened;
     const H5::Group root = file.openGroup("/");
     if (!h5::hasAttr(root, "format")) readFailure(path, "not a dcgplan result file (no root attribute 'format')");
     const std::string format = h5::readStringAttr(root, "format");
