@@ -26,7 +26,7 @@ struct RunOptions {
   int threads = 0;
   std::optional<double> time_limit;
   std::optional<std::string> strategy;
-  std::string targets = "informed";
+  std::optional<std::string> targets;
   double optimize = 0.0;
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
@@ -43,7 +43,8 @@ int run(const RunOptions& o) {
   options.time_limit = o.time_limit.value_or(scenario.planner.time_limit);
   const std::string strategy = o.strategy.value_or(scenario.planner.strategy == SearchStrategy::kUniform ? "uniform" : "informed");
   options.selection = strategy == "uniform" ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
-  options.targets = o.targets == "uniform" ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
+  const std::string targets = o.targets.value_or(scenario.planner.targets == SearchStrategy::kUniform ? "uniform" : "informed");
+  options.targets = targets == "uniform" ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
   options.optimize_seconds = o.optimize;
   options.time_weight = o.time_weight;
   options.save_tree = o.save_tree;
@@ -63,7 +64,7 @@ int run(const RunOptions& o) {
   checkResultFileWritable(output);  // fail before planning, not after
 
   spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}", scenario.name, options.threads,
-               options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategy, o.targets);
+               options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategy, targets);
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
   planning::PlanOutcome outcome = planning::plan(system, options);
@@ -117,7 +118,7 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--strategy", o->strategy, "Node selection: informed (default) or uniform (the paper's)")
       ->check(CLI::IsMember({"uniform", "informed"}));
-  cmd->add_option("--targets", o->targets, "Random-controller targets: informed (default) or uniform (the paper's)")
+  cmd->add_option("--targets", o->targets, "Random-controller targets: informed or uniform (the paper's); default: the scenario's, else informed")
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_option("--optimize", o->optimize, "After the first solution keep searching this many seconds for a faster one")
       ->check(CLI::NonNegativeNumber);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "dcgplan/core/error.hpp"
@@ -208,4 +209,21 @@ TEST_CASE("a file larger than the limit is refused unread, one at the limit is p
   // At the limit the YAML is read: an empty document is refused as empty, not as too large.
   CHECK_THAT(message(dir.write("at_limit.yaml", text)), Catch::Contains("the file is empty"));
   CHECK_THAT(message(dir.write("over_limit.yaml", text + "#")), Catch::Contains("1:1: larger than 1 MiB"));
+}
+
+TEST_CASE("planner.targets chooses the random controllers' targets (default informed)") {
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  CHECK(loadScenario(source / "scenarios" / "benchmark1.yaml").planner.targets == SearchStrategy::kInformed);
+  std::ifstream in(source / "tests" / "data" / "scenarios" / "one_arm.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string urdf = "../../../scenarios/robots/";
+  text.replace(text.find(urdf), urdf.size(), (source / "scenarios" / "robots").string() + "/");
+  TempDir dir;
+  CHECK(loadScenario(dir.write("uniform.yaml", text + "planner:\n  targets: uniform\n")).planner.targets == SearchStrategy::kUniform);
+  try {
+    loadScenario(dir.write("bad.yaml", text + "planner:\n  targets: random\n"));
+    FAIL("planner.targets: random was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("planner.targets"));
+  }
 }

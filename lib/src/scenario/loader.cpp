@@ -364,6 +364,7 @@ class ScenarioReader {
     planner.time_limit = node.value("time_limit", planner.time_limit);
     planner.seed = node.value("seed", planner.seed);
     if (node.value("strategy", std::string("informed")) == "uniform") planner.strategy = SearchStrategy::kUniform;
+    if (node.value("targets", std::string("informed")) == "uniform") planner.targets = SearchStrategy::kUniform;
     return planner;
   }
 

@@ -66,7 +66,8 @@ enum class SearchStrategy { kUniform, kInformed };
 struct PlannerParameters {
   double time_limit = 60.0;
   unsigned long long seed = 1;
-  SearchStrategy strategy = SearchStrategy::kInformed;
+  SearchStrategy strategy = SearchStrategy::kInformed;  // node selection
+  SearchStrategy targets = SearchStrategy::kInformed;   // random controllers' targets
 };
 
 struct ControllerParameters {
