@@ -37,6 +37,7 @@ int run(const RunOptions& o) {
   const Scenario scenario = loadScenario(o.scenario);
   const control::System system(scenario);
   if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system)) throw InputError(*problem);
+  if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty()) throw InputError(std::move(problems));
   planning::PlannerOptions options;
   options.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.seed = o.seed.value_or(scenario.planner.seed);

@@ -65,7 +65,7 @@ run)
   cmp <(h5dump -d /trajectory/q one_arm.h5 | tail -n +3) <(h5dump -d /trajectory/q again.h5 | tail -n +3) >/dev/null ||
     fail "two runs with the same seed differ"
   # Time limit without a solution: exit 1, file written, status time_limit.
-  expect 1 "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" --time-limit 1 -o limit.h5
+  expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 1 -o limit.h5
   [ "$(attr limit.h5 /result/status)" = time_limit ] || fail "status is not time_limit"
   # A start in collision is bad input: exit 2, the pair named, no file.
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/start_in_collision.yaml" -o bad.h5
@@ -76,6 +76,14 @@ run)
   expect 2 "$dcgplan" validate "$src/tests/data/scenarios/cube_in_obstacle.yaml"
   contains err "cube_in_obstacle.yaml:11:15: object.start_pose: invalid start state: cube and obstacle/block are in collision"
   [ ! -e bad.h5 ] || fail "a refused run wrote a file"
+  # A goal out of every robot's reach: refused by validate and by run, before planning.
+  expect 2 "$dcgplan" validate "$src/tests/data/scenarios/unreachable_goal.yaml"
+  contains err "unreachable_goal.yaml:20:3: goal: no robot's tool reaches the goal region"
+  expect 2 "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" -o bad.h5
+  contains err "unreachable_goal.yaml:20:3: goal: no robot's tool reaches the goal region"
+  [ ! -e bad.h5 ] || fail "a refused run wrote a file"
+  expect 2 "$dcgplan" validate "$src/tests/data/scenarios/unreachable_start.yaml"
+  contains err "object.start_pose: no robot's tool reaches the cube at (0.75, 0.5, 0.03)"
   # An output folder that does not exist: refused before planning.
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/one_arm.yaml" -o "$work/no/such/folder/x.h5"
   # A bad scenario: exit 2, no file.
@@ -84,7 +92,7 @@ run)
   ;;
 interrupt)
   # Ctrl-C: the result is written with status "interrupted", exit code 130.
-  "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" --time-limit 60 -o stopped.h5 >out 2>err &
+  "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 60 -o stopped.h5 >out 2>err &
   pid=$!
   sleep 1.5
   kill -INT "$pid"
@@ -93,7 +101,7 @@ interrupt)
   [ "$code" -eq 130 ] || { cat err >&2; fail "interrupted run exited $code, expected 130"; }
   [ "$(attr stopped.h5 /result/status)" = interrupted ] || fail "status is not interrupted"
   # Killed outright: nothing under the final name, no temporary file left in the folder.
-  "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" --time-limit 60 -o killed.h5 >out 2>err &
+  "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 60 -o killed.h5 >out 2>err &
   pid=$!
   sleep 1.5
   kill -KILL "$pid"

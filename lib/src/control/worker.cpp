@@ -1,6 +1,10 @@
 #include <optional>
 #include <sstream>
 
+#include <algorithm>
+#include <random>
+
+#include "dcgplan/control/inverse_kinematics.hpp"
 #include "worker_impl.hpp"
 
 namespace dcgplan::control {
@@ -19,6 +23,10 @@ State startState(const System& system) {
 }
 
 namespace {
+
+constexpr double kReachTolerance = 0.005;  // m
+constexpr int kReachAttempts = 10;         // starting configurations per robot
+constexpr double kReachTimeStep = 0.5;     // s, along a moving surface
 
 struct StartProblem {
   std::string message;
@@ -67,6 +75,76 @@ std::optional<StartProblem> findStartProblem(const System& system, Worker& worke
 std::string checkStartState(const System& system, Worker& worker, const State& state) {
   const std::optional<StartProblem> problem = findStartProblem(system, worker, state);
   return problem ? problem->message : std::string();
+}
+
+namespace {
+
+// Whether some robot's tool gets to `point` (position only: any orientation), by inverse
+// kinematics from the start and from a few more configurations spread over the limits.
+bool someRobotReaches(const System& system, const Eigen::Vector3d& point) {
+  IkTarget target;
+  target.position = point;
+  IkOptions options;
+  options.position_tolerance = kReachTolerance;
+  for (const RobotSystem& robot : system.robots()) {
+    kinematics::KinematicData data(*robot.model);
+    const Eigen::VectorXd lower = system.positionLower().segment(robot.offset, robot.nq);
+    const Eigen::VectorXd upper = system.positionUpper().segment(robot.offset, robot.nq);
+    std::mt19937_64 rng(1);
+    for (int attempt = 0; attempt < kReachAttempts; ++attempt) {
+      Eigen::VectorXd q = system.startConfiguration().segment(robot.offset, robot.nq);
+      if (attempt == 1) q = (lower + upper) / 2;
+      for (int i = 0; i < robot.nq && attempt > 1; ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+      if (solveIk(robot, data, target, q, options)) return true;
+    }
+  }
+  return false;
+}
+
+std::string formatPoint(const Eigen::Vector3d& p) {
+  std::ostringstream out;
+  out.precision(3);
+  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<Diagnostic> reachDiagnostics(const System& system) {
+  const Scenario& scenario = system.scenario();
+  std::vector<Diagnostic> problems;
+  // The goal: the cube's centre resting over the middle of the region, on its lowest face.
+  const Eigen::Vector3d goal_centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
+  double lowest = INFINITY;
+  for (int m : system.goalModes()) {
+    const SurfaceSpec& surface = scenario.surfaces[static_cast<std::size_t>(system.surfaceOfMode(m))];
+    lowest = std::min(lowest, surface.pose.translation().z() + scenario.object.size.minCoeff() / 2);
+  }
+  const Eigen::Vector3d goal(goal_centre.x(), goal_centre.y(),
+                             std::clamp(lowest, scenario.goal.position_min.z(), scenario.goal.position_max.z()));
+  if (!someRobotReaches(system, goal))
+    problems.push_back(scenario.diagnosticAt("/goal", "no robot's tool reaches the goal region: inverse kinematics for " +
+                                                          formatPoint(goal) + " fails for every robot"));
+  // The start: where the cube is, or, on a moving surface, anywhere on its way until it leaves.
+  const SurfaceSpec* start_surface = scenario.findSurface(scenario.object.start_support);
+  const Eigen::Vector3d velocity = start_surface ? start_surface->velocity : Eigen::Vector3d::Zero();
+  bool reachable = false;
+  Eigen::Vector3d p = scenario.object.start_pose.translation();
+  for (double t = 0.0; !reachable && t <= scenario.planner.time_limit; t += kReachTimeStep) {
+    p = scenario.object.start_pose.translation() + velocity * t;
+    if (start_surface) {
+      const Eigen::Vector3d local = start_surface->pose.inverse() * p;
+      if (std::abs(local.x()) > start_surface->extent.x() / 2 || std::abs(local.y()) > start_surface->extent.y() / 2) break;
+    }
+    reachable = someRobotReaches(system, p);
+    if (velocity.squaredNorm() == 0.0) break;
+  }
+  if (!reachable)
+    problems.push_back(scenario.diagnosticAt("/object/start_pose", velocity.squaredNorm() > 0
+                                                                       ? "no robot's tool reaches the cube anywhere on its way along " +
+                                                                             scenario.object.start_support
+                                                                       : "no robot's tool reaches the cube at " + formatPoint(p)));
+  return problems;
 }
 
 std::optional<Diagnostic> startStateDiagnostic(const System& system) {

@@ -1,5 +1,6 @@
 # yaml-language-server: $schema=../../../schemas/scenario.schema.json
-# The goal lies beyond the arm's reach: the planner can only run out of time.
+# The goal lies beyond the arm's reach: validate and run refuse it; the planner itself (library
+# tests) can only run out of time.
 name: unreachable_goal
 robots:
   - name: A

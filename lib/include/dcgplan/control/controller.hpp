@@ -76,4 +76,10 @@ std::string checkStartState(const System& system, Worker& worker, const State& s
 // report before any planning.
 std::optional<Diagnostic> startStateDiagnostic(const System& system);
 
+// Whether the task is within reach: some robot's tool reaches the goal region (the cube resting
+// over its middle) and the cube's start (on a moving surface, some point of its way), by inverse
+// kinematics for the position only. Diagnostics at `goal` and `object.start_pose`; empty when
+// both are reachable. Collisions are left to the planner.
+std::vector<Diagnostic> reachDiagnostics(const System& system);
+
 }  // namespace dcgplan::control
