@@ -133,8 +133,7 @@ class Simulation {
           outcome = Outcome::kNoGrasp;  // the palm would land on the other gripper's finger
           return false;
         }
-        busy |= 1u << axisOfFace(palm_face);
-        busy |= 1u << closing_axis;
+        busy |= heldAxes(state_.grasp, system_.robot(holder).grasps);
       } else {
         busy |= 1u << axisOfFace(system_.graph().mode(state_.mode).face);
       }

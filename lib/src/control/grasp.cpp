@@ -63,6 +63,10 @@ unsigned GripperGrasps::unfitClosingAxes(int face) const {
   return bits;
 }
 
+bool GripperGrasps::canGrasp(int face, unsigned busy_axes) const {
+  return (busy_axes | unfitClosingAxes(face) | (1u << axisOfFace(face))) != 0b111u;
+}
+
 bool GripperGrasps::canGraspAny() const {
   for (const GraspFit& f : fits_)
     if (f.fits) return true;
@@ -111,6 +115,12 @@ std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper) {
   for (int face = 0; face < kNumFaces; ++face)
     if (face != palm_face && axisOfFace(face) != closing_axis) faces.push_back(face);
   return faces;
+}
+
+unsigned heldAxes(const Pose& grasp, const GripperGrasps& gripper) {
+  int palm_face = 0, closing_axis = 0;
+  graspFaces(grasp, gripper, palm_face, closing_axis);
+  return (1u << axisOfFace(palm_face)) | (1u << closing_axis);
 }
 
 }  // namespace dcgplan::control

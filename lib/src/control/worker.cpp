@@ -1,8 +1,7 @@
-#include <optional>
-#include <sstream>
-
 #include <algorithm>
+#include <optional>
 #include <random>
+#include <sstream>
 
 #include "dcgplan/control/inverse_kinematics.hpp"
 #include "worker_impl.hpp"

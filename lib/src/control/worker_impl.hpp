@@ -25,7 +25,7 @@ struct Worker::Impl {
     pairs.resize(scene.maxPairs());
     scene.setAccuracy(kDistanceAccuracy);
     s.placeStaticBodies(scene);
-    excluded.reserve(64 + s.barrierExceptions().size());
+    excluded.reserve(64);
     const int J = s.numJoints();
     u_ref.resize(J);
     lb_u.resize(J);
@@ -73,7 +73,6 @@ struct Worker::Impl {
     excluded.clear();
     if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
     else excluded.push_back(orderedPair(system.objectBody(), system.surfaceBody(system.surfaceOfMode(state.mode))));
-    excluded.insert(excluded.end(), system.barrierExceptions().begin(), system.barrierExceptions().end());
     geometry::DistanceQuery query;
     query.activation_distance = system.scenario().controller.activation_distance;
     query.also_excluded = excluded;

@@ -224,23 +224,27 @@ class Search {
     best_ = std::move(solution);
   }
 
+  // The earliest violation in the trajectory (one not tied to a sample when there is none).
+  static const verify::Violation* firstViolation(const verify::Report& report) {
+    const verify::Violation* first = nullptr;
+    for (const verify::Violation& v : report.violations)
+      if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
+    return first;
+  }
+
   // The node whose incoming controller holds the first violating sample (the goal node for
   // findings not tied to a sample).
   static std::int64_t firstFailingNode(const Solution& solution, const verify::Report& report) {
-    long first = std::numeric_limits<long>::max();
-    for (const verify::Violation& v : report.violations)
-      if (v.first_sample >= 0) first = std::min(first, v.first_sample);
-    if (first == std::numeric_limits<long>::max()) return solution.path.back();
-    const double t = solution.trajectory.t[std::min<Eigen::Index>(first, solution.trajectory.t.size() - 1)];
+    const verify::Violation* first = firstViolation(report);
+    if (first == nullptr || first->first_sample < 0) return solution.path.back();
+    const double t = solution.trajectory.t[std::min<Eigen::Index>(first->first_sample, solution.trajectory.t.size() - 1)];
     for (Eigen::Index k = 0; k < solution.plan.t_end.size(); ++k)
       if (t < solution.plan.t_end[k]) return solution.path[static_cast<std::size_t>(k + 1)];
     return solution.path.back();
   }
 
   static std::string firstFinding(const verify::Report& report) {
-    const verify::Violation* first = nullptr;
-    for (const verify::Violation& v : report.violations)
-      if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
+    const verify::Violation* first = firstViolation(report);
     return first ? std::string(verify::kindName(first->kind)) + ": " + first->message : "no violation recorded";
   }
 

@@ -188,9 +188,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
   const int robots = static_cast<int>(scenario.robots.size());
   if (robots < 2) return false;
   const Pose tool_in_object = state.grasp.inverse();
-  int palm_face = 0, closing_axis = 0;
-  control::graspFaces(state.grasp, system_.robot(robot).grasps, palm_face, closing_axis);
-  const unsigned busy = (1u << control::axisOfFace(palm_face)) | (1u << closing_axis);
+  const unsigned busy = control::heldAxes(state.grasp, system_.robot(robot).grasps);
   const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
   const control::RobotSystem& taker = system_.robot(other);
   const control::RobotSystem& holder = system_.robot(robot);
@@ -243,12 +241,11 @@ int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& h
                                 unsigned busy, std::mt19937_64& rng) const {
   int palm_face = 0, closing_axis = 0;
   control::graspFaces(grasp, holder.grasps, palm_face, closing_axis);
-  auto graspable = [&](int face) { return (busy | taker.grasps.unfitClosingAxes(face) | (1u << control::axisOfFace(face))) != 7u; };
   const int opposite = palm_face ^ 1;
-  if (graspable(opposite)) return opposite;
+  if (taker.grasps.canGrasp(opposite, busy)) return opposite;
   std::vector<int> faces;
   for (int face : control::freeFaces(grasp, holder.grasps))
-    if (graspable(face)) faces.push_back(face);
+    if (taker.grasps.canGrasp(face, busy)) faces.push_back(face);
   if (faces.empty()) return -1;
   return faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
 }
@@ -256,13 +253,11 @@ int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& h
 // Whether another robot's gripper can take the held object at some free face.
 bool TargetSampler::canHandOver(const control::State& state, int holder) const {
   const control::RobotSystem& h = system_.robot(holder);
-  int palm_face = 0, closing_axis = 0;
-  control::graspFaces(state.grasp, h.grasps, palm_face, closing_axis);
-  const unsigned busy = (1u << control::axisOfFace(palm_face)) | (1u << closing_axis);
+  const unsigned busy = control::heldAxes(state.grasp, h.grasps);
   for (const control::RobotSystem& taker : system_.robots()) {
     if (&taker == &h) continue;
     for (int face : control::freeFaces(state.grasp, h.grasps))
-      if ((busy | taker.grasps.unfitClosingAxes(face) | (1u << control::axisOfFace(face))) != 7u) return true;
+      if (taker.grasps.canGrasp(face, busy)) return true;
   }
   return false;
 }

@@ -276,7 +276,7 @@ class Verifier {
     for (const SurfaceWorldData& s : world_.surfaces) {
       const geometry::PlacedShape slab = geometry::surfaceSlab(s.extent.x(), s.extent.y(), geometry::kSurfaceSlabThickness);
       surface_bodies_.push_back(description_->addBody({uniqueName(s.name, "surface"), {slab}, true}));
-      static_poses_.push_back(fromPoseVector(s.pose));
+      static_poses_.emplace_back(surface_bodies_.back(), fromPoseVector(s.pose));
     }
     for (const ObstacleWorldData& o : world_.obstacles) {
       geometry::Shape shape = geometry::Box{o.size};
@@ -291,12 +291,11 @@ class Verifier {
         }
       }
       try {
-        description_->addBody({uniqueName(o.name, "obstacle"), {{shape, Pose::Identity()}}, true});
+        static_poses_.emplace_back(description_->addBody({uniqueName(o.name, "obstacle"), {{shape, Pose::Identity()}}, true}),
+                                   fromPoseVector(o.pose));
       } catch (const std::invalid_argument& e) {
         structure(o.name, "obstacle " + o.name + ": " + e.what());
-        continue;
       }
-      static_poses_.push_back(fromPoseVector(o.pose));
     }
     report_.bodies = description_->bodyCount();
   }
@@ -306,7 +305,8 @@ class Verifier {
   void prepareCollisionScene() {
     {
       geometry::CollisionScene start(description_);
-      placeBodies(start);
+      placeStaticBodies(start);
+      placeMovingBodies(start);
       const geometry::BodyId mode_dependent[] = {object_body_};
       geometry::excludeTouchingPairs(*description_, start, mode_dependent, opt_.touching_tolerance);
     }
@@ -319,17 +319,20 @@ class Verifier {
       if (why) report_.excluded_pairs.push_back({description_->body(pair.a).name, description_->body(pair.b).name, why});
     }
     scene_.emplace(description_);
+    placeStaticBodies(*scene_);
     distances_.resize(scene_->maxPairs());
     report_.checked_pairs = scene_->maxPairs();
   }
 
-  // The poses of every body at the current sample: robots (forward kinematics already computed),
-  // the object, the static bodies.
-  void placeBodies(geometry::CollisionScene& scene) const {
+  // Surfaces and obstacles: placed once per scene.
+  void placeStaticBodies(geometry::CollisionScene& scene) const {
+    for (const auto& [body, pose] : static_poses_) scene.setPose(body, pose);
+  }
+
+  // The poses at the current sample: robots (forward kinematics already computed), the object.
+  void placeMovingBodies(geometry::CollisionScene& scene) const {
     for (const RobotState& r : robots_) geometry::setRobotPoses(scene, r.bodies, *r.data);
     scene.setPose(object_body_, object_pose_);
-    const std::size_t first_static = static_cast<std::size_t>(object_body_) + 1;
-    for (std::size_t i = 0; i < static_poses_.size(); ++i) scene.setPose(static_cast<geometry::BodyId>(first_static + i), static_poses_[i]);
   }
 
   bool checkTrajectoryPresent() {
@@ -643,7 +646,7 @@ class Verifier {
       if (holding & (1u << r)) geometry::appendHeldObjectPairs(robots_[r].gripper, object_body_, mode_excluded_);
     for (std::size_t s = 0; s < surface_bodies_.size(); ++s)
       if (resting & (1u << s)) mode_excluded_.push_back({object_body_, surface_bodies_[s]});
-    placeBodies(*scene_);
+    placeMovingBodies(*scene_);
     geometry::DistanceQuery query;
     query.activation_distance = opt_.clearance_margin;
     query.also_excluded = mode_excluded_;
@@ -736,7 +739,7 @@ class Verifier {
   std::vector<geometry::BodyPair> mode_excluded_;
   geometry::BodyId object_body_ = 0;
   std::vector<geometry::BodyId> surface_bodies_;
-  std::vector<Pose> static_poses_;  // surfaces, then obstacles: the bodies after the object
+  std::vector<std::pair<geometry::BodyId, Pose>> static_poses_;  // surfaces and obstacles
   Pose object_pose_ = Pose::Identity();
   Eigen::Quaterniond object_quat_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond object_quat_prev_ = Eigen::Quaterniond::Identity();

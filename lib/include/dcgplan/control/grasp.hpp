@@ -39,6 +39,9 @@ class GripperGrasps {
   // Bit i set: the box does not fit with the palm on `face` and the fingers closing along axis i.
   unsigned unfitClosingAxes(int face) const;
   bool canGraspAny() const;
+  // Whether the palm can take `face` with the fingers along a cube axis that fits and is not busy
+  // (bit i of `busy_axes` set: axis i is used by another support).
+  bool canGrasp(int face, unsigned busy_axes) const;
 
  private:
   std::array<GraspFit, 9> fits_{};
@@ -71,6 +74,9 @@ void graspFaces(const Pose& grasp, const GripperGrasps& gripper, int& palm_face,
 
 // The faces a held object leaves free for another support: all but the palm's and the fingers'.
 std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper);
+
+// The cube axes a grasp uses (bits: the palm's axis and the closing axis), busy for another gripper.
+unsigned heldAxes(const Pose& grasp, const GripperGrasps& gripper);
 
 inline int axisOfFace(int face) { return face / 2; }
 

@@ -73,9 +73,11 @@ class System {
   bool inGoalRegion(const Eigen::Vector3d& object_centre) const;
 
   // Fault injection for tests: the controllers stop keeping these pairs apart (no barrier rows,
-  // no collision failure), while the verifier still checks them. Call before making workers.
-  void ignoreInBarriersForTesting(std::vector<geometry::BodyPair> pairs) { barrier_exceptions_ = std::move(pairs); }
-  const std::vector<geometry::BodyPair>& barrierExceptions() const { return barrier_exceptions_; }
+  // no collision failure), while the verifier, which builds its own scene, still checks them.
+  // Call before making workers (their scenes take the matrix when made).
+  void ignoreInBarriersForTesting(const std::vector<geometry::BodyPair>& pairs) {
+    for (const geometry::BodyPair& p : pairs) scene_->acm().exclude(p.a, p.b, geometry::Exclusion::kUser);
+  }
 
  private:
   void fitGrippers(const geometry::SceneDescription& scene);
@@ -92,7 +94,6 @@ class System {
   std::vector<int> gripper_owner_, surface_of_body_, robot_of_body_, link_of_body_;
   int start_mode_ = 0;
   std::vector<int> goal_modes_, goal_distance_;
-  std::vector<geometry::BodyPair> barrier_exceptions_;
 };
 
 }  // namespace dcgplan::control
