@@ -167,6 +167,10 @@ void printHuman(const ResultFile& r, const std::string& file) {
     << " controllers simulated, " << s.control_steps << " control steps\n";
   o << "  cost:       " << s.qp_solves << " QP solves (" << fixed(s.qp_time_s, 3) << " s), " << s.distance_queries
     << " distance queries\n";
+  if (s.random_targets_sampled > 0)
+    o << "  targets:    " << s.random_targets_sampled << " uniform random targets drawn, " << s.random_targets_rejected
+      << " refused as violating their mode ("
+      << fixed(100.0 * static_cast<double>(s.random_targets_rejected) / static_cast<double>(s.random_targets_sampled), 1) << "%)\n";
   if (!s.outcome_names.empty()) {
     std::int64_t total = 0;
     for (std::int64_t c : s.outcome_counts) total += c;

@@ -27,14 +27,32 @@ struct RunOptions {
   std::optional<double> time_limit;
   std::optional<std::string> strategy;
   std::optional<std::string> targets;
+  bool paper = false;
+  std::optional<bool> repeat_transitions;
+  std::optional<double> min_random_duration;
+  std::optional<bool> fail_fast;
   double optimize = 0.0;
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
   std::string command_line;
 };
 
+SearchStrategy strategyNamed(const std::string& name) { return name == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed; }
+const char* strategyName(SearchStrategy s) { return s == SearchStrategy::kUniform ? "uniform" : "informed"; }
+
+// The scenario's choices, then --paper, then the options given one by one.
+void applyChoices(const RunOptions& o, Scenario& scenario) {
+  if (o.paper) applyPreset(PlannerPreset::kPaper, scenario.planner, scenario.controller);
+  if (o.strategy) scenario.planner.strategy = strategyNamed(*o.strategy);
+  if (o.targets) scenario.planner.targets = strategyNamed(*o.targets);
+  if (o.repeat_transitions) scenario.planner.repeat_transitions = *o.repeat_transitions;
+  if (o.min_random_duration) scenario.planner.min_random_duration = *o.min_random_duration;
+  if (o.fail_fast) scenario.controller.fail_fast = *o.fail_fast;
+}
+
 int run(const RunOptions& o) {
-  const Scenario scenario = loadScenario(o.scenario);
+  Scenario scenario = loadScenario(o.scenario);
+  applyChoices(o, scenario);
   const control::System system(scenario);
   if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system)) throw InputError(*problem);
   if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty()) throw InputError(std::move(problems));
@@ -42,10 +60,11 @@ int run(const RunOptions& o) {
   options.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.seed = o.seed.value_or(scenario.planner.seed);
   options.time_limit = o.time_limit.value_or(scenario.planner.time_limit);
-  const std::string strategy = o.strategy.value_or(scenario.planner.strategy == SearchStrategy::kUniform ? "uniform" : "informed");
-  options.selection = strategy == "uniform" ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
-  const std::string targets = o.targets.value_or(scenario.planner.targets == SearchStrategy::kUniform ? "uniform" : "informed");
-  options.targets = targets == "uniform" ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
+  const PlannerParameters& choices = scenario.planner;
+  options.selection = choices.strategy == SearchStrategy::kUniform ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
+  options.targets = choices.targets == SearchStrategy::kUniform ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
+  options.repeat_transitions = choices.repeat_transitions;
+  options.min_random_duration = choices.min_random_duration;
   options.optimize_seconds = o.optimize;
   options.time_weight = o.time_weight;
   options.save_tree = o.save_tree;
@@ -64,8 +83,11 @@ int run(const RunOptions& o) {
   const std::filesystem::path output = o.output.empty() ? std::filesystem::path(scenario.name + ".h5") : std::filesystem::path(o.output);
   checkResultFileWritable(output);  // fail before planning, not after
 
-  spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}", scenario.name, options.threads,
-               options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategy, targets);
+  spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}", scenario.name,
+               options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategyName(choices.strategy),
+               strategyName(choices.targets), choices.repeat_transitions ? ", transitions at every expansion" : "",
+               choices.min_random_duration > 0 ? "" : ", every random motion kept",
+               scenario.controller.fail_fast ? "" : ", no fail-fast");
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
   planning::PlanOutcome outcome = planning::plan(system, options);
@@ -117,10 +139,23 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock limit in seconds (default: the scenario's, else 60)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--strategy", o->strategy, "Node selection: informed (default) or uniform (the paper's)")
+  cmd->add_option("--strategy", o->strategy, "Node selection: informed or uniform (the paper's); default: the scenario's, else informed")
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_option("--targets", o->targets, "Random-controller targets: informed or uniform (the paper's); default: the scenario's, else informed")
       ->check(CLI::IsMember({"uniform", "informed"}));
+  cmd->add_flag("--paper", o->paper,
+               "Every choice as the paper makes it: uniform selection and targets, transitions at every expansion, every random "
+               "motion kept (docs/planner.md); the options below override it");
+  // An on/off pair sets the optional only when given (the preset or the scenario decides otherwise).
+  const auto on_off = [cmd](const std::string& names, std::optional<bool>& value, const std::string& help) {
+    cmd->add_flag_function(names, [&value](std::int64_t count) { value = count > 0; }, help);
+  };
+  on_off("--repeat-transitions,!--no-repeat-transitions", o->repeat_transitions,
+         "Transitions at every expansion of a node, as the paper's loop (default: at the first only)");
+  cmd->add_option("--min-random-duration", o->min_random_duration, "Random motions shorter than this (s) add no node (default 0.1)")
+      ->check(CLI::NonNegativeNumber);
+  on_off("--fail-fast,!--no-fail-fast", o->fail_fast,
+         "End transitions known to be useless early: out of reach, too much tilt, residual not shrinking (default: on)");
   cmd->add_option("--optimize", o->optimize, "After the first solution keep searching this many seconds for a faster one")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-weight", o->time_weight,

@@ -64,6 +64,15 @@ run)
   expect 0 "$dcgplan" run "$src/tests/data/scenarios/one_arm.yaml" --threads 1 --seed 1 -o again.h5
   cmp <(h5dump -d /trajectory/q one_arm.h5 | tail -n +3) <(h5dump -d /trajectory/q again.h5 | tail -n +3) >/dev/null ||
     fail "two runs with the same seed differ"
+  # The paper's preset: its choices are logged, options given after it override them, the uniform
+  # targets drawn and refused are counted in the file and shown by info (only when there are any).
+  expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --paper --time-limit 1 -o paper.h5
+  contains err "strategy uniform, targets uniform, transitions at every expansion, every random motion kept"
+  expect 0 "$dcgplan" info paper.h5
+  contains out "uniform random targets drawn"
+  expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --paper --strategy informed --no-repeat-transitions \
+    --no-fail-fast --time-limit 1 -o paper.h5
+  contains err "strategy informed, targets uniform, every random motion kept, no fail-fast"
   # Time limit without a solution: exit 1, file written, status time_limit.
   expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 1 -o limit.h5
   [ "$(attr limit.h5 /result/status)" = time_limit ] || fail "status is not time_limit"

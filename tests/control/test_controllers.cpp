@@ -366,3 +366,62 @@ TEST_CASE("a control step does not allocate: a controller's allocations do not g
   REQUIRE(grasp_steps > 100);
   CHECK(grasp_run < grasp_steps / 3);
 }
+
+TEST_CASE("a configuration satisfies its mode exactly when every pair keeps its margin (checked against the scene's distances)") {
+  const Scenario s = benchmark(2);  // the lower wall between the robots
+  const System system(s);
+  Worker worker(system);
+  State start = startState(system);
+  CHECK(satisfiesMode(system, worker, start));
+  // Random configurations: those refused have a pair closer than the smallest margin or a joint
+  // out of range; those accepted keep every pair at least the smallest margin apart. Both occur.
+  std::mt19937_64 rng(5);
+  int accepted = 0, refused = 0;
+  for (int k = 0; k < 200; ++k) {
+    State state = start;
+    for (int i = 0; i < system.numJoints(); ++i)
+      state.q[i] = std::uniform_real_distribution<double>(system.positionLower()[i], system.positionUpper()[i])(rng);
+    Sample sample;
+    sample.mode = state.mode;
+    sample.q = state.q;
+    sample.object_pose = toPoseVector(state.object_pose);
+    const double smallest = smallestDistance(system, {sample});
+    const bool ok = satisfiesMode(system, worker, state);
+    if (ok) CHECK(smallest >= s.controller.gripper_object_margin);
+    if (smallest >= s.controller.collision_margin) CHECK(ok);
+    (ok ? accepted : refused) += 1;
+  }
+  CHECK(accepted > 10);
+  CHECK(refused > 10);
+  // Out of the joint limits.
+  State beyond = start;
+  beyond.q[1] = system.positionUpper()[1] + 0.01;
+  CHECK_FALSE(satisfiesMode(system, worker, beyond));
+}
+
+double collisionMargin(const System& system) { return system.scenario().controller.collision_margin; }
+
+TEST_CASE("a held cube under the table does not satisfy its mode even where it touches nothing") {
+  const Scenario s = benchmark(1);
+  const System system(s);
+  Worker worker(system);
+  const State held = graspFromTable(system, worker, 4).state;  // A's palm on +z, the tool pointing down
+  // Just grasped, the cube still touches the table: a target must keep the held cube clear of it.
+  State just_grasped = held;
+  CHECK_FALSE(satisfiesMode(system, worker, just_grasped));
+  // Lifted 0.25 m, it is clear of everything.
+  State lifted = held;
+  lifted.q = ikTarget(system, held.q, 0, held.object_pose.translation() + Eigen::Vector3d(0, 0, 0.25), -Eigen::Vector3d::UnitZ());
+  CHECK(satisfiesMode(system, worker, lifted));
+  // The same grasp with the cube 0.6 m further along the tool's axis: below the table top, clear
+  // of every body.
+  State below = lifted;
+  below.grasp.translation() += Eigen::Vector3d(0, 0, 0.6);
+  CHECK_FALSE(satisfiesMode(system, worker, below));
+  CHECK(below.object_pose.translation().z() < -0.2);
+  Sample sample;
+  sample.mode = below.mode;
+  sample.q = below.q;
+  sample.object_pose = toPoseVector(below.object_pose);
+  CHECK(smallestDistance(system, {sample}) > collisionMargin(system));
+}

@@ -205,3 +205,42 @@ TEST_CASE("with verification, a reported solution passes the verifier") {
   INFO(verify::formatReport(report));
   CHECK(report.ok());
 }
+
+TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, transitions at every expansion") {
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  planning::PlannerOptions o = options(1, 4, 3.0);
+  o.selection = planning::NodeSelection::kUniform;
+  o.targets = planning::TargetSampling::kUniform;
+  o.min_random_duration = 0.0;
+  o.save_tree = true;
+  o.repeat_transitions = true;
+  const planning::PlanOutcome paper = planning::plan(system, o);
+  const RunStatistics& st = paper.statistics;
+  // At least one draw per iteration; some draws put the arm into the table and are refused.
+  CHECK(st.random_targets_sampled >= st.iterations);
+  CHECK(st.random_targets_rejected > 0);
+  CHECK(st.random_targets_rejected < st.random_targets_sampled);
+  // The control steps are accounted for per mode pair.
+  std::int64_t steps = 0;
+  for (std::int64_t n : st.mode_pair_steps) steps += n;
+  CHECK(steps == st.control_steps);
+  CHECK(st.mode_pair_steps.size() == st.mode_pair_from.size());
+  // Later expansions add the states that transitions reached at the first one again: siblings
+  // with equal states. Without repetition a transition's state appears once under its parent.
+  const auto duplicates = [](const TreeData& tree) {
+    int count = 0;
+    for (std::size_t i = 1; i < tree.parent.size(); ++i)
+      for (std::size_t j = 1; j < i; ++j)
+        if (tree.parent[i] == tree.parent[j] && tree.mode[i] == tree.mode[j] && tree.mode[i] != tree.mode[static_cast<std::size_t>(tree.parent[i])] &&
+            tree.q.row(static_cast<Eigen::Index>(i)) == tree.q.row(static_cast<Eigen::Index>(j)))
+          ++count;
+    return count;
+  };
+  REQUIRE(paper.tree.has_value());
+  CHECK(duplicates(*paper.tree) > 0);
+  o.repeat_transitions = false;
+  const planning::PlanOutcome once = planning::plan(system, o);
+  REQUIRE(once.tree.has_value());
+  CHECK(duplicates(*once.tree) == 0);
+}

@@ -129,6 +129,11 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   CHECK(planner["time_limit"]["default"].get<double>() == p.time_limit);
   CHECK(planner["seed"]["default"].get<unsigned long long>() == p.seed);
   CHECK(planner["strategy"]["default"] == "informed");
+  CHECK(planner["preset"]["default"] == "default");
+  CHECK(planner["repeat_transitions"]["default"].get<bool>() == p.repeat_transitions);
+  CHECK(planner["min_random_duration"]["default"].get<double>() == p.min_random_duration);
+  CHECK(controller["fail_fast"]["default"].get<bool>() == c.fail_fast);
+  CHECK(controller["random_max_error"]["default"].get<double>() == c.random_max_error);
   CHECK(schema["definitions"]["limits"]["properties"]["acceleration"]["default"].get<double>() ==
         kDefaultAccelerationLimit);
   // Every property of every object in the schema is documented.
@@ -225,5 +230,38 @@ TEST_CASE("planner.targets chooses the random controllers' targets (default info
     FAIL("planner.targets: random was accepted");
   } catch (const InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains("planner.targets"));
+  }
+}
+
+TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to it override the preset") {
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  std::ifstream in(source / "tests" / "data" / "scenarios" / "one_arm.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string urdf = "../../../scenarios/robots/";
+  text.replace(text.find(urdf), urdf.size(), (source / "scenarios" / "robots").string() + "/");
+  TempDir dir;
+  const Scenario ours = loadScenario(dir.write("ours.yaml", text));
+  CHECK(ours.planner.preset == PlannerPreset::kDefault);
+  const Scenario paper = loadScenario(dir.write("paper.yaml", text + "planner:\n  preset: paper\n"));
+  CHECK(paper.planner.preset == PlannerPreset::kPaper);
+  CHECK(paper.planner.strategy == SearchStrategy::kUniform);
+  CHECK(paper.planner.targets == SearchStrategy::kUniform);
+  CHECK(paper.planner.repeat_transitions);
+  CHECK(paper.planner.min_random_duration == 0.0);
+  CHECK(paper.controller.random_max_error == 0.0);
+  CHECK(paper.controller.fail_fast == ours.controller.fail_fast);
+  CHECK(paper.planner.time_limit == ours.planner.time_limit);  // not a choice of the method
+  CHECK(paper.controller.kp == ours.controller.kp);
+  const Scenario mixed = loadScenario(dir.write(
+      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\ncontroller:\n  fail_fast: false\n"));
+  CHECK(mixed.planner.strategy == SearchStrategy::kInformed);
+  CHECK(mixed.planner.targets == SearchStrategy::kUniform);
+  CHECK_FALSE(mixed.planner.repeat_transitions);
+  CHECK_FALSE(mixed.controller.fail_fast);
+  try {
+    loadScenario(dir.write("bad.yaml", text + "planner:\n  preset: faithful\n"));
+    FAIL("planner.preset: faithful was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("planner.preset"));
   }
 }

@@ -149,7 +149,11 @@ class Simulation {
       }
       target_.grasp_rotation = choice->tool_in_object;
       target_.fit = choice->fit;
-      // Fail fast: a grasp pose out of reach makes the transition hopeless from the start.
+      phase_ = 0;
+      // Fail fast: a grasp pose out of reach makes the transition hopeless from the start. Not in
+      // a hand-over: the holder moves the cube towards the taker in the same QP, so where the
+      // cube is now says little (the residual's progress decides instead).
+      if (!params_.fail_fast || holder >= 0) return true;
       IkTarget reach;
       reach.full_orientation = true;
       reach.rotation = state_.object_pose.linear() * target_.grasp_rotation;
@@ -167,7 +171,6 @@ class Simulation {
         outcome = Outcome::kUnreachable;
         return false;
       }
-      phase_ = 0;
     } else {
       target_.surface = system_.surfaceOfMode(to);
       int palm_face = 0, closing_axis = 0;
@@ -181,7 +184,7 @@ class Simulation {
       // need a regrasp, not a wrist rotation under constraints.
       const SurfaceSpec& onto = surfaceSpec(target_.surface);
       const Eigen::Vector3d face_normal = state_.object_pose.linear() * faceNormal(target_.face);
-      if (face_normal.dot(-onto.pose.linear().col(2)) < std::cos(kMaxPlacementTilt)) {
+      if (params_.fail_fast && face_normal.dot(-onto.pose.linear().col(2)) < std::cos(kMaxPlacementTilt)) {
         outcome = Outcome::kHopeless;
         return false;
       }
@@ -376,7 +379,8 @@ class Simulation {
   void referenceInput() {
     if (controller_.kind == Controller::Kind::kRandom) {
       for (int i = 0; i < J_; ++i) {
-        const double error = std::clamp(controller_.target_q[i] - state_.q[i], -kMaxJointError, kMaxJointError);
+        const double limit = params_.random_max_error > 0 ? params_.random_max_error : INFINITY;
+        const double error = std::clamp(controller_.target_q[i] - state_.q[i], -limit, limit);
         w_.u_ref[i] = kJointKp * error - kJointKd * state_.qd[i];
       }
     } else {
@@ -459,7 +463,7 @@ class Simulation {
         switchToGrasp();
         return Outcome::kSwitched;
       }
-      return progress(position + 0.1 * angle, kHopelessWindow, kHopelessShrink) ? std::nullopt
+      return !params_.fail_fast || progress(position + 0.1 * angle, kHopelessWindow, kHopelessShrink) ? std::nullopt
                                                                                : std::optional<Outcome>(Outcome::kHopeless);
     }
     const double height = std::abs(error_[2]), tilt = error_.segment<2>(3).norm();
@@ -469,7 +473,7 @@ class Simulation {
       switchToPlacement();
       return Outcome::kSwitched;
     }
-    return progress(height + 0.1 * tilt, kHopelessWindow, kHopelessShrink) ? std::nullopt
+    return !params_.fail_fast || progress(height + 0.1 * tilt, kHopelessWindow, kHopelessShrink) ? std::nullopt
                                                                           : std::optional<Outcome>(Outcome::kHopeless);
   }
 

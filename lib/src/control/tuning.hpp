@@ -20,7 +20,6 @@ inline constexpr double kPlacementHeightTolerance = 0.00025;  // m, switch into 
 inline constexpr double kPlacementTiltTolerance = 0.0044;     // rad (0.25 degrees)
 inline constexpr double kPlacementVelocityTolerance = 0.0008; // m/s
 inline constexpr double kJointKp = 25.0, kJointKd = 10.0;     // random controller's joint-space PD
-inline constexpr double kMaxJointError = 0.5;                 // rad, clamps the PD pull
 inline constexpr double kTransitionDamping = 4.0;             // 1/s, reference -kd qd in transitions
 inline constexpr double kLimitMargin = 0.01;                  // rad kept from joint position limits
 inline constexpr double kBrakingFraction = 0.5;               // of the acceleration limit, for braking

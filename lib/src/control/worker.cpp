@@ -32,41 +32,54 @@ struct StartProblem {
   std::string pointer;  // the scenario value responsible (JSON pointer)
 };
 
+// The first joint outside its limits, -1 if none.
+int jointOutsideLimits(const System& system, const Eigen::VectorXd& q) {
+  for (int i = 0; i < system.numJoints(); ++i)
+    if (q[i] < system.positionLower()[i] || q[i] > system.positionUpper()[i]) return i;
+  return -1;
+}
+
+// How far apart the barriers keep a pair. A start state is allowed the smaller gripper margin
+// everywhere (a robot's base on the table, a gripper resting near the cube).
+double pairMargin(const System& system, const Worker::Impl& w, const geometry::PairDistance& pair, bool start_tolerance) {
+  const double margin = w.requiredMargin(pair.a, pair.b, -1);
+  return start_tolerance ? std::min(margin, system.scenario().controller.gripper_object_margin) : margin;
+}
+
+// The first pair (index into w.pairs, after w.evaluate) closer than its margin, -1 if none.
+int pairTooClose(const System& system, const Worker::Impl& w, bool start_tolerance) {
+  for (std::size_t i = 0; i < w.pair_count; ++i)
+    if (w.pairs[i].result.distance < pairMargin(system, w, w.pairs[i], start_tolerance)) return static_cast<int>(i);
+  return -1;
+}
+
 std::optional<StartProblem> findStartProblem(const System& system, Worker& worker, const State& state) {
   Worker::Impl& w = worker.impl();
-  const Eigen::VectorXd& lower = system.positionLower();
-  const Eigen::VectorXd& upper = system.positionUpper();
-  for (int i = 0; i < system.numJoints(); ++i) {
-    if (state.q[i] < lower[i] || state.q[i] > upper[i]) {
-      std::ostringstream out;
-      out << system.jointNames()[static_cast<std::size_t>(i)] << " = " << state.q[i] << " is outside its limits ["
-          << lower[i] << ", " << upper[i] << "]";
-      int robot = 0;
-      while (robot + 1 < static_cast<int>(system.robots().size()) && system.robot(robot + 1).offset <= i) ++robot;
-      return StartProblem{out.str(), "/robots/" + std::to_string(robot) + "/start/" + std::to_string(i - system.robot(robot).offset)};
-    }
+  if (const int i = jointOutsideLimits(system, state.q); i >= 0) {
+    std::ostringstream out;
+    out << system.jointNames()[static_cast<std::size_t>(i)] << " = " << state.q[i] << " is outside its limits ["
+        << system.positionLower()[i] << ", " << system.positionUpper()[i] << "]";
+    int robot = 0;
+    while (robot + 1 < static_cast<int>(system.robots().size()) && system.robot(robot + 1).offset <= i) ++robot;
+    return StartProblem{out.str(), "/robots/" + std::to_string(robot) + "/start/" + std::to_string(i - system.robot(robot).offset)};
   }
   State evaluated = state;
   w.evaluate(evaluated);
-  for (std::size_t i = 0; i < w.pair_count; ++i) {
-    const auto& pair = w.pairs[i];
-    const double margin = std::min(w.requiredMargin(pair.a, pair.b, -1), system.scenario().controller.gripper_object_margin);
-    if (pair.result.distance < margin) {
-      std::ostringstream out;
-      out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
-      if (pair.result.distance < 0) out << " are in collision (penetration " << -pair.result.distance << " m)";
-      else out << " are " << pair.result.distance << " m apart (at least " << margin << " m needed)";
-      // Said at the value that places the moving body: the cube's start pose, else the start of
-      // the (first) robot involved.
-      std::string pointer = "/object/start_pose";
-      if (pair.a != system.objectBody() && pair.b != system.objectBody()) {
-        const int robot = system.robotOfBody(pair.a) >= 0 ? system.robotOfBody(pair.a) : system.robotOfBody(pair.b);
-        pointer = "/robots/" + std::to_string(std::max(robot, 0)) + "/start";
-      }
-      return StartProblem{out.str(), pointer};
-    }
+  const int too_close = pairTooClose(system, w, true);
+  if (too_close < 0) return std::nullopt;
+  const auto& pair = w.pairs[static_cast<std::size_t>(too_close)];
+  std::ostringstream out;
+  out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
+  if (pair.result.distance < 0) out << " are in collision (penetration " << -pair.result.distance << " m)";
+  else out << " are " << pair.result.distance << " m apart (at least " << pairMargin(system, w, pair, true) << " m needed)";
+  // Said at the value that places the moving body: the cube's start pose, else the start of the
+  // (first) robot involved.
+  std::string pointer = "/object/start_pose";
+  if (pair.a != system.objectBody() && pair.b != system.objectBody()) {
+    const int robot = system.robotOfBody(pair.a) >= 0 ? system.robotOfBody(pair.a) : system.robotOfBody(pair.b);
+    pointer = "/robots/" + std::to_string(std::max(robot, 0)) + "/start";
   }
-  return std::nullopt;
+  return StartProblem{out.str(), pointer};
 }
 
 }  // namespace
@@ -144,6 +157,19 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
                                                                              scenario.object.start_support
                                                                        : "no robot's tool reaches the cube at " + formatPoint(p)));
   return problems;
+}
+
+bool satisfiesMode(const System& system, Worker& worker, State& state) {
+  if (jointOutsideLimits(system, state.q) >= 0) return false;
+  Worker::Impl& w = worker.impl();
+  w.evaluate(state);
+  if (pairTooClose(system, w, false) >= 0) return false;
+  if (system.robotOfMode(state.mode) < 0) return true;
+  for (const SurfaceSpec& surface : system.scenario().surfaces) {
+    const Eigen::Vector3d local = surface.pose.inverse() * state.object_pose.translation();
+    if (std::abs(local.x()) <= surface.extent.x() / 2 && std::abs(local.y()) <= surface.extent.y() / 2 && local.z() < 0.0) return false;
+  }
+  return true;
 }
 
 std::optional<Diagnostic> startStateDiagnostic(const System& system) {

@@ -20,7 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kMinRandomDuration = 0.1;  // s: shorter random motions add no new node
 // Informed selection: weight exp(-cost_to_go) / (1 + expansions), and a share of uniform picks so
 // that no part of the tree starves.
 constexpr double kUniformShare = 0.2;
@@ -33,6 +32,7 @@ struct Node {
   int expansions = 0;
   double cost_to_go = 0.0;   // heuristic of the informed selection, set when added
   bool discarded = false;    // on a plan that failed verification: never expanded again
+  std::vector<std::int64_t> switched{};  // children reached by transitions at the first expansion
 };
 
 // A plan: the controllers on the path to a goal node, re-simulated and recorded.
@@ -43,19 +43,27 @@ struct Solution {
 };
 
 // What one worker counted; merged at the end.
+struct PairCounts {
+  std::array<std::int32_t, control::kNumOutcomes> outcomes{};
+  std::int64_t control_steps = 0;
+};
+
 struct Counters {
   std::int64_t iterations = 0, controllers = 0, control_steps = 0, qp_solves = 0, distance_queries = 0;
+  std::int64_t targets_drawn = 0, targets_rejected = 0;
   double qp_time_s = 0.0;
   std::array<std::int64_t, control::kNumOutcomes> outcomes{};
-  std::map<std::pair<int, int>, std::array<std::int32_t, control::kNumOutcomes>> by_mode_pair;
+  std::map<std::pair<int, int>, PairCounts> by_mode_pair;
 
   void countVerifyFailure(int from_mode, int to_mode) {
     constexpr auto kFailed = static_cast<std::size_t>(control::Outcome::kVerifyFailed);
-    ++by_mode_pair[{from_mode, to_mode}][kFailed];
+    ++by_mode_pair[{from_mode, to_mode}].outcomes[kFailed];
     ++outcomes[kFailed];
   }
   void add(const control::SimulationResult& r, int from_mode, int to_mode) {
-    ++by_mode_pair[{from_mode, to_mode}][static_cast<std::size_t>(r.outcome)];
+    PairCounts& pair = by_mode_pair[{from_mode, to_mode}];
+    ++pair.outcomes[static_cast<std::size_t>(r.outcome)];
+    pair.control_steps += r.statistics.control_steps;
     ++controllers;
     control_steps += r.statistics.control_steps;
     qp_solves += r.statistics.qp_solves;
@@ -66,9 +74,13 @@ struct Counters {
   void merge(const Counters& o) {
     iterations += o.iterations, controllers += o.controllers, control_steps += o.control_steps;
     qp_solves += o.qp_solves, distance_queries += o.distance_queries, qp_time_s += o.qp_time_s;
+    targets_drawn += o.targets_drawn, targets_rejected += o.targets_rejected;
     for (std::size_t i = 0; i < outcomes.size(); ++i) outcomes[i] += o.outcomes[i];
-    for (const auto& [pair, counts] : o.by_mode_pair)
-      for (std::size_t i = 0; i < counts.size(); ++i) by_mode_pair[pair][i] += counts[i];
+    for (const auto& [pair, counts] : o.by_mode_pair) {
+      PairCounts& into = by_mode_pair[pair];
+      for (std::size_t i = 0; i < counts.outcomes.size(); ++i) into.outcomes[i] += counts.outcomes[i];
+      into.control_steps += counts.control_steps;
+    }
   }
 };
 
@@ -111,30 +123,57 @@ class Search {
 
   void work(int id, Counters& counters) {
     control::Worker worker(system_);
-    TargetSampler sampler(system_, options_.targets);
+    TargetSampler sampler(system_, options_.targets, worker);
     std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     while (!shouldStop()) {
       if (id == 0) sampleProgress(false);
       const auto [index, state, first_expansion] = select(rng);
       ++counters.iterations;
-      const control::Controller random = control::Controller::random(sampler.sample(state, rng));
-      const control::SimulationResult moved = control::simulateController(system_, worker, state, random, false);
-      counters.add(moved, state.mode, state.mode);
-      if (control::producesState(moved.outcome) && moved.final_state.t - state.t >= kMinRandomDuration)
-        considerSolution(addNode({moved.final_state, index, random, 0}), counters);
-      // Transition controllers are deterministic: from the same state they always end the same
-      // way, so they are simulated on a node's first expansion only (the paper's loop repeats them).
-      if (!first_expansion) continue;
+      if (const std::optional<Eigen::VectorXd> target = sampler.sample(state, rng)) {
+        const control::Controller random = control::Controller::random(*target);
+        const control::SimulationResult moved = control::simulateController(system_, worker, state, random, false);
+        counters.add(moved, state.mode, state.mode);
+        // A random motion that runs out of the horizon still moved the system: where it got to is
+        // a state like any other (moving, which the next controller takes over).
+        const bool moved_somewhere = control::producesState(moved.outcome) || moved.outcome == control::Outcome::kTimeout;
+        if (moved_somewhere && moved.final_state.t - state.t >= options_.min_random_duration)
+          considerSolution(addNode({moved.final_state, index, random}).candidate, counters);
+      }
+      counters.targets_drawn = sampler.drawn();
+      counters.targets_rejected = sampler.rejected();
+      if (!first_expansion) {
+        if (options_.repeat_transitions) addSwitchedAgain(index);
+        continue;
+      }
       for (int next : system_.graph().neighbours(state.mode)) {
         if (shouldStop()) break;
         if (id == 0) sampleProgress(false);
         const control::Controller transition = control::Controller::transition(next);
         const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
         counters.add(switched, state.mode, next);
-        if (switched.outcome == control::Outcome::kSwitched)
-          considerSolution(addNode({switched.final_state, index, transition, 0}), counters);
+        if (switched.outcome != control::Outcome::kSwitched) continue;
+        const Added child = addNode({switched.final_state, index, transition});
+        if (options_.repeat_transitions) {
+          std::lock_guard lock(mutex_);
+          nodes_[static_cast<std::size_t>(index)].switched.push_back(child.index);
+        }
+        considerSolution(child.candidate, counters);
       }
     }
+  }
+
+  // The paper's loop at a later expansion of `parent`: its transitions end as at the first one
+  // (they are deterministic), so the states they reached are added again as new children.
+  void addSwitchedAgain(std::int64_t parent) {
+    std::vector<Node> copies;
+    {
+      std::lock_guard lock(mutex_);
+      for (std::int64_t child : nodes_[static_cast<std::size_t>(parent)].switched) {
+        const Node& original = nodes_[static_cast<std::size_t>(child)];
+        copies.push_back({original.state, parent, original.edge});
+      }
+    }
+    for (Node& copy : copies) addNode(std::move(copy));  // never a candidate: the original was first
   }
 
   // sampleWeighted(N): returns the node's index, a copy of its state and whether this is its
@@ -173,9 +212,13 @@ class Search {
     return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm() + options_.time_weight * state.t;
   }
 
-  // Adds a node; returns its index if it is a goal node faster than the best solution so far (a
-  // candidate to verify), else -1.
-  std::int64_t addNode(Node node) {
+  struct Added {
+    std::int64_t index;
+    std::int64_t candidate;  // the index again if the node is in the goal and faster than the best plan so far, else -1
+  };
+
+  // Adds a node (a candidate solution when it reaches the goal faster than the best plan so far).
+  Added addNode(Node node) {
     std::lock_guard lock(mutex_);
     const auto index = static_cast<std::int64_t>(nodes_.size());
     if (node.parent >= 0 && nodes_[static_cast<std::size_t>(node.parent)].discarded) node.discarded = true;
@@ -186,7 +229,7 @@ class Search {
     node.cost_to_go = costToGo(node.state, goal);
     const bool candidate = goal && !node.discarded && node.state.t < best_time_;
     nodes_.push_back(std::move(node));
-    return candidate ? index : -1;
+    return {index, candidate ? index : -1};
   }
 
   // Re-simulates the plan to a candidate goal node and, unless verification is off, checks it
@@ -289,6 +332,8 @@ class Search {
     s.qp_solves = counters.qp_solves;
     s.qp_time_s = counters.qp_time_s;
     s.distance_queries = counters.distance_queries;
+    s.random_targets_sampled = counters.targets_drawn;
+    s.random_targets_rejected = counters.targets_rejected;
     for (int i = 0; i < control::kNumOutcomes; ++i) {
       s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(i)));
       s.outcome_counts.push_back(counters.outcomes[static_cast<std::size_t>(i)]);
@@ -298,7 +343,8 @@ class Search {
     for (const auto& [pair, counts] : counters.by_mode_pair) {
       s.mode_pair_from.push_back(pair.first);
       s.mode_pair_to.push_back(pair.second);
-      for (int i = 0; i < control::kNumOutcomes; ++i) s.mode_pair_outcomes(row, i) = counts[static_cast<std::size_t>(i)];
+      for (int i = 0; i < control::kNumOutcomes; ++i) s.mode_pair_outcomes(row, i) = counts.outcomes[static_cast<std::size_t>(i)];
+      s.mode_pair_steps.push_back(counts.control_steps);
       ++row;
     }
     const int J = system_.numJoints();

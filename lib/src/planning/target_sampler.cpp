@@ -8,6 +8,7 @@ namespace dcgplan::planning {
 namespace {
 
 constexpr double kLimitMargin = 0.1;  // rad: uniform targets stay this far inside the limits
+constexpr int kUniformDraws = 100;    // per target; a mode that refuses them all gives no target
 constexpr int kHandOverAttempts = 6;
 constexpr double kHandOverStandOff = 0.12;  // m: the taker waits this far out along the face normal
 constexpr int kHandOverPointAttempts = 50;
@@ -22,7 +23,8 @@ double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::unifo
 
 }  // namespace
 
-TargetSampler::TargetSampler(const control::System& system, TargetSampling mode) : system_(system), mode_(mode) {
+TargetSampler::TargetSampler(const control::System& system, TargetSampling mode, control::Worker& worker)
+    : system_(system), mode_(mode), worker_(worker) {
   for (const control::RobotSystem& robot : system.robots()) {
     data_.emplace_back(*robot.model);
     // Links are rigid: the distances between successive joints on the way to the tool are the
@@ -88,8 +90,20 @@ bool TargetSampler::sampleHandOverPoint(const control::State& state, const contr
   return false;
 }
 
-Eigen::VectorXd TargetSampler::uniform(const control::State& state, std::mt19937_64& rng) {
-  // Move a random non-empty subset of the robots; the others hold still.
+std::optional<Eigen::VectorXd> TargetSampler::uniformInMode(const control::State& state, std::mt19937_64& rng) {
+  control::State target = state;
+  target.qd.setZero();
+  for (int draw = 0; draw < kUniformDraws; ++draw) {
+    ++drawn_;
+    for (int i = 0; i < system_.numJoints(); ++i)
+      target.q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
+    if (control::satisfiesMode(system_, worker_, target)) return target.q;
+    ++rejected_;
+  }
+  return std::nullopt;
+}
+
+Eigen::VectorXd TargetSampler::uniformSubset(const control::State& state, std::mt19937_64& rng) {
   Eigen::VectorXd q = state.q;
   const int robots = static_cast<int>(system_.robots().size());
   const int subset = std::uniform_int_distribution<int>(1, (1 << robots) - 1)(rng);
@@ -272,8 +286,8 @@ bool TargetSampler::gripperNearObject(const control::State& state, int robot, st
   return solve(robot, target, q);
 }
 
-Eigen::VectorXd TargetSampler::sample(const control::State& state, std::mt19937_64& rng) {
-  if (mode_ == TargetSampling::kUniform) return uniform(state, rng);
+std::optional<Eigen::VectorXd> TargetSampler::sample(const control::State& state, std::mt19937_64& rng) {
+  if (mode_ == TargetSampling::kUniform) return uniformInMode(state, rng);
   const double choice = uniformIn(rng, 0.0, 1.0);
   Eigen::VectorXd q = state.q;
   const int holder = system_.robotOfMode(state.mode);
@@ -288,7 +302,7 @@ Eigen::VectorXd TargetSampler::sample(const control::State& state, std::mt19937_
     const int robot = std::uniform_int_distribution<int>(0, robots - 1)(rng);
     if (gripperNearObject(state, robot, rng, q)) return q;
   }
-  return uniform(state, rng);
+  return uniformSubset(state, rng);
 }
 
 }  // namespace dcgplan::planning

@@ -1,6 +1,7 @@
 #pragma once
 // Targets of random controllers (see TargetSampling).
 
+#include <optional>
 #include <random>
 
 #include "dcgplan/control/controller.hpp"
@@ -12,13 +13,23 @@ namespace dcgplan::planning {
 
 class TargetSampler {
  public:
-  TargetSampler(const control::System& system, TargetSampling mode);
+  // `worker` checks uniform targets against their mode (its buffers are overwritten).
+  TargetSampler(const control::System& system, TargetSampling mode, control::Worker& worker);
 
-  // A target configuration (all joints) for a random controller from `state`.
-  Eigen::VectorXd sample(const control::State& state, std::mt19937_64& rng);
+  // A target configuration (all joints) for a random controller from `state`; none when no
+  // uniform draw satisfied the mode.
+  std::optional<Eigen::VectorXd> sample(const control::State& state, std::mt19937_64& rng);
+
+  std::int64_t drawn() const { return drawn_; }        // uniform configurations drawn
+  std::int64_t rejected() const { return rejected_; }  // ... of which violated their mode
 
  private:
-  Eigen::VectorXd uniform(const control::State& state, std::mt19937_64& rng);
+  // The paper's target: every robot's joints uniform within the limits, drawn again until the
+  // configuration satisfies the mode (control::satisfiesMode).
+  std::optional<Eigen::VectorXd> uniformInMode(const control::State& state, std::mt19937_64& rng);
+  // The informed sampler's fallback: a random non-empty subset of the robots moves to uniform
+  // joint values, the others hold still; not checked (the barriers keep the motion valid).
+  Eigen::VectorXd uniformSubset(const control::State& state, std::mt19937_64& rng);
   bool placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
                        std::mt19937_64& rng, Eigen::VectorXd& q);
   bool heldObjectToGoal(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
@@ -43,6 +54,8 @@ class TargetSampler {
 
   const control::System& system_;
   TargetSampling mode_;
+  control::Worker& worker_;
+  std::int64_t drawn_ = 0, rejected_ = 0;
   std::vector<kinematics::KinematicData> data_;
   std::vector<Reach> reach_;  // per robot
   double highest_surface_ = 0.0;

@@ -10,6 +10,20 @@
 
 namespace dcgplan {
 
+void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerParameters& controller) {
+  const bool paper = preset == PlannerPreset::kPaper;
+  const PlannerParameters ours;
+  planner.preset = preset;
+  planner.strategy = paper ? SearchStrategy::kUniform : ours.strategy;
+  planner.targets = paper ? SearchStrategy::kUniform : ours.targets;
+  planner.repeat_transitions = paper || ours.repeat_transitions;
+  planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
+  controller.fail_fast = ControllerParameters{}.fail_fast;  // on in both: see docs/planner.md
+  controller.random_max_error = paper ? 0.0 : ControllerParameters{}.random_max_error;
+}
+
+const char* presetName(PlannerPreset preset) { return preset == PlannerPreset::kPaper ? "paper" : "default"; }
+
 const SurfaceSpec* Scenario::findSurface(const std::string& name) const {
   for (const SurfaceSpec& surface : surfaces)
     if (surface.name == name) return &surface;
@@ -71,8 +85,10 @@ class ScenarioReader {
         scenario.obstacles.push_back(readObstacle("/obstacles/" + std::to_string(i)));
     scenario.object = readObject(scenario);
     scenario.goal = readGoal(scenario);
-    scenario.planner = readPlanner();
-    scenario.controller = readController();
+    // The preset first, then the keys that override it.
+    applyPreset(readPreset(), scenario.planner, scenario.controller);
+    readPlanner(scenario.planner);
+    readController(scenario.controller);
   }
 
  private:
@@ -357,21 +373,29 @@ class ScenarioReader {
     return goal;
   }
 
-  PlannerParameters readPlanner() {
-    PlannerParameters planner;
-    if (!root_.contains("planner")) return planner;
+  PlannerPreset readPreset() const {
+    if (!root_.contains("planner")) return PlannerPreset::kDefault;
+    return root_["planner"].value("preset", std::string("default")) == "paper" ? PlannerPreset::kPaper : PlannerPreset::kDefault;
+  }
+
+  void readPlanner(PlannerParameters& planner) const {
+    if (!root_.contains("planner")) return;
     const json& node = root_["planner"];
     planner.time_limit = node.value("time_limit", planner.time_limit);
     planner.seed = node.value("seed", planner.seed);
-    if (node.value("strategy", std::string("informed")) == "uniform") planner.strategy = SearchStrategy::kUniform;
-    if (node.value("targets", std::string("informed")) == "uniform") planner.targets = SearchStrategy::kUniform;
-    return planner;
+    if (node.contains("strategy"))
+      planner.strategy = node["strategy"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
+    if (node.contains("targets"))
+      planner.targets = node["targets"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
+    planner.repeat_transitions = node.value("repeat_transitions", planner.repeat_transitions);
+    planner.min_random_duration = node.value("min_random_duration", planner.min_random_duration);
   }
 
-  ControllerParameters readController() {
-    ControllerParameters c;
-    if (!root_.contains("controller")) return c;
+  void readController(ControllerParameters& c) {
+    if (!root_.contains("controller")) return;
     const json& node = root_["controller"];
+    c.fail_fast = node.value("fail_fast", c.fail_fast);
+    c.random_max_error = node.value("random_max_error", c.random_max_error);
     c.dt = node.value("dt", c.dt);
     c.horizon = node.value("horizon", c.horizon);
     c.collision_margin = node.value("collision_margin", c.collision_margin);
@@ -390,7 +414,6 @@ class ScenarioReader {
     if (c.horizon < c.dt) error("/controller/horizon", "must be at least one control period (dt)");
     if (c.activation_distance <= c.collision_margin)
       error("/controller/activation_distance", "must exceed collision_margin");
-    return c;
   }
 
   const YamlDocument& doc_;

@@ -71,6 +71,12 @@ SimulationResult simulateController(const System& system, Worker& worker, const 
 // obstacle/lower_wall are 0.004 m apart (margin 0.010)" or "A/joint_2 is outside its limits".
 std::string checkStartState(const System& system, Worker& worker, const State& state);
 
+// Whether a configuration satisfies the constraints of its mode, as the paper's random controller
+// demands of its target: the joints inside their limits, every body pair that the barriers keep
+// apart at least its margin apart (a held cube moves with its gripper), a held cube above every
+// surface under it. Evaluates `state` (sets the object's pose in a grasp mode).
+bool satisfiesMode(const System& system, Worker& worker, State& state);
+
 // The scenario's start state checked the same way, as a diagnostic at the scenario value that is
 // wrong (robots[i].start[j], robots[i].start or object.start_pose): what `validate` and `run`
 // report before any planning.

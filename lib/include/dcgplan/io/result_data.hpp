@@ -75,6 +75,10 @@ struct RunStatistics {
   std::int64_t qp_solves = 0;
   double qp_time_s = 0.0;
   std::int64_t distance_queries = 0;
+  // Targets of random controllers drawn and, with uniform targets, refused because the
+  // configuration violates its mode (a collision, the held cube below a surface).
+  std::int64_t random_targets_sampled = 0;
+  std::int64_t random_targets_rejected = 0;
   // Outcome of every simulated controller, counted by cause ("converged", "switched",
   // "collision", "infeasible_qp", "cube_lost", "limit", "stalled", "hopeless", "timeout").
   std::vector<std::string> outcome_names;
@@ -84,6 +88,7 @@ struct RunStatistics {
   // entry of outcome_names. Only pairs that were tried have a row.
   std::vector<std::int32_t> mode_pair_from, mode_pair_to;
   Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> mode_pair_outcomes;
+  std::vector<std::int64_t> mode_pair_steps;  // control steps simulated, per row (where the time went)
 };
 
 struct TrajectoryData {

@@ -48,6 +48,12 @@ struct PlannerOptions {
   // favour plans that are faster to execute, at some cost in planning time.
   double time_weight = 0.15;
   TargetSampling targets = TargetSampling::kInformed;
+  // The paper's loop simulates the transitions at every expansion of a node; they are
+  // deterministic, so dcgplan simulates them at the first one. With this set the later expansions
+  // add the same new nodes again (from the first one's results, without simulating): the tree
+  // the paper's loop grows, at no extra simulation.
+  bool repeat_transitions = false;
+  double min_random_duration = 0.1;  // s: shorter random motions add no node (the paper: 0)
   bool save_tree = false;
   // Success means verified: every candidate solution is re-simulated and checked with the checks
   // of `dcgplan verify` (verify::verifyResult) before it counts. A plan that fails is not a

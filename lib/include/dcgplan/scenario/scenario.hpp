@@ -63,11 +63,18 @@ struct GoalSpec {
 
 enum class SearchStrategy { kUniform, kInformed };
 
+// A set of the planner's choices: ours, or every choice as the paper makes it (docs/planner.md,
+// "The paper's method"). Keys given next to a preset override it.
+enum class PlannerPreset { kDefault, kPaper };
+
 struct PlannerParameters {
   double time_limit = 60.0;
   unsigned long long seed = 1;
+  PlannerPreset preset = PlannerPreset::kDefault;
   SearchStrategy strategy = SearchStrategy::kInformed;  // node selection
   SearchStrategy targets = SearchStrategy::kInformed;   // random controllers' targets
+  bool repeat_transitions = false;    // the paper's loop: transitions at every expansion of a node
+  double min_random_duration = 0.1;   // s: shorter random motions add no node
 };
 
 struct ControllerParameters {
@@ -82,7 +89,19 @@ struct ControllerParameters {
   double switch_angle_tolerance = 0.0087;
   double switch_velocity_tolerance = 0.001;
   double switch_angular_velocity_tolerance = 0.0087;
+  // End a transition as soon as it is known to be useless: a grasp pose out of the robot's reach,
+  // a placement needing a large tilt, a residual that stopped shrinking (docs/planner.md). Off:
+  // such transitions run until they collide, stall or time out.
+  bool fail_fast = true;
+  // rad: the random controller's PD error is clamped to this, so that it moves at about
+  // 1.25 rad/s (Kp/Kd times it) rather than at the limits; 0: not clamped.
+  double random_max_error = 0.5;
 };
+
+// Sets the choices of `preset` (the time limit, the seed and the controller's gains stay).
+void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerParameters& controller);
+const char* presetName(PlannerPreset preset);  // "default" | "paper"
+
 
 // The default acceleration limit of every joint (URDF has none), rad/s^2.
 inline constexpr double kDefaultAccelerationLimit = 8.0;
