@@ -1,6 +1,7 @@
 #include "dcgplan/io/result_file.hpp"
 
 #include <H5Cpp.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <assimp/Importer.hpp>
@@ -9,7 +10,9 @@
 #include <assimp/scene.h>
 #include <atomic>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <ctime>
 #include <fstream>
@@ -135,8 +138,6 @@ void checkSizes(const ResultFile& r) {
       (r.result.mode_pair_outcomes.rows() > 0 &&
        r.result.mode_pair_outcomes.cols() != static_cast<Eigen::Index>(r.result.outcome_names.size())))
     sizeError("/result: mode_pair_from, mode_pair_to and mode_pair_outcomes (rows x outcomes) must agree");
-  if (!r.result.mode_pair_steps.empty() && r.result.mode_pair_steps.size() != r.result.mode_pair_from.size())
-    sizeError("/result: mode_pair_steps must have one entry per mode pair (or none)");
 
   const std::size_t M = r.modes.name.size();
   if (r.modes.support.size() != M || r.modes.face.size() != M)
@@ -255,8 +256,6 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   writeAttr(g, "qp_solves", s.qp_solves);
   writeAttr(g, "qp_time_s", s.qp_time_s);
   writeAttr(g, "distance_queries", s.distance_queries);
-  writeAttr(g, "random_targets_sampled", s.random_targets_sampled);
-  writeAttr(g, "random_targets_rejected", s.random_targets_rejected);
   h5::writeStrings(g, "outcome_names", s.outcome_names);
   h5::writeVector(g, "outcome_counts", s.outcome_counts);
   h5::writeVector(g, "mode_pair_from", s.mode_pair_from);
@@ -264,7 +263,6 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> counts = s.mode_pair_outcomes;
   if (counts.rows() == 0) counts.resize(0, static_cast<Eigen::Index>(s.outcome_names.size()));
   h5::writeMatrix(g, "mode_pair_outcomes", counts, s.outcome_names);
-  if (!s.mode_pair_steps.empty()) h5::writeVector(g, "mode_pair_steps", s.mode_pair_steps);
 }
 
 void writeTrajectory(H5::Group& root, const TrajectoryData& tr) {
@@ -305,11 +303,16 @@ void writeProgress(H5::Group& root, const ProgressData& p) {
   h5::writeVector(g, "best_execution_time", p.best_execution_time);
 }
 
-void writeAll(const fs::path& file, const ResultFile& r, const ResultWriteOptions& options) {
-  auto stage = [&](std::string_view name) {
-    if (options.hook) options.hook(name);
+// The whole file is built in memory (HDF5's core driver, no backing store) and written to disk
+// by writeImage: a full disk is then an ordinary failed write(). Through HDF5's own file driver a
+// full disk left the library holding a file it could not flush, and it crashed at exit closing it.
+std::vector<char> buildImage(const fs::path& name, const ResultFile& r, const ResultWriteOptions& options) {
+  auto stage = [&](std::string_view part) {
+    if (options.hook) options.hook(part);
   };
-  H5::H5File h5file(file.string(), H5F_ACC_EXCL);
+  H5::FileAccPropList in_memory;
+  in_memory.setCore(std::size_t{1} << 20, false);
+  H5::H5File h5file(name.string(), H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, in_memory);
   {
     H5::Group root = h5file.openGroup("/");
     writeAttr(root, "format", kResultFormatName);
@@ -341,8 +344,45 @@ void writeAll(const fs::path& file, const ResultFile& r, const ResultWriteOption
     stage("progress");
   }
   h5file.flush(H5F_SCOPE_GLOBAL);
+  const ssize_t size = H5Fget_file_image(h5file.getId(), nullptr, 0);
+  std::vector<char> image(size > 0 ? static_cast<std::size_t>(size) : 0);
+  if (size <= 0 || H5Fget_file_image(h5file.getId(), image.data(), image.size()) != size)
+    throw std::runtime_error("H5Fget_file_image failed");
   h5file.close();
-  stage("close");
+  return image;
+}
+
+// Writes `bytes` into the new file `path` (never over an existing one) and onto the disk
+// (fsync), so that after the rename the final name holds the whole file even after a power loss.
+void writeImage(const fs::path& path, const std::vector<char>& bytes) {
+  auto failure = [](int error) { return std::runtime_error(std::strerror(error)); };
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) throw failure(errno);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw failure(error);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    throw failure(error);
+  }
+  if (::close(fd) != 0) throw failure(errno);
+}
+
+// Makes a rename in `folder` durable; best effort (not every file system can sync a folder).
+void syncFolder(const fs::path& folder) {
+  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
 }
 
 fs::path temporaryPath(const fs::path& target) {
@@ -467,9 +507,6 @@ RunStatistics readResult(const H5::Group& root) {
   s.qp_solves = h5::readInt64Attr(g, "qp_solves");
   s.qp_time_s = h5::readDoubleAttr(g, "qp_time_s");
   s.distance_queries = h5::readInt64Attr(g, "distance_queries");
-  // Written since 0.2; files of 0.1 have neither.
-  if (g.attrExists("random_targets_sampled")) s.random_targets_sampled = h5::readInt64Attr(g, "random_targets_sampled");
-  if (g.attrExists("random_targets_rejected")) s.random_targets_rejected = h5::readInt64Attr(g, "random_targets_rejected");
   if (g.nameExists("outcome_names")) {
     s.outcome_names = h5::readStrings(g, "outcome_names");
     s.outcome_counts = h5::readInt64s(g, "outcome_counts");
@@ -482,11 +519,6 @@ RunStatistics readResult(const H5::Group& root) {
       if (s.mode_pair_from.size() != s.mode_pair_to.size() ||
           static_cast<Eigen::Index>(s.mode_pair_from.size()) != s.mode_pair_outcomes.rows())
         throw h5::ReadError("/result: mode_pair_from, mode_pair_to and mode_pair_outcomes differ in length");
-      if (g.nameExists("mode_pair_steps")) {
-        s.mode_pair_steps = h5::readInt64s(g, "mode_pair_steps");
-        if (s.mode_pair_steps.size() != s.mode_pair_from.size())
-          throw h5::ReadError("/result: mode_pair_steps and mode_pair_from differ in length");
-      }
     }
   }
   return s;
@@ -708,7 +740,9 @@ void writeResultFile(const fs::path& path, const ResultFile& result, const Resul
     fs::remove(temp, ec);
   };
   try {
-    writeAll(temp, result, options);
+    const std::vector<char> image = buildImage(temp, result, options);
+    writeImage(temp, image);
+    if (options.hook) options.hook("close");
   } catch (const H5::Exception& e) {
     cleanup();
     throw ResultWriteError("cannot write result file " + path.string() + ": " + e.getDetailMsg());
@@ -725,6 +759,7 @@ void writeResultFile(const fs::path& path, const ResultFile& result, const Resul
     cleanup();
     throw ResultWriteError("cannot write result file " + path.string() + ": " + ec.message());
   }
+  syncFolder(path.parent_path());
 }
 
 ResultFile readResultFile(const fs::path& path) {
