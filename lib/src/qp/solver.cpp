@@ -57,7 +57,9 @@ void Solver::resize(int n, int maxRows) {
   n_ = std::max(n, 0);
   hessianValid_ = false;
   hessian_.setZero(n_, n_);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
+  // The factor's storage is allocated here, not in solve(). LLT(n) would leave its status
+  // uninitialised, and copying that is undefined behaviour; factoring the identity sets it.
+  llt_.compute(Eigen::MatrixXd::Identity(n_, n_));
   invLt_.setZero(n_, n_);
   J_.setZero(n_, n_);
   R_.setZero(n_, n_);
