@@ -135,6 +135,9 @@ void requireSameResult(const ResultFile& a, const ResultFile& b) {
   requireSameStd(s.mode_pair_from, t.mode_pair_from, "mode_pair_from");
   requireSameStd(s.mode_pair_to, t.mode_pair_to, "mode_pair_to");
   requireSameMatrix(s.mode_pair_outcomes, t.mode_pair_outcomes, "mode_pair_outcomes");
+  requireSameStd(s.mode_pair_steps, t.mode_pair_steps, "mode_pair_steps");
+  CHECK(s.random_targets_sampled == t.random_targets_sampled);
+  CHECK(s.random_targets_rejected == t.random_targets_rejected);
 
   requireSameStd(a.trajectory.joint_names, b.trajectory.joint_names, "trajectory joint_names");
   requireSameVector(a.trajectory.t, b.trajectory.t, "t");
@@ -205,6 +208,9 @@ ResultFile fullResult() {
   r.result.mode_pair_to = {5, 16, 22};
   r.result.mode_pair_outcomes.resize(3, 5);
   r.result.mode_pair_outcomes << 300, 0, 100, 0, 10, 100, 80, 150, 0, 40, 0, 9, 0, 0, 0;
+  r.result.mode_pair_steps = {41000, 52000, 900};
+  r.result.random_targets_sampled = 512;
+  r.result.random_targets_rejected = 100;
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.plan.kind = {"random", "transition", "random"};

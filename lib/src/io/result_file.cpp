@@ -138,6 +138,8 @@ void checkSizes(const ResultFile& r) {
       (r.result.mode_pair_outcomes.rows() > 0 &&
        r.result.mode_pair_outcomes.cols() != static_cast<Eigen::Index>(r.result.outcome_names.size())))
     sizeError("/result: mode_pair_from, mode_pair_to and mode_pair_outcomes (rows x outcomes) must agree");
+  if (!r.result.mode_pair_steps.empty() && r.result.mode_pair_steps.size() != r.result.mode_pair_from.size())
+    sizeError("/result: mode_pair_steps must have one entry per mode pair (or none)");
 
   const std::size_t M = r.modes.name.size();
   if (r.modes.support.size() != M || r.modes.face.size() != M)
@@ -256,6 +258,8 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   writeAttr(g, "qp_solves", s.qp_solves);
   writeAttr(g, "qp_time_s", s.qp_time_s);
   writeAttr(g, "distance_queries", s.distance_queries);
+  writeAttr(g, "random_targets_sampled", s.random_targets_sampled);
+  writeAttr(g, "random_targets_rejected", s.random_targets_rejected);
   h5::writeStrings(g, "outcome_names", s.outcome_names);
   h5::writeVector(g, "outcome_counts", s.outcome_counts);
   h5::writeVector(g, "mode_pair_from", s.mode_pair_from);
@@ -263,6 +267,7 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> counts = s.mode_pair_outcomes;
   if (counts.rows() == 0) counts.resize(0, static_cast<Eigen::Index>(s.outcome_names.size()));
   h5::writeMatrix(g, "mode_pair_outcomes", counts, s.outcome_names);
+  if (!s.mode_pair_steps.empty()) h5::writeVector(g, "mode_pair_steps", s.mode_pair_steps);
 }
 
 void writeTrajectory(H5::Group& root, const TrajectoryData& tr) {
@@ -507,6 +512,9 @@ RunStatistics readResult(const H5::Group& root) {
   s.qp_solves = h5::readInt64Attr(g, "qp_solves");
   s.qp_time_s = h5::readDoubleAttr(g, "qp_time_s");
   s.distance_queries = h5::readInt64Attr(g, "distance_queries");
+  // Written since 0.2; files of 0.1 have neither.
+  if (g.attrExists("random_targets_sampled")) s.random_targets_sampled = h5::readInt64Attr(g, "random_targets_sampled");
+  if (g.attrExists("random_targets_rejected")) s.random_targets_rejected = h5::readInt64Attr(g, "random_targets_rejected");
   if (g.nameExists("outcome_names")) {
     s.outcome_names = h5::readStrings(g, "outcome_names");
     s.outcome_counts = h5::readInt64s(g, "outcome_counts");
@@ -519,6 +527,11 @@ RunStatistics readResult(const H5::Group& root) {
       if (s.mode_pair_from.size() != s.mode_pair_to.size() ||
           static_cast<Eigen::Index>(s.mode_pair_from.size()) != s.mode_pair_outcomes.rows())
         throw h5::ReadError("/result: mode_pair_from, mode_pair_to and mode_pair_outcomes differ in length");
+      if (g.nameExists("mode_pair_steps")) {
+        s.mode_pair_steps = h5::readInt64s(g, "mode_pair_steps");
+        if (s.mode_pair_steps.size() != s.mode_pair_from.size())
+          throw h5::ReadError("/result: mode_pair_steps and mode_pair_from differ in length");
+      }
     }
   }
   return s;
