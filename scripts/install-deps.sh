@@ -10,6 +10,8 @@ packages=(
   libcli11-dev libspdlog-dev libhdf5-dev hdf5-tools libvalijson-dev nlohmann-json3-dev
   # tests and benchmarks
   catch2 libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
+  # fuzzing (clang with libFuzzer's runtime) and readable sanitizer stacks
+  clang libclang-rt-14-dev llvm
   # sweeps and offline analysis
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml parallel
 )
