@@ -11,12 +11,22 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DCGPLAN_BUILD_TESTS "Build the test suite" ON)
 option(DCGPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(DCGPLAN_FUZZ "Instrument everything for libFuzzer and build the fuzz targets (clang only; scripts/fuzz.sh)" OFF)
 set(DCGPLAN_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/robots" CACHE PATH
     "Folder of third-party robot descriptions (Franka Panda, KUKA iiwa) used by some tests")
 
 # Our own code compiles without warnings; dependencies' headers are included as SYSTEM.
 add_library(dcgplan_warnings INTERFACE)
 target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+if(DCGPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DCGPLAN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  # Coverage feedback and the sanitizers in all our code; the fuzz targets add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)

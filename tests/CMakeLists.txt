@@ -54,7 +54,7 @@ function(dcgplan_count_allocations target)
   target_link_options(${target} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endfunction()
 
-foreach(module IN LISTS DCGPLAN_MODULES ITEMS cli scripts)
+foreach(module IN LISTS DCGPLAN_MODULES ITEMS cli scripts fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
