@@ -8,3 +8,11 @@ if(TARGET dcgplan)
   add_dependencies(test_info_command dcgplan)
   target_compile_definitions(test_info_command PRIVATE DCGPLAN_EXECUTABLE="$<TARGET_FILE:dcgplan>")
 endif()
+
+# Bad result files through the reader and through `dcgplan info` / `dcgplan verify`.
+if(TARGET dcgplan)
+  dcgplan_test(test_bad_result_files SOURCES test_bad_result_files.cpp
+               LIBS dcgplan::io dcgplan::kinematics dcgplan::modes hdf5::hdf5_cpp hdf5::hdf5)
+  add_dependencies(test_bad_result_files dcgplan)
+  target_compile_definitions(test_bad_result_files PRIVATE DCGPLAN_EXECUTABLE="$<TARGET_FILE:dcgplan>")
+endif()
