@@ -68,7 +68,7 @@ export LSAN_OPTIONS="$common:suppressions=$supp/lsan.supp"
 export UBSAN_OPTIONS="$common"
 export TSAN_OPTIONS="$common:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
 # The planner tests' time limits, stretched: instrumented code runs several times slower.
-export DCGPLAN_TEST_TIME_SCALE=5
+export DCGPLAN_TEST_TIME_SCALE=10
 
 rc=0
 ctest --test-dir "$dir" --output-on-failure --parallel "$(nproc)" "${selection[@]}" || rc=$?

@@ -1,5 +1,6 @@
 // The planner end to end on small problems (seconds, not minutes).
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <thread>
 
 #include "dcgplan/io/result_file.hpp"
@@ -15,11 +16,17 @@ Scenario scenario(const std::string& name) {
   return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "scenarios" / (name + ".yaml"));
 }
 
+// DCGPLAN_TEST_TIME_SCALE stretches every time limit (sanitizer builds run several times slower).
+double timeScale() {
+  const char* scale = std::getenv("DCGPLAN_TEST_TIME_SCALE");
+  return scale != nullptr && std::atof(scale) > 0.0 ? std::atof(scale) : 1.0;
+}
+
 planning::PlannerOptions options(int threads, std::uint64_t seed, double time_limit = 20.0) {
   planning::PlannerOptions o;
   o.threads = threads;
   o.seed = seed;
-  o.time_limit = time_limit;
+  o.time_limit = time_limit * timeScale();
   return o;
 }
 
