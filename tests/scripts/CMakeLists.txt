@@ -17,3 +17,15 @@ foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)
 endforeach()
 # Two jobs in parallel, one planner thread each.
 set_tests_properties(scripts:bench_sweep PROPERTIES PROCESSORS 2)
+
+# Faults during a run (tests/scripts/faults_test.sh): kill -9 of runs and sweeps, unwritable
+# output, a full disk. disk-full and the read-only case mount a tmpfs (root); without it they fail
+# under CI=true and are skipped otherwise.
+foreach(check kill-run kill-sweep unwritable disk-full)
+  add_test(NAME faults:${check}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.sh ${check}
+            $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/faults-${check})
+  set_tests_properties(faults:${check} PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77 LABELS faults)
+endforeach()
+# Two jobs in parallel in each killed sweep.
+set_tests_properties(faults:kill-sweep PROPERTIES PROCESSORS 2)
