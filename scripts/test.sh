@@ -64,9 +64,9 @@ supp=$PWD/tests/sanitizers
 # exitcode 66: a report is never mistaken for dcgplan's own exit codes (0, 1, 2, 130).
 common="exitcode=66:halt_on_error=1:log_path=$reports/report:print_stacktrace=1"
 export ASAN_OPTIONS="$common:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
-export LSAN_OPTIONS="$common:suppressions=$supp/lsan.supp"
+export LSAN_OPTIONS="$common:suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="$common"
-export TSAN_OPTIONS="$common:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+export TSAN_OPTIONS="$common:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0"
 # The planner tests' time limits, stretched: instrumented code runs several times slower.
 export DCGPLAN_TEST_TIME_SCALE=10
 

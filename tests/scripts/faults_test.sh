@@ -123,11 +123,13 @@ kill-sweep)
     kill_sessions "$sid"
     wait "$sid" 2>/dev/null || true
     # Nothing of the sweep may live on (an orphaned job would race with --resume).
+    # (Zombies do not count: killed processes the container's init has not reaped yet.)
+    alive() { ps -eo sid=,stat= | awk -v s="$sid" '$1 == s && $2 !~ /^Z/'; }
     for _ in $(seq 50); do
-      [[ -z $(ps -eo sid= | awk -v s="$sid" '$1 == s') ]] && break
+      [[ -z $(alive) ]] && break
       sleep 0.1
     done
-    [[ -z $(ps -eo sid= | awk -v s="$sid" '$1 == s') ]] || fail "processes of the killed sweep are still running"
+    [[ -z $(alive) ]] || fail "processes of the killed sweep are still running: $(ps -eo pid=,sid=,stat=,args= | awk -v s="$sid" '$2 == s')"
     for f in "$run"/*.h5; do
       [[ -e $f ]] || continue
       complete "$f"
