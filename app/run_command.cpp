@@ -105,7 +105,7 @@ int run(const RunOptions& o) {
   try {
     writeResultFile(output, result);
   } catch (const ResultWriteError& e) {
-    spdlog::error("cannot write {}: {}", output.string(), e.what());
+    spdlog::error("{}", e.what());  // names the file and the cause
     return kExitFailed;
   }
 

@@ -134,6 +134,7 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   CHECK(planner["min_random_duration"]["default"].get<double>() == p.min_random_duration);
   CHECK(controller["fail_fast"]["default"].get<bool>() == c.fail_fast);
   CHECK(controller["random_max_error"]["default"].get<double>() == c.random_max_error);
+  CHECK(controller["handover_reach_check"]["default"].get<bool>() == c.handover_reach_check);
   CHECK(schema["definitions"]["limits"]["properties"]["acceleration"]["default"].get<double>() ==
         kDefaultAccelerationLimit);
   // Every property of every object in the schema is documented.
@@ -249,6 +250,8 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK(paper.planner.repeat_transitions);
   CHECK(paper.planner.min_random_duration == 0.0);
   CHECK(paper.controller.random_max_error == 0.0);
+  CHECK_FALSE(paper.controller.handover_reach_check);
+  CHECK(ours.controller.handover_reach_check);
   CHECK(paper.controller.fail_fast == ours.controller.fail_fast);
   CHECK(paper.planner.time_limit == ours.planner.time_limit);  // not a choice of the method
   CHECK(paper.controller.kp == ours.controller.kp);

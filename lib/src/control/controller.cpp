@@ -150,10 +150,10 @@ class Simulation {
       target_.grasp_rotation = choice->tool_in_object;
       target_.fit = choice->fit;
       phase_ = 0;
-      // Fail fast: a grasp pose out of reach makes the transition hopeless from the start. Not in
-      // a hand-over: the holder moves the cube towards the taker in the same QP, so where the
-      // cube is now says little (the residual's progress decides instead).
-      if (!params_.fail_fast || holder >= 0) return true;
+      // Fail fast: a grasp pose out of reach makes the transition hopeless from the start. In a
+      // hand-over the holder also moves the cube towards the taker in the same QP, so where the
+      // cube is now is only a heuristic there (controller.handover_reach_check).
+      if (!params_.fail_fast || (holder >= 0 && !params_.handover_reach_check)) return true;
       IkTarget reach;
       reach.full_orientation = true;
       reach.rotation = state_.object_pose.linear() * target_.grasp_rotation;

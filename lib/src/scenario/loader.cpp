@@ -20,6 +20,7 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
   controller.fail_fast = ControllerParameters{}.fail_fast;  // on in both: see docs/planner.md
   controller.random_max_error = paper ? 0.0 : ControllerParameters{}.random_max_error;
+  controller.handover_reach_check = !paper && ControllerParameters{}.handover_reach_check;
 }
 
 const char* presetName(PlannerPreset preset) { return preset == PlannerPreset::kPaper ? "paper" : "default"; }
@@ -395,6 +396,7 @@ class ScenarioReader {
     if (!root_.contains("controller")) return;
     const json& node = root_["controller"];
     c.fail_fast = node.value("fail_fast", c.fail_fast);
+    c.handover_reach_check = node.value("handover_reach_check", c.handover_reach_check);
     c.random_max_error = node.value("random_max_error", c.random_max_error);
     c.dt = node.value("dt", c.dt);
     c.horizon = node.value("horizon", c.horizon);

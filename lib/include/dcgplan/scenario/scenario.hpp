@@ -93,6 +93,9 @@ struct ControllerParameters {
   // a placement needing a large tilt, a residual that stopped shrinking (docs/planner.md). Off:
   // such transitions run until they collide, stall or time out.
   bool fail_fast = true;
+  // With fail_fast: a hand-over whose taker cannot reach the cube where the holder has it now
+  // ends as unreachable, although the holder could bring it closer in the same QP.
+  bool handover_reach_check = true;
   // rad: the random controller's PD error is clamped to this, so that it moves at about
   // 1.25 rad/s (Kp/Kd times it) rather than at the limits; 0: not clamped.
   double random_max_error = 0.5;
