@@ -134,7 +134,7 @@ TEST_CASE("an unreachable goal ends at the time limit with an empty trajectory")
   CHECK(out.plan.kind.empty());
   CHECK(std::isnan(out.statistics.execution_time_s));
   CHECK(out.statistics.planning_time_s >= 1.5);
-  CHECK(out.statistics.planning_time_s < 15.0);  // stops at the limit (loose: the machine may be busy)
+  CHECK(out.statistics.planning_time_s < 10.0 * 1.5 * timeScale());  // stops at the limit (loose: the machine may be busy)
   CHECK(!out.progress.t_wall.empty());
 }
 
