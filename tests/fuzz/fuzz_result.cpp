@@ -185,19 +185,23 @@ void writeValues(Input& in, hid_t type, hid_t space, Write&& write) {
   write(type, values.data());
 }
 
+// Replaces the object at `path` by a dataset of `type` and `space` filled from the input.
+void recreateDataset(hid_t file, const std::string& path, hid_t type, hid_t space, Input& in) {
+  H5Ldelete(file, path.c_str(), H5P_DEFAULT);
+  const hid_t ds = H5Dcreate2(file, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (ds < 0) return;
+  writeValues(in, type, space, [&](hid_t t, const void* v) { H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, v); });
+  H5Dclose(ds);
+}
+
 void edit(hid_t file, const std::vector<std::string>& objects, Input& in) {
   const std::string& path = objects[in.byte() % objects.size()];
   const int op = in.byte() % 8;
   switch (op) {
     case 0: H5Ldelete(file, path.c_str(), H5P_DEFAULT); return;
     case 1: {
-      H5Ldelete(file, path.c_str(), H5P_DEFAULT);
       const hid_t type = anyType(in), space = anySpace(in);
-      const hid_t ds = H5Dcreate2(file, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      if (ds >= 0) {
-        writeValues(in, type, space, [&](hid_t t, const void* v) { H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, v); });
-        H5Dclose(ds);
-      }
+      recreateDataset(file, path, type, space, in);
       H5Sclose(space);
       H5Tclose(type);
       return;
@@ -246,12 +250,7 @@ void edit(hid_t file, const std::vector<std::string>& objects, Input& in) {
           H5Sclose(space);
           space = anySpace(in);
           H5Oclose(obj);
-          H5Ldelete(file, path.c_str(), H5P_DEFAULT);
-          const hid_t ds = H5Dcreate2(file, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-          if (ds >= 0) {
-            writeValues(in, type, space, [&](hid_t t, const void* v) { H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, v); });
-            H5Dclose(ds);
-          }
+          recreateDataset(file, path, type, space, in);
           H5Sclose(space);
           H5Tclose(type);
           return;
