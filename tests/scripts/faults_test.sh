@@ -190,6 +190,8 @@ disk-full)
   expect_rc 1 "$DCGPLAN" "${SHORT[@]}" -o "$full/out.h5"
   complete "$full/out.h5"
   old=$(md5sum <"$full/out.h5")
+  # Whatever the first result's size (it depends on how far 0.5 s got), fill what is left.
+  head -c 1M /dev/zero >"$full/filler" 2>/dev/null || true
   rc=0
   "$DCGPLAN" "${SHORT[@]}" -o "$full/out.h5" >"$WORK/last.out" 2>"$WORK/last.err" || rc=$?
   [[ $rc -ne 0 ]] || fail "disk full: dcgplan run exited 0"
@@ -197,10 +199,10 @@ disk-full)
   grep -q "cannot write" "$WORK/last.err" || { cat "$WORK/last.err" >&2; fail "disk full: no clear error (exit $rc)"; }
   grep -qi "no space left on device" "$WORK/last.err" || { cat "$WORK/last.err" >&2; fail "disk full: the error does not say the disk is full"; }
   [[ $(md5sum <"$full/out.h5") == "$old" ]] || fail "disk full: the older result was changed"
-  [[ $(ls -A "$full") == out.h5 ]] || fail "disk full: files left behind: $(ls -A "$full")"
+  [[ $(ls -A "$full" | grep -vx filler) == out.h5 ]] || fail "disk full: files left behind: $(ls -A "$full")"
   # Without an older file, the disk filled by something else: nothing at all is left.
-  rm "$full/out.h5"
-  head -c 40000 /dev/zero >"$full/filler"
+  rm "$full/out.h5" "$full/filler"
+  head -c 1M /dev/zero >"$full/filler" 2>/dev/null || true
   rc2=0
   "$DCGPLAN" "${SHORT[@]}" -o "$full/new.h5" >"$WORK/last.out" 2>"$WORK/last.err" || rc2=$?
   [[ $rc2 -eq $rc ]] || { cat "$WORK/last.err" >&2; fail "disk full: exit codes $rc and $rc2 differ"; }
