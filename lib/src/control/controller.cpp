@@ -190,10 +190,8 @@ class Simulation {
       }
       // In-plane motion is damped during a placement: the cube must already be above the surface.
       const SurfaceSpec& surface = surfaceSpec(target_.surface);
-      const Eigen::Vector3d local = surface.pose.inverse() * state_.object_pose.translation();
-      const double margin = system_.scenario().object.size.maxCoeff() / 2.0;
-      if (std::abs(local.x()) > surface.extent.x() / 2 - margin || std::abs(local.y()) > surface.extent.y() / 2 - margin ||
-          local.z() < 0.0) {
+      const Eigen::Vector3d cube = state_.object_pose.translation();
+      if (!surface.isOver(cube, system_.scenario().object.size.maxCoeff() / 2.0) || surface.heightAbove(cube) < 0.0) {
         outcome = Outcome::kHopeless;
         return false;
       }
@@ -378,8 +376,8 @@ class Simulation {
 
   void referenceInput() {
     if (controller_.kind == Controller::Kind::kRandom) {
+      const double limit = params_.random_max_error > 0 ? params_.random_max_error : INFINITY;
       for (int i = 0; i < J_; ++i) {
-        const double limit = params_.random_max_error > 0 ? params_.random_max_error : INFINITY;
         const double error = std::clamp(controller_.target_q[i] - state_.q[i], -limit, limit);
         w_.u_ref[i] = kJointKp * error - kJointKd * state_.qd[i];
       }
@@ -428,11 +426,7 @@ class Simulation {
     for (int i = 0; i < J_; ++i)
       if (state_.q[i] < system_.positionLower()[i] - 1e-9 || state_.q[i] > system_.positionUpper()[i] + 1e-9) return Outcome::kLimit;
     const int surface = system_.surfaceOfMode(state_.mode);
-    if (surface >= 0) {
-      const SurfaceSpec& spec = surfaceSpec(surface);
-      const Eigen::Vector3d local = spec.pose.inverse() * state_.object_pose.translation();
-      if (std::abs(local.x()) > spec.extent.x() / 2 || std::abs(local.y()) > spec.extent.y() / 2) return Outcome::kObjectLost;
-    }
+    if (surface >= 0 && !surfaceSpec(surface).isOver(state_.object_pose.translation())) return Outcome::kObjectLost;
     return std::nullopt;
   }
 

@@ -144,10 +144,7 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   Eigen::Vector3d p = scenario.object.start_pose.translation();
   for (double t = 0.0; !reachable && t <= scenario.planner.time_limit; t += kReachTimeStep) {
     p = scenario.object.start_pose.translation() + velocity * t;
-    if (start_surface) {
-      const Eigen::Vector3d local = start_surface->pose.inverse() * p;
-      if (std::abs(local.x()) > start_surface->extent.x() / 2 || std::abs(local.y()) > start_surface->extent.y() / 2) break;
-    }
+    if (start_surface && !start_surface->isOver(p)) break;
     reachable = someRobotReaches(system, p);
     if (velocity.squaredNorm() == 0.0) break;
   }
@@ -165,10 +162,9 @@ bool satisfiesMode(const System& system, Worker& worker, State& state) {
   w.evaluate(state);
   if (pairTooClose(system, w, false) >= 0) return false;
   if (system.robotOfMode(state.mode) < 0) return true;
-  for (const SurfaceSpec& surface : system.scenario().surfaces) {
-    const Eigen::Vector3d local = surface.pose.inverse() * state.object_pose.translation();
-    if (std::abs(local.x()) <= surface.extent.x() / 2 && std::abs(local.y()) <= surface.extent.y() / 2 && local.z() < 0.0) return false;
-  }
+  const Eigen::Vector3d cube = state.object_pose.translation();
+  for (const SurfaceSpec& surface : system.scenario().surfaces)
+    if (surface.isOver(cube) && surface.heightAbove(cube) < 0.0) return false;
   return true;
 }
 

@@ -139,8 +139,6 @@ class Search {
         if (moved_somewhere && moved.final_state.t - state.t >= options_.min_random_duration)
           considerSolution(addNode({moved.final_state, index, random}).candidate, counters);
       }
-      counters.targets_drawn = sampler.drawn();
-      counters.targets_rejected = sampler.rejected();
       if (!first_expansion) {
         if (options_.repeat_transitions) addSwitchedAgain(index);
         continue;
@@ -160,6 +158,8 @@ class Search {
         considerSolution(child.candidate, counters);
       }
     }
+    counters.targets_drawn = sampler.drawn();
+    counters.targets_rejected = sampler.rejected();
   }
 
   // The paper's loop at a later expansion of `parent`: its transitions end as at the first one

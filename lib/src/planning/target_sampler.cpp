@@ -187,8 +187,7 @@ const SurfaceSpec* TargetSampler::surfaceUnder(const Eigen::Vector2d& xy) const 
   const double margin = scenario.object.size.maxCoeff() / 2;
   const SurfaceSpec* best = nullptr;
   for (const SurfaceSpec& surface : scenario.surfaces) {
-    const Eigen::Vector3d local = surface.pose.inverse() * Eigen::Vector3d(xy.x(), xy.y(), surface.pose.translation().z());
-    if (std::abs(local.x()) > surface.extent.x() / 2 - margin || std::abs(local.y()) > surface.extent.y() / 2 - margin) continue;
+    if (!surface.isOver(Eigen::Vector3d(xy.x(), xy.y(), surface.pose.translation().z()), margin)) continue;
     if (best == nullptr || surface.pose.translation().z() > best->pose.translation().z()) best = &surface;
   }
   return best;

@@ -324,7 +324,7 @@ class ScenarioReader {
       error(pointer + "/start_pose", "the object does not rest on '" + surface->name + "': its centre is " +
                                          formatNumber(offset.z()) + " m above the surface, expected " +
                                          formatNumber(expected_height));
-    if (std::abs(offset.x()) > surface->extent.x() / 2 || std::abs(offset.y()) > surface->extent.y() / 2)
+    if (!surface->isOver(object.start_pose.translation()))
       error(pointer + "/start_pose", "the object's centre is outside the extent of '" + surface->name + "'");
     return object;
   }

@@ -4,6 +4,7 @@
 // filled in, every path is absolute and every robot's kinematic model is loaded.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -43,6 +44,13 @@ struct SurfaceSpec {
   Pose pose = Pose::Identity();  // centre of the top face; z axis = normal
   Eigen::Vector2d extent = Eigen::Vector2d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+
+  // Whether a point's projection onto the surface lies at least `margin` inside its edges.
+  bool isOver(const Eigen::Vector3d& point, double margin = 0.0) const {
+    const Eigen::Vector3d local = pose.inverse() * point;
+    return std::abs(local.x()) <= extent.x() / 2 - margin && std::abs(local.y()) <= extent.y() / 2 - margin;
+  }
+  double heightAbove(const Eigen::Vector3d& point) const { return (pose.inverse() * point).z(); }
 };
 
 struct ObstacleSpec {
