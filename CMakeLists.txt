@@ -10,6 +10,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DCGPLAN_BUILD_TESTS "Build the test suite" ON)
+option(DCGPLAN_WERROR "Treat warnings in our own code as errors" OFF)
 option(DCGPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(DCGPLAN_FUZZ "Instrument everything for libFuzzer and build the fuzz targets (clang only; scripts/fuzz.sh)" OFF)
 set(DCGPLAN_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/robots" CACHE PATH
@@ -17,7 +18,14 @@ set(DCGPLAN_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/robots" CACHE PATH
 
 # Our own code compiles without warnings; dependencies' headers are included as SYSTEM.
 add_library(dcgplan_warnings INTERFACE)
-target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${DCGPLAN_WERROR}>:-Werror>)
+
+# The modules also go into the installed shared library (lib/CMakeLists.txt), so all code is
+# position independent; without semantic interposition the compiler still inlines across our own
+# functions as it does in an executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+include(GNUInstallDirs)
 
 if(DCGPLAN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -29,3 +29,9 @@ foreach(check kill-run kill-sweep unwritable disk-full)
 endforeach()
 # Two jobs in parallel in each killed sweep.
 set_tests_properties(faults:kill-sweep PROPERTIES PROCESSORS 2)
+
+# cmake --install into a fresh prefix, and a find_package(dcgplan) project built against it.
+add_test(NAME install:consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
+          $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install ${PROJECT_BINARY_DIR})
+set_tests_properties(install:consumer PROPERTIES TIMEOUT 400 LABELS install)
