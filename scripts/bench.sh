@@ -297,6 +297,9 @@ dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 job=$1
 shift
 rm -f "$dir/$job.rc"
+# What an earlier run of this job, killed while writing its result, left: a temporary of dcgplan's
+# atomic write (never a result under the final name).
+rm -f "$dir/.$job.h5.tmp-"*
 start=$SECONDS
 "$@" 2>"$dir/$job.log"
 rc=$?

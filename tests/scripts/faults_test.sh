@@ -17,11 +17,11 @@ shift
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" "$@"
 trials=${FAULTS_TRIALS:-24}
 sweep_trials=${FAULTS_TRIALS:-20}
-ONE_ARM=$SRC/tests/data/scenarios/one_arm.yaml   # solves in about 1.5 s on one thread
+ONE_ARM=$SRC/tests/data/scenarios/one_arm.yaml   # solves in 0.2-1.5 s on one thread
 ENCLOSED=$SRC/tests/data/scenarios/enclosed_goal.yaml  # never solves: runs to its time limit
 # Runs stopped by a short time limit: the same load, plan and write as any run, in about a second
-# even in a sanitizer build (a result of about 45 KB without a trajectory).
-SHORT=(run "$ONE_ARM" --threads 1 --seed 1 --time-limit 0.5)
+# even in a sanitizer build, however fast the machine (a result without a trajectory).
+SHORT=(run "$ENCLOSED" --threads 1 --seed 1 --time-limit 0.5)
 
 # A missing prerequisite: a failure in CI, a skip elsewhere (never a pass).
 missing() {
@@ -116,10 +116,16 @@ kill-sweep)
     rm -rf "$run"
     setsid "$BENCH" "${args[@]}" >"$WORK/sweep.out" 2>&1 &
     sid=$!
-    sleep "$(random_delay "$window")"
+    # Until setsid() has run in the child (a few ms), the sweep is still in our session.
+    for _ in $(seq 100); do
+      [[ $(ps -o sid= -p "$sid" | tr -d ' ') == "$sid" ]] && break
+      kill -0 "$sid" 2>/dev/null || break
+      sleep 0.01
+    done
     if kill -0 "$sid" 2>/dev/null; then
       [[ $(ps -o sid= -p "$sid" | tr -d ' ') == "$sid" ]] || fail "setsid did not make the sweep a session of its own"
     fi
+    sleep "$(random_delay "$window")"
     kill_sessions "$sid"
     wait "$sid" 2>/dev/null || true
     # Nothing of the sweep may live on (an orphaned job would race with --resume).
@@ -141,6 +147,7 @@ kill-sweep)
     grep -q "2 results collected into" "$WORK/last.out" || { cat "$WORK/last.out" >&2; fail "--resume did not complete the sweep"; }
     [[ $(wc -l <"$run/summary.csv") -eq 3 ]] || fail "summary.csv has not 2 rows after --resume"
     for j in one_arm-t1-s1 one_arm-t1-s2; do complete "$run/$j.h5"; done
+    ! compgen -G "$run/.*.tmp*" >/dev/null || fail "--resume left temporaries: $(ls -A "$run" | grep tmp | tr '\n' ' ')"
   done
   echo "kill-sweep: $sweep_trials sweeps (of $window ms) killed at random moments ($results complete results found" \
     "after the kills, $before with a summary already), every one completed by --resume"

@@ -23,7 +23,10 @@ fail() {
   exit 1
 }
 
+# skip REASON: the test cannot run here (exit 77, reported as skipped); under CI=true a missing
+# prerequisite is a failure, never a pass.
 skip() {
+  [[ ${CI:-} != true ]] || fail "$* (a prerequisite is missing; under CI=true that fails)"
   echo "SKIP: $*" >&2
   exit 77
 }
