@@ -268,3 +268,35 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
     CHECK_THAT(e.what(), Catch::Contains("planner.preset"));
   }
 }
+
+TEST_CASE("scenario text must be UTF-8: the first bad byte is named at its line and column") {
+  std::ifstream in(benchmark(1));
+  const std::string valid{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // Well-formed multi-byte characters anywhere (here in a comment) are text like any other.
+  CHECK_NOTHROW(parseScenario("# caf\xC3\xA9, \xE2\x82\xAC, \xF0\x9F\x98\x80, \xF4\x8F\xBF\xBF\n" + valid, benchmark(1)));
+  // Each broken sequence is refused, the column at its first wrong byte (1-based, in bytes).
+  const std::vector<std::pair<std::string, int>> broken = {
+      {"\x8A", 3},              // a continuation byte without a lead
+      {"\xC0\xAF", 3},          // an overlong '/'
+      {"\xC3(", 4},             // a lead followed by ASCII
+      {"\xE0\x80\xAF", 4},      // an overlong three-byte form
+      {"\xED\xA0\x80", 4},      // a UTF-16 surrogate
+      {"\xF4\x90\x80\x80", 4},  // above U+10FFFF
+      {"\xF5\x80\x80\x80", 3},  // a lead byte that never occurs
+      {"\xE2\x82", 3},          // cut short by the end of the file
+  };
+  for (const auto& [bytes, column] : broken) {
+    const std::string text = valid + "# " + bytes;
+    const int last_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+    try {
+      parseScenario(text, benchmark(1));
+      FAIL("accepted a scenario with the bytes of case at column " << column);
+    } catch (const InputError& e) {
+      INFO(e.what());
+      REQUIRE(e.diagnostics().size() == 1);
+      CHECK(e.diagnostics()[0].line == last_line);
+      CHECK(e.diagnostics()[0].column == column);
+      CHECK_THAT(e.diagnostics()[0].message, Catch::StartsWith("not UTF-8 text (byte 0x"));
+    }
+  }
+}

@@ -1,0 +1,4 @@
+name: caf√© ok
+robots:
+  - name: A
+    tool_link: toäol
