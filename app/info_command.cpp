@@ -95,7 +95,8 @@ void printCsv(const ResultFile& r, const std::string& file) {
 
 void printJson(const ResultFile& r, const std::string& file) {
   nlohmann::ordered_json out;
-  for (const auto& [key, value] : summaryFields(r, file)) {
+  for (const auto& field : summaryFields(r, file)) {
+    const std::string& key = field.first;  // a named variable: clang 14 cannot capture a binding
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
@@ -106,7 +107,7 @@ void printJson(const ResultFile& r, const std::string& file) {
             out[key] = x;
           }
         },
-        value);
+        field.second);
   }
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < r.result.outcome_names.size(); ++i) outcomes[r.result.outcome_names[i]] = r.result.outcome_counts[i];

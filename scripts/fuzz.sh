@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# fuzz.sh [SECONDS]: builds the libFuzzer targets (tests/fuzz; clang, ASan + UBSan) into
-# build-fuzz/ and runs each for SECONDS (default 60): scenario text, URDF text, edits of a
-# result file. The corpora grow in build-fuzz/corpus/<target>/ from run to run; the seeds come
+# fuzz.sh [--build-all] [SECONDS]: builds the libFuzzer targets (tests/fuzz; clang, ASan + UBSan)
+# into build-fuzz/ and runs each for SECONDS (default 60; 0 builds only): scenario text, URDF
+# text, edits of a result file. --build-all builds every target of build-fuzz/, the test suite
+# too (scripts/test.sh runs it there under the sanitizers). DCGPLAN_FUZZ_SEED=N fixes libFuzzer's
+# random seed (default 0: a new one each run). The corpora grow in build-fuzz/corpus/<target>/ from run to run; the seeds come
 # from the repository (scenarios, tests/data, the URDFs, tests/fuzz/corpus). Prints executions per
 # target; exits 1 if a target found an input that crashes or breaks its contract, saved in
 # build-fuzz/findings/<target>/ (fix it, then add the input to tests/fuzz/regression/<target>/,
@@ -9,20 +11,31 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
+build_all=false
+if [[ ${1:-} == --build-all ]]; then
+  build_all=true
+  shift
+fi
 seconds=${1:-60}
-[[ $seconds =~ ^[0-9]+$ && $seconds -gt 0 ]] || { echo "usage: scripts/fuzz.sh [SECONDS]" >&2; exit 2; }
+[[ $# -le 1 && $seconds =~ ^[0-9]+$ ]] || { echo "usage: scripts/fuzz.sh [--build-all] [SECONDS]" >&2; exit 2; }
 dir=build-fuzz
 targets=(scenario urdf result)
 declare -A max_len=([scenario]=16384 [urdf]=32768 [result]=1024)
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ is needed (scripts/install-deps.sh)" >&2; exit 2; }
-# -O1 and line tables: fast enough to fuzz, stacks with file:line.
+# -O1 and line tables: fast enough to fuzz and to run the suite, stacks with file:line (-O2 makes
+# the instrumented build several times slower to compile); libstdc++'s bounds checks on.
 mkdir -p "$dir"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_FLAGS_FUZZ="-O1 -gline-tables-only" -DCMAKE_C_FLAGS_FUZZ="-O1 -gline-tables-only" \
+  -DCMAKE_CXX_FLAGS_FUZZ="-O1 -gline-tables-only -D_GLIBCXX_ASSERTIONS" -DCMAKE_C_FLAGS_FUZZ="-O1 -gline-tables-only" \
   -DDCGPLAN_FUZZ=ON -DDCGPLAN_BUILD_BENCHMARKS=OFF >"$dir/configure.log" 2>&1 ||
   { cat "$dir/configure.log" >&2; exit 1; }
-cmake --build "$dir" --parallel "$(nproc)" --target "${targets[@]/#/fuzz_}"
+if $build_all; then
+  cmake --build "$dir" --parallel "$(nproc)"
+else
+  cmake --build "$dir" --parallel "$(nproc)" --target "${targets[@]/#/fuzz_}"
+fi
+[[ $seconds -gt 0 ]] || exit 0
 
 robots=$(sed -n 's/^DCGPLAN_ROBOTS_DIR:PATH=//p' "$dir/CMakeCache.txt")
 [[ -d $robots ]] && export ROS_PACKAGE_PATH=$robots
@@ -66,7 +79,7 @@ for t in "${targets[@]}"; do
   rc=0
   # -timeout: an input taking longer than 10 s counts as a hang; -rss_limit_mb: as a memory blow-up.
   "$dir/tests/fuzz/fuzz_$t" "$corpus" "$seeds/$t" "${dict[@]}" -max_total_time="$seconds" \
-    -max_len="${max_len[$t]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -max_len="${max_len[$t]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -seed="${DCGPLAN_FUZZ_SEED:-0}" \
     -artifact_prefix="$findings/" >"$log" 2>&1 || rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   speed=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)

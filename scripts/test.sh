@@ -1,31 +1,78 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds, and runs the whole test suite through ctest.
+# Installs the dependencies, builds, and runs the tests through ctest. What CI runs (.ci/run).
 #
-#   scripts/test.sh                               the Release build in build/, every test
-#   scripts/test.sh --sanitize address,undefined  ASan + UBSan build in build-asan-ubsan/, every test
-#                                                 but the generality runs
-#   scripts/test.sh --sanitize thread             TSan build in build-tsan/, the planner tests (threads)
+#   scripts/test.sh            everything below in turn: the Release suite; the ASan + UBSan suite
+#                              in the clang build of scripts/fuzz.sh (build-fuzz/); each fuzz target
+#                              for 20 s. About 25 min on 2 cores from a clean clone.
+#   scripts/test.sh --release  the Release build in build/, every test (about 11 min)
+#   scripts/test.sh --sanitize address,undefined
+#                              g++ ASan + UBSan build in build-asan-ubsan/, every test but the
+#                              generality runs
+#   scripts/test.sh --sanitize thread
+#                              TSan build in build-tsan/, the planner tests (threads)
 #
 # A sanitizer build writes every report to a file as well (the tests that run dcgplan and expect a
 # non-zero exit code would not notice a report otherwise); any report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-sanitize=""
+sanitize="" release_only=false
 while [[ $# -gt 0 ]]; do
   case $1 in
+    --release) release_only=true; shift ;;
     --sanitize) [[ $# -ge 2 ]] || { echo "test.sh: --sanitize needs a value" >&2; exit 2; }; sanitize=$2; shift 2 ;;
     --sanitize=*) sanitize=${1#--sanitize=}; shift ;;
-    -h | --help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "test.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+
+# sanitized_suite DIR CTEST_ARGS...: runs ctest in the sanitizer build DIR with every report
+# written to DIR/sanitizer-reports; fails on a failed test or on any report.
+sanitized_suite() {
+  local dir=$1
+  shift
+  local reports=$PWD/$dir/sanitizer-reports supp=$PWD/tests/sanitizers
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  # exitcode 66: a report is never mistaken for dcgplan's own exit codes (0, 1, 2, 130).
+  local common="exitcode=66:halt_on_error=1:log_path=$reports/report:print_stacktrace=1"
+  local rc=0
+  # DCGPLAN_TEST_TIME_SCALE stretches the planner tests' time limits: instrumented code is slower.
+  ASAN_OPTIONS="$common:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1" \
+    LSAN_OPTIONS="$common:suppressions=$supp/lsan.supp:print_suppressions=0" \
+    UBSAN_OPTIONS="$common" \
+    TSAN_OPTIONS="$common:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0" \
+    DCGPLAN_TEST_TIME_SCALE=10 \
+    ctest --test-dir "$dir" --output-on-failure --parallel "$(nproc)" "$@" || rc=$?
+  if compgen -G "$reports/report*" >/dev/null; then
+    echo "test.sh: sanitizer reports ($dir):" >&2
+    for f in "$reports"/report*; do
+      echo "==== $f" >&2
+      cat "$f" >&2
+    done
+    return 1
+  fi
+  [[ $rc -eq 0 ]] || return "$rc"
+  echo "test.sh: $dir: all tests passed, no sanitizer report"
+}
 
 scripts/install-deps.sh
 
 if [[ -z $sanitize ]]; then
   scripts/build.sh
   ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+  $release_only && exit 0
+  # The sanitizers over the suite, in the one instrumented build that fuzzing needs anyway (clang:
+  # ASan, UBSan and libFuzzer's coverage in all our code). Left out: the generality runs (minutes
+  # each instrumented, through the same code as test_planning and cli:run), the two kill -9
+  # trials (they test what is on disk after a kill, which instrumentation does not change), the
+  # tests of the sweep and report scripts (their dcgplan runs are cli:run's) and the install test
+  # (a user's project does not link the sanitizers' runtime).
+  scripts/fuzz.sh --build-all 0
+  sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:)'
+  # A fixed seed: the same inputs on every CI run, so a finding comes from a change of the code.
+  DCGPLAN_FUZZ_SEED=1 scripts/fuzz.sh 20
   exit 0
 fi
 
@@ -47,8 +94,9 @@ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=$sanitize" -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="-fsanitize=$sanitize" \
   -DDCGPLAN_BUILD_BENCHMARKS=OFF
 # The five generality runs are left out: whole plans of the suite's harder scenarios, minutes
-# each under a sanitizer, through the same code as test_planning and cli:run.
-selection=(-E '^generality:') targets=()
+# each under a sanitizer, through the same code as test_planning and cli:run; and the install
+# test (a user's project does not link the sanitizers' runtime).
+selection=(-E '^(generality:|install:)') targets=()
 if [[ $sanitize == thread ]]; then
   # The planner tests: four of them search with two threads (PlannerOptions::threads 2), one of
   # them stopped from another thread. Only their executable is built.
@@ -57,28 +105,4 @@ if [[ $sanitize == thread ]]; then
 fi
 cmake --build "$dir" --parallel "$(nproc)" "${targets[@]}"
 
-reports=$PWD/$dir/sanitizer-reports
-rm -rf "$reports"
-mkdir -p "$reports"
-supp=$PWD/tests/sanitizers
-# exitcode 66: a report is never mistaken for dcgplan's own exit codes (0, 1, 2, 130).
-common="exitcode=66:halt_on_error=1:log_path=$reports/report:print_stacktrace=1"
-export ASAN_OPTIONS="$common:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
-export LSAN_OPTIONS="$common:suppressions=$supp/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="$common"
-export TSAN_OPTIONS="$common:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0"
-# The planner tests' time limits, stretched: instrumented code runs several times slower.
-export DCGPLAN_TEST_TIME_SCALE=10
-
-rc=0
-ctest --test-dir "$dir" --output-on-failure --parallel "$(nproc)" "${selection[@]}" || rc=$?
-if compgen -G "$reports/report*" >/dev/null; then
-  echo "test.sh: sanitizer reports ($sanitize):" >&2
-  for f in "$reports"/report*; do
-    echo "==== $f" >&2
-    cat "$f" >&2
-  done
-  exit 1
-fi
-[[ $rc -eq 0 ]] || exit "$rc"
-echo "test.sh: $sanitize: all tests passed, no sanitizer report"
+sanitized_suite "$dir" "${selection[@]}"

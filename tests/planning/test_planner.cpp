@@ -1,9 +1,11 @@
 // The planner end to end on small problems (seconds, not minutes).
 #include <catch2/catch.hpp>
+#include <atomic>
 #include <cstdlib>
 #include <thread>
 
 #include "dcgplan/io/result_file.hpp"
+#include "instrumented.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"
 #include "dcgplan/verify/verify.hpp"
@@ -119,6 +121,8 @@ TEST_CASE("two threads solve the small problem too, and so does uniform node sel
   const control::System system(s);
   planning::PlannerOptions o = options(2, 3);
   CHECK(planning::plan(system, o).statistics.status == "solved");
+  // Minutes under a sanitizer; uniform selection runs there in the paper's-loop test below.
+  if (test::kInstrumented) return;
   o.threads = 1;
   o.selection = planning::NodeSelection::kUniform;
   CHECK(planning::plan(system, o).statistics.status == "solved");
@@ -181,7 +185,13 @@ TEST_CASE("a plan that fails verification is never a solution: it is discarded a
 
   planning::PlannerOptions o = options(1, 1, 15.0);
   std::vector<std::string> findings;
-  o.on_verify_failure = [&](const std::string& finding) { findings.push_back(finding); };
+  // Two rejected plans show that the search went on after the first; then it may stop.
+  std::atomic<bool> stop{false};
+  o.stop = &stop;
+  o.on_verify_failure = [&](const std::string& finding) {
+    findings.push_back(finding);
+    if (findings.size() >= 2) stop = true;
+  };
   const planning::PlanOutcome out = planning::plan(system, o);
 
   const RunStatistics& r = out.statistics;

@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+#include "instrumented.hpp"
+
 #include "qp_test_problems.hpp"
 
 namespace dcgplan::qp::test {
@@ -158,13 +160,16 @@ void checkAgainstOracle(std::uint64_t seed, const GeneratorOptions& generator, T
   }
 }
 
+// Under a sanitizer every fourth random problem: the brute-force oracle is ten times slower there.
+constexpr int kSeedStride = dcgplan::test::kInstrumented ? 4 : 1;
+
 }  // namespace
 
 TEST_CASE("small random problems match the brute-force oracle", "[qp][oracle]") {
   Tally tally;
   GeneratorOptions feasible;
-  for (std::uint64_t seed = 1000; seed < 4000; ++seed) checkAgainstOracle(seed, feasible, tally, false);
-  CHECK(tally.feasible == 3000);
+  for (std::uint64_t seed = 1000; seed < 4000; seed += kSeedStride) checkAgainstOracle(seed, feasible, tally, false);
+  CHECK(tally.feasible == 3000 / kSeedStride);
 }
 
 TEST_CASE("small problems without a known feasible point: optimum or infeasible as the oracle says",
@@ -172,19 +177,19 @@ TEST_CASE("small problems without a known feasible point: optimum or infeasible 
   Tally tally;
   GeneratorOptions anywhere;
   anywhere.guaranteeFeasible = false;
-  for (std::uint64_t seed = 5000; seed < 7000; ++seed) checkAgainstOracle(seed, anywhere, tally, false);
+  for (std::uint64_t seed = 5000; seed < 7000; seed += kSeedStride) checkAgainstOracle(seed, anywhere, tally, false);
   // Both outcomes must be well represented for the test to mean something.
-  CHECK(tally.feasible > 200);
-  CHECK(tally.infeasible > 200);
+  CHECK(tally.feasible > 200 / kSeedStride);
+  CHECK(tally.infeasible > 200 / kSeedStride);
 }
 
 TEST_CASE("small problems warm-started from random active sets match the oracle", "[qp][oracle]") {
   Tally tally;
   GeneratorOptions anywhere;
   anywhere.guaranteeFeasible = false;
-  for (std::uint64_t seed = 8000; seed < 10000; ++seed) checkAgainstOracle(seed, anywhere, tally, true);
-  CHECK(tally.feasible > 200);
-  CHECK(tally.infeasible > 200);
+  for (std::uint64_t seed = 8000; seed < 10000; seed += kSeedStride) checkAgainstOracle(seed, anywhere, tally, true);
+  CHECK(tally.feasible > 200 / kSeedStride);
+  CHECK(tally.infeasible > 200 / kSeedStride);
 }
 
 }  // namespace dcgplan::qp::test
