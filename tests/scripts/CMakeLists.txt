@@ -6,7 +6,8 @@ set(DCGPLAN_SCRIPT_TESTS
   bench_usage        # --help, option errors, refusing an existing run folder
   bench_slurm        # the Slurm job-array script: array range, command lines, a task run locally, --submit
   bench_sweep        # a real 2 x 2 sweep: summary.csv, logs, table against the CSV, plots, --resume
-  report_synthetic)  # table statistics and plots on hand-made CSV rows and result files
+  report_synthetic   # table statistics and plots on hand-made CSV rows and result files
+  determinism)       # one thread, one seed, two runs: the same result file (h5py, all datasets)
 
 foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)
   add_test(NAME scripts:${test}
