@@ -30,14 +30,7 @@ struct RobotOptions {
   bool json = false;
 };
 
-std::string num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream s;
-  s << std::setprecision(6) << v;
-  return s.str();
-}
-
-std::string vec(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+std::string vec(const Eigen::Vector3d& v) { return formatNumber(v.x()) + " " + formatNumber(v.y()) + " " + formatNumber(v.z()); }
 
 std::string originText(const Pose& pose) {
   const Eigen::Vector3d ypr = pose.linear().eulerAngles(2, 1, 0);
@@ -50,9 +43,9 @@ std::string geometryText(const Geometry& geometry) {
   struct Visitor {
     std::string operator()(const Box& b) const { return "box size (" + vec(b.size) + ")"; }
     std::string operator()(const Cylinder& c) const {
-      return "cylinder radius " + num(c.radius) + " length " + num(c.length);
+      return "cylinder radius " + formatNumber(c.radius) + " length " + formatNumber(c.length);
     }
-    std::string operator()(const Sphere& s) const { return "sphere radius " + num(s.radius); }
+    std::string operator()(const Sphere& s) const { return "sphere radius " + formatNumber(s.radius); }
     std::string operator()(const Mesh& m) const {
       std::string text = "mesh " + m.path.string();
       if (m.uri != m.path.string()) text += " (" + m.uri + ")";
@@ -84,11 +77,11 @@ void printTree(const KinematicModel& model, int link, int depth) {
   for (int j : model.link(link).child_joints) {
     const Joint& joint = model.joint(j);
     std::cout << std::string(static_cast<std::size_t>(2 * depth), ' ') << joint.name << " (" << jointTypeName(joint.type);
-    if (joint.locked_value) std::cout << ", locked " << jointTypeName(joint.urdf_type) << " at " << num(*joint.locked_value);
+    if (joint.locked_value) std::cout << ", locked " << jointTypeName(joint.urdf_type) << " at " << formatNumber(*joint.locked_value);
     if (joint.movable()) std::cout << ", q[" << joint.q_index << "], axis " << vec(joint.axis);
     if (joint.isMimic())
-      std::cout << ", mimics " << model.joint(joint.mimic_of).name << " x " << num(joint.multiplier) << " + "
-                << num(joint.offset);
+      std::cout << ", mimics " << model.joint(joint.mimic_of).name << " x " << formatNumber(joint.multiplier) << " + "
+                << formatNumber(joint.offset);
     std::cout << ") -> " << model.link(joint.child_link).name << "\n";
     printTree(model, joint.child_link, depth + 1);
   }
@@ -112,8 +105,8 @@ void printDescription(const KinematicModel& model) {
   for (int i = 0; i < model.nq(); ++i) {
     const Joint& joint = model.joint(model.coordinateJoints()[static_cast<std::size_t>(i)]);
     std::cout << "  " << std::setw(4) << i << std::setw(w) << joint.name << std::setw(12) << jointTypeName(joint.type)
-              << std::setw(12) << num(model.positionLower()[i]) << std::setw(12) << num(model.positionUpper()[i])
-              << std::setw(12) << num(model.velocityLimit()[i]) << num(model.effortLimit()[i]) << "\n";
+              << std::setw(12) << formatNumber(model.positionLower()[i]) << std::setw(12) << formatNumber(model.positionUpper()[i])
+              << std::setw(12) << formatNumber(model.velocityLimit()[i]) << formatNumber(model.effortLimit()[i]) << "\n";
   }
   std::cout << std::right;
 
@@ -168,7 +161,7 @@ void printTipJson(const std::string& tip, const Eigen::VectorXd& q, const TipRes
 
 void printTipText(const KinematicModel& model, const std::string& tip, const Eigen::VectorXd& q, const TipResult& r) {
   std::cout << "tip '" << tip << "' with the base at identity, q = [";
-  for (Eigen::Index i = 0; i < q.size(); ++i) std::cout << (i ? ", " : "") << num(q[i]);
+  for (Eigen::Index i = 0; i < q.size(); ++i) std::cout << (i ? ", " : "") << formatNumber(q[i]);
   std::cout << "]\n";
   const Eigen::Quaterniond& o = r.orientation;
   std::cout << "position (x y z):         " << std::setprecision(9) << r.position.transpose() << "\n";

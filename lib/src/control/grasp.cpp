@@ -59,7 +59,7 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, 
 unsigned GripperGrasps::unfitClosingAxes(int face) const {
   unsigned bits = 0;
   for (int axis = 0; axis < 3; ++axis)
-    if (axis != face / 2 && !fit(face / 2, axis).fits) bits |= 1u << axis;
+    if (axis != axisOfFace(face) && !fit(axisOfFace(face), axis).fits) bits |= 1u << axis;
   return bits;
 }
 

@@ -28,20 +28,45 @@ Aabb symmetric(const Eigen::Vector3d& half) { return {-half, half}; }
   throw InputError(std::move(d));
 }
 
-void collectVertices(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-                     std::vector<Eigen::Vector3d>& out) {
+void collectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, TriangleMesh& out) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
+    const int base = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D p = transform * mesh.mVertices[v];
-      out.emplace_back(p.x, p.y, p.z);
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned k = 0; k < mesh.mNumFaces; ++k) {
+      const aiFace& face = mesh.mFaces[k];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                                 base + static_cast<int>(face.mIndices[2]));
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) collectVertices(scene, *node.mChildren[c], transform, out);
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collectTriangles(scene, *node.mChildren[c], transform, out);
 }
 
 }  // namespace
+
+TriangleMesh readTriangleMesh(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throwMeshError(path, "mesh file not found");
+  Assimp::Importer importer;
+  // ROS convention: meshes are z-up in their own frame; do not rotate COLLADA files to y-up.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throwMeshError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
+  }
+  TriangleMesh mesh;
+  collectTriangles(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
+  if (mesh.vertices.empty()) throwMeshError(path, "mesh has no vertices");
+  for (const auto& v : mesh.vertices) {
+    if (!v.allFinite()) throwMeshError(path, "mesh has non-finite vertex coordinates");
+  }
+  return mesh;
+}
 
 Aabb localBounds(const Shape& shape) {
   return std::visit(
@@ -127,18 +152,7 @@ ConvexHull MeshLoader::load(const std::string& path, const Eigen::Vector3d& scal
 
   auto it = unscaled_.find(key);
   if (it == unscaled_.end()) {
-    Assimp::Importer importer;
-    // ROS convention: meshes are z-up in their own frame; do not rotate COLLADA files to y-up.
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    const aiScene* scene = importer.ReadFile(key, aiProcess_JoinIdenticalVertices);
-    if (scene == nullptr || scene->mRootNode == nullptr) {
-      throwMeshError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
-    }
-    std::vector<Eigen::Vector3d> vertices;
-    collectVertices(*scene, *scene->mRootNode, aiMatrix4x4(), vertices);
-    for (const auto& v : vertices) {
-      if (!v.allFinite()) throwMeshError(path, "mesh has non-finite vertex coordinates");
-    }
+    const std::vector<Eigen::Vector3d> vertices = readTriangleMesh(key).vertices;
     try {
       it = unscaled_.emplace(key, convexHullOf(vertices, key)).first;
     } catch (const std::invalid_argument&) {

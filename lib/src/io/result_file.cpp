@@ -4,10 +4,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <atomic>
 #include <chrono>
 #include <cerrno>
@@ -23,6 +19,7 @@
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/core/version.hpp"
+#include "dcgplan/geometry/shapes.hpp"
 #include "hdf5_util.hpp"
 
 namespace dcgplan {
@@ -38,49 +35,12 @@ const std::vector<std::string> kXyzColumns = {"x", "y", "z"};
 const std::vector<std::string> kFaceColumns = {"v0", "v1", "v2"};
 
 // --------------------------------------------------------------------------------------------
-// Meshes of obstacles, loaded with assimp the way the geometry module does (ROS convention: the
-// mesh's own z-up frame is kept; node transforms applied), triangulated.
-
-void collectMesh(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, std::vector<Eigen::Vector3d>& v,
-                 std::vector<Eigen::Vector3i>& f) {
-  const aiMatrix4x4 transform = parent * node.mTransformation;
-  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
-    const int base = static_cast<int>(v.size());
-    for (unsigned k = 0; k < mesh.mNumVertices; ++k) {
-      const aiVector3D p = transform * mesh.mVertices[k];
-      v.emplace_back(p.x, p.y, p.z);
-    }
-    for (unsigned k = 0; k < mesh.mNumFaces; ++k) {
-      const aiFace& face = mesh.mFaces[k];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      f.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
-                     base + static_cast<int>(face.mIndices[2]));
-    }
-  }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) collectMesh(scene, *node.mChildren[c], transform, v, f);
-}
+// Meshes of obstacles: the triangles the geometry module reads, scaled as the scenario says.
 
 void loadObstacleMesh(const ObstacleSpec& spec, ObstacleWorldData& out) {
-  Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene =
-      importer.ReadFile(spec.mesh_path.string(), aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    Diagnostic d;
-    d.file = spec.mesh_path.string();
-    d.message = "obstacle '" + spec.name + "': cannot read mesh: " + importer.GetErrorString();
-    throw InputError(std::move(d));
-  }
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::Vector3i> faces;
-  collectMesh(*scene, *scene->mRootNode, aiMatrix4x4(), vertices, faces);
-  if (vertices.empty()) {
-    Diagnostic d;
-    d.file = spec.mesh_path.string();
-    d.message = "obstacle '" + spec.name + "': mesh has no vertices";
-    throw InputError(std::move(d));
-  }
+  const geometry::TriangleMesh mesh = geometry::readTriangleMesh(spec.mesh_path.string());
+  const std::vector<Eigen::Vector3d>& vertices = mesh.vertices;
+  const std::vector<Eigen::Vector3i>& faces = mesh.triangles;
   out.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
   for (std::size_t i = 0; i < vertices.size(); ++i)
     out.vertices.row(static_cast<Eigen::Index>(i)) = vertices[i].cwiseProduct(spec.mesh_scale).transpose();

@@ -77,12 +77,6 @@ std::string joinNames(const std::vector<std::string>& names, std::size_t max_cou
   return out;
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------

@@ -13,7 +13,7 @@ std::string_view faceName(int face) {
 
 Eigen::Vector3d faceNormal(int face) {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  normal[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
+  normal[axisOfFace(face)] = (face % 2 == 0) ? 1.0 : -1.0;
   return normal;
 }
 

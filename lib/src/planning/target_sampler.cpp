@@ -131,7 +131,7 @@ bool TargetSampler::placeHeldObject(const control::State& state, int robot, cons
   const std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
   if (faces.empty()) return false;
   const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
-  const double half = system_.scenario().object.size[face / 2] / 2.0;
+  const double half = system_.scenario().object.size[axisOfFace(face)] / 2.0;
   const Eigen::Vector3d object_position(xy.x(), xy.y(), surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
   const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(faceNormal(face), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Matrix3d object_rotation = Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;

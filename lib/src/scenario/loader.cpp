@@ -61,13 +61,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using scenario_detail::YamlDocument;
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-
 // Reads the schema-valid document into a Scenario, checking what the schema cannot express.
 // Problems go to `errors`; reading continues so that all of them are reported at once.
 class ScenarioReader {

@@ -1,3 +1,3 @@
 dcgplan_module(verify
   SOURCES verify.cpp
-  DEPENDS dcgplan::io dcgplan::kinematics dcgplan::geometry Eigen3::Eigen)
+  DEPENDS dcgplan::io dcgplan::modes dcgplan::kinematics dcgplan::geometry Eigen3::Eigen)

@@ -21,6 +21,7 @@
 #include "dcgplan/geometry/shapes.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
+#include "dcgplan/modes/mode_graph.hpp"
 
 namespace dcgplan::verify {
 
@@ -44,12 +45,6 @@ __attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
   return big;
 }
 
-// Outward normal of a cube face in the cube's frame: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z.
-Eigen::Vector3d faceNormalOf(int face) {
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  n[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
-  return n;
-}
 const char* faceLabel(int face) {
   static const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   return (face >= 0 && face < 6) ? names[face] : "?";
@@ -545,7 +540,7 @@ class Verifier {
     const SurfaceWorldData& s = world_.surfaces[static_cast<std::size_t>(mode.surface)];
     const Pose surface = fromPoseVector(s.pose);
     const Eigen::Vector3d n = surface.linear().col(2);
-    const Eigen::Vector3d down = object_pose_.linear() * faceNormalOf(mode.face);
+    const Eigen::Vector3d down = object_pose_.linear() * faceNormal(mode.face);
     const Eigen::Vector3d rel = object_pose_.translation() - surface.translation();
     const char* cube = world_.object_name.c_str();
 
@@ -557,7 +552,7 @@ class Verifier {
       });
     }
     const double height = rel.dot(n);
-    const double resting = 0.5 * world_.object_size[mode.face / 2];
+    const double resting = 0.5 * world_.object_size[axisOfFace(mode.face)];
     const double dh = height - resting;
     if (!(std::abs(dh) <= opt_.placement_height_tolerance)) {
       rec_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(dh) - opt_.placement_height_tolerance, [&] {
@@ -620,7 +615,7 @@ class Verifier {
         return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot, (outside + opt_.grasp_reach_margin) * 1e3);
       });
     }
-    const Eigen::Vector3d face_out = object_pose_.linear() * faceNormalOf(mode.face);
+    const Eigen::Vector3d face_out = object_pose_.linear() * faceNormal(mode.face);
     const double misalign = angleBetween(tool.linear().col(2), -face_out);
     if (!(misalign <= opt_.grasp_alignment_tolerance)) {
       rec_.add(ViolationKind::kGraspGeometry, r.world->name + " approach", k, misalign - opt_.grasp_alignment_tolerance, [&] {

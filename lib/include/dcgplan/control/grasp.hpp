@@ -8,6 +8,7 @@
 
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/shapes.hpp"
+#include "dcgplan/modes/mode_graph.hpp"
 
 namespace dcgplan::control {
 
@@ -77,7 +78,5 @@ std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper);
 
 // The cube axes a grasp uses (bits: the palm's axis and the closing axis), busy for another gripper.
 unsigned heldAxes(const Pose& grasp, const GripperGrasps& gripper);
-
-inline int axisOfFace(int face) { return face / 2; }
 
 }  // namespace dcgplan::control

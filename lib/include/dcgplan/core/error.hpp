@@ -19,6 +19,9 @@ struct Diagnostic {
   std::string format() const;
 };
 
+// A number for a message: the shortest of up to 6 significant digits (0.55, 1e-09, 2.5).
+std::string formatNumber(double value);
+
 class InputError : public std::runtime_error {
  public:
   explicit InputError(std::vector<Diagnostic> diagnostics);

@@ -71,7 +71,18 @@ PlacedShape surfaceSlab(double extent_x, double extent_y, double thickness = kSu
 // when fewer than 4 affinely independent points remain (a flat or empty set).
 ConvexHull convexHullOf(const std::vector<Eigen::Vector3d>& points, std::string source = {});
 
-// Loads mesh files (STL, OBJ, DAE and whatever else assimp reads) as convex hulls, caching each file
+// The triangles of a mesh file (STL, OBJ, DAE and whatever else assimp reads): every mesh of the
+// file with its node transforms applied, polygons triangulated, points and lines left out; COLLADA
+// files keep their own z-up frame, as in ROS. Throws InputError naming the file for a missing,
+// unreadable or empty file, or one with non-finite coordinates. The one mesh reader: hulls for
+// collisions (MeshLoader) and the result file's obstacle meshes both come from it.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;  // indices into vertices
+};
+TriangleMesh readTriangleMesh(const std::string& path);
+
+// Loads mesh files as convex hulls, caching each file
 // so that links sharing a mesh share one hull. Not thread-safe: use one loader while building a
 // scene description; the hulls it returns are immutable and may be shared freely.
 class MeshLoader {

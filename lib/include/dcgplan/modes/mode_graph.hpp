@@ -21,6 +21,8 @@ inline constexpr int kNumFaces = 6;
 std::string_view faceName(int face);
 // Outward unit normal of a face in the cube's frame.
 Eigen::Vector3d faceNormal(int face);
+// The cube axis a face is normal to (0 x, 1 y, 2 z).
+inline int axisOfFace(int face) { return face / 2; }
 // The face on the other side of the cube.
 inline int oppositeFace(int face) { return face ^ 1; }
 
