@@ -35,12 +35,18 @@ complete() {
     { cat "$WORK/info.err" >&2; fail "$1 is under its final name but dcgplan info refuses it"; }
 }
 
-# kill_tree PID...: SIGKILL to every process of the sessions led by these PIDs (started with
+# kill_sessions SID...: SIGKILL to every process of the sessions led by these PIDs (started with
 # setsid): bench.sh, GNU parallel, the job wrappers and each dcgplan, all at once.
 kill_sessions() {
-  local pids
-  pids=$(ps -eo pid=,sid= | awk -v s=" $* " 'index(s, " " $2 " ") { print $1 }')
-  [[ -z $pids ]] || kill -KILL $pids 2>/dev/null || true
+  local pids round
+  # Again until none is left: a process forked after one listing (GNU parallel forks placeholder
+  # `sleep` processes at its start) is not in it and would live on.
+  for round in $(seq 20); do
+    pids=$(ps -eo pid=,sid=,stat= | awk -v s=" $* " 'index(s, " " $2 " ") && $3 !~ /^Z/ { print $1 }')
+    [[ -n $pids ]] || return 0
+    kill -KILL $pids 2>/dev/null || true
+    sleep 0.05
+  done
 }
 
 # A random delay in [0, MAX_MS) milliseconds, as seconds for sleep.
