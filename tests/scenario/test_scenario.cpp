@@ -5,6 +5,7 @@
 #include <functional>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/scenario/loader.hpp"
@@ -297,6 +298,33 @@ TEST_CASE("scenario text must be UTF-8: the first bad byte is named at its line 
       CHECK(e.diagnostics()[0].line == last_line);
       CHECK(e.diagnostics()[0].column == column);
       CHECK_THAT(e.diagnostics()[0].message, Catch::StartsWith("not UTF-8 text (byte 0x"));
+    }
+  }
+}
+
+TEST_CASE("a document that expands too far is refused where the expanding text is written") {
+  // Five levels of nine aliases to the level below (lines 1-5, about 75,000 values in all); the
+  // sixth line expands one of them again past the limit. The limit is reached inside the anchors
+  // of earlier lines and reported on line 6: at the sequence of aliases, or at the key whose value
+  // is an alias (the anchor is written before the key).
+  std::ostringstream levels;
+  levels << "l0: &l0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k <= 4; ++k) {
+    levels << 'l' << k << ": &l" << k << " [*l" << k - 1;
+    for (int i = 1; i < 9; ++i) levels << ", *l" << k - 1;
+    levels << "]\n";
+  }
+  for (const auto& [tail, column] : {std::pair{std::string("big: [*l3, *l3, *l3, *l3]\n"), 6},
+                                     std::pair{std::string("alias: *l4\n"), 1}}) {
+    try {
+      parseScenario(levels.str() + tail, "expanding.yaml");
+      FAIL("accepted " << tail);
+    } catch (const InputError& e) {
+      INFO(e.what());
+      REQUIRE(e.diagnostics().size() == 1);
+      CHECK_THAT(e.diagnostics()[0].message, Catch::Contains("values (with aliases expanded)"));
+      CHECK(e.diagnostics()[0].line == 6);
+      CHECK(e.diagnostics()[0].column == column);
     }
   }
 }

@@ -36,21 +36,31 @@ class YamlToJson {
   YamlToJson(YamlDocument& document, std::vector<Diagnostic>& diagnostics)
       : document_(document), diagnostics_(diagnostics) {}
 
-  nlohmann::json convert(const YAML::Node& node, const std::string& pointer, int depth = 0) {
+  // `written` is the mark of the deepest node on the path that stands where it is written: an
+  // alias's node carries the mark of its anchor, earlier in the file, and so does all below it.
+  nlohmann::json convert(const YAML::Node& node, const std::string& pointer, int depth = 0, Mark written = {0, 0},
+                         bool in_alias = false) {
+    const Mark here = toMark(node.Mark());
+    if (!in_alias && (here.line > written.line || (here.line == written.line && here.column >= written.column)))
+      written = here;
+    else
+      in_alias = true;
     // Aliases are expanded here: nine levels of nine references to the level below are a 1 KB
-    // file and 387 million values. Count every value as it is made, and the nesting.
+    // file and 387 million values. Count every value as it is made, and the nesting; a limit is
+    // reported where the text that expands so far is written.
     if (++values_ > kMaxYamlValues)
-      throw LimitExceeded{toMark(node.Mark()), pointer,
+      throw LimitExceeded{written, pointer,
                           "more than " + std::to_string(kMaxYamlValues) + " values (with aliases expanded): not a scenario"};
     if (depth > kMaxYamlDepth)
-      throw LimitExceeded{toMark(node.Mark()), pointer, "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep"};
+      throw LimitExceeded{written, pointer, "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep"};
     document_.value_marks_[pointer] = toMark(node.Mark());
     switch (node.Type()) {
-      case YAML::NodeType::Map: return convertMap(node, pointer, depth);
+      case YAML::NodeType::Map: return convertMap(node, pointer, depth, written, in_alias);
       case YAML::NodeType::Sequence: {
         nlohmann::json array = nlohmann::json::array();
         std::size_t index = 0;
-        for (const YAML::Node& item : node) array.push_back(convert(item, pointer + "/" + std::to_string(index++), depth + 1));
+        for (const YAML::Node& item : node)
+          array.push_back(convert(item, pointer + "/" + std::to_string(index++), depth + 1, written, in_alias));
         return array;
       }
       case YAML::NodeType::Scalar: return convertScalar(node, pointer);
@@ -61,7 +71,7 @@ class YamlToJson {
   }
 
  private:
-  nlohmann::json convertMap(const YAML::Node& node, const std::string& pointer, int depth) {
+  nlohmann::json convertMap(const YAML::Node& node, const std::string& pointer, int depth, Mark written, bool in_alias) {
     nlohmann::json object = nlohmann::json::object();
     for (const auto& member : node) {
       const YAML::Node& key = member.first;
@@ -76,7 +86,8 @@ class YamlToJson {
         continue;
       }
       document_.key_marks_[child] = toMark(key.Mark());
-      object[name] = convert(member.second, child, depth + 1);
+      // A value that is an alias is caught against its key: the anchor is written before the key.
+      object[name] = convert(member.second, child, depth + 1, in_alias ? written : toMark(key.Mark()), in_alias);
     }
     return object;
   }
