@@ -378,6 +378,15 @@ std::vector<std::string> orderedMembers(const H5::Group& g) {
   return h5::memberNames(g);
 }
 
+// Sizes of shapes (the cube, surfaces, boxes): every value positive and finite, else the file
+// is malformed (the shapes built from them would be invalid).
+template <typename Vector>
+Vector positiveSizes(Vector sizes, const std::string& object) {
+  if (!(sizes.array() > 0.0).all() || !sizes.allFinite())
+    throw h5::ReadError(object + ": sizes must be positive and finite");
+  return sizes;
+}
+
 WorldData readWorld(const H5::Group& root) {
   WorldData world;
   const H5::Group w = root.openGroup("world");
@@ -404,7 +413,7 @@ WorldData readWorld(const H5::Group& root) {
   }
 
   const H5::Group object = w.openGroup("object");
-  world.object_size = vec3(object, "size");
+  world.object_size = positiveSizes(vec3(object, "size"), "/world/object attribute 'size'");
   if (h5::hasAttr(object, "name")) world.object_name = h5::readStringAttr(object, "name");
   if (h5::hasAttr(object, "start_pose")) world.object_start_pose = pose7(object, "start_pose");
   if (h5::hasAttr(object, "start_support")) world.object_start_support = h5::readStringAttr(object, "start_support");
@@ -420,7 +429,7 @@ WorldData readWorld(const H5::Group& root) {
     SurfaceWorldData s;
     s.name = name;
     s.pose = pose7(g, "pose");
-    s.extent = h5::readDoublesAttr(g, "extent", 2);
+    s.extent = positiveSizes(h5::readDoublesAttr(g, "extent", 2), "/world/surfaces/" + name + " attribute 'extent'");
     s.velocity = vec3(g, "velocity");
     world.surfaces.push_back(std::move(s));
   }
@@ -433,7 +442,7 @@ WorldData readWorld(const H5::Group& root) {
     o.shape = h5::readStringAttr(g, "shape");
     o.pose = pose7(g, "pose");
     if (o.shape == "box") {
-      o.size = vec3(g, "size");
+      o.size = positiveSizes(vec3(g, "size"), "/world/obstacles/" + name + " attribute 'size'");
     } else if (o.shape == "mesh") {
       o.vertices = h5::readMatrix(g, "vertices", 3);
       o.faces = h5::readMatrixInt32(g, "faces", 3);
