@@ -354,17 +354,32 @@ TEST_CASE("a control step does not allocate: a controller's allocations do not g
     steps = r.statistics.control_steps;
     return counter.count();
   };
-  std::int64_t short_steps = 0, long_steps = 0, grasp_steps = 0;
+  std::int64_t short_steps = 0, long_steps = 0;
   const long short_run = allocationsOf(Controller::random(near), short_steps);
   const long long_run = allocationsOf(Controller::random(far), long_steps);
-  const long grasp_run = allocationsOf(grasp, grasp_steps);
-  INFO("short " << short_steps << " steps: " << short_run << ", long " << long_steps << " steps: " << long_run
-                << ", grasp " << grasp_steps << " steps: " << grasp_run);
+  INFO("short " << short_steps << " steps: " << short_run << ", long " << long_steps << " steps: " << long_run);
   REQUIRE(long_steps > short_steps + 30);
   CHECK(long_run == short_run);
-  // A transition allocates a little more once (its reach check), still far from one per step.
-  REQUIRE(grasp_steps > 100);
-  CHECK(grasp_run < grasp_steps / 3);
+  // The same grasp cut short by the horizon after 50 and after 200 steps allocates the same: its
+  // constraint models and their data are made once, when it starts.
+  auto cutGraspAllocations = [&](double horizon, std::int64_t& steps) {
+    Scenario cut = scenario;
+    cut.controller.horizon = horizon;
+    const System cut_system(cut);
+    Worker cut_worker(cut_system);
+    simulateController(cut_system, cut_worker, start, grasp, false);  // warm-up
+    const dcgplan::testing::AllocationCounter counter;
+    const SimulationResult r = simulateController(cut_system, cut_worker, start, grasp, false);
+    REQUIRE(r.outcome == Outcome::kTimeout);
+    steps = r.statistics.control_steps;
+    return counter.count();
+  };
+  std::int64_t early_steps = 0, late_steps = 0;
+  const long early = cutGraspAllocations(0.5, early_steps);
+  const long late = cutGraspAllocations(2.0, late_steps);
+  INFO("grasp cut after " << early_steps << " steps: " << early << ", after " << late_steps << " steps: " << late);
+  REQUIRE(late_steps >= early_steps + 150);
+  CHECK(late == early);
 }
 
 TEST_CASE("a configuration satisfies its mode exactly when every pair keeps its margin (checked against the scene's distances)") {

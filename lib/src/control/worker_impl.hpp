@@ -8,6 +8,7 @@
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/qp/solver.hpp"
+#include "step_qp.hpp"
 #include "tuning.hpp"
 
 namespace dcgplan::control {
@@ -26,10 +27,7 @@ struct Worker::Impl {
     scene.setAccuracy(kDistanceAccuracy);
     s.placeStaticBodies(scene);
     excluded.reserve(64);
-    const int J = s.numJoints();
-    u_ref.resize(J);
-    lb_u.resize(J);
-    ub_u.resize(J);
+    u_ref.resize(s.numJoints());
   }
 
   const System& system;
@@ -42,9 +40,8 @@ struct Worker::Impl {
   std::map<int, qp::Solver> solvers;  // by number of variables
   qp::Result result;
   std::vector<qp::ActiveSide> warm;
-  Eigen::MatrixXd A;
-  Eigen::VectorXd lA, uA, lb, ub, c, u_ref, lb_u, ub_u;
-  int rows = 0;
+  StepQp qp;
+  Eigen::VectorXd c, u_ref;  // the QP's linear cost, the controller's reference input
 
   // --- per-step evaluation -------------------------------------------------------------------
 

@@ -1,0 +1,148 @@
+#include "grasp_pose.hpp"
+
+#include "dcgplan/control/inverse_kinematics.hpp"
+
+namespace dcgplan::control {
+
+namespace {
+
+// Cube axes another support uses: the face the cube rests on, or the holder's palm and fingers.
+unsigned busyAxes(const System& system, const State& state, int holder) {
+  if (holder >= 0) return heldAxes(state.grasp, system.robot(holder).grasps);
+  return 1u << axisOfFace(system.graph().mode(state.mode).face);
+}
+
+// Fail fast: whether the taker's tool reaches the grasp pose by inverse kinematics where the cube
+// is now (on a moving surface: where it will be within the horizon).
+bool graspReachable(const System& system, Worker::Impl& w, const State& state, int taker, int face, int holder,
+                    const GraspChoice& choice, const ControllerParameters& params) {
+  const RobotSystem& robot = system.robot(taker);
+  IkTarget reach;
+  reach.full_orientation = true;
+  reach.rotation = state.object_pose.linear() * choice.tool_in_object;
+  const Eigen::Vector3d tool_from_centre = choice.fit.offset * (state.object_pose.linear() * faceNormal(face));
+  const bool moving = state.object_twist.head<3>().squaredNorm() > 0 && holder < 0;
+  for (double ahead : {0.0, 1.0, 2.0, 3.0, 4.0}) {
+    if (ahead > 0 && (!moving || ahead > params.horizon)) break;
+    reach.position = state.object_pose.translation() + tool_from_centre + state.object_twist.head<3>() * ahead;
+    Eigen::VectorXd joints = state.q.segment(robot.offset, robot.nq);
+    if (solveIk(robot, w.kinematics[static_cast<std::size_t>(taker)], reach, joints, kReachCheck)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w, const State& start, int to_mode,
+                                           const ControllerParameters& params, Outcome& failure) {
+  const int face = system.graph().mode(to_mode).face;
+  const int holder = system.robotOfMode(start.mode);
+  const int taker = system.robotOfMode(to_mode);
+  if (holder >= 0) {
+    int palm_face = 0, closing_axis = 0;
+    graspFaces(start.grasp, system.robot(holder).grasps, palm_face, closing_axis);
+    if (axisOfFace(face) == closing_axis) {
+      failure = Outcome::kNoGrasp;  // the palm would land on the other gripper's finger
+      return nullptr;
+    }
+  }
+  const RobotSystem& robot = system.robot(taker);
+  State state = start;
+  w.evaluate(state);
+  const Eigen::Matrix3d tool = w.kinematics[static_cast<std::size_t>(taker)].link_pose[static_cast<std::size_t>(robot.tool_link)].linear();
+  const std::optional<GraspChoice> choice =
+      chooseGrasp(face, busyAxes(system, state, holder), state.object_pose.linear(), tool, robot.grasps);
+  if (!choice) {
+    failure = Outcome::kNoGrasp;
+    return nullptr;
+  }
+  // In a hand-over the holder also moves the cube towards the taker in the same QP, so where the
+  // cube is now is only a heuristic there (controller.handover_reach_check).
+  const bool check_reach = params.fail_fast && (holder < 0 || params.handover_reach_check);
+  if (check_reach && !graspReachable(system, w, state, taker, face, holder, *choice, params)) {
+    failure = Outcome::kUnreachable;
+    return nullptr;
+  }
+  return std::unique_ptr<GraspPose>(new GraspPose(to_mode, taker, holder, face, *choice));
+}
+
+std::unique_ptr<ConstraintData> GraspPose::createData(const System& system) const {
+  return std::make_unique<GraspPoseData>(system.numJoints(), system.robot(taker_).nq, holder_ >= 0 ? system.robot(holder_).nq : 0);
+}
+
+void GraspPose::calc(const StepContext& context, ConstraintData& model_data) const {
+  GraspPoseData& d = data(model_data);
+  const State& state = context.state;
+  Worker::Impl& w = context.worker;
+  const RobotSystem& robot = context.system.robot(taker_);
+  const auto& kinematics = w.kinematics[static_cast<std::size_t>(taker_)];
+  const Pose& tool = kinematics.link_pose[static_cast<std::size_t>(robot.tool_link)];
+  const Eigen::Matrix3d R_d = state.object_pose.linear() * choice_.tool_in_object;
+  const Eigen::Vector3d out = -R_d.col(2);  // the face normal in the world
+  const double offset = choice_.fit.offset + (d.phase == 0 ? choice_.fit.pre_grasp : 0.0);
+  const Eigen::Vector3d p_d = state.object_pose.translation() + offset * out;
+
+  kinematics::Matrix6Xd& Jt = d.taker_jacobian;
+  kinematics::pointJacobian(*robot.model, kinematics, robot.tool_link, Eigen::Vector3d::Zero(), PointFrame::kLink, Jt);
+  const Vector6d V_t = Jt * state.qd.segment(robot.offset, robot.nq);
+  const Vector6d bias_t =
+      kinematics::pointBiasAcceleration(*robot.model, kinematics, robot.tool_link, Eigen::Vector3d::Zero(), PointFrame::kLink);
+  d.rows.setZero();
+  d.rows.middleCols(robot.offset, robot.nq) = Jt;
+
+  Vector6d V_d = Vector6d::Zero(), a_d = Vector6d::Zero();
+  if (holder_ >= 0) {  // hand-over: the target moves with the other arm
+    const RobotSystem& other = context.system.robot(holder_);
+    const auto& other_kinematics = w.kinematics[static_cast<std::size_t>(holder_)];
+    kinematics::Matrix6Xd& Jo = d.holder_jacobian;
+    kinematics::pointJacobian(*other.model, other_kinematics, other.tool_link, p_d, PointFrame::kWorld, Jo);
+    V_d = Jo * state.qd.segment(other.offset, other.nq);
+    a_d = kinematics::pointBiasAcceleration(*other.model, other_kinematics, other.tool_link, p_d, PointFrame::kWorld);
+    d.rows.middleCols(other.offset, other.nq) -= Jo;
+  } else {
+    V_d.head<3>() = state.object_twist.head<3>();
+  }
+  d.error << tool.translation() - p_d, rotationError(tool.linear(), R_d);
+  d.error_rate = V_t - V_d;
+  Vector6d e_pd;
+  e_pd << clampNorm(d.error.head<3>(), kMaxPositionError), clampNorm(d.error.tail<3>(), kMaxAngleError);
+  d.rhs = -context.params.kp * e_pd - context.params.kd * d.error_rate - bias_t + a_d;
+}
+
+void GraspPose::addToQp(const StepContext&, ConstraintData& model_data, StepQp& qp) const {
+  const GraspPoseData& d = data(model_data);
+  for (int k = 0; k < 6; ++k) {
+    const int r = qp.addRow();
+    qp.A.row(r).head(qp.joints) = d.rows.row(k);
+    qp.A(r, firstSlack() + k) = -1.0;
+    qp.lA[r] = qp.uA[r] = d.rhs[k];
+  }
+}
+
+TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& model_data) const {
+  GraspPoseData& d = data(model_data);
+  const ControllerParameters& params = context.params;
+  const double position = d.error.head<3>().norm(), angle = d.error.tail<3>().norm();
+  if (d.phase == 0) {
+    if (position < kPreGraspTolerance && angle < kPreGraspAngleTolerance) {
+      d.phase = 1;  // the final approach starts, towards the grasp pose itself
+      calc(context, model_data);
+      return {TargetAssessment::Status::kRestarted, 0.0};
+    }
+  } else if (position < params.switch_position_tolerance && angle < params.switch_angle_tolerance &&
+             d.error_rate.head<3>().norm() < params.switch_velocity_tolerance &&
+             d.error_rate.tail<3>().norm() < params.switch_angular_velocity_tolerance) {
+    return {TargetAssessment::Status::kReached, 0.0};
+  }
+  return {TargetAssessment::Status::kApproaching, position + 0.1 * angle};
+}
+
+void GraspPose::enter(const StepContext& context, State& state) const {
+  const RobotSystem& robot = context.system.robot(taker_);
+  const Pose& tool = context.worker.kinematics[static_cast<std::size_t>(taker_)].link_pose[static_cast<std::size_t>(robot.tool_link)];
+  state.grasp = tool.inverse() * state.object_pose;  // captured now: no jump at the switch
+  state.mode = to_mode_;
+  context.worker.evaluate(state);  // the object's twist now follows the gripper
+}
+
+}  // namespace dcgplan::control

@@ -1,0 +1,43 @@
+#include "joint_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dcgplan::control {
+
+std::unique_ptr<ConstraintData> JointLimits::createData(const System&) const { return std::make_unique<JointLimitsData>(); }
+
+std::optional<Outcome> JointLimits::violation(const StepContext& context, const ConstraintData&) const {
+  const System& system = context.system;
+  const Eigen::VectorXd& q = context.state.q;
+  for (int i = 0; i < system.numJoints(); ++i)
+    if (q[i] < system.positionLower()[i] - 1e-9 || q[i] > system.positionUpper()[i] + 1e-9) return Outcome::kLimit;
+  return std::nullopt;
+}
+
+void JointLimits::addToQp(const StepContext& context, ConstraintData&, StepQp& qp) const {
+  const System& system = context.system;
+  const Eigen::VectorXd& lower = system.positionLower();
+  const Eigen::VectorXd& upper = system.positionUpper();
+  const Eigen::VectorXd& vmax = system.velocityLimit();
+  const Eigen::VectorXd& amax = system.accelerationLimit();
+  const double dt = context.params.dt;
+  for (int i = 0; i < qp.joints; ++i) {
+    const double q = context.state.q[i], qd = context.state.qd[i];
+    // Braking: the velocity towards a position limit stays below what can still be stopped
+    // within the remaining range at a fraction of the acceleration limit.
+    const double brake = kBrakingFraction * amax[i];
+    const double room_up = std::max(0.0, upper[i] - kLimitMargin - q);
+    const double v_up = std::min(vmax[i], std::sqrt(2.0 * brake * room_up));
+    const double v_down = std::min(vmax[i], std::sqrt(2.0 * brake * std::max(0.0, q - (lower[i] + kLimitMargin))));
+    double lo = std::max(-amax[i], (-v_down - qd) / dt);
+    double hi = std::min(amax[i], (v_up - qd) / dt);
+    lo = std::min(lo, amax[i]);   // never ask for more than the actuator can give:
+    hi = std::max(hi, -amax[i]);  // the acceleration limit wins over the velocity bound
+    if (lo > hi) lo = hi = (lo + hi) / 2.0;
+    qp.lb[i] = lo;
+    qp.ub[i] = hi;
+  }
+}
+
+}  // namespace dcgplan::control

@@ -1,0 +1,54 @@
+#pragma once
+// The placement constraint of a transition from a grasp onto a surface (docs/planner.md): through
+// six slacks, PD rows bring the target face's height above the surface and its tilt to zero while
+// the in-plane velocity (relative to a belt's) and the yaw rate are damped. The cube must already
+// be over the surface and face roughly down when it starts.
+
+#include "constraint_model.hpp"
+
+namespace dcgplan::control {
+
+struct PlacementData : ConstraintData {
+  explicit PlacementData(int holder_joints) : holder_jacobian(6, holder_joints) {}
+  // Residual and rates (m, rad, m/s, rad/s).
+  double height = 0.0;                                  // of the target face above the surface
+  Eigen::Vector2d tilt = Eigen::Vector2d::Zero();       // face normal × surface normal, in-plane
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();   // in-plane relative to the surface, then normal
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero();    // tilt rate (2), then yaw rate
+  // What the rows are made of.
+  kinematics::Matrix6Xd holder_jacobian;  // of the cube's centre on the holder's tool link
+  Vector6d bias;
+  Eigen::Vector3d n, t1, t2;  // surface normal and in-plane axes
+  Eigen::Matrix3d M;          // d(n × m)/dω
+  Eigen::Vector3d c, c_dot, c_bias, v, omega, v_rel;
+};
+
+class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
+ public:
+  // The placement from `state` (a grasp mode) into surface mode `to_mode`, or why there is none:
+  // kNoGrasp (the fingers would be under the cube), kHopeless (the cube is not over the surface,
+  // or with fail-fast, its face is tilted more than kMaxPlacementTilt from facing down).
+  static std::unique_ptr<Placement> make(const System& system, const State& state, int to_mode,
+                                         const ControllerParameters& params, Outcome& failure);
+
+  int surface() const { return surface_; }
+  int slackCount() const override { return 6; }
+  double slackWeight() const override { return kSlackWeight; }
+  std::unique_ptr<ConstraintData> createData(const System& system) const override;
+  void calc(const StepContext& context, ConstraintData& data) const override;
+  void addToQp(const StepContext& context, ConstraintData& data, StepQp& qp) const override;
+  TargetAssessment assess(const StepContext& context, ConstraintData& data) const override;
+  void enter(const StepContext& context, State& state) const override;
+
+ private:
+  Placement(int to_mode, int holder, int surface, int face, double half_height)
+      : to_mode_(to_mode), holder_(holder), surface_(surface), face_(face), half_height_(half_height) {}
+
+  int to_mode_;
+  int holder_;
+  int surface_;
+  int face_;
+  double half_height_;  // half the object's size along the face normal
+};
+
+}  // namespace dcgplan::control
