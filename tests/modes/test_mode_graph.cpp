@@ -90,3 +90,24 @@ TEST_CASE("the DOT export has one node per mode and one line per edge") {
   for (const Mode& mode : graph.modes()) CHECK(dot.find("\"" + mode.name + "\";") != std::string::npos);
   CHECK(dot.rfind("graph \"benchmark1\" {", 0) == 0);
 }
+
+TEST_CASE("a mode's surface or robot is the support's own index, whatever order the supports come in") {
+  // Grippers listed before surfaces, and indices that are not positions in the list.
+  const ModeGraph graph({{"B", SupportKind::kGripper, 1}, {"belt", SupportKind::kSurface, 1},
+                         {"A", SupportKind::kGripper, 0}, {"table", SupportKind::kSurface, 0}});
+  const int held_by_b = graph.find("B", 4), on_belt = graph.find("belt", 5), on_table = graph.find("table", 0);
+  CHECK(graph.robotOf(held_by_b) == 1);
+  CHECK(graph.surfaceOf(held_by_b) == -1);
+  CHECK(graph.surfaceOf(on_belt) == 1);
+  CHECK(graph.robotOf(on_belt) == -1);
+  CHECK(graph.surfaceOf(on_table) == 0);
+  CHECK(graph.robotOf(graph.find("A", 2)) == 0);
+
+  const Scenario scenario = loadScenario(benchmark(1));
+  const ModeGraph built = buildModeGraph(scenario);
+  for (int m = 0; m < built.numModes(); ++m) {
+    const Support& support = built.supportOf(m);
+    if (built.isGrasp(m)) CHECK(scenario.robots[static_cast<std::size_t>(built.robotOf(m))].name == support.name);
+    else CHECK(scenario.surfaces[static_cast<std::size_t>(built.surfaceOf(m))].name == support.name);
+  }
+}

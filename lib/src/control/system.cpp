@@ -123,16 +123,6 @@ void System::placeStaticBodies(geometry::CollisionScene& scene) const {
   for (std::size_t o = 0; o < obstacle_bodies_.size(); ++o) scene.setPose(obstacle_bodies_[o], scenario_.obstacles[o].pose);
 }
 
-int System::surfaceOfMode(int mode) const {
-  const int support = graph_.mode(mode).support;
-  return support < static_cast<int>(scenario_.surfaces.size()) ? support : -1;
-}
-
-int System::robotOfMode(int mode) const {
-  const int support = graph_.mode(mode).support - static_cast<int>(scenario_.surfaces.size());
-  return support >= 0 ? support : -1;
-}
-
 bool System::inGoalRegion(const Eigen::Vector3d& c) const {
   return (c.array() >= scenario_.goal.position_min.array()).all() && (c.array() <= scenario_.goal.position_max.array()).all();
 }

@@ -4,8 +4,10 @@ namespace dcgplan {
 
 ModeGraph buildModeGraph(const Scenario& scenario) {
   std::vector<Support> supports;
-  for (const SurfaceSpec& surface : scenario.surfaces) supports.push_back({surface.name, SupportKind::kSurface});
-  for (const RobotSpec& robot : scenario.robots) supports.push_back({robot.name, SupportKind::kGripper});
+  for (std::size_t s = 0; s < scenario.surfaces.size(); ++s)
+    supports.push_back({scenario.surfaces[s].name, SupportKind::kSurface, static_cast<int>(s)});
+  for (std::size_t r = 0; r < scenario.robots.size(); ++r)
+    supports.push_back({scenario.robots[r].name, SupportKind::kGripper, static_cast<int>(r)});
   return ModeGraph(std::move(supports));
 }
 

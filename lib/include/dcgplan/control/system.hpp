@@ -62,8 +62,8 @@ class System {
 
   // Mode queries. A mode's support is a surface (index into scenario().surfaces) or a robot.
   bool isGrasp(int mode) const { return graph_.isGrasp(mode); }
-  int surfaceOfMode(int mode) const;  // -1 for grasp modes
-  int robotOfMode(int mode) const;    // -1 for placement modes
+  int surfaceOfMode(int mode) const { return graph_.surfaceOf(mode); }  // -1 for grasp modes
+  int robotOfMode(int mode) const { return graph_.robotOf(mode); }      // -1 for placement modes
   int startMode() const { return start_mode_; }
   const std::vector<int>& goalModes() const { return goal_modes_; }
   // Fewest mode switches from each mode to a goal mode.

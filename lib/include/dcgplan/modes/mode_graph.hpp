@@ -31,6 +31,7 @@ enum class SupportKind { kSurface, kGripper };
 struct Support {
   std::string name;  // a surface's name, or the name of the robot whose gripper it is
   SupportKind kind = SupportKind::kSurface;
+  int index = 0;     // which surface (kSurface) or which robot (kGripper), in the scenario's lists
 };
 
 struct Mode {
@@ -50,6 +51,9 @@ class ModeGraph {
   const Mode& mode(int index) const { return modes_.at(static_cast<std::size_t>(index)); }
   const Support& supportOf(int mode_index) const { return supports_.at(static_cast<std::size_t>(mode(mode_index).support)); }
   bool isGrasp(int mode_index) const { return supportOf(mode_index).kind == SupportKind::kGripper; }
+  // The surface a mode rests on (-1 in a grasp mode), the robot holding the cube (-1 on a surface).
+  int surfaceOf(int mode_index) const { return isGrasp(mode_index) ? -1 : supportOf(mode_index).index; }
+  int robotOf(int mode_index) const { return isGrasp(mode_index) ? supportOf(mode_index).index : -1; }
 
   // Index of the mode (support name, face), or -1.
   int find(std::string_view support, int face) const;
