@@ -18,12 +18,6 @@ namespace {
 
 using PairSet = std::set<std::tuple<std::string, std::string, std::string>>;
 
-std::string worldName(std::string name) {
-  for (const char* prefix : {"surface/", "obstacle/"})
-    if (name.rfind(prefix, 0) == 0) return name.substr(std::string(prefix).size());
-  return name;
-}
-
 void add(PairSet& set, std::string a, std::string b, std::string reason) {
   if (b < a) std::swap(a, b);
   set.emplace(std::move(a), std::move(b), std::move(reason));
@@ -38,7 +32,7 @@ PairSet plannerExclusions(const control::System& system) {
                       : reason == geometry::Exclusion::kAdjacent ? "adjacent"
                       : reason == geometry::Exclusion::kTouching ? "touching at start"
                                                                  : nullptr;
-    if (why) add(out, worldName(scene.body(p.a).name), worldName(scene.body(p.b).name), why);
+    if (why) add(out, scene.body(p.a).name, scene.body(p.b).name, why);
   }
   return out;
 }
@@ -67,7 +61,7 @@ void checkSamePairs(const std::filesystem::path& scenario_file) {
   const PairSet planner = plannerExclusions(system);
   const PairSet verifier = verifierExclusions(scenario, system);
   CHECK(planner == verifier);
-  CHECK(planner.count({"A/base_link", "table", "touching at start"}) + planner.count({"A/panda_link0", "table", "touching at start"}) == 1);
+  CHECK(planner.count({"A/base_link", "surface/table", "touching at start"}) + planner.count({"A/panda_link0", "surface/table", "touching at start"}) == 1);
 }
 
 }  // namespace

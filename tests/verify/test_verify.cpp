@@ -58,7 +58,7 @@ TEST_CASE("a consistent trajectory of benchmark 1 passes with no violation", "[v
   // The bases stand on the table: excluded as touching at the start.
   bool base_table = false;
   for (const verify::ExcludedPair& p : report.excluded_pairs)
-    if (p.a == "A/base_link" && p.b == "table" && p.reason == "touching at start") base_table = true;
+    if (p.a == "A/base_link" && p.b == "surface/table" && p.reason == "touching at start") base_table = true;
   CHECK(base_table);
 }
 

@@ -41,7 +41,7 @@ TEST_CASE("verify: 0 for a clean file, 1 with the violations printed, 2 for a ba
   CHECK(run.exit_code == 2);
   run = testing::runDcgplan({"verify", clean, "--list-exclusions"});
   CHECK(run.exit_code == 0);
-  CHECK_THAT(run.out, Contains("A/base_link | table: touching at start"));
+  CHECK_THAT(run.out, Contains("A/base_link | surface/table: touching at start"));
 }
 
 TEST_CASE("verify: a 3000-sample result of two moving arms is checked and passes", "[verify][cli]") {

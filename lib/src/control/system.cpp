@@ -13,19 +13,39 @@ namespace {
 constexpr double kTouchingTolerance = 1e-3;  // m: |distance| below this at the start is "touching"
 }  // namespace
 
-System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildModeGraph(scenario)) {
-  auto scene = std::make_shared<geometry::SceneDescription>();
-  geometry::MeshLoader loader;
+namespace {
 
-  for (const RobotSpec& spec : scenario.robots) {
+// The scenario's world as the geometry module builds it (shared with the verifier).
+geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader& loader) {
+  geometry::WorldLayout layout;
+  for (const RobotSpec& spec : scenario.robots) layout.robots.push_back({spec.name, spec.model.get(), spec.model->linkIndex(spec.tool_link)});
+  layout.object_name = scenario.object.name;
+  layout.object_size = scenario.object.size;
+  for (const SurfaceSpec& surface : scenario.surfaces) layout.surfaces.push_back({surface.name, surface.extent, surface.pose});
+  for (const ObstacleSpec& obstacle : scenario.obstacles) {
+    geometry::Shape shape = obstacle.shape == ObstacleSpec::Shape::kBox
+                                ? geometry::Shape{geometry::Box{obstacle.size}}
+                                : geometry::Shape{loader.load(obstacle.mesh_path.string(), obstacle.mesh_scale)};
+    layout.obstacles.push_back({obstacle.name, std::move(shape), obstacle.pose});
+  }
+  return layout;
+}
+
+}  // namespace
+
+System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildModeGraph(scenario)) {
+  geometry::MeshLoader loader;
+  world_ = geometry::buildWorld(worldLayout(scenario, loader), loader);
+  for (std::size_t r = 0; r < scenario.robots.size(); ++r) {
+    const RobotSpec& spec = scenario.robots[r];
     RobotSystem robot;
     robot.spec = &spec;
     robot.model = spec.model.get();
     robot.tool_link = spec.model->linkIndex(spec.tool_link);
     robot.offset = num_joints_;
     robot.nq = spec.model->nq();
-    robot.bodies = geometry::addRobot(*scene, *spec.model, spec.name + "/", loader);
-    robot.gripper = geometry::gripperBodies(robot.bodies, *spec.model, robot.tool_link);
+    robot.bodies = world_.robots[r];
+    robot.gripper = world_.grippers[r];
     num_joints_ += robot.nq;
     for (const std::string& joint : spec.model->jointNames()) joint_names_.push_back(spec.name + "/" + joint);
     robots_.push_back(std::move(robot));
@@ -40,20 +60,27 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
   velocity_limit_ = stack(&RobotSpec::velocity_limit);
   acceleration_limit_ = stack(&RobotSpec::acceleration_limit);
   start_q_ = stack(&RobotSpec::start);
+  indexBodies();
 
-  object_body_ = scene->addBody({scenario.object.name, {{geometry::Box{scenario.object.size}, Pose::Identity()}}, false});
-  for (const SurfaceSpec& surface : scenario.surfaces) {
-    geometry::BodyDescription body{"surface/" + surface.name, {geometry::surfaceSlab(surface.extent.x(), surface.extent.y())}, true};
-    surface_bodies_.push_back(scene->addBody(std::move(body)));
-  }
-  for (const ObstacleSpec& obstacle : scenario.obstacles) {
-    geometry::Shape shape = obstacle.shape == ObstacleSpec::Shape::kBox
-                                ? geometry::Shape{geometry::Box{obstacle.size}}
-                                : geometry::Shape{loader.load(obstacle.mesh_path.string(), obstacle.mesh_scale)};
-    obstacle_bodies_.push_back(scene->addBody({"obstacle/" + obstacle.name, {{shape, Pose::Identity()}}, true}));
-  }
+  // Pairs that touch in the start state (a robot's base on the table) are never checked: the same
+  // rule as the verifier's.
+  world_.excludeTouchingAtStart(
+      [&](geometry::CollisionScene& scene) {
+        for (const RobotSystem& robot : robots_) {
+          kinematics::KinematicData data(*robot.model);
+          kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq), robot.spec->base_pose);
+          geometry::setRobotPoses(scene, robot.bodies, data);
+        }
+        scene.setPose(world_.object, scenario.object.start_pose);
+      },
+      kTouchingTolerance);
+  fitGrippers(*world_.description);
+  findStartAndGoalModes();
+}
 
-  const std::size_t bodies = scene->bodyCount();
+// Which robot, link, gripper and surface each body is.
+void System::indexBodies() {
+  const std::size_t bodies = world_.description->bodyCount();
   gripper_owner_.assign(bodies, -1);
   surface_of_body_.assign(bodies, -1);
   robot_of_body_.assign(bodies, -1);
@@ -66,30 +93,15 @@ System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildMode
     }
     for (geometry::BodyId body : robot.gripper) gripper_owner_[body] = r;
   }
-  for (std::size_t s = 0; s < surface_bodies_.size(); ++s) surface_of_body_[surface_bodies_[s]] = static_cast<int>(s);
+  for (std::size_t s = 0; s < world_.surfaces.size(); ++s) surface_of_body_[world_.surfaces[s]] = static_cast<int>(s);
+}
 
-  // Pairs that touch in the start state (a robot's base on the table) are never checked: the same
-  // rule as the verifier's.
-  {
-    geometry::CollisionScene collision(scene);
-    for (const RobotSystem& robot : robots_) {
-      kinematics::KinematicData data(*robot.model);
-      kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq), robot.spec->base_pose);
-      geometry::setRobotPoses(collision, robot.bodies, data);
-    }
-    collision.setPose(object_body_, scenario.object.start_pose);
-    placeStaticBodies(collision);
-    const geometry::BodyId mode_dependent[] = {object_body_};
-    geometry::excludeTouchingPairs(*scene, collision, mode_dependent, kTouchingTolerance);
-  }
-  fitGrippers(*scene);
-  scene_ = scene;
-
-  const SurfaceSpec* start_surface = scenario.findSurface(scenario.object.start_support);
-  start_mode_ = graph_.find(start_surface->name, restingFace(scenario.object.start_pose, *start_surface));
+void System::findStartAndGoalModes() {
+  const SurfaceSpec* start_surface = scenario_.findSurface(scenario_.object.start_support);
+  start_mode_ = graph_.find(start_surface->name, restingFace(scenario_.object.start_pose, *start_surface));
   for (int m = 0; m < graph_.numModes(); ++m) {
     const int s = surfaceOfMode(m);
-    if (s >= 0 && (scenario.goal.support.empty() || scenario.surfaces[static_cast<std::size_t>(s)].name == scenario.goal.support))
+    if (s >= 0 && (scenario_.goal.support.empty() || scenario_.surfaces[static_cast<std::size_t>(s)].name == scenario_.goal.support))
       goal_modes_.push_back(m);
   }
   goal_distance_ = graph_.distancesTo(goal_modes_);
@@ -116,11 +128,6 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
             << " with " << kGraspSideClearance * 1000 << " mm clearance";
     throw InputError(Diagnostic{scenario_.file.string(), 0, 0, "object.size", message.str()});
   }
-}
-
-void System::placeStaticBodies(geometry::CollisionScene& scene) const {
-  for (std::size_t s = 0; s < surface_bodies_.size(); ++s) scene.setPose(surface_bodies_[s], scenario_.surfaces[s].pose);
-  for (std::size_t o = 0; o < obstacle_bodies_.size(); ++o) scene.setPose(obstacle_bodies_[o], scenario_.obstacles[o].pose);
 }
 
 bool System::inGoalRegion(const Eigen::Vector3d& c) const {

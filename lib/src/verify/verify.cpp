@@ -19,6 +19,7 @@
 #include "dcgplan/geometry/robot.hpp"
 #include "dcgplan/geometry/scene.hpp"
 #include "dcgplan/geometry/shapes.hpp"
+#include "dcgplan/geometry/world.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
@@ -130,8 +131,6 @@ struct RobotState {
   int offset = 0;  // first column in the trajectory
   int nq = 0;
   int tool_link = -1;
-  geometry::RobotBodies bodies;
-  std::vector<geometry::BodyId> gripper;  // bodies rigidly attached to the tool link
 };
 
 struct ModeInfo {
@@ -250,29 +249,17 @@ class Verifier {
       structure("world", "more than 31 robots or surfaces are not supported by the verifier");
       ok = false;
     }
-    if (ok) buildBodies();
-    return ok;
+    return ok && buildBodies();
   }
 
-  // Names as the world stores them; a name used twice gets its kind as a prefix.
-  std::string uniqueName(const std::string& name, const char* kind) const {
-    return description_->findBody(name) ? std::string(kind) + "/" + name : name;
-  }
-
-  void buildBodies() {
-    geometry::MeshLoader loader;
-    description_ = std::make_shared<geometry::SceneDescription>();
-    for (RobotState& r : robots_) {
-      r.bodies = geometry::addRobot(*description_, *r.model, r.world->name + "/", loader);
-      if (r.tool_link >= 0) r.gripper = geometry::gripperBodies(r.bodies, *r.model, r.tool_link);
-    }
-    const std::string object_name = world_.object_name.empty() ? "object" : world_.object_name;
-    object_body_ = description_->addBody({uniqueName(object_name, "object"), {{geometry::Box{world_.object_size}, Pose::Identity()}}, false});
-    for (const SurfaceWorldData& s : world_.surfaces) {
-      const geometry::PlacedShape slab = geometry::surfaceSlab(s.extent.x(), s.extent.y(), geometry::kSurfaceSlabThickness);
-      surface_bodies_.push_back(description_->addBody({uniqueName(s.name, "surface"), {slab}, true}));
-      static_poses_.emplace_back(surface_bodies_.back(), fromPoseVector(s.pose));
-    }
+  // The bodies as the controllers build them (geometry::buildWorld). An obstacle whose mesh has no
+  // hull is reported and left out; a world that cannot be built at all fails the setup.
+  bool buildBodies() {
+    geometry::WorldLayout layout;
+    for (const RobotState& r : robots_) layout.robots.push_back({r.world->name, r.model.get(), r.tool_link});
+    if (!world_.object_name.empty()) layout.object_name = world_.object_name;
+    layout.object_size = world_.object_size;
+    for (const SurfaceWorldData& s : world_.surfaces) layout.surfaces.push_back({s.name, s.extent, fromPoseVector(s.pose)});
     for (const ObstacleWorldData& o : world_.obstacles) {
       geometry::Shape shape = geometry::Box{o.size};
       if (o.shape != "box") {
@@ -285,49 +272,42 @@ class Verifier {
           continue;
         }
       }
-      try {
-        static_poses_.emplace_back(description_->addBody({uniqueName(o.name, "obstacle"), {{shape, Pose::Identity()}}, true}),
-                                   fromPoseVector(o.pose));
-      } catch (const std::invalid_argument& e) {
-        structure(o.name, "obstacle " + o.name + ": " + e.what());
-      }
+      layout.obstacles.push_back({o.name, std::move(shape), fromPoseVector(o.pose)});
     }
-    report_.bodies = description_->bodyCount();
+    try {
+      geometry::MeshLoader loader;
+      bodies_ = geometry::buildWorld(layout, loader);
+    } catch (const std::invalid_argument& e) {
+      structure("world", e.what());
+      return false;
+    }
+    report_.bodies = bodies_.description->bodyCount();
+    return true;
   }
 
   // Excludes the pairs touching at the start (the shared rule), then makes the scene that checks
   // every sample. Needs the first sample's poses (kinematics and object already read).
   void prepareCollisionScene() {
-    {
-      geometry::CollisionScene start(description_);
-      placeStaticBodies(start);
-      placeMovingBodies(start);
-      const geometry::BodyId mode_dependent[] = {object_body_};
-      geometry::excludeTouchingPairs(*description_, start, mode_dependent, opt_.touching_tolerance);
-    }
-    for (const geometry::BodyPair& pair : description_->acm().excludedPairs()) {
-      const geometry::Exclusion reason = description_->acm().reason(pair.a, pair.b);
+    bodies_.excludeTouchingAtStart([&](geometry::CollisionScene& start) { placeMovingBodies(start); }, opt_.touching_tolerance);
+    for (const geometry::BodyPair& pair : bodies_.description->acm().excludedPairs()) {
+      const geometry::Exclusion reason = bodies_.description->acm().reason(pair.a, pair.b);
       const char* why = reason == geometry::Exclusion::kRigid      ? "rigid"
                         : reason == geometry::Exclusion::kAdjacent ? "adjacent"
                         : reason == geometry::Exclusion::kTouching ? "touching at start"
                                                                    : nullptr;
-      if (why) report_.excluded_pairs.push_back({description_->body(pair.a).name, description_->body(pair.b).name, why});
+      if (why) report_.excluded_pairs.push_back({bodies_.description->body(pair.a).name, bodies_.description->body(pair.b).name, why});
     }
-    scene_.emplace(description_);
-    placeStaticBodies(*scene_);
+    scene_.emplace(bodies_.description);
+    bodies_.placeStaticBodies(*scene_);
     distances_.resize(scene_->maxPairs());
     report_.checked_pairs = scene_->maxPairs();
   }
 
   // Surfaces and obstacles: placed once per scene.
-  void placeStaticBodies(geometry::CollisionScene& scene) const {
-    for (const auto& [body, pose] : static_poses_) scene.setPose(body, pose);
-  }
-
   // The poses at the current sample: robots (forward kinematics already computed), the object.
   void placeMovingBodies(geometry::CollisionScene& scene) const {
-    for (const RobotState& r : robots_) geometry::setRobotPoses(scene, r.bodies, *r.data);
-    scene.setPose(object_body_, object_pose_);
+    for (std::size_t r = 0; r < robots_.size(); ++r) geometry::setRobotPoses(scene, bodies_.robots[r], *robots_[r].data);
+    scene.setPose(bodies_.object, object_pose_);
   }
 
   bool checkTrajectoryPresent() {
@@ -638,9 +618,9 @@ class Verifier {
     }
     mode_excluded_.clear();
     for (std::size_t r = 0; r < robots_.size(); ++r)
-      if (holding & (1u << r)) geometry::appendHeldObjectPairs(robots_[r].gripper, object_body_, mode_excluded_);
-    for (std::size_t s = 0; s < surface_bodies_.size(); ++s)
-      if (resting & (1u << s)) mode_excluded_.push_back({object_body_, surface_bodies_[s]});
+      if (holding & (1u << r)) geometry::appendHeldObjectPairs(bodies_.grippers[r], bodies_.object, mode_excluded_);
+    for (std::size_t s = 0; s < bodies_.surfaces.size(); ++s)
+      if (resting & (1u << s)) mode_excluded_.push_back({bodies_.object, bodies_.surfaces[s]});
     placeMovingBodies(*scene_);
     geometry::DistanceQuery query;
     query.activation_distance = opt_.clearance_margin;
@@ -650,8 +630,8 @@ class Verifier {
     for (std::size_t i = 0; i < n; ++i) {
       const geometry::PairDistance& pair = distances_[i];
       const double d = pair.result.distance;
-      const std::string& a = description_->body(pair.a).name;
-      const std::string& b = description_->body(pair.b).name;
+      const std::string& a = bodies_.description->body(pair.a).name;
+      const std::string& b = bodies_.description->body(pair.b).name;
       if (d < report_.min_distance) {
         report_.min_distance = d;
         report_.min_distance_pair = a + " | " + b;
@@ -728,13 +708,10 @@ class Verifier {
   Report report_;
   std::vector<RobotState> robots_;
   std::vector<ModeInfo> modes_;
-  std::shared_ptr<geometry::SceneDescription> description_;
+  geometry::World bodies_;  // the collision bodies of the stored world
   std::optional<geometry::CollisionScene> scene_;  // made at the first sample
   std::vector<geometry::PairDistance> distances_;
   std::vector<geometry::BodyPair> mode_excluded_;
-  geometry::BodyId object_body_ = 0;
-  std::vector<geometry::BodyId> surface_bodies_;
-  std::vector<std::pair<geometry::BodyId, Pose>> static_poses_;  // surfaces and obstacles
   Pose object_pose_ = Pose::Identity();
   Eigen::Quaterniond object_quat_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond object_quat_prev_ = Eigen::Quaterniond::Identity();

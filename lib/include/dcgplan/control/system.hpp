@@ -11,6 +11,7 @@
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/robot.hpp"
 #include "dcgplan/geometry/scene.hpp"
+#include "dcgplan/geometry/world.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
 #include "dcgplan/scenario/scenario.hpp"
 
@@ -47,12 +48,12 @@ class System {
   const Eigen::VectorXd& accelerationLimit() const { return acceleration_limit_; }
   const Eigen::VectorXd& startConfiguration() const { return start_q_; }
 
-  std::shared_ptr<const geometry::SceneDescription> sceneDescription() const { return scene_; }
-  geometry::BodyId objectBody() const { return object_body_; }
-  geometry::BodyId surfaceBody(int surface) const { return surface_bodies_.at(static_cast<std::size_t>(surface)); }
-  geometry::BodyId obstacleBody(int obstacle) const { return obstacle_bodies_.at(static_cast<std::size_t>(obstacle)); }
+  std::shared_ptr<const geometry::SceneDescription> sceneDescription() const { return world_.description; }
+  geometry::BodyId objectBody() const { return world_.object; }
+  geometry::BodyId surfaceBody(int surface) const { return world_.surfaces.at(static_cast<std::size_t>(surface)); }
+  geometry::BodyId obstacleBody(int obstacle) const { return world_.obstacles.at(static_cast<std::size_t>(obstacle)); }
   // Sets the poses of the bodies that never move (surfaces, obstacles) in a worker's scene.
-  void placeStaticBodies(geometry::CollisionScene& scene) const;
+  void placeStaticBodies(geometry::CollisionScene& scene) const { world_.placeStaticBodies(scene); }
   bool isGripperBody(geometry::BodyId body) const { return gripper_owner_.at(body) >= 0; }
   bool isSurfaceBody(geometry::BodyId body) const { return surface_of_body_.at(body) >= 0; }
   int surfaceOfBody(geometry::BodyId body) const { return surface_of_body_.at(body); }
@@ -76,11 +77,13 @@ class System {
   // no collision failure), while the verifier, which builds its own scene, still checks them.
   // Call before making workers (their scenes take the matrix when made).
   void ignoreInBarriersForTesting(const std::vector<geometry::BodyPair>& pairs) {
-    for (const geometry::BodyPair& p : pairs) scene_->acm().exclude(p.a, p.b, geometry::Exclusion::kUser);
+    for (const geometry::BodyPair& p : pairs) world_.description->acm().exclude(p.a, p.b, geometry::Exclusion::kUser);
   }
 
  private:
+  void indexBodies();
   void fitGrippers(const geometry::SceneDescription& scene);
+  void findStartAndGoalModes();
 
   const Scenario& scenario_;
   ModeGraph graph_;
@@ -88,9 +91,7 @@ class System {
   int num_joints_ = 0;
   std::vector<std::string> joint_names_;
   Eigen::VectorXd position_lower_, position_upper_, velocity_limit_, acceleration_limit_, start_q_;
-  std::shared_ptr<geometry::SceneDescription> scene_;
-  geometry::BodyId object_body_ = 0;
-  std::vector<geometry::BodyId> surface_bodies_, obstacle_bodies_;
+  geometry::World world_;
   std::vector<int> gripper_owner_, surface_of_body_, robot_of_body_, link_of_body_;
   int start_mode_ = 0;
   std::vector<int> goal_modes_, goal_distance_;
