@@ -19,7 +19,7 @@ void printTable(const Scenario& scenario, const ModeGraph& graph) {
   for (int i = 0; i < graph.numModes(); ++i) {
     const Mode& mode = graph.mode(i);
     std::cout << std::setw(4) << i << std::setw(static_cast<int>(width) + 2) << mode.name << std::setw(9)
-              << (graph.isGrasp(i) ? "grasp" : "placed") << std::setw(6) << faceName(mode.face);
+              << (graph.isGrasp(i) ? "grasp" : "placed") << std::setw(6) << BoxObject::faceName(mode.face);
     for (int neighbour : graph.neighbours(i)) std::cout << neighbour << ' ';
     std::cout << '\n';
   }

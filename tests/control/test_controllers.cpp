@@ -82,7 +82,7 @@ void checkGraspPose(const Pose& tool, const Pose& object, int face) {
   const Pose relative = object.inverse() * tool;
   CHECK(relative.translation().norm() < 1e-3);
   const Eigen::Vector3d approach = relative.linear().col(2);
-  CHECK(approach.dot(-faceNormal(face)) > std::cos(0.0087));
+  CHECK(approach.dot(-BoxObject::faceNormal(face)) > std::cos(0.0087));
   const Eigen::Vector3d closing = relative.linear().col(0);
   CHECK(closing.cwiseAbs().maxCoeff() > std::cos(0.0087));
 }

@@ -77,8 +77,8 @@ TEST_CASE("a box wider than the opening minus the clearance is not grasped acros
   // The palm on an end face: the 0.10 m edge along the approach; the palm clearance decides.
   CHECK(box.fit(2, 0).offset == Approx(expectedOffset(0.10)).margin(5e-4));
   CHECK(box.fit(2, 0).offset > 0.0);
-  CHECK(box.unfitClosingAxes(4) == 0u);      // palm on +z: closing along x and y both fit
-  CHECK(box.unfitClosingAxes(0) == 0b100u);  // palm on +x: not across the 0.10 m edge (z)
+  CHECK(box.unfitClosingAxes(4) == AxisSet());      // palm on +z: closing along x and y both fit
+  CHECK(box.unfitClosingAxes(0) == AxisSet::of(2));  // palm on +x: not across the 0.10 m edge (z)
 }
 
 TEST_CASE("the system derives the grasps from the URDF's collision geometry") {
@@ -134,7 +134,7 @@ TEST_CASE("the closing direction is found from where the fingertips are: x for o
       CHECK(rotated.fit(palm, closing).offset == Approx(straight.fit(palm, closing).offset).margin(1e-9));
     }
   // The chosen grasp puts the tool's closing direction along the cube's closing axis.
-  const std::optional<GraspChoice> choice = chooseGrasp(4, 0u, Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), rotated);
+  const std::optional<GraspChoice> choice = chooseGrasp(4, AxisSet(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), rotated);
   REQUIRE(choice);
   const Eigen::Vector3d closing_in_object = choice->tool_in_object * rotated.closingDirection();
   CHECK(std::abs(closing_in_object[choice->closing_axis]) == Approx(1.0));

@@ -97,7 +97,7 @@ inline void setCubeResting(ResultFile& r) {
   for (const SurfaceWorldData& s : r.world.surfaces)
     if (s.name == r.world.object_start_support) support.pose = fromPoseVector(s.pose);
   const int face = restingFace(fromPoseVector(r.world.object_start_pose), support);
-  const int mode = modeIndex(r, r.world.object_start_support + ":" + std::string(faceName(face)));
+  const int mode = modeIndex(r, r.world.object_start_support + ":" + std::string(BoxObject::faceName(face)));
   for (Eigen::Index k = 0; k < N; ++k) {
     tr.object_pose.row(k) = r.world.object_start_pose.transpose();
     tr.object_twist.row(k).setZero();
@@ -277,7 +277,7 @@ struct MotionBuilder {
       } else if (was_held) {
         // Settle on the surface: the face of the mode flat, at its resting height (table top z = 0).
         const int face = r.modes.face[static_cast<std::size_t>(m)];
-        const Eigen::Vector3d down = cube.linear() * faceNormal(face);
+        const Eigen::Vector3d down = cube.linear() * BoxObject::faceNormal(face);
         cube.linear() = Eigen::Quaterniond::FromTwoVectors(down, -Eigen::Vector3d::UnitZ()).toRotationMatrix() * cube.linear();
         cube.translation().z() = 0.5 * r.world.object_size[face / 2];
       }

@@ -14,13 +14,13 @@ std::filesystem::path benchmark(int k) {
 
 TEST_CASE("faces are numbered by outward normal +x -x +y -y +z -z") {
   const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  for (int f = 0; f < kNumFaces; ++f) {
-    CHECK(faceName(f) == names[f]);
-    CHECK(faceNormal(f).norm() == 1.0);
-    CHECK(faceNormal(oppositeFace(f)) == -faceNormal(f));
+  for (int f = 0; f < BoxObject::kFaceCount; ++f) {
+    CHECK(BoxObject::faceName(f) == names[f]);
+    CHECK(BoxObject::faceNormal(f).norm() == 1.0);
+    CHECK(BoxObject::faceNormal(BoxObject::oppositeFace(f)) == -BoxObject::faceNormal(f));
   }
-  CHECK(faceNormal(4) == Eigen::Vector3d::UnitZ());
-  CHECK(faceNormal(3) == -Eigen::Vector3d::UnitY());
+  CHECK(BoxObject::faceNormal(4) == Eigen::Vector3d::UnitZ());
+  CHECK(BoxObject::faceNormal(3) == -Eigen::Vector3d::UnitY());
 }
 
 TEST_CASE("benchmark 1 has 24 modes and 150 edges") {
@@ -63,7 +63,7 @@ TEST_CASE("benchmark 1 has 24 modes and 150 edges") {
 TEST_CASE("distances in the mode graph") {
   const ModeGraph graph = buildModeGraph(loadScenario(benchmark(1)));
   std::vector<int> goal;
-  for (int face = 0; face < kNumFaces; ++face) goal.push_back(graph.find("table", face));
+  for (int face = 0; face < BoxObject::kFaceCount; ++face) goal.push_back(graph.find("table", face));
   const std::vector<int> distance = graph.distancesTo(goal);
   CHECK(distance[static_cast<std::size_t>(graph.find("table", 5))] == 0);
   CHECK(distance[static_cast<std::size_t>(graph.find("A", 4))] == 1);

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 
 #include "dcgplan/geometry/distance.hpp"
-#include "dcgplan/modes/mode_graph.hpp"
 #include "tuning.hpp"
 
 namespace dcgplan::control {
@@ -56,15 +55,16 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, 
   }
 }
 
-unsigned GripperGrasps::unfitClosingAxes(int face) const {
-  unsigned bits = 0;
+AxisSet GripperGrasps::unfitClosingAxes(int face) const {
+  const int palm_axis = BoxObject::axisOfFace(face);
+  AxisSet unfit;
   for (int axis = 0; axis < 3; ++axis)
-    if (axis != axisOfFace(face) && !fit(axisOfFace(face), axis).fits) bits |= 1u << axis;
-  return bits;
+    if (axis != palm_axis && !fit(palm_axis, axis).fits) unfit = unfit.with(axis);
+  return unfit;
 }
 
-bool GripperGrasps::canGrasp(int face, unsigned busy_axes) const {
-  return (busy_axes | unfitClosingAxes(face) | (1u << axisOfFace(face))) != 0b111u;
+bool GripperGrasps::canGrasp(int face, AxisSet busy_axes) const {
+  return !(busy_axes | unfitClosingAxes(face)).with(BoxObject::axisOfFace(face)).all();
 }
 
 bool GripperGrasps::canGraspAny() const {
@@ -73,26 +73,22 @@ bool GripperGrasps::canGraspAny() const {
   return false;
 }
 
-std::optional<GraspChoice> chooseGrasp(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
+std::optional<GraspChoice> chooseGrasp(int face, AxisSet busy_axes, const Eigen::Matrix3d& object_rotation,
                                        const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper) {
-  busy_axes |= gripper.unfitClosingAxes(face);
+  busy_axes = busy_axes | gripper.unfitClosingAxes(face);
   // Canonical grasp frame (x = closing, z = approach) to tool frame: a turn about z that takes
   // the gripper's closing direction onto x.
   const Eigen::Vector3d& closing = gripper.closingDirection();
   const Eigen::Matrix3d canonical_to_tool = Eigen::AngleAxisd(-std::atan2(closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Vector3d approach = -faceNormal(face);
+  const int palm_axis = BoxObject::axisOfFace(face);
   std::optional<GraspChoice> best;
   double best_angle = 1e9;
   for (int axis = 0; axis < 3; ++axis) {
-    if (axis == axisOfFace(face) || (busy_axes >> axis) & 1u) continue;
+    if (axis == palm_axis || busy_axes.contains(axis)) continue;
     for (double sign : {1.0, -1.0}) {
-      Eigen::Matrix3d frame;
-      frame.col(0) = sign * Eigen::Vector3d::Unit(axis);
-      frame.col(2) = approach;
-      frame.col(1) = frame.col(2).cross(frame.col(0));
-      const Eigen::Matrix3d tool_in_object = frame * canonical_to_tool;
+      const Eigen::Matrix3d tool_in_object = BoxObject::graspFrame(face, axis, sign) * canonical_to_tool;
       const double angle = Eigen::AngleAxisd(tool_rotation.transpose() * object_rotation * tool_in_object).angle();
-      if (angle < best_angle) best_angle = angle, best = GraspChoice{tool_in_object, axis, gripper.fit(axisOfFace(face), axis)};
+      if (angle < best_angle) best_angle = angle, best = GraspChoice{tool_in_object, axis, gripper.fit(palm_axis, axis)};
     }
   }
   return best;
@@ -111,16 +107,13 @@ void graspFaces(const Pose& grasp, const GripperGrasps& gripper, int& palm_face,
 std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper) {
   int palm_face = 0, closing_axis = 0;
   graspFaces(grasp, gripper, palm_face, closing_axis);
-  std::vector<int> faces;
-  for (int face = 0; face < kNumFaces; ++face)
-    if (face != palm_face && axisOfFace(face) != closing_axis) faces.push_back(face);
-  return faces;
+  return BoxObject::freeFaces(palm_face, closing_axis);
 }
 
-unsigned heldAxes(const Pose& grasp, const GripperGrasps& gripper) {
+AxisSet heldAxes(const Pose& grasp, const GripperGrasps& gripper) {
   int palm_face = 0, closing_axis = 0;
   graspFaces(grasp, gripper, palm_face, closing_axis);
-  return (1u << axisOfFace(palm_face)) | (1u << closing_axis);
+  return BoxObject::graspAxes(palm_face, closing_axis);
 }
 
 }  // namespace dcgplan::control

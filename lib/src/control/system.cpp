@@ -33,7 +33,8 @@ geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader
 
 }  // namespace
 
-System::System(const Scenario& scenario) : scenario_(scenario), graph_(buildModeGraph(scenario)) {
+System::System(const Scenario& scenario)
+    : scenario_(scenario), object_(scenario.object.size), graph_(buildModeGraph(scenario)) {
   geometry::MeshLoader loader;
   world_ = geometry::buildWorld(worldLayout(scenario, loader), loader);
   for (std::size_t r = 0; r < scenario.robots.size(); ++r) {

@@ -5,22 +5,10 @@
 
 namespace dcgplan {
 
-std::string_view faceName(int face) {
-  static constexpr std::string_view kNames[kNumFaces] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  if (face < 0 || face >= kNumFaces) throw std::out_of_range("cube face index out of range");
-  return kNames[face];
-}
-
-Eigen::Vector3d faceNormal(int face) {
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  normal[axisOfFace(face)] = (face % 2 == 0) ? 1.0 : -1.0;
-  return normal;
-}
-
 ModeGraph::ModeGraph(std::vector<Support> supports) : supports_(std::move(supports)) {
   for (int s = 0; s < static_cast<int>(supports_.size()); ++s)
-    for (int face = 0; face < kNumFaces; ++face)
-      modes_.push_back({s, face, supports_[static_cast<std::size_t>(s)].name + ":" + std::string(faceName(face))});
+    for (int face = 0; face < BoxObject::kFaceCount; ++face)
+      modes_.push_back({s, face, supports_[static_cast<std::size_t>(s)].name + ":" + std::string(BoxObject::faceName(face))});
 
   const int n = numModes();
   adjacency_.assign(static_cast<std::size_t>(n * n), 0);

@@ -13,11 +13,7 @@ ModeGraph buildModeGraph(const Scenario& scenario) {
 
 int restingFace(const Pose& object_pose, const SurfaceSpec& surface) {
   // The face whose outward normal, in the world, points most nearly along -n (into the surface).
-  const Eigen::Vector3d down_in_object = object_pose.linear().transpose() * -surface.pose.linear().col(2);
-  int best = 0;
-  for (int face = 1; face < kNumFaces; ++face)
-    if (faceNormal(face).dot(down_in_object) > faceNormal(best).dot(down_in_object)) best = face;
-  return best;
+  return BoxObject::restingFace(object_pose.linear().transpose() * -surface.pose.linear().col(2));
 }
 
 }  // namespace dcgplan

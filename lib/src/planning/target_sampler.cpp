@@ -131,9 +131,9 @@ bool TargetSampler::placeHeldObject(const control::State& state, int robot, cons
   const std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
   if (faces.empty()) return false;
   const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
-  const double half = system_.scenario().object.size[axisOfFace(face)] / 2.0;
+  const double half = system_.object().restingHeight(face);
   const Eigen::Vector3d object_position(xy.x(), xy.y(), surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
-  const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(faceNormal(face), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(BoxObject::faceNormal(face), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Matrix3d object_rotation = Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
   const Pose tool_in_object = state.grasp.inverse();
   control::IkTarget target;
@@ -201,7 +201,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
   const int robots = static_cast<int>(scenario.robots.size());
   if (robots < 2) return false;
   const Pose tool_in_object = state.grasp.inverse();
-  const unsigned busy = control::heldAxes(state.grasp, system_.robot(robot).grasps);
+  const AxisSet busy = control::heldAxes(state.grasp, system_.robot(robot).grasps);
   const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
   const control::RobotSystem& taker = system_.robot(other);
   const control::RobotSystem& holder = system_.robot(robot);
@@ -218,7 +218,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
       const int face = faceForTaker(state.grasp, holder, taker, busy, rng);
       if (towards.norm() > 1e-9 && face >= 0) {
         target.approach = towards.normalized();
-        target.tool_axis = state.grasp.linear() * faceNormal(face);
+        target.tool_axis = state.grasp.linear() * BoxObject::faceNormal(face);
       }
     }
     target.position = object_position + (tool.translation() - state.object_pose.translation());
@@ -238,7 +238,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
       control::IkTarget pre;
       pre.full_orientation = true;
       pre.rotation = object.linear() * choice->tool_in_object;
-      pre.position = object.translation() + (fit.offset + std::max(kHandOverStandOff, fit.pre_grasp)) * (object.linear() * faceNormal(face));
+      pre.position = object.translation() + (fit.offset + std::max(kHandOverStandOff, fit.pre_grasp)) * (object.linear() * BoxObject::faceNormal(face));
       if (solve(other, pre, candidate)) {
         q = candidate;
         return true;
@@ -251,7 +251,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
 // A face of the held object that the taker can grasp: the one opposite the holder's palm when it
 // can (the shortest hand-over), else a random one; -1 if none.
 int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker,
-                                unsigned busy, std::mt19937_64& rng) const {
+                                AxisSet busy, std::mt19937_64& rng) const {
   int palm_face = 0, closing_axis = 0;
   control::graspFaces(grasp, holder.grasps, palm_face, closing_axis);
   const int opposite = palm_face ^ 1;
@@ -266,7 +266,7 @@ int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& h
 // Whether another robot's gripper can take the held object at some free face.
 bool TargetSampler::canHandOver(const control::State& state, int holder) const {
   const control::RobotSystem& h = system_.robot(holder);
-  const unsigned busy = control::heldAxes(state.grasp, h.grasps);
+  const AxisSet busy = control::heldAxes(state.grasp, h.grasps);
   for (const control::RobotSystem& taker : system_.robots()) {
     if (&taker == &h) continue;
     for (int face : control::freeFaces(state.grasp, h.grasps))

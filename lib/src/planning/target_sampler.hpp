@@ -37,7 +37,7 @@ class TargetSampler {
   const SurfaceSpec* surfaceUnder(const Eigen::Vector2d& xy) const;
   bool canHandOver(const control::State& state, int holder) const;
   bool handOverPose(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
-  int faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker, unsigned busy,
+  int faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker, AxisSet busy,
                    std::mt19937_64& rng) const;
   bool gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool solve(int robot, const control::IkTarget& target, Eigen::VectorXd& q);

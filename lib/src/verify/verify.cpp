@@ -46,10 +46,7 @@ __attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
   return big;
 }
 
-const char* faceLabel(int face) {
-  static const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  return (face >= 0 && face < 6) ? names[face] : "?";
-}
+const char* faceLabel(int face) { return BoxObject::isFace(face) ? BoxObject::faceName(face).data() : "?"; }
 
 double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
@@ -233,7 +230,7 @@ class Verifier {
       for (std::size_t r = 0; r < world_.robots.size(); ++r)
         if (world_.robots[r].name == support) info.robot = static_cast<int>(r);
       info.grasp = info.robot >= 0;
-      info.valid = (info.surface >= 0) != (info.robot >= 0) && info.face >= 0 && info.face < 6;
+      info.valid = (info.surface >= 0) != (info.robot >= 0) && BoxObject::isFace(info.face);
       if (!info.valid) {
         structure("modes", "mode " + std::to_string(i) + " (" + info.name + "): support '" + support +
                                "' is neither a surface nor a robot, or face out of range");
@@ -520,7 +517,7 @@ class Verifier {
     const SurfaceWorldData& s = world_.surfaces[static_cast<std::size_t>(mode.surface)];
     const Pose surface = fromPoseVector(s.pose);
     const Eigen::Vector3d n = surface.linear().col(2);
-    const Eigen::Vector3d down = object_pose_.linear() * faceNormal(mode.face);
+    const Eigen::Vector3d down = object_pose_.linear() * BoxObject::faceNormal(mode.face);
     const Eigen::Vector3d rel = object_pose_.translation() - surface.translation();
     const char* cube = world_.object_name.c_str();
 
@@ -532,7 +529,7 @@ class Verifier {
       });
     }
     const double height = rel.dot(n);
-    const double resting = 0.5 * world_.object_size[axisOfFace(mode.face)];
+    const double resting = BoxObject(world_.object_size).restingHeight(mode.face);
     const double dh = height - resting;
     if (!(std::abs(dh) <= opt_.placement_height_tolerance)) {
       rec_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(dh) - opt_.placement_height_tolerance, [&] {
@@ -595,7 +592,7 @@ class Verifier {
         return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot, (outside + opt_.grasp_reach_margin) * 1e3);
       });
     }
-    const Eigen::Vector3d face_out = object_pose_.linear() * faceNormal(mode.face);
+    const Eigen::Vector3d face_out = object_pose_.linear() * BoxObject::faceNormal(mode.face);
     const double misalign = angleBetween(tool.linear().col(2), -face_out);
     if (!(misalign <= opt_.grasp_alignment_tolerance)) {
       rec_.add(ViolationKind::kGraspGeometry, r.world->name + " approach", k, misalign - opt_.grasp_alignment_tolerance, [&] {

@@ -8,7 +8,7 @@
 
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/shapes.hpp"
-#include "dcgplan/modes/mode_graph.hpp"
+#include "dcgplan/modes/box_object.hpp"
 
 namespace dcgplan::control {
 
@@ -37,12 +37,12 @@ class GripperGrasps {
   // The tool-frame axis along which the fingers close: x or y, whichever separates the fingertips
   // (our arm closes along x, the Panda's hand along y).
   const Eigen::Vector3d& closingDirection() const { return closing_direction_; }
-  // Bit i set: the box does not fit with the palm on `face` and the fingers closing along axis i.
-  unsigned unfitClosingAxes(int face) const;
+  // The closing axes along which the box does not fit with the palm on `face`.
+  AxisSet unfitClosingAxes(int face) const;
   bool canGraspAny() const;
   // Whether the palm can take `face` with the fingers along a cube axis that fits and is not busy
-  // (bit i of `busy_axes` set: axis i is used by another support).
-  bool canGrasp(int face, unsigned busy_axes) const;
+  // (used by another support).
+  bool canGrasp(int face, AxisSet busy_axes) const;
 
  private:
   std::array<GraspFit, 9> fits_{};
@@ -63,10 +63,9 @@ struct GraspChoice {
 };
 
 // The grasp for a palm on face `face`, closing along the free cube axis nearest to the tool's
-// current orientation that the box fits across; `busy_axes` bit i set = cube axis i is used by
-// another support (a resting face, or the other gripper's palm and fingers). Nothing if no axis
-// is free.
-std::optional<GraspChoice> chooseGrasp(int face, unsigned busy_axes, const Eigen::Matrix3d& object_rotation,
+// current orientation that the box fits across; `busy_axes`: the axes another support uses (a
+// resting face, or the other gripper's palm and fingers). Nothing if no axis is free.
+std::optional<GraspChoice> chooseGrasp(int face, AxisSet busy_axes, const Eigen::Matrix3d& object_rotation,
                                        const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper);
 
 // The palm face and the closing axis (0 x, 1 y, 2 z) of a grasp given as the object's pose in the
@@ -76,7 +75,7 @@ void graspFaces(const Pose& grasp, const GripperGrasps& gripper, int& palm_face,
 // The faces a held object leaves free for another support: all but the palm's and the fingers'.
 std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper);
 
-// The cube axes a grasp uses (bits: the palm's axis and the closing axis), busy for another gripper.
-unsigned heldAxes(const Pose& grasp, const GripperGrasps& gripper);
+// The cube axes a grasp uses (the palm's axis and the closing axis), busy for another gripper.
+AxisSet heldAxes(const Pose& grasp, const GripperGrasps& gripper);
 
 }  // namespace dcgplan::control

@@ -35,6 +35,7 @@ class System {
   explicit System(const Scenario& scenario);
 
   const Scenario& scenario() const { return scenario_; }
+  const BoxObject& object() const { return object_; }  // the manipulated box
   const ModeGraph& graph() const { return graph_; }
   const std::vector<RobotSystem>& robots() const { return robots_; }
   const RobotSystem& robot(int index) const { return robots_.at(static_cast<std::size_t>(index)); }
@@ -86,6 +87,7 @@ class System {
   void findStartAndGoalModes();
 
   const Scenario& scenario_;
+  BoxObject object_;
   ModeGraph graph_;
   std::vector<RobotSystem> robots_;
   int num_joints_ = 0;

@@ -4,27 +4,17 @@
 // cube can pass from one support to the other: the supports differ, at least one is a gripper,
 // and the faces differ (two supports cannot hold the same face).
 //
-// Faces are numbered by their outward normal in the cube's frame: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z,
-// 5 -z. For a surface the face is the one lying on it; for a gripper it is the face the palm
-// approaches (the fingers close on two faces orthogonal to it).
+// Faces are the box's (BoxObject). For a surface the face is the one lying on it; for a gripper
+// it is the face the palm approaches (the fingers close on two faces orthogonal to it).
 
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "dcgplan/modes/box_object.hpp"
+
 namespace dcgplan {
-
-inline constexpr int kNumFaces = 6;
-
-// "+x", "-x", "+y", "-y", "+z", "-z"
-std::string_view faceName(int face);
-// Outward unit normal of a face in the cube's frame.
-Eigen::Vector3d faceNormal(int face);
-// The cube axis a face is normal to (0 x, 1 y, 2 z).
-inline int axisOfFace(int face) { return face / 2; }
-// The face on the other side of the cube.
-inline int oppositeFace(int face) { return face ^ 1; }
 
 enum class SupportKind { kSurface, kGripper };
 

@@ -7,9 +7,9 @@ namespace dcgplan::control {
 namespace {
 
 // Cube axes another support uses: the face the cube rests on, or the holder's palm and fingers.
-unsigned busyAxes(const System& system, const State& state, int holder) {
+AxisSet busyAxes(const System& system, const State& state, int holder) {
   if (holder >= 0) return heldAxes(state.grasp, system.robot(holder).grasps);
-  return 1u << axisOfFace(system.graph().mode(state.mode).face);
+  return AxisSet::of(BoxObject::axisOfFace(system.graph().mode(state.mode).face));
 }
 
 // Fail fast: whether the taker's tool reaches the grasp pose by inverse kinematics where the cube
@@ -20,7 +20,7 @@ bool graspReachable(const System& system, Worker::Impl& w, const State& state, i
   IkTarget reach;
   reach.full_orientation = true;
   reach.rotation = state.object_pose.linear() * choice.tool_in_object;
-  const Eigen::Vector3d tool_from_centre = choice.fit.offset * (state.object_pose.linear() * faceNormal(face));
+  const Eigen::Vector3d tool_from_centre = choice.fit.offset * (state.object_pose.linear() * BoxObject::faceNormal(face));
   const bool moving = state.object_twist.head<3>().squaredNorm() > 0 && holder < 0;
   for (double ahead : {0.0, 1.0, 2.0, 3.0, 4.0}) {
     if (ahead > 0 && (!moving || ahead > params.horizon)) break;
@@ -41,7 +41,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
   if (holder >= 0) {
     int palm_face = 0, closing_axis = 0;
     graspFaces(start.grasp, system.robot(holder).grasps, palm_face, closing_axis);
-    if (axisOfFace(face) == closing_axis) {
+    if (BoxObject::axisOfFace(face) == closing_axis) {
       failure = Outcome::kNoGrasp;  // the palm would land on the other gripper's finger
       return nullptr;
     }

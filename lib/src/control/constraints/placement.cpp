@@ -15,22 +15,22 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
   const int surface_index = system.surfaceOfMode(to_mode);
   int palm_face = 0, closing_axis = 0;
   graspFaces(state.grasp, system.robot(holder).grasps, palm_face, closing_axis);
-  if (axisOfFace(face) == closing_axis) {
+  if (BoxObject::axisOfFace(face) == closing_axis) {
     failure = Outcome::kNoGrasp;  // the fingers would be under the cube
     return nullptr;
   }
-  const double half_height = system.scenario().object.size[axisOfFace(face)] / 2.0;
+  const double half_height = system.object().restingHeight(face);
   // Fail fast: the placement only corrects small tilts; a face far from pointing down would need
   // a regrasp, not a wrist rotation under constraints.
   const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(surface_index)];
-  const Eigen::Vector3d face_normal = state.object_pose.linear() * faceNormal(face);
+  const Eigen::Vector3d face_normal = state.object_pose.linear() * BoxObject::faceNormal(face);
   if (params.fail_fast && face_normal.dot(-surface.pose.linear().col(2)) < std::cos(kMaxPlacementTilt)) {
     failure = Outcome::kHopeless;
     return nullptr;
   }
   // In-plane motion is damped during a placement: the cube must already be above the surface.
   const Eigen::Vector3d cube = state.object_pose.translation();
-  if (!surface.isOver(cube, system.scenario().object.size.maxCoeff() / 2.0) || surface.heightAbove(cube) < 0.0) {
+  if (!surface.isOver(cube, system.object().halfLongestEdge()) || surface.heightAbove(cube) < 0.0) {
     failure = Outcome::kHopeless;
     return nullptr;
   }
@@ -59,7 +59,7 @@ void Placement::calc(const StepContext& context, ConstraintData& model_data) con
   const Eigen::Vector3d& n = d.n;
 
   d.height = n.dot(p_o - surface.pose.translation()) - half_height_;
-  const Eigen::Vector3d m = state.object_pose.linear() * faceNormal(face_);
+  const Eigen::Vector3d m = state.object_pose.linear() * BoxObject::faceNormal(face_);
   d.c = n.cross(m);  // zero when the face lies flat on the surface
   d.M = n.dot(m) * Eigen::Matrix3d::Identity() - m * n.transpose();
   const Eigen::Vector3d m_dot = d.omega.cross(m);
@@ -107,7 +107,7 @@ void Placement::enter(const StepContext& context, State& state) const {
   const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];
   // Put the object exactly at rest on the surface (the residual is below 0.25 mm / 0.25 deg).
   const Eigen::Vector3d n = surface.pose.linear().col(2);
-  const Eigen::Vector3d m = state.object_pose.linear() * faceNormal(face_);
+  const Eigen::Vector3d m = state.object_pose.linear() * BoxObject::faceNormal(face_);
   const Eigen::Quaterniond align = Eigen::Quaterniond::FromTwoVectors(m, -n);
   state.object_pose.linear() = align.toRotationMatrix() * state.object_pose.linear();
   Eigen::Vector3d p = state.object_pose.translation();
