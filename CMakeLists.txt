@@ -18,7 +18,7 @@ set(DCGPLAN_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/robots" CACHE PATH
 
 # Our own code compiles without warnings; dependencies' headers are included as SYSTEM.
 add_library(dcgplan_warnings INTERFACE)
-target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${DCGPLAN_WERROR}>:-Werror>)
+target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion $<$<BOOL:${DCGPLAN_WERROR}>:-Werror>)
 
 # The modules also go into the installed shared library (lib/CMakeLists.txt), so all code is
 # position independent; without semantic interposition the compiler still inlines across our own
