@@ -50,16 +50,16 @@ Diagnostic Scenario::diagnosticAt(const std::string& pointer, std::string messag
     if (p.empty()) break;
   }
   return {display_name.empty() ? file.string() : display_name, mark.first, mark.second,
-          scenario_detail::YamlDocument::dottedPath(pointer), std::move(message)};
+          scenario::detail::YamlDocument::dottedPath(pointer), std::move(message)};
 }
 
-const std::string& scenarioSchema() { return scenario_detail::scenarioSchemaText(); }
+const std::string& scenarioSchema() { return scenario::detail::scenarioSchemaText(); }
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using scenario_detail::YamlDocument;
+using scenario::detail::YamlDocument;
 
 // Reads the schema-valid document into a Scenario, checking what the schema cannot express.
 // Problems go to `errors`; reading continues so that all of them are reported at once.
@@ -478,7 +478,7 @@ Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
   if (!document.root().is_object())
     throw InputError(Diagnostic{file_name, 1, 1, "", "expected a scenario (a mapping with name, robots, ...) at the top level"});
 
-  scenario_detail::validateAgainstSchema(document, errors);
+  scenario::detail::validateAgainstSchema(document, errors);
   if (!errors.empty()) throw InputError(std::move(errors));
 
   Scenario scenario;

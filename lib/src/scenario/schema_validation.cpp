@@ -8,7 +8,7 @@
 #include <valijson/validation_results.hpp>
 #include <valijson/validator.hpp>
 
-namespace dcgplan::scenario_detail {
+namespace dcgplan::scenario::detail {
 
 namespace {
 
@@ -223,4 +223,4 @@ void validateAgainstSchema(const YamlDocument& document, std::vector<Diagnostic>
   diagnostics.insert(diagnostics.end(), found.begin(), found.end());
 }
 
-}  // namespace dcgplan::scenario_detail
+}  // namespace dcgplan::scenario::detail

@@ -8,7 +8,7 @@
 #include "dcgplan/core/error.hpp"
 #include "yaml_document.hpp"
 
-namespace dcgplan::scenario_detail {
+namespace dcgplan::scenario::detail {
 
 // The schema text, as shipped in schemas/scenario.schema.json.
 const std::string& scenarioSchemaText();
@@ -16,4 +16,4 @@ const std::string& scenarioSchemaText();
 // Appends one diagnostic per schema violation, sorted by position.
 void validateAgainstSchema(const YamlDocument& document, std::vector<Diagnostic>& diagnostics);
 
-}  // namespace dcgplan::scenario_detail
+}  // namespace dcgplan::scenario::detail

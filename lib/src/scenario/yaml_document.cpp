@@ -7,7 +7,7 @@
 #include <regex>
 #include <set>
 
-namespace dcgplan::scenario_detail {
+namespace dcgplan::scenario::detail {
 
 namespace {
 
@@ -202,4 +202,4 @@ std::string YamlDocument::dottedPath(const std::string& pointer) {
   return out;
 }
 
-}  // namespace dcgplan::scenario_detail
+}  // namespace dcgplan::scenario::detail

@@ -10,7 +10,7 @@
 
 #include "dcgplan/core/error.hpp"
 
-namespace dcgplan::scenario_detail {
+namespace dcgplan::scenario::detail {
 
 struct Mark {
   int line = 0;    // 1-based
@@ -52,4 +52,4 @@ class YamlDocument {
   friend class YamlToJson;
 };
 
-}  // namespace dcgplan::scenario_detail
+}  // namespace dcgplan::scenario::detail
