@@ -132,7 +132,7 @@ Status solveStep(Solver& solver, const Step& s, Result& result, std::span<const 
 
 int activeCount(const Result& result) {
   int count = 0;
-  for (ActiveSide side : result.activeSet()) count += side != ActiveSide::Inactive;
+  for (ActiveSide side : result.activeSet()) count += side != ActiveSide::kInactive;
   return count;
 }
 
@@ -145,7 +145,7 @@ void BM_QpColdSolve(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const Status status = solveStep(solver, f.steps[k], result, {});
-    if (status != Status::Optimal) {
+    if (status != Status::kOptimal) {
       state.SkipWithError("a step is not solved to optimality");
       break;
     }
@@ -170,7 +170,7 @@ void BM_QpWarmSolve(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const Status status = solveStep(solver, f.steps[k], result, previous);
-    if (status != Status::Optimal) {
+    if (status != Status::kOptimal) {
       state.SkipWithError("a step is not solved to optimality");
       break;
     }

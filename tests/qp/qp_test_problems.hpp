@@ -115,7 +115,7 @@ inline Status solve(Solver& solver, const Problem& p, Result& result,
                     std::span<const ActiveSide> warm = {}) {
   if (solver.variables() != p.n() || !solver.hasHessian()) {
     solver.resize(p.n(), p.m());
-    if (!solver.setHessian(p.H)) return Status::InvalidInput;
+    if (!solver.setHessian(p.H)) return Status::kInvalidInput;
   }
   return solver.solve(p.c, p.A, p.lA, p.uA, p.lb, p.ub, result, warm);
 }

@@ -47,7 +47,7 @@ TEST_CASE("solves of a fixed size do not allocate after the first", "[qp][alloca
       solver.solve(p.c, p.A, p.lA, p.uA, p.lb, p.ub, result, warm);
       std::copy(result.activeSet().begin(), result.activeSet().end(), warm.begin());
       warmIterations += result.iterations();
-      (result.status() == Status::Optimal ? optimal : infeasible) += 1;
+      (result.status() == Status::kOptimal ? optimal : infeasible) += 1;
       // Fewer rows than the workspace holds, with a block of A as input.
       solver.solve(p.c, p.A.topRows(30), p.lA.head(30), p.uA.head(30), p.lb, p.ub, result);
       solver.solve(p.c, p.A, p.lA, p.uA, p.lb, p.ub, result);

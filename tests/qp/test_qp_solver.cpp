@@ -49,7 +49,7 @@ Eigen::VectorXd cold(const Problem& p) {
   Solver solver;
   Result result;
   solve(solver, p, result);
-  REQUIRE(result.status() == Status::Optimal);
+  REQUIRE(result.status() == Status::kOptimal);
   return result.x();
 }
 
@@ -74,7 +74,7 @@ TEST_CASE("larger random problems satisfy the KKT conditions", "[qp]") {
     // Inactive constraints carry zero multipliers; active ones hold with equality.
     for (int k = 0; k < n + m; ++k) {
       const double z = k < n ? result.boundMultipliers()[k] : result.rowMultipliers()[k - n];
-      if (result.activeSet()[k] == ActiveSide::Inactive) REQUIRE(z == 0.0);
+      if (result.activeSet()[k] == ActiveSide::kInactive) REQUIRE(z == 0.0);
     }
   }
   CHECK(totalIterations > 300);  // the problems do exercise the active-set machinery
@@ -91,31 +91,31 @@ TEST_CASE("infeasible problems are reported infeasible with a conflicting subset
     p.A = Eigen::RowVector2d(1.0, 1.0);
     p.lA = Eigen::VectorXd::Constant(1, 3.0);
     p.uA = Eigen::VectorXd::Constant(1, kInf);
-    REQUIRE(solve(solver, p, result) == Status::Infeasible);
+    REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{0, 1, 2});
   }
   SECTION("parallel contradicting equalities") {
     Problem p = unbounded(Eigen::Matrix2d::Identity(), Eigen::Vector2d(1.0, -1.0),
                           (Eigen::Matrix2d() << 1.0, 1.0, 2.0, 2.0).finished(),
                           Eigen::Vector2d(1.0, 3.0), Eigen::Vector2d(1.0, 3.0));
-    REQUIRE(solve(solver, p, result) == Status::Infeasible);
+    REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{2, 3});
   }
   SECTION("crossed bounds") {
     Problem p = boundsOnly(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(),
                            Eigen::Vector2d(0.0, 2.0), Eigen::Vector2d(1.0, 1.0));
-    REQUIRE(solve(solver, p, result) == Status::Infeasible);
+    REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{1});
     p.lb = Eigen::Vector2d(kInf, 0.0);  // x0 ≥ +inf
     p.ub = Eigen::Vector2d(kInf, 1.0);
-    REQUIRE(solve(solver, p, result) == Status::Infeasible);
+    REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{0});
   }
   SECTION("a zero row whose bounds exclude zero") {
     Problem p = unbounded(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(),
                           Eigen::RowVector2d::Zero(), Eigen::VectorXd::Constant(1, 1.0),
                           Eigen::VectorXd::Constant(1, kInf));
-    REQUIRE(solve(solver, p, result) == Status::Infeasible);
+    REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{2});
   }
   SECTION("random problems with a planted Farkas certificate") {
@@ -147,20 +147,20 @@ TEST_CASE("infeasible problems are reported infeasible with a conflicting subset
       INFO("seed " << seed << (wild ? ", wild row scales" : ""));
       Solver fresh;
       const Status status = solve(fresh, p, result);
-      if (wild && status == Status::NumericalFailure) {
+      if (wild && status == Status::kNumericalFailure) {
         ++failures;
         continue;
       }
-      REQUIRE(status == Status::Infeasible);
+      REQUIRE(status == Status::kInfeasible);
       // The conflict, on its own, is infeasible too.
       Result sub;
       Solver other;
       const Status subStatus = solve(other, restrictedTo(p, result.conflicting()), sub);
-      if (wild && subStatus == Status::NumericalFailure) {
+      if (wild && subStatus == Status::kNumericalFailure) {
         ++failures;
         continue;
       }
-      REQUIRE(subStatus == Status::Infeasible);
+      REQUIRE(subStatus == Status::kInfeasible);
     }
     CHECK(failures <= 4);
   }
@@ -190,7 +190,7 @@ TEST_CASE("equality-only problems match the KKT linear system", "[qp]") {
     CHECK((result.x() - expected.head(n)).lpNorm<Eigen::Infinity>() <= 1e-9);
     CHECK((result.rowMultipliers() - expected.tail(m)).lpNorm<Eigen::Infinity>() <= 1e-8);
     CHECK(result.iterations() == 0);  // equalities enter with the initial factorisation
-    for (int j = 0; j < m; ++j) CHECK(result.activeSet()[n + j] == ActiveSide::Equality);
+    for (int j = 0; j < m; ++j) CHECK(result.activeSet()[n + j] == ActiveSide::kEquality);
   }
 }
 
@@ -239,7 +239,7 @@ TEST_CASE("warm starts from the right, stale or wrong active set reach the cold 
     Solver solver;
     Result first;
     solve(solver, p, first);
-    REQUIRE(first.status() == Status::Optimal);
+    REQUIRE(first.status() == Status::kOptimal);
 
     SECTION("the optimal active set: no further iterations") {
       Result again;
@@ -266,7 +266,7 @@ TEST_CASE("warm starts from the right, stale or wrong active set reach the cold 
       const Status coldStatus = solve(coldSolver, next, coldResult);
       Result warm;
       REQUIRE(solve(solver, next, warm, first.activeSet()) == coldStatus);
-      if (coldStatus == Status::Optimal) {
+      if (coldStatus == Status::kOptimal) {
         requireOptimalWithKkt(next, warm);
         CHECK((warm.x() - coldResult.x()).lpNorm<Eigen::Infinity>() <= 1e-9);
       }
@@ -282,7 +282,7 @@ TEST_CASE("warm starts from the right, stale or wrong active set reach the cold 
       }
     }
     SECTION("every constraint claimed active on its lower side, then on its upper side") {
-      for (ActiveSide side : {ActiveSide::Lower, ActiveSide::Upper}) {
+      for (ActiveSide side : {ActiveSide::kLower, ActiveSide::kUpper}) {
         std::vector<ActiveSide> all(n + m, side);
         Result warm;
         solve(solver, p, warm, all);
@@ -291,7 +291,7 @@ TEST_CASE("warm starts from the right, stale or wrong active set reach the cold 
       }
     }
     SECTION("a warm start of the wrong size is ignored") {
-      std::vector<ActiveSide> wrongSize(n + m + 1, ActiveSide::Lower);
+      std::vector<ActiveSide> wrongSize(n + m + 1, ActiveSide::kLower);
       Result warm;
       solve(solver, p, warm, wrongSize);
       CHECK((warm.x() - first.x()).lpNorm<Eigen::Infinity>() == 0.0);
@@ -337,7 +337,7 @@ TEST_CASE("degenerate input", "[qp]") {
     solve(solver, p, result);
     requireOptimalWithKkt(p, result);
     CHECK((result.x() - Eigen::Vector3d(0.5, -0.5, -0.5)).norm() <= 1e-14);
-    CHECK(result.activeSet()[0] == ActiveSide::Equality);
+    CHECK(result.activeSet()[0] == ActiveSide::kEquality);
     CHECK(result.boundMultipliers()[0] == Approx(2.0));
   }
   SECTION("constraints active at the unconstrained minimum (zero multipliers)") {
@@ -356,8 +356,8 @@ TEST_CASE("degenerate input", "[qp]") {
     requireOptimalWithKkt(p, result);
     CHECK((result.x() - Eigen::Vector2d(1.0, 1.0)).norm() <= 1e-14);
     // Also from a warm start claiming all of them active.
-    std::vector<ActiveSide> all{ActiveSide::Upper, ActiveSide::Upper, ActiveSide::Upper,
-                                ActiveSide::Equality};
+    std::vector<ActiveSide> all{ActiveSide::kUpper, ActiveSide::kUpper, ActiveSide::kUpper,
+                                ActiveSide::kEquality};
     solve(solver, p, result, all);
     requireOptimalWithKkt(p, result);
     CHECK((result.x() - Eigen::Vector2d(1.0, 1.0)).norm() <= 1e-14);
@@ -382,7 +382,7 @@ TEST_CASE("degenerate input", "[qp]") {
       Result r;
       Solver s;
       solve(s, scaled, r);
-      REQUIRE(r.status() == Status::Optimal);
+      REQUIRE(r.status() == Status::kOptimal);
       CHECK((r.x() - expected).lpNorm<Eigen::Infinity>() <= 1e-9);
     }
   }
@@ -397,7 +397,7 @@ TEST_CASE("degenerate input", "[qp]") {
     Solver empty(0, 0);
     REQUIRE(empty.setHessian(Eigen::MatrixXd(0, 0)));
     const Eigen::VectorXd none(0);
-    REQUIRE(empty.solve(none, Eigen::MatrixXd(0, 0), none, none, none, none, result) == Status::Optimal);
+    REQUIRE(empty.solve(none, Eigen::MatrixXd(0, 0), none, none, none, none, result) == Status::kOptimal);
   }
 }
 
@@ -435,18 +435,18 @@ TEST_CASE("invalid input and limits are reported, never thrown", "[qp]") {
   const Eigen::RowVector2d A(1.0, 0.0);
   const Eigen::VectorXd lA = Eigen::VectorXd::Constant(1, -1.0), uA = Eigen::VectorXd::Constant(1, 1.0);
 
-  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::InvalidInput);  // no Hessian yet
+  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::kInvalidInput);  // no Hessian yet
   CHECK_FALSE(solver.setHessian((Eigen::Matrix2d() << 1.0, 2.0, 2.0, 1.0).finished()));  // indefinite
   CHECK_FALSE(solver.hasHessian());
-  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::InvalidInput);
+  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::kInvalidInput);
   REQUIRE(solver.setHessian(Eigen::Matrix2d::Identity()));
-  CHECK(solver.solve(Eigen::Vector3d::Zero(), A, lA, uA, lb, ub, result) == Status::InvalidInput);
-  CHECK(solver.solve(c, A, lA, uA, lb, Eigen::Vector3d::Zero(), result) == Status::InvalidInput);
+  CHECK(solver.solve(Eigen::Vector3d::Zero(), A, lA, uA, lb, ub, result) == Status::kInvalidInput);
+  CHECK(solver.solve(c, A, lA, uA, lb, Eigen::Vector3d::Zero(), result) == Status::kInvalidInput);
   CHECK(solver.solve(Eigen::Vector2d(std::nan(""), 0.0), A, lA, uA, lb, ub, result) ==
-        Status::InvalidInput);
+        Status::kInvalidInput);
   CHECK(solver.solve(c, A, lA, uA, Eigen::Vector2d(std::nan(""), 0.0), ub, result) ==
-        Status::InvalidInput);
-  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::Optimal);
+        Status::kInvalidInput);
+  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::kOptimal);
 
   std::mt19937_64 rng(3);
   const Problem p = randomProblem(rng, 20, 40);
@@ -455,7 +455,7 @@ TEST_CASE("invalid input and limits are reported, never thrown", "[qp]") {
   Result r;
   const Status status = solve(limited, p, r);
   REQUIRE(r.iterations() > 0);  // the problem needs more than one change
-  CHECK(status == Status::IterationLimit);
+  CHECK(status == Status::kIterationLimit);
 }
 
 }  // namespace dcgplan::qp::test

@@ -406,7 +406,7 @@ class Simulation {
     std::span<const qp::ActiveSide> warm;
     if (static_cast<int>(w_.warm.size()) == n_ + m) warm = w_.warm;
     const qp::Status status = solver_->solve(w_.c, w_.A.topRows(m), w_.lA.head(m), w_.uA.head(m), w_.lb, w_.ub, w_.result, warm);
-    if (status != qp::Status::Optimal) return false;
+    if (status != qp::Status::kOptimal) return false;
     w_.warm = w_.result.activeSet();
     return true;
   }

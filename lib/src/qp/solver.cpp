@@ -44,11 +44,11 @@ void reflect(Vector&& v, const Essential& essential, double tau) {
 
 const char* toString(Status status) {
   switch (status) {
-    case Status::Optimal: return "optimal";
-    case Status::Infeasible: return "infeasible";
-    case Status::IterationLimit: return "iteration limit";
-    case Status::NumericalFailure: return "numerical failure";
-    case Status::InvalidInput: return "invalid input";
+    case Status::kOptimal: return "optimal";
+    case Status::kInfeasible: return "infeasible";
+    case Status::kIterationLimit: return "iteration limit";
+    case Status::kNumericalFailure: return "numerical failure";
+    case Status::kInvalidInput: return "invalid input";
   }
   return "unknown";
 }
@@ -93,7 +93,7 @@ void Solver::growRows(int maxRows) {
   const int total = n_ + maxRows_;
   lower_.setZero(total);
   upper_.setZero(total);
-  kind_.assign(total, Kind::Free);
+  kind_.assign(total, Kind::kFree);
   positionInActive_.assign(total, -1);
   conflict_.clear();
   conflict_.reserve(total + 1);
@@ -132,11 +132,11 @@ void Solver::classify(int k, double lower, double upper) {
   lower_[k] = lower;
   upper_[k] = upper;
   if (lower == upper)
-    kind_[k] = Kind::Equality;
+    kind_[k] = Kind::kEquality;
   else if (lower == -kInfinity && upper == kInfinity)
-    kind_[k] = Kind::Free;
+    kind_[k] = Kind::kFree;
   else
-    kind_[k] = Kind::Inequality;
+    kind_[k] = Kind::kInequality;
 }
 
 Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -151,10 +151,10 @@ Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
     return lower - upper > tol * (1.0 + std::max(std::abs(lower), std::abs(upper)));
   };
   for (int i = 0; i < n_; ++i) {
-    if (std::isnan(lb[i]) || std::isnan(ub[i])) return Status::InvalidInput;
+    if (std::isnan(lb[i]) || std::isnan(ub[i])) return Status::kInvalidInput;
     if (crossed(lb[i], ub[i])) {
       conflict_.push_back(i);
-      return Status::Infeasible;
+      return Status::kInfeasible;
     }
     classify(i, lb[i], ub[i]);
   }
@@ -166,20 +166,20 @@ Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
   norms = norms.cwiseSqrt();
   for (int j = 0; j < m_; ++j) {
     const int k = n_ + j;
-    if (std::isnan(lA[j]) || std::isnan(uA[j])) return Status::InvalidInput;
+    if (std::isnan(lA[j]) || std::isnan(uA[j])) return Status::kInvalidInput;
     const double norm = norms[j];
-    if (!std::isfinite(norm)) return Status::InvalidInput;
+    if (!std::isfinite(norm)) return Status::kInvalidInput;
     if (norm < std::numeric_limits<double>::min()) {
       // A zero row constrains nothing, but 0 must lie within its bounds.
       rowScale_[j] = 1.0;
       inverseRowScale_[j] = 0.0;
       if (lA[j] > tol || uA[j] < -tol) {
         conflict_.push_back(k);
-        return Status::Infeasible;
+        return Status::kInfeasible;
       }
       lower_[k] = lA[j];
       upper_[k] = uA[j];
-      kind_[k] = Kind::Free;
+      kind_[k] = Kind::kFree;
       continue;
     }
     inverseRowScale_[j] = 1.0 / norm;
@@ -187,11 +187,11 @@ Status Solver::prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
     const double upper = uA[j] * inverseRowScale_[j];
     if (crossed(lower, upper)) {
       conflict_.push_back(k);
-      return Status::Infeasible;
+      return Status::kInfeasible;
     }
     classify(k, lower, upper);
   }
-  return Status::Optimal;
+  return Status::kOptimal;
 }
 
 void Solver::transformNormal(int k, double sign) {
@@ -390,12 +390,12 @@ Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
   const bool warm = static_cast<int>(warmStart.size()) == total;
   auto appendRange = [&](int begin, int end) {
     for (int k = begin; k < end && activeCount_ < n_; ++k)
-      if (kind_[k] == Kind::Equality) appendInitial(k, 1.0);
+      if (kind_[k] == Kind::kEquality) appendInitial(k, 1.0);
     if (!warm) return;
     for (int k = begin; k < end && activeCount_ < n_; ++k) {
-      if (kind_[k] != Kind::Inequality) continue;
-      if (warmStart[k] == ActiveSide::Lower && lower_[k] > -kInfinity) appendInitial(k, 1.0);
-      if (warmStart[k] == ActiveSide::Upper && upper_[k] < kInfinity) appendInitial(k, -1.0);
+      if (kind_[k] != Kind::kInequality) continue;
+      if (warmStart[k] == ActiveSide::kLower && lower_[k] > -kInfinity) appendInitial(k, 1.0);
+      if (warmStart[k] == ActiveSide::kUpper && upper_[k] < kInfinity) appendInitial(k, -1.0);
     }
   };
   appendRange(0, n_);
@@ -407,7 +407,7 @@ Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
     int worst = -1;
     double worstValue = 0.0;
     for (int i = 0; i < activeCount_; ++i) {
-      if (kind_[activeIndex_[i]] != Kind::Inequality) continue;
+      if (kind_[activeIndex_[i]] != Kind::kInequality) continue;
       if (multipliers_[i] < worstValue) {
         worstValue = multipliers_[i];
         worst = i;
@@ -418,8 +418,8 @@ Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
     removeFromFactors(worst);
     solveActiveSubproblem(c);
   }
-  if (!x_.allFinite()) return Status::NumericalFailure;
-  return Status::Optimal;
+  if (!x_.allFinite()) return Status::kNumericalFailure;
+  return Status::kOptimal;
 }
 
 void Solver::reportConflict(int violated) {
@@ -438,13 +438,13 @@ Status Solver::verifyFeasible() const {
   // so large that rounding exceeds the tolerance: then report failure rather than claim an optimum.
   const double tol = options_.primalTolerance;
   for (int k = 0; k < n_ + m_; ++k) {
-    if (kind_[k] == Kind::Free) continue;
+    if (kind_[k] == Kind::kFree) continue;
     const double value = k < n_ ? x_[k] : rowValues_[k - n_];  // x is unchanged since the scan
     if (lower_[k] - value > tol * (1.0 + std::abs(lower_[k])) ||
         value - upper_[k] > tol * (1.0 + std::abs(upper_[k])))
-      return Status::NumericalFailure;
+      return Status::kNumericalFailure;
   }
-  return Status::Optimal;
+  return Status::kOptimal;
 }
 
 Status Solver::iterate() {
@@ -463,7 +463,7 @@ Status Solver::iterate() {
     double sign = 0.0;
     double worst = 0.0;
     for (int k = 0; k < total; ++k) {
-      if (kind_[k] == Kind::Free || positionInActive_[k] >= 0) continue;
+      if (kind_[k] == Kind::kFree || positionInActive_[k] >= 0) continue;
       const double value = k < n_ ? x_[k] : rowValues_[k - n_];
       if (value < lower_[k]) {
         const double violation = lower_[k] - value;
@@ -487,7 +487,7 @@ Status Solver::iterate() {
     formExplicitFactors();
     double candidateMultiplier = 0.0;
     for (;;) {
-      if (++iterations_ > maxIterations) return Status::IterationLimit;
+      if (++iterations_ > maxIterations) return Status::kIterationLimit;
       const int q = activeCount_;
       transformNormal(violated, sign);
       const double length2 = d_.squaredNorm();
@@ -502,7 +502,7 @@ Status Solver::iterate() {
       double partial = kInfinity;
       int blocking = -1;
       for (int i = 0; i < q; ++i) {
-        if (kind_[activeIndex_[i]] != Kind::Inequality || !(r[i] > kDualStepNoise)) continue;
+        if (kind_[activeIndex_[i]] != Kind::kInequality || !(r[i] > kDualStepNoise)) continue;
         const double ratio = std::max(multipliers_[i], 0.0) / r[i];
         if (ratio < partial) {
           partial = ratio;
@@ -513,7 +513,7 @@ Status Solver::iterate() {
       if (dependent) {
         if (blocking < 0) {
           reportConflict(violated);
-          return Status::Infeasible;
+          return Status::kInfeasible;
         }
         // Dual-only step: shift weight from the blocking constraint to `violated`, then drop it.
         multipliers_.head(q) -= partial * r;
@@ -527,12 +527,12 @@ Status Solver::iterate() {
       const double full = std::max(-slack / nullPart2, 0.0);
       step_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
       const double t = std::min(full, partial);
-      if (!std::isfinite(t)) return Status::NumericalFailure;
+      if (!std::isfinite(t)) return Status::kNumericalFailure;
       x_ += t * step_;
       multipliers_.head(q) -= t * r;
       candidateMultiplier += t;
       if (full <= partial) {
-        if (!appendToFactors(violated, sign, candidateMultiplier)) return Status::NumericalFailure;
+        if (!appendToFactors(violated, sign, candidateMultiplier)) return Status::kNumericalFailure;
         break;
       }
       removeFromFactors(blocking);
@@ -550,7 +550,7 @@ void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status stat
   result.rowMultipliers_.reserve(maxRows_);
   result.rowMultipliers_.assign(m_, 0.0);
   result.activeSet_.reserve(n_ + maxRows_);
-  result.activeSet_.assign(n_ + m_, ActiveSide::Inactive);
+  result.activeSet_.assign(n_ + m_, ActiveSide::kInactive);
   for (int i = 0; i < activeCount_; ++i) {
     const int k = activeIndex_[i];
     const double value = multipliers_[i] * activeSign_[i];
@@ -558,15 +558,15 @@ void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status stat
       result.boundMultipliers_[k] = value;
     else
       result.rowMultipliers_[k - n_] = value / rowScale_[k - n_];
-    result.activeSet_[k] = kind_[k] == Kind::Equality ? ActiveSide::Equality
-                           : activeSign_[i] > 0       ? ActiveSide::Lower
-                                                      : ActiveSide::Upper;
+    result.activeSet_[k] = kind_[k] == Kind::kEquality ? ActiveSide::kEquality
+                           : activeSign_[i] > 0       ? ActiveSide::kLower
+                                                      : ActiveSide::kUpper;
   }
   result.conflicting_.reserve(n_ + maxRows_ + 1);
   result.conflicting_.assign(conflict_.begin(), conflict_.end());
-  if (status == Status::Infeasible) {
+  if (status == Status::kInfeasible) {
     result.objective_ = kInfinity;
-  } else if (status == Status::InvalidInput) {
+  } else if (status == Status::kInvalidInput) {
     result.objective_ = 0.0;
   } else {
     work_.noalias() = hessian_ * x_;
@@ -591,23 +591,23 @@ Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
     m_ = 0;
     x_.setZero();
     activeCount_ = 0;
-    writeResult(c, Status::InvalidInput, result);
-    return Status::InvalidInput;
+    writeResult(c, Status::kInvalidInput, result);
+    return Status::kInvalidInput;
   }
   if (m > maxRows_) growRows(m);  // allocates: size the workspace for the largest problem
   m_ = m;
   A_ = &A;
 
   Status status = prepareConstraints(A, lA, uA, lb, ub);
-  if (status == Status::Optimal) status = setInitialActiveSet(c, warmStart);
+  if (status == Status::kOptimal) status = setInitialActiveSet(c, warmStart);
   else {
     J_ = invLt_;
     factorsExplicit_ = true;
     activeCount_ = 0;
     solveActiveSubproblem(c);  // report the unconstrained minimiser alongside the failure
   }
-  if (status == Status::Optimal) status = iterate();
-  if (status == Status::Optimal && !x_.allFinite()) status = Status::NumericalFailure;
+  if (status == Status::kOptimal) status = iterate();
+  if (status == Status::kOptimal && !x_.allFinite()) status = Status::kNumericalFailure;
   writeResult(c, status, result);
   A_ = nullptr;
   return status;

@@ -34,16 +34,16 @@
 namespace dcgplan::qp {
 
 enum class Status : std::uint8_t {
-  Optimal,           // x is the minimiser (to the tolerances of Options)
-  Infeasible,        // no x satisfies the constraints; Result::conflicting names a conflicting subset
-  IterationLimit,    // Options::maxIterations active-set changes without reaching the optimum
-  NumericalFailure,  // a factor update broke down (non-finite values, lost independence)
-  InvalidInput,      // dimensions do not match, NaN in the data, or no valid Hessian was set
+  kOptimal,           // x is the minimiser (to the tolerances of Options)
+  kInfeasible,        // no x satisfies the constraints; Result::conflicting names a conflicting subset
+  kIterationLimit,    // Options::maxIterations active-set changes without reaching the optimum
+  kNumericalFailure,  // a factor update broke down (non-finite values, lost independence)
+  kInvalidInput,      // dimensions do not match, NaN in the data, or no valid Hessian was set
 };
 const char* toString(Status status);
 
 // Which side of a constraint is active. Equality: the constraint has lower == upper.
-enum class ActiveSide : std::uint8_t { Inactive, Lower, Upper, Equality };
+enum class ActiveSide : std::uint8_t { kInactive, kLower, kUpper, kEquality };
 
 struct Options {
   // Bound on active-set changes per solve; 0 selects 10 (n + m) + 10.
@@ -76,7 +76,7 @@ class Result {
 
  private:
   friend class Solver;
-  Status status_ = Status::InvalidInput;
+  Status status_ = Status::kInvalidInput;
   Eigen::VectorXd x_;
   Eigen::VectorXd boundMultipliers_;
   std::vector<double> rowMultipliers_;
@@ -118,7 +118,7 @@ class Solver {
   int maxRows() const { return maxRows_; }
 
  private:
-  enum class Kind : std::uint8_t { Free, Inequality, Equality };
+  enum class Kind : std::uint8_t { kFree, kInequality, kEquality };
 
   Status prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
                           const Eigen::Ref<const Eigen::VectorXd>& lA,
