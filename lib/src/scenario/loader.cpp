@@ -177,15 +177,25 @@ class ScenarioReader {
     robot.tool_link = node["tool_link"].get<std::string>();
     if (node.contains("locked_joints"))
       for (const auto& [joint, value] : node["locked_joints"].items()) robot.locked_joints[joint] = value.get<double>();
+    // Limits and the start are checked against the model: without one there is nothing to check.
+    if (!locateUrdf(pointer, package_paths, robot) || !loadModel(pointer, package_paths, robot)) return robot;
+    if (!robot.model->findLink(robot.tool_link))
+      error(pointer + "/tool_link", "the URDF has no link '" + robot.tool_link + "'");
+    readLimits(pointer, robot);
+    readStart(pointer, robot);
+    return robot;
+  }
 
-    // A path relative to the scenario file, or package://NAME/... like the URDF's own meshes.
-    const std::string urdf = node["urdf"].get<std::string>();
+  // Sets robot.urdf_path from a path relative to the scenario file, or package://NAME/... like the
+  // URDF's own meshes; false (with the error) when it names no file.
+  bool locateUrdf(const std::string& pointer, const std::vector<fs::path>& package_paths, RobotSpec& robot) {
+    const std::string urdf = at(pointer)["urdf"].get<std::string>();
     if (urdf.starts_with("package://")) {
       std::string why;
       const std::optional<fs::path> resolved = kinematics::PackageResolver(package_paths).resolve(urdf, dir_, &why);
       if (!resolved) {
         error(pointer + "/urdf", "URDF '" + urdf + "' not found: " + why);
-        return robot;
+        return false;
       }
       robot.urdf_path = *resolved;
     } else {
@@ -193,8 +203,14 @@ class ScenarioReader {
     }
     if (!fs::is_regular_file(robot.urdf_path)) {
       error(pointer + "/urdf", "URDF file '" + urdf + "' not found (looked for " + robot.urdf_path.string() + ")");
-      return robot;
+      return false;
     }
+    return true;
+  }
+
+  // Reads robot.urdf_path into robot.urdf_text and builds robot.model from it; false (with the
+  // loader's errors) when the URDF does not load.
+  bool loadModel(const std::string& pointer, const std::vector<fs::path>& package_paths, RobotSpec& robot) {
     {
       std::ifstream in(robot.urdf_path, std::ios::binary);
       robot.urdf_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -208,11 +224,15 @@ class ScenarioReader {
                                                      robot.urdf_path.string()));
     } catch (const InputError& e) {
       for (const Diagnostic& d : e.diagnostics()) error(pointer + "/urdf", "cannot load the URDF: " + d.format());
-      return robot;
+      return false;
     }
-    const kinematics::KinematicModel& model = *robot.model;
-    if (!model.findLink(robot.tool_link)) error(pointer + "/tool_link", "the URDF has no link '" + robot.tool_link + "'");
+    return true;
+  }
 
+  // The URDF's limits, overridden by the scenario's; every joint needs a positive velocity limit.
+  void readLimits(const std::string& pointer, RobotSpec& robot) {
+    const json& node = at(pointer);
+    const kinematics::KinematicModel& model = *robot.model;
     const int n = model.nq();
     robot.position_lower = model.positionLower();
     robot.position_upper = model.positionUpper();
@@ -228,14 +248,19 @@ class ScenarioReader {
       if (!std::isfinite(robot.velocity_limit[i]) || robot.velocity_limit[i] <= 0)
         error(pointer + "/urdf", "joint '" + model.jointNames()[i] +
                                      "' has no positive velocity limit; give one in limits.velocity");
+  }
 
-    const json& start = node["start"];
+  // One start value per actuated joint, each within its joint's position limits.
+  void readStart(const std::string& pointer, RobotSpec& robot) {
+    const json& start = at(pointer)["start"];
+    const kinematics::KinematicModel& model = *robot.model;
+    const int n = model.nq();
     if (static_cast<int>(start.size()) != n) {
       std::string names;
       for (const std::string& name : model.jointNames()) names += (names.empty() ? "" : ", ") + name;
       error(pointer + "/start", "expected " + std::to_string(n) + " values (one per actuated joint: " + names +
                                     "), got " + std::to_string(start.size()));
-      return robot;
+      return;
     }
     robot.start.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -246,7 +271,6 @@ class ScenarioReader {
               formatNumber(value) + " is outside the limits of joint '" + model.jointNames()[i] + "' [" +
                   formatNumber(robot.position_lower[i]) + ", " + formatNumber(robot.position_upper[i]) + "]");
     }
-    return robot;
   }
 
   SurfaceSpec readSurface(const std::string& pointer) {
