@@ -387,30 +387,57 @@ Vector positiveSizes(Vector sizes, const std::string& object) {
   return sizes;
 }
 
+RobotWorldData readRobotWorld(const H5::Group& g, const std::string& name) {
+  RobotWorldData r;
+  r.name = name;
+  r.base_pose = pose7(g, "base_pose");
+  r.tool_link = h5::readStringAttr(g, "tool_link");
+  r.joint_names = h5::readStringsAttr(g, "joint_names");
+  const long n = static_cast<long>(r.joint_names.size());
+  r.position_lower = h5::readDoublesAttr(g, "position_lower", n);
+  r.position_upper = h5::readDoublesAttr(g, "position_upper", n);
+  r.velocity_limit = h5::readDoublesAttr(g, "velocity_limit", n);
+  r.acceleration_limit = h5::readDoublesAttr(g, "acceleration_limit", n);
+  r.locked_joints = h5::readStringsAttr(g, "locked_joints");
+  r.locked_values = h5::readDoublesAttr(g, "locked_values", static_cast<long>(r.locked_joints.size()));
+  r.urdf_path = h5::readStringAttr(g, "urdf_path");
+  r.package_paths = h5::readStringsAttr(g, "package_paths");
+  if (h5::hasAttr(g, "start")) r.start = h5::readDoublesAttr(g, "start");
+  r.urdf = h5::readString(g, "urdf");
+  return r;
+}
+
+SurfaceWorldData readSurfaceWorld(const H5::Group& g, const std::string& name) {
+  SurfaceWorldData s;
+  s.name = name;
+  s.pose = pose7(g, "pose");
+  s.extent = positiveSizes(h5::readDoublesAttr(g, "extent", 2), "/world/surfaces/" + name + " attribute 'extent'");
+  s.velocity = vec3(g, "velocity");
+  return s;
+}
+
+ObstacleWorldData readObstacleWorld(const H5::Group& g, const std::string& name) {
+  ObstacleWorldData o;
+  o.name = name;
+  o.shape = h5::readStringAttr(g, "shape");
+  o.pose = pose7(g, "pose");
+  if (o.shape == "box") {
+    o.size = positiveSizes(vec3(g, "size"), "/world/obstacles/" + name + " attribute 'size'");
+  } else if (o.shape == "mesh") {
+    o.vertices = h5::readMatrix(g, "vertices", 3);
+    o.faces = h5::readMatrixInt32(g, "faces", 3);
+  } else {
+    throw h5::ReadError("/world/obstacles/" + name + ": shape '" + o.shape + "' is neither box nor mesh");
+  }
+  return o;
+}
+
 WorldData readWorld(const H5::Group& root) {
   WorldData world;
   const H5::Group w = root.openGroup("world");
   const H5::Group robots = w.openGroup("robots");
-  for (const std::string& name : orderedMembers(robots)) {
-    const H5::Group g = robots.openGroup(name);
-    RobotWorldData r;
-    r.name = name;
-    r.base_pose = pose7(g, "base_pose");
-    r.tool_link = h5::readStringAttr(g, "tool_link");
-    r.joint_names = h5::readStringsAttr(g, "joint_names");
-    const long n = static_cast<long>(r.joint_names.size());
-    r.position_lower = h5::readDoublesAttr(g, "position_lower", n);
-    r.position_upper = h5::readDoublesAttr(g, "position_upper", n);
-    r.velocity_limit = h5::readDoublesAttr(g, "velocity_limit", n);
-    r.acceleration_limit = h5::readDoublesAttr(g, "acceleration_limit", n);
-    r.locked_joints = h5::readStringsAttr(g, "locked_joints");
-    r.locked_values = h5::readDoublesAttr(g, "locked_values", static_cast<long>(r.locked_joints.size()));
-    r.urdf_path = h5::readStringAttr(g, "urdf_path");
-    r.package_paths = h5::readStringsAttr(g, "package_paths");
-    if (h5::hasAttr(g, "start")) r.start = h5::readDoublesAttr(g, "start");
-    r.urdf = h5::readString(g, "urdf");
-    world.robots.push_back(std::move(r));
-  }
+  for (const std::string& name : orderedMembers(robots))
+    world.robots.push_back(readRobotWorld(robots.openGroup(name), name));
 
   const H5::Group object = w.openGroup("object");
   world.object_size = positiveSizes(vec3(object, "size"), "/world/object attribute 'size'");
@@ -424,33 +451,12 @@ WorldData readWorld(const H5::Group& root) {
   world.goal_support = h5::readStringAttr(goal, "support");
 
   const H5::Group surfaces = w.openGroup("surfaces");
-  for (const std::string& name : orderedMembers(surfaces)) {
-    const H5::Group g = surfaces.openGroup(name);
-    SurfaceWorldData s;
-    s.name = name;
-    s.pose = pose7(g, "pose");
-    s.extent = positiveSizes(h5::readDoublesAttr(g, "extent", 2), "/world/surfaces/" + name + " attribute 'extent'");
-    s.velocity = vec3(g, "velocity");
-    world.surfaces.push_back(std::move(s));
-  }
+  for (const std::string& name : orderedMembers(surfaces))
+    world.surfaces.push_back(readSurfaceWorld(surfaces.openGroup(name), name));
 
   const H5::Group obstacles = w.openGroup("obstacles");
-  for (const std::string& name : orderedMembers(obstacles)) {
-    const H5::Group g = obstacles.openGroup(name);
-    ObstacleWorldData o;
-    o.name = name;
-    o.shape = h5::readStringAttr(g, "shape");
-    o.pose = pose7(g, "pose");
-    if (o.shape == "box") {
-      o.size = positiveSizes(vec3(g, "size"), "/world/obstacles/" + name + " attribute 'size'");
-    } else if (o.shape == "mesh") {
-      o.vertices = h5::readMatrix(g, "vertices", 3);
-      o.faces = h5::readMatrixInt32(g, "faces", 3);
-    } else {
-      throw h5::ReadError("/world/obstacles/" + name + ": shape '" + o.shape + "' is neither box nor mesh");
-    }
-    world.obstacles.push_back(std::move(o));
-  }
+  for (const std::string& name : orderedMembers(obstacles))
+    world.obstacles.push_back(readObstacleWorld(obstacles.openGroup(name), name));
   return world;
 }
 
