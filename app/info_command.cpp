@@ -154,9 +154,9 @@ void printBusiestModePairs(std::ostream& o, const ResultFile& r) {
   }
 }
 
-void printHuman(const ResultFile& r, const std::string& file) {
+// Where the run came from, how long it took and what it cost.
+void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& file) {
   const RunStatistics& s = r.result;
-  std::ostream& o = std::cout;
   o << file << ": " << r.info.scenario_name << ", status " << s.status << "\n";
   o << "  run:        seed " << r.info.seed << ", " << r.info.threads << " thread" << (r.info.threads == 1 ? "" : "s")
     << ", dcgplan " << r.info.dcgplan_version << ", created " << r.info.created_utc << "\n";
@@ -172,56 +172,75 @@ void printHuman(const ResultFile& r, const std::string& file) {
     o << "  targets:    " << s.random_targets_sampled << " uniform random targets drawn, " << s.random_targets_rejected
       << " refused as violating their mode ("
       << fixed(100.0 * static_cast<double>(s.random_targets_rejected) / static_cast<double>(s.random_targets_sampled), 1) << "%)\n";
-  if (!s.outcome_names.empty()) {
-    std::int64_t total = 0;
-    for (std::int64_t c : s.outcome_counts) total += c;
-    std::size_t width = 0;
-    for (const std::string& n : s.outcome_names) width = std::max(width, n.size());
-    o << "  outcomes of the simulated controllers (" << total << "):\n";
-    for (std::size_t i = 0; i < s.outcome_names.size(); ++i) {
-      const std::int64_t c = s.outcome_counts[i];
-      const int bar = total > 0 ? static_cast<int>(std::lround(40.0 * static_cast<double>(c) / static_cast<double>(total))) : 0;
-      o << "    " << std::left << std::setw(static_cast<int>(width)) << s.outcome_names[i] << std::right << std::setw(10) << c
-        << std::setw(7) << fixed(total > 0 ? 100.0 * static_cast<double>(c) / static_cast<double>(total) : 0.0, 1) << "%  "
-        << std::string(static_cast<std::size_t>(bar), '#') << "\n";
-    }
+}
+
+// How the simulated controllers ended: a count, a percentage and a bar per outcome.
+void printOutcomes(std::ostream& o, const RunStatistics& s) {
+  if (s.outcome_names.empty()) return;
+  std::int64_t total = 0;
+  for (std::int64_t c : s.outcome_counts) total += c;
+  std::size_t width = 0;
+  for (const std::string& n : s.outcome_names) width = std::max(width, n.size());
+  o << "  outcomes of the simulated controllers (" << total << "):\n";
+  for (std::size_t i = 0; i < s.outcome_names.size(); ++i) {
+    const std::int64_t c = s.outcome_counts[i];
+    const int bar = total > 0 ? static_cast<int>(std::lround(40.0 * static_cast<double>(c) / static_cast<double>(total))) : 0;
+    o << "    " << std::left << std::setw(static_cast<int>(width)) << s.outcome_names[i] << std::right << std::setw(10) << c
+      << std::setw(7) << fixed(total > 0 ? 100.0 * static_cast<double>(c) / static_cast<double>(total) : 0.0, 1) << "%  "
+      << std::string(static_cast<std::size_t>(bar), '#') << "\n";
   }
-  printBusiestModePairs(o, r);
+}
+
+// The executed trajectory's extent and the modes it passes through, each with its time span.
+void printTrajectory(std::ostream& o, const ResultFile& r) {
   const TrajectoryData& tr = r.trajectory;
-  if (tr.size() > 0) {
-    o << "  trajectory: " << tr.size() << " samples, " << tr.joint_names.size() << " joints, t = " << fixed(tr.t[0], 3)
-      << " .. " << fixed(tr.t[tr.t.size() - 1], 3) << " s\n";
-    o << "  mode sequence:";
-    std::size_t begin = 0;
-    for (std::size_t k = 1; k <= tr.size(); ++k) {
-      if (k < tr.size() && tr.mode[k] == tr.mode[begin]) continue;
-      const double t0 = tr.t[static_cast<Eigen::Index>(begin)];
-      const double t1 = tr.t[static_cast<Eigen::Index>(k - 1)];
-      o << (begin == 0 ? " " : " -> ") << modeName(r, tr.mode[begin]) << " [" << fixed(t0, 2) << "-" << fixed(t1, 2) << " s]";
-      begin = k;
-    }
-    o << "\n";
-  } else {
+  if (tr.size() == 0) {
     o << "  trajectory: none\n";
+    return;
   }
+  o << "  trajectory: " << tr.size() << " samples, " << tr.joint_names.size() << " joints, t = " << fixed(tr.t[0], 3)
+    << " .. " << fixed(tr.t[tr.t.size() - 1], 3) << " s\n";
+  o << "  mode sequence:";
+  std::size_t begin = 0;
+  for (std::size_t k = 1; k <= tr.size(); ++k) {
+    if (k < tr.size() && tr.mode[k] == tr.mode[begin]) continue;
+    const double t0 = tr.t[static_cast<Eigen::Index>(begin)];
+    const double t1 = tr.t[static_cast<Eigen::Index>(k - 1)];
+    o << (begin == 0 ? " " : " -> ") << modeName(r, tr.mode[begin]) << " [" << fixed(t0, 2) << "-" << fixed(t1, 2) << " s]";
+    begin = k;
+  }
+  o << "\n";
+}
+
+// The plan's controllers as a table, its mode columns as wide as the longest mode name.
+void printPlan(std::ostream& o, const ResultFile& r) {
   const PlanData& p = r.plan;
-  if (!p.kind.empty()) {
-    std::size_t width = 4;
-    for (std::size_t i = 0; i < p.kind.size(); ++i)
-      width = std::max({width, modeName(r, p.from_mode[i]).size(), modeName(r, p.to_mode[i]).size()});
-    const int w = static_cast<int>(width) + 2;
-    o << "  plan: " << p.kind.size() << " controllers\n";
-    o << "    " << std::right << std::setw(4) << "#" << "  " << std::left << std::setw(12) << "kind" << std::setw(w) << "from"
-      << std::setw(w) << "to" << std::right << std::setw(10) << "t_start" << std::setw(10) << "t_end" << "\n";
-    for (std::size_t i = 0; i < p.kind.size(); ++i) {
-      o << "    " << std::right << std::setw(4) << i << "  " << std::left << std::setw(12) << p.kind[i] << std::setw(w)
-        << modeName(r, p.from_mode[i]) << std::setw(w) << modeName(r, p.to_mode[i]) << std::right << std::setw(10)
-        << fixed(p.t_start[static_cast<Eigen::Index>(i)], 3) << std::setw(10) << fixed(p.t_end[static_cast<Eigen::Index>(i)], 3)
-        << "\n";
-    }
-  } else {
+  if (p.kind.empty()) {
     o << "  plan: none\n";
+    return;
   }
+  std::size_t width = 4;
+  for (std::size_t i = 0; i < p.kind.size(); ++i)
+    width = std::max({width, modeName(r, p.from_mode[i]).size(), modeName(r, p.to_mode[i]).size()});
+  const int w = static_cast<int>(width) + 2;
+  o << "  plan: " << p.kind.size() << " controllers\n";
+  o << "    " << std::right << std::setw(4) << "#" << "  " << std::left << std::setw(12) << "kind" << std::setw(w) << "from"
+    << std::setw(w) << "to" << std::right << std::setw(10) << "t_start" << std::setw(10) << "t_end" << "\n";
+  for (std::size_t i = 0; i < p.kind.size(); ++i) {
+    o << "    " << std::right << std::setw(4) << i << "  " << std::left << std::setw(12) << p.kind[i] << std::setw(w)
+      << modeName(r, p.from_mode[i]) << std::setw(w) << modeName(r, p.to_mode[i]) << std::right << std::setw(10)
+      << fixed(p.t_start[static_cast<Eigen::Index>(i)], 3) << std::setw(10) << fixed(p.t_end[static_cast<Eigen::Index>(i)], 3)
+      << "\n";
+  }
+}
+
+void printHuman(const ResultFile& r, const std::string& file) {
+  std::ostream& o = std::cout;
+  printRunSummary(o, r, file);
+  printOutcomes(o, r.result);
+  printBusiestModePairs(o, r);
+  printTrajectory(o, r);
+  printPlan(o, r);
   if (r.tree) o << "  tree:       " << r.tree->parent.size() << " nodes stored\n";
 }
 
