@@ -101,8 +101,8 @@ Aabb ConvexShape::worldBounds(const Pose& pose) const {
       const double az = r(i, 2);
       half(i) = c->radius * std::sqrt(std::max(0.0, 1.0 - az * az)) + 0.5 * c->length * std::abs(az);
     }
-  } else if (const auto* c = std::get_if<Capsule>(&description_)) {
-    half = (0.5 * c->length * r.col(2).cwiseAbs()).array() + c->radius;
+  } else if (const auto* capsule = std::get_if<Capsule>(&description_)) {
+    half = (0.5 * capsule->length * r.col(2).cwiseAbs()).array() + capsule->radius;
   } else if (const auto* s = std::get_if<Sphere>(&description_)) {
     half.setConstant(s->radius);
   } else if (const auto* h = std::get_if<ConvexHull>(&description_)) {

@@ -28,15 +28,15 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
 
 const char* presetName(PlannerPreset preset) { return preset == PlannerPreset::kPaper ? "paper" : "default"; }
 
-const SurfaceSpec* Scenario::findSurface(const std::string& name) const {
+const SurfaceSpec* Scenario::findSurface(const std::string& surface_name) const {
   for (const SurfaceSpec& surface : surfaces)
-    if (surface.name == name) return &surface;
+    if (surface.name == surface_name) return &surface;
   return nullptr;
 }
 
-const RobotSpec* Scenario::findRobot(const std::string& name) const {
+const RobotSpec* Scenario::findRobot(const std::string& robot_name) const {
   for (const RobotSpec& robot : robots)
-    if (robot.name == name) return &robot;
+    if (robot.name == robot_name) return &robot;
   return nullptr;
 }
 

@@ -136,8 +136,8 @@ struct Scenario {
   // so that checks after loading can still say FILE:LINE:COLUMN.
   std::map<std::string, std::pair<int, int>> source_marks;
 
-  const SurfaceSpec* findSurface(const std::string& name) const;
-  const RobotSpec* findRobot(const std::string& name) const;
+  const SurfaceSpec* findSurface(const std::string& surface_name) const;
+  const RobotSpec* findRobot(const std::string& robot_name) const;
   // A diagnostic at the value of `pointer` (or the nearest enclosing one that has a mark), with
   // its dotted key (robots[0].start).
   Diagnostic diagnosticAt(const std::string& pointer, std::string message) const;
