@@ -154,8 +154,8 @@ void BM_QpColdSolve(benchmark::State& state) {
     ++solves;
     k = (k + 1) % f.steps.size();
   }
-  state.counters["iterations"] = static_cast<double>(iterations) / std::max(solves, 1L);
-  state.counters["active"] = static_cast<double>(active) / std::max(solves, 1L);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(std::max(solves, 1L));
+  state.counters["active"] = static_cast<double>(active) / static_cast<double>(std::max(solves, 1L));
 }
 BENCHMARK(BM_QpColdSolve);
 
@@ -179,7 +179,7 @@ void BM_QpWarmSolve(benchmark::State& state) {
     ++solves;
     k = (k + 1) % f.steps.size();
   }
-  state.counters["iterations"] = static_cast<double>(iterations) / std::max(solves, 1L);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(std::max(solves, 1L));
 }
 BENCHMARK(BM_QpWarmSolve);
 
