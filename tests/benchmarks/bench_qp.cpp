@@ -132,7 +132,7 @@ Status solveStep(Solver& solver, const Step& s, Result& result, std::span<const 
 
 int activeCount(const Result& result) {
   int count = 0;
-  for (ActiveSide side : result.activeSet()) count += side != ActiveSide::Inactive;
+  for (ActiveSide side : result.activeSet()) count += side != ActiveSide::kInactive;
   return count;
 }
 
@@ -145,7 +145,7 @@ void BM_QpColdSolve(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const Status status = solveStep(solver, f.steps[k], result, {});
-    if (status != Status::Optimal) {
+    if (status != Status::kOptimal) {
       state.SkipWithError("a step is not solved to optimality");
       break;
     }
@@ -154,8 +154,8 @@ void BM_QpColdSolve(benchmark::State& state) {
     ++solves;
     k = (k + 1) % f.steps.size();
   }
-  state.counters["iterations"] = static_cast<double>(iterations) / std::max(solves, 1L);
-  state.counters["active"] = static_cast<double>(active) / std::max(solves, 1L);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(std::max(solves, 1L));
+  state.counters["active"] = static_cast<double>(active) / static_cast<double>(std::max(solves, 1L));
 }
 BENCHMARK(BM_QpColdSolve);
 
@@ -170,7 +170,7 @@ void BM_QpWarmSolve(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const Status status = solveStep(solver, f.steps[k], result, previous);
-    if (status != Status::Optimal) {
+    if (status != Status::kOptimal) {
       state.SkipWithError("a step is not solved to optimality");
       break;
     }
@@ -179,7 +179,7 @@ void BM_QpWarmSolve(benchmark::State& state) {
     ++solves;
     k = (k + 1) % f.steps.size();
   }
-  state.counters["iterations"] = static_cast<double>(iterations) / std::max(solves, 1L);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(std::max(solves, 1L));
 }
 BENCHMARK(BM_QpWarmSolve);
 

@@ -120,7 +120,7 @@ class Simulation {
     std::span<const qp::ActiveSide> warm;
     if (static_cast<int>(w_.warm.size()) == n + m) warm = w_.warm;
     const qp::Status status = solver_->solve(w_.c, qp.A.topRows(m), qp.lA.head(m), qp.uA.head(m), qp.lb, qp.ub, w_.result, warm);
-    if (status != qp::Status::Optimal) return false;
+    if (status != qp::Status::kOptimal) return false;
     w_.warm = w_.result.activeSet();
     return true;
   }

@@ -28,15 +28,15 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
 
 const char* presetName(PlannerPreset preset) { return preset == PlannerPreset::kPaper ? "paper" : "default"; }
 
-const SurfaceSpec* Scenario::findSurface(const std::string& name) const {
+const SurfaceSpec* Scenario::findSurface(const std::string& surface_name) const {
   for (const SurfaceSpec& surface : surfaces)
-    if (surface.name == name) return &surface;
+    if (surface.name == surface_name) return &surface;
   return nullptr;
 }
 
-const RobotSpec* Scenario::findRobot(const std::string& name) const {
+const RobotSpec* Scenario::findRobot(const std::string& robot_name) const {
   for (const RobotSpec& robot : robots)
-    if (robot.name == name) return &robot;
+    if (robot.name == robot_name) return &robot;
   return nullptr;
 }
 
@@ -50,16 +50,16 @@ Diagnostic Scenario::diagnosticAt(const std::string& pointer, std::string messag
     if (p.empty()) break;
   }
   return {display_name.empty() ? file.string() : display_name, mark.first, mark.second,
-          scenario_detail::YamlDocument::dottedPath(pointer), std::move(message)};
+          scenario::detail::YamlDocument::dottedPath(pointer), std::move(message)};
 }
 
-const std::string& scenarioSchema() { return scenario_detail::scenarioSchemaText(); }
+const std::string& scenarioSchema() { return scenario::detail::scenarioSchemaText(); }
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using scenario_detail::YamlDocument;
+using scenario::detail::YamlDocument;
 
 // Reads the schema-valid document into a Scenario, checking what the schema cannot express.
 // Problems go to `errors`; reading continues so that all of them are reported at once.
@@ -177,15 +177,25 @@ class ScenarioReader {
     robot.tool_link = node["tool_link"].get<std::string>();
     if (node.contains("locked_joints"))
       for (const auto& [joint, value] : node["locked_joints"].items()) robot.locked_joints[joint] = value.get<double>();
+    // Limits and the start are checked against the model: without one there is nothing to check.
+    if (!locateUrdf(pointer, package_paths, robot) || !loadModel(pointer, package_paths, robot)) return robot;
+    if (!robot.model->findLink(robot.tool_link))
+      error(pointer + "/tool_link", "the URDF has no link '" + robot.tool_link + "'");
+    readLimits(pointer, robot);
+    readStart(pointer, robot);
+    return robot;
+  }
 
-    // A path relative to the scenario file, or package://NAME/... like the URDF's own meshes.
-    const std::string urdf = node["urdf"].get<std::string>();
+  // Sets robot.urdf_path from a path relative to the scenario file, or package://NAME/... like the
+  // URDF's own meshes; false (with the error) when it names no file.
+  bool locateUrdf(const std::string& pointer, const std::vector<fs::path>& package_paths, RobotSpec& robot) {
+    const std::string urdf = at(pointer)["urdf"].get<std::string>();
     if (urdf.starts_with("package://")) {
       std::string why;
       const std::optional<fs::path> resolved = kinematics::PackageResolver(package_paths).resolve(urdf, dir_, &why);
       if (!resolved) {
         error(pointer + "/urdf", "URDF '" + urdf + "' not found: " + why);
-        return robot;
+        return false;
       }
       robot.urdf_path = *resolved;
     } else {
@@ -193,8 +203,14 @@ class ScenarioReader {
     }
     if (!fs::is_regular_file(robot.urdf_path)) {
       error(pointer + "/urdf", "URDF file '" + urdf + "' not found (looked for " + robot.urdf_path.string() + ")");
-      return robot;
+      return false;
     }
+    return true;
+  }
+
+  // Reads robot.urdf_path into robot.urdf_text and builds robot.model from it; false (with the
+  // loader's errors) when the URDF does not load.
+  bool loadModel(const std::string& pointer, const std::vector<fs::path>& package_paths, RobotSpec& robot) {
     {
       std::ifstream in(robot.urdf_path, std::ios::binary);
       robot.urdf_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -208,11 +224,15 @@ class ScenarioReader {
                                                      robot.urdf_path.string()));
     } catch (const InputError& e) {
       for (const Diagnostic& d : e.diagnostics()) error(pointer + "/urdf", "cannot load the URDF: " + d.format());
-      return robot;
+      return false;
     }
-    const kinematics::KinematicModel& model = *robot.model;
-    if (!model.findLink(robot.tool_link)) error(pointer + "/tool_link", "the URDF has no link '" + robot.tool_link + "'");
+    return true;
+  }
 
+  // The URDF's limits, overridden by the scenario's; every joint needs a positive velocity limit.
+  void readLimits(const std::string& pointer, RobotSpec& robot) {
+    const json& node = at(pointer);
+    const kinematics::KinematicModel& model = *robot.model;
     const int n = model.nq();
     robot.position_lower = model.positionLower();
     robot.position_upper = model.positionUpper();
@@ -228,14 +248,19 @@ class ScenarioReader {
       if (!std::isfinite(robot.velocity_limit[i]) || robot.velocity_limit[i] <= 0)
         error(pointer + "/urdf", "joint '" + model.jointNames()[i] +
                                      "' has no positive velocity limit; give one in limits.velocity");
+  }
 
-    const json& start = node["start"];
+  // One start value per actuated joint, each within its joint's position limits.
+  void readStart(const std::string& pointer, RobotSpec& robot) {
+    const json& start = at(pointer)["start"];
+    const kinematics::KinematicModel& model = *robot.model;
+    const int n = model.nq();
     if (static_cast<int>(start.size()) != n) {
       std::string names;
       for (const std::string& name : model.jointNames()) names += (names.empty() ? "" : ", ") + name;
       error(pointer + "/start", "expected " + std::to_string(n) + " values (one per actuated joint: " + names +
                                     "), got " + std::to_string(start.size()));
-      return robot;
+      return;
     }
     robot.start.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -246,7 +271,6 @@ class ScenarioReader {
               formatNumber(value) + " is outside the limits of joint '" + model.jointNames()[i] + "' [" +
                   formatNumber(robot.position_lower[i]) + ", " + formatNumber(robot.position_upper[i]) + "]");
     }
-    return robot;
   }
 
   SurfaceSpec readSurface(const std::string& pointer) {
@@ -478,7 +502,7 @@ Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
   if (!document.root().is_object())
     throw InputError(Diagnostic{file_name, 1, 1, "", "expected a scenario (a mapping with name, robots, ...) at the top level"});
 
-  scenario_detail::validateAgainstSchema(document, errors);
+  scenario::detail::validateAgainstSchema(document, errors);
   if (!errors.empty()) throw InputError(std::move(errors));
 
   Scenario scenario;
