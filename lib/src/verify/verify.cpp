@@ -165,51 +165,79 @@ class Verifier {
   }
 
   bool setup() {
+    std::vector<std::string> joint_names;
+    bool ok = setupRobots(joint_names);
+    ok = checkTrajectoryShape(joint_names) && ok;
+    ok = setupModes() && ok;
+    if (world_.robots.size() > 31 || world_.surfaces.size() > 31) {
+      structure("world", "more than 31 robots or surfaces are not supported by the verifier");
+      ok = false;
+    }
+    return ok && buildBodies();
+  }
+
+  // The robots' models from their stored URDF; appends their joints' trajectory names.
+  bool setupRobots(std::vector<std::string>& joint_names) {
     bool ok = true;
     int offset = 0;
-    std::vector<std::string> expected_names;
     for (const RobotWorldData& rw : world_.robots) {
       RobotState r;
       r.world = &rw;
-      kinematics::ModelOptions mo;
-      for (const std::string& p : rw.package_paths) mo.package_paths.emplace_back(p);
-      for (std::size_t i = 0; i < rw.locked_joints.size(); ++i) {
-        if (static_cast<Eigen::Index>(i) < rw.locked_values.size())
-          mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
-      }
-      const std::filesystem::path urdf_path(rw.urdf_path);
-      r.model = std::make_unique<kinematics::KinematicModel>(kinematics::KinematicModel::fromUrdfString(
-          rw.urdf, urdf_path.parent_path(), mo, rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path));
+      r.model = std::make_unique<kinematics::KinematicModel>(storedModel(rw));
       r.data = std::make_unique<kinematics::KinematicData>(*r.model);
       r.base = fromPoseVector(rw.base_pose);
       r.nq = r.model->nq();
       r.offset = offset;
       offset += r.nq;
-      if (r.model->jointNames() != rw.joint_names) {
-        structure(rw.name, "robot " + rw.name + ": the stored URDF's actuated joints differ from /world/robots/" + rw.name +
-                               " joint_names");
-        ok = false;
-      }
-      if (rw.position_lower.size() != r.nq || rw.position_upper.size() != r.nq || rw.velocity_limit.size() != r.nq ||
-          rw.acceleration_limit.size() != r.nq) {
-        structure(rw.name, "robot " + rw.name + ": limits do not have one value per actuated joint");
-        ok = false;
-      }
-      const std::optional<int> tool = r.model->findLink(rw.tool_link);
-      if (!tool) {
-        structure(rw.name, "robot " + rw.name + ": tool link '" + rw.tool_link + "' is not in its URDF");
-        ok = false;
-      } else {
-        r.tool_link = *tool;
-      }
-      for (const std::string& j : r.model->jointNames()) expected_names.push_back(rw.name + "/" + j);
+      ok = checkRobot(r) && ok;
+      for (const std::string& j : r.model->jointNames()) joint_names.push_back(rw.name + "/" + j);
       robots_.push_back(std::move(r));
     }
-    if (tr_.joint_names != expected_names) {
+    return ok;
+  }
+
+  static kinematics::KinematicModel storedModel(const RobotWorldData& rw) {
+    kinematics::ModelOptions mo;
+    for (const std::string& p : rw.package_paths) mo.package_paths.emplace_back(p);
+    for (std::size_t i = 0; i < rw.locked_joints.size(); ++i) {
+      if (static_cast<Eigen::Index>(i) < rw.locked_values.size())
+        mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
+    }
+    const std::filesystem::path urdf_path(rw.urdf_path);
+    return kinematics::KinematicModel::fromUrdfString(rw.urdf, urdf_path.parent_path(), mo,
+                                                      rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
+  }
+
+  // The stored joints, limits and tool link against the model; sets the tool link.
+  bool checkRobot(RobotState& r) {
+    const RobotWorldData& rw = *r.world;
+    bool ok = true;
+    if (r.model->jointNames() != rw.joint_names) {
+      structure(rw.name, "robot " + rw.name + ": the stored URDF's actuated joints differ from /world/robots/" + rw.name +
+                             " joint_names");
+      ok = false;
+    }
+    if (rw.position_lower.size() != r.nq || rw.position_upper.size() != r.nq || rw.velocity_limit.size() != r.nq ||
+        rw.acceleration_limit.size() != r.nq) {
+      structure(rw.name, "robot " + rw.name + ": limits do not have one value per actuated joint");
+      ok = false;
+    }
+    const std::optional<int> tool = r.model->findLink(rw.tool_link);
+    if (!tool) {
+      structure(rw.name, "robot " + rw.name + ": tool link '" + rw.tool_link + "' is not in its URDF");
+      return false;
+    }
+    r.tool_link = *tool;
+    return ok;
+  }
+
+  bool checkTrajectoryShape(const std::vector<std::string>& joint_names) {
+    bool ok = true;
+    if (tr_.joint_names != joint_names) {
       structure("trajectory", "/trajectory joint_names do not list the robots' actuated joints as robot/joint in order");
       ok = false;
     }
-    const auto J = static_cast<Eigen::Index>(expected_names.size());
+    const auto J = static_cast<Eigen::Index>(joint_names.size());
     const auto N = static_cast<Eigen::Index>(tr_.size());
     if (tr_.q.rows() != N || tr_.qd.rows() != N || tr_.u.rows() != N || tr_.object_pose.rows() != N ||
         tr_.object_twist.rows() != N || static_cast<Eigen::Index>(tr_.mode.size()) != N ||
@@ -218,7 +246,11 @@ class Verifier {
       structure("trajectory", "/trajectory datasets differ in size");
       ok = false;
     }
-    // Modes.
+    return ok;
+  }
+
+  // Each stored mode's support (a surface or a robot of the world) and face.
+  bool setupModes() {
     const ModesData& m = file_.modes;
     for (std::size_t i = 0; i < m.name.size(); ++i) {
       ModeInfo info;
@@ -240,14 +272,11 @@ class Verifier {
     if (static_cast<std::size_t>(m.adjacency.rows()) != m.name.size() ||
         static_cast<std::size_t>(m.adjacency.cols()) != m.name.size()) {
       structure("modes", "/modes/adjacency is not M x M");
-      ok = false;
+      return false;
     }
-    if (world_.robots.size() > 31 || world_.surfaces.size() > 31) {
-      structure("world", "more than 31 robots or surfaces are not supported by the verifier");
-      ok = false;
-    }
-    return ok && buildBodies();
+    return true;
   }
+
 
   // The bodies as the controllers build them (geometry::buildWorld). An obstacle whose mesh has no
   // hull is reported and left out; a world that cannot be built at all fails the setup.
