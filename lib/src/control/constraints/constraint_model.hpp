@@ -73,6 +73,8 @@ struct TargetAssessment {
 
 class TargetConstraint : public ConstraintModel {
  public:
+  // The target mode's rows are steered through slacks, all of one weight.
+  double slackWeight() const override { return kSlackWeight; }
   // May advance an approach phase (and then recalculate `data` for the new phase).
   virtual TargetAssessment assess(const StepContext&, ConstraintData&) const = 0;
   // Switches `state` into the target mode, without a jump.

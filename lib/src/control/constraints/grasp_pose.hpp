@@ -29,7 +29,6 @@ class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
                                          const ControllerParameters& params, Outcome& failure);
 
   int slackCount() const override { return 6; }
-  double slackWeight() const override { return kSlackWeight; }
   std::unique_ptr<ConstraintData> createData(const System& system) const override;
   void calc(const StepContext& context, ConstraintData& data) const override;
   void addToQp(const StepContext& context, ConstraintData& data, StepQp& qp) const override;

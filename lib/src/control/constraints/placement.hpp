@@ -33,7 +33,6 @@ class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
 
   int surface() const { return surface_; }
   int slackCount() const override { return 6; }
-  double slackWeight() const override { return kSlackWeight; }
   std::unique_ptr<ConstraintData> createData(const System& system) const override;
   void calc(const StepContext& context, ConstraintData& data) const override;
   void addToQp(const StepContext& context, ConstraintData& data, StepQp& qp) const override;
