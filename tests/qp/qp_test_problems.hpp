@@ -121,8 +121,7 @@ inline Status solve(Solver& solver, const Problem& p, Result& result,
 }
 
 inline KktResiduals residuals(const Problem& p, const Result& r) {
-  return kktResiduals(p.H, p.c, p.A, p.lA, p.uA, p.lb, p.ub, r.x(), r.boundMultipliers(),
-                      r.rowMultipliers());
+  return kktResiduals({p.H, p.c, p.A, p.lA, p.uA, p.lb, p.ub}, {r.x(), r.boundMultipliers(), r.rowMultipliers()});
 }
 
 // The problem restricted to the given constraints (all others made free).

@@ -25,16 +25,9 @@ void accumulate(double value, double lower, double upper, double multiplier, Kkt
 
 double KktResiduals::max() const { return std::max({stationarity, primal, dual, complementarity}); }
 
-KktResiduals kktResiduals(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                          const Eigen::Ref<const Eigen::VectorXd>& c,
-                          const Eigen::Ref<const Eigen::MatrixXd>& A,
-                          const Eigen::Ref<const Eigen::VectorXd>& lA,
-                          const Eigen::Ref<const Eigen::VectorXd>& uA,
-                          const Eigen::Ref<const Eigen::VectorXd>& lb,
-                          const Eigen::Ref<const Eigen::VectorXd>& ub,
-                          const Eigen::Ref<const Eigen::VectorXd>& x,
-                          const Eigen::Ref<const Eigen::VectorXd>& boundMultipliers,
-                          const Eigen::Ref<const Eigen::VectorXd>& rowMultipliers) {
+KktResiduals kktResiduals(const KktProblem& problem, const KktCandidate& candidate) {
+  const auto& [H, c, A, lA, uA, lb, ub] = problem;
+  const auto& [x, boundMultipliers, rowMultipliers] = candidate;
   KktResiduals r;
   Eigen::VectorXd gradient = H * x + c - boundMultipliers;
   if (A.rows() > 0) gradient -= A.transpose() * rowMultipliers;

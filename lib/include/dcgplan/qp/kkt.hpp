@@ -15,15 +15,18 @@ struct KktResiduals {
   double max() const;
 };
 
-KktResiduals kktResiduals(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                          const Eigen::Ref<const Eigen::VectorXd>& c,
-                          const Eigen::Ref<const Eigen::MatrixXd>& A,
-                          const Eigen::Ref<const Eigen::VectorXd>& lA,
-                          const Eigen::Ref<const Eigen::VectorXd>& uA,
-                          const Eigen::Ref<const Eigen::VectorXd>& lb,
-                          const Eigen::Ref<const Eigen::VectorXd>& ub,
-                          const Eigen::Ref<const Eigen::VectorXd>& x,
-                          const Eigen::Ref<const Eigen::VectorXd>& boundMultipliers,
-                          const Eigen::Ref<const Eigen::VectorXd>& rowMultipliers);
+// A QP as solver.hpp states it, min ½ xᵀ H x + cᵀ x s.t. lA <= A x <= uA, lb <= x <= ub, and a
+// candidate solution with its multipliers (zb for the bounds, zA for the rows).
+struct KktProblem {
+  Eigen::Ref<const Eigen::MatrixXd> H;
+  Eigen::Ref<const Eigen::VectorXd> c;
+  Eigen::Ref<const Eigen::MatrixXd> A;
+  Eigen::Ref<const Eigen::VectorXd> lA, uA, lb, ub;
+};
+struct KktCandidate {
+  Eigen::Ref<const Eigen::VectorXd> x, boundMultipliers, rowMultipliers;
+};
+
+KktResiduals kktResiduals(const KktProblem& problem, const KktCandidate& candidate);
 
 }  // namespace dcgplan::qp
