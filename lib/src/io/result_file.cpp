@@ -205,21 +205,33 @@ void writeModes(H5::Group& root, const ModesData& modes) {
   h5::writeMatrix(g, "adjacency", modes.adjacency, modes.name);
 }
 
+// The numeric attributes of /result, each under the name of its member (written and read alike).
+constexpr std::pair<const char*, double RunStatistics::*> kResultSeconds[] = {
+    {"planning_time_s", &RunStatistics::planning_time_s},
+    {"execution_time_s", &RunStatistics::execution_time_s},
+    {"first_solution_time_s", &RunStatistics::first_solution_time_s},
+    {"qp_time_s", &RunStatistics::qp_time_s},
+};
+constexpr std::pair<const char*, std::int64_t RunStatistics::*> kResultCounts[] = {
+    {"iterations", &RunStatistics::iterations},
+    {"tree_nodes", &RunStatistics::tree_nodes},
+    {"controllers_simulated", &RunStatistics::controllers_simulated},
+    {"control_steps", &RunStatistics::control_steps},
+    {"qp_solves", &RunStatistics::qp_solves},
+    {"distance_queries", &RunStatistics::distance_queries},
+};
+// Written since 0.2; files of 0.1 have neither.
+constexpr std::pair<const char*, std::int64_t RunStatistics::*> kResultCountsSince02[] = {
+    {"random_targets_sampled", &RunStatistics::random_targets_sampled},
+    {"random_targets_rejected", &RunStatistics::random_targets_rejected},
+};
+
 void writeResult(H5::Group& root, const RunStatistics& s) {
   H5::Group g = root.createGroup("result");
   writeAttr(g, "status", s.status);
-  writeAttr(g, "planning_time_s", s.planning_time_s);
-  writeAttr(g, "execution_time_s", s.execution_time_s);
-  writeAttr(g, "first_solution_time_s", s.first_solution_time_s);
-  writeAttr(g, "iterations", s.iterations);
-  writeAttr(g, "tree_nodes", s.tree_nodes);
-  writeAttr(g, "controllers_simulated", s.controllers_simulated);
-  writeAttr(g, "control_steps", s.control_steps);
-  writeAttr(g, "qp_solves", s.qp_solves);
-  writeAttr(g, "qp_time_s", s.qp_time_s);
-  writeAttr(g, "distance_queries", s.distance_queries);
-  writeAttr(g, "random_targets_sampled", s.random_targets_sampled);
-  writeAttr(g, "random_targets_rejected", s.random_targets_rejected);
+  for (const auto& [name, member] : kResultSeconds) writeAttr(g, name, s.*member);
+  for (const auto& [name, member] : kResultCounts) writeAttr(g, name, s.*member);
+  for (const auto& [name, member] : kResultCountsSince02) writeAttr(g, name, s.*member);
   h5::writeStrings(g, "outcome_names", s.outcome_names);
   h5::writeVector(g, "outcome_counts", s.outcome_counts);
   h5::writeVector(g, "mode_pair_from", s.mode_pair_from);
@@ -477,19 +489,10 @@ RunStatistics readResult(const H5::Group& root) {
   RunStatistics s;
   const H5::Group g = root.openGroup("result");
   s.status = h5::readStringAttr(g, "status");
-  s.planning_time_s = h5::readDoubleAttr(g, "planning_time_s");
-  s.execution_time_s = h5::readDoubleAttr(g, "execution_time_s");
-  s.first_solution_time_s = h5::readDoubleAttr(g, "first_solution_time_s");
-  s.iterations = h5::readInt64Attr(g, "iterations");
-  s.tree_nodes = h5::readInt64Attr(g, "tree_nodes");
-  s.controllers_simulated = h5::readInt64Attr(g, "controllers_simulated");
-  s.control_steps = h5::readInt64Attr(g, "control_steps");
-  s.qp_solves = h5::readInt64Attr(g, "qp_solves");
-  s.qp_time_s = h5::readDoubleAttr(g, "qp_time_s");
-  s.distance_queries = h5::readInt64Attr(g, "distance_queries");
-  // Written since 0.2; files of 0.1 have neither.
-  if (g.attrExists("random_targets_sampled")) s.random_targets_sampled = h5::readInt64Attr(g, "random_targets_sampled");
-  if (g.attrExists("random_targets_rejected")) s.random_targets_rejected = h5::readInt64Attr(g, "random_targets_rejected");
+  for (const auto& [name, member] : kResultSeconds) s.*member = h5::readDoubleAttr(g, name);
+  for (const auto& [name, member] : kResultCounts) s.*member = h5::readInt64Attr(g, name);
+  for (const auto& [name, member] : kResultCountsSince02)
+    if (g.attrExists(name)) s.*member = h5::readInt64Attr(g, name);
   if (g.nameExists("outcome_names")) {
     s.outcome_names = h5::readStrings(g, "outcome_names");
     s.outcome_counts = h5::readInt64s(g, "outcome_counts");

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include "schema_validation.hpp"
 #include "yaml_document.hpp"
@@ -417,19 +418,22 @@ class ScenarioReader {
     const json& node = root_["controller"];
     c.fail_fast = node.value("fail_fast", c.fail_fast);
     c.handover_reach_check = node.value("handover_reach_check", c.handover_reach_check);
-    c.random_max_error = node.value("random_max_error", c.random_max_error);
-    c.dt = node.value("dt", c.dt);
-    c.horizon = node.value("horizon", c.horizon);
-    c.collision_margin = node.value("collision_margin", c.collision_margin);
-    c.gripper_object_margin = node.value("gripper_object_margin", c.gripper_object_margin);
-    c.activation_distance = node.value("activation_distance", c.activation_distance);
-    c.kp = node.value("kp", c.kp);
-    c.kd = node.value("kd", c.kd);
-    c.switch_position_tolerance = node.value("switch_position_tolerance", c.switch_position_tolerance);
-    c.switch_angle_tolerance = node.value("switch_angle_tolerance", c.switch_angle_tolerance);
-    c.switch_velocity_tolerance = node.value("switch_velocity_tolerance", c.switch_velocity_tolerance);
-    c.switch_angular_velocity_tolerance =
-        node.value("switch_angular_velocity_tolerance", c.switch_angular_velocity_tolerance);
+    // The numbers, each under the key of its own name (the schema has checked their types).
+    static constexpr std::pair<const char*, double ControllerParameters::*> kNumbers[] = {
+        {"random_max_error", &ControllerParameters::random_max_error},
+        {"dt", &ControllerParameters::dt},
+        {"horizon", &ControllerParameters::horizon},
+        {"collision_margin", &ControllerParameters::collision_margin},
+        {"gripper_object_margin", &ControllerParameters::gripper_object_margin},
+        {"activation_distance", &ControllerParameters::activation_distance},
+        {"kp", &ControllerParameters::kp},
+        {"kd", &ControllerParameters::kd},
+        {"switch_position_tolerance", &ControllerParameters::switch_position_tolerance},
+        {"switch_angle_tolerance", &ControllerParameters::switch_angle_tolerance},
+        {"switch_velocity_tolerance", &ControllerParameters::switch_velocity_tolerance},
+        {"switch_angular_velocity_tolerance", &ControllerParameters::switch_angular_velocity_tolerance},
+    };
+    for (const auto& [key, member] : kNumbers) c.*member = node.value(key, c.*member);
     if (c.kd * c.kd < 4.0 * c.kp)
       error("/controller/kd", "must be at least 2*sqrt(kp) = " + formatNumber(2.0 * std::sqrt(c.kp)) +
                                   " so that barriers do not overshoot, got " + formatNumber(c.kd));
