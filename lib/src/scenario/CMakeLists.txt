@@ -10,4 +10,4 @@ dcgplan_module(scenario
 target_include_directories(dcgplan_scenario PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dcgplan_scenario PRIVATE yaml-cpp valijson)
 # GCC 12 reports a false -Wrestrict inside valijson's json_pointer helpers, inlined into this file.
-set_source_files_properties(schema_validation.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+set_source_files_properties(schema_validation.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

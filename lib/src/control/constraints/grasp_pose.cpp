@@ -63,7 +63,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
     failure = Outcome::kUnreachable;
     return nullptr;
   }
-  return std::unique_ptr<GraspPose>(new GraspPose(to_mode, taker, holder, face, *choice));
+  return std::unique_ptr<GraspPose>(new GraspPose(to_mode, taker, holder, *choice));
 }
 
 std::unique_ptr<ConstraintData> GraspPose::createData(const System& system) const {

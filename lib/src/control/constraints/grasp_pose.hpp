@@ -36,13 +36,12 @@ class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
   void enter(const StepContext& context, State& state) const override;
 
  private:
-  GraspPose(int to_mode, int taker, int holder, int face, const GraspChoice& choice)
-      : to_mode_(to_mode), taker_(taker), holder_(holder), face_(face), choice_(choice) {}
+  GraspPose(int to_mode, int taker, int holder, const GraspChoice& choice)
+      : to_mode_(to_mode), taker_(taker), holder_(holder), choice_(choice) {}
 
   int to_mode_;
   int taker_;   // the robot that grasps
   int holder_;  // the robot that holds the cube now (a hand-over), -1 when it rests on a surface
-  int face_;
   GraspChoice choice_;  // the tool frame in the object frame and where the tool sits
 };
 
