@@ -17,8 +17,11 @@ set(DCGPLAN_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/robots" CACHE PATH
     "Folder of third-party robot descriptions (Franka Panda, KUKA iiwa) used by some tests")
 
 # Our own code compiles without warnings; dependencies' headers are included as SYSTEM.
+# -Wconversion as GCC means it (narrowing, float to int): clang's also includes
+# -Wsign-conversion, and signed indices into std::vector are deliberate here (Eigen's are signed).
 add_library(dcgplan_warnings INTERFACE)
-target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion $<$<BOOL:${DCGPLAN_WERROR}>:-Werror>)
+target_compile_options(dcgplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  $<$<CXX_COMPILER_ID:Clang>:-Wno-sign-conversion> $<$<BOOL:${DCGPLAN_WERROR}>:-Werror>)
 
 # The modules also go into the installed shared library (lib/CMakeLists.txt), so all code is
 # position independent; without semantic interposition the compiler still inlines across our own
