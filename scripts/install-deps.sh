@@ -14,6 +14,8 @@ packages=(
   clang libclang-rt-14-dev llvm
   # sweeps and offline analysis
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml parallel
+  # a single-node Slurm cluster for the round-trip test of bench.sh --slurm
+  slurm-wlm munge
 )
 
 missing=()

@@ -7,7 +7,8 @@ set(DCGPLAN_SCRIPT_TESTS
   bench_slurm        # the Slurm job-array script: array range, command lines, a task run locally, --submit
   bench_sweep        # a real 2 x 2 sweep: summary.csv, logs, table against the CSV, plots, --resume
   report_synthetic   # table statistics and plots on hand-made CSV rows and result files
-  determinism)       # one thread, one seed, two runs: the same result file (h5py, all datasets)
+  determinism        # one thread, one seed, two runs: the same result file (h5py, all datasets)
+  slurm_roundtrip)   # a real single-node Slurm started here: --slurm --submit, then the same jobs locally
 
 foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)
   add_test(NAME scripts:${test}
@@ -18,6 +19,8 @@ foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)
 endforeach()
 # Two jobs in parallel, one planner thread each.
 set_tests_properties(scripts:bench_sweep PROPERTIES PROCESSORS 2)
+# The node offers both cores to the array; the local run has two jobs at a time.
+set_tests_properties(scripts:slurm_roundtrip PROPERTIES PROCESSORS 2 TIMEOUT 400)
 
 # Faults during a run (tests/scripts/faults_test.sh): kill -9 of runs and sweeps, unwritable
 # output, a full disk. disk-full and the read-only case mount a tmpfs (root); without it they fail
