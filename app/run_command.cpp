@@ -22,6 +22,7 @@ extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 struct RunOptions {
   std::string scenario;
   std::string output;
+  std::string planner = "dcg";
   std::optional<std::uint64_t> seed;
   int threads = 0;
   std::optional<double> time_limit;
@@ -88,9 +89,11 @@ int run(const RunOptions& o) {
                strategyName(choices.targets), choices.repeat_transitions ? ", transitions at every expansion" : "",
                choices.min_random_duration > 0 ? "" : ", every random motion kept",
                scenario.controller.fail_fast ? "" : ", no fail-fast");
+  const std::unique_ptr<planning::Planner> planner = planning::makePlanner(o.planner, system, options);
+  planning::Termination termination(options.time_limit, &g_interrupted, options.optimize_seconds);
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
-  planning::PlanOutcome outcome = planning::plan(system, options);
+  planning::PlanOutcome outcome = planner->solve(termination);
   std::signal(SIGINT, previous);
 
   ResultFile result = makeResultSkeleton(scenario, system.graph());
@@ -110,13 +113,13 @@ int run(const RunOptions& o) {
   }
 
   const RunStatistics& s = result.result;
-  if (s.status == "solved" || !std::isnan(s.execution_time_s))
+  if (outcome.status == planning::PlannerStatus::kSolved || !std::isnan(s.execution_time_s))
     spdlog::info("{}: planning time {:.3f} s, execution time {:.2f} s, {} controllers on the path, {} tree nodes -> {}", s.status,
                  s.planning_time_s, s.execution_time_s, result.plan.kind.size(), s.tree_nodes, output.string());
   else
     spdlog::warn("{}: no solution after {:.1f} s ({} tree nodes) -> {}", s.status, s.planning_time_s, s.tree_nodes, output.string());
-  if (s.status == "interrupted") return kExitInterrupted;
-  return s.status == "solved" ? kExitOk : kExitFailed;
+  if (outcome.status == planning::PlannerStatus::kInterrupted) return kExitInterrupted;
+  return outcome.status == planning::PlannerStatus::kSolved ? kExitOk : kExitFailed;
 }
 
 }  // namespace
@@ -134,6 +137,12 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
                    : "must be a non-negative integer, got '" + value + "'";
       },
       "UINT");
+  std::vector<std::string> planners;
+  for (std::string_view name : planning::plannerNames()) planners.emplace_back(name);
+  cmd->add_option("--planner", o->planner,
+                  "The planner: dcg, the dynamic constrained graph search (docs/planner.md; its parameters are the options below)")
+      ->check(CLI::IsMember(planners))
+      ->default_str("dcg");
   cmd->add_option("--seed", o->seed, "Seed of the random number generators (default: the scenario's, else 1)")
       ->check(unsigned_integer);
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);

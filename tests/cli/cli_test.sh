@@ -29,7 +29,8 @@ usage)
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads -3
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --seed -3; contains err "--seed: must be a non-negative integer, got '-3'"
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --strategy greedy
-  expect 0 "$dcgplan" run --help;      contains out "--time-limit"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --planner no-such-planner; contains err "--planner"
+  expect 0 "$dcgplan" run --help;      contains out "--time-limit"; contains out "--planner"
   [ -z "$(ls)" ] || [ "$(ls)" = "$(printf 'err\nout')" ] || fail "usage errors left files: $(ls)"
   ;;
 validate)

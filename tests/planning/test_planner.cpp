@@ -1,6 +1,8 @@
 // The planner end to end on small problems (seconds, not minutes).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <thread>
 
@@ -157,6 +159,63 @@ TEST_CASE("a stop request ends the search as interrupted") {
   CHECK(out.statistics.status == "interrupted");
   CHECK(out.statistics.planning_time_s < 15.0);  // well before the 30 s limit
   CHECK(out.statistics.tree_nodes >= 1);
+}
+
+TEST_CASE("the termination condition: the time limit, the stop flag, the optimisation window") {
+  using planning::PlannerStatus;
+  std::atomic<bool> stop{false};
+  planning::Termination limit(0.2, &stop);
+  limit.start();
+  CHECK_FALSE(limit.shouldStop(NAN));
+  CHECK(limit.statusAtEnd(false) == PlannerStatus::kFailed);  // before the limit: nothing left to do
+  CHECK(limit.statusAtEnd(true) == PlannerStatus::kSolved);
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  CHECK(limit.shouldStop(NAN));
+  CHECK(limit.statusAtEnd(false) == PlannerStatus::kTimeLimit);
+  CHECK_FALSE(limit.interrupted());
+  stop.store(true);
+  CHECK(limit.shouldStop(NAN));
+  CHECK(limit.interrupted());
+  CHECK(limit.statusAtEnd(true) == PlannerStatus::kInterrupted);
+
+  planning::Termination window(60.0, nullptr, 0.2);
+  window.start();
+  const double first = window.elapsed();
+  CHECK_FALSE(window.shouldStop(NAN));
+  CHECK_FALSE(window.shouldStop(first));  // the window has just begun
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  CHECK_FALSE(window.shouldStop(NAN));    // no solution: only the time limit ends it
+  CHECK(window.shouldStop(first));
+
+  CHECK(std::string(planning::statusName(PlannerStatus::kSolved)) == "solved");
+  CHECK(std::string(planning::statusName(PlannerStatus::kTimeLimit)) == "time_limit");
+  CHECK(std::string(planning::statusName(PlannerStatus::kInterrupted)) == "interrupted");
+  CHECK(std::string(planning::statusName(PlannerStatus::kFailed)) == "failed");
+}
+
+TEST_CASE("planners by name: the search behind the interface is the one plan() runs") {
+  const std::vector<std::string_view> names = planning::plannerNames();
+  REQUIRE(std::find(names.begin(), names.end(), "dcg") != names.end());
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  CHECK(planning::makePlanner("no-such-planner", system, options(1, 1)) == nullptr);
+  const std::unique_ptr<planning::Planner> planner = planning::makePlanner("dcg", system, options(1, 1));
+  REQUIRE(planner != nullptr);
+  CHECK(planner->name() == "dcg");
+  planning::Termination termination(20.0 * timeScale());
+  const planning::PlanOutcome out = planner->solve(termination);
+  const planning::PlanOutcome reference = planning::plan(system, options(1, 1));
+  REQUIRE(out.status == planning::PlannerStatus::kSolved);
+  CHECK(out.statistics.status == "solved");
+  CHECK(out.statistics.tree_nodes == reference.statistics.tree_nodes);
+  CHECK(out.trajectory.q == reference.trajectory.q);
+  // Its own termination condition decides, not the options' limit: a set stop flag ends it at once.
+  std::atomic<bool> stop{true};
+  planning::Termination stopped(20.0, &stop);
+  const planning::PlanOutcome interrupted = planner->solve(stopped);
+  CHECK(interrupted.status == planning::PlannerStatus::kInterrupted);
+  CHECK(interrupted.statistics.status == "interrupted");
+  CHECK(interrupted.statistics.tree_nodes == 1);
 }
 
 TEST_CASE("optimizing keeps searching and never returns a slower plan") {

@@ -18,7 +18,6 @@ namespace dcgplan::planning {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Informed selection: weight exp(-cost_to_go) / (1 + expansions), and a share of uniform picks so
 // that no part of the tree starves.
@@ -86,8 +85,9 @@ struct Counters {
 
 class Search {
  public:
-  Search(const control::System& system, const PlannerOptions& options)
-      : system_(system), options_(options), mode_reached_(static_cast<std::size_t>(system.graph().numModes()), 0) {
+  Search(const control::System& system, const PlannerOptions& options, Termination& termination)
+      : system_(system), options_(options), termination_(termination),
+        mode_reached_(static_cast<std::size_t>(system.graph().numModes()), 0) {
     if (options.verify_solutions) verify_world_ = makeResultSkeleton(system.scenario(), system.graph());
     Node root;
     root.state = control::startState(system);
@@ -95,7 +95,7 @@ class Search {
   }
 
   PlanOutcome run() {
-    start_ = Clock::now();
+    termination_.start();
     const int threads = std::max(1, options_.threads);
     std::vector<Counters> counters(static_cast<std::size_t>(threads));
     std::vector<std::thread> workers;
@@ -109,16 +109,11 @@ class Search {
   }
 
  private:
-  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double elapsed() const { return termination_.elapsed(); }
 
   bool shouldStop() {
-    if (options_.stop && options_.stop->load()) {
-      interrupted_ = true;
-      return true;
-    }
-    if (elapsed() >= options_.time_limit) return true;
     std::lock_guard lock(mutex_);
-    return best_node_ >= 0 && elapsed() >= first_solution_time_ + options_.optimize_seconds;
+    return termination_.shouldStop(best_node_ >= 0 ? first_solution_time_ : kNaN);
   }
 
   void work(int id, Counters& counters) {
@@ -321,9 +316,10 @@ class Search {
     PlanOutcome out;
     RunStatistics& s = out.statistics;
     const double total = elapsed();
-    s.status = interrupted_ ? "interrupted" : best_node_ >= 0 ? "solved" : total >= options_.time_limit ? "time_limit" : "failed";
+    out.status = termination_.statusAtEnd(best_node_ >= 0);
+    s.status = statusName(out.status);
     s.first_solution_time_s = best_node_ >= 0 ? first_solution_time_ : kNaN;
-    s.planning_time_s = best_node_ >= 0 && options_.optimize_seconds <= 0 ? first_solution_time_ : total;
+    s.planning_time_s = best_node_ >= 0 && termination_.optimizeSeconds() <= 0 ? first_solution_time_ : total;
     s.execution_time_s = best_node_ >= 0 ? best_time_ : kNaN;
     s.iterations = counters.iterations;
     s.tree_nodes = static_cast<std::int64_t>(nodes_.size());
@@ -454,6 +450,7 @@ class Search {
 
   const control::System& system_;
   const PlannerOptions& options_;
+  Termination& termination_;
   std::mutex mutex_;
   std::deque<Node> nodes_;
   std::vector<double> weights_;
@@ -463,14 +460,50 @@ class Search {
   Solution best_;                            // the best verified plan
   std::optional<ResultFile> verify_world_;   // the world as the verifier sees it (no trajectory)
   double first_solution_time_ = kNaN;
-  std::atomic<bool> interrupted_{false};
-  Clock::time_point start_;
   double next_progress_ = 1.0;
   ProgressData progress_;
 };
 
 }  // namespace
 
-PlanOutcome plan(const control::System& system, const PlannerOptions& options) { return Search(system, options).run(); }
+const char* statusName(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kSolved: return "solved";
+    case PlannerStatus::kTimeLimit: return "time_limit";
+    case PlannerStatus::kInterrupted: return "interrupted";
+    case PlannerStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+bool Termination::shouldStop(double first_solution_s) const {
+  if (stop_ && stop_->load()) {
+    interrupted_ = true;
+    return true;
+  }
+  const double now = elapsed();
+  if (now >= time_limit_) return true;
+  return !std::isnan(first_solution_s) && now >= first_solution_s + optimize_seconds_;
+}
+
+PlannerStatus Termination::statusAtEnd(bool solved) const {
+  if (interrupted()) return PlannerStatus::kInterrupted;
+  if (solved) return PlannerStatus::kSolved;
+  return elapsed() >= time_limit_ ? PlannerStatus::kTimeLimit : PlannerStatus::kFailed;
+}
+
+PlanOutcome DcgPlanner::solve(Termination& termination) { return Search(system_, options_, termination).run(); }
+
+std::vector<std::string_view> plannerNames() { return {"dcg"}; }
+
+std::unique_ptr<Planner> makePlanner(std::string_view name, const control::System& system, const PlannerOptions& options) {
+  if (name == "dcg") return std::make_unique<DcgPlanner>(system, options);
+  return nullptr;
+}
+
+PlanOutcome plan(const control::System& system, const PlannerOptions& options) {
+  Termination termination(options.time_limit, options.stop, options.optimize_seconds);
+  return DcgPlanner(system, options).solve(termination);
+}
 
 }  // namespace dcgplan::planning

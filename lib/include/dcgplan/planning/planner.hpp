@@ -6,10 +6,14 @@
 // control::simulateController and the goal test.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/system.hpp"
@@ -65,14 +69,80 @@ struct PlannerOptions {
   std::function<void(const ProgressSample&)> on_progress;  // about once a second
 };
 
+// Why a planner's solve() returned.
+enum class PlannerStatus : std::uint8_t {
+  kSolved,       // a verified plan (with an optimisation window: the fastest found in it)
+  kTimeLimit,    // the time limit ran out before any plan was found
+  kInterrupted,  // stopped from elsewhere (Ctrl-C); what was found so far is kept
+  kFailed,       // ended before the time limit without a plan
+};
+// "solved", "time_limit", "interrupted", "failed": the result file's /result status.
+const char* statusName(PlannerStatus status);
+
+// When solve() ends, in the manner of OMPL's PlannerTerminationCondition: the time limit, a stop
+// flag set from elsewhere (Ctrl-C), and, after the first solution, the optimisation window.
+// Thread-safe: the workers of one planner ask it at the same time.
+class Termination {
+ public:
+  explicit Termination(double time_limit, const std::atomic<bool>* stop = nullptr, double optimize_seconds = 0.0)
+      : time_limit_(time_limit), optimize_seconds_(optimize_seconds), stop_(stop) {}
+
+  void start() { start_ = std::chrono::steady_clock::now(); }  // the clock starts (solve() calls it)
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  // Whether to stop now; `first_solution_s`: when the first solution was found, NaN for none yet.
+  bool shouldStop(double first_solution_s) const;
+  bool interrupted() const { return interrupted_.load(); }  // the stop flag has been seen set
+  double timeLimit() const { return time_limit_; }
+  double optimizeSeconds() const { return optimize_seconds_; }
+  // The status of a run that ends now with or without a solution.
+  PlannerStatus statusAtEnd(bool solved) const;
+
+ private:
+  double time_limit_;
+  double optimize_seconds_;
+  const std::atomic<bool>* stop_;
+  mutable std::atomic<bool> interrupted_{false};
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 struct PlanOutcome {
-  RunStatistics statistics;  // status: solved, time_limit, interrupted, failed
+  PlannerStatus status = PlannerStatus::kFailed;
+  RunStatistics statistics;  // statistics.status is statusName(status)
   TrajectoryData trajectory;
   PlanData plan;
   std::optional<TreeData> tree;
   ProgressData progress;
 };
 
+// A planner, in the manner of OMPL's ompl::base::Planner: made for one system with its own
+// parameters, solve() searches until the termination condition says stop.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string_view name() const = 0;
+  virtual PlanOutcome solve(Termination& termination) = 0;
+};
+
+// The dynamic constrained graph search above, with PlannerOptions as its parameters (their
+// time_limit, optimize_seconds and stop are plan()'s termination condition, not solve()'s).
+class DcgPlanner final : public Planner {
+ public:
+  DcgPlanner(const control::System& system, PlannerOptions options) : system_(system), options_(std::move(options)) {}
+  std::string_view name() const override { return "dcg"; }
+  PlanOutcome solve(Termination& termination) override;
+
+ private:
+  const control::System& system_;
+  PlannerOptions options_;
+};
+
+// The planners `dcgplan run --planner NAME` offers, and one of them by name (nullptr for a name
+// not in the list).
+std::vector<std::string_view> plannerNames();
+std::unique_ptr<Planner> makePlanner(std::string_view name, const control::System& system, const PlannerOptions& options);
+
+// DcgPlanner(system, options).solve() until options.time_limit, options.stop or the end of the
+// options.optimize_seconds window.
 PlanOutcome plan(const control::System& system, const PlannerOptions& options);
 
 }  // namespace dcgplan::planning
