@@ -8,9 +8,11 @@
 #include "command.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/control/controller.hpp"
+#include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/verify/solution_check.hpp"
 
 namespace dcgplan::app {
 
@@ -78,6 +80,7 @@ int run(const RunOptions& o) {
       spdlog::info("{:6.1f} s  {:6d} nodes  {:2d} modes reached  {:7.1f} nodes/s  best execution time {:.2f} s", p.t_wall,
                    p.tree_nodes, p.modes_reached, p.nodes_per_second, p.best_execution_time);
   };
+  options.check_solution = verify::solutionCheck(scenario, system.graph());  // success means verified
   options.on_verify_failure = [](const std::string& finding) {
     spdlog::warn("a plan failed verification and was discarded ({}); searching on", finding);
   };
@@ -100,11 +103,7 @@ int run(const RunOptions& o) {
   result.info.seed = options.seed;
   result.info.threads = options.threads;
   result.info.command_line = o.command_line;
-  result.result = outcome.statistics;
-  result.trajectory = std::move(outcome.trajectory);
-  result.plan = std::move(outcome.plan);
-  result.tree = std::move(outcome.tree);
-  result.progress = std::move(outcome.progress);
+  recordOutcome(outcome, system.jointNames(), result);
   try {
     writeResultFile(output, result);
   } catch (const ResultWriteError& e) {

@@ -7,9 +7,11 @@
 #include "dcgplan/control/system.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/version.hpp"
+#include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/verify/solution_check.hpp"
 #include "dcgplan/verify/verify.hpp"
 
 int main(int argc, char** argv) {
@@ -25,13 +27,13 @@ int main(int argc, char** argv) {
     options.threads = 1;
     options.seed = 1;
     options.time_limit = 30.0;
-    dcgplan::planning::PlanOutcome outcome = dcgplan::planning::plan(system, options);
-    std::cout << scenario.name << ": " << outcome.statistics.status << ", " << outcome.trajectory.size() << " samples\n";
+    options.check_solution = dcgplan::verify::solutionCheck(scenario, system.graph());
+    const dcgplan::planning::PlanOutcome outcome = dcgplan::planning::plan(system, options);
+    std::cout << scenario.name << ": " << dcgplan::planning::statusName(outcome.status) << ", "
+              << (outcome.path ? outcome.path->samples.size() : 0) << " samples\n";
 
     dcgplan::ResultFile result = dcgplan::makeResultSkeleton(scenario, system.graph());
-    result.result = outcome.statistics;
-    result.trajectory = std::move(outcome.trajectory);
-    result.plan = std::move(outcome.plan);
+    dcgplan::recordOutcome(outcome, system.jointNames(), result);
     dcgplan::writeResultFile(argv[2], result);
     const dcgplan::verify::Report report = dcgplan::verify::verifyResult(dcgplan::readResultFile(argv[2]));
     std::cout << "verify: " << (report.ok() ? "ok" : "violations") << "\n";

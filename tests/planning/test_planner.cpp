@@ -6,10 +6,12 @@
 #include <cstdlib>
 #include <thread>
 
+#include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "instrumented.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/verify/solution_check.hpp"
 #include "dcgplan/verify/verify.hpp"
 
 using namespace dcgplan;
@@ -34,12 +36,34 @@ planning::PlannerOptions options(int threads, std::uint64_t seed, double time_li
   return o;
 }
 
+// A planner's outcome as the result file holds it (io::recordOutcome), with its typed status.
+struct Recorded {
+  planning::PlannerStatus status = planning::PlannerStatus::kFailed;
+  RunStatistics statistics;
+  TrajectoryData trajectory;
+  PlanData plan;
+  std::optional<TreeData> tree;
+  ProgressData progress;
+};
+
+Recorded record(const planning::PlanOutcome& outcome, const control::System& system) {
+  ResultFile file;
+  recordOutcome(outcome, system.jointNames(), file);
+  return {outcome.status, file.result, file.trajectory, file.plan, file.tree, file.progress};
+}
+
+// planning::plan with every candidate solution verified, as `dcgplan run` plans.
+Recorded planned(const control::System& system, planning::PlannerOptions o) {
+  o.check_solution = verify::solutionCheck(system.scenario(), system.graph());
+  return record(planning::plan(system, o), system);
+}
+
 }  // namespace
 
 TEST_CASE("one arm moves the cube into the goal region") {
   const Scenario s = scenario("one_arm");
   const control::System system(s);
-  const planning::PlanOutcome out = planning::plan(system, options(1, 1));
+  const Recorded out = planned(system, options(1, 1));
   REQUIRE(out.statistics.status == "solved");
   const TrajectoryData& t = out.trajectory;
   const auto N = static_cast<Eigen::Index>(t.size());
@@ -100,8 +124,8 @@ TEST_CASE("one thread and a fixed seed give bit-identical plans") {
   const control::System system(s);
   planning::PlannerOptions o = options(1, 7);
   o.save_tree = true;
-  const planning::PlanOutcome a = planning::plan(system, o);
-  const planning::PlanOutcome b = planning::plan(system, o);
+  const Recorded a = planned(system, o);
+  const Recorded b = planned(system, o);
   REQUIRE(a.statistics.status == "solved");
   CHECK(a.trajectory.q == b.trajectory.q);
   CHECK(a.trajectory.u == b.trajectory.u);
@@ -114,7 +138,7 @@ TEST_CASE("one thread and a fixed seed give bit-identical plans") {
   CHECK(a.tree->parent[0] == -1);
   for (std::size_t i = 1; i < a.tree->parent.size(); ++i) CHECK(a.tree->parent[i] < static_cast<std::int64_t>(i));
   // Another seed explores differently.
-  const planning::PlanOutcome c = planning::plan(system, options(1, 8));
+  const Recorded c = planned(system, options(1, 8));
   CHECK((c.statistics.control_steps != a.statistics.control_steps || c.trajectory.size() != a.trajectory.size()));
 }
 
@@ -122,18 +146,18 @@ TEST_CASE("two threads solve the small problem too, and so does uniform node sel
   const Scenario s = scenario("one_arm");
   const control::System system(s);
   planning::PlannerOptions o = options(2, 3);
-  CHECK(planning::plan(system, o).statistics.status == "solved");
+  CHECK(planned(system, o).statistics.status == "solved");
   // Minutes under a sanitizer; uniform selection runs there in the paper's-loop test below.
   if (test::kInstrumented) return;
   o.threads = 1;
   o.selection = planning::NodeSelection::kUniform;
-  CHECK(planning::plan(system, o).statistics.status == "solved");
+  CHECK(planned(system, o).statistics.status == "solved");
 }
 
 TEST_CASE("an unreachable goal ends at the time limit with an empty trajectory") {
   const Scenario s = scenario("unreachable_goal");
   const control::System system(s);
-  const planning::PlanOutcome out = planning::plan(system, options(2, 1, 1.5));
+  const Recorded out = planned(system, options(2, 1, 1.5));
   CHECK(out.statistics.status == "time_limit");
   CHECK(out.trajectory.size() == 0);
   CHECK(out.trajectory.q.cols() == system.numJoints());
@@ -154,7 +178,7 @@ TEST_CASE("a stop request ends the search as interrupted") {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     stop.store(true);
   });
-  const planning::PlanOutcome out = planning::plan(system, o);
+  const Recorded out = planned(system, o);
   stopper.join();
   CHECK(out.statistics.status == "interrupted");
   CHECK(out.statistics.planning_time_s < 15.0);  // well before the 30 s limit
@@ -199,12 +223,14 @@ TEST_CASE("planners by name: the search behind the interface is the one plan() r
   const Scenario s = scenario("one_arm");
   const control::System system(s);
   CHECK(planning::makePlanner("no-such-planner", system, options(1, 1)) == nullptr);
-  const std::unique_ptr<planning::Planner> planner = planning::makePlanner("dcg", system, options(1, 1));
+  planning::PlannerOptions checked = options(1, 1);
+  checked.check_solution = verify::solutionCheck(s, system.graph());
+  const std::unique_ptr<planning::Planner> planner = planning::makePlanner("dcg", system, checked);
   REQUIRE(planner != nullptr);
   CHECK(planner->name() == "dcg");
   planning::Termination termination(20.0 * timeScale());
-  const planning::PlanOutcome out = planner->solve(termination);
-  const planning::PlanOutcome reference = planning::plan(system, options(1, 1));
+  const Recorded out = record(planner->solve(termination), system);
+  const Recorded reference = planned(system, options(1, 1));
   REQUIRE(out.status == planning::PlannerStatus::kSolved);
   CHECK(out.statistics.status == "solved");
   CHECK(out.statistics.tree_nodes == reference.statistics.tree_nodes);
@@ -212,7 +238,7 @@ TEST_CASE("planners by name: the search behind the interface is the one plan() r
   // Its own termination condition decides, not the options' limit: a set stop flag ends it at once.
   std::atomic<bool> stop{true};
   planning::Termination stopped(20.0, &stop);
-  const planning::PlanOutcome interrupted = planner->solve(stopped);
+  const Recorded interrupted = record(planner->solve(stopped), system);
   CHECK(interrupted.status == planning::PlannerStatus::kInterrupted);
   CHECK(interrupted.statistics.status == "interrupted");
   CHECK(interrupted.statistics.tree_nodes == 1);
@@ -221,10 +247,10 @@ TEST_CASE("planners by name: the search behind the interface is the one plan() r
 TEST_CASE("optimizing keeps searching and never returns a slower plan") {
   const Scenario s = scenario("one_arm");
   const control::System system(s);
-  const planning::PlanOutcome first = planning::plan(system, options(1, 2));
+  const Recorded first = planned(system, options(1, 2));
   planning::PlannerOptions o = options(1, 2);
   o.optimize_seconds = 1.0;
-  const planning::PlanOutcome better = planning::plan(system, o);
+  const Recorded better = planned(system, o);
   REQUIRE(first.statistics.status == "solved");
   REQUIRE(better.statistics.status == "solved");
   CHECK(better.statistics.execution_time_s <= first.statistics.execution_time_s);
@@ -251,7 +277,7 @@ TEST_CASE("a plan that fails verification is never a solution: it is discarded a
     findings.push_back(finding);
     if (findings.size() >= 2) stop = true;
   };
-  const planning::PlanOutcome out = planning::plan(system, o);
+  const Recorded out = planned(system, o);
 
   const RunStatistics& r = out.statistics;
   const auto named = std::find(r.outcome_names.begin(), r.outcome_names.end(), "verify_failed");
@@ -270,10 +296,33 @@ TEST_CASE("a plan that fails verification is never a solution: it is discarded a
   }
 }
 
+TEST_CASE("the solution check decides what counts: without one a plan through the lid is a solution") {
+  const Scenario s = scenario("lid_over_goal");
+  control::System system(s);
+  const geometry::BodyId lid = system.obstacleBody(0);
+  std::vector<geometry::BodyPair> through_lid;
+  for (geometry::BodyId body = 0; body < system.sceneDescription()->bodyCount(); ++body)
+    if (body != lid) through_lid.push_back({std::min(body, lid), std::max(body, lid)});
+  system.ignoreInBarriersForTesting(through_lid);
+  // No check: the first plan that reaches the goal, through the lid, is the solution.
+  const planning::PlanOutcome unchecked = planning::plan(system, options(1, 1, 15.0));
+  REQUIRE(unchecked.status == planning::PlannerStatus::kSolved);
+  REQUIRE(unchecked.path.has_value());
+  CHECK(unchecked.statistics.outcomes[static_cast<std::size_t>(control::Outcome::kVerifyFailed)] == 0);
+  // The verifier, as the check, finds what the barriers were told to ignore, at a time on the plan.
+  const planning::SolutionCheck check = verify::solutionCheck(s, system.graph());
+  const std::optional<planning::SolutionDefect> defect = check(*unchecked.path);
+  REQUIRE(defect.has_value());
+  CHECK_THAT(defect->finding, Catch::Contains("collision") && Catch::Contains("lid"));
+  REQUIRE_FALSE(std::isnan(defect->t));
+  CHECK(defect->t >= 0.0);
+  CHECK(defect->t <= unchecked.statistics.execution_time_s);
+}
+
 TEST_CASE("with verification, a reported solution passes the verifier") {
   const Scenario s = scenario("one_arm");
   const control::System system(s);
-  const planning::PlanOutcome out = planning::plan(system, options(2, 3));
+  const Recorded out = planned(system, options(2, 3));
   REQUIRE(out.statistics.status == "solved");
   ResultFile file = makeResultSkeleton(s, system.graph());
   file.trajectory = out.trajectory;
@@ -291,7 +340,7 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
   o.min_random_duration = 0.0;
   o.save_tree = true;
   o.repeat_transitions = true;
-  const planning::PlanOutcome paper = planning::plan(system, o);
+  const Recorded paper = planned(system, o);
   const RunStatistics& st = paper.statistics;
   // At least one draw per iteration; some draws put the arm into the table and are refused.
   CHECK(st.random_targets_sampled >= st.iterations);
@@ -316,7 +365,7 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
   REQUIRE(paper.tree.has_value());
   CHECK(duplicates(*paper.tree) > 0);
   o.repeat_transitions = false;
-  const planning::PlanOutcome once = planning::plan(system, o);
+  const Recorded once = planned(system, o);
   REQUIRE(once.tree.has_value());
   CHECK(duplicates(*once.tree) == 0);
 }

@@ -1,2 +1,2 @@
 find_package(Threads REQUIRED)
-dcgplan_module(planning SOURCES planner.cpp target_sampler.cpp DEPENDS dcgplan::control dcgplan::io dcgplan::verify Threads::Threads)
+dcgplan_module(planning SOURCES planner.cpp target_sampler.cpp DEPENDS dcgplan::control Threads::Threads)

@@ -10,8 +10,6 @@
 #include <thread>
 #include <tuple>
 
-#include "dcgplan/io/result_file.hpp"
-#include "dcgplan/verify/verify.hpp"
 #include "target_sampler.hpp"
 
 namespace dcgplan::planning {
@@ -36,9 +34,8 @@ struct Node {
 
 // A plan: the controllers on the path to a goal node, re-simulated and recorded.
 struct Solution {
-  TrajectoryData trajectory;
-  PlanData plan;
-  std::vector<std::int64_t> path;  // node indices from the root to the goal node
+  PlannedPath path;
+  std::vector<std::int64_t> nodes;  // node indices from the root to the goal node
 };
 
 // What one worker counted; merged at the end.
@@ -88,7 +85,6 @@ class Search {
   Search(const control::System& system, const PlannerOptions& options, Termination& termination)
       : system_(system), options_(options), termination_(termination),
         mode_reached_(static_cast<std::size_t>(system.graph().numModes()), 0) {
-    if (options.verify_solutions) verify_world_ = makeResultSkeleton(system.scenario(), system.graph());
     Node root;
     root.state = control::startState(system);
     addNode(std::move(root));
@@ -227,22 +223,18 @@ class Search {
     return {index, candidate ? index : -1};
   }
 
-  // Re-simulates the plan to a candidate goal node and, unless verification is off, checks it
-  // with the verifier (outside the lock: other workers go on). A plan that passes becomes the best
-  // solution if it still is the fastest; one that fails discards the controller where it first
-  // fails, with everything below it.
+  // Re-simulates the plan to a candidate goal node and, when there is a check, checks it (outside
+  // the lock: other workers go on). A plan that passes becomes the best solution if it still is
+  // the fastest; one that fails discards the controller where it first fails, with everything
+  // below it.
   void considerSolution(std::int64_t goal_node, Counters& counters) {
     if (goal_node < 0) return;
     Solution solution = assemble(goal_node);
     std::int64_t failed_node = -1;
-    if (options_.verify_solutions) {
-      ResultFile file = *verify_world_;  // a copy: workers verify at the same time
-      file.trajectory = std::move(solution.trajectory);
-      const verify::Report report = verify::verifyResult(file);
-      solution.trajectory = std::move(file.trajectory);
-      if (!report.ok()) {
-        failed_node = firstFailingNode(solution, report);
-        if (options_.on_verify_failure) options_.on_verify_failure(firstFinding(report));
+    if (options_.check_solution) {
+      if (const std::optional<SolutionDefect> defect = options_.check_solution(solution.path)) {
+        failed_node = firstFailingNode(solution, defect->t);
+        if (options_.on_verify_failure) options_.on_verify_failure(defect->finding);
       }
     }
     std::lock_guard lock(mutex_);
@@ -262,28 +254,13 @@ class Search {
     best_ = std::move(solution);
   }
 
-  // The earliest violation in the trajectory (one not tied to a sample when there is none).
-  static const verify::Violation* firstViolation(const verify::Report& report) {
-    const verify::Violation* first = nullptr;
-    for (const verify::Violation& v : report.violations)
-      if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
-    return first;
-  }
-
-  // The node whose incoming controller holds the first violating sample (the goal node for
-  // findings not tied to a sample).
-  static std::int64_t firstFailingNode(const Solution& solution, const verify::Report& report) {
-    const verify::Violation* first = firstViolation(report);
-    if (first == nullptr || first->first_sample < 0) return solution.path.back();
-    const double t = solution.trajectory.t[std::min<Eigen::Index>(first->first_sample, solution.trajectory.t.size() - 1)];
-    for (Eigen::Index k = 0; k < solution.plan.t_end.size(); ++k)
-      if (t < solution.plan.t_end[k]) return solution.path[static_cast<std::size_t>(k + 1)];
-    return solution.path.back();
-  }
-
-  static std::string firstFinding(const verify::Report& report) {
-    const verify::Violation* first = firstViolation(report);
-    return first ? std::string(verify::kindName(first->kind)) + ": " + first->message : "no violation recorded";
+  // The node whose incoming controller was running at time t (the goal node when t is NaN).
+  static std::int64_t firstFailingNode(const Solution& solution, double t) {
+    if (std::isnan(t)) return solution.nodes.back();
+    const std::vector<PlannedController>& controllers = solution.path.controllers;
+    for (std::size_t k = 0; k < controllers.size(); ++k)
+      if (t < controllers[k].t_end) return solution.nodes[k + 1];
+    return solution.nodes.back();
   }
 
   // Children always come after their parents, so one pass over the later nodes finds the subtree.
@@ -306,18 +283,15 @@ class Search {
       sample.best_execution_time = best_node_ >= 0 ? best_time_ : kNaN;
     }
     sample.nodes_per_second = now > 0 ? static_cast<double>(sample.tree_nodes) / now : 0.0;
-    progress_.t_wall.push_back(sample.t_wall);
-    progress_.tree_nodes.push_back(sample.tree_nodes);
-    progress_.best_execution_time.push_back(sample.best_execution_time);
+    progress_.push_back(sample);
     if (options_.on_progress && !final) options_.on_progress(sample);
   }
 
   PlanOutcome finish(const Counters& counters) {
     PlanOutcome out;
-    RunStatistics& s = out.statistics;
+    SearchStatistics& s = out.statistics;
     const double total = elapsed();
     out.status = termination_.statusAtEnd(best_node_ >= 0);
-    s.status = statusName(out.status);
     s.first_solution_time_s = best_node_ >= 0 ? first_solution_time_ : kNaN;
     s.planning_time_s = best_node_ >= 0 && termination_.optimizeSeconds() <= 0 ? first_solution_time_ : total;
     s.execution_time_s = best_node_ >= 0 ? best_time_ : kNaN;
@@ -330,72 +304,33 @@ class Search {
     s.distance_queries = counters.distance_queries;
     s.random_targets_sampled = counters.targets_drawn;
     s.random_targets_rejected = counters.targets_rejected;
-    for (int i = 0; i < control::kNumOutcomes; ++i) {
-      s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(i)));
-      s.outcome_counts.push_back(counters.outcomes[static_cast<std::size_t>(i)]);
-    }
-    s.mode_pair_outcomes.resize(static_cast<Eigen::Index>(counters.by_mode_pair.size()), control::kNumOutcomes);
-    Eigen::Index row = 0;
-    for (const auto& [pair, counts] : counters.by_mode_pair) {
-      s.mode_pair_from.push_back(pair.first);
-      s.mode_pair_to.push_back(pair.second);
-      for (int i = 0; i < control::kNumOutcomes; ++i) s.mode_pair_outcomes(row, i) = counts.outcomes[static_cast<std::size_t>(i)];
-      s.mode_pair_steps.push_back(counts.control_steps);
-      ++row;
-    }
-    const int J = system_.numJoints();
-    out.trajectory.joint_names = system_.jointNames();
-    out.trajectory.t.resize(0);
-    out.trajectory.q.resize(0, J);
-    out.trajectory.qd.resize(0, J);
-    out.trajectory.u.resize(0, J);
-    out.trajectory.object_pose.resize(0, 7);
-    out.trajectory.object_twist.resize(0, 6);
-    out.plan.t_start.resize(0);
-    out.plan.t_end.resize(0);
-    out.plan.target_q.resize(0, J);
-    if (best_node_ >= 0) {
-      out.trajectory = std::move(best_.trajectory);
-      out.plan = std::move(best_.plan);
-    }
+    s.outcomes = counters.outcomes;
+    for (const auto& [pair, counts] : counters.by_mode_pair) s.mode_pairs.push_back({pair.first, pair.second, counts.outcomes, counts.control_steps});
+    if (best_node_ >= 0) out.path = std::move(best_.path);
     if (options_.save_tree) out.tree = tree();
     out.progress = progress_;
     return out;
   }
 
-  // Re-simulates the controllers on the path to a node (simulation is deterministic) and
-  // concatenates their samples into the executed trajectory.
+  // Re-simulates the controllers on the path to a node (simulation is deterministic), recording
+  // their samples, and ends with the final state.
   Solution assemble(std::int64_t goal_node) {
     Solution solution;
     std::vector<control::Controller> edges;
     control::State state;
     {  // the path, copied under the lock (other workers add nodes meanwhile)
       std::lock_guard lock(mutex_);
-      for (std::int64_t i = goal_node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) solution.path.push_back(i);
-      std::reverse(solution.path.begin(), solution.path.end());
-      for (std::size_t k = 1; k < solution.path.size(); ++k) edges.push_back(nodes_[static_cast<std::size_t>(solution.path[k])].edge);
-      state = nodes_[static_cast<std::size_t>(solution.path.front())].state;
+      for (std::int64_t i = goal_node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) solution.nodes.push_back(i);
+      std::reverse(solution.nodes.begin(), solution.nodes.end());
+      for (std::size_t k = 1; k < solution.nodes.size(); ++k) edges.push_back(nodes_[static_cast<std::size_t>(solution.nodes[k])].edge);
+      state = nodes_[static_cast<std::size_t>(solution.nodes.front())].state;
     }
     control::Worker worker(system_);
-    std::vector<control::Sample> samples;
-    const int J = system_.numJoints();
-    const auto K = static_cast<Eigen::Index>(edges.size());
-    PlanData& plan = solution.plan;
-    plan.t_start.resize(K);
-    plan.t_end.resize(K);
-    plan.target_q.resize(K, J);
-    for (Eigen::Index row = 0; row < K; ++row) {
-      const control::Controller& edge = edges[static_cast<std::size_t>(row)];
+    PlannedPath& path = solution.path;
+    for (const control::Controller& edge : edges) {
       control::SimulationResult r = control::simulateController(system_, worker, state, edge, true);
-      const bool random = edge.kind == control::Controller::Kind::kRandom;
-      plan.kind.emplace_back(random ? "random" : "transition");
-      plan.from_mode.push_back(state.mode);
-      plan.to_mode.push_back(r.final_state.mode);
-      plan.t_start[row] = state.t;
-      plan.t_end[row] = r.final_state.t;
-      if (random) plan.target_q.row(row) = edge.target_q.transpose();
-      else plan.target_q.row(row).setConstant(kNaN);
-      samples.insert(samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
+      path.controllers.push_back({edge, state.mode, r.final_state.mode, state.t, r.final_state.t});
+      path.samples.insert(path.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
       state = r.final_state;
     }
     control::Sample last;  // the final state, at rest on the goal surface
@@ -403,48 +338,17 @@ class Search {
     last.mode = state.mode;
     last.q = state.q;
     last.qd = state.qd;
-    last.u = Eigen::VectorXd::Zero(J);
+    last.u = Eigen::VectorXd::Zero(system_.numJoints());
     last.object_pose = toPoseVector(state.object_pose);
     last.object_twist = state.object_twist;
-    samples.push_back(std::move(last));
-
-    const auto N = static_cast<Eigen::Index>(samples.size());
-    TrajectoryData& t = solution.trajectory;
-    t.joint_names = system_.jointNames();
-    t.t.resize(N);
-    t.q.resize(N, J);
-    t.qd.resize(N, J);
-    t.u.resize(N, J);
-    t.object_pose.resize(N, 7);
-    t.object_twist.resize(N, 6);
-    t.mode.resize(static_cast<std::size_t>(N));
-    for (Eigen::Index i = 0; i < N; ++i) {
-      const control::Sample& s = samples[static_cast<std::size_t>(i)];
-      t.t[i] = s.t;
-      t.q.row(i) = s.q.transpose();
-      t.qd.row(i) = s.qd.transpose();
-      t.u.row(i) = s.u.transpose();
-      t.object_pose.row(i) = s.object_pose.transpose();
-      t.object_twist.row(i) = s.object_twist.transpose();
-      t.mode[static_cast<std::size_t>(i)] = s.mode;
-    }
+    path.samples.push_back(std::move(last));
     return solution;
   }
 
-  TreeData tree() const {
-    TreeData tree;
-    const auto n = static_cast<Eigen::Index>(nodes_.size());
-    tree.t.resize(n);
-    tree.q.resize(n, system_.numJoints());
-    tree.object_pose.resize(n, 7);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Node& node = nodes_[static_cast<std::size_t>(i)];
-      tree.parent.push_back(node.parent);
-      tree.mode.push_back(node.state.mode);
-      tree.t[i] = node.state.t;
-      tree.q.row(i) = node.state.q.transpose();
-      tree.object_pose.row(i) = toPoseVector(node.state.object_pose).transpose();
-    }
+  std::vector<TreeNode> tree() const {
+    std::vector<TreeNode> tree;
+    tree.reserve(nodes_.size());
+    for (const Node& node : nodes_) tree.push_back({node.parent, node.state.mode, node.state.t, node.state.q, node.state.object_pose});
     return tree;
   }
 
@@ -457,11 +361,10 @@ class Search {
   std::vector<char> mode_reached_;
   std::int64_t best_node_ = -1;
   double best_time_ = std::numeric_limits<double>::infinity();
-  Solution best_;                            // the best verified plan
-  std::optional<ResultFile> verify_world_;   // the world as the verifier sees it (no trajectory)
+  Solution best_;  // the best plan that passed its check
   double first_solution_time_ = kNaN;
   double next_progress_ = 1.0;
-  ProgressData progress_;
+  std::vector<ProgressSample> progress_;
 };
 
 }  // namespace

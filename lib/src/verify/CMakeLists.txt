@@ -1,3 +1,3 @@
 dcgplan_module(verify
-  SOURCES verify.cpp
-  DEPENDS dcgplan::io dcgplan::modes dcgplan::kinematics dcgplan::geometry Eigen3::Eigen)
+  SOURCES verify.cpp solution_check.cpp
+  DEPENDS dcgplan::io dcgplan::planning dcgplan::modes dcgplan::kinematics dcgplan::geometry Eigen3::Eigen)

@@ -9,15 +9,17 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <array>
+
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/system.hpp"
-#include "dcgplan/io/result_data.hpp"
 
 namespace dcgplan::planning {
 
@@ -42,6 +44,57 @@ struct ProgressSample {
   double best_execution_time = 0.0;  // NaN without a solution
 };
 
+// One controller of a plan, as it was simulated.
+struct PlannedController {
+  control::Controller controller;
+  int from_mode = 0, to_mode = 0;
+  double t_start = 0.0, t_end = 0.0;
+};
+
+// A plan: the chain of controllers from the start state to the goal, and the samples their
+// simulation recorded (one per control step, then the final state with zero input).
+struct PlannedPath {
+  std::vector<PlannedController> controllers;
+  std::vector<control::Sample> samples;
+};
+
+// Why a plan failed its check: the time of the first violation (NaN when it is not tied to a
+// time) and what was found.
+struct SolutionDefect {
+  double t = std::numeric_limits<double>::quiet_NaN();
+  std::string finding;
+};
+// Checks a candidate plan before it counts as a solution (verify::solutionCheck gives the
+// verifier's checks); nothing when it passes.
+using SolutionCheck = std::function<std::optional<SolutionDefect>(const PlannedPath&)>;
+
+// A node of the search tree, as planner data.
+struct TreeNode {
+  std::int64_t parent = -1;  // -1 for the root
+  int mode = 0;
+  double t = 0.0;
+  Eigen::VectorXd q;
+  Pose object_pose = Pose::Identity();
+};
+
+// What a search counted.
+struct SearchStatistics {
+  double planning_time_s = 0.0;
+  double execution_time_s = std::numeric_limits<double>::quiet_NaN();       // of the plan; NaN without one
+  double first_solution_time_s = std::numeric_limits<double>::quiet_NaN();  // when the first plan was found
+  std::int64_t iterations = 0, tree_nodes = 0, controllers_simulated = 0, control_steps = 0, qp_solves = 0;
+  std::int64_t distance_queries = 0, random_targets_sampled = 0, random_targets_rejected = 0;
+  double qp_time_s = 0.0;
+  std::array<std::int64_t, control::kNumOutcomes> outcomes{};  // controllers ended per Outcome
+  // Per pair (mode at the start, target mode; the same for random controllers), in order.
+  struct ModePair {
+    int from = 0, to = 0;
+    std::array<std::int32_t, control::kNumOutcomes> outcomes{};
+    std::int64_t control_steps = 0;
+  };
+  std::vector<ModePair> mode_pairs;
+};
+
 struct PlannerOptions {
   int threads = 1;
   std::uint64_t seed = 1;
@@ -59,12 +112,12 @@ struct PlannerOptions {
   bool repeat_transitions = false;
   double min_random_duration = 0.1;  // s: shorter random motions add no node (the paper: 0)
   bool save_tree = false;
-  // Success means verified: every candidate solution is re-simulated and checked with the checks
-  // of `dcgplan verify` (verify::verifyResult) before it counts. A plan that fails is not a
-  // solution: the controller where it first fails is discarded with its subtree (counted as the
-  // outcome verify_failed) and the search goes on.
-  bool verify_solutions = true;
-  std::function<void(const std::string&)> on_verify_failure;  // the verifier's first finding, per rejected plan
+  // Every candidate solution is re-simulated and, when a check is given, checked before it counts
+  // (verify::solutionCheck: the checks of `dcgplan verify`, as `dcgplan run` does). A plan that
+  // fails is not a solution: the controller where it first fails is discarded with its subtree
+  // (counted as the outcome verify_failed) and the search goes on.
+  SolutionCheck check_solution;
+  std::function<void(const std::string&)> on_verify_failure;  // the check's finding, per rejected plan
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
   std::function<void(const ProgressSample&)> on_progress;  // about once a second
 };
@@ -105,13 +158,13 @@ class Termination {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// What a planner returns, in its own terms; io::recordOutcome turns it into the result file's data.
 struct PlanOutcome {
   PlannerStatus status = PlannerStatus::kFailed;
-  RunStatistics statistics;  // statistics.status is statusName(status)
-  TrajectoryData trajectory;
-  PlanData plan;
-  std::optional<TreeData> tree;
-  ProgressData progress;
+  SearchStatistics statistics;
+  std::optional<PlannedPath> path;       // the best plan, when solved
+  std::optional<std::vector<TreeNode>> tree;  // with PlannerOptions::save_tree
+  std::vector<ProgressSample> progress;  // about once a second, and at the end
 };
 
 // A planner, in the manner of OMPL's ompl::base::Planner: made for one system with its own

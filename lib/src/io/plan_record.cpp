@@ -1,0 +1,125 @@
+#include "dcgplan/io/plan_record.hpp"
+
+#include <limits>
+
+namespace dcgplan {
+
+namespace {
+
+RunStatistics statisticsOf(const planning::PlanOutcome& outcome) {
+  const planning::SearchStatistics& from = outcome.statistics;
+  RunStatistics s;
+  s.status = planning::statusName(outcome.status);
+  s.planning_time_s = from.planning_time_s;
+  s.execution_time_s = from.execution_time_s;
+  s.first_solution_time_s = from.first_solution_time_s;
+  s.iterations = from.iterations;
+  s.tree_nodes = from.tree_nodes;
+  s.controllers_simulated = from.controllers_simulated;
+  s.control_steps = from.control_steps;
+  s.qp_solves = from.qp_solves;
+  s.qp_time_s = from.qp_time_s;
+  s.distance_queries = from.distance_queries;
+  s.random_targets_sampled = from.random_targets_sampled;
+  s.random_targets_rejected = from.random_targets_rejected;
+  for (int i = 0; i < control::kNumOutcomes; ++i) {
+    s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(i)));
+    s.outcome_counts.push_back(from.outcomes[static_cast<std::size_t>(i)]);
+  }
+  s.mode_pair_outcomes.resize(static_cast<Eigen::Index>(from.mode_pairs.size()), control::kNumOutcomes);
+  Eigen::Index row = 0;
+  for (const planning::SearchStatistics::ModePair& pair : from.mode_pairs) {
+    s.mode_pair_from.push_back(pair.from);
+    s.mode_pair_to.push_back(pair.to);
+    for (int i = 0; i < control::kNumOutcomes; ++i) s.mode_pair_outcomes(row, i) = pair.outcomes[static_cast<std::size_t>(i)];
+    s.mode_pair_steps.push_back(pair.control_steps);
+    ++row;
+  }
+  return s;
+}
+
+PlanData planOf(const planning::PlannedPath* path, Eigen::Index joints) {
+  PlanData plan;
+  const auto K = path ? static_cast<Eigen::Index>(path->controllers.size()) : 0;
+  plan.t_start.resize(K);
+  plan.t_end.resize(K);
+  plan.target_q.resize(K, joints);
+  for (Eigen::Index row = 0; row < K; ++row) {
+    const planning::PlannedController& c = path->controllers[static_cast<std::size_t>(row)];
+    const bool random = c.controller.kind == control::Controller::Kind::kRandom;
+    plan.kind.emplace_back(random ? "random" : "transition");
+    plan.from_mode.push_back(c.from_mode);
+    plan.to_mode.push_back(c.to_mode);
+    plan.t_start[row] = c.t_start;
+    plan.t_end[row] = c.t_end;
+    if (random) plan.target_q.row(row) = c.controller.target_q.transpose();
+    else plan.target_q.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  return plan;
+}
+
+TreeData treeOf(const std::vector<planning::TreeNode>& nodes, Eigen::Index joints) {
+  TreeData tree;
+  const auto n = static_cast<Eigen::Index>(nodes.size());
+  tree.t.resize(n);
+  tree.q.resize(n, joints);
+  tree.object_pose.resize(n, 7);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const planning::TreeNode& node = nodes[static_cast<std::size_t>(i)];
+    tree.parent.push_back(node.parent);
+    tree.mode.push_back(node.mode);
+    tree.t[i] = node.t;
+    tree.q.row(i) = node.q.transpose();
+    tree.object_pose.row(i) = toPoseVector(node.object_pose).transpose();
+  }
+  return tree;
+}
+
+ProgressData progressOf(const std::vector<planning::ProgressSample>& samples) {
+  ProgressData progress;
+  for (const planning::ProgressSample& p : samples) {
+    progress.t_wall.push_back(p.t_wall);
+    progress.tree_nodes.push_back(p.tree_nodes);
+    progress.best_execution_time.push_back(p.best_execution_time);
+  }
+  return progress;
+}
+
+}  // namespace
+
+TrajectoryData trajectoryOf(const planning::PlannedPath* path, const std::vector<std::string>& joint_names) {
+  TrajectoryData t;
+  t.joint_names = joint_names;
+  const auto J = static_cast<Eigen::Index>(joint_names.size());
+  const auto N = path ? static_cast<Eigen::Index>(path->samples.size()) : 0;
+  t.t.resize(N);
+  t.q.resize(N, J);
+  t.qd.resize(N, J);
+  t.u.resize(N, J);
+  t.object_pose.resize(N, 7);
+  t.object_twist.resize(N, 6);
+  t.mode.resize(static_cast<std::size_t>(N));
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const control::Sample& s = path->samples[static_cast<std::size_t>(i)];
+    t.t[i] = s.t;
+    t.q.row(i) = s.q.transpose();
+    t.qd.row(i) = s.qd.transpose();
+    t.u.row(i) = s.u.transpose();
+    t.object_pose.row(i) = s.object_pose.transpose();
+    t.object_twist.row(i) = s.object_twist.transpose();
+    t.mode[static_cast<std::size_t>(i)] = s.mode;
+  }
+  return t;
+}
+
+void recordOutcome(const planning::PlanOutcome& outcome, const std::vector<std::string>& joint_names, ResultFile& file) {
+  const planning::PlannedPath* path = outcome.path ? &*outcome.path : nullptr;
+  const auto J = static_cast<Eigen::Index>(joint_names.size());
+  file.result = statisticsOf(outcome);
+  file.trajectory = trajectoryOf(path, joint_names);
+  file.plan = planOf(path, J);
+  if (outcome.tree) file.tree = treeOf(*outcome.tree, J);
+  file.progress = progressOf(outcome.progress);
+}
+
+}  // namespace dcgplan

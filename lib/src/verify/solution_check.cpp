@@ -1,0 +1,40 @@
+#include "dcgplan/verify/solution_check.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/verify/verify.hpp"
+
+namespace dcgplan::verify {
+
+namespace {
+
+// The earliest violation in the trajectory (one not tied to a sample when there is none).
+const Violation* firstViolation(const Report& report) {
+  const Violation* first = nullptr;
+  for (const Violation& v : report.violations)
+    if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
+  return first;
+}
+
+}  // namespace
+
+planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph& graph) {
+  auto world = std::make_shared<const ResultFile>(makeResultSkeleton(scenario, graph));
+  return [world](const planning::PlannedPath& path) -> std::optional<planning::SolutionDefect> {
+    ResultFile file = *world;  // a copy: the planner's workers check at the same time
+    file.trajectory = trajectoryOf(&path, world->trajectory.joint_names);
+    const Report report = verifyResult(file);
+    if (report.ok()) return std::nullopt;
+    planning::SolutionDefect defect;
+    const Violation* first = firstViolation(report);
+    if (first != nullptr && first->first_sample >= 0 && !path.samples.empty())
+      defect.t = path.samples[std::min(static_cast<std::size_t>(first->first_sample), path.samples.size() - 1)].t;
+    defect.finding = first ? std::string(kindName(first->kind)) + ": " + first->message : "no violation recorded";
+    return defect;
+  };
+}
+
+}  // namespace dcgplan::verify
