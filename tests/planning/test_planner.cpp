@@ -58,6 +58,16 @@ Recorded planned(const control::System& system, planning::PlannerOptions o) {
   return record(planning::plan(system, o), system);
 }
 
+// Fault injection: no barrier keeps anything out of the lid over the goal (the scenario's first
+// obstacle), so the controllers reach the goal through it; the verifier still checks the lid.
+void ignoreLidInBarriers(control::System& system) {
+  const geometry::BodyId lid = system.obstacleBody(0);
+  std::vector<geometry::BodyPair> through_lid;
+  for (geometry::BodyId body = 0; body < system.sceneDescription()->bodyCount(); ++body)
+    if (body != lid) through_lid.push_back({std::min(body, lid), std::max(body, lid)});
+  system.ignoreInBarriersForTesting(through_lid);
+}
+
 }  // namespace
 
 TEST_CASE("one arm moves the cube into the goal region") {
@@ -260,13 +270,7 @@ TEST_CASE("optimizing keeps searching and never returns a slower plan") {
 TEST_CASE("a plan that fails verification is never a solution: it is discarded and the search goes on") {
   const Scenario s = scenario("lid_over_goal");
   control::System system(s);
-  // Fault injection: no barrier keeps anything out of the lid over the goal, so the controllers
-  // reach the goal through it; the verifier still checks the lid.
-  const geometry::BodyId lid = system.obstacleBody(0);
-  std::vector<geometry::BodyPair> through_lid;
-  for (geometry::BodyId body = 0; body < system.sceneDescription()->bodyCount(); ++body)
-    if (body != lid) through_lid.push_back({std::min(body, lid), std::max(body, lid)});
-  system.ignoreInBarriersForTesting(through_lid);
+  ignoreLidInBarriers(system);
 
   planning::PlannerOptions o = options(1, 1, 15.0);
   std::vector<std::string> findings;
@@ -299,11 +303,7 @@ TEST_CASE("a plan that fails verification is never a solution: it is discarded a
 TEST_CASE("the solution check decides what counts: without one a plan through the lid is a solution") {
   const Scenario s = scenario("lid_over_goal");
   control::System system(s);
-  const geometry::BodyId lid = system.obstacleBody(0);
-  std::vector<geometry::BodyPair> through_lid;
-  for (geometry::BodyId body = 0; body < system.sceneDescription()->bodyCount(); ++body)
-    if (body != lid) through_lid.push_back({std::min(body, lid), std::max(body, lid)});
-  system.ignoreInBarriersForTesting(through_lid);
+  ignoreLidInBarriers(system);
   // No check: the first plan that reaches the goal, through the lid, is the solution.
   const planning::PlanOutcome unchecked = planning::plan(system, options(1, 1, 15.0));
   REQUIRE(unchecked.status == planning::PlannerStatus::kSolved);
