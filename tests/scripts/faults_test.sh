@@ -75,23 +75,26 @@ kill-run)
   expect_rc 1 "$DCGPLAN" "${SHORT[@]}" -o "$out/r.h5"
   complete "$out/r.h5"
   window=$((($(date +%s%N) - start) * 11 / 10000000))
-  absent=0 whole=0 temps=0
-  for ((i = 0; i < 2 * trials; i++)); do
+  absent=0 whole=0 temps=0 kills=0
+  # kill_once early|writing: one run killed after a random delay, or as soon as its temporary
+  # file appears (during the write); then what is left must be a complete result or nothing.
+  kill_once() {
     rm -rf "$out" && mkdir -p "$out"
     "$DCGPLAN" "${SHORT[@]}" -o "$out/r.h5" >/dev/null 2>&1 &
     pid=$!
-    if ((i < trials)); then
+    if [[ $1 == early ]]; then
       sleep "$(random_delay "$window")"  # anywhere from loading to after the write
     else
-      # As soon as the temporary file appears: during the write.
-      for _ in $(seq 3000); do
-        compgen -G "$out/.r.h5.tmp-*" >/dev/null && break
+      # Polled with builtins only (no sleep process between two looks): the write is short.
+      local deadline=$((SECONDS + 10))
+      until compgen -G "$out/.r.h5.tmp-*" >/dev/null; do
         kill -0 "$pid" 2>/dev/null || break
-        sleep 0.001
+        ((SECONDS < deadline)) || break
       done
     fi
     kill -KILL "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
+    kills=$((kills + 1))
     if [[ -e $out/r.h5 ]]; then
       complete "$out/r.h5"
       whole=$((whole + 1))
@@ -103,8 +106,13 @@ kill-run)
     if compgen -G "$out/.r.h5.tmp-*" >/dev/null; then temps=$((temps + 1)); fi
     leftovers=$(find "$out" -mindepth 1 ! -name r.h5 ! -name '.r.h5.tmp-*' | tr '\n' ' ')
     [[ -z $leftovers ]] || fail "unexpected files after a kill: $leftovers"
-  done
-  echo "kill-run: $((2 * trials)) kills (half within $window ms, half once writing began): $absent without a result, $whole with a complete result," \
+  }
+  for ((i = 0; i < trials; i++)); do kill_once early; done
+  for ((i = 0; i < trials; i++)); do kill_once writing; done
+  # The write takes a few milliseconds: on a busy machine the poll may miss it every time, so
+  # go on (up to three times as many) until one kill has landed inside it.
+  for ((i = 0; i < 3 * trials && temps == 0; i++)); do kill_once writing; done
+  echo "kill-run: $kills kills (the first $trials within $window ms, the others once writing began): $absent without a result, $whole with a complete result," \
     "$temps killed while writing (a temporary left, never under the final name)"
   ((temps > 0)) || fail "no kill happened while the result was written: the write path was not tested"
   ;;
