@@ -36,13 +36,14 @@ geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader
 System::System(const Scenario& scenario)
     : scenario_(scenario), object_(scenario.object.size), graph_(buildModeGraph(scenario)) {
   geometry::MeshLoader loader;
-  world_ = geometry::buildWorld(worldLayout(scenario, loader), loader);
+  const geometry::WorldLayout layout = worldLayout(scenario, loader);
+  world_ = geometry::buildWorld(layout, loader);
   for (std::size_t r = 0; r < scenario.robots.size(); ++r) {
     const RobotSpec& spec = scenario.robots[r];
     RobotSystem robot;
     robot.spec = &spec;
     robot.model = spec.model.get();
-    robot.tool_link = spec.model->linkIndex(spec.tool_link);
+    robot.tool_link = layout.robots[r].tool_link;
     robot.offset = num_joints_;
     robot.nq = spec.model->nq();
     robot.bodies = world_.robots[r];

@@ -142,7 +142,8 @@ struct ModeInfo {
 class Verifier {
  public:
   Verifier(const ResultFile& file, const Options& options)
-      : file_(file), world_(file.world), tr_(file.trajectory), opt_(options), rec_(options, file.trajectory.t) {}
+      : file_(file), world_(file.world), object_(file.world.object_size), tr_(file.trajectory), opt_(options),
+        rec_(options, file.trajectory.t) {}
 
   Report run() {
     const auto start = std::chrono::steady_clock::now();
@@ -558,7 +559,7 @@ class Verifier {
       });
     }
     const double height = rel.dot(n);
-    const double resting = BoxObject(world_.object_size).restingHeight(mode.face);
+    const double resting = object_.restingHeight(mode.face);
     const double dh = height - resting;
     if (!(std::abs(dh) <= opt_.placement_height_tolerance)) {
       rec_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(dh) - opt_.placement_height_tolerance, [&] {
@@ -728,6 +729,7 @@ class Verifier {
 
   const ResultFile& file_;
   const WorldData& world_;
+  const BoxObject object_;  // the stored box
   const TrajectoryData& tr_;
   const Options& opt_;
   Recorder rec_;
