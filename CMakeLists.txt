@@ -51,6 +51,7 @@ find_package(spdlog REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(valijson REQUIRED)
+find_package(ompl 1.5 REQUIRED)  # OMPL's control-based planners as peers of our search
 
 # The library's modules in dependency order (lib/src/<module>, tests/<module>).
 set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify)

@@ -7,9 +7,13 @@
 #include <map>
 #include <mutex>
 #include <random>
+#include <stdexcept>
 #include <thread>
 #include <tuple>
 
+#include "ompl/ompl_planners.hpp"
+#include "path_simulation.hpp"
+#include "search_counters.hpp"
 #include "target_sampler.hpp"
 
 namespace dcgplan::planning {
@@ -38,48 +42,6 @@ struct Solution {
   std::vector<std::int64_t> nodes;  // node indices from the root to the goal node
 };
 
-// What one worker counted; merged at the end.
-struct PairCounts {
-  std::array<std::int32_t, control::kNumOutcomes> outcomes{};
-  std::int64_t control_steps = 0;
-};
-
-struct Counters {
-  std::int64_t iterations = 0, controllers = 0, control_steps = 0, qp_solves = 0, distance_queries = 0;
-  std::int64_t targets_drawn = 0, targets_rejected = 0;
-  double qp_time_s = 0.0;
-  std::array<std::int64_t, control::kNumOutcomes> outcomes{};
-  std::map<std::pair<int, int>, PairCounts> by_mode_pair;
-
-  void countVerifyFailure(int from_mode, int to_mode) {
-    constexpr auto kFailed = static_cast<std::size_t>(control::Outcome::kVerifyFailed);
-    ++by_mode_pair[{from_mode, to_mode}].outcomes[kFailed];
-    ++outcomes[kFailed];
-  }
-  void add(const control::SimulationResult& r, int from_mode, int to_mode) {
-    PairCounts& pair = by_mode_pair[{from_mode, to_mode}];
-    ++pair.outcomes[static_cast<std::size_t>(r.outcome)];
-    pair.control_steps += r.statistics.control_steps;
-    ++controllers;
-    control_steps += r.statistics.control_steps;
-    qp_solves += r.statistics.qp_solves;
-    qp_time_s += r.statistics.qp_time_s;
-    distance_queries += r.statistics.distance_queries;
-    ++outcomes[static_cast<std::size_t>(r.outcome)];
-  }
-  void merge(const Counters& o) {
-    iterations += o.iterations, controllers += o.controllers, control_steps += o.control_steps;
-    qp_solves += o.qp_solves, distance_queries += o.distance_queries, qp_time_s += o.qp_time_s;
-    targets_drawn += o.targets_drawn, targets_rejected += o.targets_rejected;
-    for (std::size_t i = 0; i < outcomes.size(); ++i) outcomes[i] += o.outcomes[i];
-    for (const auto& [pair, counts] : o.by_mode_pair) {
-      PairCounts& into = by_mode_pair[pair];
-      for (std::size_t i = 0; i < counts.outcomes.size(); ++i) into.outcomes[i] += counts.outcomes[i];
-      into.control_steps += counts.control_steps;
-    }
-  }
-};
-
 class Search {
  public:
   Search(const control::System& system, const PlannerOptions& options, Termination& termination)
@@ -93,7 +55,7 @@ class Search {
   PlanOutcome run() {
     termination_.start();
     const int threads = std::max(1, options_.threads);
-    std::vector<Counters> counters(static_cast<std::size_t>(threads));
+    std::vector<SearchCounters> counters(static_cast<std::size_t>(threads));
     std::vector<std::thread> workers;
     for (int id = 1; id < threads; ++id) workers.emplace_back([this, id, &counters] { work(id, counters[static_cast<std::size_t>(id)]); });
     // Worker 0 is this thread; progress is sampled between its controllers and by the others.
@@ -112,7 +74,7 @@ class Search {
     return termination_.shouldStop(best_node_ >= 0 ? first_solution_time_ : kNaN);
   }
 
-  void work(int id, Counters& counters) {
+  void work(int id, SearchCounters& counters) {
     control::Worker worker(system_);
     TargetSampler sampler(system_, options_.targets, worker);
     std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
@@ -214,9 +176,7 @@ class Search {
     const auto index = static_cast<std::int64_t>(nodes_.size());
     if (node.parent >= 0 && nodes_[static_cast<std::size_t>(node.parent)].discarded) node.discarded = true;
     mode_reached_[static_cast<std::size_t>(node.state.mode)] = 1;
-    const bool goal = std::find(system_.goalModes().begin(), system_.goalModes().end(), node.state.mode) !=
-                          system_.goalModes().end() &&
-                      system_.inGoalRegion(node.state.object_pose.translation());
+    const bool goal = isGoalState(system_, node.state);
     node.cost_to_go = costToGo(node.state, goal);
     const bool candidate = goal && !node.discarded && node.state.t < best_time_;
     nodes_.push_back(std::move(node));
@@ -227,7 +187,7 @@ class Search {
   // the lock: other workers go on). A plan that passes becomes the best solution if it still is
   // the fastest; one that fails discards the controller where it first fails, with everything
   // below it.
-  void considerSolution(std::int64_t goal_node, Counters& counters) {
+  void considerSolution(std::int64_t goal_node, SearchCounters& counters) {
     if (goal_node < 0) return;
     Solution solution = assemble(goal_node);
     std::int64_t failed_node = -1;
@@ -256,11 +216,7 @@ class Search {
 
   // The node whose incoming controller was running at time t (the goal node when t is NaN).
   static std::int64_t firstFailingNode(const Solution& solution, double t) {
-    if (std::isnan(t)) return solution.nodes.back();
-    const std::vector<PlannedController>& controllers = solution.path.controllers;
-    for (std::size_t k = 0; k < controllers.size(); ++k)
-      if (t < controllers[k].t_end) return solution.nodes[k + 1];
-    return solution.nodes.back();
+    return solution.nodes[controllerAt(solution.path, t) + 1];
   }
 
   // Children always come after their parents, so one pass over the later nodes finds the subtree.
@@ -287,7 +243,7 @@ class Search {
     if (options_.on_progress && !final) options_.on_progress(sample);
   }
 
-  PlanOutcome finish(const Counters& counters) {
+  PlanOutcome finish(const SearchCounters& counters) {
     PlanOutcome out;
     SearchStatistics& s = out.statistics;
     const double total = elapsed();
@@ -295,17 +251,8 @@ class Search {
     s.first_solution_time_s = best_node_ >= 0 ? first_solution_time_ : kNaN;
     s.planning_time_s = best_node_ >= 0 && termination_.optimizeSeconds() <= 0 ? first_solution_time_ : total;
     s.execution_time_s = best_node_ >= 0 ? best_time_ : kNaN;
-    s.iterations = counters.iterations;
+    counters.fill(s);
     s.tree_nodes = static_cast<std::int64_t>(nodes_.size());
-    s.controllers_simulated = counters.controllers;
-    s.control_steps = counters.control_steps;
-    s.qp_solves = counters.qp_solves;
-    s.qp_time_s = counters.qp_time_s;
-    s.distance_queries = counters.distance_queries;
-    s.random_targets_sampled = counters.targets_drawn;
-    s.random_targets_rejected = counters.targets_rejected;
-    s.outcomes = counters.outcomes;
-    for (const auto& [pair, counts] : counters.by_mode_pair) s.mode_pairs.push_back({pair.first, pair.second, counts.outcomes, counts.control_steps});
     if (best_node_ >= 0) out.path = std::move(best_.path);
     if (options_.save_tree) out.tree = tree();
     out.progress = progress_;
@@ -317,31 +264,15 @@ class Search {
   Solution assemble(std::int64_t goal_node) {
     Solution solution;
     std::vector<control::Controller> edges;
-    control::State state;
+    control::State start;
     {  // the path, copied under the lock (other workers add nodes meanwhile)
       std::lock_guard lock(mutex_);
       for (std::int64_t i = goal_node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) solution.nodes.push_back(i);
       std::reverse(solution.nodes.begin(), solution.nodes.end());
       for (std::size_t k = 1; k < solution.nodes.size(); ++k) edges.push_back(nodes_[static_cast<std::size_t>(solution.nodes[k])].edge);
-      state = nodes_[static_cast<std::size_t>(solution.nodes.front())].state;
+      start = nodes_[static_cast<std::size_t>(solution.nodes.front())].state;
     }
-    control::Worker worker(system_);
-    PlannedPath& path = solution.path;
-    for (const control::Controller& edge : edges) {
-      control::SimulationResult r = control::simulateController(system_, worker, state, edge, true);
-      path.controllers.push_back({edge, state.mode, r.final_state.mode, state.t, r.final_state.t});
-      path.samples.insert(path.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
-      state = r.final_state;
-    }
-    control::Sample last;  // the final state, at rest on the goal surface
-    last.t = state.t;
-    last.mode = state.mode;
-    last.q = state.q;
-    last.qd = state.qd;
-    last.u = Eigen::VectorXd::Zero(system_.numJoints());
-    last.object_pose = toPoseVector(state.object_pose);
-    last.object_twist = state.object_twist;
-    path.samples.push_back(std::move(last));
+    solution.path = simulatePath(system_, start, edges);
     return solution;
   }
 
@@ -397,12 +328,24 @@ PlannerStatus Termination::statusAtEnd(bool solved) const {
 
 PlanOutcome DcgPlanner::solve(Termination& termination) { return Search(system_, options_, termination).run(); }
 
-std::vector<std::string_view> plannerNames() { return {"dcg"}; }
+std::vector<std::string_view> plannerNames() {
+  std::vector<std::string_view> names{"dcg"};
+  for (std::string_view name : omplPlannerNames()) names.push_back(name);
+  return names;
+}
 
 std::unique_ptr<Planner> makePlanner(std::string_view name, const control::System& system, const PlannerOptions& options) {
-  if (name == "dcg") return std::make_unique<DcgPlanner>(system, options);
-  return nullptr;
+  if (name == "dcg") {
+    if (!options.parameters.empty())
+      throw std::invalid_argument("dcg has no planner parameters (" + options.parameters.begin()->first + "): its choices are options");
+    return std::make_unique<DcgPlanner>(system, options);
+  }
+  return makeOmplPlanner(name, system, options);
 }
+
+std::vector<PlannerParameter> plannerParameters(std::string_view name) { return omplPlannerParameters(name); }
+
+bool plannerIsParallel(std::string_view name) { return name == "dcg"; }
 
 PlanOutcome plan(const control::System& system, const PlannerOptions& options) {
   Termination termination(options.time_limit, options.stop, options.optimize_seconds);

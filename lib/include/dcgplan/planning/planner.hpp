@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -120,6 +121,15 @@ struct PlannerOptions {
   std::function<void(const std::string&)> on_verify_failure;  // the check's finding, per rejected plan
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
   std::function<void(const ProgressSample&)> on_progress;  // about once a second
+  // A planner's own parameters by name (OMPL's planners: their ParamSet, see plannerParameters);
+  // makePlanner throws std::invalid_argument for a name the planner does not have. The dcg
+  // search's parameters are the fields above.
+  std::map<std::string, std::string> parameters;
+};
+
+// A parameter of a planner, with its default value and the range OMPL suggests for it.
+struct PlannerParameter {
+  std::string name, default_value, range;
 };
 
 // Why a planner's solve() returned.
@@ -189,10 +199,19 @@ class DcgPlanner final : public Planner {
   PlannerOptions options_;
 };
 
-// The planners `dcgplan run --planner NAME` offers, and one of them by name (nullptr for a name
-// not in the list).
+// The planners `dcgplan run --planner NAME` offers: "dcg", then OMPL's control-based planners
+// "ompl-rrt", "ompl-kpiece", "ompl-sst", "ompl-est", "ompl-pdst" (docs/planner.md). They all
+// simulate the same controllers and write the same result file.
 std::vector<std::string_view> plannerNames();
+// One of them by name (nullptr for a name not in the list); std::invalid_argument for a parameter
+// in options.parameters that it does not have, or a value it refuses. OMPL's planners are
+// single-threaded: they ignore options.threads.
 std::unique_ptr<Planner> makePlanner(std::string_view name, const control::System& system, const PlannerOptions& options);
+// The parameters options.parameters can set for planner `name` (none for dcg, whose parameters
+// are PlannerOptions' fields).
+std::vector<PlannerParameter> plannerParameters(std::string_view name);
+// Whether planner `name` runs several threads (options.threads); OMPL's do not.
+bool plannerIsParallel(std::string_view name);
 
 // DcgPlanner(system, options).solve() until options.time_limit, options.stop or the end of the
 // options.optimize_seconds window.

@@ -1,0 +1,46 @@
+#include "path_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+namespace dcgplan::planning {
+
+bool isGoalState(const control::System& system, const control::State& state) {
+  const std::vector<int>& goal_modes = system.goalModes();
+  return std::find(goal_modes.begin(), goal_modes.end(), state.mode) != goal_modes.end() &&
+         system.inGoalRegion(state.object_pose.translation());
+}
+
+PlannedPath simulatePath(const control::System& system, const control::State& start,
+                         const std::vector<control::Controller>& controllers) {
+  control::Worker worker(system);
+  PlannedPath path;
+  control::State state = start;
+  for (const control::Controller& controller : controllers) {
+    control::SimulationResult r = control::simulateController(system, worker, state, controller, true);
+    path.controllers.push_back({controller, state.mode, r.final_state.mode, state.t, r.final_state.t});
+    path.samples.insert(path.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
+    state = r.final_state;
+  }
+  control::Sample last;  // the final state, at rest on the goal surface
+  last.t = state.t;
+  last.mode = state.mode;
+  last.q = state.q;
+  last.qd = state.qd;
+  last.u = Eigen::VectorXd::Zero(system.numJoints());
+  last.object_pose = toPoseVector(state.object_pose);
+  last.object_twist = state.object_twist;
+  path.samples.push_back(std::move(last));
+  return path;
+}
+
+std::size_t controllerAt(const PlannedPath& path, double t) {
+  const std::size_t last = path.controllers.empty() ? 0 : path.controllers.size() - 1;
+  if (std::isnan(t)) return last;
+  for (std::size_t k = 0; k < path.controllers.size(); ++k)
+    if (t < path.controllers[k].t_end) return k;
+  return last;
+}
+
+}  // namespace dcgplan::planning
