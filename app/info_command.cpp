@@ -158,7 +158,7 @@ void printBusiestModePairs(std::ostream& o, const ResultFile& r) {
 void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& file) {
   const RunStatistics& s = r.result;
   o << file << ": " << r.info.scenario_name << ", status " << s.status << "\n";
-  o << "  run:        seed " << r.info.seed << ", " << r.info.threads << " thread" << (r.info.threads == 1 ? "" : "s")
+  o << "  run:        planner " << r.info.planner << ", seed " << r.info.seed << ", " << r.info.threads << " thread" << (r.info.threads == 1 ? "" : "s")
     << ", dcgplan " << r.info.dcgplan_version << ", created " << r.info.created_utc << "\n";
   if (!r.info.command_line.empty()) o << "  command:    " << r.info.command_line << "\n";
   o << "  planning:   " << fixed(s.planning_time_s, 3) << " s (first solution at " << fixed(s.first_solution_time_s, 3)

@@ -25,6 +25,7 @@ struct RunOptions {
   std::string scenario;
   std::string output;
   std::string planner = "dcg";
+  std::vector<std::string> planner_parameters;  // NAME=VALUE
   std::optional<std::uint64_t> seed;
   int threads = 0;
   std::optional<double> time_limit;
@@ -61,6 +62,11 @@ int run(const RunOptions& o) {
   if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty()) throw InputError(std::move(problems));
   planning::PlannerOptions options;
   options.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!planning::plannerIsParallel(o.planner)) options.threads = 1;  // OMPL's planners run one thread
+  for (const std::string& assignment : o.planner_parameters) {
+    const std::size_t equals = assignment.find('=');
+    options.parameters[assignment.substr(0, equals)] = assignment.substr(equals + 1);
+  }
   options.seed = o.seed.value_or(scenario.planner.seed);
   options.time_limit = o.time_limit.value_or(scenario.planner.time_limit);
   const PlannerParameters& choices = scenario.planner;
@@ -87,12 +93,18 @@ int run(const RunOptions& o) {
   const std::filesystem::path output = o.output.empty() ? std::filesystem::path(scenario.name + ".h5") : std::filesystem::path(o.output);
   checkResultFileWritable(output);  // fail before planning, not after
 
-  spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}", scenario.name,
-               options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategyName(choices.strategy),
+  std::unique_ptr<planning::Planner> planner;
+  try {
+    planner = planning::makePlanner(o.planner, system, options);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("--planner-param: {}", e.what());
+    return kExitBadInput;
+  }
+  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}", scenario.name,
+               o.planner == "dcg" ? "" : o.planner + ", ", options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategyName(choices.strategy),
                strategyName(choices.targets), choices.repeat_transitions ? ", transitions at every expansion" : "",
                choices.min_random_duration > 0 ? "" : ", every random motion kept",
                scenario.controller.fail_fast ? "" : ", no fail-fast");
-  const std::unique_ptr<planning::Planner> planner = planning::makePlanner(o.planner, system, options);
   planning::Termination termination(options.time_limit, &g_interrupted, options.optimize_seconds);
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
@@ -102,6 +114,7 @@ int run(const RunOptions& o) {
   ResultFile result = makeResultSkeleton(scenario, system.graph());
   result.info.seed = options.seed;
   result.info.threads = options.threads;
+  result.info.planner = o.planner;
   result.info.command_line = o.command_line;
   recordOutcome(outcome, system.jointNames(), result);
   try {
@@ -121,6 +134,20 @@ int run(const RunOptions& o) {
   return outcome.status == planning::PlannerStatus::kSolved ? kExitOk : kExitFailed;
 }
 
+// --planner's help: every planner, with the parameters of OMPL's (their defaults and ranges).
+std::string plannerHelp() {
+  std::string help =
+      "The planner: dcg, the dynamic constrained graph search (docs/planner.md; its parameters are the options below), or one of "
+      "OMPL's control-based planners simulating the same controllers (single-threaded; --planner-param NAME=VALUE):";
+  for (std::string_view name : planning::plannerNames()) {
+    if (name == "dcg") continue;
+    help += "\n  " + std::string(name) + ":";
+    for (const planning::PlannerParameter& p : planning::plannerParameters(name))
+      help += " " + p.name + "=" + p.default_value + (p.range.empty() ? "" : " [" + p.range + "]");
+  }
+  return help;
+}
+
 }  // namespace
 
 void addRunCommand(CLI::App& app, CommandAction& action) {
@@ -138,10 +165,12 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
       "UINT");
   std::vector<std::string> planners;
   for (std::string_view name : planning::plannerNames()) planners.emplace_back(name);
-  cmd->add_option("--planner", o->planner,
-                  "The planner: dcg, the dynamic constrained graph search (docs/planner.md; its parameters are the options below)")
-      ->check(CLI::IsMember(planners))
-      ->default_str("dcg");
+  cmd->add_option("--planner", o->planner, plannerHelp())->check(CLI::IsMember(planners))->default_str("dcg");
+  cmd->add_option("--planner-param", o->planner_parameters,
+                  "NAME=VALUE: a parameter of an OMPL planner (listed under --planner); may be given several times")
+      ->check(CLI::Validator(
+          [](std::string& value) { return value.find('=') != std::string::npos && value.front() != '=' ? std::string() : "expected NAME=VALUE, got '" + value + "'"; },
+          "NAME=VALUE"));
   cmd->add_option("--seed", o->seed, "Seed of the random number generators (default: the scenario's, else 1)")
       ->check(unsigned_integer);
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);

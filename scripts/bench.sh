@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench.sh: benchmark sweeps of dcgplan (scenarios x strategies x threads x seeds), one
+# bench.sh: benchmark sweeps of dcgplan (scenarios x planners x strategies x threads x seeds), one
 # `dcgplan run` per job, run with GNU parallel on this machine or as a Slurm job array, and
 # collected into <run folder>/summary.csv with `dcgplan info --csv`. See docs/benchmarking.md.
 set -euo pipefail
@@ -15,7 +15,7 @@ usage() {
 Usage: scripts/bench.sh [OPTIONS] [-- DCGPLAN_RUN_FLAGS...]
        scripts/bench.sh --collect RUN_FOLDER
 
-Runs a benchmark sweep: every scenario x strategy x thread count x seed is one job, one
+Runs a benchmark sweep: every scenario x planner x strategy x thread count x seed is one job, one
 `dcgplan run`. Jobs run in parallel with GNU parallel (or, with --slurm, as a Slurm job array).
 Each job writes JOB.h5 (the result), JOB.log (dcgplan's stderr) and JOB.rc (its exit code) into
 the run folder; afterwards the `dcgplan info --csv` rows of all results are collected into
@@ -25,6 +25,9 @@ Sweep axes:
   --scenarios "FILE..."   Scenario files, space-separated
                           (default: scenarios/benchmark1.yaml ... benchmark5.yaml of the repository)
   --seeds FIRST-LAST      Seeds, inclusive range, or a single seed N (default: 1-10)
+  --planners "P..."       Planners, each passed as `--planner P` (dcg, ompl-rrt, ompl-kpiece,
+                          ompl-sst, ompl-est, ompl-pdst; default: none, i.e. dcg). Job names then
+                          include the planner.
   --strategies "S..."     Node-selection strategies, each passed as `--strategy S`
                           (informed, uniform; default: none, i.e. dcgplan's default). Job names
                           then include the strategy.
@@ -52,10 +55,10 @@ Execution:
 
 dcgplan: $DCGPLAN if set, else `dcgplan` on PATH, else the build's (build/app/dcgplan).
 
-Files in the run folder: jobs.tsv (job name, scenario, seed, threads, strategy), jobs.txt (the
+Files in the run folder: jobs.tsv (job name, scenario, seed, threads, strategy, planner), jobs.txt (the
 command of every job), run-job.sh (the job wrapper), sweep.txt (how the sweep was started),
 parallel-joblog.tsv, slurm.sh (with --slurm), summary.csv (dcgplan info --csv columns plus
-strategy, job, exit_code).
+strategy, job, exit_code, planner).
 
 Exit status: 0 every job ran and has a result (whether it found a solution within the time limit
 or not: both are data), 1 some job failed (no result: see its JOB.log), 2 bad usage or a scenario
@@ -98,10 +101,10 @@ find_dcgplan() {
 collect() {
   local run=$1 quiet=${2:-0}
   [[ -f $run/jobs.tsv ]] || die "$run is not a run folder (no jobs.tsv)" 2
-  local tmp=$run/.summary.rows.tmp header="" n_rows=0 line out name _scen _seed _threads strategy rc
+  local tmp=$run/.summary.rows.tmp header="" n_rows=0 line out name _scen _seed _threads strategy planner rc
   COLLECT_MISSING=0
   : >"$tmp"
-  while IFS=$'\t' read -r name _scen _seed _threads strategy; do
+  while IFS=$'\t' read -r name _scen _seed _threads strategy planner; do
     [[ $name == job ]] && continue  # the header
     if [[ ! -f $run/$name.h5 ]]; then
       if [[ $quiet -eq 0 ]]; then
@@ -130,7 +133,7 @@ collect() {
         continue
       fi
       first=0
-      printf '%s,%s,%s,%s\n' "$line" "$strategy" "$name" "$rc" >>"$tmp"
+      printf '%s,%s,%s,%s,%s\n' "$line" "$strategy" "$name" "$rc" "${planner:-dcg}" >>"$tmp"
       n_rows=$((n_rows + 1))
     done <<<"$out"
   done <"$run/jobs.tsv"
@@ -139,7 +142,7 @@ collect() {
     # No result at all: the header documented for `dcgplan info --csv`.
     header="scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,distance_queries,plan_controllers,dcgplan_version,file"
   fi
-  { printf '%s,strategy,job,exit_code\n' "$header"; cat "$tmp"; } >"$run/summary.csv.tmp"
+  { printf '%s,strategy,job,exit_code,planner\n' "$header"; cat "$tmp"; } >"$run/summary.csv.tmp"
   mv "$run/summary.csv.tmp" "$run/summary.csv"
   rm -f "$tmp"
   echo "$PROG: $n_rows results collected into $run/summary.csv" \
@@ -150,6 +153,7 @@ collect() {
 scenarios=()
 seeds=1-10
 strategies=()
+planners=()
 threads_list=(1)
 jobs=""
 time_limit=""
@@ -177,6 +181,7 @@ while [[ $# -gt 0 ]]; do
     --scenarios) need_value "$@"; read -r -a scenarios <<<"$2"; shift 2 ;;
     --seeds) need_value "$@"; seeds=$2; shift 2 ;;
     --strategies) need_value "$@"; read -r -a strategies <<<"$2"; shift 2 ;;
+    --planners) need_value "$@"; read -r -a planners <<<"$2"; shift 2 ;;
     --threads) need_value "$@"; read -r -a threads_list <<<"$2"; shift 2 ;;
     --jobs) need_value "$@"; jobs=$2; shift 2 ;;
     --time-limit) need_value "$@"; time_limit=$2; shift 2 ;;
@@ -228,6 +233,10 @@ done
 for s in "${strategies[@]}"; do
   [[ $s == informed || $s == uniform ]] || die_usage "--strategies: unknown strategy '$s' (informed, uniform)"
 done
+known_planners=" dcg ompl-rrt ompl-kpiece ompl-sst ompl-est ompl-pdst "
+for p in "${planners[@]}"; do
+  [[ $known_planners == *" $p "* ]] || die_usage "--planners: unknown planner '$p' (${known_planners# })"
+done
 if [[ -n $time_limit ]]; then
   [[ $time_limit =~ ^[0-9]*\.?[0-9]+$ ]] || die_usage "--time-limit wants seconds, not '$time_limit'"
 fi
@@ -249,6 +258,8 @@ for f in "${passthrough[@]}"; do
   case $f in
     -o | --output | --output=* | --seed | --seed=* | --threads | --threads=*)
       die_usage "'-- $f': the sweep sets $f itself (see --seeds, --threads)" ;;
+    --planner | --planner=*)
+      [[ ${#planners[@]} -eq 0 ]] || die_usage "--planners and '-- --planner' together: use one of them" ;;
   esac
 done
 
@@ -328,36 +339,50 @@ chmod +x "$run/run-job.sh"
 job_names=()
 declare -A seen_names=()
 pending=()
-printf 'job\tscenario\tseed\tthreads\tstrategy\n' >"$run/jobs.tsv.tmp"
+printf 'job\tscenario\tseed\tthreads\tstrategy\tplanner\n' >"$run/jobs.tsv.tmp"
 : >"$run/jobs.txt.tmp"
 strategy_axis=("${strategies[@]}")
 [[ ${#strategy_axis[@]} -gt 0 ]] || strategy_axis=("")
+planner_axis=("${planners[@]}")
+[[ ${#planner_axis[@]} -gt 0 ]] || planner_axis=("")
+# The planner column of summary.csv: the --planners value, else a --planner among the
+# passed-through flags, else dcg.
+default_planner=dcg
+for ((i = 0; i < ${#passthrough[@]}; i++)); do
+  case ${passthrough[i]} in
+    --planner) default_planner=${passthrough[i + 1]:-dcg} ;;
+    --planner=*) default_planner=${passthrough[i]#--planner=} ;;
+  esac
+done
 for scen in "${scenario_paths[@]}"; do
   base=$(sanitize "$(basename "${scen%.*}")")
-  for strategy in "${strategy_axis[@]}"; do
-    for t in "${threads_list[@]}"; do
-      for ((seed = seed_first; seed <= seed_last; seed++)); do
-        name=$base${strategy:+-$strategy}-t$t-s$seed
-        cmd=("$run/run-job.sh" "$name" "$DCGPLAN_BIN" run "$scen" -o "$run/$name.h5"
-          --seed "$seed" --threads "$t")
-        if [[ -n $time_limit ]]; then cmd+=(--time-limit "$time_limit"); fi
-        if [[ -n $strategy ]]; then cmd+=(--strategy "$strategy"); fi
-        cmd+=("${passthrough[@]}")
-        line=$(printf '%q ' "${cmd[@]}")
-        line=${line% }
-        [[ -z ${seen_names[$name]:-} ]] ||
-          die_usage "two jobs named $name (scenario files with the same name?)"
-        seen_names[$name]=1
-        job_names+=("$name")
-        printf '%s\t%s\t%s\t%s\t%s\n' "$name" "$scen" "$seed" "$t" \
-          "$(sanitize "${strategy:-$default_strategy}")" >>"$run/jobs.tsv.tmp"
-        printf '%s\n' "$line" >>"$run/jobs.txt.tmp"
-        # Done: a result whose exit code says it ran to the end (0 or 1).
-        rc=$(cat "$run/$name.rc" 2>/dev/null || echo "")
-        if [[ -f $run/$name.h5 && ( -z $rc || $rc == 0 || $rc == 1 ) ]]; then
-          continue
-        fi
-        pending+=("$line")
+  for planner in "${planner_axis[@]}"; do
+    for strategy in "${strategy_axis[@]}"; do
+      for t in "${threads_list[@]}"; do
+        for ((seed = seed_first; seed <= seed_last; seed++)); do
+          name=$base${planner:+-$planner}${strategy:+-$strategy}-t$t-s$seed
+          cmd=("$run/run-job.sh" "$name" "$DCGPLAN_BIN" run "$scen" -o "$run/$name.h5"
+            --seed "$seed" --threads "$t")
+          if [[ -n $time_limit ]]; then cmd+=(--time-limit "$time_limit"); fi
+          if [[ -n $strategy ]]; then cmd+=(--strategy "$strategy"); fi
+          if [[ -n $planner ]]; then cmd+=(--planner "$planner"); fi
+          cmd+=("${passthrough[@]}")
+          line=$(printf '%q ' "${cmd[@]}")
+          line=${line% }
+          [[ -z ${seen_names[$name]:-} ]] ||
+            die_usage "two jobs named $name (scenario files with the same name?)"
+          seen_names[$name]=1
+          job_names+=("$name")
+          printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$scen" "$seed" "$t" \
+            "$(sanitize "${strategy:-$default_strategy}")" "$(sanitize "${planner:-$default_planner}")" >>"$run/jobs.tsv.tmp"
+          printf '%s\n' "$line" >>"$run/jobs.txt.tmp"
+          # Done: a result whose exit code says it ran to the end (0 or 1).
+          rc=$(cat "$run/$name.rc" 2>/dev/null || echo "")
+          if [[ -f $run/$name.h5 && ( -z $rc || $rc == 0 || $rc == 1 ) ]]; then
+            continue
+          fi
+          pending+=("$line")
+        done
       done
     done
   done

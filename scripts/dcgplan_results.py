@@ -47,6 +47,8 @@ def read_summary(path):
             row[key] = parse_number(row[key])
         row.setdefault("strategy", "default")
         row["strategy"] = row["strategy"] or "default"
+        row.setdefault("planner", "dcg")  # sweeps before the planners axis ran dcg
+        row["planner"] = row["planner"] or "dcg"
     return rows
 
 
@@ -56,12 +58,22 @@ def natural_key(text):
 
 
 def group_key(row):
-    return (row["scenario"], row["strategy"], row["threads"])
+    return (row["scenario"], row["planner"], row["strategy"], row["threads"])
 
 
 def sort_key(key):
-    scenario, strategy, threads = key
-    return (natural_key(scenario), natural_key(strategy), threads)
+    scenario, planner, strategy, threads = key
+    # dcg first, then the other planners by name
+    return (natural_key(scenario), planner != "dcg", natural_key(planner), natural_key(strategy), threads)
+
+
+def variant(g):
+    """What distinguishes a group within its benchmark: the planner (unless dcg) and the strategy
+    (unless the default), e.g. "ompl-rrt", "uniform", "dcg"."""
+    parts = [g["planner"]] if g["planner"] != "dcg" else []
+    if g["strategy"] != "default":
+        parts.append(g["strategy"])
+    return " ".join(parts) or "dcg"
 
 
 def summarize(values):
@@ -74,7 +86,7 @@ def summarize(values):
 
 
 def table_groups(rows):
-    """Per (scenario, strategy, threads), in table order: a dict with n, solved, and
+    """Per (scenario, planner, strategy, threads), in table order: a dict with n, solved, and
     planning/execution time statistics over the solved runs. Interrupted runs are left out."""
     groups = {}
     for row in rows:
@@ -86,7 +98,7 @@ def table_groups(rows):
         members = groups[key]
         solved = [r for r in members if r["status"] == "solved"]
         out.append({
-            "scenario": key[0], "strategy": key[1], "threads": key[2],
+            "scenario": key[0], "planner": key[1], "strategy": key[2], "threads": key[3],
             "n": len(members), "solved": len(solved),
             "planning": summarize([r["planning_time_s"] for r in solved]),
             "execution": summarize([r["execution_time_s"] for r in solved]),
@@ -107,13 +119,17 @@ def fmt_median(stats):
 
 
 def markdown_table(groups):
-    """The paper's layout as a Markdown table: a row per benchmark (and strategy / thread count
-    when the sweep varies them)."""
+    """The paper's layout as a Markdown table: a row per benchmark (and planner / strategy /
+    thread count when the sweep varies them)."""
+    planners = {g["planner"] for g in groups}
+    show_planner = len(planners) > 1 or planners - {"dcg"}
     strategies = {g["strategy"] for g in groups}
     threads = {g["threads"] for g in groups}
     show_strategy = len(strategies) > 1 or strategies - {"default"}
     show_threads = len(threads) > 1
     head = ["benchmark"]
+    if show_planner:
+        head.append("planner")
     if show_strategy:
         head.append("strategy")
     if show_threads:
@@ -123,6 +139,8 @@ def markdown_table(groups):
              "|" + "|".join(["---"] * (len(head) - 6) + ["--:"] * 6) + "|"]
     for g in groups:
         cells = [g["scenario"]]
+        if show_planner:
+            cells.append(g["planner"])
         if show_strategy:
             cells.append(g["strategy"])
         if show_threads:
@@ -334,7 +352,7 @@ def plot_result_file(path, out_dir, prefix=None):
 def _group_label(g, show_strategy, show_threads):
     parts = [g["scenario"]]
     if show_strategy:
-        parts.append(g["strategy"])
+        parts.append(variant(g))
     if show_threads:
         parts.append(f"{g['threads']:g} thr")
     return "\n".join(parts)
@@ -343,8 +361,8 @@ def _group_label(g, show_strategy, show_threads):
 def plot_planning_times(groups, path):
     """Planning time distribution per benchmark and strategy: box plot of the solved runs,
     every run a dot (crosses: no solution within the limit, drawn at the time they ran)."""
-    strategies = {g["strategy"] for g in groups}
-    show_strategy = len(strategies) > 1 or bool(strategies - {"default"})
+    strategies = {variant(g) for g in groups}
+    show_strategy = len(strategies) > 1 or bool(strategies - {"dcg"})
     show_threads = len({g["threads"] for g in groups}) > 1
     strategy_colors = {s: f"C{i}" for i, s in enumerate(sorted(strategies, key=natural_key))}
     fig, ax = plt.subplots(figsize=(max(5.0, 1.1 * len(groups) + 2), 4.2))
@@ -352,7 +370,7 @@ def plot_planning_times(groups, path):
     for i, g in enumerate(groups):
         solved = [r["planning_time_s"] for r in g["rows"] if r["status"] == "solved"]
         failed = [r["planning_time_s"] for r in g["rows"] if r["status"] != "solved"]
-        color = strategy_colors[g["strategy"]]
+        color = strategy_colors[variant(g)]
         if solved:
             ax.boxplot([solved], positions=[i], widths=0.5, showfliers=False,
                        medianprops={"color": color}, boxprops={"color": color},
@@ -383,7 +401,7 @@ def plot_tree_growth(groups, run_folder, path):
     """Tree nodes over wall time from /progress, one panel per benchmark, a line per run
     (coloured by strategy); a dot where the run found its first solution."""
     scenarios = sorted({g["scenario"] for g in groups}, key=natural_key)
-    strategies = sorted({g["strategy"] for g in groups}, key=natural_key)
+    strategies = sorted({variant(g) for g in groups}, key=natural_key)
     colors = {s: f"C{i}" for i, s in enumerate(strategies)}
     cols = min(3, len(scenarios)) or 1
     nrows = max(1, math.ceil(len(scenarios) / cols))
@@ -401,18 +419,18 @@ def plot_tree_growth(groups, run_folder, path):
                 continue
             t = np.concatenate([[0.0], p["t_wall"]])
             n = np.concatenate([[1], p["tree_nodes"]])  # the root at t = 0
-            ax.plot(t, n, color=colors[g["strategy"]], linewidth=1, alpha=0.8)
+            ax.plot(t, n, color=colors[variant(g)], linewidth=1, alpha=0.8)
             finite = np.flatnonzero(np.isfinite(p["best_execution_time"]))
             if finite.size:
                 k = finite[0]
-                ax.plot(p["t_wall"][k], p["tree_nodes"][k], "o", color=colors[g["strategy"]],
+                ax.plot(p["t_wall"][k], p["tree_nodes"][k], "o", color=colors[variant(g)],
                         markersize=4)
     for ax, s in zip(axes.flat, scenarios):
         ax.set_title(s, fontsize=10)
         ax.set_xlabel("wall time [s]")
         ax.set_ylabel("tree nodes")
         ax.grid(True, alpha=0.3)
-    if len(strategies) > 1 or strategies != ["default"]:
+    if len(strategies) > 1 or strategies != ["dcg"]:
         for s in strategies:
             axes.flat[0].plot([], [], color=colors[s], label=s)
         axes.flat[0].legend(fontsize=8, title="strategy", title_fontsize=8)

@@ -32,7 +32,7 @@ import h5py
 run, jobs = sys.argv[1], sys.argv[2:]
 head = ("scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,"
         "iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,"
-        "distance_queries,plan_controllers,dcgplan_version,file,strategy,job,exit_code").split(",")
+        "distance_queries,plan_controllers,dcgplan_version,file,strategy,job,exit_code,planner").split(",")
 with open(f"{run}/summary.csv", newline="") as f:
     reader = csv.DictReader(f)
     assert reader.fieldnames == head, f"header {reader.fieldnames}"
@@ -41,7 +41,7 @@ assert [r["job"] for r in rows] == jobs, [r["job"] for r in rows]
 for r in rows:
     j = r["job"]
     assert r["scenario"] == j.split("-")[0] and r["seed"] == j.rsplit("-s", 1)[1], j
-    assert r["threads"] == "1" and r["strategy"] == "default", r
+    assert r["threads"] == "1" and r["strategy"] == "default" and r["planner"] == "dcg", r
     assert r["status"] in ("solved", "time_limit", "failed"), r["status"]
     assert (r["status"] == "solved") == (r["exit_code"] == "0"), r
     assert open(f"{run}/{j}.rc").read().strip() == r["exit_code"]
@@ -119,12 +119,32 @@ wait "$pid" || rc=$?
 [[ $(cat "$int/benchmark1-t1-s1.rc") -eq 130 ]] || fail "interrupted job: exit code not 130"
 [[ ! -e $int/benchmark1-t1-s2.log ]] || fail "a job started after the interrupt"
 grep -q "finish the sweep with --resume" "$WORK/int.out" || fail "no hint to resume"
-grep -q ",interrupted,.*,benchmark1-t1-s1,130\$" "$int/summary.csv" || fail "interrupted row"
+grep -q ",interrupted,.*,benchmark1-t1-s1,130,dcg\$" "$int/summary.csv" || fail "interrupted row"
 expect_rc 0 "$PY" "$REPORT" --no-plots "$int"
 grep -q "1 runs (1 interrupted left out" "$WORK/last.out" || fail "report counts the interrupted run"
 expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1-2 --threads 1 --jobs 2 --time-limit 1 --out "$int" --resume
 grep -q "2 jobs, 0 already have a result, 2 to run" "$WORK/last.out" || fail "resume after interrupt"
 ! grep -q ",interrupted," "$int/summary.csv" || fail "still interrupted after --resume"
+
+# The planners axis: a job per planner, named after it; the planner column of summary.csv and the
+# result files' planner attribute say which planned; the report's table has a planner column.
+pl=$WORK/planners
+expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1 --planners "dcg ompl-est" --jobs 2 --time-limit 5 --out "$pl"
+for j in benchmark1-dcg-t1-s1 benchmark1-ompl-est-t1-s1; do
+  [[ -f $pl/$j.h5 ]] || fail "$j: no result"
+  want=${j#benchmark1-}
+  want=${want%-t1-s1}
+  grep -q ",$j,[01],$want\$" "$pl/summary.csv" || fail "$j: no summary row with planner $want"
+  [[ $("$PY" -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs['planner'])" "$pl/$j.h5") == "$want" ]] ||
+    fail "$j: the result file's planner attribute is not $want"
+done
+grep -q -- "--planner ompl-est" "$pl/jobs.txt" || fail "jobs.txt: no --planner in the command"
+expect_rc 0 "$PY" "$REPORT" --no-plots "$pl"
+grep -q "| benchmark | planner |" "$WORK/last.out" || fail "report: no planner column"
+cp "$WORK/last.out" "$WORK/report3.txt"
+check "planners table against summary.csv" "$PY" "$HERE/check_report.py" "$pl/summary.csv" "$WORK/report3.txt"
+expect_rc 2 "$BENCH" --scenarios "$B1" --seeds 1 --planners "ompl-prm" --out "$WORK/unknown-planner"
+grep -q "unknown planner 'ompl-prm'" "$WORK/last.err" || fail "unknown planner not refused clearly"
 
 # A job that fails (dcgplan refuses its flags) is a failure of the sweep: exit 1, its log kept.
 expect_rc 1 "$BENCH" --scenarios "$B1" --seeds 1 --threads 1 --out "$WORK/bad" -- --optimize -1

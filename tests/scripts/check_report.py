@@ -2,7 +2,7 @@
 """check_report.py SUMMARY.csv REPORT_OUTPUT: the Markdown table printed by scripts/report.py
 against statistics computed here, independently, from summary.csv with csv and statistics.
 
-Groups are (scenario, strategy, threads); times are over the solved runs: mean [standard error of
+Groups are (scenario, planner, strategy, threads); times are over the solved runs: mean [standard error of
 the mean = sample standard deviation / sqrt(k)], median; success = solved / n. Cells are printed
 with two decimals, so values must agree to within half a unit of the last digit.
 """
@@ -34,7 +34,7 @@ def expected_groups(path):
     for r in rows:
         if r["status"] == "interrupted":
             continue
-        key = (r["scenario"], r.get("strategy") or "default", number(r["threads"]))
+        key = (r["scenario"], r.get("planner") or "dcg", r.get("strategy") or "default", number(r["threads"]))
         groups.setdefault(key, []).append(r)
     out = {}
     for key, members in groups.items():
@@ -99,8 +99,11 @@ def main():
     if head[0] != "benchmark" or head[-6:] != want_head_tail:
         fail(f"unexpected header {head}")
     key_cols = head[:-6]
-    strategies = {k[1] for k in expected}
-    threads = {k[2] for k in expected}
+    planners = {k[1] for k in expected}
+    strategies = {k[2] for k in expected}
+    threads = {k[3] for k in expected}
+    if ("planner" in key_cols) != (len(planners) > 1 or planners != {"dcg"}):
+        fail(f"planner column shown: {'planner' in key_cols}, planners {planners}")
     if ("strategy" in key_cols) != (len(strategies) > 1 or strategies != {"default"}):
         fail(f"strategy column shown: {'strategy' in key_cols}, strategies {strategies}")
     if ("threads" in key_cols) != (len(threads) > 1):
@@ -108,9 +111,10 @@ def main():
     seen = []
     for row in body:
         scenario = row[0]
+        planner = row[key_cols.index("planner")] if "planner" in key_cols else next(iter(planners))
         strategy = row[key_cols.index("strategy")] if "strategy" in key_cols else next(iter(strategies))
         thr = float(row[key_cols.index("threads")]) if "threads" in key_cols else next(iter(threads))
-        key = (scenario, strategy, thr)
+        key = (scenario, planner, strategy, thr)
         if key not in expected:
             fail(f"table row {key} is not a group of the CSV")
         if key in seen:

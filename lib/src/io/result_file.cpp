@@ -298,6 +298,7 @@ std::vector<char> buildImage(const fs::path& name, const ResultFile& r, const Re
     writeAttr(root, "scenario_name", r.info.scenario_name);
     writeAttr(root, "seed", std::uint64_t{r.info.seed});
     writeAttr(root, "threads", std::int32_t{r.info.threads});
+    writeAttr(root, "planner", r.info.planner);
     writeAttr(root, "command_line", r.info.command_line);
     writeAttr(root, "created_utc", r.info.created_utc.empty() ? currentUtcTimestamp() : r.info.created_utc);
     stage("/");
@@ -792,6 +793,7 @@ ResultFile readResultFile(const fs::path& path) {
     r.info.scenario_name = h5::readStringAttr(root, "scenario_name");
     r.info.seed = h5::readUint64Attr(root, "seed");
     r.info.threads = static_cast<std::int32_t>(h5::readInt64Attr(root, "threads"));
+    if (h5::hasAttr(root, "planner")) r.info.planner = h5::readStringAttr(root, "planner");  // files before 0.2: dcg
     r.info.command_line = h5::readStringAttr(root, "command_line");
     r.info.created_utc = h5::readStringAttr(root, "created_utc");
     r.scenario_yaml = h5::readString(root, "scenario");

@@ -127,6 +127,7 @@ struct RunInfo {
   std::string scenario_name;
   std::uint64_t seed = 0;
   std::int32_t threads = 1;
+  std::string planner = "dcg";  // the --planner that wrote the file
   std::string command_line;
   std::string created_utc;  // ISO 8601, e.g. 2026-12-12T20:15:00Z
 };

@@ -203,6 +203,7 @@ class OmplPlanner final : public Planner {
  public:
   OmplPlanner(std::string_view name, PlannerMaker maker, const control::System& system, const PlannerOptions& options)
       : name_(name), maker_(maker), system_(system), options_(options) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL's progress messages are not ours to print
     // Parameters are checked now, on a planner made for the real problem, so that a wrong name
     // fails before any planning.
     const oc::SpaceInformationPtr si = spaceInformation(nullptr);
@@ -213,7 +214,6 @@ class OmplPlanner final : public Planner {
 
   PlanOutcome solve(Termination& termination) override {
     termination.start();
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL's progress messages are not ours to print
     SharedProgress progress;
     progress.mode_reached.assign(static_cast<std::size_t>(system_.graph().numModes()), 0);
     progress.mode_reached[static_cast<std::size_t>(system_.startMode())] = 1;
@@ -284,8 +284,12 @@ class OmplPlanner final : public Planner {
         for (const PlannerParameter& p : parametersOf(planner)) known += (known.empty() ? "" : ", ") + p.name;
         throw std::invalid_argument(std::string(name_) + " has no parameter '" + key + "' (it has: " + known + ")");
       }
-      if (!planner.params().setParam(key, value))
-        throw std::invalid_argument(std::string(name_) + ": '" + value + "' is not a valid value of " + key);
+      bool accepted = false;
+      try {
+        accepted = planner.params().setParam(key, value);
+      } catch (const std::exception&) {  // OMPL converts with boost::lexical_cast
+      }
+      if (!accepted) throw std::invalid_argument(std::string(name_) + ": '" + value + "' is not a valid value of " + key);
     }
   }
 
@@ -373,6 +377,7 @@ std::unique_ptr<Planner> makeOmplPlanner(std::string_view name, const control::S
 std::vector<PlannerParameter> omplPlannerParameters(std::string_view name) {
   const PlannerMaker maker = makerOf(name);
   if (maker == nullptr) return {};
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   // The parameters a planner declares do not depend on the problem: a one-dimensional one will do.
   auto space = std::make_shared<ob::RealVectorStateSpace>(1);
   space->setBounds(0.0, 1.0);
