@@ -36,6 +36,7 @@ struct RunOptions {
   std::optional<double> min_random_duration;
   std::optional<bool> fail_fast;
   double optimize = 0.0;
+  bool shortcut = true;
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
   std::string command_line;
@@ -75,6 +76,7 @@ int run(const RunOptions& o) {
   options.repeat_transitions = choices.repeat_transitions;
   options.min_random_duration = choices.min_random_duration;
   options.optimize_seconds = o.optimize;
+  options.shortcut = o.shortcut;
   options.time_weight = o.time_weight;
   options.save_tree = o.save_tree;
   options.stop = &g_interrupted;
@@ -195,6 +197,8 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
          "End transitions known to be useless early: out of reach, too much tilt, residual not shrinking (default: on)");
   cmd->add_option("--optimize", o->optimize, "After the first solution keep searching this many seconds for a faster one")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--shortcut,!--no-shortcut", o->shortcut,
+                "With --optimize: shorten each new best plan by dropping a block of its controllers (default: on)");
   cmd->add_option("--time-weight", o->time_weight,
                   "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
       ->check(CLI::NonNegativeNumber);

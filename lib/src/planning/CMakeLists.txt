@@ -1,5 +1,5 @@
 find_package(Threads REQUIRED)
-dcgplan_module(planning SOURCES planner.cpp path_simulation.cpp target_sampler.cpp
+dcgplan_module(planning SOURCES planner.cpp path_simulation.cpp shortcut.cpp target_sampler.cpp
   ompl/spaces.cpp ompl/ompl_planners.cpp
   DEPENDS dcgplan::control Threads::Threads)
 # OMPL stays inside the library: no public header includes it.

@@ -14,6 +14,7 @@
 #include "ompl/ompl_planners.hpp"
 #include "path_simulation.hpp"
 #include "search_counters.hpp"
+#include "shortcut.hpp"
 #include "target_sampler.hpp"
 
 namespace dcgplan::planning {
@@ -80,6 +81,7 @@ class Search {
     std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     while (!shouldStop()) {
       if (id == 0) sampleProgress(false);
+      if (id == 0 && options_.shortcut && termination_.optimizeSeconds() > 0) shortenBest(worker, counters);
       const auto [index, state, first_expansion] = select(rng);
       ++counters.iterations;
       if (const std::optional<Eigen::VectorXd> target = sampler.sample(state, rng)) {
@@ -113,6 +115,33 @@ class Search {
     }
     counters.targets_drawn = sampler.drawn();
     counters.targets_rejected = sampler.rejected();
+  }
+
+  // Once per new best plan: the first shortcut that makes it faster (findShortcut) becomes new
+  // nodes under the node where the dropped block began, and a candidate solution like any other.
+  void shortenBest(control::Worker& worker, SearchCounters& counters) {
+    ControllerChain plan;
+    std::vector<std::int64_t> path;
+    control::State start;
+    {
+      std::lock_guard lock(mutex_);
+      if (best_node_ < 0 || best_node_ == shortened_) return;
+      shortened_ = best_node_;
+      for (std::int64_t i = best_node_; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) path.push_back(i);
+      std::reverse(path.begin(), path.end());
+      start = nodes_[static_cast<std::size_t>(path.front())].state;
+      for (std::size_t k = 1; k < path.size(); ++k) {
+        const Node& node = nodes_[static_cast<std::size_t>(path[k])];
+        plan.controllers.push_back(node.edge);
+        plan.states.push_back(node.state);
+      }
+    }
+    const std::optional<Shortcut> found = findShortcut(system_, worker, start, plan, [this] { return shouldStop(); }, counters);
+    if (!found) return;
+    Added added{path[found->first_dropped], -1};
+    for (std::size_t k = found->first_dropped; k < found->chain.controllers.size(); ++k)
+      added = addNode({found->chain.states[k], added.index, found->chain.controllers[k]});
+    considerSolution(added.candidate, counters);
   }
 
   // The paper's loop at a later expansion of `parent`: its transitions end as at the first one
@@ -291,6 +320,7 @@ class Search {
   std::vector<double> weights_;
   std::vector<char> mode_reached_;
   std::int64_t best_node_ = -1;
+  std::int64_t shortened_ = -1;  // the best plan's goal node when shortenBest last looked at it
   double best_time_ = std::numeric_limits<double>::infinity();
   Solution best_;  // the best plan that passed its check
   double first_solution_time_ = kNaN;
