@@ -2,17 +2,14 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
-#include <thread>
 
 #include "command.hpp"
-#include "dcgplan/core/error.hpp"
-#include "dcgplan/control/controller.hpp"
-#include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
+#include "dcgplan/run/run.hpp"
 #include "dcgplan/scenario/loader.hpp"
-#include "dcgplan/verify/solution_check.hpp"
 
 namespace dcgplan::app {
 
@@ -24,55 +21,31 @@ extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 struct RunOptions {
   std::string scenario;
   std::string output;
-  std::string planner = "dcg";
-  std::optional<std::uint64_t> seed;
-  int threads = 0;
-  std::optional<double> time_limit;
   std::optional<std::string> strategy;
   std::optional<std::string> targets;
-  bool paper = false;
-  std::optional<bool> repeat_transitions;
-  std::optional<double> min_random_duration;
-  std::optional<bool> fail_fast;
-  double optimize = 0.0;
-  double time_weight = planning::PlannerOptions{}.time_weight;
-  bool save_tree = false;
+  run::RunChoices choices;
   std::string command_line;
 };
 
-SearchStrategy strategyNamed(const std::string& name) { return name == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed; }
-const char* strategyName(SearchStrategy s) { return s == SearchStrategy::kUniform ? "uniform" : "informed"; }
+int runCommand(const RunOptions& o) {
+  run::RunChoices choices = o.choices;
+  if (o.strategy) choices.strategy = run::strategyNamed(*o.strategy);
+  if (o.targets) choices.targets = run::strategyNamed(*o.targets);
+  const run::Run prepared(loadScenario(o.scenario), choices);
+  const Scenario& scenario = prepared.scenario();
+  const planning::PlannerOptions& options = prepared.options();
+  const std::filesystem::path output = o.output.empty() ? std::filesystem::path(scenario.name + ".h5") : std::filesystem::path(o.output);
+  checkResultFileWritable(output);  // fail before planning, not after
 
-// The scenario's choices, then --paper, then the options given one by one.
-void applyChoices(const RunOptions& o, Scenario& scenario) {
-  if (o.paper) applyPreset(PlannerPreset::kPaper, scenario.planner, scenario.controller);
-  if (o.strategy) scenario.planner.strategy = strategyNamed(*o.strategy);
-  if (o.targets) scenario.planner.targets = strategyNamed(*o.targets);
-  if (o.repeat_transitions) scenario.planner.repeat_transitions = *o.repeat_transitions;
-  if (o.min_random_duration) scenario.planner.min_random_duration = *o.min_random_duration;
-  if (o.fail_fast) scenario.controller.fail_fast = *o.fail_fast;
-}
-
-int run(const RunOptions& o) {
-  Scenario scenario = loadScenario(o.scenario);
-  applyChoices(o, scenario);
-  const control::System system(scenario);
-  if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system)) throw InputError(*problem);
-  if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty()) throw InputError(std::move(problems));
-  planning::PlannerOptions options;
-  options.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  options.seed = o.seed.value_or(scenario.planner.seed);
-  options.time_limit = o.time_limit.value_or(scenario.planner.time_limit);
-  const PlannerParameters& choices = scenario.planner;
-  options.selection = choices.strategy == SearchStrategy::kUniform ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
-  options.targets = choices.targets == SearchStrategy::kUniform ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
-  options.repeat_transitions = choices.repeat_transitions;
-  options.min_random_duration = choices.min_random_duration;
-  options.optimize_seconds = o.optimize;
-  options.time_weight = o.time_weight;
-  options.save_tree = o.save_tree;
-  options.stop = &g_interrupted;
-  options.on_progress = [](const planning::ProgressSample& p) {
+  const PlannerParameters& chosen = scenario.planner;
+  spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}", scenario.name,
+               options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
+               run::strategyName(chosen.targets), chosen.repeat_transitions ? ", transitions at every expansion" : "",
+               chosen.min_random_duration > 0 ? "" : ", every random motion kept",
+               scenario.controller.fail_fast ? "" : ", no fail-fast");
+  run::RunHooks hooks;
+  hooks.stop = &g_interrupted;
+  hooks.on_progress = [](const planning::ProgressSample& p) {
     if (std::isnan(p.best_execution_time))
       spdlog::info("{:6.1f} s  {:6d} nodes  {:2d} modes reached  {:7.1f} nodes/s  no solution yet", p.t_wall, p.tree_nodes,
                    p.modes_reached, p.nodes_per_second);
@@ -80,30 +53,15 @@ int run(const RunOptions& o) {
       spdlog::info("{:6.1f} s  {:6d} nodes  {:2d} modes reached  {:7.1f} nodes/s  best execution time {:.2f} s", p.t_wall,
                    p.tree_nodes, p.modes_reached, p.nodes_per_second, p.best_execution_time);
   };
-  options.check_solution = verify::solutionCheck(scenario, system.graph());  // success means verified
-  options.on_verify_failure = [](const std::string& finding) {
+  hooks.on_verify_failure = [](const std::string& finding) {
     spdlog::warn("a plan failed verification and was discarded ({}); searching on", finding);
   };
-  const std::filesystem::path output = o.output.empty() ? std::filesystem::path(scenario.name + ".h5") : std::filesystem::path(o.output);
-  checkResultFileWritable(output);  // fail before planning, not after
-
-  spdlog::info("planning {} with {} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}", scenario.name,
-               options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, strategyName(choices.strategy),
-               strategyName(choices.targets), choices.repeat_transitions ? ", transitions at every expansion" : "",
-               choices.min_random_duration > 0 ? "" : ", every random motion kept",
-               scenario.controller.fail_fast ? "" : ", no fail-fast");
-  const std::unique_ptr<planning::Planner> planner = planning::makePlanner(o.planner, system, options);
-  planning::Termination termination(options.time_limit, &g_interrupted, options.optimize_seconds);
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
-  planning::PlanOutcome outcome = planner->solve(termination);
+  const run::RunOutcome outcome = prepared.solve(hooks, o.command_line);
   std::signal(SIGINT, previous);
 
-  ResultFile result = makeResultSkeleton(scenario, system.graph());
-  result.info.seed = options.seed;
-  result.info.threads = options.threads;
-  result.info.command_line = o.command_line;
-  recordOutcome(outcome, system.jointNames(), result);
+  const ResultFile& result = outcome.result;
   try {
     writeResultFile(output, result);
   } catch (const ResultWriteError& e) {
@@ -138,41 +96,41 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
       "UINT");
   std::vector<std::string> planners;
   for (std::string_view name : planning::plannerNames()) planners.emplace_back(name);
-  cmd->add_option("--planner", o->planner,
+  cmd->add_option("--planner", o->choices.planner,
                   "The planner: dcg, the dynamic constrained graph search (docs/planner.md; its parameters are the options below)")
       ->check(CLI::IsMember(planners))
       ->default_str("dcg");
-  cmd->add_option("--seed", o->seed, "Seed of the random number generators (default: the scenario's, else 1)")
+  cmd->add_option("--seed", o->choices.seed, "Seed of the random number generators (default: the scenario's, else 1)")
       ->check(unsigned_integer);
-  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--time-limit", o->time_limit, "Wall-clock limit in seconds (default: the scenario's, else 60)")
+  cmd->add_option("--threads", o->choices.threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--time-limit", o->choices.time_limit, "Wall-clock limit in seconds (default: the scenario's, else 60)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--strategy", o->strategy, "Node selection: informed or uniform (the paper's); default: the scenario's, else informed")
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_option("--targets", o->targets, "Random-controller targets: informed or uniform (the paper's); default: the scenario's, else informed")
       ->check(CLI::IsMember({"uniform", "informed"}));
-  cmd->add_flag("--paper", o->paper,
+  cmd->add_flag("--paper", o->choices.paper,
                "Every choice as the paper makes it: uniform selection and targets, transitions at every expansion, every random "
                "motion kept (docs/planner.md); the options below override it");
   // An on/off pair sets the optional only when given (the preset or the scenario decides otherwise).
   const auto on_off = [cmd](const std::string& names, std::optional<bool>& value, const std::string& help) {
     cmd->add_flag_function(names, [&value](std::int64_t count) { value = count > 0; }, help);
   };
-  on_off("--repeat-transitions,!--no-repeat-transitions", o->repeat_transitions,
+  on_off("--repeat-transitions,!--no-repeat-transitions", o->choices.repeat_transitions,
          "Transitions at every expansion of a node, as the paper's loop (default: at the first only)");
-  cmd->add_option("--min-random-duration", o->min_random_duration, "Random motions shorter than this (s) add no node (default 0.1)")
+  cmd->add_option("--min-random-duration", o->choices.min_random_duration, "Random motions shorter than this (s) add no node (default 0.1)")
       ->check(CLI::NonNegativeNumber);
-  on_off("--fail-fast,!--no-fail-fast", o->fail_fast,
+  on_off("--fail-fast,!--no-fail-fast", o->choices.fail_fast,
          "End transitions known to be useless early: out of reach, too much tilt, residual not shrinking (default: on)");
-  cmd->add_option("--optimize", o->optimize, "After the first solution keep searching this many seconds for a faster one")
+  cmd->add_option("--optimize", o->choices.optimize_seconds, "After the first solution keep searching this many seconds for a faster one")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--time-weight", o->time_weight,
+  cmd->add_option("--time-weight", o->choices.time_weight,
                   "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--save-tree", o->save_tree, "Store the whole search tree in /tree");
+  cmd->add_flag("--save-tree", o->choices.save_tree, "Store the whole search tree in /tree");
   cmd->callback([&action, o] {
     o->command_line = commandLine();
-    action = [o] { return runReportingInputErrors([&] { return run(*o); }); };
+    action = [o] { return runReportingInputErrors([&] { return runCommand(*o); }); };
   });
 }
 

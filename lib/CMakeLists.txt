@@ -9,6 +9,7 @@
 #   planning   - the tree search
 #   io         - the HDF5 result file
 #   verify     - the independent trajectory checker
+#   run        - one planning run as `dcgplan run` and the Python module make it
 
 # dcgplan_module(NAME SOURCES... [DEPENDS targets...]) defines dcgplan_NAME / dcgplan::NAME.
 function(dcgplan_module name)

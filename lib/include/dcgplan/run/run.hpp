@@ -1,0 +1,87 @@
+#pragma once
+// One planning run as `dcgplan run` makes it, for every front end (the program, the Python
+// module): the run's choices over the scenario's, the system and its start-state checks, the
+// planner's options, the search with every candidate plan checked by the verifier, and the
+// outcome as the result file's data.
+//
+//   run::Run run(loadScenario("benchmark1.yaml"), run::RunChoices{.seed = 4});  // InputError if unusable
+//   std::atomic<bool> stop{false};
+//   run::RunOutcome outcome = run.solve({.stop = &stop});
+//   writeResultFile("benchmark1.h5", outcome.result);
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "dcgplan/control/system.hpp"
+#include "dcgplan/io/result_data.hpp"
+#include "dcgplan/planning/planner.hpp"
+#include "dcgplan/scenario/scenario.hpp"
+
+namespace dcgplan::run {
+
+// The choices of a run beyond the scenario's own; an unset one keeps the scenario's value.
+struct RunChoices {
+  std::string planner = "dcg";  // one of planning::plannerNames()
+  std::optional<std::uint64_t> seed;
+  int threads = 0;  // 0: one per core
+  std::optional<double> time_limit;
+  bool paper = false;  // the paper's preset, applied before the choices below
+  std::optional<SearchStrategy> strategy;  // node selection
+  std::optional<SearchStrategy> targets;   // random controllers' targets
+  std::optional<bool> repeat_transitions;
+  std::optional<double> min_random_duration;
+  std::optional<bool> fail_fast;
+  double optimize_seconds = 0.0;
+  double time_weight = planning::PlannerOptions{}.time_weight;
+  bool save_tree = false;
+};
+
+// The scenario's choices, then the paper's preset, then the choices given one by one.
+void applyChoices(const RunChoices& choices, Scenario& scenario);
+
+// "informed" or "uniform", and back (nothing for another name).
+const char* strategyName(SearchStrategy strategy);
+std::optional<SearchStrategy> strategyNamed(std::string_view name);
+
+// What a run reports as it goes; called from the planner's threads.
+struct RunHooks {
+  const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep what was found
+  std::function<void(const planning::ProgressSample&)> on_progress;  // about once a second
+  std::function<void(const std::string&)> on_verify_failure;         // a plan the verifier refused
+};
+
+struct RunOutcome {
+  planning::PlannerStatus status = planning::PlannerStatus::kFailed;
+  ResultFile result;  // everything the result file holds
+};
+
+// A run ready to plan: owns the scenario (with the choices applied) and the system built from it.
+class Run {
+ public:
+  // Throws InputError for a start state that violates the scenario's own constraints, a goal or
+  // cube start out of every robot's reach, or a planner name that is not offered.
+  Run(Scenario scenario, const RunChoices& choices);
+  Run(const Run&) = delete;  // the system refers to the scenario
+  Run& operator=(const Run&) = delete;
+
+  const Scenario& scenario() const { return scenario_; }
+  const control::System& system() const { return system_; }
+  // The planner's options (threads, seed, time limit, ...), with the verifier as solution check.
+  const planning::PlannerOptions& options() const { return options_; }
+  const std::string& plannerName() const { return planner_; }
+
+  // Plans until the time limit, the stop flag or the end of the optimisation window; the result
+  // carries `command_line` in its /result info. May be called more than once.
+  RunOutcome solve(const RunHooks& hooks, const std::string& command_line) const;
+
+ private:
+  Scenario scenario_;
+  control::System system_;
+  planning::PlannerOptions options_;
+  std::string planner_;
+};
+
+}  // namespace dcgplan::run

@@ -1,0 +1,84 @@
+#include "dcgplan/run/run.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include "dcgplan/control/controller.hpp"
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/verify/solution_check.hpp"
+
+namespace dcgplan::run {
+
+namespace {
+
+// The scenario with the choices applied, for the system to be built from it.
+const Scenario& withChoices(Scenario& scenario, const RunChoices& choices) {
+  applyChoices(choices, scenario);
+  return scenario;
+}
+
+std::string knownPlanner(const std::string& name) {
+  const std::vector<std::string_view> names = planning::plannerNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return name;
+  std::string offered;
+  for (std::string_view n : names) offered += (offered.empty() ? "" : ", ") + std::string(n);
+  throw InputError(Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + offered + ")"});
+}
+
+}  // namespace
+
+const char* strategyName(SearchStrategy strategy) { return strategy == SearchStrategy::kUniform ? "uniform" : "informed"; }
+
+std::optional<SearchStrategy> strategyNamed(std::string_view name) {
+  if (name == "uniform") return SearchStrategy::kUniform;
+  if (name == "informed") return SearchStrategy::kInformed;
+  return std::nullopt;
+}
+
+void applyChoices(const RunChoices& choices, Scenario& scenario) {
+  if (choices.paper) applyPreset(PlannerPreset::kPaper, scenario.planner, scenario.controller);
+  if (choices.strategy) scenario.planner.strategy = *choices.strategy;
+  if (choices.targets) scenario.planner.targets = *choices.targets;
+  if (choices.repeat_transitions) scenario.planner.repeat_transitions = *choices.repeat_transitions;
+  if (choices.min_random_duration) scenario.planner.min_random_duration = *choices.min_random_duration;
+  if (choices.fail_fast) scenario.controller.fail_fast = *choices.fail_fast;
+}
+
+Run::Run(Scenario scenario, const RunChoices& choices)
+    : scenario_(std::move(scenario)), system_(withChoices(scenario_, choices)), planner_(knownPlanner(choices.planner)) {
+  if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system_)) throw InputError(*problem);
+  if (std::vector<Diagnostic> problems = control::reachDiagnostics(system_); !problems.empty()) throw InputError(std::move(problems));
+  const PlannerParameters& p = scenario_.planner;
+  options_.threads = choices.threads > 0 ? choices.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options_.seed = choices.seed.value_or(p.seed);
+  options_.time_limit = choices.time_limit.value_or(p.time_limit);
+  options_.selection = p.strategy == SearchStrategy::kUniform ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
+  options_.targets = p.targets == SearchStrategy::kUniform ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
+  options_.repeat_transitions = p.repeat_transitions;
+  options_.min_random_duration = p.min_random_duration;
+  options_.optimize_seconds = choices.optimize_seconds;
+  options_.time_weight = choices.time_weight;
+  options_.save_tree = choices.save_tree;
+  options_.check_solution = verify::solutionCheck(scenario_, system_.graph());  // success means verified
+}
+
+RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) const {
+  planning::PlannerOptions options = options_;
+  options.stop = hooks.stop;
+  options.on_progress = hooks.on_progress;
+  options.on_verify_failure = hooks.on_verify_failure;
+  const std::unique_ptr<planning::Planner> planner = planning::makePlanner(planner_, system_, options);
+  planning::Termination termination(options.time_limit, hooks.stop, options.optimize_seconds);
+  const planning::PlanOutcome outcome = planner->solve(termination);
+
+  RunOutcome run{outcome.status, makeResultSkeleton(scenario_, system_.graph())};
+  run.result.info.seed = options.seed;
+  run.result.info.threads = options.threads;
+  run.result.info.command_line = command_line;
+  recordOutcome(outcome, system_.jointNames(), run.result);
+  return run;
+}
+
+}  // namespace dcgplan::run
