@@ -1,0 +1,90 @@
+// A run as `dcgplan run` and the Python module make it: choices over the scenario's, the checks
+// before planning, the outcome as the result file's data.
+#include <catch2/catch.hpp>
+#include <atomic>
+#include <cstdlib>
+
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/run/run.hpp"
+#include "dcgplan/scenario/loader.hpp"
+
+using namespace dcgplan;
+
+namespace {
+
+Scenario scenario(const std::string& name) {
+  return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "scenarios" / (name + ".yaml"));
+}
+
+// DCGPLAN_TEST_TIME_SCALE stretches every time limit (sanitizer builds run several times slower).
+double timeScale() {
+  const char* scale = std::getenv("DCGPLAN_TEST_TIME_SCALE");
+  return scale != nullptr && std::atof(scale) > 0.0 ? std::atof(scale) : 1.0;
+}
+
+}  // namespace
+
+TEST_CASE("the run's choices override the scenario's and the paper's preset comes first") {
+  run::RunChoices choices;
+  choices.seed = 7;
+  choices.threads = 1;
+  choices.time_limit = 3.0;
+  choices.paper = true;  // uniform selection and targets, transitions at every expansion
+  choices.targets = SearchStrategy::kInformed;
+  choices.optimize_seconds = 0.5;
+  const run::Run prepared(scenario("one_arm"), choices);
+  const planning::PlannerOptions& o = prepared.options();
+  CHECK(o.seed == 7);
+  CHECK(o.threads == 1);
+  CHECK(o.time_limit == 3.0);
+  CHECK(o.optimize_seconds == 0.5);
+  CHECK(o.selection == planning::NodeSelection::kUniform);
+  CHECK(o.targets == planning::TargetSampling::kInformed);
+  CHECK(o.repeat_transitions);
+  CHECK(o.check_solution);  // every plan is verified
+  CHECK(prepared.scenario().planner.strategy == SearchStrategy::kUniform);
+
+  const run::Run defaults(scenario("one_arm"), run::RunChoices{});
+  CHECK(defaults.options().seed == defaults.scenario().planner.seed);
+  CHECK(defaults.options().threads >= 1);
+  CHECK(defaults.options().selection == planning::NodeSelection::kInformed);
+}
+
+TEST_CASE("a run refuses an unknown planner and a goal out of reach before planning") {
+  run::RunChoices choices;
+  choices.planner = "rrt";
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("unknown planner 'rrt' (offered: dcg)"));
+  try {
+    run::Run(scenario("unreachable_goal"), run::RunChoices{});
+    FAIL("no error");
+  } catch (const InputError& e) {
+    REQUIRE(!e.diagnostics().empty());
+    CHECK(e.diagnostics()[0].line == 20);
+    CHECK(e.diagnostics()[0].key == "goal");
+  }
+}
+
+TEST_CASE("a run solves and records its outcome and a stop flag ends it as interrupted") {
+  run::RunChoices choices;
+  choices.seed = 1;
+  choices.threads = 1;
+  choices.time_limit = 30.0 * timeScale();
+  const run::Run solving(scenario("one_arm"), choices);
+  const run::RunOutcome solved = solving.solve({}, "test");
+  REQUIRE(solved.status == planning::PlannerStatus::kSolved);
+  CHECK(solved.result.result.status == "solved");
+  CHECK(solved.result.info.seed == 1);
+  CHECK(solved.result.info.threads == 1);
+  CHECK(solved.result.info.command_line == "test");
+  CHECK(solved.result.trajectory.size() > 1);
+  CHECK(!solved.result.plan.kind.empty());
+
+  const run::Run stopped(scenario("enclosed_goal"), choices);
+  std::atomic<bool> stop{true};
+  run::RunHooks hooks;
+  hooks.stop = &stop;
+  const run::RunOutcome interrupted = stopped.solve(hooks, "test");
+  CHECK(interrupted.status == planning::PlannerStatus::kInterrupted);
+  CHECK(interrupted.result.result.status == "interrupted");
+  CHECK(interrupted.result.trajectory.size() == 0);
+}
