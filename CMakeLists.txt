@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(DCGPLAN_BUILD_TESTS "Build the test suite" ON)
 option(DCGPLAN_WERROR "Treat warnings in our own code as errors" OFF)
 option(DCGPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(DCGPLAN_BUILD_PYTHON "Build the Python module (pybind11) and its tests" ON)
 option(DCGPLAN_FUZZ "Instrument everything for libFuzzer and build the fuzz targets (clang only; scripts/fuzz.sh)" OFF)
 set(DCGPLAN_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/robots" CACHE PATH
     "Folder of third-party robot descriptions (Franka Panda, KUKA iiwa) used by some tests")
@@ -55,8 +56,20 @@ find_package(valijson REQUIRED)
 # The library's modules in dependency order (lib/src/<module>, tests/<module>).
 set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify run)
 
+include(cmake/python.cmake)
+# Instrumented code (fuzzing, sanitizers) does not load into an uninstrumented Python: such builds
+# have no Python module and no tests of it.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" DCGPLAN_BUILD_TYPE_UPPER)
+if(DCGPLAN_BUILD_PYTHON AND (DCGPLAN_FUZZ OR "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${DCGPLAN_BUILD_TYPE_UPPER}}" MATCHES "-fsanitize"))
+  message(STATUS "dcgplan: no Python module in an instrumented build (fuzzing, sanitizers)")
+  set(DCGPLAN_BUILD_PYTHON OFF)
+endif()
+
 add_subdirectory(lib)
 add_subdirectory(app)
+if(DCGPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DCGPLAN_BUILD_TESTS)
   enable_testing()

@@ -12,8 +12,12 @@ packages=(
   catch2 libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
   # fuzzing (clang with libFuzzer's runtime) and readable sanitizer stacks
   clang libclang-rt-14-dev llvm
-  # sweeps and offline analysis
-  python3 python3-h5py python3-numpy python3-matplotlib python3-yaml parallel
+  # sweeps and offline analysis (pandas: the examples of docs/result-format.md and docs/python.md)
+  python3 python3-h5py python3-numpy python3-matplotlib python3-yaml python3-pandas parallel
+  # the Python module (pybind11) and its tests
+  pybind11-dev python3-dev python3-pytest
+  # the mode graph drawn as the docs show it (dcgplan modes --dot | dot)
+  graphviz
   # a single-node Slurm cluster for the round-trip test of bench.sh --slurm
   slurm-wlm munge
 )

@@ -11,28 +11,9 @@ else()
                  "tests on third-party robots (Panda, iiwa) are not registered")
 endif()
 
-# A Python interpreter with h5py and numpy for the tests that read result files as users do
-# (Debian's /usr/bin/python3 first: the first python3 on PATH may be another one without them).
-# Without one those tests fail under CI=true and warn otherwise; they never pass by skipping in CI.
-if(NOT DEFINED DCGPLAN_PYTHON)
-  set(DCGPLAN_PYTHON "")
-  find_program(DCGPLAN_PYTHON_ON_PATH NAMES python3)
-  foreach(candidate /usr/bin/python3 ${DCGPLAN_PYTHON_ON_PATH})
-    if(EXISTS ${candidate})
-      execute_process(COMMAND ${candidate} -c "import h5py, numpy" RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
-      if(status EQUAL 0)
-        set(DCGPLAN_PYTHON ${candidate})
-        break()
-      endif()
-    endif()
-  endforeach()
-  set(DCGPLAN_PYTHON "${DCGPLAN_PYTHON}" CACHE FILEPATH "Python with h5py and numpy for the tests")
-endif()
-if(DCGPLAN_PYTHON)
-  message(STATUS "dcgplan: Python with h5py for the tests: ${DCGPLAN_PYTHON}")
-else()
-  message(WARNING "dcgplan: no Python with h5py and numpy found (install python3-h5py): the h5py tests fail under CI=true")
-endif()
+# DCGPLAN_PYTHON (cmake/python.cmake): the Python with h5py and numpy for the tests that read result
+# files as users do. Without one those tests fail under CI=true and warn otherwise; they never pass
+# by skipping in CI.
 
 # dcgplan_test(NAME SOURCES... LIBS targets...): a Catch2 executable registered with ctest.
 function(dcgplan_test name)
@@ -54,7 +35,7 @@ function(dcgplan_count_allocations target)
   target_link_options(${target} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endfunction()
 
-foreach(module IN LISTS DCGPLAN_MODULES ITEMS cli scripts fuzz)
+foreach(module IN LISTS DCGPLAN_MODULES ITEMS cli scripts fuzz python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

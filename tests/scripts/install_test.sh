@@ -41,4 +41,19 @@ grep -q "verify: ok" "$WORK/last.out" || fail "the consumer's result does not ve
 grep -q "schema 1" "$WORK/last.out" || fail "DCGPLAN_SCHEMA_FILE does not name the installed schema"
 # The file it wrote is a result like the program's.
 expect_rc 0 "$prefix/bin/dcgplan" verify "$WORK/one_arm.h5"
+
+# The Python module, when the build has one: in the interpreter's package folder under the prefix,
+# importable from there alone, planning as the program does.
+module_dir=$(sed -n 's/^DCGPLAN_PYTHON_INSTALL_DIR:PATH=//p' "$BUILD/CMakeCache.txt")
+if compgen -G "$BUILD/python/dcgplan.*.so" >/dev/null; then
+  [[ -n $module_dir ]] || fail "the build has a Python module but no DCGPLAN_PYTHON_INSTALL_DIR"
+  compgen -G "$prefix/$module_dir/dcgplan.*.so" >/dev/null || fail "the Python module is not in $prefix/$module_dir"
+  python=$(sed -n 's/^DCGPLAN_PYTHON:FILEPATH=//p' "$BUILD/CMakeCache.txt")
+  (cd "$WORK" && export PYTHONPATH="$prefix/$module_dir" && expect_rc 0 "$python" -c "
+import sys, dcgplan
+assert dcgplan.__file__.startswith('$prefix/'), dcgplan.__file__
+r = dcgplan.plan(dcgplan.load_scenario('$SRC/tests/data/scenarios/one_arm.yaml'), seed=1, threads=1, output='one_arm_py.h5')
+assert r.status == 'solved' and dcgplan.verify('one_arm_py.h5')['ok'], r
+")
+fi
 echo "install: $(find "$prefix" -type f | wc -l) files under the prefix; a find_package(dcgplan) project planned and verified one_arm"

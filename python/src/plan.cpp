@@ -1,0 +1,178 @@
+// dcgplan.plan: one run as `dcgplan run` makes it (run::Run), without the GIL, stopped by Ctrl-C.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <future>
+#include <sstream>
+#include <thread>
+
+#include "bindings.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/planning/planner.hpp"
+#include "dcgplan/run/run.hpp"
+
+namespace dcgplan::python {
+
+namespace {
+
+// How often the calling thread looks for a signal (Ctrl-C) while the planner runs.
+constexpr std::chrono::milliseconds kSignalPollPeriod{50};
+
+SearchStrategy strategyArgument(const std::string& value, const char* name) {
+  if (const std::optional<SearchStrategy> s = run::strategyNamed(value)) return *s;
+  throw py::value_error(std::string(name) + " must be 'informed' or 'uniform', not '" + value + "'");
+}
+
+// The call as it would be typed, for the result's command_line.
+std::string callText(const Scenario& scenario, const run::RunChoices& c, const std::optional<std::string>& strategy,
+                     const std::optional<std::string>& targets, const std::optional<std::filesystem::path>& output) {
+  std::ostringstream out;
+  out << "dcgplan.plan(" << scenario.name;
+  if (c.seed) out << ", seed=" << *c.seed;
+  if (c.threads > 0) out << ", threads=" << c.threads;
+  if (c.time_limit) out << ", time_limit=" << *c.time_limit;
+  if (strategy) out << ", strategy='" << *strategy << "'";
+  if (targets) out << ", targets='" << *targets << "'";
+  if (c.optimize_seconds > 0) out << ", optimize=" << c.optimize_seconds;
+  if (c.planner != "dcg") out << ", planner='" << c.planner << "'";
+  if (c.paper) out << ", paper=True";
+  if (output) out << ", output='" << output->string() << "'";
+  out << ")";
+  return out.str();
+}
+
+// Runs the planner in a thread of its own while the calling thread, without the GIL, waits for it
+// and every kSignalPollPeriod takes the GIL to let Python handle pending signals. A signal
+// handler that raises (Ctrl-C: KeyboardInterrupt) sets the stop flag; the planner then ends with
+// what it has (status "interrupted") and the exception is returned, to be raised after the
+// result was written. Python runs signal handlers in the main thread only; called from another
+// thread, the planner runs to its own end.
+run::RunOutcome solveWatchingSignals(const run::Run& prepared, const std::string& command_line,
+                                     std::optional<py::error_already_set>& pending_signal) {
+  std::atomic<bool> stop{false};
+  std::optional<run::RunOutcome> outcome;
+  std::exception_ptr failure;
+  std::promise<void> finished;
+  std::future<void> done = finished.get_future();
+  {
+    py::gil_scoped_release release;
+    std::thread planner([&] {
+      try {
+        run::RunHooks hooks;
+        hooks.stop = &stop;
+        outcome = prepared.solve(hooks, command_line);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      finished.set_value();
+    });
+    while (done.wait_for(kSignalPollPeriod) != std::future_status::ready) {
+      py::gil_scoped_acquire acquire;
+      if (!pending_signal && PyErr_CheckSignals() != 0) {
+        pending_signal.emplace();  // takes the exception the handler raised
+        stop.store(true);
+      }
+    }
+    planner.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  return std::move(*outcome);
+}
+
+ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, std::optional<int> threads,
+                  std::optional<double> time_limit, std::optional<std::string> strategy, std::optional<std::string> targets,
+                  double optimize, const std::string& planner, std::optional<std::filesystem::path> output, bool paper,
+                  std::optional<bool> repeat_transitions, std::optional<double> min_random_duration,
+                  std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree) {
+  run::RunChoices choices;
+  const std::vector<std::string_view> planners = planning::plannerNames();
+  if (std::find(planners.begin(), planners.end(), planner) == planners.end()) {
+    std::string offered;
+    for (std::string_view name : planners) offered += (offered.empty() ? "'" : ", '") + std::string(name) + "'";
+    throw py::value_error("unknown planner '" + planner + "' (offered: " + offered + ")");
+  }
+  choices.planner = planner;
+  choices.seed = seed;
+  if (threads) {
+    if (*threads < 1) throw py::value_error("threads must be at least 1, not " + std::to_string(*threads));
+    choices.threads = *threads;
+  }
+  if (time_limit && !(*time_limit > 0)) throw py::value_error("time_limit must be positive");
+  choices.time_limit = time_limit;
+  if (strategy) choices.strategy = strategyArgument(*strategy, "strategy");
+  if (targets) choices.targets = strategyArgument(*targets, "targets");
+  if (!(optimize >= 0)) throw py::value_error("optimize must be 0 or more (seconds)");
+  choices.optimize_seconds = optimize;
+  choices.paper = paper;
+  choices.repeat_transitions = repeat_transitions;
+  if (min_random_duration && !(*min_random_duration >= 0)) throw py::value_error("min_random_duration must be 0 or more");
+  choices.min_random_duration = min_random_duration;
+  choices.fail_fast = fail_fast;
+  if (time_weight) {
+    if (!(*time_weight >= 0)) throw py::value_error("time_weight must be 0 or more");
+    choices.time_weight = *time_weight;
+  }
+  choices.save_tree = save_tree;
+
+  std::optional<run::Run> prepared;
+  try {
+    py::gil_scoped_release release;
+    prepared.emplace(scenario, choices);
+  } catch (const InputError& e) {
+    raiseInputError(ErrorClass::kScenario, e);
+  }
+  if (output) checkResultFileWritable(*output);  // fail before planning, not after (InputError)
+
+  std::optional<py::error_already_set> pending_signal;
+  run::RunOutcome outcome = solveWatchingSignals(*prepared, callText(scenario, choices, strategy, targets, output), pending_signal);
+  ResultHandle result{std::make_shared<const ResultFile>(std::move(outcome.result)), std::nullopt};
+  if (output) {
+    py::gil_scoped_release release;
+    writeResultFile(*output, *result.data);  // atomic; ResultWriteError becomes OSError
+    result.file = output->string();
+  }
+  if (pending_signal) {
+    // The interrupted run's result goes with the exception (KeyboardInterrupt.result).
+    pending_signal->value().attr("result") = py::cast(result);
+    throw std::move(*pending_signal);
+  }
+  return result;
+}
+
+}  // namespace
+
+void bindPlan(py::module_& m) {
+  m.def("plan", &plan, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
+        py::arg("time_limit") = py::none(), py::arg("strategy") = py::none(), py::arg("targets") = py::none(),
+        py::arg("optimize") = 0.0, py::arg("planner") = "dcg", py::arg("output") = py::none(), py::kw_only(),
+        py::arg("paper") = false, py::arg("repeat_transitions") = py::none(), py::arg("min_random_duration") = py::none(),
+        py::arg("fail_fast") = py::none(), py::arg("time_weight") = py::none(), py::arg("save_tree") = false,
+        R"(Plans `scenario` (a dcgplan.Scenario) as `dcgplan run` does and returns a dcgplan.Result.
+
+Every candidate plan is checked by the verifier before it counts (the checks of verify()), so a
+"solved" result holds a trajectory that verify() accepts. The arguments are those of
+`dcgplan run`; None keeps the scenario's value (Scenario.planner):
+  seed          the random generators' seed (int >= 0)
+  threads       planner threads (default: one per core; 1 with a seed is deterministic)
+  time_limit    wall-clock limit in seconds
+  strategy      node selection: 'informed' or 'uniform' (the paper's)
+  targets       random controllers' targets: 'informed' or 'uniform' (the paper's)
+  optimize      after the first solution keep searching this many seconds for a faster one
+  planner       the planner by name ('dcg')
+  output        a result file to write (str or os.PathLike), the file `dcgplan run -o` writes, atomically
+  paper, repeat_transitions, min_random_duration, fail_fast, time_weight, save_tree (keywords):
+                as the options of `dcgplan run` with those names (docs/planner.md)
+
+The GIL is released while planning: other Python threads run. Ctrl-C (SIGINT, or any signal
+handler that raises) stops the search: the result found so far is written to `output` (status
+"interrupted"), then the handler's exception (KeyboardInterrupt) is raised with that Result as
+its `result` attribute. Signals are handled when plan() runs in the main thread.
+Raises ScenarioError for a start state that violates the scenario's constraints or a goal out of
+reach, InputError for an output that cannot be created, OSError when writing it fails, and
+ValueError for a bad argument.)");
+}
+
+}  // namespace dcgplan::python

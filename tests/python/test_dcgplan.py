@@ -1,0 +1,270 @@
+"""The Python module dcgplan: scenarios, planning, result files, the verifier (docs/python.md)."""
+import os
+import re
+import shutil
+import signal
+import threading
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+import dcgplan
+
+DIAGNOSTIC = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<column>\d+): ")
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def texts(values):
+    return [text(v) for v in values]
+
+
+# --- scenarios ------------------------------------------------------------------------------
+
+def test_load_scenario_reads_benchmark1(benchmark1, source_dir):
+    s = benchmark1
+    assert s.name == "benchmark1"
+    assert s.file == str(source_dir / "scenarios" / "benchmark1.yaml")
+    assert s.robot_names == ["A", "B"]
+    assert [r.name for r in s.robots] == ["A", "B"]
+    assert s.robots[0].joint_names == [f"joint_{i}" for i in range(1, 8)]
+    assert s.joint_names == [f"{r}/joint_{i}" for r in "AB" for i in range(1, 8)]
+    assert s.robots[0].start.shape == (7,)
+    assert np.all(s.robots[0].position_lower < s.robots[0].position_upper)
+    assert s.mode_count == 24 and len(s.modes) == 24
+    assert "table:-z" in s.modes and "A:+x" in s.modes
+    assert s.surfaces == ["table", "belt"]
+    assert s.goal["support"] == "table"
+    np.testing.assert_allclose(s.goal["position_min"][:2], [0.50, 0.50])
+    np.testing.assert_allclose(s.goal["position_max"][:2], [0.60, 0.60])
+    np.testing.assert_allclose(s.object["size"], [0.06, 0.06, 0.06])
+    assert s.object["start_support"] == "table"
+    assert s.planner["strategy"] == "informed" and s.planner["time_limit"] > 0
+    assert s.controller["dt"] == pytest.approx(0.01)
+    assert "benchmark1" in repr(s) and "24 modes" in repr(s)
+
+
+def test_from_yaml_equals_the_file(benchmark1):
+    again = dcgplan.Scenario.from_yaml(benchmark1.yaml, name=benchmark1.file)
+    assert again.name == benchmark1.name
+    assert again.yaml == benchmark1.yaml
+    assert again.modes == benchmark1.modes
+    assert again.joint_names == benchmark1.joint_names
+    np.testing.assert_array_equal(again.robots[1].start, benchmark1.robots[1].start)
+
+
+def test_from_yaml_reports_every_diagnostic_at_string():
+    yaml = "name: broken\nrobts: []\nobject: {size: [0.06, 0.06]}\n"
+    with pytest.raises(dcgplan.ScenarioError) as caught:
+        dcgplan.Scenario.from_yaml(yaml)
+    error = caught.value
+    assert isinstance(error, ValueError) and isinstance(error, dcgplan.InputError)
+    assert len(error.diagnostics) >= 2
+    for d in error.diagnostics:
+        assert d.file == "<string>" and d.line >= 1 and d.column >= 1
+        assert DIAGNOSTIC.match(str(d)), str(d)
+    assert str(error) == "\n".join(str(d) for d in error.diagnostics)
+    assert "<string>:2:1: robts: unknown key 'robts'" in str(error)
+    assert any(d.key == "object.size" and d.line == 3 for d in error.diagnostics)
+
+
+def test_load_scenario_reports_every_diagnostic_of_a_file(source_dir):
+    path = source_dir / "tests" / "data" / "invalid" / "several-errors.yaml"
+    expected = (path.with_suffix(".expected")).read_text().splitlines()
+    with pytest.raises(dcgplan.ScenarioError) as caught:
+        dcgplan.load_scenario(path)
+    assert str(caught.value).splitlines() == [f"{path}:{line}" for line in expected]
+    assert [(d.line, d.column) for d in caught.value.diagnostics] == [
+        tuple(int(n) for n in line.split(":")[:2]) for line in expected]
+
+
+def test_load_scenario_of_a_missing_file(tmp_path):
+    with pytest.raises(dcgplan.ScenarioError, match="cannot open the file") as caught:
+        dcgplan.load_scenario(tmp_path / "nothing.yaml")
+    assert caught.value.diagnostics[0].file == str(tmp_path / "nothing.yaml")
+
+
+# --- planning -------------------------------------------------------------------------------
+
+def test_plan_solves_benchmark1_and_writes_the_file(solved):
+    result, output, _, _, _ = solved
+    assert result.status == "solved" and result.solved
+    assert result.file == str(output) and output.exists()
+    assert result.scenario_name == "benchmark1" and result.seed == 1 and result.threads == 1
+    assert "dcgplan.plan(benchmark1, seed=1, threads=1" in result.command_line
+    assert 0 < result.planning_time_s < 60 and result.execution_time_s > 1
+    assert result.tree_nodes > 1 and result.iterations > 0 and result.controllers_simulated > 0
+    assert sum(result.outcomes.values()) == result.controllers_simulated
+    tr = result.trajectory
+    n = len(tr)
+    assert n > 100 and tr.q.shape == (n, 14) and tr.qd.shape == (n, 14) and tr.u.shape == (n, 14)
+    assert tr.t.shape == (n,) and tr.object_pose.shape == (n, 7) and tr.object_twist.shape == (n, 6)
+    assert np.all(np.diff(tr.t) > 0)
+    assert tr.t[-1] == pytest.approx(result.execution_time_s)
+    assert tr.mode_names[0] == "table:-z" and tr.mode_names[-1].startswith("table:")
+    assert list(tr.mode_names) == [result.modes[i] for i in tr.mode]
+    assert not tr.q.flags.writeable  # a view of the result, read-only
+    plan = result.plan
+    assert len(plan) >= 2 and plan[0]["from_mode"] == "table:-z"
+    assert {c["kind"] for c in plan} <= {"random", "transition"}
+    assert all((c["target_q"] is None) == (c["kind"] == "transition") for c in plan)
+    assert result.summary()["plan_controllers"] == len(plan)
+    assert len(result.progress["t_wall"]) >= 1
+
+
+def test_plan_arrays_equal_the_files_datasets(solved):
+    result, output, _, _, _ = solved
+    tr = result.trajectory
+    with h5py.File(output, "r") as f:
+        for name in ("t", "q", "qd", "u", "object_pose", "object_twist", "mode"):
+            np.testing.assert_array_equal(getattr(tr, name), f["trajectory"][name][()], err_msg=name)
+        assert texts(f["trajectory/q"].attrs["columns"]) == tr.joint_names == result.joint_names
+        modes = texts(f["modes/name"][()])
+        assert modes == result.modes
+        assert list(tr.mode_names) == [modes[i] for i in f["trajectory/mode"][()]]
+        attrs = f["result"].attrs
+        assert text(attrs["status"]) == result.status
+        for key, value in result.statistics.items():
+            assert attrs[key] == value or (np.isnan(attrs[key]) and np.isnan(value)), key
+        assert texts(f["plan/kind"][()]) == [c["kind"] for c in result.plan]
+        np.testing.assert_array_equal(f["plan/t_start"][()], [c["t_start"] for c in result.plan])
+        np.testing.assert_array_equal(f["progress/tree_nodes"][()], result.progress["tree_nodes"])
+        assert dict(zip(texts(f["result/outcome_names"][()]), f["result/outcome_counts"][()])) == result.outcomes
+        assert text(f.attrs["command_line"]) == result.command_line
+
+
+def test_read_result_equals_plans_result(solved):
+    result, output, _, _, _ = solved
+    back = dcgplan.read_result(output)
+    assert back.file == str(output)
+    assert back.summary() == result.summary()
+    assert back.statistics == result.statistics and back.outcomes == result.outcomes
+    assert back.modes == result.modes and back.joint_names == result.joint_names
+    assert back.created_utc == result.created_utc and back.scenario_yaml == result.scenario_yaml
+    for name in ("t", "q", "qd", "u", "object_pose", "object_twist", "mode", "mode_names"):
+        np.testing.assert_array_equal(getattr(back.trajectory, name), getattr(result.trajectory, name), err_msg=name)
+    assert len(back.plan) == len(result.plan)
+    for a, b in zip(back.plan, result.plan):
+        assert {k: v for k, v in a.items() if k != "target_q"} == {k: v for k, v in b.items() if k != "target_q"}
+        np.testing.assert_array_equal(a["target_q"], b["target_q"]) if a["target_q"] is not None else None
+    for key in ("t_wall", "tree_nodes", "best_execution_time"):
+        np.testing.assert_array_equal(back.progress[key], result.progress[key])
+
+
+def test_verify_accepts_the_plan(solved):
+    result, output, _, _, _ = solved
+    report = dcgplan.verify(output)
+    assert report["ok"] is True and report["violations"] == [] and report["violation_count"] == 0
+    assert report["samples"] == len(result.trajectory) and report["joints"] == 14
+    assert report["scenario"] == "benchmark1" and report["status"] == "solved"
+    assert report["checked_pairs"] > 0 and report["excluded_pairs"]
+    assert "OK: no violations" in report["text"]
+    assert dcgplan.verify(result)["ok"] is True  # the same checks on the object
+
+
+def test_verify_reports_a_tampered_trajectory(solved, tmp_path):
+    _, output, _, _, _ = solved
+    tampered = tmp_path / "tampered.h5"
+    shutil.copy(output, tampered)
+    with h5py.File(tampered, "r+") as f:
+        q = f["trajectory/q"]
+        row = q[50]
+        row[3] += 0.5  # A/joint_4 jumps: not what its velocity says
+        q[50] = row
+    report = dcgplan.verify(tampered)
+    assert report["ok"] is False
+    assert report["counts"].get("joint_continuity", 0) > 0
+    jump = [v for v in report["violations"] if v["kind"] == "joint_continuity"]
+    assert jump and jump[0]["subject"] == "A/joint_4" and jump[0]["first_sample"] in (50, 51)
+    assert "joint_continuity" in report["text"]
+
+
+def test_plan_releases_the_gil(solved):
+    _, _, ticks, start, end = solved
+    during = [t for t in ticks if start < t < end]
+    # Ticks every 5 ms, from a thread that runs only without the GIL held by plan().
+    assert end - start > 0.2, "the plan was too short to tell"
+    assert len(during) >= 0.25 * (end - start) / 0.005, (len(during), end - start)
+
+
+def test_plan_is_stopped_by_ctrl_c(source_dir, tmp_path):
+    # A scenario without a solution: only the time limit or a stop ends the search.
+    scenario = dcgplan.load_scenario(source_dir / "tests" / "data" / "scenarios" / "enclosed_goal.yaml")
+    output = tmp_path / "stopped.h5"
+    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt) as caught:
+            dcgplan.plan(scenario, seed=1, threads=1, time_limit=60, output=output)
+    finally:
+        timer.cancel()
+    elapsed = time.monotonic() - start
+    assert elapsed < 15, f"the plan went on for {elapsed:.1f} s after Ctrl-C"
+    interrupted = caught.value.result
+    assert interrupted.status == "interrupted" and interrupted.file == str(output)
+    assert 0.5 < interrupted.planning_time_s < 15
+    assert len(interrupted.trajectory) == 0
+    assert dcgplan.read_result(output).status == "interrupted"
+    assert [p.name for p in tmp_path.iterdir()] == ["stopped.h5"]  # no temporary file left
+
+
+def test_plan_refuses_bad_arguments(benchmark1, source_dir, tmp_path):
+    with pytest.raises(ValueError, match="strategy must be 'informed' or 'uniform'"):
+        dcgplan.plan(benchmark1, strategy="greedy")
+    with pytest.raises(ValueError, match="threads must be at least 1"):
+        dcgplan.plan(benchmark1, threads=0)
+    with pytest.raises(ValueError, match="time_limit must be positive"):
+        dcgplan.plan(benchmark1, time_limit=-1)
+    with pytest.raises(ValueError, match="unknown planner 'rrt'"):
+        dcgplan.plan(benchmark1, planner="rrt")
+    with pytest.raises(dcgplan.InputError) as caught:
+        dcgplan.plan(benchmark1, output=tmp_path / "no" / "such" / "folder" / "x.h5")
+    assert caught.value.diagnostics and not (tmp_path / "no").exists()
+    unreachable = dcgplan.load_scenario(source_dir / "tests" / "data" / "scenarios" / "unreachable_goal.yaml")
+    with pytest.raises(dcgplan.ScenarioError) as caught:
+        dcgplan.plan(unreachable, output=tmp_path / "bad.h5")
+    assert "unreachable_goal.yaml:20:3: goal: no robot's tool reaches the goal region" in str(caught.value)
+    assert not (tmp_path / "bad.h5").exists()
+
+
+# --- result files ---------------------------------------------------------------------------
+
+def test_read_result_refuses_what_is_not_a_result(tmp_path):
+    not_hdf5 = tmp_path / "notes.h5"
+    not_hdf5.write_text("not HDF5\n")
+    with pytest.raises(dcgplan.ResultFileError) as caught:
+        dcgplan.read_result(not_hdf5)
+    assert isinstance(caught.value, ValueError)
+    assert caught.value.diagnostics[0].file == str(not_hdf5)
+    with pytest.raises(dcgplan.ResultFileError):
+        dcgplan.verify(tmp_path / "missing.h5")
+    with h5py.File(tmp_path / "other.h5", "w") as f:
+        f.attrs["format"] = "something-else"
+    with pytest.raises(dcgplan.ResultFileError, match="not a dcgplan result file"):
+        dcgplan.read_result(tmp_path / "other.h5")
+
+
+# --- the reference --------------------------------------------------------------------------
+
+def test_every_function_class_and_property_has_a_docstring():
+    assert dcgplan.__doc__ and dcgplan.__version__
+    public = [name for name in dir(dcgplan) if not name.startswith("_")]
+    assert {"load_scenario", "Scenario", "plan", "Result", "Trajectory", "read_result", "verify",
+            "ScenarioError", "ResultFileError", "InputError", "Diagnostic", "Robot"} <= set(public)
+    missing = []
+    for name in public:
+        obj = getattr(dcgplan, name)
+        if not (obj.__doc__ or "").strip():
+            missing.append(name)
+        if isinstance(obj, type) and not issubclass(obj, BaseException):
+            for attr, member in vars(obj).items():
+                if attr.startswith("_") or attr == "__len__":
+                    continue
+                if not (getattr(member, "__doc__", None) or "").strip():
+                    missing.append(f"{name}.{attr}")
+    assert not missing, f"no docstring: {missing}"
