@@ -22,6 +22,14 @@ set_tests_properties(scripts:bench_sweep PROPERTIES PROCESSORS 2)
 # The node offers both cores to the array; the local run has two jobs at a time.
 set_tests_properties(scripts:slurm_roundtrip PROPERTIES PROCESSORS 2 TIMEOUT 400)
 
+# The commands of README.md and docs/*.md as a user runs them (the Python module's examples too).
+if(DCGPLAN_BUILD_PYTHON)
+  add_test(NAME scripts:docs_commands
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands.sh
+            $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_commands ${DCGPLAN_PYTHON_MODULE_DIR})
+  set_tests_properties(scripts:docs_commands PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77 LABELS scripts PROCESSORS 2)
+endif()
+
 # Faults during a run (tests/scripts/faults_test.sh): kill -9 of runs and sweeps, unwritable
 # output, a full disk. disk-full and the read-only case mount a tmpfs (root); without it they fail
 # under CI=true and are skipped otherwise.
