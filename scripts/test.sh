@@ -68,7 +68,9 @@ if [[ -z $sanitize ]]; then
   # each instrumented, through the same code as test_planning and cli:run), the two kill -9
   # trials (they test what is on disk after a kill, which instrumentation does not change), the
   # tests of the sweep and report scripts (their dcgplan runs are cli:run's) and the install test
-  # (a user's project does not link the sanitizers' runtime).
+  # (a user's project does not link the sanitizers' runtime). The Python module is not built in
+  # instrumented builds (CMake leaves it out: instrumented code does not load into Python), so its
+  # tests are not registered there.
   scripts/fuzz.sh --build-all 0
   sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:)'
   # A fixed seed: the same inputs on every CI run, so a finding comes from a change of the code.
