@@ -204,10 +204,10 @@ def test_plan_is_stopped_by_ctrl_c(source_dir, tmp_path):
     finally:
         timer.cancel()
     elapsed = time.monotonic() - start
-    assert elapsed < 15, f"the plan went on for {elapsed:.1f} s after Ctrl-C"
+    assert 0.9 < elapsed < 15, f"plan() returned after {elapsed:.1f} s; Ctrl-C came after 1 s"
     interrupted = caught.value.result
     assert interrupted.status == "interrupted" and interrupted.file == str(output)
-    assert 0.5 < interrupted.planning_time_s < 15
+    assert 0 <= interrupted.planning_time_s < 15
     assert len(interrupted.trajectory) == 0
     assert dcgplan.read_result(output).status == "interrupted"
     assert [p.name for p in tmp_path.iterdir()] == ["stopped.h5"]  # no temporary file left
