@@ -4,9 +4,9 @@
 // planner's options, the search with every candidate plan checked by the verifier, and the
 // outcome as the result file's data.
 //
-//   run::Run run(loadScenario("benchmark1.yaml"), run::RunChoices{.seed = 4});  // InputError if unusable
-//   std::atomic<bool> stop{false};
-//   run::RunOutcome outcome = run.solve({.stop = &stop});
+//   const run::Run prepared(loadScenario("benchmark1.yaml"), run::RunChoices{.seed = 4});  // InputError if unusable
+//   std::atomic<bool> stop{false};  // set it to end the search (Ctrl-C)
+//   run::RunOutcome outcome = prepared.solve({.stop = &stop}, "how the run was made");
 //   writeResultFile("benchmark1.h5", outcome.result);
 
 #include <atomic>
