@@ -11,7 +11,8 @@ command may use what an earlier one wrote, as a reader following the docs would)
   install) does not hide the others;
 - lines starting with "$ " in blocks without a language (examples with their output);
 - ```python blocks, each as one program.
-Every command must exit 0, or with the code EXPECTED_EXIT gives it. A command that cannot run in
+Every command must exit 0, or with the code EXPECTED_EXIT gives it; a command of EXACT_OUTPUT must
+print exactly the lines the docs show after it. A command that cannot run in
 a test is in EXCLUDED with the reason; an exclusion that matches nothing in the docs fails the
 test, so the list stays honest.
 """
@@ -46,6 +47,11 @@ EXCLUDED = [
 EXPECTED_EXIT = {
     "dcgplan validate tests/data/invalid/several-errors.yaml": 2,
 }
+# "$ " commands whose output the docs show exactly (the others show timings or elide with "..."):
+# the lines shown must be the lines printed (stdout, then stderr).
+EXACT_OUTPUT = {
+    "dcgplan validate tests/data/invalid/several-errors.yaml",
+}
 TIMEOUT_S = 300
 
 FENCE = re.compile(r"^```\s*([\w+-]*)")
@@ -65,32 +71,45 @@ def blocks(path):
             lines.append((number, line))
 
 
+def prompted_commands(lines):
+    """(line number, command, the output lines shown after it) of the "$ " lines of a block."""
+    found = []
+    for n, line in lines:
+        if line.startswith("$ "):
+            found.append((n, line[2:], []))
+        elif found:
+            found[-1][2].append(line)
+    return found
+
+
 def commands(path):
-    """(line number, kind, text) of every command a user is shown to run."""
+    """(line number, kind, text, shown output or None) of every command a user is shown to run."""
     for language, start, lines in blocks(path):
         if language == "python":
-            yield start, "python", "\n".join(line for _, line in lines) + "\n"
+            yield start, "python", "\n".join(line for _, line in lines) + "\n", None
             continue
-        prompted = [(n, line[2:]) for n, line in lines if line.startswith("$ ")]
+        prompted = prompted_commands(lines)
         if prompted or language not in ("sh", "bash", "console", "shell"):
-            chosen = prompted
-        else:
-            chosen, pending = [], None
-            for n, line in lines:
-                if pending is not None:
-                    pending = (pending[0], pending[1] + " " + line.strip())
-                elif line.strip() and not line.lstrip().startswith("#"):
-                    pending = (n, line.strip())
-                else:
-                    continue
-                if pending[1].endswith("\\"):
-                    pending = (pending[0], pending[1][:-1].rstrip())
-                else:
-                    chosen.append(pending)
-                    pending = None
+            for n, command, shown in prompted:
+                for part in command.split(" && "):
+                    yield n, "sh", part.strip(), shown
+            continue
+        chosen, pending = [], None
+        for n, line in lines:
+            if pending is not None:
+                pending = (pending[0], pending[1] + " " + line.strip())
+            elif line.strip() and not line.lstrip().startswith("#"):
+                pending = (n, line.strip())
+            else:
+                continue
+            if pending[1].endswith("\\"):
+                pending = (pending[0], pending[1][:-1].rstrip())
+            else:
+                chosen.append(pending)
+                pending = None
         for n, command in chosen:
             for part in command.split(" && "):
-                yield n, "sh", part.strip()
+                yield n, "sh", part.strip(), None
 
 
 def exclusion(command):
@@ -103,11 +122,11 @@ def exclusion(command):
 def main():
     source, root = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     docs = [source / "README.md"] + sorted((source / "docs").glob("*.md"))
-    used_exclusions, failures, ran = set(), [], 0
+    used_exclusions, used_outputs, failures, ran = set(), set(), [], 0
     started = time.monotonic()
     for doc in docs:
         where = doc.relative_to(source)
-        for number, kind, text in commands(doc):
+        for number, kind, text, shown_output in commands(doc):
             label = f"{where}:{number}"
             if kind == "sh":
                 index, reason = exclusion(text)
@@ -122,7 +141,8 @@ def main():
                 program.write_text(text)
                 argv = ["/usr/bin/python3", str(program)]
                 shown = f"python block ({len(text.splitlines())} lines)"
-            want = EXPECTED_EXIT.get(re.sub(r"^build/app/", "", text), 0) if kind == "sh" else 0
+            command = re.sub(r"^build/app/", "", text)
+            want = EXPECTED_EXIT.get(command, 0) if kind == "sh" else 0
             t0 = time.monotonic()
             try:
                 run = subprocess.run(argv, cwd=root, capture_output=True, text=True, timeout=TIMEOUT_S)
@@ -135,9 +155,18 @@ def main():
                 failures.append(label)
                 print(f"FAIL {label}: exit {code}, expected {want}: {text}\n--- stdout\n{out[-3000:]}\n--- stderr\n{err[-3000:]}",
                       file=sys.stderr, flush=True)
+            elif kind == "sh" and command in EXACT_OUTPUT:
+                used_outputs.add(command)
+                printed = (out + err).splitlines()
+                if printed != shown_output:
+                    failures.append(label)
+                    print(f"FAIL {label}: the docs show\n" + "\n".join(shown_output or []) + "\n--- it printed\n" +
+                          "\n".join(printed), file=sys.stderr, flush=True)
     stale = [EXCLUDED[i][0] for i in range(len(EXCLUDED)) if i not in used_exclusions]
+    stale += sorted(EXACT_OUTPUT - used_outputs)
     for pattern in stale:
-        print(f"FAIL: the exclusion {pattern!r} matches no command of the docs any more: remove it", file=sys.stderr)
+        print(f"FAIL: {pattern!r} (EXCLUDED or EXACT_OUTPUT) matches no command of the docs any more: remove it",
+              file=sys.stderr)
     print(f"docs: {ran} commands and programs run, {len(used_exclusions)} excluded, {len(failures)} failed, "
           f"{time.monotonic() - started:.0f} s")
     if ran == 0:
