@@ -6,8 +6,11 @@
 #include <chrono>
 #include <exception>
 #include <future>
+#include <mutex>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "bindings.hpp"
 #include "dcgplan/io/result_file.hpp"
@@ -44,25 +47,59 @@ std::string callText(const Scenario& scenario, const run::RunChoices& c, const s
   return out.str();
 }
 
+// The planner's progress samples, handed from its threads to the calling thread.
+class ProgressMailbox {
+ public:
+  void post(const planning::ProgressSample& sample) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    samples_.push_back(sample);
+  }
+  std::vector<planning::ProgressSample> take() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(samples_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<planning::ProgressSample> samples_;
+};
+
+py::dict progressDict(const planning::ProgressSample& p) {
+  py::dict d;
+  d["t_wall"] = p.t_wall;
+  d["tree_nodes"] = p.tree_nodes;
+  d["modes_reached"] = p.modes_reached;
+  d["nodes_per_second"] = p.nodes_per_second;
+  d["best_execution_time"] = p.best_execution_time;
+  return d;
+}
+
 // Runs the planner in a thread of its own while the calling thread, without the GIL, waits for it
-// and every kSignalPollPeriod takes the GIL to let Python handle pending signals. A signal
-// handler that raises (Ctrl-C: KeyboardInterrupt) sets the stop flag; the planner then ends with
-// what it has (status "interrupted") and the exception is returned, to be raised after the
-// result was written. Python runs signal handlers in the main thread only; called from another
-// thread, the planner runs to its own end.
-run::RunOutcome solveWatchingSignals(const run::Run& prepared, const std::string& command_line,
-                                     std::optional<py::error_already_set>& pending_signal) {
+// and every kSignalPollPeriod takes the GIL to let Python handle pending signals and to hand the
+// progress samples to `progress`. An exception from a signal handler (Ctrl-C: KeyboardInterrupt)
+// or from `progress` sets the stop flag; the planner then ends with what it has (status
+// "interrupted") and the exception is kept in `pending`, to be raised after the result was
+// written. Python runs signal handlers in the main thread only; called from another thread, the
+// planner is stopped by its time limit or by `progress`.
+run::RunOutcome solveWatchingPython(const run::Run& prepared, const std::string& command_line, const py::object& progress,
+                                    std::optional<py::error_already_set>& pending) {
   std::atomic<bool> stop{false};
+  ProgressMailbox mailbox;
   std::optional<run::RunOutcome> outcome;
   std::exception_ptr failure;
   std::promise<void> finished;
   std::future<void> done = finished.get_future();
+  const auto stopWith = [&](py::error_already_set error) {
+    if (!pending) pending.emplace(std::move(error));
+    stop.store(true);
+  };
   {
     py::gil_scoped_release release;
     std::thread planner([&] {
       try {
         run::RunHooks hooks;
         hooks.stop = &stop;
+        hooks.on_progress = [&mailbox](const planning::ProgressSample& sample) { mailbox.post(sample); };
         outcome = prepared.solve(hooks, command_line);
       } catch (...) {
         failure = std::current_exception();
@@ -71,9 +108,14 @@ run::RunOutcome solveWatchingSignals(const run::Run& prepared, const std::string
     });
     while (done.wait_for(kSignalPollPeriod) != std::future_status::ready) {
       py::gil_scoped_acquire acquire;
-      if (!pending_signal && PyErr_CheckSignals() != 0) {
-        pending_signal.emplace();  // takes the exception the handler raised
-        stop.store(true);
+      if (PyErr_CheckSignals() != 0) stopWith(py::error_already_set());
+      for (const planning::ProgressSample& sample : mailbox.take()) {
+        if (progress.is_none() || pending) break;
+        try {
+          progress(progressDict(sample));
+        } catch (py::error_already_set& error) {
+          stopWith(std::move(error));
+        }
       }
     }
     planner.join();
@@ -86,7 +128,8 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
                   std::optional<double> time_limit, std::optional<std::string> strategy, std::optional<std::string> targets,
                   double optimize, const std::string& planner, std::optional<std::filesystem::path> output, bool paper,
                   std::optional<bool> repeat_transitions, std::optional<double> min_random_duration,
-                  std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree) {
+                  std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree, const py::object& progress) {
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None");
   run::RunChoices choices;
   const std::vector<std::string_view> planners = planning::plannerNames();
   if (std::find(planners.begin(), planners.end(), planner) == planners.end()) {
@@ -126,18 +169,18 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   }
   if (output) checkResultFileWritable(*output);  // fail before planning, not after (InputError)
 
-  std::optional<py::error_already_set> pending_signal;
-  run::RunOutcome outcome = solveWatchingSignals(*prepared, callText(scenario, choices, strategy, targets, output), pending_signal);
+  std::optional<py::error_already_set> pending;
+  run::RunOutcome outcome = solveWatchingPython(*prepared, callText(scenario, choices, strategy, targets, output), progress, pending);
   ResultHandle result{std::make_shared<const ResultFile>(std::move(outcome.result)), std::nullopt};
   if (output) {
     py::gil_scoped_release release;
     writeResultFile(*output, *result.data);  // atomic; ResultWriteError becomes OSError
     result.file = output->string();
   }
-  if (pending_signal) {
+  if (pending) {
     // The interrupted run's result goes with the exception (KeyboardInterrupt.result).
-    pending_signal->value().attr("result") = py::cast(result);
-    throw std::move(*pending_signal);
+    pending->value().attr("result") = py::cast(result);
+    throw std::move(*pending);
   }
   return result;
 }
@@ -150,6 +193,7 @@ void bindPlan(py::module_& m) {
         py::arg("optimize") = 0.0, py::arg("planner") = "dcg", py::arg("output") = py::none(), py::kw_only(),
         py::arg("paper") = false, py::arg("repeat_transitions") = py::none(), py::arg("min_random_duration") = py::none(),
         py::arg("fail_fast") = py::none(), py::arg("time_weight") = py::none(), py::arg("save_tree") = false,
+        py::arg("progress") = py::none(),
         R"(Plans `scenario` (a dcgplan.Scenario) as `dcgplan run` does and returns a dcgplan.Result.
 
 Every candidate plan is checked by the verifier before it counts (the checks of verify()), so a
@@ -165,10 +209,13 @@ Every candidate plan is checked by the verifier before it counts (the checks of 
   output        a result file to write (str or os.PathLike), the file `dcgplan run -o` writes, atomically
   paper, repeat_transitions, min_random_duration, fail_fast, time_weight, save_tree (keywords):
                 as the options of `dcgplan run` with those names (docs/planner.md)
+  progress      (keyword) a callable, called in the calling thread about once a second with a dict
+                of t_wall, tree_nodes, modes_reached, nodes_per_second, best_execution_time (NaN
+                until a solution exists): the progress lines of `dcgplan run`
 
 The GIL is released while planning: other Python threads run. Ctrl-C (SIGINT, or any signal
-handler that raises) stops the search: the result found so far is written to `output` (status
-"interrupted"), then the handler's exception (KeyboardInterrupt) is raised with that Result as
+handler that raises), or an exception raised by `progress`, stops the search: the result found so far is written to `output` (status
+"interrupted"), then that exception (KeyboardInterrupt for Ctrl-C) is raised with that Result as
 its `result` attribute. Signals are handled when plan() runs in the main thread.
 Raises ScenarioError for a start state that violates the scenario's constraints or a goal out of
 reach, InputError for an output that cannot be created, OSError when writing it fails, and

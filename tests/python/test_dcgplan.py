@@ -213,6 +213,34 @@ def test_plan_is_stopped_by_ctrl_c(source_dir, tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["stopped.h5"]  # no temporary file left
 
 
+def test_plan_reports_progress_and_an_exception_from_it_stops_the_search(source_dir, tmp_path):
+    scenario = dcgplan.load_scenario(source_dir / "tests" / "data" / "scenarios" / "enclosed_goal.yaml")
+    output = tmp_path / "stopped.h5"
+    samples, threads = [], set()
+
+    class Enough(Exception):
+        pass
+
+    def progress(sample):
+        samples.append(sample)
+        threads.add(threading.get_ident())
+        if len(samples) == 2:
+            raise Enough("two progress samples are enough")
+
+    start = time.monotonic()
+    with pytest.raises(Enough) as caught:
+        dcgplan.plan(scenario, seed=1, threads=1, time_limit=60, output=output, progress=progress)
+    assert time.monotonic() - start < 20
+    assert len(samples) == 2 and threads == {threading.get_ident()}  # called in the calling thread
+    assert set(samples[0]) == {"t_wall", "tree_nodes", "modes_reached", "nodes_per_second", "best_execution_time"}
+    assert 0 < samples[0]["t_wall"] < samples[1]["t_wall"] and samples[1]["tree_nodes"] >= samples[0]["tree_nodes"] > 0
+    assert np.isnan(samples[1]["best_execution_time"])  # no solution exists
+    assert caught.value.result.status == "interrupted"
+    assert dcgplan.read_result(output).status == "interrupted"
+    with pytest.raises(TypeError, match="progress must be callable"):
+        dcgplan.plan(scenario, progress=42)
+
+
 def test_plan_refuses_bad_arguments(benchmark1, source_dir, tmp_path):
     with pytest.raises(ValueError, match="strategy must be 'informed' or 'uniform'"):
         dcgplan.plan(benchmark1, strategy="greedy")
