@@ -284,8 +284,8 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
       .def("__repr__", [](const ResultHandle& r) {
         const RunStatistics& s = r.data->result;
         std::string text = "<dcgplan.Result '" + r.data->info.scenario_name + "' " + s.status + ": planning " +
-                           std::to_string(s.planning_time_s) + " s";
-        if (!std::isnan(s.execution_time_s)) text += ", execution " + std::to_string(s.execution_time_s) + " s";
+                           formatNumber(s.planning_time_s) + " s";
+        if (!std::isnan(s.execution_time_s)) text += ", execution " + formatNumber(s.execution_time_s) + " s";
         return text + ", " + std::to_string(s.tree_nodes) + " tree nodes>";
       });
 
