@@ -80,14 +80,27 @@ TEST_CASE("a shortcut search asked to stop returns nothing, and a chain past its
   CHECK_FALSE(planning::findShortcut(system, worker, start, *chain, [] { return true; }, counters).has_value());
 }
 
-TEST_CASE("optimizing with shortcuts: never slower than the first plan, and verified") {
+TEST_CASE("shortcuts, with and without an optimisation window: never slower than the first plan, and verified") {
   const Scenario s = scenario("one_arm");
   const control::System system(s);
+  planning::PlannerOptions unshortened = options(1, 1);
+  unshortened.shortcut = false;
+  const Recorded first = planned(system, unshortened);
+  REQUIRE(first.statistics.status == "solved");
+
+  // Without a window: the first plan shortened until no shortcut helps, found after the first.
+  const Recorded shortened = planned(system, options(1, 1));
+  checkSolvedPlan(shortened, system);
+  checkVerifies(shortened, system);
+  CHECK(shortened.statistics.execution_time_s <= first.statistics.execution_time_s);
+  CHECK(shortened.statistics.first_solution_time_s <= shortened.statistics.planning_time_s);
+  // Deterministic: the same seed gives the same shortened plan.
+  CHECK(planned(system, options(1, 1)).trajectory.q == shortened.trajectory.q);
+
   planning::PlannerOptions o = options(1, 1);
   o.optimize_seconds = 2.0;
-  const Recorded out = planned(system, o);
-  checkSolvedPlan(out, system);
-  checkVerifies(out, system);
-  const planning::PlanOutcome first = planning::plan(system, options(1, 1));
-  CHECK(out.statistics.execution_time_s <= first.statistics.execution_time_s);
+  const Recorded optimized = planned(system, o);
+  checkSolvedPlan(optimized, system);
+  checkVerifies(optimized, system);
+  CHECK(optimized.statistics.execution_time_s <= first.statistics.execution_time_s);
 }

@@ -50,10 +50,18 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   CHECK(defaults.options().selection == planning::NodeSelection::kInformed);
 }
 
-TEST_CASE("a run refuses an unknown planner and a goal out of reach before planning") {
+TEST_CASE("a run refuses an unknown planner, a parameter the planner lacks and a goal out of reach before planning") {
   run::RunChoices choices;
   choices.planner = "rrt";
-  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("unknown planner 'rrt' (offered: dcg)"));
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("unknown planner 'rrt' (offered: dcg, ompl-rrt"));
+  choices.planner = "ompl-sst";
+  choices.planner_parameters = {{"radius", "1"}};
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("ompl-sst has no parameter 'radius'"));
+  choices.planner_parameters = {{"selection_radius", "0.3"}};
+  choices.threads = 2;
+  const run::Run ompl(scenario("one_arm"), choices);
+  CHECK(ompl.options().threads == 1);  // OMPL's planners run one thread
+  CHECK(ompl.options().parameters.at("selection_radius") == "0.3");
   try {
     run::Run(scenario("unreachable_goal"), run::RunChoices{});
     FAIL("no error");

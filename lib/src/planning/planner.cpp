@@ -62,6 +62,7 @@ class Search {
     // Worker 0 is this thread; progress is sampled between its controllers and by the others.
     work(0, counters[0]);
     for (std::thread& t : workers) t.join();
+    if (options_.shortcut && termination_.optimizeSeconds() <= 0) shortenUntilDone(counters[0]);
     sampleProgress(true);
     for (std::size_t i = 1; i < counters.size(); ++i) counters[0].merge(counters[i]);
     return finish(counters[0]);
@@ -81,7 +82,8 @@ class Search {
     std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     while (!shouldStop()) {
       if (id == 0) sampleProgress(false);
-      if (id == 0 && options_.shortcut && termination_.optimizeSeconds() > 0) shortenBest(worker, counters);
+      if (id == 0 && options_.shortcut && termination_.optimizeSeconds() > 0)
+        shortenBest(worker, counters, [this] { return shouldStop(); });
       const auto [index, state, first_expansion] = select(rng);
       ++counters.iterations;
       if (const std::optional<Eigen::VectorXd> target = sampler.sample(state, rng)) {
@@ -119,7 +121,7 @@ class Search {
 
   // Once per new best plan: the first shortcut that makes it faster (findShortcut) becomes new
   // nodes under the node where the dropped block began, and a candidate solution like any other.
-  void shortenBest(control::Worker& worker, SearchCounters& counters) {
+  void shortenBest(control::Worker& worker, SearchCounters& counters, const std::function<bool()>& stop) {
     ControllerChain plan;
     std::vector<std::int64_t> path;
     control::State start;
@@ -136,12 +138,25 @@ class Search {
         plan.states.push_back(node.state);
       }
     }
-    const std::optional<Shortcut> found = findShortcut(system_, worker, start, plan, [this] { return shouldStop(); }, counters);
+    const std::optional<Shortcut> found = findShortcut(system_, worker, start, plan, stop, counters);
     if (!found) return;
     Added added{path[found->first_dropped], -1};
     for (std::size_t k = found->first_dropped; k < found->chain.controllers.size(); ++k)
       added = addNode({found->chain.states[k], added.index, found->chain.controllers[k]});
     considerSolution(added.candidate, counters);
+  }
+
+  // Without an optimisation window: the first plan, shortened until no shortcut helps. It is
+  // deterministic, so one thread and a seed still give the same plan; the time limit and a stop
+  // request end it early.
+  void shortenUntilDone(SearchCounters& counters) {
+    control::Worker worker(system_);
+    const auto stop = [this] { return termination_.shouldStop(kNaN); };
+    while (best_node_ >= 0 && !stop()) {
+      const std::int64_t before = best_node_;
+      shortenBest(worker, counters, stop);
+      if (best_node_ == before) break;
+    }
   }
 
   // The paper's loop at a later expansion of `parent`: its transitions end as at the first one
@@ -238,6 +253,7 @@ class Search {
     const double t = nodes_[static_cast<std::size_t>(goal_node)].state.t;
     if (t >= best_time_) return;  // another worker found a faster plan meanwhile
     if (best_node_ < 0) first_solution_time_ = elapsed();
+    best_found_time_ = elapsed();
     best_node_ = goal_node;
     best_time_ = t;
     best_ = std::move(solution);
@@ -278,7 +294,8 @@ class Search {
     const double total = elapsed();
     out.status = termination_.statusAtEnd(best_node_ >= 0);
     s.first_solution_time_s = best_node_ >= 0 ? first_solution_time_ : kNaN;
-    s.planning_time_s = best_node_ >= 0 && termination_.optimizeSeconds() <= 0 ? first_solution_time_ : total;
+    // Without a window: until the reported plan was found (the first, shortened); with one: all of it.
+    s.planning_time_s = best_node_ >= 0 && termination_.optimizeSeconds() <= 0 ? best_found_time_ : total;
     s.execution_time_s = best_node_ >= 0 ? best_time_ : kNaN;
     counters.fill(s);
     s.tree_nodes = static_cast<std::int64_t>(nodes_.size());
@@ -324,6 +341,7 @@ class Search {
   double best_time_ = std::numeric_limits<double>::infinity();
   Solution best_;  // the best plan that passed its check
   double first_solution_time_ = kNaN;
+  double best_found_time_ = kNaN;  // when the best plan so far was found
   double next_progress_ = 1.0;
   std::vector<ProgressSample> progress_;
 };

@@ -112,8 +112,9 @@ struct PlannerOptions {
   // the paper's loop grows, at no extra simulation.
   bool repeat_transitions = false;
   double min_random_duration = 0.1;  // s: shorter random motions add no node (the paper: 0)
-  // With an optimisation window: shorten each new best plan by dropping a block of its
-  // controllers and simulating the rest from where the block began (docs/planner.md).
+  // Shorten the plans found by dropping a block of their controllers and simulating the rest
+  // from where the block began (docs/planner.md): each new best plan during an optimisation
+  // window, else the first plan until no shortcut helps.
   bool shortcut = true;
   bool save_tree = false;
   // Every candidate solution is re-simulated and, when a check is given, checked before it counts
