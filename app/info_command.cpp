@@ -163,7 +163,9 @@ void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& fi
   if (!r.info.command_line.empty()) o << "  command:    " << r.info.command_line << "\n";
   o << "  planning:   " << fixed(s.planning_time_s, 3) << " s (first solution at " << fixed(s.first_solution_time_s, 3)
     << " s)\n";
-  o << "  execution:  " << fixed(s.execution_time_s, 3) << " s\n";
+  o << "  execution:  " << fixed(s.execution_time_s, 3) << " s";
+  if (!std::isnan(s.first_execution_time_s)) o << " (first plan: " << fixed(s.first_execution_time_s, 3) << " s)";
+  o << "\n";
   o << "  search:     " << s.iterations << " iterations, " << s.tree_nodes << " tree nodes, " << s.controllers_simulated
     << " controllers simulated, " << s.control_steps << " control steps\n";
   o << "  cost:       " << s.qp_solves << " QP solves (" << fixed(s.qp_time_s, 3) << " s), " << s.distance_queries

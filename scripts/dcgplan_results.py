@@ -397,6 +397,58 @@ def plot_planning_times(groups, path):
     plt.close(fig)
 
 
+def anytime_median(progresses, grid):
+    """The median over runs of the best execution time at each time of `grid` (wall seconds): a
+    run's best plan so far from its /progress samples, infinitely slow before its first; the
+    median is infinite (not drawn) while more than half the runs have none."""
+    values = []
+    for p in progresses:
+        t = np.asarray(p["t_wall"], dtype=float)
+        best = np.asarray(p["best_execution_time"], dtype=float)
+        best = np.where(np.isnan(best), np.inf, best)
+        index = np.searchsorted(t, grid, side="right") - 1  # the last sample at or before each time
+        values.append(np.where(index >= 0, best[np.clip(index, 0, None)], np.inf))
+    return np.median(np.vstack(values), axis=0) if values else np.full(len(grid), np.inf)
+
+
+def plot_anytime(groups, run_folder, path):
+    """The anytime curve: the median (over seeds) best execution time against planning time, one
+    panel per benchmark, a line per planner / strategy, from the /progress of every result."""
+    scenarios = sorted({g["scenario"] for g in groups}, key=natural_key)
+    variants = sorted({variant(g) for g in groups}, key=natural_key)
+    colors = {v: f"C{i}" for i, v in enumerate(variants)}
+    cols = min(3, len(scenarios)) or 1
+    nrows = max(1, math.ceil(len(scenarios) / cols))
+    fig, axes = plt.subplots(nrows, cols, squeeze=False, figsize=(4.2 * cols, 3.2 * nrows))
+    for ax in axes.flat[len(scenarios):]:
+        ax.set_visible(False)
+    for g in groups:
+        progresses = []
+        for r in g["rows"]:
+            file = result_path(r, run_folder)
+            if file is not None:
+                progresses.append(load_progress(file))
+        if not progresses:
+            continue
+        end = max(float(p["t_wall"][-1]) for p in progresses if len(p["t_wall"]))
+        grid = np.linspace(0.0, end, 400)
+        median = anytime_median(progresses, grid)
+        ax = axes.flat[scenarios.index(g["scenario"])]
+        finite = np.isfinite(median)
+        ax.step(grid[finite], median[finite], where="post", color=colors[variant(g)], label=variant(g))
+    for ax, scenario in zip(axes.flat, scenarios):
+        ax.set_title(scenario, fontsize=9)
+        ax.set_xlabel("planning time [s]")
+        ax.set_ylabel("median best execution time [s]")
+        ax.grid(True, alpha=0.3)
+    if len(variants) > 1:
+        axes.flat[0].legend(fontsize=8)
+    fig.suptitle("Anytime curve: median over seeds of the best plan's execution time", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def plot_tree_growth(groups, run_folder, path):
     """Tree nodes over wall time from /progress, one panel per benchmark, a line per run
     (coloured by strategy); a dot where the run found its first solution."""

@@ -9,6 +9,7 @@ rate (runs that found a solution within the time limit) and the number of runs n
 Plots written into RUN_FOLDER:
   planning_time.png          planning-time distribution per benchmark and strategy
   tree_growth.png            search-tree nodes over wall time (/progress of every result)
+  anytime.png                median best execution time over planning time, per benchmark
   JOB-joints.png, JOB-cube_height.png, JOB-modes.png
                              one solved result: joint trajectories, the cube's height, modes
 The table and links to the plots are also written to RUN_FOLDER/report.md.
@@ -88,6 +89,9 @@ def main():
         plots.append(out)
         out = os.path.join(run, "tree_growth.png")
         dr.plot_tree_growth(groups, run, out)
+        plots.append(out)
+        out = os.path.join(run, "anytime.png")
+        dr.plot_anytime(groups, run, out)
         plots.append(out)
         example = pick_example(groups, run, args.example)
         if example is None:

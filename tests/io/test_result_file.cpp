@@ -122,6 +122,7 @@ void requireSameResult(const ResultFile& a, const ResultFile& b) {
   CHECK(s.status == t.status);
   CHECK(same(s.planning_time_s, t.planning_time_s));
   CHECK(same(s.execution_time_s, t.execution_time_s));
+  CHECK(same(s.first_execution_time_s, t.first_execution_time_s));
   CHECK(same(s.first_solution_time_s, t.first_solution_time_s));
   CHECK(s.iterations == t.iterations);
   CHECK(s.tree_nodes == t.tree_nodes);
@@ -195,6 +196,7 @@ ResultFile fullResult() {
   r.result.planning_time_s = 1.25;
   r.result.execution_time_s = r.trajectory.t[r.trajectory.t.size() - 1];
   r.result.first_solution_time_s = 1.25;
+  r.result.first_execution_time_s = 14.5;
   r.result.iterations = 123;
   r.result.tree_nodes = 456;
   r.result.controllers_simulated = 789;

@@ -123,6 +123,7 @@ inline void checkSolvedPlan(const Recorded& out, const control::System& system) 
   CHECK(out.statistics.qp_solves == out.statistics.control_steps);
   CHECK(out.statistics.tree_nodes >= static_cast<std::int64_t>(p.kind.size()) + 1);
   CHECK(out.statistics.first_solution_time_s <= out.statistics.planning_time_s + 1e-9);
+  CHECK(out.statistics.execution_time_s <= out.statistics.first_execution_time_s);  // shortcuts and optimisation only improve
 }
 
 // A solved outcome's trajectory passes the verifier.

@@ -49,7 +49,7 @@ grep -qF "13 runs (1 interrupted left out" "$WORK/report.txt" || fail "note on i
 grep -q "1 thread per run" "$WORK/report.txt" || fail "note on threads"
 [[ -f $run/report.md ]] && grep -qF "$(sed -n 3p "$WORK/report.txt")" "$run/report.md" ||
   fail "report.md lacks the table"
-plots=(planning_time tree_growth benchmark1-informed-t1-s1-joints benchmark1-informed-t1-s1-cube_height
+plots=(planning_time tree_growth anytime benchmark1-informed-t1-s1-joints benchmark1-informed-t1-s1-cube_height
   benchmark1-informed-t1-s1-modes)
 for p in "${plots[@]}"; do
   grep -qF "($p.png)" "$run/report.md" || fail "report.md does not link $p.png"
@@ -57,6 +57,25 @@ done
 pngs=()
 for p in "${plots[@]}"; do pngs+=("$run/$p.png"); done
 check "valid PNGs" "$PY" "$HERE/check_png.py" "${pngs[@]}"
+# The anytime curve's median by hand: three runs' progress, the best plan so far at each time,
+# infinitely slow before a run's first plan.
+cat >"$WORK/check_anytime.py" <<'PY'
+import math, sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+import dcgplan_results as dr
+nan = math.nan
+runs = [{"t_wall": [1, 2, 3], "best_execution_time": [nan, 10, 8]},
+        {"t_wall": [1, 2], "best_execution_time": [12, 12]},
+        {"t_wall": [1], "best_execution_time": [nan]}]
+got = dr.anytime_median(runs, np.array([0.5, 1.0, 2.5, 3.0]))
+want = [math.inf, math.inf, 12.0, 12.0]
+assert list(got) == want, (list(got), want)
+two = dr.anytime_median(runs[:2], np.array([2.0, 3.0]))
+assert list(two) == [11.0, 10.0], list(two)
+print("check_anytime: medians as computed by hand")
+PY
+check "anytime medians" "$PY" "$WORK/check_anytime.py" "$SRC/scripts"
 check "check_png rejects a truncated PNG" bash -c "head -c 500 '$run/planning_time.png' >'$WORK/cut.png'; ! '$PY' '$HERE/check_png.py' '$WORK/cut.png' 2>/dev/null"
 
 # One strategy, the default: no strategy column.

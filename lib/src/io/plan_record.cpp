@@ -13,6 +13,7 @@ RunStatistics statisticsOf(const planning::PlanOutcome& outcome) {
   s.planning_time_s = from.planning_time_s;
   s.execution_time_s = from.execution_time_s;
   s.first_solution_time_s = from.first_solution_time_s;
+  s.first_execution_time_s = from.first_execution_time_s;
   s.iterations = from.iterations;
   s.tree_nodes = from.tree_nodes;
   s.controllers_simulated = from.controllers_simulated;

@@ -220,7 +220,10 @@ constexpr std::pair<const char*, std::int64_t RunStatistics::*> kResultCounts[] 
     {"qp_solves", &RunStatistics::qp_solves},
     {"distance_queries", &RunStatistics::distance_queries},
 };
-// Written since 0.2; files of 0.1 have neither.
+// Written since 0.2; files of 0.1 have none of them (NaN and 0 when read).
+constexpr std::pair<const char*, double RunStatistics::*> kResultSecondsSince02[] = {
+    {"first_execution_time_s", &RunStatistics::first_execution_time_s},
+};
 constexpr std::pair<const char*, std::int64_t RunStatistics::*> kResultCountsSince02[] = {
     {"random_targets_sampled", &RunStatistics::random_targets_sampled},
     {"random_targets_rejected", &RunStatistics::random_targets_rejected},
@@ -231,6 +234,7 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   writeAttr(g, "status", s.status);
   for (const auto& [name, member] : kResultSeconds) writeAttr(g, name, s.*member);
   for (const auto& [name, member] : kResultCounts) writeAttr(g, name, s.*member);
+  for (const auto& [name, member] : kResultSecondsSince02) writeAttr(g, name, s.*member);
   for (const auto& [name, member] : kResultCountsSince02) writeAttr(g, name, s.*member);
   h5::writeStrings(g, "outcome_names", s.outcome_names);
   h5::writeVector(g, "outcome_counts", s.outcome_counts);
@@ -492,6 +496,8 @@ RunStatistics readResult(const H5::Group& root) {
   s.status = h5::readStringAttr(g, "status");
   for (const auto& [name, member] : kResultSeconds) s.*member = h5::readDoubleAttr(g, name);
   for (const auto& [name, member] : kResultCounts) s.*member = h5::readInt64Attr(g, name);
+  for (const auto& [name, member] : kResultSecondsSince02)
+    if (g.attrExists(name)) s.*member = h5::readDoubleAttr(g, name);
   for (const auto& [name, member] : kResultCountsSince02)
     if (g.attrExists(name)) s.*member = h5::readInt64Attr(g, name);
   if (g.nameExists("outcome_names")) {

@@ -252,7 +252,10 @@ class Search {
     }
     const double t = nodes_[static_cast<std::size_t>(goal_node)].state.t;
     if (t >= best_time_) return;  // another worker found a faster plan meanwhile
-    if (best_node_ < 0) first_solution_time_ = elapsed();
+    if (best_node_ < 0) {
+      first_solution_time_ = elapsed();
+      first_execution_time_ = t;
+    }
     best_found_time_ = elapsed();
     best_node_ = goal_node;
     best_time_ = t;
@@ -294,6 +297,7 @@ class Search {
     const double total = elapsed();
     out.status = termination_.statusAtEnd(best_node_ >= 0);
     s.first_solution_time_s = best_node_ >= 0 ? first_solution_time_ : kNaN;
+    s.first_execution_time_s = best_node_ >= 0 ? first_execution_time_ : kNaN;
     // Without a window: until the reported plan was found (the first, shortened); with one: all of it.
     s.planning_time_s = best_node_ >= 0 && termination_.optimizeSeconds() <= 0 ? best_found_time_ : total;
     s.execution_time_s = best_node_ >= 0 ? best_time_ : kNaN;
@@ -341,7 +345,8 @@ class Search {
   double best_time_ = std::numeric_limits<double>::infinity();
   Solution best_;  // the best plan that passed its check
   double first_solution_time_ = kNaN;
-  double best_found_time_ = kNaN;  // when the best plan so far was found
+  double best_found_time_ = kNaN;
+  double first_execution_time_ = kNaN;  // of the first plan found  // when the best plan so far was found
   double next_progress_ = 1.0;
   std::vector<ProgressSample> progress_;
 };

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,6 +69,7 @@ struct RunStatistics {
   double planning_time_s = 0.0;   // wall time until the first solution (or the end, if none)
   double execution_time_s = 0.0;  // duration of the planned trajectory (NaN when not solved)
   double first_solution_time_s = 0.0;
+  double first_execution_time_s = std::numeric_limits<double>::quiet_NaN();  // of the first plan found
   std::int64_t iterations = 0;
   std::int64_t tree_nodes = 0;
   std::int64_t controllers_simulated = 0;

@@ -83,6 +83,7 @@ struct SearchStatistics {
   double planning_time_s = 0.0;
   double execution_time_s = std::numeric_limits<double>::quiet_NaN();       // of the plan; NaN without one
   double first_solution_time_s = std::numeric_limits<double>::quiet_NaN();  // when the first plan was found
+  double first_execution_time_s = std::numeric_limits<double>::quiet_NaN();  // the first plan's execution time
   std::int64_t iterations = 0, tree_nodes = 0, controllers_simulated = 0, control_steps = 0, qp_solves = 0;
   std::int64_t distance_queries = 0, random_targets_sampled = 0, random_targets_rejected = 0;
   double qp_time_s = 0.0;

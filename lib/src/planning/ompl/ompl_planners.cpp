@@ -236,7 +236,7 @@ class OmplPlanner final : public Planner {
     planner->setProblemDefinition(pdef);
     planner->setup();
 
-    double first_solution_s = kNaN;
+    double first_solution_s = kNaN, first_execution_s = kNaN;
     std::optional<PlannedPath> best;
     const ob::PlannerTerminationCondition ptc([&] { return termination.shouldStop(first_solution_s); });
     while (!ptc) {
@@ -250,11 +250,16 @@ class OmplPlanner final : public Planner {
       if (!accept(candidate, propagator->mutableCounters())) continue;  // searching on: the tree stays
       const double t = candidate.samples.back().t;
       if (best && t >= best->samples.back().t) continue;
-      if (!best) first_solution_s = termination.elapsed();
+      if (!best) {
+        first_solution_s = termination.elapsed();
+        first_execution_s = t;
+      }
       best = std::move(candidate);
       progress.best_execution_time = t;
     }
-    return finish(termination, *planner, *propagator, progress, first_solution_s, std::move(best));
+    PlanOutcome out = finish(termination, *planner, *propagator, progress, first_solution_s, std::move(best));
+    out.statistics.first_execution_time_s = first_execution_s;
+    return out;
   }
 
  private:
