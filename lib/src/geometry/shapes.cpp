@@ -37,6 +37,9 @@ void collectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x
       const aiVector3D p = transform * mesh.mVertices[v];
       out.vertices.emplace_back(p.x, p.y, p.z);
     }
+    aiColor4D diffuse(1.0f, 1.0f, 1.0f, 1.0f);
+    if (mesh.mMaterialIndex < scene.mNumMaterials) scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse);
+    out.vertex_colors.resize(out.vertices.size(), Eigen::Vector4f(diffuse.r, diffuse.g, diffuse.b, diffuse.a));
     for (unsigned k = 0; k < mesh.mNumFaces; ++k) {
       const aiFace& face = mesh.mFaces[k];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface

@@ -216,6 +216,10 @@ class ModelBuilder {
       if (!c || !c->geometry) continue;
       link.collisions.push_back(convertCollision(ulink.name, *c));
     }
+    for (const urdf::VisualSharedPtr& v : ulink.visual_array) {
+      if (!v || !v->geometry) continue;
+      if (std::optional<VisualShape> shape = convertVisual(*v)) link.visuals.push_back(std::move(*shape));
+    }
     m_.links_.push_back(std::move(link));
     if (parent_joint >= 0) m_.joints_[static_cast<std::size_t>(parent_joint)].child_link = index;
 
@@ -269,6 +273,37 @@ class ModelBuilder {
     if (uj.mimic) mimic_names_[static_cast<int>(m_.joints_.size())] = uj.mimic;
     m_.joints_.push_back(std::move(joint));
     return static_cast<int>(m_.joints_.size()) - 1;
+  }
+
+  std::optional<VisualShape> convertVisual(const urdf::Visual& v) const {
+    VisualShape shape;
+    shape.name = v.name;
+    shape.origin = toPose(v.origin);
+    const urdf::Geometry& g = *v.geometry;
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(g);
+        shape.geometry = Box{Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z)};
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cy = static_cast<const urdf::Cylinder&>(g);
+        shape.geometry = Cylinder{cy.radius, cy.length};
+        break;
+      }
+      case urdf::Geometry::SPHERE: shape.geometry = Sphere{static_cast<const urdf::Sphere&>(g).radius}; break;
+      case urdf::Geometry::MESH: {  // an unresolved URI leaves the path empty (see VisualShape)
+        const auto& mesh = static_cast<const urdf::Mesh&>(g);
+        const std::optional<fs::path> path = resolver_.resolve(mesh.filename, base_dir_);
+        shape.geometry = Mesh{path.value_or(fs::path()), mesh.filename,
+                              Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)};
+        break;
+      }
+      default: return std::nullopt;  // nothing to draw
+    }
+    if (v.material && v.material->texture_filename.empty())
+      shape.color = Eigen::Vector4d(v.material->color.r, v.material->color.g, v.material->color.b, v.material->color.a);
+    return shape;
   }
 
   CollisionShape convertCollision(const std::string& link_name, const urdf::Collision& c) const {

@@ -79,6 +79,9 @@ ConvexHull convexHullOf(const std::vector<Eigen::Vector3d>& points, std::string 
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> triangles;  // indices into vertices
+  // Per vertex: the diffuse rgba of its mesh's material (white where the file gives none), for
+  // drawing the mesh.
+  std::vector<Eigen::Vector4f> vertex_colors;
 };
 TriangleMesh readTriangleMesh(const std::string& path);
 

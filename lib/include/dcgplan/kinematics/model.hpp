@@ -63,6 +63,15 @@ struct CollisionShape {
   Geometry geometry;
 };
 
+// Visual geometry (what a viewer draws). A visual mesh whose URI does not resolve keeps its `uri`
+// and an empty `path`: planning needs only the collision geometry, so it is not an error here.
+struct VisualShape {
+  std::string name;                // the <visual name="..."> attribute; may be empty
+  Pose origin = Pose::Identity();  // pose of the shape in its link's frame
+  Geometry geometry;
+  std::optional<Eigen::Vector4d> color;  // rgba of its <material><color>, if any
+};
+
 // "box", "cylinder", "sphere" or "mesh".
 const char* geometryTypeName(const Geometry& geometry);
 
@@ -111,6 +120,7 @@ struct Link {
   int parent_link = -1;   // -1 for the root
   std::vector<int> child_joints;
   std::vector<CollisionShape> collisions;
+  std::vector<VisualShape> visuals;
   // Links joined by fixed (or locked) joints only form one rigid body; this is the index of that
   // body's top-most link. Two links move rigidly together iff their rigid_root is equal.
   int rigid_root = 0;
