@@ -53,7 +53,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(valijson REQUIRED)
 
 # The library's modules in dependency order (lib/src/<module>, tests/<module>).
-set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify)
+set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify view)
 
 add_subdirectory(lib)
 add_subdirectory(app)

@@ -1,0 +1,61 @@
+// Atomic writing of the viewer's and the exporter's output files, as the result writer does it:
+// a temporary file next to the target, written and synced, then renamed over it.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "dcgplan/view/page.hpp"
+
+namespace dcgplan::view {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temporaryPath(const fs::path& target) {
+  static std::atomic<unsigned> counter{0};
+  std::random_device rd;
+  std::ostringstream name;
+  name << '.' << target.filename().string() << ".tmp-" << ::getpid() << '-' << counter++ << '-' << std::hex << rd();
+  return target.parent_path() / name.str();
+}
+
+void writeNewFile(const fs::path& path, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) throw std::runtime_error(std::strerror(errno));
+  std::size_t done = 0;
+  int error = 0;
+  while (done < bytes.size() && error == 0) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) error = n < 0 ? errno : EIO;
+    else done += static_cast<std::size_t>(n);
+  }
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) throw std::runtime_error(std::strerror(error));
+}
+
+}  // namespace
+
+void writeFileAtomically(const fs::path& path, std::string_view bytes) {
+  const fs::path temp = temporaryPath(path);
+  std::error_code ec;
+  try {
+    if (fs::is_directory(path, ec)) throw std::runtime_error("is a folder");
+    writeNewFile(temp, bytes);
+    fs::rename(temp, path, ec);
+    if (ec) throw std::runtime_error(ec.message());
+  } catch (const std::exception& e) {
+    fs::remove(temp, ec);
+    throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace dcgplan::view

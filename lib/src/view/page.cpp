@@ -1,0 +1,248 @@
+#include "dcgplan/view/page.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "view_template.hpp"
+
+namespace dcgplan::view {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string readWholeFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MissingDependency("cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+template <typename T>
+std::string base64Of(const std::vector<T>& values) {
+  return base64(values.data(), values.size() * sizeof(T));
+}
+
+json numberOrNull(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+// x y z qx qy qz qw: the order three.js takes a position and a quaternion in.
+void appendPose(std::vector<float>& out, const Pose& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  const Eigen::Vector3d p = pose.translation();
+  out.insert(out.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+                         static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
+                         static_cast<float>(q.w())});
+}
+
+json poseJson(const Pose& pose) {
+  std::vector<float> v;
+  appendPose(v, pose);
+  return v;
+}
+
+json bodyJson(const Body& body) {
+  std::vector<float> positions;
+  std::vector<std::uint8_t> colors;
+  for (const Eigen::Vector3f& p : body.mesh.positions) positions.insert(positions.end(), {p.x(), p.y(), p.z()});
+  for (const Eigen::Vector3f& c : body.mesh.colors) {
+    for (int k = 0; k < 3; ++k) colors.push_back(static_cast<std::uint8_t>(std::lround(std::clamp(c[k], 0.0f, 1.0f) * 255.0f)));
+  }
+  return {{"name", body.name},
+          {"kind", bodyKindName(body.kind)},
+          {"opacity", body.opacity},
+          {"track", body.track},
+          {"pose", poseJson(body.pose)},
+          {"positions", base64Of(positions)},
+          {"colors", base64Of(colors)},
+          {"indices", base64Of(body.mesh.indices)}};
+}
+
+// Contiguous runs of one mode in the trajectory, each until the next run starts.
+json modeSegments(const TrajectoryData& trajectory) {
+  json segments = json::array();
+  const std::size_t n = trajectory.size();
+  std::size_t start = 0;
+  for (std::size_t k = 1; k <= n; ++k) {
+    if (k < n && trajectory.mode[k] == trajectory.mode[start]) continue;
+    const double t_end = trajectory.t[static_cast<Eigen::Index>(k < n ? k : n - 1)];
+    segments.push_back({{"mode", trajectory.mode[start]}, {"t0", trajectory.t[static_cast<Eigen::Index>(start)]}, {"t1", t_end}});
+    start = k;
+  }
+  return segments;
+}
+
+// A bounding sphere of everything drawn, for the initial camera.
+json sceneBounds(const AnimatedScene& scene) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+  for (const Body& body : scene.bodies) {
+    if (body.kind == BodyKind::kGoal) continue;
+    const std::vector<Pose>* track = body.track >= 0 ? &scene.tracks[static_cast<std::size_t>(body.track)] : nullptr;
+    const Pose pose = track ? track->front() : body.pose;
+    for (const Eigen::Vector3f& p : body.mesh.positions) {
+      const Eigen::Vector3d w = pose * p.cast<double>();
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+  }
+  if (!lo.allFinite()) lo = hi = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  return {{"center", {centre.x(), centre.y(), centre.z()}}, {"radius", std::max(0.5 * (hi - lo).norm(), 0.1)}};
+}
+
+json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOptions& options) {
+  json data;
+  data["title"] = options.title.empty() ? result.info.scenario_name : options.title;
+  data["scenario"] = result.info.scenario_name;
+  data["status"] = result.result.status;
+  data["planning_time_s"] = numberOrNull(result.result.planning_time_s);
+  data["execution_time_s"] = numberOrNull(result.result.execution_time_s);
+  data["verdict"] = options.verdict.value_or("not verified");
+  data["verdict_ok"] = options.verdict && options.verdict_ok;
+  data["verified"] = options.verdict.has_value();
+
+  json modes = json::array();
+  for (std::size_t m = 0; m < result.modes.name.size(); ++m)
+    modes.push_back({{"name", result.modes.name[m]}, {"label", modeLabel(result, m)}});
+  data["modes"] = modes;
+  data["segments"] = modeSegments(result.trajectory);
+
+  std::vector<float> frame_times;
+  for (const double t : scene.frame_times) frame_times.push_back(static_cast<float>(t));
+  data["frames"] = {{"count", frame_times.size()}, {"t", base64Of(frame_times)}};
+  std::vector<float> poses;  // [frame][track][7]
+  poses.reserve(scene.frame_times.size() * scene.tracks.size() * 7);
+  for (std::size_t f = 0; f < scene.frame_times.size(); ++f) {
+    for (const std::vector<Pose>& track : scene.tracks) appendPose(poses, track[f]);
+  }
+  data["tracks"] = {{"count", scene.tracks.size()}, {"poses", base64Of(poses)}};
+
+  json bodies = json::array();
+  for (const Body& body : scene.bodies) bodies.push_back(bodyJson(body));
+  data["bodies"] = bodies;
+  json belts = json::array();
+  for (const MovingSurface& s : scene.moving_surfaces) {
+    belts.push_back({{"name", s.name}, {"pose", poseJson(s.pose)}, {"extent", {s.extent.x(), s.extent.y()}},
+                     {"velocity", {s.velocity.x(), s.velocity.y(), s.velocity.z()}}});
+  }
+  data["moving_surfaces"] = belts;
+
+  std::vector<float> path;
+  const Eigen::MatrixXd& object_pose = result.trajectory.object_pose;
+  for (Eigen::Index k = 0; k < object_pose.rows(); ++k) {
+    for (int c = 0; c < 3; ++c) path.push_back(static_cast<float>(object_pose(k, c)));
+  }
+  data["object_path"] = base64Of(path);
+  data["object_size"] = {result.world.object_size.x(), result.world.object_size.y(), result.world.object_size.z()};
+  if (result.tree) {
+    std::vector<float> positions;
+    for (Eigen::Index k = 0; k < result.tree->object_pose.rows(); ++k) {
+      for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(result.tree->object_pose(k, c)));
+    }
+    data["tree"] = {{"count", result.tree->mode.size()}, {"positions", base64Of(positions)}, {"mode", base64Of(result.tree->mode)}};
+  } else {
+    data["tree"] = nullptr;
+  }
+  data["bounds"] = sceneBounds(scene);
+  return data;
+}
+
+// Text inlined into a <script> element must not close it early: JSON may escape every "</" as
+// "<\/"; in script code only "</script" can close the element, and "<\/script" means the same in a
+// string or a regular expression.
+std::string replaceAll(std::string text, std::string_view from, std::string_view to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+std::string jsonScriptSafe(std::string text) { return replaceAll(std::move(text), "</", "<\\/"); }
+std::string codeScriptSafe(std::string text) { return replaceAll(std::move(text), "</script", "<\\/script"); }
+
+std::string htmlEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Replaces each %%NAME%% of the template (and only of the template, never of what was put in).
+std::string fillTemplate(std::string_view page, const std::vector<std::pair<std::string, std::string>>& values) {
+  std::string out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t open = page.find("%%", at);
+    if (open == std::string_view::npos) break;
+    const std::size_t close = page.find("%%", open + 2);
+    if (close == std::string_view::npos) break;
+    const std::string_view name = page.substr(open + 2, close - open - 2);
+    const auto it = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == name; });
+    out.append(page.substr(at, open - at));
+    if (it != values.end()) {
+      out += it->second;
+      at = close + 2;
+    } else {
+      out += "%%";
+      at = open + 2;
+    }
+  }
+  out.append(page.substr(at));
+  return out;
+}
+
+}  // namespace
+
+std::string base64(const void* data, std::size_t size) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (std::size_t i = 0; i < size; i += 3) {
+    const unsigned b0 = bytes[i], b1 = i + 1 < size ? bytes[i + 1] : 0u, b2 = i + 2 < size ? bytes[i + 2] : 0u;
+    const unsigned triple = (b0 << 16) | (b1 << 8) | b2;
+    out += kAlphabet[(triple >> 18) & 63];
+    out += kAlphabet[(triple >> 12) & 63];
+    out += i + 1 < size ? kAlphabet[(triple >> 6) & 63] : '=';
+    out += i + 2 < size ? kAlphabet[triple & 63] : '=';
+  }
+  return out;
+}
+
+fs::path threeJsFolder() {
+  if (const char* dir = std::getenv("DCGPLAN_THREE_DIR"); dir != nullptr && *dir != '\0') return dir;
+  return DCGPLAN_THREE_JS_DIR;
+}
+
+ThreeJs loadThreeJs(const fs::path& folder) {
+  const fs::path library = folder / "three.min.js";
+  const fs::path controls = folder / "examples/js/controls/OrbitControls.js";
+  for (const fs::path& file : {library, controls}) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+      throw MissingDependency(file.string() + " not found: the viewer page embeds three.js from Debian's package libjs-three "
+                              "(apt-get install libjs-three), or set DCGPLAN_THREE_DIR to a folder with three.min.js "
+                              "and examples/js/controls/OrbitControls.js");
+  }
+  return ThreeJs{readWholeFile(library), readWholeFile(controls)};
+}
+
+std::string viewerPage(const ResultFile& result, const AnimatedScene& scene, const ThreeJs& three, const PageOptions& options) {
+  const json data = pageData(result, scene, options);
+  return fillTemplate(kViewerTemplate, {{"TITLE", htmlEscaped(data["title"].get<std::string>())},
+                                        {"THREE_JS", codeScriptSafe(three.library)},
+                                        {"ORBIT_CONTROLS", codeScriptSafe(three.orbit_controls)},
+                                        {"PLAN_DATA", jsonScriptSafe(data.dump())}});
+}
+
+}  // namespace dcgplan::view

@@ -1,0 +1,354 @@
+#include "dcgplan/view/scene.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+
+#include "dcgplan/core/error.hpp"
+#include "dcgplan/core/overloaded.hpp"
+#include "dcgplan/geometry/shapes.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/kinematics/model.hpp"
+#include "dcgplan/modes/box_object.hpp"
+#include "dcgplan/modes/scenario_modes.hpp"
+
+namespace dcgplan::view {
+
+namespace {
+
+using Color = Eigen::Vector3f;
+
+// Colours that keep the bodies apart on screen; the object's red is used by nothing else.
+const Color kObjectColor(0.86f, 0.12f, 0.10f);
+const Color kSurfaceColor(0.62f, 0.55f, 0.45f);
+const Color kMovingSurfaceColor(0.25f, 0.25f, 0.28f);
+const Color kObstacleColor(0.55f, 0.62f, 0.70f);
+const Color kGoalColor(0.15f, 0.75f, 0.30f);
+const Color kRobotColors[] = {{0.95f, 0.60f, 0.15f}, {0.20f, 0.45f, 0.90f}, {0.60f, 0.35f, 0.80f}, {0.30f, 0.70f, 0.70f}};
+constexpr float kGoalOpacity = 0.3f;
+constexpr int kRoundSegments = 24;  // around a cylinder or a sphere
+
+[[noreturn]] void fail(const std::string& where, const std::string& message) {
+  throw InputError(Diagnostic{where, 0, 0, "", message});
+}
+
+void addVertex(Mesh& mesh, const Eigen::Vector3d& p, const Color& color) {
+  mesh.positions.push_back(p.cast<float>());
+  mesh.colors.push_back(color);
+}
+
+void addQuad(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+}
+
+// Four vertices of its own per face, so that faces stay flat when normals are averaged.
+Mesh boxMesh(const Eigen::Vector3d& size, const Color& color) {
+  Mesh mesh;
+  const Eigen::Vector3d h = 0.5 * size;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {1.0, -1.0}) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+      static constexpr double kCorners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (const auto& corner : kCorners) {
+        Eigen::Vector3d p;
+        p[axis] = sign * h[axis];
+        p[u] = corner[0] * h[u] * sign;  // keeps the winding counter-clockwise seen from outside
+        p[v] = corner[1] * h[v];
+        addVertex(mesh, p, color);
+      }
+      addQuad(mesh, base, base + 1, base + 2, base + 3);
+    }
+  }
+  return mesh;
+}
+
+Mesh cylinderMesh(double radius, double length, const Color& color) {
+  Mesh mesh;
+  const double half = 0.5 * length;
+  for (int cap = 0; cap < 2; ++cap) {  // caps: a centre and a ring each
+    const double z = cap == 0 ? half : -half;
+    const auto centre = static_cast<std::uint32_t>(mesh.positions.size());
+    addVertex(mesh, Eigen::Vector3d(0, 0, z), color);
+    for (int k = 0; k < kRoundSegments; ++k) {
+      const double a = 2 * std::numbers::pi * k / kRoundSegments;
+      addVertex(mesh, Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), z), color);
+    }
+    for (std::uint32_t k = 0; k < kRoundSegments; ++k) {
+      const std::uint32_t a = centre + 1 + k, b = centre + 1 + (k + 1) % kRoundSegments;
+      if (cap == 0) mesh.indices.insert(mesh.indices.end(), {centre, a, b});
+      else mesh.indices.insert(mesh.indices.end(), {centre, b, a});
+    }
+  }
+  const auto side = static_cast<std::uint32_t>(mesh.positions.size());  // side: its own ring pairs
+  for (int k = 0; k < kRoundSegments; ++k) {
+    const double a = 2 * std::numbers::pi * k / kRoundSegments;
+    addVertex(mesh, Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), -half), color);
+    addVertex(mesh, Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), half), color);
+  }
+  for (std::uint32_t k = 0; k < kRoundSegments; ++k) {
+    const std::uint32_t next = (k + 1) % kRoundSegments;
+    addQuad(mesh, side + 2 * k, side + 2 * next, side + 2 * next + 1, side + 2 * k + 1);
+  }
+  return mesh;
+}
+
+Mesh sphereMesh(double radius, const Color& color) {
+  Mesh mesh;
+  const int rings = kRoundSegments / 2;
+  for (int i = 0; i <= rings; ++i) {
+    const double polar = std::numbers::pi * i / rings;
+    for (int k = 0; k <= kRoundSegments; ++k) {
+      const double a = 2 * std::numbers::pi * k / kRoundSegments;
+      addVertex(mesh, radius * Eigen::Vector3d(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar)),
+                color);
+    }
+  }
+  const auto row = static_cast<std::uint32_t>(kRoundSegments + 1);
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(rings); ++i) {
+    for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(kRoundSegments); ++k) {
+      addQuad(mesh, i * row + k, (i + 1) * row + k, (i + 1) * row + k + 1, i * row + k + 1);
+    }
+  }
+  return mesh;
+}
+
+// A mesh file's triangles, scaled; its materials' colours unless the URDF gives one.
+Mesh fileMesh(const kinematics::Mesh& m, const std::optional<Color>& urdf_color, const std::string& where) {
+  if (m.path.empty()) fail(where, "cannot resolve visual mesh '" + m.uri + "' (set ROS_PACKAGE_PATH to the folder of its package)");
+  const geometry::TriangleMesh file = geometry::readTriangleMesh(m.path.string());
+  Mesh mesh;
+  for (std::size_t i = 0; i < file.vertices.size(); ++i) {
+    const Color color = urdf_color ? *urdf_color : file.vertex_colors[i].head<3>();
+    addVertex(mesh, file.vertices[i].cwiseProduct(m.scale), color);
+  }
+  for (const Eigen::Vector3i& t : file.triangles) {
+    mesh.indices.insert(mesh.indices.end(), {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                                             static_cast<std::uint32_t>(t[2])});
+  }
+  return mesh;
+}
+
+Mesh geometryMesh(const kinematics::Geometry& geometry, const std::optional<Color>& urdf_color, const Color& fallback,
+                  const std::string& where) {
+  const Color color = urdf_color.value_or(fallback);
+  return std::visit(Overloaded{
+                        [&](const kinematics::Box& b) { return boxMesh(b.size, color); },
+                        [&](const kinematics::Cylinder& c) { return cylinderMesh(c.radius, c.length, color); },
+                        [&](const kinematics::Sphere& s) { return sphereMesh(s.radius, color); },
+                        [&](const kinematics::Mesh& m) { return fileMesh(m, urdf_color, where); },
+                    },
+                    geometry);
+}
+
+// What a link looks like in its own frame: its visual elements, or its collision shapes if it
+// has no visual element.
+Mesh linkMesh(const kinematics::Link& link, const Color& robot_color, const std::string& where) {
+  Mesh mesh;
+  if (!link.visuals.empty()) {
+    for (const kinematics::VisualShape& v : link.visuals) {
+      std::optional<Color> color;
+      if (v.color) color = v.color->head<3>().cast<float>();
+      mesh.append(geometryMesh(v.geometry, color, robot_color, where), v.origin);
+    }
+  } else {
+    for (const kinematics::CollisionShape& c : link.collisions) {
+      // Collision meshes carry no colour meant for the eye: the robot's own colour.
+      mesh.append(geometryMesh(c.geometry, robot_color, robot_color, where), c.origin);
+    }
+  }
+  return mesh;
+}
+
+kinematics::KinematicModel storedModel(const RobotWorldData& rw) {
+  kinematics::ModelOptions options;
+  for (const std::string& p : rw.package_paths) options.package_paths.emplace_back(p);
+  for (std::size_t i = 0; i < rw.locked_joints.size() && static_cast<Eigen::Index>(i) < rw.locked_values.size(); ++i)
+    options.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
+  const std::filesystem::path urdf_path(rw.urdf_path);
+  return kinematics::KinematicModel::fromUrdfString(rw.urdf, urdf_path.parent_path(), options,
+                                                    rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
+}
+
+Pose poseOf(const Eigen::Matrix<double, 7, 1>& v) { return fromPoseVector(v); }
+
+}  // namespace
+
+void Mesh::append(const Mesh& other, const Pose& pose) {
+  const auto base = static_cast<std::uint32_t>(positions.size());
+  for (const Eigen::Vector3f& p : other.positions) positions.push_back((pose * p.cast<double>()).cast<float>());
+  colors.insert(colors.end(), other.colors.begin(), other.colors.end());
+  for (const std::uint32_t i : other.indices) indices.push_back(base + i);
+}
+
+std::vector<Eigen::Vector3f> vertexNormals(const Mesh& mesh) {
+  std::vector<Eigen::Vector3f> normals(mesh.positions.size(), Eigen::Vector3f::Zero());
+  for (std::size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
+    const std::uint32_t a = mesh.indices[k], b = mesh.indices[k + 1], c = mesh.indices[k + 2];
+    // The cross product's length is twice the area: larger triangles weigh more.
+    const Eigen::Vector3f n = (mesh.positions[b] - mesh.positions[a]).cross(mesh.positions[c] - mesh.positions[a]);
+    normals[a] += n;
+    normals[b] += n;
+    normals[c] += n;
+  }
+  for (Eigen::Vector3f& n : normals) n = n.norm() > 0 ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::UnitZ();
+  return normals;
+}
+
+const char* bodyKindName(BodyKind kind) {
+  switch (kind) {
+    case BodyKind::kLink: return "link";
+    case BodyKind::kObject: return "object";
+    case BodyKind::kSurface: return "surface";
+    case BodyKind::kObstacle: return "obstacle";
+    case BodyKind::kGoal: return "goal";
+  }
+  return "?";
+}
+
+std::vector<Eigen::Index> frameSamples(const Eigen::VectorXd& t, double frame_rate) {
+  std::vector<Eigen::Index> rows;
+  if (t.size() == 0) return rows;
+  rows.push_back(0);
+  const double period = 1.0 / frame_rate;
+  double next = t[0] + period;
+  for (Eigen::Index k = 1; k < t.size(); ++k) {
+    if (t[k] >= next || k == t.size() - 1) {
+      rows.push_back(k);
+      while (next <= t[k]) next += period;
+    }
+  }
+  return rows;
+}
+
+AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) {
+  const TrajectoryData& trajectory = result.trajectory;
+  const WorldData& world = result.world;
+  if (trajectory.size() == 0) fail("/trajectory", "the result holds no trajectory to show (status " + result.result.status + ")");
+  AnimatedScene scene;
+  scene.frame_samples = frameSamples(trajectory.t, options.frame_rate);
+  for (const Eigen::Index row : scene.frame_samples) scene.frame_times.push_back(trajectory.t[row]);
+  const std::size_t frames = scene.frame_samples.size();
+
+  // Robot links, posed by forward kinematics of their block of /trajectory/q.
+  Eigen::Index offset = 0;
+  for (std::size_t r = 0; r < world.robots.size(); ++r) {
+    const RobotWorldData& rw = world.robots[r];
+    const std::string where = "/world/robots/" + rw.name;
+    const kinematics::KinematicModel model = storedModel(rw);
+    if (offset + model.nq() > trajectory.q.cols())
+      fail("/trajectory/q", "has " + std::to_string(trajectory.q.cols()) + " columns, too few for robot " + rw.name);
+    kinematics::KinematicData data(model);
+    const Pose base = poseOf(rw.base_pose);
+    const Color& color = kRobotColors[r % std::size(kRobotColors)];
+    std::vector<int> link_track(static_cast<std::size_t>(model.numLinks()), -1);
+    for (int l = 0; l < model.numLinks(); ++l) {
+      Body body{rw.name + "/" + model.link(l).name, BodyKind::kLink, linkMesh(model.link(l), color, where), 1.0f, -1,
+                Pose::Identity()};
+      if (body.mesh.positions.empty()) continue;  // nothing to draw (a frame-only link)
+      body.track = static_cast<int>(scene.tracks.size());
+      link_track[static_cast<std::size_t>(l)] = body.track;
+      scene.tracks.emplace_back(frames);
+      scene.bodies.push_back(std::move(body));
+    }
+    for (std::size_t f = 0; f < frames; ++f) {
+      const Eigen::VectorXd q = trajectory.q.row(scene.frame_samples[f]).segment(offset, model.nq()).transpose();
+      kinematics::forwardKinematics(model, data, q, base);
+      for (int l = 0; l < model.numLinks(); ++l) {
+        const int track = link_track[static_cast<std::size_t>(l)];
+        if (track >= 0) scene.tracks[static_cast<std::size_t>(track)][f] = data.link_pose[static_cast<std::size_t>(l)];
+      }
+    }
+    offset += model.nq();
+  }
+  if (offset != trajectory.q.cols())
+    fail("/trajectory/q", "has " + std::to_string(trajectory.q.cols()) + " columns, the robots have " + std::to_string(offset) + " joints");
+
+  // The object.
+  Body object{world.object_name, BodyKind::kObject, boxMesh(world.object_size, kObjectColor), 1.0f,
+              static_cast<int>(scene.tracks.size()), Pose::Identity()};
+  scene.tracks.emplace_back(frames);
+  for (std::size_t f = 0; f < frames; ++f)
+    scene.tracks.back()[f] = poseOf(trajectory.object_pose.row(scene.frame_samples[f]).transpose());
+  scene.bodies.push_back(std::move(object));
+
+  // The static world: surfaces as slabs under their top face, obstacles, the goal region.
+  for (const SurfaceWorldData& s : world.surfaces) {
+    const bool moving = s.velocity.norm() > 0;
+    const Pose top = poseOf(s.pose);
+    const Pose slab_centre = top * Eigen::Translation3d(0, 0, -0.5 * geometry::kSurfaceSlabThickness);
+    scene.bodies.push_back(Body{"surface/" + s.name, BodyKind::kSurface,
+                                boxMesh(Eigen::Vector3d(s.extent.x(), s.extent.y(), geometry::kSurfaceSlabThickness),
+                                        moving ? kMovingSurfaceColor : kSurfaceColor),
+                                1.0f, -1, slab_centre});
+    if (moving) scene.moving_surfaces.push_back(MovingSurface{s.name, top, s.extent, s.velocity});
+  }
+  for (const ObstacleWorldData& o : world.obstacles) {
+    Mesh mesh;
+    if (o.shape == "box") {
+      mesh = boxMesh(o.size, kObstacleColor);
+    } else {
+      for (Eigen::Index v = 0; v < o.vertices.rows(); ++v) addVertex(mesh, o.vertices.row(v).transpose(), kObstacleColor);
+      for (Eigen::Index k = 0; k < o.faces.rows(); ++k) {
+        for (int c = 0; c < 3; ++c) {
+          if (o.faces(k, c) < 0 || o.faces(k, c) >= o.vertices.rows())
+            fail("/world/obstacles/" + o.name + "/faces", "vertex index " + std::to_string(o.faces(k, c)) + " out of range");
+          mesh.indices.push_back(static_cast<std::uint32_t>(o.faces(k, c)));
+        }
+      }
+    }
+    scene.bodies.push_back(Body{"obstacle/" + o.name, BodyKind::kObstacle, std::move(mesh), 1.0f, -1, poseOf(o.pose)});
+  }
+  Pose goal = Pose::Identity();
+  goal.translation() = 0.5 * (world.goal_position_min + world.goal_position_max);
+  scene.bodies.push_back(Body{"goal", BodyKind::kGoal,
+                              boxMesh((world.goal_position_max - world.goal_position_min).cwiseMax(1e-3), kGoalColor),
+                              kGoalOpacity, -1, goal});
+  return scene;
+}
+
+ResultFile startStateResult(const Scenario& scenario) {
+  const ModeGraph graph = buildModeGraph(scenario);
+  ResultFile result = makeResultSkeleton(scenario, graph);
+  result.result.status = "not planned";
+  result.result.execution_time_s = std::nan("");
+  TrajectoryData& trajectory = result.trajectory;
+  const auto joints = static_cast<Eigen::Index>(trajectory.joint_names.size());
+  trajectory.t = Eigen::VectorXd::Zero(1);
+  trajectory.q.resize(1, joints);
+  Eigen::Index offset = 0;
+  for (const RobotSpec& robot : scenario.robots) {
+    trajectory.q.block(0, offset, 1, robot.start.size()) = robot.start.transpose();
+    offset += robot.start.size();
+  }
+  trajectory.qd = trajectory.u = Eigen::MatrixXd::Zero(1, joints);
+  trajectory.object_pose = toPoseVector(scenario.object.start_pose).transpose();
+  trajectory.object_twist = Eigen::MatrixXd::Zero(1, 6);
+  int start_mode = 0;
+  for (const SurfaceSpec& surface : scenario.surfaces) {
+    if (surface.name != scenario.object.start_support) continue;
+    const int face = restingFace(scenario.object.start_pose, surface);
+    for (std::size_t m = 0; m < result.modes.name.size(); ++m) {
+      if (result.modes.support[m] == surface.name && result.modes.face[m] == face) start_mode = static_cast<int>(m);
+    }
+  }
+  trajectory.mode = {start_mode};
+  return result;
+}
+
+std::string modeLabel(const ResultFile& result, std::size_t index) {
+  const ModesData& modes = result.modes;
+  if (index >= modes.name.size()) return "mode " + std::to_string(index);
+  static const char* const kFaces[] = {"+x", "\u2212x", "+y", "\u2212y", "+z", "\u2212z"};
+  const std::int32_t face = modes.face[index];
+  const std::string face_name = face >= 0 && face < 6 ? kFaces[face] : std::to_string(face);
+  const std::string& support = modes.support[index];
+  for (const RobotWorldData& robot : result.world.robots) {
+    if (robot.name == support) return support + " holds, " + face_name + " face";
+  }
+  return "on " + support + ", " + face_name + " face";
+}
+
+}  // namespace dcgplan::view
