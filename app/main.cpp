@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
   addRobotCommand(app, action);
   addInfoCommand(app, action);
   addVerifyCommand(app, action);
+  addViewCommand(app, action);
+  addExportCommand(app, action);
 
   try {
     app.parse(argc, argv);

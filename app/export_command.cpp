@@ -1,0 +1,62 @@
+// `dcgplan export RESULT.h5 [--gltf PLAN.glb] [--csv TRAJ.csv]`: the plan as an animated glTF
+// binary and the trajectory as CSV (docs/viewer.md).
+#include <spdlog/spdlog.h>
+
+#include <memory>
+
+#include "command.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/core/version.hpp"
+#include "dcgplan/view/export.hpp"
+#include "dcgplan/view/page.hpp"
+
+namespace dcgplan::app {
+
+namespace {
+
+struct ExportOptions {
+  std::string input;
+  std::string gltf;
+  std::string csv;
+  double frame_rate = view::SceneOptions{}.frame_rate;
+};
+
+int exportResult(const ExportOptions& o) {
+  const ResultFile result = readResultFile(o.input);
+  // Everything is made before anything is written: bad input leaves no file behind.
+  std::vector<std::pair<std::string, std::string>> files;
+  if (!o.gltf.empty()) {
+    const view::AnimatedScene scene = view::buildScene(result, view::SceneOptions{o.frame_rate});
+    files.emplace_back(o.gltf, view::gltfBinary(scene, std::string("dcgplan ") + kVersion));
+  }
+  if (!o.csv.empty()) files.emplace_back(o.csv, view::trajectoryCsv(result));
+  for (const auto& file : files) {
+    try {
+      view::writeFileAtomically(file.first, file.second);
+    } catch (const std::runtime_error& e) {
+      spdlog::error("{}", e.what());
+      return kExitFailed;
+    }
+    spdlog::info("{:.2f} MB -> {}", static_cast<double>(file.second.size()) / 1e6, file.first);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addExportCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* cmd = app.add_subcommand("export", "Write a plan as an animated glTF 2.0 binary and/or its trajectory as CSV");
+  auto options = std::make_shared<ExportOptions>();
+  cmd->add_option("result", options->input, "Result file (HDF5) written by dcgplan run")->required();
+  CLI::Option* gltf = cmd->add_option("--gltf", options->gltf, "Animated glTF binary to write (.glb)");
+  CLI::Option* csv = cmd->add_option("--csv", options->csv, "Trajectory table to write: t, joints, cube pose, mode");
+  cmd->add_option("--frame-rate", options->frame_rate, "Animation keyframes per second of trajectory time (glTF)")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  cmd->callback([&action, options, gltf, csv] {
+    if (gltf->count() == 0 && csv->count() == 0) throw CLI::RequiredError("--gltf or --csv");
+    action = [options] { return runReportingInputErrors([&] { return exportResult(*options); }); };
+  });
+}
+
+}  // namespace dcgplan::app

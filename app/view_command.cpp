@@ -1,0 +1,95 @@
+// `dcgplan view RESULT.h5 | SCENARIO.yaml [-o PAGE.html] [--verify]`: the plan (or a scenario's
+// start state) as one self-contained HTML page with a 3-D animation (docs/viewer.md).
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <memory>
+
+#include "command.hpp"
+#include "dcgplan/io/result_file.hpp"
+#include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/verify/verify.hpp"
+#include "dcgplan/view/page.hpp"
+
+namespace dcgplan::app {
+
+namespace {
+
+struct ViewOptions {
+  std::string input;
+  std::string output;
+  bool verify = false;
+  double frame_rate = view::SceneOptions{}.frame_rate;
+  std::string title;
+};
+
+bool isHdf5File(const std::string& path) {
+  static constexpr char kSignature[] = "\x89HDF\r\n\x1a\n";
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  return in.read(head, sizeof head) && std::equal(head, head + 8, kSignature);
+}
+
+std::string verdictOf(const verify::Report& report) {
+  if (report.ok()) return "OK: no violations";
+  std::string kinds;
+  for (int k = 0; k < verify::kNumViolationKinds; ++k) {
+    if (report.counts[k] == 0) continue;
+    kinds += (kinds.empty() ? "" : ", ") + std::string(verify::kindName(static_cast<verify::ViolationKind>(k)));
+  }
+  return "FAILED: " + std::to_string(report.totalViolations()) + " violating samples (" + kinds + ")";
+}
+
+int view(const ViewOptions& o) {
+  const bool is_result = isHdf5File(o.input);
+  const ResultFile result = is_result ? readResultFile(o.input) : view::startStateResult(loadScenario(o.input));
+  view::PageOptions page;
+  page.title = o.title;
+  if (o.verify && is_result) {
+    const verify::Report report = verify::verifyResult(result);
+    page.verdict = verdictOf(report);
+    page.verdict_ok = report.ok();
+  } else if (!is_result) {
+    page.verdict = "start state, not planned";
+  }
+  view::ThreeJs three;
+  try {
+    three = view::loadThreeJs();
+  } catch (const view::MissingDependency& e) {
+    spdlog::error("{}", e.what());
+    return kExitFailed;
+  }
+  const view::AnimatedScene scene = view::buildScene(result, view::SceneOptions{o.frame_rate});
+  const std::string html = view::viewerPage(result, scene, three, page);
+  const std::string output =
+      o.output.empty() ? std::filesystem::path(o.input).stem().string() + ".html" : o.output;
+  try {
+    view::writeFileAtomically(output, html);
+  } catch (const std::runtime_error& e) {
+    spdlog::error("{}", e.what());
+    return kExitFailed;
+  }
+  spdlog::info("{} frames of {} bodies, {:.1f} MB -> {}", scene.frame_times.size(), scene.bodies.size(),
+               static_cast<double>(html.size()) / 1e6, output);
+  return kExitOk;
+}
+
+}  // namespace
+
+void addViewCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* cmd = app.add_subcommand("view", "Write a self-contained HTML page with a 3-D animation of a plan (or a scenario's start)");
+  auto options = std::make_shared<ViewOptions>();
+  cmd->add_option("file", options->input, "Result file (HDF5) of dcgplan run, or a scenario (YAML) to see its start state")
+      ->required();
+  cmd->add_option("-o,--output", options->output, "The page to write (default: <file name>.html in the current folder)");
+  cmd->add_flag("--verify", options->verify, "Run the checks of dcgplan verify and show their verdict on the page");
+  cmd->add_option("--frame-rate", options->frame_rate, "Poses stored per second of trajectory time")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--title", options->title, "Page title (default: the scenario's name)");
+  cmd->callback([&action, options] {
+    action = [options] { return runReportingInputErrors([&] { return view(*options); }); };
+  });
+}
+
+}  // namespace dcgplan::app
