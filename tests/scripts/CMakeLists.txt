@@ -39,3 +39,12 @@ add_test(NAME install:consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
           $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install ${PROJECT_BINARY_DIR})
 set_tests_properties(install:consumer PROPERTIES TIMEOUT 400 LABELS install)
+
+# dcgplan view and export end to end: pages in headless Chromium, the .glb through the Khronos
+# glTF validator, the CSV against /trajectory (tests/scripts/viewer_browser.sh). Chromium, the
+# validator (npm, into .tools/) and Pillow come from scripts/install-deps.sh; without them the test
+# fails under CI=true and is skipped otherwise.
+add_test(NAME viewer:browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_browser.sh
+          $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
+set_tests_properties(viewer:browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS viewer PROCESSORS 2)
