@@ -49,8 +49,6 @@ int view(const ViewOptions& o) {
     const verify::Report report = verify::verifyResult(result);
     page.verdict = verdictOf(report);
     page.verdict_ok = report.ok();
-  } else if (!is_result) {
-    page.verdict = "start state, not planned";
   }
   view::ThreeJs three;
   try {

@@ -73,9 +73,17 @@ TEST_CASE("the page embeds three.js, the controls and the plan's data") {
   // Each body's mesh: positions and colours per vertex, indices.
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const view::Mesh& mesh = scene.bodies[b].mesh;
-    CHECK(unbase64(data["bodies"][b]["positions"]).size() == mesh.positions.size() * 12);
-    CHECK(unbase64(data["bodies"][b]["colors"]).size() == mesh.positions.size() * 3);
-    CHECK(unbase64(data["bodies"][b]["indices"]).size() == mesh.indices.size() * 4);
+    std::size_t with_data = b;  // a body whose mesh equals an earlier one's points to it
+    if (data["bodies"][b].contains("mesh_of")) {
+      with_data = data["bodies"][b]["mesh_of"];
+      REQUIRE(with_data < b);
+      CHECK(scene.bodies[with_data].mesh.positions == mesh.positions);
+      CHECK(scene.bodies[with_data].mesh.indices == mesh.indices);
+    }
+    const json& entry = data["bodies"][with_data];
+    CHECK(unbase64(entry["positions"]).size() == mesh.positions.size() * 12);
+    CHECK(unbase64(entry["colors"]).size() == mesh.positions.size() * 3);
+    CHECK(unbase64(entry["indices"]).size() == mesh.indices.size() * 4);
   }
   // Mode segments in time order covering the trajectory, with labels.
   const json& segments = data["segments"];
@@ -84,6 +92,19 @@ TEST_CASE("the page embeds three.js, the controls and the plan's data") {
   CHECK(segments.back()["t1"] == s.result.trajectory.t[s.result.trajectory.t.size() - 1]);
   CHECK(data["modes"][segments[1]["mode"].get<std::size_t>()]["label"] == "A holds, +z face");
   CHECK(data["tree"].is_null());
+}
+
+TEST_CASE("bodies with the same mesh share its data") {
+  const testing::Synthetic s = testing::benchmark1Clean();
+  view::AnimatedScene scene = view::buildScene(s.result);
+  view::Body copy = scene.bodies.back();
+  copy.name = "copy";
+  scene.bodies.push_back(copy);
+  const json data = embeddedData(view::viewerPage(s.result, scene, view::ThreeJs{"", ""}, {}));
+  const json& last = data["bodies"].back();
+  CHECK(last["name"] == "copy");
+  CHECK(last["mesh_of"] == scene.bodies.size() - 2);
+  CHECK(!last.contains("positions"));
 }
 
 TEST_CASE("without a verdict the page says 'not verified'") {

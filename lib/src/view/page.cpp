@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "view_template.hpp"
@@ -122,8 +123,22 @@ json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOp
   }
   data["tracks"] = {{"count", scene.tracks.size()}, {"poses", base64Of(poses)}};
 
+  // Bodies with the same mesh (the links of two robots of one kind) share its data.
   json bodies = json::array();
-  for (const Body& body : scene.bodies) bodies.push_back(bodyJson(body));
+  std::map<std::string, std::size_t> first_with_mesh;
+  for (const Body& body : scene.bodies) {
+    json entry = bodyJson(body);
+    std::string mesh_key = entry["positions"].get<std::string>() + "|" + entry["colors"].get<std::string>() + "|" +
+                           entry["indices"].get<std::string>();
+    const auto [it, added] = first_with_mesh.emplace(std::move(mesh_key), bodies.size());
+    if (!added) {
+      entry.erase("positions");
+      entry.erase("colors");
+      entry.erase("indices");
+      entry["mesh_of"] = it->second;
+    }
+    bodies.push_back(std::move(entry));
+  }
   data["bodies"] = bodies;
   json belts = json::array();
   for (const MovingSurface& s : scene.moving_surfaces) {

@@ -1,5 +1,6 @@
 #include "dcgplan/view/scene.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -119,14 +120,25 @@ Mesh sphereMesh(double radius, const Color& color) {
 Mesh fileMesh(const kinematics::Mesh& m, const std::optional<Color>& urdf_color, const std::string& where) {
   if (m.path.empty()) fail(where, "cannot resolve visual mesh '" + m.uri + "' (set ROS_PACKAGE_PATH to the folder of its package)");
   const geometry::TriangleMesh file = geometry::readTriangleMesh(m.path.string());
+  // Vertices that differ only in what a viewer does not use (normals, texture coordinates) become
+  // one: a COLLADA arm link has several times fewer distinct positions than vertices.
   Mesh mesh;
+  std::map<std::array<float, 6>, std::uint32_t> index_of;
+  std::vector<std::uint32_t> merged(file.vertices.size());
   for (std::size_t i = 0; i < file.vertices.size(); ++i) {
-    const Color color = urdf_color ? *urdf_color : file.vertex_colors[i].head<3>();
-    addVertex(mesh, file.vertices[i].cwiseProduct(m.scale), color);
+    const Eigen::Vector3f p = file.vertices[i].cwiseProduct(m.scale).cast<float>();
+    const Color color = urdf_color ? *urdf_color : Color(file.vertex_colors[i].head<3>());
+    const std::array<float, 6> key = {p.x(), p.y(), p.z(), color.x(), color.y(), color.z()};
+    const auto [it, added] = index_of.emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+    if (added) {
+      mesh.positions.push_back(p);
+      mesh.colors.push_back(color);
+    }
+    merged[i] = it->second;
   }
   for (const Eigen::Vector3i& t : file.triangles) {
-    mesh.indices.insert(mesh.indices.end(), {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
-                                             static_cast<std::uint32_t>(t[2])});
+    mesh.indices.insert(mesh.indices.end(), {merged[static_cast<std::size_t>(t[0])], merged[static_cast<std::size_t>(t[1])],
+                                             merged[static_cast<std::size_t>(t[2])]});
   }
   return mesh;
 }
@@ -313,7 +325,7 @@ ResultFile startStateResult(const Scenario& scenario) {
   const ModeGraph graph = buildModeGraph(scenario);
   ResultFile result = makeResultSkeleton(scenario, graph);
   result.result.status = "not planned";
-  result.result.execution_time_s = std::nan("");
+  result.result.planning_time_s = result.result.execution_time_s = result.result.first_solution_time_s = std::nan("");
   TrajectoryData& trajectory = result.trajectory;
   const auto joints = static_cast<Eigen::Index>(trajectory.joint_names.size());
   trajectory.t = Eigen::VectorXd::Zero(1);
