@@ -181,3 +181,23 @@ TEST_CASE("the Panda's visual COLLADA meshes are read with their materials' colo
   REQUIRE(file.vertex_colors.size() == file.vertices.size());
 }
 #endif
+
+TEST_CASE("a mesh obstacle is drawn with its stored triangles; a bad vertex index is an input error") {
+  testing::Synthetic s = testing::benchmark1Clean();
+  ObstacleWorldData tetrahedron;
+  tetrahedron.name = "tetra";
+  tetrahedron.shape = "mesh";
+  tetrahedron.pose << 0.3, 0.2, 0.1, 1, 0, 0, 0;
+  tetrahedron.vertices.resize(4, 3);
+  tetrahedron.vertices << 0, 0, 0, 0.1, 0, 0, 0, 0.1, 0, 0, 0, 0.1;
+  tetrahedron.faces.resize(4, 3);
+  tetrahedron.faces << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+  s.result.world.obstacles.push_back(tetrahedron);
+  const view::AnimatedScene scene = view::buildScene(s.result);
+  const view::Body& body = bodyNamed(scene, "obstacle/tetra");
+  CHECK(body.mesh.positions.size() == 4);
+  CHECK(body.mesh.triangles() == 4);
+  CHECK(body.pose.translation() == Eigen::Vector3d(0.3, 0.2, 0.1));
+  s.result.world.obstacles.back().faces(3, 2) = 4;
+  CHECK_THROWS_WITH(view::buildScene(s.result), Catch::Contains("/world/obstacles/tetra/faces"));
+}
