@@ -45,9 +45,10 @@ node "$HERE/validate_gltf.js" "$NODE_MODULES" benchmark3.glb >benchmark3.glb.rep
 import json, sys
 report = json.load(open(sys.argv[1]))
 issues = report["issues"]
-print(f"gltf_validator: {issues['numErrors']} errors, {issues['numWarnings']} warnings, "
-      f"{issues['numInfos']} infos; {report['info']['animationCount']} animation, "
-      f"{report['info']['nodeCount'] if 'nodeCount' in report['info'] else '?'} nodes")
+info = report.get("info", {})
+print(f"gltf_validator {report.get('validatorVersion', '?')}: {issues['numErrors']} errors, "
+      f"{issues['numWarnings']} warnings, {issues['numInfos']} infos; {info.get('animationCount', '?')} animation(s), "
+      f"{info.get('drawCallCount', '?')} draw calls, {info.get('totalVertexCount', '?')} vertices")
 for message in issues["messages"]:
     if message["severity"] == 0:
         print("  error:", message["code"], message.get("pointer", ""), message["message"])

@@ -137,8 +137,9 @@ Mesh fileMesh(const kinematics::Mesh& m, const std::optional<Color>& urdf_color,
     merged[i] = it->second;
   }
   for (const Eigen::Vector3i& t : file.triangles) {
-    mesh.indices.insert(mesh.indices.end(), {merged[static_cast<std::size_t>(t[0])], merged[static_cast<std::size_t>(t[1])],
-                                             merged[static_cast<std::size_t>(t[2])]});
+    const std::uint32_t a = merged[static_cast<std::size_t>(t[0])], b = merged[static_cast<std::size_t>(t[1])],
+                        c = merged[static_cast<std::size_t>(t[2])];
+    if (a != b && b != c && a != c) mesh.indices.insert(mesh.indices.end(), {a, b, c});  // no area, nothing to draw
   }
   return mesh;
 }
