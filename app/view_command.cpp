@@ -42,10 +42,15 @@ std::string verdictOf(const verify::Report& report) {
 
 int view(const ViewOptions& o) {
   const bool is_result = isHdf5File(o.input);
-  const ResultFile result = is_result ? readResultFile(o.input) : view::startStateResult(loadScenario(o.input));
+  ResultFile result = is_result ? readResultFile(o.input) : view::startStateResult(loadScenario(o.input));
+  const bool no_trajectory = result.trajectory.size() == 0;
+  if (no_trajectory) {  // a run without a solution: its world at the start
+    spdlog::warn("{} holds no trajectory (status {}): the page shows the start state", o.input, result.result.status);
+    result.trajectory = view::startTrajectory(result);
+  }
   view::PageOptions page;
   page.title = o.title;
-  if (o.verify && is_result) {
+  if (o.verify && is_result && !no_trajectory) {
     const verify::Report report = verify::verifyResult(result);
     page.verdict = verdictOf(report);
     page.verdict_ok = report.ok();

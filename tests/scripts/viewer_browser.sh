@@ -77,6 +77,12 @@ with h5py.File(sys.argv[2], "r") as f:
     print(f"CSV: {len(body)} rows x {len(header)} columns equal to /trajectory")
 PYEOF
 
+# A run without a solution: the page shows its start state.
+expect_rc 1 "$DCGPLAN" run "$SRC/scenarios/benchmark3.yaml" --threads 1 --seed 1 --time-limit 0.001 -o unsolved.h5 --log-level warn
+expect_rc 0 "$DCGPLAN" view unsolved.h5 -o unsolved.html --verify
+grep -q "start state" "$WORK/last.err" || fail "view does not say that an unsolved run shows its start state"
+grep -q '"status":"time_limit"' unsolved.html || fail "the unsolved run's page does not show its status"
+
 # Bad input: a clear error, exit 2, no file written.
 expect_rc 2 "$DCGPLAN" view missing.h5 -o missing.html
 [[ ! -e missing.html ]] || fail "a page was written for a missing file"

@@ -201,3 +201,13 @@ TEST_CASE("a mesh obstacle is drawn with its stored triangles; a bad vertex inde
   s.result.world.obstacles.back().faces(3, 2) = 4;
   CHECK_THROWS_WITH(view::buildScene(s.result), Catch::Contains("/world/obstacles/tetra/faces"));
 }
+
+TEST_CASE("the start state stored in /world is the first sample of a plan that starts there") {
+  const testing::Synthetic s = testing::pickAndPlace();
+  const TrajectoryData start = view::startTrajectory(s.result);
+  REQUIRE(start.size() == 1);
+  CHECK(start.joint_names == s.result.trajectory.joint_names);
+  CHECK((start.q.row(0) - s.result.trajectory.q.row(0)).norm() < 1e-12);
+  CHECK((start.object_pose.row(0) - s.result.trajectory.object_pose.row(0)).norm() < 1e-12);
+  CHECK(start.mode[0] == s.result.trajectory.mode[0]);
+}

@@ -322,32 +322,42 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
   return scene;
 }
 
-ResultFile startStateResult(const Scenario& scenario) {
-  const ModeGraph graph = buildModeGraph(scenario);
-  ResultFile result = makeResultSkeleton(scenario, graph);
-  result.result.status = "not planned";
-  result.result.planning_time_s = result.result.execution_time_s = result.result.first_solution_time_s = std::nan("");
-  TrajectoryData& trajectory = result.trajectory;
+TrajectoryData startTrajectory(const ResultFile& result) {
+  const WorldData& world = result.world;
+  TrajectoryData trajectory;
+  trajectory.joint_names = trajectoryJointNames(world);
   const auto joints = static_cast<Eigen::Index>(trajectory.joint_names.size());
   trajectory.t = Eigen::VectorXd::Zero(1);
-  trajectory.q.resize(1, joints);
+  trajectory.q = Eigen::MatrixXd::Zero(1, joints);
   Eigen::Index offset = 0;
-  for (const RobotSpec& robot : scenario.robots) {
+  for (const RobotWorldData& robot : world.robots) {
+    if (offset + robot.start.size() > joints) fail("/world/robots/" + robot.name, "start has more values than the robot has joints");
     trajectory.q.block(0, offset, 1, robot.start.size()) = robot.start.transpose();
     offset += robot.start.size();
   }
   trajectory.qd = trajectory.u = Eigen::MatrixXd::Zero(1, joints);
-  trajectory.object_pose = toPoseVector(scenario.object.start_pose).transpose();
+  trajectory.object_pose = world.object_start_pose.transpose();
   trajectory.object_twist = Eigen::MatrixXd::Zero(1, 6);
+  // The mode: the start support with the face of the cube that lies on it.
   int start_mode = 0;
-  for (const SurfaceSpec& surface : scenario.surfaces) {
-    if (surface.name != scenario.object.start_support) continue;
-    const int face = restingFace(scenario.object.start_pose, surface);
+  const Pose object = poseOf(world.object_start_pose);
+  for (const SurfaceWorldData& surface : world.surfaces) {
+    if (surface.name != world.object_start_support) continue;
+    const Eigen::Vector3d down = -poseOf(surface.pose).linear().col(2);
+    const int face = BoxObject::restingFace(object.linear().transpose() * down);
     for (std::size_t m = 0; m < result.modes.name.size(); ++m) {
       if (result.modes.support[m] == surface.name && result.modes.face[m] == face) start_mode = static_cast<int>(m);
     }
   }
   trajectory.mode = {start_mode};
+  return trajectory;
+}
+
+ResultFile startStateResult(const Scenario& scenario) {
+  ResultFile result = makeResultSkeleton(scenario, buildModeGraph(scenario));
+  result.result.status = "not planned";
+  result.result.planning_time_s = result.result.execution_time_s = result.result.first_solution_time_s = std::nan("");
+  result.trajectory = startTrajectory(result);
   return result;
 }
 

@@ -76,6 +76,10 @@ std::vector<Eigen::Index> frameSamples(const Eigen::VectorXd& t, double frame_ra
 // resolve or read, a trajectory whose columns do not fit the robots, or an empty trajectory.
 AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options = {});
 
+// The start state stored in /world as a trajectory of one sample at t = 0: the robots' start
+// configurations, the object's start pose, the mode of its start support and the face on it.
+TrajectoryData startTrajectory(const ResultFile& result);
+
 // The result-file data of a scenario's start state, before planning: /world, /modes and a
 // trajectory of one sample (the robots' start configurations, the object's start pose, the start
 // mode), so that the scenario can be looked at like a result. Status "not planned".
