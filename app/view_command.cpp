@@ -2,6 +2,7 @@
 // start state) as one self-contained HTML page with a 3-D animation (docs/viewer.md).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 
