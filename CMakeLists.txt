@@ -55,7 +55,7 @@ find_package(valijson REQUIRED)
 find_package(ompl 1.5 REQUIRED)  # OMPL's control-based planners as peers of our search
 
 # The library's modules in dependency order (lib/src/<module>, tests/<module>).
-set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify run)
+set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify view run)
 
 include(cmake/python.cmake)
 # Instrumented code (fuzzing, sanitizers) does not load into an uninstrumented Python: such builds
