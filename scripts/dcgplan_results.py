@@ -397,6 +397,20 @@ def plot_planning_times(groups, path):
     plt.close(fig)
 
 
+def _benchmark_panels(groups):
+    """A figure with one panel per benchmark (three to a row), the benchmarks in order, the
+    groups' variants (planner / strategy) in order and a colour for each."""
+    scenarios = sorted({g["scenario"] for g in groups}, key=natural_key)
+    variants = sorted({variant(g) for g in groups}, key=natural_key)
+    colors = {v: f"C{i}" for i, v in enumerate(variants)}
+    cols = min(3, len(scenarios)) or 1
+    nrows = max(1, math.ceil(len(scenarios) / cols))
+    fig, axes = plt.subplots(nrows, cols, squeeze=False, figsize=(4.2 * cols, 3.2 * nrows))
+    for ax in axes.flat[len(scenarios):]:
+        ax.set_visible(False)
+    return fig, axes, scenarios, variants, colors
+
+
 def anytime_median(progresses, grid):
     """The median over runs of the best execution time at each time of `grid` (wall seconds): a
     run's best plan so far from its /progress samples, infinitely slow before its first; the
@@ -414,14 +428,7 @@ def anytime_median(progresses, grid):
 def plot_anytime(groups, run_folder, path):
     """The anytime curve: the median (over seeds) best execution time against planning time, one
     panel per benchmark, a line per planner / strategy, from the /progress of every result."""
-    scenarios = sorted({g["scenario"] for g in groups}, key=natural_key)
-    variants = sorted({variant(g) for g in groups}, key=natural_key)
-    colors = {v: f"C{i}" for i, v in enumerate(variants)}
-    cols = min(3, len(scenarios)) or 1
-    nrows = max(1, math.ceil(len(scenarios) / cols))
-    fig, axes = plt.subplots(nrows, cols, squeeze=False, figsize=(4.2 * cols, 3.2 * nrows))
-    for ax in axes.flat[len(scenarios):]:
-        ax.set_visible(False)
+    fig, axes, scenarios, variants, colors = _benchmark_panels(groups)
     for g in groups:
         progresses = []
         for r in g["rows"]:
@@ -452,14 +459,7 @@ def plot_anytime(groups, run_folder, path):
 def plot_tree_growth(groups, run_folder, path):
     """Tree nodes over wall time from /progress, one panel per benchmark, a line per run
     (coloured by strategy); a dot where the run found its first solution."""
-    scenarios = sorted({g["scenario"] for g in groups}, key=natural_key)
-    strategies = sorted({variant(g) for g in groups}, key=natural_key)
-    colors = {s: f"C{i}" for i, s in enumerate(strategies)}
-    cols = min(3, len(scenarios)) or 1
-    nrows = max(1, math.ceil(len(scenarios) / cols))
-    fig, axes = plt.subplots(nrows, cols, squeeze=False, figsize=(4.2 * cols, 3.2 * nrows))
-    for ax in axes.flat[len(scenarios):]:
-        ax.set_visible(False)
+    fig, axes, scenarios, strategies, colors = _benchmark_panels(groups)
     for g in groups:
         ax = axes.flat[scenarios.index(g["scenario"])]
         for r in g["rows"]:

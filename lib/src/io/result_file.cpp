@@ -16,6 +16,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "dcgplan/core/atomic_file.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/core/version.hpp"
@@ -357,22 +358,6 @@ void writeImage(const fs::path& path, const std::vector<char>& bytes) {
     throw failure(error);
   }
   if (::close(fd) != 0) throw failure(errno);
-}
-
-// Makes a rename in `folder` durable; best effort (not every file system can sync a folder).
-void syncFolder(const fs::path& folder) {
-  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  (void)::fsync(fd);
-  ::close(fd);
-}
-
-fs::path temporaryPath(const fs::path& target) {
-  static std::atomic<unsigned> counter{0};
-  std::random_device rd;
-  std::ostringstream name;
-  name << '.' << target.filename().string() << ".tmp-" << ::getpid() << '-' << counter++ << '-' << std::hex << rd();
-  return target.parent_path() / name.str();
 }
 
 // --------------------------------------------------------------------------------------------
@@ -731,7 +716,7 @@ void checkResultFileWritable(const fs::path& path) {
 void writeResultFile(const fs::path& path, const ResultFile& result, const ResultWriteOptions& options) {
   checkSizes(result);
   if (path.filename().empty()) throw ResultWriteError("cannot write result file: empty file name");
-  const fs::path temp = temporaryPath(path);
+  const fs::path temp = temporaryPathNextTo(path);
   H5::Exception::dontPrint();
   auto cleanup = [&] {
     std::error_code ec;

@@ -275,23 +275,30 @@ class ModelBuilder {
     return static_cast<int>(m_.joints_.size()) - 1;
   }
 
+  // A URDF box, cylinder or sphere (`g.type` is one of them) as our shape.
+  static Geometry primitive(const urdf::Geometry& g) {
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(g);
+        return Box{Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z)};
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cy = static_cast<const urdf::Cylinder&>(g);
+        return Cylinder{cy.radius, cy.length};
+      }
+      default: return Sphere{static_cast<const urdf::Sphere&>(g).radius};
+    }
+  }
+
   std::optional<VisualShape> convertVisual(const urdf::Visual& v) const {
     VisualShape shape;
     shape.name = v.name;
     shape.origin = toPose(v.origin);
     const urdf::Geometry& g = *v.geometry;
     switch (g.type) {
-      case urdf::Geometry::BOX: {
-        const auto& b = static_cast<const urdf::Box&>(g);
-        shape.geometry = Box{Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z)};
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& cy = static_cast<const urdf::Cylinder&>(g);
-        shape.geometry = Cylinder{cy.radius, cy.length};
-        break;
-      }
-      case urdf::Geometry::SPHERE: shape.geometry = Sphere{static_cast<const urdf::Sphere&>(g).radius}; break;
+      case urdf::Geometry::BOX:
+      case urdf::Geometry::CYLINDER:
+      case urdf::Geometry::SPHERE: shape.geometry = primitive(g); break;
       case urdf::Geometry::MESH: {  // an unresolved URI leaves the path empty (see VisualShape)
         const auto& mesh = static_cast<const urdf::Mesh&>(g);
         const std::optional<fs::path> path = resolver_.resolve(mesh.filename, base_dir_);
@@ -312,17 +319,9 @@ class ModelBuilder {
     shape.origin = toPose(c.origin);
     const urdf::Geometry& g = *c.geometry;
     switch (g.type) {
-      case urdf::Geometry::BOX: {
-        const auto& b = static_cast<const urdf::Box&>(g);
-        shape.geometry = Box{Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z)};
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& cy = static_cast<const urdf::Cylinder&>(g);
-        shape.geometry = Cylinder{cy.radius, cy.length};
-        break;
-      }
-      case urdf::Geometry::SPHERE: shape.geometry = Sphere{static_cast<const urdf::Sphere&>(g).radius}; break;
+      case urdf::Geometry::BOX:
+      case urdf::Geometry::CYLINDER:
+      case urdf::Geometry::SPHERE: shape.geometry = primitive(g); break;
       case urdf::Geometry::MESH: {
         const auto& mesh = static_cast<const urdf::Mesh&>(g);
         std::string why;

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dcgplan/core/atomic_file.hpp"
 #include "dcgplan/io/result_data.hpp"
 #include "dcgplan/view/scene.hpp"
 
@@ -47,10 +48,8 @@ struct PageOptions {
 std::string viewerPage(const ResultFile& result, const AnimatedScene& scene, const ThreeJs& three,
                        const PageOptions& options = {});
 
-// Writes `bytes` to `path` atomically: a temporary file in the same folder, then a rename. On
-// failure the temporary file is removed, `path` is left as it was, and std::runtime_error says
-// what failed.
-void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+// Pages and exports are written as the result file is (core/atomic_file.hpp).
+using ::dcgplan::writeFileAtomically;
 
 // Standard base64 (RFC 4648, with padding).
 std::string base64(const void* data, std::size_t size);

@@ -1,5 +1,5 @@
-// Atomic writing of the viewer's and the exporter's output files, as the result writer does it:
-// a temporary file next to the target, written and synced, then renamed over it.
+#include "dcgplan/core/atomic_file.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -10,21 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dcgplan/view/page.hpp"
-
-namespace dcgplan::view {
+namespace dcgplan {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path temporaryPath(const fs::path& target) {
-  static std::atomic<unsigned> counter{0};
-  std::random_device rd;
-  std::ostringstream name;
-  name << '.' << target.filename().string() << ".tmp-" << ::getpid() << '-' << counter++ << '-' << std::hex << rd();
-  return target.parent_path() / name.str();
-}
 
 void writeNewFile(const fs::path& path, std::string_view bytes) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -44,18 +34,34 @@ void writeNewFile(const fs::path& path, std::string_view bytes) {
 
 }  // namespace
 
+fs::path temporaryPathNextTo(const fs::path& target) {
+  static std::atomic<unsigned> counter{0};
+  std::random_device rd;
+  std::ostringstream name;
+  name << '.' << target.filename().string() << ".tmp-" << ::getpid() << '-' << counter++ << '-' << std::hex << rd();
+  return target.parent_path() / name.str();
+}
+
+void syncFolder(const fs::path& folder) {
+  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
+}
+
 void writeFileAtomically(const fs::path& path, std::string_view bytes) {
-  const fs::path temp = temporaryPath(path);
+  const fs::path temp = temporaryPathNextTo(path);
   std::error_code ec;
   try {
     if (fs::is_directory(path, ec)) throw std::runtime_error("is a folder");
     writeNewFile(temp, bytes);
     fs::rename(temp, path, ec);
     if (ec) throw std::runtime_error(ec.message());
+    syncFolder(path.parent_path());
   } catch (const std::exception& e) {
     fs::remove(temp, ec);
     throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
   }
 }
 
-}  // namespace dcgplan::view
+}  // namespace dcgplan
