@@ -70,9 +70,11 @@ if [[ -z $sanitize ]]; then
   # tests of the sweep and report scripts (their dcgplan runs are cli:run's) and the install test
   # (a user's project does not link the sanitizers' runtime). The Python module is not built in
   # instrumented builds (CMake leaves it out: instrumented code does not load into Python), so its
-  # tests are not registered there.
+  # tests are not registered there. The browser test of the viewer page is left out too: it plans
+  # whole benchmarks with the default time limit and then tests a page in Chromium; the view
+  # module's C++ runs under the sanitizers in test_view.
   scripts/fuzz.sh --build-all 0
-  sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:)'
+  sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:|viewer:)'
   # A fixed seed: the same inputs on every CI run, so a finding comes from a change of the code.
   DCGPLAN_FUZZ_SEED=1 scripts/fuzz.sh 20
   exit 0
