@@ -43,11 +43,11 @@ int runCommand(const RunOptions& o) {
   checkResultFileWritable(output);  // fail before planning, not after
 
   const PlannerParameters& chosen = scenario.planner;
-  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}", scenario.name,
+  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}{}", scenario.name,
                prepared.plannerName() == "dcg" ? "" : prepared.plannerName() + ", ", options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
                run::strategyName(chosen.targets), chosen.repeat_transitions ? ", transitions at every expansion" : "",
                chosen.min_random_duration > 0 ? "" : ", every random motion kept",
-               scenario.controller.fail_fast ? "" : ", no fail-fast");
+               scenario.controller.fail_fast ? "" : ", no fail-fast", chosen.shortcut ? "" : ", no shortcuts");
   run::RunHooks hooks;
   hooks.stop = &g_interrupted;
   hooks.on_progress = [](const planning::ProgressSample& p) {
@@ -148,8 +148,8 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
          "End transitions known to be useless early: out of reach, too much tilt, residual not shrinking (default: on)");
   cmd->add_option("--optimize", o->choices.optimize_seconds, "After the first solution keep searching this many seconds for a faster one")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--shortcut,!--no-shortcut", o->choices.shortcut,
-                "With --optimize: shorten each new best plan by dropping a block of its controllers (default: on)");
+  on_off("--shortcut,!--no-shortcut", o->choices.shortcut,
+         "Shorten the first plan (with --optimize: each new best) by dropping blocks of its controllers (default: on; off in --paper)");
   cmd->add_option("--time-weight", o->choices.time_weight,
                   "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
       ->check(CLI::NonNegativeNumber);

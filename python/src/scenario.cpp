@@ -51,6 +51,7 @@ py::dict plannerDict(const PlannerParameters& p) {
   d["targets"] = strategyText(p.targets);
   d["repeat_transitions"] = p.repeat_transitions;
   d["min_random_duration"] = p.min_random_duration;
+  d["shortcut"] = p.shortcut;
   return d;
 }
 

@@ -41,6 +41,7 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   CHECK(o.selection == planning::NodeSelection::kUniform);
   CHECK(o.targets == planning::TargetSampling::kInformed);
   CHECK(o.repeat_transitions);
+  CHECK_FALSE(o.shortcut);  // the paper reports its first plan
   CHECK(o.check_solution);  // every plan is verified
   CHECK(prepared.scenario().planner.strategy == SearchStrategy::kUniform);
 
@@ -48,6 +49,11 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   CHECK(defaults.options().seed == defaults.scenario().planner.seed);
   CHECK(defaults.options().threads >= 1);
   CHECK(defaults.options().selection == planning::NodeSelection::kInformed);
+  CHECK(defaults.options().shortcut);
+  run::RunChoices paper_with_shortcuts;
+  paper_with_shortcuts.paper = true;
+  paper_with_shortcuts.shortcut = true;
+  CHECK(run::Run(scenario("one_arm"), paper_with_shortcuts).options().shortcut);
 }
 
 TEST_CASE("a run refuses an unknown planner, a parameter the planner lacks and a goal out of reach before planning") {

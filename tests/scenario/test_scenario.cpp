@@ -133,6 +133,7 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   CHECK(planner["preset"]["default"] == "default");
   CHECK(planner["repeat_transitions"]["default"].get<bool>() == p.repeat_transitions);
   CHECK(planner["min_random_duration"]["default"].get<double>() == p.min_random_duration);
+  CHECK(planner["shortcut"]["default"].get<bool>() == p.shortcut);
   CHECK(controller["fail_fast"]["default"].get<bool>() == c.fail_fast);
   CHECK(controller["random_max_error"]["default"].get<double>() == c.random_max_error);
   CHECK(controller["handover_reach_check"]["default"].get<bool>() == c.handover_reach_check);
@@ -250,6 +251,8 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK(paper.planner.targets == SearchStrategy::kUniform);
   CHECK(paper.planner.repeat_transitions);
   CHECK(paper.planner.min_random_duration == 0.0);
+  CHECK_FALSE(paper.planner.shortcut);
+  CHECK(ours.planner.shortcut);
   CHECK(paper.controller.random_max_error == 0.0);
   CHECK_FALSE(paper.controller.handover_reach_check);
   CHECK(ours.controller.handover_reach_check);
@@ -257,10 +260,11 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK(paper.planner.time_limit == ours.planner.time_limit);  // not a choice of the method
   CHECK(paper.controller.kp == ours.controller.kp);
   const Scenario mixed = loadScenario(dir.write(
-      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\ncontroller:\n  fail_fast: false\n"));
+      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\ncontroller:\n  fail_fast: false\n"));
   CHECK(mixed.planner.strategy == SearchStrategy::kInformed);
   CHECK(mixed.planner.targets == SearchStrategy::kUniform);
   CHECK_FALSE(mixed.planner.repeat_transitions);
+  CHECK(mixed.planner.shortcut);
   CHECK_FALSE(mixed.controller.fail_fast);
   try {
     loadScenario(dir.write("bad.yaml", text + "planner:\n  preset: faithful\n"));

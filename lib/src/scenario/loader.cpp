@@ -22,6 +22,7 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   planner.targets = paper ? SearchStrategy::kUniform : ours.targets;
   planner.repeat_transitions = paper || ours.repeat_transitions;
   planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
+  planner.shortcut = !paper && ours.shortcut;  // the paper reports its first plan as found
   controller.fail_fast = ControllerParameters{}.fail_fast;  // on in both: see docs/planner.md
   controller.random_max_error = paper ? 0.0 : ControllerParameters{}.random_max_error;
   controller.handover_reach_check = !paper && ControllerParameters{}.handover_reach_check;
@@ -411,6 +412,7 @@ class ScenarioReader {
       planner.targets = node["targets"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
     planner.repeat_transitions = node.value("repeat_transitions", planner.repeat_transitions);
     planner.min_random_duration = node.value("min_random_duration", planner.min_random_duration);
+    planner.shortcut = node.value("shortcut", planner.shortcut);
   }
 
   void readController(ControllerParameters& c) {

@@ -37,7 +37,7 @@ struct RunChoices {
   std::optional<double> min_random_duration;
   std::optional<bool> fail_fast;
   double optimize_seconds = 0.0;
-  bool shortcut = true;  // with an optimisation window: shorten the best plans
+  std::optional<bool> shortcut;  // shorten the plans found
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
 };

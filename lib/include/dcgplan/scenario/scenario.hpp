@@ -83,6 +83,7 @@ struct PlannerParameters {
   SearchStrategy targets = SearchStrategy::kInformed;   // random controllers' targets
   bool repeat_transitions = false;    // the paper's loop: transitions at every expansion of a node
   double min_random_duration = 0.1;   // s: shorter random motions add no node
+  bool shortcut = true;               // shorten plans by dropping blocks of their controllers
 };
 
 struct ControllerParameters {
