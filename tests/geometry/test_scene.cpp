@@ -128,19 +128,23 @@ TEST_CASE("allowed-collision matrix of our arm", "[scene][acm]") {
 TEST_CASE("broad phase reports exactly the brute-force pairs", "[scene][broadphase]") {
   Benchmark3World w(kArm);
   CollisionScene scene(w.description);
+  CollisionScene hinted(w.description);  // never forgets: each GJK starts from the last configuration's normal
   kinematics::KinematicData data(w.arm);
   std::mt19937 rng(77);
-  std::vector<PairDistance> fast(scene.maxPairs()), slow(scene.maxPairs());
+  std::vector<PairDistance> fast(scene.maxPairs()), slow(scene.maxPairs()), warm(scene.maxPairs());
   std::uniform_real_distribution<double> cx(-0.9, 0.9), cy(-0.5, 1.1), cz(0.0, 1.0);
   std::size_t total = 0, narrow_fast = 0, narrow_slow = 0;
   for (int i = 0; i < 300; ++i) {
     Pose cube = randomPose(rng, 1.0);
     cube.translation() = Eigen::Vector3d(cx(rng), cy(rng), cz(rng));
-    poseWorld(w, scene, data, randomConfiguration(w.arm, rng), randomConfiguration(w.arm, rng), cube);
+    const Eigen::VectorXd qa = randomConfiguration(w.arm, rng), qb = randomConfiguration(w.arm, rng);
+    poseWorld(w, scene, data, qa, qb, cube);
+    poseWorld(w, hinted, data, qa, qb, cube);
     for (double activation : {0.0, 0.05, 0.10, 0.3}) {
       std::vector<BodyPair> held;
       if (i % 2 == 0) appendHeldObjectPairs(w.gripper_a, w.cube, held);
       const DistanceQuery query{activation, held};
+      scene.forgetLastNormals();  // GJK from the centres, as the brute force starts it
       const std::size_t n = scene.computeDistances(query, fast);
       narrow_fast += scene.lastNarrowPhaseCount();
       const std::size_t m = scene.computeDistancesBruteForce(query, slow);
@@ -152,6 +156,16 @@ TEST_CASE("broad phase reports exactly the brute-force pairs", "[scene][broadpha
         CHECK(fast[k].result.distance == Approx(slow[k].result.distance).margin(1e-12));
         CHECK(fast[k].result.distance <= activation);
         for (const BodyPair& h : held) CHECK_FALSE((fast[k].a == h.a && fast[k].b == h.b));
+      }
+      // Started from the normals of another configuration, GJK's answer (an upper bound of the
+      // distance: two points on the shapes) is never worse than from the centres; penetration
+      // depths, refined from another start, agree to 10 nm.
+      REQUIRE(hinted.computeDistances(query, warm) == n);
+      for (std::size_t k = 0; k < n; ++k) {
+        CHECK(warm[k].a == slow[k].a);
+        CHECK(warm[k].b == slow[k].b);
+        if (slow[k].result.distance >= 0.0) CHECK(warm[k].result.distance <= slow[k].result.distance + 1e-10);
+        else CHECK(warm[k].result.distance == Approx(slow[k].result.distance).margin(1e-8));
       }
       total += n;
     }

@@ -183,6 +183,16 @@ Eigen::Vector3d leastOverlapAxis(const btConvexShape& a, const btTransform& ta, 
 }  // namespace
 DistanceSolver::~DistanceSolver() = default;
 
+bool DistanceSolver::fartherThan(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
+                                 double margin) {
+  const Eigen::Vector3d centre_a = pose_a * (0.5 * (a.localBounds().min + a.localBounds().max));
+  const Eigen::Vector3d centre_b = pose_b * (0.5 * (b.localBounds().min + b.localBounds().max));
+  const Eigen::Vector3d between = centre_a - centre_b;
+  const double length = between.norm();
+  if (!(length > margin)) return false;
+  return -overlapAlong(a.bullet(), toBt(pose_a), b.bullet(), toBt(pose_b), between / length) > margin;
+}
+
 SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
                                    const Pose& pose_b, Eigen::Vector3d guess, bool* ok) {
   // btGjkPairDetector always starts from the axis (0, 1, 0). Started far from the answer it can
@@ -233,11 +243,12 @@ SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, con
 }
 
 SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
-                                       const Pose& pose_b) {
+                                       const Pose& pose_b, const Eigen::Vector3d* normal_hint) {
   const Eigen::Vector3d centre_a = pose_a * (0.5 * (a.localBounds().min + a.localBounds().max));
   const Eigen::Vector3d centre_b = pose_b * (0.5 * (b.localBounds().min + b.localBounds().max));
+  const bool hinted = normal_hint != nullptr && normal_hint->squaredNorm() > 0.25;
   bool ok = false;
-  SignedDistance r = gjk(a, pose_a, b, pose_b, centre_a - centre_b, &ok);
+  SignedDistance r = gjk(a, pose_a, b, pose_b, hinted ? *normal_hint : Eigen::Vector3d(centre_a - centre_b), &ok);
   const btTransform ta = toBt(pose_a), tb = toBt(pose_b);
   if (!ok) {
     ++fallbacks_;  // not seen in the tests; the refinement below still gives a lower bound
@@ -246,7 +257,17 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
                                                    : Eigen::Vector3d::UnitZ();
     r.distance = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
   }
-  const double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
+  double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
+  if (hinted && ok && r.distance >= 0.0 && r.distance - lower > accuracy_) {
+    // A hint far from the answer (the pair moved a lot) can leave GJK short: start again from the
+    // centres and keep the better answer.
+    bool centred_ok = false;
+    const SignedDistance centred = gjk(a, pose_a, b, pose_b, centre_a - centre_b, &centred_ok);
+    if (centred_ok && centred.distance < r.distance) {
+      r = centred;
+      lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
+    }
+  }
   // Separated with a tight bound: GJK's answer is exact.
   if (ok && r.distance >= 0.0 && r.distance - lower <= accuracy_) return r;
 

@@ -87,7 +87,10 @@ CollisionScene::CollisionScene(std::shared_ptr<const SceneDescription> descripti
     }
   }
   buffer_.resize(candidates_.size());
+  last_normals_.assign(shapes_.size() * shapes_.size(), Eigen::Vector3d::Zero());
 }
+
+void CollisionScene::forgetLastNormals() { std::fill(last_normals_.begin(), last_normals_.end(), Eigen::Vector3d::Zero()); }
 
 void CollisionScene::setPose(BodyId body, const Pose& pose) {
   poses_.at(body) = pose;
@@ -127,7 +130,10 @@ bool CollisionScene::bodyDistance(BodyId a, BodyId b, double margin, bool use_bo
       const ShapeInstance& sb = shapes_[j];
       if (use_bounds && !near(sa.bounds, sb.bounds, margin)) continue;
       ++last_narrow_phase_;
-      const SignedDistance d = solver_.compute(sa.shape, sa.world, sb.shape, sb.world);
+      if (use_bounds && DistanceSolver::fartherThan(sa.shape, sa.world, sb.shape, sb.world, margin)) continue;
+      Eigen::Vector3d* last_normal = use_bounds ? &last_normals_[i * shapes_.size() + j] : nullptr;
+      const SignedDistance d = solver_.compute(sa.shape, sa.world, sb.shape, sb.world, last_normal);
+      if (last_normal != nullptr) *last_normal = d.normal;
       if (!found || d.distance < out.distance) out = d;
       found = true;
     }

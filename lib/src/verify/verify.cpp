@@ -786,7 +786,7 @@ Report verifyResult(const ResultFile& file, const Options& options) { return Ver
 
 std::string formatReport(const Report& report, std::size_t max_per_kind) {
   std::ostringstream out;
-  out << format("checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu exact distances) in %.3f s\n",
+  out << format("checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu narrow-phase shape pairs) in %.3f s\n",
                 report.samples, report.joints, report.bodies, report.checked_pairs, report.distance_evaluations,
                 report.seconds);
   if (report.min_distance < 1e299)

@@ -53,8 +53,17 @@ class DistanceSolver {
   DistanceSolver(const DistanceSolver&) = delete;
   DistanceSolver& operator=(const DistanceSolver&) = delete;
 
+  // `normal_hint`, when given and not zero, starts GJK from that normal (from b towards a) instead
+  // of the line between the centres: the last normal of a pair that moved a little is close to
+  // the answer, and GJK then needs few iterations.
   SignedDistance compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
-                         const Pose& pose_b);
+                         const Pose& pose_b, const Eigen::Vector3d* normal_hint = nullptr);
+
+  // True when the two shapes are proven to be more than `margin` apart: their support gap along
+  // the line between their centres (a lower bound of the distance, two support points) exceeds it.
+  // Far pairs that pass the bounding boxes' test then cost no GJK query.
+  static bool fartherThan(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
+                          double margin);
 
   // How often GJK and EPA both failed and the fallback (centre-to-centre estimate) was used.
   std::size_t fallbackCount() const { return fallbacks_; }

@@ -134,9 +134,14 @@ class CollisionScene {
   // Exact distance of any two bodies with shapes (ignores the matrix and the activation distance).
   SignedDistance distance(BodyId a, BodyId b);
 
-  // Narrow-phase shape pairs evaluated by the last computeDistances call.
+  // Narrow-phase shape pairs of the last computeDistances call: those whose bounding boxes are
+  // near, each bounded from below and, unless the bound proves it far, measured exactly.
   std::size_t lastNarrowPhaseCount() const { return last_narrow_phase_; }
   std::size_t fallbackCount() const { return solver_.fallbackCount(); }
+  // computeDistances starts each shape pair's GJK from the normal it found for that pair last
+  // time. The distances then depend on the queries before, within DistanceSolver's accuracy:
+  // forgetting them makes a sequence of queries give the same results wherever it runs.
+  void forgetLastNormals();
   // See DistanceSolver::setAccuracy.
   void setAccuracy(double accuracy) { solver_.setAccuracy(accuracy); }
 
@@ -168,6 +173,7 @@ class CollisionScene {
   std::vector<BodyPair> candidates_;
   std::vector<PairDistance> buffer_;
   DistanceSolver solver_;
+  std::vector<Eigen::Vector3d> last_normals_;  // by shape pair (i * shapes + j), zero: none yet
   std::size_t last_narrow_phase_ = 0;
 };
 

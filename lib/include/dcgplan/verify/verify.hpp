@@ -114,7 +114,7 @@ struct Report {
   std::size_t joints = 0;
   std::size_t bodies = 0;
   std::size_t checked_pairs = 0;       // pairs checked at every sample (before mode exclusions)
-  std::size_t distance_evaluations = 0;  // exact signed-distance computations (bounds overlapped)
+  std::size_t distance_evaluations = 0;  // narrow-phase shape pairs (CollisionScene::lastNarrowPhaseCount)
   std::vector<ExcludedPair> excluded_pairs;  // static exclusions (not mode-dependent)
   double min_distance = 1e300;          // smallest signed distance measured (pairs near each other)
   std::string min_distance_pair;
