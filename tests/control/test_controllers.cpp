@@ -253,6 +253,41 @@ TEST_CASE("benchmark 2: an arm driven towards a target behind the wall stops at 
   CHECK(closest < scenario.controller.collision_margin + 0.02);  // it did get close: the barrier acted
 }
 
+TEST_CASE("a timed random motion moves at the limits and arrives sooner than the PD pull, within every limit") {
+  Scenario scenario = benchmark(1);
+  const State start = [&] {
+    const System system(scenario);
+    return startState(system);
+  }();
+  const Eigen::VectorXd target = [&] {
+    const System system(scenario);
+    return ikTarget(system, start.q, 0, {-0.3, 0.3, 0.4}, -Eigen::Vector3d::UnitZ());
+  }();
+  auto motion = [&](RandomMotion kind, double max_error) {
+    scenario.controller.random_motion = kind;
+    scenario.controller.random_max_error = max_error;
+    const System system(scenario);
+    Worker worker(system);
+    SimulationResult r = simulateController(system, worker, start, Controller::random(target));
+    INFO("outcome " << outcomeName(r.outcome));
+    REQUIRE(r.outcome == Outcome::kConverged);
+    CHECK((r.final_state.q - target).cwiseAbs().maxCoeff() < 0.01);
+    checkLimits(system, r.samples);
+    CHECK(smallestDistance(system, r.samples) > scenario.controller.collision_margin - 1e-3);
+    double fastest = 0.0;  // the largest share of its velocity limit any joint reaches
+    for (const Sample& s : r.samples) fastest = std::max(fastest, (s.qd.array() / system.velocityLimit().array()).abs().maxCoeff());
+    return std::pair{r.samples.size(), fastest};
+  };
+  const auto [timed_steps, timed_fastest] = motion(RandomMotion::kTimed, 0.0);
+  const auto [pd_steps, pd_fastest] = motion(RandomMotion::kPd, 0.5);
+  const auto [free_steps, free_fastest] = motion(RandomMotion::kPd, 0.0);
+  INFO("timed " << timed_steps << " steps, PD clamped " << pd_steps << ", PD unclamped " << free_steps);
+  CHECK(timed_fastest > 0.85);  // the slowest joint's line runs at 90 % of its limit
+  CHECK(timed_fastest < 0.95);
+  CHECK(timed_steps * 4 < pd_steps * 3);  // at least a quarter sooner than either PD pull
+  CHECK(timed_steps * 4 < free_steps * 3);
+}
+
 TEST_CASE("simulation is deterministic: the same inputs give bit-identical segments") {
   const Scenario scenario = benchmark(3);
   const System system(scenario);
@@ -360,8 +395,11 @@ TEST_CASE("a control step does not allocate: a controller's allocations do not g
   INFO("short " << short_steps << " steps: " << short_run << ", long " << long_steps << " steps: " << long_run);
   REQUIRE(long_steps > short_steps + 30);
   CHECK(long_run == short_run);
-  // The same grasp cut short by the horizon after 50 and after 200 steps allocates the same: its
-  // constraint models and their data are made once, when it starts.
+  // The same grasp cut short by the horizon after an eighth and after half of its steps allocates
+  // the same: its constraint models and their data are made once, when it starts.
+  const SimulationResult whole = simulateController(system, worker, start, grasp, false);
+  REQUIRE(whole.outcome == Outcome::kSwitched);
+  const double grasp_duration = static_cast<double>(whole.statistics.control_steps) * scenario.controller.dt;
   auto cutGraspAllocations = [&](double horizon, std::int64_t& steps) {
     Scenario cut = scenario;
     cut.controller.horizon = horizon;
@@ -375,10 +413,10 @@ TEST_CASE("a control step does not allocate: a controller's allocations do not g
     return counter.count();
   };
   std::int64_t early_steps = 0, late_steps = 0;
-  const long early = cutGraspAllocations(0.5, early_steps);
-  const long late = cutGraspAllocations(2.0, late_steps);
+  const long early = cutGraspAllocations(grasp_duration / 8, early_steps);
+  const long late = cutGraspAllocations(grasp_duration / 2, late_steps);
   INFO("grasp cut after " << early_steps << " steps: " << early << ", after " << late_steps << " steps: " << late);
-  REQUIRE(late_steps >= early_steps + 150);
+  REQUIRE(late_steps >= early_steps + 40);
   CHECK(late == early);
 }
 

@@ -136,6 +136,8 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   CHECK(planner["shortcut"]["default"].get<bool>() == p.shortcut);
   CHECK(controller["fail_fast"]["default"].get<bool>() == c.fail_fast);
   CHECK(controller["random_max_error"]["default"].get<double>() == c.random_max_error);
+  CHECK(controller["random_motion"]["default"] == "timed");
+  CHECK(c.random_motion == RandomMotion::kTimed);
   CHECK(controller["handover_reach_check"]["default"].get<bool>() == c.handover_reach_check);
   CHECK(schema["definitions"]["limits"]["properties"]["acceleration"]["default"].get<double>() ==
         kDefaultAccelerationLimit);
@@ -254,6 +256,7 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK_FALSE(paper.planner.shortcut);
   CHECK(ours.planner.shortcut);
   CHECK(paper.controller.random_max_error == 0.0);
+  CHECK(paper.controller.random_motion == RandomMotion::kPd);
   CHECK_FALSE(paper.controller.handover_reach_check);
   CHECK(ours.controller.handover_reach_check);
   CHECK(paper.controller.fail_fast == ours.controller.fail_fast);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "controller_model.hpp"
+#include "joint_profile.hpp"
 
 namespace dcgplan::control {
 
@@ -37,12 +38,17 @@ class Simulation {
 
   SimulationResult run() {
     SimulationResult result;
+    w_.scene.forgetLastNormals();  // a controller simulates the same wherever it runs (re-simulation)
     const double kinematics_before = w_.kinematics_time_s, distance_before = w_.distance_time_s;
     const int max_steps = static_cast<int>(std::ceil(params_.horizon / params_.dt - 1e-9));
     if (record_) result.samples.reserve(static_cast<std::size_t>(max_steps) + 1);
     model_ = ControllerModel::make(system_, w_, state_, controller_, result.outcome);
     if (!model_) return result;
     setupQp();
+    if (controller_.kind == Controller::Kind::kRandom && params_.random_motion == RandomMotion::kTimed)
+      profile_.emplace(state_.q, controller_.target_q, kProfileVelocityFraction * system_.velocityLimit(),
+                       kProfileAccelerationFraction * system_.accelerationLimit());
+    profile_start_ = state_.t;
 
     for (int step = 0;; ++step) {
       w_.evaluate(state_);
@@ -94,10 +100,14 @@ class Simulation {
     window_start_residual_ = std::numeric_limits<double>::infinity();
   }
 
-  // The reference input the QP stays closest to: joint-space PD towards a random controller's
-  // target, damping in a transition (the target constraint's rows do the steering).
+  // The reference input the QP stays closest to: a random controller tracks its timed line (the
+  // line's acceleration plus PD on the tracking error) or is pulled by PD towards its target;
+  // damping in a transition (the target constraint's rows do the steering).
   void referenceInput() {
-    if (controller_.kind == Controller::Kind::kRandom) {
+    if (profile_) {
+      profile_->at(state_.t - profile_start_, reference_);
+      w_.u_ref = reference_.qdd + kJointKp * (reference_.q - state_.q) + kJointKd * (reference_.qd - state_.qd);
+    } else if (controller_.kind == Controller::Kind::kRandom) {
       const double limit = params_.random_max_error > 0 ? params_.random_max_error : INFINITY;
       for (int i = 0; i < J_; ++i) {
         const double error = std::clamp(controller_.target_q[i] - state_.q[i], -limit, limit);
@@ -198,6 +208,9 @@ class Simulation {
   std::unique_ptr<ControllerModel> model_;
   qp::Solver* solver_ = nullptr;
   double window_start_t_ = 0.0, window_start_residual_ = 0.0;
+  std::optional<JointProfile> profile_;  // a timed random motion's line
+  double profile_start_ = 0.0;
+  JointProfile::Point reference_;
 };
 
 }  // namespace

@@ -16,10 +16,13 @@ inline constexpr double kCollisionSlackWeight = 1e7;   // one slack on all barri
 inline constexpr double kFailDistance = -0.0008;       // m: below this a controller fails (verify: -1 mm)
 inline constexpr double kPlacementContactMargin = -0.0005;  // m: the cube may touch the surface it goes onto
 inline constexpr double kMaxPlacementTilt = 0.9;            // rad (about 50 degrees)
+inline constexpr double kMaxPlacementAcceleration = 8.0;    // m/s^2 the descent's PD asks for at most
 inline constexpr double kPlacementHeightTolerance = 0.00025;  // m, switch into a placement mode
 inline constexpr double kPlacementTiltTolerance = 0.0044;     // rad (0.25 degrees)
 inline constexpr double kPlacementVelocityTolerance = 0.0008; // m/s
 inline constexpr double kJointKp = 25.0, kJointKd = 10.0;     // random controller's joint-space PD
+inline constexpr double kProfileVelocityFraction = 0.9;       // of the limits, the timed random motion's
+inline constexpr double kProfileAccelerationFraction = 0.5;   //   bounds (room for barriers and braking)
 inline constexpr double kTransitionDamping = 4.0;             // 1/s, reference -kd qd in transitions
 inline constexpr double kLimitMargin = 0.01;                  // rad kept from joint position limits
 inline constexpr double kBrakingFraction = 0.5;               // of the acceleration limit, for braking

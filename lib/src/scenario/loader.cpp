@@ -24,6 +24,7 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
   planner.shortcut = !paper && ours.shortcut;  // the paper reports its first plan as found
   controller.fail_fast = ControllerParameters{}.fail_fast;  // on in both: see docs/planner.md
+  controller.random_motion = paper ? RandomMotion::kPd : ControllerParameters{}.random_motion;
   controller.random_max_error = paper ? 0.0 : ControllerParameters{}.random_max_error;
   controller.handover_reach_check = !paper && ControllerParameters{}.handover_reach_check;
 }
@@ -420,6 +421,7 @@ class ScenarioReader {
     const json& node = root_["controller"];
     c.fail_fast = node.value("fail_fast", c.fail_fast);
     c.handover_reach_check = node.value("handover_reach_check", c.handover_reach_check);
+    if (node.contains("random_motion")) c.random_motion = node["random_motion"] == "pd" ? RandomMotion::kPd : RandomMotion::kTimed;
     // The numbers, each under the key of its own name (the schema has checked their types).
     static constexpr std::pair<const char*, double ControllerParameters::*> kNumbers[] = {
         {"random_max_error", &ControllerParameters::random_max_error},

@@ -86,14 +86,16 @@ struct PlannerParameters {
   bool shortcut = true;               // shorten plans by dropping blocks of their controllers
 };
 
+enum class RandomMotion { kTimed, kPd };
+
 struct ControllerParameters {
   double dt = 0.01;
   double horizon = 5.0;
   double collision_margin = 0.01;
   double gripper_object_margin = 0.001;
   double activation_distance = 0.1;
-  double kp = 100.0;
-  double kd = 20.0;
+  double kp = 400.0;  // critically damped at 20 rad/s: a 10 ms step is a fifth of its time constant
+  double kd = 40.0;
   double switch_position_tolerance = 0.001;
   double switch_angle_tolerance = 0.0087;
   double switch_velocity_tolerance = 0.001;
@@ -105,8 +107,11 @@ struct ControllerParameters {
   // With fail_fast: a hand-over whose taker cannot reach the cube where the holder has it now
   // ends as unreachable, although the holder could bring it closer in the same QP.
   bool handover_reach_check = true;
-  // rad: the random controller's PD error is clamped to this, so that it moves at about
-  // 1.25 rad/s (Kp/Kd times it) rather than at the limits; 0: not clamped.
+  // How the random controller moves to its target: tracking a straight line in joint space timed
+  // at the velocity and acceleration bounds (kTimed), or pulled by a joint-space PD law (kPd).
+  RandomMotion random_motion = RandomMotion::kTimed;
+  // rad, with kPd: the PD error is clamped to this, so that it moves at about 1.25 rad/s (Kp/Kd
+  // times it) rather than at the limits; 0: not clamped.
   double random_max_error = 0.5;
 };
 

@@ -85,7 +85,10 @@ void Placement::addToQp(const StepContext& context, ConstraintData& model_data, 
     qp.A(r, slack++) = -1.0;
     qp.lA[r] = qp.uA[r] = rhs;
   };
-  const double h_pd = std::clamp(d.height, -kMaxPositionError, kMaxPositionError);
+  // The height's PD asks for no more than kMaxPlacementAcceleration: a demand the arm cannot meet
+  // would be traded against the in-plane rows through their slacks, and the cube would drift.
+  const double h_max = std::min(kMaxPositionError, kMaxPlacementAcceleration / kp);
+  const double h_pd = std::clamp(d.height, -h_max, h_max);
   row(n.transpose() * Jlin, -kp * h_pd - kd * n.dot(d.v) - n.dot(d.bias.head<3>()));
   row(t1.transpose() * d.M * Jang, -kp * t1.dot(d.c) - kd * t1.dot(d.c_dot) - t1.dot(d.c_bias));
   row(t2.transpose() * d.M * Jang, -kp * t2.dot(d.c) - kd * t2.dot(d.c_dot) - t2.dot(d.c_bias));
