@@ -35,8 +35,8 @@ std::string modeName(const ResultFile& r, std::int32_t mode) {
   return mode >= 0 && static_cast<std::size_t>(mode) < r.modes.name.size() ? r.modes.name[static_cast<std::size_t>(mode)] : "?";
 }
 
-py::dict statisticsDict(const RunStatistics& s) {
-  py::dict d;
+// The times and counts of a run, in the order of `dcgplan info --csv`.
+void addRunCounts(py::dict& d, const RunStatistics& s) {
   d["planning_time_s"] = s.planning_time_s;
   d["execution_time_s"] = s.execution_time_s;
   d["first_solution_time_s"] = s.first_solution_time_s;
@@ -47,6 +47,11 @@ py::dict statisticsDict(const RunStatistics& s) {
   d["qp_solves"] = s.qp_solves;
   d["qp_time_s"] = s.qp_time_s;
   d["distance_queries"] = s.distance_queries;
+}
+
+py::dict statisticsDict(const RunStatistics& s) {
+  py::dict d;
+  addRunCounts(d, s);
   d["random_targets_sampled"] = s.random_targets_sampled;
   d["random_targets_rejected"] = s.random_targets_rejected;
   return d;
@@ -61,16 +66,7 @@ py::dict summaryDict(const ResultHandle& r) {
   d["seed"] = f.info.seed;
   d["threads"] = f.info.threads;
   d["status"] = s.status;
-  d["planning_time_s"] = s.planning_time_s;
-  d["execution_time_s"] = s.execution_time_s;
-  d["first_solution_time_s"] = s.first_solution_time_s;
-  d["iterations"] = s.iterations;
-  d["tree_nodes"] = s.tree_nodes;
-  d["controllers_simulated"] = s.controllers_simulated;
-  d["control_steps"] = s.control_steps;
-  d["qp_solves"] = s.qp_solves;
-  d["qp_time_s"] = s.qp_time_s;
-  d["distance_queries"] = s.distance_queries;
+  addRunCounts(d, s);
   d["plan_controllers"] = f.plan.kind.size();
   d["dcgplan_version"] = f.info.dcgplan_version;
   d["file"] = r.file ? py::object(py::str(*r.file)) : py::object(py::none());
