@@ -135,7 +135,7 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_flag("--paper", o->choices.paper,
                "Every choice as the paper makes it: uniform selection and targets, transitions at every expansion, every random "
-               "motion kept (docs/planner.md); the options below override it");
+               "motion kept, PD random motions, no shortcuts (docs/planner.md); the options below override it");
   // An on/off pair sets the optional only when given (the preset or the scenario decides otherwise).
   const auto on_off = [cmd](const std::string& names, std::optional<bool>& value, const std::string& help) {
     cmd->add_flag_function(names, [&value](std::int64_t count) { value = count > 0; }, help);
