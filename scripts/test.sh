@@ -57,11 +57,19 @@ sanitized_suite() {
   echo "test.sh: $dir: all tests passed, no sanitizer report"
 }
 
-scripts/install-deps.sh
+# step NAME COMMAND...: runs one step and says how long it took (the CI log shows where time goes).
+step() {
+  local name=$1 started=$SECONDS
+  shift
+  "$@"
+  echo "test.sh: $name took $((SECONDS - started)) s"
+}
+
+step "installing the dependencies" scripts/install-deps.sh
 
 if [[ -z $sanitize ]]; then
-  scripts/build.sh
-  ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+  step "the Release build" scripts/build.sh
+  step "the Release suite" ctest --test-dir build --output-on-failure --parallel "$(nproc)"
   $release_only && exit 0
   # The sanitizers over the suite, in the one instrumented build that fuzzing needs anyway (clang:
   # ASan, UBSan and libFuzzer's coverage in all our code). Left out: the generality runs (minutes
@@ -73,10 +81,10 @@ if [[ -z $sanitize ]]; then
   # tests are not registered there. The browser test of the viewer page is left out too: it plans
   # whole benchmarks with the default time limit and then tests a page in Chromium; the view
   # module's C++ runs under the sanitizers in test_view.
-  scripts/fuzz.sh --build-all 0
-  sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:|viewer:)'
+  step "the instrumented build" scripts/fuzz.sh --build-all 0
+  step "the sanitizer suite" sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:|viewer:)'
   # A fixed seed: the same inputs on every CI run, so a finding comes from a change of the code.
-  DCGPLAN_FUZZ_SEED=1 scripts/fuzz.sh 20
+  DCGPLAN_FUZZ_SEED=1 step "fuzzing" scripts/fuzz.sh 20
   exit 0
 fi
 
