@@ -80,9 +80,11 @@ if [[ -z $sanitize ]]; then
   # instrumented builds (CMake leaves it out: instrumented code does not load into Python), so its
   # tests are not registered there. The browser test of the viewer page is left out too: it plans
   # whole benchmarks with the default time limit and then tests a page in Chromium; the view
-  # module's C++ runs under the sanitizers in test_view.
+  # module's C++ runs under the sanitizers in test_view. So is KPIECE1's one-arm solve (about 4
+  # minutes instrumented, a quarter of the suite): KPIECE1 runs under the sanitizers in the
+  # fixed-seed test of OMPL's planners, through the same wrappers as the other four.
   step "the instrumented build" scripts/fuzz.sh --build-all 0
-  step "the sanitizer suite" sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:|viewer:)'
+  step "the sanitizer suite" sanitized_suite build-fuzz -E '^(generality:|faults:kill-|scripts:|install:|viewer:|test_planning:ompl-kpiece solves)'
   # A fixed seed: the same inputs on every CI run, so a finding comes from a change of the code.
   DCGPLAN_FUZZ_SEED=1 step "fuzzing" scripts/fuzz.sh 20
   exit 0

@@ -30,6 +30,7 @@ Recorded plannedWith(const std::string& planner, const control::System& system, 
 
 TEST_CASE("the planners offered: dcg first, then OMPL's five, each made by its name") {
   const std::vector<std::string> names = omplPlanners();
+  // Each has its own "solves the one-arm problem" test below.
   CHECK(names == std::vector<std::string>{"ompl-rrt", "ompl-kpiece", "ompl-sst", "ompl-est", "ompl-pdst"});
   const Scenario s = scenario("one_arm");
   const control::System system(s);
@@ -43,19 +44,28 @@ TEST_CASE("the planners offered: dcg first, then OMPL's five, each made by its n
   CHECK(planning::makePlanner("ompl-prm", system, options(1, 1)) == nullptr);
 }
 
-TEST_CASE("every OMPL planner solves the one-arm problem with a plan that verifies") {
+namespace {
+
+void solvesOneArm(const std::string& name) {
   const Scenario s = scenario("one_arm");
   const control::System system(s);
-  for (const std::string& name : omplPlanners()) {
-    INFO(name);
-    const Recorded out = plannedWith(name, system, options(1, 1, 60.0));
-    checkSolvedPlan(out, system);
-    checkVerifies(out, system);
-    CHECK(out.statistics.iterations >= out.statistics.controllers_simulated);  // a draw without a target simulates nothing
-    CHECK(out.statistics.random_targets_sampled >= 0);
-    CHECK(!out.progress.t_wall.empty());
-  }
+  const Recorded out = plannedWith(name, system, options(1, 1, 60.0));
+  checkSolvedPlan(out, system);
+  checkVerifies(out, system);
+  CHECK(out.statistics.iterations >= out.statistics.controllers_simulated);  // a draw without a target simulates nothing
+  CHECK(out.statistics.random_targets_sampled >= 0);
+  CHECK(!out.progress.t_wall.empty());
 }
+
+}  // namespace
+
+// One test per planner, so that they run in parallel (KPIECE1 grows about 1,200 nodes here, the
+// others 30-260).
+TEST_CASE("ompl-rrt solves the one-arm problem with a plan that verifies") { solvesOneArm("ompl-rrt"); }
+TEST_CASE("ompl-kpiece solves the one-arm problem with a plan that verifies") { solvesOneArm("ompl-kpiece"); }
+TEST_CASE("ompl-sst solves the one-arm problem with a plan that verifies") { solvesOneArm("ompl-sst"); }
+TEST_CASE("ompl-est solves the one-arm problem with a plan that verifies") { solvesOneArm("ompl-est"); }
+TEST_CASE("ompl-pdst solves the one-arm problem with a plan that verifies") { solvesOneArm("ompl-pdst"); }
 
 TEST_CASE("OMPL planners with a fixed seed give bit-identical plans and trees") {
   const Scenario s = scenario("one_arm");
