@@ -180,13 +180,17 @@ Eigen::Vector3d leastOverlapAxis(const btConvexShape& a, const btTransform& ta, 
   return best_n;
 }
 
+// The centre of a shape's local bounding box, in the world.
+Eigen::Vector3d worldCentre(const ConvexShape& shape, const Pose& pose) {
+  return pose * (0.5 * (shape.localBounds().min + shape.localBounds().max));
+}
+
 }  // namespace
 DistanceSolver::~DistanceSolver() = default;
 
 bool DistanceSolver::fartherThan(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
                                  double margin) {
-  const Eigen::Vector3d centre_a = pose_a * (0.5 * (a.localBounds().min + a.localBounds().max));
-  const Eigen::Vector3d centre_b = pose_b * (0.5 * (b.localBounds().min + b.localBounds().max));
+  const Eigen::Vector3d centre_a = worldCentre(a, pose_a), centre_b = worldCentre(b, pose_b);
   const Eigen::Vector3d between = centre_a - centre_b;
   const double length = between.norm();
   if (!(length > margin)) return false;
@@ -244,8 +248,7 @@ SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, con
 
 SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
                                        const Pose& pose_b, const Eigen::Vector3d* normal_hint) {
-  const Eigen::Vector3d centre_a = pose_a * (0.5 * (a.localBounds().min + a.localBounds().max));
-  const Eigen::Vector3d centre_b = pose_b * (0.5 * (b.localBounds().min + b.localBounds().max));
+  const Eigen::Vector3d centre_a = worldCentre(a, pose_a), centre_b = worldCentre(b, pose_b);
   const bool hinted = normal_hint != nullptr && normal_hint->squaredNorm() > 0.25;
   bool ok = false;
   SignedDistance r = gjk(a, pose_a, b, pose_b, hinted ? *normal_hint : Eigen::Vector3d(centre_a - centre_b), &ok);
