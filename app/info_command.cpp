@@ -3,7 +3,8 @@
 // --csv prints one header line and one row with these columns, in this order (stable; see
 // docs/result-format.md): scenario, seed, threads, status, planning_time_s, execution_time_s,
 // first_solution_time_s, iterations, tree_nodes, controllers_simulated, control_steps, qp_solves,
-// qp_time_s, distance_queries, plan_controllers, dcgplan_version, file.
+// qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, first_execution_time_s,
+// route_bound_s (the last two added in 0.2, after the others so that positional readers still work).
 // --json prints the same as one object (NaN as null) plus "outcomes" {cause: count}.
 #include <nlohmann/json.hpp>
 
@@ -15,16 +16,28 @@
 #include <memory>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 #include <variant>
 
 #include "command.hpp"
 #include "dcgplan/io/result_file.hpp"
+#include "dcgplan/verify/route_bound.hpp"
 
 namespace dcgplan::app {
 
 namespace {
 
 using Value = std::variant<std::string, std::int64_t, std::uint64_t, double>;
+
+// The route bound, or no bound (NaN) for a file whose trajectory does not fit its world: `info`
+// summarises what is there; `verify` is what reports such a file.
+verify::RouteBound routeBoundOf(const ResultFile& r) {
+  try {
+    return verify::routeBound(r);
+  } catch (const std::invalid_argument&) {
+    return {};
+  }
+}
 
 std::vector<std::pair<std::string, Value>> summaryFields(const ResultFile& r, const std::string& file) {
   const RunStatistics& s = r.result;
@@ -46,6 +59,8 @@ std::vector<std::pair<std::string, Value>> summaryFields(const ResultFile& r, co
       {"plan_controllers", static_cast<std::int64_t>(r.plan.kind.size())},
       {"dcgplan_version", r.info.dcgplan_version},
       {"file", file},
+      {"first_execution_time_s", s.first_execution_time_s},
+      {"route_bound_s", routeBoundOf(r).seconds},
   };
 }
 
@@ -154,6 +169,18 @@ void printBusiestModePairs(std::ostream& o, const ResultFile& r) {
   }
 }
 
+// How fast the plan's contacts could be made at the joints' limits, beside when the plan makes them.
+void printRouteBound(std::ostream& o, const verify::RouteBound& bound) {
+  if (std::isnan(bound.seconds) || bound.contacts.empty()) return;
+  std::string plan_times, earliest_times;
+  for (const verify::RouteContact& c : bound.contacts) {
+    plan_times += (plan_times.empty() ? "" : " / ") + fixed(c.plan_time, 2);
+    earliest_times += (earliest_times.empty() ? "" : " / ") + fixed(c.earliest_time, 2);
+  }
+  o << "  bound:      " << fixed(bound.seconds, 3) << " s for this route at the joints' limits (contacts at " << earliest_times
+    << " s; the plan's at " << plan_times << " s)\n";
+}
+
 // Where the run came from, how long it took and what it cost.
 void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& file) {
   const RunStatistics& s = r.result;
@@ -166,6 +193,7 @@ void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& fi
   o << "  execution:  " << fixed(s.execution_time_s, 3) << " s";
   if (!std::isnan(s.first_execution_time_s)) o << " (first plan: " << fixed(s.first_execution_time_s, 3) << " s)";
   o << "\n";
+  printRouteBound(o, routeBoundOf(r));
   o << "  search:     " << s.iterations << " iterations, " << s.tree_nodes << " tree nodes, " << s.controllers_simulated
     << " controllers simulated, " << s.control_steps << " control steps\n";
   o << "  cost:       " << s.qp_solves << " QP solves (" << fixed(s.qp_time_s, 3) << " s), " << s.distance_queries
@@ -260,7 +288,8 @@ void addInfoCommand(CLI::App& app, CommandAction& action) {
   auto* csv = cmd->add_flag("--csv", options->csv,
                             "One CSV header line and one row: scenario, seed, threads, status, planning_time_s, "
                             "execution_time_s, first_solution_time_s, iterations, tree_nodes, controllers_simulated, "
-                            "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file");
+                            "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, "
+                            "first_execution_time_s, route_bound_s");
   auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes");
   csv->excludes(json);
   cmd->callback([&action, options] {

@@ -61,6 +61,8 @@ run)
   expect 0 "$dcgplan" info one_arm.h5 --csv
   [ "$(wc -l <out)" -eq 2 ] || fail "info --csv prints a header and one row"
   contains out "one_arm,1,1,solved,"
+  # The route bound (last column): positive and no more than the plan's own execution time.
+  awk -F, 'NR == 2 { exit !($19 > 0 && $19 <= $6) }' out || fail "route bound not in (0, execution time]: $(cat out)"
   # Same seed, one thread: the same trajectory.
   expect 0 "$dcgplan" run "$src/tests/data/scenarios/one_arm.yaml" --threads 1 --seed 1 -o again.h5
   cmp <(h5dump -d /trajectory/q one_arm.h5 | tail -n +3) <(h5dump -d /trajectory/q again.h5 | tail -n +3) >/dev/null ||

@@ -64,6 +64,7 @@ ResultFile solvedResult() {
   r.result.qp_solves = 120000;
   r.result.qp_time_s = 0.1;
   r.result.distance_queries = 99999;
+  r.result.first_execution_time_s = 2.25;
   r.result.outcome_names = {"converged", "collision"};
   r.result.outcome_counts = {200, 71};
   const int table = testing::modeIndex(r, "table:-z");
@@ -80,7 +81,8 @@ ResultFile solvedResult() {
 const std::vector<std::string> kColumns = {
     "scenario",     "seed",        "threads",   "status",       "planning_time_s",  "execution_time_s",
     "first_solution_time_s", "iterations", "tree_nodes", "controllers_simulated", "control_steps", "qp_solves",
-    "qp_time_s",    "distance_queries", "plan_controllers", "dcgplan_version", "file"};
+    "qp_time_s",    "distance_queries", "plan_controllers", "dcgplan_version", "file",
+    "first_execution_time_s", "route_bound_s"};
 
 }  // namespace
 
@@ -115,6 +117,8 @@ TEST_CASE("info --csv: one header line and one row, values as stored", "[io][cli
   CHECK(row[14] == "2");
   CHECK(row[15] == r.info.dcgplan_version);
   CHECK(row[16] == file);
+  CHECK(row[17] == "2.25");
+  CHECK(row[18] == "0");  // the cube never leaves the table: no contact to make
 }
 
 TEST_CASE("info --csv of a failed run: NaN as nan, the same header", "[io][cli]") {
@@ -134,6 +138,7 @@ TEST_CASE("info --csv of a failed run: NaN as nan, the same header", "[io][cli]"
   CHECK(row[3] == "time_limit");
   CHECK(row[5] == "nan");
   CHECK(row[14] == "0");
+  CHECK(row[17] == "nan");
 }
 
 TEST_CASE("info --json: the same fields as an object", "[io][cli]") {

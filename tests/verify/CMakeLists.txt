@@ -2,6 +2,8 @@ dcgplan_test(test_verify
   SOURCES test_verify.cpp
   LIBS dcgplan::verify dcgplan::io dcgplan::kinematics)
 
+dcgplan_test(test_route_bound SOURCES test_route_bound.cpp LIBS dcgplan::verify)
+
 # One pair set for the controllers and the verifier.
 dcgplan_test(test_pair_set SOURCES test_pair_set.cpp LIBS dcgplan::control dcgplan::verify dcgplan::io dcgplan::scenario)
 if(DCGPLAN_HAVE_ROBOTS)
