@@ -140,7 +140,7 @@ collect() {
   rm -f "$run/.info.err"
   if [[ -z $header ]]; then
     # No result at all: the header documented for `dcgplan info --csv`.
-    header="scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,distance_queries,plan_controllers,dcgplan_version,file"
+    header="scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,distance_queries,plan_controllers,dcgplan_version,file,first_execution_time_s,route_bound_s"
   fi
   { printf '%s,strategy,job,exit_code,planner\n' "$header"; cat "$tmp"; } >"$run/summary.csv.tmp"
   mv "$run/summary.csv.tmp" "$run/summary.csv"

@@ -23,6 +23,7 @@ NUMERIC_COLUMNS = {
     "seed", "threads", "planning_time_s", "execution_time_s", "first_solution_time_s",
     "iterations", "tree_nodes", "controllers_simulated", "control_steps", "qp_solves",
     "qp_time_s", "distance_queries", "plan_controllers", "exit_code",
+    "first_execution_time_s", "route_bound_s",
 }
 
 
@@ -149,6 +150,31 @@ def markdown_table(groups):
         cells += [fmt_mean_sem(g["planning"]), fmt_median(g["planning"]),
                   fmt_mean_sem(g["execution"]), fmt_median(g["execution"]),
                   f"{rate:.0f} % ({g['solved']}/{g['n']})", str(g["n"])]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def bound_table(groups):
+    """Medians over the solved runs of the first plan's and the reported plan's execution time,
+    the route bound (the plan's contacts made at the joints' limits, `dcgplan info`) and the
+    plan's time over its bound; None when the sweep's summary has no route_bound_s column
+    (results of dcgplan 0.1)."""
+    if not any("route_bound_s" in r for g in groups for r in g["rows"]):
+        return None
+    head = ["benchmark", "first plan [s]", "plan [s]", "route bound [s]", "plan / bound", "solved"]
+    lines = ["| " + " | ".join(head) + " |", "|---|" + "--:|" * (len(head) - 1)]
+    for g in groups:
+        solved = [r for r in g["rows"] if r["status"] == "solved"]
+        def median_of(values, digits=2):
+            values = [v for v in values if not math.isnan(v)]
+            return f"{statistics.median(values):.{digits}f}" if values else "–"
+        cells = [" ".join([g["scenario"]] + ([variant(g)] if variant(g) != "dcg" else []))]
+        cells += [median_of([r.get("first_execution_time_s", math.nan) for r in solved]),
+                  median_of([r["execution_time_s"] for r in solved]),
+                  median_of([r.get("route_bound_s", math.nan) for r in solved]),
+                  median_of([r["execution_time_s"] / r.get("route_bound_s", math.nan) for r in solved
+                             if r.get("route_bound_s", 0) > 0])]
+        cells.append(f"{len(solved)}/{g['n']}")
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

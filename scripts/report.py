@@ -75,6 +75,12 @@ def main():
     if versions:
         note += ", dcgplan " + ", ".join(versions)
     note += "."
+    bounds = dr.bound_table(groups)
+    if bounds:
+        note += ("\n\nExecution times against the route bound, medians over the solved runs: the "
+                 "earliest the plan's contacts (grasps, hand-overs, placements, in its configurations) "
+                 "can be made with every joint at its velocity and acceleration limit, collisions "
+                 "ignored (`dcgplan info`).\n\n" + bounds)
     print(table)
     print()
     print(note)

@@ -5,9 +5,12 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "bindings.hpp"
 #include "dcgplan/io/result_file.hpp"
+#include "dcgplan/verify/route_bound.hpp"
 #include "dcgplan/verify/verify.hpp"
 
 namespace dcgplan::python {
@@ -70,6 +73,12 @@ py::dict summaryDict(const ResultHandle& r) {
   d["plan_controllers"] = f.plan.kind.size();
   d["dcgplan_version"] = f.info.dcgplan_version;
   d["file"] = r.file ? py::object(py::str(*r.file)) : py::object(py::none());
+  d["first_execution_time_s"] = s.first_execution_time_s;
+  try {
+    d["route_bound_s"] = verify::routeBound(f).seconds;
+  } catch (const std::invalid_argument&) {
+    d["route_bound_s"] = std::numeric_limits<double>::quiet_NaN();  // as `info`: verify() reports such a file
+  }
   return d;
 }
 
@@ -276,7 +285,7 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
           "best_execution_time (NaN until a solution exists).")
       .def("summary", &summaryDict,
            "The fields of `dcgplan info --csv` as a dict (scenario, seed, threads, status, planning_time_s, ..., "
-           "plan_controllers, dcgplan_version, file): one row of a sweep's table, e.g. pandas.DataFrame([r.summary() ...]).")
+           "plan_controllers, dcgplan_version, file, first_execution_time_s, route_bound_s): one row of a sweep's table, e.g. pandas.DataFrame([r.summary() ...]).")
       .def("__repr__", [](const ResultHandle& r) {
         const RunStatistics& s = r.data->result;
         std::string text = "<dcgplan.Result '" + r.data->info.scenario_name + "' " + s.status + ": planning " +

@@ -113,6 +113,7 @@ def test_plan_solves_benchmark1_and_writes_the_file(solved):
     assert {c["kind"] for c in plan} <= {"random", "transition"}
     assert all((c["target_q"] is None) == (c["kind"] == "transition") for c in plan)
     assert result.summary()["plan_controllers"] == len(plan)
+    assert 0 < result.summary()["route_bound_s"] <= result.execution_time_s
     assert len(result.progress["t_wall"]) >= 1
 
 

@@ -32,7 +32,8 @@ import h5py
 run, jobs = sys.argv[1], sys.argv[2:]
 head = ("scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,"
         "iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,"
-        "distance_queries,plan_controllers,dcgplan_version,file,strategy,job,exit_code,planner").split(",")
+        "distance_queries,plan_controllers,dcgplan_version,file,first_execution_time_s,route_bound_s,"
+        "strategy,job,exit_code,planner").split(",")
 with open(f"{run}/summary.csv", newline="") as f:
     reader = csv.DictReader(f)
     assert reader.fieldnames == head, f"header {reader.fieldnames}"
@@ -51,6 +52,8 @@ for r in rows:
         for k in ("planning_time_s", "execution_time_s", "tree_nodes", "iterations"):
             want, got = float(a[k]), float(r[k]) if r[k] not in ("", "nan", "NaN") else math.nan
             assert (math.isnan(want) and math.isnan(got)) or abs(want - got) <= 1e-6 * max(1, abs(want)), (j, k, want, got)
+    if r["status"] == "solved":  # a plan is never faster than its route's bound
+        assert 0 < float(r["route_bound_s"]) <= float(r["execution_time_s"]), r
 print(f"check_summary: {len(rows)} rows agree with the result files")
 PY
 check "summary.csv against the results" "$PY" "$WORK/check_summary.py" "$run" "${jobs[@]}"

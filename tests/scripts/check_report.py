@@ -51,7 +51,13 @@ def expected_groups(path):
 
 
 def parse_table(path):
-    lines = [l.strip() for l in open(path, encoding="utf-8") if l.strip().startswith("|")]
+    # The first table of the output (a second one, of route bounds, may follow).
+    lines = []
+    for l in open(path, encoding="utf-8"):
+        if l.strip().startswith("|"):
+            lines.append(l.strip())
+        elif lines:
+            break
     if len(lines) < 2:
         fail("no Markdown table in the report output")
     cells = [[c.strip() for c in l.strip("|").split("|")] for l in lines]

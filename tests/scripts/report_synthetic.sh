@@ -47,6 +47,7 @@ grep -qF "| benchmark2 | uniform | 13.12 [0.62] | 13.12 | 42.25 [2.25] | 42.25 |
 [[ $(grep -c '^| benchmark[0-9]' "$WORK/report.txt") -eq 5 ]] || fail "not 5 table rows"
 grep -qF "13 runs (1 interrupted left out" "$WORK/report.txt" || fail "note on interrupted runs"
 grep -q "1 thread per run" "$WORK/report.txt" || fail "note on threads"
+grep -q "route bound" "$WORK/report.txt" && fail "a bound table for a summary without route_bound_s"
 [[ -f $run/report.md ]] && grep -qF "$(sed -n 3p "$WORK/report.txt")" "$run/report.md" ||
   fail "report.md lacks the table"
 plots=(planning_time tree_growth anytime benchmark1-informed-t1-s1-joints benchmark1-informed-t1-s1-cube_height
@@ -87,6 +88,21 @@ check "plain table against the CSV" "$PY" "$HERE/check_report.py" "$WORK/plain/s
 grep -q '^| benchmark | planning time' "$WORK/plain.txt" || fail "strategy column without strategies"
 [[ ! -e $WORK/plain/planning_time.png ]] || fail "--no-plots wrote plots"
 expect_rc 0 "$PY" "$REPORT" --no-plots "$run"
+
+# With the columns of dcgplan 0.2 (first plan, route bound): the bound table, medians by hand.
+mkdir "$WORK/bounds"
+{
+  echo "$H,planner" | sed 's/,file,/,file,first_execution_time_s,route_bound_s,/'
+  echo "benchmark1,1,1,solved,1,6.0,1,10,20,30,40,40,0.1,50,3,test,a.h5,9.0,3.0,default,j1,0,dcg"
+  echo "benchmark1,2,1,solved,1,8.0,1,10,20,30,40,40,0.1,50,3,test,b.h5,10.0,2.0,default,j2,0,dcg"
+  echo "benchmark1,3,1,solved,1,5.0,1,10,20,30,40,40,0.1,50,3,test,c.h5,5.0,nan,default,j3,0,dcg"
+  echo "benchmark1,4,1,time_limit,30,nan,nan,10,20,30,40,40,0.1,50,0,test,d.h5,nan,nan,default,j4,1,dcg"
+} >"$WORK/bounds/summary.csv"
+expect_rc 0 "$PY" "$REPORT" --no-plots "$WORK/bounds"
+cp "$WORK/last.out" "$WORK/bounds.txt"
+check "table with bound columns against the CSV" "$PY" "$HERE/check_report.py" "$WORK/bounds/summary.csv" "$WORK/bounds.txt"
+# First plans 9, 10, 5 -> 9; plans 6, 8, 5 -> 6; bounds 3, 2 (one nan) -> 2.5; ratios 2, 4 -> 3.
+grep -qF "| benchmark1 | 9.00 | 6.00 | 2.50 | 3.00 | 3/4 |" "$WORK/bounds.txt" || fail "bound table row"
 expect_rc 2 "$PY" "$REPORT" "$WORK/nothing-here"
 
 # plot_result.py: the three plots of a solved result; nothing for a result without trajectory.
