@@ -43,11 +43,12 @@ int runCommand(const RunOptions& o) {
   checkResultFileWritable(output);  // fail before planning, not after
 
   const PlannerParameters& chosen = scenario.planner;
-  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}{}", scenario.name,
+  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}{}{}", scenario.name,
                prepared.plannerName() == "dcg" ? "" : prepared.plannerName() + ", ", options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
                run::strategyName(chosen.targets), chosen.repeat_transitions ? ", transitions at every expansion" : "",
                chosen.min_random_duration > 0 ? "" : ", every random motion kept",
-               scenario.controller.fail_fast ? "" : ", no fail-fast", chosen.shortcut ? "" : ", no shortcuts");
+               scenario.controller.fail_fast ? "" : ", no fail-fast", chosen.shortcut ? "" : ", no shortcuts",
+               chosen.prune ? "" : ", no branch and bound");
   run::RunHooks hooks;
   hooks.stop = &g_interrupted;
   hooks.on_progress = [](const planning::ProgressSample& p) {
@@ -135,7 +136,7 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_flag("--paper", o->choices.paper,
                "Every choice as the paper makes it: uniform selection and targets, transitions at every expansion, every random "
-               "motion kept, PD random motions, no shortcuts (docs/planner.md); the options below override it");
+               "motion kept, PD random motions, no shortcuts, no branch and bound (docs/planner.md); the options below override it");
   // An on/off pair sets the optional only when given (the preset or the scenario decides otherwise).
   const auto on_off = [cmd](const std::string& names, std::optional<bool>& value, const std::string& help) {
     cmd->add_flag_function(names, [&value](std::int64_t count) { value = count > 0; }, help);
@@ -149,7 +150,10 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--optimize", o->choices.optimize_seconds, "After the first solution keep searching this many seconds for a faster one")
       ->check(CLI::NonNegativeNumber);
   on_off("--shortcut,!--no-shortcut", o->choices.shortcut,
-         "Shorten the first plan (with --optimize: each new best) by dropping blocks of its controllers (default: on; off in --paper)");
+         "Shorten the first plan (with --optimize: each new best) by dropping blocks of its controllers or cutting random motions "
+         "short (default: on; off in --paper)");
+  on_off("--prune,!--no-prune", o->choices.prune,
+         "Branch and bound once a plan is found: never expand a node no earlier than the best plan (default: on; off in --paper)");
   cmd->add_option("--time-weight", o->choices.time_weight,
                   "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
       ->check(CLI::NonNegativeNumber);

@@ -130,7 +130,8 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
                   double optimize, const std::string& planner, std::optional<std::filesystem::path> output, bool paper,
                   std::optional<bool> repeat_transitions, std::optional<double> min_random_duration,
                   std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree, const py::object& progress,
-                  const std::map<std::string, std::string>& planner_parameters, std::optional<bool> shortcut) {
+                  const std::map<std::string, std::string>& planner_parameters, std::optional<bool> shortcut,
+                  std::optional<bool> prune) {
   if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None");
   run::RunChoices choices;
   const std::vector<std::string_view> planners = planning::plannerNames();
@@ -163,6 +164,7 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   choices.save_tree = save_tree;
   choices.planner_parameters = planner_parameters;
   choices.shortcut = shortcut;
+  choices.prune = prune;
 
   std::optional<run::Run> prepared;
   try {
@@ -200,7 +202,7 @@ void bindPlan(py::module_& m) {
         py::arg("paper") = false, py::arg("repeat_transitions") = py::none(), py::arg("min_random_duration") = py::none(),
         py::arg("fail_fast") = py::none(), py::arg("time_weight") = py::none(), py::arg("save_tree") = false,
         py::arg("progress") = py::none(), py::arg("planner_parameters") = std::map<std::string, std::string>{},
-        py::arg("shortcut") = py::none(),
+        py::arg("shortcut") = py::none(), py::arg("prune") = py::none(),
         R"(Plans `scenario` (a dcgplan.Scenario) as `dcgplan run` does and returns a dcgplan.Result.
 
 Every candidate plan is checked by the verifier before it counts (the checks of verify()), so a
@@ -218,6 +220,8 @@ Every candidate plan is checked by the verifier before it counts (the checks of 
                 `dcgplan run --planner-param NAME=VALUE`
   shortcut      (keyword) shorten the first plan, with optimize each new best (`--[no-]shortcut`;
                 None: the scenario's, on except in the paper preset)
+  prune         (keyword) branch and bound once a plan is found (`--[no-]prune`; None: the
+                scenario's, on except in the paper preset)
   output        a result file to write (str or os.PathLike), the file `dcgplan run -o` writes, atomically
   paper, repeat_transitions, min_random_duration, fail_fast, time_weight, save_tree (keywords):
                 as the options of `dcgplan run` with those names (docs/planner.md)

@@ -52,6 +52,7 @@ py::dict plannerDict(const PlannerParameters& p) {
   d["repeat_transitions"] = p.repeat_transitions;
   d["min_random_duration"] = p.min_random_duration;
   d["shortcut"] = p.shortcut;
+  d["prune"] = p.prune;
   return d;
 }
 

@@ -71,6 +71,7 @@ run)
   # targets drawn and refused are counted in the file and shown by info (only when there are any).
   expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --paper --time-limit 1 -o paper.h5
   contains err "strategy uniform, targets uniform, transitions at every expansion, every random motion kept"
+  contains err "every random motion kept, no shortcuts, no branch and bound"
   expect 0 "$dcgplan" info paper.h5
   contains out "uniform random targets drawn"
   expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --paper --strategy informed --no-repeat-transitions \

@@ -288,6 +288,27 @@ TEST_CASE("a timed random motion moves at the limits and arrives sooner than the
   CHECK(timed_steps * 4 < free_steps * 3);
 }
 
+TEST_CASE("a random motion cut short stops where the whole motion was at that time, still moving") {
+  const Scenario scenario = benchmark(1);
+  const System system(scenario);
+  Worker worker(system);
+  const State start = startState(system);
+  const Eigen::VectorXd target = ikTarget(system, start.q, 0, {-0.3, 0.3, 0.4}, -Eigen::Vector3d::UnitZ());
+  const SimulationResult whole = simulateController(system, worker, start, Controller::random(target));
+  REQUIRE(whole.outcome == Outcome::kConverged);
+  Controller cut = Controller::random(target);
+  cut.duration = 0.3;
+  const SimulationResult part = simulateController(system, worker, start, cut);
+  CHECK(part.outcome == Outcome::kTimeout);
+  REQUIRE(part.samples.size() == 30);  // 0.3 s of 10 ms steps
+  CHECK(part.final_state.t == Approx(start.t + 0.3));
+  // The same motion up to the cut: the whole one's state 30 steps in.
+  const Sample& at_cut = whole.samples[30];
+  CHECK(part.final_state.q == at_cut.q);
+  CHECK(part.final_state.qd == at_cut.qd);
+  CHECK(part.final_state.qd.norm() > 0.1);  // cut in motion, not at rest
+}
+
 TEST_CASE("simulation is deterministic: the same inputs give bit-identical segments") {
   const Scenario scenario = benchmark(3);
   const System system(scenario);

@@ -159,6 +159,35 @@ TEST_CASE("optimizing keeps searching and never returns a slower plan") {
   CHECK(better.statistics.planning_time_s >= better.statistics.first_solution_time_s + 0.9);
 }
 
+TEST_CASE("branch and bound: once a plan is found no node in the goal is expanded, without it they are") {
+  const Scenario s = scenario("one_arm");
+  const control::System system(s);
+  // Children of the nodes in the goal (everything below such a node ends later than it).
+  const auto goalNodeChildren = [&](bool prune) {
+    planning::PlannerOptions o = options(1, 2);
+    o.optimize_seconds = 1.0;
+    o.save_tree = true;
+    o.prune = prune;
+    const planning::PlanOutcome out = planning::plan(system, o);
+    REQUIRE(out.status == planning::PlannerStatus::kSolved);
+    REQUIRE(out.tree.has_value());
+    const std::vector<planning::TreeNode>& tree = *out.tree;
+    const std::vector<int>& goal_modes = system.goalModes();
+    const auto inGoal = [&](const planning::TreeNode& n) {
+      return std::find(goal_modes.begin(), goal_modes.end(), n.mode) != goal_modes.end() &&
+             system.inGoalRegion(n.object_pose.translation());
+    };
+    int children = 0, later = 0;
+    for (const planning::TreeNode& n : tree)
+      if (n.parent >= 0 && inGoal(tree[static_cast<std::size_t>(n.parent)])) ++children;
+    for (const planning::TreeNode& n : tree) later += n.t > out.statistics.execution_time_s ? 1 : 0;
+    INFO("prune " << prune << ": " << tree.size() << " nodes, " << later << " later than the best plan");
+    return children;
+  };
+  CHECK(goalNodeChildren(true) == 0);
+  CHECK(goalNodeChildren(false) > 0);
+}
+
 TEST_CASE("a plan that fails verification is never a solution: it is discarded and the search goes on") {
   const Scenario s = scenario("lid_over_goal");
   control::System system(s);

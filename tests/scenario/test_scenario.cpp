@@ -134,6 +134,7 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   CHECK(planner["repeat_transitions"]["default"].get<bool>() == p.repeat_transitions);
   CHECK(planner["min_random_duration"]["default"].get<double>() == p.min_random_duration);
   CHECK(planner["shortcut"]["default"].get<bool>() == p.shortcut);
+  CHECK(planner["prune"]["default"].get<bool>() == p.prune);
   CHECK(controller["fail_fast"]["default"].get<bool>() == c.fail_fast);
   CHECK(controller["random_max_error"]["default"].get<double>() == c.random_max_error);
   CHECK(controller["random_motion"]["default"] == "timed");
@@ -255,6 +256,8 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK(paper.planner.min_random_duration == 0.0);
   CHECK_FALSE(paper.planner.shortcut);
   CHECK(ours.planner.shortcut);
+  CHECK_FALSE(paper.planner.prune);
+  CHECK(ours.planner.prune);
   CHECK(paper.controller.random_max_error == 0.0);
   CHECK(paper.controller.random_motion == RandomMotion::kPd);
   CHECK_FALSE(paper.controller.handover_reach_check);
@@ -263,11 +266,12 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK(paper.planner.time_limit == ours.planner.time_limit);  // not a choice of the method
   CHECK(paper.controller.kp == ours.controller.kp);
   const Scenario mixed = loadScenario(dir.write(
-      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\ncontroller:\n  fail_fast: false\n"));
+      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\n  prune: true\ncontroller:\n  fail_fast: false\n"));
   CHECK(mixed.planner.strategy == SearchStrategy::kInformed);
   CHECK(mixed.planner.targets == SearchStrategy::kUniform);
   CHECK_FALSE(mixed.planner.repeat_transitions);
   CHECK(mixed.planner.shortcut);
+  CHECK(mixed.planner.prune);
   CHECK_FALSE(mixed.controller.fail_fast);
   try {
     loadScenario(dir.write("bad.yaml", text + "planner:\n  preset: faithful\n"));

@@ -1,5 +1,6 @@
 #include "dcgplan/control/controller.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -40,7 +41,8 @@ class Simulation {
     SimulationResult result;
     w_.scene.forgetLastNormals();  // a controller simulates the same wherever it runs (re-simulation)
     const double kinematics_before = w_.kinematics_time_s, distance_before = w_.distance_time_s;
-    const int max_steps = static_cast<int>(std::ceil(params_.horizon / params_.dt - 1e-9));
+    const double horizon = controller_.duration > 0.0 ? std::min(controller_.duration, params_.horizon) : params_.horizon;
+    const int max_steps = static_cast<int>(std::ceil(horizon / params_.dt - 1e-9));
     if (record_) result.samples.reserve(static_cast<std::size_t>(max_steps) + 1);
     model_ = ControllerModel::make(system_, w_, state_, controller_, result.outcome);
     if (!model_) return result;

@@ -173,6 +173,13 @@ class Search {
     for (Node& copy : copies) addNode(std::move(copy));  // never a candidate: the original was first
   }
 
+  // Whether a node may still be picked: not on a plan that failed verification, and, with branch
+  // and bound, earlier than the best plan (everything below a node ends later than it; the root,
+  // at time 0, always is).
+  bool expandable(const Node& node) const {
+    return !node.discarded && !(options_.prune && node.state.t >= best_time_);
+  }
+
   // sampleWeighted(N): returns the node's index, a copy of its state and whether this is its
   // first expansion.
   std::tuple<std::int64_t, control::State, bool> select(std::mt19937_64& rng) {
@@ -181,13 +188,13 @@ class Search {
     const auto n = static_cast<std::int64_t>(nodes_.size());
     if (options_.selection == NodeSelection::kUniform || std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
       do chosen = std::uniform_int_distribution<std::int64_t>(0, n - 1)(rng);
-      while (nodes_[static_cast<std::size_t>(chosen)].discarded);  // the root never is
+      while (!expandable(nodes_[static_cast<std::size_t>(chosen)]));  // the root always is
     } else {
       weights_.resize(static_cast<std::size_t>(n));
       double total = 0.0;
       for (std::int64_t i = 0; i < n; ++i) {
         const Node& node = nodes_[static_cast<std::size_t>(i)];
-        if (!node.discarded) total += std::exp(-node.cost_to_go) / (1.0 + node.expansions);
+        if (expandable(node)) total += std::exp(-node.cost_to_go) / (1.0 + node.expansions);
         weights_[static_cast<std::size_t>(i)] = total;
       }
       const double pick = std::uniform_real_distribution<double>(0.0, total)(rng);

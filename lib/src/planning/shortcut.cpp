@@ -6,6 +6,13 @@
 
 namespace dcgplan::planning {
 
+namespace {
+
+// Where a random motion is cut: at these fractions of the time it took.
+constexpr double kCutFractions[] = {0.4, 0.6, 0.8};
+
+}  // namespace
+
 std::optional<ControllerChain> simulateChain(const control::System& system, control::Worker& worker, const control::State& start,
                                              const std::vector<control::Controller>& controllers, double deadline,
                                              SearchCounters& counters) {
@@ -29,30 +36,46 @@ std::optional<Shortcut> findShortcut(const control::System& system, control::Wor
                                      const ControllerChain& plan, const std::function<bool()>& stop, SearchCounters& counters) {
   const std::size_t n = plan.controllers.size();
   const auto stateBefore = [&](std::size_t k) -> const control::State& { return k == 0 ? start : plan.states[k - 1]; };
-  // Blocks [i, j) whose next controller can start where the block begins, most time saved first.
-  struct Block {
+  // Edits, most time saved first: simulate from the state before controller i the controllers
+  // from j on, after `cut` if there is one.
+  struct Edit {
     std::size_t i, j;
+    std::optional<control::Controller> cut;
     double saved;
   };
-  std::vector<Block> blocks;
+  std::vector<Edit> edits;
+  // A block [i, j) dropped, when its next controller can start where the block begins.
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       const control::Controller& next = plan.controllers[j];
       const int mode = stateBefore(i).mode;
       const bool fits = next.kind == control::Controller::Kind::kRandom ? stateBefore(j).mode == mode
                                                                          : system.graph().adjacent(mode, next.target_mode);
-      if (fits) blocks.push_back({i, j, stateBefore(j).t - stateBefore(i).t});
+      if (fits) edits.push_back({i, j, std::nullopt, stateBefore(j).t - stateBefore(i).t});
     }
-  std::stable_sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.saved > b.saved; });
+  // A random motion cut short, so that the next controller takes over while the arms still move
+  // instead of from rest at the motion's target.
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (plan.controllers[i].kind != control::Controller::Kind::kRandom) continue;
+    const double duration = plan.states[i].t - stateBefore(i).t;
+    for (double fraction : kCutFractions) {
+      control::Controller cut = plan.controllers[i];
+      cut.duration = fraction * duration;
+      if (cut.duration >= system.scenario().controller.dt) edits.push_back({i, i + 1, cut, duration - cut.duration});
+    }
+  }
+  std::stable_sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.saved > b.saved; });
   const double best = plan.endTime(start);
-  for (const Block& block : blocks) {
+  for (const Edit& edit : edits) {
     if (stop()) return std::nullopt;
-    std::vector<control::Controller> rest(plan.controllers.begin() + static_cast<std::ptrdiff_t>(block.j), plan.controllers.end());
-    std::optional<ControllerChain> tail = simulateChain(system, worker, stateBefore(block.i), rest, best, counters);
+    std::vector<control::Controller> rest;
+    if (edit.cut) rest.push_back(*edit.cut);
+    rest.insert(rest.end(), plan.controllers.begin() + static_cast<std::ptrdiff_t>(edit.j), plan.controllers.end());
+    std::optional<ControllerChain> tail = simulateChain(system, worker, stateBefore(edit.i), rest, best, counters);
     if (!tail) continue;
-    Shortcut found{block.i, block.j, {}};
-    found.chain.controllers.assign(plan.controllers.begin(), plan.controllers.begin() + static_cast<std::ptrdiff_t>(block.i));
-    found.chain.states.assign(plan.states.begin(), plan.states.begin() + static_cast<std::ptrdiff_t>(block.i));
+    Shortcut found{edit.i, edit.j, {}};
+    found.chain.controllers.assign(plan.controllers.begin(), plan.controllers.begin() + static_cast<std::ptrdiff_t>(edit.i));
+    found.chain.states.assign(plan.states.begin(), plan.states.begin() + static_cast<std::ptrdiff_t>(edit.i));
     found.chain.controllers.insert(found.chain.controllers.end(), tail->controllers.begin(), tail->controllers.end());
     found.chain.states.insert(found.chain.states.end(), tail->states.begin(), tail->states.end());
     return found;

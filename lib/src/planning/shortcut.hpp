@@ -2,8 +2,9 @@
 // Shortcutting a plan (docs/planner.md, "Anytime optimisation"): a plan is a chain of
 // controllers, and a controller is a feedback law, so the later part of a chain also runs from an
 // earlier state. Dropping a block of controllers — random motions that only move the arms about,
-// or a detour through other modes — and simulating the rest from where the block began gives
-// another plan of the method; it counts when it still ends in the goal, and sooner.
+// or a detour through other modes — or cutting a random motion short, and simulating the rest
+// from there gives another plan of the method; it counts when it still ends in the goal, and
+// sooner.
 
 #include <functional>
 #include <optional>
@@ -30,16 +31,18 @@ std::optional<ControllerChain> simulateChain(const control::System& system, cont
                                              const std::vector<control::Controller>& controllers, double deadline,
                                              SearchCounters& counters);
 
-// What one shortcut tried: the first controller of the dropped block and the first one kept.
+// What one shortcut changed: the first controller dropped or cut short, and the first one kept
+// as it was.
 struct Shortcut {
   std::size_t first_dropped = 0, first_kept = 0;
   ControllerChain chain;  // the whole new chain from the start
 };
 
-// The first shortcut of `plan` that ends in the goal sooner, trying the blocks that would save the
-// most time first. A block may be dropped when the controller after it can start from the state
-// before it: a random controller in the same mode, a transition to a neighbouring mode. `stop`
-// is asked between simulations.
+// The first shortcut of `plan` that ends in the goal sooner, trying those that would save the most
+// time first. A block may be dropped when the controller after it can start from the state before
+// it: a random controller in the same mode, a transition to a neighbouring mode. A random motion
+// that another controller follows may be cut short (Controller::duration), so that the next one
+// takes over while the arms still move. `stop` is asked between simulations.
 std::optional<Shortcut> findShortcut(const control::System& system, control::Worker& worker, const control::State& start,
                                      const ControllerChain& plan, const std::function<bool()>& stop, SearchCounters& counters);
 

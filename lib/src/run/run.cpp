@@ -46,6 +46,7 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
   if (choices.min_random_duration) scenario.planner.min_random_duration = *choices.min_random_duration;
   if (choices.fail_fast) scenario.controller.fail_fast = *choices.fail_fast;
   if (choices.shortcut) scenario.planner.shortcut = *choices.shortcut;
+  if (choices.prune) scenario.planner.prune = *choices.prune;
 }
 
 Run::Run(Scenario scenario, const RunChoices& choices)
@@ -63,6 +64,7 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   options_.min_random_duration = p.min_random_duration;
   options_.optimize_seconds = choices.optimize_seconds;
   options_.shortcut = p.shortcut;
+  options_.prune = p.prune;
   options_.parameters = choices.planner_parameters;
   options_.time_weight = choices.time_weight;
   options_.save_tree = choices.save_tree;

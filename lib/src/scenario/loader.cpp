@@ -23,6 +23,7 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   planner.repeat_transitions = paper || ours.repeat_transitions;
   planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
   planner.shortcut = !paper && ours.shortcut;  // the paper reports its first plan as found
+  planner.prune = !paper && ours.prune;        // the paper's loop has no bound
   controller.fail_fast = ControllerParameters{}.fail_fast;  // on in both: see docs/planner.md
   controller.random_motion = paper ? RandomMotion::kPd : ControllerParameters{}.random_motion;
   controller.random_max_error = paper ? 0.0 : ControllerParameters{}.random_max_error;
@@ -414,6 +415,7 @@ class ScenarioReader {
     planner.repeat_transitions = node.value("repeat_transitions", planner.repeat_transitions);
     planner.min_random_duration = node.value("min_random_duration", planner.min_random_duration);
     planner.shortcut = node.value("shortcut", planner.shortcut);
+    planner.prune = node.value("prune", planner.prune);
   }
 
   void readController(ControllerParameters& c) {

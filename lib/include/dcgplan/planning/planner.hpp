@@ -117,6 +117,9 @@ struct PlannerOptions {
   // from where the block began (docs/planner.md): each new best plan during an optimisation
   // window, else the first plan until no shortcut helps.
   bool shortcut = true;
+  // Branch and bound once a plan is found: a node whose time is no earlier than the best plan's is
+  // never expanded again (everything below it ends later; the nodes in the goal are such nodes).
+  bool prune = true;
   bool save_tree = false;
   // Every candidate solution is re-simulated and, when a check is given, checked before it counts
   // (verify::solutionCheck: the checks of `dcgplan verify`, as `dcgplan run` does). A plan that

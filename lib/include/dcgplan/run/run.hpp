@@ -38,6 +38,7 @@ struct RunChoices {
   std::optional<bool> fail_fast;
   double optimize_seconds = 0.0;
   std::optional<bool> shortcut;  // shorten the plans found
+  std::optional<bool> prune;     // branch and bound on the best plan's time
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
 };

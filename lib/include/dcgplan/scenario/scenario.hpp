@@ -84,6 +84,7 @@ struct PlannerParameters {
   bool repeat_transitions = false;    // the paper's loop: transitions at every expansion of a node
   double min_random_duration = 0.1;   // s: shorter random motions add no node
   bool shortcut = true;               // shorten plans by dropping blocks of their controllers
+  bool prune = true;                  // branch and bound: never expand a node no earlier than the best plan
 };
 
 enum class RandomMotion { kTimed, kPd };
