@@ -1,6 +1,8 @@
 file(GLOB DCGPLAN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(dcgplan ${DCGPLAN_APP_SOURCES})
 target_link_libraries(dcgplan PRIVATE CLI11::CLI11 spdlog::spdlog dcgplan_warnings)
+# Every command includes CLI11, and half of them spdlog: parsed once, not once per file.
+target_precompile_headers(dcgplan PRIVATE <CLI/CLI.hpp> <spdlog/spdlog.h>)
 foreach(module IN LISTS DCGPLAN_MODULES)
   if(TARGET dcgplan_${module})
     target_link_libraries(dcgplan PRIVATE dcgplan::${module})

@@ -173,8 +173,7 @@ TEST_CASE("box-box separated: face, edge, corner", "[distance]") {
   SECTION("corner of A against a face of B") {
     Pose pa = translation(0.6, 0, 0);
     // Rotate the cube diagonal (1,1,1)/sqrt(3) onto -x: one corner points at B.
-    pa.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d(1, 1, 1).normalized(), -Eigen::Vector3d::UnitX())
-                      .toRotationMatrix();
+    pa.linear() = rotationBetween(Eigen::Vector3d(1, 1, 1).normalized(), -Eigen::Vector3d::UnitX());
     const auto r = checked(solver, small, pa, big, origin);
     CHECK(r.distance == Approx(0.6 - 0.1 * std::sqrt(3.0) - 0.2).margin(kTol));
     CHECK((r.point_a - Eigen::Vector3d(0.6 - 0.1 * std::sqrt(3.0), 0, 0)).norm() < 1e-6);

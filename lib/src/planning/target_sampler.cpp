@@ -133,7 +133,7 @@ bool TargetSampler::placeHeldObject(const control::State& state, int robot, cons
   const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
   const double half = system_.object().restingHeight(face);
   const Eigen::Vector3d object_position(xy.x(), xy.y(), surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
-  const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(BoxObject::faceNormal(face), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d down = rotationBetween(BoxObject::faceNormal(face), -Eigen::Vector3d::UnitZ());
   const Eigen::Matrix3d object_rotation = Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
   const Pose tool_in_object = state.grasp.inverse();
   control::IkTarget target;

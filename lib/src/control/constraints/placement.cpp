@@ -111,8 +111,7 @@ void Placement::enter(const StepContext& context, State& state) const {
   // Put the object exactly at rest on the surface (the residual is below 0.25 mm / 0.25 deg).
   const Eigen::Vector3d n = surface.pose.linear().col(2);
   const Eigen::Vector3d m = state.object_pose.linear() * BoxObject::faceNormal(face_);
-  const Eigen::Quaterniond align = Eigen::Quaterniond::FromTwoVectors(m, -n);
-  state.object_pose.linear() = align.toRotationMatrix() * state.object_pose.linear();
+  state.object_pose.linear() = rotationBetween(m, -n) * state.object_pose.linear();
   Eigen::Vector3d p = state.object_pose.translation();
   p += (half_height_ - n.dot(p - surface.pose.translation())) * n;
   state.object_pose.translation() = p;
