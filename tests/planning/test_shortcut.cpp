@@ -77,6 +77,13 @@ TEST_CASE("a shortcut search asked to stop returns nothing, and a chain past its
       planning::simulateChain(system, worker, start, controllers, std::numeric_limits<double>::infinity(), counters);
   REQUIRE(chain.has_value());
   CHECK_FALSE(planning::simulateChain(system, worker, start, controllers, chain->endTime(start) / 2, counters).has_value());
+  // Simulated no further than the deadline, a chain that ends before it is the same chain.
+  const std::optional<planning::ControllerChain> tight =
+      planning::simulateChain(system, worker, start, controllers, chain->endTime(start) + 0.005, counters);
+  REQUIRE(tight.has_value());
+  REQUIRE(tight->states.size() == chain->states.size());
+  for (std::size_t k = 0; k < chain->states.size(); ++k) CHECK(tight->states[k].q == chain->states[k].q);
+  CHECK(tight->controllers.back().duration == controllers.back().duration);  // stored as given, not capped
   CHECK_FALSE(planning::findShortcut(system, worker, start, *chain, [] { return true; }, counters).has_value());
 }
 

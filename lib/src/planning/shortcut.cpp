@@ -1,6 +1,7 @@
 #include "shortcut.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "path_simulation.hpp"
 
@@ -19,7 +20,12 @@ std::optional<ControllerChain> simulateChain(const control::System& system, cont
   ControllerChain chain;
   control::State state = start;
   for (const control::Controller& controller : controllers) {
-    const control::SimulationResult r = control::simulateController(system, worker, state, controller, false);
+    // Nothing that ends after the deadline counts: simulate no further than it.
+    const double budget = deadline - state.t;
+    if (budget <= 0.0) return std::nullopt;
+    control::Controller capped = controller;
+    if (std::isfinite(budget)) capped.duration = controller.duration > 0.0 ? std::min(controller.duration, budget) : budget;
+    const control::SimulationResult r = control::simulateController(system, worker, state, capped, false);
     const bool random = controller.kind == control::Controller::Kind::kRandom;
     counters.add(r, state.mode, random ? state.mode : controller.target_mode);
     if (!control::producesState(r.outcome) && !(random && r.outcome == control::Outcome::kTimeout)) return std::nullopt;

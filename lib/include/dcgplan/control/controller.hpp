@@ -24,9 +24,10 @@ struct Controller {
   Kind kind = Kind::kRandom;
   Eigen::VectorXd target_q;  // random: the target configuration (J); joints to hold = start values
   int target_mode = -1;      // transition
-  // Random: stop after this many seconds, wherever the motion is (0: run until it converges or
-  // stalls, within the horizon). Shortcuts cut a motion short so that the next controller takes
-  // over while the arms still move.
+  // Stop after this many seconds, wherever the motion is (0: run until the controller ends by
+  // itself, within the horizon). Shortcuts cut a random motion short so that the next controller
+  // takes over while the arms still move, and stop simulating a chain at the time of the plan it
+  // should beat.
   double duration = 0.0;
 
   static Controller random(Eigen::VectorXd target) { return {Kind::kRandom, std::move(target), -1, 0.0}; }
