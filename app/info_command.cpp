@@ -16,7 +16,6 @@
 #include <memory>
 #include <numeric>
 #include <sstream>
-#include <stdexcept>
 #include <variant>
 
 #include "command.hpp"
@@ -28,16 +27,6 @@ namespace dcgplan::app {
 namespace {
 
 using Value = std::variant<std::string, std::int64_t, std::uint64_t, double>;
-
-// The route bound, or no bound (NaN) for a file whose trajectory does not fit its world: `info`
-// summarises what is there; `verify` is what reports such a file.
-verify::RouteBound routeBoundOf(const ResultFile& r) {
-  try {
-    return verify::routeBound(r);
-  } catch (const std::invalid_argument&) {
-    return {};
-  }
-}
 
 std::vector<std::pair<std::string, Value>> summaryFields(const ResultFile& r, const std::string& file) {
   const RunStatistics& s = r.result;
@@ -60,7 +49,7 @@ std::vector<std::pair<std::string, Value>> summaryFields(const ResultFile& r, co
       {"dcgplan_version", r.info.dcgplan_version},
       {"file", file},
       {"first_execution_time_s", s.first_execution_time_s},
-      {"route_bound_s", routeBoundOf(r).seconds},
+      {"route_bound_s", verify::routeBoundOrNone(r).seconds},
   };
 }
 
@@ -193,7 +182,7 @@ void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& fi
   o << "  execution:  " << fixed(s.execution_time_s, 3) << " s";
   if (!std::isnan(s.first_execution_time_s)) o << " (first plan: " << fixed(s.first_execution_time_s, 3) << " s)";
   o << "\n";
-  printRouteBound(o, routeBoundOf(r));
+  printRouteBound(o, verify::routeBoundOrNone(r));
   o << "  search:     " << s.iterations << " iterations, " << s.tree_nodes << " tree nodes, " << s.controllers_simulated
     << " controllers simulated, " << s.control_steps << " control steps\n";
   o << "  cost:       " << s.qp_solves << " QP solves (" << fixed(s.qp_time_s, 3) << " s), " << s.distance_queries

@@ -5,8 +5,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <cmath>
-#include <limits>
-#include <stdexcept>
 
 #include "bindings.hpp"
 #include "dcgplan/io/result_file.hpp"
@@ -74,11 +72,7 @@ py::dict summaryDict(const ResultHandle& r) {
   d["dcgplan_version"] = f.info.dcgplan_version;
   d["file"] = r.file ? py::object(py::str(*r.file)) : py::object(py::none());
   d["first_execution_time_s"] = s.first_execution_time_s;
-  try {
-    d["route_bound_s"] = verify::routeBound(f).seconds;
-  } catch (const std::invalid_argument&) {
-    d["route_bound_s"] = std::numeric_limits<double>::quiet_NaN();  // as `info`: verify() reports such a file
-  }
+  d["route_bound_s"] = verify::routeBoundOrNone(f).seconds;
   return d;
 }
 

@@ -56,10 +56,7 @@ void setJointMotion(ResultFile& r, const Eigen::VectorXd& delta, int ramp, int h
   const double T = ramp * dt;
   const Eigen::VectorXd a = delta / (T * T);
   TrajectoryData& tr = r.trajectory;
-  tr.t.resize(N);
-  tr.q.resize(N, J);
-  tr.qd.resize(N, J);
-  tr.u.resize(N, J);
+  tr.resize(N, J);
   Eigen::VectorXd q = q0, qd = Eigen::VectorXd::Zero(J);
   for (int k = 0; k < N; ++k) {
     const Eigen::VectorXd u = k < ramp ? a : (k < 2 * ramp ? Eigen::VectorXd(-a) : Eigen::VectorXd::Zero(J));
@@ -71,9 +68,6 @@ void setJointMotion(ResultFile& r, const Eigen::VectorXd& delta, int ramp, int h
     qd += dt * u;
     if (k == 2 * ramp - 1) qd.setZero();  // exactly at rest (removes rounding)
   }
-  tr.object_pose.resize(N, 7);
-  tr.object_twist.setZero(N, 6);
-  tr.mode.assign(static_cast<std::size_t>(N), 0);
 }
 
 void setCubeResting(ResultFile& r) {
@@ -201,14 +195,7 @@ void MotionBuilder::move(const Eigen::VectorXd& target, int ramp, int hold, int 
 void MotionBuilder::finish(int robot_index) {
   TrajectoryData& tr = r.trajectory;
   const auto N = static_cast<Eigen::Index>(q.size());
-  const auto J = q.front().size();
-  tr.t.resize(N);
-  tr.q.resize(N, J);
-  tr.qd.resize(N, J);
-  tr.u.resize(N, J);
-  tr.object_pose.resize(N, 7);
-  tr.object_twist.setZero(N, 6);
-  tr.mode.assign(static_cast<std::size_t>(N), 0);
+  tr.resize(N, q.front().size());
   for (Eigen::Index k = 0; k < N; ++k) {
     tr.t[k] = static_cast<double>(k) * dt;
     tr.q.row(k) = q[static_cast<std::size_t>(k)].transpose();

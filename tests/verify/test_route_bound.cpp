@@ -155,6 +155,8 @@ TEST_CASE("route bound: no contact is no time, and a trajectory that does not fi
   CHECK(verify::routeBound(r).contacts.empty());
   r.trajectory.q.conservativeResize(Eigen::NoChange, 1);
   CHECK_THROWS_AS(verify::routeBound(r), std::invalid_argument);
+  CHECK(std::isnan(verify::routeBoundOrNone(r).seconds));  // what a summary shows instead
+  CHECK(verify::routeBoundOrNone(r).contacts.empty());
   setSamples(r, {{0.0, 0.0, 0.0, 0}, {1.0, 1.0, 1.0, 9}});
   CHECK_THROWS_AS(verify::routeBound(r), std::invalid_argument);
 }

@@ -93,13 +93,7 @@ TrajectoryData trajectoryOf(const planning::PlannedPath* path, const std::vector
   t.joint_names = joint_names;
   const auto J = static_cast<Eigen::Index>(joint_names.size());
   const auto N = path ? static_cast<Eigen::Index>(path->samples.size()) : 0;
-  t.t.resize(N);
-  t.q.resize(N, J);
-  t.qd.resize(N, J);
-  t.u.resize(N, J);
-  t.object_pose.resize(N, 7);
-  t.object_twist.resize(N, 6);
-  t.mode.resize(static_cast<std::size_t>(N));
+  t.resize(N, J);
   for (Eigen::Index i = 0; i < N; ++i) {
     const control::Sample& s = path->samples[static_cast<std::size_t>(i)];
     t.t[i] = s.t;

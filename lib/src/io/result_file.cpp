@@ -689,11 +689,7 @@ ResultFile makeResultSkeleton(const Scenario& scenario, const ModeGraph& graph) 
   r.modes = makeModesData(graph);
   r.trajectory.joint_names = trajectoryJointNames(r.world);
   const auto J = static_cast<Eigen::Index>(r.trajectory.joint_names.size());
-  r.trajectory.q.resize(0, J);
-  r.trajectory.qd.resize(0, J);
-  r.trajectory.u.resize(0, J);
-  r.trajectory.object_pose.resize(0, 7);
-  r.trajectory.object_twist.resize(0, 6);
+  r.trajectory.resize(0, J);
   r.plan.target_q.resize(0, J);
   return r;
 }

@@ -109,4 +109,12 @@ RouteBound routeBound(const ResultFile& r) {
   return bound;
 }
 
+RouteBound routeBoundOrNone(const ResultFile& result) {
+  try {
+    return routeBound(result);
+  } catch (const std::invalid_argument&) {
+    return {};
+  }
+}
+
 }  // namespace dcgplan::verify

@@ -101,6 +101,17 @@ struct TrajectoryData {
   Eigen::MatrixXd object_twist;          // N x 6: vx vy vz wx wy wz (world, at the centre)
   std::vector<std::int32_t> mode;        // N, index into ModesData
   std::size_t size() const { return static_cast<std::size_t>(t.size()); }
+  // Every per-sample array sized for `samples` samples of `joints` joints (the cube's twist zero,
+  // every mode 0; the other values are left for the caller to fill).
+  void resize(Eigen::Index samples, Eigen::Index joints) {
+    t.resize(samples);
+    q.resize(samples, joints);
+    qd.resize(samples, joints);
+    u.resize(samples, joints);
+    object_pose.resize(samples, 7);
+    object_twist.setZero(samples, 6);
+    mode.assign(static_cast<std::size_t>(samples), 0);
+  }
 };
 
 struct PlanData {  // one row per controller on the solution path

@@ -51,4 +51,8 @@ double minimumTravelTime(double distance, double velocity_limit, double accelera
 // when the trajectory's joints do not match the world's robots.
 RouteBound routeBound(const ResultFile& result);
 
+// The same, but no bound (NaN, no contacts) for a trajectory that does not fit its world: what a
+// summary shows (`dcgplan info`, Python's summary()); `verify` is what reports such a file.
+RouteBound routeBoundOrNone(const ResultFile& result);
+
 }  // namespace dcgplan::verify
