@@ -23,6 +23,7 @@ struct RunOptions {
   std::string output;
   std::optional<std::string> strategy;
   std::optional<std::string> targets;
+  std::optional<std::string> informed_targets;
   std::vector<std::string> planner_parameters;  // NAME=VALUE
   run::RunChoices choices;
   std::string command_line;
@@ -32,6 +33,7 @@ int runCommand(const RunOptions& o) {
   run::RunChoices choices = o.choices;
   if (o.strategy) choices.strategy = run::strategyNamed(*o.strategy);
   if (o.targets) choices.targets = run::strategyNamed(*o.targets);
+  if (o.informed_targets) choices.informed_targets = informedTargetsNamed(*o.informed_targets);
   for (const std::string& assignment : o.planner_parameters) {
     const std::size_t equals = assignment.find('=');
     choices.planner_parameters[assignment.substr(0, equals)] = assignment.substr(equals + 1);
@@ -43,9 +45,11 @@ int runCommand(const RunOptions& o) {
   checkResultFileWritable(output);  // fail before planning, not after
 
   const PlannerParameters& chosen = scenario.planner;
-  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}{}{}", scenario.name,
+  const bool some_parts_off = chosen.targets == SearchStrategy::kInformed && !(chosen.informed_targets == InformedTargets{});
+  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}{}{}{}", scenario.name,
                prepared.plannerName() == "dcg" ? "" : prepared.plannerName() + ", ", options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
-               run::strategyName(chosen.targets), chosen.repeat_transitions ? ", transitions at every expansion" : "",
+               run::strategyName(chosen.targets), some_parts_off ? " (" + informedTargetsName(chosen.informed_targets) + ")" : "",
+               chosen.repeat_transitions ? ", transitions at every expansion" : "",
                chosen.min_random_duration > 0 ? "" : ", every random motion kept",
                scenario.controller.fail_fast ? "" : ", no fail-fast", chosen.shortcut ? "" : ", no shortcuts",
                chosen.prune ? "" : ", no branch and bound");
@@ -134,6 +138,11 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_option("--targets", o->targets, "Random-controller targets: informed or uniform (the paper's); default: the scenario's, else informed")
       ->check(CLI::IsMember({"uniform", "informed"}));
+  cmd->add_option("--informed-targets", o->informed_targets,
+                  "Parts of the informed targets, comma-separated: goal, handover, grasp; or none (default: the scenario's, else all three)")
+      ->check([](const std::string& value) {
+        return informedTargetsNamed(value) ? std::string() : "expected goal, handover and grasp, comma-separated, each once, or none";
+      });
   cmd->add_flag("--paper", o->choices.paper,
                "Every choice as the paper makes it: uniform selection and targets, transitions at every expansion, every random "
                "motion kept, PD random motions, no shortcuts, no branch and bound (docs/planner.md); the options below override it");

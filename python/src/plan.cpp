@@ -131,7 +131,7 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
                   std::optional<bool> repeat_transitions, std::optional<double> min_random_duration,
                   std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree, const py::object& progress,
                   const std::map<std::string, std::string>& planner_parameters, std::optional<bool> shortcut,
-                  std::optional<bool> prune) {
+                  std::optional<bool> prune, std::optional<std::vector<std::string>> informed_targets) {
   if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None");
   run::RunChoices choices;
   const std::vector<std::string_view> planners = planning::plannerNames();
@@ -150,6 +150,13 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   choices.time_limit = time_limit;
   if (strategy) choices.strategy = strategyArgument(*strategy, "strategy");
   if (targets) choices.targets = strategyArgument(*targets, "targets");
+  if (informed_targets) {
+    std::string list;
+    for (const std::string& part : *informed_targets) list += (list.empty() ? "" : ",") + part;
+    choices.informed_targets = informedTargetsNamed(list.empty() ? "none" : list);
+    if (!choices.informed_targets)
+      throw py::value_error("informed_targets: expected a list of 'goal', 'handover', 'grasp', each at most once");
+  }
   if (!(optimize >= 0)) throw py::value_error("optimize must be 0 or more (seconds)");
   choices.optimize_seconds = optimize;
   choices.paper = paper;
@@ -202,7 +209,7 @@ void bindPlan(py::module_& m) {
         py::arg("paper") = false, py::arg("repeat_transitions") = py::none(), py::arg("min_random_duration") = py::none(),
         py::arg("fail_fast") = py::none(), py::arg("time_weight") = py::none(), py::arg("save_tree") = false,
         py::arg("progress") = py::none(), py::arg("planner_parameters") = std::map<std::string, std::string>{},
-        py::arg("shortcut") = py::none(), py::arg("prune") = py::none(),
+        py::arg("shortcut") = py::none(), py::arg("prune") = py::none(), py::arg("informed_targets") = py::none(),
         R"(Plans `scenario` (a dcgplan.Scenario) as `dcgplan run` does and returns a dcgplan.Result.
 
 Every candidate plan is checked by the verifier before it counts (the checks of verify()), so a
@@ -213,6 +220,8 @@ Every candidate plan is checked by the verifier before it counts (the checks of 
   time_limit    wall-clock limit in seconds
   strategy      node selection: 'informed' or 'uniform' (the paper's)
   targets       random controllers' targets: 'informed' or 'uniform' (the paper's)
+  informed_targets (keyword) with informed targets, the parts used: a list of 'goal',
+                'handover', 'grasp' (`--informed-targets`; None: the scenario's, all three)
   optimize      after the first solution keep searching this many seconds for a faster one
   planner       the planner by name: 'dcg', or OMPL's 'ompl-rrt', 'ompl-kpiece', 'ompl-sst',
                 'ompl-est', 'ompl-pdst' (single-threaded; docs/planner.md)

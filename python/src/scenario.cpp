@@ -49,6 +49,11 @@ py::dict plannerDict(const PlannerParameters& p) {
   d["preset"] = presetName(p.preset);
   d["strategy"] = strategyText(p.strategy);
   d["targets"] = strategyText(p.targets);
+  py::list parts;
+  const InformedTargets& t = p.informed_targets;
+  for (const auto& [name, on] : {std::pair{"goal", t.goal}, std::pair{"handover", t.handover}, std::pair{"grasp", t.grasp}})
+    if (on) parts.append(name);
+  d["informed_targets"] = parts;
   d["repeat_transitions"] = p.repeat_transitions;
   d["min_random_duration"] = p.min_random_duration;
   d["shortcut"] = p.shortcut;
@@ -168,7 +173,7 @@ Raises ScenarioError with every FILE:LINE:COLUMN diagnostic when the text is not
                              "How many modes the mode graph has.")
       .def_property_readonly("planner", [](const Scenario& s) { return plannerDict(s.planner); },
                              "The scenario's planner settings (plan()'s defaults): dict of time_limit, seed, preset, strategy, "
-                             "targets, repeat_transitions, min_random_duration.")
+                             "targets, informed_targets, repeat_transitions, min_random_duration, shortcut, prune.")
       .def_property_readonly("controller", [](const Scenario& s) { return controllerDict(s.controller); },
                              "The controllers' parameters (dt, horizon, gains, margins, tolerances, fail_fast, ...) as a dict.")
       .def("__repr__", [](const Scenario& s) {

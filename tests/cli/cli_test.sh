@@ -29,6 +29,7 @@ usage)
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads -3
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --seed -3; contains err "--seed: must be a non-negative integer, got '-3'"
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --strategy greedy
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --informed-targets goal,goal; contains err "--informed-targets"
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --planner no-such-planner; contains err "--planner"
   expect 0 "$dcgplan" run --help;      contains out "--time-limit"; contains out "--planner"
   [ -z "$(ls)" ] || [ "$(ls)" = "$(printf 'err\nout')" ] || fail "usage errors left files: $(ls)"
@@ -77,6 +78,9 @@ run)
   expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --paper --strategy informed --no-repeat-transitions \
     --no-fail-fast --time-limit 1 -o paper.h5
   contains err "strategy informed, targets uniform, every random motion kept, no fail-fast"
+  # Informed targets with a part off: logged, and the run plans with the others.
+  expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --informed-targets grasp,handover --time-limit 1 -o parts.h5
+  contains err "targets informed (handover,grasp)"
   # Time limit without a solution: exit 1, file written, status time_limit.
   expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 1 -o limit.h5
   [ "$(attr limit.h5 /result/status)" = time_limit ] || fail "status is not time_limit"

@@ -187,6 +187,36 @@ TEST_CASE("placing a grasped cube on the table ends at rest within 0.5 mm / 0.5 
   CHECK((cube.translation() - carry.final_state.object_pose.translation()).head<2>().norm() < 2e-3);  // straight down
 }
 
+TEST_CASE("a placement corrects a tilt of 70 degrees; a face that points up is refused at once") {
+  const Scenario scenario = benchmark(1);
+  const System system(scenario);
+  Worker worker(system);
+  const GraspedState grasped = graspFromTable(system, worker, 4);  // A's palm on +z: -z faces the approach
+  const double tilt = 70.0 * M_PI / 180.0;
+  const Eigen::Vector3d approach(std::sin(tilt), 0.0, -std::cos(tilt));
+  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, approach);
+  const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
+  REQUIRE(carry.outcome == Outcome::kConverged);
+  const Eigen::Vector3d down_face = carry.final_state.object_pose.linear() * BoxObject::faceNormal(5);
+  CHECK(std::acos(-down_face.z()) == Approx(tilt).margin(0.02));
+
+  const int placed = system.graph().find("table", 5);
+  const SimulationResult place = simulateController(system, worker, carry.final_state, Controller::transition(placed));
+  INFO("placement outcome " << outcomeName(place.outcome) << " after " << place.samples.size() << " steps");
+  REQUIRE(place.outcome == Outcome::kSwitched);
+  checkLimits(system, place.samples);
+  CHECK(smallestDistance(system, place.samples) >= -1e-3);
+  const Pose& cube = place.final_state.object_pose;
+  CHECK(std::abs(cube.translation().z() - 0.03) < 1e-12);
+  CHECK(std::acos(std::min(1.0, cube.linear().col(2).dot(Eigen::Vector3d::UnitZ()))) < 0.0087);
+
+  // The palm's face, +z, points up while the gripper points down: a placement on it is hopeless.
+  const SimulationResult upside_down =
+      simulateController(system, worker, carry.final_state, Controller::transition(system.graph().find("table", 4)));
+  CHECK(upside_down.outcome == Outcome::kHopeless);
+  CHECK(upside_down.samples.empty());
+}
+
 TEST_CASE("benchmark 5: grasping the cube from the moving belt") {
   const Scenario scenario = benchmark(5);
   const System system(scenario);

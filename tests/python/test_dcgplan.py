@@ -44,6 +44,7 @@ def test_load_scenario_reads_benchmark1(benchmark1, source_dir):
     np.testing.assert_allclose(s.object["size"], [0.06, 0.06, 0.06])
     assert s.object["start_support"] == "table"
     assert s.planner["strategy"] == "informed" and s.planner["time_limit"] > 0
+    assert s.planner["informed_targets"] == ["goal", "handover", "grasp"]
     assert s.controller["dt"] == pytest.approx(0.01)
     assert "benchmark1" in repr(s) and "24 modes" in repr(s)
 
@@ -263,6 +264,8 @@ def test_plan_refuses_bad_arguments(benchmark1, source_dir, tmp_path):
         dcgplan.plan(benchmark1, time_limit=-1)
     with pytest.raises(ValueError, match="unknown planner 'rrt'"):
         dcgplan.plan(benchmark1, planner="rrt")
+    with pytest.raises(ValueError, match="informed_targets: expected a list of 'goal', 'handover', 'grasp'"):
+        dcgplan.plan(benchmark1, informed_targets=["goal", "goal"])
     with pytest.raises(dcgplan.InputError) as caught:
         dcgplan.plan(benchmark1, output=tmp_path / "no" / "such" / "folder" / "x.h5")
     assert caught.value.diagnostics and not (tmp_path / "no").exists()

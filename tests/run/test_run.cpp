@@ -31,6 +31,7 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   choices.time_limit = 3.0;
   choices.paper = true;  // uniform selection and targets, transitions at every expansion
   choices.targets = SearchStrategy::kInformed;
+  choices.informed_targets = InformedTargets{true, false, false};
   choices.optimize_seconds = 0.5;
   const run::Run prepared(scenario("one_arm"), choices);
   const planning::PlannerOptions& o = prepared.options();
@@ -40,6 +41,7 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   CHECK(o.optimize_seconds == 0.5);
   CHECK(o.selection == planning::NodeSelection::kUniform);
   CHECK(o.targets == planning::TargetSampling::kInformed);
+  CHECK(o.informed_targets == InformedTargets{true, false, false});
   CHECK(o.repeat_transitions);
   CHECK_FALSE(o.shortcut);  // the paper reports its first plan
   CHECK(o.check_solution);  // every plan is verified
@@ -50,6 +52,7 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   CHECK(defaults.options().threads >= 1);
   CHECK(defaults.options().selection == planning::NodeSelection::kInformed);
   CHECK(defaults.options().shortcut);
+  CHECK(defaults.options().informed_targets == InformedTargets{});
   run::RunChoices paper_with_shortcuts;
   paper_with_shortcuts.paper = true;
   paper_with_shortcuts.shortcut = true;

@@ -135,6 +135,8 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   CHECK(planner["min_random_duration"]["default"].get<double>() == p.min_random_duration);
   CHECK(planner["shortcut"]["default"].get<bool>() == p.shortcut);
   CHECK(planner["prune"]["default"].get<bool>() == p.prune);
+  CHECK(planner["informed_targets"]["default"].dump() == "[\"goal\",\"handover\",\"grasp\"]");
+  CHECK(informedTargetsName(p.informed_targets) == "goal,handover,grasp");
   CHECK(controller["fail_fast"]["default"].get<bool>() == c.fail_fast);
   CHECK(controller["random_max_error"]["default"].get<double>() == c.random_max_error);
   CHECK(controller["random_motion"]["default"] == "timed");
@@ -273,6 +275,20 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK(mixed.planner.shortcut);
   CHECK(mixed.planner.prune);
   CHECK_FALSE(mixed.controller.fail_fast);
+  CHECK(ours.planner.informed_targets == InformedTargets{});  // all three parts
+  const Scenario parts = loadScenario(dir.write("parts.yaml", text + "planner:\n  informed_targets: [grasp, goal]\n"));
+  CHECK(parts.planner.informed_targets == InformedTargets{true, false, true});
+  CHECK(loadScenario(dir.write("none.yaml", text + "planner:\n  informed_targets: []\n")).planner.informed_targets ==
+        InformedTargets{false, false, false});
+  for (const char* bad : {"[goal, goal]", "[relay]", "goal"}) {
+    INFO(bad);
+    try {
+      loadScenario(dir.write("bad_parts.yaml", text + "planner:\n  informed_targets: " + bad + "\n"));
+      FAIL("planner.informed_targets: " << bad << " was accepted");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::Contains("planner.informed_targets"));
+    }
+  }
   try {
     loadScenario(dir.write("bad.yaml", text + "planner:\n  preset: faithful\n"));
     FAIL("planner.preset: faithful was accepted");

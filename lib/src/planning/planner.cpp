@@ -78,7 +78,7 @@ class Search {
 
   void work(int id, SearchCounters& counters) {
     control::Worker worker(system_);
-    TargetSampler sampler(system_, options_.targets, worker);
+    TargetSampler sampler(system_, options_.targets, options_.informed_targets, worker);
     std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     while (!shouldStop()) {
       if (id == 0) sampleProgress(false);

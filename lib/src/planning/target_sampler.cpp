@@ -23,8 +23,8 @@ double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::unifo
 
 }  // namespace
 
-TargetSampler::TargetSampler(const control::System& system, TargetSampling mode, control::Worker& worker)
-    : system_(system), mode_(mode), worker_(worker) {
+TargetSampler::TargetSampler(const control::System& system, TargetSampling mode, InformedTargets parts, control::Worker& worker)
+    : system_(system), mode_(mode), parts_(parts), worker_(worker) {
   for (const control::RobotSystem& robot : system.robots()) {
     data_.emplace_back(*robot.model);
     // Links are rigid: the distances between successive joints on the way to the tool are the
@@ -292,12 +292,12 @@ std::optional<Eigen::VectorXd> TargetSampler::sample(const control::State& state
   const int holder = system_.robotOfMode(state.mode);
   const int robots = static_cast<int>(system_.robots().size());
   if (holder >= 0) {
-    if (choice < 0.35 && heldObjectToGoal(state, holder, rng, q)) return q;
+    if (choice < 0.35 && parts_.goal && heldObjectToGoal(state, holder, rng, q)) return q;
     // A hand-over, or, without a face another gripper could take, a relay placement.
-    if (choice >= 0.35 && choice < 0.7) {
+    if (choice >= 0.35 && choice < 0.7 && parts_.handover) {
       if (canHandOver(state, holder) ? handOverPose(state, holder, rng, q) : heldObjectToRelay(state, holder, rng, q)) return q;
     }
-  } else if (choice < 0.6) {
+  } else if (choice < 0.6 && parts_.grasp) {
     const int robot = std::uniform_int_distribution<int>(0, robots - 1)(rng);
     if (gripperNearObject(state, robot, rng, q)) return q;
   }

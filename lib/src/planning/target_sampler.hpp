@@ -14,7 +14,7 @@ namespace dcgplan::planning {
 class TargetSampler {
  public:
   // `worker` checks uniform targets against their mode (its buffers are overwritten).
-  TargetSampler(const control::System& system, TargetSampling mode, control::Worker& worker);
+  TargetSampler(const control::System& system, TargetSampling mode, InformedTargets parts, control::Worker& worker);
 
   // A target configuration (all joints) for a random controller from `state`; none when no
   // uniform draw satisfied the mode.
@@ -54,6 +54,7 @@ class TargetSampler {
 
   const control::System& system_;
   TargetSampling mode_;
+  InformedTargets parts_;
   control::Worker& worker_;
   std::int64_t drawn_ = 0, rejected_ = 0;
   std::vector<kinematics::KinematicData> data_;

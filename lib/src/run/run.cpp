@@ -42,6 +42,7 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
   if (choices.paper) applyPreset(PlannerPreset::kPaper, scenario.planner, scenario.controller);
   if (choices.strategy) scenario.planner.strategy = *choices.strategy;
   if (choices.targets) scenario.planner.targets = *choices.targets;
+  if (choices.informed_targets) scenario.planner.informed_targets = *choices.informed_targets;
   if (choices.repeat_transitions) scenario.planner.repeat_transitions = *choices.repeat_transitions;
   if (choices.min_random_duration) scenario.planner.min_random_duration = *choices.min_random_duration;
   if (choices.fail_fast) scenario.controller.fail_fast = *choices.fail_fast;
@@ -60,6 +61,7 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   options_.time_limit = choices.time_limit.value_or(p.time_limit);
   options_.selection = p.strategy == SearchStrategy::kUniform ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
   options_.targets = p.targets == SearchStrategy::kUniform ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
+  options_.informed_targets = p.informed_targets;
   options_.repeat_transitions = p.repeat_transitions;
   options_.min_random_duration = p.min_random_duration;
   options_.optimize_seconds = choices.optimize_seconds;

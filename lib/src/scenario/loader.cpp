@@ -32,6 +32,37 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
 
 const char* presetName(PlannerPreset preset) { return preset == PlannerPreset::kPaper ? "paper" : "default"; }
 
+namespace {
+constexpr std::pair<const char*, bool InformedTargets::*> kInformedParts[] = {
+    {"goal", &InformedTargets::goal}, {"handover", &InformedTargets::handover}, {"grasp", &InformedTargets::grasp}};
+}  // namespace
+
+std::string informedTargetsName(const InformedTargets& parts) {
+  std::string out;
+  for (const auto& [name, member] : kInformedParts)
+    if (parts.*member) out += (out.empty() ? "" : ",") + std::string(name);
+  return out.empty() ? "none" : out;
+}
+
+std::optional<InformedTargets> informedTargetsNamed(std::string_view list) {
+  InformedTargets parts{false, false, false};
+  if (list == "none") return parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string_view name = list.substr(begin, end - begin);
+    bool known = false;
+    for (const auto& [part, member] : kInformedParts) {
+      if (name != part) continue;
+      if (parts.*member) return std::nullopt;  // named twice
+      parts.*member = known = true;
+    }
+    if (!known) return std::nullopt;
+    if (end == list.size()) return parts;
+    begin = end + 1;
+  }
+}
+
 const SurfaceSpec* Scenario::findSurface(const std::string& surface_name) const {
   for (const SurfaceSpec& surface : surfaces)
     if (surface.name == surface_name) return &surface;
@@ -412,6 +443,11 @@ class ScenarioReader {
       planner.strategy = node["strategy"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
     if (node.contains("targets"))
       planner.targets = node["targets"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
+    if (node.contains("informed_targets")) {  // the schema allows only the parts' names, each once
+      std::string list;
+      for (const json& part : node["informed_targets"]) list += (list.empty() ? "" : ",") + part.get<std::string>();
+      planner.informed_targets = informedTargetsNamed(list.empty() ? "none" : list).value();
+    }
     planner.repeat_transitions = node.value("repeat_transitions", planner.repeat_transitions);
     planner.min_random_duration = node.value("min_random_duration", planner.min_random_duration);
     planner.shortcut = node.value("shortcut", planner.shortcut);

@@ -107,6 +107,7 @@ struct PlannerOptions {
   // favour plans that are faster to execute, at some cost in planning time.
   double time_weight = 0.15;
   TargetSampling targets = TargetSampling::kInformed;
+  InformedTargets informed_targets;  // with informed targets: which parts (the others fall back)
   // The paper's loop simulates the transitions at every expansion of a node; they are
   // deterministic, so dcgplan simulates them at the first one. With this set the later expansions
   // add the same new nodes again (from the first one's results, without simulating): the tree

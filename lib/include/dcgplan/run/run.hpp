@@ -33,6 +33,7 @@ struct RunChoices {
   bool paper = false;  // the paper's preset, applied before the choices below
   std::optional<SearchStrategy> strategy;  // node selection
   std::optional<SearchStrategy> targets;   // random controllers' targets
+  std::optional<InformedTargets> informed_targets;  // ... when informed, which parts
   std::optional<bool> repeat_transitions;
   std::optional<double> min_random_duration;
   std::optional<bool> fail_fast;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dcgplan/core/error.hpp"
@@ -71,6 +72,19 @@ struct GoalSpec {
 
 enum class SearchStrategy { kUniform, kInformed };
 
+// The parts of the informed targets (docs/planner.md); a part switched off leaves its share of
+// the draws to the fallback, a random subset of the robots moving to uniform joint values.
+struct InformedTargets {
+  bool goal = true;      // the held cube just above the goal region, a free face down
+  bool handover = true;  // hand-over poses between the robots' reaches, or relay placements
+  bool grasp = true;     // a free gripper above the resting cube (ahead of it on a moving surface)
+  bool operator==(const InformedTargets&) const = default;
+};
+// "goal,handover,grasp" (the parts on, in this order), "none" when all are off; and back: a
+// comma-separated list of the parts, or "none" (nothing for another name or a repeated part).
+std::string informedTargetsName(const InformedTargets& parts);
+std::optional<InformedTargets> informedTargetsNamed(std::string_view list);
+
 // A set of the planner's choices: ours, or every choice as the paper makes it (docs/planner.md,
 // "The paper's method"). Keys given next to a preset override it.
 enum class PlannerPreset { kDefault, kPaper };
@@ -81,6 +95,7 @@ struct PlannerParameters {
   PlannerPreset preset = PlannerPreset::kDefault;
   SearchStrategy strategy = SearchStrategy::kInformed;  // node selection
   SearchStrategy targets = SearchStrategy::kInformed;   // random controllers' targets
+  InformedTargets informed_targets;                     // ... and, when informed, which parts
   bool repeat_transitions = false;    // the paper's loop: transitions at every expansion of a node
   double min_random_duration = 0.1;   // s: shorter random motions add no node
   bool shortcut = true;               // shorten plans by dropping blocks of their controllers

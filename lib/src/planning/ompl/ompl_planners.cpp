@@ -83,8 +83,8 @@ struct SharedProgress {
 class ControllerPropagator : public oc::StatePropagator {
  public:
   ControllerPropagator(const oc::SpaceInformationPtr& si, const control::System& system, TargetSampling targets,
-                       const Termination& termination, SharedProgress& progress, const std::function<void(const ProgressSample&)>& on_progress)
-      : StatePropagator(si), system_(system), worker_(system), sampler_(system, targets, worker_), termination_(termination),
+                       InformedTargets parts, const Termination& termination, SharedProgress& progress, const std::function<void(const ProgressSample&)>& on_progress)
+      : StatePropagator(si), system_(system), worker_(system), sampler_(system, targets, parts, worker_), termination_(termination),
         progress_(progress), on_progress_(on_progress) {}
 
   void propagate(const ob::State* from, const oc::Control* control, double, ob::State* result) const override {
@@ -273,7 +273,7 @@ class OmplPlanner final : public Planner {
     si->setPropagationStepSize(1.0);
     si->setMinMaxControlDuration(1, 1);
     if (propagator != nullptr) {
-      *propagator = std::make_shared<ControllerPropagator>(si, system_, options_.targets, *termination, *progress, options_.on_progress);
+      *propagator = std::make_shared<ControllerPropagator>(si, system_, options_.targets, options_.informed_targets, *termination, *progress, options_.on_progress);
       si->setStatePropagator(*propagator);
     } else {
       si->setStatePropagator([](const ob::State*, const oc::Control*, double, ob::State*) {});

@@ -1,0 +1,88 @@
+// The informed targets' parts (planner.informed_targets): each part, switched off, leaves its
+// draws to the fallback (a random subset of the robots at uniform joint values), so the task-space
+// poses it aims at become as rare as under uniform draws.
+#include <catch2/catch.hpp>
+
+#include "dcgplan/kinematics/algorithms.hpp"
+#include "planning_helpers.hpp"
+#include "target_sampler.hpp"
+
+using namespace dcgplan;
+using namespace dcgplan::planning;
+
+namespace {
+
+constexpr int kDraws = 300;
+
+Pose toolPose(const control::System& system, int robot, const Eigen::VectorXd& q) {
+  const control::RobotSystem& r = system.robot(robot);
+  kinematics::KinematicData data(*r.model);
+  kinematics::forwardKinematics(*r.model, data, q.segment(r.offset, r.nq), r.spec->base_pose);
+  return data.link_pose[static_cast<std::size_t>(r.tool_link)];
+}
+
+// The share of `kDraws` targets from `state` for which `hit` holds.
+template <typename Hit>
+double shareOfTargets(const control::System& system, const control::State& state, InformedTargets parts, Hit hit) {
+  control::Worker worker(system);
+  TargetSampler sampler(system, TargetSampling::kInformed, parts, worker);
+  std::mt19937_64 rng(5);
+  int hits = 0;
+  for (int i = 0; i < kDraws; ++i) {
+    const std::optional<Eigen::VectorXd> q = sampler.sample(state, rng);
+    REQUIRE(q);
+    if (hit(*q)) ++hits;
+  }
+  return static_cast<double>(hits) / kDraws;
+}
+
+}  // namespace
+
+TEST_CASE("informed targets: with the grasp part a free gripper goes above the resting cube, without it rarely") {
+  const Scenario scenario = testing::scenario("one_arm");
+  const control::System system(scenario);
+  const control::State start = control::startState(system);
+  const Eigen::Vector3d cube = start.object_pose.translation();
+  const auto above_cube = [&](const Eigen::VectorXd& q) {
+    const Eigen::Vector3d tool = toolPose(system, 0, q).translation();
+    return (tool - cube).head<2>().norm() < 0.1 && tool.z() > cube.z() && tool.z() < cube.z() + 0.35;
+  };
+  const double with = shareOfTargets(system, start, InformedTargets{}, above_cube);
+  const double without = shareOfTargets(system, start, InformedTargets{true, true, false}, above_cube);
+  INFO("above the cube: " << with << " with the part, " << without << " without");
+  CHECK(with > 0.3);  // the part takes 60 % of the draws
+  CHECK(without < 0.05);
+}
+
+TEST_CASE("informed targets: with the goal part the held cube goes above the goal region, without it rarely") {
+  const Scenario scenario = testing::scenario("one_arm");
+  const control::System system(scenario);
+  control::Worker worker(system);
+  const control::State start = control::startState(system);
+  const control::SimulationResult grasp =
+      control::simulateController(system, worker, start, control::Controller::transition(system.graph().find("A", 4)));
+  REQUIRE(grasp.outcome == control::Outcome::kSwitched);
+  const control::State held = grasp.final_state;
+  const auto above_goal = [&](const Eigen::VectorXd& q) {
+    const Eigen::Vector3d cube = (toolPose(system, 0, q) * held.grasp).translation();
+    return (cube.head<2>().array() >= scenario.goal.position_min.head<2>().array()).all() &&
+           (cube.head<2>().array() <= scenario.goal.position_max.head<2>().array()).all();
+  };
+  const double with = shareOfTargets(system, held, InformedTargets{}, above_goal);
+  const double without = shareOfTargets(system, held, InformedTargets{false, true, true}, above_goal);
+  INFO("above the goal: " << with << " with the part, " << without << " without");
+  CHECK(with > 0.2);  // the part takes 35 % of the draws
+  CHECK(without < 0.05);
+}
+
+TEST_CASE("informed targets' parts by name: a comma-separated list, each once, or none") {
+  CHECK(informedTargetsName(InformedTargets{}) == "goal,handover,grasp");
+  CHECK(informedTargetsName(InformedTargets{false, false, false}) == "none");
+  CHECK(informedTargetsNamed("grasp,goal") == InformedTargets{true, false, true});
+  CHECK(informedTargetsNamed("none") == InformedTargets{false, false, false});
+  CHECK(informedTargetsNamed(informedTargetsName(InformedTargets{false, true, false})) == InformedTargets{false, true, false});
+  CHECK_FALSE(informedTargetsNamed("goal,goal"));
+  CHECK_FALSE(informedTargetsNamed("goal,"));
+  CHECK_FALSE(informedTargetsNamed(""));
+  CHECK_FALSE(informedTargetsNamed("relay"));
+}
