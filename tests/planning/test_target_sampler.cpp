@@ -36,6 +36,18 @@ double shareOfTargets(const control::System& system, const control::State& state
   return static_cast<double>(hits) / kDraws;
 }
 
+// `hit` holds for more than `least` of the targets with every part, for less than 5 % without
+// the one part in `without_part`.
+template <typename Hit>
+void checkPartMatters(const control::System& system, const control::State& state, InformedTargets without_part, Hit hit,
+                      double least) {
+  const double with = shareOfTargets(system, state, InformedTargets{}, hit);
+  const double without = shareOfTargets(system, state, without_part, hit);
+  INFO("share of targets: " << with << " with the part, " << without << " without");
+  CHECK(with > least);
+  CHECK(without < 0.05);
+}
+
 }  // namespace
 
 TEST_CASE("informed targets: with the grasp part a free gripper goes above the resting cube, without it rarely") {
@@ -47,11 +59,7 @@ TEST_CASE("informed targets: with the grasp part a free gripper goes above the r
     const Eigen::Vector3d tool = toolPose(system, 0, q).translation();
     return (tool - cube).head<2>().norm() < 0.1 && tool.z() > cube.z() && tool.z() < cube.z() + 0.35;
   };
-  const double with = shareOfTargets(system, start, InformedTargets{}, above_cube);
-  const double without = shareOfTargets(system, start, InformedTargets{true, true, false}, above_cube);
-  INFO("above the cube: " << with << " with the part, " << without << " without");
-  CHECK(with > 0.3);  // the part takes 60 % of the draws
-  CHECK(without < 0.05);
+  checkPartMatters(system, start, InformedTargets{true, true, false}, above_cube, 0.3);  // the part: 60 % of the draws
 }
 
 TEST_CASE("informed targets: with the goal part the held cube goes above the goal region, without it rarely") {
@@ -68,11 +76,7 @@ TEST_CASE("informed targets: with the goal part the held cube goes above the goa
     return (cube.head<2>().array() >= scenario.goal.position_min.head<2>().array()).all() &&
            (cube.head<2>().array() <= scenario.goal.position_max.head<2>().array()).all();
   };
-  const double with = shareOfTargets(system, held, InformedTargets{}, above_goal);
-  const double without = shareOfTargets(system, held, InformedTargets{false, true, true}, above_goal);
-  INFO("above the goal: " << with << " with the part, " << without << " without");
-  CHECK(with > 0.2);  // the part takes 35 % of the draws
-  CHECK(without < 0.05);
+  checkPartMatters(system, held, InformedTargets{false, true, true}, above_goal, 0.2);  // the part: 35 % of the draws
 }
 
 TEST_CASE("informed targets' parts by name: a comma-separated list, each once, or none") {
