@@ -20,8 +20,8 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
     return nullptr;
   }
   const double half_height = system.object().restingHeight(face);
-  // Fail fast: the placement only corrects small tilts; a face far from pointing down would need
-  // a regrasp, not a wrist rotation under constraints.
+  // Fail fast: the placement turns the cube as it descends (tilts up to 90 degrees are corrected);
+  // a face that points up would need the cube turned over in the hand, a regrasp.
   const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(surface_index)];
   const Eigen::Vector3d face_normal = state.object_pose.linear() * BoxObject::faceNormal(face);
   if (params.fail_fast && face_normal.dot(-surface.pose.linear().col(2)) < std::cos(kMaxPlacementTilt)) {
