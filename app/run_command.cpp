@@ -45,7 +45,7 @@ int runCommand(const RunOptions& o) {
   checkResultFileWritable(output);  // fail before planning, not after
 
   const PlannerParameters& chosen = scenario.planner;
-  const bool some_parts_off = chosen.targets == SearchStrategy::kInformed && !(chosen.informed_targets == InformedTargets{});
+  const bool some_parts_off = chosen.targets == SearchStrategy::kInformed && chosen.informed_targets != InformedTargets{};
   spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}{}{}{}", scenario.name,
                prepared.plannerName() == "dcg" ? "" : prepared.plannerName() + ", ", options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
                run::strategyName(chosen.targets), some_parts_off ? " (" + informedTargetsName(chosen.informed_targets) + ")" : "",

@@ -151,9 +151,7 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   if (strategy) choices.strategy = strategyArgument(*strategy, "strategy");
   if (targets) choices.targets = strategyArgument(*targets, "targets");
   if (informed_targets) {
-    std::string list;
-    for (const std::string& part : *informed_targets) list += (list.empty() ? "" : ",") + part;
-    choices.informed_targets = informedTargetsNamed(list.empty() ? "none" : list);
+    choices.informed_targets = informedTargetsFromParts(*informed_targets);
     if (!choices.informed_targets)
       throw py::value_error("informed_targets: expected a list of 'goal', 'handover', 'grasp', each at most once");
   }

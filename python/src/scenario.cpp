@@ -49,11 +49,7 @@ py::dict plannerDict(const PlannerParameters& p) {
   d["preset"] = presetName(p.preset);
   d["strategy"] = strategyText(p.strategy);
   d["targets"] = strategyText(p.targets);
-  py::list parts;
-  const InformedTargets& t = p.informed_targets;
-  for (const auto& [name, on] : {std::pair{"goal", t.goal}, std::pair{"handover", t.handover}, std::pair{"grasp", t.grasp}})
-    if (on) parts.append(name);
-  d["informed_targets"] = parts;
+  d["informed_targets"] = informedTargetsParts(p.informed_targets);
   d["repeat_transitions"] = p.repeat_transitions;
   d["min_random_duration"] = p.min_random_duration;
   d["shortcut"] = p.shortcut;

@@ -89,4 +89,8 @@ TEST_CASE("informed targets' parts by name: a comma-separated list, each once, o
   CHECK_FALSE(informedTargetsNamed("goal,"));
   CHECK_FALSE(informedTargetsNamed(""));
   CHECK_FALSE(informedTargetsNamed("relay"));
+  CHECK(informedTargetsParts(InformedTargets{true, false, true}) == std::vector<std::string>{"goal", "grasp"});
+  CHECK(informedTargetsFromParts({"handover"}) == InformedTargets{false, true, false});
+  CHECK(informedTargetsFromParts({}) == InformedTargets{false, false, false});
+  CHECK_FALSE(informedTargetsFromParts({"grasp", "grasp"}));
 }

@@ -37,28 +37,36 @@ constexpr std::pair<const char*, bool InformedTargets::*> kInformedParts[] = {
     {"goal", &InformedTargets::goal}, {"handover", &InformedTargets::handover}, {"grasp", &InformedTargets::grasp}};
 }  // namespace
 
+std::vector<std::string> informedTargetsParts(const InformedTargets& parts) {
+  std::vector<std::string> names;
+  for (const auto& [name, member] : kInformedParts)
+    if (parts.*member) names.emplace_back(name);
+  return names;
+}
+
+std::optional<InformedTargets> informedTargetsFromParts(const std::vector<std::string>& names) {
+  InformedTargets parts{false, false, false};
+  for (const std::string& name : names) {
+    const auto* part = std::find_if(std::begin(kInformedParts), std::end(kInformedParts), [&](const auto& p) { return name == p.first; });
+    if (part == std::end(kInformedParts) || parts.*part->second) return std::nullopt;  // unknown, or named twice
+    parts.*part->second = true;
+  }
+  return parts;
+}
+
 std::string informedTargetsName(const InformedTargets& parts) {
   std::string out;
-  for (const auto& [name, member] : kInformedParts)
-    if (parts.*member) out += (out.empty() ? "" : ",") + std::string(name);
+  for (const std::string& name : informedTargetsParts(parts)) out += (out.empty() ? "" : ",") + name;
   return out.empty() ? "none" : out;
 }
 
 std::optional<InformedTargets> informedTargetsNamed(std::string_view list) {
-  InformedTargets parts{false, false, false};
-  if (list == "none") return parts;
-  std::size_t begin = 0;
-  while (true) {
+  if (list == "none") return InformedTargets{false, false, false};
+  std::vector<std::string> names;
+  for (std::size_t begin = 0;;) {
     const std::size_t end = std::min(list.find(',', begin), list.size());
-    const std::string_view name = list.substr(begin, end - begin);
-    bool known = false;
-    for (const auto& [part, member] : kInformedParts) {
-      if (name != part) continue;
-      if (parts.*member) return std::nullopt;  // named twice
-      parts.*member = known = true;
-    }
-    if (!known) return std::nullopt;
-    if (end == list.size()) return parts;
+    names.emplace_back(list.substr(begin, end - begin));
+    if (end == list.size()) return informedTargetsFromParts(names);
     begin = end + 1;
   }
 }
@@ -443,11 +451,8 @@ class ScenarioReader {
       planner.strategy = node["strategy"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
     if (node.contains("targets"))
       planner.targets = node["targets"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
-    if (node.contains("informed_targets")) {  // the schema allows only the parts' names, each once
-      std::string list;
-      for (const json& part : node["informed_targets"]) list += (list.empty() ? "" : ",") + part.get<std::string>();
-      planner.informed_targets = informedTargetsNamed(list.empty() ? "none" : list).value();
-    }
+    if (node.contains("informed_targets"))  // the schema allows only the parts' names, each once
+      planner.informed_targets = informedTargetsFromParts(node["informed_targets"].get<std::vector<std::string>>()).value();
     planner.repeat_transitions = node.value("repeat_transitions", planner.repeat_transitions);
     planner.min_random_duration = node.value("min_random_duration", planner.min_random_duration);
     planner.shortcut = node.value("shortcut", planner.shortcut);

@@ -80,8 +80,11 @@ struct InformedTargets {
   bool grasp = true;     // a free gripper above the resting cube (ahead of it on a moving surface)
   bool operator==(const InformedTargets&) const = default;
 };
-// "goal,handover,grasp" (the parts on, in this order), "none" when all are off; and back: a
-// comma-separated list of the parts, or "none" (nothing for another name or a repeated part).
+// The names of the parts on, in the order goal, handover, grasp; and back (nothing for another
+// name or a part named twice).
+std::vector<std::string> informedTargetsParts(const InformedTargets& parts);
+std::optional<InformedTargets> informedTargetsFromParts(const std::vector<std::string>& names);
+// The same as one word: the names comma-separated, or "none" when all are off.
 std::string informedTargetsName(const InformedTargets& parts);
 std::optional<InformedTargets> informedTargetsNamed(std::string_view list);
 
