@@ -217,6 +217,38 @@ TEST_CASE("a placement corrects a tilt of 70 degrees; a face that points up is r
   CHECK(upside_down.samples.empty());
 }
 
+TEST_CASE("a placement that would put the hand into the table is refused at once; without fail-fast it never switches") {
+  // A's palm on +z, tilted 45 degrees: a side face that the fingers leave free can face down, but
+  // the hand, wider than the cube, reaches past that face's plane.
+  auto placeOnSide = [](bool fail_fast) {
+    Scenario scenario = benchmark(1);
+    scenario.controller.fail_fast = fail_fast;
+    const System system(scenario);
+    Worker worker(system);
+    const GraspedState grasped = graspFromTable(system, worker, 4);
+    const double tilt = 45.0 * M_PI / 180.0;
+    const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, {std::sin(tilt), 0.0, -std::cos(tilt)});
+    const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
+    REQUIRE(carry.outcome == Outcome::kConverged);
+    int palm_face = 0, closing_axis = 0;
+    graspFaces(carry.final_state.grasp, system.robot(0).grasps, palm_face, closing_axis);
+    REQUIRE(BoxObject::axisOfFace(palm_face) == 2);
+    const int side_axis = 3 - closing_axis - 2;  // neither the palm's nor the fingers'
+    int face = 2 * side_axis;
+    auto downward = [&](int f) { return -(carry.final_state.object_pose.linear() * BoxObject::faceNormal(f)).z(); };
+    if (downward(face + 1) > downward(face)) face += 1;
+    REQUIRE(downward(face) > 0.5);  // facing down within 60 degrees: the tilt rule lets it through
+    return simulateController(system, worker, carry.final_state, Controller::transition(system.graph().find("table", face)));
+  };
+  const SimulationResult refused = placeOnSide(true);
+  CHECK(refused.outcome == Outcome::kHopeless);
+  CHECK(refused.samples.empty());
+  const SimulationResult tried = placeOnSide(false);
+  INFO("without fail-fast: " << outcomeName(tried.outcome) << " after " << tried.samples.size() << " steps");
+  CHECK(tried.outcome != Outcome::kSwitched);
+  CHECK(!tried.samples.empty());
+}
+
 TEST_CASE("benchmark 5: grasping the cube from the moving belt") {
   const Scenario scenario = benchmark(5);
   const System system(scenario);

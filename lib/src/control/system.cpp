@@ -116,11 +116,11 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     kinematics::KinematicData data(*robot.model);
     kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq));
     const Pose tool_inverse = data.link_pose[static_cast<std::size_t>(robot.tool_link)].inverse();
-    std::vector<geometry::PlacedShape> gripper;
+    robot.hand.clear();
     for (geometry::BodyId body : robot.gripper)
       for (const geometry::PlacedShape& shape : scene.body(body).shapes)
-        gripper.push_back({shape.shape, tool_inverse * data.link_pose[static_cast<std::size_t>(linkOfBody(body))] * shape.offset});
-    robot.grasps = GripperGrasps(gripper, scenario_.object.size);
+        robot.hand.push_back({shape.shape, tool_inverse * data.link_pose[static_cast<std::size_t>(linkOfBody(body))] * shape.offset});
+    robot.grasps = GripperGrasps(robot.hand, scenario_.object.size);
     names += (names.empty() ? "" : ", ") + robot.spec->name;
   }
   if (std::none_of(robots_.begin(), robots_.end(), [](const RobotSystem& r) { return r.grasps.canGraspAny(); })) {

@@ -25,6 +25,7 @@ struct RobotSystem {
   int nq = 0;
   geometry::RobotBodies bodies;
   std::vector<geometry::BodyId> gripper;  // bodies rigidly attached to the tool link
+  std::vector<geometry::PlacedShape> hand;  // their shapes, posed in the tool frame
   GripperGrasps grasps;                   // how the gripper holds the scenario's box
 };
 
