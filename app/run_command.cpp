@@ -155,7 +155,7 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--min-random-duration", o->choices.min_random_duration, "Random motions shorter than this (s) add no node (default 0.1)")
       ->check(CLI::NonNegativeNumber);
   on_off("--fail-fast,!--no-fail-fast", o->choices.fail_fast,
-         "End transitions known to be useless early: out of reach, a placement face pointing up, residual not shrinking (default: on)");
+         "End transitions known to be useless early: out of reach, a placement face pointing up or the hand in the surface, residual not shrinking (default: on)");
   cmd->add_option("--optimize", o->choices.optimize_seconds, "After the first solution keep searching this many seconds for a faster one")
       ->check(CLI::NonNegativeNumber);
   on_off("--shortcut,!--no-shortcut", o->choices.shortcut,

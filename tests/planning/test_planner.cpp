@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <set>
 #include <thread>
 
 #include "instrumented.hpp"
@@ -281,6 +283,39 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
   };
   REQUIRE(paper.tree.has_value());
   CHECK(duplicates(*paper.tree) > 0);
+  // A node and its copies (equal states) have the same transitions, simulated once and copied
+  // under every copy: the states they reached are the same under each.
+  const TreeData& tree = *paper.tree;
+  const auto state = [&](std::size_t i) {
+    std::vector<double> v{static_cast<double>(tree.mode[i]), tree.t[static_cast<Eigen::Index>(i)]};
+    for (Eigen::Index k = 0; k < tree.q.cols(); ++k) v.push_back(tree.q(static_cast<Eigen::Index>(i), k));
+    return v;
+  };
+  std::map<std::vector<double>, std::vector<std::size_t>> copies;  // state -> nodes
+  for (std::size_t i = 1; i < tree.parent.size(); ++i) copies[state(i)].push_back(i);
+  // Expanded nodes (a random motion added a child) and the states their transitions reached; the
+  // expansion that was running when time ran out may have been cut short.
+  std::map<std::size_t, std::set<std::vector<double>>> reached;
+  for (std::size_t i = 1; i < tree.parent.size(); ++i) {
+    const auto p = static_cast<std::size_t>(tree.parent[i]);
+    if (tree.mode[i] != tree.mode[p]) reached[p].insert(state(i));
+    else reached[p];
+  }
+  reached.erase(static_cast<std::size_t>(tree.parent.back()));
+  int compared = 0;
+  for (const auto& [key, nodes] : copies) {
+    const std::set<std::vector<double>>* first = nullptr;
+    for (std::size_t node : nodes) {
+      const auto found = reached.find(node);
+      if (found == reached.end()) continue;  // not expanded
+      if (first == nullptr) first = &found->second;
+      else {
+        CHECK(found->second == *first);
+        compared += !first->empty();
+      }
+    }
+  }
+  CHECK(compared > 0);
   o.repeat_transitions = false;
   const Recorded once = planned(system, o);
   REQUIRE(once.tree.has_value());

@@ -35,6 +35,8 @@ struct Node {
   double cost_to_go = 0.0;   // heuristic of the informed selection, set when added
   bool discarded = false;    // on a plan that failed verification: never expanded again
   std::vector<std::int64_t> switched{};  // children reached by transitions at the first expansion
+  bool transitions_done = false;         // all of them (repeat_transitions)
+  std::int64_t original = -1;            // a copy of this node (same state) added earlier
 };
 
 // A plan: the controllers on the path to a goal node, re-simulated and recorded.
@@ -100,8 +102,13 @@ class Search {
         if (options_.repeat_transitions) addSwitchedAgain(index);
         continue;
       }
+      if (options_.repeat_transitions && addSwitchedAgain(index)) continue;  // a copy's first expansion
+      bool all_transitions = true;
       for (int next : system_.graph().neighbours(state.mode)) {
-        if (shouldStop()) break;
+        if (shouldStop()) {
+          all_transitions = false;
+          break;
+        }
         if (id == 0) sampleProgress(false);
         const control::Controller transition = control::Controller::transition(next);
         const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
@@ -113,6 +120,10 @@ class Search {
           nodes_[static_cast<std::size_t>(index)].switched.push_back(child.index);
         }
         considerSolution(child.candidate, counters);
+      }
+      if (options_.repeat_transitions && all_transitions) {
+        std::lock_guard lock(mutex_);
+        nodes_[static_cast<std::size_t>(index)].transitions_done = true;
       }
     }
     counters.targets_drawn = sampler.drawn();
@@ -159,18 +170,36 @@ class Search {
     }
   }
 
-  // The paper's loop at a later expansion of `parent`: its transitions end as at the first one
-  // (they are deterministic), so the states they reached are added again as new children.
-  void addSwitchedAgain(std::int64_t parent) {
+  // The paper's loop simulates a node's transitions at every expansion, and a copy of a node (the
+  // same state) has the same transitions. They are deterministic: the states they reached from
+  // `parent`, or from the node it is a copy of, are added again as new children of `parent`
+  // instead of being simulated again. False when neither has simulated them yet.
+  bool addSwitchedAgain(std::int64_t parent) {
     std::vector<Node> copies;
+    bool own = true;
     {
       std::lock_guard lock(mutex_);
-      for (std::int64_t child : nodes_[static_cast<std::size_t>(parent)].switched) {
+      const Node& node = nodes_[static_cast<std::size_t>(parent)];
+      own = node.transitions_done;
+      const std::int64_t source = own ? parent : node.original;
+      if (source < 0 || !nodes_[static_cast<std::size_t>(source)].transitions_done) return false;
+      for (std::int64_t child : nodes_[static_cast<std::size_t>(source)].switched) {
         const Node& original = nodes_[static_cast<std::size_t>(child)];
-        copies.push_back({original.state, parent, original.edge});
+        Node copy{original.state, parent, original.edge};
+        copy.discarded = original.discarded;  // the same plan fails the same check
+        copy.original = original.original >= 0 ? original.original : child;
+        copies.push_back(std::move(copy));
       }
     }
-    for (Node& copy : copies) addNode(std::move(copy));  // never a candidate: the original was first
+    std::vector<std::int64_t> added;
+    for (Node& copy : copies) added.push_back(addNode(std::move(copy)).index);  // never a candidate: the original was first
+    if (!own) {
+      std::lock_guard lock(mutex_);
+      Node& node = nodes_[static_cast<std::size_t>(parent)];
+      node.switched = std::move(added);
+      node.transitions_done = true;
+    }
+    return true;
   }
 
   // Whether a node may still be picked: not on a plan that failed verification, and, with branch

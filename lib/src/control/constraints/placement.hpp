@@ -27,7 +27,8 @@ class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
  public:
   // The placement from `state` (a grasp mode) into surface mode `to_mode`, or why there is none:
   // kNoGrasp (the fingers would be under the cube), kHopeless (the cube is not over the surface,
-  // or with fail-fast, its face is tilted more than kMaxPlacementTilt from facing down).
+  // or with fail-fast, its face is tilted more than kMaxPlacementTilt from facing down or the hand
+  // would end inside the surface).
   static std::unique_ptr<Placement> make(const System& system, const State& state, int to_mode,
                                          const ControllerParameters& params, Outcome& failure);
 
