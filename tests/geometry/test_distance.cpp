@@ -323,3 +323,37 @@ TEST_CASE("cylinders: against spheres, slabs and each other", "[distance]") {
     CHECK(r.distance == Approx(0.1 - 0.06 - 0.065).margin(kCurved));
   }
 }
+
+TEST_CASE("a looser accuracy keeps every distance within it (the controllers' 1e-5 m)", "[distance]") {
+  constexpr double kLoose = 1e-5;
+  DistanceSolver loose, exact;
+  loose.setAccuracy(kLoose);
+  REQUIRE(loose.accuracy() == kLoose);
+  const ConvexShape cylinder(Cylinder{0.06, 0.3}), other(Cylinder{0.045, 0.2}), box(Box{Eigen::Vector3d(0.1, 0.04, 0.2)});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> radius(0.01, 0.1);
+  int spheres = 0, pairs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Pose pc = randomPose(rng, 0.2), ps = randomPose(rng, 0.4);
+    // Against the analytic distance of a sphere to the cylinder.
+    const Sphere s{radius(rng)};
+    const double sd = sdCylinder(pc.inverse() * ps.translation(), 0.06, 0.3) - s.radius;
+    if (sd > 1e-4) {
+      const SignedDistance r = loose.compute(ConvexShape(s), ps, cylinder, pc);
+      CHECK(std::abs(r.distance - sd) <= kLoose);
+      ++spheres;
+    }
+    // Curved and flat pairs against the exact solver.
+    for (const ConvexShape* shape : {&other, &box}) {
+      const double d = exact.compute(*shape, ps, cylinder, pc).distance;
+      if (d < 1e-4) continue;
+      const SignedDistance r = loose.compute(*shape, ps, cylinder, pc);
+      CHECK(std::abs(r.distance - d) <= kLoose);
+      CHECK(std::abs((r.point_a - r.point_b).norm() - r.distance) < 1e-9);
+      ++pairs;
+    }
+  }
+  CHECK(spheres > 1000);
+  CHECK(pairs > 1000);
+  CHECK(loose.fallbackCount() == 0);
+}

@@ -11,6 +11,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -129,10 +130,16 @@ struct DistanceSolver::Impl {
   btGjkEpaPenetrationDepthSolver epa;
 };
 
-DistanceSolver::DistanceSolver() : impl_(std::make_unique<Impl>()) {
-  // The default (1e-4, a squared distance: 1 cm) stops GJK as soon as a new support point lies
-  // within 1 cm of a simplex vertex, which on curved surfaces leaves errors of several µm.
-  impl_->simplex.setEqualVertexThreshold(1e-16);
+DistanceSolver::DistanceSolver() : impl_(std::make_unique<Impl>()) { setAccuracy(accuracy_); }
+
+void DistanceSolver::setAccuracy(double accuracy) {
+  accuracy_ = accuracy;
+  // Bullet's default (1e-4, a squared distance: 1 cm) stops GJK as soon as a new support point
+  // lies within 1 cm of a simplex vertex, which on curved surfaces leaves errors of several µm.
+  // Within the accuracy asked for, the lower-bound check of gjk() catches what an early stop
+  // leaves.
+  const double stop = std::max(accuracy, 1e-8);
+  impl_->simplex.setEqualVertexThreshold(stop * stop);
 }
 
 namespace {

@@ -70,8 +70,9 @@ class DistanceSolver {
 
   // How far a separated distance may exceed its proven lower bound before GJK is run again from a
   // better start (m). The default gives exact distances; controllers trade it for speed (1e-5 m
-  // is far below any margin they keep).
-  void setAccuracy(double accuracy) { accuracy_ = accuracy; }
+  // is far below any margin they keep). GJK also stops as soon as a new support point lies within
+  // this distance (but at least 1e-8 m) of a vertex of its simplex.
+  void setAccuracy(double accuracy);
   double accuracy() const { return accuracy_; }
 
  private:
