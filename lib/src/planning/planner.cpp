@@ -36,7 +36,7 @@ struct Node {
   bool discarded = false;    // on a plan that failed verification: never expanded again
   std::vector<std::int64_t> switched{};  // children reached by transitions at the first expansion
   bool transitions_done = false;         // all of them (repeat_transitions)
-  std::int64_t original = -1;            // a copy of this node (same state) added earlier
+  std::int64_t original = -1;            // the node this one is a copy of (the same state), if any
 };
 
 // A plan: the controllers on the path to a goal node, re-simulated and recorded.
@@ -186,7 +186,7 @@ class Search {
       for (std::int64_t child : nodes_[static_cast<std::size_t>(source)].switched) {
         const Node& original = nodes_[static_cast<std::size_t>(child)];
         Node copy{original.state, parent, original.edge};
-        copy.discarded = original.discarded;  // the same plan fails the same check
+        copy.discarded = original.discarded;  // the same controller from the same state fails the same check
         copy.original = original.original >= 0 ? original.original : child;
         copies.push_back(std::move(copy));
       }
