@@ -341,13 +341,13 @@ TEST_CASE("a timed random motion moves at the limits and arrives sooner than the
     return std::pair{r.samples.size(), fastest};
   };
   const auto [timed_steps, timed_fastest] = motion(RandomMotion::kTimed, 0.0);
-  const auto [pd_steps, pd_fastest] = motion(RandomMotion::kPd, 0.5);
+  const auto [pd_steps, pd_fastest] = motion(RandomMotion::kPd, 0.25);
   const auto [free_steps, free_fastest] = motion(RandomMotion::kPd, 0.0);
   INFO("timed " << timed_steps << " steps, PD clamped " << pd_steps << ", PD unclamped " << free_steps);
   CHECK(timed_fastest > 0.85);  // the slowest joint's line runs at 90 % of its limit
   CHECK(timed_fastest < 0.95);
-  CHECK(timed_steps * 4 < pd_steps * 3);  // at least a quarter sooner than either PD pull
-  CHECK(timed_steps * 4 < free_steps * 3);
+  CHECK(timed_steps * 5 < pd_steps * 4);  // at least a fifth sooner than either PD pull
+  CHECK(timed_steps * 5 < free_steps * 4);
 }
 
 TEST_CASE("a random motion cut short stops where the whole motion was at that time, still moving") {

@@ -113,7 +113,7 @@ class Simulation {
       const double limit = params_.random_max_error > 0 ? params_.random_max_error : INFINITY;
       for (int i = 0; i < J_; ++i) {
         const double error = std::clamp(controller_.target_q[i] - state_.q[i], -limit, limit);
-        w_.u_ref[i] = kJointKp * error - kJointKd * state_.qd[i];
+        w_.u_ref[i] = kPullKp * error - kPullKd * state_.qd[i];
       }
     } else {
       w_.u_ref = -kTransitionDamping * state_.qd;

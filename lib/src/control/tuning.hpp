@@ -20,7 +20,9 @@ inline constexpr double kMaxPlacementAcceleration = 8.0;    // m/s^2 the descent
 inline constexpr double kPlacementHeightTolerance = 0.00025;  // m, switch into a placement mode
 inline constexpr double kPlacementTiltTolerance = 0.0044;     // rad (0.25 degrees)
 inline constexpr double kPlacementVelocityTolerance = 0.0008; // m/s
-inline constexpr double kJointKp = 25.0, kJointKd = 10.0;     // random controller's joint-space PD
+inline constexpr double kJointKp = 25.0, kJointKd = 10.0;     // a timed random motion's tracking PD
+inline constexpr double kPullKp = 100.0, kPullKd = 20.0;      // the PD pull at a random target: critically
+                                                              //   damped at 10 rad/s
 inline constexpr double kProfileVelocityFraction = 0.9;       // of the limits, the timed random motion's
 inline constexpr double kProfileAccelerationFraction = 0.5;   //   bounds (room for barriers and braking)
 inline constexpr double kTransitionDamping = 4.0;             // 1/s, reference -kd qd in transitions

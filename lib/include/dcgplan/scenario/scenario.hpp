@@ -131,7 +131,7 @@ struct ControllerParameters {
   RandomMotion random_motion = RandomMotion::kTimed;
   // rad, with kPd: the PD error is clamped to this, so that it moves at about 1.25 rad/s (Kp/Kd
   // times it) rather than at the limits; 0: not clamped.
-  double random_max_error = 0.5;
+  double random_max_error = 0.25;
 };
 
 // Sets the choices of `preset` (the time limit, the seed and the controller's gains stay).
