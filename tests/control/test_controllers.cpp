@@ -233,7 +233,7 @@ TEST_CASE("a placement that would put the hand into the table is refused at once
     int palm_face = 0, closing_axis = 0;
     graspFaces(carry.final_state.grasp, system.robot(0).grasps, palm_face, closing_axis);
     REQUIRE(BoxObject::axisOfFace(palm_face) == 2);
-    const int side_axis = 3 - closing_axis - 2;  // neither the palm's nor the fingers'
+    const int side_axis = 3 - BoxObject::axisOfFace(palm_face) - closing_axis;  // neither the palm's nor the fingers'
     int face = 2 * side_axis;
     auto downward = [&](int f) { return -(carry.final_state.object_pose.linear() * BoxObject::faceNormal(f)).z(); };
     if (downward(face + 1) > downward(face)) face += 1;
