@@ -561,3 +561,40 @@ TEST_CASE("a held cube under the table does not satisfy its mode even where it t
   sample.object_pose = toPoseVector(below.object_pose);
   CHECK(smallestDistance(system, {sample}) > collisionMargin(system));
 }
+
+TEST_CASE("pairs the joint limits keep apart have no barrier, and a wrist folded to its limit still keeps them apart") {
+  Scenario scenario = benchmark(1);
+  scenario.controller.skip_kept_apart_pairs = false;
+  const System checked(scenario);
+  scenario.controller.skip_kept_apart_pairs = true;
+  const System skipping(scenario);
+  CHECK(checked.keptApartPairs() == 0);
+  REQUIRE(skipping.keptApartPairs() > 0);
+  // Every pair left out is one robot's own, and only those are left out.
+  const geometry::AllowedCollisionMatrix& all = checked.sceneDescription()->acm();
+  const geometry::AllowedCollisionMatrix& fewer = skipping.sceneDescription()->acm();
+  int left_out = 0;
+  for (std::size_t a = 0; a < all.size(); ++a) {
+    for (std::size_t b = a + 1; b < all.size(); ++b) {
+      const auto ia = static_cast<geometry::BodyId>(a), ib = static_cast<geometry::BodyId>(b);
+      if (fewer.reason(ia, ib) == all.reason(ia, ib)) continue;
+      CHECK(fewer.reason(ia, ib) == geometry::Exclusion::kKeptApart);
+      CHECK(all.reason(ia, ib) == geometry::Exclusion::kNone);
+      CHECK(skipping.robotOfBody(ia) >= 0);
+      CHECK(skipping.robotOfBody(ia) == skipping.robotOfBody(ib));
+      ++left_out;
+    }
+  }
+  CHECK(left_out == skipping.keptApartPairs());
+  // Link 5 and the palm come closest with joint 6 at its limit, where link 5 and link 7 touch
+  // (that pair keeps its barrier). Fold A's wrist most of the way with the barriers that leave the
+  // palm out; every pair, measured with the full matrix, keeps its margin.
+  const State start = startState(skipping);
+  Eigen::VectorXd target = start.q;
+  target[5] = skipping.positionUpper()[5] - 0.3;
+  Worker worker(skipping);
+  const SimulationResult folded = simulateController(skipping, worker, start, Controller::random(target));
+  INFO("outcome " << outcomeName(folded.outcome) << ", joint 6 at " << folded.final_state.q[5]);
+  REQUIRE(folded.outcome == Outcome::kConverged);
+  CHECK(smallestDistance(checked, folded.samples) >= scenario.controller.collision_margin - 1e-3);
+}

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "dcgplan/core/error.hpp"
+#include "dcgplan/geometry/kept_apart.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
 
@@ -76,6 +77,18 @@ System::System(const Scenario& scenario)
         scene.setPose(world_.object, scenario.object.start_pose);
       },
       kTouchingTolerance);
+  // Pairs of one robot's links that its joint limits keep apart need no barrier (the verifier
+  // still checks them): on an arm with a short wrist they are most of the pairs within the
+  // activation distance.
+  if (scenario.controller.skip_kept_apart_pairs) {
+    for (const RobotSystem& robot : robots_) {
+      for (const geometry::KeptApartPair& kept : geometry::pairsKeptApartByLimits(
+               world_.description, robot.bodies, *robot.model, scenario.controller.collision_margin)) {
+        world_.description->acm().exclude(kept.pair.a, kept.pair.b, geometry::Exclusion::kKeptApart);
+        ++kept_apart_pairs_;
+      }
+    }
+  }
   fitGrippers(*world_.description);
   findStartAndGoalModes();
 }

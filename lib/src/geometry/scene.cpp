@@ -12,6 +12,7 @@ const char* exclusionName(Exclusion reason) {
     case Exclusion::kRigid: return "rigidly connected";
     case Exclusion::kAdjacent: return "adjacent";
     case Exclusion::kTouching: return "touching at reference configuration";
+    case Exclusion::kKeptApart: return "kept apart by joint limits";
     case Exclusion::kUser: return "user";
   }
   return "?";

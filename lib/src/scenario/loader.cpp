@@ -464,6 +464,7 @@ class ScenarioReader {
     const json& node = root_["controller"];
     c.fail_fast = node.value("fail_fast", c.fail_fast);
     c.handover_reach_check = node.value("handover_reach_check", c.handover_reach_check);
+    c.skip_kept_apart_pairs = node.value("skip_kept_apart_pairs", c.skip_kept_apart_pairs);
     if (node.contains("random_motion")) c.random_motion = node["random_motion"] == "pd" ? RandomMotion::kPd : RandomMotion::kTimed;
     // The numbers, each under the key of its own name (the schema has checked their types).
     static constexpr std::pair<const char*, double ControllerParameters::*> kNumbers[] = {

@@ -68,6 +68,8 @@ class System {
   int surfaceOfMode(int mode) const { return graph_.surfaceOf(mode); }  // -1 for grasp modes
   int robotOfMode(int mode) const { return graph_.robotOf(mode); }      // -1 for placement modes
   int startMode() const { return start_mode_; }
+  // Pairs of one robot's links left out of the barriers: the joint limits keep them apart.
+  int keptApartPairs() const { return kept_apart_pairs_; }
   const std::vector<int>& goalModes() const { return goal_modes_; }
   // Fewest mode switches from each mode to a goal mode.
   const std::vector<int>& modeDistanceToGoal() const { return goal_distance_; }
@@ -97,6 +99,7 @@ class System {
   geometry::World world_;
   std::vector<int> gripper_owner_, surface_of_body_, robot_of_body_, link_of_body_;
   int start_mode_ = 0;
+  int kept_apart_pairs_ = 0;
   std::vector<int> goal_modes_, goal_distance_;
 };
 

@@ -46,6 +46,7 @@ enum class Exclusion : std::uint8_t {
   kRigid,       // same rigid body of a robot (links joined by fixed joints only)
   kAdjacent,    // robot links whose rigid bodies are joined by one movable joint
   kTouching,    // already in contact at the reference (zero / start) configuration
+  kKeptApart,   // robot links that the joint limits keep apart (kept_apart.hpp; controllers only)
   kUser,        // excluded by the caller
 };
 const char* exclusionName(Exclusion reason);

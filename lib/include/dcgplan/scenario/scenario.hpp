@@ -126,6 +126,9 @@ struct ControllerParameters {
   // With fail_fast: a hand-over whose taker cannot reach the cube where the holder has it now
   // ends as unreachable, although the holder could bring it closer in the same QP.
   bool handover_reach_check = true;
+  // Leave out of the barriers the pairs of one robot's links that its joint limits keep at least
+  // collision_margin apart (geometry/kept_apart.hpp); the verifier still checks them.
+  bool skip_kept_apart_pairs = true;
   // How the random controller moves to its target: tracking a straight line in joint space timed
   // at the velocity and acceleration bounds (kTimed), or pulled by a joint-space PD law (kPd).
   RandomMotion random_motion = RandomMotion::kTimed;
