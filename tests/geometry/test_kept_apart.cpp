@@ -50,6 +50,11 @@ Arm twoJoints(const std::string& second_joint, double limit) {
   return Arm(kinematics::KinematicModel::fromUrdfString(twoJointArm(second_joint, limit), "."));
 }
 
+std::vector<KeptApartPair> keptApart(const Arm& arm, double clearance, const KeptApartOptions& options = {}) {
+  CollisionScene scene(arm.description);
+  return pairsKeptApartByLimits(scene, arm.bodies, arm.model, clearance, options);
+}
+
 double analyticMinimum(double limit) { return std::sqrt(0.13 + 0.12 * std::cos(limit)) - 0.1; }
 
 }  // namespace
@@ -62,38 +67,38 @@ TEST_CASE("a pair is kept apart exactly when its analytic minimum distance reach
     REQUIRE(arm.bodies.bodies.size() == 2);
     REQUIRE_FALSE(arm.description->acm().excluded(arm.bodies.bodies[0], arm.bodies.bodies[1]));
 
-    const auto below = pairsKeptApartByLimits(arm.description, arm.bodies, arm.model, minimum - 0.005);
+    const auto below = keptApart(arm, minimum - 0.005);
     REQUIRE(below.size() == 1);
     CHECK(below[0].lower_bound >= minimum - 0.005);
     CHECK(below[0].lower_bound <= minimum + 1e-9);  // a bound, never above the true minimum
     CHECK(below[0].evaluations > 1);
 
-    CHECK(pairsKeptApartByLimits(arm.description, arm.bodies, arm.model, minimum + 0.005).empty());
+    CHECK(keptApart(arm, minimum + 0.005).empty());
   }
 }
 
 TEST_CASE("a continuous joint is taken over a full turn, a prismatic one is never proved", "[kept_apart]") {
   // A full turn brings the balls to 0.1 m apart centre to centre: touching.
   const Arm continuous = twoJoints("continuous", 0.0);
-  CHECK(pairsKeptApartByLimits(continuous.description, continuous.bodies, continuous.model, 0.001).empty());
+  CHECK(keptApart(continuous, 0.001).empty());
   const Arm prismatic = twoJoints("prismatic", 0.01);  // 0.3 +- 0.01 m: far apart, but not proved
-  CHECK(pairsKeptApartByLimits(prismatic.description, prismatic.bodies, prismatic.model, 0.001).empty());
+  CHECK(keptApart(prismatic, 0.001).empty());
 }
 
 TEST_CASE("too small a budget leaves the pair checked", "[kept_apart]") {
   const Arm arm = twoJoints("revolute", 2.5);
   KeptApartOptions options;
   options.max_evaluations = 3;
-  CHECK(pairsKeptApartByLimits(arm.description, arm.bodies, arm.model, analyticMinimum(2.5) - 0.005, options).empty());
+  CHECK(keptApart(arm, analyticMinimum(2.5) - 0.005, options).empty());
   options.max_coordinates = 1;  // the pair moves with both joints
   options.max_evaluations = 20000;
-  CHECK(pairsKeptApartByLimits(arm.description, arm.bodies, arm.model, analyticMinimum(2.5) - 0.005, options).empty());
+  CHECK(keptApart(arm, analyticMinimum(2.5) - 0.005, options).empty());
 }
 
 TEST_CASE("on our arm, no sampled configuration brings a kept-apart pair below its bound", "[kept_apart]") {
   Arm arm(kinematics::KinematicModel::fromUrdfFile(kArm));
   const double clearance = 0.01;
-  const auto kept = pairsKeptApartByLimits(arm.description, arm.bodies, arm.model, clearance);
+  const auto kept = keptApart(arm, clearance);
   REQUIRE_FALSE(kept.empty());
   CollisionScene scene(arm.description);
   kinematics::KinematicData data(arm.model);

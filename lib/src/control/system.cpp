@@ -80,17 +80,34 @@ System::System(const Scenario& scenario)
   // Pairs of one robot's links that its joint limits keep apart need no barrier (the verifier
   // still checks them): on an arm with a short wrist they are most of the pairs within the
   // activation distance.
-  if (scenario.controller.skip_kept_apart_pairs) {
-    for (const RobotSystem& robot : robots_) {
-      for (const geometry::KeptApartPair& kept : geometry::pairsKeptApartByLimits(
-               world_.description, robot.bodies, *robot.model, scenario.controller.collision_margin)) {
-        world_.description->acm().exclude(kept.pair.a, kept.pair.b, geometry::Exclusion::kKeptApart);
-        ++kept_apart_pairs_;
-      }
-    }
-  }
+  if (scenario.controller.skip_kept_apart_pairs) excludePairsKeptApart();
   fitGrippers(*world_.description);
   findStartAndGoalModes();
+}
+
+// Pairs of one robot's links that its joint limits keep apart need no barrier (the verifier still
+// checks them): on an arm with a short wrist they are most of the pairs within the activation
+// distance. Robots from the same URDF (the same model, the same locked joints) share the proof.
+void System::excludePairsKeptApart() {
+  geometry::CollisionScene scene(world_.description);
+  std::vector<std::vector<geometry::KeptApartPair>> kept(robots_.size());
+  for (std::size_t r = 0; r < robots_.size(); ++r) {
+    const kinematics::KinematicModel& model = *robots_[r].model;
+    const auto same = std::find_if(robots_.begin(), robots_.begin() + static_cast<std::ptrdiff_t>(r), [&](const RobotSystem& other) {
+      return other.model->urdfPath() == model.urdfPath() && other.model->lockedJoints() == model.lockedJoints();
+    });
+    const geometry::RobotBodies& bodies = robots_[r].bodies;
+    if (same == robots_.begin() + static_cast<std::ptrdiff_t>(r)) {
+      kept[r] = geometry::pairsKeptApartByLimits(scene, bodies, model, scenario_.controller.collision_margin);
+    } else {
+      kept[r] = kept[static_cast<std::size_t>(same - robots_.begin())];
+      for (geometry::KeptApartPair& pair : kept[r]) pair.pair = {bodies.bodies[pair.index_a], bodies.bodies[pair.index_b]};
+    }
+    for (const geometry::KeptApartPair& pair : kept[r]) {
+      world_.description->acm().exclude(pair.pair.a, pair.pair.b, geometry::Exclusion::kKeptApart);
+      ++kept_apart_pairs_;
+    }
+  }
 }
 
 // Which robot, link, gripper and surface each body is.

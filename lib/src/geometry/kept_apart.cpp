@@ -98,6 +98,8 @@ class PairProof {
     const int la = robot_.body_link[body_a], lb = robot_.body_link[body_b];
     a_ = robot_.bodies[body_a];
     b_ = robot_.bodies[body_b];
+    link_a_ = la;
+    link_b_ = lb;
 
     // The coordinates that move the pair and the Lipschitz constant of the distance in each.
     coordinates_.clear();
@@ -135,6 +137,8 @@ class PairProof {
     }
     KeptApartPair result;
     result.pair = a_ < b_ ? BodyPair{a_, b_} : BodyPair{b_, a_};
+    result.index_a = body_a;
+    result.index_b = body_b;
     result.lower_bound = std::numeric_limits<double>::infinity();
     std::priority_queue<Cell, std::vector<Cell>, ByBound> open;
     if (!evaluate(root, clearance, result)) return std::nullopt;
@@ -167,7 +171,8 @@ class PairProof {
   bool evaluate(Cell& cell, double clearance, KeptApartPair& result) {
     for (std::size_t i = 0; i < coordinates_.size(); ++i) q_[coordinates_[i]] = cell.centre[i];
     kinematics::forwardKinematics(model_, data_, q_);
-    setRobotPoses(scene_, robot_, data_);
+    scene_.setPose(a_, data_.link_pose[static_cast<std::size_t>(link_a_)]);  // only the pair: a mesh's
+    scene_.setPose(b_, data_.link_pose[static_cast<std::size_t>(link_b_)]);  // bounds cost its vertices
     cell.distance = scene_.distance(a_, b_).distance;
     ++result.evaluations;
     double spread = kSolverTolerance;
@@ -184,16 +189,16 @@ class PairProof {
   kinematics::KinematicData data_, reference_;
   Eigen::VectorXd q_;
   BodyId a_ = 0, b_ = 0;
+  int link_a_ = 0, link_b_ = 0;
   std::vector<int> coordinates_;
   std::vector<double> lipschitz_;
 };
 
 }  // namespace
 
-std::vector<KeptApartPair> pairsKeptApartByLimits(std::shared_ptr<const SceneDescription> description,
-                                                  const RobotBodies& robot, const kinematics::KinematicModel& model,
-                                                  double clearance, const KeptApartOptions& options) {
-  CollisionScene scene(description);
+std::vector<KeptApartPair> pairsKeptApartByLimits(CollisionScene& scene, const RobotBodies& robot,
+                                                  const kinematics::KinematicModel& model, double clearance,
+                                                  const KeptApartOptions& options) {
   // The coordinates off the path do not move the pair; any value within the limits will do.
   Eigen::VectorXd base_q = Eigen::VectorXd::Zero(model.nq());
   for (int c = 0; c < model.nq(); ++c) base_q[c] = std::clamp(0.0, model.positionLower()[c], model.positionUpper()[c]);
@@ -201,7 +206,7 @@ std::vector<KeptApartPair> pairsKeptApartByLimits(std::shared_ptr<const SceneDes
   std::vector<KeptApartPair> kept;
   for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
     for (std::size_t j = i + 1; j < robot.bodies.size(); ++j) {
-      if (description->acm().excluded(robot.bodies[i], robot.bodies[j])) continue;
+      if (scene.description().acm().excluded(robot.bodies[i], robot.bodies[j])) continue;
       if (auto pair = proof.prove(i, j, clearance, options)) kept.push_back(*pair);
     }
   }

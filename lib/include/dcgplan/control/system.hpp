@@ -86,6 +86,7 @@ class System {
 
  private:
   void indexBodies();
+  void excludePairsKeptApart();
   void fitGrippers(const geometry::SceneDescription& scene);
   void findStartAndGoalModes();
 

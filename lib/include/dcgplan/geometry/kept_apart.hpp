@@ -13,9 +13,10 @@
 // prismatic joint on the path, more joints than `max_coordinates` or more than `max_evaluations`
 // distance queries leave the pair checked.
 //
-//   auto pairs = pairsKeptApartByLimits(world.description, world.robots[r], model, 0.01);
+//   CollisionScene scene(world.description);
+//   auto pairs = pairsKeptApartByLimits(scene, world.robots[r], model, 0.01);
 
-#include <memory>
+#include <cstddef>
 #include <vector>
 
 #include "dcgplan/geometry/robot.hpp"
@@ -31,14 +32,16 @@ struct KeptApartOptions {
 
 struct KeptApartPair {
   BodyPair pair;
+  std::size_t index_a = 0, index_b = 0;  // of the two bodies in RobotBodies::bodies
   double lower_bound = 0.0;  // proved: the pair's distance is at least this (>= the clearance)
   int evaluations = 0;       // distance queries the proof took
 };
 
 // The pairs of `robot`'s bodies, not excluded yet, that the joint limits of `model` keep at least
-// `clearance` apart. Continuous joints are taken over a full turn.
-std::vector<KeptApartPair> pairsKeptApartByLimits(std::shared_ptr<const SceneDescription> description,
-                                                  const RobotBodies& robot, const kinematics::KinematicModel& model,
-                                                  double clearance, const KeptApartOptions& options = {});
+// `clearance` apart. Continuous joints are taken over a full turn. `scene` holds the robot's
+// bodies; the poses of the pairs' bodies are left as the proof last set them.
+std::vector<KeptApartPair> pairsKeptApartByLimits(CollisionScene& scene, const RobotBodies& robot,
+                                                  const kinematics::KinematicModel& model, double clearance,
+                                                  const KeptApartOptions& options = {});
 
 }  // namespace dcgplan::geometry
