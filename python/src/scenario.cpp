@@ -72,6 +72,7 @@ py::dict controllerDict(const ControllerParameters& c) {
   d["switch_angular_velocity_tolerance"] = c.switch_angular_velocity_tolerance;
   d["fail_fast"] = c.fail_fast;
   d["handover_reach_check"] = c.handover_reach_check;
+  d["skip_kept_apart_pairs"] = c.skip_kept_apart_pairs;
   d["random_motion"] = c.random_motion == RandomMotion::kPd ? "pd" : "timed";
   d["random_max_error"] = c.random_max_error;
   return d;

@@ -142,6 +142,7 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   CHECK(controller["random_motion"]["default"] == "timed");
   CHECK(c.random_motion == RandomMotion::kTimed);
   CHECK(controller["handover_reach_check"]["default"].get<bool>() == c.handover_reach_check);
+  CHECK(controller["skip_kept_apart_pairs"]["default"].get<bool>() == c.skip_kept_apart_pairs);
   CHECK(schema["definitions"]["limits"]["properties"]["acceleration"]["default"].get<double>() ==
         kDefaultAccelerationLimit);
   // Every property of every object in the schema is documented.
@@ -265,16 +266,19 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK_FALSE(paper.controller.handover_reach_check);
   CHECK(ours.controller.handover_reach_check);
   CHECK(paper.controller.fail_fast == ours.controller.fail_fast);
+  CHECK(paper.controller.skip_kept_apart_pairs);  // on in both: an implementation choice
+  CHECK(ours.controller.skip_kept_apart_pairs);
   CHECK(paper.planner.time_limit == ours.planner.time_limit);  // not a choice of the method
   CHECK(paper.controller.kp == ours.controller.kp);
   const Scenario mixed = loadScenario(dir.write(
-      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\n  prune: true\ncontroller:\n  fail_fast: false\n"));
+      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\n  prune: true\ncontroller:\n  fail_fast: false\n  skip_kept_apart_pairs: false\n"));
   CHECK(mixed.planner.strategy == SearchStrategy::kInformed);
   CHECK(mixed.planner.targets == SearchStrategy::kUniform);
   CHECK_FALSE(mixed.planner.repeat_transitions);
   CHECK(mixed.planner.shortcut);
   CHECK(mixed.planner.prune);
   CHECK_FALSE(mixed.controller.fail_fast);
+  CHECK_FALSE(mixed.controller.skip_kept_apart_pairs);
   CHECK(ours.planner.informed_targets == InformedTargets{});  // all three parts
   const Scenario parts = loadScenario(dir.write("parts.yaml", text + "planner:\n  informed_targets: [grasp, goal]\n"));
   CHECK(parts.planner.informed_targets == InformedTargets{true, false, true});

@@ -77,9 +77,6 @@ System::System(const Scenario& scenario)
         scene.setPose(world_.object, scenario.object.start_pose);
       },
       kTouchingTolerance);
-  // Pairs of one robot's links that its joint limits keep apart need no barrier (the verifier
-  // still checks them): on an arm with a short wrist they are most of the pairs within the
-  // activation distance.
   if (scenario.controller.skip_kept_apart_pairs) excludePairsKeptApart();
   fitGrippers(*world_.description);
   findStartAndGoalModes();

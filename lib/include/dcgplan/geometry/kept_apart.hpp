@@ -7,8 +7,9 @@
 // only ones that move them relative to each other). Turning joint j by δ moves any point of a
 // body by at most δ times its distance from j's axis, so over a box of joint values
 //   d(q) >= d(centre) - Σ_j L_j h_j,
-// with h_j the box's half-widths and L_j a bound of that distance (the lengths of the joint
-// offsets between j and the body plus the body's radius). Boxes are split along the largest term
+// with h_j the box's half-widths and L_j a bound of that distance in any configuration (exact
+// where the body is rigid with the joint's side, else the distance of the next joint's pivot
+// plus the frame offsets beyond it and the body's radius). Boxes are split along the largest term
 // until every box's bound reaches the clearance. A configuration closer than the clearance, a
 // prismatic joint on the path, more joints than `max_coordinates` or more than `max_evaluations`
 // distance queries leave the pair checked.
