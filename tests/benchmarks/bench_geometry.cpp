@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../geometry/scene_fixture.hpp"
+#include "dcgplan/geometry/kept_apart.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
@@ -12,14 +13,24 @@ namespace {
 
 const std::string kArm = std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/robots/iiwa14_gripper.urdf";
 
+// Leaves out the pairs of each arm that its joint limits keep 1 cm apart, as the planner does.
+std::shared_ptr<SceneDescription> withoutKeptApart(testing::Benchmark3World& world) {
+  CollisionScene proof_scene(world.description);
+  for (const RobotBodies* robot : {&world.a, &world.b})
+    for (const KeptApartPair& kept : pairsKeptApartByLimits(proof_scene, *robot, world.arm, 0.01))
+      world.description->acm().exclude(kept.pair.a, kept.pair.b, Exclusion::kKeptApart);
+  return world.description;
+}
+
 struct Setup {
+  explicit Setup(bool skip_kept_apart = false) : scene(skip_kept_apart ? withoutKeptApart(world) : world.description) { pose(); }
   testing::Benchmark3World world{kArm};
-  CollisionScene scene{world.description};
+  CollisionScene scene;
   kinematics::KinematicData data_a{world.arm}, data_b{world.arm};
   std::vector<PairDistance> out = std::vector<PairDistance>(scene.maxPairs());
   std::vector<BodyPair> resting{{world.cube, world.table}};
 
-  Setup() {
+  void pose() {
     const Eigen::VectorXd home = Eigen::VectorXd::Zero(world.arm.nq());
     kinematics::forwardKinematics(world.arm, data_a, home, world.base_a);
     kinematics::forwardKinematics(world.arm, data_b, home, world.base_b);
@@ -45,6 +56,30 @@ void BM_Benchmark3HomeAllDistances(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(s.scene.maxPairs());
 }
 BENCHMARK(BM_Benchmark3HomeAllDistances);
+
+// The same with the pairs the joint limits keep apart left out (the planner's default).
+void BM_Benchmark3HomeWithoutKeptApart(benchmark::State& state) {
+  Setup s(true);
+  std::size_t pairs = 0;
+  for (auto _ : state) {
+    pairs = s.step();
+    benchmark::DoNotOptimize(s.out.data());
+  }
+  state.counters["pairs"] = static_cast<double>(pairs);
+  state.counters["narrow_phase"] = static_cast<double>(s.scene.lastNarrowPhaseCount());
+  state.counters["candidates"] = static_cast<double>(s.scene.maxPairs());
+}
+BENCHMARK(BM_Benchmark3HomeWithoutKeptApart);
+
+// The proof itself, for one arm (done once per URDF before planning).
+void BM_KeptApartProofOneArm(benchmark::State& state) {
+  testing::Benchmark3World world{kArm};
+  CollisionScene scene(world.description);
+  std::size_t kept = 0;
+  for (auto _ : state) kept = pairsKeptApartByLimits(scene, world.a, world.arm, 0.01).size();
+  state.counters["kept_apart"] = static_cast<double>(kept);
+}
+BENCHMARK(BM_KeptApartProofOneArm)->Unit(benchmark::kMillisecond);
 
 // The same without the broad phase: narrow phase on every candidate pair.
 void BM_Benchmark3HomeBruteForce(benchmark::State& state) {
