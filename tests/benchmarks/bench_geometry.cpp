@@ -44,8 +44,9 @@ struct Setup {
   }
 };
 
-void BM_Benchmark3HomeAllDistances(benchmark::State& state) {
-  Setup s;
+// One step's distances, with the counts of the pairs they went through.
+void runStep(benchmark::State& state, bool skip_kept_apart) {
+  Setup s(skip_kept_apart);
   std::size_t pairs = 0;
   for (auto _ : state) {
     pairs = s.step();
@@ -55,20 +56,12 @@ void BM_Benchmark3HomeAllDistances(benchmark::State& state) {
   state.counters["narrow_phase"] = static_cast<double>(s.scene.lastNarrowPhaseCount());
   state.counters["candidates"] = static_cast<double>(s.scene.maxPairs());
 }
+
+void BM_Benchmark3HomeAllDistances(benchmark::State& state) { runStep(state, false); }
 BENCHMARK(BM_Benchmark3HomeAllDistances);
 
 // The same with the pairs the joint limits keep apart left out (the planner's default).
-void BM_Benchmark3HomeWithoutKeptApart(benchmark::State& state) {
-  Setup s(true);
-  std::size_t pairs = 0;
-  for (auto _ : state) {
-    pairs = s.step();
-    benchmark::DoNotOptimize(s.out.data());
-  }
-  state.counters["pairs"] = static_cast<double>(pairs);
-  state.counters["narrow_phase"] = static_cast<double>(s.scene.lastNarrowPhaseCount());
-  state.counters["candidates"] = static_cast<double>(s.scene.maxPairs());
-}
+void BM_Benchmark3HomeWithoutKeptApart(benchmark::State& state) { runStep(state, true); }
 BENCHMARK(BM_Benchmark3HomeWithoutKeptApart);
 
 // The proof itself, for one arm (done once per URDF before planning).
