@@ -32,16 +32,16 @@ double frameDistanceBound(const kinematics::KinematicModel& model, int a, int b)
   return length;
 }
 
-// The corners of the bounding boxes of a body's shapes, in the world.
-std::vector<Eigen::Vector3d> bodyCorners(const BodyDescription& body, const Pose& link_pose) {
+// The corners of the bounding boxes of a body's shapes, in its link's frame.
+std::vector<Eigen::Vector3d> bodyCorners(const BodyDescription& body) {
   std::vector<Eigen::Vector3d> corners;
   for (const PlacedShape& placed : body.shapes) {
-    const ConvexShape shape(placed.shape);
+    const ConvexShape shape(placed.shape);  // a mesh's hull: made once per body
     const Aabb& bounds = shape.localBounds();
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector3d local((corner & 1) ? bounds.max.x() : bounds.min.x(), (corner & 2) ? bounds.max.y() : bounds.min.y(),
                                   (corner & 4) ? bounds.max.z() : bounds.min.z());
-      corners.push_back(link_pose * (placed.offset * local));
+      corners.push_back(placed.offset * local);
     }
   }
   return corners;
@@ -58,7 +58,7 @@ double distanceToLine(const Eigen::Vector3d& point, const Eigen::Vector3d& on_li
 // the way from j to x everything is rigid with j's axis, so the distance is exact there; beyond
 // it, the frame offsets to x add up. A body rigid with the joint's side: the corners' distance.
 double axisReach(const kinematics::KinematicModel& model, const kinematics::KinematicData& reference, int j,
-                 int x, const BodyDescription& body) {
+                 int x, const std::vector<Eigen::Vector3d>& corners) {
   const kinematics::Joint& joint = model.joint(j);
   const Pose& child = reference.link_pose[static_cast<std::size_t>(joint.child_link)];
   const Eigen::Vector3d on_axis = child.translation(), direction = (child.linear() * joint.axis).normalized();
@@ -67,13 +67,13 @@ double axisReach(const kinematics::KinematicModel& model, const kinematics::Kine
     if (!model.joint(k).movable()) continue;
     const int pivot = model.joint(k).child_link;  // k turns about its child frame's origin
     double radius = 0.0;
-    for (const Eigen::Vector3d& corner : bodyCorners(body, Pose::Identity())) radius = std::max(radius, corner.norm());
+    for (const Eigen::Vector3d& corner : corners) radius = std::max(radius, corner.norm());
     return distanceToLine(reference.link_pose[static_cast<std::size_t>(pivot)].translation(), on_axis, direction) +
            frameDistanceBound(model, pivot, x) + radius;
   }
+  const Pose& link = reference.link_pose[static_cast<std::size_t>(x)];
   double reach = 0.0;
-  for (const Eigen::Vector3d& corner : bodyCorners(body, reference.link_pose[static_cast<std::size_t>(x)]))
-    reach = std::max(reach, distanceToLine(corner, on_axis, direction));
+  for (const Eigen::Vector3d& corner : corners) reach = std::max(reach, distanceToLine(link * corner, on_axis, direction));
   return reach;
 }
 
@@ -92,6 +92,7 @@ class PairProof {
   PairProof(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicModel& model, Eigen::VectorXd base_q)
       : scene_(scene), robot_(robot), model_(model), data_(model), reference_(model), q_(std::move(base_q)) {
     kinematics::forwardKinematics(model_, reference_, q_);
+    for (BodyId body : robot_.bodies) corners_.push_back(bodyCorners(scene_.description().body(body)));
   }
 
   // The proved lower bound (>= clearance), or nullopt.
@@ -103,25 +104,27 @@ class PairProof {
     link_a_ = la;
     link_b_ = lb;
 
-    // The coordinates that move the pair and the Lipschitz constant of the distance in each.
+    // The coordinates that move the pair (refused before any work if there are too many), then
+    // the Lipschitz constant of the distance in each.
     coordinates_.clear();
-    lipschitz_.clear();
+    std::vector<int> moving;
     for (int j : pathJoints(model_, la, lb)) {
       const kinematics::Joint& joint = model_.joint(j);
       if (!joint.movable()) continue;
       if (joint.type == kinematics::JointType::kPrismatic) return std::nullopt;
-      const double reach = std::min(axisReach(model_, reference_, j, la, scene_.description().body(a_)),
-                                    axisReach(model_, reference_, j, lb, scene_.description().body(b_)));
-      const auto at = std::find(coordinates_.begin(), coordinates_.end(), joint.q_index);
-      const double term = std::abs(joint.multiplier) * reach;
-      if (at == coordinates_.end()) {
+      moving.push_back(j);
+      if (std::find(coordinates_.begin(), coordinates_.end(), joint.q_index) == coordinates_.end())
         coordinates_.push_back(joint.q_index);
-        lipschitz_.push_back(term);
-      } else {
-        lipschitz_[static_cast<std::size_t>(at - coordinates_.begin())] += term;
-      }
     }
     if (coordinates_.empty() || static_cast<int>(coordinates_.size()) > options.max_coordinates) return std::nullopt;
+    lipschitz_.assign(coordinates_.size(), 0.0);
+    for (int j : moving) {
+      const kinematics::Joint& joint = model_.joint(j);
+      const double reach = std::min(axisReach(model_, reference_, j, la, corners_[body_a]),
+                                    axisReach(model_, reference_, j, lb, corners_[body_b]));
+      const auto at = std::find(coordinates_.begin(), coordinates_.end(), joint.q_index);
+      lipschitz_[static_cast<std::size_t>(at - coordinates_.begin())] += std::abs(joint.multiplier) * reach;
+    }
 
     Cell root;
     for (int c : coordinates_) {
@@ -129,7 +132,7 @@ class PairProof {
       if (!std::isfinite(lower) || !std::isfinite(upper)) {
         // A continuous joint: a full turn covers every pose when each joint it drives turns once
         // per turn of the coordinate.
-        for (int j : pathJoints(model_, la, lb))
+        for (int j : moving)
           if (model_.joint(j).q_index == c && std::abs(model_.joint(j).multiplier) != 1.0) return std::nullopt;
         lower = -std::numbers::pi;
         upper = std::numbers::pi;
@@ -192,6 +195,7 @@ class PairProof {
   Eigen::VectorXd q_;
   BodyId a_ = 0, b_ = 0;
   int link_a_ = 0, link_b_ = 0;
+  std::vector<std::vector<Eigen::Vector3d>> corners_;  // per body of the robot, in its link's frame
   std::vector<int> coordinates_;
   std::vector<double> lipschitz_;
 };
