@@ -151,14 +151,20 @@ TEST_CASE("planners by name: the search behind the interface is the one plan() r
 TEST_CASE("optimizing keeps searching and never returns a slower plan") {
   const Scenario s = scenario("one_arm");
   const control::System system(s);
-  const Recorded first = planned(system, options(1, 2));
-  planning::PlannerOptions o = options(1, 2);
-  o.optimize_seconds = 1.0;
-  const Recorded better = planned(system, o);
-  REQUIRE(first.statistics.status == "solved");
-  REQUIRE(better.statistics.status == "solved");
-  CHECK(better.statistics.execution_time_s <= first.statistics.execution_time_s);
-  CHECK(better.statistics.planning_time_s >= better.statistics.first_solution_time_s + 0.9);
+  // One thread and a seed: the window starts from the plan the run without it returns, however
+  // slow the machine (the window is not stretched: a short one must not cut that plan short).
+  for (const double window : {1e-4, 1.0}) {
+    const Recorded first = planned(system, options(1, 2));
+    planning::PlannerOptions o = options(1, 2);
+    o.optimize_seconds = window;
+    const Recorded better = planned(system, o);
+    REQUIRE(first.statistics.status == "solved");
+    REQUIRE(better.statistics.status == "solved");
+    INFO("window " << window << " s");
+    CHECK(better.statistics.execution_time_s <= first.statistics.execution_time_s);
+    CHECK(better.statistics.first_execution_time_s == first.statistics.first_execution_time_s);
+    CHECK(better.statistics.planning_time_s >= better.statistics.first_solution_time_s + 0.9 * window);
+  }
 }
 
 TEST_CASE("branch and bound: once a plan is found no node in the goal is expanded, without it they are") {
@@ -167,7 +173,7 @@ TEST_CASE("branch and bound: once a plan is found no node in the goal is expande
   // Children of the nodes in the goal (everything below such a node ends later than it).
   const auto goalNodeChildren = [&](bool prune) {
     planning::PlannerOptions o = options(1, 2);
-    o.optimize_seconds = 1.0;
+    o.optimize_seconds = 1.0 * timeScale();  // as many expansions as in an uninstrumented second
     o.save_tree = true;
     o.prune = prune;
     const planning::PlanOutcome out = planning::plan(system, o);

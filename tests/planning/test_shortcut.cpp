@@ -109,5 +109,5 @@ TEST_CASE("shortcuts, with and without an optimisation window: never slower than
   const Recorded optimized = planned(system, o);
   checkSolvedPlan(optimized, system);
   checkVerifies(optimized, system);
-  CHECK(optimized.statistics.execution_time_s <= first.statistics.execution_time_s);
+  CHECK(optimized.statistics.execution_time_s <= shortened.statistics.execution_time_s);
 }

@@ -55,16 +55,20 @@ class Search {
     addNode(std::move(root));
   }
 
+  // Until the first plan, then that plan shortened until no shortcut helps: what a run without
+  // an optimisation window returns. Only then does a window search on, so it can only make the
+  // plan faster (with one thread and a seed: never slower than the same run without a window).
   PlanOutcome run() {
-    termination_.start();
     const int threads = std::max(1, options_.threads);
     std::vector<SearchCounters> counters(static_cast<std::size_t>(threads));
-    std::vector<std::thread> workers;
-    for (int id = 1; id < threads; ++id) workers.emplace_back([this, id, &counters] { work(id, counters[static_cast<std::size_t>(id)]); });
-    // Worker 0 is this thread; progress is sampled between its controllers and by the others.
-    work(0, counters[0]);
-    for (std::thread& t : workers) t.join();
-    if (options_.shortcut && termination_.optimizeSeconds() <= 0) shortenUntilDone(counters[0]);
+    std::vector<std::mt19937_64> rngs;
+    for (int id = 0; id < threads; ++id)
+      rngs.emplace_back(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
+    until_first_plan_ = true;
+    searchWith(counters, rngs);
+    if (options_.shortcut) shortenUntilDone(counters[0]);
+    until_first_plan_ = false;
+    if (termination_.optimizeSeconds() > 0 && best_node_ >= 0) searchWith(counters, rngs);
     sampleProgress(true);
     for (std::size_t i = 1; i < counters.size(); ++i) counters[0].merge(counters[i]);
     return finish(counters[0]);
@@ -75,16 +79,26 @@ class Search {
 
   bool shouldStop() {
     std::lock_guard lock(mutex_);
+    if (until_first_plan_ && best_node_ >= 0) return true;
     return termination_.shouldStop(best_node_ >= 0 ? first_solution_time_ : kNaN);
   }
 
-  void work(int id, SearchCounters& counters) {
+  // One worker per thread, each with its own random stream, until shouldStop().
+  void searchWith(std::vector<SearchCounters>& counters, std::vector<std::mt19937_64>& rngs) {
+    std::vector<std::thread> workers;
+    for (std::size_t id = 1; id < counters.size(); ++id)
+      workers.emplace_back([this, id, &counters, &rngs] { work(static_cast<int>(id), counters[id], rngs[id]); });
+    // Worker 0 is this thread; progress is sampled between its controllers and by the others.
+    work(0, counters[0], rngs[0]);
+    for (std::thread& t : workers) t.join();
+  }
+
+  void work(int id, SearchCounters& counters, std::mt19937_64& rng) {
     control::Worker worker(system_);
     TargetSampler sampler(system_, options_.targets, options_.informed_targets, worker);
-    std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     while (!shouldStop()) {
       if (id == 0) sampleProgress(false);
-      if (id == 0 && options_.shortcut && termination_.optimizeSeconds() > 0)
+      if (id == 0 && options_.shortcut && !until_first_plan_)
         shortenBest(worker, counters, [this] { return shouldStop(); });
       const auto [index, state, first_expansion] = select(rng);
       ++counters.iterations;
@@ -126,8 +140,8 @@ class Search {
         nodes_[static_cast<std::size_t>(index)].transitions_done = true;
       }
     }
-    counters.targets_drawn = sampler.drawn();
-    counters.targets_rejected = sampler.rejected();
+    counters.targets_drawn += sampler.drawn();
+    counters.targets_rejected += sampler.rejected();
   }
 
   // Once per new best plan: the first shortcut that makes it faster (findShortcut) becomes new
@@ -381,8 +395,9 @@ class Search {
   double best_time_ = std::numeric_limits<double>::infinity();
   Solution best_;  // the best plan that passed its check
   double first_solution_time_ = kNaN;
-  double best_found_time_ = kNaN;
-  double first_execution_time_ = kNaN;  // of the first plan found  // when the best plan so far was found
+  double best_found_time_ = kNaN;  // when the best plan so far was found
+  double first_execution_time_ = kNaN;  // of the first plan found
+  bool until_first_plan_ = true;  // the search's first phase; set only while no worker runs
   double next_progress_ = 1.0;
   std::vector<ProgressSample> progress_;
 };
