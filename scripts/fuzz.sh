@@ -24,11 +24,12 @@ declare -A max_len=([scenario]=16384 [urdf]=32768 [result]=1024)
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ is needed (scripts/install-deps.sh)" >&2; exit 2; }
 # -O1 and line tables: fast enough to fuzz and to run the suite, stacks with file:line (-O2 makes
-# the instrumented build several times slower to compile); libstdc++'s bounds checks on.
+# the instrumented build several times slower to compile); libstdc++'s bounds checks on. A unity
+# build, as scripts/build.sh.
 mkdir -p "$dir"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_FLAGS_FUZZ="-O1 -gline-tables-only -D_GLIBCXX_ASSERTIONS" -DCMAKE_C_FLAGS_FUZZ="-O1 -gline-tables-only" \
-  -DDCGPLAN_FUZZ=ON -DDCGPLAN_BUILD_BENCHMARKS=OFF >"$dir/configure.log" 2>&1 ||
+  -DDCGPLAN_FUZZ=ON -DDCGPLAN_BUILD_BENCHMARKS=OFF -DCMAKE_UNITY_BUILD=ON >"$dir/configure.log" 2>&1 ||
   { cat "$dir/configure.log" >&2; exit 1; }
 if $build_all; then
   cmake --build "$dir" --parallel "$(nproc)"

@@ -100,13 +100,13 @@ esac
 
 # -O1: fast enough for the planner tests, still precise stacks; -g1: file:line in reports at a
 # fraction of full debug info's build time. Assertions stay on (no NDEBUG), and libstdc++'s
-# bounds checks with them.
+# bounds checks with them. A unity build, as scripts/build.sh.
 flags="-fsanitize=$sanitize -fno-omit-frame-pointer -fno-sanitize-recover=all -O1 -g1"
 [[ $sanitize == thread ]] || flags+=" -D_GLIBCXX_ASSERTIONS"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_FLAGS_SANITIZE="$flags" -DCMAKE_C_FLAGS_SANITIZE="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=$sanitize" -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="-fsanitize=$sanitize" \
-  -DDCGPLAN_BUILD_BENCHMARKS=OFF
+  -DDCGPLAN_BUILD_BENCHMARKS=OFF -DCMAKE_UNITY_BUILD=ON
 # The five generality runs are left out: whole plans of the suite's harder scenarios, minutes
 # each under a sanitizer, through the same code as test_planning and cli:run; and the install
 # test (a user's project does not link the sanitizers' runtime).

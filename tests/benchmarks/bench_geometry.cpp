@@ -5,13 +5,12 @@
 
 #include "../geometry/scene_fixture.hpp"
 #include "dcgplan/geometry/kept_apart.hpp"
+#include "arm_urdf.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
 
 namespace {
-
-const std::string kArm = std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/robots/iiwa14_gripper.urdf";
 
 // Leaves out the pairs of each arm that its joint limits keep 1 cm apart, as the planner does.
 std::shared_ptr<SceneDescription> withoutKeptApart(testing::Benchmark3World& world) {
@@ -24,7 +23,7 @@ std::shared_ptr<SceneDescription> withoutKeptApart(testing::Benchmark3World& wor
 
 struct Setup {
   explicit Setup(bool skip_kept_apart = false) : scene(skip_kept_apart ? withoutKeptApart(world) : world.description) { pose(); }
-  testing::Benchmark3World world{kArm};
+  testing::Benchmark3World world{test::kArmUrdf};
   CollisionScene scene;
   kinematics::KinematicData data_a{world.arm}, data_b{world.arm};
   std::vector<PairDistance> out = std::vector<PairDistance>(scene.maxPairs());
@@ -66,7 +65,7 @@ BENCHMARK(BM_Benchmark3HomeWithoutKeptApart);
 
 // The proof itself, for one arm (done once per URDF before planning).
 void BM_KeptApartProofOneArm(benchmark::State& state) {
-  testing::Benchmark3World world{kArm};
+  testing::Benchmark3World world{test::kArmUrdf};
   CollisionScene scene(world.description);
   std::size_t kept = 0;
   for (auto _ : state) kept = pairsKeptApartByLimits(scene, world.a, world.arm, 0.01).size();

@@ -9,13 +9,12 @@
 
 #include "dcgplan/geometry/kept_apart.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
+#include "arm_urdf.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
 
 namespace {
-
-const std::string kArm = std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/robots/iiwa14_gripper.urdf";
 
 // A planar arm: a ball of radius 0.05 at the root, joint 1 at the root about z, joint 2 0.3 m out
 // about z, a ball of radius 0.05 0.2 m beyond joint 2. The balls' centres are
@@ -96,7 +95,7 @@ TEST_CASE("too small a budget leaves the pair checked", "[kept_apart]") {
 }
 
 TEST_CASE("on our arm, no sampled configuration brings a kept-apart pair below its bound", "[kept_apart]") {
-  Arm arm(kinematics::KinematicModel::fromUrdfFile(kArm));
+  Arm arm(kinematics::KinematicModel::fromUrdfFile(test::kArmUrdf));
   const double clearance = 0.01;
   const auto kept = keptApart(arm, clearance);
   REQUIRE_FALSE(kept.empty());

@@ -9,14 +9,13 @@
 #include "analytic.hpp"
 #include "dcgplan/geometry/robot.hpp"
 #include "scene_fixture.hpp"
+#include "arm_urdf.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
 using namespace dcgplan::geometry::testing;
 
 namespace {
-
-const std::string kArm = std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/robots/iiwa14_gripper.urdf";
 
 Eigen::VectorXd randomConfiguration(const kinematics::KinematicModel& model, std::mt19937& rng) {
   Eigen::VectorXd q(model.nq());
@@ -39,7 +38,7 @@ void poseWorld(Benchmark3World& w, CollisionScene& scene, kinematics::KinematicD
 }  // namespace
 
 TEST_CASE("allowed-collision matrix of our arm", "[scene][acm]") {
-  const auto model = kinematics::KinematicModel::fromUrdfFile(kArm);
+  const auto model = kinematics::KinematicModel::fromUrdfFile(test::kArmUrdf);
   auto description = std::make_shared<SceneDescription>();
   MeshLoader loader;
   const RobotBodies robot = addRobot(*description, model, "", loader);
@@ -126,7 +125,7 @@ TEST_CASE("allowed-collision matrix of our arm", "[scene][acm]") {
 }
 
 TEST_CASE("broad phase reports exactly the brute-force pairs", "[scene][broadphase]") {
-  Benchmark3World w(kArm);
+  Benchmark3World w(test::kArmUrdf);
   CollisionScene scene(w.description);
   CollisionScene hinted(w.description);  // never forgets: each GJK starts from the last configuration's normal
   kinematics::KinematicData data(w.arm);
@@ -175,7 +174,7 @@ TEST_CASE("broad phase reports exactly the brute-force pairs", "[scene][broadpha
 }
 
 TEST_CASE("benchmark-3 world at home: what the controller sees", "[scene]") {
-  Benchmark3World w(kArm);
+  Benchmark3World w(test::kArmUrdf);
   CollisionScene scene(w.description);
   kinematics::KinematicData data(w.arm);
   const Eigen::VectorXd home = Eigen::VectorXd::Zero(w.arm.nq());

@@ -5,13 +5,12 @@
 
 #include "dcgplan/geometry/world.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
+#include "arm_urdf.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
 
 namespace {
-
-const std::string kArm = std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/robots/iiwa14_gripper.urdf";
 
 Pose at(double x, double y, double z) {
   Pose p = Pose::Identity();
@@ -20,7 +19,7 @@ Pose at(double x, double y, double z) {
 }
 
 struct TwoArms {
-  kinematics::KinematicModel arm = kinematics::KinematicModel::fromUrdfFile(kArm);
+  kinematics::KinematicModel arm = kinematics::KinematicModel::fromUrdfFile(test::kArmUrdf);
   WorldLayout layout;
   TwoArms() {
     const int tool = arm.linkIndex("tool");

@@ -21,7 +21,6 @@ namespace dcgplan::planning {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Informed selection: weight exp(-cost_to_go) / (1 + expansions), and a share of uniform picks so
 // that no part of the tree starves.
 constexpr double kUniformShare = 0.2;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -12,6 +13,9 @@
 #include "dcgplan/planning/planner.hpp"
 
 namespace dcgplan::planning {
+
+// A time that has not come yet (no solution, no first plan), as the statistics report it.
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct SearchCounters {
   struct PairCounts {

@@ -35,8 +35,6 @@ using ompl_adapter::ControllerStateSpace;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 const ControllerStateSpace::StateType& stateOf(const ob::State* state) { return *static_cast<const ControllerStateSpace::StateType*>(state); }
 ControllerStateSpace::StateType& stateOf(ob::State* state) { return *static_cast<ControllerStateSpace::StateType*>(state); }
 
