@@ -3,8 +3,8 @@
 #
 #   scripts/test.sh            everything below in turn: the Release suite; the ASan + UBSan suite
 #                              in the clang build of scripts/fuzz.sh (build-fuzz/); each fuzz target
-#                              for 20 s. About 29 min on 2 cores from a clean clone.
-#   scripts/test.sh --release  the Release build in build/, every test (about 11 min)
+#                              for 20 s. About 23 min on 2 cores from a clean clone.
+#   scripts/test.sh --release  the Release build in build/, every test (about 8 min)
 #   scripts/test.sh --sanitize address,undefined
 #                              g++ ASan + UBSan build in build-asan-ubsan/, every test but the
 #                              generality runs
