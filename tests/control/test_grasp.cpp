@@ -2,6 +2,7 @@
 // arm's gripper (scripts/gen_arm_urdf.py): a palm 0.02 m thick, two fingers 0.06 m long whose
 // inner faces are 0.07 m apart, and the tool frame 0.035 m out from the palm face.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -114,6 +115,12 @@ TEST_CASE("a box no robot can grasp is refused before planning") {
     FAIL("a 7 cm cube was accepted");
   } catch (const InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains("object.size") && Catch::Contains("no robot can grasp") && Catch::Contains("A, B"));
+    // FILE:LINE:COLUMN of the size's value, as every input error says where it is.
+    const std::size_t size_at = text.find("size: [0.07");
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(size_at), '\n');
+    const std::size_t line_start = text.rfind('\n', size_at) + 1;
+    const std::size_t column = text.find('[', size_at) - line_start + 1;
+    CHECK_THAT(e.what(), Catch::Contains("wide.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ": object.size"));
   }
 }
 

@@ -155,7 +155,7 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     message << "no robot can grasp the " << scenario_.object.size.x() << " x " << scenario_.object.size.y() << " x "
             << scenario_.object.size.z() << " m box: no pair of opposite faces fits between the fingers of " << names
             << " with " << kGraspSideClearance * 1000 << " mm clearance";
-    throw InputError(Diagnostic{scenario_.file.string(), 0, 0, "object.size", message.str()});
+    throw InputError(scenario_.diagnosticAt("/object/size", message.str()));
   }
 }
 
