@@ -148,6 +148,20 @@ TEST_CASE("planners by name: the search behind the interface is the one plan() r
   CHECK(interrupted.statistics.tree_nodes == 1);
 }
 
+TEST_CASE("the clock starts when solve() starts, not when the termination condition is made") {
+  const Scenario s = scenario("unreachable_goal");
+  const control::System system(s);
+  const std::unique_ptr<planning::Planner> planner = planning::makePlanner("dcg", system, options(1, 1));
+  REQUIRE(planner != nullptr);
+  const double limit = 0.5 * timeScale();
+  planning::Termination termination(limit);
+  std::this_thread::sleep_for(std::chrono::duration<double>(limit + 0.1));
+  const Recorded out = record(planner->solve(termination), system);
+  CHECK(out.statistics.status == "time_limit");
+  CHECK(out.statistics.planning_time_s >= limit);
+  CHECK(out.statistics.tree_nodes > 1);  // it searched for the whole limit after solve() began
+}
+
 TEST_CASE("optimizing keeps searching and never returns a slower plan") {
   const Scenario s = scenario("one_arm");
   const control::System system(s);

@@ -58,6 +58,7 @@ class Search {
   // an optimisation window returns. Only then does a window search on, so it can only make the
   // plan faster (with one thread and a seed: never slower than the same run without a window).
   PlanOutcome run() {
+    termination_.start();
     const int threads = std::max(1, options_.threads);
     std::vector<SearchCounters> counters(static_cast<std::size_t>(threads));
     std::vector<std::mt19937_64> rngs;
