@@ -6,6 +6,7 @@
 
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
+#include "arm_urdf.hpp"
 
 namespace {
 
@@ -14,7 +15,7 @@ using namespace dcgplan::kinematics;
 
 const KinematicModel& arm() {
   static const KinematicModel model =
-      KinematicModel::fromUrdfFile(std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/robots/iiwa14_gripper.urdf");
+      KinematicModel::fromUrdfFile(::dcgplan::test::kArmUrdf);
   return model;
 }
 

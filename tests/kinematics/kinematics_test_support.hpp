@@ -8,13 +8,14 @@
 
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
+#include "arm_urdf.hpp"
 
 namespace dcgplan::kinematics::test {
 
 inline std::string sourcePath(const std::string& relative) { return std::string(DCGPLAN_SOURCE_DIR) + "/" + relative; }
 inline std::string robotsPath(const std::string& relative) { return std::string(DCGPLAN_ROBOTS_DIR) + "/" + relative; }
 
-inline std::string armUrdf() { return sourcePath("scenarios/robots/iiwa14_gripper.urdf"); }
+inline std::string armUrdf() { return ::dcgplan::test::kArmUrdf; }
 inline std::string pandaUrdf() { return robotsPath("example-robot-data/robots/panda_description/urdf/panda.urdf"); }
 inline std::string iiwaUrdf() { return robotsPath("kuka_iiwa/model.urdf"); }
 
