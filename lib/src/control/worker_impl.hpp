@@ -17,6 +17,23 @@ using geometry::BodyId;
 using kinematics::PointFrame;
 using namespace tuning;
 
+// A point's linear Jacobian (3 x J, nonzero only in the columns of the robot that moves it), its
+// velocity and its bias acceleration. Only the columns last written are cleared for the next
+// point: zeroing all of them for every witness point cost 3 % of the planner's time.
+struct PointTerms {
+  explicit PointTerms(int joints) : jacobian(Eigen::MatrixXd::Zero(3, joints)) {}
+  Eigen::MatrixXd jacobian;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), bias = Eigen::Vector3d::Zero();
+  int robot = -1;  // whose columns `jacobian` holds, or -1 (all zero)
+
+  void clearJacobian(const System& system) {
+    if (robot < 0) return;
+    const RobotSystem& r = system.robot(robot);
+    jacobian.middleCols(r.offset, r.nq).setZero();
+    robot = -1;
+  }
+};
+
 struct Worker::Impl {
   explicit Impl(const System& s) : system(s), scene(s.sceneDescription()) {
     for (const RobotSystem& robot : s.robots()) {
@@ -96,31 +113,35 @@ struct Worker::Impl {
     return smallest;
   }
 
-  // Linear Jacobian (3 x J, into `row_block`), velocity and bias acceleration of a point on a
-  // body. Static bodies and a resting object contribute no input dependence.
-  void pointTerms(const State& state, BodyId body, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> row_block,
-                  Eigen::Vector3d& velocity, Eigen::Vector3d& bias) {
-    row_block.setZero();
-    velocity.setZero();
-    bias.setZero();
+  // Linear Jacobian, velocity and bias acceleration of a point on a body, into `out`. Static
+  // bodies and a resting object contribute no input dependence.
+  void pointTerms(const State& state, BodyId body, const Eigen::Vector3d& point, PointTerms& out) {
+    out.velocity.setZero();
+    out.bias.setZero();
     int robot_index = system.robotOfBody(body);
     int link = robot_index >= 0 ? system.linkOfBody(body) : -1;
     if (body == system.objectBody()) {
       robot_index = system.robotOfMode(state.mode);
       if (robot_index < 0) {
-        velocity = state.object_twist.head<3>();
+        out.clearJacobian(system);
+        out.velocity = state.object_twist.head<3>();
         return;
       }
       link = system.robot(robot_index).tool_link;
     }
-    if (robot_index < 0) return;  // static
+    if (robot_index < 0) {  // static
+      out.clearJacobian(system);
+      return;
+    }
     const RobotSystem& robot = system.robot(robot_index);
     const auto& data = kinematics[static_cast<std::size_t>(robot_index)];
     auto& J = jacobian[static_cast<std::size_t>(robot_index)];
     kinematics::pointJacobian(*robot.model, data, link, point, PointFrame::kWorld, J);
-    row_block.middleCols(robot.offset, robot.nq) = J.topRows<3>();
-    velocity = J.topRows<3>() * state.qd.segment(robot.offset, robot.nq);
-    bias = kinematics::pointBiasAcceleration(*robot.model, data, link, point, PointFrame::kWorld).head<3>();
+    if (out.robot != robot_index) out.clearJacobian(system);
+    out.jacobian.middleCols(robot.offset, robot.nq) = J.topRows<3>();
+    out.robot = robot_index;
+    out.velocity = J.topRows<3>() * state.qd.segment(robot.offset, robot.nq);
+    out.bias = kinematics::pointBiasAcceleration(*robot.model, data, link, point, PointFrame::kWorld).head<3>();
   }
 
   double requiredMargin(BodyId a, BodyId b, int target_surface) const {

@@ -205,7 +205,7 @@ bool DistanceSolver::fartherThan(const ConvexShape& a, const Pose& pose_a, const
 }
 
 SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
-                                   const Pose& pose_b, Eigen::Vector3d guess, bool* ok) {
+                                   const Pose& pose_b, Eigen::Vector3d guess, bool* ok, double* lower_out) {
   // btGjkPairDetector always starts from the axis (0, 1, 0). Started far from the answer it can
   // stop on a degenerate simplex several µm short on curved surfaces, so solve in a rotated frame
   // whose y axis is the best guess of the normal, and repeat from the result while the
@@ -245,7 +245,10 @@ SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, con
     }
     // Separated: any direction's support gap is a lower bound of the distance.
     const double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
-    if (!*ok || r.distance < result.distance) result = r;
+    if (!*ok || r.distance < result.distance) {
+      result = r;
+      *lower_out = lower;
+    }
     *ok = true;
     if (result.distance - lower <= accuracy_) break;
     guess = r.normal;
@@ -258,7 +261,8 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
   const Eigen::Vector3d centre_a = worldCentre(a, pose_a), centre_b = worldCentre(b, pose_b);
   const bool hinted = normal_hint != nullptr && normal_hint->squaredNorm() > 0.25;
   bool ok = false;
-  SignedDistance r = gjk(a, pose_a, b, pose_b, hinted ? *normal_hint : Eigen::Vector3d(centre_a - centre_b), &ok);
+  double lower = 0.0;
+  SignedDistance r = gjk(a, pose_a, b, pose_b, hinted ? *normal_hint : Eigen::Vector3d(centre_a - centre_b), &ok, &lower);
   const btTransform ta = toBt(pose_a), tb = toBt(pose_b);
   if (!ok) {
     ++fallbacks_;  // not seen in the tests; the refinement below still gives a lower bound
@@ -267,15 +271,16 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
                                                    : Eigen::Vector3d::UnitZ();
     r.distance = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
   }
-  double lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
+  if (!ok || r.distance < 0.0) lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
   if (hinted && ok && r.distance >= 0.0 && r.distance - lower > accuracy_) {
     // A hint far from the answer (the pair moved a lot) can leave GJK short: start again from the
     // centres and keep the better answer.
     bool centred_ok = false;
-    const SignedDistance centred = gjk(a, pose_a, b, pose_b, centre_a - centre_b, &centred_ok);
+    double centred_lower = 0.0;
+    const SignedDistance centred = gjk(a, pose_a, b, pose_b, centre_a - centre_b, &centred_ok, &centred_lower);
     if (centred_ok && centred.distance < r.distance) {
       r = centred;
-      lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
+      lower = centred.distance >= 0.0 ? centred_lower : -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
     }
   }
   // Separated with a tight bound: GJK's answer is exact.
@@ -298,7 +303,8 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
     Pose moved = pose_a;
     moved.translation() += shift * n;
     bool separated_ok = false;
-    const SignedDistance s = gjk(a, moved, b, pose_b, n, &separated_ok);
+    double separated_lower = 0.0;
+    const SignedDistance s = gjk(a, moved, b, pose_b, n, &separated_ok, &separated_lower);
     if (!separated_ok || s.distance < 0.0) break;
     SignedDistance refined;
     refined.point_b = s.point_b;

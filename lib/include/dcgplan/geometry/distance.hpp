@@ -76,8 +76,10 @@ class DistanceSolver {
   double accuracy() const { return accuracy_; }
 
  private:
+  // `*lower`: for a separated result, the support gap along its normal (a lower bound of the
+  // distance); left alone otherwise.
   SignedDistance gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
-                     Eigen::Vector3d guess, bool* ok);
+                     Eigen::Vector3d guess, bool* ok, double* lower);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

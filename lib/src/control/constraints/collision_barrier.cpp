@@ -21,17 +21,17 @@ void CollisionBarrier::addToQp(const StepContext& context, ConstraintData& model
   for (std::size_t i = 0; i < w.pair_count; ++i) {
     const geometry::PairDistance& pair = w.pairs[i];
     const Eigen::Vector3d& n = pair.result.normal;
-    w.pointTerms(context.state, pair.a, pair.result.point_a, d.jacobian_a, d.velocity_a, d.bias_a);
-    w.pointTerms(context.state, pair.b, pair.result.point_b, d.jacobian_b, d.velocity_b, d.bias_b);
-    d.jacobian_a -= d.jacobian_b;
-    d.row.noalias() = n.transpose() * d.jacobian_a;
+    w.pointTerms(context.state, pair.a, pair.result.point_a, d.point_a);
+    w.pointTerms(context.state, pair.b, pair.result.point_b, d.point_b);
+    d.jacobian_difference.noalias() = d.point_a.jacobian - d.point_b.jacobian;
+    d.row.noalias() = n.transpose() * d.jacobian_difference;
     if (d.row.cwiseAbs().maxCoeff() < 1e-12) continue;  // nothing the robots can do about it
     const double d_min = w.requiredMargin(pair.a, pair.b, target_surface_);
-    const double d_dot = n.dot(d.velocity_a - d.velocity_b);
+    const double d_dot = n.dot(d.point_a.velocity - d.point_b.velocity);
     const int r = qp.addRow();
     qp.A.row(r).head(J) = d.row;
     qp.A(r, firstSlack()) = 1.0;  // the shared barrier slack
-    qp.lA[r] = -kp * (pair.result.distance - d_min) - kd * d_dot - n.dot(d.bias_a - d.bias_b);
+    qp.lA[r] = -kp * (pair.result.distance - d_min) - kd * d_dot - n.dot(d.point_a.bias - d.point_b.bias);
     qp.uA[r] = std::numeric_limits<double>::infinity();
   }
   qp.lb[firstSlack()] = 0.0;  // the barrier slack only relaxes

@@ -10,10 +10,11 @@
 namespace dcgplan::control {
 
 struct CollisionBarrierData : ConstraintData {
-  explicit CollisionBarrierData(int joints) : jacobian_a(3, joints), jacobian_b(3, joints), row(joints) {}
-  Eigen::MatrixXd jacobian_a, jacobian_b;  // 3 x J: witness-point Jacobians of a pair
+  explicit CollisionBarrierData(int joints)
+      : point_a(joints), point_b(joints), jacobian_difference(3, joints), row(joints) {}
+  PointTerms point_a, point_b;                // the witness points of a pair
+  Eigen::MatrixXd jacobian_difference;        // 3 x J
   Eigen::RowVectorXd row;
-  Eigen::Vector3d velocity_a, velocity_b, bias_a, bias_b;
 };
 
 class CollisionBarrier final : public ModelWithData<CollisionBarrierData> {
