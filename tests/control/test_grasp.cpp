@@ -124,6 +124,27 @@ TEST_CASE("a box no robot can grasp is refused before planning") {
   }
 }
 
+TEST_CASE("robots without a gripper are refused with a message that names the case") {
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  std::ifstream in(source / "tests" / "data" / "generality" / "cube_50mm.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  };
+  // Joint 7 turns the gripper: nothing with fingers is rigid to link 6.
+  replace("tool_link: tool", "tool_link: link_6");
+  replace("../../../scenarios/robots/", (source / "scenarios" / "robots").string() + "/");
+  TempDir dir;
+  const Scenario scenario = loadScenario(dir.write("no_gripper.yaml", text));
+  try {
+    const System system(scenario);
+    FAIL("robots without fingers were accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("no_gripper.yaml:") && Catch::Contains("object.size") &&
+                             Catch::Contains("tool link of A, B") && Catch::Contains("without a gripper"));
+  }
+}
+
 TEST_CASE("the closing direction is found from where the fingertips are: x for our arm, y when turned") {
   CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.05)).closingDirection() == Eigen::Vector3d::UnitX());
   // The same gripper turned by 90 degrees about the approach axis closes along the tool's y.

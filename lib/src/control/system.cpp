@@ -153,8 +153,9 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
   if (std::none_of(robots_.begin(), robots_.end(), [](const RobotSystem& r) { return r.grasps.canGraspAny(); })) {
     std::ostringstream message;
     message << "no robot can grasp the " << scenario_.object.size.x() << " x " << scenario_.object.size.y() << " x "
-            << scenario_.object.size.z() << " m box: no pair of opposite faces fits between the fingers of " << names
-            << " with " << kGraspSideClearance * 1000 << " mm clearance";
+            << scenario_.object.size.z() << " m box: the bodies rigid to the tool link of " << names
+            << " hold no pair of fingers that closes on two opposite faces of it with " << kGraspSideClearance * 1000
+            << " mm clearance (a box too large or too small for the fingers, or a robot without a gripper)";
     throw InputError(scenario_.diagnosticAt("/object/size", message.str()));
   }
 }
