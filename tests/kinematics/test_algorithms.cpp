@@ -80,6 +80,10 @@ TEST_CASE("points given in world coordinates equal the same points given in the 
   pointJacobian(model, data, tool, local, PointFrame::kLink, J1);
   pointJacobian(model, data, tool, world, PointFrame::kWorld, J2);
   CHECK(J1.isApprox(J2, 1e-14));
+  // The linear rows alone, bit for bit (the collision barriers' witness points use them).
+  Eigen::Matrix3Xd linear = Eigen::Matrix3Xd::Constant(3, 7, 1.0);
+  pointLinearJacobian(model, data, tool, local, PointFrame::kLink, linear);
+  CHECK(linear == J1.topRows<3>());
   CHECK(pointBiasAcceleration(model, data, tool, local, PointFrame::kLink)
             .isApprox(pointBiasAcceleration(model, data, tool, world, PointFrame::kWorld), 1e-14));
   // Columns of joints that do not move a link are zero.

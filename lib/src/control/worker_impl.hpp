@@ -21,8 +21,8 @@ using namespace tuning;
 // velocity and its bias acceleration. Only the columns last written are cleared for the next
 // point: zeroing all of them for every witness point cost 3 % of the planner's time.
 struct PointTerms {
-  explicit PointTerms(int joints) : jacobian(Eigen::MatrixXd::Zero(3, joints)) {}
-  Eigen::MatrixXd jacobian;
+  explicit PointTerms(int joints) : jacobian(Eigen::Matrix3Xd::Zero(3, joints)) {}
+  Eigen::Matrix3Xd jacobian;
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), bias = Eigen::Vector3d::Zero();
   int robot = -1;  // whose columns `jacobian` holds, or -1 (all zero)
 
@@ -38,7 +38,6 @@ struct Worker::Impl {
   explicit Impl(const System& s) : system(s), scene(s.sceneDescription()) {
     for (const RobotSystem& robot : s.robots()) {
       kinematics.emplace_back(*robot.model);
-      jacobian.emplace_back(6, robot.nq);
     }
     pairs.resize(scene.maxPairs());
     scene.setAccuracy(kDistanceAccuracy);
@@ -49,7 +48,6 @@ struct Worker::Impl {
 
   const System& system;
   std::vector<kinematics::KinematicData> kinematics;  // per robot
-  std::vector<kinematics::Matrix6Xd> jacobian;        // per robot, 6 x nq scratch
   geometry::CollisionScene scene;
   std::vector<geometry::PairDistance> pairs;
   std::size_t pair_count = 0;
@@ -135,12 +133,11 @@ struct Worker::Impl {
     }
     const RobotSystem& robot = system.robot(robot_index);
     const auto& data = kinematics[static_cast<std::size_t>(robot_index)];
-    auto& J = jacobian[static_cast<std::size_t>(robot_index)];
-    kinematics::pointJacobian(*robot.model, data, link, point, PointFrame::kWorld, J);
     if (out.robot != robot_index) out.clearJacobian(system);
-    out.jacobian.middleCols(robot.offset, robot.nq) = J.topRows<3>();
+    auto J = out.jacobian.middleCols(robot.offset, robot.nq);
+    kinematics::pointLinearJacobian(*robot.model, data, link, point, PointFrame::kWorld, J);
     out.robot = robot_index;
-    out.velocity = J.topRows<3>() * state.qd.segment(robot.offset, robot.nq);
+    out.velocity = J * state.qd.segment(robot.offset, robot.nq);
     out.bias = kinematics::pointBiasAcceleration(*robot.model, data, link, point, PointFrame::kWorld).head<3>();
   }
 

@@ -151,10 +151,14 @@ Eigen::Vector3d pointPosition(const KinematicModel& model, const KinematicData& 
   return worldPoint(data, link, point, frame);
 }
 
-void pointJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
-                   PointFrame frame, Eigen::Ref<Matrix6Xd> J) {
-  checkLink(model, link, "pointJacobian");
-  if (J.cols() != model.nq()) sizeError("pointJacobian", "J (columns)", model.nq(), J.cols());
+namespace {
+
+// The point Jacobian's rows: 3 (linear) or 6 (linear, then angular).
+template <int Rows>
+void accumulatePointJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
+                             PointFrame frame, Eigen::Ref<Eigen::Matrix<double, Rows, Eigen::Dynamic>> J, const char* what) {
+  checkLink(model, link, what);
+  if (J.cols() != model.nq()) sizeError(what, "J (columns)", model.nq(), J.cols());
   const Eigen::Vector3d x = worldPoint(data, link, point, frame);
   J.setZero();
   const std::vector<Joint>& joints = model.joints();
@@ -163,13 +167,25 @@ void pointJacobian(const KinematicModel& model, const KinematicData& data, int l
     const Eigen::Vector3d a = joint.multiplier * data.joint_axis.col(j);
     auto column = J.col(joint.q_index);
     if (joint.type == JointType::kPrismatic) {
-      column.head<3>() += a;
+      column.template head<3>() += a;
     } else {
       const Eigen::Vector3d& origin = data.link_pose[static_cast<std::size_t>(joint.child_link)].translation();
-      column.head<3>() += a.cross(x - origin);
-      column.tail<3>() += a;
+      column.template head<3>() += a.cross(x - origin);
+      if constexpr (Rows == 6) column.template tail<3>() += a;
     }
   }
+}
+
+}  // namespace
+
+void pointJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
+                   PointFrame frame, Eigen::Ref<Matrix6Xd> J) {
+  accumulatePointJacobian<6>(model, data, link, point, frame, J, "pointJacobian");
+}
+
+void pointLinearJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
+                         PointFrame frame, Eigen::Ref<Eigen::Matrix3Xd> J) {
+  accumulatePointJacobian<3>(model, data, link, point, frame, J, "pointLinearJacobian");
 }
 
 Vector6d pointVelocity(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,

@@ -68,6 +68,11 @@ Eigen::Vector3d pointPosition(const KinematicModel& model, const KinematicData& 
 void pointJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
                    PointFrame frame, Eigen::Ref<Matrix6Xd> J);
 
+// The linear rows of pointJacobian alone (3 x nq), bit for bit: for a collision barrier's witness
+// point, which needs no angular part.
+void pointLinearJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
+                         PointFrame frame, Eigen::Ref<Eigen::Matrix3Xd> J);
+
 // Twist of the point: J qd (needs forwardKinematics with qd).
 Vector6d pointVelocity(const KinematicModel& model, const KinematicData& data, int link,
                        const Eigen::Vector3d& point, PointFrame frame);
