@@ -194,8 +194,20 @@ std::vector<double> parseValues(const std::string& text) {
   return values;
 }
 
+// The URDF argument: a path, or package://NAME/... found like the URDF's own meshes.
+std::filesystem::path locateUrdf(const RobotOptions& options, const ModelOptions& model_options) {
+  if (!options.urdf.starts_with("package://")) return options.urdf;
+  std::string why;
+  const std::optional<std::filesystem::path> resolved =
+      PackageResolver(model_options.package_paths, model_options.use_ros_package_path)
+          .resolve(options.urdf, std::filesystem::current_path(), &why);
+  if (!resolved) throw InputError(Diagnostic{options.urdf, 0, 0, "", "URDF not found: " + why});
+  return *resolved;
+}
+
 int runRobot(const RobotOptions& options) {
-  const KinematicModel model = KinematicModel::fromUrdfFile(options.urdf, modelOptions(options));
+  const ModelOptions model_options = modelOptions(options);
+  const KinematicModel model = KinematicModel::fromUrdfFile(locateUrdf(options, model_options), model_options);
   if (options.tip.empty()) {
     printDescription(model);
     return kExitOk;

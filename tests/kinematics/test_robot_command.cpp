@@ -77,6 +77,21 @@ TEST_CASE("dcgplan robot --json: tool pose and Jacobian of our arm", "[kinematic
   checkJson(zero, model, "tool", Eigen::VectorXd::Zero(7));
 }
 
+TEST_CASE("dcgplan robot finds a package:// URDF on the package path", "[kinematics][cli]") {
+  TempDir tmp;
+  std::filesystem::create_directories(tmp.path() / "my_arm" / "urdf");
+  std::filesystem::copy_file(armUrdf(), tmp.path() / "my_arm" / "urdf" / "arm.urdf");
+  const KinematicModel model = KinematicModel::fromUrdfFile(armUrdf());
+  Eigen::VectorXd q(7);
+  q << 0.3, 0.5, -0.2, -1.1, 0.6, -0.4, 1.0;
+  checkJson(runDcgplan({"robot", "package://my_arm/urdf/arm.urdf", "--package-path", tmp.path().string(), "--tip",
+                        "tool", "--q", joinValues(q), "--json"}),
+            model, "tool", q);
+  const Run missing = runDcgplan({"robot", "package://my_arm/urdf/other.urdf", "--package-path", tmp.path().string()});
+  CHECK(missing.exit_code == 2);
+  CHECK_THAT(missing.err, Contains("package://my_arm/urdf/other.urdf: URDF not found"));
+}
+
 TEST_CASE("dcgplan robot prints the joint tree, limits and collision geometry", "[kinematics][cli]") {
   const Run run = runDcgplan({"robot", armUrdf()});
   INFO(run.err);
