@@ -13,6 +13,7 @@ constexpr int kHandOverAttempts = 6;
 constexpr double kHandOverStandOff = 0.12;  // m: the taker waits this far out along the face normal
 constexpr int kHandOverPointAttempts = 50;
 constexpr int kRelayAttempts = 20;
+constexpr int kGoalAttempts = 20;  // goal positions drawn until one leaves room for the box
 constexpr double kRelayReachShare = 0.8;  // of both robots' reach: where a relay placement goes
 constexpr double kHandOverReachShare = 0.9;     // of each robot's reach: the hand-over region
 constexpr double kHandOverMinReachShare = 0.3;  // ... and not closer to a shoulder than this
@@ -151,8 +152,17 @@ bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std
   if (surface == nullptr) return false;
   const Eigen::Vector3d centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
   const Eigen::Vector3d span = (scenario.goal.position_max - scenario.goal.position_min) / 2;
-  const Eigen::Vector2d xy(centre.x() + uniformIn(rng, -0.6, 0.6) * span.x(), centre.y() + uniformIn(rng, -0.6, 0.6) * span.y());
-  return placeHeldObject(state, robot, xy, *surface, rng, q);
+  // The central 60 % of the region, or, where that part lies too near the surface's edge for a
+  // placement (a region over the edge), anywhere in the region: only where the box can go down.
+  const double room = system_.object().halfLongestEdge();
+  for (int attempt = 0; attempt < kGoalAttempts; ++attempt) {
+    const double share = attempt < kGoalAttempts / 2 ? 0.6 : 1.0;
+    const Eigen::Vector2d xy(centre.x() + uniformIn(rng, -share, share) * span.x(),
+                             centre.y() + uniformIn(rng, -share, share) * span.y());
+    if (surface->isOver(Eigen::Vector3d(xy.x(), xy.y(), surface->pose.translation().z()), room))
+      return placeHeldObject(state, robot, xy, *surface, rng, q);
+  }
+  return false;
 }
 
 // The held object above a surface where it and another robot both reach well: a relay placement,

@@ -137,6 +137,14 @@ void Placement::addToQp(const StepContext& context, ConstraintData& model_data, 
   row(n.transpose() * Jang, -kd * n.dot(d.omega) - n.dot(d.bias.tail<3>()));
 }
 
+std::optional<Outcome> Placement::violation(const StepContext& context, const ConstraintData& model_data) const {
+  // While held, the cube may pass beside the surface; down at its plane, it must be over it.
+  if (data(model_data).height >= kPlacementHeightTolerance) return std::nullopt;
+  const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];
+  if (!surface.isOver(context.state.object_pose.translation())) return Outcome::kObjectLost;
+  return std::nullopt;
+}
+
 TargetAssessment Placement::assess(const StepContext& context, ConstraintData& model_data) const {
   const PlacementData& d = data(model_data);
   const double height = std::abs(d.height), tilt = d.tilt.norm();

@@ -37,6 +37,9 @@ class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
   std::unique_ptr<ConstraintData> createData(const System& system) const override;
   void calc(const StepContext& context, ConstraintData& data) const override;
   void addToQp(const StepContext& context, ConstraintData& data, StepQp& qp) const override;
+  // kObjectLost when the cube is down at the surface's plane with its centre beyond the surface's
+  // extent: the in-plane rows only damp the cube's drift, and a cube put down there would not rest.
+  std::optional<Outcome> violation(const StepContext& context, const ConstraintData& data) const override;
   TargetAssessment assess(const StepContext& context, ConstraintData& data) const override;
   void enter(const StepContext& context, State& state) const override;
 
