@@ -217,6 +217,38 @@ TEST_CASE("a placement corrects a tilt of 70 degrees; a face that points up is r
   CHECK(upside_down.samples.empty());
 }
 
+TEST_CASE("a placement whose cube drifts past the surface's edge fails as object_lost, not put down in mid-air") {
+  // The placement of the tilt test above moves the cube's centre from (-0.30, 0.45) to about
+  // (-0.40, 0.37) while it turns the cube. With the table's edge at y = 0.40 the placement starts
+  // with room for the cube (5 cm) but would end with its centre beyond the edge.
+  Scenario scenario = benchmark(1);
+  for (SurfaceSpec& surface : scenario.surfaces) {
+    if (surface.name != "table") continue;
+    surface.pose.translation().y() = 0.8;
+    surface.extent.y() = 0.8;  // y from 0.40 to 1.20
+  }
+  const System system(scenario);
+  Worker worker(system);
+  const GraspedState grasped = graspFromTable(system, worker, 4);
+  const double tilt = 70.0 * M_PI / 180.0;
+  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, {std::sin(tilt), 0.0, -std::cos(tilt)});
+  const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
+  REQUIRE(carry.outcome == Outcome::kConverged);
+  const SurfaceSpec& table = *system.scenario().findSurface("table");
+  REQUIRE(table.isOver(carry.final_state.object_pose.translation(), system.object().halfLongestEdge()));
+
+  const SimulationResult place =
+      simulateController(system, worker, carry.final_state, Controller::transition(system.graph().find("table", 5)));
+  INFO("placement outcome " << outcomeName(place.outcome) << " after " << place.samples.size() << " steps");
+  CHECK(place.outcome == Outcome::kObjectLost);
+  CHECK_FALSE(place.final_state.mode == system.graph().find("table", 5));
+  REQUIRE_FALSE(place.samples.empty());
+  // It ended where the cube had come down beside the table.
+  const Eigen::Vector3d last = fromPoseVector(place.samples.back().object_pose).translation();
+  CHECK(last.y() < 0.40 + 0.01);
+  CHECK(last.z() < 0.03 + 0.001);
+}
+
 TEST_CASE("a placement that would put the hand into the table is refused at once; without fail-fast it never switches") {
   // A's palm on +z, tilted 45 degrees: a side face that the fingers leave free can face down, but
   // the hand, wider than the cube, reaches past that face's plane.
