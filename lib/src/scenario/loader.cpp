@@ -409,11 +409,13 @@ class ScenarioReader {
     // The cube can rest in the region: on the support (or some surface), its centre inside the
     // box at the resting height of one of its faces and over the surface's extent. (Checked for
     // horizontal surfaces; a tilted one is taken as it is.)
-    bool on_a_surface = false;
+    // A placement needs the box's half longest edge between the cube's centre and the edges.
+    const double room = scenario.object.size.maxCoeff() / 2;
+    bool on_a_surface = false, over_a_surface = false;
     for (const SurfaceSpec& surface : scenario.surfaces) {
       if (!goal.support.empty() && surface.name != goal.support) continue;
       if (surface.pose.linear().col(2).z() < 1.0 - 1e-9) {
-        on_a_surface = true;
+        on_a_surface = over_a_surface = true;
         break;
       }
       Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = Eigen::Vector2d::Constant(-INFINITY);
@@ -423,17 +425,23 @@ class ScenarioReader {
           lo = lo.cwiseMin(local);
           hi = hi.cwiseMax(local);
         }
-      const Eigen::Vector2d half = surface.extent / 2;
+      const Eigen::Vector2d half = (surface.extent / 2).array() - room;
       if ((lo.array() > half.array()).any() || (hi.array() < -half.array()).any()) continue;
+      over_a_surface = true;
       for (int axis = 0; axis < 3; ++axis) {
         const double rest = surface.pose.translation().z() + scenario.object.size[axis] / 2;
         if (rest >= goal.position_min.z() - 1e-9 && rest <= goal.position_max.z() + 1e-9) on_a_surface = true;
       }
     }
-    if (!on_a_surface)
-      error("/goal", goal.support.empty() ? "the cube cannot rest in the goal region on any surface (no face's resting height lies inside it)"
-                                          : "the cube cannot rest in the goal region on '" + goal.support +
-                                                "' (no face's resting height lies inside it, or the region is off the surface)");
+    const std::string where = goal.support.empty() ? "any surface" : "'" + goal.support + "'";
+    if (!over_a_surface) {
+      std::ostringstream message;
+      message << "the goal region lies off " << where << " or too near its edges: a placement needs the cube's centre "
+              << room << " m (half the box's longest edge) inside them";
+      error("/goal", message.str());
+    } else if (!on_a_surface) {
+      error("/goal", "the cube cannot rest in the goal region on " + where + ": no face's resting height lies inside it");
+    }
     return goal;
   }
 
