@@ -103,6 +103,17 @@ GraspedState graspFromTable(const System& system, Worker& worker, int face) {
   return {grasp.final_state, grasp.samples};
 }
 
+// A grasps the cube from the table with its palm on +z, then carries it to (-0.3, 0.45, 0.2) with
+// the gripper tilted `degrees` from pointing down: the state a placement test starts from.
+State carriedTilted(const System& system, Worker& worker, double degrees) {
+  const GraspedState grasped = graspFromTable(system, worker, 4);  // A's palm on +z: -z faces the approach
+  const double tilt = degrees * M_PI / 180.0;
+  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, {std::sin(tilt), 0.0, -std::cos(tilt)});
+  const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
+  REQUIRE(carry.outcome == Outcome::kConverged);
+  return carry.final_state;
+}
+
 }  // namespace
 
 TEST_CASE("benchmark 1: grasping the cube from the table switches with < 1 mm / 0.5 deg error") {
@@ -191,17 +202,12 @@ TEST_CASE("a placement corrects a tilt of 70 degrees; a face that points up is r
   const Scenario scenario = benchmark(1);
   const System system(scenario);
   Worker worker(system);
-  const GraspedState grasped = graspFromTable(system, worker, 4);  // A's palm on +z: -z faces the approach
-  const double tilt = 70.0 * M_PI / 180.0;
-  const Eigen::Vector3d approach(std::sin(tilt), 0.0, -std::cos(tilt));
-  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, approach);
-  const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
-  REQUIRE(carry.outcome == Outcome::kConverged);
-  const Eigen::Vector3d down_face = carry.final_state.object_pose.linear() * BoxObject::faceNormal(5);
-  CHECK(std::acos(-down_face.z()) == Approx(tilt).margin(0.02));
+  const State carried = carriedTilted(system, worker, 70.0);
+  const Eigen::Vector3d down_face = carried.object_pose.linear() * BoxObject::faceNormal(5);
+  CHECK(std::acos(-down_face.z()) == Approx(70.0 * M_PI / 180.0).margin(0.02));
 
   const int placed = system.graph().find("table", 5);
-  const SimulationResult place = simulateController(system, worker, carry.final_state, Controller::transition(placed));
+  const SimulationResult place = simulateController(system, worker, carried, Controller::transition(placed));
   INFO("placement outcome " << outcomeName(place.outcome) << " after " << place.samples.size() << " steps");
   REQUIRE(place.outcome == Outcome::kSwitched);
   checkLimits(system, place.samples);
@@ -212,7 +218,7 @@ TEST_CASE("a placement corrects a tilt of 70 degrees; a face that points up is r
 
   // The palm's face, +z, points up while the gripper points down: a placement on it is hopeless.
   const SimulationResult upside_down =
-      simulateController(system, worker, carry.final_state, Controller::transition(system.graph().find("table", 4)));
+      simulateController(system, worker, carried, Controller::transition(system.graph().find("table", 4)));
   CHECK(upside_down.outcome == Outcome::kHopeless);
   CHECK(upside_down.samples.empty());
 }
@@ -229,16 +235,11 @@ TEST_CASE("a placement whose cube drifts past the surface's edge fails as object
   }
   const System system(scenario);
   Worker worker(system);
-  const GraspedState grasped = graspFromTable(system, worker, 4);
-  const double tilt = 70.0 * M_PI / 180.0;
-  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, {std::sin(tilt), 0.0, -std::cos(tilt)});
-  const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
-  REQUIRE(carry.outcome == Outcome::kConverged);
+  const State carried = carriedTilted(system, worker, 70.0);
   const SurfaceSpec& table = *system.scenario().findSurface("table");
-  REQUIRE(table.isOver(carry.final_state.object_pose.translation(), system.object().halfLongestEdge()));
+  REQUIRE(table.isOver(carried.object_pose.translation(), system.object().halfLongestEdge()));
 
-  const SimulationResult place =
-      simulateController(system, worker, carry.final_state, Controller::transition(system.graph().find("table", 5)));
+  const SimulationResult place = simulateController(system, worker, carried, Controller::transition(system.graph().find("table", 5)));
   INFO("placement outcome " << outcomeName(place.outcome) << " after " << place.samples.size() << " steps");
   CHECK(place.outcome == Outcome::kObjectLost);
   CHECK_FALSE(place.final_state.mode == system.graph().find("table", 5));
@@ -257,20 +258,16 @@ TEST_CASE("a placement that would put the hand into the table is refused at once
     scenario.controller.fail_fast = fail_fast;
     const System system(scenario);
     Worker worker(system);
-    const GraspedState grasped = graspFromTable(system, worker, 4);
-    const double tilt = 45.0 * M_PI / 180.0;
-    const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, {std::sin(tilt), 0.0, -std::cos(tilt)});
-    const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
-    REQUIRE(carry.outcome == Outcome::kConverged);
+    const State carried = carriedTilted(system, worker, 45.0);
     int palm_face = 0, closing_axis = 0;
-    graspFaces(carry.final_state.grasp, system.robot(0).grasps, palm_face, closing_axis);
+    graspFaces(carried.grasp, system.robot(0).grasps, palm_face, closing_axis);
     REQUIRE(BoxObject::axisOfFace(palm_face) == 2);
     const int side_axis = 3 - BoxObject::axisOfFace(palm_face) - closing_axis;  // neither the palm's nor the fingers'
     int face = 2 * side_axis;
-    auto downward = [&](int f) { return -(carry.final_state.object_pose.linear() * BoxObject::faceNormal(f)).z(); };
+    auto downward = [&](int f) { return -(carried.object_pose.linear() * BoxObject::faceNormal(f)).z(); };
     if (downward(face + 1) > downward(face)) face += 1;
     REQUIRE(downward(face) > 0.5);  // facing down within 60 degrees: the tilt rule lets it through
-    return simulateController(system, worker, carry.final_state, Controller::transition(system.graph().find("table", face)));
+    return simulateController(system, worker, carried, Controller::transition(system.graph().find("table", face)));
   };
   const SimulationResult refused = placeOnSide(true);
   CHECK(refused.outcome == Outcome::kHopeless);

@@ -39,6 +39,19 @@ double expectedOffset(double depth_along_approach) {
   return std::max(kTip - half + kGraspTipClearance, kPalmFace + kGraspSideClearance + half);
 }
 
+// The generality scenario cube_50mm with each (from, to) replaced everywhere, our arm's URDF path
+// made absolute so that the text loads from any folder.
+std::string cube50mmWith(const std::vector<std::pair<std::string, std::string>>& replacements) {
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  std::ifstream in(source / "tests" / "data" / "generality" / "cube_50mm.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto all = replacements;
+  all.emplace_back("../../../scenarios/robots/", (source / "scenarios" / "robots").string() + "/");
+  for (const auto& [from, to] : all)
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
+}
+
 }  // namespace
 
 TEST_CASE("cubes that fit between the fingers are held deeper the smaller they are") {
@@ -99,15 +112,7 @@ TEST_CASE("the system derives the grasps from the URDF's collision geometry") {
 }
 
 TEST_CASE("a box no robot can grasp is refused before planning") {
-  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
-  std::ifstream in(source / "tests" / "data" / "generality" / "cube_50mm.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto replace = [&](const std::string& from, const std::string& to) {
-    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
-  };
-  replace("size: [0.05, 0.05, 0.05]", "size: [0.07, 0.07, 0.07]");
-  replace("0.55, 0.025]", "0.55, 0.035]");
-  replace("../../../scenarios/robots/", (source / "scenarios" / "robots").string() + "/");
+  const std::string text = cube50mmWith({{"size: [0.05, 0.05, 0.05]", "size: [0.07, 0.07, 0.07]"}, {"0.55, 0.025]", "0.55, 0.035]"}});
   TempDir dir;
   const Scenario scenario = loadScenario(dir.write("wide.yaml", text));
   try {
@@ -125,15 +130,8 @@ TEST_CASE("a box no robot can grasp is refused before planning") {
 }
 
 TEST_CASE("robots without a gripper are refused with a message that names the case") {
-  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
-  std::ifstream in(source / "tests" / "data" / "generality" / "cube_50mm.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto replace = [&](const std::string& from, const std::string& to) {
-    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
-  };
   // Joint 7 turns the gripper: nothing with fingers is rigid to link 6.
-  replace("tool_link: tool", "tool_link: link_6");
-  replace("../../../scenarios/robots/", (source / "scenarios" / "robots").string() + "/");
+  const std::string text = cube50mmWith({{"tool_link: tool", "tool_link: link_6"}});
   TempDir dir;
   const Scenario scenario = loadScenario(dir.write("no_gripper.yaml", text));
   try {
