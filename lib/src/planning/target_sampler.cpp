@@ -147,9 +147,7 @@ bool TargetSampler::placeHeldObject(const control::State& state, int robot, cons
 // The held object above the goal region.
 bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
   const Scenario& scenario = system_.scenario();
-  const SurfaceSpec* surface = scenario.goal.support.empty() ? surfaceUnder(((scenario.goal.position_min + scenario.goal.position_max) / 2).head<2>())
-                                                             : scenario.findSurface(scenario.goal.support);
-  if (surface == nullptr) return false;
+  const SurfaceSpec* support = scenario.goal.support.empty() ? nullptr : scenario.findSurface(scenario.goal.support);
   const Eigen::Vector3d centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
   const Eigen::Vector3d span = (scenario.goal.position_max - scenario.goal.position_min) / 2;
   // The central 60 % of the region, or, where that part lies too near the surface's edge for a
@@ -159,7 +157,9 @@ bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std
     const double share = attempt < kGoalAttempts / 2 ? 0.6 : 1.0;
     const Eigen::Vector2d xy(centre.x() + uniformIn(rng, -share, share) * span.x(),
                              centre.y() + uniformIn(rng, -share, share) * span.y());
-    if (surface->isOver(Eigen::Vector3d(xy.x(), xy.y(), surface->pose.translation().z()), room))
+    // Without a named support, the highest surface there (surfaceUnder leaves the same room).
+    const SurfaceSpec* surface = support != nullptr ? support : surfaceUnder(xy);
+    if (surface != nullptr && surface->isOver(Eigen::Vector3d(xy.x(), xy.y(), surface->pose.translation().z()), room))
       return placeHeldObject(state, robot, xy, *surface, rng, q);
   }
   return false;
