@@ -79,6 +79,35 @@ TEST_CASE("informed targets: with the goal part the held cube goes above the goa
   checkPartMatters(system, held, InformedTargets{false, true, true}, above_goal, 0.2);  // the part: 35 % of the draws
 }
 
+TEST_CASE("goal targets over a surface's edge hold the cube only where it can be put down, also without a named support") {
+  // The table ends at x = -0.27 inside the goal region (x from -0.35 to -0.25): a placement needs
+  // the cube's centre 3 cm inside the edge, so only x <= -0.30 can take it.
+  Scenario scenario = testing::scenario("one_arm");
+  scenario.surfaces[0].pose.translation().x() = -0.535;
+  scenario.surfaces[0].extent.x() = 0.53;
+  scenario.goal.support.clear();
+  const control::System system(scenario);
+  control::Worker worker(system);
+  const control::State start = control::startState(system);
+  const control::SimulationResult grasp =
+      control::simulateController(system, worker, start, control::Controller::transition(system.graph().find("A", 4)));
+  REQUIRE(grasp.outcome == control::Outcome::kSwitched);
+  const control::State held = grasp.final_state;
+  int over_goal = 0, beyond_room = 0;
+  // Goal targets hold the cube just above the surface; the other parts' targets rarely do that there.
+  const double share = shareOfTargets(system, held, InformedTargets{}, [&](const Eigen::VectorXd& q) {
+    const Eigen::Vector3d cube = (toolPose(system, 0, q) * held.grasp).translation();
+    const bool above = (cube.head<2>().array() >= scenario.goal.position_min.head<2>().array()).all() &&
+                       (cube.head<2>().array() <= scenario.goal.position_max.head<2>().array()).all() && cube.z() < 0.12;
+    over_goal += above;
+    beyond_room += above && cube.x() > -0.30 + 0.005;
+    return above;
+  });
+  INFO(over_goal << " targets just above the goal region, " << beyond_room << " of them where no placement can go");
+  CHECK(share > 0.1);
+  CHECK(beyond_room == 0);
+}
+
 TEST_CASE("informed targets' parts by name: a comma-separated list, each once, or none") {
   CHECK(informedTargetsName(InformedTargets{}) == "goal,handover,grasp");
   CHECK(informedTargetsName(InformedTargets{false, false, false}) == "none");
