@@ -48,6 +48,21 @@ void checkPartMatters(const control::System& system, const control::State& state
   CHECK(without < 0.05);
 }
 
+// A's grasp from the table, palm on the cube's +z face: the held state goal targets start from.
+control::State heldFromTable(const control::System& system) {
+  control::Worker worker(system);
+  const control::SimulationResult grasp = control::simulateController(
+      system, worker, control::startState(system), control::Controller::transition(system.graph().find("A", 4)));
+  REQUIRE(grasp.outcome == control::Outcome::kSwitched);
+  return grasp.final_state;
+}
+
+// Whether the held cube's centre lies over the goal region (x and y).
+bool overGoalRegion(const Scenario& scenario, const Eigen::Vector3d& cube) {
+  return (cube.head<2>().array() >= scenario.goal.position_min.head<2>().array()).all() &&
+         (cube.head<2>().array() <= scenario.goal.position_max.head<2>().array()).all();
+}
+
 }  // namespace
 
 TEST_CASE("informed targets: with the grasp part a free gripper goes above the resting cube, without it rarely") {
@@ -65,16 +80,9 @@ TEST_CASE("informed targets: with the grasp part a free gripper goes above the r
 TEST_CASE("informed targets: with the goal part the held cube goes above the goal region, without it rarely") {
   const Scenario scenario = testing::scenario("one_arm");
   const control::System system(scenario);
-  control::Worker worker(system);
-  const control::State start = control::startState(system);
-  const control::SimulationResult grasp =
-      control::simulateController(system, worker, start, control::Controller::transition(system.graph().find("A", 4)));
-  REQUIRE(grasp.outcome == control::Outcome::kSwitched);
-  const control::State held = grasp.final_state;
+  const control::State held = heldFromTable(system);
   const auto above_goal = [&](const Eigen::VectorXd& q) {
-    const Eigen::Vector3d cube = (toolPose(system, 0, q) * held.grasp).translation();
-    return (cube.head<2>().array() >= scenario.goal.position_min.head<2>().array()).all() &&
-           (cube.head<2>().array() <= scenario.goal.position_max.head<2>().array()).all();
+    return overGoalRegion(scenario, (toolPose(system, 0, q) * held.grasp).translation());
   };
   checkPartMatters(system, held, InformedTargets{false, true, true}, above_goal, 0.2);  // the part: 35 % of the draws
 }
@@ -87,18 +95,12 @@ TEST_CASE("goal targets over a surface's edge hold the cube only where it can be
   scenario.surfaces[0].extent.x() = 0.53;
   scenario.goal.support.clear();
   const control::System system(scenario);
-  control::Worker worker(system);
-  const control::State start = control::startState(system);
-  const control::SimulationResult grasp =
-      control::simulateController(system, worker, start, control::Controller::transition(system.graph().find("A", 4)));
-  REQUIRE(grasp.outcome == control::Outcome::kSwitched);
-  const control::State held = grasp.final_state;
+  const control::State held = heldFromTable(system);
   int over_goal = 0, beyond_room = 0;
   // Goal targets hold the cube just above the surface; the other parts' targets rarely do that there.
   const double share = shareOfTargets(system, held, InformedTargets{}, [&](const Eigen::VectorXd& q) {
     const Eigen::Vector3d cube = (toolPose(system, 0, q) * held.grasp).translation();
-    const bool above = (cube.head<2>().array() >= scenario.goal.position_min.head<2>().array()).all() &&
-                       (cube.head<2>().array() <= scenario.goal.position_max.head<2>().array()).all() && cube.z() < 0.12;
+    const bool above = overGoalRegion(scenario, cube) && cube.z() < 0.12;
     over_goal += above;
     beyond_room += above && cube.x() > -0.30 + 0.005;
     return above;
