@@ -357,3 +357,42 @@ TEST_CASE("a looser accuracy keeps every distance within it (the controllers' 1e
   CHECK(pairs > 1000);
   CHECK(loose.fallbackCount() == 0);
 }
+
+TEST_CASE("the box-face shortcut gives GJK's distances and valid witness points", "[distance]") {
+  DistanceSolver shortcut, gjk_only;
+  gjk_only.setBoxFaceShortcut(false);
+  const std::vector<Shape> others{Box{Eigen::Vector3d(0.11, 0.04, 0.02)}, Sphere{0.05}, Cylinder{0.055, 0.2},
+                                  Capsule{0.03, 0.1}, Box{Eigen::Vector3d(0.06, 0.06, 0.06)}};
+  const Box slab{Eigen::Vector3d(0.8, 0.6, 0.04)};
+  std::mt19937 rng(17);
+  int answered = 0, separated = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Shape& other = others[static_cast<std::size_t>(i) % others.size()];
+    const Pose box_pose = randomPose(rng, 0.2), other_pose = randomPose(rng, 0.7);
+    const bool box_first = i % 2 == 0;
+    const Shape& a = box_first ? Shape(slab) : other;
+    const Shape& b = box_first ? other : Shape(slab);
+    const Pose& pa = box_first ? box_pose : other_pose;
+    const Pose& pb = box_first ? other_pose : box_pose;
+    const std::size_t before = shortcut.boxFaceCount();
+    const SignedDistance r = shortcut.compute(ConvexShape(a), pa, ConvexShape(b), pb);
+    const bool took_shortcut = shortcut.boxFaceCount() > before;
+    if (took_shortcut) checked(shortcut, a, pa, b, pb, kCurved);  // witness points on the surfaces
+    const SignedDistance reference = gjk_only.compute(ConvexShape(a), pa, ConvexShape(b), pb);
+    CHECK(r.distance == Approx(reference.distance).margin(std::holds_alternative<Box>(other) ? kTol : kCurved));
+    if (took_shortcut) {
+      ++answered;
+      // The shortcut answers separated (or touching) pairs only, along a face normal of the slab.
+      CHECK(r.distance >= 0.0);
+      // (two boxes: a face of either)
+      const double along_slab = (box_pose.linear().transpose() * r.normal).cwiseAbs().maxCoeff();
+      const double along_other = (other_pose.linear().transpose() * r.normal).cwiseAbs().maxCoeff();
+      CHECK(std::max(along_slab, std::holds_alternative<Box>(other) ? along_other : 0.0) == Approx(1.0).margin(1e-12));
+    }
+    separated += reference.distance > 0.0;
+  }
+  CHECK(gjk_only.boxFaceCount() == 0);
+  // Shapes within the outline of the slab's large faces (about a quarter of the poses drawn).
+  CHECK(answered > separated / 5);
+  CHECK(answered < separated);
+}

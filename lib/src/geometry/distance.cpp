@@ -12,6 +12,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -187,6 +188,39 @@ Eigen::Vector3d leastOverlapAxis(const btConvexShape& a, const btTransform& ta, 
   return best_n;
 }
 
+// The exact distance from a convex shape to a box whose closest point lies inside one of the box's
+// faces. When the shape lies wholly beyond a face's plane, the half-space behind that plane holds
+// the box, so the gap between the plane and the shape's deepest point towards it is a lower bound;
+// when that point projects into the face, the projection attains it. Faces whose plane the shape's
+// centre lies beyond are tried, farthest first. `normal` points from the box towards the shape.
+bool boxFaceDistance(const btConvexShape& shape, const btTransform& shape_pose, const Eigen::Vector3d& shape_centre,
+                     const Box& box, const Pose& box_pose, Eigen::Vector3d* on_shape, Eigen::Vector3d* on_box,
+                     Eigen::Vector3d* normal, double* distance) {
+  const Eigen::Vector3d half = 0.5 * box.size;
+  const Eigen::Matrix3d& axes = box_pose.linear();
+  const Eigen::Vector3d centre = axes.transpose() * (shape_centre - box_pose.translation());
+  const Eigen::Vector3d beyond = centre.cwiseAbs() - half;
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](int i, int j) { return beyond(i) > beyond(j); });
+  for (const int i : order) {
+    if (!(beyond(i) > 0.0)) break;
+    const double side = centre(i) > 0.0 ? 1.0 : -1.0;
+    const Eigen::Vector3d n = side * axes.col(i);
+    const Eigen::Vector3d deepest = support(shape, shape_pose, -n);
+    const Eigen::Vector3d local = axes.transpose() * (deepest - box_pose.translation());
+    const double gap = side * local(i) - half(i);
+    if (!(gap >= 0.0)) continue;
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    if (!(std::abs(local(j)) <= half(j) && std::abs(local(k)) <= half(k))) continue;
+    *on_shape = deepest;
+    *on_box = deepest - gap * n;
+    *normal = n;
+    *distance = gap;
+    return true;
+  }
+  return false;
+}
+
 // The centre of a shape's local bounding box, in the world.
 Eigen::Vector3d worldCentre(const ConvexShape& shape, const Pose& pose) {
   return pose * (0.5 * (shape.localBounds().min + shape.localBounds().max));
@@ -259,6 +293,22 @@ SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, con
 SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
                                        const Pose& pose_b, const Eigen::Vector3d* normal_hint) {
   const Eigen::Vector3d centre_a = worldCentre(a, pose_a), centre_b = worldCentre(b, pose_b);
+  if (box_faces_) {
+    SignedDistance face;
+    if (const auto* box = std::get_if<Box>(&b.description());
+        box != nullptr && boxFaceDistance(a.bullet(), toBt(pose_a), centre_a, *box, pose_b, &face.point_a,
+                                          &face.point_b, &face.normal, &face.distance)) {
+      ++box_face_hits_;
+      return face;
+    }
+    if (const auto* box = std::get_if<Box>(&a.description());
+        box != nullptr && boxFaceDistance(b.bullet(), toBt(pose_b), centre_b, *box, pose_a, &face.point_b,
+                                          &face.point_a, &face.normal, &face.distance)) {
+      face.normal = -face.normal;
+      ++box_face_hits_;
+      return face;
+    }
+  }
   const bool hinted = normal_hint != nullptr && normal_hint->squaredNorm() > 0.25;
   bool ok = false;
   double lower = 0.0;

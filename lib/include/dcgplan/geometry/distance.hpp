@@ -75,6 +75,13 @@ class DistanceSolver {
   void setAccuracy(double accuracy);
   double accuracy() const { return accuracy_; }
 
+  // A pair with a box whose closest point lies inside one of the box's faces gets its distance
+  // from the face's plane and one support point, exactly and without GJK (on by default; off,
+  // every pair goes through GJK, for comparison).
+  void setBoxFaceShortcut(bool on) { box_faces_ = on; }
+  // How many queries the box-face shortcut answered.
+  std::size_t boxFaceCount() const { return box_face_hits_; }
+
  private:
   // `*lower`: for a separated result, the support gap along its normal (a lower bound of the
   // distance); left alone otherwise.
@@ -85,6 +92,8 @@ class DistanceSolver {
   std::unique_ptr<Impl> impl_;
   std::size_t fallbacks_ = 0;
   double accuracy_ = 1e-10;
+  bool box_faces_ = true;
+  std::size_t box_face_hits_ = 0;
 };
 
 }  // namespace dcgplan::geometry
