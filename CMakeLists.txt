@@ -45,6 +45,8 @@ find_package(PkgConfig REQUIRED)
 # Double-precision Bullet (btScalar = double); never mix with the float build.
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(urdfdom REQUIRED)
+# urdfdom's XML parser, for the line and column of a problem in a URDF.
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   # build
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev libyaml-cpp-dev
+  libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libassimp-dev libyaml-cpp-dev
   libcli11-dev libspdlog-dev libhdf5-dev hdf5-tools libvalijson-dev nlohmann-json3-dev libompl-dev
   # tests and benchmarks
   catch2 libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev

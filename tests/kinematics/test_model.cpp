@@ -305,6 +305,65 @@ TEST_CASE("a bad URDF is an InputError naming the file", "[kinematics][model]") 
   CHECK(file == missing);
 }
 
+TEST_CASE("a problem in a URDF is reported at its line and column", "[kinematics][model]") {
+  TempDir tmp;
+  // The diagnostic of the InputError for a URDF text (fails the test if none is thrown).
+  auto diagnosticFor = [&](const std::string& text) {
+    const std::filesystem::path p = tmp.write("bad.urdf", text);
+    try {
+      (void)KinematicModel::fromUrdfFile(p);
+    } catch (const InputError& e) {
+      CHECK(e.diagnostics().front().file == p.string());
+      return e.diagnostics().front();
+    }
+    FAIL("no InputError thrown");
+    return Diagnostic{};
+  };
+  auto at = [](const Diagnostic& d) { return std::to_string(d.line) + ":" + std::to_string(d.column); };
+  const std::string head = "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n";
+  auto joint = [&](const std::string& type, const std::string& child, const std::string& body) {
+    return head + "  <joint name=\"j\" type=\"" + type + "\">\n    <parent link=\"a\"/>\n    <child link=\"" + child +
+           "\"/>\n" + body + "  </joint>\n</robot>\n";
+  };
+  const std::string axis = "    <axis xyz=\"0 0 1\"/>\n", limit = "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n";
+  SECTION("an XML syntax error: where the parser stopped") {
+    const Diagnostic d = diagnosticFor(head + "  <joint name=\"j\" type=\"revolute\">\n    <parent link=\"a\"/>\n");
+    CHECK_THAT(d.message, Contains("not a valid URDF"));
+    CHECK(d.line == 7);  // the file ends inside <robot> and <joint>
+    CHECK(d.format().rfind(d.file + ":7:", 0) == 0);
+  }
+  SECTION("urdfdom's messages: the joint, narrowed to the element at fault") {
+    CHECK(at(diagnosticFor(joint("revolute", "ghost", axis + limit))) == "7:5");  // <child link="ghost">
+    CHECK(at(diagnosticFor(joint("revolute", "b", axis))) == "5:3");              // no <limit>: the joint
+    CHECK(at(diagnosticFor(joint("revolute", "b", axis + "    <limit lower=\"-1\" upper=\"1\" effort=\"1\"/>\n"))) ==
+          "9:5");  // <limit> without a velocity
+    CHECK(at(diagnosticFor(joint("revolute", "b", "    <axis xyz=\"0 0 x\"/>\n" + limit))) == "8:5");
+    CHECK(at(diagnosticFor(joint("revolut", "b", axis + limit))) == "5:3");  // unknown type
+  }
+  SECTION("our own messages: the joint or link they name") {
+    CHECK(at(diagnosticFor(joint("floating", "b", ""))) == "5:3");
+    CHECK(at(diagnosticFor(joint("prismatic", "b", "    <axis xyz=\"0 0 0\"/>\n" + limit))) == "8:5");
+    const std::string mesh = head + "  <link name=\"c\">\n    <collision>\n      <geometry>\n"
+                                    "        <mesh filename=\"meshes/missing.stl\"/>\n      </geometry>\n    </collision>\n"
+                                    "  </link>\n  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n"
+                                    "  <joint name=\"k\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n</robot>\n";
+    const Diagnostic d = diagnosticFor(mesh);
+    CHECK_THAT(d.message, Contains("meshes/missing.stl"));
+    CHECK(at(d) == "8:9");  // the <mesh> element
+  }
+  SECTION("a joint locked by the caller is not the URDF's fault: no position") {
+    ModelOptions options;
+    options.locked_joints = {{"nope", 0.0}};
+    const std::filesystem::path p = tmp.write("good.urdf", joint("revolute", "b", axis + limit));
+    try {
+      (void)KinematicModel::fromUrdfFile(p, options);
+      FAIL("no InputError thrown");
+    } catch (const InputError& e) {
+      CHECK(e.diagnostics().front().line == 0);
+    }
+  }
+}
+
 TEST_CASE("unknown link and joint names are input errors listing the names", "[kinematics][model]") {
   const KinematicModel model = KinematicModel::fromUrdfFile(armUrdf());
   CHECK_FALSE(model.findLink("nope"));

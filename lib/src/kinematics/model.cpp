@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "dcgplan/core/error.hpp"
+#include "urdf_location.hpp"
 
 namespace dcgplan::kinematics {
 
@@ -185,9 +186,9 @@ std::optional<fs::path> PackageResolver::resolve(std::string_view uri, const fs:
 
 class ModelBuilder {
  public:
-  ModelBuilder(const urdf::ModelInterface& urdf, const fs::path& base_dir, const ModelOptions& options,
-               std::string source_name)
-      : urdf_(urdf), base_dir_(base_dir), options_(options), source_(std::move(source_name)),
+  ModelBuilder(const urdf::ModelInterface& urdf, const std::string& xml, const fs::path& base_dir,
+               const ModelOptions& options, std::string source_name)
+      : urdf_(urdf), xml_(xml), base_dir_(base_dir), options_(options), source_(std::move(source_name)),
         resolver_(options.package_paths, options.use_ros_package_path) {}
 
   KinematicModel build() {
@@ -203,7 +204,13 @@ class ModelBuilder {
   }
 
  private:
-  [[noreturn]] void error(const std::string& message) const { throw InputError(Diagnostic{source_, 0, 0, "", message}); }
+  // A problem of the URDF, at the joint or link the message names.
+  [[noreturn]] void error(const std::string& message) const {
+    const TextPosition at = locateInUrdf(xml_, message);
+    throw InputError(Diagnostic{source_, at.line, at.column, "", message});
+  }
+  // A problem of what the caller asked for (locked joints), not of the URDF's text.
+  [[noreturn]] void requestError(const std::string& message) const { throw InputError(Diagnostic{source_, 0, 0, "", message}); }
 
   // Depth-first pre-order; siblings by joint name.
   void addLink(const urdf::Link& ulink, int parent_joint) {
@@ -347,12 +354,12 @@ class ModelBuilder {
   void applyLocks() {
     for (const auto& [name, value] : options_.locked_joints) {
       const std::optional<int> j = m_.findJoint(name);
-      if (!j) error("cannot lock joint '" + name + "': robot '" + m_.name_ + "' has no such joint");
+      if (!j) requestError("cannot lock joint '" + name + "': robot '" + m_.name_ + "' has no such joint");
       const Joint& jt = joint(*j);
-      if (jt.type == JointType::kFixed) error("cannot lock joint '" + name + "': it is a fixed joint");
-      if (!std::isfinite(value)) error("cannot lock joint '" + name + "' at a non-finite value");
+      if (jt.type == JointType::kFixed) requestError("cannot lock joint '" + name + "': it is a fixed joint");
+      if (!std::isfinite(value)) requestError("cannot lock joint '" + name + "' at a non-finite value");
       if (value < jt.limits.lower || value > jt.limits.upper)
-        error("cannot lock joint '" + name + "' at " + formatNumber(value) + ": outside its limits [" +
+        requestError("cannot lock joint '" + name + "' at " + formatNumber(value) + ": outside its limits [" +
               formatNumber(jt.limits.lower) + ", " + formatNumber(jt.limits.upper) + "]");
       lock(*j, value);
       m_.locked_[name] = value;
@@ -446,6 +453,7 @@ class ModelBuilder {
   }
 
   const urdf::ModelInterface& urdf_;
+  const std::string& xml_;
   fs::path base_dir_;
   const ModelOptions& options_;
   std::string source_;
@@ -457,16 +465,18 @@ class ModelBuilder {
 KinematicModel KinematicModel::fromUrdfString(std::string_view urdf_xml, const fs::path& base_dir,
                                               const ModelOptions& options, std::string source_name) {
   std::vector<std::string> messages;
-  const urdf::ModelInterfaceSharedPtr urdf = parseUrdfCapturing(std::string(urdf_xml), messages);
+  const std::string xml(urdf_xml);
+  const urdf::ModelInterfaceSharedPtr urdf = parseUrdfCapturing(xml, messages);
   if (!urdf) {
     std::string message = "not a valid URDF";
     if (!messages.empty()) {
       message += ": ";
       for (std::size_t i = 0; i < messages.size(); ++i) message += (i ? "; " : "") + messages[i];
     }
-    throw InputError(Diagnostic{source_name, 0, 0, "", message});
+    const TextPosition at = locateInUrdf(xml, message);
+    throw InputError(Diagnostic{source_name, at.line, at.column, "", message});
   }
-  return ModelBuilder(*urdf, base_dir, options, std::move(source_name)).build();
+  return ModelBuilder(*urdf, xml, base_dir, options, std::move(source_name)).build();
 }
 
 KinematicModel KinematicModel::fromUrdfFile(const fs::path& urdf_file, const ModelOptions& options) {
