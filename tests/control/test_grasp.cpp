@@ -143,6 +143,42 @@ TEST_CASE("robots without a gripper are refused with a message that names the ca
   }
 }
 
+TEST_CASE("fingers on joints of their own are named, with how to lock them") {
+  // Our arm with its fingers on prismatic joints (the right one mimics the left), as grippers'
+  // URDFs usually have them.
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  std::ifstream in(source / "scenarios" / "robots" / "iiwa14_gripper.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string limit = R"(<axis xyz="1 0 0"/><limit lower="-0.01" upper="0.01" velocity="0.1" effort="10"/>)";
+  for (const std::string name : {"finger_left_mount", "finger_right_mount"}) {
+    const std::string fixed = "<joint name=\"" + name + "\" type=\"fixed\">";
+    const std::size_t at = urdf.find(fixed);
+    REQUIRE(at != std::string::npos);
+    const std::string mimic = name == "finger_right_mount" ? R"(<mimic joint="finger_left_mount" multiplier="-1"/>)" : "";
+    urdf.replace(at, fixed.size(), "<joint name=\"" + name + "\" type=\"prismatic\">" + limit + mimic);
+  }
+  TempDir dir;
+  const std::string urdf_path = dir.write("moving_fingers.urdf", urdf).string();
+  const std::string arm = "urdf: ../../../scenarios/robots/iiwa14_gripper.urdf";
+  const std::string start = "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0]";
+
+  // Unlocked, the fingers are not rigid to the tool link: no grasp, and the message says why.
+  const Scenario moving = loadScenario(dir.write("moving.yaml", cube50mmWith({{arm, "urdf: " + urdf_path},
+                                                                             {start, "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.0]"}})));
+  try {
+    const System system(moving);
+    FAIL("fingers on joints of their own were accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("no robot can grasp") &&
+                             Catch::Contains("the fingers of A (finger_left_mount), B (finger_left_mount) move on joints of their own") &&
+                             Catch::Contains("{finger_left_mount: VALUE}"));
+  }
+  // Locked where the fixed fingers are, the same arm grasps.
+  const Scenario locked = loadScenario(dir.write("locked.yaml", cube50mmWith({{arm, "urdf: " + urdf_path + "\n    locked_joints: {finger_left_mount: 0.0}"}})));
+  const System system(locked);
+  for (const RobotSystem& robot : system.robots()) CHECK(robot.grasps.canGraspAny());
+}
+
 TEST_CASE("the closing direction is found from where the fingertips are: x for our arm, y when turned") {
   CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.05)).closingDirection() == Eigen::Vector3d::UnitX());
   // The same gripper turned by 90 degrees about the approach axis closes along the tool's y.

@@ -136,6 +136,23 @@ void System::findStartAndGoalModes() {
   goal_distance_ = graph_.distancesTo(goal_modes_);
 }
 
+namespace {
+
+// The independent movable joints that hang off the tool link's rigid body without leading to the
+// tool link (a gripper's fingers), by name.
+std::vector<std::string> handJoints(const kinematics::KinematicModel& model, int tool_link) {
+  std::vector<std::string> names;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const kinematics::Joint& joint = model.joint(j);
+    if (!joint.movable() || joint.isMimic() || model.isAncestor(joint.child_link, tool_link)) continue;
+    if (model.rigidlyConnected(joint.parent_link, tool_link) || model.isAncestor(tool_link, joint.parent_link))
+      names.push_back(joint.name);
+  }
+  return names;
+}
+
+}  // namespace
+
 // The gripper's shapes in the tool frame (they are rigid to it: any configuration gives the same).
 void System::fitGrippers(const geometry::SceneDescription& scene) {
   std::string names;
@@ -156,6 +173,20 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
             << scenario_.object.size.z() << " m box: the bodies rigid to the tool link of " << names
             << " hold no pair of fingers that closes on two opposite faces of it with " << kGraspSideClearance * 1000
             << " mm clearance (a box too large or too small for the fingers, or a robot without a gripper)";
+    // Fingers on joints of their own (a gripper's prismatic fingers) are not rigid to the tool
+    // link: the grasps need them locked at an opening that fits the box.
+    std::string moving, example;
+    for (const RobotSystem& robot : robots_) {
+      const std::vector<std::string> fingers = handJoints(*robot.model, robot.tool_link);
+      if (fingers.empty()) continue;
+      std::string list;
+      for (const std::string& joint : fingers) list += (list.empty() ? "" : ", ") + joint;
+      moving += (moving.empty() ? "" : ", ") + robot.spec->name + " (" + list + ")";
+      if (example.empty()) example = fingers.front();
+    }
+    if (!moving.empty())
+      message << "; the fingers of " << moving << " move on joints of their own: dcgplan grasps with fixed fingers, so lock"
+              << " those joints at an opening that fits the box (robots[i].locked_joints, e.g. {" << example << ": VALUE})";
     throw InputError(scenario_.diagnosticAt("/object/size", message.str()));
   }
 }
