@@ -120,6 +120,8 @@ TEST_CASE("a box no robot can grasp is refused before planning") {
     FAIL("a 7 cm cube was accepted");
   } catch (const InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains("object.size") && Catch::Contains("no robot can grasp") && Catch::Contains("A, B"));
+    // Too wide, not turned: no hint about the tool frame or moving fingers.
+    CHECK_THAT(e.what(), !Catch::Contains("tool frame's z") && !Catch::Contains("joints of their own"));
     // FILE:LINE:COLUMN of the size's value, as every input error says where it is.
     const std::size_t size_at = text.find("size: [0.07");
     const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(size_at), '\n');
@@ -140,6 +142,32 @@ TEST_CASE("robots without a gripper are refused with a message that names the ca
   } catch (const InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains("no_gripper.yaml:") && Catch::Contains("object.size") &&
                              Catch::Contains("tool link of A, B") && Catch::Contains("without a gripper"));
+    // Joint 7 beyond link 6 is a wrist, not a pair of fingers.
+    CHECK_THAT(e.what(), !Catch::Contains("joints of their own"));
+  }
+}
+
+TEST_CASE("a tool frame turned the wrong way is named, with the axis the palm faces along") {
+  // The tool frame turned by 90 degrees about y: its z now points along the fingers' closing
+  // direction, and the palm faces along the new -x.
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  std::ifstream in(source / "scenarios" / "robots" / "iiwa14_gripper.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string tool = R"(<origin xyz="0 0 0.055" rpy="0 0 0"/>)";
+  const std::size_t at = urdf.find(tool, urdf.find("tool_mount"));
+  REQUIRE(at != std::string::npos);
+  urdf.replace(at, tool.size(), R"(<origin xyz="0 0 0.055" rpy="0 1.5707963267948966 0"/>)");
+  TempDir dir;
+  const std::string urdf_path = dir.write("turned_tool.urdf", urdf).string();
+  const Scenario scenario = loadScenario(
+      dir.write("turned.yaml", cube50mmWith({{"urdf: ../../../scenarios/robots/iiwa14_gripper.urdf", "urdf: " + urdf_path}})));
+  try {
+    const System system(scenario);
+    FAIL("a turned tool frame was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("no robot can grasp") &&
+                             Catch::Contains("the fingers of A (along its -x axis), B (along its -x axis) would hold it") &&
+                             Catch::Contains("z must point out of the palm"));
   }
 }
 

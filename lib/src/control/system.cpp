@@ -1,6 +1,9 @@
 #include "dcgplan/control/system.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <sstream>
 
 #include "dcgplan/core/error.hpp"
@@ -138,17 +141,57 @@ void System::findStartAndGoalModes() {
 
 namespace {
 
-// The independent movable joints that hang off the tool link's rigid body without leading to the
-// tool link (a gripper's fingers), by name.
-std::vector<std::string> handJoints(const kinematics::KinematicModel& model, int tool_link) {
+// The independent joints of a gripper's moving fingers, by name: movable joints that hang off the
+// tool link's rigid body (or lie beyond it) without leading to the tool link, when they look like
+// fingers (a prismatic joint, or more than one joint, mimics included). A lone revolute joint
+// there is a wrist with the tool link named too early, not a hand.
+std::vector<std::string> fingerJoints(const kinematics::KinematicModel& model, int tool_link) {
   std::vector<std::string> names;
+  int movable = 0;
+  bool prismatic = false;
   for (int j = 0; j < model.numJoints(); ++j) {
     const kinematics::Joint& joint = model.joint(j);
-    if (!joint.movable() || joint.isMimic() || model.isAncestor(joint.child_link, tool_link)) continue;
-    if (model.rigidlyConnected(joint.parent_link, tool_link) || model.isAncestor(tool_link, joint.parent_link))
-      names.push_back(joint.name);
+    if (!joint.movable() || model.isAncestor(joint.child_link, tool_link)) continue;
+    if (!model.rigidlyConnected(joint.parent_link, tool_link) && !model.isAncestor(tool_link, joint.parent_link)) continue;
+    ++movable;
+    prismatic = prismatic || joint.type == kinematics::JointType::kPrismatic;
+    if (!joint.isMimic()) names.push_back(joint.name);
   }
+  if (movable < 2 && !prismatic) names.clear();
   return names;
+}
+
+// For a tool frame turned the wrong way: the tool axis the palm faces along, when the box would fit
+// between the fingers with the tool's z turned onto it; else nothing. In a tool frame as dcgplan
+// takes it, the hand (palm, flange) reaches farthest behind the tool origin, along -z; a hand that
+// reaches farthest along another axis a faces along -a.
+const char* approachAxisThatFits(const std::vector<geometry::PlacedShape>& hand, const Eigen::Vector3d& box_size) {
+  struct Direction {
+    const char* facing;  // the axis opposite this direction
+    Eigen::Vector3d axis;
+  };
+  static const std::array<Direction, 6> kDirections{{{"-x", Eigen::Vector3d::UnitX()},
+                                                     {"+x", -Eigen::Vector3d::UnitX()},
+                                                     {"-y", Eigen::Vector3d::UnitY()},
+                                                     {"+y", -Eigen::Vector3d::UnitY()},
+                                                     {"-z", Eigen::Vector3d::UnitZ()},
+                                                     {"+z", -Eigen::Vector3d::UnitZ()}}};
+  const Direction* farthest = nullptr;
+  double reach = -INFINITY;
+  for (const Direction& direction : kDirections) {
+    double along = -INFINITY;
+    for (const geometry::PlacedShape& shape : hand) along = std::max(along, geometry::supportAlong(shape.shape, shape.offset, direction.axis));
+    if (along > reach) {
+      reach = along;
+      farthest = &direction;
+    }
+  }
+  if (farthest == nullptr || farthest->axis.z() < -0.5) return nullptr;  // behind the tool origin: as it should be
+  Pose turn = Pose::Identity();  // the hand in a frame whose z is the axis the palm faces along
+  turn.linear() = Eigen::Quaterniond::FromTwoVectors(-farthest->axis, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<geometry::PlacedShape> turned = hand;
+  for (geometry::PlacedShape& shape : turned) shape.offset = turn * shape.offset;
+  return GripperGrasps(turned, box_size).canGraspAny() ? farthest->facing : nullptr;
 }
 
 }  // namespace
@@ -177,7 +220,7 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     // link: the grasps need them locked at an opening that fits the box.
     std::string moving, example;
     for (const RobotSystem& robot : robots_) {
-      const std::vector<std::string> fingers = handJoints(*robot.model, robot.tool_link);
+      const std::vector<std::string> fingers = fingerJoints(*robot.model, robot.tool_link);
       if (fingers.empty()) continue;
       std::string list;
       for (const std::string& joint : fingers) list += (list.empty() ? "" : ", ") + joint;
@@ -187,6 +230,14 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     if (!moving.empty())
       message << "; the fingers of " << moving << " move on joints of their own: dcgplan grasps with fixed fingers, so lock"
               << " those joints at an opening that fits the box (robots[i].locked_joints, e.g. {" << example << ": VALUE})";
+    // A tool frame turned the wrong way: the fingers would hold the box about another tool axis.
+    std::string turned;
+    for (const RobotSystem& robot : robots_)
+      if (const char* axis = approachAxisThatFits(robot.hand, scenario_.object.size))
+        turned += (turned.empty() ? "" : ", ") + robot.spec->name + " (along its " + axis + " axis)";
+    if (!turned.empty())
+      message << "; the fingers of " << turned << " would hold it if the tool frame's z axis pointed that way:"
+              << " the tool link's z must point out of the palm, between the fingers";
     throw InputError(scenario_.diagnosticAt("/object/size", message.str()));
   }
 }
