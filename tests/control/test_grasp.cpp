@@ -207,26 +207,32 @@ TEST_CASE("fingers on joints of their own are named, with how to lock them") {
   for (const RobotSystem& robot : system.robots()) CHECK(robot.grasps.canGraspAny());
 }
 
-TEST_CASE("the closing direction is found from where the fingertips are: x for our arm, y when turned") {
+TEST_CASE("the closing direction is found from where the fingertips are: x for our arm, y or a diagonal when turned") {
   CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.05)).closingDirection() == Eigen::Vector3d::UnitX());
-  // The same gripper turned by 90 degrees about the approach axis closes along the tool's y.
-  std::vector<geometry::PlacedShape> turned = ourGripper();
-  Pose turn = Pose::Identity();
-  turn.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  for (geometry::PlacedShape& s : turned) s.offset = turn * s.offset;
   const Eigen::Vector3d box(0.04, 0.06, 0.10);
-  const GripperGrasps straight(ourGripper(), box), rotated(turned, box);
-  CHECK(rotated.closingDirection() == Eigen::Vector3d::UnitY());
-  for (int palm = 0; palm < 3; ++palm)
-    for (int closing = 0; closing < 3; ++closing) {
-      if (palm == closing) continue;
-      CHECK(rotated.fit(palm, closing).fits == straight.fit(palm, closing).fits);
-      CHECK(rotated.fit(palm, closing).offset == Approx(straight.fit(palm, closing).offset).margin(1e-9));
-    }
-  // The chosen grasp puts the tool's closing direction along the cube's closing axis.
-  const std::optional<GraspChoice> choice = chooseGrasp(4, AxisSet(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), rotated);
-  REQUIRE(choice);
-  const Eigen::Vector3d closing_in_object = choice->tool_in_object * rotated.closingDirection();
-  CHECK(std::abs(closing_in_object[choice->closing_axis]) == Approx(1.0));
-  CHECK(choice->tool_in_object.col(2).isApprox(-Eigen::Vector3d::UnitZ()));  // palm on +z: approach along -z
+  const GripperGrasps straight(ourGripper(), box);
+  // The same gripper turned about the approach axis: by 90 degrees it closes along the tool's y,
+  // by 45 or -30 degrees along the line through its fingertips, with the same fits.
+  for (const double angle : {M_PI / 2, M_PI / 4, -M_PI / 6}) {
+    INFO("turned by " << angle << " rad");
+    std::vector<geometry::PlacedShape> turned = ourGripper();
+    Pose turn = Pose::Identity();
+    turn.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (geometry::PlacedShape& s : turned) s.offset = turn * s.offset;
+    const GripperGrasps rotated(turned, box);
+    if (angle == M_PI / 2) CHECK(rotated.closingDirection() == Eigen::Vector3d::UnitY());
+    CHECK(std::abs(rotated.closingDirection().dot(turn.linear() * Eigen::Vector3d::UnitX())) == Approx(1.0).margin(1e-9));
+    for (int palm = 0; palm < 3; ++palm)
+      for (int closing = 0; closing < 3; ++closing) {
+        if (palm == closing) continue;
+        CHECK(rotated.fit(palm, closing).fits == straight.fit(palm, closing).fits);
+        CHECK(rotated.fit(palm, closing).offset == Approx(straight.fit(palm, closing).offset).margin(1e-9));
+      }
+    // The chosen grasp puts the tool's closing direction along the cube's closing axis.
+    const std::optional<GraspChoice> choice = chooseGrasp(4, AxisSet(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), rotated);
+    REQUIRE(choice);
+    const Eigen::Vector3d closing_in_object = choice->tool_in_object * rotated.closingDirection();
+    CHECK(std::abs(closing_in_object[choice->closing_axis]) == Approx(1.0));
+    CHECK(choice->tool_in_object.col(2).isApprox(-Eigen::Vector3d::UnitZ()));  // palm on +z: approach along -z
+  }
 }

@@ -267,6 +267,34 @@ TEST_CASE("a grasp far from the tool or at the wrong face is reported", "[verify
   CHECK(report.count(ViolationKind::kObjectContinuity) == 0);
 }
 
+TEST_CASE("a grasp may hold the cube anywhere the fingers reach, not only around the tool frame", "[verify]") {
+  // The held cube moved along the tool's z axis (out of the palm) by `depth`, rigidly.
+  auto heldAt = [](double depth) {
+    testing::Synthetic s = heldCube();
+    for (Eigen::Index k = 0; k < s.result.trajectory.object_pose.rows(); ++k) {
+      const testing::ToolState tool = testing::toolState(s.result, 0, k);
+      const Eigen::Vector3d offset = tool.pose.linear().col(2) * depth;
+      s.result.trajectory.object_pose.row(k).head<3>() += offset.transpose();
+      s.result.trajectory.object_twist.row(k).head<3>() += tool.w.cross(offset).transpose();
+    }
+    s.result.world.object_start_pose = s.result.trajectory.object_pose.row(0).transpose();
+    return verify::verifyResult(s.result);
+  };
+  // Our fingertips reach 25 mm beyond the tool origin. A cube 45 mm out (a small cube held at the
+  // fingertips, the tool frame 15 mm outside it) is a grasp; 70 mm out, the fingers end 15 mm
+  // short of it.
+  const verify::Report at_tips = heldAt(0.045);
+  INFO(describe(at_tips));
+  CHECK(at_tips.count(ViolationKind::kGraspGeometry) == 0);
+  const verify::Report beyond = heldAt(0.07);
+  REQUIRE(beyond.count(ViolationKind::kGraspGeometry) > 0);
+  CHECK_THAT(firstOf(beyond, ViolationKind::kGraspGeometry)->message, Catch::Contains("the fingers end 15.0 mm short of the cube"));
+  // Towards the palm, the tool frame may not leave the cube through its far face.
+  const verify::Report through = heldAt(-0.036);
+  REQUIRE(through.count(ViolationKind::kGraspGeometry) > 0);
+  CHECK_THAT(firstOf(through, ViolationKind::kGraspGeometry)->message, Catch::Contains("the tool frame is 6.0 mm outside the cube"));
+}
+
 TEST_CASE("a pick and place with the arm passes; a release from too high is a jump", "[verify]") {
   const testing::Synthetic s = testing::pickAndPlace(0.0003);  // settles by 0.3 mm
   const verify::Report report = verify::verifyResult(s.result);

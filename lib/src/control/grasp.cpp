@@ -1,30 +1,76 @@
 #include "dcgplan/control/grasp.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "dcgplan/geometry/distance.hpp"
 #include "tuning.hpp"
 
 namespace dcgplan::control {
 
-GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size) {
-  if (gripper.empty()) return;
-  std::vector<geometry::ConvexShape> shapes;
-  for (const geometry::PlacedShape& s : gripper) shapes.emplace_back(s.shape);
+namespace {
+
+constexpr double kFingertipDepth = 0.01;  // m: shapes reaching this close to the tip are fingertips
+
+// The direction in the tool's x-y plane of the line through the fingertips: the principal axis of
+// their centres (a gripper whose tool frame is turned about the approach axis, such as a flange
+// frame 45 degrees from the hand's).
+Eigen::Vector3d fingertipLine(const std::vector<geometry::PlacedShape>& gripper, double tip) {
+  std::vector<Eigen::Vector2d> centres;
+  for (const geometry::PlacedShape& s : gripper) {
+    if (geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()) < tip - kFingertipDepth) continue;
+    Eigen::Vector2d centre;
+    for (int axis = 0; axis < 2; ++axis) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+      centre[axis] = 0.5 * (geometry::supportAlong(s.shape, s.offset, e) - geometry::supportAlong(s.shape, s.offset, -e));
+    }
+    centres.push_back(centre);
+  }
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& c : centres) mean += c / static_cast<double>(centres.size());
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& c : centres) spread += (c - mean) * (c - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> principal(spread);
+  const Eigen::Vector2d line = principal.eigenvectors().col(1);  // the larger eigenvalue's
+  return Eigen::Vector3d(line.x(), line.y(), 0.0).normalized();
+}
+
+}  // namespace
+
+GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_in_tool, const Eigen::Vector3d& box_size) {
+  if (gripper_in_tool.empty()) return;
   double tip = -INFINITY;  // how far the gripper reaches along the approach axis (tool z)
-  for (const geometry::PlacedShape& s : gripper) tip = std::max(tip, geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()));
+  for (const geometry::PlacedShape& s : gripper_in_tool) tip = std::max(tip, geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()));
   // The fingertips (shapes reaching within 1 cm of the tip) lie on both sides of the tool's
   // centre line along the closing axis: an interval along x (or y) that excludes 0.
   int beside[2] = {0, 0};
-  for (const geometry::PlacedShape& s : gripper) {
-    if (geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()) < tip - 0.01) continue;
+  for (const geometry::PlacedShape& s : gripper_in_tool) {
+    if (geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()) < tip - kFingertipDepth) continue;
     for (int axis = 0; axis < 2; ++axis) {
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
       if (geometry::supportAlong(s.shape, s.offset, e) < 0.0 || geometry::supportAlong(s.shape, s.offset, -e) < 0.0) ++beside[axis];
     }
   }
   if (beside[1] > beside[0]) closing_direction_ = Eigen::Vector3d::UnitY();
-  const bool closes_along_y = closing_direction_.y() > 0.5;
+  // Fingertips beside the centre line along both axes alike: the line through them may lie
+  // between x and y. Then the fits are measured in a frame turned about z onto that line.
+  std::vector<geometry::PlacedShape> gripper = gripper_in_tool;
+  if (beside[0] == beside[1]) {
+    const Eigen::Vector3d line = fingertipLine(gripper_in_tool, tip);
+    const double angle = std::atan2(line.y(), line.x());
+    constexpr double kAxisAligned = 1e-6;  // rad: x or y as they are, bit for bit
+    const double from_axis = std::remainder(angle, M_PI / 2);
+    if (std::abs(from_axis) > kAxisAligned && line.allFinite()) {
+      closing_direction_ = line;
+      Pose turn = Pose::Identity();
+      turn.linear() = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      for (geometry::PlacedShape& s : gripper) s.offset = turn * s.offset;
+    }
+  }
+  std::vector<geometry::ConvexShape> shapes;
+  for (const geometry::PlacedShape& s : gripper) shapes.emplace_back(s.shape);
+  const bool closes_along_y = closing_direction_.y() > 1.0 - 1e-12;
   geometry::DistanceSolver solver;
   constexpr double kStep = 0.0005;
   for (int palm = 0; palm < 3; ++palm) {

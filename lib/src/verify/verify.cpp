@@ -309,6 +309,7 @@ class Verifier {
       return false;
     }
     report_.bodies = bodies_.description->bodyCount();
+    finger_reach_.assign(robots_.size(), std::nullopt);
     return true;
   }
 
@@ -614,12 +615,23 @@ class Verifier {
                       opt_.grasp_angle_tolerance * kRadToDeg);
       });
     }
-    // The tool frame is at the cube (inside it) and its z axis (out of the palm) goes into the face.
+    // The tool frame is at the cube: across the palm's axis within the cube's sides, and along it
+    // no farther out on the palm's side than the fingers reach beyond the tool origin (inside the
+    // cube for a tool frame between the fingertips; behind it for a frame at the flange), never
+    // beyond the far face. Its z axis (out of the palm) goes into the face.
     const Eigen::Vector3d tool_in_cube = object_pose_.inverse() * tool.translation();
-    const double outside = ((tool_in_cube.cwiseAbs() - 0.5 * world_.object_size).maxCoeff()) - opt_.grasp_reach_margin;
+    const Eigen::Vector3d half = 0.5 * world_.object_size;
+    Eigen::Vector3d excess = tool_in_cube.cwiseAbs() - half;
+    const int palm_axis = BoxObject::axisOfFace(mode.face);
+    const double out_of_palm_face = BoxObject::faceNormal(mode.face).dot(tool_in_cube);  // > 0 on the palm's side
+    const double short_by = out_of_palm_face - half[palm_axis] - fingerReach(mode.robot);
+    excess[palm_axis] = std::max(-out_of_palm_face - half[palm_axis], short_by);
+    const double outside = excess.maxCoeff() - opt_.grasp_reach_margin;
     if (outside > 0.0) {
       rec_.add(ViolationKind::kGraspGeometry, r.world->name + " reach", k, outside, [&] {
-        return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot, (outside + opt_.grasp_reach_margin) * 1e3);
+        if (excess.maxCoeff() == short_by)
+          return format("%s held by %s: the fingers end %.1f mm short of the cube", cube, robot, short_by * 1e3);
+        return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot, excess.maxCoeff() * 1e3);
       });
     }
     const Eigen::Vector3d face_out = object_pose_.linear() * BoxObject::faceNormal(mode.face);
@@ -630,6 +642,27 @@ class Verifier {
                       mode.name.c_str(), misalign * kRadToDeg, faceLabel(mode.face), opt_.grasp_alignment_tolerance * kRadToDeg);
       });
     }
+  }
+
+  // How far robot r's gripper (the bodies rigid to its tool link) reaches beyond the tool origin
+  // along the tool's z axis: its fingertips. At least 0 (a tool frame at the fingertips).
+  double fingerReach(int r) {
+    std::optional<double>& reach = finger_reach_[static_cast<std::size_t>(r)];
+    if (reach) return *reach;
+    const RobotState& robot = robots_[static_cast<std::size_t>(r)];
+    const Pose tool_inverse = robot.data->link_pose[static_cast<std::size_t>(robot.tool_link)].inverse();
+    const geometry::RobotBodies& bodies = bodies_.robots[static_cast<std::size_t>(r)];
+    double farthest = 0.0;
+    for (const geometry::BodyId body : bodies_.grippers[static_cast<std::size_t>(r)]) {
+      const auto at = std::find(bodies.bodies.begin(), bodies.bodies.end(), body);
+      if (at == bodies.bodies.end()) continue;
+      const int link = bodies.body_link[static_cast<std::size_t>(at - bodies.bodies.begin())];
+      const Pose link_in_tool = tool_inverse * robot.data->link_pose[static_cast<std::size_t>(link)];
+      for (const geometry::PlacedShape& shape : bodies_.description->body(body).shapes)
+        farthest = std::max(farthest, geometry::supportAlong(shape.shape, link_in_tool * shape.offset, Eigen::Vector3d::UnitZ()));
+    }
+    reach = farthest;
+    return farthest;
   }
 
   void checkCollisions(long k) {
@@ -744,6 +777,7 @@ class Verifier {
   Eigen::Quaterniond object_quat_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond object_quat_prev_ = Eigen::Quaterniond::Identity();
   std::optional<Pose> grasp_reference_;
+  std::vector<std::optional<double>> finger_reach_;  // per robot, once its first grasp is checked
   double grasp_reference_t_ = 0.0;
 };
 
