@@ -52,6 +52,23 @@ std::string cube50mmWith(const std::vector<std::pair<std::string, std::string>>&
   return text;
 }
 
+// Our arm's URDF as text, to be edited by a test.
+std::string ourArmUrdf() {
+  std::ifstream in(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / "robots" / "iiwa14_gripper.urdf");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The message with which building the system refuses `scenario` (fails the test if it does not).
+std::string refusalOf(const Scenario& scenario) {
+  try {
+    const System system(scenario);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  FAIL("the scenario was accepted");
+  return {};
+}
+
 }  // namespace
 
 TEST_CASE("cubes that fit between the fingers are held deeper the smaller they are") {
@@ -136,23 +153,17 @@ TEST_CASE("robots without a gripper are refused with a message that names the ca
   const std::string text = cube50mmWith({{"tool_link: tool", "tool_link: link_6"}});
   TempDir dir;
   const Scenario scenario = loadScenario(dir.write("no_gripper.yaml", text));
-  try {
-    const System system(scenario);
-    FAIL("robots without fingers were accepted");
-  } catch (const InputError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("no_gripper.yaml:") && Catch::Contains("object.size") &&
-                             Catch::Contains("tool link of A, B") && Catch::Contains("without a gripper"));
-    // Joint 7 beyond link 6 is a wrist, not a pair of fingers.
-    CHECK_THAT(e.what(), !Catch::Contains("joints of their own"));
-  }
+  const std::string message = refusalOf(scenario);
+  CHECK_THAT(message, Catch::Contains("no_gripper.yaml:") && Catch::Contains("object.size") &&
+                          Catch::Contains("tool link of A, B") && Catch::Contains("without a gripper"));
+  // Joint 7 beyond link 6 is a wrist, not a pair of fingers.
+  CHECK_THAT(message, !Catch::Contains("joints of their own"));
 }
 
 TEST_CASE("a tool frame turned the wrong way is named, with the axis the palm faces along") {
   // The tool frame turned by 90 degrees about y: its z now points along the fingers' closing
   // direction, and the palm faces along the new -x.
-  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
-  std::ifstream in(source / "scenarios" / "robots" / "iiwa14_gripper.urdf");
-  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string urdf = ourArmUrdf();
   const std::string tool = R"(<origin xyz="0 0 0.055" rpy="0 0 0"/>)";
   const std::size_t at = urdf.find(tool, urdf.find("tool_mount"));
   REQUIRE(at != std::string::npos);
@@ -161,22 +172,15 @@ TEST_CASE("a tool frame turned the wrong way is named, with the axis the palm fa
   const std::string urdf_path = dir.write("turned_tool.urdf", urdf).string();
   const Scenario scenario = loadScenario(
       dir.write("turned.yaml", cube50mmWith({{"urdf: ../../../scenarios/robots/iiwa14_gripper.urdf", "urdf: " + urdf_path}})));
-  try {
-    const System system(scenario);
-    FAIL("a turned tool frame was accepted");
-  } catch (const InputError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("no robot can grasp") &&
-                             Catch::Contains("the fingers of A (along its -x axis), B (along its -x axis) would hold it") &&
-                             Catch::Contains("z must point out of the palm"));
-  }
+  CHECK_THAT(refusalOf(scenario), Catch::Contains("no robot can grasp") &&
+                                    Catch::Contains("the fingers of A (along its -x axis), B (along its -x axis) would hold it") &&
+                                    Catch::Contains("z must point out of the palm"));
 }
 
 TEST_CASE("fingers on joints of their own are named, with how to lock them") {
   // Our arm with its fingers on prismatic joints (the right one mimics the left), as grippers'
   // URDFs usually have them.
-  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
-  std::ifstream in(source / "scenarios" / "robots" / "iiwa14_gripper.urdf");
-  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string urdf = ourArmUrdf();
   const std::string limit = R"(<axis xyz="1 0 0"/><limit lower="-0.01" upper="0.01" velocity="0.1" effort="10"/>)";
   for (const std::string name : {"finger_left_mount", "finger_right_mount"}) {
     const std::string fixed = "<joint name=\"" + name + "\" type=\"fixed\">";
@@ -193,14 +197,9 @@ TEST_CASE("fingers on joints of their own are named, with how to lock them") {
   // Unlocked, the fingers are not rigid to the tool link: no grasp, and the message says why.
   const Scenario moving = loadScenario(dir.write("moving.yaml", cube50mmWith({{arm, "urdf: " + urdf_path},
                                                                              {start, "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.0]"}})));
-  try {
-    const System system(moving);
-    FAIL("fingers on joints of their own were accepted");
-  } catch (const InputError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("no robot can grasp") &&
-                             Catch::Contains("the fingers of A (finger_left_mount), B (finger_left_mount) move on joints of their own") &&
-                             Catch::Contains("{finger_left_mount: VALUE}"));
-  }
+  CHECK_THAT(refusalOf(moving), Catch::Contains("no robot can grasp") &&
+                                  Catch::Contains("the fingers of A (finger_left_mount), B (finger_left_mount) move on joints of their own") &&
+                                  Catch::Contains("{finger_left_mount: VALUE}"));
   // Locked where the fixed fingers are, the same arm grasps.
   const Scenario locked = loadScenario(dir.write("locked.yaml", cube50mmWith({{arm, "urdf: " + urdf_path + "\n    locked_joints: {finger_left_mount: 0.0}"}})));
   const System system(locked);
