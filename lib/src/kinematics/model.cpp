@@ -360,7 +360,7 @@ class ModelBuilder {
       if (!std::isfinite(value)) requestError("cannot lock joint '" + name + "' at a non-finite value");
       if (value < jt.limits.lower || value > jt.limits.upper)
         requestError("cannot lock joint '" + name + "' at " + formatNumber(value) + ": outside its limits [" +
-              formatNumber(jt.limits.lower) + ", " + formatNumber(jt.limits.upper) + "]");
+                     formatNumber(jt.limits.lower) + ", " + formatNumber(jt.limits.upper) + "]");
       lock(*j, value);
       m_.locked_[name] = value;
     }
