@@ -237,7 +237,7 @@ TEST_CASE("a placement whose cube drifts past the surface's edge fails as object
   Worker worker(system);
   const State carried = carriedTilted(system, worker, 70.0);
   const SurfaceSpec& table = *system.scenario().findSurface("table");
-  REQUIRE(table.isOver(carried.object_pose.translation(), system.object().halfLongestEdge()));
+  REQUIRE(table.isOver(carried.object_pose.translation(), system.scenario().object.placementRoom()));
 
   const SimulationResult place = simulateController(system, worker, carried, Controller::transition(system.graph().find("table", 5)));
   INFO("placement outcome " << outcomeName(place.outcome) << " after " << place.samples.size() << " steps");

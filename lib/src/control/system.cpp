@@ -202,11 +202,7 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
   for (RobotSystem& robot : robots_) {
     kinematics::KinematicData data(*robot.model);
     kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq));
-    const Pose tool_inverse = data.link_pose[static_cast<std::size_t>(robot.tool_link)].inverse();
-    robot.hand.clear();
-    for (geometry::BodyId body : robot.gripper)
-      for (const geometry::PlacedShape& shape : scene.body(body).shapes)
-        robot.hand.push_back({shape.shape, tool_inverse * data.link_pose[static_cast<std::size_t>(linkOfBody(body))] * shape.offset});
+    robot.hand = geometry::gripperShapes(scene, robot.bodies, *robot.model, robot.tool_link, data);
     robot.grasps = GripperGrasps(robot.hand, scenario_.object.size);
     names += (names.empty() ? "" : ", ") + robot.spec->name;
   }

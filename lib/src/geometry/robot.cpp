@@ -55,6 +55,19 @@ std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::Ki
   return out;
 }
 
+std::vector<PlacedShape> gripperShapes(const SceneDescription& description, const RobotBodies& robot,
+                                       const kinematics::KinematicModel& model, int tool_link,
+                                       const kinematics::KinematicData& data) {
+  const Pose tool_inverse = data.link_pose[static_cast<std::size_t>(tool_link)].inverse();
+  std::vector<PlacedShape> shapes;
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+    if (!model.rigidlyConnected(robot.body_link[i], tool_link)) continue;
+    const Pose link_in_tool = tool_inverse * data.link_pose[static_cast<std::size_t>(robot.body_link[i])];
+    for (const PlacedShape& shape : description.body(robot.bodies[i]).shapes) shapes.push_back({shape.shape, link_in_tool * shape.offset});
+  }
+  return shapes;
+}
+
 void appendHeldObjectPairs(std::span<const BodyId> gripper, BodyId object, std::vector<BodyPair>& out) {
   for (BodyId g : gripper) out.push_back({g, object});
 }

@@ -152,7 +152,7 @@ bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std
   const Eigen::Vector3d span = (scenario.goal.position_max - scenario.goal.position_min) / 2;
   // The central 60 % of the region, or, where that part lies too near the surface's edge for a
   // placement (a region over the edge), anywhere in the region: only where the box can go down.
-  const double room = system_.object().halfLongestEdge();
+  const double room = scenario.object.placementRoom();
   for (int attempt = 0; attempt < kGoalAttempts; ++attempt) {
     const double share = attempt < kGoalAttempts / 2 ? 0.6 : 1.0;
     const Eigen::Vector2d xy(centre.x() + uniformIn(rng, -share, share) * span.x(),
@@ -194,7 +194,7 @@ bool TargetSampler::heldObjectToRelay(const control::State& state, int robot, st
 // The highest surface whose extent holds the point (with room for the box), or nothing.
 const SurfaceSpec* TargetSampler::surfaceUnder(const Eigen::Vector2d& xy) const {
   const Scenario& scenario = system_.scenario();
-  const double margin = scenario.object.size.maxCoeff() / 2;
+  const double margin = scenario.object.placementRoom();
   const SurfaceSpec* best = nullptr;
   for (const SurfaceSpec& surface : scenario.surfaces) {
     if (!surface.isOver(Eigen::Vector3d(xy.x(), xy.y(), surface.pose.translation().z()), margin)) continue;

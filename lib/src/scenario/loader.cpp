@@ -410,7 +410,7 @@ class ScenarioReader {
     // box at the resting height of one of its faces and over the surface's extent. (Checked for
     // horizontal surfaces; a tilted one is taken as it is.)
     // A placement needs the box's half longest edge between the cube's centre and the edges.
-    const double room = scenario.object.size.maxCoeff() / 2;
+    const double room = scenario.object.placementRoom();
     bool on_a_surface = false, over_a_surface = false;
     for (const SurfaceSpec& surface : scenario.surfaces) {
       if (!goal.support.empty() && surface.name != goal.support) continue;

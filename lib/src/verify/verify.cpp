@@ -650,17 +650,10 @@ class Verifier {
     std::optional<double>& reach = finger_reach_[static_cast<std::size_t>(r)];
     if (reach) return *reach;
     const RobotState& robot = robots_[static_cast<std::size_t>(r)];
-    const Pose tool_inverse = robot.data->link_pose[static_cast<std::size_t>(robot.tool_link)].inverse();
-    const geometry::RobotBodies& bodies = bodies_.robots[static_cast<std::size_t>(r)];
     double farthest = 0.0;
-    for (const geometry::BodyId body : bodies_.grippers[static_cast<std::size_t>(r)]) {
-      const auto at = std::find(bodies.bodies.begin(), bodies.bodies.end(), body);
-      if (at == bodies.bodies.end()) continue;
-      const int link = bodies.body_link[static_cast<std::size_t>(at - bodies.bodies.begin())];
-      const Pose link_in_tool = tool_inverse * robot.data->link_pose[static_cast<std::size_t>(link)];
-      for (const geometry::PlacedShape& shape : bodies_.description->body(body).shapes)
-        farthest = std::max(farthest, geometry::supportAlong(shape.shape, link_in_tool * shape.offset, Eigen::Vector3d::UnitZ()));
-    }
+    for (const geometry::PlacedShape& shape : geometry::gripperShapes(*bodies_.description, bodies_.robots[static_cast<std::size_t>(r)],
+                                                                      *robot.model, robot.tool_link, *robot.data))
+      farthest = std::max(farthest, geometry::supportAlong(shape.shape, shape.offset, Eigen::Vector3d::UnitZ()));
     reach = farthest;
     return farthest;
   }

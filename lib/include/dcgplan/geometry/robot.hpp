@@ -39,6 +39,12 @@ void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinema
 // The bodies of the gripper: every link rigidly attached to `tool_link` (fingers, palm, flange).
 std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::KinematicModel& model, int tool_link);
 
+// The shapes of the gripper's bodies (those of gripperBodies) in the tool link's frame, from the
+// link poses of any configuration in `data` (the bodies are rigid to the tool link).
+std::vector<PlacedShape> gripperShapes(const SceneDescription& description, const RobotBodies& robot,
+                                       const kinematics::KinematicModel& model, int tool_link,
+                                       const kinematics::KinematicData& data);
+
 // Pairs (gripper body, object) to pass as DistanceQuery::also_excluded while the gripper holds the
 // object. Appends to `out` (no allocation when it has capacity).
 void appendHeldObjectPairs(std::span<const BodyId> gripper, BodyId object, std::vector<BodyPair>& out);

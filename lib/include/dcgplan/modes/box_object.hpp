@@ -49,9 +49,6 @@ class BoxObject {
 
   // The height of the centre above a surface the box rests on with `face` (half its edge there).
   double restingHeight(int face) const { return size_[axisOfFace(face)] / 2.0; }
-  // Half the longest edge: the box's centre is at least this far inside a surface's edges when
-  // every part of it can be over the surface.
-  double halfLongestEdge() const { return size_.maxCoeff() / 2.0; }
   // The face whose outward normal points most nearly along `down` (in the box's frame).
   static int restingFace(const Eigen::Vector3d& down);
 

@@ -37,6 +37,10 @@ struct ObjectSpec {
   Eigen::Vector3d size = Eigen::Vector3d::Constant(0.06);
   Pose start_pose = Pose::Identity();
   std::string start_support;
+
+  // How far inside a surface's edges a placement needs the cube's centre: half its longest edge
+  // (the planner's placements, the goal targets and the goal region's check all use this).
+  double placementRoom() const { return size.maxCoeff() / 2.0; }
 };
 
 struct SurfaceSpec {

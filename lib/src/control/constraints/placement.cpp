@@ -60,7 +60,7 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
   }
   // In-plane motion is damped during a placement: the cube must already be above the surface.
   const Eigen::Vector3d cube = state.object_pose.translation();
-  if (!surface.isOver(cube, system.object().halfLongestEdge()) || surface.heightAbove(cube) < 0.0) {
+  if (!surface.isOver(cube, system.scenario().object.placementRoom()) || surface.heightAbove(cube) < 0.0) {
     failure = Outcome::kHopeless;
     return nullptr;
   }
