@@ -36,6 +36,8 @@ struct Node {
   std::vector<std::int64_t> switched{};  // children reached by transitions at the first expansion
   bool transitions_done = false;         // all of them (repeat_transitions)
   std::int64_t original = -1;            // the node this one is a copy of (the same state), if any
+  // In a node that is no copy: the first of it and its copies whose transitions were simulated.
+  std::int64_t transitions_of_family = -1;
 };
 
 // A plan: the controllers on the path to a goal node, re-simulated and recorded.
@@ -137,7 +139,10 @@ class Search {
       }
       if (options_.repeat_transitions && all_transitions) {
         std::lock_guard lock(mutex_);
-        nodes_[static_cast<std::size_t>(index)].transitions_done = true;
+        Node& node = nodes_[static_cast<std::size_t>(index)];
+        node.transitions_done = true;
+        Node& family = nodes_[static_cast<std::size_t>(node.original >= 0 ? node.original : index)];
+        if (family.transitions_of_family < 0) family.transitions_of_family = index;
       }
     }
     counters.targets_drawn += sampler.drawn();
@@ -186,8 +191,9 @@ class Search {
 
   // The paper's loop simulates a node's transitions at every expansion, and a copy of a node (the
   // same state) has the same transitions. They are deterministic: the states they reached from
-  // `parent`, or from the node it is a copy of, are added again as new children of `parent`
-  // instead of being simulated again. False when neither has simulated them yet.
+  // `parent`, or from any node with its state (the original or another copy, whichever simulated
+  // them first), are added again as new children of `parent` instead of being simulated again.
+  // False when none has simulated them yet.
   bool addSwitchedAgain(std::int64_t parent) {
     std::vector<Node> copies;
     bool own = true;
@@ -195,8 +201,9 @@ class Search {
       std::lock_guard lock(mutex_);
       const Node& node = nodes_[static_cast<std::size_t>(parent)];
       own = node.transitions_done;
-      const std::int64_t source = own ? parent : node.original;
-      if (source < 0 || !nodes_[static_cast<std::size_t>(source)].transitions_done) return false;
+      const std::int64_t source =
+          own ? parent : nodes_[static_cast<std::size_t>(node.original >= 0 ? node.original : parent)].transitions_of_family;
+      if (source < 0) return false;
       for (std::int64_t child : nodes_[static_cast<std::size_t>(source)].switched) {
         const Node& original = nodes_[static_cast<std::size_t>(child)];
         Node copy{original.state, parent, original.edge};
