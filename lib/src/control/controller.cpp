@@ -168,7 +168,9 @@ class Simulation {
   std::optional<Outcome> checkEnd() {
     if (controller_.kind == Controller::Kind::kRandom) {
       const double error = (controller_.target_q - state_.q).cwiseAbs().maxCoeff();
-      if (error < kConvergedJointError && state_.qd.cwiseAbs().maxCoeff() < kConvergedJointVelocity) return Outcome::kConverged;
+      const double converged_error = profile_ ? kConvergedJointError : kPullConvergedJointError;
+      const double converged_velocity = profile_ ? kConvergedJointVelocity : kPullConvergedJointVelocity;
+      if (error < converged_error && state_.qd.cwiseAbs().maxCoeff() < converged_velocity) return Outcome::kConverged;
       return progress(error, kStallWindow, 0.99) ? std::nullopt : std::optional<Outcome>(Outcome::kStalled);
     }
     const TargetAssessment assessment = model_->target()->assess(context_, *model_->targetData());

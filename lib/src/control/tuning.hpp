@@ -31,8 +31,10 @@ inline constexpr double kBrakingFraction = 0.5;               // of the accelera
 inline constexpr double kHopelessWindow = 0.5;                // s
 inline constexpr double kHopelessShrink = 0.9;                // residual must fall below this fraction
 inline constexpr double kStallWindow = 0.5;                   // s
-inline constexpr double kConvergedJointError = 0.01;          // rad
+inline constexpr double kConvergedJointError = 0.01;          // rad, a timed random motion
 inline constexpr double kConvergedJointVelocity = 0.02;       // rad/s
+inline constexpr double kPullConvergedJointError = 0.05;      // rad, the PD pull: its exponential tail
+inline constexpr double kPullConvergedJointVelocity = 0.5;    //   (about Kd/2 times the error) is cut
 
 inline constexpr double kDistanceAccuracy = 1e-5;  // m, of the barriers' signed distances
 inline const IkOptions kReachCheck{60, 2e-3, 0.02, 0.05, 0.02};
