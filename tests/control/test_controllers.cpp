@@ -278,6 +278,47 @@ TEST_CASE("a placement that would put the hand into the table is refused at once
   CHECK(!tried.samples.empty());
 }
 
+TEST_CASE("a grasp whose hand would reach into the table under the cube is refused at once; without fail-fast it never switches") {
+  // A's palm on the cube's -y face: the fingers close along x, and link 7 (4.5 cm in radius, rigid
+  // with the tool) lies behind the palm, lower than the 3 cm half-height of the resting cube.
+  auto graspFromSide = [](bool fail_fast) {
+    Scenario scenario = benchmark(1);
+    scenario.controller.fail_fast = fail_fast;
+    const System system(scenario);
+    Worker worker(system);
+    const State start = startState(system);
+    return simulateController(system, worker, start, Controller::transition(system.graph().find("A", 3)));
+  };
+  const SimulationResult refused = graspFromSide(true);
+  CHECK(refused.outcome == Outcome::kNoGrasp);
+  CHECK(refused.samples.empty());
+  const SimulationResult tried = graspFromSide(false);
+  INFO("without fail-fast: " << outcomeName(tried.outcome) << " after " << tried.samples.size() << " steps");
+  CHECK(tried.outcome != Outcome::kSwitched);
+  CHECK(!tried.samples.empty());
+
+  // The rule itself: the same side grasp of a box twice as tall leaves the hand above the table,
+  // and the grasp from above never reaches past the face the cube rests on.
+  const Scenario scenario = benchmark(1);
+  const System system(scenario);
+  const RobotSystem& arm = system.robot(0);
+  const SurfaceSpec& table = scenario.surfaces[0];
+  const Eigen::Vector3d on_table = scenario.object.start_pose.translation();
+  constexpr int kMinusY = 3, kPlusZ = 4, kMinusZ = 5;
+  const auto grasp = [&](int palm_face, const GripperGrasps& grasps) {
+    const auto choice = chooseGrasp(palm_face, AxisSet::of(2), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), grasps);
+    REQUIRE(choice.has_value());
+    return graspOf(*choice, palm_face);
+  };
+  CHECK(handReachesIntoSurface(arm.hand, grasp(kMinusY, arm.grasps), kMinusZ, 0.03, table, on_table));
+  CHECK_FALSE(handReachesIntoSurface(arm.hand, grasp(kPlusZ, arm.grasps), kMinusZ, 0.03, table, on_table));
+  const GripperGrasps tall(arm.hand, Eigen::Vector3d(0.06, 0.06, 0.12));
+  CHECK_FALSE(handReachesIntoSurface(arm.hand, grasp(kMinusY, tall), kMinusZ, 0.06, table, on_table));
+  // Beyond the table's edge the hand has room below the surface's plane.
+  const Eigen::Vector3d at_edge(0.0, 1.2, 0.03);
+  CHECK_FALSE(handReachesIntoSurface(arm.hand, grasp(kMinusY, arm.grasps), kMinusZ, 0.03, table, at_edge));
+}
+
 TEST_CASE("benchmark 5: grasping the cube from the moving belt") {
   const Scenario scenario = benchmark(5);
   const System system(scenario);

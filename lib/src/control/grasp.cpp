@@ -162,4 +162,30 @@ AxisSet heldAxes(const Pose& grasp, const GripperGrasps& gripper) {
   return BoxObject::graspAxes(palm_face, closing_axis);
 }
 
+Pose graspOf(const GraspChoice& choice, int face) {
+  Pose tool_in_object = Pose::Identity();
+  tool_in_object.linear() = choice.tool_in_object;
+  tool_in_object.translation() = choice.fit.offset * BoxObject::faceNormal(face);
+  return tool_in_object.inverse();
+}
+
+bool handReachesIntoSurface(const std::vector<geometry::PlacedShape>& hand, const Pose& grasp, int face,
+                            double half_height, const SurfaceSpec& surface, const Eigen::Vector3d& box_position) {
+  const Pose tool_in_box = grasp.inverse();
+  const Eigen::Vector3d normal = BoxObject::faceNormal(face);
+  double past_face = -INFINITY;  // how far the hand reaches past the face's plane
+  double radius = 0.0;           // about the box's centre, holding all of the hand
+  for (const geometry::PlacedShape& shape : hand) {
+    const Pose pose = tool_in_box * shape.offset;
+    past_face = std::max(past_face, geometry::supportAlong(shape.shape, pose, normal) - half_height);
+    Eigen::Vector3d corner;  // of the shape's bounding box in the box frame, farthest from the centre
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+      corner[axis] = std::max(std::abs(geometry::supportAlong(shape.shape, pose, e)), std::abs(geometry::supportAlong(shape.shape, pose, -e)));
+    }
+    radius = std::max(radius, corner.norm());
+  }
+  return past_face > -tuning::kFailDistance && surface.isOver(box_position, radius);
+}
+
 }  // namespace dcgplan::control

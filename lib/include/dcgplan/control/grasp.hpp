@@ -9,6 +9,7 @@
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/shapes.hpp"
 #include "dcgplan/modes/box_object.hpp"
+#include "dcgplan/scenario/scenario.hpp"
 
 namespace dcgplan::control {
 
@@ -67,6 +68,16 @@ struct GraspChoice {
 // resting face, or the other gripper's palm and fingers). Nothing if no axis is free.
 std::optional<GraspChoice> chooseGrasp(int face, AxisSet busy_axes, const Eigen::Matrix3d& object_rotation,
                                        const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper);
+
+// The object's pose in the tool frame when the tool holds it by `choice` with the palm on `face`.
+Pose graspOf(const GraspChoice& choice, int face);
+
+// Whether a hand holding the box by `grasp` (the box's pose in the tool frame) would reach into
+// `surface` with the box resting on `face` at `box_position`: some part of the hand (`hand`: the
+// shapes rigid with the tool, in the tool frame) lies past that face's plane, and all of it is over
+// the surface. Then the hand cannot hold the box there, whatever the arm's configuration.
+bool handReachesIntoSurface(const std::vector<geometry::PlacedShape>& hand, const Pose& grasp, int face,
+                            double half_height, const SurfaceSpec& surface, const Eigen::Vector3d& box_position);
 
 // The palm face and the closing axis (0 x, 1 y, 2 z) of a grasp given as the object's pose in the
 // tool frame of `gripper`.

@@ -56,6 +56,18 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
     failure = Outcome::kNoGrasp;
     return nullptr;
   }
+  // Fail fast: the hand is rigid with the tool, so where it would lie around the resting cube does
+  // not depend on the arm; a hand that reaches into the surface under the cube can never take it.
+  if (params.fail_fast && holder < 0) {
+    const int surface = system.surfaceOfMode(state.mode);
+    const int resting_face = system.graph().mode(state.mode).face;
+    if (surface >= 0 &&
+        handReachesIntoSurface(robot.hand, graspOf(*choice, face), resting_face, system.object().restingHeight(resting_face),
+                               system.scenario().surfaces[static_cast<std::size_t>(surface)], state.object_pose.translation())) {
+      failure = Outcome::kNoGrasp;
+      return nullptr;
+    }
+  }
   // In a hand-over the holder also moves the cube towards the taker in the same QP, so where the
   // cube is now is only a heuristic there (controller.handover_reach_check).
   const bool check_reach = params.fail_fast && (holder < 0 || params.handover_reach_check);

@@ -8,36 +8,6 @@
 
 namespace dcgplan::control {
 
-namespace {
-
-// How a hand holding the cube by `grasp` (the cube's pose in the tool frame) lies around the cube:
-// how far it reaches past the plane of `face` (negative: it stays behind it), and a radius about
-// the cube's centre that holds all of it.
-struct HandAroundCube {
-  double past_face = -INFINITY;
-  double radius = 0.0;
-};
-
-HandAroundCube handAroundCube(const std::vector<geometry::PlacedShape>& hand, const Pose& grasp, int face,
-                              double half_height) {
-  HandAroundCube out;
-  const Pose tool_in_cube = grasp.inverse();
-  const Eigen::Vector3d normal = BoxObject::faceNormal(face);
-  for (const geometry::PlacedShape& shape : hand) {
-    const Pose pose = tool_in_cube * shape.offset;
-    out.past_face = std::max(out.past_face, geometry::supportAlong(shape.shape, pose, normal) - half_height);
-    Eigen::Vector3d corner;  // of the shape's bounding box in the cube frame, farthest from the centre
-    for (int axis = 0; axis < 3; ++axis) {
-      const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
-      corner[axis] = std::max(std::abs(geometry::supportAlong(shape.shape, pose, e)), std::abs(geometry::supportAlong(shape.shape, pose, -e)));
-    }
-    out.radius = std::max(out.radius, corner.norm());
-  }
-  return out;
-}
-
-}  // namespace
-
 std::unique_ptr<Placement> Placement::make(const System& system, const State& state, int to_mode,
                                            const ControllerParameters& params, Outcome& failure) {
   const int face = system.graph().mode(to_mode).face;
@@ -68,8 +38,7 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
   // that face's plane (a palm on a side face of a box smaller than the hand) would end inside the
   // surface wherever all of it is over the surface.
   if (params.fail_fast) {
-    const HandAroundCube hand = handAroundCube(system.robot(holder).hand, state.grasp, face, half_height);
-    if (hand.past_face > -kFailDistance && surface.isOver(cube, hand.radius)) {
+    if (handReachesIntoSurface(system.robot(holder).hand, state.grasp, face, half_height, surface, cube)) {
       failure = Outcome::kHopeless;
       return nullptr;
     }
