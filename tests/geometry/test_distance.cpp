@@ -358,6 +358,54 @@ TEST_CASE("a looser accuracy keeps every distance within it (the controllers' 1e
   CHECK(loose.fallbackCount() == 0);
 }
 
+TEST_CASE("two cylinders with coplanar axes get GJK's distances from their rectangles in that plane", "[distance]") {
+  DistanceSolver shortcut, gjk_only;
+  gjk_only.setCoplanarCylinderShortcut(false);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), radius(0.02, 0.08), length(0.03, 0.3);
+  int answered = 0, separated = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Cylinder a{radius(rng), length(rng)}, b{radius(rng), length(rng)};
+    // Both axes in the plane z = 0 of a random frame: through a common point, or parallel.
+    const Pose frame = randomPose(rng, 0.3);
+    const auto inPlane = [&](double angle, const Eigen::Vector3d& centre) {
+      Pose p = Pose::Identity();  // a cylinder's axis is its z: turn z into the plane's direction `angle`
+      p.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                   Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      p.translation() = centre;
+      return frame * p;
+    };
+    const double angle_a = M_PI * unit(rng), angle_b = i % 10 == 0 ? angle_a : M_PI * unit(rng);
+    const Eigen::Vector3d centre_a(0.2 * unit(rng), 0.2 * unit(rng), 0.0), centre_b(0.2 * unit(rng), 0.2 * unit(rng), 0.0);
+    const Pose pa = inPlane(angle_a, centre_a), pb = inPlane(angle_b, centre_b);
+    const std::size_t before = shortcut.coplanarCylinderCount();
+    const SignedDistance r = checked(shortcut, a, pa, b, pb, kCurved);
+    const bool took_shortcut = shortcut.coplanarCylinderCount() > before;
+    const SignedDistance reference = gjk_only.compute(ConvexShape(a), pa, ConvexShape(b), pb);
+    CHECK(r.distance == Approx(reference.distance).margin(kCurved));
+    if (took_shortcut) {
+      ++answered;
+      CHECK(r.distance > 0.0);
+      // Exact: the support gap along the normal (a lower bound) equals the witnesses' distance.
+      const double gap = -supportAlong(a, pa, -r.normal) - supportAlong(b, pb, r.normal);
+      CHECK(gap == Approx(r.distance).margin(1e-12));
+      CHECK(std::abs(r.normal.dot(frame.linear().col(2))) < 1e-12);  // in the plane
+    }
+    separated += reference.distance > 0.0;
+  }
+  CHECK(gjk_only.coplanarCylinderCount() == 0);
+  CHECK(answered == separated);  // every separated pair, and only those
+  CHECK(separated > 500);
+  // Axes that miss each other (skew) go to GJK.
+  const Cylinder c{0.05, 0.2};
+  Pose skew = Pose::Identity();
+  skew.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  skew.translation() = Eigen::Vector3d(0.3, 0.0, 0.01);
+  const std::size_t before = shortcut.coplanarCylinderCount();
+  checked(shortcut, c, Pose::Identity(), c, skew, kCurved);
+  CHECK(shortcut.coplanarCylinderCount() == before);
+}
+
 TEST_CASE("the box-face shortcut gives GJK's distances and valid witness points", "[distance]") {
   DistanceSolver shortcut, gjk_only;
   gjk_only.setBoxFaceShortcut(false);

@@ -221,6 +221,71 @@ bool boxFaceDistance(const btConvexShape& shape, const btTransform& shape_pose, 
   return false;
 }
 
+// The exact distance between two cylinders whose axes lie in one plane (they meet or are parallel,
+// as the links on either side of a wrist joint). The reflection through that plane maps each
+// cylinder onto itself, so for separated cylinders the midpoints of a closest pair and of its
+// mirror image are a closest pair in the plane (the distance is convex), where each cylinder is a
+// rectangle: its axis segment widened by its radius. Their distance is that of the nearest corner
+// of one to an edge of the other. False for cylinders whose axes are skew, that overlap or touch.
+bool coplanarCylinderDistance(const Cylinder& a, const Pose& pose_a, const Cylinder& b, const Pose& pose_b,
+                              SignedDistance* out) {
+  const Eigen::Vector3d axis_a = pose_a.linear().col(2), axis_b = pose_b.linear().col(2);
+  const Eigen::Vector3d between = pose_b.translation() - pose_a.translation();
+  Eigen::Vector3d plane_normal = axis_a.cross(axis_b);
+  if (plane_normal.norm() < 1e-9) plane_normal = axis_a.cross(between);  // parallel axes
+  if (plane_normal.norm() < 1e-9) plane_normal = axis_a.unitOrthogonal();  // the same line
+  plane_normal.normalize();
+  if (std::abs(plane_normal.dot(between)) > 1e-12) return false;  // skew axes
+  // In-plane coordinates: x along A's axis, y across it, origin at A's centre.
+  const Eigen::Vector3d across = plane_normal.cross(axis_a);
+  const auto inPlane = [&](const Eigen::Vector3d& v) { return Eigen::Vector2d(axis_a.dot(v), across.dot(v)); };
+  const Eigen::Vector2d centre_b = inPlane(between), along_b = inPlane(axis_b).normalized();
+  const Eigen::Vector2d side_b(-along_b.y(), along_b.x());
+  const std::array<Eigen::Vector2d, 2> axes_a{Eigen::Vector2d::UnitX(), Eigen::Vector2d::UnitY()};
+  const std::array<Eigen::Vector2d, 2> axes_b{along_b, side_b};
+  const Eigen::Vector2d half_a(a.length / 2, a.radius), half_b(b.length / 2, b.radius);
+  // Separated along one of the four edge normals, or not at all (rectangles are convex polygons).
+  bool separated = false;
+  for (const auto& axes : {axes_a, axes_b})
+    for (const Eigen::Vector2d& n : axes) {
+      const double reach_a = half_a.x() * std::abs(n.x()) + half_a.y() * std::abs(n.y());
+      const double reach_b = half_b.x() * std::abs(n.dot(along_b)) + half_b.y() * std::abs(n.dot(side_b));
+      separated = separated || std::abs(n.dot(centre_b)) > reach_a + reach_b;
+    }
+  if (!separated) return false;
+  std::array<Eigen::Vector2d, 4> corners_a, corners_b;
+  for (int k = 0; k < 4; ++k) {
+    const double sx = (k & 1) ? 1.0 : -1.0, sy = (k & 2) ? 1.0 : -1.0;
+    corners_a[static_cast<std::size_t>(k)] = Eigen::Vector2d(sx * half_a.x(), sy * half_a.y());
+    corners_b[static_cast<std::size_t>(k)] = centre_b + sx * half_b.x() * along_b + sy * half_b.y() * side_b;
+  }
+  constexpr std::array<std::array<int, 2>, 4> kEdges{{{0, 1}, {1, 3}, {3, 2}, {2, 0}}};
+  double best = INFINITY;
+  Eigen::Vector2d on_a, on_b;
+  const auto consider = [&](const Eigen::Vector2d& corner, const std::array<Eigen::Vector2d, 4>& other, bool corner_of_a) {
+    for (const auto& [i, j] : kEdges) {
+      const Eigen::Vector2d p = other[static_cast<std::size_t>(i)], edge = other[static_cast<std::size_t>(j)] - p;
+      const double t = std::clamp((corner - p).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
+      const Eigen::Vector2d nearest = p + t * edge;
+      const double d = (corner - nearest).norm();
+      if (d < best) {
+        best = d;
+        on_a = corner_of_a ? corner : nearest;
+        on_b = corner_of_a ? nearest : corner;
+      }
+    }
+  };
+  for (const Eigen::Vector2d& corner : corners_a) consider(corner, corners_b, true);
+  for (const Eigen::Vector2d& corner : corners_b) consider(corner, corners_a, false);
+  if (!(best > 1e-12)) return false;  // touching: no normal
+  const auto inWorld = [&](const Eigen::Vector2d& p) { return Eigen::Vector3d(pose_a.translation() + p.x() * axis_a + p.y() * across); };
+  out->point_a = inWorld(on_a);
+  out->point_b = inWorld(on_b);
+  out->distance = best;
+  out->normal = (out->point_a - out->point_b) / best;
+  return true;
+}
+
 // The centre of a shape's local bounding box, in the world.
 Eigen::Vector3d worldCentre(const ConvexShape& shape, const Pose& pose) {
   return pose * (0.5 * (shape.localBounds().min + shape.localBounds().max));
@@ -307,6 +372,15 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
       face.normal = -face.normal;
       ++box_face_hits_;
       return face;
+    }
+  }
+  if (coplanar_cylinders_) {
+    const auto* cylinder_a = std::get_if<Cylinder>(&a.description());
+    const auto* cylinder_b = std::get_if<Cylinder>(&b.description());
+    SignedDistance planar;
+    if (cylinder_a != nullptr && cylinder_b != nullptr && coplanarCylinderDistance(*cylinder_a, pose_a, *cylinder_b, pose_b, &planar)) {
+      ++coplanar_cylinder_hits_;
+      return planar;
     }
   }
   const bool hinted = normal_hint != nullptr && normal_hint->squaredNorm() > 0.25;

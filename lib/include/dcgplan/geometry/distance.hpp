@@ -81,6 +81,11 @@ class DistanceSolver {
   void setBoxFaceShortcut(bool on) { box_faces_ = on; }
   // How many queries the box-face shortcut answered.
   std::size_t boxFaceCount() const { return box_face_hits_; }
+  // Two separated cylinders whose axes lie in one plane (the links on either side of a wrist
+  // joint) get their exact distance from the rectangles they cut out of that plane, without GJK
+  // (on by default; off, for comparison).
+  void setCoplanarCylinderShortcut(bool on) { coplanar_cylinders_ = on; }
+  std::size_t coplanarCylinderCount() const { return coplanar_cylinder_hits_; }
 
  private:
   // `*lower`: for a separated result, the support gap along its normal (a lower bound of the
@@ -94,6 +99,8 @@ class DistanceSolver {
   double accuracy_ = 1e-10;
   bool box_faces_ = true;
   std::size_t box_face_hits_ = 0;
+  bool coplanar_cylinders_ = true;
+  std::size_t coplanar_cylinder_hits_ = 0;
 };
 
 }  // namespace dcgplan::geometry
