@@ -277,9 +277,24 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
   o.selection = planning::NodeSelection::kUniform;
   o.targets = planning::TargetSampling::kUniform;
   o.min_random_duration = 0.0;
+  o.shortcut = false;  // as the preset: shortened plans would add states of their own
+  o.prune = false;
   o.save_tree = true;
   o.repeat_transitions = true;
+  // Which (state, mode) transitions the search simulates: each at most once.
+  std::map<std::vector<double>, int> simulated;
+  o.on_transition = [&](const control::State& from, int to_mode) {
+    std::vector<double> key{static_cast<double>(from.mode), static_cast<double>(to_mode), from.t};
+    key.insert(key.end(), from.q.data(), from.q.data() + from.q.size());
+    key.insert(key.end(), from.qd.data(), from.qd.data() + from.qd.size());
+    ++simulated[key];
+  };
   const Recorded paper = planned(system, o);
+  o.on_transition = nullptr;
+  REQUIRE(!simulated.empty());
+  int repeated = 0;
+  for (const auto& [key, times] : simulated) repeated += times > 1;
+  CHECK(repeated == 0);
   const RunStatistics& st = paper.statistics;
   // At least one draw per iteration; some draws put the arm into the table and are refused.
   CHECK(st.random_targets_sampled >= st.iterations);

@@ -126,6 +126,7 @@ class Search {
           break;
         }
         if (id == 0) sampleProgress(false);
+        if (options_.on_transition) options_.on_transition(state, next);
         const control::Controller transition = control::Controller::transition(next);
         const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
         counters.add(switched, state.mode, next);

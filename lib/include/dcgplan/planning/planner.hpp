@@ -130,6 +130,9 @@ struct PlannerOptions {
   std::function<void(const std::string&)> on_verify_failure;  // the check's finding, per rejected plan
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
   std::function<void(const ProgressSample&)> on_progress;  // about once a second
+  // Each transition the search simulates: from which state, to which mode (for tests: the
+  // transitions of a state are simulated once, however many copies of it are expanded).
+  std::function<void(const control::State&, int to_mode)> on_transition;
   // A planner's own parameters by name (OMPL's planners: their ParamSet, see plannerParameters);
   // makePlanner throws std::invalid_argument for a name the planner does not have. The dcg
   // search's parameters are the fields above.
