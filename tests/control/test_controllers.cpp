@@ -250,6 +250,19 @@ TEST_CASE("a placement whose cube drifts past the surface's edge fails as object
   CHECK(last.z() < 0.03 + 0.001);
 }
 
+// A fail-fast rule: with it the transition `run(fail_fast)` ends at once as `refusal`; without it
+// the same transition runs and still never switches.
+template <typename Run>
+void checkRefusedAtOnce(const Run& run, Outcome refusal) {
+  const SimulationResult refused = run(true);
+  CHECK(refused.outcome == refusal);
+  CHECK(refused.samples.empty());
+  const SimulationResult tried = run(false);
+  INFO("without fail-fast: " << outcomeName(tried.outcome) << " after " << tried.samples.size() << " steps");
+  CHECK(tried.outcome != Outcome::kSwitched);
+  CHECK(!tried.samples.empty());
+}
+
 TEST_CASE("a placement that would put the hand into the table is refused at once; without fail-fast it never switches") {
   // A's palm on +z, tilted 45 degrees: a side face that the fingers leave free can face down, but
   // the hand, wider than the cube, reaches past that face's plane.
@@ -269,13 +282,7 @@ TEST_CASE("a placement that would put the hand into the table is refused at once
     REQUIRE(downward(face) > 0.5);  // facing down within 60 degrees: the tilt rule lets it through
     return simulateController(system, worker, carried, Controller::transition(system.graph().find("table", face)));
   };
-  const SimulationResult refused = placeOnSide(true);
-  CHECK(refused.outcome == Outcome::kHopeless);
-  CHECK(refused.samples.empty());
-  const SimulationResult tried = placeOnSide(false);
-  INFO("without fail-fast: " << outcomeName(tried.outcome) << " after " << tried.samples.size() << " steps");
-  CHECK(tried.outcome != Outcome::kSwitched);
-  CHECK(!tried.samples.empty());
+  checkRefusedAtOnce(placeOnSide, Outcome::kHopeless);
 }
 
 TEST_CASE("a grasp whose hand would reach into the table under the cube is refused at once; without fail-fast it never switches") {
@@ -289,13 +296,7 @@ TEST_CASE("a grasp whose hand would reach into the table under the cube is refus
     const State start = startState(system);
     return simulateController(system, worker, start, Controller::transition(system.graph().find("A", 3)));
   };
-  const SimulationResult refused = graspFromSide(true);
-  CHECK(refused.outcome == Outcome::kNoGrasp);
-  CHECK(refused.samples.empty());
-  const SimulationResult tried = graspFromSide(false);
-  INFO("without fail-fast: " << outcomeName(tried.outcome) << " after " << tried.samples.size() << " steps");
-  CHECK(tried.outcome != Outcome::kSwitched);
-  CHECK(!tried.samples.empty());
+  checkRefusedAtOnce(graspFromSide, Outcome::kNoGrasp);
 
   // The rule itself: the same side grasp of a box twice as tall leaves the hand above the table,
   // and the grasp from above never reaches past the face the cube rests on.
