@@ -309,7 +309,7 @@ TEST_CASE("a grasp whose hand would reach into the table under the cube is refus
   const auto grasp = [&](int palm_face, const GripperGrasps& grasps) {
     const auto choice = chooseGrasp(palm_face, AxisSet::of(2), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), grasps);
     REQUIRE(choice.has_value());
-    return graspOf(*choice, palm_face);
+    return toolInObject(*choice, palm_face).inverse();
   };
   CHECK(handReachesIntoSurface(arm.hand, grasp(kMinusY, arm.grasps), kMinusZ, 0.03, table, on_table));
   CHECK_FALSE(handReachesIntoSurface(arm.hand, grasp(kPlusZ, arm.grasps), kMinusZ, 0.03, table, on_table));

@@ -162,11 +162,11 @@ AxisSet heldAxes(const Pose& grasp, const GripperGrasps& gripper) {
   return BoxObject::graspAxes(palm_face, closing_axis);
 }
 
-Pose graspOf(const GraspChoice& choice, int face) {
-  Pose tool_in_object = Pose::Identity();
-  tool_in_object.linear() = choice.tool_in_object;
-  tool_in_object.translation() = choice.fit.offset * BoxObject::faceNormal(face);
-  return tool_in_object.inverse();
+Pose toolInObject(const GraspChoice& choice, int face) {
+  Pose tool = Pose::Identity();
+  tool.linear() = choice.tool_in_object;
+  tool.translation() = choice.fit.offset * BoxObject::faceNormal(face);
+  return tool;
 }
 
 bool handReachesIntoSurface(const std::vector<geometry::PlacedShape>& hand, const Pose& grasp, int face,

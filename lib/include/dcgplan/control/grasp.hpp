@@ -69,8 +69,9 @@ struct GraspChoice {
 std::optional<GraspChoice> chooseGrasp(int face, AxisSet busy_axes, const Eigen::Matrix3d& object_rotation,
                                        const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper);
 
-// The object's pose in the tool frame when the tool holds it by `choice` with the palm on `face`.
-Pose graspOf(const GraspChoice& choice, int face);
+// The tool's pose in the object frame when it holds the object by `choice` with the palm on `face`
+// (the inverse of the grasp, the object's pose in the tool frame).
+Pose toolInObject(const GraspChoice& choice, int face);
 
 // Whether a hand holding the box by `grasp` (the box's pose in the tool frame) would reach into
 // `surface` with the box resting on `face` at `box_position`: some part of the hand (`hand`: the

@@ -17,14 +17,14 @@ AxisSet busyAxes(const System& system, const State& state, int holder) {
 bool graspReachable(const System& system, Worker::Impl& w, const State& state, int taker, int face, int holder,
                     const GraspChoice& choice, const ControllerParameters& params) {
   const RobotSystem& robot = system.robot(taker);
+  const Pose tool = state.object_pose * toolInObject(choice, face);
   IkTarget reach;
   reach.full_orientation = true;
-  reach.rotation = state.object_pose.linear() * choice.tool_in_object;
-  const Eigen::Vector3d tool_from_centre = choice.fit.offset * (state.object_pose.linear() * BoxObject::faceNormal(face));
+  reach.rotation = tool.linear();
   const bool moving = state.object_twist.head<3>().squaredNorm() > 0 && holder < 0;
   for (double ahead : {0.0, 1.0, 2.0, 3.0, 4.0}) {
     if (ahead > 0 && (!moving || ahead > params.horizon)) break;
-    reach.position = state.object_pose.translation() + tool_from_centre + state.object_twist.head<3>() * ahead;
+    reach.position = tool.translation() + state.object_twist.head<3>() * ahead;
     Eigen::VectorXd joints = state.q.segment(robot.offset, robot.nq);
     if (solveIk(robot, w.kinematics[static_cast<std::size_t>(taker)], reach, joints, kReachCheck)) return true;
   }
@@ -62,7 +62,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
     const int surface = system.surfaceOfMode(state.mode);
     const int resting_face = system.graph().mode(state.mode).face;
     if (surface >= 0 &&
-        handReachesIntoSurface(robot.hand, graspOf(*choice, face), resting_face, system.object().restingHeight(resting_face),
+        handReachesIntoSurface(robot.hand, toolInObject(*choice, face).inverse(), resting_face, system.object().restingHeight(resting_face),
                                system.scenario().surfaces[static_cast<std::size_t>(surface)], state.object_pose.translation())) {
       failure = Outcome::kNoGrasp;
       return nullptr;
