@@ -9,6 +9,15 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# A compiler cache when Debian's ccache is installed: rebuilds of unchanged sources are cache hits
+# (a first build is the same build, and nothing changes without ccache).
+find_program(DCGPLAN_CCACHE ccache)
+if(DCGPLAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER "${DCGPLAN_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${DCGPLAN_CCACHE}")
+  message(STATUS "dcgplan: compiling through ${DCGPLAN_CCACHE}")
+endif()
+
 option(DCGPLAN_BUILD_TESTS "Build the test suite" ON)
 option(DCGPLAN_WERROR "Treat warnings in our own code as errors" OFF)
 option(DCGPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
@@ -57,7 +66,7 @@ find_package(valijson REQUIRED)
 find_package(ompl 1.5 REQUIRED)  # OMPL's control-based planners as peers of our search
 
 # The library's modules in dependency order (lib/src/<module>, tests/<module>).
-set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify view run)
+set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify view run execute)
 
 include(cmake/python.cmake)
 # Instrumented code (fuzzing, sanitizers) does not load into an uninstrumented Python: such builds

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   addVerifyCommand(app, action);
   addViewCommand(app, action);
   addExportCommand(app, action);
+  addExecuteCommand(app, action);
 
   try {
     app.parse(argc, argv);

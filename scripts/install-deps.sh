@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # build
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libassimp-dev libyaml-cpp-dev
   libcli11-dev libspdlog-dev libhdf5-dev hdf5-tools libvalijson-dev nlohmann-json3-dev libompl-dev
   # tests and benchmarks

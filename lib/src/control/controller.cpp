@@ -45,7 +45,10 @@ class Simulation {
     const int max_steps = static_cast<int>(std::ceil(horizon / params_.dt - 1e-9));
     if (record_) result.samples.reserve(static_cast<std::size_t>(max_steps) + 1);
     model_ = ControllerModel::make(system_, w_, state_, controller_, result.outcome);
-    if (!model_) return result;
+    if (!model_) {
+      result.final_state = state_;
+      return result;
+    }
     setupQp();
     if (controller_.kind == Controller::Kind::kRandom && params_.random_motion == RandomMotion::kTimed)
       profile_.emplace(state_.q, controller_.target_q, kProfileVelocityFraction * system_.velocityLimit(),
@@ -53,21 +56,22 @@ class Simulation {
     profile_start_ = state_.t;
 
     for (int step = 0;; ++step) {
+      const std::optional<Pose> true_object_pose = perceiveObject();
       w_.evaluate(state_);
       ++result.statistics.distance_queries;
       for (ControllerModel::Entry& c : model_->constraints()) c.model->calc(context_, *c.data);
-      if (auto failure = checkFailure()) {
+      const std::optional<Outcome> failure = checkFailure();
+      if (true_object_pose) state_.object_pose = *true_object_pose;  // what happens, happens to the true cube
+      if (failure) {
         result.outcome = *failure;
         break;
       }
       if (auto end = checkEnd()) {
         result.outcome = *end;
-        if (producesState(*end)) result.final_state = state_;
         break;
       }
       if (step >= max_steps) {
         result.outcome = Outcome::kTimeout;
-        result.final_state = state_;
         break;
       }
       const auto start_time = std::chrono::steady_clock::now();
@@ -83,12 +87,23 @@ class Simulation {
       integrate(u);
       ++result.statistics.control_steps;
     }
+    result.final_state = state_;  // where it ended; a new state to go on from only when producesState
     result.statistics.kinematics_time_s = w_.kinematics_time_s - kinematics_before;
     result.statistics.distance_time_s = w_.distance_time_s - distance_before;
     return result;
   }
 
  private:
+  // With sensing noise (Worker::setObjectSensingNoise), a resting cube is seen displaced by a
+  // fresh Gaussian draw per axis: the step's evaluation and constraint models see it there. Returns
+  // the true pose to put back, or nothing without noise (a held cube is known from the arm).
+  std::optional<Pose> perceiveObject() {
+    if (w_.sensing_sigma <= 0.0 || system_.robotOfMode(state_.mode) >= 0) return std::nullopt;
+    const Pose true_pose = state_.object_pose;
+    for (int axis = 0; axis < 3; ++axis) state_.object_pose.translation()[axis] += w_.sensing_sigma * w_.sensing_normal(w_.sensing_rng);
+    return true_pose;
+  }
+
   void setupQp() {
     const int n = model_->variables();
     qp::Solver& solver = w_.solvers[n];

@@ -11,6 +11,12 @@ namespace dcgplan::control {
 Worker::Worker(const System& system) : impl_(std::make_unique<Impl>(system)) {}
 Worker::~Worker() = default;
 
+void Worker::setObjectSensingNoise(double sigma, std::uint64_t seed) {
+  impl_->sensing_sigma = sigma;
+  impl_->sensing_rng.seed(seed);
+  impl_->sensing_normal.reset();
+}
+
 State startState(const System& system) {
   State state;
   state.mode = system.startMode();

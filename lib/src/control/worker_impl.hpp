@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <map>
+#include <random>
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
@@ -93,6 +94,11 @@ struct Worker::Impl {
     kinematics_time_s += std::chrono::duration<double>(kinematics_done - start).count();
     distance_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - kinematics_done).count();
   }
+
+  // Worker::setObjectSensingNoise: the standard deviation (m per axis) and its random stream.
+  double sensing_sigma = 0.0;
+  std::mt19937_64 sensing_rng;
+  std::normal_distribution<double> sensing_normal{0.0, 1.0};
 
   // Time spent in evaluate() since the worker was made, for the statistics.
   double kinematics_time_s = 0.0, distance_time_s = 0.0;

@@ -45,6 +45,7 @@ PlanData planOf(const planning::PlannedPath* path, Eigen::Index joints) {
   plan.t_start.resize(K);
   plan.t_end.resize(K);
   plan.target_q.resize(K, joints);
+  plan.duration.resize(K);
   for (Eigen::Index row = 0; row < K; ++row) {
     const planning::PlannedController& c = path->controllers[static_cast<std::size_t>(row)];
     const bool random = c.controller.kind == control::Controller::Kind::kRandom;
@@ -53,6 +54,7 @@ PlanData planOf(const planning::PlannedPath* path, Eigen::Index joints) {
     plan.to_mode.push_back(c.to_mode);
     plan.t_start[row] = c.t_start;
     plan.t_end[row] = c.t_end;
+    plan.duration[row] = c.controller.duration;
     if (random) plan.target_q.row(row) = c.controller.target_q.transpose();
     else plan.target_q.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
   }
@@ -87,6 +89,24 @@ ProgressData progressOf(const std::vector<planning::ProgressSample>& samples) {
 }
 
 }  // namespace
+
+std::vector<control::Controller> planControllers(const PlanData& plan) {
+  std::vector<control::Controller> controllers;
+  for (std::size_t k = 0; k < plan.kind.size(); ++k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    control::Controller c = plan.kind[k] == "random" ? control::Controller::random(plan.target_q.row(row).transpose())
+                                                     : control::Controller::transition(plan.to_mode[k]);
+    // Older files lack durations: a random motion then stops where the plan's did, wherever
+    // it ended (the same motion when the world is the planned one).
+    if (plan.duration.size() <= row) {
+      if (c.kind == control::Controller::Kind::kRandom) c.duration = plan.t_end[row] - plan.t_start[row];
+    } else {
+      c.duration = plan.duration[row];
+    }
+    controllers.push_back(std::move(c));
+  }
+  return controllers;
+}
 
 TrajectoryData trajectoryOf(const planning::PlannedPath* path, const std::vector<std::string>& joint_names) {
   TrajectoryData t;

@@ -80,6 +80,8 @@ void checkSizes(const ResultFile& r) {
       static_cast<std::size_t>(p.t_end.size()) != K)
     sizeError("/plan: kind, from_mode, to_mode, t_start and t_end must have the same length");
   checkRows("/plan/target_q", p.target_q.rows(), p.target_q.cols(), K, J);
+  if (p.duration.size() != 0 && static_cast<std::size_t>(p.duration.size()) != K)
+    sizeError("/plan/duration has " + std::to_string(p.duration.size()) + " entries, expected " + std::to_string(K));
 
   if (r.tree) {
     const TreeData& t = *r.tree;
@@ -247,6 +249,47 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   if (!s.mode_pair_steps.empty()) h5::writeVector(g, "mode_pair_steps", s.mode_pair_steps);
 }
 
+// A trial of dcgplan execute: attributes execution_* of /result.
+void writeExecution(H5::Group& root, const ExecutionData& e) {
+  H5::Group g = root.openGroup("result");
+  writeAttr(g, "execution_plan_file", e.plan_file);
+  writeAttr(g, "execution_mode", e.mode);
+  writeAttr(g, "execution_replan", std::int32_t{e.replan ? 1 : 0});
+  writeAttr(g, "execution_trial", e.trial);
+  writeAttr(g, "execution_seed", std::uint64_t{e.seed});
+  writeAttr(g, "execution_outcome", e.outcome);
+  writeAttr(g, "execution_detail", e.detail);
+  writeAttr(g, "execution_replans", e.replans);
+  writeAttr(g, "execution_replanning_time_s", e.replanning_time_s);
+  writeAttr(g, "execution_perturbation", e.perturbation);
+  writeAttr(g, "execution_cube_offset", Eigen::VectorXd(e.cube_offset));
+  writeAttr(g, "execution_cube_yaw", e.cube_yaw);
+  writeAttr(g, "execution_belt_factor", e.belt_factor);
+  writeAttr(g, "execution_start_offset", e.start_offset);
+  writeAttr(g, "execution_redraws", e.redraws);
+}
+
+ExecutionData readExecution(const H5::Group& root) {
+  const H5::Group g = root.openGroup("result");
+  ExecutionData e;
+  e.plan_file = h5::readStringAttr(g, "execution_plan_file");
+  e.mode = h5::readStringAttr(g, "execution_mode");
+  e.replan = h5::readInt64Attr(g, "execution_replan") != 0;
+  e.trial = static_cast<std::int32_t>(h5::readInt64Attr(g, "execution_trial"));
+  e.seed = h5::readUint64Attr(g, "execution_seed");
+  e.outcome = h5::readStringAttr(g, "execution_outcome");
+  e.detail = h5::readStringAttr(g, "execution_detail");
+  e.replans = static_cast<std::int32_t>(h5::readInt64Attr(g, "execution_replans"));
+  e.replanning_time_s = h5::readDoubleAttr(g, "execution_replanning_time_s");
+  e.perturbation = h5::readStringAttr(g, "execution_perturbation");
+  e.cube_offset = h5::readDoublesAttr(g, "execution_cube_offset", 2);
+  e.cube_yaw = h5::readDoubleAttr(g, "execution_cube_yaw");
+  e.belt_factor = h5::readDoubleAttr(g, "execution_belt_factor");
+  e.start_offset = h5::readDoublesAttr(g, "execution_start_offset");
+  e.redraws = static_cast<std::int32_t>(h5::readInt64Attr(g, "execution_redraws"));
+  return e;
+}
+
 void writeTrajectory(H5::Group& root, const TrajectoryData& tr) {
   H5::Group g = root.createGroup("trajectory");
   writeAttr(g, "joint_names", tr.joint_names);
@@ -267,6 +310,10 @@ void writePlan(H5::Group& root, const PlanData& p, const std::vector<std::string
   h5::writeVector(g, "t_start", p.t_start);
   h5::writeVector(g, "t_end", p.t_end);
   h5::writeMatrix(g, "target_q", p.target_q, joint_names);
+  // A plan made without durations (a writer of synthetic files) ran every controller to its end.
+  h5::writeVector(g, "duration", p.duration.size() > 0 ? p.duration : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.kind.size())));
+  H5::Group controller = g.createGroup("controller");
+  for (const auto& [key, value] : p.controller) writeAttr(controller, key, value);
 }
 
 void writeTree(H5::Group& root, const TreeData& t, const std::vector<std::string>& joint_names) {
@@ -305,6 +352,7 @@ std::vector<char> buildImage(const fs::path& name, const ResultFile& r, const Re
     writeAttr(root, "threads", std::int32_t{r.info.threads});
     writeAttr(root, "planner", r.info.planner);
     writeAttr(root, "command_line", r.info.command_line);
+    writeAttr(root, "scenario_file", r.info.scenario_file);
     writeAttr(root, "created_utc", r.info.created_utc.empty() ? currentUtcTimestamp() : r.info.created_utc);
     stage("/");
     h5::writeString(root, "scenario", r.scenario_yaml);
@@ -314,6 +362,7 @@ std::vector<char> buildImage(const fs::path& name, const ResultFile& r, const Re
     writeModes(root, r.modes);
     stage("modes");
     writeResult(root, r.result);
+    if (r.execution) writeExecution(root, *r.execution);
     stage("result");
     writeTrajectory(root, r.trajectory);
     stage("trajectory");
@@ -544,11 +593,22 @@ PlanData readPlan(const H5::Group& root, long J) {
   p.t_end = h5::readVector(g, "t_end");
   p.target_q = h5::readMatrix(g, "target_q", J);
   const std::size_t K = p.kind.size();
+  if (g.nameExists("duration")) p.duration = h5::readVector(g, "duration");  // older files lack them
+  if (g.nameExists("controller")) {
+    const H5::Group controller = g.openGroup("controller");
+    for (int i = 0; i < controller.getNumAttrs(); ++i) {
+      const H5::Attribute attr = controller.openAttribute(static_cast<unsigned>(i));
+      double value = 0.0;
+      attr.read(H5::PredType::NATIVE_DOUBLE, &value);
+      p.controller.emplace_back(attr.getName(), value);
+    }
+  }
   checkLength("/plan/from_mode", p.from_mode.size(), K);
   checkLength("/plan/to_mode", p.to_mode.size(), K);
   checkLength("/plan/t_start", static_cast<std::size_t>(p.t_start.size()), K);
   checkLength("/plan/t_end", static_cast<std::size_t>(p.t_end.size()), K);
   checkLength("/plan/target_q", static_cast<std::size_t>(p.target_q.rows()), K);
+  if (p.duration.size() > 0) checkLength("/plan/duration", static_cast<std::size_t>(p.duration.size()), K);
   return p;
 }
 
@@ -682,6 +742,7 @@ ResultFile makeResultSkeleton(const Scenario& scenario, const ModeGraph& graph) 
   ResultFile r;
   r.info.dcgplan_version = kVersion;
   r.info.scenario_name = scenario.name;
+  r.info.scenario_file = scenario.file.string();
   r.info.seed = scenario.planner.seed;
   r.info.created_utc = currentUtcTimestamp();
   r.scenario_yaml = scenario.yaml_text;
@@ -782,11 +843,13 @@ ResultFile readResultFile(const fs::path& path) {
     r.info.threads = static_cast<std::int32_t>(h5::readInt64Attr(root, "threads"));
     if (h5::hasAttr(root, "planner")) r.info.planner = h5::readStringAttr(root, "planner");  // files before 0.2: dcg
     r.info.command_line = h5::readStringAttr(root, "command_line");
+    if (h5::hasAttr(root, "scenario_file")) r.info.scenario_file = h5::readStringAttr(root, "scenario_file");
     r.info.created_utc = h5::readStringAttr(root, "created_utc");
     r.scenario_yaml = h5::readString(root, "scenario");
     r.world = readWorld(root);
     r.modes = readModes(root);
     r.result = readResult(root);
+    if (root.openGroup("result").attrExists("execution_mode")) r.execution = readExecution(root);
     r.trajectory = readTrajectory(root);
     const long J = static_cast<long>(r.trajectory.joint_names.size());
     r.plan = readPlan(root, J);

@@ -52,7 +52,7 @@ class Search {
       : system_(system), options_(options), termination_(termination),
         mode_reached_(static_cast<std::size_t>(system.graph().numModes()), 0) {
     Node root;
-    root.state = control::startState(system);
+    root.state = options.start ? *options.start : control::startState(system);
     addNode(std::move(root));
   }
 

@@ -50,23 +50,31 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
   if (choices.prune) scenario.planner.prune = *choices.prune;
 }
 
+planning::PlannerOptions searchOptions(const Scenario& scenario) {
+  const PlannerParameters& p = scenario.planner;
+  planning::PlannerOptions options;
+  options.seed = p.seed;
+  options.time_limit = p.time_limit;
+  options.selection = p.strategy == SearchStrategy::kUniform ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
+  options.targets = p.targets == SearchStrategy::kUniform ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
+  options.informed_targets = p.informed_targets;
+  options.repeat_transitions = p.repeat_transitions;
+  options.min_random_duration = p.min_random_duration;
+  options.shortcut = p.shortcut;
+  options.prune = p.prune;
+  return options;
+}
+
 Run::Run(Scenario scenario, const RunChoices& choices)
     : scenario_(std::move(scenario)), system_(withChoices(scenario_, choices)), planner_(knownPlanner(choices.planner)) {
   if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system_)) throw InputError(*problem);
   if (std::vector<Diagnostic> problems = control::reachDiagnostics(system_); !problems.empty()) throw InputError(std::move(problems));
-  const PlannerParameters& p = scenario_.planner;
+  options_ = searchOptions(scenario_);
   options_.threads = choices.threads > 0 ? choices.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!planning::plannerIsParallel(planner_)) options_.threads = 1;
-  options_.seed = choices.seed.value_or(p.seed);
-  options_.time_limit = choices.time_limit.value_or(p.time_limit);
-  options_.selection = p.strategy == SearchStrategy::kUniform ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
-  options_.targets = p.targets == SearchStrategy::kUniform ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
-  options_.informed_targets = p.informed_targets;
-  options_.repeat_transitions = p.repeat_transitions;
-  options_.min_random_duration = p.min_random_duration;
+  if (choices.seed) options_.seed = *choices.seed;
+  if (choices.time_limit) options_.time_limit = *choices.time_limit;
   options_.optimize_seconds = choices.optimize_seconds;
-  options_.shortcut = p.shortcut;
-  options_.prune = p.prune;
   options_.parameters = choices.planner_parameters;
   options_.time_weight = choices.time_weight;
   options_.save_tree = choices.save_tree;
@@ -93,6 +101,7 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   run.result.info.planner = planner_;
   run.result.info.command_line = command_line;
   recordOutcome(outcome, system_.jointNames(), run.result);
+  run.result.plan.controller = controllerParameterValues(scenario_.controller);  // to rebuild the plan's controllers
   return run;
 }
 

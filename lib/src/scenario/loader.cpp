@@ -30,6 +30,47 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   controller.handover_reach_check = !paper && ControllerParameters{}.handover_reach_check;
 }
 
+namespace {
+// The controller's numbers, each under the key of its own name.
+constexpr std::pair<const char*, double ControllerParameters::*> kControllerNumbers[] = {
+    {"random_max_error", &ControllerParameters::random_max_error},
+    {"dt", &ControllerParameters::dt},
+    {"horizon", &ControllerParameters::horizon},
+    {"collision_margin", &ControllerParameters::collision_margin},
+    {"gripper_object_margin", &ControllerParameters::gripper_object_margin},
+    {"activation_distance", &ControllerParameters::activation_distance},
+    {"kp", &ControllerParameters::kp},
+    {"kd", &ControllerParameters::kd},
+    {"switch_position_tolerance", &ControllerParameters::switch_position_tolerance},
+    {"switch_angle_tolerance", &ControllerParameters::switch_angle_tolerance},
+    {"switch_velocity_tolerance", &ControllerParameters::switch_velocity_tolerance},
+    {"switch_angular_velocity_tolerance", &ControllerParameters::switch_angular_velocity_tolerance},
+};
+constexpr std::pair<const char*, bool ControllerParameters::*> kControllerFlags[] = {
+    {"fail_fast", &ControllerParameters::fail_fast},
+    {"handover_reach_check", &ControllerParameters::handover_reach_check},
+    {"skip_kept_apart_pairs", &ControllerParameters::skip_kept_apart_pairs},
+};
+}  // namespace
+
+std::vector<std::pair<std::string, double>> controllerParameterValues(const ControllerParameters& parameters) {
+  std::vector<std::pair<std::string, double>> values;
+  for (const auto& [key, member] : kControllerNumbers) values.emplace_back(key, parameters.*member);
+  for (const auto& [key, member] : kControllerFlags) values.emplace_back(key, parameters.*member ? 1.0 : 0.0);
+  values.emplace_back("random_motion", parameters.random_motion == RandomMotion::kPd ? 1.0 : 0.0);
+  return values;
+}
+
+bool setControllerParameter(ControllerParameters& parameters, std::string_view key, double value) {
+  for (const auto& [name, member] : kControllerNumbers)
+    if (key == name) return (parameters.*member = value, true);
+  for (const auto& [name, member] : kControllerFlags)
+    if (key == name) return (parameters.*member = value != 0.0, true);
+  if (key != "random_motion") return false;
+  parameters.random_motion = value != 0.0 ? RandomMotion::kPd : RandomMotion::kTimed;
+  return true;
+}
+
 const char* presetName(PlannerPreset preset) { return preset == PlannerPreset::kPaper ? "paper" : "default"; }
 
 namespace {
@@ -470,26 +511,10 @@ class ScenarioReader {
   void readController(ControllerParameters& c) {
     if (!root_.contains("controller")) return;
     const json& node = root_["controller"];
-    c.fail_fast = node.value("fail_fast", c.fail_fast);
-    c.handover_reach_check = node.value("handover_reach_check", c.handover_reach_check);
-    c.skip_kept_apart_pairs = node.value("skip_kept_apart_pairs", c.skip_kept_apart_pairs);
+    for (const auto& [key, member] : kControllerFlags) c.*member = node.value(key, c.*member);
     if (node.contains("random_motion")) c.random_motion = node["random_motion"] == "pd" ? RandomMotion::kPd : RandomMotion::kTimed;
-    // The numbers, each under the key of its own name (the schema has checked their types).
-    static constexpr std::pair<const char*, double ControllerParameters::*> kNumbers[] = {
-        {"random_max_error", &ControllerParameters::random_max_error},
-        {"dt", &ControllerParameters::dt},
-        {"horizon", &ControllerParameters::horizon},
-        {"collision_margin", &ControllerParameters::collision_margin},
-        {"gripper_object_margin", &ControllerParameters::gripper_object_margin},
-        {"activation_distance", &ControllerParameters::activation_distance},
-        {"kp", &ControllerParameters::kp},
-        {"kd", &ControllerParameters::kd},
-        {"switch_position_tolerance", &ControllerParameters::switch_position_tolerance},
-        {"switch_angle_tolerance", &ControllerParameters::switch_angle_tolerance},
-        {"switch_velocity_tolerance", &ControllerParameters::switch_velocity_tolerance},
-        {"switch_angular_velocity_tolerance", &ControllerParameters::switch_angular_velocity_tolerance},
-    };
-    for (const auto& [key, member] : kNumbers) c.*member = node.value(key, c.*member);
+    // The schema has checked the numbers' types.
+    for (const auto& [key, member] : kControllerNumbers) c.*member = node.value(key, c.*member);
     if (c.kd * c.kd < 4.0 * c.kp)
       error("/controller/kd", "must be at least 2*sqrt(kp) = " + formatNumber(2.0 * std::sqrt(c.kp)) +
                                   " so that barriers do not overshoot, got " + formatNumber(c.kd));

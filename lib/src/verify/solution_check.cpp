@@ -19,10 +19,23 @@ const Violation* firstViolation(const Report& report) {
   return first;
 }
 
+// The skeleton's start made `start`: the robots' configurations, the cube's pose and support.
+void startAt(const control::State& start, ResultFile& file) {
+  Eigen::Index offset = 0;
+  for (RobotWorldData& robot : file.world.robots) {
+    robot.start = start.q.segment(offset, robot.start.size());
+    offset += robot.start.size();
+  }
+  file.world.object_start_pose = toPoseVector(start.object_pose);
+  file.world.object_start_support = file.modes.support[static_cast<std::size_t>(start.mode)];
+}
+
 }  // namespace
 
-planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph& graph) {
-  auto world = std::make_shared<const ResultFile>(makeResultSkeleton(scenario, graph));
+planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph& graph, const std::optional<control::State>& start) {
+  ResultFile skeleton = makeResultSkeleton(scenario, graph);
+  if (start) startAt(*start, skeleton);
+  auto world = std::make_shared<const ResultFile>(std::move(skeleton));
   return [world](const planning::PlannedPath& path) -> std::optional<planning::SolutionDefect> {
     ResultFile file = *world;  // a copy: the planner's workers check at the same time
     file.trajectory = trajectoryOf(&path, world->trajectory.joint_names);

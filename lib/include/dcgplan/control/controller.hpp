@@ -45,7 +45,7 @@ struct SimulationStatistics {
 
 struct SimulationResult {
   Outcome outcome = Outcome::kTimeout;
-  State final_state;            // valid when producesState(outcome)
+  State final_state;            // where it ended: a state to go on from when producesState(outcome)
   std::vector<Sample> samples;  // one per control step, from the start state (excluded: final)
   SimulationStatistics statistics;
 };
@@ -56,6 +56,11 @@ class Worker {
   ~Worker();
   Worker(const Worker&) = delete;
   Worker& operator=(const Worker&) = delete;
+
+  // The controllers see a cube that rests on a surface displaced by Gaussian noise of `sigma` m
+  // per axis, drawn anew every control step from a stream seeded with `seed`; the true cube is
+  // not moved (execution in a world that differs from the plan's). 0: exact sensing (default).
+  void setObjectSensingNoise(double sigma, std::uint64_t seed);
 
   struct Impl;
   Impl& impl() { return *impl_; }

@@ -18,4 +18,8 @@ void recordOutcome(const planning::PlanOutcome& outcome, const std::vector<std::
 // The samples of a plan as /trajectory (empty, with J columns, for no plan).
 TrajectoryData trajectoryOf(const planning::PlannedPath* path, const std::vector<std::string>& joint_names);
 
+// The controllers of /plan, as the planner simulated them (kind, target configuration or mode,
+// duration): simulated one after the other from the start state, they give the plan again.
+std::vector<control::Controller> planControllers(const PlanData& plan);
+
 }  // namespace dcgplan

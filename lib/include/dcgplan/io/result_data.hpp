@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dcgplan {
@@ -119,6 +120,12 @@ struct PlanData {  // one row per controller on the solution path
   std::vector<std::int32_t> from_mode, to_mode;
   Eigen::VectorXd t_start, t_end;
   Eigen::MatrixXd target_q;  // K x J, NaN for transitions
+  // s: where a controller was stopped wherever the motion was (a random motion cut short by a
+  // shortcut), 0 where it ran until it ended by itself. Older files lack it (empty).
+  Eigen::VectorXd duration;
+  // The controller parameters the plan was simulated with, under their scenario keys (attributes
+  // of /plan/controller; empty in older files): with /plan they rebuild the controllers.
+  std::vector<std::pair<std::string, double>> controller;
 };
 
 struct TreeData {
@@ -135,6 +142,26 @@ struct ProgressData {
   std::vector<double> best_execution_time;  // NaN until a solution exists
 };
 
+// A trial of `dcgplan execute` (attributes execution_* of /result): which plan it executed in
+// which mode, the differences drawn, and how it ended.
+struct ExecutionData {
+  std::string plan_file;     // the result file whose plan was executed
+  std::string mode;          // "closed-loop" | "open-loop"
+  bool replan = false;
+  std::int32_t trial = 0;
+  std::uint64_t seed = 0;    // of the execution (each trial draws from its own stream of it)
+  std::string outcome;       // "succeeded" or the cause of the failure ("hopeless", "missed_grasp", ...)
+  std::string detail;        // what went wrong, in words ("" on success)
+  std::int32_t replans = 0;
+  double replanning_time_s = 0.0;
+  std::string perturbation;  // the sizes, "cube_position=0.02 cube_yaw=0.17" or "none"
+  Eigen::Vector2d cube_offset = Eigen::Vector2d::Zero();  // drawn: m in the support's x, y
+  double cube_yaw = 0.0;                                  // drawn: rad about the support's normal
+  double belt_factor = 1.0;                               // drawn: moving surfaces' speed factor
+  Eigen::VectorXd start_offset;                           // drawn: rad per joint
+  std::int32_t redraws = 0;                               // draws refused (invalid start state)
+};
+
 struct RunInfo {
   std::string dcgplan_version;
   std::string scenario_name;
@@ -142,6 +169,7 @@ struct RunInfo {
   std::int32_t threads = 1;
   std::string planner = "dcg";  // the --planner that wrote the file
   std::string command_line;
+  std::string scenario_file;  // absolute path of the scenario file as read ("" in older files)
   std::string created_utc;  // ISO 8601, e.g. 2026-12-12T20:15:00Z
 };
 
@@ -155,6 +183,7 @@ struct ResultFile {
   PlanData plan;
   std::optional<TreeData> tree;  // --save-tree
   ProgressData progress;
+  std::optional<ExecutionData> execution;  // a trial of dcgplan execute
 };
 
 }  // namespace dcgplan

@@ -98,6 +98,10 @@ struct SearchStatistics {
 };
 
 struct PlannerOptions {
+  // The state to plan from (dcg only; OMPL's planners start at the scenario's): any mode, q, q̇, t
+  // and cube pose, e.g. the state of an execution that left its plan (dcgplan execute --replan).
+  // Unset: the scenario's start state.
+  std::optional<control::State> start;
   int threads = 1;
   std::uint64_t seed = 1;
   double time_limit = 60.0;       // s of wall time

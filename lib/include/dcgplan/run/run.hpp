@@ -51,6 +51,10 @@ void applyChoices(const RunChoices& choices, Scenario& scenario);
 const char* strategyName(SearchStrategy strategy);
 std::optional<SearchStrategy> strategyNamed(std::string_view name);
 
+// The search's options as the scenario's planner parameters set them (seed, time limit, node
+// selection, targets, shortcuts, branch and bound); one thread, no solution check.
+planning::PlannerOptions searchOptions(const Scenario& scenario);
+
 // What a run reports as it goes; called from the planner's threads.
 struct RunHooks {
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep what was found

@@ -141,6 +141,13 @@ struct ControllerParameters {
   double random_max_error = 0.25;
 };
 
+// Every controller parameter as a number under its scenario key (`controller:` in the file; the
+// flags as 0 or 1, random_motion as 0 timed / 1 pd), so that a result file can record the
+// parameters a plan was simulated with and an execution can rebuild its controllers.
+std::vector<std::pair<std::string, double>> controllerParameterValues(const ControllerParameters& parameters);
+// Sets the parameter of that key; false for a key that is not one.
+bool setControllerParameter(ControllerParameters& parameters, std::string_view key, double value);
+
 // Sets the choices of `preset` (the time limit, the seed and the controller's gains stay).
 void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerParameters& controller);
 const char* presetName(PlannerPreset preset);  // "default" | "paper"

@@ -1,0 +1,4 @@
+dcgplan_module(execute
+  SOURCES perturbation.cpp execute.cpp
+  DEPENDS dcgplan::scenario dcgplan::control dcgplan::planning dcgplan::io dcgplan::verify dcgplan::run)
+target_link_libraries(dcgplan_execute PRIVATE nlohmann_json::nlohmann_json)
