@@ -238,8 +238,10 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
   }
 }
 
-bool System::inGoalRegion(const Eigen::Vector3d& c) const {
-  return (c.array() >= scenario_.goal.position_min.array()).all() && (c.array() <= scenario_.goal.position_max.array()).all();
+bool System::inGoalRegion(const Eigen::Vector3d& c, double margin) const {
+  const Eigen::Array3d lo = scenario_.goal.position_min.array(), hi = scenario_.goal.position_max.array();
+  const Eigen::Array3d inset = ((hi - lo) / 4).min(margin);
+  return (c.array() >= lo + inset).all() && (c.array() <= hi - inset).all();
 }
 
 }  // namespace dcgplan::control

@@ -29,6 +29,7 @@ namespace dcgplan::execute {
 namespace {
 
 constexpr int kMaxDraws = 1000;  // per trial: draws of an invalid start state before giving up
+constexpr double kExecutionHorizonFactor = 2.0;  // a transition runs at most this many planning horizons
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void refuse(const std::string& key, const std::string& message) { throw InputError(Diagnostic{"", 0, 0, key, message}); }
@@ -144,13 +145,21 @@ const char* modeName(Mode mode) { return mode == Mode::kOpenLoop ? "open-loop" :
 struct Execution::Impl {
   Scenario scenario;  // the plan's world, as planned
   std::unique_ptr<control::System> system;
+  ControllerParameters planned_controller;  // as the plan was simulated (scenario.controller: as executed)
   std::vector<control::Controller> controllers;
-  std::string plan_file;
+
+  // The controllers of a plan as executed: a random motion stops where it stopped in the plan, at
+  // the latest at the planner's horizon.
+  std::vector<control::Controller> executable(std::vector<control::Controller> planned) const {
+    for (control::Controller& c : planned)
+      if (c.kind == control::Controller::Kind::kRandom && c.duration <= 0.0) c.duration = planned_controller.horizon;
+    return planned;
+  }
 
   // One trial's world: the scenario with the draw applied, its system (the plan's own when the
   // surfaces move as planned: the system depends on the world only through them) and a worker.
   struct World {
-    Scenario scenario;
+    std::unique_ptr<Scenario> scenario;  // on the heap: the system refers to it, the World moves
     std::unique_ptr<control::System> own_system;
     const control::System* system = nullptr;
     std::unique_ptr<control::Worker> worker;
@@ -160,11 +169,12 @@ struct Execution::Impl {
   // A valid true world for the draw, or nothing when its start state is invalid.
   std::optional<World> worldFor(const Draw& draw) const {
     World w;
-    w.scenario = trueWorld(scenario, draw);
-    const SurfaceSpec* support = w.scenario.findSurface(w.scenario.object.start_support);
-    if (support && !support->isOver(w.scenario.object.start_pose.translation())) return std::nullopt;  // off its support
+    w.scenario = std::make_unique<Scenario>(trueWorld(scenario, draw));
+    const Scenario& truth = *w.scenario;
+    const SurfaceSpec* support = truth.findSurface(truth.object.start_support);
+    if (support && !support->isOver(truth.object.start_pose.translation())) return std::nullopt;  // off its support
     if (draw.belt_factor != 1.0) {
-      w.own_system = std::make_unique<control::System>(w.scenario);
+      w.own_system = std::make_unique<control::System>(truth);
       w.system = w.own_system.get();
     } else {
       w.system = system.get();
@@ -172,9 +182,9 @@ struct Execution::Impl {
     w.worker = std::make_unique<control::Worker>(*w.system);
     w.start = control::startState(*w.system);
     w.start.q = Eigen::VectorXd(w.system->numJoints());
-    for (std::size_t r = 0; r < w.scenario.robots.size(); ++r)
-      w.start.q.segment(w.system->robot(static_cast<int>(r)).offset, w.scenario.robots[r].start.size()) = w.scenario.robots[r].start;
-    w.start.object_pose = w.scenario.object.start_pose;
+    for (std::size_t r = 0; r < truth.robots.size(); ++r)
+      w.start.q.segment(w.system->robot(static_cast<int>(r)).offset, truth.robots[r].start.size()) = truth.robots[r].start;
+    w.start.object_pose = truth.object.start_pose;
     if (!control::checkStartState(*w.system, *w.worker, w.start).empty()) return std::nullopt;
     return w;
   }
@@ -191,10 +201,17 @@ Execution::Execution(ResultFile plan, Options options) : plan_(std::move(plan)),
     refuse("plan", "the result file does not say where its scenario was (written by an older dcgplan): plan it again");
   impl_->scenario = parseScenario(plan_.scenario_yaml, plan_.info.scenario_file);
   for (const auto& [key, value] : plan_.plan.controller) setControllerParameter(impl_->scenario.controller, key, value);
+  impl_->planned_controller = impl_->scenario.controller;
+  // The fail-fast rules are the planner's predictions of transitions that would not work; an
+  // executing robot runs its controllers until they end by themselves (docs/execution.md). And a
+  // transition may take longer than the planner's horizon let it (a slower belt brings the cube
+  // later).
+  impl_->scenario.controller.fail_fast = false;
+  impl_->scenario.controller.horizon = kExecutionHorizonFactor * impl_->planned_controller.horizon;
   impl_->system = std::make_unique<control::System>(impl_->scenario);
   if (impl_->system->jointNames() != plan_.trajectory.joint_names)
     refuse("plan", "the plan's joints do not match its scenario's robots (was the scenario's URDF changed?)");
-  impl_->controllers = planControllers(plan_.plan);
+  impl_->controllers = impl_->executable(planControllers(plan_.plan));
 }
 
 Execution::~Execution() = default;
@@ -276,15 +293,19 @@ Trial Execution::runTrial(int index) const {
         fail("object_lost", "the cube rode off " + system.graph().mode(state.mode).name + " while the planner planned again");
         break;
       }
-      planning::PlannerOptions options = run::searchOptions(system.scenario());
+      // The planner plans in the true world as it is now, with the controllers as planned.
+      Scenario planning_world = system.scenario();
+      planning_world.controller = impl.planned_controller;
+      const control::System planning_system(planning_world);
+      planning::PlannerOptions options = run::searchOptions(planning_world);
       options.start = state;
       options.threads = 1;
       options.seed = trialSeed(options_.seed, index) + static_cast<std::uint64_t>(trial.replans);
       options.time_limit = options_.replan_time_limit;
-      options.check_solution = verify::solutionCheck(system.scenario(), system.graph(), state);
+      options.check_solution = verify::solutionCheck(planning_world, planning_system.graph(), state);
       planning::Termination termination(options.time_limit);
       const auto started = std::chrono::steady_clock::now();
-      const planning::PlanOutcome replanned = planning::DcgPlanner(system, options).solve(termination);
+      const planning::PlanOutcome replanned = planning::DcgPlanner(planning_system, options).solve(termination);
       trial.replanning_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       ++trial.replans;
       if (replanned.status != planning::PlannerStatus::kSolved || !replanned.path) {
@@ -293,6 +314,7 @@ Trial Execution::runTrial(int index) const {
       }
       controllers.clear();
       for (const planning::PlannedController& c : replanned.path->controllers) controllers.push_back(c.controller);
+      controllers = impl.executable(std::move(controllers));
       k = 0;
     }
   } else {
@@ -371,7 +393,7 @@ Trial Execution::runTrial(int index) const {
   outcome.status = planning::PlannerStatus::kSolved;
   outcome.statistics.execution_time_s = executed.samples.empty() ? 0.0 : executed.samples.back().t;
   outcome.path = std::move(executed);
-  ResultFile file = makeResultSkeleton(world->scenario, system.graph());
+  ResultFile file = makeResultSkeleton(*world->scenario, system.graph());
   file.info.seed = options_.seed;
   file.info.threads = 1;
   file.info.planner = plan_.info.planner;

@@ -58,7 +58,8 @@ std::string perturbationText(const Perturbation& perturbation) {
     if (perturbation.*member == 0.0) continue;
     char number[32];
     const auto end = std::to_chars(number, number + sizeof number, perturbation.*member).ptr;
-    text += (text.empty() ? "" : " ") + std::string(name) + "=" + std::string(number, end);
+    if (!text.empty()) text += ' ';
+    text.append(name).append("=").append(number, end);
   }
   return text.empty() ? "none" : text;
 }

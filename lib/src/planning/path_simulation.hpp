@@ -10,7 +10,7 @@
 namespace dcgplan::planning {
 
 // Whether a state ends the task: a goal mode (the cube resting on a goal surface) with the cube's
-// centre in the goal region.
+// centre in the goal region, the scenario's planner.goal_margin inside it.
 bool isGoalState(const control::System& system, const control::State& state);
 
 // Re-simulates `controllers` one after the other from `start` (simulation is deterministic, so

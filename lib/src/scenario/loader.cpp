@@ -24,6 +24,7 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
   planner.shortcut = !paper && ours.shortcut;  // the paper reports its first plan as found
   planner.prune = !paper && ours.prune;        // the paper's loop has no bound
+  planner.goal_margin = paper ? 0.0 : ours.goal_margin;  // the paper's goal test is the region
   controller.fail_fast = ControllerParameters{}.fail_fast;  // on in both: see docs/planner.md
   controller.random_motion = paper ? RandomMotion::kPd : ControllerParameters{}.random_motion;
   controller.random_max_error = paper ? 0.0 : ControllerParameters{}.random_max_error;
@@ -506,6 +507,7 @@ class ScenarioReader {
     planner.min_random_duration = node.value("min_random_duration", planner.min_random_duration);
     planner.shortcut = node.value("shortcut", planner.shortcut);
     planner.prune = node.value("prune", planner.prune);
+    planner.goal_margin = node.value("goal_margin", planner.goal_margin);
   }
 
   void readController(ControllerParameters& c) {
