@@ -54,13 +54,13 @@ int executeCommand(const ExecuteOptions& o) {
   options.plan_file = std::filesystem::absolute(o.file).string();
   options.command_line = commandLine();
   const std::filesystem::path out_dir = o.out_dir;
+  options.keep_results = !o.out_dir.empty();
+  const execute::Execution execution(readResultFile(o.file), options);
   if (!o.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     checkResultFileWritable(out_dir / trialFileName(0));  // fail before the trials, not after
-    options.keep_results = true;
   }
-  const execute::Execution execution(readResultFile(o.file), options);
   bool written = true;
   const execute::Report report = execution.run([&](const execute::Trial& trial) {
     if (!trial.result) return;

@@ -107,6 +107,40 @@ run)
   expect 2 "$dcgplan" run "$src/tests/data/invalid/negative-size.yaml" -o bad.h5
   [ ! -e bad.h5 ] || fail "a refused run wrote a file"
   ;;
+execute)
+  expect 0 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads 1 --seed 1 -o plan.h5
+  expect 0 "$dcgplan" execute plan.h5 --trials 6 --perturb cube_position=0.02 --perturb start_q=0.05 --json --out-dir trials
+  /usr/bin/python3 - out <<'PY' || fail "execute --json lacks a key or counts wrongly"
+import json, sys
+d = json.load(open(sys.argv[1]))
+for key in ("trials", "succeeded", "success_rate", "redraws", "replans", "failures", "execution_time_s"):
+    assert key in d, key
+assert d["trials"] == 6 and 0 <= d["succeeded"] <= 6
+assert d["succeeded"] + sum(d["failures"].values()) == 6
+assert set(d["execution_time_s"]) == {"median", "max"}
+PY
+  [ "$(ls trials | wc -l)" -eq 6 ] || fail "expected trial-000.h5 .. trial-005.h5"
+  for f in trials/trial-*.h5; do
+    outcome=$(attr "$f" /result/execution_outcome)
+    if [ "$outcome" = succeeded ]; then
+      expect 0 "$dcgplan" verify "$f"
+      [ "$(attr "$f" /result/status)" = solved ] || fail "$f succeeded but its status is not solved"
+    fi
+  done
+  expect 0 "$dcgplan" info trials/trial-000.h5
+  expect 0 "$dcgplan" execute plan.h5 --trials 3 --mode open-loop; contains out "open-loop, 3 trials"
+  expect 2 "$dcgplan" execute plan.h5 --perturb cube_size=0.1; contains err "unknown perturbation 'cube_size'"
+  expect 2 "$dcgplan" execute plan.h5 --perturb cube_yaw=-0.1; contains err "must not be negative"
+  expect 2 "$dcgplan" execute plan.h5 --perturb cube_yaw; contains err "expected NAME=SIZE"
+  expect 2 "$dcgplan" execute plan.h5 --trials 0
+  expect 2 "$dcgplan" execute plan.h5 --mode sideways
+  expect 2 "$dcgplan" execute plan.h5 --mode open-loop --replan; contains err "closed loop"
+  expect 2 "$dcgplan" execute does-not-exist.h5
+  expect 1 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads 1 --time-limit 0.001 -o unsolved.h5
+  expect 2 "$dcgplan" execute unsolved.h5; contains err "no plan to execute"
+  expect 2 "$dcgplan" execute plan.h5 --perturb cube_size=1 --out-dir never
+  [ ! -e never ] || fail "a refused execution created its output folder"
+  ;;
 interrupt)
   # Ctrl-C: the result is written with status "interrupted", exit code 130.
   "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 60 -o stopped.h5 >out 2>err &
