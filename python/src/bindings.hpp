@@ -36,5 +36,6 @@ void bindErrors(py::module_& m);
 void bindScenario(py::module_& m);
 void bindResult(py::module_& m);
 void bindPlan(py::module_& m);
+void bindExecute(py::module_& m);
 
 }  // namespace dcgplan::python

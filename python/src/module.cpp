@@ -24,4 +24,5 @@ verify re-checks one as `dcgplan verify` does. Ctrl-C stops plan(): the result s
   dcgplan::python::bindScenario(m);
   dcgplan::python::bindResult(m);
   dcgplan::python::bindPlan(m);
+  dcgplan::python::bindExecute(m);
 }

@@ -295,6 +295,43 @@ def test_read_result_refuses_what_is_not_a_result(tmp_path):
 
 # --- the reference --------------------------------------------------------------------------
 
+def test_execute_a_plan_in_perturbed_worlds(solved):
+    result, output, _, _, _ = solved
+    summary = dcgplan.execute(output, trials=4, seed=2, perturb={"cube_position": 0.02, "start_q": 0.05}, threads=2)
+    for key in ("trials", "succeeded", "success_rate", "redraws", "replans", "failures", "execution_time_s"):
+        assert key in summary
+    assert summary["trials"] == 4 and len(summary["results"]) == 4
+    assert summary["succeeded"] + sum(summary["failures"].values()) == 4
+    assert summary["perturb"] == "cube_position=0.02 start_q=0.05" and summary["mode"] == "closed-loop"
+    for trial in summary["results"]:
+        assert np.hypot(*trial["cube_offset"]) <= 0.02
+        assert max(abs(v) for v in trial["start_offset"]) <= 0.05 + 1e-12
+        assert trial["succeeded"] == (trial["cause"] == "")
+        if trial["succeeded"]:
+            assert dcgplan.verify(trial["result"])["ok"]
+    again = dcgplan.execute(result, trials=4, seed=2, perturb={"cube_position": 0.02, "start_q": 0.05}, threads=1)
+    assert [t["cube_offset"] for t in again["results"]] == [t["cube_offset"] for t in summary["results"]]
+    exact = dcgplan.execute(result, trials=1, mode="open-loop")
+    assert exact["succeeded"] == 1
+    np.testing.assert_array_equal(exact["results"][0]["result"].trajectory.q, result.trajectory.q)
+
+
+def test_execute_refuses_bad_arguments(solved, tmp_path):
+    result, output, _, _, _ = solved
+    with pytest.raises(ValueError, match="unknown perturbation 'cube_size'"):
+        dcgplan.execute(result, perturb={"cube_size": 0.1})
+    with pytest.raises(ValueError, match="must not be negative"):
+        dcgplan.execute(result, perturb={"cube_yaw": -1})
+    with pytest.raises(ValueError, match="mode"):
+        dcgplan.execute(result, mode="sideways")
+    with pytest.raises(ValueError, match="trials"):
+        dcgplan.execute(result, trials=0)
+    with pytest.raises(ValueError, match="closed loop"):
+        dcgplan.execute(result, mode="open-loop", replan=True)
+    with pytest.raises(dcgplan.ResultFileError):
+        dcgplan.execute(tmp_path / "missing.h5")
+
+
 def test_every_function_class_and_property_has_a_docstring():
     assert dcgplan.__doc__ and dcgplan.__version__
     public = [name for name in dir(dcgplan) if not name.startswith("_")]
