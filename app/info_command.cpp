@@ -116,6 +116,16 @@ void printJson(const ResultFile& r, const std::string& file) {
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < r.result.outcome_names.size(); ++i) outcomes[r.result.outcome_names[i]] = r.result.outcome_counts[i];
   out["outcomes"] = outcomes;
+  if (r.execution) {  // a trial of dcgplan execute
+    const ExecutionData& e = *r.execution;
+    out["execution"] = {{"plan_file", e.plan_file}, {"mode", e.mode}, {"replan", e.replan}, {"trial", e.trial}, {"seed", e.seed},
+                        {"outcome", e.outcome}, {"detail", e.detail}, {"replans", e.replans},
+                        {"replanning_time_s", e.replanning_time_s}, {"perturbation", e.perturbation},
+                        {"cube_offset", {e.cube_offset.x(), e.cube_offset.y()}}, {"cube_yaw", e.cube_yaw},
+                        {"belt_factor", e.belt_factor},
+                        {"start_offset", std::vector<double>(e.start_offset.data(), e.start_offset.data() + e.start_offset.size())},
+                        {"redraws", e.redraws}};
+  }
   std::cout << out.dump(2) << '\n';
 }
 
@@ -253,9 +263,20 @@ void printPlan(std::ostream& o, const ResultFile& r) {
   }
 }
 
+// A trial of dcgplan execute: which plan, the world drawn, how it ended.
+void printExecution(std::ostream& o, const ExecutionData& e) {
+  o << "  execution trial " << e.trial << " (seed " << e.seed << ") of " << e.plan_file << ", " << e.mode
+    << (e.replan ? " with replanning" : "") << ": " << e.outcome << (e.detail.empty() ? "" : " (" + e.detail + ")") << "\n";
+  o << "    perturb " << e.perturbation << "; drawn: cube moved (" << fixed(1000 * e.cube_offset.x(), 1) << ", "
+    << fixed(1000 * e.cube_offset.y(), 1) << ") mm, turned " << fixed(e.cube_yaw * 180 / 3.14159265358979, 2) << " deg, belt x"
+    << fixed(e.belt_factor, 3) << ", start offsets up to " << fixed(e.start_offset.size() ? e.start_offset.cwiseAbs().maxCoeff() : 0.0, 3)
+    << " rad; " << e.redraws << " redraws, " << e.replans << " replans (" << fixed(e.replanning_time_s, 3) << " s)\n";
+}
+
 void printHuman(const ResultFile& r, const std::string& file) {
   std::ostream& o = std::cout;
   printRunSummary(o, r, file);
+  if (r.execution) printExecution(o, *r.execution);
   printOutcomes(o, r.result);
   printBusiestModePairs(o, r);
   printTrajectory(o, r);
