@@ -48,6 +48,9 @@ Execution:
                           after the array has finished (sbatch --dependency=afterany).
   --sbatch-args "ARGS"    Extra options for sbatch with --submit (e.g. "--partition=short")
   --collect RUN_FOLDER    Only (re)collect RUN_FOLDER/summary.csv from the results present
+  --execute "ARGS"        After each job that solved, also `dcgplan execute JOB.h5 ARGS --json` into
+                          JOB.execute.json (e.g. --execute "--trials 100 --perturb cube_position=0.02");
+                          scripts/report.py adds the success rates per scenario (docs/execution.md)
   --dry-run               Write the run folder and job list, print the commands, run nothing
   -h, --help              This help
   -- FLAGS...             Everything after -- is passed to every `dcgplan run`
@@ -58,7 +61,7 @@ dcgplan: $DCGPLAN if set, else `dcgplan` on PATH, else the build's (build/app/dc
 Files in the run folder: jobs.tsv (job name, scenario, seed, threads, strategy, planner), jobs.txt (the
 command of every job), run-job.sh (the job wrapper), sweep.txt (how the sweep was started),
 parallel-joblog.tsv, slurm.sh (with --slurm), summary.csv (dcgplan info --csv columns plus
-strategy, job, exit_code, planner).
+strategy, job, exit_code, planner), execute-args and JOB.execute.json (with --execute).
 
 Exit status: 0 every job ran and has a result (whether it found a solution within the time limit
 or not: both are data), 1 some job failed (no result: see its JOB.log), 2 bad usage or a scenario
@@ -165,6 +168,7 @@ submit=0
 sbatch_args=""
 collect_dir=""
 dry_run=0
+execute_args=""
 passthrough=()
 
 need_value() { [[ $# -ge 2 ]] || die_usage "$1 needs a value"; }
@@ -193,6 +197,7 @@ while [[ $# -gt 0 ]]; do
     --sbatch-args) need_value "$@"; sbatch_args=$2; shift 2 ;;
     --collect) need_value "$@"; collect_dir=$2; shift 2 ;;
     --dry-run) dry_run=1; shift ;;
+    --execute) need_value "$@"; execute_args=$2; shift 2 ;;
     --) shift; passthrough=("$@"); break ;;
     *) die_usage "unknown option '$opt'" ;;
   esac
@@ -314,6 +319,15 @@ rm -f "$dir/.$job.h5.tmp-"*
 start=$SECONDS
 "$@" 2>"$dir/$job.log"
 rc=$?
+# With bench.sh --execute: the plan executed in perturbed worlds (the arguments in execute-args).
+if [[ $rc -eq 0 && -s $dir/execute-args ]]; then
+  read -r -a execute_args <"$dir/execute-args"
+  if ! "$1" execute "$dir/$job.h5" "${execute_args[@]}" --json >"$dir/$job.execute.json.tmp" 2>>"$dir/$job.log"; then
+    rc=3  # the execution failed to run: see JOB.log
+  else
+    mv "$dir/$job.execute.json.tmp" "$dir/$job.execute.json"
+  fi
+fi
 echo "$rc" >"$dir/$job.rc"
 case $rc in
   0) what="solved" ;;
@@ -334,6 +348,8 @@ chmod +x "$run/run-job.sh"
   printf '%q ' "$0" "${ORIGINAL_ARGS[@]}"
   printf '\n# dcgplan: %s (%s)\n' "$DCGPLAN_BIN" "$("$DCGPLAN_BIN" --version 2>/dev/null || echo unknown)"
 } >>"$run/sweep.txt" 2>/dev/null || true
+
+if [[ -n $execute_args ]]; then printf '%s\n' "$execute_args" >"$run/execute-args"; else rm -f "$run/execute-args"; fi
 
 # ---- the jobs
 job_names=()

@@ -6,6 +6,7 @@ matplotlib from Debian's python3-numpy, python3-h5py, python3-matplotlib).
 """
 
 import csv
+import json
 import math
 import os
 import re
@@ -176,6 +177,40 @@ def bound_table(groups):
                              if r.get("route_bound_s", 0) > 0])]
         cells.append(f"{len(solved)}/{g['n']}")
         lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def execution_table(rows, run_folder):
+    """Markdown table of the executions of a sweep run with bench.sh --execute: per scenario (and
+    planner, strategy, mode, perturbation), the plans executed, the trials, how many succeeded and
+    why the others failed, from the JOB.execute.json files. "" when there are none."""
+    groups = {}
+    for row in rows:
+        path = os.path.join(run_folder, f"{row['job']}.execute.json")
+        if not os.path.isfile(path):
+            continue
+        with open(path, encoding="utf-8") as f:
+            e = json.load(f)
+        key = (row["scenario"], row["planner"], row["strategy"], e["mode"] + (" + replan" if e["replan"] else ""), e["perturb"])
+        g = groups.setdefault(key, {"plans": 0, "trials": 0, "succeeded": 0, "failures": {}, "medians": []})
+        g["plans"] += 1
+        g["trials"] += e["trials"]
+        g["succeeded"] += e["succeeded"]
+        for cause, count in e["failures"].items():
+            g["failures"][cause] = g["failures"].get(cause, 0) + count
+        if e["execution_time_s"]["median"] is not None:
+            g["medians"].append(e["execution_time_s"]["median"])
+    if not groups:
+        return ""
+    lines = ["| scenario | planner | strategy | mode | perturbation | plans | trials | success | failures | execution time (median of plans' medians) |",
+             "|---|---|---|---|---|---:|---:|---:|---|---:|"]
+    for key in sorted(groups, key=lambda k: (natural_key(k[0]),) + k[1:]):
+        g = groups[key]
+        failures = ", ".join(f"{c} {n}" for c, n in sorted(g["failures"].items(), key=lambda x: -x[1])) or "none"
+        rate = 100.0 * g["succeeded"] / g["trials"] if g["trials"] else float("nan")
+        median = f"{statistics.median(g['medians']):.2f} s" if g["medians"] else "n/a"
+        lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]} | {key[4]} | {g['plans']} | {g['trials']} | "
+                     f"{rate:.1f} % | {failures} | {median} |")
     return "\n".join(lines)
 
 

@@ -12,7 +12,9 @@ Plots written into RUN_FOLDER:
   anytime.png                median best execution time over planning time, per benchmark
   JOB-joints.png, JOB-cube_height.png, JOB-modes.png
                              one solved result: joint trajectories, the cube's height, modes
-The table and links to the plots are also written to RUN_FOLDER/report.md.
+With bench.sh --execute, a second table gives the success rates of the plans executed in perturbed
+worlds per scenario (JOB.execute.json). The tables and links to the plots are also written to
+RUN_FOLDER/report.md.
 
 Uses /usr/bin/python3 (Debian's numpy, h5py, matplotlib); see docs/benchmarking.md.
 """
@@ -81,6 +83,11 @@ def main():
                  "earliest the plan's contacts (grasps, hand-overs, placements, in its configurations) "
                  "can be made with every joint at its velocity and acceleration limit, collisions "
                  "ignored (`dcgplan info`).\n\n" + bounds)
+    executions = dr.execution_table(rows, run)
+    if executions:
+        note += ("\n\nExecutions of the solved plans in perturbed worlds (bench.sh --execute, "
+                 "docs/execution.md): success is the share of trials whose trajectory reached the goal "
+                 "and passes `dcgplan verify` in the true world.\n\n" + executions)
     print(table)
     print()
     print(note)

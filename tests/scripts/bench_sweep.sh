@@ -149,6 +149,21 @@ check "planners table against summary.csv" "$PY" "$HERE/check_report.py" "$pl/su
 expect_rc 2 "$BENCH" --scenarios "$B1" --seeds 1 --planners "ompl-prm" --out "$WORK/unknown-planner"
 grep -q "unknown planner 'ompl-prm'" "$WORK/last.err" || fail "unknown planner not refused clearly"
 
+# --execute: every solved plan executed in perturbed worlds; the report's success rates are the
+# JSON files' counts.
+ex=$WORK/execute
+expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1-2 --jobs 2 --out "$ex" --execute "--trials 5 --perturb cube_position=0.02 --threads 1"
+for j in benchmark1-t1-s1 benchmark1-t1-s2; do
+  [[ -f $ex/$j.execute.json ]] || fail "$j: no execute.json"
+done
+expect_rc 0 "$PY" "$REPORT" --no-plots "$ex"
+succeeded=$("$PY" -c "import json,sys; print(sum(json.load(open(f))['succeeded'] for f in sys.argv[1:]))" "$ex"/*.execute.json)
+rate=$("$PY" -c "print(f'{100.0 * $succeeded / 10:.1f} %')")
+grep -q "| benchmark1 | dcg | default | closed-loop | cube_position=0.02 | 2 | 10 | $rate |" "$WORK/last.out" ||
+  fail "report: no execution row with 10 trials and $rate"
+expect_rc 1 "$BENCH" --scenarios "$B1" --seeds 1 --out "$WORK/bad-execute" --execute "--perturb cube_size=1"
+grep -q "unknown perturbation" "$WORK/bad-execute/benchmark1-t1-s1.log" || fail "the failed execution's reason is not in the log"
+
 # A job that fails (dcgplan refuses its flags) is a failure of the sweep: exit 1, its log kept.
 expect_rc 1 "$BENCH" --scenarios "$B1" --seeds 1 --threads 1 --out "$WORK/bad" -- --optimize -1
 grep -q "FAILED" "$WORK/last.out" || fail "the failed job is not reported"
