@@ -96,9 +96,11 @@ struct Worker::Impl {
   }
 
   // Worker::setObjectSensingNoise: the standard deviation (m per axis) and its random stream.
-  double sensing_sigma = 0.0;
+  double sensing_sigma = 0.0, sensing_gain = 1.0;
   std::mt19937_64 sensing_rng;
   std::normal_distribution<double> sensing_normal{0.0, 1.0};
+  Eigen::Vector3d sensing_error = Eigen::Vector3d::Zero();  // of the estimate, per axis
+  bool sensing_started = false;
 
   // Time spent in evaluate() since the worker was made, for the statistics.
   double kinematics_time_s = 0.0, distance_time_s = 0.0;

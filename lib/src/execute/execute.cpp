@@ -241,7 +241,7 @@ Trial Execution::runTrial(int index) const {
   trial.draw.start_offset = world->start.q - planned.startConfiguration();  // after clamping into the limits
   const control::System& system = *world->system;
   control::Worker& worker = *world->worker;
-  worker.setObjectSensingNoise(options_.perturbation.sensing, trial.draw.sensing_seed);
+  worker.setObjectSensingNoise(options_.perturbation.sensing, trial.draw.sensing_seed, options_.sensing_filter_gain);
   Kinematics kinematics(system);
   const ControllerParameters& params = system.scenario().controller;
 

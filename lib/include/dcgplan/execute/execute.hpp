@@ -32,7 +32,7 @@ struct Perturbation {
   double cube_yaw = 0.0;       // rad: the cube turned about its support's normal by a uniform angle in [-A, A]
   double belt_speed = 0.0;     // every moving surface's velocity scaled by one uniform factor in [1-F, 1+F]
   double start_q = 0.0;        // rad: each joint's start moved by a uniform value in [-A, A] (kept inside its limits)
-  double sensing = 0.0;        // m: the controllers see a resting cube with Gaussian noise of this per axis, every step
+  double sensing = 0.0;        // m: the controllers measure a resting cube with Gaussian noise of this per axis, every step
   bool operator==(const Perturbation&) const = default;
 };
 
@@ -77,6 +77,9 @@ struct Options {
   double replan_time_limit = 2.0;   // s, each replan's time limit (and the time the world moves on meanwhile)
   int max_replans = 5;              // per trial
   int threads = 0;                  // trials run in parallel; 0: one per core
+  // With sensing noise: each step the controllers' estimate of the cube moves this share of the
+  // way to the new measurement (a first-order filter; 1: they see the raw measurements).
+  double sensing_filter_gain = 0.05;
   bool keep_results = false;        // keep each trial's result file in Trial::result (for --out-dir)
   std::string plan_file;            // the executed result file's name, recorded in each trial's /result
   std::string command_line;         // recorded in each trial's file
