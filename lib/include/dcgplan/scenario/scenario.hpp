@@ -110,7 +110,7 @@ struct PlannerParameters {
   // m: the planner's goal test wants the cube's centre this far inside the goal region (each
   // axis shrunk by it, at most by a quarter of the region's size), so that a plan still ends in
   // the region when the world differs a little (docs/execution.md); verify checks the region.
-  double goal_margin = 0.01;
+  double goal_margin = 0.02;
 };
 
 enum class RandomMotion { kTimed, kPd };
