@@ -163,6 +163,10 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
          "short (default: on; off in --paper)");
   on_off("--prune,!--no-prune", o->choices.prune,
          "Branch and bound once a plan is found: never expand a node no earlier than the best plan (default: on; off in --paper)");
+  cmd->add_option("--goal-margin", o->choices.goal_margin,
+                  "Metres the planner's goal test keeps the cube inside the goal region, so that plans survive a world that "
+                  "differs a little (default: the scenario's, else 0.02; 0 in --paper)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-weight", o->choices.time_weight,
                   "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
       ->check(CLI::NonNegativeNumber);

@@ -4,7 +4,9 @@
 # in the three modes (closed loop, closed loop with replanning, open loop), through
 # scripts/bench.sh --execute; then writes one CSV row per plan and mode, and the table per benchmark.
 #
-#   scripts/execution_sweep.sh [--seeds FIRST-LAST] [--trials N] [--out DIR]
+#   scripts/execution_sweep.sh [--seeds FIRST-LAST] [--trials N] [--out DIR] [-- RUN_FLAGS...]
+#
+# RUN_FLAGS go to every `dcgplan run` (e.g. -- --goal-margin 0 to plan without the goal margin).
 #
 # Perturbations: cube_position=0.02 cube_yaw=0.17 start_q=0.05, and belt_speed=0.2 on benchmark 5.
 # Each execution runs its trials on one thread (two executions at a time); its "seconds" is the
@@ -19,7 +21,8 @@ while [[ $# -gt 0 ]]; do
     --seeds) seeds=$2; shift 2 ;;
     --trials) trials=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --) shift; break ;;
+    -h | --help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "execution_sweep.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -39,7 +42,7 @@ for mode in closed replan open; do
     run=$out/$mode-$group
     [[ -d $run ]] && rm -rf "$run"
     scripts/bench.sh --scenarios "$scenarios" --seeds "$seeds" --threads 1 --jobs 2 --out "$run" \
-      --execute "--trials $trials --threads 1 $perturb $extra ${modes[$mode]}" >/dev/null
+      --execute "--trials $trials --threads 1 $perturb $extra ${modes[$mode]}" -- "$@" >/dev/null
   done
 done
 /usr/bin/python3 - "$out" <<'PY'

@@ -48,6 +48,7 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
   if (choices.fail_fast) scenario.controller.fail_fast = *choices.fail_fast;
   if (choices.shortcut) scenario.planner.shortcut = *choices.shortcut;
   if (choices.prune) scenario.planner.prune = *choices.prune;
+  if (choices.goal_margin) scenario.planner.goal_margin = *choices.goal_margin;
 }
 
 planning::PlannerOptions searchOptions(const Scenario& scenario) {

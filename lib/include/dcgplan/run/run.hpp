@@ -40,6 +40,7 @@ struct RunChoices {
   double optimize_seconds = 0.0;
   std::optional<bool> shortcut;  // shorten the plans found
   std::optional<bool> prune;     // branch and bound on the best plan's time
+  std::optional<double> goal_margin;  // m the goal test keeps inside the goal region
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
 };
