@@ -29,7 +29,8 @@ namespace dcgplan::execute {
 namespace {
 
 constexpr int kMaxDraws = 1000;  // per trial: draws of an invalid start state before giving up
-constexpr double kExecutionHorizonFactor = 2.0;  // a transition runs at most this many planning horizons
+constexpr double kExecutionHorizonFactor = 2.0;
+constexpr double kProtectiveStopStep = 0.1;  // s between the samples a protective stop tries  // a transition runs at most this many planning horizons
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void refuse(const std::string& key, const std::string& message) { throw InputError(Diagnostic{"", 0, 0, key, message}); }
@@ -108,32 +109,56 @@ void rideSurface(const control::System& system, double dt, control::State& state
   state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
 }
 
-// Brakes every joint at its acceleration limit to rest, then holds still for `hold` seconds
-// while a resting cube rides its surface (the world moves on while the planner plans again).
-void brakeAndHold(const control::System& system, Kinematics& kinematics, double hold, control::State& state,
-                  std::vector<control::Sample>& samples) {
+// One period of a motion outside the controllers (braking, holding still): the input `u`
+// applied and integrated exactly, the held cube with its gripper, a resting cube with its surface.
+void stepOutsideControllers(const control::System& system, Kinematics& kinematics, const Eigen::VectorXd& u, control::State& state,
+                            std::vector<control::Sample>& samples) {
+  const double dt = system.scenario().controller.dt;
+  samples.push_back(sampleOf(state, u));
+  state.q += state.qd * dt + 0.5 * u * dt * dt;
+  state.qd += u * dt;
+  for (int j = 0; j < u.size(); ++j)
+    if (std::abs(state.qd[j]) < 1e-12) state.qd[j] = 0.0;
+  state.t += dt;
+  if (const int holder = system.robotOfMode(state.mode); holder >= 0) {
+    kinematics.update(state.q, state.qd);
+    kinematics.held(holder, state.grasp, state);
+  } else {
+    rideSurface(system, dt, state);
+  }
+}
+
+// Brakes every joint at its acceleration limit until all are at rest.
+void brakeToRest(const control::System& system, Kinematics& kinematics, control::State& state, std::vector<control::Sample>& samples) {
   const double dt = system.scenario().controller.dt;
   const Eigen::VectorXd& a = system.accelerationLimit();
-  const int holder = system.robotOfMode(state.mode);
-  const int hold_steps = static_cast<int>(std::ceil(hold / dt - 1e-9));
   Eigen::VectorXd u(system.numJoints());
-  for (int held_steps = 0; held_steps < hold_steps;) {
-    const bool moving = state.qd.cwiseAbs().maxCoeff() > 0.0;
+  while (state.qd.cwiseAbs().maxCoeff() > 0.0) {
     for (int j = 0; j < u.size(); ++j) u[j] = std::clamp(-state.qd[j] / dt, -a[j], a[j]);
-    samples.push_back(sampleOf(state, u));
-    state.q += state.qd * dt + 0.5 * u * dt * dt;
-    state.qd += u * dt;
-    for (int j = 0; j < u.size(); ++j)
-      if (std::abs(state.qd[j]) < 1e-12) state.qd[j] = 0.0;
-    state.t += dt;
-    if (holder >= 0) {
-      kinematics.update(state.q, state.qd);
-      kinematics.held(holder, state.grasp, state);
-    } else {
-      rideSurface(system, dt, state);
-    }
-    if (!moving) ++held_steps;
+    stepOutsideControllers(system, kinematics, u, state, samples);
   }
+}
+
+// Holds the arms still for `seconds` while a resting cube rides its surface (the world moves on
+// while the planner plans again).
+void holdStill(const control::System& system, Kinematics& kinematics, double seconds, control::State& state,
+               std::vector<control::Sample>& samples) {
+  const int steps = static_cast<int>(std::ceil(seconds / system.scenario().controller.dt - 1e-9));
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(system.numJoints());
+  for (int i = 0; i < steps; ++i) stepOutsideControllers(system, kinematics, rest, state, samples);
+}
+
+// A state a controller passed through, from its recorded sample (a held cube keeps `grasp`).
+control::State stateAt(const control::Sample& s, const Pose& grasp) {
+  control::State state;
+  state.mode = s.mode;
+  state.q = s.q;
+  state.qd = s.qd;
+  state.t = s.t;
+  state.object_pose = fromPoseVector(s.object_pose);
+  state.object_twist = s.object_twist;
+  state.grasp = grasp;
+  return state;
 }
 
 double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return Eigen::AngleAxisd(a * b.transpose()).angle(); }
@@ -258,10 +283,14 @@ Trial Execution::runTrial(int index) const {
   if (options_.mode == Mode::kClosedLoop) {
     std::vector<control::Controller> controllers = impl.controllers;
     std::size_t k = 0;
+    control::State controller_start = state;   // where the controller running now began
+    std::size_t controller_first_sample = 0;  // its first sample in executed.samples
     while (!failed) {
       std::string cause, detail;
       if (k < controllers.size()) {
         const control::Controller& controller = controllers[k];
+        controller_start = state;
+        controller_first_sample = executed.samples.size();
         control::SimulationResult r = control::simulateController(system, worker, state, controller, true);
         executed.controllers.push_back({controller, state.mode, r.final_state.mode, state.t, r.final_state.t});
         executed.samples.insert(executed.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
@@ -286,8 +315,34 @@ Trial Execution::runTrial(int index) const {
         fail(cause, detail + (options_.replan ? " (after " + std::to_string(trial.replans) + " replans)" : ""));
         break;
       }
-      // Plan again from where the arms come to rest and the world has moved on meanwhile.
-      brakeAndHold(system, kinematics, options_.replan_time_limit, state, executed.samples);
+      // Plan again from where the arms come to rest and the world has moved on meanwhile. When
+      // braking from where the controller failed leaves bodies too close (it collided), the stop
+      // comes earlier: a protective stop at the latest of the controller's samples (0.1 s apart)
+      // from which braking leaves every pair clear, the rest of its motion not executed.
+      {
+        const std::size_t end = executed.samples.size();
+        const std::size_t back = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kProtectiveStopStep / params.dt)));
+        bool stopped = false;
+        for (std::size_t from = end;; from = from >= controller_first_sample + back ? from - back : controller_first_sample) {
+          control::State braked = from == end ? state : stateAt(executed.samples[from], controller_start.grasp);
+          std::vector<control::Sample> braking;
+          brakeToRest(system, kinematics, braked, braking);
+          if (control::checkStartState(system, worker, braked).empty()) {
+            if (from != end) executed.controllers.back().t_end = executed.samples[from].t;  // stopped there
+            executed.samples.resize(from);
+            executed.samples.insert(executed.samples.end(), braking.begin(), braking.end());
+            state = braked;
+            stopped = true;
+            break;
+          }
+          if (from == controller_first_sample || k >= controllers.size()) break;
+        }
+        if (!stopped) {
+          fail(cause, detail + "; no protective stop leaves every body pair clear");
+          break;
+        }
+      }
+      holdStill(system, kinematics, options_.replan_time_limit, state, executed.samples);
       if (system.robotOfMode(state.mode) < 0 &&
           !system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))].isOver(state.object_pose.translation())) {
         fail("object_lost", "the cube rode off " + system.graph().mode(state.mode).name + " while the planner planned again");
