@@ -40,6 +40,9 @@ EXCLUDED = [
     (r"^scripts/bench\.sh --slurm --seeds 1-100 ",
      "writes the job array of 500 runs (about a minute of bash); scripts:bench_slurm checks such an array"),
     (r"^sbatch ", "submits to a Slurm cluster (scripts:slurm_roundtrip submits to a real one)"),
+    (r"^scripts/execution_sweep\.sh --seeds 1001-1010 ",
+     "the measurement behind docs/execution.md: 50 plans executed 300 times each (about 3 minutes on two cores); "
+     "scripts:bench_sweep runs bench.sh --execute, which it uses"),
     (r"^scripts/bench\.sh --collect results/2026-12-12-big$",
      "collects a Slurm array's results once it has run (scripts:slurm_roundtrip does)"),
 ]

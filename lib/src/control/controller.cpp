@@ -83,7 +83,7 @@ class Simulation {
         break;
       }
       const auto u = w_.result.x().head(J_);
-      if (record_) result.samples.push_back(sample(u));
+      if (record_) result.samples.push_back(sampleOf(state_, u));
       integrate(u);
       ++result.statistics.control_steps;
     }
@@ -158,18 +158,6 @@ class Simulation {
     if (status != qp::Status::kOptimal) return false;
     w_.warm = w_.result.activeSet();
     return true;
-  }
-
-  Sample sample(const Eigen::Ref<const Eigen::VectorXd>& u) const {
-    Sample s;
-    s.t = state_.t;
-    s.mode = state_.mode;
-    s.q = state_.q;
-    s.qd = state_.qd;
-    s.u = u;
-    s.object_pose = toPoseVector(state_.object_pose);
-    s.object_twist = state_.object_twist;
-    return s;
   }
 
   void integrate(const Eigen::Ref<const Eigen::VectorXd>& u) {

@@ -59,17 +59,6 @@ const verify::Violation* earliest(const verify::Report& report) {
   return first;
 }
 
-control::Sample sampleOf(const control::State& state, const Eigen::VectorXd& u) {
-  control::Sample s;
-  s.t = state.t;
-  s.mode = state.mode;
-  s.q = state.q;
-  s.qd = state.qd;
-  s.u = u;
-  s.object_pose = toPoseVector(state.object_pose);
-  s.object_twist = state.object_twist;
-  return s;
-}
 
 // Forward kinematics of every robot, for the motions executed outside the controllers (open-loop
 // replay, braking): the tool poses and the held cube's pose and twist.
@@ -114,7 +103,7 @@ void rideSurface(const control::System& system, double dt, control::State& state
 void stepOutsideControllers(const control::System& system, Kinematics& kinematics, const Eigen::VectorXd& u, control::State& state,
                             std::vector<control::Sample>& samples) {
   const double dt = system.scenario().controller.dt;
-  samples.push_back(sampleOf(state, u));
+  samples.push_back(control::sampleOf(state, u));
   state.q += state.qd * dt + 0.5 * u * dt * dt;
   state.qd += u * dt;
   for (int j = 0; j < u.size(); ++j)
@@ -148,18 +137,6 @@ void holdStill(const control::System& system, Kinematics& kinematics, double sec
   for (int i = 0; i < steps; ++i) stepOutsideControllers(system, kinematics, rest, state, samples);
 }
 
-// A state a controller passed through, from its recorded sample (a held cube keeps `grasp`).
-control::State stateAt(const control::Sample& s, const Pose& grasp) {
-  control::State state;
-  state.mode = s.mode;
-  state.q = s.q;
-  state.qd = s.qd;
-  state.t = s.t;
-  state.object_pose = fromPoseVector(s.object_pose);
-  state.object_twist = s.object_twist;
-  state.grasp = grasp;
-  return state;
-}
 
 double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return Eigen::AngleAxisd(a * b.transpose()).angle(); }
 
@@ -324,7 +301,7 @@ Trial Execution::runTrial(int index) const {
         const std::size_t back = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kProtectiveStopStep / params.dt)));
         bool stopped = false;
         for (std::size_t from = end;; from = from >= controller_first_sample + back ? from - back : controller_first_sample) {
-          control::State braked = from == end ? state : stateAt(executed.samples[from], controller_start.grasp);
+          control::State braked = from == end ? state : control::stateOf(executed.samples[from], controller_start.grasp);
           std::vector<control::Sample> braking;
           brakeToRest(system, kinematics, braked, braking);
           if (control::checkStartState(system, worker, braked).empty()) {
@@ -434,14 +411,14 @@ Trial Execution::runTrial(int index) const {
           state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
         }
       }
-      executed.samples.push_back(sampleOf(state, plan.u.row(row).transpose()));
+      executed.samples.push_back(control::sampleOf(state, plan.u.row(row).transpose()));
     }
     executed.controllers.clear();
     for (std::size_t k = 0; k < impl.controllers.size(); ++k)
       executed.controllers.push_back({impl.controllers[k], plan_.plan.from_mode[k], plan_.plan.to_mode[k], plan_.plan.t_start[k],
                                       plan_.plan.t_end[k]});
   }
-  if (options_.mode == Mode::kClosedLoop) executed.samples.push_back(sampleOf(state, Eigen::VectorXd::Zero(J)));
+  if (options_.mode == Mode::kClosedLoop) executed.samples.push_back(control::sampleOf(state, Eigen::VectorXd::Zero(J)));
 
   // The trial's own result file, in the true world; the verifier judges it.
   planning::PlanOutcome outcome;

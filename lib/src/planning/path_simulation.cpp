@@ -23,15 +23,7 @@ PlannedPath simulatePath(const control::System& system, const control::State& st
     path.samples.insert(path.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
     state = r.final_state;
   }
-  control::Sample last;  // the final state, at rest on the goal surface
-  last.t = state.t;
-  last.mode = state.mode;
-  last.q = state.q;
-  last.qd = state.qd;
-  last.u = Eigen::VectorXd::Zero(system.numJoints());
-  last.object_pose = toPoseVector(state.object_pose);
-  last.object_twist = state.object_twist;
-  path.samples.push_back(std::move(last));
+  path.samples.push_back(control::sampleOf(state, Eigen::VectorXd::Zero(system.numJoints())));  // the final state, at rest
   return path;
 }
 

@@ -34,6 +34,24 @@ struct Sample {
   Vector6d object_twist;
 };
 
+// The sample of a state with the input applied from it.
+inline Sample sampleOf(const State& state, const Eigen::Ref<const Eigen::VectorXd>& u) {
+  return {state.t, state.mode, state.q, state.qd, u, toPoseVector(state.object_pose), state.object_twist};
+}
+
+// The state a sample starts from; a held cube keeps `grasp` (a sample does not record it).
+inline State stateOf(const Sample& sample, const Pose& grasp) {
+  State state;
+  state.mode = sample.mode;
+  state.q = sample.q;
+  state.qd = sample.qd;
+  state.t = sample.t;
+  state.object_pose = fromPoseVector(sample.object_pose);
+  state.object_twist = sample.object_twist;
+  state.grasp = grasp;
+  return state;
+}
+
 // Why a controller simulation ended. The first three produce a usable new state.
 enum class Outcome : std::uint8_t {
   kConverged,     // a random controller reached its target (or came to rest near it)
