@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "dcgplan/control/sensing.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/execute/execute.hpp"
 #include "dcgplan/io/result_file.hpp"
@@ -304,4 +305,28 @@ TEST_CASE("sensing noise moves what the controllers see, not the cube, and is re
   CHECK(a.result->trajectory.q != benchmark1Plan().trajectory.q);  // the arm reacts to what it sees
   // The true cube rests where the scenario put it until it is grasped.
   CHECK(a.result->trajectory.object_pose.row(1) == benchmark1Plan().trajectory.object_pose.row(1));
+}
+
+TEST_CASE("sensing noise: the estimate's error has the filter's standard deviation, zero mean, and repeats with its seed") {
+  constexpr double kSigma = 0.002, kGain = 0.05;
+  control::SensingNoise noise(kSigma, 42, kGain), same(kSigma, 42, kGain), raw(kSigma, 7, 1.0);
+  const Eigen::Vector3d first = noise.next();
+  CHECK(first == same.next());
+  CHECK(first.norm() > 0.0);
+  constexpr int kSteps = 200000;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), squares = Eigen::Vector3d::Zero(), raw_squares = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kSteps; ++i) {
+    const Eigen::Vector3d e = noise.next();
+    REQUIRE(e == same.next());
+    sum += e;
+    squares += e.cwiseAbs2();
+    raw_squares += raw.next().cwiseAbs2();
+  }
+  const double expected = kSigma * std::sqrt(kGain / (2.0 - kGain));  // 0.16 sigma
+  for (int axis = 0; axis < 3; ++axis) {
+    CHECK(std::abs(sum[axis] / kSteps) < 0.1 * expected);  // filtered samples are correlated: a loose bound
+    CHECK(std::sqrt(squares[axis] / kSteps) == Approx(expected).epsilon(0.05));
+    CHECK(std::sqrt(raw_squares[axis] / kSteps) == Approx(kSigma).epsilon(0.02));
+  }
+  CHECK_FALSE(control::SensingNoise().active());
 }

@@ -98,17 +98,9 @@ class Simulation {
   // from the noisy measurements puts it: the step's evaluation and constraint models see it there.
   // Returns the true pose to put back, or nothing without noise (a held cube is known from the arm).
   std::optional<Pose> perceiveObject() {
-    if (w_.sensing_sigma <= 0.0 || system_.robotOfMode(state_.mode) >= 0) return std::nullopt;
+    if (!w_.sensing.active() || system_.robotOfMode(state_.mode) >= 0) return std::nullopt;
     const Pose true_pose = state_.object_pose;
-    // The estimate's error: a first-order filter of the measurements' errors (the estimate
-    // predicts the cube's motion with the surface, which leaves only the errors to filter).
-    for (int axis = 0; axis < 3; ++axis) {
-      const double measured = w_.sensing_sigma * w_.sensing_normal(w_.sensing_rng);
-      double& error = w_.sensing_error[axis];
-      error = w_.sensing_started ? error + w_.sensing_gain * (measured - error) : measured;
-    }
-    w_.sensing_started = true;
-    state_.object_pose.translation() += w_.sensing_error;
+    state_.object_pose.translation() += w_.sensing.next();
     return true_pose;
   }
 

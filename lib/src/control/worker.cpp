@@ -12,12 +12,7 @@ Worker::Worker(const System& system) : impl_(std::make_unique<Impl>(system)) {}
 Worker::~Worker() = default;
 
 void Worker::setObjectSensingNoise(double sigma, std::uint64_t seed, double filter_gain) {
-  impl_->sensing_sigma = sigma;
-  impl_->sensing_gain = filter_gain;
-  impl_->sensing_rng.seed(seed);
-  impl_->sensing_normal.reset();
-  impl_->sensing_error.setZero();
-  impl_->sensing_started = false;
+  impl_->sensing = SensingNoise(sigma, seed, filter_gain);
 }
 
 State startState(const System& system) {

@@ -4,9 +4,9 @@
 
 #include <chrono>
 #include <map>
-#include <random>
 
 #include "dcgplan/control/controller.hpp"
+#include "dcgplan/control/sensing.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/qp/solver.hpp"
 #include "step_qp.hpp"
@@ -95,12 +95,7 @@ struct Worker::Impl {
     distance_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - kinematics_done).count();
   }
 
-  // Worker::setObjectSensingNoise: the standard deviation (m per axis) and its random stream.
-  double sensing_sigma = 0.0, sensing_gain = 1.0;
-  std::mt19937_64 sensing_rng;
-  std::normal_distribution<double> sensing_normal{0.0, 1.0};
-  Eigen::Vector3d sensing_error = Eigen::Vector3d::Zero();  // of the estimate, per axis
-  bool sensing_started = false;
+  SensingNoise sensing;  // Worker::setObjectSensingNoise
 
   // Time spent in evaluate() since the worker was made, for the statistics.
   double kinematics_time_s = 0.0, distance_time_s = 0.0;

@@ -59,9 +59,7 @@ class Worker {
 
   // The controllers see a cube that rests on a surface through measurements with Gaussian noise
   // of `sigma` m per axis, drawn anew every control step from a stream seeded with `seed`, and
-  // filtered: each step the estimate moves `filter_gain` of the way to the new measurement (its
-  // motion with the surface predicted), so that its error has a standard deviation of
-  // sigma * sqrt(gain / (2 - gain)); 1: the raw measurements. The true cube is not moved
+  // filtered with `filter_gain` (SensingNoise, sensing.hpp). The true cube is not moved
   // (execution in a world that differs from the plan's). sigma 0: exact sensing (default).
   void setObjectSensingNoise(double sigma, std::uint64_t seed, double filter_gain = 1.0);
 
