@@ -40,6 +40,8 @@ EXCLUDED = [
     (r"^scripts/bench\.sh --slurm --seeds 1-100 ",
      "writes the job array of 500 runs (about a minute of bash); scripts:bench_slurm checks such an array"),
     (r"^sbatch ", "submits to a Slurm cluster (scripts:slurm_roundtrip submits to a real one)"),
+    (r"^scripts/execution_stretch\.py results/execution-1001$",
+     "the larger differences of docs/execution.md on the plans of the sweep above (about 6 minutes on two cores)"),
     (r"^scripts/execution_sweep\.sh --seeds 1001-1010 ",
      "the measurement behind docs/execution.md: 50 plans executed 300 times each (about 3 minutes on two cores); "
      "scripts:bench_sweep runs bench.sh --execute, which it uses"),
