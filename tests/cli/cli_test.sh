@@ -136,6 +136,7 @@ PY
   expect 2 "$dcgplan" execute plan.h5 --mode sideways
   expect 2 "$dcgplan" execute plan.h5 --mode open-loop --replan; contains err "closed loop"
   expect 2 "$dcgplan" execute does-not-exist.h5
+  expect 1 "$dcgplan" execute plan.h5 --trials 2 --perturb cube_position=100; contains err "no trial could be drawn"
   expect 1 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads 1 --time-limit 0.001 -o unsolved.h5
   expect 2 "$dcgplan" execute unsolved.h5; contains err "no plan to execute"
   expect 2 "$dcgplan" execute plan.h5 --perturb cube_size=1 --out-dir never

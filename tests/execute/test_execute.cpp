@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "dcgplan/control/sensing.hpp"
+#include "dcgplan/control/system.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/execute/execute.hpp"
 #include "dcgplan/io/result_file.hpp"
@@ -329,4 +330,39 @@ TEST_CASE("sensing noise: the estimate's error has the filter's standard deviati
     CHECK(std::sqrt(raw_squares[axis] / kSteps) == Approx(kSigma).epsilon(0.02));
   }
   CHECK_FALSE(control::SensingNoise().active());
+}
+
+TEST_CASE("a draw that leaves the cube off its support is drawn again, and counted") {
+  execute::Options o = options(6);
+  o.perturbation.cube_position = 0.8;  // the table's edge is 0.25 m from the cube's start in y
+  o.keep_results = true;
+  const execute::Report report = execute::Execution(benchmark1Plan(), o).run();
+  CHECK(report.summary.redraws > 0);
+  int redraws = 0;
+  const SurfaceSpec table = *loadScenario(benchmark(1)).findSurface("table");
+  for (const execute::Trial& t : report.trials) {
+    redraws += t.draw.redraws;
+    REQUIRE(t.result);
+    CHECK(t.result->execution->redraws == t.draw.redraws);
+    CHECK(table.isOver(fromPoseVector(t.result->world.object_start_pose).translation()));
+  }
+  CHECK(redraws == report.summary.redraws);
+
+  execute::Options nowhere = options(2);
+  nowhere.perturbation.cube_position = 100.0;  // never on the table
+  const execute::Report none = execute::Execution(benchmark1Plan(), nowhere).run();
+  CHECK(none.summary.succeeded == 0);
+  CHECK(none.summary.failures.at("no_valid_draw") == 2);
+}
+
+TEST_CASE("the goal margin shrinks the goal region along x and y, at most by a quarter, never in height") {
+  const Scenario scenario = loadScenario(benchmark(1));  // goal x, y in [0.50, 0.60], z in [0, 0.10]
+  const control::System system(scenario);
+  CHECK(system.inGoalRegion({0.51, 0.55, 0.03}));
+  CHECK_FALSE(system.inGoalRegion({0.51, 0.55, 0.03}, 0.02));
+  CHECK(system.inGoalRegion({0.53, 0.57, 0.03}, 0.02));
+  CHECK_FALSE(system.inGoalRegion({0.55, 0.59, 0.03}, 0.02));
+  CHECK(system.inGoalRegion({0.55, 0.55, 0.005}, 0.02));  // a small cube's height is not shrunk away
+  CHECK(system.inGoalRegion({0.526, 0.55, 0.03}, 1.0));   // at most a quarter of the 0.10 m
+  CHECK_FALSE(system.inGoalRegion({0.524, 0.55, 0.03}, 1.0));
 }

@@ -240,7 +240,8 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
 
 bool System::inGoalRegion(const Eigen::Vector3d& c, double margin) const {
   const Eigen::Array3d lo = scenario_.goal.position_min.array(), hi = scenario_.goal.position_max.array();
-  const Eigen::Array3d inset = ((hi - lo) / 4).min(margin);
+  Eigen::Array3d inset = ((hi - lo) / 4).min(margin);
+  inset.z() = 0.0;  // a resting cube's height is its support's: no margin there
   return (c.array() >= lo + inset).all() && (c.array() <= hi - inset).all();
 }
 

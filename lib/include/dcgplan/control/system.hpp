@@ -75,7 +75,7 @@ class System {
   const std::vector<int>& modeDistanceToGoal() const { return goal_distance_; }
 
   // Whether an object centre lies in the goal region (the mode must be a goal mode too), at least
-  // `margin` inside it on every axis (at most a quarter of the region's size there).
+  // `margin` inside it along x and y (at most a quarter of the region's size there).
   bool inGoalRegion(const Eigen::Vector3d& object_centre, double margin = 0.0) const;
 
   // Fault injection for tests: the controllers stop keeping these pairs apart (no barrier rows,

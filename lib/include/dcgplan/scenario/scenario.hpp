@@ -107,9 +107,9 @@ struct PlannerParameters {
   double min_random_duration = 0.1;   // s: shorter random motions add no node
   bool shortcut = true;               // shorten plans by dropping blocks of their controllers
   bool prune = true;                  // branch and bound: never expand a node no earlier than the best plan
-  // m: the planner's goal test wants the cube's centre this far inside the goal region (each
-  // axis shrunk by it, at most by a quarter of the region's size), so that a plan still ends in
-  // the region when the world differs a little (docs/execution.md); verify checks the region.
+  // m: the planner's goal test wants the cube's centre this far inside the goal region (x and y
+  // shrunk by it, at most by a quarter of the region's size), so that a plan still ends in the
+  // region when the world differs a little (docs/execution.md); verify checks the region.
   double goal_margin = 0.02;
 };
 
