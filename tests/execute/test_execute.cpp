@@ -49,6 +49,9 @@ const ResultFile& benchmark1Plan() {
   return plan;
 }
 
+// Whether two matrices differ (in size or in any entry).
+bool differ(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return a.rows() != b.rows() || a.cols() != b.cols() || a != b; }
+
 execute::Options options(int trials) {
   execute::Options o;
   o.trials = trials;
@@ -191,7 +194,7 @@ TEST_CASE("trials are reproducible whatever the threads, and every success passe
     CHECK(a.draw.cube_offset == b.draw.cube_offset);
     CHECK(a.draw.start_offset == b.draw.start_offset);
     CHECK(a.succeeded == b.succeeded);
-    CHECK(a.result->trajectory.q == b.result->trajectory.q);
+    CHECK_FALSE(differ(a.result->trajectory.q, b.result->trajectory.q));
     const execute::Trial alone = two.runTrial(static_cast<int>(i));
     CHECK(alone.draw.cube_yaw == a.draw.cube_yaw);
     if (a.succeeded) CHECK(verify::verifyResult(*a.result).ok());
@@ -301,9 +304,9 @@ TEST_CASE("sensing noise moves what the controllers see, not the cube, and is re
   const execute::Execution execution(benchmark1Plan(), o);
   const execute::Trial a = execution.runTrial(0), b = execution.runTrial(0), c = execution.runTrial(1);
   REQUIRE(a.result);
-  CHECK(a.result->trajectory.q == b.result->trajectory.q);    // the same noise for the same trial
-  CHECK(a.result->trajectory.q != c.result->trajectory.q);    // another trial, other noise
-  CHECK(a.result->trajectory.q != benchmark1Plan().trajectory.q);  // the arm reacts to what it sees
+  CHECK_FALSE(differ(a.result->trajectory.q, b.result->trajectory.q));    // the same noise for the same trial
+  CHECK(differ(a.result->trajectory.q, c.result->trajectory.q));          // another trial, other noise
+  CHECK(differ(a.result->trajectory.q, benchmark1Plan().trajectory.q));   // the arm reacts to what it sees
   // The true cube rests where the scenario put it until it is grasped.
   CHECK(a.result->trajectory.object_pose.row(1) == benchmark1Plan().trajectory.object_pose.row(1));
 }

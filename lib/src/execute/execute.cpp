@@ -17,20 +17,17 @@
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
-#include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/planning/planner.hpp"
-#include "dcgplan/run/run.hpp"
 #include "dcgplan/scenario/loader.hpp"
-#include "dcgplan/verify/solution_check.hpp"
 #include "dcgplan/verify/verify.hpp"
+#include "trial.hpp"
 
 namespace dcgplan::execute {
 
 namespace {
 
 constexpr int kMaxDraws = 1000;  // per trial: draws of an invalid start state before giving up
-constexpr double kExecutionHorizonFactor = 2.0;
-constexpr double kProtectiveStopStep = 0.1;  // s between the samples a protective stop tries  // a transition runs at most this many planning horizons
+constexpr double kExecutionHorizonFactor = 2.0;  // a transition runs at most this many planning horizons
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void refuse(const std::string& key, const std::string& message) { throw InputError(Diagnostic{"", 0, 0, key, message}); }
@@ -60,86 +57,6 @@ const verify::Violation* earliest(const verify::Report& report) {
 }
 
 
-// Forward kinematics of every robot, for the motions executed outside the controllers (open-loop
-// replay, braking): the tool poses and the held cube's pose and twist.
-class Kinematics {
- public:
-  explicit Kinematics(const control::System& system) : system_(system) {
-    for (const control::RobotSystem& robot : system.robots()) data_.emplace_back(*robot.model);
-  }
-
-  void update(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-    for (std::size_t r = 0; r < data_.size(); ++r) {
-      const control::RobotSystem& robot = system_.robots()[r];
-      kinematics::forwardKinematics(*robot.model, data_[r], q.segment(robot.offset, robot.nq), qd.segment(robot.offset, robot.nq),
-                                    robot.spec->base_pose);
-    }
-  }
-  Pose tool(int robot) const {
-    return data_[static_cast<std::size_t>(robot)].link_pose[static_cast<std::size_t>(system_.robot(robot).tool_link)];
-  }
-  // The cube held by `robot` at `grasp` (its pose in the tool frame): pose and twist.
-  void held(int robot, const Pose& grasp, control::State& state) const {
-    const control::RobotSystem& r = system_.robot(robot);
-    state.object_pose = tool(robot) * grasp;
-    state.object_twist = kinematics::pointVelocity(*r.model, data_[static_cast<std::size_t>(robot)], r.tool_link,
-                                                   state.object_pose.translation(), kinematics::PointFrame::kWorld);
-  }
-
- private:
-  const control::System& system_;
-  std::vector<kinematics::KinematicData> data_;
-};
-
-// Advances a resting cube with its surface by one period (its twist is the surface's velocity).
-void rideSurface(const control::System& system, double dt, control::State& state) {
-  const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))];
-  state.object_pose.translation() += surface.velocity * dt;
-  state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
-}
-
-// One period of a motion outside the controllers (braking, holding still): the input `u`
-// applied and integrated exactly, the held cube with its gripper, a resting cube with its surface.
-void stepOutsideControllers(const control::System& system, Kinematics& kinematics, const Eigen::VectorXd& u, control::State& state,
-                            std::vector<control::Sample>& samples) {
-  const double dt = system.scenario().controller.dt;
-  samples.push_back(control::sampleOf(state, u));
-  state.q += state.qd * dt + 0.5 * u * dt * dt;
-  state.qd += u * dt;
-  for (int j = 0; j < u.size(); ++j)
-    if (std::abs(state.qd[j]) < 1e-12) state.qd[j] = 0.0;
-  state.t += dt;
-  if (const int holder = system.robotOfMode(state.mode); holder >= 0) {
-    kinematics.update(state.q, state.qd);
-    kinematics.held(holder, state.grasp, state);
-  } else {
-    rideSurface(system, dt, state);
-  }
-}
-
-// Brakes every joint at its acceleration limit until all are at rest.
-void brakeToRest(const control::System& system, Kinematics& kinematics, control::State& state, std::vector<control::Sample>& samples) {
-  const double dt = system.scenario().controller.dt;
-  const Eigen::VectorXd& a = system.accelerationLimit();
-  Eigen::VectorXd u(system.numJoints());
-  while (state.qd.cwiseAbs().maxCoeff() > 0.0) {
-    for (int j = 0; j < u.size(); ++j) u[j] = std::clamp(-state.qd[j] / dt, -a[j], a[j]);
-    stepOutsideControllers(system, kinematics, u, state, samples);
-  }
-}
-
-// Holds the arms still for `seconds` while a resting cube rides its surface (the world moves on
-// while the planner plans again).
-void holdStill(const control::System& system, Kinematics& kinematics, double seconds, control::State& state,
-               std::vector<control::Sample>& samples) {
-  const int steps = static_cast<int>(std::ceil(seconds / system.scenario().controller.dt - 1e-9));
-  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(system.numJoints());
-  for (int i = 0; i < steps; ++i) stepOutsideControllers(system, kinematics, rest, state, samples);
-}
-
-
-double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return Eigen::AngleAxisd(a * b.transpose()).angle(); }
-
 }  // namespace
 
 const char* modeName(Mode mode) { return mode == Mode::kOpenLoop ? "open-loop" : "closed-loop"; }
@@ -148,15 +65,7 @@ struct Execution::Impl {
   Scenario scenario;  // the plan's world, as planned
   std::unique_ptr<control::System> system;
   ControllerParameters planned_controller;  // as the plan was simulated (scenario.controller: as executed)
-  std::vector<control::Controller> controllers;
-
-  // The controllers of a plan as executed: a random motion stops where it stopped in the plan, at
-  // the latest at the planner's horizon.
-  std::vector<control::Controller> executable(std::vector<control::Controller> planned) const {
-    for (control::Controller& c : planned)
-      if (c.kind == control::Controller::Kind::kRandom && c.duration <= 0.0) c.duration = planned_controller.horizon;
-    return planned;
-  }
+  std::vector<control::Controller> controllers;  // the plan's, as executed
 
   // One trial's world: the scenario with the draw applied, its system (the plan's own when the
   // surfaces move as planned: the system depends on the world only through them) and a worker.
@@ -213,7 +122,7 @@ Execution::Execution(ResultFile plan, Options options) : plan_(std::move(plan)),
   impl_->system = std::make_unique<control::System>(impl_->scenario);
   if (impl_->system->jointNames() != plan_.trajectory.joint_names)
     refuse("plan", "the plan's joints do not match its scenario's robots (was the scenario's URDF changed?)");
-  impl_->controllers = impl_->executable(planControllers(plan_.plan));
+  impl_->controllers = detail::executable(planControllers(plan_.plan), impl_->planned_controller.horizon);
 }
 
 Execution::~Execution() = default;
@@ -242,189 +151,21 @@ Trial Execution::runTrial(int index) const {
   }
   trial.draw.start_offset = world->start.q - planned.startConfiguration();  // after clamping into the limits
   const control::System& system = *world->system;
-  control::Worker& worker = *world->worker;
-  worker.setObjectSensingNoise(options_.perturbation.sensing, trial.draw.sensing_seed, options_.sensing_filter_gain);
-  Kinematics kinematics(system);
-  const ControllerParameters& params = system.scenario().controller;
-
-  planning::PlannedPath executed;  // the controllers run and the samples recorded
-  control::State state = world->start;
-  bool failed = false;
-  const auto fail = [&](std::string cause, std::string detail) {
-    if (failed) return;
-    failed = true;
-    trial.cause = std::move(cause);
-    trial.detail = std::move(detail);
-  };
-
-  if (options_.mode == Mode::kClosedLoop) {
-    std::vector<control::Controller> controllers = impl.controllers;
-    std::size_t k = 0;
-    control::State controller_start = state;   // where the controller running now began
-    std::size_t controller_first_sample = 0;  // its first sample in executed.samples
-    while (!failed) {
-      std::string cause, detail;
-      if (k < controllers.size()) {
-        const control::Controller& controller = controllers[k];
-        controller_start = state;
-        controller_first_sample = executed.samples.size();
-        control::SimulationResult r = control::simulateController(system, worker, state, controller, true);
-        executed.controllers.push_back({controller, state.mode, r.final_state.mode, state.t, r.final_state.t});
-        executed.samples.insert(executed.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
-        const bool random = controller.kind == control::Controller::Kind::kRandom;
-        const bool went_on = control::producesState(r.outcome) || (random && r.outcome == control::Outcome::kTimeout);
-        state = r.final_state;
-        if (went_on) {
-          ++k;
-          continue;
-        }
-        cause = control::outcomeName(r.outcome);
-        detail = std::string(random ? "a random motion" : "the transition to " + system.graph().mode(controller.target_mode).name) +
-                 " ended as " + cause + " at t = " + std::to_string(state.t) + " s";
-      } else {
-        const bool in_goal = std::find(system.goalModes().begin(), system.goalModes().end(), state.mode) != system.goalModes().end() &&
-                             system.inGoalRegion(state.object_pose.translation());
-        if (in_goal) break;
-        cause = "missed_goal";
-        detail = "the plan ended with the cube outside the goal region";
-      }
-      if (!options_.replan || trial.replans >= options_.max_replans) {
-        fail(cause, detail + (options_.replan ? " (after " + std::to_string(trial.replans) + " replans)" : ""));
-        break;
-      }
-      // Plan again from where the arms come to rest and the world has moved on meanwhile. When
-      // braking from where the controller failed leaves bodies too close (it collided), the stop
-      // comes earlier: a protective stop at the latest of the controller's samples (0.1 s apart)
-      // from which braking leaves every pair clear, the rest of its motion not executed.
-      {
-        const std::size_t end = executed.samples.size();
-        const std::size_t back = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kProtectiveStopStep / params.dt)));
-        bool stopped = false;
-        for (std::size_t from = end;; from = from >= controller_first_sample + back ? from - back : controller_first_sample) {
-          control::State braked = from == end ? state : control::stateOf(executed.samples[from], controller_start.grasp);
-          std::vector<control::Sample> braking;
-          brakeToRest(system, kinematics, braked, braking);
-          if (control::checkStartState(system, worker, braked).empty()) {
-            if (from != end) executed.controllers.back().t_end = executed.samples[from].t;  // stopped there
-            executed.samples.resize(from);
-            executed.samples.insert(executed.samples.end(), braking.begin(), braking.end());
-            state = braked;
-            stopped = true;
-            break;
-          }
-          if (from == controller_first_sample || k >= controllers.size()) break;
-        }
-        if (!stopped) {
-          fail(cause, detail + "; no protective stop leaves every body pair clear");
-          break;
-        }
-      }
-      holdStill(system, kinematics, options_.replan_time_limit, state, executed.samples);
-      if (system.robotOfMode(state.mode) < 0 &&
-          !system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))].isOver(state.object_pose.translation())) {
-        fail("object_lost", "the cube rode off " + system.graph().mode(state.mode).name + " while the planner planned again");
-        break;
-      }
-      // The planner plans in the true world as it is now, with the controllers as planned.
-      Scenario planning_world = system.scenario();
-      planning_world.controller = impl.planned_controller;
-      const control::System planning_system(planning_world);
-      planning::PlannerOptions options = run::searchOptions(planning_world);
-      options.start = state;
-      options.threads = 1;
-      options.seed = trialSeed(options_.seed, index) + static_cast<std::uint64_t>(trial.replans);
-      options.time_limit = options_.replan_time_limit;
-      options.check_solution = verify::solutionCheck(planning_world, planning_system.graph(), state);
-      planning::Termination termination(options.time_limit);
-      const auto started = std::chrono::steady_clock::now();
-      const planning::PlanOutcome replanned = planning::DcgPlanner(planning_system, options).solve(termination);
-      trial.replanning_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      ++trial.replans;
-      if (replanned.status != planning::PlannerStatus::kSolved || !replanned.path) {
-        fail("replan_failed", detail + "; planning again found no plan within " + std::to_string(options_.replan_time_limit) + " s");
-        break;
-      }
-      controllers.clear();
-      for (const planning::PlannedController& c : replanned.path->controllers) controllers.push_back(c.controller);
-      controllers = impl.executable(std::move(controllers));
-      k = 0;
-    }
-  } else {
-    // Open loop: the planned accelerations from the true start (the joints keep their start
-    // offset); the cube changes support only where the true cube is where the plan had it.
-    const TrajectoryData& plan = plan_.trajectory;
-    const Eigen::VectorXd offset = trial.draw.start_offset;
-    int holder = system.robotOfMode(state.mode);
-    for (std::size_t i = 0; i < plan.size() && !failed; ++i) {
-      const auto row = static_cast<Eigen::Index>(i);
-      const int mode = plan.mode[i];
-      if (i > 0) {
-        const double dt = plan.t[row] - plan.t[row - 1];
-        state.q = plan.q.row(row).transpose() + offset;
-        state.qd = plan.qd.row(row).transpose();
-        state.t = plan.t[row];
-        kinematics.update(state.q, state.qd);
-        if (holder >= 0) kinematics.held(holder, state.grasp, state);
-        else rideSurface(system, dt, state);
-      } else {
-        kinematics.update(state.q, state.qd);
-      }
-      if (mode != state.mode) {
-        const Pose planned_object = fromPoseVector(plan.object_pose.row(row).transpose());
-        const int taker = system.robotOfMode(mode);
-        if (taker >= 0) {  // a grasp or hand-over: the tool must be where the plan's tool held the cube
-          Kinematics nominal(system);
-          nominal.update(plan.q.row(row).transpose(), plan.qd.row(row).transpose());
-          const Pose planned_grasp = nominal.tool(taker).inverse() * planned_object;
-          const Pose true_grasp = kinematics.tool(taker).inverse() * state.object_pose;
-          const double dp = (true_grasp.translation() - planned_grasp.translation()).norm();
-          const double da = angleBetween(true_grasp.linear(), planned_grasp.linear());
-          if (dp > params.switch_position_tolerance || da > params.switch_angle_tolerance) {
-            fail("missed_grasp", system.graph().mode(mode).name + " at t = " + std::to_string(state.t) + " s: the gripper is " +
-                                     std::to_string(dp * 1000) + " mm / " + std::to_string(da * 180 / 3.14159265358979) +
-                                     " deg from where it grasps the cube");
-            break;
-          }
-          state.grasp = true_grasp;
-          state.mode = mode;
-          holder = taker;
-          kinematics.held(holder, state.grasp, state);
-        } else {  // a placement: released where it is, it must rest on the surface as planned
-          const verify::Options tolerances;
-          const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(mode))];
-          const Eigen::Vector3d normal = surface.pose.linear().col(2);
-          const double dh = normal.dot(state.object_pose.translation() - planned_object.translation());
-          // The face down in the plan, seen in the true cube: its tilt from resting.
-          const Eigen::Vector3d down = planned_object.linear().transpose() * -normal;
-          const double tilt = std::acos(std::clamp((state.object_pose.linear() * down).dot(-normal), -1.0, 1.0));
-          if (std::abs(dh) > tolerances.release_settle_position_tolerance || tilt > tolerances.release_settle_angle_tolerance) {
-            fail("dropped", "released onto " + surface.name + " at t = " + std::to_string(state.t) + " s " + std::to_string(dh * 1000) +
-                                " mm above its resting height, tilted " + std::to_string(tilt * 180 / 3.14159265358979) + " deg");
-            break;
-          }
-          // It settles: onto the surface, flat, where it was released.
-          state.object_pose.translation() -= dh * normal;
-          state.object_pose.linear() =
-              Eigen::Quaterniond::FromTwoVectors(state.object_pose.linear() * down, -normal).toRotationMatrix() * state.object_pose.linear();
-          state.mode = mode;
-          holder = -1;
-          state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
-        }
-      }
-      executed.samples.push_back(control::sampleOf(state, plan.u.row(row).transpose()));
-    }
-    executed.controllers.clear();
-    for (std::size_t k = 0; k < impl.controllers.size(); ++k)
-      executed.controllers.push_back({impl.controllers[k], plan_.plan.from_mode[k], plan_.plan.to_mode[k], plan_.plan.t_start[k],
-                                      plan_.plan.t_end[k]});
-  }
-  if (options_.mode == Mode::kClosedLoop) executed.samples.push_back(control::sampleOf(state, Eigen::VectorXd::Zero(J)));
+  world->worker->setObjectSensingNoise(options_.perturbation.sensing, trial.draw.sensing_seed, options_.sensing_filter_gain);
+  const detail::PlanContext context{plan_, options_, impl.planned_controller, impl.controllers};
+  const detail::TrialWorld true_world{system, *world->worker, world->start, trial.draw.start_offset};
+  detail::Motion motion = options_.mode == Mode::kClosedLoop ? detail::runClosedLoop(context, true_world, trialSeed(options_.seed, index))
+                                                             : detail::replayOpenLoop(context, true_world);
+  trial.replans = motion.replans;
+  trial.replanning_time_s = motion.replanning_time_s;
+  trial.cause = motion.cause;
+  trial.detail = motion.detail;
 
   // The trial's own result file, in the true world; the verifier judges it.
   planning::PlanOutcome outcome;
   outcome.status = planning::PlannerStatus::kSolved;
-  outcome.statistics.execution_time_s = executed.samples.empty() ? 0.0 : executed.samples.back().t;
-  outcome.path = std::move(executed);
+  outcome.statistics.execution_time_s = motion.executed.samples.empty() ? 0.0 : motion.executed.samples.back().t;
+  outcome.path = std::move(motion.executed);
   ResultFile file = makeResultSkeleton(*world->scenario, system.graph());
   file.info.seed = options_.seed;
   file.info.threads = 1;
@@ -434,14 +175,15 @@ Trial Execution::runTrial(int index) const {
   file.plan.controller = plan_.plan.controller;
   if (options_.inject_fault) options_.inject_fault(file);
   trial.execution_time_s = file.trajectory.size() ? file.trajectory.t[static_cast<Eigen::Index>(file.trajectory.size()) - 1] : 0.0;
-  if (!failed) {
+  if (trial.cause.empty()) {  // the motion went through: the verifier has the last word
     const verify::Report report = verify::verifyResult(file);
     if (!report.ok()) {
       const verify::Violation* first = earliest(report);
-      fail(first ? causeOf(first->kind) : "verify_failed", first ? first->message : "the verifier refused the trajectory");
+      trial.cause = first ? causeOf(first->kind) : "verify_failed";
+      trial.detail = first ? first->message : "the verifier refused the trajectory";
     }
   }
-  trial.succeeded = !failed;
+  trial.succeeded = trial.cause.empty();
   file.result.status = trial.succeeded ? "solved" : "failed";
   file.result.execution_time_s = trial.succeeded ? trial.execution_time_s : kNaN;
   ExecutionData& e = file.execution.emplace();
