@@ -13,29 +13,9 @@ namespace dcgplan::python {
 
 namespace {
 
-py::object number(double value) { return std::isfinite(value) ? py::object(py::float_(value)) : py::object(py::none()); }
-
+// The summary with the keys and values of `dcgplan execute --json` (one list of them: summaryJson).
 py::dict summaryDict(const execute::Summary& s, const execute::Options& o) {
-  py::dict d;
-  d["trials"] = s.trials;
-  d["succeeded"] = s.succeeded;
-  d["success_rate"] = s.success_rate;
-  d["redraws"] = s.redraws;
-  d["replans"] = s.replans;
-  d["trials_replanned"] = s.trials_replanned;
-  py::dict failures;
-  for (const auto& [cause, count] : s.failures) failures[py::str(cause)] = count;
-  d["failures"] = failures;
-  py::dict times;
-  times["median"] = number(s.execution_time_median_s);
-  times["max"] = number(s.execution_time_max_s);
-  d["execution_time_s"] = times;
-  d["seconds"] = s.seconds;
-  d["mode"] = execute::modeName(o.mode);
-  d["perturb"] = execute::perturbationText(o.perturbation);
-  d["seed"] = o.seed;
-  d["replan"] = o.replan;
-  return d;
+  return py::module_::import("json").attr("loads")(execute::summaryJson(s, o));
 }
 
 py::dict trialDict(execute::Trial& t) {
