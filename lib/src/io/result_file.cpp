@@ -597,10 +597,8 @@ PlanData readPlan(const H5::Group& root, long J) {
   if (g.nameExists("controller")) {
     const H5::Group controller = g.openGroup("controller");
     for (int i = 0; i < controller.getNumAttrs(); ++i) {
-      const H5::Attribute attr = controller.openAttribute(static_cast<unsigned>(i));
-      double value = 0.0;
-      attr.read(H5::PredType::NATIVE_DOUBLE, &value);
-      p.controller.emplace_back(attr.getName(), value);
+      const std::string name = controller.openAttribute(static_cast<unsigned>(i)).getName();
+      p.controller.emplace_back(name, h5::readDoubleAttr(controller, name));  // a scalar number, checked
     }
   }
   checkLength("/plan/from_mode", p.from_mode.size(), K);
