@@ -29,14 +29,14 @@ double timeScale() {
   return scale != nullptr && std::atof(scale) > 0.0 ? std::atof(scale) : 1.0;
 }
 
-// A plan of the benchmark as `dcgplan run` writes it, read back from its file (one thread, so
-// that the plan is the same on every machine).
-ResultFile plannedResult(int number, std::uint64_t seed) {
+// A plan of a scenario as `dcgplan run` writes it, read back from its file (one thread, so that
+// the plan is the same on every machine).
+ResultFile plannedResult(const std::filesystem::path& scenario, std::uint64_t seed) {
   run::RunChoices choices;
   choices.seed = seed;
   choices.threads = 1;
   choices.time_limit = 60.0 * timeScale();
-  const run::Run prepared(loadScenario(benchmark(number)), choices);
+  const run::Run prepared(loadScenario(scenario), choices);
   run::RunOutcome outcome = prepared.solve({}, "test");
   REQUIRE(outcome.status == planning::PlannerStatus::kSolved);
   TempDir dir;
@@ -44,8 +44,17 @@ ResultFile plannedResult(int number, std::uint64_t seed) {
   return readResultFile(dir.path() / "plan.h5");
 }
 
+// Benchmark 1's plan: a grasp, a hand-over and a placement.
 const ResultFile& benchmark1Plan() {
-  static const ResultFile plan = plannedResult(1, 1);
+  static const ResultFile plan = plannedResult(benchmark(1), 1);
+  return plan;
+}
+
+// The test suite's small problem, one arm moving the cube along the table: a grasp and a
+// placement, planned in a sixth of benchmark 1's time (the sanitizer builds plan it per test).
+const ResultFile& oneArmPlan() {
+  static const ResultFile plan =
+      plannedResult(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "scenarios" / "one_arm.yaml", 1);
   return plan;
 }
 
@@ -182,10 +191,10 @@ TEST_CASE("trials are reproducible whatever the threads, and every success passe
   o.perturbation = {0.02, 0.17, 0.0, 0.05, 0.0};
   o.keep_results = true;
   o.threads = 1;
-  const execute::Execution one(benchmark1Plan(), o);
+  const execute::Execution one(oneArmPlan(), o);
   const execute::Report serial = one.run();
   o.threads = 2;
-  const execute::Execution two(benchmark1Plan(), o);
+  const execute::Execution two(oneArmPlan(), o);
   const execute::Report parallel = two.run();
   REQUIRE(serial.trials.size() == 8);
   for (std::size_t i = 0; i < serial.trials.size(); ++i) {
@@ -200,7 +209,7 @@ TEST_CASE("trials are reproducible whatever the threads, and every success passe
     if (a.succeeded) CHECK(verify::verifyResult(*a.result).ok());
     // The true world is the trial's /world: the cube starts where it was drawn.
     const Pose start = fromPoseVector(a.result->world.object_start_pose);
-    CHECK((start.translation() - fromPoseVector(benchmark1Plan().world.object_start_pose).translation()).norm() ==
+    CHECK((start.translation() - fromPoseVector(oneArmPlan().world.object_start_pose).translation()).norm() ==
           Approx(a.draw.cube_offset.norm()).margin(1e-12));
     CHECK(a.result->execution->perturbation == "cube_position=0.02 cube_yaw=0.17 start_q=0.05");
   }
@@ -212,7 +221,7 @@ TEST_CASE("open loop misses a displaced cube: the failure is counted with its ca
   execute::Options o = options(5);
   o.mode = execute::Mode::kOpenLoop;
   o.perturbation.cube_position = 0.02;
-  const execute::Report report = execute::Execution(benchmark1Plan(), o).run();
+  const execute::Report report = execute::Execution(oneArmPlan(), o).run();
   CHECK(report.summary.succeeded == 0);
   CHECK(report.summary.failures.at("missed_grasp") == 5);
   CHECK(report.summary.success_rate == 0.0);
@@ -227,7 +236,7 @@ TEST_CASE("a trial the verifier refuses is never counted as a success") {
     const Eigen::Index middle = file.trajectory.q.rows() / 2;
     file.trajectory.q(middle, 1) = file.world.robots[0].position_upper[1] + 0.1;
   };
-  const execute::Report report = execute::Execution(benchmark1Plan(), o).run();
+  const execute::Report report = execute::Execution(oneArmPlan(), o).run();
   CHECK(report.summary.succeeded == 0);
   CHECK(report.summary.failures.at("position_limit") == 4);
   for (const execute::Trial& t : report.trials) {
@@ -238,7 +247,7 @@ TEST_CASE("a trial the verifier refuses is never counted as a success") {
 }
 
 TEST_CASE("a plan that leaves the goal unreached is planned again from the true state and succeeds") {
-  ResultFile plan = benchmark1Plan();
+  ResultFile plan = oneArmPlan();
   // Execution stops before the last controller (the placement in the goal): the cube is still held.
   const std::size_t K = plan.plan.kind.size() - 1;
   plan.plan.kind.resize(K);
@@ -282,17 +291,17 @@ TEST_CASE("bad executions are refused before any trial") {
     }
     return std::string("accepted");
   };
-  ResultFile no_plan = benchmark1Plan();
+  ResultFile no_plan = oneArmPlan();
   no_plan.plan = PlanData{};
-  no_plan.trajectory.resize(0, 14);
+  no_plan.trajectory.resize(0, static_cast<Eigen::Index>(no_plan.trajectory.joint_names.size()));
   no_plan.result.status = "time_limit";
   CHECK_THAT(refusal(no_plan, options(1)), Catch::Contains("no plan to execute"));
-  CHECK_THAT(refusal(benchmark1Plan(), options(0)), Catch::Contains("at least 1"));
+  CHECK_THAT(refusal(oneArmPlan(), options(0)), Catch::Contains("at least 1"));
   execute::Options open_replan = options(1);
   open_replan.mode = execute::Mode::kOpenLoop;
   open_replan.replan = true;
-  CHECK_THAT(refusal(benchmark1Plan(), open_replan), Catch::Contains("closed loop"));
-  ResultFile no_scenario = benchmark1Plan();
+  CHECK_THAT(refusal(oneArmPlan(), open_replan), Catch::Contains("closed loop"));
+  ResultFile no_scenario = oneArmPlan();
   no_scenario.info.scenario_file.clear();
   CHECK_THAT(refusal(no_scenario, options(1)), Catch::Contains("does not say where its scenario was"));
 }
@@ -301,14 +310,14 @@ TEST_CASE("sensing noise moves what the controllers see, not the cube, and is re
   execute::Options o = options(2);
   o.perturbation.sensing = 0.0005;
   o.keep_results = true;
-  const execute::Execution execution(benchmark1Plan(), o);
+  const execute::Execution execution(oneArmPlan(), o);
   const execute::Trial a = execution.runTrial(0), b = execution.runTrial(0), c = execution.runTrial(1);
   REQUIRE(a.result);
   CHECK_FALSE(differ(a.result->trajectory.q, b.result->trajectory.q));    // the same noise for the same trial
   CHECK(differ(a.result->trajectory.q, c.result->trajectory.q));          // another trial, other noise
-  CHECK(differ(a.result->trajectory.q, benchmark1Plan().trajectory.q));   // the arm reacts to what it sees
+  CHECK(differ(a.result->trajectory.q, oneArmPlan().trajectory.q));   // the arm reacts to what it sees
   // The true cube rests where the scenario put it until it is grasped.
-  CHECK(a.result->trajectory.object_pose.row(1) == benchmark1Plan().trajectory.object_pose.row(1));
+  CHECK(a.result->trajectory.object_pose.row(1) == oneArmPlan().trajectory.object_pose.row(1));
 }
 
 TEST_CASE("sensing noise: the estimate's error has the filter's standard deviation, zero mean, and repeats with its seed") {
@@ -337,12 +346,13 @@ TEST_CASE("sensing noise: the estimate's error has the filter's standard deviati
 
 TEST_CASE("a draw that leaves the cube off its support is drawn again, and counted") {
   execute::Options o = options(6);
-  o.perturbation.cube_position = 0.8;  // the table's edge is 0.25 m from the cube's start in y
+  o.perturbation.cube_position = 0.8;  // the table's edge is 0.25 m from the cube's start in x
   o.keep_results = true;
-  const execute::Report report = execute::Execution(benchmark1Plan(), o).run();
+  const execute::Report report = execute::Execution(oneArmPlan(), o).run();
   CHECK(report.summary.redraws > 0);
   int redraws = 0;
-  const SurfaceSpec table = *loadScenario(benchmark(1)).findSurface("table");
+  const SurfaceSpec table =
+      *loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "scenarios" / "one_arm.yaml").findSurface("table");
   for (const execute::Trial& t : report.trials) {
     redraws += t.draw.redraws;
     REQUIRE(t.result);
@@ -353,7 +363,7 @@ TEST_CASE("a draw that leaves the cube off its support is drawn again, and count
 
   execute::Options nowhere = options(2);
   nowhere.perturbation.cube_position = 100.0;  // never on the table
-  const execute::Report none = execute::Execution(benchmark1Plan(), nowhere).run();
+  const execute::Report none = execute::Execution(oneArmPlan(), nowhere).run();
   CHECK(none.summary.succeeded == 0);
   CHECK(none.summary.failures.at("no_valid_draw") == 2);
 }
