@@ -78,9 +78,7 @@ class ClosedLoop {
   }
 
   bool inGoal() const {
-    const std::vector<int>& goal_modes = system_.goalModes();
-    return std::find(goal_modes.begin(), goal_modes.end(), state_.mode) != goal_modes.end() &&
-           system_.inGoalRegion(state_.object_pose.translation());
+    return system_.inGoal(state_.mode, state_.object_pose.translation());  // the region itself: no margin in the true world
   }
 
   // Brakes the arms to rest. When braking from where the controller failed leaves bodies too close

@@ -48,13 +48,6 @@ std::string causeOf(verify::ViolationKind kind) {
   return verify::kindName(kind);
 }
 
-// The earliest violation of a report.
-const verify::Violation* earliest(const verify::Report& report) {
-  const verify::Violation* first = nullptr;
-  for (const verify::Violation& v : report.violations)
-    if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
-  return first;
-}
 
 
 }  // namespace
@@ -178,7 +171,7 @@ Trial Execution::runTrial(int index) const {
   if (trial.cause.empty()) {  // the motion went through: the verifier has the last word
     const verify::Report report = verify::verifyResult(file);
     if (!report.ok()) {
-      const verify::Violation* first = earliest(report);
+      const verify::Violation* first = verify::firstViolation(report);
       trial.cause = first ? causeOf(first->kind) : "verify_failed";
       trial.detail = first ? first->message : "the verifier refused the trajectory";
     }

@@ -7,9 +7,7 @@
 namespace dcgplan::planning {
 
 bool isGoalState(const control::System& system, const control::State& state) {
-  const std::vector<int>& goal_modes = system.goalModes();
-  return std::find(goal_modes.begin(), goal_modes.end(), state.mode) != goal_modes.end() &&
-         system.inGoalRegion(state.object_pose.translation(), system.scenario().planner.goal_margin);
+  return system.inGoal(state.mode, state.object_pose.translation(), system.scenario().planner.goal_margin);
 }
 
 PlannedPath simulatePath(const control::System& system, const control::State& start,

@@ -11,14 +11,6 @@ namespace dcgplan::verify {
 
 namespace {
 
-// The earliest violation in the trajectory (one not tied to a sample when there is none).
-const Violation* firstViolation(const Report& report) {
-  const Violation* first = nullptr;
-  for (const Violation& v : report.violations)
-    if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
-  return first;
-}
-
 // The skeleton's start made `start`: the robots' configurations, the cube's pose and support.
 void startAt(const control::State& start, ResultFile& file) {
   Eigen::Index offset = 0;

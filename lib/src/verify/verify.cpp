@@ -811,6 +811,13 @@ std::size_t Report::totalViolations() const {
 
 Report verifyResult(const ResultFile& file, const Options& options) { return Verifier(file, options).run(); }
 
+const Violation* firstViolation(const Report& report) {
+  const Violation* first = nullptr;
+  for (const Violation& v : report.violations)
+    if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
+  return first;
+}
+
 std::string formatReport(const Report& report, std::size_t max_per_kind) {
   std::ostringstream out;
   out << format("checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu narrow-phase shape pairs) in %.3f s\n",

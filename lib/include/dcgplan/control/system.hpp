@@ -3,6 +3,7 @@
 // robots with their kinematic models, the stacked joint vector of all robots, the collision scene
 // description with its allowed-collision matrix, and the mode graph.
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,6 +78,11 @@ class System {
   // Whether an object centre lies in the goal region (the mode must be a goal mode too), at least
   // `margin` inside it along x and y (at most a quarter of the region's size there).
   bool inGoalRegion(const Eigen::Vector3d& object_centre, double margin = 0.0) const;
+  // Whether a state ends the task: a goal mode with the cube's centre in the goal region, `margin`
+  // inside it (as inGoalRegion).
+  bool inGoal(int mode, const Eigen::Vector3d& object_centre, double margin = 0.0) const {
+    return std::find(goal_modes_.begin(), goal_modes_.end(), mode) != goal_modes_.end() && inGoalRegion(object_centre, margin);
+  }
 
   // Fault injection for tests: the controllers stop keeping these pairs apart (no barrier rows,
   // no collision failure), while the verifier, which builds its own scene, still checks them.

@@ -132,6 +132,10 @@ struct Report {
 // robot descriptions cannot be rebuilt (malformed URDF text, a collision mesh that is missing).
 Report verifyResult(const ResultFile& file, const Options& options = {});
 
+// The earliest violation of a report (one not tied to a sample when there is no other; nullptr
+// when it has none): what a check that needs one finding reports.
+const Violation* firstViolation(const Report& report);
+
 // Human-readable report: a summary line, then per kind the first `max_per_kind` runs and a count
 // of the rest.
 std::string formatReport(const Report& report, std::size_t max_per_kind = 5);
