@@ -80,7 +80,7 @@ if(DCGPLAN_MUJOCO_INCLUDES)
 endif()
 
 # The library's modules in dependency order (lib/src/<module>, tests/<module>).
-set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io verify view run execute simulate)
+set(DCGPLAN_MODULES core kinematics geometry qp scenario modes control planning io crosscheck verify view run execute simulate)
 
 include(cmake/python.cmake)
 # Instrumented code (fuzzing, sanitizers) does not load into an uninstrumented Python: such builds

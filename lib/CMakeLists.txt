@@ -8,6 +8,7 @@
 #   control    - the system, constraint-based controllers, simulateController, inverse kinematics
 #   planning   - the tree search
 #   io         - the HDF5 result file
+#   crosscheck - a second verifier that shares only the result file's reader with the planner
 #   verify     - the independent trajectory checker
 #   run        - one planning run as `dcgplan run` and the Python module make it
 #   execute    - a plan executed in worlds that differ from its scenario
