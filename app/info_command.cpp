@@ -5,7 +5,8 @@
 // first_solution_time_s, iterations, tree_nodes, controllers_simulated, control_steps, qp_solves,
 // qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, first_execution_time_s,
 // route_bound_s (the last two added in 0.2, after the others so that positional readers still work),
-// max_torque_ratio (0.3).
+// max_torque_ratio (0.3), dcgplan_commit, preset, settings (the run's provenance: the build's
+// commit, the planner preset, the settings that differ from the preset's).
 // --json prints the same as one object (NaN as null) plus "outcomes" {cause: count} and
 // "torque_ratios" {robot: largest |τ|/τ_max, null when not computed}.
 #include <nlohmann/json.hpp>
@@ -56,6 +57,9 @@ std::vector<std::pair<std::string, Value>> summaryFields(const ResultFile& r, co
       {"first_execution_time_s", s.first_execution_time_s},
       {"route_bound_s", verify::routeBoundOrNone(r).seconds},
       {"max_torque_ratio", verify::maxTorqueRatio(peaks)},
+      {"dcgplan_commit", r.info.dcgplan_commit},
+      {"preset", r.info.preset},
+      {"settings", r.info.settings},
   };
 }
 
@@ -195,7 +199,10 @@ void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& fi
   const RunStatistics& s = r.result;
   o << file << ": " << r.info.scenario_name << ", status " << s.status << "\n";
   o << "  run:        planner " << r.info.planner << ", seed " << r.info.seed << ", " << r.info.threads << " thread" << (r.info.threads == 1 ? "" : "s")
-    << ", dcgplan " << r.info.dcgplan_version << ", created " << r.info.created_utc << "\n";
+    << ", dcgplan " << r.info.dcgplan_version << (r.info.dcgplan_commit.empty() ? "" : " (" + r.info.dcgplan_commit + ")")
+    << ", created " << r.info.created_utc << "\n";
+  if (!r.info.preset.empty())
+    o << "  settings:   preset " << r.info.preset << (r.info.settings.empty() ? ", nothing else changed" : ", and " + r.info.settings) << "\n";
   if (!r.info.command_line.empty()) o << "  command:    " << r.info.command_line << "\n";
   o << "  planning:   " << fixed(s.planning_time_s, 3) << " s (first solution at " << fixed(s.first_solution_time_s, 3)
     << " s)\n";
@@ -319,7 +326,7 @@ void addInfoCommand(CLI::App& app, CommandAction& action) {
                             "One CSV header line and one row: scenario, seed, threads, status, planning_time_s, "
                             "execution_time_s, first_solution_time_s, iterations, tree_nodes, controllers_simulated, "
                             "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, "
-                            "first_execution_time_s, route_bound_s, max_torque_ratio");
+                            "first_execution_time_s, route_bound_s, max_torque_ratio, dcgplan_commit, preset, settings");
   auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes");
   csv->excludes(json);
   cmd->callback([&action, options] {

@@ -25,6 +25,7 @@ struct RunOptions {
   std::optional<std::string> targets;
   std::optional<std::string> informed_targets;
   std::vector<std::string> planner_parameters;  // NAME=VALUE
+  bool paper = false, paper_strict = false;
   run::RunChoices choices;
   std::string command_line;
 };
@@ -34,6 +35,8 @@ int runCommand(const RunOptions& o) {
   if (o.strategy) choices.strategy = run::strategyNamed(*o.strategy);
   if (o.targets) choices.targets = run::strategyNamed(*o.targets);
   if (o.informed_targets) choices.informed_targets = informedTargetsNamed(*o.informed_targets);
+  if (o.paper) choices.preset = PlannerPreset::kPaper;
+  if (o.paper_strict) choices.preset = PlannerPreset::kPaperStrict;
   for (const std::string& assignment : o.planner_parameters) {
     const std::size_t equals = assignment.find('=');
     choices.planner_parameters[assignment.substr(0, equals)] = assignment.substr(equals + 1);
@@ -144,9 +147,13 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
       ->check([](const std::string& value) {
         return informedTargetsNamed(value) ? std::string() : "expected goal, handover and grasp, comma-separated, each once, or none";
       });
-  cmd->add_flag("--paper", o->choices.paper,
+  CLI::Option* paper = cmd->add_flag("--paper", o->paper,
                "Every choice as the paper makes it: uniform selection and targets, transitions at every expansion, every random "
                "motion kept, PD random motions, no shortcuts, no branch and bound (docs/planner.md); the options below override it");
+  cmd->add_flag("--paper-strict", o->paper_strict,
+                "--paper with every departure that has a switch turned off too: no fail-fast rules, barriers for every pair of a "
+                "robot's links (docs/planner.md); the options below override it")
+      ->excludes(paper);
   // An on/off pair sets the optional only when given (the preset or the scenario decides otherwise).
   const auto on_off = [cmd](const std::string& names, std::optional<bool>& value, const std::string& help) {
     cmd->add_flag_function(names, [&value](std::int64_t count) { value = count > 0; }, help);

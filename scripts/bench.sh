@@ -66,8 +66,11 @@ dcgplan: $DCGPLAN if set, else `dcgplan` on PATH, else the build's (build/app/dc
 
 Files in the run folder: jobs.tsv (job name, scenario, seed, threads, strategy, planner), jobs.txt (the
 command of every job), run-job.sh (the job wrapper), sweep.txt (how the sweep was started),
-parallel-joblog.tsv, slurm.sh (with --slurm), summary.csv (dcgplan info --csv columns plus
-strategy, job, exit_code, planner), execute-args and JOB.execute.json (with --execute),
+parallel-joblog.tsv, slurm.sh (with --slurm), machine-speed.csv (bench_control's control steps
+per second before and after the jobs: the machine's speed and load; $BENCH_CONTROL, else the build's
+next to dcgplan; not with --slurm), summary.csv (dcgplan info --csv columns, with the run's commit,
+preset and non-default settings, plus strategy, job, exit_code, planner, steps_per_s_before,
+steps_per_s_after), execute-args and JOB.execute.json (with --execute),
 simulate and JOB.simulate.json (with --simulate).
 
 Exit status: 0 every job ran and has a result (whether it found a solution within the time limit
@@ -105,6 +108,38 @@ find_dcgplan() {
   fi
 }
 
+# The machine's speed: control steps per second of bench_control's hand-over step (benchmark 1,
+# torque limits on; the median of 3 repetitions of 1 s), so that two sweeps on two machines, or
+# under two loads, compare by their ratio. $BENCH_CONTROL if set, else the build's next to dcgplan.
+find_bench_control() {
+  BENCH_CONTROL_BIN=${BENCH_CONTROL:-$(dirname "$DCGPLAN_BIN")/../tests/benchmarks/bench_control}
+  [[ -x $BENCH_CONTROL_BIN ]] || BENCH_CONTROL_BIN=""
+}
+
+# measure_speed RUN_FOLDER WHEN: appends "WHEN,UTC time,steps per second" to machine-speed.csv.
+measure_speed() {
+  [[ -n $BENCH_CONTROL_BIN ]] || return 0
+  local speed
+  speed=$("$BENCH_CONTROL_BIN" --benchmark_filter='^BM_HandOver_Benchmark1/1$' --benchmark_min_time=1 \
+    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json 2>/dev/null |
+    /usr/bin/python3 -c 'import json, sys
+rows = [b for b in json.load(sys.stdin)["benchmarks"] if b.get("aggregate_name") == "median"]
+print("%.0f" % rows[0]["items_per_second"])') || { echo "$PROG: warning: $BENCH_CONTROL_BIN failed; no machine speed" >&2; return 0; }
+  [[ -f $1/machine-speed.csv ]] || echo "when,utc,control_steps_per_s" >"$1/machine-speed.csv"
+  echo "$2,$(date -u +%Y-%m-%dT%H:%M:%SZ),$speed" >>"$1/machine-speed.csv"
+  echo "$PROG: machine speed $2 the jobs: $speed control steps/s (bench_control)"
+}
+
+# The machine-speed columns of every row: the first measurement before and the last after the
+# jobs (empty without bench_control).
+speed_columns() {
+  if [[ -s $1/machine-speed.csv ]]; then
+    awk -F, '$1 == "before" && b == "" { b = $3 } $1 == "after" { a = $3 } END { printf "%s,%s", b, a }' "$1/machine-speed.csv"
+  else
+    printf ','
+  fi
+}
+
 # The physics columns of a job from its JOB.simulate.json (four empty fields without one).
 simulate_columns() {
   if [[ -s $1 ]]; then
@@ -122,8 +157,9 @@ print("%d,%.6g,%.6g,%d" % (d["goal_reached"], d["max_torque_ratio"], d["max_trac
 collect() {
   local run=$1 quiet=${2:-0}
   [[ -f $run/jobs.tsv ]] || die "$run is not a run folder (no jobs.tsv)" 2
-  local tmp=$run/.summary.rows.tmp header="" n_rows=0 line out name _scen _seed _threads strategy planner rc
+  local tmp=$run/.summary.rows.tmp header="" n_rows=0 line out name _scen _seed _threads strategy planner rc speed
   COLLECT_MISSING=0
+  speed=$(speed_columns "$run")
   : >"$tmp"
   while IFS=$'\t' read -r name _scen _seed _threads strategy planner; do
     [[ $name == job ]] && continue  # the header
@@ -155,9 +191,9 @@ collect() {
       fi
       first=0
       if [[ -f $run/simulate ]]; then
-        printf '%s,%s,%s,%s,%s,%s\n' "$line" "$strategy" "$name" "$rc" "${planner:-dcg}" "$(simulate_columns "$run/$name.simulate.json")" >>"$tmp"
+        printf '%s,%s,%s,%s,%s,%s,%s\n' "$line" "$strategy" "$name" "$rc" "${planner:-dcg}" "$speed" "$(simulate_columns "$run/$name.simulate.json")" >>"$tmp"
       else
-        printf '%s,%s,%s,%s,%s\n' "$line" "$strategy" "$name" "$rc" "${planner:-dcg}" >>"$tmp"
+        printf '%s,%s,%s,%s,%s,%s\n' "$line" "$strategy" "$name" "$rc" "${planner:-dcg}" "$speed" >>"$tmp"
       fi
       n_rows=$((n_rows + 1))
     done <<<"$out"
@@ -165,11 +201,11 @@ collect() {
   rm -f "$run/.info.err"
   if [[ -z $header ]]; then
     # No result at all: the header documented for `dcgplan info --csv`.
-    header="scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,distance_queries,plan_controllers,dcgplan_version,file,first_execution_time_s,route_bound_s,max_torque_ratio"
+    header="scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,distance_queries,plan_controllers,dcgplan_version,file,first_execution_time_s,route_bound_s,max_torque_ratio,dcgplan_commit,preset,settings"
   fi
   local extra=""
   [[ -f $run/simulate ]] && extra=",sim_goal_reached,sim_max_torque_ratio,sim_max_tracking_error_m,sim_contacts"
-  { printf '%s,strategy,job,exit_code,planner%s\n' "$header" "$extra"; cat "$tmp"; } >"$run/summary.csv.tmp"
+  { printf '%s,strategy,job,exit_code,planner,steps_per_s_before,steps_per_s_after%s\n' "$header" "$extra"; cat "$tmp"; } >"$run/summary.csv.tmp"
   mv "$run/summary.csv.tmp" "$run/summary.csv"
   rm -f "$tmp"
   echo "$PROG: $n_rows results collected into $run/summary.csv" \
@@ -519,11 +555,15 @@ interrupted=0
 trap 'interrupted=1' INT TERM
 parallel_rc=0
 if [[ $n_pending -gt 0 ]]; then
+  find_bench_control
+  [[ -n $BENCH_CONTROL_BIN ]] || echo "$PROG: warning: no bench_control (build the benchmarks or set BENCH_CONTROL): summary.csv gets no machine speed" >&2
+  measure_speed "$run" before
   echo "$PROG: running $n_pending jobs, $jobs at a time, with ${DCGPLAN_BIN}"
   printf '%s\n' "${pending[@]}" |
     PARALLEL_SHELL=/bin/bash parallel --will-cite --jobs "$jobs" --joblog "+$run/parallel-joblog.tsv" \
       --termseq INT,15000,TERM,2000,KILL,25 ||
     parallel_rc=$?
+  [[ $interrupted -eq 1 ]] || measure_speed "$run" after
 fi
 trap - INT TERM
 collect "$run" "$interrupted"

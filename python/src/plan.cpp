@@ -42,7 +42,7 @@ std::string callText(const Scenario& scenario, const run::RunChoices& c, const s
   if (targets) out << ", targets='" << *targets << "'";
   if (c.optimize_seconds > 0) out << ", optimize=" << c.optimize_seconds;
   if (c.planner != "dcg") out << ", planner='" << c.planner << "'";
-  if (c.paper) out << ", paper=True";
+  if (c.preset) out << ", preset='" << presetName(*c.preset) << "'";
   if (output) out << ", output='" << output->string() << "'";
   out << ")";
   return out.str();
@@ -132,7 +132,7 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
                   std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree, const py::object& progress,
                   const std::map<std::string, std::string>& planner_parameters, std::optional<bool> shortcut,
                   std::optional<bool> prune, std::optional<std::vector<std::string>> informed_targets,
-                  std::optional<double> goal_margin, std::optional<bool> torque_limits) {
+                  std::optional<double> goal_margin, std::optional<bool> torque_limits, std::optional<std::string> preset) {
   if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None");
   run::RunChoices choices;
   const std::vector<std::string_view> planners = planning::plannerNames();
@@ -158,7 +158,12 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   }
   if (!(optimize >= 0)) throw py::value_error("optimize must be 0 or more (seconds)");
   choices.optimize_seconds = optimize;
-  choices.paper = paper;
+  if (paper && preset && *preset != "paper") throw py::value_error("paper=True and preset='" + *preset + "' together: give one of them");
+  if (paper) choices.preset = PlannerPreset::kPaper;
+  if (preset) {
+    choices.preset = presetNamed(*preset);
+    if (!choices.preset) throw py::value_error("preset must be 'default', 'paper' or 'paper-strict', not '" + *preset + "'");
+  }
   choices.repeat_transitions = repeat_transitions;
   if (min_random_duration && !(*min_random_duration >= 0)) throw py::value_error("min_random_duration must be 0 or more");
   choices.min_random_duration = min_random_duration;
@@ -212,7 +217,7 @@ void bindPlan(py::module_& m) {
         py::arg("fail_fast") = py::none(), py::arg("time_weight") = py::none(), py::arg("save_tree") = false,
         py::arg("progress") = py::none(), py::arg("planner_parameters") = std::map<std::string, std::string>{},
         py::arg("shortcut") = py::none(), py::arg("prune") = py::none(), py::arg("informed_targets") = py::none(),
-        py::arg("goal_margin") = py::none(), py::arg("torque_limits") = py::none(),
+        py::arg("goal_margin") = py::none(), py::arg("torque_limits") = py::none(), py::arg("preset") = py::none(),
         R"(Plans `scenario` (a dcgplan.Scenario) as `dcgplan run` does and returns a dcgplan.Result.
 
 Every candidate plan is checked by the verifier before it counts (the checks of verify()), so a
@@ -238,6 +243,8 @@ Every candidate plan is checked by the verifier before it counts (the checks of 
                 (`--goal-margin`; None: the scenario's, 0.02 except in the paper preset)
   torque_limits (keyword) keep every joint torque within its effort limit (`--[no-]torque-limits`;
                 None: the scenario's, on when every robot has inertials, off in the paper preset)
+  preset        (keyword) 'default', 'paper' or 'paper-strict' (`--paper`, `--paper-strict`;
+                None: the scenario's); paper=True is preset='paper'
   output        a result file to write (str or os.PathLike), the file `dcgplan run -o` writes, atomically
   paper, repeat_transitions, min_random_duration, fail_fast, time_weight, save_tree (keywords):
                 as the options of `dcgplan run` with those names (docs/planner.md)

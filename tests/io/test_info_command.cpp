@@ -53,6 +53,9 @@ ResultFile solvedResult() {
   testing::Synthetic s = testing::benchmark1Clean();
   ResultFile r = s.result;
   r.info.scenario_name = "bench, \"quoted\"";  // exercises CSV quoting
+  r.info.dcgplan_commit = "0123abcd4567-dirty";
+  r.info.preset = "paper";
+  r.info.settings = "optimize=30 fail_fast=0";
   r.result.status = "solved";
   r.result.planning_time_s = 0.8125;
   r.result.execution_time_s = 1.5;
@@ -82,7 +85,7 @@ const std::vector<std::string> kColumns = {
     "scenario",     "seed",        "threads",   "status",       "planning_time_s",  "execution_time_s",
     "first_solution_time_s", "iterations", "tree_nodes", "controllers_simulated", "control_steps", "qp_solves",
     "qp_time_s",    "distance_queries", "plan_controllers", "dcgplan_version", "file",
-    "first_execution_time_s", "route_bound_s", "max_torque_ratio"};
+    "first_execution_time_s", "route_bound_s", "max_torque_ratio", "dcgplan_commit", "preset", "settings"};
 
 }  // namespace
 
@@ -119,6 +122,9 @@ TEST_CASE("info --csv: one header line and one row, values as stored", "[io][cli
   CHECK(row[16] == file);
   CHECK(row[17] == "2.25");
   CHECK(row[18] == "0");  // the cube never leaves the table: no contact to make
+  CHECK(row[20] == r.info.dcgplan_commit);
+  CHECK(row[21] == "paper");
+  CHECK(row[22] == "optimize=30 fail_fast=0");
 }
 
 TEST_CASE("info --csv of a failed run: NaN as nan, the same header", "[io][cli]") {

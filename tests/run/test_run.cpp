@@ -29,7 +29,7 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   choices.seed = 7;
   choices.threads = 1;
   choices.time_limit = 3.0;
-  choices.paper = true;  // uniform selection and targets, transitions at every expansion
+  choices.preset = PlannerPreset::kPaper;  // uniform selection and targets, transitions at every expansion
   choices.targets = SearchStrategy::kInformed;
   choices.informed_targets = InformedTargets{true, false, false};
   choices.optimize_seconds = 0.5;
@@ -54,9 +54,33 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   CHECK(defaults.options().shortcut);
   CHECK(defaults.options().informed_targets == InformedTargets{});
   run::RunChoices paper_with_shortcuts;
-  paper_with_shortcuts.paper = true;
+  paper_with_shortcuts.preset = PlannerPreset::kPaper;
   paper_with_shortcuts.shortcut = true;
   CHECK(run::Run(scenario("one_arm"), paper_with_shortcuts).options().shortcut);
+}
+
+TEST_CASE("a run's settings name what differs from its preset, in words a CSV field can hold") {
+  run::RunChoices ours;
+  ours.threads = 1;
+  const run::Run plain(scenario("one_arm"), ours);
+  CHECK(run::settingsDifferingFromPreset(plain.scenario(), plain.options()) == "");
+  run::RunChoices changed = ours;
+  changed.time_limit = 3.0;
+  changed.optimize_seconds = 30.0;
+  changed.fail_fast = false;
+  changed.informed_targets = InformedTargets{true, false, true};
+  const run::Run tuned(scenario("one_arm"), changed);
+  CHECK(run::settingsDifferingFromPreset(tuned.scenario(), tuned.options()) ==
+        "time_limit=3 optimize=30 informed_targets=goal+grasp fail_fast=0");
+  // Against the paper preset, its own choices are no departures; ours are.
+  run::RunChoices paper = ours;
+  paper.preset = PlannerPreset::kPaper;
+  const run::Run as_paper(scenario("one_arm"), paper);
+  CHECK(run::settingsDifferingFromPreset(as_paper.scenario(), as_paper.options()) == "");
+  paper.shortcut = true;
+  paper.preset = PlannerPreset::kPaperStrict;
+  const run::Run strict(scenario("one_arm"), paper);
+  CHECK(run::settingsDifferingFromPreset(strict.scenario(), strict.options()) == "shortcut=1");
 }
 
 TEST_CASE("a run refuses an unknown planner, a parameter the planner lacks and a goal out of reach before planning") {

@@ -270,6 +270,19 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to 
   CHECK(ours.controller.skip_kept_apart_pairs);
   CHECK(paper.planner.time_limit == ours.planner.time_limit);  // not a choice of the method
   CHECK(paper.controller.kp == ours.controller.kp);
+  // paper-strict: the paper preset with the departures that have a switch turned off as well.
+  const Scenario strict = loadScenario(dir.write("strict.yaml", text + "planner:\n  preset: paper-strict\n"));
+  CHECK(strict.planner.preset == PlannerPreset::kPaperStrict);
+  CHECK(strict.planner.strategy == SearchStrategy::kUniform);
+  CHECK(strict.planner.targets == SearchStrategy::kUniform);
+  CHECK(strict.planner.repeat_transitions);
+  CHECK_FALSE(strict.planner.shortcut);
+  CHECK(strict.planner.goal_margin == 0.0);
+  CHECK(strict.controller.random_motion == RandomMotion::kPd);
+  CHECK_FALSE(strict.controller.handover_reach_check);
+  CHECK_FALSE(strict.controller.fail_fast);
+  CHECK_FALSE(strict.controller.skip_kept_apart_pairs);
+  CHECK_FALSE(strict.controller.torque_limits);
   const Scenario mixed = loadScenario(dir.write(
       "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\n  prune: true\ncontroller:\n  fail_fast: false\n  skip_kept_apart_pairs: false\n"));
   CHECK(mixed.planner.strategy == SearchStrategy::kInformed);

@@ -19,8 +19,14 @@ foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)
   set_tests_properties(scripts:${test} PROPERTIES
     TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS scripts)
 endforeach()
-# Two jobs in parallel, one planner thread each.
+# Two jobs in parallel, one planner thread each; with the benchmarks built, bench_control measures
+# the machine's speed before and after the jobs (without them, the sweep says it has no speed).
 set_tests_properties(scripts:bench_sweep PROPERTIES PROCESSORS 2)
+if(DCGPLAN_BUILD_BENCHMARKS)
+  set_tests_properties(scripts:bench_sweep PROPERTIES ENVIRONMENT BENCH_CONTROL=$<TARGET_FILE:bench_control>)
+else()
+  set_tests_properties(scripts:bench_sweep PROPERTIES ENVIRONMENT BENCH_CONTROL=/nonexistent/bench_control)
+endif()
 # The node offers both cores to the array; the local run has two jobs at a time.
 set_tests_properties(scripts:slurm_roundtrip PROPERTIES PROCESSORS 2 TIMEOUT 400)
 

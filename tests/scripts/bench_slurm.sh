@@ -63,7 +63,7 @@ grep -q "benchmark1" "$run/$first.log" || fail "task 1: dcgplan's log is not in 
 need_info_csv
 expect_rc 1 "$BENCH" --collect "$run"
 [[ $(wc -l <"$run/summary.csv") -eq 2 ]] || fail "summary.csv has not one row"
-grep -q ",informed,$first,[01],dcg\$" "$run/summary.csv" || fail "the row lacks strategy, job, exit code, planner"
+grep -q ",informed,$first,[01],dcg,,$" "$run/summary.csv" || fail "the row lacks strategy, job, exit code, planner (and a machine speed: none with --slurm)"
 
 # --resume: the array holds only the 11 jobs without a result.
 expect_rc 0 "$BENCH" --slurm --resume --scenarios "$B1 $B2" --seeds 3-5 \

@@ -16,6 +16,11 @@ jobs=(benchmark1-t1-s1 benchmark1-t1-s2 benchmark2-t1-s1 benchmark2-t1-s2)
 
 expect_rc 0 "$BENCH" --scenarios "$B1 $B2" --seeds 1-2 --threads 1 --jobs 2 --time-limit 3 --out "$run"
 grep -q "4 jobs, 0 already have a result, 4 to run" "$WORK/last.out" || fail "job count"
+if [[ -x $BENCH_CONTROL ]]; then
+  [[ $(grep -c '^before,\|^after,' "$run/machine-speed.csv") -eq 2 ]] || fail "machine-speed.csv: not one speed before and one after"
+else
+  grep -q "no bench_control" "$WORK/last.out" "$WORK/last.err" 2>/dev/null || fail "no warning about the missing bench_control"
+fi
 [[ $(grep -cE ': (solved|no solution), exit [01], ' "$WORK/last.out") -eq 4 ]] || fail "4 job lines"
 for j in "${jobs[@]}"; do
   [[ -f $run/$j.h5 ]] || fail "$j: no result"
@@ -27,13 +32,14 @@ done
 # summary.csv: the documented columns plus strategy, job, exit_code; a row per job, agreeing with
 # the result files.
 cat >"$WORK/check_summary.py" <<'PY'
-import csv, math, sys
+import csv, math, os, re, sys
 import h5py
 run, jobs = sys.argv[1], sys.argv[2:]
 head = ("scenario,seed,threads,status,planning_time_s,execution_time_s,first_solution_time_s,"
         "iterations,tree_nodes,controllers_simulated,control_steps,qp_solves,qp_time_s,"
         "distance_queries,plan_controllers,dcgplan_version,file,first_execution_time_s,route_bound_s,"
-        "max_torque_ratio,strategy,job,exit_code,planner").split(",")
+        "max_torque_ratio,dcgplan_commit,preset,settings,strategy,job,exit_code,planner,"
+        "steps_per_s_before,steps_per_s_after").split(",")
 with open(f"{run}/summary.csv", newline="") as f:
     reader = csv.DictReader(f)
     assert reader.fieldnames == head, f"header {reader.fieldnames}"
@@ -46,6 +52,12 @@ for r in rows:
     assert r["status"] in ("solved", "time_limit", "failed"), r["status"]
     assert (r["status"] == "solved") == (r["exit_code"] == "0"), r
     assert open(f"{run}/{j}.rc").read().strip() == r["exit_code"]
+    assert r["preset"] == "default" and re.fullmatch(r"time_limit=[0-9.]+", r["settings"]), r  # the sweep's --time-limit
+    assert r["dcgplan_commit"] != "", r
+    if os.path.exists(os.environ["BENCH_CONTROL"]):  # bench_control ran before and after the jobs
+        assert float(r["steps_per_s_before"]) > 1000 and float(r["steps_per_s_after"]) > 1000, r
+    else:
+        assert r["steps_per_s_before"] == r["steps_per_s_after"] == "", r
     with h5py.File(f"{run}/{j}.h5") as h:
         a = h["result"].attrs
         assert a["status"] == r["status"], j
@@ -123,7 +135,7 @@ wait "$pid" || rc=$?
 [[ $(cat "$int/benchmark1-t1-s1.rc") -eq 130 ]] || fail "interrupted job: exit code not 130"
 [[ ! -e $int/benchmark1-t1-s2.log ]] || fail "a job started after the interrupt"
 grep -q "finish the sweep with --resume" "$WORK/int.out" || fail "no hint to resume"
-grep -q ",interrupted,.*,benchmark1-t1-s1,130,dcg\$" "$int/summary.csv" || fail "interrupted row"
+grep -qE ",interrupted,.*,benchmark1-t1-s1,130,dcg,[0-9]*,$" "$int/summary.csv" || fail "interrupted row (no speed after an interrupted sweep)"
 expect_rc 0 "$PY" "$REPORT" --no-plots "$int"
 grep -q "1 runs (1 interrupted left out" "$WORK/last.out" || fail "report counts the interrupted run"
 expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1-2 --threads 1 --jobs 2 --time-limit 1 --out "$int" --resume
@@ -138,7 +150,7 @@ for j in benchmark1-dcg-t1-s1 benchmark1-ompl-est-t1-s1; do
   [[ -f $pl/$j.h5 ]] || fail "$j: no result"
   want=${j#benchmark1-}
   want=${want%-t1-s1}
-  grep -q ",$j,[01],$want\$" "$pl/summary.csv" || fail "$j: no summary row with planner $want"
+  grep -q ",$j,[01],$want," "$pl/summary.csv" || fail "$j: no summary row with planner $want"
   [[ $("$PY" -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs['planner'])" "$pl/$j.h5") == "$want" ]] ||
     fail "$j: the result file's planner attribute is not $want"
 done
@@ -179,7 +191,7 @@ head -1 "$sim/summary.csv" | grep -q ",sim_goal_reached,sim_max_torque_ratio,sim
 for j in benchmark1-t1-s1 benchmark1-t1-s2; do
   [[ -f $sim/$j.simulate.json ]] || fail "$j: no simulate.json"
   want=$("$PY" -c "import json,sys; d=json.load(open(sys.argv[1])); print('%d,%.6g,%.6g,%d' % (d['goal_reached'], d['max_torque_ratio'], d['max_tracking_error_m'], len(d['contacts'])))" "$sim/$j.simulate.json")
-  grep -q ",$j,0,dcg,$want\$" "$sim/summary.csv" || fail "$j: summary.csv's physics columns are not $want"
+  grep -qE ",$j,0,dcg,[0-9]+,[0-9]+,$want\$" "$sim/summary.csv" || fail "$j: summary.csv's machine speed or physics columns are not $want"
 done
 expect_rc 0 "$PY" "$REPORT" --no-plots "$sim"
 grep -q "| benchmark1 | dcg | default | 2 |" "$WORK/last.out" || fail "report: no simulation row of 2 plans"

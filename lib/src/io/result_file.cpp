@@ -351,6 +351,9 @@ std::vector<char> buildImage(const fs::path& name, const ResultFile& r, const Re
     writeAttr(root, "format", kResultFormatName);
     writeAttr(root, "format_version", std::int32_t{kResultFormatVersion});
     writeAttr(root, "dcgplan_version", r.info.dcgplan_version);
+    writeAttr(root, "dcgplan_commit", r.info.dcgplan_commit);
+    writeAttr(root, "preset", r.info.preset);
+    writeAttr(root, "settings", r.info.settings);
     writeAttr(root, "scenario_name", r.info.scenario_name);
     writeAttr(root, "seed", std::uint64_t{r.info.seed});
     writeAttr(root, "threads", std::int32_t{r.info.threads});
@@ -750,6 +753,8 @@ std::string currentUtcTimestamp() {
 ResultFile makeResultSkeleton(const Scenario& scenario, const ModeGraph& graph) {
   ResultFile r;
   r.info.dcgplan_version = kVersion;
+  r.info.dcgplan_commit = kCommit;
+  r.info.preset = presetName(scenario.planner.preset);
   r.info.scenario_name = scenario.name;
   r.info.scenario_file = scenario.file.string();
   r.info.seed = scenario.planner.seed;
@@ -847,6 +852,8 @@ ResultFile readResultFile(const fs::path& path) {
 
     ResultFile r;
     r.info.dcgplan_version = h5::readStringAttr(root, "dcgplan_version");
+    for (auto [name, field] : {std::pair{"dcgplan_commit", &r.info.dcgplan_commit}, {"preset", &r.info.preset}, {"settings", &r.info.settings}})
+      if (h5::hasAttr(root, name)) *field = h5::readStringAttr(root, name);  // files before 0.1.0's provenance: ""
     r.info.scenario_name = h5::readStringAttr(root, "scenario_name");
     r.info.seed = h5::readUint64Attr(root, "seed");
     r.info.threads = static_cast<std::int32_t>(h5::readInt64Attr(root, "threads"));

@@ -1,6 +1,7 @@
 #include "dcgplan/run/run.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -28,7 +29,47 @@ std::string knownPlanner(const std::string& name) {
   throw InputError(Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + offered + ")"});
 }
 
+std::string number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 }  // namespace
+
+std::string settingsDifferingFromPreset(const Scenario& scenario, const planning::PlannerOptions& options) {
+  PlannerParameters planner;
+  ControllerParameters controller;
+  controller.torque_limits = !torqueLimitsUnavailable(scenario);  // the loader's default
+  applyPreset(scenario.planner.preset, planner, controller);
+  const PlannerParameters& p = scenario.planner;
+  std::vector<std::string> words;
+  auto differs = [&words](const char* key, auto value, auto preset_value, const std::string& text) {
+    if (value != preset_value) words.push_back(std::string(key) + "=" + text);
+  };
+  differs("time_limit", options.time_limit, planner.time_limit, number(options.time_limit));
+  differs("optimize", options.optimize_seconds, 0.0, number(options.optimize_seconds));
+  differs("strategy", p.strategy, planner.strategy, strategyName(p.strategy));
+  differs("targets", p.targets, planner.targets, strategyName(p.targets));
+  std::string parts = informedTargetsName(p.informed_targets);
+  std::replace(parts.begin(), parts.end(), ',', '+');  // a CSV field
+  differs("informed_targets", p.informed_targets, planner.informed_targets, parts);
+  differs("repeat_transitions", p.repeat_transitions, planner.repeat_transitions, number(p.repeat_transitions));
+  differs("min_random_duration", p.min_random_duration, planner.min_random_duration, number(p.min_random_duration));
+  differs("shortcut", p.shortcut, planner.shortcut, number(p.shortcut));
+  differs("prune", p.prune, planner.prune, number(p.prune));
+  differs("goal_margin", p.goal_margin, planner.goal_margin, number(p.goal_margin));
+  differs("time_weight", options.time_weight, planning::PlannerOptions{}.time_weight, number(options.time_weight));
+  const auto values = controllerParameterValues(scenario.controller);
+  const auto preset_values = controllerParameterValues(controller);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    differs(values[i].first.c_str(), values[i].second, preset_values[i].second, number(values[i].second));
+  for (const auto& [name, value] : options.parameters) words.push_back(name + "=" + value);  // an OMPL planner's own
+  std::string text;
+  for (const std::string& word : words) text += (text.empty() ? "" : " ") + word;
+  return text;
+}
+
 
 const char* strategyName(SearchStrategy strategy) { return strategy == SearchStrategy::kUniform ? "uniform" : "informed"; }
 
@@ -39,7 +80,7 @@ std::optional<SearchStrategy> strategyNamed(std::string_view name) {
 }
 
 void applyChoices(const RunChoices& choices, Scenario& scenario) {
-  if (choices.paper) applyPreset(PlannerPreset::kPaper, scenario.planner, scenario.controller);
+  if (choices.preset) applyPreset(*choices.preset, scenario.planner, scenario.controller);
   if (choices.strategy) scenario.planner.strategy = *choices.strategy;
   if (choices.targets) scenario.planner.targets = *choices.targets;
   if (choices.informed_targets) scenario.planner.informed_targets = *choices.informed_targets;
@@ -107,6 +148,7 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   run.result.info.threads = options.threads;
   run.result.info.planner = planner_;
   run.result.info.command_line = command_line;
+  run.result.info.settings = settingsDifferingFromPreset(scenario_, options_);
   recordOutcome(outcome, system_.jointNames(), run.result);
   run.result.plan.controller = controllerParameterValues(scenario_.controller);  // to rebuild the plan's controllers
   return run;

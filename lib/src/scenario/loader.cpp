@@ -15,7 +15,8 @@
 namespace dcgplan {
 
 void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerParameters& controller) {
-  const bool paper = preset == PlannerPreset::kPaper;
+  const bool strict = preset == PlannerPreset::kPaperStrict;
+  const bool paper = preset == PlannerPreset::kPaper || strict;
   const PlannerParameters ours;
   planner.preset = preset;
   planner.strategy = paper ? SearchStrategy::kUniform : ours.strategy;
@@ -25,7 +26,8 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   planner.shortcut = !paper && ours.shortcut;  // the paper reports its first plan as found
   planner.prune = !paper && ours.prune;        // the paper's loop has no bound
   planner.goal_margin = paper ? 0.0 : ours.goal_margin;  // the paper's goal test is the region
-  controller.fail_fast = ControllerParameters{}.fail_fast;  // on in both: see docs/planner.md
+  controller.fail_fast = !strict && ControllerParameters{}.fail_fast;  // on in --paper: see docs/planner.md
+  controller.skip_kept_apart_pairs = !strict && ControllerParameters{}.skip_kept_apart_pairs;
   controller.random_motion = paper ? RandomMotion::kPd : ControllerParameters{}.random_motion;
   controller.random_max_error = paper ? 0.0 : ControllerParameters{}.random_max_error;
   controller.handover_reach_check = !paper && ControllerParameters{}.handover_reach_check;
@@ -90,7 +92,20 @@ std::optional<std::string> torqueLimitsUnavailable(const Scenario& scenario) {
   return std::nullopt;
 }
 
-const char* presetName(PlannerPreset preset) { return preset == PlannerPreset::kPaper ? "paper" : "default"; }
+const char* presetName(PlannerPreset preset) {
+  switch (preset) {
+    case PlannerPreset::kPaper: return "paper";
+    case PlannerPreset::kPaperStrict: return "paper-strict";
+    case PlannerPreset::kDefault: break;
+  }
+  return "default";
+}
+
+std::optional<PlannerPreset> presetNamed(std::string_view name) {
+  for (PlannerPreset preset : {PlannerPreset::kDefault, PlannerPreset::kPaper, PlannerPreset::kPaperStrict})
+    if (name == presetName(preset)) return preset;
+  return std::nullopt;
+}
 
 namespace {
 constexpr std::pair<const char*, bool InformedTargets::*> kInformedParts[] = {
@@ -512,7 +527,7 @@ class ScenarioReader {
 
   PlannerPreset readPreset() const {
     if (!root_.contains("planner")) return PlannerPreset::kDefault;
-    return root_["planner"].value("preset", std::string("default")) == "paper" ? PlannerPreset::kPaper : PlannerPreset::kDefault;
+    return presetNamed(root_["planner"].value("preset", std::string("default"))).value_or(PlannerPreset::kDefault);  // the schema checked the name
   }
 
   void readPlanner(PlannerParameters& planner) const {

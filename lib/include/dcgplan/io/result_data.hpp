@@ -168,6 +168,11 @@ struct ExecutionData {
 
 struct RunInfo {
   std::string dcgplan_version;
+  std::string dcgplan_commit;  // `git describe` of the build ("" in older files)
+  std::string preset;    // the planner preset the run used: default, paper, paper-strict ("" in older files)
+  // Every planner and controller setting that differs from the preset's, as `key=value` words
+  // separated by spaces (e.g. "optimize=30 fail_fast=0"); "" when none does.
+  std::string settings;
   std::string scenario_name;
   std::uint64_t seed = 0;
   std::int32_t threads = 1;

@@ -30,7 +30,7 @@ struct RunChoices {
   std::optional<std::uint64_t> seed;
   int threads = 0;  // 0: one per core
   std::optional<double> time_limit;
-  bool paper = false;  // the paper's preset, applied before the choices below
+  std::optional<PlannerPreset> preset;  // applied over the scenario's, before the choices below
   std::optional<SearchStrategy> strategy;  // node selection
   std::optional<SearchStrategy> targets;   // random controllers' targets
   std::optional<InformedTargets> informed_targets;  // ... when informed, which parts
@@ -56,6 +56,11 @@ std::optional<SearchStrategy> strategyNamed(std::string_view name);
 // The search's options as the scenario's planner parameters set them (seed, time limit, node
 // selection, targets, shortcuts, branch and bound); one thread, no solution check.
 planning::PlannerOptions searchOptions(const Scenario& scenario);
+
+// The planner and controller settings of a run that differ from its preset's (and the search
+// options: time limit, optimisation window, an OMPL planner's parameters), as `key=value` words
+// separated by spaces, in a fixed order: the provenance a result file stores (RunInfo::settings).
+std::string settingsDifferingFromPreset(const Scenario& scenario, const planning::PlannerOptions& options);
 
 // What a run reports as it goes; called from the planner's threads.
 struct RunHooks {

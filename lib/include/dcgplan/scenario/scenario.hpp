@@ -100,9 +100,11 @@ std::optional<InformedTargets> informedTargetsFromParts(const std::vector<std::s
 std::string informedTargetsName(const InformedTargets& parts);
 std::optional<InformedTargets> informedTargetsNamed(std::string_view list);
 
-// A set of the planner's choices: ours, or every choice as the paper makes it (docs/planner.md,
-// "The paper's method"). Keys given next to a preset override it.
-enum class PlannerPreset { kDefault, kPaper };
+// A set of the planner's choices: ours, every choice as the paper makes it (docs/planner.md,
+// "The paper's method"), or that with every departure that has a switch turned off as well (the
+// fail-fast rules, the barriers left out for pairs the joint limits keep apart). Keys given next
+// to a preset override it.
+enum class PlannerPreset { kDefault, kPaper, kPaperStrict };
 
 struct PlannerParameters {
   double time_limit = 60.0;
@@ -169,7 +171,8 @@ bool setControllerParameter(ControllerParameters& parameters, std::string_view k
 
 // Sets the choices of `preset` (the time limit, the seed and the controller's gains stay).
 void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerParameters& controller);
-const char* presetName(PlannerPreset preset);  // "default" | "paper"
+const char* presetName(PlannerPreset preset);  // "default" | "paper" | "paper-strict"
+std::optional<PlannerPreset> presetNamed(std::string_view name);
 
 
 // The default acceleration limit of every joint (URDF has none), rad/s^2.
