@@ -1,0 +1,40 @@
+// `dcgplan verify --independent` run as a user runs it: exit 0 and the report for a planned result,
+// 1 with the violations for a tampered copy, 2 for a file that is not a result.
+#include <catch2/catch.hpp>
+
+#include "planned_results.hpp"
+#include "run_program.hpp"
+
+using namespace dcgplan;
+using Catch::Matchers::Contains;
+
+TEST_CASE("verify --independent: 0 for a planned result, 1 for a tampered copy, 2 for a bad file", "[crosscheck][cli]") {
+  const std::string good = testing::plannedResult("scenarios/benchmark1.yaml").string();
+  testing::ProgramRun run = testing::runDcgplan({"verify", "--independent", good, "--list-exclusions"});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 0);
+  CHECK_THAT(run.out, Contains("benchmark1 (status solved)"));
+  CHECK_THAT(run.out, Contains("A/base_link | surface/table: touching at start"));
+  CHECK_THAT(run.out, Contains("closest approach: "));
+  CHECK_THAT(run.out, Contains("largest torque of A: "));
+  CHECK_THAT(run.out, Contains("OK: no violations"));
+
+  const std::string slow = testing::tamperedCopy(good, "cli_velocity", [](H5::H5File& f) {
+    std::vector<double> limit = testing::readDoublesAttribute(f, "/world/robots/A", "velocity_limit");
+    for (double& v : limit) v *= 0.5;
+    testing::writeDoublesAttribute(f, "/world/robots/A", "velocity_limit", limit);
+  }).string();
+  run = testing::runDcgplan({"verify", "--independent", slow, "--max-per-kind", "1"});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 1);
+  CHECK_THAT(run.out, Contains("FAILED: "));
+  CHECK_THAT(run.out, Contains("velocity_limit: ") && Contains("(first 1 shown)"));
+  CHECK_THAT(run.out, Contains("rad/s exceeds limit"));
+  // The default verifier says the same.
+  CHECK(testing::runDcgplan({"verify", slow}).exit_code == 1);
+
+  run = testing::runDcgplan({"verify", "--independent", good + ".missing"});
+  CHECK(run.exit_code == 2);
+  CHECK(run.out.empty());
+  CHECK_THAT(run.err, Contains(".missing"));
+}
