@@ -10,6 +10,7 @@ set(DCGPLAN_SCRIPT_TESTS
   determinism        # one thread, one seed, two runs: the same result file (h5py, all datasets)
   torque_sweep       # scripts/torque_sweep.sh: with and without torque limits, torques.csv, verify, resume
   dynamics_tables    # the measured tables of docs/dynamics.md against the scripts run on their CSV rows
+  perfdoc            # docs/performance.md's tables regenerated from docs/performance/*.csv; an edited number fails
   slurm_roundtrip)   # a real single-node Slurm started here: --slurm --submit, then the same jobs locally
 
 foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)

@@ -1,0 +1,315 @@
+#!/usr/bin/python3
+"""The tables of docs/performance.md, generated from the sweeps' rows in docs/performance/*.csv.
+
+Every table of the page sits between two markers,
+
+    <!-- perfdoc:NAME -->
+    ...generated...
+    <!-- /perfdoc:NAME -->
+
+and this script writes what lies between them from the CSV files (bench.sh's summary.csv rows,
+copied as they are, with their provenance columns). `scripts/perfdoc.py` rewrites the page;
+`scripts/perfdoc.py --check` changes nothing and exits 1, naming the tables that differ, when the
+page is not what its data give (the test scripts:perfdoc runs it). Only the standard library.
+
+Statistics: mean ± standard error of the mean, and the median; planning times also in
+thread-seconds (seconds × the run's threads). Tables of the dcg planner take the solved runs;
+the paper presets' tables count a run without a solution as its time limit (300 s), as they say.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import statistics
+import sys
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_DOC = os.path.join(REPO, "docs", "performance.md")
+MARKER = re.compile(r"<!-- perfdoc:([a-z0-9-]+) -->\n(.*?)<!-- /perfdoc:\1 -->", re.S)
+PLANNER_ORDER = ["dcg", "ompl-est", "ompl-kpiece", "ompl-pdst", "ompl-rrt", "ompl-sst"]
+
+
+# ---------------------------------------------------------------------------------------------
+# rows and statistics
+
+
+def read_rows(data, name):
+    with open(os.path.join(data, name), newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def natural(text):
+    return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", text)]
+
+
+def by(rows, *keys):
+    groups = {}
+    for row in rows:
+        groups.setdefault(tuple(row[k] for k in keys), []).append(row)
+    return {k: groups[k] for k in sorted(groups, key=lambda k: [natural(x) for x in k])}
+
+
+def solved(rows):
+    return [r for r in rows if r["status"] == "solved"]
+
+
+def stats(values):
+    values = [v for v in values if not math.isnan(v)]
+    if not values:
+        return None
+    sem = statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else math.nan
+    return statistics.fmean(values), sem, statistics.median(values)
+
+
+def fmt(x, digits=None):
+    if x is None or math.isnan(x):
+        return "–"
+    if digits is None:
+        digits = digits_of(x)
+    return f"{x:.{digits}f}"
+
+
+def digits_of(x):
+    return 3 if abs(x) < 1 else 2 if abs(x) < 10 else 1
+
+
+def mean_sem(s, digits=None):
+    """mean ± standard error, both to the mean's precision."""
+    if s is None:
+        return "–"
+    digits = digits_of(s[0]) if digits is None else digits
+    return f"{fmt(s[0], digits)} ± {fmt(s[1], digits)}"
+
+
+def median(s, digits=None):
+    return "–" if s is None else fmt(s[2], digits)
+
+
+def planning(rows, limit=None):
+    """Planning seconds of the solved runs, or of all with an unsolved run counted as `limit`."""
+    if limit is None:
+        return [number(r["planning_time_s"]) for r in solved(rows)]
+    return [number(r["planning_time_s"]) if r["status"] == "solved" else limit for r in rows]
+
+
+def thread_seconds(rows, limit=None):
+    if limit is None:
+        return [number(r["planning_time_s"]) * number(r["threads"]) for r in solved(rows)]
+    return [(number(r["planning_time_s"]) if r["status"] == "solved" else limit) * number(r["threads"]) for r in rows]
+
+
+def column(rows, key):
+    return [number(r[key]) for r in rows]
+
+
+def benchmark_number(scenario):
+    return scenario.replace("benchmark", "")
+
+
+def table(header, rows):
+    align = ["---" if i == 0 else "--:" for i in range(len(header))]
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(align) + "|"]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
+
+
+# ---------------------------------------------------------------------------------------------
+# the tables
+
+
+def provenance(data):
+    """One row per CSV: what made its rows and how fast the machine was."""
+    out = []
+    for name in sorted(os.listdir(data)):
+        if not name.endswith(".csv") or name == "paper-reported.csv":
+            continue
+        rows = read_rows(data, name)
+        if not rows or "dcgplan_commit" not in rows[0]:
+            continue
+        distinct = lambda key: ", ".join(sorted({r[key] or "–" for r in rows}, key=natural))  # noqa: E731
+        seeds = sorted(int(r["seed"]) for r in rows)
+        speeds = [number(r[k]) for r in rows for k in ("steps_per_s_before", "steps_per_s_after")]
+        speeds = sorted({s for s in speeds if not math.isnan(s)})
+        speed = "–" if not speeds else f"{speeds[0]:,.0f}–{speeds[-1]:,.0f}" if len(speeds) > 1 else f"{speeds[0]:,.0f}"
+        out.append([f"[{name}](performance/{name})", len(rows), distinct("dcgplan_commit"), distinct("preset"),
+                    distinct("settings").replace("time_limit=", "time limit ").replace("optimize=", "optimize "),
+                    distinct("planner"), distinct("threads"), f"{seeds[0]}–{seeds[-1]}", speed])
+    return table(["rows", "runs", "commit", "preset", "settings (besides the preset's)", "planner", "threads", "seeds",
+                  "machine [control steps/s]"], out)
+
+
+def dcg_table(data, name):
+    """Planning and execution per benchmark, the solved runs."""
+    out = []
+    for (scenario,), rows in by(read_rows(data, name), "scenario").items():
+        ok = solved(rows)
+        ratio = [e / b for e, b in zip(column(ok, "execution_time_s"), column(ok, "route_bound_s")) if b > 0]
+        p, ts = stats(planning(rows)), stats(thread_seconds(rows))
+        out.append([benchmark_number(scenario), f"{len(ok)}/{len(rows)}", mean_sem(p), median(p), mean_sem(ts),
+                    median(stats(column(ok, "first_solution_time_s"))), mean_sem(stats(column(ok, "execution_time_s"))),
+                    median(stats(column(ok, "execution_time_s"))), median(stats(column(ok, "route_bound_s"))),
+                    median(stats(ratio))])
+    return table(["benchmark", "solved", "planning [s]", "median", "[thread-s]", "first plan, median [s]",
+                  "execution [s]", "median", "route bound, median [s]", "execution / bound, median"], out)
+
+
+def paper_reported(data):
+    return {r["benchmark"]: r for r in read_rows(data, "paper-reported.csv")}
+
+
+def paper_table(data, name, limit):
+    """The paper preset against the paper's means, in thread-seconds (ours: seconds × threads)."""
+    reported = paper_reported(data)
+    out = []
+    for (scenario,), rows in by(read_rows(data, name), "scenario").items():
+        b = benchmark_number(scenario)
+        paper_ts = number(reported[b]["planning_mean_s"]) * number(reported[b]["cores"])
+        ts = stats(thread_seconds(rows, limit))
+        p = stats(planning(rows, limit))
+        out.append([b, fmt(paper_ts, 0), f"{len(solved(rows))}/{len(rows)}", mean_sem(p), median(p), mean_sem(ts, 0),
+                    "yes" if ts[0] <= paper_ts else "no", mean_sem(stats(column(solved(rows), "execution_time_s"))),
+                    reported[b]["execution_mean_s"]])
+    return table(["benchmark", "paper [thread-s]", "solved", "planning [s]", "median", "[thread-s]",
+                  "mean ≤ paper's?", "execution [s]", "paper's execution [s]"], out)
+
+
+def paper_claim(data, name, limit):
+    """The sentence that states what the fresh seeds give for the paper preset."""
+    reported = paper_reported(data)
+    met, cells = 0, []
+    for (scenario,), rows in by(read_rows(data, name), "scenario").items():
+        b = benchmark_number(scenario)
+        paper_ts = number(reported[b]["planning_mean_s"]) * number(reported[b]["cores"])
+        mean_ts = stats(thread_seconds(rows, limit))[0]
+        met += mean_ts <= paper_ts
+        cells.append(f"{fmt(mean_ts, 0)} against {fmt(paper_ts, 0)}")
+    rows = read_rows(data, name)
+    return (f"On these seeds `--paper` solves {len(solved(rows))} of {len(rows)} runs, and its mean planning time in "
+            f"thread-seconds is at most the paper's on {met} of {len(cells)} benchmarks ({'; '.join(cells)}, "
+            f"benchmarks 1–{len(cells)}).\n")
+
+
+def strict_table(data, strict_name, paper_name, limit):
+    """--paper-strict against --paper on the seeds both ran."""
+    strict = by(read_rows(data, strict_name), "scenario")
+    paper = by(read_rows(data, paper_name), "scenario")
+    out = []
+    for (scenario,), rows in strict.items():
+        seeds = {r["seed"] for r in rows}
+        same = [r for r in paper.get((scenario,), []) if r["seed"] in seeds]
+        s, p = stats(planning(rows, limit)), stats(planning(same, limit))
+        ratio = s[0] / p[0] if p and p[0] > 0 else math.nan
+        steps = lambda rs: stats([number(r["control_steps"]) / number(r["iterations"]) for r in rs if number(r["iterations"]) > 0])  # noqa: E731
+        out.append([benchmark_number(scenario), f"{len(solved(rows))}/{len(rows)}", mean_sem(s), median(s),
+                    f"{len(solved(same))}/{len(same)}", mean_sem(p), median(p), fmt(ratio, 1),
+                    median(steps(rows), 0), median(steps(same), 0)])
+    return table(["benchmark", "strict: solved", "planning [s]", "median", "`--paper`: solved", "planning [s]", "median",
+                  "ratio of the means", "strict: steps per iteration, median", "`--paper`"], out)
+
+
+def ompl_table(data, name):
+    """Every planner with dcgplan's controllers, one thread, the solved runs."""
+    out = []
+    groups = by(read_rows(data, name), "scenario", "planner")
+    keys = sorted(groups, key=lambda k: (natural(k[0]), PLANNER_ORDER.index(k[1]) if k[1] in PLANNER_ORDER else 99))
+    for scenario, planner in keys:
+        rows = groups[(scenario, planner)]
+        ok = solved(rows)
+        p, e = stats(planning(rows)), stats(column(ok, "execution_time_s"))
+        label = f"**{planner}**" if planner == "dcg" else planner
+        out.append([benchmark_number(scenario), label, f"{len(ok)}/{len(rows)}", mean_sem(p), median(p), mean_sem(e),
+                    median(e)])
+    return table(["benchmark", "planner", "solved", "planning [s] (= thread-s)", "median", "execution [s]", "median"], out)
+
+
+def generality_table(data, name):
+    out = []
+    for (scenario,), rows in by(read_rows(data, name), "scenario").items():
+        ok = solved(rows)
+        p = stats(planning(rows))
+        out.append([scenario, f"{len(ok)}/{len(rows)}", median(p), fmt(max(planning(rows), default=math.nan)),
+                    median(stats(column(ok, "execution_time_s")))])
+    return table(["scenario", "solved", "planning, median [s]", "slowest [s]", "execution, median [s]"], out)
+
+
+def independent_table(data, name):
+    """`dcgplan verify --independent` on every result of the sweeps."""
+    out = []
+    for (sweep,), rows in by(read_rows(data, name), "sweep").items():
+        passed = sum(r["independent_exit_code"] == "0" for r in rows)
+        fast = sum(r["verify_exit_code"] == "0" for r in rows)
+        gap = [abs(number(r["independent_min_distance_m"]) - number(r["verify_min_distance_m"])) for r in rows]
+        out.append([sweep, len(rows), f"{fast}/{len(rows)}", f"{passed}/{len(rows)}",
+                    fmt(max([g for g in gap if not math.isnan(g)], default=math.nan) * 1000, 2)])
+    return table(["sweep", "solved results", "`verify` passes", "`verify --independent` passes",
+                  "largest difference of their smallest distances [mm]"], out)
+
+
+LIMIT = 300.0  # s: the paper presets' sweeps
+TABLES = {
+    "provenance": lambda d: provenance(d),
+    "default": lambda d: dcg_table(d, "default.csv"),
+    "optimize30": lambda d: dcg_table(d, "optimize30.csv"),
+    "paper": lambda d: paper_table(d, "paper.csv", LIMIT),
+    "paper-claim": lambda d: paper_claim(d, "paper.csv", LIMIT),
+    "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper.csv", LIMIT),
+    "ompl": lambda d: ompl_table(d, "ompl.csv"),
+    "generality": lambda d: generality_table(d, "generality.csv"),
+    "independent": lambda d: independent_table(d, "independent-verify.csv"),
+}
+
+
+def render(text, data):
+    """The page with every marked table regenerated; and the names of those that changed."""
+    changed = []
+
+    def replace(match):
+        name, old = match.group(1), match.group(2)
+        if name not in TABLES:
+            raise SystemExit(f"perfdoc: unknown table '{name}' in the page (known: {', '.join(TABLES)})")
+        try:
+            new = TABLES[name](data)
+        except FileNotFoundError as e:
+            raise SystemExit(f"perfdoc: table '{name}': no data ({e.filename})")
+        if new != old:
+            changed.append(name)
+        return f"<!-- perfdoc:{name} -->\n{new}<!-- /perfdoc:{name} -->"
+
+    return MARKER.sub(replace, text), changed
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--check", action="store_true", help="change nothing; exit 1 when the page differs from its data")
+    parser.add_argument("--doc", default=DEFAULT_DOC, help="the page (default: docs/performance.md)")
+    parser.add_argument("--data", help="the CSV folder (default: performance/ next to the page)")
+    args = parser.parse_args()
+    data = args.data or os.path.join(os.path.dirname(os.path.abspath(args.doc)), "performance")
+    with open(args.doc, encoding="utf-8") as f:
+        text = f.read()
+    new, changed = render(text, data)
+    if args.check:
+        if changed:
+            print(f"perfdoc: {args.doc}: tables that differ from their data: {', '.join(changed)} "
+                  f"(regenerate with scripts/perfdoc.py)", file=sys.stderr)
+            return 1
+        print(f"perfdoc: {args.doc}: {len(MARKER.findall(text))} tables agree with {data}")
+        return 0
+    if changed:
+        with open(args.doc + ".tmp", "w", encoding="utf-8") as f:
+            f.write(new)
+        os.replace(args.doc + ".tmp", args.doc)
+    print(f"perfdoc: {args.doc}: {len(changed)} tables regenerated ({', '.join(changed) or 'none changed'})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
