@@ -1,7 +1,9 @@
 # The independent verifier: its hull, its agreement with verify on synthetic and planned results,
 # tampered files, the command line, and that it uses none of the planner's modules.
-dcgplan_test(test_crosscheck_hull SOURCES test_convex_hull.cpp LIBS dcgplan::crosscheck)
-target_include_directories(test_crosscheck_hull PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/crosscheck)
+# Its own geometry, from the module's private headers: the hull and the signed distance.
+find_package(fcl REQUIRED)
+dcgplan_test(test_crosscheck_geometry SOURCES test_convex_hull.cpp test_signed_distance.cpp LIBS dcgplan::crosscheck fcl)
+target_include_directories(test_crosscheck_geometry PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/crosscheck)
 
 dcgplan_test(test_crosscheck_agreement SOURCES test_agreement.cpp LIBS dcgplan_test_synthetic dcgplan::crosscheck dcgplan::verify)
 

@@ -257,13 +257,34 @@ void CollisionWorld::setRobotPoses(int robot, const std::vector<Eigen::Isometry3
     if (links[l] != kNone) setPose(links[l], link_poses[l]);
 }
 
-double CollisionWorld::shapeDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
-  ++queries_;
-  fcl::DistanceRequestd request(false, true);  // signed: the penetration depth when they overlap
+// GJK gives the distance of shapes apart. For shapes in contact the depth comes from FCL's
+// contact (MPR; the separating axes for two boxes), an upper bound of the penetration depth: when
+// it is below kShallow that is close enough for every decision (tolerances are 1 mm). A deeper one
+// is measured exactly by EPA, which is not called for shapes barely touching: there FCL's EPA can
+// meet a degenerate polytope (two faces flush, a base standing on the table) and abort.
+double signedDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
+  constexpr double kShallow = 1e-4;
+  fcl::DistanceRequestd request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::DistanceResultd result;
   fcl::distance(&a, &b, request, result);
+  if (result.min_distance > 0.0) return result.min_distance;
+  fcl::CollisionRequestd contact_request(1, true);
+  contact_request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd contacts;
+  fcl::collide(&a, &b, contact_request, contacts);
+  double depth = 0.0;
+  for (std::size_t i = 0; i < contacts.numContacts(); ++i) depth = std::max(depth, contacts.getContact(i).penetration_depth);
+  if (depth <= kShallow) return -depth;
+  request.enable_signed_distance = true;
+  result.clear();
+  fcl::distance(&a, &b, request, result);
   return result.min_distance;
+}
+
+double CollisionWorld::shapeDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
+  ++queries_;
+  return signedDistance(a, b);
 }
 
 namespace {

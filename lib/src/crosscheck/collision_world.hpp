@@ -27,6 +27,10 @@ namespace dcgplan::crosscheck {
 
 inline constexpr double kSurfaceSlabThickness = 0.02;
 
+// The signed distance of two placed shapes: exact when apart (GJK) and when they overlap by more
+// than 0.1 mm (EPA); for a shallower contact an upper bound of the depth (FCL's contact).
+double signedDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b);
+
 enum class PairRule : std::uint8_t { kChecked, kStatic, kRigid, kAdjacent, kTouching };
 const char* pairRuleName(PairRule rule);  // "rigid", "adjacent", "touching at start" (and "static", "")
 
