@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # generality.sh: the generality suite (tests/data/generality/*.yaml: other arms, bases, boxes and
-# tasks) over seeds with scripts/bench.sh, every result checked with `dcgplan verify`, and a
-# Markdown table per scenario: solved / verified out of the runs, median planning and execution
-# time. See docs/performance.md ("Generality").
+# tasks) over seeds with scripts/bench.sh, every result checked by both verifiers (`dcgplan verify`
+# and `dcgplan verify --independent`), and a Markdown table per scenario: solved / verified out of
+# the runs, median planning and execution time. See docs/performance.md ("Generality").
 set -euo pipefail
 
 readonly PROG=generality.sh
@@ -14,9 +14,11 @@ usage() {
 Usage: scripts/generality.sh [--robots DIR] [--seeds FIRST-LAST] [--out DIR] [--resume] [-- BENCH_ARGS...]
 
 Runs every scenario of tests/data/generality/ with 2 threads, one job at a time, for the seeds
-(default 1-5) and the scenarios' time limit (60 s), then verifies every result and prints the
-table of docs/performance.md. The run folder (default results/<YYYY-MM-DD>-generality) holds
-bench.sh's files plus verify.csv (job, verify exit code) and generality.md (the table).
+(default 1-5) and the scenarios' time limit (60 s), then verifies every result with both
+verifiers (a result counts as verified when both accept it) and prints the table of
+docs/performance.md. The run folder (default results/<YYYY-MM-DD>-generality) holds bench.sh's
+files plus verify.csv (job, the exit codes of verify and of verify --independent) and
+generality.md (the table).
 
   --robots DIR   Folder that holds example-robot-data (the Franka Panda), put on ROS_PACKAGE_PATH
                  (default: ../shared/robots next to the repository, if it exists)
@@ -54,18 +56,20 @@ scenarios=("$REPO_DIR"/tests/data/generality/*.yaml)
 
 # The same binary as bench.sh's.
 dcgplan=${DCGPLAN:-$(command -v dcgplan || echo "$REPO_DIR/build/app/dcgplan")}
-echo "job,verify_exit_code" > "$out/verify.csv"
+echo "job,verify_exit_code,independent_exit_code" > "$out/verify.csv"
 for result in "$out"/*.h5; do
   job=$(basename "$result" .h5)
-  code=0
+  code=0 independent=0
   "$dcgplan" verify "$result" > "$out/$job.verify.txt" 2>&1 || code=$?
-  echo "$job,$code" >> "$out/verify.csv"
+  "$dcgplan" verify --independent "$result" > "$out/$job.independent.txt" 2>&1 || independent=$?
+  echo "$job,$code,$independent" >> "$out/verify.csv"
 done
 
 /usr/bin/python3 - "$out" <<'EOF' | tee "$out/generality.md"
 import csv, statistics, sys
 folder = sys.argv[1]
-verified = {row["job"]: row["verify_exit_code"] == "0" for row in csv.DictReader(open(f"{folder}/verify.csv"))}
+verified = {row["job"]: row["verify_exit_code"] == "0" and row["independent_exit_code"] == "0"
+            for row in csv.DictReader(open(f"{folder}/verify.csv"))}
 runs = {}
 for row in csv.DictReader(open(f"{folder}/summary.csv")):
     runs.setdefault(row["scenario"], []).append(row)

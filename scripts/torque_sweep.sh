@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # torque_sweep.sh: the same scenarios and seeds planned with and without torque limits, the two
 # runs of each seed one after the other (so that the machine's load falls on both alike), every
-# result checked with `dcgplan verify`. Writes OUT/{on,off}/NAME-sSEED.h5 and OUT/torques.csv
-# (the `dcgplan info --csv` row of each run plus torque_limits and verify_rc), then prints the
+# result checked with `dcgplan verify` and `dcgplan verify --independent`. Writes
+# OUT/{on,off}/NAME-sSEED.h5 and OUT/torques.csv (the `dcgplan info --csv` row of each run plus
+# torque_limits, verify_rc and independent_rc), then prints the
 # table of docs/dynamics.md (scripts/torque_report.py). See docs/dynamics.md.
 set -euo pipefail
 
@@ -53,11 +54,12 @@ header=""
 : >"$csv.tmp"
 for setting in on off; do
   for result in "$out/$setting"/*.h5; do
-    rc=0
+    rc=0 independent_rc=0
     "$dcgplan" verify "$result" >/dev/null 2>&1 || rc=$?
+    "$dcgplan" verify --independent "$result" >/dev/null 2>&1 || independent_rc=$?
     rows=$("$dcgplan" info --csv "$result")
-    [[ -z $header ]] && header="$(head -1 <<<"$rows"),torque_limits,verify_rc" && echo "$header" >"$csv.tmp"
-    echo "$(tail -1 <<<"$rows"),$setting,$rc" >>"$csv.tmp"
+    [[ -z $header ]] && header="$(head -1 <<<"$rows"),torque_limits,verify_rc,independent_rc" && echo "$header" >"$csv.tmp"
+    echo "$(tail -1 <<<"$rows"),$setting,$rc,$independent_rc" >>"$csv.tmp"
   done
 done
 mv "$csv.tmp" "$csv"

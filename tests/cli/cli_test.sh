@@ -59,6 +59,7 @@ run)
   [ "$(attr one_arm.h5 /result/status)" = solved ] || fail "status is not solved"
   [ "$(attr one_arm.h5 /format)" = dcgplan-result ] || fail "format attribute missing"
   expect 0 "$dcgplan" verify one_arm.h5
+  expect 0 "$dcgplan" verify --independent one_arm.h5; contains out "OK: no violations"
   expect 0 "$dcgplan" info one_arm.h5 --csv
   [ "$(wc -l <out)" -eq 2 ] || fail "info --csv prints a header and one row"
   contains out "one_arm,1,1,solved,"
@@ -115,12 +116,14 @@ torques)
   weak=$src/tests/data/scenarios/weak_motors.yaml
   expect 0 "$dcgplan" run "$weak" --threads 1 --seed 1 --time-limit 600 -o limited.h5; contains err "torque limits"
   expect 0 "$dcgplan" verify limited.h5; contains out "largest torque of A"
+  expect 0 "$dcgplan" verify --independent limited.h5; contains out "largest torque of A"
   expect 0 "$dcgplan" info --csv limited.h5
   ratio=$(/usr/bin/python3 -c 'import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))["max_torque_ratio"])' out)
   /usr/bin/python3 -c "import sys; r = float(sys.argv[1]); sys.exit(0 if 0.97 <= r <= 0.98 + 1e-6 else 1)" "$ratio" ||
     fail "max_torque_ratio $ratio: expected at the limit less the 2 % margin, not above"
   expect 0 "$dcgplan" run "$weak" --threads 1 --seed 1 --time-limit 600 --no-torque-limits -o unlimited.h5
   expect 1 "$dcgplan" verify unlimited.h5; contains out "torque_limit:"; contains out "exceeds its effort limit"
+  expect 1 "$dcgplan" verify --independent unlimited.h5; contains out "torque_limit:"; contains out "exceeds its effort limit"
   # A robot without inertials: torque limits off by default, an error where they are asked for.
   /usr/bin/python3 - "$src/scenarios/robots/iiwa14_gripper.urdf" massless.urdf <<'PY'
 import re, sys
@@ -152,6 +155,7 @@ PY
     outcome=$(attr "$f" /result/execution_outcome)
     if [ "$outcome" = succeeded ]; then
       expect 0 "$dcgplan" verify "$f"
+      expect 0 "$dcgplan" verify --independent "$f"
       [ "$(attr "$f" /result/status)" = solved ] || fail "$f succeeded but its status is not solved"
     fi
   done

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # generality_test.sh DCGPLAN SOURCE_DIR SCENARIO SEED: plans one scenario of the generality suite
 # (tests/data/generality) with one thread (bit-for-bit reproducible) and checks that `run` exits
-# 0, that its result says "solved" and that `dcgplan verify` accepts it.
+# 0, that its result says "solved" and that both verifiers accept it (`dcgplan verify` and
+# `dcgplan verify --independent`).
 set -uo pipefail
 dcgplan=$1 src=$2 scenario=$3 seed=$4
 work=$(mktemp -d)
@@ -15,4 +16,7 @@ code=$?
 "$dcgplan" info "$work/result.h5" | grep -q "status solved" || fail "the result does not say solved"
 "$dcgplan" verify "$work/result.h5" >"$work/verify" 2>&1 || { cat "$work/verify" >&2; fail "verify rejects the plan"; }
 grep -q "OK: no violations" "$work/verify" || fail "verify did not report OK"
-echo "$scenario seed $seed: solved and verified"
+"$dcgplan" verify --independent "$work/result.h5" >"$work/independent" 2>&1 ||
+  { cat "$work/independent" >&2; fail "verify --independent rejects the plan"; }
+grep -q "OK: no violations" "$work/independent" || fail "verify --independent did not report OK"
+echo "$scenario seed $seed: solved and verified by both verifiers"

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # torque_sweep.sh DCGPLAN SOURCE_DIR WORK_DIR: scripts/torque_sweep.sh plans weak_motors with and
-# without torque limits for two seeds, verifies each result and writes torques.csv and the table:
-# the rows agree with the result files, the plans with torque limits keep within them, the ones
-# without exceed them and fail verify; a second call keeps the results (resume).
+# without torque limits for two seeds, verifies each result with both verifiers and writes
+# torques.csv and the table: the rows agree with the result files, the plans with torque limits
+# keep within them, the ones without exceed them and fail both verifiers; a second call keeps the
+# results (resume).
 source "$(dirname "$0")/lib.sh" "$1" "$2" "$3"
 need_python
 
@@ -23,6 +24,7 @@ for r in rows:
     file = r["file"]
     rc = subprocess.run([sys.argv[2], "verify", file], capture_output=True).returncode
     assert str(rc) == r["verify_rc"], (file, rc, r["verify_rc"])
+    assert r["independent_rc"] == r["verify_rc"], r  # the independent verifier judges alike
     ratio = float(r["max_torque_ratio"])
     if r["torque_limits"] == "on":
         assert ratio <= 1 + 1e-6 and rc == 0, r
