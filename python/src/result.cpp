@@ -91,6 +91,9 @@ py::dict summaryDict(const ResultHandle& r) {
   d["first_execution_time_s"] = s.first_execution_time_s;
   d["route_bound_s"] = verify::routeBoundOrNone(f).seconds;
   d["max_torque_ratio"] = verify::maxTorqueRatio(verify::torquePeaksOrNone(f));
+  d["dcgplan_commit"] = f.info.dcgplan_commit;
+  d["preset"] = f.info.preset;
+  d["settings"] = f.info.settings;
   return d;
 }
 
@@ -297,7 +300,8 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
           "best_execution_time (NaN until a solution exists).")
       .def("summary", &summaryDict,
            "The fields of `dcgplan info --csv` as a dict (scenario, seed, threads, status, planning_time_s, ..., "
-           "plan_controllers, dcgplan_version, file, first_execution_time_s, route_bound_s, max_torque_ratio): one row of a sweep's table, e.g. pandas.DataFrame([r.summary() ...]).")
+           "plan_controllers, dcgplan_version, file, first_execution_time_s, route_bound_s, max_torque_ratio, dcgplan_commit, "
+           "preset, settings): one row of a sweep's table, e.g. pandas.DataFrame([r.summary() ...]).")
       .def("__repr__", [](const ResultHandle& r) {
         const RunStatistics& s = r.data->result;
         std::string text = "<dcgplan.Result '" + r.data->info.scenario_name + "' " + s.status + ": planning " +

@@ -128,6 +128,18 @@ def test_plan_without_torque_limits(benchmark1):
     assert 0 < result.summary()["max_torque_ratio"]  # still measured
 
 
+def test_plan_with_a_preset_names_it_and_what_differs(benchmark1):
+    result = dcgplan.plan(benchmark1, seed=1, threads=1, time_limit=3, preset="paper-strict", shortcut=True)
+    summary = result.summary()
+    assert summary["preset"] == "paper-strict"
+    assert summary["settings"] == "time_limit=3 shortcut=1"  # besides the preset's own choices
+    assert summary["dcgplan_commit"] != ""
+    with pytest.raises(ValueError, match="preset must be 'default', 'paper' or 'paper-strict'"):
+        dcgplan.plan(benchmark1, preset="strict")
+    with pytest.raises(ValueError, match="give one of them"):
+        dcgplan.plan(benchmark1, paper=True, preset="paper-strict")
+
+
 def test_plan_arrays_equal_the_files_datasets(solved):
     result, output, _, _, _ = solved
     tr = result.trajectory
