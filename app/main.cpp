@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
 
   CLI::App app{"dcgplan: planning manipulation in dynamic environments with constraint-based controllers"};
-  app.set_version_flag("--version", std::string("dcgplan ") + dcgplan::kVersion);
+  app.set_version_flag("--version", std::string("dcgplan ") + dcgplan::kVersion + " (" + dcgplan::kCommit + ")");
   app.require_subcommand(1);
   app.fallthrough();  // --log-level is accepted after the subcommand too
   std::string log_level = "info";

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Both verifiers on every solved result of some sweeps: `dcgplan verify` and `dcgplan verify
 --independent` (the second verifier, which shares no code with the planner), one CSV row per
-result with their exit codes and smallest distances. docs/performance.md's table "Both verifiers"
+result with their exit codes and smallest distances, and the verifiers' build (`dcgplan --version`). docs/performance.md's table "Both verifiers"
 is made from it (scripts/perfdoc.py).
 
     scripts/verify_sweeps.py OUT.csv NAME=RUN_FOLDER...
@@ -37,6 +37,7 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     dcgplan = os.environ.get("DCGPLAN") or os.path.join(REPO, "build", "app", "dcgplan")
+    version = subprocess.run([dcgplan, "--version"], capture_output=True, text=True, check=True).stdout.strip()
     rows = []
     for assignment in argv[2:]:
         sweep, folder = assignment.split("=", 1)
@@ -46,7 +47,7 @@ def main(argv):
                     continue
                 path = os.path.join(folder, r["job"] + ".h5")
                 fast, independent = check(dcgplan, path, False), check(dcgplan, path, True)
-                rows.append({"sweep": sweep, "job": r["job"], "verify_exit_code": fast[0], "verify_min_distance_m": fast[1],
+                rows.append({"sweep": sweep, "job": r["job"], "verifier": version, "verify_exit_code": fast[0], "verify_min_distance_m": fast[1],
                              "verify_s": f"{fast[2]:.3f}", "independent_exit_code": independent[0],
                              "independent_min_distance_m": independent[1], "independent_s": f"{independent[2]:.3f}"})
     with open(argv[1] + ".tmp", "w", newline="") as f:
