@@ -30,8 +30,8 @@ foreach(module IN LISTS DCGPLAN_MODULES)
 endforeach()
 
 # The installed library, dcgplan::dcgplan: every module in one shared library. Its public headers
-# use only Eigen; Bullet, assimp, urdfdom, yaml-cpp, HDF5 and the JSON libraries stay inside it
-# (linked privately), so a user's project needs none of them to build against dcgplan.
+# use only Eigen; Bullet, FCL, KDL, assimp, urdfdom, yaml-cpp, HDF5 and the JSON libraries stay
+# inside it (linked privately), so a user's project needs none of them to build against dcgplan.
 add_library(dcgplan_library SHARED)
 add_library(dcgplan::dcgplan ALIAS dcgplan_library)
 set_target_properties(dcgplan_library PROPERTIES

@@ -9,8 +9,10 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libassimp-dev libyaml-cpp-dev
   libcli11-dev libspdlog-dev libhdf5-dev hdf5-tools libvalijson-dev nlohmann-json3-dev libompl-dev libmujoco-dev
+  # the second verifier (verify --independent): KDL, kdl_parser, FCL
+  liborocos-kdl-dev libkdl-parser-dev libfcl-dev
   # tests and benchmarks
-  catch2 libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
+  catch2 libbenchmark-dev
   # fuzzing (clang with libFuzzer's runtime) and readable sanitizer stacks
   clang libclang-rt-14-dev llvm
   # the viewer page (three.js is embedded from here) and its browser test
