@@ -26,6 +26,7 @@ struct RunOptions {
   std::optional<std::string> informed_targets;
   std::vector<std::string> planner_parameters;  // NAME=VALUE
   bool paper = false, paper_strict = false;
+  std::string verifier = "fast";
   run::RunChoices choices;
   std::string command_line;
 };
@@ -37,6 +38,7 @@ int runCommand(const RunOptions& o) {
   if (o.informed_targets) choices.informed_targets = informedTargetsNamed(*o.informed_targets);
   if (o.paper) choices.preset = PlannerPreset::kPaper;
   if (o.paper_strict) choices.preset = PlannerPreset::kPaperStrict;
+  choices.verifier = run::verifierNamed(o.verifier).value_or(run::SolutionVerifier::kFast);
   for (const std::string& assignment : o.planner_parameters) {
     const std::size_t equals = assignment.find('=');
     choices.planner_parameters[assignment.substr(0, equals)] = assignment.substr(equals + 1);
@@ -57,6 +59,8 @@ int runCommand(const RunOptions& o) {
                scenario.controller.fail_fast ? "" : ", no fail-fast",
                scenario.controller.torque_limits ? ", torque limits" : "", chosen.shortcut ? "" : ", no shortcuts",
                chosen.prune ? "" : ", no branch and bound");
+  if (choices.verifier == run::SolutionVerifier::kIndependent)
+    spdlog::info("every candidate plan is checked by the independent verifier (verify --independent)");
   run::RunHooks hooks;
   hooks.stop = &g_interrupted;
   hooks.on_progress = [](const planning::ProgressSample& p) {
@@ -182,6 +186,11 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
                   "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--save-tree", o->choices.save_tree, "Store the whole search tree in /tree");
+  cmd->add_option("--verify", o->verifier,
+                  "The check of every candidate plan before it counts: fast (the checks of dcgplan verify) or independent "
+                  "(those of dcgplan verify --independent: no planner code, three to four times slower)")
+      ->check(CLI::IsMember({"fast", "independent"}))
+      ->capture_default_str();
   cmd->callback([&action, o] {
     o->command_line = commandLine();
     action = [o] { return runReportingInputErrors([&] { return runCommand(*o); }); };

@@ -282,3 +282,40 @@ TEST_CASE("tampered copies of a planned benchmark 1: both verifiers reject each 
     CHECK_THAT(firstOf(both.independent, K::kTorqueLimit).message, Contains("exceeds its effort limit"));
   }
 }
+
+TEST_CASE("a run with the independent verifier as its solution check: plans pass it, a tampered plan is refused as verify refuses it",
+          "[crosscheck]") {
+  run::RunChoices choices;
+  choices.seed = 1;
+  choices.threads = 1;
+  choices.time_limit = 600.0;
+  choices.verifier = run::SolutionVerifier::kIndependent;
+  const Scenario scenario = loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / "benchmark1.yaml");
+  const run::Run independent(scenario, choices);
+  const run::RunOutcome outcome = independent.solve({}, "test_crosscheck");
+  REQUIRE(outcome.status == planning::PlannerStatus::kSolved);
+  choices.verifier = run::SolutionVerifier::kFast;
+  const run::Run fast(scenario, choices);
+
+  // The plan found, as the planner hands it to its check.
+  const TrajectoryData& tr = outcome.result.trajectory;
+  planning::PlannedPath path;
+  for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(tr.size()); ++k)
+    path.samples.push_back({tr.t[k], tr.mode[static_cast<std::size_t>(k)], tr.q.row(k).transpose(), tr.qd.row(k).transpose(),
+                            tr.u.row(k).transpose(), tr.object_pose.row(k).transpose(), tr.object_twist.row(k).transpose()});
+  CHECK_FALSE(independent.options().check_solution(path).has_value());
+  CHECK_FALSE(fast.options().check_solution(path).has_value());
+
+  path.samples[60].object_pose[0] += 0.05;  // the cube teleports
+  const std::optional<planning::SolutionDefect> refused = independent.options().check_solution(path);
+  REQUIRE(refused.has_value());
+  CHECK(refused->t == tr.t[60]);
+  CHECK_THAT(refused->finding, Catch::Matchers::StartsWith("object_continuity: ") && Contains("teleport"));
+  const std::optional<planning::SolutionDefect> also = fast.options().check_solution(path);
+  REQUIRE(also.has_value());
+  CHECK(also->t == refused->t);
+  CHECK_THAT(also->finding, Catch::Matchers::StartsWith("object_continuity: "));
+  CHECK(std::string(run::verifierName(run::SolutionVerifier::kIndependent)) == "independent");
+  CHECK(run::verifierNamed("fast") == run::SolutionVerifier::kFast);
+  CHECK_FALSE(run::verifierNamed("slow").has_value());
+}

@@ -1,5 +1,6 @@
 // `dcgplan verify --independent` run as a user runs it: exit 0 and the report for a planned result,
-// 1 with the violations for a tampered copy, 2 for a file that is not a result.
+// 1 with the violations for a tampered copy, 2 for a file that is not a result; `dcgplan run
+// --verify independent` plans with it as the solution check.
 #include <catch2/catch.hpp>
 
 #include "planned_results.hpp"
@@ -37,4 +38,23 @@ TEST_CASE("verify --independent: 0 for a planned result, 1 for a tampered copy, 
   CHECK(run.exit_code == 2);
   CHECK(run.out.empty());
   CHECK_THAT(run.err, Contains(".missing"));
+}
+
+TEST_CASE("run --verify independent: solved and accepted by both verifiers, and an unknown verifier is a usage error",
+          "[crosscheck][cli]") {
+  const TempDir dir("dcgplan-test-crosscheck-run");
+  const std::string out = (dir.path() / "b1.h5").string();
+  testing::ProgramRun run = testing::runDcgplan({"run", DCGPLAN_SOURCE_DIR "/scenarios/benchmark1.yaml", "--threads", "1", "--seed", "2",
+                                                 "--verify", "independent", "-o", out});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 0);
+  CHECK_THAT(run.err, Contains("checked by the independent verifier"));
+  CHECK(testing::runDcgplan({"verify", "--independent", out}).exit_code == 0);
+  CHECK(testing::runDcgplan({"verify", out}).exit_code == 0);
+  CHECK(readResultFile(out).info.command_line.find("--verify independent") != std::string::npos);
+
+  run = testing::runDcgplan({"run", DCGPLAN_SOURCE_DIR "/scenarios/benchmark1.yaml", "--verify", "slow", "-o", out + ".never"});
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Contains("--verify"));
+  CHECK_FALSE(std::filesystem::exists(out + ".never"));
 }

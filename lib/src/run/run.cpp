@@ -10,6 +10,7 @@
 #include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/verify/solution_check.hpp"
+#include "independent_check.hpp"
 
 namespace dcgplan::run {
 
@@ -71,6 +72,14 @@ std::string settingsDifferingFromPreset(const Scenario& scenario, const planning
 }
 
 
+const char* verifierName(SolutionVerifier verifier) { return verifier == SolutionVerifier::kIndependent ? "independent" : "fast"; }
+
+std::optional<SolutionVerifier> verifierNamed(std::string_view name) {
+  if (name == "fast") return SolutionVerifier::kFast;
+  if (name == "independent") return SolutionVerifier::kIndependent;
+  return std::nullopt;
+}
+
 const char* strategyName(SearchStrategy strategy) { return strategy == SearchStrategy::kUniform ? "uniform" : "informed"; }
 
 std::optional<SearchStrategy> strategyNamed(std::string_view name) {
@@ -126,7 +135,9 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   options_.parameters = choices.planner_parameters;
   options_.time_weight = choices.time_weight;
   options_.save_tree = choices.save_tree;
-  options_.check_solution = verify::solutionCheck(scenario_, system_.graph());  // success means verified
+  // Success means verified, by the chosen verifier.
+  options_.check_solution = choices.verifier == SolutionVerifier::kIndependent ? independentSolutionCheck(scenario_, system_.graph())
+                                                                                : verify::solutionCheck(scenario_, system_.graph());
   try {  // a planner parameter it does not have fails now, not after loading
     planning::makePlanner(planner_, system_, options_);
   } catch (const std::invalid_argument& e) {

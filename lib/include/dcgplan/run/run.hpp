@@ -23,6 +23,15 @@
 
 namespace dcgplan::run {
 
+// Which verifier checks every candidate plan before it counts: verify's checks (fast), or the
+// second verifier that shares no code with the planner (dcgplan::crosscheck, three to four times
+// slower; `dcgplan verify --independent`).
+enum class SolutionVerifier { kFast, kIndependent };
+
+// "fast" or "independent", and back (nothing for another name).
+const char* verifierName(SolutionVerifier verifier);
+std::optional<SolutionVerifier> verifierNamed(std::string_view name);
+
 // The choices of a run beyond the scenario's own; an unset one keeps the scenario's value.
 struct RunChoices {
   std::string planner = "dcg";  // one of planning::plannerNames()
@@ -44,6 +53,7 @@ struct RunChoices {
   std::optional<double> goal_margin;  // m the goal test keeps inside the goal region
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
+  SolutionVerifier verifier = SolutionVerifier::kFast;  // the solution check
 };
 
 // The scenario's choices, then the paper's preset, then the choices given one by one.
@@ -86,7 +96,7 @@ class Run {
 
   const Scenario& scenario() const { return scenario_; }
   const control::System& system() const { return system_; }
-  // The planner's options (threads, seed, time limit, ...), with the verifier as solution check.
+  // The planner's options (threads, seed, time limit, ...), with the chosen verifier as solution check.
   const planning::PlannerOptions& options() const { return options_; }
   const std::string& plannerName() const { return planner_; }
 
