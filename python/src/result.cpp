@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "dcgplan/io/result_file.hpp"
+#include "dcgplan/crosscheck/crosscheck.hpp"
 #include "dcgplan/verify/route_bound.hpp"
 #include "dcgplan/verify/torques.hpp"
 #include "dcgplan/verify/verify.hpp"
@@ -115,9 +116,11 @@ py::list planList(const ResultFile& f) {
   return controllers;
 }
 
-py::dict violationDict(const verify::Violation& v) {
+// A violation of either verifier (the same fields; kindName found by its kind's namespace).
+template <class Violation>
+py::dict violationDict(const Violation& v) {
   py::dict d;
-  d["kind"] = verify::kindName(v.kind);
+  d["kind"] = kindName(v.kind);
   d["subject"] = v.subject;
   d["first_sample"] = v.first_sample;
   d["last_sample"] = v.last_sample;
@@ -130,7 +133,10 @@ py::dict violationDict(const verify::Violation& v) {
   return d;
 }
 
-py::dict reportDict(const verify::Report& report, const ResultFile& file, std::size_t max_per_kind) {
+// The report of either verifier (verify::Report, crosscheck::Report: the same fields).
+template <class Report>
+py::dict reportDict(const Report& report, const ResultFile& file, std::size_t max_per_kind) {
+  using Kind = decltype(report.violations.front().kind);
   py::dict d;
   d["ok"] = report.ok();
   d["scenario"] = file.info.scenario_name;
@@ -145,14 +151,14 @@ py::dict reportDict(const verify::Report& report, const ResultFile& file, std::s
   d["min_distance_t"] = report.min_distance_t;
   d["violation_count"] = report.totalViolations();
   py::dict counts;
-  for (int k = 0; k < verify::kNumViolationKinds; ++k)
-    if (report.counts[k] > 0) counts[verify::kindName(static_cast<verify::ViolationKind>(k))] = report.counts[k];
+  for (std::size_t k = 0; k < std::size(report.counts); ++k)
+    if (report.counts[k] > 0) counts[kindName(static_cast<Kind>(k))] = report.counts[k];
   d["counts"] = counts;
   py::list violations;
-  for (const verify::Violation& v : report.violations) violations.append(violationDict(v));
+  for (const auto& v : report.violations) violations.append(violationDict(v));
   d["violations"] = violations;
   py::list excluded;
-  for (const verify::ExcludedPair& p : report.excluded_pairs) {
+  for (const auto& p : report.excluded_pairs) {
     py::dict e;
     e["a"] = p.a;
     e["b"] = p.b;
@@ -161,7 +167,7 @@ py::dict reportDict(const verify::Report& report, const ResultFile& file, std::s
   }
   d["excluded_pairs"] = excluded;
   d["seconds"] = report.seconds;
-  d["text"] = verify::formatReport(report, max_per_kind);
+  d["text"] = formatReport(report, max_per_kind);
   return d;
 }
 
@@ -174,15 +180,30 @@ ResultHandle readResult(const std::filesystem::path& path) {
   }
 }
 
-py::dict verifyData(const ResultFile& file, std::size_t max_per_kind) {
-  verify::Report report;
+py::dict verifyData(const ResultFile& file, std::size_t max_per_kind, bool independent) {
   try {
-    py::gil_scoped_release release;
-    report = verify::verifyResult(file);
+    if (independent) {
+      crosscheck::Report report;
+      {
+        py::gil_scoped_release release;
+        report = crosscheck::crosscheckResult(file);
+      }
+      py::dict d = reportDict(report, file, max_per_kind);
+      d["verifier"] = "independent";
+      d["min_distance_mesh"] = report.min_distance_mesh;
+      return d;
+    }
+    verify::Report report;
+    {
+      py::gil_scoped_release release;
+      report = verify::verifyResult(file);
+    }
+    py::dict d = reportDict(report, file, max_per_kind);
+    d["verifier"] = "fast";
+    return d;
   } catch (const InputError& e) {
     raiseInputError(ErrorClass::kResultFile, e);
   }
-  return reportDict(report, file, max_per_kind);
 }
 
 constexpr const char* kVerifyDoc = R"(The verifier's report on a result, as `dcgplan verify` checks it
@@ -193,9 +214,15 @@ ok (bool: no violation), scenario, status, samples, joints, bodies, checked_pair
 distance_evaluations, min_distance, min_distance_pair, min_distance_t, violation_count,
 counts ({kind: violating samples}), violations (list of dicts: kind, subject, first_sample,
 last_sample, t_first, t_last, samples, worst_t, worst_excess, message; one per run of
-consecutive samples), excluded_pairs (list of dicts: a, b, reason), seconds, and text (the report
-as `dcgplan verify` prints it, `max_per_kind` runs per kind). A result without a trajectory is
-not ok (kind "no_trajectory"). Raises ResultFileError for a file that is not a readable result.)";
+consecutive samples), excluded_pairs (list of dicts: a, b, reason), seconds, text (the report
+as `dcgplan verify` prints it, `max_per_kind` runs per kind) and verifier ("fast" or
+"independent"). A result without a trajectory is not ok (kind "no_trajectory"). Raises
+ResultFileError for a file that is not a readable result.
+
+independent=True checks with the second verifier, as `dcgplan verify --independent` does: the
+same checks and tolerances with no planner code (KDL kinematics and dynamics, FCL distances, meshes
+as convex hulls); its report also has min_distance_mesh, the closest pair's distance with the
+meshes themselves (NaN when neither body is a mesh).)";
 
 }  // namespace
 
@@ -315,10 +342,16 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
 
 Raises ResultFileError (a ValueError) for a missing file, one that is not HDF5, not a dcgplan
 result, of a newer format, or with a missing or malformed part.)");
-  m.def("verify", [](const std::filesystem::path& path, std::size_t max_per_kind) { return verifyData(*readResult(path).data, max_per_kind); },
-        py::arg("result"), py::arg("max_per_kind") = 5, kVerifyDoc);
-  m.def("verify", [](const ResultHandle& result, std::size_t max_per_kind) { return verifyData(*result.data, max_per_kind); },
-        py::arg("result"), py::arg("max_per_kind") = 5);
+  m.def("verify",
+        [](const std::filesystem::path& path, std::size_t max_per_kind, bool independent) {
+          return verifyData(*readResult(path).data, max_per_kind, independent);
+        },
+        py::arg("result"), py::arg("max_per_kind") = 5, py::kw_only(), py::arg("independent") = false, kVerifyDoc);
+  m.def("verify",
+        [](const ResultHandle& result, std::size_t max_per_kind, bool independent) {
+          return verifyData(*result.data, max_per_kind, independent);
+        },
+        py::arg("result"), py::arg("max_per_kind") = 5, py::kw_only(), py::arg("independent") = false);
 }
 
 }  // namespace dcgplan::python

@@ -205,6 +205,23 @@ def test_verify_reports_a_tampered_trajectory(solved, tmp_path):
     jump = [v for v in report["violations"] if v["kind"] == "joint_continuity"]
     assert jump and jump[0]["subject"] == "A/joint_4" and jump[0]["first_sample"] in (50, 51)
     assert "joint_continuity" in report["text"]
+    independent = dcgplan.verify(tampered, independent=True)
+    assert independent["verifier"] == "independent" and independent["ok"] is False
+    assert independent["counts"] == report["counts"]
+
+
+def test_verify_independent_agrees_with_verify(solved):
+    result, output, _, _, _ = solved
+    fast, independent = dcgplan.verify(output), dcgplan.verify(result, independent=True)
+    assert fast["verifier"] == "fast" and independent["verifier"] == "independent"
+    assert independent["ok"] is True and "OK: no violations" in independent["text"]
+    assert independent["checked_pairs"] == fast["checked_pairs"]
+    pairs = lambda report: sorted((min(p["a"], p["b"]), max(p["a"], p["b"]), p["reason"]) for p in report["excluded_pairs"])
+    assert pairs(independent) == pairs(fast)
+    assert abs(independent["min_distance"] - fast["min_distance"]) <= 1e-4
+    assert np.isnan(independent["min_distance_mesh"])  # benchmark 1 has no meshes
+    with pytest.raises(TypeError):
+        dcgplan.verify(output, 5, True)  # independent is a keyword
 
 
 def test_plan_releases_the_gil(solved):
