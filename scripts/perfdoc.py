@@ -225,9 +225,44 @@ def ompl_table(data, name):
         ok = solved(rows)
         p, e = stats(planning(rows)), stats(column(ok, "execution_time_s"))
         label = f"**{planner}**" if planner == "dcg" else planner
-        out.append([benchmark_number(scenario), label, f"{len(ok)}/{len(rows)}", mean_sem(p), median(p), mean_sem(e),
-                    median(e)])
-    return table(["benchmark", "planner", "solved", "planning [s] (= thread-s)", "median", "execution [s]", "median"], out)
+        out.append([benchmark_number(scenario), label, f"{len(ok)}/{len(rows)}", median(stats(column(ok, "first_solution_time_s"))),
+                    mean_sem(p), median(p), mean_sem(e), median(e)])
+    return table(["benchmark", "planner", "solved", "first plan, median [s]", "planning [s] (= thread-s)", "median",
+                  "execution [s]", "median"], out)
+
+
+def ompl_claim(data, name):
+    """On how many benchmarks dcg's medians are below every other planner's."""
+    groups = by(read_rows(data, name), "scenario", "planner")
+    scenarios = sorted({k[0] for k in groups}, key=natural)
+    wins = {"first": [], "planning": [], "execution": []}
+    for scenario in scenarios:
+        medians = {}
+        for (sc, planner), rows in groups.items():
+            if sc != scenario or not solved(rows):
+                continue
+            ok = solved(rows)
+            medians[planner] = {"first": statistics.median(column(ok, "first_solution_time_s")),
+                                "planning": statistics.median(planning(rows)),
+                                "execution": statistics.median(column(ok, "execution_time_s"))}
+        for what in wins:
+            if "dcg" in medians and all(medians["dcg"][what] < m[what] for p, m in medians.items() if p != "dcg"):
+                wins[what].append(benchmark_number(scenario))
+    said = lambda w: f"{len(w)} of {len(scenarios)}" + (f" (benchmarks {', '.join(w)})" if w else "")  # noqa: E731
+    return (f"dcg's median time to its first plan is below every OMPL planner's on {said(wins['first'])}, its median "
+            f"planning time (the first plan and its shortening) on {said(wins['planning'])}, and its median execution "
+            f"time on {said(wins['execution'])}.\n")
+
+
+def sst_claim(data, name):
+    """How often SST's plan is RRT's: the same execution time and iterations for a seed."""
+    runs = by(read_rows(data, name), "scenario", "seed", "planner")
+    pairs = [(runs[k], runs.get((k[0], k[1], "ompl-sst"))) for k in runs if k[2] == "ompl-rrt"]
+    pairs = [(a[0], b[0]) for a, b in pairs if b and a[0]["status"] == b[0]["status"] == "solved"]
+    same = sum(a["execution_time_s"] == b["execution_time_s"] and a["iterations"] == b["iterations"] for a, b in pairs)
+    fewer = sum(number(b["tree_nodes"]) < number(a["tree_nodes"]) for a, b in pairs)
+    return (f"In {same} of the {len(pairs)} runs both solved, SST's plan is RRT's (the same execution time after the "
+            f"same number of iterations), and in {fewer} its tree is smaller.\n")
 
 
 def generality_table(data, name):
@@ -262,6 +297,8 @@ TABLES = {
     "paper-claim": lambda d: paper_claim(d, "paper.csv", LIMIT),
     "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper.csv", LIMIT),
     "ompl": lambda d: ompl_table(d, "ompl.csv"),
+    "ompl-sst": lambda d: sst_claim(d, "ompl.csv"),
+    "ompl-claim": lambda d: ompl_claim(d, "ompl.csv"),
     "generality": lambda d: generality_table(d, "generality.csv"),
     "independent": lambda d: independent_table(d, "independent-verify.csv"),
 }
