@@ -270,9 +270,9 @@ def generality_table(data, name):
     for (scenario,), rows in by(read_rows(data, name), "scenario").items():
         ok = solved(rows)
         p = stats(planning(rows))
-        out.append([scenario, f"{len(ok)}/{len(rows)}", median(p), fmt(max(planning(rows), default=math.nan)),
-                    median(stats(column(ok, "execution_time_s")))])
-    return table(["scenario", "solved", "planning, median [s]", "slowest [s]", "execution, median [s]"], out)
+        out.append([scenario, f"{len(ok)}/{len(rows)}", median(p), median(stats(thread_seconds(rows))),
+                    fmt(max(planning(rows), default=math.nan)), median(stats(column(ok, "execution_time_s")))])
+    return table(["scenario", "solved", "planning, median [s]", "[thread-s]", "slowest [s]", "execution, median [s]"], out)
 
 
 def independent_table(data, name):
