@@ -154,11 +154,12 @@ def dcg_table(data, name):
         ratio = [e / b for e, b in zip(column(ok, "execution_time_s"), column(ok, "route_bound_s")) if b > 0]
         p, ts = stats(planning(rows)), stats(thread_seconds(rows))
         out.append([benchmark_number(scenario), f"{len(ok)}/{len(rows)}", mean_sem(p), median(p), mean_sem(ts),
-                    median(stats(column(ok, "first_solution_time_s"))), mean_sem(stats(column(ok, "execution_time_s"))),
-                    median(stats(column(ok, "execution_time_s"))), median(stats(column(ok, "route_bound_s"))),
-                    median(stats(ratio))])
-    return table(["benchmark", "solved", "planning [s]", "median", "[thread-s]", "first plan, median [s]",
-                  "execution [s]", "median", "route bound, median [s]", "execution / bound, median"], out)
+                    median(stats(column(ok, "first_solution_time_s"))), median(stats(column(ok, "first_execution_time_s"))),
+                    mean_sem(stats(column(ok, "execution_time_s"))), median(stats(column(ok, "execution_time_s"))),
+                    median(stats(column(ok, "route_bound_s"))), median(stats(ratio))])
+    return table(["benchmark", "solved", "planning [s]", "median", "[thread-s]", "first plan found, median [s]",
+                  "its execution, median [s]", "execution [s]", "median", "route bound, median [s]",
+                  "execution / bound, median"], out)
 
 
 def paper_reported(data):
