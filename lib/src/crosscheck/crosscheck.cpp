@@ -78,6 +78,7 @@ class Checker {
   bool setUp() {
     std::vector<std::string> expected_columns;
     int offset = 0;
+    robots_.reserve(world_.robots.size());  // the torque models refer to them
     for (const RobotWorldData& stored : world_.robots) {
       robots_.emplace_back(stored);
       for (const std::string& problem : robots_.back().problems()) structure(stored.name, problem);

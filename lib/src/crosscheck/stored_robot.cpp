@@ -167,15 +167,16 @@ StoredRobot::StoredRobot(const RobotWorldData& stored) : stored_(&stored), base_
   // KDL ignores the root link's inertia (it is fixed to the base) and warns about it: drop it.
   const urdf::LinkSharedPtr root = std::const_pointer_cast<urdf::Link>(model->getRoot());
   root->inertial.reset();
-  if (!kdl_parser::treeFromUrdfModel(*model, tree_)) refuse(stored, "robot " + stored.name + ": kdl_parser cannot make a tree of its URDF");
-  sources_.assign(tree_.getNrOfJoints(), JointSource{});
-  for (const auto& [segment_name, element] : tree_.getSegments()) {
+  tree_ = std::make_unique<KDL::Tree>();
+  if (!kdl_parser::treeFromUrdfModel(*model, *tree_)) refuse(stored, "robot " + stored.name + ": kdl_parser cannot make a tree of its URDF");
+  sources_.assign(tree_->getNrOfJoints(), JointSource{});
+  for (const auto& [segment_name, element] : tree_->getSegments()) {
     const KDL::Joint& joint = GetTreeElementSegment(element).getJoint();
     if (joint.getType() == KDL::Joint::None) continue;
     sources_.at(GetTreeElementQNr(element)) = resolve(joint.getName(), 0);
   }
-  joint_values_.resize(tree_.getNrOfJoints());
-  fk_ = std::make_unique<KDL::TreeFkSolverPos_recursive>(tree_);
+  joint_values_.resize(tree_->getNrOfJoints());
+  fk_ = std::make_unique<KDL::TreeFkSolverPos_recursive>(*tree_);
 }
 
 std::optional<int> StoredRobot::findLink(const std::string& name) const {

@@ -68,7 +68,7 @@ class StoredRobot {
 
   // The KDL tree and the value of each KDL joint from the coordinates: value = gain * x[column]
   // + offset (column -1: constant), for x = q; rates and accelerations take the gain only.
-  const KDL::Tree& tree() const { return tree_; }
+  const KDL::Tree& tree() const { return *tree_; }
   void kdlJoints(const Eigen::VectorXd& x, KDL::JntArray& out, bool rates) const;
   // The torque of each coordinate from the torques of the KDL joints.
   Eigen::VectorXd coordinateTorques(const KDL::JntArray& kdl_torques) const;
@@ -83,7 +83,8 @@ class StoredRobot {
   std::vector<RobotLink> links_;
   int tool_link_ = -1;
   std::vector<std::string> problems_;
-  KDL::Tree tree_;
+  // Held by pointer: KDL's dynamics solver keeps a reference to its tree, which must not move with the robot.
+  std::unique_ptr<KDL::Tree> tree_;
   std::vector<JointSource> sources_;  // by KDL joint number
   std::unique_ptr<KDL::TreeFkSolverPos_recursive> fk_;
   KDL::JntArray joint_values_;
