@@ -9,7 +9,7 @@ BUILD=$(realpath "$4")
 prefix=$WORK/prefix
 
 expect_rc 0 cmake --install "$BUILD" --prefix "$prefix"
-for f in bin/dcgplan include/dcgplan/planning/planner.hpp include/dcgplan/core/version.hpp \
+for f in bin/dcgplan include/dcgplan/planning/planner.hpp include/dcgplan/core/version.hpp include/dcgplan/crosscheck/crosscheck.hpp \
   share/dcgplan/scenario.schema.json lib/cmake/dcgplan/dcgplanConfig.cmake \
   lib/cmake/dcgplan/dcgplanConfigVersion.cmake lib/cmake/dcgplan/dcgplanTargets.cmake; do
   [[ -e $prefix/$f ]] || fail "the install has no $f"
@@ -31,7 +31,7 @@ grep -q "dcgplan_DIR:PATH=$prefix/lib/cmake/dcgplan" "$WORK/consumer/CMakeCache.
 expect_rc 0 cmake --build "$WORK/consumer"
 # Private dependencies stay private: their include folders and definitions are not on the
 # consumer's compile line.
-for private in bullet hdf5 BT_USE_DOUBLE_PRECISION yaml-cpp assimp urdf "$SRC/lib/include" "$BUILD/lib"; do
+for private in bullet hdf5 BT_USE_DOUBLE_PRECISION yaml-cpp assimp urdf fcl kdl "$SRC/lib/include" "$BUILD/lib"; do
   ! grep -q -- "$private" "$WORK/consumer/compile_commands.json" ||
     fail "the consumer's compile line contains '$private': $(cat "$WORK/consumer/compile_commands.json")"
 done
