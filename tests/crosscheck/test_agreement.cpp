@@ -161,3 +161,53 @@ TEST_CASE("what the independent verifier cannot check: no trajectory, foreign jo
     CHECK_THAT(e.diagnostics().front().message, Contains("package://no_such_package/hand.stl") && Contains("no_such_package"));
   }
 }
+
+TEST_CASE("values no plan has (NaN, sizes of zero or below, indices out of range): reported, never a crash", "[crosscheck]") {
+  using Edit = std::function<void(ResultFile&)>;
+  const std::vector<std::pair<std::string, Edit>> edits = {
+      {"a NaN joint value", [](ResultFile& r) { r.trajectory.q(40, 2) = NAN; }},
+      {"an infinite joint velocity", [](ResultFile& r) { r.trajectory.qd(40, 9) = INFINITY; }},
+      {"a NaN cube pose", [](ResultFile& r) { r.trajectory.object_pose(30, 4) = NAN; }},
+      {"a cube position far away", [](ResultFile& r) { r.trajectory.object_pose(30, 0) = 1e30; }},
+      {"a NaN base pose", [](ResultFile& r) { r.world.robots[1].base_pose[0] = NAN; }},
+      {"a zero quaternion base pose", [](ResultFile& r) { r.world.robots[0].base_pose.tail<4>().setZero(); }},
+      {"a NaN surface pose", [](ResultFile& r) { r.world.surfaces[0].pose[2] = NAN; }},
+      {"a cube of size zero", [](ResultFile& r) { r.world.object_size.setZero(); }},
+      {"a cube of negative size", [](ResultFile& r) { r.world.object_size.x() = -0.06; }},
+      {"a surface of negative extent", [](ResultFile& r) { r.world.surfaces[1].extent.y() = -1.0; }},
+      {"a mode index out of range", [](ResultFile& r) { r.trajectory.mode[20] = 9999; }},
+      {"a negative mode index", [](ResultFile& r) { r.trajectory.mode[0] = -3; }},
+      {"a mode on an unknown support", [](ResultFile& r) { r.modes.support[0] = "nowhere"; }},
+      {"a mode face out of range", [](ResultFile& r) { r.modes.face[0] = 17; }},
+      {"no modes at all", [](ResultFile& r) { r.modes = {}; }},
+      {"a NaN time", [](ResultFile& r) { r.trajectory.t[10] = NAN; }},
+      {"a NaN effort limit", [](ResultFile& r) { r.world.robots[0].effort_limit[1] = NAN; }},
+      {"a NaN cube mass", [](ResultFile& r) { r.world.object_mass = NAN; }},
+      {"a URDF cylinder of radius zero", [](ResultFile& r) {
+         std::string& urdf = r.world.robots[0].urdf;
+         const std::size_t at = urdf.find("<cylinder radius=\"0.07\"");
+         REQUIRE(at != std::string::npos);
+         urdf.replace(at, 24, "<cylinder radius=\"0\"");
+       }},
+      {"a flat mesh obstacle", [](ResultFile& r) {
+         ObstacleWorldData o;
+         o.name = "sheet";
+         o.shape = "mesh";
+         o.pose << 0.0, 0.3, 0.5, 1.0, 0.0, 0.0, 0.0;
+         o.vertices = Eigen::MatrixXd::Zero(4, 3);
+         o.vertices.col(0) << 0.0, 0.1, 0.0, 0.1;
+         o.vertices.col(1) << 0.0, 0.0, 0.1, 0.1;
+         o.faces.resize(2, 3);
+         o.faces << 0, 1, 2, 1, 3, 7;  // an index past the vertices, too
+         r.world.obstacles.push_back(o);
+       }},
+  };
+  for (const auto& [what, edit] : edits) {
+    INFO(what);
+    ResultFile file = testing::pickAndPlace(0.0).result;
+    edit(file);
+    const crosscheck::Report report = crosscheck::crosscheckResult(file);
+    CHECK_FALSE(report.ok());
+    CHECK_FALSE(crosscheck::formatReport(report).empty());
+  }
+}

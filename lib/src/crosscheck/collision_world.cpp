@@ -1,6 +1,7 @@
 #include "collision_world.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -222,6 +223,7 @@ std::size_t CollisionWorld::addBody(Body body, const Eigen::Isometry3d& pose) {
   bodies_.push_back(std::move(body));
   placed_.push_back(std::move(placed));
   poses_.push_back(Eigen::Isometry3d::Identity());
+  finite_.push_back(true);
   bounds_.emplace_back();
   setPose(bodies_.size() - 1, pose);
   return bodies_.size() - 1;
@@ -234,6 +236,8 @@ void CollisionWorld::setRule(std::size_t a, std::size_t b, PairRule rule) {
 
 void CollisionWorld::setPose(std::size_t body, const Eigen::Isometry3d& pose) {
   poses_[body] = pose;
+  finite_[body] = pose.matrix().allFinite();  // a NaN joint value: reported by the joint checks
+  if (!finite_[body]) return;
   const Body& b = bodies_[body];
   fcl::AABBd box;
   for (std::size_t i = 0; i < b.shapes.size(); ++i) {
@@ -296,7 +300,7 @@ double boxGap(const fcl::AABBd& a, const fcl::AABBd& b) {
 }  // namespace
 
 std::optional<double> CollisionWorld::distance(std::size_t a, std::size_t b, double margin) {
-  if (boxGap(bounds_[a], bounds_[b]) > margin) return std::nullopt;
+  if (!finite_[a] || !finite_[b] || boxGap(bounds_[a], bounds_[b]) > margin) return std::nullopt;
   std::optional<double> least;
   for (Placed& x : placed_[a]) {
     for (Placed& y : placed_[b]) {
@@ -310,6 +314,7 @@ std::optional<double> CollisionWorld::distance(std::size_t a, std::size_t b, dou
 
 double CollisionWorld::meshDistance(std::size_t a, std::size_t b) {
   double least = 1e300;
+  if (!finite_[a] || !finite_[b]) return std::numeric_limits<double>::quiet_NaN();
   for (Placed& x : placed_[a])
     for (Placed& y : placed_[b])
       least = std::min(least, shapeDistance(x.mesh ? *x.mesh : *x.solid, y.mesh ? *y.mesh : *y.solid));

@@ -78,7 +78,7 @@ class CollisionWorld {
   std::size_t checkedPairs() const;
 
   // The signed distance of the two bodies (the least over their shapes; meshes as hulls), or
-  // nullopt when their bounding boxes are farther apart than `margin`.
+  // nullopt when their bounding boxes are farther apart than `margin` or a pose is not finite.
   std::optional<double> distance(std::size_t a, std::size_t b, double margin);
   // The same with the meshes themselves (exact when apart; FCL's penetration estimate otherwise).
   double meshDistance(std::size_t a, std::size_t b);
@@ -99,6 +99,7 @@ class CollisionWorld {
   std::vector<Eigen::Isometry3d> poses_;
   std::vector<std::vector<Placed>> placed_;  // per body, per shape
   std::vector<fcl::AABBd> bounds_;           // per body, of its shapes
+  std::vector<bool> finite_;                 // per body: its pose is finite (else it is not measured)
   std::vector<std::vector<std::size_t>> robot_links_;
   std::vector<std::vector<std::size_t>> grippers_;
   std::size_t object_ = kNone;

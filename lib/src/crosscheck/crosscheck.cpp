@@ -101,6 +101,7 @@ class Checker {
       ok = false;
     }
     ok = readModes() && ok;
+    ok = checkWorldValues() && ok;
     if (world_.robots.size() > 31 || world_.surfaces.size() > 31) {
       structure("world", "more than 31 robots or surfaces");
       ok = false;
@@ -114,6 +115,26 @@ class Checker {
     reach_.assign(robots_.size(), std::nullopt);
     if (options_.check_torques) setUpTorques();
     return true;
+  }
+
+  // Poses finite and sizes positive: FCL is not asked about shapes no world can have.
+  bool checkWorldValues() {
+    bool ok = true;
+    auto require = [&](bool holds, const std::string& subject, const std::string& what) {
+      if (!holds) structure(subject, what);
+      ok = ok && holds;
+    };
+    const auto positive = [](const auto& size) { return size.allFinite() && (size.array() > 0.0).all(); };
+    const auto pose = [](const Eigen::Matrix<double, 7, 1>& v) { return v.allFinite() && v.tail<4>().norm() > 1e-9; };
+    require(positive(world_.object_size), world_.object_name, "the object's size is not positive and finite");
+    for (const RobotWorldData& r : world_.robots) require(pose(r.base_pose), r.name, "robot " + r.name + ": its base pose is not a finite pose");
+    for (const SurfaceWorldData& s : world_.surfaces)
+      require(pose(s.pose) && positive(s.extent), "surface/" + s.name,
+              "surface " + s.name + ": its pose is not a finite pose or its extent not positive");
+    for (const ObstacleWorldData& o : world_.obstacles)
+      require(pose(o.pose) && (o.shape == "box" ? positive(o.size) : o.vertices.allFinite()), "obstacle/" + o.name,
+              "obstacle " + o.name + ": its pose is not a finite pose, its vertices not finite or its size not positive");
+    return ok;
   }
 
   bool readModes() {

@@ -1,6 +1,7 @@
 #include "stored_robot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <kdl_parser/kdl_parser.hpp>
 #include <map>
@@ -149,6 +150,13 @@ StoredRobot::StoredRobot(const RobotWorldData& stored) : stored_(&stored), base_
         default:
           continue;
       }
+      const bool sized = e.kind == CollisionElement::Kind::kBox    ? e.size.allFinite() && (e.size.array() > 0.0).all()
+                         : e.kind == CollisionElement::Kind::kMesh ? e.scale.allFinite() && (e.scale.array() != 0.0).all()
+                                                                   : std::isfinite(e.radius) && e.radius > 0.0 &&
+                                                                         (e.kind == CollisionElement::Kind::kSphere ||
+                                                                          (std::isfinite(e.length) && e.length > 0.0));
+      if (!sized || !e.origin.matrix().allFinite())
+        problems_.push_back("robot " + stored.name + ": a collision element of link " + link.name + " has no positive finite size or pose");
       out.collisions.push_back(std::move(e));
     }
     const int self = static_cast<int>(links_.size());
