@@ -2,7 +2,7 @@
 #   scenario  scenario text -> parseScenario
 #   urdf      URDF text -> KinematicModel::fromUrdfString, then kinematics on the model
 #   result    edits of a valid result file (through the HDF5 API) -> readResultFile, then
-#             verify::verifyResult
+#             verify::verifyResult and crosscheck::crosscheckResult
 # Every build links them with replay_main.cpp as fuzz_replay_<name>, which ctest runs over the
 # inputs of earlier findings (regression/<name>/) and the seeds kept in the repository, so the
 # findings stay fixed with any compiler. With DCGPLAN_FUZZ=ON (clang) they are also linked with
@@ -10,7 +10,7 @@
 set(fuzz_names scenario urdf result)
 set(fuzz_libs_scenario dcgplan::scenario)
 set(fuzz_libs_urdf dcgplan::kinematics)
-set(fuzz_libs_result dcgplan::io dcgplan::modes dcgplan::verify hdf5::hdf5)
+set(fuzz_libs_result dcgplan::io dcgplan::modes dcgplan::verify dcgplan::crosscheck hdf5::hdf5)
 
 # Seeds in the repository, per target (the result target's are lists of edits).
 set(fuzz_seeds_scenario ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/tests/data/scenarios

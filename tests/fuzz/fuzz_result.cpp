@@ -1,6 +1,7 @@
 // Fuzz target: a valid result file, damaged through the HDF5 API as the input says, then read by
-// readResultFile and (when it reads) checked by verify::verifyResult, as `dcgplan info` and
-// `dcgplan verify` do. The input is a list of edits, not the file's bytes: bytes flipped in HDF5's
+// readResultFile and (when it reads) checked by verify::verifyResult and by the independent
+// crosscheck::crosscheckResult, as `dcgplan info`, `dcgplan verify` and `dcgplan verify
+// --independent` do. The input is a list of edits, not the file's bytes: bytes flipped in HDF5's
 // own metadata make HDF5 1.10 itself read out of bounds (docs/reliability.md), which no reader
 // built on it can prevent; what is ours is how the reader and the verifier treat damaged content.
 //
@@ -24,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "dcgplan/crosscheck/crosscheck.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
 #include "dcgplan/scenario/loader.hpp"
@@ -300,5 +302,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!result) return 0;
   // The verifier refuses stored URDF text it cannot rebuild with an InputError naming the robot.
   fuzz::expectOnlyInputErrors([&] { (void)verify::formatReport(verify::verifyResult(*result)); }, [](const Diagnostic&) {});
+  fuzz::expectOnlyInputErrors([&] { (void)crosscheck::formatReport(crosscheck::crosscheckResult(*result)); }, [](const Diagnostic&) {});
   return 0;
 }
