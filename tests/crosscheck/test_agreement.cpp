@@ -171,6 +171,7 @@ TEST_CASE("values no plan has (NaN, sizes of zero or below, indices out of range
       {"a cube position far away", [](ResultFile& r) { r.trajectory.object_pose(30, 0) = 1e30; }},
       {"a NaN base pose", [](ResultFile& r) { r.world.robots[1].base_pose[0] = NAN; }},
       {"a zero quaternion base pose", [](ResultFile& r) { r.world.robots[0].base_pose.tail<4>().setZero(); }},
+      {"a base 5e199 m away", [](ResultFile& r) { r.world.robots[0].base_pose[0] = 5e199; }},
       {"a NaN surface pose", [](ResultFile& r) { r.world.surfaces[0].pose[2] = NAN; }},
       {"a cube of size zero", [](ResultFile& r) { r.world.object_size.setZero(); }},
       {"a cube of negative size", [](ResultFile& r) { r.world.object_size.x() = -0.06; }},

@@ -2,6 +2,7 @@
 // and no abort for shapes flush with each other (FCL's EPA can fail there: a base standing on the
 // table).
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "collision_world.hpp"
 
@@ -48,4 +49,18 @@ TEST_CASE("signed distances of two boxes, one turned: apart and overlapping", "[
     fcl::CollisionObjectd b = placed(cube, Eigen::Vector3d(0.03 + corner + gap, 0.0, 0.0), turned);
     CHECK(signedDistance(a, b) == Approx(gap).margin(1e-5));
   }
+}
+
+TEST_CASE("shapes at coordinates no world has: FCL cannot measure them, and the distance says so instead of throwing",
+          "[crosscheck]") {
+  // Two links of an arm 5e199 m from the origin (a fuzzed file): every digit of their offset is lost.
+  const Eigen::Vector3d far(5.2634066942086802467e+199, 1.9285913794719965437e-168, -2.2273778176266796473e+168);
+  Eigen::Matrix3d turned;
+  turned << -3.5091468672693745463e-06, -0.99999999999325372979, -1.0855063312504665991e-06, 0.95533648911916102531,
+      -3.6732051033465739314e-06, 0.29552020665934586319, -0.29552020666133954618, 0.0, 0.95533648912560598099;
+  fcl::CollisionObjectd a = placed(std::make_shared<fcl::Cylinderd>(0.07, 0.1575), far);
+  fcl::CollisionObjectd b = placed(std::make_shared<fcl::Cylinderd>(0.065, 0.2045), Eigen::Vector3d(far.x(), 0.030216941130918113789, far.z()), turned);
+  double d = 0.0;
+  CHECK_NOTHROW(d = signedDistance(a, b));
+  CHECK(std::isnan(d));
 }

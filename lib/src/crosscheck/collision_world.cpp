@@ -1,6 +1,7 @@
 #include "collision_world.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -261,12 +262,14 @@ void CollisionWorld::setRobotPoses(int robot, const std::vector<Eigen::Isometry3
     if (links[l] != kNone) setPose(links[l], link_poses[l]);
 }
 
+namespace {
+
 // GJK gives the distance of shapes apart. For shapes in contact the depth comes from FCL's
 // contact (MPR; the separating axes for two boxes), an upper bound of the penetration depth: when
 // it is below kShallow that is close enough for every decision (tolerances are 1 mm). A deeper one
 // is measured exactly by EPA, which is not called for shapes barely touching: there FCL's EPA can
 // meet a degenerate polytope (two faces flush, a base standing on the table) and abort.
-double signedDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
+double measuredDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
   constexpr double kShallow = 1e-4;
   fcl::DistanceRequestd request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
@@ -284,6 +287,16 @@ double signedDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
   result.clear();
   fcl::distance(&a, &b, request, result);
   return result.min_distance;
+}
+
+}  // namespace
+
+double signedDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
+  try {
+    return measuredDistance(a, b);
+  } catch (const std::exception&) {  // FCL refused a degenerate simplex (coordinates far beyond any world)
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 double CollisionWorld::shapeDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
@@ -306,6 +319,7 @@ std::optional<double> CollisionWorld::distance(std::size_t a, std::size_t b, dou
     for (Placed& y : placed_[b]) {
       if (boxGap(x.solid->getAABB(), y.solid->getAABB()) > margin) continue;
       const double d = shapeDistance(*x.solid, *y.solid);
+      if (std::isnan(d)) return d;  // not measured: the caller reports it
       if (!least || d < *least) least = d;
     }
   }

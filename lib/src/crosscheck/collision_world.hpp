@@ -28,7 +28,8 @@ namespace dcgplan::crosscheck {
 inline constexpr double kSurfaceSlabThickness = 0.02;
 
 // The signed distance of two placed shapes: exact when apart (GJK) and when they overlap by more
-// than 0.1 mm (EPA); for a shallower contact an upper bound of the depth (FCL's contact).
+// than 0.1 mm (EPA); for a shallower contact an upper bound of the depth (FCL's contact). NaN
+// when FCL cannot measure it.
 double signedDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b);
 
 enum class PairRule : std::uint8_t { kChecked, kStatic, kRigid, kAdjacent, kTouching };
@@ -78,7 +79,8 @@ class CollisionWorld {
   std::size_t checkedPairs() const;
 
   // The signed distance of the two bodies (the least over their shapes; meshes as hulls), or
-  // nullopt when their bounding boxes are farther apart than `margin` or a pose is not finite.
+  // nullopt when their bounding boxes are farther apart than `margin` or a pose is not finite; NaN
+  // when FCL cannot measure a pair of their shapes.
   std::optional<double> distance(std::size_t a, std::size_t b, double margin);
   // The same with the meshes themselves (exact when apart; FCL's penetration estimate otherwise).
   double meshDistance(std::size_t a, std::size_t b);

@@ -125,15 +125,18 @@ class Checker {
       ok = ok && holds;
     };
     const auto positive = [](const auto& size) { return size.allFinite() && (size.array() > 0.0).all(); };
-    const auto pose = [](const Eigen::Matrix<double, 7, 1>& v) { return v.allFinite() && v.tail<4>().norm() > 1e-9; };
+    // Within 10 km of the origin: FCL's GJK and EPA lose every digit at 1e199 m and throw.
+    const auto pose = [](const Eigen::Matrix<double, 7, 1>& v) {
+      return v.allFinite() && v.head<3>().cwiseAbs().maxCoeff() <= 1e4 && v.tail<4>().norm() > 1e-9;
+    };
     require(positive(world_.object_size), world_.object_name, "the object's size is not positive and finite");
-    for (const RobotWorldData& r : world_.robots) require(pose(r.base_pose), r.name, "robot " + r.name + ": its base pose is not a finite pose");
+    for (const RobotWorldData& r : world_.robots) require(pose(r.base_pose), r.name, "robot " + r.name + ": its base pose is not a finite pose near the origin");
     for (const SurfaceWorldData& s : world_.surfaces)
       require(pose(s.pose) && positive(s.extent), "surface/" + s.name,
-              "surface " + s.name + ": its pose is not a finite pose or its extent not positive");
+              "surface " + s.name + ": its pose is not a finite pose near the origin or its extent not positive");
     for (const ObstacleWorldData& o : world_.obstacles)
       require(pose(o.pose) && (o.shape == "box" ? positive(o.size) : o.vertices.allFinite()), "obstacle/" + o.name,
-              "obstacle " + o.name + ": its pose is not a finite pose, its vertices not finite or its size not positive");
+              "obstacle " + o.name + ": its pose is not a finite pose near the origin, its vertices not finite or its size not positive");
     return ok;
   }
 
@@ -569,6 +572,12 @@ class Checker {
         if (bodies_->rule(a, b) != PairRule::kChecked) continue;
         if ((a == cube && contact(b)) || (b == cube && contact(a))) continue;
         const std::optional<double> d = bodies_->distance(a, b, tol_.clearance_margin);
+        if (d && std::isnan(*d)) {
+          log_.add(ViolationKind::kCollision, bodies[a].name + " | " + bodies[b].name, k, 1.0, [&] {
+            return formatText("%s and %s: FCL could not measure their distance", bodies[a].name.c_str(), bodies[b].name.c_str());
+          });
+          continue;
+        }
         if (!d || *d > tol_.clearance_margin) continue;
         if (*d < report_.min_distance) {
           report_.min_distance = *d;
