@@ -175,6 +175,7 @@ TEST_CASE("values no plan has (NaN, sizes of zero or below, indices out of range
       {"a NaN surface pose", [](ResultFile& r) { r.world.surfaces[0].pose[2] = NAN; }},
       {"a cube of size zero", [](ResultFile& r) { r.world.object_size.setZero(); }},
       {"a cube of negative size", [](ResultFile& r) { r.world.object_size.x() = -0.06; }},
+      {"a cube of 1e188 m", [](ResultFile& r) { r.world.object_size.y() = 1.4e188; }},
       {"a surface of negative extent", [](ResultFile& r) { r.world.surfaces[1].extent.y() = -1.0; }},
       {"a mode index out of range", [](ResultFile& r) { r.trajectory.mode[20] = 9999; }},
       {"a negative mode index", [](ResultFile& r) { r.trajectory.mode[0] = -3; }},

@@ -124,19 +124,21 @@ class Checker {
       if (!holds) structure(subject, what);
       ok = ok && holds;
     };
-    const auto positive = [](const auto& size) { return size.allFinite() && (size.array() > 0.0).all(); };
-    // Within 10 km of the origin: FCL's GJK and EPA lose every digit at 1e199 m and throw.
+    // Sizes from 1 µm to 10 km, positions within 10 km of the origin: beyond them FCL's GJK and
+    // EPA lose every digit, and throw or crash (a fuzzed cube of 1e188 m).
+    const auto positive = [](const auto& size) { return size.allFinite() && (size.array() >= 1e-6).all() && (size.array() <= 1e4).all(); };
     const auto pose = [](const Eigen::Matrix<double, 7, 1>& v) {
       return v.allFinite() && v.head<3>().cwiseAbs().maxCoeff() <= 1e4 && v.tail<4>().norm() > 1e-9;
     };
-    require(positive(world_.object_size), world_.object_name, "the object's size is not positive and finite");
+    require(positive(world_.object_size), world_.object_name, "the object's size is not between 1 µm and 10 km");
     for (const RobotWorldData& r : world_.robots) require(pose(r.base_pose), r.name, "robot " + r.name + ": its base pose is not a finite pose near the origin");
     for (const SurfaceWorldData& s : world_.surfaces)
       require(pose(s.pose) && positive(s.extent), "surface/" + s.name,
-              "surface " + s.name + ": its pose is not a finite pose near the origin or its extent not positive");
+              "surface " + s.name + ": its pose is not a finite pose near the origin or its extent not between 1 µm and 10 km");
     for (const ObstacleWorldData& o : world_.obstacles)
-      require(pose(o.pose) && (o.shape == "box" ? positive(o.size) : o.vertices.allFinite()), "obstacle/" + o.name,
-              "obstacle " + o.name + ": its pose is not a finite pose near the origin, its vertices not finite or its size not positive");
+      require(pose(o.pose) && (o.shape == "box" ? positive(o.size) : o.vertices.allFinite() && (o.vertices.size() == 0 || o.vertices.cwiseAbs().maxCoeff() <= 1e4)),
+              "obstacle/" + o.name,
+              "obstacle " + o.name + ": its pose is not a finite pose near the origin, or its size or vertices not between 1 µm and 10 km");
     return ok;
   }
 

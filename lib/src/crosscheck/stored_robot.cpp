@@ -150,13 +150,15 @@ StoredRobot::StoredRobot(const RobotWorldData& stored) : stored_(&stored), base_
         default:
           continue;
       }
-      const bool sized = e.kind == CollisionElement::Kind::kBox    ? e.size.allFinite() && (e.size.array() > 0.0).all()
-                         : e.kind == CollisionElement::Kind::kMesh ? e.scale.allFinite() && (e.scale.array() != 0.0).all()
-                                                                   : std::isfinite(e.radius) && e.radius > 0.0 &&
-                                                                         (e.kind == CollisionElement::Kind::kSphere ||
-                                                                          (std::isfinite(e.length) && e.length > 0.0));
-      if (!sized || !e.origin.matrix().allFinite())
-        problems_.push_back("robot " + stored.name + ": a collision element of link " + link.name + " has no positive finite size or pose");
+      // From 1 µm to 10 km, as FCL can measure them.
+      const auto fits = [](double x) { return std::isfinite(x) && std::abs(x) >= 1e-6 && std::abs(x) <= 1e4; };
+      const bool sized = e.kind == CollisionElement::Kind::kBox    ? fits(e.size.x()) && fits(e.size.y()) && fits(e.size.z()) && (e.size.array() > 0.0).all()
+                         : e.kind == CollisionElement::Kind::kMesh ? fits(e.scale.x()) && fits(e.scale.y()) && fits(e.scale.z())
+                                                                   : fits(e.radius) && e.radius > 0.0 &&
+                                                                         (e.kind == CollisionElement::Kind::kSphere || (fits(e.length) && e.length > 0.0));
+      if (!sized || !e.origin.matrix().allFinite() || e.origin.translation().cwiseAbs().maxCoeff() > 1e4)
+        problems_.push_back("robot " + stored.name + ": a collision element of link " + link.name +
+                            " has a size or pose that is not finite or not between 1 µm and 10 km");
       out.collisions.push_back(std::move(e));
     }
     const int self = static_cast<int>(links_.size());
