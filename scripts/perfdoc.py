@@ -185,17 +185,28 @@ def paper_table(data, name, limit):
 def paper_claim(data, name, limit):
     """The sentence that states what the fresh seeds give for the paper preset."""
     reported = paper_reported(data)
-    met, cells = 0, []
+    met, longer, cells, close = 0, 0, [], []
     for (scenario,), rows in by(read_rows(data, name), "scenario").items():
         b = benchmark_number(scenario)
         paper_ts = number(reported[b]["planning_mean_s"]) * number(reported[b]["cores"])
-        mean_ts = stats(thread_seconds(rows, limit))[0]
+        mean_ts, sem_ts, _ = stats(thread_seconds(rows, limit))
         met += mean_ts <= paper_ts
         cells.append(f"{fmt(mean_ts, 0)} against {fmt(paper_ts, 0)}")
+        longer += stats(column(solved(rows), "execution_time_s"))[0] > number(reported[b]["execution_mean_s"])
+        if abs(paper_ts - mean_ts) < 2 * sem_ts:
+            close.append(f"benchmark {b} ({fmt(mean_ts, 0)} ± {fmt(sem_ts, 0)} against {fmt(paper_ts, 0)})")
     rows = read_rows(data, name)
-    return (f"On these seeds `--paper` solves {len(solved(rows))} of {len(rows)} runs, and its mean planning time in "
+    text = (f"On these seeds `--paper` solves {len(solved(rows))} of {len(rows)} runs, and its mean planning time in "
             f"thread-seconds is at most the paper's on {met} of {len(cells)} benchmarks ({'; '.join(cells)}, "
-            f"benchmarks 1–{len(cells)}).\n")
+            f"benchmarks 1–{len(cells)}).")
+    if close:
+        text += (f" The difference is less than two standard errors on {', '.join(close)}: there another set of seeds "
+                 f"may land on either side.")
+    text += (f" Its plans take longer to execute than the paper's on {longer} of {len(cells)} benchmarks (mean "
+             f"execution above the paper's mean): they keep every random motion of the path, as the paper's do, and "
+             f"uniform targets send the arms farther about than whatever distribution the paper used, which the "
+             f"slides do not describe.")
+    return text + "\n"
 
 
 def strict_table(data, strict_name, paper_name, limit):
