@@ -203,9 +203,8 @@ def paper_claim(data, name, limit):
         text += (f" The difference is less than two standard errors on {', '.join(close)}: there another set of seeds "
                  f"may land on either side.")
     text += (f" Its plans take longer to execute than the paper's on {longer} of {len(cells)} benchmarks (mean "
-             f"execution above the paper's mean): they keep every random motion of the path, as the paper's do, and "
-             f"uniform targets send the arms farther about than whatever distribution the paper used, which the "
-             f"slides do not describe.")
+             f"execution above the paper's mean): every random motion of the path is kept, and uniform targets send the "
+             f"arms far about (the slides do not say how the paper's targets are drawn).")
     return text + "\n"
 
 
