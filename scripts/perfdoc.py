@@ -136,14 +136,18 @@ def provenance(data):
             continue
         distinct = lambda key: ", ".join(sorted({r[key] or "–" for r in rows}, key=natural))  # noqa: E731
         seeds = sorted(int(r["seed"]) for r in rows)
-        speeds = [number(r[k]) for r in rows for k in ("steps_per_s_before", "steps_per_s_after")]
-        speeds = sorted({s for s in speeds if not math.isnan(s)})
-        speed = "–" if not speeds else f"{speeds[0]:,.0f}–{speeds[-1]:,.0f}" if len(speeds) > 1 else f"{speeds[0]:,.0f}"
+        speed = " / ".join(", ".join(f"{v:,.0f}" for v in sorted({number(r[k]) for r in rows if r[k]})) or "–"
+                           for k in ("steps_per_s_before", "steps_per_s_after"))
+        # The planner's own pace in each run: control steps per thread-second of planning (it varies with what
+        # the runs simulate, and drops under load; comparable between sweeps of the same scenarios).
+        pace = stats([number(r["control_steps"]) / (number(r["planning_time_s"]) * number(r["threads"]))
+                      for r in rows if number(r["planning_time_s"]) > 0])
         out.append([f"[{name}](performance/{name})", len(rows), distinct("dcgplan_commit"), distinct("preset"),
                     distinct("settings").replace("time_limit=", "time limit ").replace("optimize=", "optimize "),
-                    distinct("planner"), distinct("threads"), f"{seeds[0]}–{seeds[-1]}", speed])
+                    distinct("planner"), distinct("threads"), f"{seeds[0]}–{seeds[-1]}", speed,
+                    f"{pace[2]:,.0f}" if pace else "–"])
     return table(["rows", "runs", "commit", "preset", "settings (besides the preset's)", "planner", "threads", "seeds",
-                  "machine [control steps/s]"], out)
+                  "machine before / after [control steps/s]", "runs' pace, median [control steps per thread-s]"], out)
 
 
 def dcg_table(data, name):
