@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <csignal>
 
 #include "command.hpp"
@@ -16,6 +17,16 @@ namespace dcgplan::app {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
+
+// A --controller value as a number: true/on and false/off as 1 and 0, random_motion's pd and timed
+// as 1 and 0, anything else as the number it reads as (NaN when none: refused by the run).
+double controllerValue(const std::string& text) {
+  if (text == "true" || text == "on" || text == "pd") return 1.0;
+  if (text == "false" || text == "off" || text == "timed") return 0.0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' ? value : std::nan("");
+}
 extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 
 struct RunOptions {
@@ -25,6 +36,7 @@ struct RunOptions {
   std::optional<std::string> targets;
   std::optional<std::string> informed_targets;
   std::vector<std::string> planner_parameters;  // NAME=VALUE
+  std::vector<std::string> controller_parameters;  // KEY=VALUE
   bool paper = false, paper_strict = false;
   std::string verifier = "fast";
   run::RunChoices choices;
@@ -39,6 +51,10 @@ int runCommand(const RunOptions& o) {
   if (o.paper) choices.preset = PlannerPreset::kPaper;
   if (o.paper_strict) choices.preset = PlannerPreset::kPaperStrict;
   choices.verifier = run::verifierNamed(o.verifier).value_or(run::SolutionVerifier::kFast);
+  for (const std::string& assignment : o.controller_parameters) {
+    const std::size_t equals = assignment.find('=');
+    choices.controller_parameters.emplace_back(assignment.substr(0, equals), controllerValue(assignment.substr(equals + 1)));
+  }
   for (const std::string& assignment : o.planner_parameters) {
     const std::size_t equals = assignment.find('=');
     choices.planner_parameters[assignment.substr(0, equals)] = assignment.substr(equals + 1);
@@ -137,6 +153,15 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
                                                                                 : "expected NAME=VALUE, got '" + value + "'";
           },
           "NAME=VALUE"));
+  cmd->add_option("--controller", o->controller_parameters,
+                  "KEY=VALUE: a key of the scenario's controller section (e.g. fail_fast=false, skip_kept_apart_pairs=0, "
+                  "random_motion=pd, kp=100), applied after the preset and the other options; may be given several times")
+      ->check(CLI::Validator(
+          [](std::string& value) {
+            return value.find('=') != std::string::npos && value.front() != '=' ? std::string()
+                                                                                : "expected KEY=VALUE, got '" + value + "'";
+          },
+          "KEY=VALUE"));
   cmd->add_option("--seed", o->choices.seed, "Seed of the random number generators (default: the scenario's, else 1)")
       ->check(unsigned_integer);
   cmd->add_option("--threads", o->choices.threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);

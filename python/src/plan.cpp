@@ -132,7 +132,8 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
                   std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree, const py::object& progress,
                   const std::map<std::string, std::string>& planner_parameters, std::optional<bool> shortcut,
                   std::optional<bool> prune, std::optional<std::vector<std::string>> informed_targets,
-                  std::optional<double> goal_margin, std::optional<bool> torque_limits, std::optional<std::string> preset) {
+                  std::optional<double> goal_margin, std::optional<bool> torque_limits, std::optional<std::string> preset,
+                  const std::map<std::string, double>& controller) {
   if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None");
   run::RunChoices choices;
   const std::vector<std::string_view> planners = planning::plannerNames();
@@ -160,6 +161,7 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   choices.optimize_seconds = optimize;
   if (paper && preset && *preset != "paper") throw py::value_error("paper=True and preset='" + *preset + "' together: give one of them");
   if (paper) choices.preset = PlannerPreset::kPaper;
+  choices.controller_parameters.assign(controller.begin(), controller.end());
   if (preset) {
     choices.preset = presetNamed(*preset);
     if (!choices.preset) throw py::value_error("preset must be 'default', 'paper' or 'paper-strict', not '" + *preset + "'");
@@ -218,6 +220,7 @@ void bindPlan(py::module_& m) {
         py::arg("progress") = py::none(), py::arg("planner_parameters") = std::map<std::string, std::string>{},
         py::arg("shortcut") = py::none(), py::arg("prune") = py::none(), py::arg("informed_targets") = py::none(),
         py::arg("goal_margin") = py::none(), py::arg("torque_limits") = py::none(), py::arg("preset") = py::none(),
+        py::arg("controller") = std::map<std::string, double>{},
         R"(Plans `scenario` (a dcgplan.Scenario) as `dcgplan run` does and returns a dcgplan.Result.
 
 Every candidate plan is checked by the verifier before it counts (the checks of verify()), so a
@@ -245,6 +248,8 @@ Every candidate plan is checked by the verifier before it counts (the checks of 
                 None: the scenario's, on when every robot has inertials, off in the paper preset)
   preset        (keyword) 'default', 'paper' or 'paper-strict' (`--paper`, `--paper-strict`;
                 None: the scenario's); paper=True is preset='paper'
+  controller    (keyword) controller keys of the scenario file set by name, {key: number}
+                (`--controller KEY=VALUE`; flags as True/False, random_motion 0 timed, 1 pd)
   output        a result file to write (str or os.PathLike), the file `dcgplan run -o` writes, atomically
   paper, repeat_transitions, min_random_duration, fail_fast, time_weight, save_tree (keywords):
                 as the options of `dcgplan run` with those names (docs/planner.md)

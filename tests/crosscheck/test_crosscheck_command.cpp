@@ -52,6 +52,7 @@ TEST_CASE("run --verify independent: solved and accepted by both verifiers, and 
   CHECK(testing::runDcgplan({"verify", "--independent", out}).exit_code == 0);
   CHECK(testing::runDcgplan({"verify", out}).exit_code == 0);
   CHECK(readResultFile(out).info.command_line.find("--verify independent") != std::string::npos);
+  CHECK(readResultFile(out).info.settings.find("verify=independent") != std::string::npos);  // provenance
 
   run = testing::runDcgplan({"run", DCGPLAN_SOURCE_DIR "/scenarios/benchmark1.yaml", "--verify", "slow", "-o", out + ".never"});
   CHECK(run.exit_code == 2);

@@ -138,6 +138,11 @@ def test_plan_with_a_preset_names_it_and_what_differs(benchmark1):
         dcgplan.plan(benchmark1, preset="strict")
     with pytest.raises(ValueError, match="give one of them"):
         dcgplan.plan(benchmark1, paper=True, preset="paper-strict")
+    # Controller keys by name, after the preset: --paper with the fail-fast rules off.
+    by_keys = dcgplan.plan(benchmark1, seed=1, threads=1, time_limit=2, paper=True, controller={"fail_fast": False})
+    assert by_keys.summary()["settings"] == "time_limit=2 fail_fast=0"
+    with pytest.raises(dcgplan.InputError, match="'kpp': not a controller key"):
+        dcgplan.plan(benchmark1, controller={"kpp": 1})
 
 
 def test_plan_arrays_equal_the_files_datasets(solved):

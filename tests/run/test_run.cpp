@@ -83,6 +83,29 @@ TEST_CASE("a run's settings name what differs from its preset, in words a CSV fi
   CHECK(run::settingsDifferingFromPreset(strict.scenario(), strict.options()) == "shortcut=1");
 }
 
+TEST_CASE("controller keys set by name come last, and a wrong one is refused with the keys there are") {
+  run::RunChoices choices;
+  choices.threads = 1;
+  choices.preset = PlannerPreset::kPaper;
+  choices.controller_parameters = {{"fail_fast", 0.0}, {"skip_kept_apart_pairs", 0.0}};
+  const run::Run strict_by_keys(scenario("one_arm"), choices);
+  CHECK_FALSE(strict_by_keys.scenario().controller.fail_fast);
+  CHECK_FALSE(strict_by_keys.scenario().controller.skip_kept_apart_pairs);
+  CHECK(run::settingsDifferingFromPreset(strict_by_keys.scenario(), strict_by_keys.options()) ==
+        "fail_fast=0 skip_kept_apart_pairs=0");
+  choices.controller_parameters = {{"kp", 100.0}, {"random_motion", 0.0}};
+  const run::Run tuned(scenario("one_arm"), choices);
+  CHECK(tuned.scenario().controller.kp == 100.0);
+  CHECK(tuned.scenario().controller.random_motion == RandomMotion::kTimed);
+  choices.controller_parameters = {{"kpp", 1.0}};
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("'kpp': not a controller key (keys: ") &&
+                                                                Catch::Contains("skip_kept_apart_pairs"));
+  choices.controller_parameters = {{"dt", 0.0}};
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("'dt': expected a positive number"));
+  choices.controller_parameters = {{"kd", -1.0}};
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("'kd': expected a number of 0 or more"));
+}
+
 TEST_CASE("a run refuses an unknown planner, a parameter the planner lacks and a goal out of reach before planning") {
   run::RunChoices choices;
   choices.planner = "rrt";

@@ -1,6 +1,7 @@
 #include "dcgplan/run/run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -105,6 +106,20 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
   if (choices.shortcut) scenario.planner.shortcut = *choices.shortcut;
   if (choices.prune) scenario.planner.prune = *choices.prune;
   if (choices.goal_margin) scenario.planner.goal_margin = *choices.goal_margin;
+  for (const auto& [key, value] : choices.controller_parameters) {
+    auto refuse = [&key = key](const std::string& why) { throw InputError(Diagnostic{"", 0, 0, "controller", "'" + key + "': " + why}); };
+    if (!std::isfinite(value) || value < 0) refuse("expected a number of 0 or more");
+    if ((key == "dt" || key == "horizon") && value <= 0) refuse("expected a positive number");
+    ControllerParameters changed = scenario.controller;
+    if (!setControllerParameter(changed, key, value)) {
+      std::string keys;
+      for (const auto& [name, ignored] : controllerParameterValues(changed)) keys += (keys.empty() ? "" : ", ") + name;
+      refuse("not a controller key (keys: " + keys + ")");
+    }
+    if (changed.torque_limits && !scenario.controller.torque_limits)
+      if (const std::optional<std::string> why = torqueLimitsUnavailable(scenario)) refuse("no torque limits possible: " + *why);
+    scenario.controller = changed;
+  }
 }
 
 planning::PlannerOptions searchOptions(const Scenario& scenario) {
@@ -123,7 +138,10 @@ planning::PlannerOptions searchOptions(const Scenario& scenario) {
 }
 
 Run::Run(Scenario scenario, const RunChoices& choices)
-    : scenario_(std::move(scenario)), system_(withChoices(scenario_, choices)), planner_(knownPlanner(choices.planner)) {
+    : scenario_(std::move(scenario)),
+      system_(withChoices(scenario_, choices)),
+      planner_(knownPlanner(choices.planner)),
+      verifier_(choices.verifier) {
   if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system_)) throw InputError(*problem);
   if (std::vector<Diagnostic> problems = control::reachDiagnostics(system_); !problems.empty()) throw InputError(std::move(problems));
   options_ = searchOptions(scenario_);
@@ -160,6 +178,8 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   run.result.info.planner = planner_;
   run.result.info.command_line = command_line;
   run.result.info.settings = settingsDifferingFromPreset(scenario_, options_);
+  if (verifier_ != SolutionVerifier::kFast)  // which verifier vouches for the plan is provenance too
+    run.result.info.settings += std::string(run.result.info.settings.empty() ? "" : " ") + "verify=" + verifierName(verifier_);
   recordOutcome(outcome, system_.jointNames(), run.result);
   run.result.plan.controller = controllerParameterValues(scenario_.controller);  // to rebuild the plan's controllers
   return run;

@@ -54,6 +54,10 @@ struct RunChoices {
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;
   SolutionVerifier verifier = SolutionVerifier::kFast;  // the solution check
+  // Controller keys of the scenario file (`controller:`) set by name, last: the flags as 0 or 1,
+  // random_motion as 0 (timed) or 1 (pd). An unknown key, a value that is not finite or below
+  // 0, a dt or horizon of 0, or torque limits asked for without inertias throw InputError.
+  std::vector<std::pair<std::string, double>> controller_parameters;
 };
 
 // The scenario's choices, then the paper's preset, then the choices given one by one.
@@ -109,6 +113,7 @@ class Run {
   control::System system_;
   planning::PlannerOptions options_;
   std::string planner_;
+  SolutionVerifier verifier_ = SolutionVerifier::kFast;
 };
 
 }  // namespace dcgplan::run
