@@ -230,6 +230,21 @@ def strict_table(data, strict_name, paper_name, limit):
                   "ratio of the means", "strict: steps per iteration, median", "`--paper`"], out)
 
 
+def departures_table(data, name, limit):
+    """`--paper` and `--paper` with one switch set the other way (scripts/departures.sh), on the same seeds."""
+    variants = {}
+    for row in read_rows(data, name):
+        variants.setdefault(row["variant"], []).append(row)
+    base = stats(planning(variants["paper"], limit))[0]
+    out = []
+    for variant, rows in variants.items():  # in the script's order
+        p = stats(planning(rows, limit))
+        out.append([f"`{variant}`", f"{len(solved(rows))}/{len(rows)}", mean_sem(p), median(p), fmt(p[0] / base, 2),
+                    median(stats(column(solved(rows), "execution_time_s")))])
+    return table(["variant (`--paper` and)", "solved", "planning [s]", "median", "mean / `--paper`'s",
+                  "execution, median [s]"], out)
+
+
 def ompl_table(data, name):
     """Every planner with dcgplan's controllers, one thread, the solved runs."""
     out = []
@@ -311,6 +326,7 @@ TABLES = {
     "paper": lambda d: paper_table(d, "paper.csv", LIMIT),
     "paper-claim": lambda d: paper_claim(d, "paper.csv", LIMIT),
     "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper.csv", LIMIT),
+    "departures": lambda d: departures_table(d, "departures.csv", LIMIT),
     "ompl": lambda d: ompl_table(d, "ompl.csv"),
     "ompl-sst": lambda d: sst_claim(d, "ompl.csv"),
     "ompl-claim": lambda d: ompl_claim(d, "ompl.csv"),
