@@ -11,6 +11,7 @@ set(DCGPLAN_SCRIPT_TESTS
   torque_sweep       # scripts/torque_sweep.sh: with and without torque limits, torques.csv, verify, resume
   dynamics_tables    # the measured tables of docs/dynamics.md against the scripts run on their CSV rows
   perfdoc            # docs/performance.md's tables regenerated from docs/performance/*.csv; an edited number fails
+  departures         # scripts/departures.sh: --paper and one switch per variant, merged rows, their table
   slurm_roundtrip)   # a real single-node Slurm started here: --slurm --submit, then the same jobs locally
 
 foreach(test IN LISTS DCGPLAN_SCRIPT_TESTS)
