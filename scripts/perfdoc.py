@@ -212,6 +212,20 @@ def paper_claim(data, name, limit):
     return text + "\n"
 
 
+def default_against_paper(data, default_name, paper_name, limit):
+    """How much less our defaults plan than the paper preset, in mean thread-seconds, same seeds."""
+    ours, theirs = by(read_rows(data, default_name), "scenario"), by(read_rows(data, paper_name), "scenario")
+    cells = []
+    for (scenario,), rows in ours.items():
+        seeds = {r["seed"] for r in rows}
+        paper_rows = [r for r in theirs.get((scenario,), []) if r["seed"] in seeds]
+        cells.append((stats(thread_seconds(rows, limit))[0], stats(thread_seconds(paper_rows, limit))[0]))
+    ratios = [p / d for d, p in cells]
+    return (f"Our defaults on the same seeds plan in a mean of {' / '.join(fmt(d) for d, _ in cells)} thread-seconds "
+            f"(benchmarks 1–{len(cells)}, the shortening included), {fmt(min(ratios), 0)}–{fmt(max(ratios), 0)} times "
+            f"less than `--paper`.\n")
+
+
 def strict_table(data, strict_name, paper_name, limit):
     """--paper-strict against --paper on the seeds both ran."""
     strict = by(read_rows(data, strict_name), "scenario")
@@ -325,6 +339,7 @@ TABLES = {
     "optimize30": lambda d: dcg_table(d, "optimize30.csv"),
     "paper": lambda d: paper_table(d, "paper.csv", LIMIT),
     "paper-claim": lambda d: paper_claim(d, "paper.csv", LIMIT),
+    "default-against-paper": lambda d: default_against_paper(d, "default.csv", "paper.csv", LIMIT),
     "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper.csv", LIMIT),
     "departures": lambda d: departures_table(d, "departures.csv", LIMIT),
     "ompl": lambda d: ompl_table(d, "ompl.csv"),
