@@ -327,9 +327,11 @@ def independent_table(data, name):
         fast = sum(r["verify_exit_code"] == "0" for r in rows)
         gap = [abs(number(r["independent_min_distance_m"]) - number(r["verify_min_distance_m"])) for r in rows]
         out.append([sweep, len(rows), f"{fast}/{len(rows)}", f"{passed}/{len(rows)}",
-                    fmt(max([g for g in gap if not math.isnan(g)], default=math.nan) * 1000, 2)])
+                    fmt(max([g for g in gap if not math.isnan(g)], default=math.nan) * 1000, 1),
+                    median(stats(column(rows, "verify_s"))), median(stats(column(rows, "independent_s")))])
     return table(["sweep", "solved results", "`verify` passes", "`verify --independent` passes",
-                  "largest difference of their smallest distances [mm]"], out)
+                  "largest difference of their closest approaches [mm] (as the reports print them, to 0.1 mm)",
+                  "`verify`, median [s] (the whole command)", "`--independent`, median [s]"], out)
 
 
 LIMIT = 300.0  # s: the paper presets' sweeps
