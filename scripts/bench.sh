@@ -57,6 +57,8 @@ Execution:
                           sim_contacts (empty for jobs without a simulation) and scripts/report.py a
                           table of them per scenario. With --resume, solved jobs without a
                           JOB.simulate.json are simulated (not planned again).
+  --no-speed              Do not measure the machine's speed before and after the jobs (bench_control, about
+                          8 s; the rows' steps_per_s_before and steps_per_s_after stay empty)
   --dry-run               Write the run folder and job list, print the commands, run nothing
   -h, --help              This help
   -- FLAGS...             Everything after -- is passed to every `dcgplan run`
@@ -230,6 +232,7 @@ collect_dir=""
 dry_run=0
 execute_args=""
 simulate=0
+measure_speed_of_machine=1
 passthrough=()
 
 need_value() { [[ $# -ge 2 ]] || die_usage "$1 needs a value"; }
@@ -260,6 +263,7 @@ while [[ $# -gt 0 ]]; do
     --dry-run) dry_run=1; shift ;;
     --execute) need_value "$@"; execute_args=$2; shift 2 ;;
     --simulate) simulate=1; shift ;;
+    --no-speed) measure_speed_of_machine=0; shift ;;
     --) shift; passthrough=("$@"); break ;;
     *) die_usage "unknown option '$opt'" ;;
   esac
@@ -555,8 +559,11 @@ interrupted=0
 trap 'interrupted=1' INT TERM
 parallel_rc=0
 if [[ $n_pending -gt 0 ]]; then
-  find_bench_control
-  [[ -n $BENCH_CONTROL_BIN ]] || echo "$PROG: warning: no bench_control (build the benchmarks or set BENCH_CONTROL): summary.csv gets no machine speed" >&2
+  BENCH_CONTROL_BIN=""
+  if [[ $measure_speed_of_machine -eq 1 ]]; then
+    find_bench_control
+    [[ -n $BENCH_CONTROL_BIN ]] || echo "$PROG: warning: no bench_control (build the benchmarks or set BENCH_CONTROL): summary.csv gets no machine speed" >&2
+  fi
   measure_speed "$run" before
   echo "$PROG: running $n_pending jobs, $jobs at a time, with ${DCGPLAN_BIN}"
   printf '%s\n' "${pending[@]}" |

@@ -99,7 +99,7 @@ grep -q "already exists: use --resume" "$WORK/last.err" || fail "no clear refusa
 
 # Grow the sweep to seeds 1-3, one job marked interrupted: exactly those 3 jobs run.
 echo 130 >"$run/benchmark1-t1-s1.rc"
-expect_rc 0 "$BENCH" --scenarios "$B1 $B2" --seeds 1-3 --threads 1 --jobs 2 --time-limit 2 --out "$run" --resume
+expect_rc 0 "$BENCH" --scenarios "$B1 $B2" --seeds 1-3 --threads 1 --jobs 2 --time-limit 2 --out "$run" --resume --no-speed
 grep -q "6 jobs, 3 already have a result, 3 to run" "$WORK/last.out" || fail "grown resume count"
 ran=$(find "$run" -name '*.h5' -newer "$WORK/marker" -printf '%f\n' | sort | tr '\n' ' ')
 [[ $ran == "benchmark1-t1-s1.h5 benchmark1-t1-s3.h5 benchmark2-t1-s3.h5 " ]] || fail "resume ran: $ran"
@@ -145,7 +145,8 @@ grep -q "2 jobs, 0 already have a result, 2 to run" "$WORK/last.out" || fail "re
 # The planners axis: a job per planner, named after it; the planner column of summary.csv and the
 # result files' planner attribute say which planned; the report's table has a planner column.
 pl=$WORK/planners
-expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1 --planners "dcg ompl-est" --jobs 2 --time-limit 5 --out "$pl"
+expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1 --planners "dcg ompl-est" --jobs 2 --time-limit 5 --out "$pl" --no-speed
+[[ ! -e $pl/machine-speed.csv ]] || fail "--no-speed: the machine's speed was measured"
 for j in benchmark1-dcg-t1-s1 benchmark1-ompl-est-t1-s1; do
   [[ -f $pl/$j.h5 ]] || fail "$j: no result"
   want=${j#benchmark1-}
@@ -165,7 +166,7 @@ grep -q "unknown planner 'ompl-prm'" "$WORK/last.err" || fail "unknown planner n
 # --execute: every solved plan executed in perturbed worlds; the report's success rates are the
 # JSON files' counts.
 ex=$WORK/execute
-expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1-2 --jobs 2 --out "$ex" --execute "--trials 5 --perturb cube_position=0.02 --threads 1"
+expect_rc 0 "$BENCH" --scenarios "$B1" --seeds 1-2 --jobs 2 --out "$ex" --no-speed --execute "--trials 5 --perturb cube_position=0.02 --threads 1"
 for j in benchmark1-t1-s1 benchmark1-t1-s2; do
   [[ -f $ex/$j.execute.json ]] || fail "$j: no execute.json"
 done

@@ -120,7 +120,8 @@ kill-run)
 kill-sweep)
   need_parallel
   run=$WORK/sweep
-  args=(--scenarios "$ONE_ARM" --seeds 1-2 --threads 1 --jobs 2 --time-limit 0.5 --out "$run")
+  # --no-speed: the kills are to land in the jobs, not in bench_control's measurement of the machine.
+  args=(--scenarios "$ONE_ARM" --seeds 1-2 --threads 1 --jobs 2 --time-limit 0.5 --no-speed --out "$run")
   # One sweep to its end first: how long it takes is the window the kills are spread over.
   start=$(date +%s%N)
   expect_rc 0 "$BENCH" "${args[@]}"
