@@ -170,10 +170,11 @@ TEST_CASE("a Panda driven into the table: both report the same collisions and pe
   }
   CHECK(std::abs(both.independent.min_distance - both.fast.min_distance) <= 1e-4);
   CHECK_THAT(both.independent.min_distance_pair, Contains("B/panda_") && Contains("surface/table"));
-  // The closest pair has a mesh: the mesh itself lies inside its hull, so it penetrates no deeper.
+  // The closest pair has a mesh, and the mesh itself overlaps the table too. How deep FCL says two
+  // overlapping meshes are is no depth (it differed between a GCC and a clang build: -0.037 and
+  // -0.172 m against the hulls' -0.047 and -0.040), so only the overlap is asserted.
   REQUIRE_FALSE(std::isnan(both.independent.min_distance_mesh));
   CHECK(both.independent.min_distance < -1e-3);
-  CHECK(both.independent.min_distance_mesh >= both.independent.min_distance - 1e-9);
   CHECK(both.independent.min_distance_mesh < 0.0);
 }
 #endif
