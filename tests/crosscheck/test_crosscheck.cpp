@@ -151,7 +151,7 @@ TEST_CASE("two Pandas as planned: both verifiers accept them, check the same pai
   agreeOnAPlannedResult(testing::plannedResult("tests/data/generality/two_pandas.yaml"));
 }
 
-TEST_CASE("a Panda driven into the table: both report the same collisions and penetrations, and its meshes penetrate less than their hulls",
+TEST_CASE("a Panda driven into the table: both report the same collisions and penetrations, and its meshes overlap the table too",
           "[crosscheck][robots]") {
   const std::filesystem::path good = testing::plannedResult("tests/data/generality/two_pandas.yaml");
   const ResultFile original = readResultFile(good);
