@@ -173,7 +173,9 @@ collect() {
       continue
     fi
     rc=$(cat "$run/$name.rc" 2>/dev/null || echo "")
-    if ! out=$("$DCGPLAN_BIN" info --csv "$run/$name.h5" 2>"$run/.info.err"); then
+    # Read from inside the run folder: the `file` column is then the result's name, not a path of
+    # this machine.
+    if ! out=$(cd "$run" && "$DCGPLAN_BIN" info --csv "$name.h5" 2>.info.err); then
       echo "$PROG: warning: 'dcgplan info --csv $run/$name.h5' failed: $(cat "$run/.info.err")" >&2
       COLLECT_MISSING=$((COLLECT_MISSING + 1))
       continue
