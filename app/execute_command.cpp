@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "option_checks.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/execute/execute.hpp"
 #include "dcgplan/io/result_file.hpp"
@@ -89,9 +90,11 @@ void addExecuteCommand(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<ExecuteOptions>();
   cmd->add_option("result", o->file, "Result file (HDF5) with a plan, written by dcgplan run")->required();
   cmd->add_option("--trials", o->options.trials, "Trials, each with its own draw of the differences")
-      ->check(CLI::Range(1, 1000000))
+      ->check(wholeNumberAtLeast(1, "of trials"))
       ->capture_default_str();
-  cmd->add_option("--seed", o->options.seed, "Seed of the draws (trial i draws from its own stream of it)")->capture_default_str();
+  cmd->add_option("--seed", o->options.seed, "Seed of the draws (trial i draws from its own stream of it)")
+      ->check(wholeNumberAtLeast(0, "as seed"))
+      ->capture_default_str();
   cmd->add_option("--perturb", o->perturb,
                   "NAME=SIZE, may be given several times: cube_position=R (m, a disc), cube_yaw=A (rad), belt_speed=F "
                   "(speed factor in [1-F, 1+F]), start_q=A (rad per joint), sensing=S (m, Gaussian per axis and step)");
@@ -100,9 +103,9 @@ void addExecuteCommand(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   cmd->add_flag("--replan", o->options.replan, "Closed loop: when a controller fails, brake, plan again from the true state, go on (at most 5 times)");
   cmd->add_option("--replan-time-limit", o->options.replan_time_limit, "Time limit of each replan, s (the world moves on that long)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber("of seconds"))
       ->capture_default_str();
-  cmd->add_option("--threads", o->options.threads, "Trials run in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->options.threads, "Trials run in parallel (default: one per core)")->check(wholeNumberAtLeast(1, "of threads"));
   cmd->add_option("--out-dir", o->out_dir, "Write each trial's result file as DIR/trial-NNN.h5 (its /world is the true world)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->callback([&action, o] {

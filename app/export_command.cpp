@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "option_checks.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/core/version.hpp"
 #include "dcgplan/view/export.hpp"
@@ -51,7 +52,7 @@ void addExportCommand(CLI::App& app, CommandAction& action) {
   CLI::Option* gltf = cmd->add_option("--gltf", options->gltf, "Animated glTF binary to write (.glb)");
   CLI::Option* csv = cmd->add_option("--csv", options->csv, "Trajectory table to write: t, joints, cube pose, mode");
   cmd->add_option("--frame-rate", options->frame_rate, "Animation keyframes per second of trajectory time (glTF)")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(numberFromTo(1.0, 1000.0, "a number of keyframes per second"))
       ->capture_default_str();
   cmd->callback([&action, options, gltf, csv] {
     if (gltf->count() == 0 && csv->count() == 0) throw CLI::RequiredError("--gltf or --csv");

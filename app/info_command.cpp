@@ -127,6 +127,7 @@ void printJson(const ResultFile& r, const std::string& file) {
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < r.result.outcome_names.size(); ++i) outcomes[r.result.outcome_names[i]] = r.result.outcome_counts[i];
   out["outcomes"] = outcomes;
+  out["diagnosis"] = r.result.diagnosis;
   nlohmann::ordered_json torques = nlohmann::ordered_json::object();
   for (const verify::RobotTorques& robot : peaks) torques[robot.robot] = robot.computed ? nlohmann::ordered_json(robot.maxRatio()) : nullptr;
   out["torque_ratios"] = torques;
@@ -304,6 +305,7 @@ void printHuman(const ResultFile& r, const std::string& file) {
   std::ostream& o = std::cout;
   printRunSummary(o, r, file);
   if (r.execution) printExecution(o, *r.execution);
+  if (!r.result.diagnosis.empty()) o << "  why no plan: " << r.result.diagnosis << "\n";
   printOutcomes(o, r.result);
   printBusiestModePairs(o, r);
   printTrajectory(o, r);
@@ -327,7 +329,7 @@ void addInfoCommand(CLI::App& app, CommandAction& action) {
                             "execution_time_s, first_solution_time_s, iterations, tree_nodes, controllers_simulated, "
                             "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, "
                             "first_execution_time_s, route_bound_s, max_torque_ratio, dcgplan_commit, preset, settings");
-  auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes");
+  auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes, torque_ratios and diagnosis (why a run found no plan; \"\" when it found one)");
   csv->excludes(json);
   cmd->callback([&action, options] {
     action = [options] {

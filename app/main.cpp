@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "option_checks.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/version.hpp"
 
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("dcgplan"));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
 
-  CLI::App app{"dcgplan: planning manipulation in dynamic environments with constraint-based controllers"};
+  CLI::App app{"dcgplan: planning manipulation in dynamic environments with constraint-based controllers", "dcgplan"};
+  app.formatter(std::make_shared<HelpFormatter>());
   app.set_version_flag("--version", std::string("dcgplan ") + dcgplan::kVersion + " (" + dcgplan::kCommit + ")");
   app.require_subcommand(1);
   app.fallthrough();  // --log-level is accepted after the subcommand too
@@ -52,7 +54,15 @@ int main(int argc, char** argv) {
   addExportCommand(app, action);
   addExecuteCommand(app, action);
   addSimulateCommand(app, action);
+  // Unknown options are collected, not refused by CLI11, so that the message can say which option
+  // was meant (a subcommand's fall through to the top, --log-level being accepted after it).
+  app.allow_extras();
+  for (CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) command->allow_extras();
 
+  if (const std::string unknown = unknownCommandMessage(app, argc, argv); !unknown.empty()) {
+    std::cerr << unknown << "\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -63,6 +73,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message and the hint to --help
+    return kExitBadInput;
+  }
+  if (const std::vector<std::string> extras = app.remaining(true); !extras.empty()) {
+    const std::string unknown = unknownOptionMessage(app, extras);
+    const std::string command = app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name();
+    std::cerr << (unknown.empty() ? "dcgplan" + command + ": unexpected argument '" + extras.front() + "'; see --help" : unknown) << "\n";
     return kExitBadInput;
   }
   spdlog::set_level(spdlog::level::from_str(log_level));

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <csignal>
+#include <vector>
 
 #include "command.hpp"
+#include "option_checks.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/run/run.hpp"
@@ -16,7 +18,11 @@ namespace dcgplan::app {
 
 namespace {
 
+// Set by SIGINT (Ctrl-C), SIGTERM (kill, Slurm's time limit) and SIGHUP (the terminal closed): the
+// search stops at once and the result file is still written, with status "interrupted".
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 // A --controller value as a number: true/on and false/off as 1 and 0, random_motion's pd and timed
 // as 1 and 0, anything else as the number it reads as (NaN when none: refused by the run).
@@ -27,7 +33,19 @@ double controllerValue(const std::string& text) {
   const double value = std::strtod(text.c_str(), &end);
   return end != text.c_str() && *end == '\0' ? value : std::nan("");
 }
-extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+extern "C" void onStopSignal(int signal) {
+  g_signal.store(signal);
+  g_interrupted.store(true);
+}
+
+const char* signalName(int signal) {
+  switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "a signal";
+  }
+}
 
 struct RunOptions {
   std::string scenario;
@@ -90,10 +108,18 @@ int runCommand(const RunOptions& o) {
   hooks.on_verify_failure = [](const std::string& finding) {
     spdlog::warn("a plan failed verification and was discarded ({}); searching on", finding);
   };
+  if (spdlog::should_log(spdlog::level::debug))
+    hooks.on_transition = [&graph = prepared.system().graph()](const control::State& from, int to, const control::SimulationResult& r) {
+      spdlog::debug("transition {} -> {} from t = {:.2f} s: {}", graph.mode(from.mode).name, graph.mode(to).name, from.t,
+                    control::outcomeName(r.outcome));
+    };
   g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, onInterrupt);
+  g_signal.store(0);
+  std::vector<void (*)(int)> previous;
+  for (int signal : kStopSignals) previous.push_back(std::signal(signal, onStopSignal));
   const run::RunOutcome outcome = prepared.solve(hooks, o.command_line);
-  std::signal(SIGINT, previous);
+  for (std::size_t i = 0; i < previous.size(); ++i) std::signal(kStopSignals[i], previous[i]);
+  if (g_signal.load() != 0) spdlog::warn("{} received: the search stopped, writing what it has", signalName(g_signal.load()));
 
   const ResultFile& result = outcome.result;
   try {
@@ -109,7 +135,9 @@ int runCommand(const RunOptions& o) {
                  s.planning_time_s, s.execution_time_s, result.plan.kind.size(), s.tree_nodes, output.string());
   else
     spdlog::warn("{}: no solution after {:.1f} s ({} tree nodes) -> {}", s.status, s.planning_time_s, s.tree_nodes, output.string());
-  if (outcome.status == planning::PlannerStatus::kInterrupted) return kExitInterrupted;
+  if (!s.diagnosis.empty()) spdlog::warn("why no plan: {}", s.diagnosis);
+  // 128 + the signal, as a shell reports a process the signal ended: 130 SIGINT, 143 SIGTERM, 129 SIGHUP.
+  if (outcome.status == planning::PlannerStatus::kInterrupted) return g_signal.load() != 0 ? 128 + g_signal.load() : kExitInterrupted;
   return outcome.status == planning::PlannerStatus::kSolved ? kExitOk : kExitFailed;
 }
 
@@ -134,14 +162,6 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RunOptions>();
   cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("-o,--output", o->output, "Result file (default: <scenario name>.h5 in the current folder)");
-  // CLI11 would take "-3" as 2^64 - 3 for an unsigned option.
-  const CLI::Validator unsigned_integer(
-      [](std::string& value) {
-        return !value.empty() && value.find_first_not_of("0123456789") == std::string::npos
-                   ? std::string()
-                   : "must be a non-negative integer, got '" + value + "'";
-      },
-      "UINT");
   std::vector<std::string> planners;
   for (std::string_view name : planning::plannerNames()) planners.emplace_back(name);
   cmd->add_option("--planner", o->choices.planner, plannerHelp())->check(CLI::IsMember(planners))->default_str("dcg");
@@ -163,10 +183,10 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
           },
           "KEY=VALUE"));
   cmd->add_option("--seed", o->choices.seed, "Seed of the random number generators (default: the scenario's, else 1)")
-      ->check(unsigned_integer);
-  cmd->add_option("--threads", o->choices.threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+      ->check(wholeNumberAtLeast(0, "as seed"));  // CLI11 would take "-3" as 2^64 - 3
+  cmd->add_option("--threads", o->choices.threads, "Worker threads (default: one per core)")->check(wholeNumberAtLeast(1, "of threads"));
   cmd->add_option("--time-limit", o->choices.time_limit, "Wall-clock limit in seconds (default: the scenario's, else 60)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber("of seconds"));
   cmd->add_option("--strategy", o->strategy, "Node selection: informed or uniform (the paper's); default: the scenario's, else informed")
       ->check(CLI::IsMember({"uniform", "informed"}));
   cmd->add_option("--targets", o->targets, "Random-controller targets: informed or uniform (the paper's); default: the scenario's, else informed")
@@ -190,14 +210,14 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   on_off("--repeat-transitions,!--no-repeat-transitions", o->choices.repeat_transitions,
          "Transitions at every expansion of a node, as the paper's loop (default: at the first only)");
   cmd->add_option("--min-random-duration", o->choices.min_random_duration, "Random motions shorter than this (s) add no node (default 0.1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber("of seconds"));
   on_off("--fail-fast,!--no-fail-fast", o->choices.fail_fast,
          "End transitions known to be useless early: out of reach, a placement face pointing up or the hand in the surface, residual not shrinking (default: on)");
   on_off("--torque-limits,!--no-torque-limits", o->choices.torque_limits,
          "Keep every joint torque within its effort limit, tau = M(q) u + h(q, qd) bounded in each control step (default: on when "
          "every robot's URDF has inertials; off in --paper; docs/dynamics.md)");
   cmd->add_option("--optimize", o->choices.optimize_seconds, "After the first solution keep searching this many seconds for a faster one")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber("of seconds"));
   on_off("--shortcut,!--no-shortcut", o->choices.shortcut,
          "Shorten the first plan (with --optimize: each new best) by dropping blocks of its controllers or cutting random motions "
          "short (default: on; off in --paper)");
@@ -206,10 +226,10 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--goal-margin", o->choices.goal_margin,
                   "Metres the planner's goal test keeps the cube inside the goal region, so that plans survive a world that "
                   "differs a little (default: the scenario's, else 0.02; 0 in --paper)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber("of metres"));
   cmd->add_option("--time-weight", o->choices.time_weight,
                   "Informed selection: cost per second of a node's time; higher favours faster plans (default 0.15)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber("(a cost per second)"));
   cmd->add_flag("--save-tree", o->choices.save_tree, "Store the whole search tree in /tree");
   cmd->add_option("--verify", o->verifier,
                   "The check of every candidate plan before it counts: fast (the checks of dcgplan verify) or independent "

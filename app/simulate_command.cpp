@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "option_checks.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/simulate/simulate.hpp"
@@ -65,10 +66,10 @@ void addSimulateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_flag("--json", o->json, "Print the report as one JSON object");
   cmd->add_option("-o,--out", o->out, "Write the simulated trajectory as a result file (for dcgplan view)");
   cmd->add_option("--settle", o->options.settle, "Seconds the world runs on after the plan's end")
-      ->check(CLI::NonNegativeNumber)
+      ->check(nonNegativeNumber("of seconds"))
       ->capture_default_str();
   cmd->add_option("--timestep", o->options.timestep, "MuJoCo's time step, s (the controller runs every step)")
-      ->check(CLI::Range(1e-5, 0.01))
+      ->check(numberFromTo(1e-5, 0.01, "a time step in seconds"))
       ->capture_default_str();
   cmd->add_option("--mjcf", o->mjcf, "Also write the generated MuJoCo model (MJCF) to this file");
   cmd->callback([&action, o] {

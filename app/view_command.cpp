@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "option_checks.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/scenario/loader.hpp"
 #include "dcgplan/verify/verify.hpp"
@@ -88,7 +89,7 @@ void addViewCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("-o,--output", options->output, "The page to write (default: <file name>.html in the current folder)");
   cmd->add_flag("--verify", options->verify, "Run the checks of dcgplan verify and show their verdict on the page");
   cmd->add_option("--frame-rate", options->frame_rate, "Poses stored per second of trajectory time")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(numberFromTo(1.0, 1000.0, "a number of poses per second"))
       ->capture_default_str();
   cmd->add_option("--title", options->title, "Page title (default: the scenario's name)");
   cmd->callback([&action, options] {

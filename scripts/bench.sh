@@ -87,8 +87,9 @@ die_usage() {
   exit 2
 }
 
+# die MESSAGE [EXIT_CODE]: the message alone on stderr, then exit (1 unless given).
 die() {
-  echo "$PROG: error: $*" >&2
+  echo "$PROG: error: $1" >&2
   exit "${2:-1}"
 }
 
@@ -417,7 +418,7 @@ echo "$rc" >"$dir/$job.rc"
 case $rc in
   0) what="solved" ;;
   1) what="no solution" ;;
-  130) what="interrupted" ;;
+  129 | 130 | 143) what="interrupted" ;;  # SIGHUP, SIGINT, SIGTERM: the result says "interrupted"
   *) what="FAILED (see $dir/$job.log)" ;;
 esac
 echo "$job: $what, exit $rc, $((SECONDS - start)) s"

@@ -9,7 +9,8 @@ rate (runs that found a solution within the time limit) and the number of runs n
 Plots written into RUN_FOLDER:
   planning_time.png          planning-time distribution per benchmark and strategy
   tree_growth.png            search-tree nodes over wall time (/progress of every result)
-  anytime.png                median best execution time over planning time, per benchmark
+  anytime.png                median best execution time over planning time, per benchmark (only
+                             when some run optimised, --optimize)
   JOB-joints.png, JOB-cube_height.png, JOB-modes.png
                              one solved result: joint trajectories, the cube's height, modes
 With bench.sh --execute, a second table gives the success rates of the plans executed in perturbed
@@ -144,9 +145,16 @@ def main():
         out = os.path.join(run, "tree_growth.png")
         dr.plot_tree_growth(groups, run, out)
         plots.append(out)
+        # The anytime curve only shows something when a run searched on after its first plan (rows
+        # without the settings column, from older sweeps, cannot tell: drawn).
         out = os.path.join(run, "anytime.png")
-        dr.plot_anytime(groups, run, out)
-        plots.append(out)
+        if any("settings" not in r or "optimize=" in (r["settings"] or "") for r in rows):
+            dr.plot_anytime(groups, run, out)
+            plots.append(out)
+        else:
+            if os.path.exists(out):
+                os.remove(out)  # of an earlier report of this folder
+            print("report.py: no run searched on after its first plan (--optimize): no anytime.png", file=sys.stderr)
         example = pick_example(groups, run, args.example)
         if example is None:
             print("report.py: no solved run: no per-result plots", file=sys.stderr)

@@ -304,6 +304,10 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
             return d;
           },
           "How every simulated controller ended: {cause: count}, e.g. {'converged': 120, 'collision': 31, ...}.")
+      .def_property_readonly("diagnosis", [](const ResultHandle& r) { return r.data->result.diagnosis; },
+                             "Why the run found no plan, in words (as dcgplan run prints it and dcgplan info repeats it): the modes "
+                             "reached and the first step of the shortest route to the goal that never succeeded, with how its "
+                             "attempts ended; '' for a run with a plan and for older files.")
       .def_property_readonly("modes", [](const ResultHandle& r) { return r.data->modes.name; },
                              "The mode graph's modes by name (/modes/name); Trajectory.mode indexes it.")
       .def_property_readonly("joint_names", [](const ResultHandle& r) { return r.data->trajectory.joint_names; },
@@ -323,7 +327,7 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
             d["best_execution_time"] = arrayOf(r.data->progress.best_execution_time);
             return d;
           },
-          "The search's progress about once a second: dict of numpy arrays t_wall (s since the start), tree_nodes, "
+          "The search's progress, every 50 ms for the first 2 s and then once a second: dict of numpy arrays t_wall (s since the start), tree_nodes, "
           "best_execution_time (NaN until a solution exists).")
       .def("summary", &summaryDict,
            "The fields of `dcgplan info --csv` as a dict (scenario, seed, threads, status, planning_time_s, ..., "

@@ -23,15 +23,32 @@ usage)
   expect 0 "$dcgplan" --help;          contains out "Subcommands:"
   expect 0 "$dcgplan" --version;       contains out "dcgplan 0."
   expect 2 "$dcgplan";                 contains err "subcommand"
-  expect 2 "$dcgplan" frobnicate
+  expect 2 "$dcgplan" frobnicate;      contains err "dcgplan: unknown command 'frobnicate'; the commands are run, validate"
+  # A command of another name, and a typo of one: "did you mean".
+  expect 2 "$dcgplan" plan "$src/scenarios/benchmark1.yaml"; contains err "unknown command 'plan' (did you mean 'run'?)"
+  expect 2 "$dcgplan" verfy x.h5;      contains err "unknown command 'verfy' (did you mean 'verify'?)"
   expect 2 "$dcgplan" run;             contains err "scenario"
-  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --no-such-option
-  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads -3
-  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --seed -3; contains err "--seed: must be a non-negative integer, got '-3'"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --no-such-option; contains err "dcgplan run: unknown option '--no-such-option'; see --help"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --time-limt 5
+  contains err "dcgplan run: unknown option '--time-limt' (did you mean '--time-limit'?)"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" extra.yaml; contains err "dcgplan run: unexpected argument 'extra.yaml'"
+  # Values: what was expected, in words (no range up to the largest double).
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --time-limit -5
+  contains err "--time-limit: expected a number of seconds greater than 0, got '-5'"
+  grep -q 179769 err && fail "the message names the largest double: $(cat err)"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --time-limit abc; contains err "got 'abc'"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads -3; contains err "--threads: expected a whole number of threads, at least 1"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads 0; contains err "at least 1, got '0'"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --seed -3; contains err "--seed: expected a whole number as seed, at least 0, got '-3'"
+  expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --optimize -1; contains err "--optimize: expected a number of seconds, 0 or more"
+  expect 2 "$dcgplan" view x.h5 --frame-rate 0; contains err "--frame-rate: expected a number of poses per second from 1 to 1000, got '0'"
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --strategy greedy
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --informed-targets goal,goal; contains err "--informed-targets"
   expect 2 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --planner no-such-planner; contains err "--planner"
   expect 0 "$dcgplan" run --help;      contains out "--time-limit"; contains out "--planner"
+  # An on/off pair reads as its two names, without CLI11's "{false}" after the off one.
+  contains out "--fail-fast,--no-fail-fast"
+  grep -q '{false}' out && fail "--help shows {false}: $(grep -m1 '{false}' out)"
   [ -z "$(ls)" ] || [ "$(ls)" = "$(printf 'err\nout')" ] || fail "usage errors left files: $(ls)"
   ;;
 validate)
@@ -85,6 +102,19 @@ run)
   # Time limit without a solution: exit 1, file written, status time_limit.
   expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 1 -o limit.h5
   [ "$(attr limit.h5 /result/status)" = time_limit ] || fail "status is not time_limit"
+  # ... with the reason in words: the crate's lid keeps every placement out of the goal region.
+  contains err "why no plan: the cube reached"
+  # (A grasps the cube within the first controllers; a sanitizer build may still be at the grasp.)
+  grep -Eq "the cube was never put down inside the goal region. The last step, A placing the cube on table|never succeeded is A grasping the cube from table" err ||
+    fail "the diagnosis names neither the placement nor the grasp: $(grep 'why no plan' err)"
+  expect 0 "$dcgplan" info limit.h5
+  contains out "why no plan: the cube reached"
+  expect 0 "$dcgplan" info limit.h5 --json
+  contains out '"diagnosis": "the cube reached'
+  # --log-level debug: every transition tried, with its outcome.
+  expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 0.5 --log-level debug -o debug.h5
+  grep -Eq "transition table:-z -> A:[-+][xyz] from t = [0-9.]+ s: (switched|hopeless|no_grasp|unreachable|collision)" err ||
+    fail "no transition logged at --log-level debug: $(head -c 2000 err)"
   # A start in collision is bad input: exit 2, the pair named, no file.
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/start_in_collision.yaml" -o bad.h5
   contains err "start_in_collision.yaml:9:12: robots[0].start: invalid start state: A/link_7 and obstacle/crate are in collision"
@@ -218,7 +248,7 @@ PY
   [ ! -e never.h5 ] || fail "a refused simulation wrote a file"
   ;;
 interrupt)
-  # Ctrl-C: the result is written with status "interrupted", exit code 130.
+  # Ctrl-C (SIGINT): the result is written with status "interrupted", exit code 130.
   "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 60 -o stopped.h5 >out 2>err &
   pid=$!
   sleep 1.5
@@ -227,6 +257,18 @@ interrupt)
   code=$?
   [ "$code" -eq 130 ] || { cat err >&2; fail "interrupted run exited $code, expected 130"; }
   [ "$(attr stopped.h5 /result/status)" = interrupted ] || fail "status is not interrupted"
+  # kill (SIGTERM, also Slurm's time limit) and a closed terminal (SIGHUP) stop it alike, exit 128 + signal.
+  for signal in TERM:143 HUP:129; do
+    "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 60 -o "stopped-${signal%:*}.h5" >out 2>err &
+    pid=$!
+    sleep 1.5
+    kill "-${signal%:*}" "$pid"
+    wait "$pid"
+    code=$?
+    [ "$code" -eq "${signal#*:}" ] || { cat err >&2; fail "run stopped by SIG${signal%:*} exited $code, expected ${signal#*:}"; }
+    [ "$(attr "stopped-${signal%:*}.h5" /result/status)" = interrupted ] || fail "SIG${signal%:*}: status is not interrupted"
+    grep -q "SIG${signal%:*} received" err || { cat err >&2; fail "SIG${signal%:*}: no message says why the run stopped"; }
+  done
   # Killed outright: nothing under the final name, no temporary file left in the folder.
   "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 60 -o killed.h5 >out 2>err &
   pid=$!

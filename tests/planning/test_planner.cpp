@@ -283,7 +283,7 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
   o.repeat_transitions = true;
   // Which (state, mode) transitions the search simulates: each at most once.
   std::map<std::vector<double>, int> simulated;
-  o.on_transition = [&](const control::State& from, int to_mode) {
+  o.on_transition = [&](const control::State& from, int to_mode, const control::SimulationResult&) {
     std::vector<double> key{static_cast<double>(from.mode), static_cast<double>(to_mode), from.t};
     key.insert(key.end(), from.q.data(), from.q.data() + from.q.size());
     key.insert(key.end(), from.qd.data(), from.qd.data() + from.qd.size());

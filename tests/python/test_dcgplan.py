@@ -257,6 +257,10 @@ def test_plan_is_stopped_by_ctrl_c(source_dir, tmp_path):
     assert len(interrupted.trajectory) == 0
     assert dcgplan.read_result(output).status == "interrupted"
     assert [p.name for p in tmp_path.iterdir()] == ["stopped.h5"]  # no temporary file left
+    # Why there is no plan, in words, in the Result and in the file alike.
+    assert interrupted.diagnosis.startswith("the cube reached "), interrupted.diagnosis
+    assert "A placing the cube on table" in interrupted.diagnosis, interrupted.diagnosis
+    assert dcgplan.read_result(output).diagnosis == interrupted.diagnosis
 
 
 def test_plan_reports_progress_and_an_exception_from_it_stops_the_search(source_dir, tmp_path):

@@ -1,10 +1,14 @@
 // A run as `dcgplan run` and the Python module make it: choices over the scenario's, the checks
 // before planning, the outcome as the result file's data.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
+#include <map>
+#include <tuple>
 
 #include "dcgplan/core/error.hpp"
+#include "dcgplan/run/diagnosis.hpp"
 #include "dcgplan/run/run.hpp"
 #include "dcgplan/scenario/loader.hpp"
 
@@ -151,4 +155,73 @@ TEST_CASE("a run solves and records its outcome and a stop flag ends it as inter
   CHECK(interrupted.status == planning::PlannerStatus::kInterrupted);
   CHECK(interrupted.result.result.status == "interrupted");
   CHECK(interrupted.result.trajectory.size() == 0);
+}
+
+namespace {
+
+// The counts of a run that tried the given transitions, each with its outcomes.
+RunStatistics countsOf(const std::vector<std::tuple<int, int, std::map<std::string, int>>>& rows) {
+  RunStatistics s;
+  for (int o = 0; o < control::kNumOutcomes; ++o) s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(o)));
+  s.outcome_counts.assign(s.outcome_names.size(), 0);
+  s.mode_pair_outcomes.setZero(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(s.outcome_names.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& [from, to, outcomes] = rows[i];
+    s.mode_pair_from.push_back(from);
+    s.mode_pair_to.push_back(to);
+    for (const auto& [name, count] : outcomes) {
+      const auto c = std::find(s.outcome_names.begin(), s.outcome_names.end(), name) - s.outcome_names.begin();
+      REQUIRE(c < static_cast<long>(s.outcome_names.size()));
+      s.mode_pair_outcomes(static_cast<Eigen::Index>(i), c) += count;
+      s.outcome_counts[static_cast<std::size_t>(c)] += count;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a run without a plan is diagnosed: the step that never succeeded and how its attempts ended") {
+  const Scenario enclosed = scenario("enclosed_goal");  // one arm A; the goal on the table, under a lid
+  const control::System system(enclosed);
+  const ModeGraph& graph = system.graph();
+  const int start = system.startMode();
+  const int grasp = graph.neighbours(start).front();  // a mode of A's gripper
+  REQUIRE(graph.isGrasp(grasp));
+
+  SECTION("never grasped: the grasp's outcomes, explained for the robot that grasps") {
+    const std::string d = run::diagnoseNoPlan(system, countsOf({{start, grasp, {{"unreachable", 69}, {"hopeless", 31}}}}));
+    CHECK_THAT(d, Catch::Contains("the cube reached 1 of " + std::to_string(graph.numModes()) + " modes (" + graph.mode(start).name + ")"));
+    CHECK_THAT(d, Catch::Contains("never succeeded is A grasping the cube from table (" + graph.mode(start).name + " -> " +
+                                  graph.mode(grasp).name + "): in 100 attempts as follows: 69 % could not reach a grasp pose"));
+    CHECK_THAT(d, Catch::Contains("too close to A's base"));
+    CHECK_THAT(d, Catch::Contains("31 % stopped getting closer to the target"));
+    CHECK_THAT(d, Catch::Contains("(hopeless)"));
+  }
+  SECTION("grasped, never put down in the region: the placement is named") {
+    const std::string d = run::diagnoseNoPlan(
+        system, countsOf({{start, grasp, {{"switched", 5}, {"no_grasp", 1}}}, {grasp, start, {{"hopeless", 3}, {"switched", 1}}}}));
+    CHECK_THAT(d, Catch::Contains("the cube reached 2 of"));
+    CHECK_THAT(d, Catch::Contains("never put down inside the goal region. The last step, A placing the cube on table (" +
+                                  graph.mode(grasp).name + " -> " + graph.mode(start).name + "), ended in 4 attempts as follows: 75 %"));
+    CHECK_THAT(d, Catch::Contains("25 % put the cube down on table outside the goal region (switched)"));
+  }
+  SECTION("nothing tried: said so") {
+    const std::string d = run::diagnoseNoPlan(system, countsOf({}));
+    CHECK_THAT(d, Catch::Contains("never tried"));
+  }
+}
+
+TEST_CASE("a run that ends without a plan stores its diagnosis in the result") {
+  run::RunChoices choices;
+  choices.threads = 1;
+  choices.time_limit = 0.5 * timeScale();
+  const run::Run prepared(scenario("enclosed_goal"), choices);
+  const run::RunOutcome outcome = prepared.solve(run::RunHooks{}, "test");
+  REQUIRE(outcome.status != planning::PlannerStatus::kSolved);
+  CHECK_THAT(outcome.result.result.diagnosis, Catch::StartsWith("the cube reached "));
+  choices.time_limit = 30 * timeScale();
+  const run::RunOutcome solved = run::Run(scenario("one_arm"), choices).solve(run::RunHooks{}, "test");
+  REQUIRE(solved.status == planning::PlannerStatus::kSolved);
+  CHECK(solved.result.result.diagnosis.empty());
 }

@@ -76,6 +76,20 @@ expect_rc 0 "$PY" "$REPORT" "$run"
 cp "$WORK/last.out" "$WORK/report.txt"
 check "table against summary.csv" "$PY" "$HERE/check_report.py" "$run/summary.csv" "$WORK/report.txt"
 pngs=("$run/planning_time.png" "$run/tree_growth.png")
+# No run searched on after its first plan: no anytime curve, and the report says so.
+[[ ! -e $run/anytime.png ]] || fail "an anytime.png for a sweep without --optimize"
+grep -q "no anytime.png" "$WORK/last.err" || fail "report.py does not say why there is no anytime.png"
+# Short runs still draw their tree's growth: a progress row every 50 ms for the first 2 s.
+check "progress of a short run" "$PY" - "$run" <<'PY'
+import glob, sys, h5py, numpy as np
+for path in glob.glob(sys.argv[1] + "/*.h5"):
+    with h5py.File(path, "r") as f:
+        t = np.asarray(f["/progress/t_wall"])
+    # Once a second would give none before 1 s; every 50 ms gives several while the search runs
+    # (worker 0 samples between its controllers; shortening the plan samples nothing).
+    assert len(t[t < 0.25]) >= 2, (path, t)
+print("progress: dense in the first seconds")
+PY
 if grep -q ',solved,' "$run/summary.csv"; then
   example=$(grep -l '^0$' "$run"/*.rc | head -1)
   example=$(basename "$example" .rc)
@@ -96,6 +110,8 @@ grep -q "4 jobs, 4 already have a result, 0 to run" "$WORK/last.out" || fail "re
 # Without --resume the folder is refused.
 expect_rc 2 "$BENCH" --scenarios "$B1 $B2" --seeds 1-2 --threads 1 --time-limit 3 --out "$run"
 grep -q "already exists: use --resume" "$WORK/last.err" || fail "no clear refusal"
+# The message is the message: the exit code is not printed into it.
+! grep -Eq " 2$" "$WORK/last.err" || fail "bench.sh printed its exit code into the message: $(cat "$WORK/last.err")"
 
 # Grow the sweep to seeds 1-3, one job marked interrupted: exactly those 3 jobs run.
 echo 130 >"$run/benchmark1-t1-s1.rc"

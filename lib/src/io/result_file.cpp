@@ -251,6 +251,7 @@ void writeResult(H5::Group& root, const RunStatistics& s) {
   if (counts.rows() == 0) counts.resize(0, static_cast<Eigen::Index>(s.outcome_names.size()));
   h5::writeMatrix(g, "mode_pair_outcomes", counts, s.outcome_names);
   if (!s.mode_pair_steps.empty()) h5::writeVector(g, "mode_pair_steps", s.mode_pair_steps);
+  if (!s.diagnosis.empty()) writeAttr(g, "diagnosis", s.diagnosis);
 }
 
 // A trial of dcgplan execute: attributes execution_* of /result.
@@ -545,6 +546,7 @@ RunStatistics readResult(const H5::Group& root) {
     if (g.attrExists(name)) s.*member = h5::readDoubleAttr(g, name);
   for (const auto& [name, member] : kResultCountsSince02)
     if (g.attrExists(name)) s.*member = h5::readInt64Attr(g, name);
+  if (g.attrExists("diagnosis")) s.diagnosis = h5::readStringAttr(g, "diagnosis");
   if (g.nameExists("outcome_names")) {
     s.outcome_names = h5::readStrings(g, "outcome_names");
     s.outcome_counts = h5::readInt64s(g, "outcome_counts");

@@ -13,6 +13,7 @@
 
 #include "ompl/ompl_planners.hpp"
 #include "path_simulation.hpp"
+#include "progress_schedule.hpp"
 #include "search_counters.hpp"
 #include "shortcut.hpp"
 #include "target_sampler.hpp"
@@ -126,10 +127,10 @@ class Search {
           break;
         }
         if (id == 0) sampleProgress(false);
-        if (options_.on_transition) options_.on_transition(state, next);
         const control::Controller transition = control::Controller::transition(next);
         const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
         counters.add(switched, state.mode, next);
+        if (options_.on_transition) options_.on_transition(state, next, switched);
         if (switched.outcome != control::Outcome::kSwitched) continue;
         const Added child = addNode({switched.final_state, index, transition});
         if (options_.repeat_transitions) {
@@ -334,8 +335,8 @@ class Search {
 
   void sampleProgress(bool final) {
     const double now = elapsed();
-    if (!final && now < next_progress_) return;
-    next_progress_ = now + 1.0;
+    bool report = false;
+    if (!progress_schedule_.due(now, report) && !final) return;
     ProgressSample sample;
     {
       std::lock_guard lock(mutex_);
@@ -346,7 +347,7 @@ class Search {
     }
     sample.nodes_per_second = now > 0 ? static_cast<double>(sample.tree_nodes) / now : 0.0;
     progress_.push_back(sample);
-    if (options_.on_progress && !final) options_.on_progress(sample);
+    if (options_.on_progress && report && !final) options_.on_progress(sample);
   }
 
   PlanOutcome finish(const SearchCounters& counters) {
@@ -406,7 +407,7 @@ class Search {
   double best_found_time_ = kNaN;  // when the best plan so far was found
   double first_execution_time_ = kNaN;  // of the first plan found
   bool until_first_plan_ = true;  // the search's first phase; set only while no worker runs
-  double next_progress_ = 1.0;
+  ProgressSchedule progress_schedule_;
   std::vector<ProgressSample> progress_;
 };
 

@@ -10,6 +10,7 @@
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
+#include "dcgplan/run/diagnosis.hpp"
 #include "dcgplan/verify/solution_check.hpp"
 #include "independent_check.hpp"
 
@@ -168,6 +169,7 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   options.stop = hooks.stop;
   options.on_progress = hooks.on_progress;
   options.on_verify_failure = hooks.on_verify_failure;
+  options.on_transition = hooks.on_transition;
   const std::unique_ptr<planning::Planner> planner = planning::makePlanner(planner_, system_, options);
   planning::Termination termination(options.time_limit, hooks.stop, options.optimize_seconds);
   const planning::PlanOutcome outcome = planner->solve(termination);
@@ -181,6 +183,7 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   if (verifier_ != SolutionVerifier::kFast)  // which verifier vouches for the plan is provenance too
     run.result.info.settings += std::string(run.result.info.settings.empty() ? "" : " ") + "verify=" + verifierName(verifier_);
   recordOutcome(outcome, system_.jointNames(), run.result);
+  if (outcome.status != planning::PlannerStatus::kSolved) run.result.result.diagnosis = diagnoseNoPlan(system_, run.result.result);
   run.result.plan.controller = controllerParameterValues(scenario_.controller);  // to rebuild the plan's controllers
   return run;
 }

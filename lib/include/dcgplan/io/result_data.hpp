@@ -96,6 +96,9 @@ struct RunStatistics {
   std::vector<std::int32_t> mode_pair_from, mode_pair_to;
   Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> mode_pair_outcomes;
   std::vector<std::int64_t> mode_pair_steps;  // control steps simulated, per row (where the time went)
+  // Why a run ended without a plan, in words (attr `diagnosis`, run::diagnoseNoPlan); "" when it
+  // found one, and in older files.
+  std::string diagnosis;
 };
 
 struct TrajectoryData {

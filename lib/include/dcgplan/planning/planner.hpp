@@ -134,9 +134,10 @@ struct PlannerOptions {
   std::function<void(const std::string&)> on_verify_failure;  // the check's finding, per rejected plan
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
   std::function<void(const ProgressSample&)> on_progress;  // about once a second
-  // Each transition the search simulates: from which state, to which mode (for tests: the
-  // transitions of a state are simulated once, however many copies of it are expanded).
-  std::function<void(const control::State&, int to_mode)> on_transition;
+  // Each transition the search simulates, once simulated: from which state, to which mode, how it
+  // ended (`dcgplan run --log-level debug` logs them; tests: the transitions of a state are
+  // simulated once, however many copies of it are expanded). Called from every search thread.
+  std::function<void(const control::State& from, int to_mode, const control::SimulationResult&)> on_transition;
   // A planner's own parameters by name (OMPL's planners: their ParamSet, see plannerParameters);
   // makePlanner throws std::invalid_argument for a name the planner does not have. The dcg
   // search's parameters are the fields above.
@@ -190,7 +191,7 @@ struct PlanOutcome {
   SearchStatistics statistics;
   std::optional<PlannedPath> path;       // the best plan, when solved
   std::optional<std::vector<TreeNode>> tree;  // with PlannerOptions::save_tree
-  std::vector<ProgressSample> progress;  // about once a second, and at the end
+  std::vector<ProgressSample> progress;  // every 50 ms for 2 s, then once a second, and at the end (ProgressSchedule)
 };
 
 // A planner, in the manner of OMPL's ompl::base::Planner: made for one system with its own

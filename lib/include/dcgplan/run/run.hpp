@@ -81,6 +81,8 @@ struct RunHooks {
   const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep what was found
   std::function<void(const planning::ProgressSample&)> on_progress;  // about once a second
   std::function<void(const std::string&)> on_verify_failure;         // a plan the verifier refused
+  // Each transition simulated, with how it ended (from every search thread; `--log-level debug`).
+  std::function<void(const control::State& from, int to_mode, const control::SimulationResult&)> on_transition;
 };
 
 struct RunOutcome {

@@ -22,6 +22,7 @@
 #include <ompl/util/Console.h>
 
 #include "../path_simulation.hpp"
+#include "../progress_schedule.hpp"
 #include "../search_counters.hpp"
 #include "../target_sampler.hpp"
 #include "spaces.hpp"
@@ -70,7 +71,7 @@ struct SharedProgress {
   double best_execution_time = kNaN;
   std::int64_t states_reached = 1;  // the start, then every valid propagation
   std::vector<char> mode_reached;
-  double next_sample = 1.0;
+  ProgressSchedule schedule;
   std::vector<ProgressSample> samples;
 };
 
@@ -81,9 +82,9 @@ struct SharedProgress {
 class ControllerPropagator : public oc::StatePropagator {
  public:
   ControllerPropagator(const oc::SpaceInformationPtr& si, const control::System& system, TargetSampling targets,
-                       InformedTargets parts, const Termination& termination, SharedProgress& progress, const std::function<void(const ProgressSample&)>& on_progress)
+                       InformedTargets parts, const Termination& termination, SharedProgress& progress, const PlannerOptions& options)
       : StatePropagator(si), system_(system), worker_(system), sampler_(system, targets, parts, worker_), termination_(termination),
-        progress_(progress), on_progress_(on_progress) {}
+        progress_(progress), on_progress_(options.on_progress), on_transition_(options.on_transition) {}
 
   void propagate(const ob::State* from, const oc::Control* control, double, ob::State* result) const override {
     const control::State& start = stateOf(from).state;
@@ -104,6 +105,7 @@ class ControllerPropagator : public oc::StatePropagator {
     const control::SimulationResult r = control::simulateController(system_, worker_, start, controller, false);
     const bool random = controller.kind == control::Controller::Kind::kRandom;
     counters_.add(r, start.mode, random ? start.mode : controller.target_mode);
+    if (!random && on_transition_) on_transition_(start, controller.target_mode, r);
     const bool valid = control::producesState(r.outcome) || (random && r.outcome == control::Outcome::kTimeout);
     if (!valid) return invalid(from, result);
     out.state = r.final_state;
@@ -118,8 +120,8 @@ class ControllerPropagator : public oc::StatePropagator {
 
   void sampleProgress(bool final) const {
     const double now = termination_.elapsed();
-    if (!final && now < progress_.next_sample) return;
-    progress_.next_sample = now + 1.0;
+    bool report = false;
+    if (!progress_.schedule.due(now, report) && !final) return;
     ProgressSample sample;
     sample.t_wall = now;
     sample.tree_nodes = progress_.states_reached;
@@ -127,7 +129,7 @@ class ControllerPropagator : public oc::StatePropagator {
     sample.nodes_per_second = now > 0 ? static_cast<double>(sample.tree_nodes) / now : 0.0;
     sample.best_execution_time = progress_.best_execution_time;
     progress_.samples.push_back(sample);
-    if (on_progress_ && !final) on_progress_(sample);
+    if (on_progress_ && report && !final) on_progress_(sample);
   }
 
   SearchCounters counters() const {
@@ -150,6 +152,7 @@ class ControllerPropagator : public oc::StatePropagator {
   const Termination& termination_;
   SharedProgress& progress_;
   const std::function<void(const ProgressSample&)>& on_progress_;
+  const std::function<void(const control::State&, int, const control::SimulationResult&)>& on_transition_;
   mutable SearchCounters counters_;
 };
 
@@ -271,7 +274,7 @@ class OmplPlanner final : public Planner {
     si->setPropagationStepSize(1.0);
     si->setMinMaxControlDuration(1, 1);
     if (propagator != nullptr) {
-      *propagator = std::make_shared<ControllerPropagator>(si, system_, options_.targets, options_.informed_targets, *termination, *progress, options_.on_progress);
+      *propagator = std::make_shared<ControllerPropagator>(si, system_, options_.targets, options_.informed_targets, *termination, *progress, options_);
       si->setStatePropagator(*propagator);
     } else {
       si->setStatePropagator([](const ob::State*, const oc::Control*, double, ob::State*) {});
