@@ -126,6 +126,11 @@ int runCommand(const RunOptions& o) {
     writeResultFile(output, result);
   } catch (const ResultWriteError& e) {
     spdlog::error("{}", e.what());  // names the file and the cause
+    // The plan is not lost: the same result under a fallback name.
+    if (const std::optional<std::filesystem::path> kept = writeResultFileElsewhere(output, result))
+      spdlog::warn("the result was written to {} instead", kept->string());
+    else
+      spdlog::error("the result could not be written elsewhere either (the folder of {}, the temporary folder)", output.string());
     return kExitFailed;
   }
 

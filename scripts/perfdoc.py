@@ -342,7 +342,7 @@ TABLES = {
     "paper": lambda d: paper_table(d, "paper.csv", LIMIT),
     "paper-claim": lambda d: paper_claim(d, "paper.csv", LIMIT),
     "default-against-paper": lambda d: default_against_paper(d, "default.csv", "paper.csv", LIMIT),
-    "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper.csv", LIMIT),
+    "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper-beside-strict.csv", LIMIT),
     "departures": lambda d: departures_table(d, "departures.csv", LIMIT),
     "ompl": lambda d: ompl_table(d, "ompl.csv"),
     "ompl-sst": lambda d: sst_claim(d, "ompl.csv"),

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "arguments.hpp"
 #include "bindings.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
@@ -197,8 +198,16 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   run::RunOutcome outcome = solveWatchingPython(*prepared, callText(scenario, choices, strategy, targets, output), progress, pending);
   ResultHandle result{std::make_shared<const ResultFile>(std::move(outcome.result)), std::nullopt};
   if (output) {
-    py::gil_scoped_release release;
-    writeResultFile(*output, *result.data);  // atomic; ResultWriteError becomes OSError
+    try {
+      py::gil_scoped_release release;
+      writeResultFile(*output, *result.data);  // atomic
+    } catch (const ResultWriteError& e) {
+      // An OSError that keeps the plan: its `result` (save it elsewhere with result.save(path)).
+      py::object error = py::module_::import("builtins").attr("OSError")(std::string(e.what()) + " (the plan is kept: the exception's result)");
+      error.attr("result") = py::cast(result);
+      PyErr_SetObject(PyExc_OSError, error.ptr());
+      throw py::error_already_set();
+    }
     result.file = output->string();
   }
   if (pending) {
@@ -209,19 +218,43 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   return result;
 }
 
+// plan()'s arguments read by name, each checked with a message that names it.
+ResultHandle planFromArguments(const py::args& args, const py::kwargs& kwargs) {
+  const Arguments a("plan",
+                    {"scenario", "seed", "threads", "time_limit", "strategy", "targets", "optimize", "planner", "output", "paper",
+                     "repeat_transitions", "min_random_duration", "fail_fast", "time_weight", "save_tree", "progress",
+                     "planner_parameters", "shortcut", "prune", "informed_targets", "goal_margin", "torque_limits", "preset",
+                     "controller"},
+                    9, args, kwargs);
+  const py::object given = a.get("scenario");
+  if (given.is_none()) throw py::type_error("plan() missing its argument 'scenario' (a dcgplan.Scenario or a scenario file's path)");
+  const py::object scenario = py::isinstance<Scenario>(given) ? given : [&] {
+    if (!PyUnicode_Check(given.ptr()) && !py::hasattr(given, "__fspath__"))
+      throw py::type_error("scenario must be a dcgplan.Scenario or a scenario file's path (str or os.PathLike), not " + describe(given));
+    return py::module_::import("dcgplan").attr("load_scenario")(given);  // ScenarioError for a bad file
+  }();
+  const std::optional<std::int64_t> seed = a.integer("seed", 0), threads = a.integer("threads", 1);
+  if (threads && *threads > 65536) throw py::value_error("threads must be at most 65536, not " + std::to_string(*threads));
+  const py::object progress = a.get("progress");
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None, not " + describe(progress));
+  return plan(scenario.cast<const Scenario&>(), seed ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(*seed)) : std::nullopt,
+              threads ? std::optional<int>(static_cast<int>(*threads)) : std::nullopt, a.positive("time_limit"), a.text("strategy"),
+              a.text("targets"), a.numberAtLeast("optimize", 0).value_or(0.0), a.text("planner").value_or("dcg"), a.path("output"),
+              a.flag("paper").value_or(false), a.flag("repeat_transitions"), a.numberAtLeast("min_random_duration", 0),
+              a.flag("fail_fast"), a.numberAtLeast("time_weight", 0), a.flag("save_tree").value_or(false), progress,
+              a.textMap("planner_parameters"), a.flag("shortcut"), a.flag("prune"), a.texts("informed_targets"),
+              a.numberAtLeast("goal_margin", 0), a.flag("torque_limits"), a.text("preset"), a.numberMap("controller"));
+}
+
 }  // namespace
 
 void bindPlan(py::module_& m) {
-  m.def("plan", &plan, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
-        py::arg("time_limit") = py::none(), py::arg("strategy") = py::none(), py::arg("targets") = py::none(),
-        py::arg("optimize") = 0.0, py::arg("planner") = "dcg", py::arg("output") = py::none(), py::kw_only(),
-        py::arg("paper") = false, py::arg("repeat_transitions") = py::none(), py::arg("min_random_duration") = py::none(),
-        py::arg("fail_fast") = py::none(), py::arg("time_weight") = py::none(), py::arg("save_tree") = false,
-        py::arg("progress") = py::none(), py::arg("planner_parameters") = std::map<std::string, std::string>{},
-        py::arg("shortcut") = py::none(), py::arg("prune") = py::none(), py::arg("informed_targets") = py::none(),
-        py::arg("goal_margin") = py::none(), py::arg("torque_limits") = py::none(), py::arg("preset") = py::none(),
-        py::arg("controller") = std::map<std::string, double>{},
-        R"(Plans `scenario` (a dcgplan.Scenario) as `dcgplan run` does and returns a dcgplan.Result.
+  py::options options;
+  options.disable_function_signatures();  // the signature below: pybind11's would read (*args, **kwargs)
+  m.def("plan", &planFromArguments,
+        R"(plan(scenario, seed=None, threads=None, time_limit=None, strategy=None, targets=None, optimize=0.0, planner='dcg', output=None, *, paper=False, repeat_transitions=None, min_random_duration=None, fail_fast=None, time_weight=None, save_tree=False, progress=None, planner_parameters={}, shortcut=None, prune=None, informed_targets=None, goal_margin=None, torque_limits=None, preset=None, controller={}) -> dcgplan.Result
+
+Plans `scenario` (a dcgplan.Scenario, or a scenario file's path) as `dcgplan run` does and returns a dcgplan.Result.
 
 Every candidate plan is checked by the verifier before it counts (the checks of verify()), so a
 "solved" result holds a trajectory that verify() accepts. The arguments are those of
@@ -262,8 +295,9 @@ handler that raises), or an exception raised by `progress`, stops the search: th
 "interrupted"), then that exception (KeyboardInterrupt for Ctrl-C) is raised with that Result as
 its `result` attribute. Signals are handled when plan() runs in the main thread.
 Raises ScenarioError for a start state that violates the scenario's constraints or a goal out of
-reach, InputError for an output that cannot be created, OSError when writing it fails, and
-ValueError for a bad argument.)");
+reach, InputError for an output that cannot be created, OSError when writing it fails (its `result` is the Result, which result.save(path) writes elsewhere), and
+TypeError (an argument of the wrong type, an unknown keyword) or ValueError (a value out of its
+range) for a bad argument, one line naming it.)");
 }
 
 }  // namespace dcgplan::python

@@ -267,7 +267,19 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
       .def_property_readonly("solved", [](const ResultHandle& r) { return r.data->result.status == "solved"; },
                              "Whether a verified plan was found.")
       .def_property_readonly("file", [](const ResultHandle& r) { return r.file; },
-                             "The result file written by plan(output=...) or read by read_result(), else None.")
+                             "The result file written by plan(output=...) or read by read_result(), or last saved to, else None.")
+      .def(
+          "save",
+          [](ResultHandle& r, const std::filesystem::path& path) {
+            {
+              py::gil_scoped_release release;
+              writeResultFile(path, *r.data);  // atomic, as dcgplan run writes it; ResultWriteError becomes OSError
+            }
+            r.file = path.string();
+          },
+          py::arg("path"),
+          "Writes the result file (str or os.PathLike) as `dcgplan run -o` does, atomically, e.g. for a result planned "
+          "without output=; `file` then names it.")
       .def_property_readonly("scenario_name", [](const ResultHandle& r) { return r.data->info.scenario_name; }, "The scenario's name.")
       .def_property_readonly("scenario_yaml", [](const ResultHandle& r) { return r.data->scenario_yaml; },
                              "The scenario text exactly as read.")

@@ -3,6 +3,10 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <optional>
+#include <vector>
+
+#include "arguments.hpp"
 #include "bindings.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
 #include "dcgplan/scenario/loader.hpp"
@@ -20,6 +24,81 @@ ScenarioPtr readScenario(Read&& read) {
     return std::make_shared<Scenario>(read());
   } catch (const InputError& e) {
     raiseInputError(ErrorClass::kScenario, e);
+  }
+}
+
+// A scenario as plain Python data: dicts, lists, str, numbers, bool, None (from the loader's JSON).
+py::object scenarioDict(const Scenario& s) {
+  const nlohmann::json json = scenarioJson(s.yaml_text, s.file);
+  return py::module_::import("json").attr("loads")(json.dump());
+}
+
+// Plain data from anything a user may put into a scenario dict: numpy arrays and scalars (their
+// tolist()), paths (os.fspath); TypeError for anything else.
+py::object plainValue(py::handle value) {
+  if (py::hasattr(value, "tolist")) return value.attr("tolist")();
+  if (py::hasattr(value, "__fspath__")) return py::module_::import("os").attr("fspath")(value);
+  throw py::type_error("a scenario holds dicts, lists, str, numbers, bool and None, not " + describe(value));
+}
+
+// The scenario a dict describes, checked as a file is. Relative paths resolve against
+// `base_dir`; diagnostics name key paths ("robots[0].start: ...") instead of lines of a file.
+ScenarioPtr scenarioFromDict(const py::handle& description, const std::filesystem::path& base_dir) {
+  if (!PyDict_Check(description.ptr())) throw py::type_error("a scenario description must be a dict, not " + describe(description));
+  const std::string text = py::str(py::module_::import("json").attr("dumps")(description, py::arg("default") = py::cpp_function(&plainValue)));
+  const std::filesystem::path name = base_dir / "<dict>";
+  try {
+    py::gil_scoped_release release;
+    return std::make_shared<Scenario>(parseScenario(text, name));
+  } catch (const InputError& e) {
+    std::vector<Diagnostic> by_key;
+    for (Diagnostic d : e.diagnostics()) {
+      if (d.file == name.string()) d.file.clear(), d.line = 0, d.column = 0;  // lines of the JSON text mean nothing to the user
+      by_key.push_back(std::move(d));
+    }
+    raiseInputError(ErrorClass::kScenario, InputError(std::move(by_key)));
+  }
+}
+
+// Sets the value at a key path ("goal.position_min", "robots[0].start") of plain data, making
+// the mappings on the way that do not exist yet.
+void setAtPath(py::object root, const std::string& path, const py::object& value) {
+  std::vector<std::pair<std::string, long>> steps;  // a key, or an index (key empty)
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) throw py::value_error("key path '" + path + "': '[' without ']'");
+      steps.emplace_back("", std::stol(path.substr(i + 1, close - i - 1)));
+      i = close + 1;
+      if (i < path.size() && path[i] == '.') ++i;
+    } else {
+      const std::size_t end = path.find_first_of(".[", i);
+      steps.emplace_back(path.substr(i, end - i), 0);
+      i = end == std::string::npos ? path.size() : end + (path[end] == '.' ? 1 : 0);
+    }
+  }
+  if (steps.empty()) throw py::value_error("an empty key path");
+  py::object at = std::move(root);
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const auto& [key, index] = steps[s];
+    const bool last = s + 1 == steps.size();
+    if (key.empty()) {
+      if (!PyList_Check(at.ptr())) throw py::value_error("key path '" + path + "': [" + std::to_string(index) + "] of something that is not a list");
+      const long size = static_cast<long>(py::len(at));
+      if (index < 0 || index >= size)
+        throw py::index_error("key path '" + path + "': index " + std::to_string(index) + " of a list of " + std::to_string(size));
+      if (last) at[py::int_(index)] = value;
+      else at = at[py::int_(index)];
+    } else {
+      if (!PyDict_Check(at.ptr())) throw py::value_error("key path '" + path + "': '" + key + "' of something that is not a mapping");
+      py::dict mapping = py::reinterpret_borrow<py::dict>(at);
+      if (last) mapping[py::str(key)] = value;
+      else {
+        if (!mapping.contains(key)) mapping[py::str(key)] = py::dict();
+        at = mapping[py::str(key)];
+      }
+    }
   }
 }
 
@@ -119,6 +198,44 @@ Made by load_scenario(path) or Scenario.from_yaml(text).)")
 `name` names it in diagnostics (default "<string>"); relative paths in it (URDFs, meshes)
 resolve against the folder of `name`, i.e. the current folder by default.
 Raises ScenarioError with every FILE:LINE:COLUMN diagnostic when the text is not a valid scenario.)")
+      .def_static(
+          "from_dict",
+          [](const py::object& description, const std::optional<std::filesystem::path>& base_dir) {
+            return scenarioFromDict(description, base_dir ? std::filesystem::absolute(*base_dir) : std::filesystem::current_path());
+          },
+          py::arg("description"), py::arg("base_dir") = py::none(),
+          R"(The scenario a dict describes, with the keys of a scenario file (docs/scenario-format.md).
+
+Lists may be numpy arrays. Relative paths in it (URDFs, meshes) resolve against `base_dir`
+(default: the current folder). Checked as load_scenario checks a file; a ScenarioError's
+diagnostics name key paths instead of lines ("robots[0].start: expected 7 values, got 6").
+Scenario.from_dict(s.to_dict()) == s for every scenario s.)")
+      .def("to_dict", &scenarioDict,
+           "The scenario as the dict of its file (keys as written, no defaults filled in), every relative path made "
+           "absolute: a description that loads the same from anywhere (Scenario.from_dict).")
+      .def(
+          "to_yaml", [](const Scenario& s) { return yamlText(scenarioJson(s.yaml_text, s.file)); },
+          "to_dict() as YAML text, a scenario file that loads the same from any folder.")
+      .def(
+          "replace",
+          [](const Scenario& s, const std::optional<py::dict>& changes, const py::kwargs& top_level) {
+            py::object description = scenarioDict(s);
+            if (changes)
+              for (const auto& [path, value] : *changes) {
+                if (!PyUnicode_Check(path.ptr())) throw py::type_error("replace(): key paths are str, not " + describe(path));
+                setAtPath(description, path.cast<std::string>(), py::reinterpret_borrow<py::object>(value));
+              }
+            for (const auto& [key, value] : top_level) description[key] = value;
+            return scenarioFromDict(description, s.file.parent_path());
+          },
+          py::arg("changes") = py::none(),
+          R"(A new scenario with some values changed, checked as a file is.
+
+`changes` maps key paths to values ({"goal.position_min": [0.1, 0.4, 0.0], "robots[1].start": q,
+"planner.time_limit": 5}); keyword arguments set top-level keys (name="variant", object={...}).
+Relative paths still resolve against this scenario's folder.)")
+      .def("__eq__", [](const Scenario& a, const Scenario& b) { return scenarioJson(a.yaml_text, a.file) == scenarioJson(b.yaml_text, b.file); },
+           "Two scenarios are equal when they describe the same (to_dict() equal).")
       .def_readonly("name", &Scenario::name, "The scenario's name (also the default result file name: NAME.h5).")
       .def_readonly("description", &Scenario::description, "Free text.")
       .def_property_readonly("file", [](const Scenario& s) { return s.file.string(); }, "Absolute path of the scenario file.")

@@ -308,7 +308,7 @@ def test_plan_refuses_bad_arguments(benchmark1, source_dir, tmp_path):
         dcgplan.plan(benchmark1, strategy="greedy")
     with pytest.raises(ValueError, match="threads must be at least 1"):
         dcgplan.plan(benchmark1, threads=0)
-    with pytest.raises(ValueError, match="time_limit must be positive"):
+    with pytest.raises(ValueError, match="time_limit must be greater than 0, not -1"):
         dcgplan.plan(benchmark1, time_limit=-1)
     with pytest.raises(ValueError, match="unknown planner 'rrt'"):
         dcgplan.plan(benchmark1, planner="rrt")
@@ -322,6 +322,52 @@ def test_plan_refuses_bad_arguments(benchmark1, source_dir, tmp_path):
         dcgplan.plan(unreachable, output=tmp_path / "bad.h5")
     assert "unreachable_goal.yaml:20:3: goal: no robot's tool reaches the goal region" in str(caught.value)
     assert not (tmp_path / "bad.h5").exists()
+
+
+def test_plan_errors_are_one_line_naming_the_argument(benchmark1):
+    cases = [
+        (dict(seeds=2), TypeError, "plan() got an unexpected keyword argument 'seeds' (did you mean 'seed'?)"),
+        (dict(time_limit="5"), TypeError, "time_limit must be a number (int or float), not str ('5')"),
+        (dict(seed=-1), ValueError, "seed must be at least 0, not -1"),
+        (dict(seed=1.5), TypeError, "seed must be an int, not float (1.5)"),
+        (dict(threads=0), ValueError, "threads must be at least 1, not 0"),
+        (dict(fail_fast=1), TypeError, "fail_fast must be True or False, not int (1)"),
+        (dict(informed_targets="goal"), TypeError, "informed_targets must be a list of str, not str ('goal')"),
+        (dict(controller={"kp": "high"}), TypeError, "controller['kp'] must be a number or True/False, not str ('high')"),
+        (dict(progress=3), TypeError, "progress must be callable or None, not int (3)"),
+        (dict(output=5), TypeError, "output must be a path (str or os.PathLike), not int (5)"),
+    ]
+    for kwargs, error, message in cases:
+        with pytest.raises(error) as caught:
+            dcgplan.plan(benchmark1, **kwargs)
+        assert str(caught.value) == message, kwargs
+    with pytest.raises(TypeError) as caught:
+        dcgplan.plan(benchmark1, 1, 1, 5, "informed", "informed", 0.0, "dcg", None, False)
+    assert str(caught.value).startswith("plan() takes at most 9 positional arguments (scenario, seed, threads,")
+    with pytest.raises(TypeError, match="plan\\(\\) got multiple values for argument 'seed'"):
+        dcgplan.plan(benchmark1, 1, seed=1)
+    with pytest.raises(TypeError, match="scenario must be a dcgplan.Scenario or a scenario file's path"):
+        dcgplan.plan(42)
+    with pytest.raises(TypeError, match="missing its argument 'scenario'"):
+        dcgplan.plan(seed=1)
+    assert dcgplan.plan.__doc__.startswith("plan(scenario, seed=None, threads=None, time_limit=None,")
+
+
+def test_plan_takes_a_path_and_a_result_is_saved_afterwards(source_dir, tmp_path):
+    path = source_dir / "scenarios" / "benchmark1.yaml"
+    result = dcgplan.plan(path, seed=1, threads=1, time_limit=60)  # an os.PathLike; a str works alike
+    assert result.solved and result.file is None and result.scenario_name == "benchmark1"
+    out = tmp_path / "saved.h5"
+    result.save(out)
+    assert result.file == str(out) and [p.name for p in tmp_path.iterdir()] == ["saved.h5"]
+    again = dcgplan.read_result(out)
+    assert again.status == "solved" and again.execution_time_s == result.execution_time_s
+    assert np.array_equal(again.trajectory.q, result.trajectory.q)
+    assert dcgplan.verify(out)["ok"]
+    with pytest.raises(OSError):
+        result.save(tmp_path / "no" / "such" / "folder" / "x.h5")
+    with pytest.raises(dcgplan.ScenarioError):
+        dcgplan.plan(str(tmp_path / "missing.yaml"))
 
 
 # --- result files ---------------------------------------------------------------------------
@@ -431,3 +477,45 @@ def test_every_function_class_and_property_has_a_docstring():
                 if not (getattr(member, "__doc__", None) or "").strip():
                     missing.append(f"{name}.{attr}")
     assert not missing, f"no docstring: {missing}"
+
+
+# --- scenarios as data -----------------------------------------------------------------------
+
+def test_a_scenario_round_trips_through_a_dict_and_yaml(benchmark1, tmp_path):
+    d = benchmark1.to_dict()
+    assert d["name"] == "benchmark1" and os.path.isabs(d["robots"][0]["urdf"])
+    again = dcgplan.Scenario.from_dict(d)
+    assert again == benchmark1 and again.name == benchmark1.name
+    assert [r.joint_names for r in again.robots] == [r.joint_names for r in benchmark1.robots]
+    # to_yaml: a scenario file that loads the same from any folder
+    (tmp_path / "copy.yaml").write_text(benchmark1.to_yaml())
+    assert dcgplan.load_scenario(tmp_path / "copy.yaml") == benchmark1
+    # numpy arrays where lists are expected
+    d["object"]["size"] = np.array([0.05, 0.05, 0.05])
+    d["object"]["start_pose"]["position"] = np.array([-0.55, 0.55, 0.025])
+    assert np.allclose(dcgplan.Scenario.from_dict(d).object["size"], 0.05)
+
+
+def test_replace_changes_values_by_key_path_and_leaves_the_original(benchmark1):
+    moved = benchmark1.replace({"goal.position_min": [0.45, 0.5, 0.0], "planner.time_limit": 7,
+                                "robots[1].start": np.zeros(7)}, name="moved")
+    assert moved.name == "moved" and moved.planner["time_limit"] == 7
+    assert np.allclose(moved.goal["position_min"], [0.45, 0.5, 0.0]) and np.allclose(moved.robots[1].start, 0)
+    assert moved != benchmark1 and benchmark1.name == "benchmark1" and benchmark1.planner["time_limit"] != 7
+    with pytest.raises(IndexError, match="index 5 of a list of 2"):
+        benchmark1.replace({"robots[5].start": [0] * 7})
+
+
+def test_a_bad_scenario_dict_is_refused_with_key_paths(benchmark1):
+    bad = benchmark1.to_dict()
+    bad["robots"][0]["start"] = bad["robots"][0]["start"][:-1]
+    with pytest.raises(dcgplan.ScenarioError) as caught:
+        dcgplan.Scenario.from_dict(bad)
+    assert str(caught.value).startswith("robots[0].start: "), str(caught.value)
+    assert caught.value.diagnostics[0].line == 0 and caught.value.diagnostics[0].key == "robots[0].start"
+    with pytest.raises(TypeError, match="must be a dict, not list"):
+        dcgplan.Scenario.from_dict([1])
+    bad = benchmark1.to_dict()
+    bad["object"]["size"] = {1, 2, 3}
+    with pytest.raises(TypeError, match="not set"):
+        dcgplan.Scenario.from_dict(bad)

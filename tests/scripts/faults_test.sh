@@ -186,6 +186,13 @@ unwritable)
   mkdir -p "$WORK/taken.h5"
   expect_refused "$WORK/taken.h5"                      # the output name is a folder
   [[ -z $(ls -A "$WORK/taken.h5") ]] || fail "something was written into the folder taken.h5"
+  long=$(printf 'x%.0s' {1..250})
+  expect_refused "$WORK/$long.h5"                      # a name the file system cannot hold (with the temporary's additions)
+  grep -q "its name has 253 characters" "$WORK/last.err" || { cat "$WORK/last.err" >&2; fail "too long a name: no message saying so"; }
+  # A scenario named so long that NAME.h5 could not be written: refused when it is read.
+  sed "s/^name: enclosed_goal/name: $long/" "$ENCLOSED" >"$WORK/long_name.yaml"
+  expect_rc 2 "$DCGPLAN" run "$WORK/long_name.yaml" --threads 1 --time-limit 30
+  grep -q "long_name.yaml:3:7: name: " "$WORK/last.err" || { cat "$WORK/last.err" >&2; fail "a scenario name of 250 characters accepted"; }
   if [[ $(id -u) -ne 0 ]]; then
     mkdir -p "$WORK/locked" && chmod 555 "$WORK/locked"
     expect_refused "$WORK/locked/out.h5"
@@ -222,6 +229,7 @@ disk-full)
   grep -qi "no space left on device" "$WORK/last.err" || { cat "$WORK/last.err" >&2; fail "disk full: the error does not say the disk is full"; }
   [[ $(md5sum <"$full/out.h5") == "$old" ]] || fail "disk full: the older result was changed"
   [[ $(ls -A "$full" | grep -vx filler) == out.h5 ]] || fail "disk full: files left behind: $(ls -A "$full")"
+  rm -f "$(sed -n 's/.*the result was written to \(.*\) instead$/\1/p' "$WORK/last.err")"  # kept elsewhere: checked below
   # Without an older file, the disk filled by something else: nothing at all is left.
   rm "$full/out.h5" "$full/filler"
   head -c 1M /dev/zero >"$full/filler" 2>/dev/null || true
@@ -229,7 +237,12 @@ disk-full)
   "$DCGPLAN" "${SHORT[@]}" -o "$full/new.h5" >"$WORK/last.out" 2>"$WORK/last.err" || rc2=$?
   [[ $rc2 -eq $rc ]] || { cat "$WORK/last.err" >&2; fail "disk full: exit codes $rc and $rc2 differ"; }
   [[ $(ls -A "$full") == filler ]] || fail "disk full: files left behind: $(ls -A "$full")"
-  echo "disk-full: exit $rc, '$(grep -m1 "cannot write" "$WORK/last.err" | sed 's/^\[[^]]*\] //')', nothing partial left"
+  # ... and the plan is not lost: written under a fallback name elsewhere, and the log says where.
+  kept=$(sed -n 's/.*the result was written to \(.*\) instead$/\1/p' "$WORK/last.err")
+  [[ -n $kept && -f $kept && $kept != "$full"/* ]] || { cat "$WORK/last.err" >&2; fail "disk full: the result was not kept elsewhere"; }
+  complete "$kept"
+  rm -f "$kept"
+  echo "disk-full: exit $rc, '$(grep -m1 "cannot write" "$WORK/last.err" | sed 's/^\[[^]]*\] //')', nothing partial left, the result kept elsewhere"
   ;;
 
 *) fail "unknown check $check" ;;

@@ -185,3 +185,17 @@ TEST_CASE("the CSV has t, the joints by name, the cube pose and the mode, and re
   CHECK(row == r.trajectory.t.size());
   CHECK(modes.size() >= 2);  // the pick and place passes through a grasp
 }
+
+TEST_CASE("the CSV names the object's pose after the object, and a result without a trajectory is refused") {
+  testing::Synthetic s = testing::pickAndPlace();
+  s.result.world.object_name = "parcel";
+  std::stringstream csv(view::trajectoryCsv(s.result));
+  std::string line;
+  REQUIRE(std::getline(csv, line));
+  const std::vector<std::string> header = splitLine(line);
+  CHECK(header[15] == "parcel_x");
+  CHECK(header[21] == "parcel_qz");
+  s.result.trajectory = TrajectoryData{};
+  s.result.result.status = "time_limit";
+  CHECK_THROWS_WITH(view::trajectoryCsv(s.result), Catch::Contains("no trajectory to export (status time_limit)"));
+}

@@ -227,7 +227,7 @@ constexpr std::pair<const char*, std::int64_t RunStatistics::*> kResultCounts[] 
     {"qp_solves", &RunStatistics::qp_solves},
     {"distance_queries", &RunStatistics::distance_queries},
 };
-// Written since 0.2; files of 0.1 have none of them (NaN and 0 when read).
+// Added after the first files: older files have none of them (NaN and 0 when read).
 constexpr std::pair<const char*, double RunStatistics::*> kResultSecondsSince02[] = {
     {"first_execution_time_s", &RunStatistics::first_execution_time_s},
 };
@@ -784,6 +784,34 @@ void checkResultFileWritable(const fs::path& path) {
   if (!fs::is_directory(folder, ec)) bad("cannot write result file: folder '" + folder.string() + "' does not exist");
   if (fs::is_directory(path, ec)) bad("cannot write result file: it is a folder");
   if (::access(folder.c_str(), W_OK) != 0) bad("cannot write result file: folder '" + folder.string() + "' is not writable");
+  // The temporary file written first is named ".NAME.tmp-PID-COUNT-RANDOM" (core/atomic_file.cpp).
+  constexpr std::size_t kTemporaryAdditions = 40;
+  const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+  const std::size_t length = path.filename().string().size();
+  if (name_max > 0 && length + kTemporaryAdditions > static_cast<std::size_t>(name_max))
+    bad("cannot write result file: its name has " + std::to_string(length) + " characters; this file system allows " +
+        std::to_string(name_max - static_cast<long>(kTemporaryAdditions)) + " for a result (" + std::to_string(name_max) +
+        " for any file name, less the temporary file's additions)");
+}
+
+std::optional<fs::path> writeResultFileElsewhere(const fs::path& wanted, const ResultFile& result) {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+  const std::string name = std::string("dcgplan-result-") + stamp + "-" + std::to_string(::getpid()) + ".h5";
+  std::error_code ec;
+  const fs::path folder = wanted.parent_path().empty() ? fs::path(".") : wanted.parent_path();
+  for (const fs::path& candidate : {folder / name, fs::temp_directory_path(ec) / name}) {
+    try {
+      writeResultFile(candidate, result);
+      return candidate;
+    } catch (const ResultWriteError&) {
+      // the next place
+    }
+  }
+  return std::nullopt;
 }
 
 void writeResultFile(const fs::path& path, const ResultFile& result, const ResultWriteOptions& options) {

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <utility>
 
+#include <yaml-cpp/yaml.h>
+
 #include "schema_validation.hpp"
 #include "yaml_document.hpp"
 
@@ -615,6 +617,64 @@ std::size_t firstInvalidUtf8(std::string_view text) {
 }
 
 }  // namespace
+
+nlohmann::json scenarioJson(const std::string& yaml_text, const fs::path& file) {
+  std::vector<Diagnostic> errors;
+  const YamlDocument document = YamlDocument::parse(yaml_text, file.string(), errors);
+  if (!errors.empty()) throw InputError(std::move(errors));
+  nlohmann::json json = document.root();
+  const auto absolute = [&](nlohmann::json& value) {
+    if (!value.is_string()) return;
+    const std::string path = value.get<std::string>();
+    if (path.starts_with("package://") || fs::path(path).is_absolute()) return;
+    value = (file.parent_path() / path).lexically_normal().string();
+  };
+  if (json.is_object() && json.contains("robots") && json["robots"].is_array())
+    for (nlohmann::json& robot : json["robots"])
+      if (robot.is_object() && robot.contains("urdf")) absolute(robot["urdf"]);
+  if (json.is_object() && json.contains("obstacles") && json["obstacles"].is_array())
+    for (nlohmann::json& obstacle : json["obstacles"])
+      if (obstacle.is_object() && obstacle.contains("mesh") && obstacle["mesh"].is_object() && obstacle["mesh"].contains("file"))
+        absolute(obstacle["mesh"]["file"]);
+  return json;
+}
+
+namespace {
+
+void emitYaml(YAML::Emitter& out, const nlohmann::json& value) {
+  if (value.is_object()) {
+    out << YAML::BeginMap;
+    for (const auto& [key, member] : value.items()) {
+      out << YAML::Key << key << YAML::Value;
+      emitYaml(out, member);
+    }
+    out << YAML::EndMap;
+  } else if (value.is_array()) {
+    const bool scalars = std::all_of(value.begin(), value.end(), [](const nlohmann::json& v) { return v.is_primitive(); });
+    out << (scalars && value.size() <= 16 ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
+    for (const nlohmann::json& item : value) emitYaml(out, item);
+    out << YAML::EndSeq;
+  } else if (value.is_string()) {
+    out << YAML::DoubleQuoted << value.get<std::string>();  // "true", "1" and "~" stay strings
+  } else if (value.is_boolean()) {
+    out << (value.get<bool>() ? "true" : "false");
+  } else if (value.is_null()) {
+    out << YAML::Null;
+  } else if (value.is_number_integer()) {
+    out << value.dump();
+  } else {
+    out << value.dump();  // the shortest text that reads back to the same double
+  }
+}
+
+}  // namespace
+
+std::string yamlText(const nlohmann::json& json) {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  emitYaml(out, json);
+  return std::string(out.c_str()) + "\n";
+}
 
 Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
   const std::string file_name = file.string();

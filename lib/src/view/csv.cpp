@@ -1,6 +1,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "dcgplan/core/error.hpp"
 #include "dcgplan/view/export.hpp"
 
 namespace dcgplan::view {
@@ -36,12 +37,18 @@ void appendField(std::string& out, const std::string& field) {
 
 std::string trajectoryCsv(const ResultFile& result) {
   const TrajectoryData& trajectory = result.trajectory;
+  if (trajectory.size() == 0)  // a header alone would read as an empty plan
+    throw InputError(Diagnostic{"/trajectory", 0, 0, "", "the result holds no trajectory to export (status " + result.result.status + ")"});
   std::string out = "t";
   for (const std::string& joint : trajectory.joint_names) {
     out += ',';
     appendField(out, joint);
   }
-  out += ",cube_x,cube_y,cube_z,cube_qw,cube_qx,cube_qy,cube_qz,mode\n";
+  for (const char* part : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"}) {  // the object's pose, under its name
+    out += ',';
+    appendField(out, result.world.object_name + part);
+  }
+  out += ",mode\n";
   for (Eigen::Index k = 0; k < trajectory.t.size(); ++k) {
     appendNumber(out, trajectory.t[k]);
     for (Eigen::Index j = 0; j < trajectory.q.cols(); ++j) {
