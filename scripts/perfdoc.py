@@ -244,6 +244,24 @@ def strict_table(data, strict_name, paper_name, limit):
                   "ratio of the means", "strict: steps per iteration, median", "`--paper`"], out)
 
 
+def strict_claim(data, strict_name, paper_name, limit):
+    """What the strict preset costs against --paper on the same seeds, in a sentence."""
+    strict, paper = read_rows(data, strict_name), by(read_rows(data, paper_name), "scenario")
+    unsolved = [f"benchmark {benchmark_number(r['scenario'])} seed {r['seed']}" for r in strict if r["status"] != "solved"]
+    ratios = []
+    for (scenario,), rows in by(strict, "scenario").items():
+        seeds = {r["seed"] for r in rows}
+        same = [r for r in paper.get((scenario,), []) if r["seed"] in seeds]
+        ratios.append(stats(planning(rows, limit))[0] / stats(planning(same, limit))[0])
+    text = f"`--paper-strict` solves {len(solved(strict))} of {len(strict)} runs"
+    if unsolved:
+        text += f" (not within {fmt(limit, 0)} s: {', '.join(unsolved)}, counted as {fmt(limit, 0)} s)"
+    text += (f", and its mean planning time is {' / '.join(fmt(r, 1) for r in ratios)} times that of `--paper` on the same "
+             f"seeds (benchmarks 1–{len(ratios)}): the fail-fast rules and the pairs left without a barrier are much "
+             f"of what makes the paper preset's numbers. The next table tells the two apart.")
+    return text + "\n"
+
+
 def departures_table(data, name, limit):
     """`--paper` and `--paper` with one switch set the other way (scripts/departures.sh), on the same seeds."""
     variants = {}
@@ -343,6 +361,7 @@ TABLES = {
     "paper-claim": lambda d: paper_claim(d, "paper.csv", LIMIT),
     "default-against-paper": lambda d: default_against_paper(d, "default.csv", "paper.csv", LIMIT),
     "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper-beside-strict.csv", LIMIT),
+    "paper-strict-claim": lambda d: strict_claim(d, "paper-strict.csv", "paper-beside-strict.csv", LIMIT),
     "departures": lambda d: departures_table(d, "departures.csv", LIMIT),
     "ompl": lambda d: ompl_table(d, "ompl.csv"),
     "ompl-sst": lambda d: sst_claim(d, "ompl.csv"),
