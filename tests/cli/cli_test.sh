@@ -77,6 +77,33 @@ run)
   [ "$(attr one_arm.h5 /format)" = dcgplan-result ] || fail "format attribute missing"
   expect 0 "$dcgplan" verify one_arm.h5
   expect 0 "$dcgplan" verify --independent one_arm.h5; contains out "OK: no violations"
+  # What a robot driver takes: per robot a trajectory_msgs/JointTrajectory (YAML) and a CSV, at
+  # 250 Hz, on the planned motion and within the limits; the gripper's grasp and release.
+  expect 0 "$dcgplan" export one_arm.h5 --joint-trajectory drive --rate 250
+  /usr/bin/python3 - one_arm.h5 drive <<'PY' || fail "the exported joint trajectory"
+import csv, sys, h5py, numpy as np, yaml
+result, folder = sys.argv[1], sys.argv[2]
+with h5py.File(result) as f:
+    robot = f["/world/robots/A"]
+    names = [n.decode() if isinstance(n, bytes) else n for n in robot.attrs["joint_names"]]
+    lower, upper = robot.attrs["position_lower"], robot.attrs["position_upper"]
+    vmax, amax = robot.attrs["velocity_limit"], robot.attrs["acceleration_limit"]
+    end = f["/trajectory/t"][-1] - f["/trajectory/t"][0]
+doc = yaml.safe_load(open(f"{folder}/A.yaml"))
+assert doc["joint_names"] == names, (doc["joint_names"], names)
+points = doc["points"]
+t = np.array([p["time_from_start"]["sec"] + 1e-9 * p["time_from_start"]["nanosec"] for p in points])
+assert t[0] == 0 and abs(t[-1] - end) < 1e-6 and np.allclose(np.diff(t)[:-1], 1 / 250, atol=1e-9), t[:5]
+q, qd, qdd = (np.array([p[k] for p in points]) for k in ("positions", "velocities", "accelerations"))
+tol = lambda x: 1e-6 * np.maximum(np.abs(x), 1)
+assert np.all(q >= lower - tol(lower) - 1e-4) and np.all(q <= upper + tol(upper) + 1e-4)
+assert np.all(np.abs(qd) <= vmax + tol(vmax)) and np.all(np.abs(qdd) <= amax + tol(amax))
+rows = list(csv.DictReader(open(f"{folder}/A.csv")))
+assert len(rows) == len(points) and float(rows[-1]["q/" + names[0]]) == q[-1][0]
+events = yaml.safe_load(open(f"{folder}/gripper_events.yaml"))["events"]
+assert [(e["robot"], e["event"]) for e in events] == [("A", "grasp"), ("A", "release")], events
+print(f"joint trajectory: {len(points)} points, within the limits; events {[e['event'] for e in events]}")
+PY
   expect 0 "$dcgplan" info one_arm.h5 --csv
   [ "$(wc -l <out)" -eq 2 ] || fail "info --csv prints a header and one row"
   contains out "one_arm,1,1,solved,"
@@ -111,6 +138,10 @@ run)
   contains out "why no plan: the cube reached"
   expect 0 "$dcgplan" info limit.h5 --json
   contains out '"diagnosis": "the cube reached'
+  # No plan, nothing to export: exit 2, no folder made, no file.
+  expect 2 "$dcgplan" export limit.h5 --joint-trajectory never; contains err "no trajectory to export"
+  expect 2 "$dcgplan" export limit.h5 --csv never.csv; contains err "no trajectory to export"
+  [ ! -e never ] && [ ! -e never.csv ] || fail "a refused export left a file or a folder"
   # --log-level debug: every transition tried, with its outcome.
   expect 1 "$dcgplan" run "$src/tests/data/scenarios/enclosed_goal.yaml" --time-limit 0.5 --log-level debug -o debug.h5
   grep -Eq "transition table:-z -> A:[-+][xyz] from t = [0-9.]+ s: (switched|hopeless|no_grasp|unreachable|collision)" err ||

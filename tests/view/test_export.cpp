@@ -3,11 +3,13 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 #include <sstream>
 
 #include "dcgplan/view/export.hpp"
+#include "dcgplan/view/joint_trajectory.hpp"
 #include "synthetic_result.hpp"
 
 using namespace dcgplan;
@@ -198,4 +200,58 @@ TEST_CASE("the CSV names the object's pose after the object, and a result withou
   s.result.trajectory = TrajectoryData{};
   s.result.result.status = "time_limit";
   CHECK_THROWS_WITH(view::trajectoryCsv(s.result), Catch::Contains("no trajectory to export (status time_limit)"));
+}
+
+TEST_CASE("joint trajectories for a driver: resampled on the planned motion, within the limits, with the gripper events") {
+  const testing::Synthetic s = testing::pickAndPlace();
+  const ResultFile& r = s.result;
+  const TrajectoryData& tr = r.trajectory;
+  // At the plan's own rate: the plan's samples.
+  const view::ResampledJoints same = view::resampleJoints(tr, 0.0);
+  REQUIRE(same.t.size() == tr.t.size());
+  CHECK((same.q - tr.q).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((same.qd - tr.qd).cwiseAbs().maxCoeff() < 1e-12);
+  for (const double rate : {37.0, 250.0, 1000.0}) {
+    const view::ResampledJoints x = view::resampleJoints(tr, rate);
+    REQUIRE(x.t.size() >= 2);
+    CHECK(x.t[0] == tr.t[0]);
+    CHECK(x.t[x.t.size() - 1] == tr.t[tr.t.size() - 1]);
+    for (Eigen::Index i = 1; i + 1 < x.t.size(); ++i) CHECK(x.t[i] - x.t[i - 1] == Approx(1.0 / rate));
+    // Within the limits the verifier checks (its relative tolerance), joint by joint.
+    Eigen::Index column = 0;
+    for (const RobotWorldData& robot : r.world.robots)
+      for (Eigen::Index j = 0; j < robot.position_lower.size(); ++j, ++column) {
+        const auto tol = [](double limit) { return 1e-6 * std::max(std::abs(limit), 1.0); };
+        CHECK(x.q.col(column).minCoeff() >= robot.position_lower[j] - tol(robot.position_lower[j]) - 1e-4);
+        CHECK(x.q.col(column).maxCoeff() <= robot.position_upper[j] + tol(robot.position_upper[j]) + 1e-4);
+        CHECK(x.qd.col(column).cwiseAbs().maxCoeff() <= robot.velocity_limit[j] + tol(robot.velocity_limit[j]));
+        CHECK(x.qdd.col(column).cwiseAbs().maxCoeff() <= robot.acceleration_limit[j] + tol(robot.acceleration_limit[j]));
+      }
+    // On the planned motion: two resampled points within one step of the plan are joined by that
+    // step's constant acceleration (the trapezoid rule is then exact).
+    int within_a_step = 0;
+    for (Eigen::Index i = 1; i < x.t.size(); ++i) {
+      const double* step = std::upper_bound(tr.t.data(), tr.t.data() + tr.t.size(), x.t[i - 1]);
+      if (step == tr.t.data() + tr.t.size() || x.t[i] >= *step) continue;
+      ++within_a_step;
+      const double h = x.t[i] - x.t[i - 1];
+      CHECK((x.q.row(i) - x.q.row(i - 1) - 0.5 * h * (x.qd.row(i) + x.qd.row(i - 1))).cwiseAbs().maxCoeff() < 1e-9);
+      CHECK((x.qdd.row(i) - x.qdd.row(i - 1)).cwiseAbs().maxCoeff() < 1e-9);
+    }
+    if (rate > 100) CHECK(within_a_step > 0);  // faster than the plan's 100 Hz: several points per step
+  }
+  // The pick and place: one grasp, then one release, in that order.
+  const std::vector<view::GripperEvent> events = view::gripperEvents(r);
+  REQUIRE(events.size() == 2);
+  CHECK(events[0].event == "grasp");
+  CHECK(events[1].event == "release");
+  CHECK(events[0].t < events[1].t);
+  // The files: per robot a YAML and a CSV, and the events.
+  const auto files = view::jointTrajectoryFiles(r, 100.0);
+  std::set<std::string> names;
+  for (const auto& [name, text] : files) names.insert(name);
+  CHECK(names == std::set<std::string>{"A.yaml", "A.csv", "B.yaml", "B.csv", "gripper_events.yaml", "gripper_events.csv"});
+  CHECK_THAT(files[0].second, Catch::Contains("joint_names: [joint_1, joint_2"));
+  CHECK_THAT(files[0].second, Catch::Contains("time_from_start: {sec: 0, nanosec: 10000000}"));
+  CHECK_THAT(files[1].second, Catch::StartsWith("t,q/joint_1,"));
 }
