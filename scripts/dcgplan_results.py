@@ -11,6 +11,7 @@ import math
 import os
 import re
 import statistics
+import time
 
 import matplotlib
 
@@ -556,3 +557,102 @@ def plot_tree_growth(groups, run_folder, path):
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+# ---------------------------------------------------------------------------------------------
+# OMPL's benchmark log format
+
+# The run properties written per run: (OMPL's property name, its type, the summary column).
+OMPL_RUN_PROPERTIES = [
+    ("time", "REAL", "planning_time_s"),
+    ("solved", "BOOLEAN", "status"),
+    ("seed", "INTEGER", "seed"),
+    ("threads", "INTEGER", "threads"),
+    ("first solution time", "REAL", "first_solution_time_s"),
+    ("execution time", "REAL", "execution_time_s"),
+    ("first plan execution time", "REAL", "first_execution_time_s"),
+    ("route bound", "REAL", "route_bound_s"),
+    ("iterations", "INTEGER", "iterations"),
+    ("tree nodes", "INTEGER", "tree_nodes"),
+    ("controllers simulated", "INTEGER", "controllers_simulated"),
+    ("control steps", "INTEGER", "control_steps"),
+]
+
+
+def _ompl_value(row, column, kind):
+    if column == "status":
+        return "1" if row.get("status") == "solved" else "0"
+    value = row.get(column)
+    if value is None or value == "" or (isinstance(value, float) and math.isnan(value)):
+        return "nan"
+    number = float(value)
+    if math.isinf(number):
+        return "inf" if number > 0 else "-inf"
+    return str(int(number)) if kind in ("INTEGER", "BOOLEAN") else repr(number)
+
+
+def _ompl_planner_name(row):
+    """dcg, ompl-est, ...; the preset and the strategy added when they are not the default."""
+    parts = [row.get("planner") or "dcg"]
+    for key in ("preset", "strategy"):
+        if (row.get(key) or "default") != "default":
+            parts.append(row[key])
+    return "-".join(parts)
+
+
+def ompl_benchmark_logs(rows, folder, sweep="dcgplan sweep"):
+    """One log per scenario (FOLDER/SCENARIO.log) in OMPL's benchmark log format, the format
+    ompl::tools::Benchmark writes and ompl_benchmark_statistics.py reads into Planner Arena's
+    database: an experiment per scenario, a planner per planner / preset / strategy of the sweep,
+    a run per row. Interrupted runs are left out. Returns the files written."""
+    os.makedirs(folder, exist_ok=True)
+    written = []
+    by_scenario = {}
+    for r in rows:
+        if r.get("status") != "interrupted":
+            by_scenario.setdefault(r["scenario"], []).append(r)
+    for scenario in sorted(by_scenario, key=natural_key):
+        runs = by_scenario[scenario]
+        planners = {}
+        for r in runs:
+            planners.setdefault(_ompl_planner_name(r), []).append(r)
+        limits = {float(m.group(1)) for r in runs for m in [re.search(r"time_limit=([0-9.eE+-]+)", r.get("settings") or "")] if m}
+        time_limit = max(limits) if limits else 60.0
+        speeds = sorted({int(parse_number(r.get("steps_per_s_before"))) for r in runs
+                         if math.isfinite(parse_number(r.get("steps_per_s_before")))})
+        versions = sorted({str(r.get("dcgplan_version") or "") for r in runs} - {""})
+        commits = sorted({str(r.get("dcgplan_commit") or "") for r in runs} - {""})
+        seeds = sorted(int(float(r["seed"])) for r in runs)
+        total = sum(float(r["planning_time_s"]) for r in runs if not math.isnan(float(r["planning_time_s"])))
+        lines = [
+            f"dcgplan version {versions[0] if versions else 'unknown'}",
+            f"Experiment {scenario}",
+            f"Running on {sweep.replace(' ', '-')}",
+            f"Starting at {time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())}",
+            "<<<|",
+            f"dcgplan {', '.join(versions) or 'unknown'} (commit {', '.join(commits) or 'unknown'}); scenario {scenario}; "
+            f"seeds {seeds[0]}-{seeds[-1]}; settings: {', '.join(sorted({r.get('settings') or '-' for r in runs}))}",
+            "|>>>",
+            "<<<|",
+            f"machine speed before the sweep: {', '.join(str(s) for s in speeds) or 'not measured'} control steps/s (bench_control)",
+            "|>>>",
+            f"{seeds[0]} is the random seed",
+            f"{time_limit!r} seconds per run",
+            "0.0 MB per run",
+            f"{max(len(p) for p in planners.values())} runs per planner",
+            f"{total!r} seconds spent to collect the data",
+            f"{len(planners)} planners",
+        ]
+        for name, planner_runs in planners.items():
+            lines += [name, "0 common properties", f"{len(OMPL_RUN_PROPERTIES)} properties for each run"]
+            lines += [f"{prop} {kind}" for prop, kind, _ in OMPL_RUN_PROPERTIES]
+            lines.append(f"{len(planner_runs)} runs")
+            for r in sorted(planner_runs, key=lambda r: float(r["seed"])):
+                lines.append("".join(f"{_ompl_value(r, column, kind)}; " for _, kind, column in OMPL_RUN_PROPERTIES))
+            lines.append(".")
+        path = os.path.join(folder, f"{scenario}.log")
+        with open(path + ".tmp", "w", encoding="utf-8") as f:
+            f.write("\n".join(lines) + "\n")
+        os.replace(path + ".tmp", path)
+        written.append(path)
+    return written

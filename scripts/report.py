@@ -88,6 +88,9 @@ def main():
     parser.add_argument("--example", metavar="JOB|FILE",
                         help="result for the per-result plots (default: the first solved run)")
     parser.add_argument("--no-plots", action="store_true", help="only the table")
+    parser.add_argument("--ompl-log", metavar="DIR",
+                        help="also write the sweep in OMPL's benchmark log format, DIR/SCENARIO.log per scenario "
+                             "(ompl_benchmark_statistics.py DIR/*.log -d sweep.db, then Planner Arena)")
     args = parser.parse_args()
 
     run = args.run_folder
@@ -136,6 +139,10 @@ def main():
     if not rows:
         print("report.py: warning: summary.csv has no rows", file=sys.stderr)
         return 1
+
+    if args.ompl_log:
+        for path in dr.ompl_benchmark_logs(rows, args.ompl_log, sweep=os.path.basename(os.path.abspath(run))):
+            print(f"report.py: wrote {path}", file=sys.stderr)
 
     plots = []
     if not args.no_plots:

@@ -31,8 +31,11 @@ row() { # scenario seed status planning execution strategy [file]
   row benchmark2 3 interrupted 3.0 nan uniform
 } >"$run/summary.csv"
 
-expect_rc 0 "$PY" "$REPORT" "$run"
+expect_rc 0 "$PY" "$REPORT" "$run" --ompl-log "$WORK/ompl"
 cp "$WORK/last.out" "$WORK/report.txt"
+# OMPL's benchmark log format, one log per scenario, read back by a reader written from its grammar.
+check "OMPL benchmark logs" "$PY" "$HERE/check_ompl_log.py" "$run/summary.csv" "$WORK/ompl/benchmark1.log" \
+  "$WORK/ompl/benchmark2.log" "$WORK/ompl/benchmark10.log"
 check "table against the CSV" "$PY" "$HERE/check_report.py" "$run/summary.csv" "$WORK/report.txt"
 # By hand: planning 1, 2, 4.5 -> mean 2.5, SEM sqrt(3.25 / 3) = 1.04, median 2; execution 10, 12,
 # 15 -> 12.33 [1.45], 12; 3 of 4 solved.
