@@ -156,6 +156,11 @@ PY
   contains err "cube_in_obstacle.yaml:11:15: object.start_pose: invalid start state: cube and obstacle/block are in collision"
   [ ! -e bad.h5 ] || fail "a refused run wrote a file"
   # A goal out of every robot's reach: refused by validate and by run, before planning.
+  # A cube the tool's origin reaches but no grasp pose does: refused, naming the robot and the grasp.
+  expect 2 "$dcgplan" validate "$src/tests/data/scenarios/cube_near_base.yaml"
+  contains err "cube_near_base.yaml:14:15: object.start_pose: no robot can take a grasp of the cube at (-0.55, 0.4, 0.03): A: no grasp pose with the palm on +z (inverse kinematics of position and orientation, and of the pre-grasp pose, fails)"
+  expect 2 "$dcgplan" run "$src/tests/data/scenarios/cube_near_base.yaml" -o bad.h5
+  contains err "no robot can take a grasp of the cube"
   expect 2 "$dcgplan" validate "$src/tests/data/scenarios/unreachable_goal.yaml"
   contains err "unreachable_goal.yaml:20:3: goal: no robot's tool reaches the goal region"
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" -o bad.h5

@@ -119,23 +119,29 @@ bool GripperGrasps::canGraspAny() const {
   return false;
 }
 
-std::optional<GraspChoice> chooseGrasp(int face, AxisSet busy_axes, const Eigen::Matrix3d& object_rotation,
-                                       const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper) {
+std::vector<GraspChoice> graspChoices(int face, AxisSet busy_axes, const GripperGrasps& gripper) {
   busy_axes = busy_axes | gripper.unfitClosingAxes(face);
   // Canonical grasp frame (x = closing, z = approach) to tool frame: a turn about z that takes
   // the gripper's closing direction onto x.
   const Eigen::Vector3d& closing = gripper.closingDirection();
   const Eigen::Matrix3d canonical_to_tool = Eigen::AngleAxisd(-std::atan2(closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const int palm_axis = BoxObject::axisOfFace(face);
-  std::optional<GraspChoice> best;
-  double best_angle = 1e9;
+  std::vector<GraspChoice> choices;
   for (int axis = 0; axis < 3; ++axis) {
     if (axis == palm_axis || busy_axes.contains(axis)) continue;
-    for (double sign : {1.0, -1.0}) {
-      const Eigen::Matrix3d tool_in_object = BoxObject::graspFrame(face, axis, sign) * canonical_to_tool;
-      const double angle = Eigen::AngleAxisd(tool_rotation.transpose() * object_rotation * tool_in_object).angle();
-      if (angle < best_angle) best_angle = angle, best = GraspChoice{tool_in_object, axis, gripper.fit(palm_axis, axis)};
-    }
+    for (double sign : {1.0, -1.0})
+      choices.push_back(GraspChoice{BoxObject::graspFrame(face, axis, sign) * canonical_to_tool, axis, gripper.fit(palm_axis, axis)});
+  }
+  return choices;
+}
+
+std::optional<GraspChoice> chooseGrasp(int face, AxisSet busy_axes, const Eigen::Matrix3d& object_rotation,
+                                       const Eigen::Matrix3d& tool_rotation, const GripperGrasps& gripper) {
+  std::optional<GraspChoice> best;
+  double best_angle = 1e9;
+  for (const GraspChoice& choice : graspChoices(face, busy_axes, gripper)) {
+    const double angle = Eigen::AngleAxisd(tool_rotation.transpose() * object_rotation * choice.tool_in_object).angle();
+    if (angle < best_angle) best_angle = angle, best = choice;
   }
   return best;
 }

@@ -3,7 +3,9 @@
 #include <random>
 #include <sstream>
 
+#include "dcgplan/control/grasp.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
+#include "tuning.hpp"
 #include "worker_impl.hpp"
 
 namespace dcgplan::control {
@@ -97,6 +99,20 @@ namespace {
 
 // Whether some robot's tool gets to `point` (position only: any orientation), by inverse
 // kinematics from the start and from a few more configurations spread over the limits.
+bool robotReaches(const System& system, const RobotSystem& robot, kinematics::KinematicData& data, const IkTarget& target,
+                  const IkOptions& options) {
+  const Eigen::VectorXd lower = system.positionLower().segment(robot.offset, robot.nq);
+  const Eigen::VectorXd upper = system.positionUpper().segment(robot.offset, robot.nq);
+  std::mt19937_64 rng(1);
+  for (int attempt = 0; attempt < kReachAttempts; ++attempt) {
+    Eigen::VectorXd q = system.startConfiguration().segment(robot.offset, robot.nq);
+    if (attempt == 1) q = (lower + upper) / 2;
+    for (int i = 0; i < robot.nq && attempt > 1; ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+    if (solveIk(robot, data, target, q, options)) return true;
+  }
+  return false;
+}
+
 bool someRobotReaches(const System& system, const Eigen::Vector3d& point) {
   IkTarget target;
   target.position = point;
@@ -104,17 +120,57 @@ bool someRobotReaches(const System& system, const Eigen::Vector3d& point) {
   options.position_tolerance = kReachTolerance;
   for (const RobotSystem& robot : system.robots()) {
     kinematics::KinematicData data(*robot.model);
-    const Eigen::VectorXd lower = system.positionLower().segment(robot.offset, robot.nq);
-    const Eigen::VectorXd upper = system.positionUpper().segment(robot.offset, robot.nq);
-    std::mt19937_64 rng(1);
-    for (int attempt = 0; attempt < kReachAttempts; ++attempt) {
-      Eigen::VectorXd q = system.startConfiguration().segment(robot.offset, robot.nq);
-      if (attempt == 1) q = (lower + upper) / 2;
-      for (int i = 0; i < robot.nq && attempt > 1; ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
-      if (solveIk(robot, data, target, q, options)) return true;
-    }
+    if (robotReaches(system, robot, data, target, options)) return true;
   }
   return false;
+}
+
+// Whether some robot can take the resting cube at its start: a grasp the planner could choose (the
+// palm on a face the surface leaves free, the fingers along a free axis the box fits across, the
+// hand not into the surface) whose tool pose, position and orientation, and pre-grasp pose (out
+// along the face by the approach clearance) inverse kinematics reaches. Otherwise the diagnostic's
+// text, naming each robot and the grasps it could not reach.
+std::optional<std::string> graspUnreachable(const System& system) {
+  const Scenario& scenario = system.scenario();
+  const int start = system.startMode();
+  const int resting_face = system.graph().mode(start).face;
+  const SurfaceSpec& surface = scenario.surfaces[static_cast<std::size_t>(system.surfaceOfMode(start))];
+  const Pose& object = scenario.object.start_pose;
+  const AxisSet busy = AxisSet::of(BoxObject::axisOfFace(resting_face));
+  IkOptions options = kReachCheck;
+  options.position_tolerance = kReachTolerance;
+  std::string why;
+  for (const RobotSystem& robot : system.robots()) {
+    kinematics::KinematicData data(*robot.model);
+    std::vector<std::string> tried;
+    for (int face = 0; face < 6; ++face) {
+      if (face == resting_face) continue;
+      bool face_tried = false;
+      for (const GraspChoice& choice : graspChoices(face, busy, robot.grasps)) {
+        if (!choice.fit.fits ||
+            handReachesIntoSurface(robot.hand, toolInObject(choice, face).inverse(), resting_face,
+                                   system.object().restingHeight(resting_face), surface, object.translation()))
+          continue;
+        face_tried = true;
+        const Pose tool = object * toolInObject(choice, face);
+        IkTarget target;
+        target.full_orientation = true;
+        target.rotation = tool.linear();
+        target.position = tool.translation();
+        if (!robotReaches(system, robot, data, target, options)) continue;
+        target.position = tool.translation() - choice.fit.pre_grasp * tool.linear().col(2);  // backed off along the approach
+        if (robotReaches(system, robot, data, target, options)) return std::nullopt;
+      }
+      if (face_tried) tried.emplace_back(BoxObject::faceName(face));
+    }
+    std::string faces;
+    for (const std::string& f : tried) faces += (faces.empty() ? "" : ", ") + f;
+    why += (why.empty() ? "" : "; ") + robot.spec->name +
+           (tried.empty() ? ": no grasp fits with its hand clear of " + surface.name
+                          : ": no grasp pose with the palm on " + faces +
+                                " (inverse kinematics of position and orientation, and of the pre-grasp pose, fails)");
+  }
+  return why;
 }
 
 std::string formatPoint(const Eigen::Vector3d& p) {
@@ -157,6 +213,12 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
                                                                        ? "no robot's tool reaches the cube anywhere on its way along " +
                                                                              scenario.object.start_support
                                                                        : "no robot's tool reaches the cube at " + formatPoint(p)));
+  // Reaching the position is not enough: some grasp's full pose must be reached (a cube close to
+  // a robot's base is reached by the tool's origin, but not with the palm on any face). On a
+  // moving surface the position check along the way stands alone.
+  else if (velocity.squaredNorm() == 0)
+    if (const std::optional<std::string> why = graspUnreachable(system))
+      problems.push_back(scenario.diagnosticAt("/object/start_pose", "no robot can take a grasp of the cube at " + formatPoint(p) + ": " + *why));
   return problems;
 }
 

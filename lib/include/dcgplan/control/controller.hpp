@@ -94,9 +94,10 @@ bool satisfiesMode(const System& system, Worker& worker, State& state);
 std::optional<Diagnostic> startStateDiagnostic(const System& system);
 
 // Whether the task is within reach: some robot's tool reaches the goal region (the cube resting
-// over its middle) and the cube's start (on a moving surface, some point of its way), by inverse
-// kinematics for the position only. Diagnostics at `goal` and `object.start_pose`; empty when
-// both are reachable. Collisions are left to the planner.
+// over its middle; the position only) and the cube's start (on a moving surface, some point of its
+// way, the position only; on a still one, the full pose of some grasp the planner could choose and
+// its pre-grasp pose, by inverse kinematics of position and orientation). Diagnostics at `goal`
+// and `object.start_pose`; empty when both are reachable. Collisions are left to the planner.
 std::vector<Diagnostic> reachDiagnostics(const System& system);
 
 }  // namespace dcgplan::control

@@ -63,6 +63,10 @@ struct GraspChoice {
   GraspFit fit;
 };
 
+// Every grasp with the palm on `face`: the fingers along each cube axis that is free (not in
+// `busy_axes`) and that the box fits across, both ways round.
+std::vector<GraspChoice> graspChoices(int face, AxisSet busy_axes, const GripperGrasps& gripper);
+
 // The grasp for a palm on face `face`, closing along the free cube axis nearest to the tool's
 // current orientation that the box fits across; `busy_axes`: the axes another support uses (a
 // resting face, or the other gripper's palm and fingers). Nothing if no axis is free.
