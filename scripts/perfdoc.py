@@ -277,6 +277,31 @@ def departures_table(data, name, limit):
                   "execution, median [s]"], out)
 
 
+def departures_claim(data, name, limit):
+    """Which switches change --paper's planning time by more than the noise: paired by scenario and
+    seed, the mean difference against two standard errors of it."""
+    variants = {}
+    for row in read_rows(data, name):
+        variants.setdefault(row["variant"], {})[(row["scenario"], row["seed"])] = row
+    base = variants["paper"]
+    slower, faster, within = [], [], []
+    for variant, rows in variants.items():
+        if variant == "paper":
+            continue
+        pairs = [(planning([rows[k]], limit)[0], planning([base[k]], limit)[0]) for k in rows if k in base]
+        diff = stats([v - b for v, b in pairs])
+        ratio = stats([v for v, _ in pairs])[0] / stats([b for _, b in pairs])[0]
+        cell = f"`{variant}` ({fmt(ratio, 2)} times)"
+        if diff and diff[1] > 0 and abs(diff[0]) > 2 * diff[1]:
+            (slower if diff[0] > 0 else faster).append(cell)
+        else:
+            within.append(f"`{variant}`")
+    text = (f"Paired by benchmark and seed, the switches that change `--paper`'s mean planning time by more than two "
+            f"standard errors of the difference: slower with {', '.join(slower) or 'none'}; faster with "
+            f"{', '.join(faster) or 'none'}. Within the noise of {len(base)} runs: {', '.join(within) or 'none'}.")
+    return text + "\n"
+
+
 def ompl_table(data, name):
     """Every planner with dcgplan's controllers, one thread, the solved runs."""
     out = []
@@ -363,6 +388,7 @@ TABLES = {
     "paper-strict": lambda d: strict_table(d, "paper-strict.csv", "paper-beside-strict.csv", LIMIT),
     "paper-strict-claim": lambda d: strict_claim(d, "paper-strict.csv", "paper-beside-strict.csv", LIMIT),
     "departures": lambda d: departures_table(d, "departures.csv", LIMIT),
+    "departures-claim": lambda d: departures_claim(d, "departures.csv", LIMIT),
     "ompl": lambda d: ompl_table(d, "ompl.csv"),
     "ompl-sst": lambda d: sst_claim(d, "ompl.csv"),
     "ompl-claim": lambda d: ompl_claim(d, "ompl.csv"),
