@@ -300,8 +300,13 @@ class ScenarioReader {
       for (const auto& [joint, value] : node["locked_joints"].items()) robot.locked_joints[joint] = value.get<double>();
     // Limits and the start are checked against the model: without one there is nothing to check.
     if (!locateUrdf(pointer, package_paths, robot) || !loadModel(pointer, package_paths, robot)) return robot;
-    if (!robot.model->findLink(robot.tool_link))
-      error(pointer + "/tool_link", "the URDF has no link '" + robot.tool_link + "'");
+    if (!robot.model->findLink(robot.tool_link)) {
+      // The links, tip first (the tool is usually near the end), so that the right name is at hand.
+      std::string links;
+      for (auto link = robot.model->links().rbegin(); link != robot.model->links().rend(); ++link)
+        links += (links.empty() ? "" : ", ") + link->name;
+      error(pointer + "/tool_link", "the URDF has no link '" + robot.tool_link + "'; its links are " + links);
+    }
     readLimits(pointer, robot);
     readStart(pointer, robot);
     return robot;
