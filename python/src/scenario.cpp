@@ -9,6 +9,7 @@
 #include "arguments.hpp"
 #include "bindings.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
+#include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/scenario/loader.hpp"
 
 namespace dcgplan::python {
@@ -102,6 +103,26 @@ void setAtPath(py::object root, const std::string& path, const py::object& value
   }
 }
 
+// The link a kinematics call is for: `link`, or the robot's tool link; ValueError listing the
+// links for a name the robot lacks.
+int linkOf(const RobotSpec& r, const std::optional<std::string>& link) {
+  const std::string name = link.value_or(r.tool_link);
+  if (const std::optional<int> index = r.model->findLink(name)) return *index;
+  std::string links;
+  for (const auto& l : r.model->links()) links += (links.empty() ? "" : ", ") + l.name;
+  throw py::value_error("robot " + r.name + " has no link '" + name + "'; its links are " + links);
+}
+
+// Forward kinematics of a robot at `q` (one value per actuated joint), from its base pose.
+kinematics::KinematicData kinematicsAt(const RobotSpec& r, const Eigen::VectorXd& q) {
+  if (q.size() != r.model->nq())
+    throw py::value_error("q must have " + std::to_string(r.model->nq()) + " values (robot " + r.name + "'s actuated joints), not " +
+                          std::to_string(q.size()));
+  kinematics::KinematicData data(*r.model);
+  kinematics::forwardKinematics(*r.model, data, q, r.base_pose);
+  return data;
+}
+
 py::dict objectDict(const ObjectSpec& o) {
   py::dict d;
   d["name"] = o.name;
@@ -180,6 +201,37 @@ void bindScenario(py::module_& m) {
       .def_readonly("velocity_limit", &RobotSpec::velocity_limit, "Velocity limit per actuated joint.")
       .def_readonly("acceleration_limit", &RobotSpec::acceleration_limit, "Acceleration limit per actuated joint.")
       .def_readonly("effort_limit", &RobotSpec::effort_limit, "Torque (effort) limit per actuated joint, N m (inf where none).")
+      .def_property_readonly("link_names", [](const RobotSpec& r) {
+            std::vector<std::string> names;
+            for (const auto& l : r.model->links()) names.push_back(l.name);
+            return names;
+          }, "Every link of the robot's URDF, root first.")
+      .def(
+          "forward_kinematics",
+          [](const RobotSpec& r, const Eigen::VectorXd& q, const std::optional<std::string>& link) {
+            const int index = linkOf(r, link);
+            const kinematics::KinematicData data = kinematicsAt(r, q);
+            Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+            pose.topLeftCorner<3, 3>() = data.link_pose[static_cast<std::size_t>(index)].linear();
+            pose.topRightCorner<3, 1>() = data.link_pose[static_cast<std::size_t>(index)].translation();
+            return pose;
+          },
+          py::arg("q"), py::arg("link") = py::none(),
+          "The world pose (4 x 4, the robot's base pose applied) of `link` (default: the tool link) at the joint "
+          "values `q`, one per actuated joint (joint_names), as `dcgplan robot URDF --tip LINK --q ...` computes it "
+          "in the URDF's root frame.")
+      .def(
+          "jacobian",
+          [](const RobotSpec& r, const Eigen::VectorXd& q, const std::optional<std::string>& link) {
+            const int index = linkOf(r, link);
+            const kinematics::KinematicData data = kinematicsAt(r, q);
+            kinematics::Matrix6Xd jacobian(6, r.model->nq());
+            kinematics::pointJacobian(*r.model, data, index, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink, jacobian);
+            return Eigen::MatrixXd(jacobian);
+          },
+          py::arg("q"), py::arg("link") = py::none(),
+          "The 6 x n geometric Jacobian of `link`'s origin (default: the tool link) at `q`: rows linear x y z, then "
+          "angular x y z, in the world frame; one column per actuated joint.")
       .def("__repr__", [](const RobotSpec& r) {
         return "<dcgplan.Robot '" + r.name + "': " + std::to_string(r.model->nq()) + " joints, tool " + r.tool_link + ">";
       });

@@ -519,3 +519,25 @@ def test_a_bad_scenario_dict_is_refused_with_key_paths(benchmark1):
     bad["object"]["size"] = {1, 2, 3}
     with pytest.raises(TypeError, match="not set"):
         dcgplan.Scenario.from_dict(bad)
+
+
+def test_a_robots_kinematics_from_python_agree_with_finite_differences(benchmark1):
+    robot = benchmark1.robots[0]
+    q = np.array(robot.start) + 0.1
+    pose = robot.forward_kinematics(q)
+    assert pose.shape == (4, 4) and np.allclose(pose[:3, :3] @ pose[:3, :3].T, np.eye(3))
+    assert np.allclose(robot.forward_kinematics(q, robot.tool_link), pose)
+    J = robot.jacobian(q)
+    assert J.shape == (6, len(robot.joint_names))
+    h = 1e-6
+    for j in range(len(q)):  # the linear rows against central differences of the position
+        dq = np.zeros(len(q))
+        dq[j] = h
+        numeric = (robot.forward_kinematics(q + dq)[:3, 3] - robot.forward_kinematics(q - dq)[:3, 3]) / (2 * h)
+        assert np.allclose(J[:3, j], numeric, atol=1e-6), (j, J[:3, j], numeric)
+    # the base pose is applied: robot A stands at x = -0.55
+    assert np.isclose(robot.forward_kinematics(np.zeros(len(q)), robot.link_names[0])[0, 3], -0.55)
+    with pytest.raises(ValueError, match="has no link 'tcp'; its links are"):
+        robot.forward_kinematics(q, "tcp")
+    with pytest.raises(ValueError, match="q must have 7 values"):
+        robot.jacobian(q[:3])
