@@ -146,12 +146,13 @@ std::vector<std::pair<std::string, std::string>> jointTrajectoryFiles(const Resu
   std::string yaml = "# When a gripper grasps or releases the object (dcgplan export --joint-trajectory); t from the start\nevents:\n";
   std::string csv = "t,robot,event,from_mode,to_mode\n";
   const double t0 = tr.t[0];
-  for (const GripperEvent& e : gripperEvents(r)) {
+  const std::vector<GripperEvent> events = gripperEvents(r);
+  for (const GripperEvent& e : events) {
     yaml += "  - {t: " + number(e.t - t0) + ", robot: " + yamlName(e.robot) + ", event: " + e.event + ", from_mode: \"" + e.from_mode +
             "\", to_mode: \"" + e.to_mode + "\"}\n";
     csv += number(e.t - t0) + "," + e.robot + "," + e.event + "," + e.from_mode + "," + e.to_mode + "\n";
   }
-  if (gripperEvents(r).empty()) yaml = yaml.substr(0, yaml.size() - 1) + " []\n";
+  if (events.empty()) yaml = yaml.substr(0, yaml.size() - 1) + " []\n";
   files.emplace_back("gripper_events.yaml", yaml);
   files.emplace_back("gripper_events.csv", csv);
   return files;

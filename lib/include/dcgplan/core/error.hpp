@@ -3,6 +3,7 @@
 // at the boundary, before anything runs, and printed as `FILE:LINE:COLUMN: path.to.key: message`.
 
 #include <stdexcept>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct Diagnostic {
 };
 
 // A number for a message: the shortest of up to 6 significant digits (0.55, 1e-09, 2.5).
+// Levenshtein distance: the edits from one word to another, for "did you mean" in messages.
+std::size_t editDistance(const std::string& a, const std::string& b);
+
 std::string formatNumber(double value);
 
 class InputError : public std::runtime_error {
