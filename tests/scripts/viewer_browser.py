@@ -8,7 +8,17 @@ Chromium (WebGL through SwiftShader) and checks what they show against the resul
   anywhere else); each robot's colour around its base;
 - benchmark 3's scenario (the start state): the cube at its start pose, the goal region's green;
 - the tree overlay of a file written with --save-tree changes the picture;
-- benchmark 1's page: its size, and the time from navigation until the animation plays.
+- benchmark 1's page: its size, and the time from navigation until the animation plays;
+- finding one's way: from the default camera world +x points right and z up on the screen (robot A
+  left of robot B); the axes gizmo shows x red, y green, z blue in its corner with its letters, its
+  red pointing where the camera projects +x, before and after a drag turns the camera, and "Reset
+  view" brings +x back to the right; the floor grid's lines (0.1 m cells at z = 0) appear where
+  the lattice projects and not between; a label with each robot's and each surface's name on
+  screen at its point, drawn, not overlapping; each robot in a tint of its own, shown in its label;
+  the two Pandas of a scenario in two different tints;
+- the timeline: one segment per run of a mode in /trajectory, each at least MIN_SEGMENT_PX wide,
+  inside the timeline, none over another, each with a hover box giving its mode and its start and
+  end times; a click on the final placement's segment shows the plan's end.
 
 Prints the measurements; exits 1 with the reasons when a check fails."""
 import json
@@ -18,6 +28,7 @@ import time
 
 import h5py
 import numpy as np
+import yaml
 from PIL import Image
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -27,6 +38,8 @@ CUBE_RED = (219, 31, 26)        # the cube's colour (view/scene.cpp), before lig
 ROBOT_COLOURS = {"A": (242, 153, 38), "B": (51, 115, 230)}
 MAX_PAGE_BYTES = 5_000_000
 MAX_START_MS = 2000
+MIN_SEGMENT_PX = 5              # a short mode must still be this wide on the timeline
+AXIS_COLOURS = {"x": (211, 47, 47), "y": (46, 125, 50), "z": (21, 101, 192)}  # the gizmo (viewer.html)
 
 failures = []
 
@@ -68,7 +81,10 @@ def page_errors(browser):
 
 def open_page(browser, path, fragment=""):
     browser.errors.clear()
-    browser.navigate("file://" + os.path.abspath(path) + fragment)
+    url = "file://" + os.path.abspath(path)
+    if browser.evaluate("location.href").split("#")[0] == url:
+        browser.navigate("about:blank")  # a new fragment alone would not load the page again
+    browser.navigate(url + fragment)
     browser.wait_for("window.dcgplanViewer && window.dcgplanViewer.ready === true")
 
 
@@ -98,14 +114,46 @@ def cube_box(browser, pose, size):
 
 
 def canvas_only(browser, image):
-    """The picture of the 3-D view alone (the panel under it has colours of its own)."""
+    """The picture of the 3-D scene alone: the panel under it and the axes gizmo in its corner
+    have colours of their own."""
     box = browser.evaluate("(() => { const r = document.querySelector('#view canvas').getBoundingClientRect();"
                            " return [r.left, r.top, r.right, r.bottom]; })()")
     x0, y0, x1, y1 = (int(round(v)) for v in box)
     masked = image.copy()
     masked[:y0] = masked[y1:] = 0
     masked[:, :x0] = masked[:, x1:] = 0
+    g = browser.evaluate("dcgplanViewer.gizmo()")
+    masked[int(g["top"]):int(g["top"] + g["height"]) + 1, int(g["left"]):int(g["left"] + g["width"]) + 1] = 0
     return masked
+
+
+def rect(browser, selector_js):
+    """The bounding box [left, top, right, bottom] of the element that `selector_js` evaluates to."""
+    return browser.evaluate(f"(() => {{ const r = ({selector_js}).getBoundingClientRect();"
+                            " return [r.left, r.top, r.right, r.bottom]; })()")
+
+
+def click(browser, element_id):
+    browser.evaluate(f"document.getElementById('{element_id}').click(); true")
+    browser.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))")
+
+
+def mouse(browser, kind, x, y, buttons=0):
+    browser.call("Input.dispatchMouseEvent", type=kind, x=float(x), y=float(y), button="left" if kind != "mouseMoved" or buttons else "none",
+                 buttons=buttons, clickCount=1 if kind in ("mousePressed", "mouseReleased") else 0)
+
+
+def direction(a, b):
+    d = np.array([b["x"] - a["x"], b["y"] - a["y"]], float)
+    return d / max(np.linalg.norm(d), 1e-9)
+
+
+def angle_deg(u, v):
+    return float(np.degrees(np.arccos(np.clip(np.dot(u, v), -1, 1))))
+
+
+def close_to(pixels, colour, tolerance=40):
+    return np.abs(pixels[..., :3].astype(int) - np.array(colour)).sum(axis=-1) < tolerance
 
 
 def check_cube(image, centre, box, label):
@@ -147,13 +195,306 @@ def check_not_blank(image, label):
     check(colours > 50 and background < 0.95, f"{label}: the picture is blank ({colours} colours)")
 
 
+def screenshot(browser, work, name):
+    path = os.path.join(work, name)
+    browser.screenshot(path)
+    return load(path)
+
+
+def rgb_of(hex_colour):
+    return tuple(int(hex_colour[i:i + 2], 16) for i in (1, 3, 5))
+
+
+def check_orientation(browser, world, label):
+    """From the camera as it is: world +x to the right on the screen, z up, robot A left of B.
+    Returns the screen direction of +x."""
+    bases = [np.array(r["base"], float) for r in world["robots"].values()]
+    c = np.mean(bases + [world["object_pose"][0][:3]], axis=0)
+    o, px, pz = project(browser, c), project(browser, c + [0.3, 0, 0]), project(browser, c + [0, 0, 0.3])
+    dx, dz = direction(o, px), direction(o, pz)
+    print(f"{label}: on the screen +x points ({dx[0]:+.2f}, {dx[1]:+.2f}), +z ({dz[0]:+.2f}, {dz[1]:+.2f}) (y down)")
+    check(dx[0] > 0.9, f"{label}: world +x does not point to the right on the screen ({dx[0]:+.2f}, {dx[1]:+.2f})")
+    check(dz[1] < -0.9, f"{label}: world +z does not point up on the screen ({dz[0]:+.2f}, {dz[1]:+.2f})")
+    names = list(world["robots"])
+    if len(names) >= 2:
+        a, b = (project(browser, world["robots"][n]["base"]) for n in names[:2])
+        check(a["x"] < b["x"], f"{label}: robot {names[0]} (x = {world['robots'][names[0]]['base'][0]:.2f}) is drawn right of "
+              f"robot {names[1]} (x = {world['robots'][names[1]]['base'][0]:.2f})")
+    return dx
+
+
+def gizmo_axes(browser, image, label):
+    """The gizmo's square, and per axis the count of its colour's pixels in it and their mean
+    direction from the gizmo's centre (screen, y down)."""
+    g = browser.evaluate("dcgplanViewer.gizmo()")
+    image = image.copy()
+    for r in browser.evaluate("[...document.querySelectorAll('#gizmo-labels .axis-label')].map(e => "
+                              "(b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect()))"):
+        image[int(r[1]):int(np.ceil(r[3])) + 1, int(r[0]):int(np.ceil(r[2])) + 1] = 0  # the letters share the colours
+    x0, y0 = int(round(g["left"])), int(round(g["top"]))
+    patch = image[y0:y0 + int(g["height"]), x0:x0 + int(g["width"])]
+    centre = np.array([g["centre"]["x"] - x0, g["centre"]["y"] - y0])
+    axes = {}
+    for axis, colour in AXIS_COLOURS.items():
+        ys, xs = np.nonzero(close_to(patch, colour))
+        offset = np.array([xs.mean(), ys.mean()]) - centre if len(xs) else np.zeros(2)
+        axes[axis] = (len(xs), offset / max(np.linalg.norm(offset), 1e-9), float(np.linalg.norm(offset)))
+    print(f"{label}: gizmo at ({x0}, {y0}) {int(g['width'])}x{int(g['height'])} px; " +
+          ", ".join(f"{a} {n} px towards ({d[0]:+.2f}, {d[1]:+.2f})" for a, (n, d, _) in axes.items()))
+    return g, axes
+
+
+def check_gizmo(browser, work, world, label):
+    """The axes gizmo in a corner: three arrows in x red, y green, z blue with their letters; its
+    red arrow points where the camera projects +x, and keeps doing so when a drag turns the
+    camera; "Reset view" turns +x back to the right."""
+    canvas = rect(browser, "document.querySelector('#view canvas')")
+    image = screenshot(browser, work, "gizmo_default.png")
+    g, axes = gizmo_axes(browser, image, label + ", default camera")
+    near_corner = (min(g["left"] - canvas[0], canvas[2] - g["left"] - g["width"]) < 24 and
+                   min(g["top"] - canvas[1], canvas[3] - g["top"] - g["height"]) < 24)
+    check(near_corner and g["width"] <= 160 and g["height"] <= 160,
+          f"{label}: the gizmo is not a small square in a corner of the canvas ({g}, canvas {canvas})")
+    for axis, (count, _, _) in axes.items():
+        check(count >= 20, f"{label}: the gizmo shows {count} pixels of the {axis} axis's colour")
+    letters = browser.evaluate("[...document.querySelectorAll('#gizmo-labels .axis-label')].map(e => "
+                               "({text: e.textContent, r: (b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect()),"
+                               " colour: getComputedStyle(e).color}))")
+    check(sorted(e["text"] for e in letters) == ["x", "y", "z"], f"{label}: the gizmo's letters are {letters}")
+    for e in letters:
+        if e["text"] not in g["tips"]:
+            continue
+        cx, cy = (e["r"][0] + e["r"][2]) / 2, (e["r"][1] + e["r"][3]) / 2
+        tip = g["tips"][e["text"]]
+        inside = g["left"] <= cx <= g["left"] + g["width"] and g["top"] <= cy <= g["top"] + g["height"]
+        check(inside, f"{label}: the gizmo's letter {e['text']} at ({cx:.0f}, {cy:.0f}) is outside the gizmo")
+        check(np.hypot(cx - tip["x"], cy - tip["y"]) < 15,
+              f"{label}: the gizmo's letter {e['text']} at ({cx:.0f}, {cy:.0f}) is not at its axis's tip ({tip['x']:.0f}, {tip['y']:.0f})")
+        want = "rgb({}, {}, {})".format(*AXIS_COLOURS[e["text"]])
+        check(e["colour"] == want, f"{label}: the gizmo's letter {e['text']} is {e['colour']}, not its axis's {want}")
+    x_screen = check_orientation(browser, world, label + ", default camera")
+    _, red, _ = axes["x"]
+    _, blue, _ = axes["z"]
+    check(angle_deg(red, x_screen) < 15, f"{label}: the gizmo's x points ({red[0]:+.2f}, {red[1]:+.2f}), the camera "
+          f"projects +x to ({x_screen[0]:+.2f}, {x_screen[1]:+.2f})")
+    check(blue[1] < -0.9, f"{label}: the gizmo's z does not point up ({blue[0]:+.2f}, {blue[1]:+.2f})")
+
+    # A drag to the left across the canvas turns the camera about z (the orbit controls).
+    x, y = (canvas[0] + canvas[2]) / 2, (canvas[1] + canvas[3]) / 2
+    mouse(browser, "mouseMoved", x, y)
+    mouse(browser, "mousePressed", x, y, buttons=1)
+    for step in range(1, 11):
+        mouse(browser, "mouseMoved", x - 10 * step, y, buttons=1)
+    mouse(browser, "mouseReleased", x - 100, y)
+    browser.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))")
+    o = project(browser, np.zeros(3))
+    turned = direction(o, project(browser, [0.3, 0, 0]))
+    image = screenshot(browser, work, "gizmo_turned.png")
+    _, axes_turned = gizmo_axes(browser, image, label + ", after a drag")
+    _, red_turned, _ = axes_turned["x"]
+    for axis, (count, _, _) in axes_turned.items():
+        check(count >= 20, f"{label}: after the drag the gizmo shows {count} pixels of the {axis} axis's colour")
+    print(f"{label}: after the drag the camera projects +x to ({turned[0]:+.2f}, {turned[1]:+.2f})")
+    check(angle_deg(turned, x_screen) > 15, f"{label}: the drag did not turn the camera")
+    check(angle_deg(red_turned, red) > 10, f"{label}: the gizmo did not turn with the camera")
+    check(angle_deg(red_turned, turned) < 15, f"{label}: after the drag the gizmo's x points ({red_turned[0]:+.2f}, "
+          f"{red_turned[1]:+.2f}), the camera projects +x to ({turned[0]:+.2f}, {turned[1]:+.2f})")
+    click(browser, "reset")
+    check_orientation(browser, world, label + ", after Reset view")
+
+
+def check_grid(browser, work, label):
+    """The floor grid: 0.1 m cells at z = 0. Turning it off changes the picture on both families of
+    its lines where they project (halfway along the cells' edges) and hardly at the cells' centres."""
+    grid = browser.evaluate("dcgplanViewer.grid()")
+    check(abs(grid["cell"] - 0.1) < 1e-9 and abs(grid["z"]) < 0.002, f"{label}: the grid is {grid}")
+    check(grid["visible"], f"{label}: the grid is not shown by default")
+    on = canvas_only(browser, screenshot(browser, work, "grid_on.png"))
+    click(browser, "show-grid")
+    off = canvas_only(browser, screenshot(browser, work, "grid_off.png"))
+    click(browser, "show-grid")
+    changed = np.abs(on.astype(int) - off.astype(int)).sum(axis=-1) > 12
+    h, w = changed.shape
+    cell, z = 0.1, 0.0
+    xs = np.arange(grid["min"][0], grid["max"][0] - cell / 2, cell)
+    ys = np.arange(grid["min"][1], grid["max"][1] - cell / 2, cell)
+    samples = {"x = const": [], "y = const": [], "centres": []}
+    for i, gx in enumerate(xs):
+        for j, gy in enumerate(ys):
+            if (i + j) % 2:  # half the cells, as a checkerboard: every line is sampled
+                continue
+            corner = project(browser, (gx, gy, z))
+            a, b = project(browser, (gx + cell, gy, z)), project(browser, (gx, gy + cell, z))
+            # Only cells drawn large enough to tell their edges from their centre.
+            if min(abs(a["x"] - corner["x"]) + abs(a["y"] - corner["y"]), abs(b["x"] - corner["x"]) + abs(b["y"] - corner["y"])) < 14:
+                continue
+            for family, point in (("x = const", (gx, gy + cell / 2, z)), ("y = const", (gx + cell / 2, gy, z)),
+                                  ("centres", (gx + cell / 2, gy + cell / 2, z))):
+                p = project(browser, point)
+                px, py = int(round(p["x"])), int(round(p["y"]))
+                if not (p["inFront"] and 2 <= px < w - 2 and 2 <= py < h - 2) or not on[py, px].any():
+                    continue  # off the canvas, or under the gizmo
+                if family == "centres":
+                    samples[family].append(changed[py, px])
+                else:
+                    samples[family].append(changed[py - 1:py + 2, px - 1:px + 2].any())
+    share = {family: (np.mean(v) if v else float("nan"), len(v)) for family, v in samples.items()}
+    print(f"{label}: grid {grid['min']}..{grid['max']} m; {changed.sum()} pixels change without it; " +
+          ", ".join(f"{100 * m:.0f}% of {n} points on {f}" if f != "centres" else f"{100 * m:.0f}% of {n} cell centres"
+                    for f, (m, n) in share.items()) + " change")
+    for family in ("x = const", "y = const"):
+        m, n = share[family]
+        check(n >= 20 and m >= 0.7, f"{label}: the grid's lines {family} are not where they project ({100 * m:.0f}% of {n} points)")
+    m, n = share["centres"]
+    check(n >= 20 and m <= 0.15, f"{label}: the grid changes the picture at its cells' centres ({100 * m:.0f}% of {n})")
+
+
+def check_labels(browser, work, robots, surfaces, label):
+    """A label with each robot's name at its base and each surface's name at its top face's centre:
+    on the canvas, drawn (hiding the labels changes those pixels), not over one another; a robot's
+    label shows its tint. `robots` and `surfaces`: {name: point}."""
+    check(browser.evaluate("document.getElementById('show-labels').checked"), f"{label}: the labels are off by default")
+    canvas = rect(browser, "document.querySelector('#view canvas')")
+    shown = browser.evaluate("[...document.querySelectorAll('#labels .label')].map(e => ({text: e.textContent.trim(), "
+                             "robot: e.dataset.robot || null, surface: e.dataset.surface || null, "
+                             "visible: getComputedStyle(e).display !== 'none' && getComputedStyle(document.getElementById('labels')).display !== 'none', "
+                             "r: (b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect()), "
+                             "swatch: (s => s ? (b => [b.left, b.top, b.right, b.bottom])(s.getBoundingClientRect()) : null)(e.querySelector('.swatch'))}))")
+    image_on = screenshot(browser, work, "labels_on.png")
+    click(browser, "show-labels")
+    image_off = screenshot(browser, work, "labels_off.png")
+    click(browser, "show-labels")
+    tints = {r["name"]: r["tint"] for r in browser.evaluate("dcgplanViewer.robots()")}
+    found = []
+    for kind, named in (("robot", robots), ("surface", surfaces)):
+        for name, point in named.items():
+            matches = [e for e in shown if e["text"] == name and e[kind] == name]
+            if not check(len(matches) == 1, f"{label}: {len(matches)} labels for {kind} {name}"):
+                continue
+            e = matches[0]
+            found.append(e)
+            x0, y0, x1, y1 = e["r"]
+            anchor = project(browser, point)
+            on_canvas = e["visible"] and x0 >= canvas[0] and y0 >= canvas[1] and x1 <= canvas[2] and y1 <= canvas[3]
+            check(on_canvas, f"{label}: the label of {kind} {name} is not shown on the canvas ({e['r']})")
+            if kind == "robot":  # under its base, centred
+                at_point = abs((x0 + x1) / 2 - anchor["x"]) < 3 and 0 <= y0 - anchor["y"] <= 20
+            else:
+                at_point = x0 - 2 <= anchor["x"] <= x1 + 2 and y0 - 2 <= anchor["y"] <= y1 + 2
+            check(at_point, f"{label}: the label of {kind} {name} at {[round(v) for v in e['r']]} is not at its point "
+                  f"({anchor['x']:.0f}, {anchor['y']:.0f})")
+            box = (slice(int(y0) + 1, int(y1) - 1), slice(int(x0) + 1, int(x1) - 1))
+            drawn = (np.abs(image_on[box].astype(int) - image_off[box].astype(int)).sum(axis=-1) > 30).mean()
+            check(drawn > 0.3, f"{label}: the label of {kind} {name} is not drawn ({100 * drawn:.0f}% of its box changes)")
+            print(f"{label}: label '{name}' at ({(x0 + x1) / 2:.0f}, {y0:.0f}), its point at ({anchor['x']:.0f}, "
+                  f"{anchor['y']:.0f}), {100 * drawn:.0f}% of its box drawn")
+            if kind == "robot":
+                if not check(e["swatch"] is not None, f"{label}: robot {name}'s label shows no colour"):
+                    continue
+                sx, sy = int((e["swatch"][0] + e["swatch"][2]) / 2), int((e["swatch"][1] + e["swatch"][3]) / 2)
+                want = rgb_of(tints.get(name, "#000000"))
+                check(close_to(image_on[sy:sy + 1, sx:sx + 1], want, 12).all(),
+                      f"{label}: robot {name}'s label shows {tuple(image_on[sy, sx])}, its tint is {want}")
+    for i, a in enumerate(found):
+        for b in found[i + 1:]:
+            overlap = max(0, min(a["r"][2], b["r"][2]) - max(a["r"][0], b["r"][0])) * \
+                max(0, min(a["r"][3], b["r"][3]) - max(a["r"][1], b["r"][1]))
+            check(overlap == 0, f"{label}: the labels '{a['text']}' and '{b['text']}' overlap")
+
+
+def check_tints(browser, image, robots, label, expected=None):
+    """Each robot in a tint of its own (the page's palette by robot index), seen around its base;
+    `robots`: {name: base}; `expected`: {name: rgb} the tints must be."""
+    listed = {r["name"]: r for r in browser.evaluate("dcgplanViewer.robots()")}
+    check(sorted(listed) == sorted(robots), f"{label}: the page's robots are {sorted(listed)}")
+    tints = {name: rgb_of(r["tint"]) for name, r in listed.items()}
+    check(len(set(tints.values())) == len(tints), f"{label}: robots share a tint: {tints}")
+    for name, base in robots.items():
+        if name not in tints:
+            continue
+        if expected:
+            check(np.abs(np.subtract(tints[name], expected[name])).max() <= 2,
+                  f"{label}: robot {name}'s tint is {tints[name]}, not {expected[name]}")
+        centre = project(browser, np.array(base, float) + [0, 0, 0.15])
+        cx, cy = int(round(centre["x"])), int(round(centre["y"]))
+        patch = image[max(cy - 12, 0):cy + 13, max(cx - 12, 0):cx + 13]
+        own = hue_like(patch, tints[name]).mean()
+        others = max([hue_like(patch, t).mean() for n, t in tints.items() if n != name] or [0])
+        print(f"{label}: robot {name}, tint {listed[name]['tint']} on {listed[name]['tintedVertices']} vertices: "
+              f"{100 * own:.0f}% of the pixels at its base in it, {100 * others:.0f}% in another's")
+        check(own > 0.2 and others < 0.05, f"{label}: robot {name} is not drawn in its own tint at its base "
+              f"({100 * own:.0f}% own, {100 * others:.0f}% another's)")
+
+
+def mode_runs(h5_path):
+    """(mode name, start time, end time) of each run of one mode in /trajectory, each until the next starts."""
+    with h5py.File(h5_path, "r") as f:
+        names = [n.decode() if isinstance(n, bytes) else str(n) for n in f["modes/name"][()]]
+        t, mode = f["trajectory/t"][()], f["trajectory/mode"][()]
+    runs, start = [], 0
+    for k in range(1, len(t) + 1):
+        if k < len(t) and mode[k] == mode[start]:
+            continue
+        runs.append((names[mode[start]], float(t[start]), float(t[min(k, len(t) - 1)])))
+        start = k
+    return runs
+
+
+def check_timeline(browser, runs, label):
+    """One segment per run of a mode, each at least MIN_SEGMENT_PX wide, in the timeline, none over
+    another, each with a hover box naming its mode with its start and end times; a click on the
+    last segment shows the plan's end."""
+    browser.evaluate("dcgplanViewer.setPlaying(false); true")
+    timeline = rect(browser, "document.getElementById('timeline')")
+    segments = browser.evaluate("[...document.querySelectorAll('#timeline .segment')].map(e => "
+                                "(b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect()))")
+    check(len(segments) == len(runs), f"{label}: {len(segments)} segments on the timeline for {len(runs)} runs of a mode")
+    viewport = browser.evaluate("[window.innerWidth, window.innerHeight]")
+    narrowest = min((r[2] - r[0] for r in segments), default=0)
+    for i, (r, (name, t0, t1)) in enumerate(zip(segments, runs)):
+        width = r[2] - r[0]
+        check(width >= MIN_SEGMENT_PX, f"{label}: segment {i} ({name}, {t0:.2f}–{t1:.2f} s) is {width:.1f} px wide")
+        check(r[0] >= timeline[0] - 0.5 and r[2] <= timeline[2] + 0.5, f"{label}: segment {i} sticks out of the timeline")
+        if i > 0:
+            check(r[0] >= segments[i - 1][2] - 0.5, f"{label}: segment {i} lies over segment {i - 1}")
+        x, y = (r[0] + r[2]) / 2, (r[1] + r[3]) / 2
+        mouse(browser, "mouseMoved", x, y)
+        hit = browser.evaluate(f"(e => e && e.classList.contains('segment') ? Number(e.dataset.index) : null)"
+                               f"(document.elementFromPoint({x}, {y}))")
+        check(hit == i, f"{label}: pointing at segment {i}'s middle finds {hit}")
+        tip = browser.evaluate("(e => ({shown: getComputedStyle(e).display !== 'none', text: e.textContent, "
+                               "r: (b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect())}))"
+                               "(document.getElementById('segment-tip'))")
+        times = f"{t0:.2f}–{t1:.2f} s"
+        check(tip["shown"] and name in tip["text"] and times in tip["text"],
+              f"{label}: hovering segment {i} shows {tip['text']!r} (shown: {tip['shown']}), not {name} and {times}")
+        x0, y0, x1, y1 = tip["r"]
+        check(x0 >= 0 and y0 >= 0 and x1 <= viewport[0] and y1 <= viewport[1], f"{label}: segment {i}'s hover box is off the page ({tip['r']})")
+    mouse(browser, "mouseMoved", 5, 5)
+    check(not browser.evaluate("getComputedStyle(document.getElementById('segment-tip')).display !== 'none'"),
+          f"{label}: the hover box stays when the pointer leaves the timeline")
+    if segments:
+        r = segments[-1]
+        x, y = (r[0] + r[2]) / 2, (r[1] + r[3]) / 2
+        mouse(browser, "mousePressed", x, y, buttons=1)
+        mouse(browser, "mouseReleased", x, y)
+        now, mode = browser.evaluate("[dcgplanViewer.time(), dcgplanViewer.currentModeName()]")
+        check(abs(now - runs[-1][2]) < 1e-3 and mode == runs[-1][0], f"{label}: a click on the last segment shows t = {now:.3f} s "
+              f"in {mode}, not the end {runs[-1][2]:.3f} s in {runs[-1][0]}")
+    print(f"{label}: {len(segments)} segments, the narrowest {narrowest:.1f} px; runs: " +
+          ", ".join(f"{n} {a:.2f}–{b:.2f}" for n, a, b in runs))
+
+
 def world_of(h5_path):
     with h5py.File(h5_path, "r") as f:
         robots = {}
         for name in (n.decode() if isinstance(n, bytes) else n for n in f["world/robots"].attrs["names"]):
             robots[name] = {"base": f["world/robots"][name].attrs["base_pose"][:3]}
+        surfaces = {}
+        for name in (n.decode() if isinstance(n, bytes) else n for n in f["world/surfaces"].attrs["names"]):
+            surfaces[name] = f["world/surfaces"][name].attrs["pose"][:3]
         tr = f["trajectory"]
-        return {"robots": robots, "t": tr["t"][()], "object_pose": tr["object_pose"][()],
+        return {"robots": robots, "surfaces": surfaces, "t": tr["t"][()], "object_pose": tr["object_pose"][()],
                 "size": f["world/object"].attrs["size"][()], "goal_min": f["world/goal"].attrs["position_min"][()],
                 "goal_max": f["world/goal"].attrs["position_max"][()]}
 
@@ -165,7 +506,8 @@ def main():
     try:
         # --- benchmark 3: two times of the plan
         world = world_of(os.path.join(work, "benchmark3.h5"))
-        open_page(browser, os.path.join(work, "benchmark3.html"), "#t=0")
+        # The pictures of the scene without the labels over it (they come in the robots' colours).
+        open_page(browser, os.path.join(work, "benchmark3.html"), "#t=0&labels=0")
         check(browser.evaluate("document.getElementById('verdict').textContent") == "verify: OK: no violations",
               "benchmark 3: the page does not show verify's verdict")
         segments = browser.evaluate("document.querySelectorAll('#timeline .segment').length")
@@ -195,6 +537,16 @@ def main():
         changed = (np.abs(shots[0].astype(int) - shots[1].astype(int)).sum(axis=-1) > 30).mean()
         print(f"benchmark 3: {100 * changed:.1f}% of the pixels differ between t=0 and mid-plan")
         check(changed > 0.005, "benchmark 3: the screenshots at t=0 and mid-plan do not differ")
+        check_tints(browser, shots[1], {n: r["base"] for n, r in world["robots"].items()}, "benchmark 3 mid-plan",
+                    expected=ROBOT_COLOURS)
+        check(not page_errors(browser), f"benchmark 3: errors on the page: {page_errors(browser)}")
+
+        # --- benchmark 3 as it opens: orientation, gizmo, grid, labels, timeline
+        open_page(browser, os.path.join(work, "benchmark3.html"), "#t=0")
+        check_labels(browser, work, {n: r["base"] for n, r in world["robots"].items()}, world["surfaces"], "benchmark 3")
+        check_grid(browser, work, "benchmark 3")
+        check_gizmo(browser, work, world, "benchmark 3")
+        check_timeline(browser, mode_runs(os.path.join(work, "benchmark3.h5")), "benchmark 3")
         check(not page_errors(browser), f"benchmark 3: errors on the page: {page_errors(browser)}")
 
         # --- the scenario's start state
@@ -245,7 +597,30 @@ def main():
         time.sleep(0.5)
         t1 = browser.evaluate("dcgplanViewer.time()")
         check(t1 > t0, f"benchmark 1: time does not advance while playing ({t0} -> {t1})")
+        check_timeline(browser, mode_runs(os.path.join(work, "benchmark1.h5")), "benchmark 1")
         check(not page_errors(browser), f"benchmark 1: errors: {page_errors(browser)}")
+
+        # --- two Pandas of one URDF (white meshes): two tints, two labels
+        pandas = os.path.join(work, "two_pandas.html")
+        if os.path.exists(pandas):
+            with open(os.path.join(work, "two_pandas.yaml")) as f:
+                scenario = yaml.safe_load(f)
+            robots = {r["name"]: r["base_pose"]["position"] for r in scenario["robots"]}
+            surfaces = {s["name"]: s["pose"]["position"] for s in scenario["surfaces"]}
+            open_page(browser, pandas, "#labels=0")
+            show_at(browser, 0)
+            image = canvas_only(browser, screenshot(browser, work, "two_pandas.png"))
+            check_not_blank(image, "two Pandas")
+            check_tints(browser, image, robots, "two Pandas")
+            for r in browser.evaluate("dcgplanViewer.robots()"):
+                check(r["tintedVertices"] > 1000, f"two Pandas: only {r['tintedVertices']} of robot {r['name']}'s vertices tinted")
+            click(browser, "show-labels")
+            check_labels(browser, work, robots, surfaces, "two Pandas")
+            check_orientation(browser, {"robots": {n: {"base": b} for n, b in robots.items()},
+                                        "object_pose": [scenario["object"]["start_pose"]["position"]]}, "two Pandas")
+            check(not page_errors(browser), f"two Pandas: errors: {page_errors(browser)}")
+        else:
+            print("two Pandas: not checked (no Panda description to write the page)")
     finally:
         browser.close()
     print("measurements:", json.dumps(measurements))

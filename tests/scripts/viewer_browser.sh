@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # viewer_browser.sh DCGPLAN SOURCE_DIR WORK_DIR: dcgplan view and export end to end. Plans
 # benchmark 3 (one thread, seed 1) and benchmark 1, writes their pages (and the start state of
-# benchmark 3's scenario), checks them in headless Chromium (viewer_browser.py), checks the .glb
+# benchmark 3's scenario, and of two Pandas when the Panda's description is found: on
+# ROS_PACKAGE_PATH or in DCGPLAN_ROBOTS_DIR, by default the robots folder beside the source
+# tree), checks them in headless Chromium (viewer_browser.py), checks the .glb
 # with the Khronos glTF validator and the CSV against /trajectory (h5py). Leaves the screenshots
 # in WORK_DIR (viewer_benchmark3.png is the README's picture). Chromium, the validator and
 # Pillow come from scripts/install-deps.sh; without them the test is skipped, under CI=true it fails.
@@ -26,6 +28,17 @@ expect_rc 0 "$DCGPLAN" view benchmark3.h5 -o benchmark3.html --verify
 expect_rc 0 "$DCGPLAN" view "$SRC/scenarios/benchmark3.yaml" -o benchmark3_start.html
 expect_rc 0 "$DCGPLAN" view benchmark1.h5 -o benchmark1.html
 expect_rc 0 "$DCGPLAN" view benchmark1_tree.h5 -o benchmark1_tree.html
+# Two robots of one URDF with white meshes: the page must tell them apart.
+ROBOTS=${DCGPLAN_ROBOTS_DIR:-$SRC/../shared/robots}
+panda_path=$ROBOTS${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}
+for dir in ${panda_path//:/ }; do
+  if [[ -f $dir/example-robot-data/robots/panda_description/urdf/panda.urdf ]]; then
+    cp "$SRC/tests/data/generality/two_pandas.yaml" two_pandas.yaml
+    ROS_PACKAGE_PATH=$panda_path expect_rc 0 "$DCGPLAN" view two_pandas.yaml -o two_pandas.html
+    break
+  fi
+done
+[[ -f two_pandas.html ]] || echo "the Panda's description is not on ROS_PACKAGE_PATH or in $ROBOTS: two Pandas not checked"
 grep -qF "$(head -c 200 "${DCGPLAN_THREE_DIR:-/usr/share/javascript/three}/three.min.js")" benchmark1.html \
   || fail "the page does not embed three.js"
 grep -Eq '(src|href)="(https?:)?//' benchmark1.html && fail "the page loads something from the network"

@@ -148,6 +148,23 @@ json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOp
   }
   data["moving_surfaces"] = belts;
 
+  // What the page labels: each robot at its base, in its colour (the tint of its white and grey
+  // meshes), and each surface at the centre of its top face.
+  json robots = json::array();
+  for (std::size_t r = 0; r < result.world.robots.size(); ++r) {
+    const RobotWorldData& robot = result.world.robots[r];
+    const Eigen::Vector3d base = fromPoseVector(robot.base_pose).translation();
+    const Eigen::Vector3f color = robotColor(r);
+    robots.push_back({{"name", robot.name}, {"base", {base.x(), base.y(), base.z()}}, {"color", {color.x(), color.y(), color.z()}}});
+  }
+  data["robots"] = robots;
+  json surfaces = json::array();
+  for (const SurfaceWorldData& s : result.world.surfaces) {
+    const Pose top = fromPoseVector(s.pose);
+    surfaces.push_back({{"name", s.name}, {"pose", poseJson(top)}, {"extent", {s.extent.x(), s.extent.y()}}});
+  }
+  data["surfaces"] = surfaces;
+
   std::vector<float> path;
   const Eigen::MatrixXd& object_pose = result.trajectory.object_pose;
   for (Eigen::Index k = 0; k < object_pose.rows(); ++k) {

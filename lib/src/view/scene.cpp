@@ -210,6 +210,8 @@ std::vector<Eigen::Vector3f> vertexNormals(const Mesh& mesh) {
   return normals;
 }
 
+Eigen::Vector3f robotColor(std::size_t robot_index) { return kRobotColors[robot_index % std::size(kRobotColors)]; }
+
 const char* bodyKindName(BodyKind kind) {
   switch (kind) {
     case BodyKind::kLink: return "link";
@@ -255,7 +257,7 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
       fail("/trajectory/q", "has " + std::to_string(trajectory.q.cols()) + " columns, too few for robot " + rw.name);
     kinematics::KinematicData data(model);
     const Pose base = poseOf(rw.base_pose);
-    const Color& color = kRobotColors[r % std::size(kRobotColors)];
+    const Color color = robotColor(r);
     std::vector<int> link_track(static_cast<std::size_t>(model.numLinks()), -1);
     for (int l = 0; l < model.numLinks(); ++l) {
       Body body{rw.name + "/" + model.link(l).name, BodyKind::kLink, linkMesh(model.link(l), color, where), 1.0f, -1,

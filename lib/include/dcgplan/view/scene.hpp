@@ -85,6 +85,11 @@ TrajectoryData startTrajectory(const ResultFile& result);
 // mode), so that the scenario can be looked at like a result. Status "not planned".
 ResultFile startStateResult(const Scenario& scenario);
 
+// Robot `robot_index`'s colour (the order of /world/robots): a fixed palette of four, repeated.
+// A link drawn from its collision geometry is in this colour; the page also tints a robot's
+// white and grey visual meshes with it, so that two robots of one kind differ.
+Eigen::Vector3f robotColor(std::size_t robot_index);
+
 // Readable name of mode `index`, e.g. "on table, −z face" or "A holds, −z face".
 std::string modeLabel(const ResultFile& result, std::size_t index);
 
