@@ -529,6 +529,7 @@ def main():
                     break
                 print(f"benchmark 3 {label}: at t={t:.2f} s the cube is hidden at its projected centre; another time")
             shots.append(image)
+            mid_t = t
             label = f"benchmark 3 {label} (t={t:.2f} s, mode {browser.evaluate('dcgplanViewer.currentModeName()')})"
             check_not_blank(image, label)
             centre, box = cube_box(browser, world["object_pose"][k], world["size"])
@@ -547,6 +548,9 @@ def main():
         check_grid(browser, work, "benchmark 3")
         check_gizmo(browser, work, world, "benchmark 3")
         check_timeline(browser, mode_runs(os.path.join(work, "benchmark3.h5")), "benchmark 3")
+        mouse(browser, "mouseMoved", 5, 5)
+        show_at(browser, mid_t)  # the picture for the docs: mid-plan, as the page opens
+        browser.screenshot(os.path.join(work, "benchmark3_view.png"))
         check(not page_errors(browser), f"benchmark 3: errors on the page: {page_errors(browser)}")
 
         # --- the scenario's start state

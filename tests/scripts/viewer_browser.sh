@@ -46,7 +46,7 @@ viewed=$(date +%s%N)
 
 # In the browser.
 "$PY" "$HERE/viewer_browser.py" "$CHROMIUM" "$WORK" || fail "the pages do not show what the result files hold"
-cp benchmark3_mid.png viewer_benchmark3.png
+cp benchmark3_view.png viewer_benchmark3.png
 browsed=$(date +%s%N)
 
 # The glTF binary through the Khronos validator: no errors.
