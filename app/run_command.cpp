@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "option_checks.hpp"
+#include "dcgplan/control/grasp.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/run/run.hpp"
@@ -109,9 +110,16 @@ int runCommand(const RunOptions& o) {
     spdlog::warn("a plan failed verification and was discarded ({}); searching on", finding);
   };
   if (spdlog::should_log(spdlog::level::debug))
-    hooks.on_transition = [&graph = prepared.system().graph()](const control::State& from, int to, const control::SimulationResult& r) {
-      spdlog::debug("transition {} -> {} from t = {:.2f} s: {}", graph.mode(from.mode).name, graph.mode(to).name, from.t,
-                    control::outcomeName(r.outcome));
+    hooks.on_transition = [&system = prepared.system()](const control::State& from, int to, const control::SimulationResult& r) {
+      // A grasp taken: which cube axis the fingers close along (it decides which faces stay free).
+      std::string fingers;
+      if (r.outcome == control::Outcome::kSwitched && system.isGrasp(to)) {
+        int palm_face = 0, closing_axis = 0;
+        control::graspFaces(r.final_state.grasp, system.robot(system.robotOfMode(to)).grasps, palm_face, closing_axis);
+        fingers = std::string(", the fingers along ") + "xyz"[closing_axis];
+      }
+      spdlog::debug("transition {} -> {} from t = {:.2f} s: {}{}", system.graph().mode(from.mode).name, system.graph().mode(to).name,
+                    from.t, control::outcomeName(r.outcome), fingers);
     };
   g_interrupted.store(false);
   g_signal.store(0);

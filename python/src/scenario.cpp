@@ -139,6 +139,8 @@ py::dict goalDict(const GoalSpec& g) {
   d["position_min"] = Eigen::Vector3d(g.position_min);
   d["position_max"] = Eigen::Vector3d(g.position_max);
   d["support"] = g.support;
+  if (g.up_face >= 0) d["up_face"] = std::string(objectFaceName(g.up_face));
+  if (g.yaw_range) d["yaw_range"] = Eigen::Vector2d(*g.yaw_range);
   return d;
 }
 

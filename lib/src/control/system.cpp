@@ -10,6 +10,7 @@
 #include "dcgplan/geometry/kept_apart.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
+#include "tuning.hpp"
 
 namespace dcgplan::control {
 
@@ -133,10 +134,28 @@ void System::findStartAndGoalModes() {
   start_mode_ = graph_.find(start_surface->name, restingFace(scenario_.object.start_pose, *start_surface));
   for (int m = 0; m < graph_.numModes(); ++m) {
     const int s = surfaceOfMode(m);
-    if (s >= 0 && (scenario_.goal.support.empty() || scenario_.surfaces[static_cast<std::size_t>(s)].name == scenario_.goal.support))
+    if (s >= 0 && (scenario_.goal.support.empty() || scenario_.surfaces[static_cast<std::size_t>(s)].name == scenario_.goal.support) &&
+        scenario_.goal.restsWithUpFace(graph_.mode(m).face))
       goal_modes_.push_back(m);
   }
   goal_distance_ = graph_.distancesTo(goal_modes_);
+  // A goal face up: some sequence of grasps, hand-overs and placements must turn the cube so.
+  const int up_face = scenario_.goal.up_face;
+  if (up_face < 0) return;
+  holds_ = HoldGraph(*this);
+  hold_distance_ = holds_.distancesTo(holds_.goalStates(scenario_, up_face));
+  const int start = holds_.resting(surfaceOfMode(start_mode_), graph_.mode(start_mode_).face);
+  if (hold_distance_[static_cast<std::size_t>(start)] >= 0) return;
+  std::string possible;
+  for (int face = 0; face < BoxObject::kFaceCount; ++face)
+    if (holds_.distancesTo(holds_.goalStates(scenario_, face))[static_cast<std::size_t>(start)] >= 0)
+      possible += (possible.empty() ? "" : ", ") + std::string(BoxObject::faceName(face));
+  const std::string up = std::string(BoxObject::faceName(up_face)), down = std::string(BoxObject::faceName(BoxObject::oppositeFace(up_face)));
+  throw InputError(scenario_.diagnosticAt(
+      "/goal/up_face", "the grippers cannot turn the cube to rest with " + up + " up: no sequence of grasps, hand-overs and placements " +
+                           "leads there from the start (a grasp that leaves " + down + " free must keep the hand clear of the surface with " +
+                           "the cube on " + down + ", and a hand-over needs an axis that neither gripper's palm nor fingers use)" +
+                           (possible.empty() ? "" : "; the faces that can end up: " + possible)));
 }
 
 namespace {
@@ -236,6 +255,21 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
               << " the tool link's z must point out of the palm, between the fingers";
     throw InputError(scenario_.diagnosticAt("/object/size", message.str()));
   }
+}
+
+int System::switchesToGoal(int mode, const Pose& grasp) const {
+  const int distance = goal_distance_[static_cast<std::size_t>(mode)];
+  const int holder = robotOfMode(mode);
+  if (holder < 0 || hold_distance_.empty() || distance < 0) return distance;
+  int palm_face = 0, closing_axis = 0;
+  graspFaces(grasp, robot(holder).grasps, palm_face, closing_axis);
+  return std::max(distance, hold_distance_[static_cast<std::size_t>(holds_.held(holder, palm_face, closing_axis))]);
+}
+
+bool System::yawInGoal(int mode, const Eigen::Matrix3d& object_rotation, double margin) const {
+  if (!scenario_.goal.yaw_range || isGrasp(mode)) return !scenario_.goal.yaw_range.has_value();
+  const SurfaceSpec& surface = scenario_.surfaces[static_cast<std::size_t>(surfaceOfMode(mode))];
+  return scenario_.goal.yawAllowed(GoalSpec::yawOn(object_rotation, surface.pose.linear()), margin > 0.0 ? tuning::kGoalYawMargin : 0.0);
 }
 
 bool System::inGoalRegion(const Eigen::Vector3d& c, double margin) const {

@@ -36,6 +36,7 @@ inline constexpr double kConvergedJointVelocity = 0.02;       // rad/s
 inline constexpr double kPullConvergedJointError = 0.05;      // rad, the PD pull: its exponential tail
 inline constexpr double kPullConvergedJointVelocity = 0.5;    //   (about Kd/2 times the error) is cut
 
+inline constexpr double kGoalYawMargin = 0.05;  // rad: with a goal margin, the goal's yaw range shrunk by this
 inline constexpr double kDistanceAccuracy = 1e-5;  // m, of the barriers' signed distances
 inline const IkOptions kReachCheck{60, 2e-3, 0.02, 0.05, 0.02};
 

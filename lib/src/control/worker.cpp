@@ -125,17 +125,13 @@ bool someRobotReaches(const System& system, const Eigen::Vector3d& point) {
   return false;
 }
 
-// Whether some robot can take the resting cube at its start: a grasp the planner could choose (the
-// palm on a face the surface leaves free, the fingers along a free axis the box fits across, the
-// hand not into the surface) whose tool pose, position and orientation, and pre-grasp pose (out
-// along the face by the approach clearance) inverse kinematics reaches. Otherwise the diagnostic's
-// text, naming each robot and the grasps it could not reach.
-std::optional<std::string> graspUnreachable(const System& system) {
-  const Scenario& scenario = system.scenario();
-  const int start = system.startMode();
-  const int resting_face = system.graph().mode(start).face;
-  const SurfaceSpec& surface = scenario.surfaces[static_cast<std::size_t>(system.surfaceOfMode(start))];
-  const Pose& object = scenario.object.start_pose;
+// Whether some robot can take the cube resting on `surface` with `resting_face` down at `object`:
+// a grasp the planner could choose (the palm on a face the surface leaves free, the fingers along a
+// free axis the box fits across, the hand not into the surface) whose tool pose, position and
+// orientation, and pre-grasp pose (out along the face by the approach clearance) inverse
+// kinematics reaches. Otherwise the diagnostic's text, naming each robot and the grasps it could
+// not reach.
+std::optional<std::string> graspUnreachable(const System& system, const Pose& object, int resting_face, const SurfaceSpec& surface) {
   const AxisSet busy = AxisSet::of(BoxObject::axisOfFace(resting_face));
   IkOptions options = kReachCheck;
   options.position_tolerance = kReachTolerance;
@@ -173,6 +169,31 @@ std::optional<std::string> graspUnreachable(const System& system) {
   return why;
 }
 
+// Whether some robot can take the cube resting in the goal region at `point` (on a goal mode's
+// surface, with a face the goal allows down, at a few yaws in the goal's range): a grasp as
+// graspUnreachable's. Otherwise the text for the first goal mode's most natural yaw.
+std::optional<std::string> goalGraspUnreachable(const System& system, const Eigen::Vector2d& point) {
+  const GoalSpec& goal = system.scenario().goal;
+  std::vector<double> yaws = {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4};  // a box's grasps repeat after half a turn
+  if (goal.yaw_range) yaws = {goal.yaw_range->x(), goal.yaw_range->mean(), goal.yaw_range->y()};
+  std::optional<std::string> first;
+  for (int m : system.goalModes()) {
+    const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(m))];
+    const int face = system.graph().mode(m).face;
+    const double height = system.object().restingHeight(face);
+    for (double yaw : yaws) {
+      Pose object = Pose::Identity();
+      object.linear() = BoxObject::restingRotation(face, yaw, surface.pose.linear());
+      object.translation() = Eigen::Vector3d(point.x(), point.y(), surface.pose.translation().z()) + height * surface.pose.linear().col(2);
+      if (!surface.isOver(object.translation(), system.scenario().object.placementRoom())) break;
+      std::optional<std::string> why = graspUnreachable(system, object, face, surface);
+      if (!why) return std::nullopt;
+      if (!first) first = "with " + std::string(BoxObject::faceName(face)) + " down on " + surface.name + ": " + *why;
+    }
+  }
+  return first;
+}
+
 std::string formatPoint(const Eigen::Vector3d& p) {
   std::ostringstream out;
   out.precision(3);
@@ -197,6 +218,10 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   if (!someRobotReaches(system, goal))
     problems.push_back(scenario.diagnosticAt("/goal", "no robot's tool reaches the goal region: inverse kinematics for " +
                                                           formatPoint(goal) + " fails for every robot"));
+  // ... and with the pose of some grasp of the cube resting there.
+  else if (const std::optional<std::string> why = goalGraspUnreachable(system, goal.head<2>()))
+    problems.push_back(scenario.diagnosticAt("/goal", "no robot can put the cube down in the goal region at " + formatPoint(goal) +
+                                                          " holding it by any grasp, " + *why));
   // The start: where the cube is, or, on a moving surface, anywhere on its way until it leaves.
   const SurfaceSpec* start_surface = scenario.findSurface(scenario.object.start_support);
   const Eigen::Vector3d velocity = start_surface ? start_surface->velocity : Eigen::Vector3d::Zero();
@@ -217,7 +242,8 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   // a robot's base is reached by the tool's origin, but not with the palm on any face). On a
   // moving surface the position check along the way stands alone.
   else if (velocity.squaredNorm() == 0)
-    if (const std::optional<std::string> why = graspUnreachable(system))
+    if (const std::optional<std::string> why =
+            graspUnreachable(system, scenario.object.start_pose, system.graph().mode(system.startMode()).face, *start_surface))
       problems.push_back(scenario.diagnosticAt("/object/start_pose", "no robot can take a grasp of the cube at " + formatPoint(p) + ": " + *why));
   return problems;
 }

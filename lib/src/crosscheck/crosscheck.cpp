@@ -634,6 +634,37 @@ class Checker {
                       world_.goal_position_min.z(), world_.goal_position_max.x(), world_.goal_position_max.y(), world_.goal_position_max.z());
       });
     }
+    if (!mode->held()) checkGoalOrientation(k, world_.surfaces[static_cast<std::size_t>(mode->surface)]);
+  }
+
+  // The goal's up face and yaw, from the final rotation's columns and the surface's axes.
+  void checkGoalOrientation(long k, const SurfaceWorldData& surface_data) {
+    const Eigen::Matrix3d surface = poseOf(surface_data.pose).linear();
+    const Eigen::Matrix3d cube = cube_.linear();
+    // Each axis's cosine with the surface's normal: the up face is the signed axis nearest it.
+    const Eigen::Vector3d cosines = cube.transpose() * surface.col(2);
+    Eigen::Index up_axis = 0;
+    cosines.cwiseAbs().maxCoeff(&up_axis);
+    const std::string up = std::string(cosines[up_axis] > 0 ? "+" : "-") + "xyz"[up_axis];
+    if (!world_.goal_up_face.empty() && up != world_.goal_up_face) {
+      log_.add(ViolationKind::kGoal, "goal up face", k, 1.0, [&] {
+        return "the cube's " + up + " face is up at the end, the goal's up face is " + world_.goal_up_face;
+      });
+    }
+    if (!world_.goal_yaw_range) return;
+    // The yaw: the cube's x axis (y when x is the up axis) in the surface's x-y plane.
+    const Eigen::Vector3d reference = surface.transpose() * cube.col(up_axis == 0 ? 1 : 0);
+    const double yaw = std::atan2(reference.y(), reference.x());
+    const double lo = world_.goal_yaw_range->x(), hi = world_.goal_yaw_range->y();
+    const double turns = std::floor((yaw - lo) / (2 * M_PI));  // the copy of the yaw at or above lo
+    const double shifted = yaw - turns * 2 * M_PI;
+    constexpr double kRoundOff = 1e-9;
+    if (shifted <= hi + kRoundOff) return;
+    const double outside = std::min(shifted - hi, lo + 2 * M_PI - shifted);
+    log_.add(ViolationKind::kGoal, "goal yaw", k, outside, [&] {
+      return formatText("the cube's yaw on %s at the end is %.3f rad, %.1f degrees outside the goal's range %.3f..%.3f", surface_data.name.c_str(),
+                        yaw, outside * 180 / M_PI, lo, hi);
+    });
   }
 
   struct Closest {

@@ -30,7 +30,7 @@ class ClosedLoop {
         break;
       } else {
         cause = "missed_goal";
-        detail = "the plan ended with the cube outside the goal region";
+        detail = "the plan ended with the cube outside the goal (its region, up face or yaw)";
       }
       if (!options_.replan || motion_.replans >= options_.max_replans) {
         motion_.fail(cause, detail + (options_.replan ? " (after " + std::to_string(motion_.replans) + " replans)" : ""));
@@ -78,7 +78,7 @@ class ClosedLoop {
   }
 
   bool inGoal() const {
-    return system_.inGoal(state_.mode, state_.object_pose.translation());  // the region itself: no margin in the true world
+    return system_.inGoal(state_.mode, state_.object_pose);  // the region itself: no margin in the true world
   }
 
   // Brakes the arms to rest. When braking from where the controller failed leaves bodies too close

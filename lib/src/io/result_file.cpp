@@ -174,6 +174,8 @@ void writeWorld(H5::Group& root, const WorldData& world) {
   writeAttr(goal, "position_min", toVector(world.goal_position_min));
   writeAttr(goal, "position_max", toVector(world.goal_position_max));
   writeAttr(goal, "support", world.goal_support);
+  writeAttr(goal, "up_face", world.goal_up_face);
+  if (world.goal_yaw_range) writeAttr(goal, "yaw_range", Eigen::VectorXd(*world.goal_yaw_range));
 
   H5::Group surfaces = h5::createOrderedGroup(w, "surfaces");
   std::vector<std::string> surface_names;
@@ -512,6 +514,11 @@ WorldData readWorld(const H5::Group& root) {
   world.goal_position_min = vec3(goal, "position_min");
   world.goal_position_max = vec3(goal, "position_max");
   world.goal_support = h5::readStringAttr(goal, "support");
+  if (h5::hasAttr(goal, "up_face")) world.goal_up_face = h5::readStringAttr(goal, "up_face");
+  if (h5::hasAttr(goal, "yaw_range")) {
+    const Eigen::VectorXd range = h5::readDoublesAttr(goal, "yaw_range", 2);
+    world.goal_yaw_range = Eigen::Vector2d(range[0], range[1]);
+  }
 
   const H5::Group surfaces = w.openGroup("surfaces");
   for (const std::string& name : orderedMembers(surfaces))
@@ -698,6 +705,8 @@ WorldData makeWorldData(const Scenario& scenario) {
   world.goal_position_min = scenario.goal.position_min;
   world.goal_position_max = scenario.goal.position_max;
   world.goal_support = scenario.goal.support;
+  world.goal_up_face = scenario.goal.up_face < 0 ? "" : std::string(objectFaceName(scenario.goal.up_face));
+  world.goal_yaw_range = scenario.goal.yaw_range;
   for (const SurfaceSpec& spec : scenario.surfaces) {
     SurfaceWorldData s;
     s.name = spec.name;

@@ -3,13 +3,11 @@
 #include <Eigen/Geometry>
 #include <stdexcept>
 
+#include "dcgplan/scenario/scenario.hpp"
+
 namespace dcgplan {
 
-std::string_view BoxObject::faceName(int face) {
-  static constexpr std::string_view kNames[kFaceCount] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  if (!isFace(face)) throw std::out_of_range("cube face index out of range");
-  return kNames[face];
-}
+std::string_view BoxObject::faceName(int face) { return objectFaceName(face); }
 
 Eigen::Vector3d BoxObject::faceNormal(int face) {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
@@ -22,6 +20,13 @@ int BoxObject::restingFace(const Eigen::Vector3d& down) {
   for (int face = 1; face < kFaceCount; ++face)
     if (faceNormal(face).dot(down) > faceNormal(best).dot(down)) best = face;
   return best;
+}
+
+Eigen::Matrix3d BoxObject::restingRotation(int face, double yaw, const Eigen::Matrix3d& surface_rotation) {
+  // In the surface's frame: the face's normal turned onto -z, then about z to the yaw.
+  const Eigen::Matrix3d down = rotationBetween(faceNormal(face), -Eigen::Vector3d::UnitZ());
+  const double turn = yaw - GoalSpec::yawOn(down, Eigen::Matrix3d::Identity());
+  return surface_rotation * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
 }
 
 Eigen::Matrix3d BoxObject::graspFrame(int face, int closing_axis, double sign) {

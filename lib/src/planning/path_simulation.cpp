@@ -7,7 +7,7 @@
 namespace dcgplan::planning {
 
 bool isGoalState(const control::System& system, const control::State& state) {
-  return system.inGoal(state.mode, state.object_pose.translation(), system.scenario().planner.goal_margin);
+  return system.inGoal(state.mode, state.object_pose, system.scenario().planner.goal_margin);
 }
 
 PlannedPath simulatePath(const control::System& system, const control::State& start,

@@ -263,7 +263,7 @@ class Search {
     if (goal) return 0.0;
     const int surface = system_.surfaceOfMode(state.mode);
     const double switches = surface >= 0 ? std::max(2, system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)])
-                                         : system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)];
+                                         : system_.switchesToGoal(state.mode, state.grasp);
     const Eigen::Vector3d centre = (system_.scenario().goal.position_min + system_.scenario().goal.position_max) / 2;
     return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm() + options_.time_weight * state.t;
   }

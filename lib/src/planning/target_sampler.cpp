@@ -19,6 +19,7 @@ constexpr double kHandOverReachShare = 0.9;     // of each robot's reach: the ha
 constexpr double kHandOverMinReachShare = 0.3;  // ... and not closer to a shoulder than this
 constexpr double kHandOverSpread = 0.15;        // m, horizontally around the cube's way to the goal
 constexpr double kHandOverHeightShare = 0.4;    // of the height from the floor to the common reach
+constexpr double kGoalYawInset = 0.1;  // rad: goal placements aim this far inside the yaw range (at most a quarter of it)
 
 double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
@@ -126,16 +127,27 @@ bool TargetSampler::solve(int robot, const control::IkTarget& target, Eigen::Vec
 }
 
 // The held object just above a point of a surface: a face the gripper leaves free down, random
-// yaw, so that a placement transition from there is short.
+// yaw, so that a placement transition from there is short. For the goal, the face down is the one
+// opposite the goal's up face and the yaw lies in its range, where the goal names them.
 bool TargetSampler::placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
-                                    std::mt19937_64& rng, Eigen::VectorXd& q) {
-  const std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
+                                    bool for_goal, std::mt19937_64& rng, Eigen::VectorXd& q) {
+  const GoalSpec& goal = system_.scenario().goal;
+  std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
+  // A relay placement puts the goal's resting face down where it can (another gripper then takes
+  // the cube from above and keeps it so).
+  const bool goal_face_free = std::any_of(faces.begin(), faces.end(), [&](int face) { return goal.up_face >= 0 && goal.restsWithUpFace(face); });
+  if (for_goal || goal_face_free) std::erase_if(faces, [&](int face) { return !goal.restsWithUpFace(face); });
   if (faces.empty()) return false;
   const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
   const double half = system_.object().restingHeight(face);
   const Eigen::Vector3d object_position(xy.x(), xy.y(), surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
   const Eigen::Matrix3d down = rotationBetween(BoxObject::faceNormal(face), -Eigen::Vector3d::UnitZ());
-  const Eigen::Matrix3d object_rotation = Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
+  Eigen::Matrix3d object_rotation = Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
+  if (for_goal && goal.yaw_range) {  // turned about the surface's normal to a yaw in the range
+    const double inset = std::min(kGoalYawInset, (goal.yaw_range->y() - goal.yaw_range->x()) / 4);
+    const double yaw = uniformIn(rng, goal.yaw_range->x() + inset, goal.yaw_range->y() - inset);
+    object_rotation = BoxObject::restingRotation(face, yaw, surface.pose.linear());
+  }
   const Pose tool_in_object = state.grasp.inverse();
   control::IkTarget target;
   target.full_orientation = true;
@@ -160,7 +172,7 @@ bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std
     // Without a named support, the highest surface there (surfaceUnder leaves the same room).
     const SurfaceSpec* surface = support != nullptr ? support : surfaceUnder(xy);
     if (surface != nullptr && surface->isOver(Eigen::Vector3d(xy.x(), xy.y(), surface->pose.translation().z()), room))
-      return placeHeldObject(state, robot, xy, *surface, rng, q);
+      return placeHeldObject(state, robot, xy, *surface, true, rng, q);
   }
   return false;
 }
@@ -186,7 +198,7 @@ bool TargetSampler::heldObjectToRelay(const control::State& state, int robot, st
   for (int attempt = 0; attempt < kRelayAttempts; ++attempt) {
     const Eigen::Vector2d xy(uniformIn(rng, lo.x(), hi.x()), uniformIn(rng, lo.y(), hi.y()));
     if ((xy - a.shoulder.head<2>()).norm() > ra || (xy - b.shoulder.head<2>()).norm() > rb) continue;
-    if (const SurfaceSpec* surface = surfaceUnder(xy)) return placeHeldObject(state, robot, xy, *surface, rng, q);
+    if (const SurfaceSpec* surface = surfaceUnder(xy)) return placeHeldObject(state, robot, xy, *surface, false, rng, q);
   }
   return false;
 }
@@ -292,6 +304,27 @@ bool TargetSampler::gripperNearObject(const control::State& state, int robot, st
   target.position = state.object_pose.translation() + velocity * uniformIn(rng, 0.5, 6.0) +
                     Eigen::Vector3d(uniformIn(rng, -0.05, 0.05), uniformIn(rng, -0.05, 0.05), uniformIn(rng, 0.1, 0.25));
   target.approach = -Eigen::Vector3d::UnitZ();
+  // A goal face up can need the fingers along one cube axis rather than the other (the face to
+  // rest on must stay free of them, in this grasp or a hand-over's): half the targets then turn the
+  // hand about the vertical onto one of the cube's horizontal axes, drawn, and the grasp closes
+  // along it.
+  if (system_.scenario().goal.up_face >= 0 && uniformIn(rng, 0.0, 1.0) < 0.5) {
+    const Eigen::Vector3d cube_x = state.object_pose.linear().col(0);
+    const double yaw = std::atan2(cube_x.y(), cube_x.x()) + M_PI / 2 * std::uniform_int_distribution<int>(0, 3)(rng);
+    const Eigen::Vector3d& closing = system_.robot(robot).grasps.closingDirection();  // in the tool frame
+    target.full_orientation = true;
+    target.rotation = Eigen::AngleAxisd(yaw - std::atan2(-closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                      Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+    // A whole orientation is harder to reach from afar: from the node's configuration, else from
+    // the start's.
+    if (solve(robot, target, q)) return true;
+    const control::RobotSystem& r = system_.robot(robot);
+    Eigen::VectorXd from_start = q;
+    from_start.segment(r.offset, r.nq) = system_.startConfiguration().segment(r.offset, r.nq);
+    if (!solve(robot, target, from_start)) return false;
+    q = from_start;
+    return true;
+  }
   return solve(robot, target, q);
 }
 
@@ -305,7 +338,10 @@ std::optional<Eigen::VectorXd> TargetSampler::sample(const control::State& state
     if (choice < 0.35 && parts_.goal && heldObjectToGoal(state, holder, rng, q)) return q;
     // A hand-over, or, without a face another gripper could take, a relay placement.
     if (choice >= 0.35 && choice < 0.7 && parts_.handover) {
-      if (canHandOver(state, holder) ? handOverPose(state, holder, rng, q) : heldObjectToRelay(state, holder, rng, q)) return q;
+      // With a goal face up, half of them relay: a hand-over can leave the face to rest on under
+      // the taker's fingers, a relay placement puts it down (placeHeldObject).
+      const bool relay = !canHandOver(state, holder) || (system_.scenario().goal.up_face >= 0 && uniformIn(rng, 0.0, 1.0) < 0.5);
+      if (relay ? heldObjectToRelay(state, holder, rng, q) : handOverPose(state, holder, rng, q)) return q;
     }
   } else if (choice < 0.6 && parts_.grasp) {
     const int robot = std::uniform_int_distribution<int>(0, robots - 1)(rng);

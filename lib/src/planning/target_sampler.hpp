@@ -31,7 +31,7 @@ class TargetSampler {
   // joint values, the others hold still; not checked (the barriers keep the motion valid).
   Eigen::VectorXd uniformSubset(const control::State& state, std::mt19937_64& rng);
   bool placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
-                       std::mt19937_64& rng, Eigen::VectorXd& q);
+                       bool for_goal, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool heldObjectToGoal(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool heldObjectToRelay(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   const SurfaceSpec* surfaceUnder(const Eigen::Vector2d& xy) const;

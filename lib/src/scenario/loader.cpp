@@ -148,6 +148,40 @@ std::optional<InformedTargets> informedTargetsNamed(std::string_view list) {
   }
 }
 
+namespace {
+constexpr std::string_view kFaceNames[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+}  // namespace
+
+std::string_view objectFaceName(int face) {
+  if (face < 0 || face >= static_cast<int>(std::size(kFaceNames))) throw std::out_of_range("object face index out of range");
+  return kFaceNames[face];
+}
+
+std::optional<int> objectFaceNamed(std::string_view name) {
+  for (std::size_t face = 0; face < std::size(kFaceNames); ++face)
+    if (name == kFaceNames[face]) return static_cast<int>(face);
+  return std::nullopt;
+}
+
+double GoalSpec::yawOn(const Eigen::Matrix3d& object_rotation, const Eigen::Matrix3d& surface_rotation) {
+  const Eigen::Matrix3d in_surface = surface_rotation.transpose() * object_rotation;
+  int up_axis = 0;
+  in_surface.row(2).cwiseAbs().maxCoeff(&up_axis);  // the object axis nearest the surface's normal
+  const Eigen::Vector3d reference = in_surface.col(up_axis == 0 ? 1 : 0);
+  return std::atan2(reference.y(), reference.x());
+}
+
+bool GoalSpec::yawAllowed(double yaw, double inset) const {
+  if (!yaw_range) return true;
+  const double lo = yaw_range->x(), hi = yaw_range->y();
+  inset = std::min(inset, (hi - lo) / 4);
+  if (hi - lo - 2 * inset >= 2 * M_PI) return true;
+  // How far past lo + inset the yaw lies, in [0, 2 pi).
+  const double past = std::fmod(std::fmod(yaw - lo - inset, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+  constexpr double kRoundOff = 1e-9;
+  return past <= hi - lo - 2 * inset + kRoundOff || past >= 2 * M_PI - kRoundOff;
+}
+
 const SurfaceSpec* Scenario::findSurface(const std::string& surface_name) const {
   for (const SurfaceSpec& surface : surfaces)
     if (surface.name == surface_name) return &surface;
@@ -484,6 +518,16 @@ class ScenarioReader {
     goal.position_min = vector<3>("/goal/position_min");
     goal.position_max = vector<3>("/goal/position_max");
     goal.support = at("/goal").value("support", std::string());
+    if (at("/goal").contains("up_face")) goal.up_face = objectFaceNamed(at("/goal/up_face").get<std::string>()).value_or(-1);
+    if (at("/goal").contains("yaw_range")) {
+      const Eigen::Vector2d range = vector<2>("/goal/yaw_range");
+      if (!(range.y() > range.x()))
+        error("/goal/yaw_range/1", "the yaw range is empty: " + formatNumber(range.y()) + " is not greater than " + formatNumber(range.x()));
+      else if (range.y() - range.x() > 2 * M_PI + 1e-9)
+        error("/goal/yaw_range", "the yaw range is wider than a full turn (" + formatNumber(range.y() - range.x()) +
+                                     " rad): leave yaw_range out for any yaw");
+      goal.yaw_range = range;
+    }
     for (int i = 0; i < 3; ++i)
       if (!(goal.position_max[i] > goal.position_min[i]))
         error("/goal/position_max/" + std::to_string(i),
@@ -516,6 +560,7 @@ class ScenarioReader {
       if ((lo.array() > half.array()).any() || (hi.array() < -half.array()).any()) continue;
       over_a_surface = true;
       for (int axis = 0; axis < 3; ++axis) {
+        if (goal.up_face >= 0 && axis != goal.up_face / 2) continue;  // the up face's axis is the vertical one
         const double rest = surface.pose.translation().z() + scenario.object.size[axis] / 2;
         if (rest >= goal.position_min.z() - 1e-9 && rest <= goal.position_max.z() + 1e-9) on_a_surface = true;
       }
@@ -526,6 +571,14 @@ class ScenarioReader {
       message << "the goal region lies off " << where << " or too near its edges: a placement needs the cube's centre "
               << room << " m (half the box's longest edge) inside them";
       error("/goal", message.str());
+    } else if (!on_a_surface && goal.up_face >= 0) {
+      const int axis = goal.up_face / 2;
+      std::ostringstream message;
+      message << "the cube cannot rest in the goal region on " << where << " with " << objectFaceName(goal.up_face)
+              << " up: its centre is then " << formatNumber(scenario.object.size[axis] / 2) << " m above the surface (half its "
+              << "xyz"[axis] << " edge), outside the region's heights " << formatNumber(goal.position_min.z()) << ".."
+              << formatNumber(goal.position_max.z());
+      error("/goal/up_face", message.str());
     } else if (!on_a_surface) {
       error("/goal", "the cube cannot rest in the goal region on " + where + ": no face's resting height lies inside it");
     }

@@ -25,6 +25,7 @@
 #include "dcgplan/kinematics/model.hpp"
 #include "stored_model.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
+#include "dcgplan/scenario/scenario.hpp"
 
 namespace dcgplan::verify {
 
@@ -747,6 +748,32 @@ class Verifier {
                       world_.goal_position_max.z(), outside * 1e3);
       });
     }
+    if (!mode->grasp) checkGoalOrientation(k, world_.surfaces[static_cast<std::size_t>(mode->surface)]);
+  }
+
+  // The goal's up face and yaw range, measured on the final pose against the surface it rests on.
+  void checkGoalOrientation(long k, const SurfaceWorldData& surface) {
+    const Eigen::Matrix3d surface_rotation = fromPoseVector(surface.pose).linear();
+    const Eigen::Vector3d up_in_object = object_pose_.linear().transpose() * surface_rotation.col(2);
+    const int up = BoxObject::restingFace(up_in_object);  // the face whose normal points most nearly up
+    if (!world_.goal_up_face.empty() && BoxObject::faceName(up) != world_.goal_up_face) {
+      const double tilt = std::acos(std::clamp(up_in_object.dot(BoxObject::faceNormal(*objectFaceNamed(world_.goal_up_face))), -1.0, 1.0));
+      rec_.add(ViolationKind::kGoal, "goal up face", k, tilt, [&] {
+        return format("the cube ends with its %s face up; the goal wants %s up (%.1f degrees away)", BoxObject::faceName(up).data(),
+                      world_.goal_up_face.c_str(), tilt * 180.0 / M_PI);
+      });
+    }
+    if (!world_.goal_yaw_range) return;
+    GoalSpec goal;
+    goal.yaw_range = world_.goal_yaw_range;
+    const double yaw = GoalSpec::yawOn(object_pose_.linear(), surface_rotation);
+    if (goal.yawAllowed(yaw)) return;
+    const double lo = world_.goal_yaw_range->x(), hi = world_.goal_yaw_range->y();
+    const double off = std::min(std::abs(std::remainder(yaw - lo, 2 * M_PI)), std::abs(std::remainder(yaw - hi, 2 * M_PI)));
+    rec_.add(ViolationKind::kGoal, "goal yaw", k, off, [&] {
+      return format("the cube's final yaw on %s is %.3f rad, %.1f degrees outside the goal's range [%.3f, %.3f]", surface.name.c_str(), yaw,
+                    off * 180.0 / M_PI, lo, hi);
+    });
   }
 
   std::optional<TorqueProfile> torques_;

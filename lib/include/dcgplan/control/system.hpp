@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dcgplan/control/grasp.hpp"
+#include "dcgplan/control/hold_graph.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/robot.hpp"
 #include "dcgplan/geometry/scene.hpp"
@@ -75,13 +76,23 @@ class System {
   // Fewest mode switches from each mode to a goal mode.
   const std::vector<int>& modeDistanceToGoal() const { return goal_distance_; }
 
+  // Fewest mode switches from a state to the goal (a held one's grasp, the cube's pose in the tool
+  // frame, with it): the mode graph's distance, or, when the goal wants a face up, the distance in
+  // the hold graph (which knows the axis the fingers use).
+  int switchesToGoal(int mode, const Pose& grasp) const;
+
   // Whether an object centre lies in the goal region (the mode must be a goal mode too), at least
   // `margin` inside it along x and y (at most a quarter of the region's size there).
   bool inGoalRegion(const Eigen::Vector3d& object_centre, double margin = 0.0) const;
-  // Whether a state ends the task: a goal mode with the cube's centre in the goal region, `margin`
-  // inside it (as inGoalRegion).
-  bool inGoal(int mode, const Eigen::Vector3d& object_centre, double margin = 0.0) const {
-    return std::find(goal_modes_.begin(), goal_modes_.end(), mode) != goal_modes_.end() && inGoalRegion(object_centre, margin);
+  // Whether a resting object's yaw (GoalSpec::yawOn, on the surface of `mode`) lies in the goal's
+  // yaw range; with `margin` > 0 the range is shrunk by a few degrees at both ends.
+  bool yawInGoal(int mode, const Eigen::Matrix3d& object_rotation, double margin = 0.0) const;
+  // Whether a state ends the task: a goal mode (on the goal's support, with its up face up) with
+  // the cube's centre in the goal region, `margin` inside it (as inGoalRegion), and its yaw in the
+  // goal's range.
+  bool inGoal(int mode, const Pose& object_pose, double margin = 0.0) const {
+    return std::find(goal_modes_.begin(), goal_modes_.end(), mode) != goal_modes_.end() &&
+           inGoalRegion(object_pose.translation(), margin) && yawInGoal(mode, object_pose.linear(), margin);
   }
 
   // Fault injection for tests: the controllers stop keeping these pairs apart (no barrier rows,
@@ -109,6 +120,8 @@ class System {
   int start_mode_ = 0;
   int kept_apart_pairs_ = 0;
   std::vector<int> goal_modes_, goal_distance_;
+  HoldGraph holds_;
+  std::vector<int> hold_distance_;  // switches from every hold to the goal's up face (with one)
 };
 
 }  // namespace dcgplan::control

@@ -57,6 +57,8 @@ struct WorldData {
   Eigen::Vector3d goal_position_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_position_max = Eigen::Vector3d::Zero();
   std::string goal_support;  // "" for any surface
+  std::string goal_up_face;  // attr up_face: "+x" ... "-z", "" for any
+  std::optional<Eigen::Vector2d> goal_yaw_range;  // attr yaw_range [lo, hi] rad, absent for any yaw
   std::vector<SurfaceWorldData> surfaces;
   std::vector<ObstacleWorldData> obstacles;
 };

@@ -51,6 +51,9 @@ class BoxObject {
   double restingHeight(int face) const { return size_[axisOfFace(face)] / 2.0; }
   // The face whose outward normal points most nearly along `down` (in the box's frame).
   static int restingFace(const Eigen::Vector3d& down);
+  // The box's rotation when it rests with `face` on a surface of rotation `surface_rotation` and
+  // has yaw `yaw` on it (GoalSpec::yawOn).
+  static Eigen::Matrix3d restingRotation(int face, double yaw, const Eigen::Matrix3d& surface_rotation);
 
   // The grasp frame for the palm on `face` and the fingers closing along box axis `closing_axis`
   // in direction `sign` (+1 or -1): x along the closing direction, z the approach (into the

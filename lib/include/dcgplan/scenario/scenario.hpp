@@ -76,10 +76,29 @@ struct ObstacleSpec {
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
 };
 
+// The object's faces by their outward normal in its frame: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z
+// (the numbering BoxObject and the mode graph use). The name of a face, and back (nothing for
+// another word).
+std::string_view objectFaceName(int face);
+std::optional<int> objectFaceNamed(std::string_view name);
+
 struct GoalSpec {
   Eigen::Vector3d position_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_max = Eigen::Vector3d::Zero();
   std::string support;  // empty: any surface
+  int up_face = -1;     // the object's face that points up at the end (objectFaceName), -1: any
+  // rad: the object's yaw at the end (yawOn) lies in [lo, hi], modulo a full turn; none: any.
+  std::optional<Eigen::Vector2d> yaw_range;
+
+  // The yaw of an object about the normal of the surface it rests on, relative to that surface's
+  // x axis: the angle of the object's x axis projected onto the surface (its y axis when x is the
+  // axis nearest the normal, i.e. when +x or -x points up).
+  static double yawOn(const Eigen::Matrix3d& object_rotation, const Eigen::Matrix3d& surface_rotation);
+  // Whether a yaw lies in yaw_range shrunk by `inset` at both ends (at most a quarter of its
+  // width); true without a range.
+  bool yawAllowed(double yaw, double inset = 0.0) const;
+  // Whether an object resting on `face` (the face down, BoxObject's numbering) has the goal's face up.
+  bool restsWithUpFace(int resting_face) const { return up_face < 0 || (up_face ^ 1) == resting_face; }
 };
 
 enum class SearchStrategy { kUniform, kInformed };

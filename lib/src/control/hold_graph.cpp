@@ -1,0 +1,94 @@
+#include "dcgplan/control/hold_graph.hpp"
+
+#include <deque>
+
+#include "dcgplan/control/system.hpp"
+
+namespace dcgplan::control {
+
+namespace {
+
+// Whether a hand holding the box with the palm on `palm` and the fingers along `closing` (either
+// way round) stays clear of `surface` with the box resting on `face` at the surface's centre.
+bool handClearOf(const RobotSystem& robot, const BoxObject& object, int palm, int closing, int face, const SurfaceSpec& surface) {
+  const Eigen::Vector3d centre = surface.pose * Eigen::Vector3d(0, 0, object.restingHeight(face));
+  for (const GraspChoice& choice : graspChoices(palm, AxisSet(), robot.grasps))
+    if (choice.closing_axis == closing &&
+        !handReachesIntoSurface(robot.hand, toolInObject(choice, palm).inverse(), face, object.restingHeight(face), surface, centre))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+HoldGraph::HoldGraph(const System& system) {
+  const Scenario& scenario = system.scenario();
+  const int surfaces = static_cast<int>(scenario.surfaces.size());
+  const int robots = static_cast<int>(system.robots().size());
+  held_offset_ = surfaces * 6;
+  neighbours_.resize(static_cast<std::size_t>(held_offset_ + robots * 18));
+  const BoxObject& object = system.object();
+  auto fits = [&](int robot, int palm, int closing) {
+    return closing != BoxObject::axisOfFace(palm) && system.robot(robot).grasps.fit(BoxObject::axisOfFace(palm), closing).fits;
+  };
+  for (int r = 0; r < robots; ++r) {
+    const RobotSystem& robot = system.robot(r);
+    for (int palm = 0; palm < 6; ++palm) {
+      for (int closing = 0; closing < 3; ++closing) {
+        if (!fits(r, palm, closing)) continue;
+        const int holding = held(r, palm, closing);
+        const std::vector<int> free = BoxObject::freeFaces(palm, closing);
+        // Grasps of the resting cube and placements: the faces the grasp leaves free.
+        for (int s = 0; s < surfaces; ++s)
+          for (int face : free)
+            if (handClearOf(robot, object, palm, closing, face, scenario.surfaces[static_cast<std::size_t>(s)])) {
+              link(resting(s, face), holding);
+              link(holding, resting(s, face));
+            }
+        // Hand-overs: the taker's palm on a free face, its fingers along the one axis left.
+        const AxisSet busy = BoxObject::graspAxes(palm, closing);
+        for (int taker = 0; taker < robots; ++taker) {
+          if (taker == r) continue;
+          for (int taker_palm : free)
+            for (int taker_closing = 0; taker_closing < 3; ++taker_closing)
+              if (!busy.contains(taker_closing) && fits(taker, taker_palm, taker_closing)) link(holding, held(taker, taker_palm, taker_closing));
+        }
+      }
+    }
+  }
+}
+
+std::vector<int> HoldGraph::distancesTo(const std::vector<int>& targets) const {
+  // Breadth first over the reversed edges.
+  std::vector<std::vector<int>> into(neighbours_.size());
+  for (std::size_t from = 0; from < neighbours_.size(); ++from)
+    for (int to : neighbours_[from]) into[static_cast<std::size_t>(to)].push_back(static_cast<int>(from));
+  std::vector<int> distance(neighbours_.size(), -1);
+  std::deque<int> queue;
+  for (int t : targets) {
+    distance[static_cast<std::size_t>(t)] = 0;
+    queue.push_back(t);
+  }
+  while (!queue.empty()) {
+    const int state = queue.front();
+    queue.pop_front();
+    for (int before : into[static_cast<std::size_t>(state)])
+      if (distance[static_cast<std::size_t>(before)] < 0) {
+        distance[static_cast<std::size_t>(before)] = distance[static_cast<std::size_t>(state)] + 1;
+        queue.push_back(before);
+      }
+  }
+  return distance;
+}
+
+std::vector<int> HoldGraph::goalStates(const Scenario& scenario, int up_face) const {
+  std::vector<int> states;
+  for (std::size_t s = 0; s < scenario.surfaces.size(); ++s) {
+    if (!scenario.goal.support.empty() && scenario.surfaces[s].name != scenario.goal.support) continue;
+    for (int face = 0; face < 6; ++face)
+      if (up_face < 0 || BoxObject::oppositeFace(up_face) == face) states.push_back(resting(static_cast<int>(s), face));
+  }
+  return states;
+}
+
+}  // namespace dcgplan::control
