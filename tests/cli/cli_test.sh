@@ -161,6 +161,16 @@ PY
   contains err "cube_near_base.yaml:14:15: object.start_pose: no robot can take a grasp of the cube at (-0.55, 0.4, 0.03): A: no grasp pose with the palm on +z (inverse kinematics of position and orientation, and of the pre-grasp pose, fails)"
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/cube_near_base.yaml" -o bad.h5
   contains err "no robot can take a grasp of the cube"
+  # A goal the tool's origin reaches but no grasp of the cube resting there does; a face up that
+  # no sequence of grasps, hand-overs and placements can turn the cube to.
+  expect 2 "$dcgplan" validate "$src/tests/data/scenarios/goal_near_base.yaml"
+  contains err "goal_near_base.yaml:21:3: goal: no robot can put the cube down in the goal region at (-0.55, 0.4, 0.03) holding it by any grasp, with -z down on table: A: no grasp pose with the palm on +z"
+  expect 2 "$dcgplan" validate "$src/tests/data/scenarios/goal_side_up.yaml"
+  contains err "goal_side_up.yaml:36:12: goal.up_face: the grippers cannot turn the cube to rest with +x up"
+  contains err "the faces that can end up: +z, -z"
+  expect 2 "$dcgplan" run "$src/tests/data/scenarios/goal_side_up.yaml" -o bad.h5
+  contains err "goal.up_face: the grippers cannot turn the cube to rest with +x up"
+  [ ! -e bad.h5 ] || fail "a refused run wrote a file"
   expect 2 "$dcgplan" validate "$src/tests/data/scenarios/unreachable_goal.yaml"
   contains err "unreachable_goal.yaml:20:3: goal: no robot's tool reaches the goal region"
   expect 2 "$dcgplan" run "$src/tests/data/scenarios/unreachable_goal.yaml" -o bad.h5

@@ -90,4 +90,10 @@ inline void writeDoublesAttribute(H5::H5File& file, const std::string& group, co
   file.openGroup(group).openAttribute(name).write(H5::PredType::NATIVE_DOUBLE, values.data());
 }
 
+// Replaces a string attribute's value (the result file's strings have variable length).
+inline void writeStringAttribute(H5::H5File& file, const std::string& group, const std::string& name, const std::string& value) {
+  H5::Attribute attribute = file.openGroup(group).openAttribute(name);
+  attribute.write(attribute.getStrType(), value);
+}
+
 }  // namespace dcgplan::testing

@@ -284,6 +284,60 @@ TEST_CASE("tampered copies of a planned benchmark 1: both verifiers reject each 
   }
 }
 
+TEST_CASE("a goal with a yaw range as planned passes both verifiers; a range or an up face the cube misses fails both", "[crosscheck]") {
+  const std::filesystem::path good = testing::plannedResult("tests/data/generality/goal_yaw_range.yaml");
+  const ResultFile original = readResultFile(good);
+  REQUIRE(original.world.goal_yaw_range);
+  const TrajectoryData& tr = original.trajectory;
+  const long last = static_cast<long>(tr.size()) - 1;
+  const Eigen::Matrix<double, 7, 1> final_pose = tr.object_pose.row(last).transpose();
+  const double yaw = GoalSpec::yawOn(fromPoseVector(final_pose).linear(), Eigen::Matrix3d::Identity());  // the table is not turned
+  {
+    const BothReports both = checkBoth(good);
+    INFO(verify::formatReport(both.fast) << crosscheck::formatReport(both.independent));
+    CHECK(both.fast.ok());
+    CHECK(both.independent.ok());
+    CHECK(yaw >= original.world.goal_yaw_range->x());
+    CHECK(yaw <= original.world.goal_yaw_range->y());
+  }
+  using K = crosscheck::ViolationKind;
+  SECTION("the range turned half a turn away from the final yaw") {
+    const auto path = testing::tamperedCopy(good, "yaw", [&](H5::H5File& f) {
+      testing::writeDoublesAttribute(f, "/world/goal", "yaw_range", {yaw + M_PI - 0.2, yaw + M_PI + 0.2});
+    });
+    const BothReports both = checkBoth(path);
+    bothReject(both, K::kGoal, verify::ViolationKind::kGoal);
+    const crosscheck::Violation& missed = firstOf(both.independent, K::kGoal);
+    CHECK(missed.subject == "goal yaw");
+    CHECK(missed.first_sample == last);
+    CHECK(missed.worst_excess == Approx(M_PI - 0.2).margin(1e-6));
+    CHECK_THAT(missed.message, Contains("outside the goal's range"));
+  }
+  SECTION("the same range a full turn later: the yaw is taken modulo a turn") {
+    const Eigen::Vector2d range = *original.world.goal_yaw_range;
+    const auto path = testing::tamperedCopy(good, "yaw_turn", [&](H5::H5File& f) {
+      testing::writeDoublesAttribute(f, "/world/goal", "yaw_range", {range.x() + 2 * M_PI, range.y() + 2 * M_PI});
+    });
+    const BothReports both = checkBoth(path);
+    CHECK(both.fast.ok());
+    CHECK(both.independent.ok());
+  }
+  SECTION("the goal wants the cube the other way up than it ends") {
+    // The face up at the end: the cube axis nearest the vertical, with its sign.
+    const Eigen::Vector3d up = fromPoseVector(final_pose).linear().row(2).transpose();
+    Eigen::Index axis = 0;
+    up.cwiseAbs().maxCoeff(&axis);
+    const std::string ends_up = std::string(up[axis] > 0 ? "+" : "-") + "xyz"[axis];
+    const std::string wanted = std::string(up[axis] > 0 ? "-" : "+") + "xyz"[axis];
+    const auto path = testing::tamperedCopy(good, "up_face", [&](H5::H5File& f) { testing::writeStringAttribute(f, "/world/goal", "up_face", wanted); });
+    const BothReports both = checkBoth(path);
+    bothReject(both, K::kGoal, verify::ViolationKind::kGoal);
+    const crosscheck::Violation& missed = firstOf(both.independent, K::kGoal);
+    CHECK(missed.subject == "goal up face");
+    CHECK_THAT(missed.message, Contains(ends_up + " face is up") && Contains(wanted));
+  }
+}
+
 TEST_CASE("a run with the independent verifier as its solution check: plans pass it, a tampered plan is refused as verify refuses it",
           "[crosscheck]") {
   run::RunChoices choices;

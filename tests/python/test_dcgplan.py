@@ -506,6 +506,17 @@ def test_replace_changes_values_by_key_path_and_leaves_the_original(benchmark1):
         benchmark1.replace({"robots[5].start": [0] * 7})
 
 
+def test_a_goal_with_an_orientation_round_trips_and_is_checked_like_a_file(benchmark1):
+    assert "up_face" not in benchmark1.goal and "yaw_range" not in benchmark1.goal
+    turned = benchmark1.replace({"goal.up_face": "-z", "goal.yaw_range": [1.0, 1.4]})
+    assert turned.goal["up_face"] == "-z" and np.allclose(turned.goal["yaw_range"], [1.0, 1.4])
+    assert dcgplan.Scenario.from_dict(turned.to_dict()) == turned and turned != benchmark1
+    with pytest.raises(dcgplan.ScenarioError, match=r"goal.yaw_range\[1\]: the yaw range is empty"):
+        benchmark1.replace({"goal.yaw_range": [1.0, 0.5]})
+    with pytest.raises(dcgplan.ScenarioError, match="goal.up_face: must be one of"):
+        benchmark1.replace({"goal.up_face": "top"})
+
+
 def test_a_bad_scenario_dict_is_refused_with_key_paths(benchmark1):
     bad = benchmark1.to_dict()
     bad["robots"][0]["start"] = bad["robots"][0]["start"][:-1]

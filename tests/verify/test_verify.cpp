@@ -355,6 +355,44 @@ TEST_CASE("time, start state, modes and the goal", "[verify]") {
   CHECK(report.count(ViolationKind::kNoTrajectory) == 1);
 }
 
+TEST_CASE("the goal's up face and yaw range: the final pose's face and its yaw on the table, modulo a turn", "[verify]") {
+  // The synthetic plan ends with the cube as it started: +z up, its x axis along the table's.
+  struct Case {
+    std::string up_face;
+    std::optional<Eigen::Vector2d> yaw_range;
+    const char* violation;  // nullptr: passes
+  };
+  const Case cases[] = {{"+z", std::nullopt, nullptr},
+                        {"-z", std::nullopt, "goal up face"},
+                        {"+x", std::nullopt, "goal up face"},
+                        {"", Eigen::Vector2d(-0.1, 0.1), nullptr},
+                        {"", Eigen::Vector2d(2 * M_PI - 0.1, 2 * M_PI + 0.1), nullptr},
+                        {"", Eigen::Vector2d(0.5, 1.0), "goal yaw"},
+                        {"", Eigen::Vector2d(-1.0, -0.5), "goal yaw"},
+                        {"+z", Eigen::Vector2d(-M_PI, M_PI), nullptr}};
+  for (const Case& c : cases) {
+    testing::Synthetic s = testing::benchmark1Clean();
+    s.result.world.goal_up_face = c.up_face;
+    s.result.world.goal_yaw_range = c.yaw_range;
+    const verify::Report report = verify::verifyResult(s.result);
+    INFO(c.up_face << " " << c.yaw_range.value_or(Eigen::Vector2d::Zero()).transpose() << "\n" << describe(report));
+    if (c.violation == nullptr) {
+      CHECK(report.ok());
+    } else {
+      CHECK(report.count(ViolationKind::kGoal) == 1);
+      CHECK(onlyKinds(report, {ViolationKind::kGoal}));
+      CHECK(firstOf(report, ViolationKind::kGoal)->subject == c.violation);
+    }
+  }
+  // How far off: half a turn from +z up to -z up; 0.5 rad below a range that starts at 0.5.
+  testing::Synthetic s = testing::benchmark1Clean();
+  s.result.world.goal_up_face = "-z";
+  CHECK(firstOf(verify::verifyResult(s.result), ViolationKind::kGoal)->worst_excess == Approx(M_PI));
+  s.result.world.goal_up_face = "";
+  s.result.world.goal_yaw_range = Eigen::Vector2d(0.5, 1.0);
+  CHECK(firstOf(verify::verifyResult(s.result), ViolationKind::kGoal)->worst_excess == Approx(0.5));
+}
+
 TEST_CASE("the report groups violations by kind and limits the lines per kind", "[verify]") {
   testing::Synthetic s = testing::benchmark1Clean();
   // Every other sample over the limit: 40 runs of one sample.

@@ -171,13 +171,17 @@ std::optional<std::string> graspUnreachable(const System& system, const Pose& ob
 
 // Whether some robot can take the cube resting in the goal region at `point` (on a goal mode's
 // surface, with a face the goal allows down, at a few yaws in the goal's range): a grasp as
-// graspUnreachable's. Otherwise the text for the first goal mode's most natural yaw.
+// graspUnreachable's. Otherwise the text for the goal mode with the face down the cube starts on
+// (or the first), at its first yaw.
 std::optional<std::string> goalGraspUnreachable(const System& system, const Eigen::Vector2d& point) {
   const GoalSpec& goal = system.scenario().goal;
   std::vector<double> yaws = {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4};  // a box's grasps repeat after half a turn
   if (goal.yaw_range) yaws = {goal.yaw_range->x(), goal.yaw_range->mean(), goal.yaw_range->y()};
+  std::vector<int> modes = system.goalModes();
+  const int start_face = system.graph().mode(system.startMode()).face;
+  std::stable_partition(modes.begin(), modes.end(), [&](int m) { return system.graph().mode(m).face == start_face; });
   std::optional<std::string> first;
-  for (int m : system.goalModes()) {
+  for (int m : modes) {
     const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(m))];
     const int face = system.graph().mode(m).face;
     const double height = system.object().restingHeight(face);
