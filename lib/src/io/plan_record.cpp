@@ -1,5 +1,7 @@
 #include "dcgplan/io/plan_record.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace dcgplan {
@@ -75,6 +77,10 @@ TreeData treeOf(const std::vector<planning::TreeNode>& nodes, Eigen::Index joint
     tree.q.row(i) = node.q.transpose();
     tree.object_pose.row(i) = toPoseVector(node.object_pose).transpose();
   }
+  if (std::none_of(nodes.begin(), nodes.end(), [](const planning::TreeNode& node) { return std::isnan(node.cost_to_go); })) {
+    tree.cost_to_go.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) tree.cost_to_go[i] = nodes[static_cast<std::size_t>(i)].cost_to_go;
+  }
   return tree;
 }
 
@@ -134,6 +140,7 @@ void recordOutcome(const planning::PlanOutcome& outcome, const std::vector<std::
   file.trajectory = trajectoryOf(path, joint_names);
   file.plan = planOf(path, J);
   if (outcome.tree) file.tree = treeOf(*outcome.tree, J);
+  if (!outcome.closest.empty()) file.closest = treeOf(outcome.closest, J);
   file.progress = progressOf(outcome.progress);
 }
 

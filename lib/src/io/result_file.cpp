@@ -84,13 +84,16 @@ void checkSizes(const ResultFile& r) {
   if (p.duration.size() != 0 && static_cast<std::size_t>(p.duration.size()) != K)
     sizeError("/plan/duration has " + std::to_string(p.duration.size()) + " entries, expected " + std::to_string(K));
 
-  if (r.tree) {
-    const TreeData& t = *r.tree;
+  for (const auto& [name, nodes] : {std::pair{"/tree", &r.tree}, std::pair{"/closest", &r.closest}}) {
+    if (!*nodes) continue;
+    const TreeData& t = **nodes;
     const std::size_t n = t.parent.size();
     if (t.mode.size() != n || static_cast<std::size_t>(t.t.size()) != n)
-      sizeError("/tree: parent, mode and t must have the same length");
-    checkRows("/tree/q", t.q.rows(), t.q.cols(), n, J);
-    checkRows("/tree/object_pose", t.object_pose.rows(), t.object_pose.cols(), n, 7);
+      sizeError(std::string(name) + ": parent, mode and t must have the same length");
+    checkRows(std::string(name) + "/q", t.q.rows(), t.q.cols(), n, J);
+    checkRows(std::string(name) + "/object_pose", t.object_pose.rows(), t.object_pose.cols(), n, 7);
+    if (t.cost_to_go.size() != 0 && static_cast<std::size_t>(t.cost_to_go.size()) != n)
+      sizeError(std::string(name) + "/cost_to_go must have one entry per node");
   }
   const ProgressData& g = r.progress;
   if (g.tree_nodes.size() != g.t_wall.size() || g.best_execution_time.size() != g.t_wall.size())
@@ -323,13 +326,15 @@ void writePlan(H5::Group& root, const PlanData& p, const std::vector<std::string
   for (const auto& [key, value] : p.controller) writeAttr(controller, key, value);
 }
 
-void writeTree(H5::Group& root, const TreeData& t, const std::vector<std::string>& joint_names) {
-  H5::Group g = root.createGroup("tree");
+// /tree or /closest.
+void writeTree(H5::Group& root, const char* name, const TreeData& t, const std::vector<std::string>& joint_names) {
+  H5::Group g = root.createGroup(name);
   h5::writeVector(g, "parent", t.parent);
   h5::writeVector(g, "mode", t.mode);
   h5::writeVector(g, "t", t.t);
   h5::writeMatrix(g, "q", t.q, joint_names);
   h5::writeMatrix(g, "object_pose", t.object_pose, kPoseColumns);
+  if (t.cost_to_go.size() > 0) h5::writeVector(g, "cost_to_go", t.cost_to_go);
 }
 
 void writeProgress(H5::Group& root, const ProgressData& p) {
@@ -379,8 +384,12 @@ std::vector<char> buildImage(const fs::path& name, const ResultFile& r, const Re
     writePlan(root, r.plan, r.trajectory.joint_names);
     stage("plan");
     if (r.tree) {
-      writeTree(root, *r.tree, r.trajectory.joint_names);
+      writeTree(root, "tree", *r.tree, r.trajectory.joint_names);
       stage("tree");
+    }
+    if (r.closest) {
+      writeTree(root, "closest", *r.closest, r.trajectory.joint_names);
+      stage("closest");
     }
     writeProgress(root, r.progress);
     stage("progress");
@@ -630,19 +639,23 @@ PlanData readPlan(const H5::Group& root, long J) {
   return p;
 }
 
-TreeData readTree(const H5::Group& root, long J) {
+TreeData readTree(const H5::Group& root, const std::string& name, long J) {
   TreeData t;
-  const H5::Group g = root.openGroup("tree");
+  const H5::Group g = root.openGroup(name);
   t.parent = h5::readInt64s(g, "parent");
   t.mode = h5::readInt32s(g, "mode");
   t.t = h5::readVector(g, "t");
   t.q = h5::readMatrix(g, "q", J);
   t.object_pose = h5::readMatrix(g, "object_pose", 7);
   const std::size_t n = t.parent.size();
-  checkLength("/tree/mode", t.mode.size(), n);
-  checkLength("/tree/t", static_cast<std::size_t>(t.t.size()), n);
-  checkLength("/tree/q", static_cast<std::size_t>(t.q.rows()), n);
-  checkLength("/tree/object_pose", static_cast<std::size_t>(t.object_pose.rows()), n);
+  checkLength("/" + name + "/mode", t.mode.size(), n);
+  checkLength("/" + name + "/t", static_cast<std::size_t>(t.t.size()), n);
+  checkLength("/" + name + "/q", static_cast<std::size_t>(t.q.rows()), n);
+  checkLength("/" + name + "/object_pose", static_cast<std::size_t>(t.object_pose.rows()), n);
+  if (g.nameExists("cost_to_go")) {
+    t.cost_to_go = h5::readVector(g, "cost_to_go");
+    checkLength("/" + name + "/cost_to_go", static_cast<std::size_t>(t.cost_to_go.size()), n);
+  }
   return t;
 }
 
@@ -908,7 +921,8 @@ ResultFile readResultFile(const fs::path& path) {
     r.trajectory = readTrajectory(root);
     const long J = static_cast<long>(r.trajectory.joint_names.size());
     r.plan = readPlan(root, J);
-    if (root.nameExists("tree")) r.tree = readTree(root, J);
+    if (root.nameExists("tree")) r.tree = readTree(root, "tree", J);
+    if (root.nameExists("closest")) r.closest = readTree(root, "closest", J);
     r.progress = readProgress(root);
     return r;
   } catch (const InputError&) {

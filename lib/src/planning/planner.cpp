@@ -364,6 +364,7 @@ class Search {
     s.tree_nodes = static_cast<std::int64_t>(nodes_.size());
     if (best_node_ >= 0) out.path = std::move(best_.path);
     if (options_.save_tree) out.tree = tree();
+    if (best_node_ < 0) out.closest = closestToGoal();
     out.progress = progress_;
     return out;
   }
@@ -383,6 +384,23 @@ class Search {
     }
     solution.path = simulatePath(system_, start, edges);
     return solution;
+  }
+
+  // The nodes with the least cost to go, time left out: where the search got nearest the goal.
+  std::vector<TreeNode> closestToGoal() const {
+    constexpr std::size_t kClosest = 10;
+    std::vector<std::pair<double, std::size_t>> order;
+    order.reserve(nodes_.size());
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (nodes_[i].original < 0) order.emplace_back(nodes_[i].cost_to_go - options_.time_weight * nodes_[i].state.t, i);
+    const std::size_t kept = std::min(kClosest, order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(kept), order.end());
+    std::vector<TreeNode> closest;
+    for (std::size_t k = 0; k < kept; ++k) {
+      const Node& node = nodes_[order[k].second];
+      closest.push_back({node.parent, node.state.mode, node.state.t, node.state.q, node.state.object_pose, order[k].first});
+    }
+    return closest;
   }
 
   std::vector<TreeNode> tree() const {

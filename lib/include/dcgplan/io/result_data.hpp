@@ -143,6 +143,8 @@ struct TreeData {
   Eigen::VectorXd t;
   Eigen::MatrixXd q;            // Nn x J
   Eigen::MatrixXd object_pose;  // Nn x 7
+  // /closest only: the switches still needed plus 2/m x the cube's distance to the goal centre.
+  Eigen::VectorXd cost_to_go;
 };
 
 struct ProgressData {
@@ -196,6 +198,8 @@ struct ResultFile {
   TrajectoryData trajectory;
   PlanData plan;
   std::optional<TreeData> tree;  // --save-tree
+  // A run without a plan: the tree's nodes nearest the goal (at most 10), nearest first.
+  std::optional<TreeData> closest;
   ProgressData progress;
   std::optional<ExecutionData> execution;  // a trial of dcgplan execute
 };

@@ -53,7 +53,7 @@ class ResultWriteError : public std::runtime_error {
 
 struct ResultWriteOptions {
   // Called after each top-level part has been written to the temporary file, with its name
-  // ("/", "scenario", "world", "modes", "result", "trajectory", "plan", "tree", "progress") and
+  // ("/", "scenario", "world", "modes", "result", "trajectory", "plan", "tree", "closest", "progress") and
   // once more with "close" after the file was closed, before the rename. An exception thrown here
   // aborts the write like any I/O failure (for tests of the atomic write).
   std::function<void(std::string_view stage)> hook;

@@ -76,6 +76,9 @@ struct TreeNode {
   double t = 0.0;
   Eigen::VectorXd q;
   Pose object_pose = Pose::Identity();
+  // The mode switches still needed plus 2/m x the cube's horizontal distance to the goal centre
+  // (the informed selection's c without its time term); NaN where not computed.
+  double cost_to_go = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What a search counted.
@@ -191,6 +194,7 @@ struct PlanOutcome {
   SearchStatistics statistics;
   std::optional<PlannedPath> path;       // the best plan, when solved
   std::optional<std::vector<TreeNode>> tree;  // with PlannerOptions::save_tree
+  std::vector<TreeNode> closest;  // without a plan: the nodes nearest the goal (at most 10), nearest first
   std::vector<ProgressSample> progress;  // every 50 ms for 2 s, then once a second, and at the end (ProgressSchedule)
 };
 
