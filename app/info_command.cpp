@@ -128,6 +128,14 @@ void printJson(const ResultFile& r, const std::string& file) {
   for (std::size_t i = 0; i < r.result.outcome_names.size(); ++i) outcomes[r.result.outcome_names[i]] = r.result.outcome_counts[i];
   out["outcomes"] = outcomes;
   out["diagnosis"] = r.result.diagnosis;
+  // Where the search got nearest the goal, without a plan: mode, time and cost to go per node.
+  nlohmann::ordered_json closest = nlohmann::ordered_json::array();
+  if (r.closest)
+    for (std::size_t k = 0; k < r.closest->mode.size(); ++k)
+      closest.push_back({{"mode", r.modes.name[static_cast<std::size_t>(r.closest->mode[k])]},
+                         {"t", r.closest->t[static_cast<Eigen::Index>(k)]},
+                         {"cost_to_go", r.closest->cost_to_go.size() ? nlohmann::ordered_json(r.closest->cost_to_go[static_cast<Eigen::Index>(k)]) : nullptr}});
+  out["closest"] = closest;
   nlohmann::ordered_json torques = nlohmann::ordered_json::object();
   for (const verify::RobotTorques& robot : peaks) torques[robot.robot] = robot.computed ? nlohmann::ordered_json(robot.maxRatio()) : nullptr;
   out["torque_ratios"] = torques;
@@ -306,6 +314,14 @@ void printHuman(const ResultFile& r, const std::string& file) {
   printRunSummary(o, r, file);
   if (r.execution) printExecution(o, *r.execution);
   if (!r.result.diagnosis.empty()) o << "  why no plan: " << r.result.diagnosis << "\n";
+  if (r.closest && !r.closest->mode.empty()) {  // where the search got nearest the goal
+    const TreeData& c = *r.closest;
+    const Eigen::Vector3d cube = c.object_pose.row(0).head<3>().transpose();
+    const Eigen::Vector3d goal = (r.world.goal_position_min + r.world.goal_position_max) / 2;
+    o << "  nearest the goal: " << r.modes.name[static_cast<std::size_t>(c.mode[0])] << " at t = " << fixed(c.t[0], 2)
+      << " s, the cube " << fixed((cube - goal).head<2>().norm(), 3) << " m from the goal's centre (" << c.mode.size()
+      << " nodes in /closest; dcgplan view shows them)\n";
+  }
   printOutcomes(o, r.result);
   printBusiestModePairs(o, r);
   printTrajectory(o, r);
@@ -329,7 +345,7 @@ void addInfoCommand(CLI::App& app, CommandAction& action) {
                             "execution_time_s, first_solution_time_s, iterations, tree_nodes, controllers_simulated, "
                             "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, "
                             "first_execution_time_s, route_bound_s, max_torque_ratio, dcgplan_commit, preset, settings");
-  auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes, torque_ratios and diagnosis (why a run found no plan; \"\" when it found one)");
+  auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes, torque_ratios, diagnosis (why a run found no plan; \"\" when it found one) and closest (without a plan: the nodes nearest the goal, their mode, t and cost_to_go)");
   csv->excludes(json);
   cmd->callback([&action, options] {
     action = [options] {

@@ -136,8 +136,21 @@ PY
     fail "the diagnosis names neither the placement nor the grasp: $(grep 'why no plan' err)"
   expect 0 "$dcgplan" info limit.h5
   contains out "why no plan: the cube reached"
+  # ... and where the search got nearest the goal: /closest, nearest first, as info says.
+  contains out "nearest the goal: "
+  /usr/bin/python3 - limit.h5 <<'PY' || fail "/closest is not the nodes nearest the goal, nearest first"
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1]) as f:
+    c = f["/closest"]
+    cost = c["cost_to_go"][:]
+    assert 1 <= len(cost) <= 10 and np.all(np.diff(cost) >= 0), cost
+    assert c["q"].shape == (len(cost), f["/trajectory/q"].shape[1]) and c["object_pose"].shape == (len(cost), 7)
+    names = [n.decode() if isinstance(n, bytes) else n for n in f["/modes/name"][:]]
+    assert all(0 <= m < len(names) for m in c["mode"][:])
+PY
   expect 0 "$dcgplan" info limit.h5 --json
   contains out '"diagnosis": "the cube reached'
+  contains out '"closest": ['; contains out '"cost_to_go": '
   # No plan, nothing to export: exit 2, no folder made, no file.
   expect 2 "$dcgplan" export limit.h5 --joint-trajectory never; contains err "no trajectory to export"
   expect 2 "$dcgplan" export limit.h5 --csv never.csv; contains err "no trajectory to export"
