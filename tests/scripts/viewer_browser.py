@@ -16,6 +16,14 @@ Chromium (WebGL through SwiftShader) and checks what they show against the resul
   the lattice projects and not between; a label with each robot's and each surface's name on
   screen at its point, drawn, not overlapping; each robot in a tint of its own, shown in its label;
   the two Pandas of a scenario in two different tints;
+- goals with an orientation (an up face, a yaw range): the goal's label says them (in degrees);
+  the yaw range is a wedge on the goal box's floor whose drawn vertices span the range about the
+  support's normal and whose green shows inside those angles and not outside; the cube's faces
+  are marked, the up face's mark on top in green at the plan's end and not at its start; a goal
+  without either says "goal" and draws neither;
+- a run without a plan: the panel lists the nodes of /closest (mode, time) nearest first, the cube
+  drawn at the first; a click on the second entry draws the cube at its pose (red there on the
+  screen); a marker at each node's cube position; the run's diagnosis shown;
 - the timeline: one segment per run of a mode in /trajectory, each at least MIN_SEGMENT_PX wide,
   inside the timeline, none over another, each with a hover box giving its mode and its start and
   end times; a click on the final placement's segment shows the plan's end.
@@ -485,6 +493,254 @@ def check_timeline(browser, runs, label):
           ", ".join(f"{n} {a:.2f}–{b:.2f}" for n, a, b in runs))
 
 
+def text_of(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def rotation_of(q):
+    """The rotation matrix of a quaternion w x y z."""
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def goal_of(h5_path):
+    """/world/goal's box and orientation, its support's frame, and the cube's pose at the start and the end."""
+    with h5py.File(h5_path, "r") as f:
+        g = f["world/goal"].attrs
+        support = text_of(g.get("support", ""))
+        frame = np.eye(3)
+        if support:
+            frame = rotation_of(f["world/surfaces"][support].attrs["pose"][3:7])
+        poses = f["trajectory/object_pose"][()]
+        return {"min": g["position_min"][()], "max": g["position_max"][()], "support": support, "frame": frame,
+                "up_face": text_of(g.get("up_face", "")),
+                "yaw_range": g["yaw_range"][()] if "yaw_range" in g else None,
+                "size": f["world/object"].attrs["size"][()], "start": poses[0], "end": poses[-1]}
+
+
+def degrees_text(radians):
+    text = f"{np.degrees(radians):.1f}"
+    text = text[:-2] if text.endswith(".0") else text
+    return ("0" if text == "-0" else text) + "°"
+
+
+def greenness(pixels):
+    """How much greener than red and blue a patch is, on average (0–255)."""
+    p = pixels[..., :3].astype(float)
+    return float((p[..., 1] - np.maximum(p[..., 0], p[..., 2])).mean())
+
+
+def patch_at(image, point, half=3):
+    x, y = int(round(point["x"])), int(round(point["y"]))
+    return image[max(y - half, 0):y + half + 1, max(x - half, 0):x + half + 1]
+
+
+def check_goal(browser, work, h5_path, label):
+    """The goal's label says its up face and its yaw range in degrees, over the goal box; the yaw
+    range is a wedge on the goal box's floor from lo to hi about the support's normal (its drawn
+    vertices, and its green on the screen inside those angles and not outside); with an up face,
+    each face of the cube is marked and the up face's mark is on top at the plan's end, in green,
+    and not at the start."""
+    goal = goal_of(h5_path)
+    parts = []
+    if goal["up_face"]:
+        parts.append(f"{goal['up_face']} up")
+    if goal["yaw_range"] is not None:
+        lo, hi = goal["yaw_range"]
+        parts.append(f"yaw {degrees_text(lo)}–{degrees_text(hi)}")
+    want = "goal: " + ", ".join(parts) if parts else "goal"
+    open_page(browser, h5_path.replace(".h5", ".html"), "#t=0")
+    shown = browser.evaluate("[...document.querySelectorAll('#labels .label.goal')].map(e => ({text: e.textContent.trim(), "
+                             "visible: getComputedStyle(e).display !== 'none', "
+                             "r: (b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect())}))")
+    if check(len(shown) == 1, f"{label}: {len(shown)} goal labels"):
+        e = shown[0]
+        print(f"{label}: goal label {e['text']!r}")
+        check(e["text"] == want, f"{label}: the goal's label says {e['text']!r}, not {want!r}")
+        if goal["yaw_range"] is not None:
+            for end in goal["yaw_range"]:
+                check(f"{round(float(np.degrees(end)))}°" in e["text"], f"{label}: the goal's label lacks {np.degrees(end):.0f}°")
+        canvas = rect(browser, "document.querySelector('#view canvas')")
+        x0, y0, x1, y1 = e["r"]
+        top = (goal["min"] + goal["max"]) / 2
+        top[2] = goal["max"][2]
+        anchor = project(browser, top)
+        check(e["visible"] and x0 >= canvas[0] and y0 >= canvas[1] and x1 <= canvas[2] and y1 <= canvas[3],
+              f"{label}: the goal's label is not on the canvas ({e['r']})")
+        check(abs((x0 + x1) / 2 - anchor["x"]) < 3 and 0 <= anchor["y"] - y1 <= 12,
+              f"{label}: the goal's label at {[round(v) for v in e['r']]} is not over the goal box's top ({anchor['x']:.0f}, {anchor['y']:.0f})")
+        image_on = screenshot(browser, work, "goal_label_on.png")
+        click(browser, "show-labels")
+        image_off = screenshot(browser, work, "goal_label_off.png")
+        click(browser, "show-labels")
+        box = (slice(int(y0) + 1, int(y1) - 1), slice(int(x0) + 1, int(x1) - 1))
+        drawn = (np.abs(image_on[box].astype(int) - image_off[box].astype(int)).sum(axis=-1) > 30).mean()
+        check(drawn > 0.3, f"{label}: the goal's label is not drawn ({100 * drawn:.0f}% of its box changes)")
+    state = browser.evaluate("dcgplanViewer.goal()")
+    centre = (goal["min"] + goal["max"]) / 2
+    normal = goal["frame"][:, 2]
+    if goal["yaw_range"] is None:
+        check(state["wedge"] is None, f"{label}: a yaw wedge is drawn for a goal without a yaw range")
+    elif check(state["wedge"] is not None and len(state["wedge"]) >= 4, f"{label}: no yaw wedge drawn"):
+        lo, hi = goal["yaw_range"]
+        mid = (lo + hi) / 2
+        points = np.array(state["wedge"], float)
+        apex, arc = points[0], points[1:]
+        check(np.linalg.norm((apex - centre)[:2]) < 1e-4 and abs((apex - goal["min"]) @ normal) < 3e-3,
+              f"{label}: the wedge's apex {apex} is not at the goal box's centre {centre} on its floor")
+        local = (arc - apex) @ goal["frame"]  # in the support's frame
+        angles = mid + np.angle(np.exp(1j * (np.arctan2(local[:, 1], local[:, 0]) - mid)))
+        radii = np.hypot(local[:, 0], local[:, 1])
+        print(f"{label}: wedge {np.degrees(angles.min()):.2f}°–{np.degrees(angles.max()):.2f}° (yaw_range "
+              f"{np.degrees(lo):.2f}°–{np.degrees(hi):.2f}°), radius {radii.mean():.3f} m, {len(arc)} arc points")
+        check(np.abs(local[:, 2]).max() < 1e-5, f"{label}: the wedge is not flat on the support's plane")
+        check(abs(angles.min() - lo) < 1e-3 and abs(angles.max() - hi) < 1e-3,
+              f"{label}: the wedge spans {np.degrees(angles.min()):.2f}°–{np.degrees(angles.max()):.2f}°, "
+              f"not {np.degrees(lo):.2f}°–{np.degrees(hi):.2f}°")
+        radius = float(radii.mean())
+        check(radius >= 0.5 * min(goal["max"][:2] - goal["min"][:2]) - 1e-4, f"{label}: the wedge is {radius:.3f} m wide only")
+        # On the screen, close up and with the cube away (t = 0): green inside the angles, not outside.
+        browser.evaluate(f"dcgplanViewer.focus({apex[0]}, {apex[1]}, {apex[2]}, {2.5 * radius}); true")
+        show_at(browser, 0)
+        image = canvas_only(browser, screenshot(browser, work, f"{label.replace(' ', '_')}_wedge.png"))
+
+        def at(angle, fraction=0.6):
+            d = goal["frame"] @ np.array([np.cos(angle), np.sin(angle), 0.0])
+            return project(browser, apex + fraction * radius * d)
+        span = hi - lo
+        inside = [patch_at(image, at(a), 1) for a in (lo + 0.25 * span, mid, hi - 0.25 * span)]
+        outside = [patch_at(image, at(a), 1) for a in (lo - 0.6, hi + 0.6, mid + np.pi, mid + np.pi / 2)]
+        dark = lambda patch: float(patch[..., :3].astype(float).mean())
+        print(f"{label}: inside the wedge brightness {[round(dark(p)) for p in inside]}, greenness "
+              f"{[round(greenness(p)) for p in inside]}; outside brightness {[round(dark(p)) for p in outside]}")
+        # A dark green sector in the light green of the goal box.
+        check(all(greenness(p) > 20 for p in inside) and max(dark(p) for p in inside) < min(dark(p) for p in outside) - 30,
+              f"{label}: the wedge's dark green is not seen inside its angles and only there")
+        click(browser, "reset")
+    faces = {f["face"]: f for f in state["faces"]}
+    if not goal["up_face"] and goal["yaw_range"] is None:
+        check(not faces, f"{label}: the cube's faces are marked for a goal without an orientation")
+        return
+    check(sorted(faces) == sorted(["+x", "-x", "+y", "-y", "+z", "-z"]), f"{label}: the cube's faces marked are {sorted(faces)}")
+    check([f["face"] for f in state["faces"] if f["up"]] == ([goal["up_face"]] if goal["up_face"] else []),
+          f"{label}: the faces marked as the goal's are {[f['face'] for f in state['faces'] if f['up']]}")
+    if not goal["up_face"]:
+        return
+    # The face that points up at the end of the plan, from the file: the named one.
+    axes = {"+x": (0, 1), "-x": (0, -1), "+y": (1, 1), "-y": (1, -1), "+z": (2, 1), "-z": (2, -1)}
+    end_rotation = rotation_of(goal["end"][3:7])
+    up_in_file = max(axes, key=lambda k: axes[k][1] * end_rotation[:, axes[k][0]] @ normal)
+    check(up_in_file == goal["up_face"], f"{label}: the plan ends with {up_in_file} up, not {goal['up_face']}")
+    # The marks move with the cube: the up face's mark on top of it at the end (where the gripper
+    # that put it down still covers it from the camera), not at the start. On the screen at the
+    # start, close up: the top face shows its own mark's white letters, not the up face's tile.
+    t_end = browser.evaluate("dcgplanViewer.tEnd")
+    for moment, t, pose in (("end", t_end, goal["end"]), ("start", 0, goal["start"])):
+        show_at(browser, t)
+        marks = {f["face"]: f for f in browser.evaluate("dcgplanViewer.goal()")["faces"]}
+        mark = marks[goal["up_face"]]
+        facing = float(np.array(mark["normal"]) @ normal)
+        top_centre = pose[:3] + goal["size"][2] / 2 * normal
+        print(f"{label}: at the {moment} (t = {t:.2f} s) the {goal['up_face']} mark faces {np.round(mark['normal'], 3)} "
+              f"at {np.round(mark['centre'], 4)}")
+        if moment == "end":
+            check(facing > 0.99 and np.linalg.norm(np.array(mark["centre"]) - top_centre) < 2e-3,
+                  f"{label}: at the end the {goal['up_face']} mark faces {mark['normal']} at {mark['centre']}, not up at {top_centre}")
+            continue
+        check(facing < 0.5, f"{label}: at the start the {goal['up_face']} mark already faces up")
+        browser.evaluate(f"dcgplanViewer.focus({pose[0]}, {pose[1]}, {pose[2]}, {2.0 * max(goal['size'])}); true")
+        show_at(browser, t)
+        image = canvas_only(browser, screenshot(browser, work, f"{label.replace(' ', '_')}_faces_{moment}.png"))
+        _, box = cube_box(browser, pose, goal["size"])
+        patch = patch_at(image, project(browser, top_centre), 8).astype(int)
+        tile = ((patch[..., 1] > 1.4 * patch[..., 0]) & (patch[..., 1] > 1.3 * patch[..., 2]) & (patch[..., 1] > 90)).mean()
+        white = (patch.min(axis=-1) > 200).mean()
+        print(f"{label}: at the start, close up ({box[2] - box[0]:.0f} px wide), the cube's top is {100 * white:.0f}% "
+              f"white letters, {100 * tile:.0f}% the up face's green")
+        check(white > 0.03 and tile < 0.05, f"{label}: at the start the cube's top does not show its own mark "
+              f"({100 * white:.0f}% white, {100 * tile:.0f}% green)")
+        click(browser, "reset")
+    check(not page_errors(browser), f"{label}: errors on the page: {page_errors(browser)}")
+
+
+def check_closest(browser, work, h5_path, label):
+    """A run without a plan: the panel lists /closest's nodes (mode, time) nearest first, the
+    robots and the cube at the first; a click on the second shows the cube at its pose (drawn there,
+    red on the screen); a marker at each node's cube position; the run's diagnosis in the panel."""
+    with h5py.File(h5_path, "r") as f:
+        names = [text_of(n) for n in f["modes/name"][()]]
+        c = f["closest"]
+        nodes = {"mode": [names[m] for m in c["mode"][()]], "t": c["t"][()], "pose": c["object_pose"][()],
+                 "cost": c["cost_to_go"][()]}
+        diagnosis = text_of(f["result"].attrs.get("diagnosis", ""))
+        status = text_of(f["result"].attrs["status"])
+        size = f["world/object"].attrs["size"][()]
+    k = len(nodes["t"])
+    print(f"{label}: status {status}, {k} nodes nearest the goal: " +
+          ", ".join(f"{m} t={t:.2f} cost {c:.3f}" for m, t, c in zip(nodes["mode"], nodes["t"], nodes["cost"])))
+    check(2 <= k <= 10, f"{label}: /closest holds {k} nodes")
+    open_page(browser, h5_path.replace(".h5", ".html"), "#labels=0")
+    show_at(browser, 0)
+    rows = browser.evaluate("[...document.querySelectorAll('#closest-list button.node')].map(e => ({"
+                            "mode: e.querySelector('.mode').textContent, t: e.querySelector('.t').textContent, "
+                            "current: e.classList.contains('current'), "
+                            "r: (b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect())}))")
+    viewport = browser.evaluate("[window.innerWidth, window.innerHeight]")
+    check(len(rows) == k, f"{label}: the panel lists {len(rows)} nodes, /closest holds {k}")
+    for i, (row, mode, t) in enumerate(zip(rows, nodes["mode"], nodes["t"])):
+        check(row["mode"].endswith(f"({mode})") and row["t"] == f"t = {t:.2f} s",
+              f"{label}: entry {i + 1} says {row['mode']!r} {row['t']!r}, /closest has {mode} at t = {t:.2f} s")
+        x0, y0, x1, y1 = row["r"]
+        check(x1 > x0 and y1 > y0 and x0 >= 0 and y0 >= 0 and x1 <= viewport[0] and y1 <= viewport[1],
+              f"{label}: entry {i + 1} is not on the page ({row['r']})")
+    check([r["current"] for r in rows][:1] == [True] and sum(r["current"] for r in rows) == 1,
+          f"{label}: the first entry is not the one shown")
+    pose = browser.evaluate("dcgplanViewer.cubePose()")
+    check(np.abs(np.array(pose[:3]) - nodes["pose"][0][:3]).max() < 1e-4, f"{label}: the cube is drawn at {pose[:3]}, "
+          f"not at the first node's {nodes['pose'][0][:3]}")
+    state = browser.evaluate("dcgplanViewer.closest()")
+    markers = np.array([n["marker"] for n in state["nodes"]], float)
+    check(markers.shape == (k, 3) and np.abs(markers - nodes["pose"][:, :3]).max() < 1e-4,
+          f"{label}: the markers are not at the nodes' cube positions")
+    first = canvas_only(browser, screenshot(browser, work, "closest_first.png"))
+    if len(rows) >= 2:
+        x0, y0, x1, y1 = rows[1]["r"]
+        mouse(browser, "mouseMoved", (x0 + x1) / 2, (y0 + y1) / 2)
+        mouse(browser, "mousePressed", (x0 + x1) / 2, (y0 + y1) / 2, buttons=1)
+        mouse(browser, "mouseReleased", (x0 + x1) / 2, (y0 + y1) / 2)
+        browser.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))")
+        state = browser.evaluate("dcgplanViewer.closest()")
+        check(state["selected"] == 1, f"{label}: a click on the second entry shows node {state['selected']}")
+        current = browser.evaluate("[...document.querySelectorAll('#closest-list button.node')].map(e => e.classList.contains('current'))")
+        check(current[:2] == [False, True], f"{label}: after the click the highlighted entries are {current}")
+        pose = np.array(browser.evaluate("dcgplanViewer.cubePose()"), float)
+        want = nodes["pose"][1]
+        check(np.abs(pose[:3] - want[:3]).max() < 1e-4 and abs(abs(pose[3:] @ want[3:]) - 1) < 1e-4,
+              f"{label}: after the click the cube is drawn at {pose}, not at the second node's {want}")
+        mode_now = browser.evaluate("document.getElementById('mode-now').textContent")
+        check(f"node 2 of {k}" in mode_now and nodes["mode"][1] in mode_now, f"{label}: under the timeline: {mode_now!r}")
+        image = canvas_only(browser, screenshot(browser, work, "closest_second.png"))
+        centre, box = cube_box(browser, want, size)
+        check_cube(image, centre, box, f"{label}, second node")
+        moved = np.linalg.norm(nodes["pose"][1][:3] - nodes["pose"][0][:3])
+        changed = (np.abs(first.astype(int) - image.astype(int)).sum(axis=-1) > 30).sum()
+        print(f"{label}: the second node's cube is {100 * moved:.1f} cm from the first's; {changed} pixels change")
+        check(changed > 30, f"{label}: showing the second node changes nothing on the screen")
+    shown = browser.evaluate("(e => e ? {text: e.textContent, visible: e.offsetHeight > 0 && getComputedStyle(e).display !== 'none', "
+                             "r: (b => [b.left, b.top, b.right, b.bottom])(e.getBoundingClientRect())} : null)"
+                             "(document.getElementById('diagnosis'))")
+    print(f"{label}: diagnosis {diagnosis!r}")
+    check(bool(diagnosis), f"{label}: the file has no diagnosis to show")
+    if check(shown is not None, f"{label}: the panel has no diagnosis"):
+        x0, y0, x1, y1 = shown["r"]
+        check(shown["text"] == diagnosis and shown["visible"] and y0 >= 0 and y1 <= viewport[1] and x1 <= viewport[0],
+              f"{label}: the panel shows the diagnosis {shown['text']!r} (visible: {shown['visible']}, at {shown['r']}), "
+              f"the file says {diagnosis!r}")
+    check(not page_errors(browser), f"{label}: errors on the page: {page_errors(browser)}")
+
+
 def world_of(h5_path):
     with h5py.File(h5_path, "r") as f:
         robots = {}
@@ -603,6 +859,14 @@ def main():
         check(t1 > t0, f"benchmark 1: time does not advance while playing ({t0} -> {t1})")
         check_timeline(browser, mode_runs(os.path.join(work, "benchmark1.h5")), "benchmark 1")
         check(not page_errors(browser), f"benchmark 1: errors: {page_errors(browser)}")
+
+        # --- goals with an orientation: the label, the yaw wedge, the cube's faces
+        check_goal(browser, work, os.path.join(work, "goal_yaw_range.h5"), "goal yaw range")
+        check_goal(browser, work, os.path.join(work, "goal_up_face.h5"), "goal up face")
+        check_goal(browser, work, os.path.join(work, "benchmark1.h5"), "benchmark 1 goal")
+
+        # --- a run without a plan: the nodes nearest the goal
+        check_closest(browser, work, os.path.join(work, "failed.h5"), "no plan")
 
         # --- two Pandas of one URDF (white meshes): two tints, two labels
         pandas = os.path.join(work, "two_pandas.html")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # viewer_browser.sh DCGPLAN SOURCE_DIR WORK_DIR: dcgplan view and export end to end. Plans
-# benchmark 3 (one thread, seed 1) and benchmark 1, writes their pages (and the start state of
+# benchmark 3 (one thread, seed 1), benchmark 1, two goals with an orientation (an up face, a yaw
+# range) and a scenario without a solution (for 2 s), writes their pages (and the start state of
 # benchmark 3's scenario, and of two Pandas when the Panda's description is found: on
 # ROS_PACKAGE_PATH or in DCGPLAN_ROBOTS_DIR, by default the robots folder beside the source
 # tree), checks them in headless Chromium (viewer_browser.py), checks the .glb
@@ -22,12 +23,19 @@ start=$(date +%s%N)
 expect_rc 0 "$DCGPLAN" run "$SRC/scenarios/benchmark3.yaml" --threads 1 --seed 1 -o benchmark3.h5 --log-level warn
 expect_rc 0 "$DCGPLAN" run "$SRC/scenarios/benchmark1.yaml" --threads 1 --seed 1 -o benchmark1.h5 --log-level warn
 expect_rc 0 "$DCGPLAN" run "$SRC/scenarios/benchmark1.yaml" --threads 1 --seed 1 -o benchmark1_tree.h5 --save-tree --log-level warn
+# Goals with an orientation, and a run that finds no plan (its nodes nearest the goal in /closest).
+expect_rc 0 "$DCGPLAN" run "$SRC/tests/data/generality/goal_yaw_range.yaml" --threads 1 --seed 1 -o goal_yaw_range.h5 --log-level warn
+expect_rc 0 "$DCGPLAN" run "$SRC/tests/data/generality/goal_up_face.yaml" --threads 1 --seed 1 -o goal_up_face.h5 --log-level warn
+expect_rc 1 "$DCGPLAN" run "$SRC/tests/data/scenarios/enclosed_goal.yaml" --threads 1 --seed 1 --time-limit 2 -o failed.h5 --log-level warn
 planned=$(date +%s%N)
 
 expect_rc 0 "$DCGPLAN" view benchmark3.h5 -o benchmark3.html --verify
 expect_rc 0 "$DCGPLAN" view "$SRC/scenarios/benchmark3.yaml" -o benchmark3_start.html
 expect_rc 0 "$DCGPLAN" view benchmark1.h5 -o benchmark1.html
 expect_rc 0 "$DCGPLAN" view benchmark1_tree.h5 -o benchmark1_tree.html
+expect_rc 0 "$DCGPLAN" view goal_yaw_range.h5 -o goal_yaw_range.html
+expect_rc 0 "$DCGPLAN" view goal_up_face.h5 -o goal_up_face.html
+expect_rc 0 "$DCGPLAN" view failed.h5 -o failed.html
 # Two robots of one URDF with white meshes: the page must tell them apart.
 ROBOTS=${DCGPLAN_ROBOTS_DIR:-$SRC/../shared/robots}
 panda_path=$ROBOTS${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}

@@ -97,6 +97,59 @@ json sceneBounds(const AnimatedScene& scene) {
   return {{"center", {centre.x(), centre.y(), centre.z()}}, {"radius", std::max(0.5 * (hi - lo).norm(), 0.1)}};
 }
 
+// The goal region: its box, its label, and its orientation. The yaw range is drawn as a wedge in
+// the goal support's frame (the world's when any surface will do) around the box's centre on the
+// support's plane, a millimetre above it, wide enough to be seen around the cube resting there.
+json goalJson(const WorldData& world) {
+  const Eigen::Vector3d lo = world.goal_position_min, hi = world.goal_position_max, centre = 0.5 * (lo + hi);
+  json goal = {{"label", goalLabel(world)},
+               {"min", {lo.x(), lo.y(), lo.z()}},
+               {"max", {hi.x(), hi.y(), hi.z()}},
+               {"support", world.goal_support},
+               {"up_face", world.goal_up_face}};
+  goal["yaw_range"] = world.goal_yaw_range ? json{world.goal_yaw_range->x(), world.goal_yaw_range->y()} : json(nullptr);
+  Pose frame = Pose::Identity();
+  frame.translation() = Eigen::Vector3d(centre.x(), centre.y(), lo.z());
+  for (const SurfaceWorldData& s : world.surfaces) {
+    if (s.name != world.goal_support) continue;
+    const Pose top = fromPoseVector(s.pose);
+    const Eigen::Vector3d normal = top.linear().col(2);
+    frame.linear() = top.linear();
+    frame.translation() = centre - normal * normal.dot(centre - top.translation());
+  }
+  frame.translation() += 0.001 * frame.linear().col(2);
+  const Eigen::Vector3d extent = hi - lo;
+  const double radius = std::max(0.5 * std::min(extent.x(), extent.y()), 1.2 * world.object_size.maxCoeff());
+  goal["wedge"] = {{"pose", poseJson(frame)}, {"radius", radius}};
+  goal["top"] = {centre.x(), centre.y(), hi.z()};  // where the label is
+  return goal;
+}
+
+// A run without a plan: the nodes nearest the goal, each with its mode, time, cost to go and the
+// cube's pose, and every moving body's pose at each (as the frames' poses).
+json closestJson(const ResultFile& result, const AnimatedScene& scene) {
+  if (!result.closest || scene.node_poses.empty()) return nullptr;
+  const TreeData& closest = *result.closest;
+  json nodes = json::array();
+  for (std::size_t k = 0; k < scene.node_poses.size(); ++k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    const std::int32_t mode = k < closest.mode.size() ? closest.mode[k] : -1;
+    const bool known = mode >= 0 && static_cast<std::size_t>(mode) < result.modes.name.size();
+    const double cost = row < closest.cost_to_go.size() ? closest.cost_to_go[row] : std::nan("");
+    nodes.push_back({{"mode", mode},
+                     {"mode_name", known ? result.modes.name[static_cast<std::size_t>(mode)] : "mode " + std::to_string(mode)},
+                     {"mode_label", known ? modeLabel(result, static_cast<std::size_t>(mode)) : "mode " + std::to_string(mode)},
+                     {"t", numberOrNull(closest.t[row])},
+                     {"cost_to_go", numberOrNull(cost)},
+                     {"object_pose", poseJson(scene.node_poses[k].back())}});
+  }
+  std::vector<float> poses;  // [node][track][7]
+  for (const std::vector<Pose>& node : scene.node_poses) {
+    for (const Pose& pose : node) appendPose(poses, pose);
+  }
+  return {{"count", nodes.size()}, {"nodes", nodes}, {"poses", base64Of(poses)}};
+}
+
 json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOptions& options) {
   json data;
   data["title"] = options.title.empty() ? result.info.scenario_name : options.title;
@@ -181,6 +234,9 @@ json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOp
   } else {
     data["tree"] = nullptr;
   }
+  data["goal"] = goalJson(result.world);
+  data["diagnosis"] = result.result.diagnosis;
+  data["closest"] = closestJson(result, scene);
   data["bounds"] = sceneBounds(scene);
   return data;
 }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numbers>
@@ -246,6 +247,17 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
   scene.frame_samples = frameSamples(trajectory.t, options.frame_rate);
   for (const Eigen::Index row : scene.frame_samples) scene.frame_times.push_back(trajectory.t[row]);
   const std::size_t frames = scene.frame_samples.size();
+  // A run without a plan: the nodes nearest the goal, posed like the frames.
+  const TreeData* closest = result.closest && result.closest->t.size() > 0 ? &*result.closest : nullptr;
+  if (closest) {
+    const auto nodes = static_cast<Eigen::Index>(closest->t.size());
+    if (closest->q.rows() != nodes || closest->q.cols() != trajectory.q.cols())
+      fail("/closest/q", "is " + std::to_string(closest->q.rows()) + " x " + std::to_string(closest->q.cols()) + ", not " +
+                             std::to_string(nodes) + " x " + std::to_string(trajectory.q.cols()));
+    if (closest->object_pose.rows() != nodes || closest->object_pose.cols() != 7)
+      fail("/closest/object_pose", "has " + std::to_string(closest->object_pose.rows()) + " rows for " + std::to_string(nodes) + " nodes");
+    scene.node_poses.resize(static_cast<std::size_t>(nodes));
+  }
 
   // Robot links, posed by forward kinematics of their block of /trajectory/q.
   Eigen::Index offset = 0;
@@ -276,6 +288,13 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
         if (track >= 0) scene.tracks[static_cast<std::size_t>(track)][f] = data.link_pose[static_cast<std::size_t>(l)];
       }
     }
+    for (std::size_t k = 0; k < scene.node_poses.size(); ++k) {  // tracks are numbered in link order
+      const Eigen::VectorXd q = closest->q.row(static_cast<Eigen::Index>(k)).segment(offset, model.nq()).transpose();
+      kinematics::forwardKinematics(model, data, q, base);
+      for (int l = 0; l < model.numLinks(); ++l) {
+        if (link_track[static_cast<std::size_t>(l)] >= 0) scene.node_poses[k].push_back(data.link_pose[static_cast<std::size_t>(l)]);
+      }
+    }
     offset += model.nq();
   }
   if (offset != trajectory.q.cols())
@@ -287,6 +306,8 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
   scene.tracks.emplace_back(frames);
   for (std::size_t f = 0; f < frames; ++f)
     scene.tracks.back()[f] = poseOf(trajectory.object_pose.row(scene.frame_samples[f]).transpose());
+  for (std::size_t k = 0; k < scene.node_poses.size(); ++k)
+    scene.node_poses[k].push_back(poseOf(closest->object_pose.row(static_cast<Eigen::Index>(k)).transpose()));
   scene.bodies.push_back(std::move(object));
 
   // The static world: surfaces as slabs under their top face, obstacles, the goal region.
@@ -361,6 +382,24 @@ ResultFile startStateResult(const Scenario& scenario) {
   result.result.planning_time_s = result.result.execution_time_s = result.result.first_solution_time_s = std::nan("");
   result.trajectory = startTrajectory(result);
   return result;
+}
+
+std::string goalLabel(const WorldData& world) {
+  std::string orientation;
+  if (!world.goal_up_face.empty()) orientation = world.goal_up_face + " up";
+  if (world.goal_yaw_range) {
+    const auto degrees = [](double radians) {  // one decimal, none when it is 0
+      char text[32];
+      std::snprintf(text, sizeof text, "%.1f", radians * 180.0 / std::numbers::pi);
+      std::string out = text;
+      if (out.size() > 2 && out.compare(out.size() - 2, 2, ".0") == 0) out.resize(out.size() - 2);
+      if (out == "-0") out = "0";
+      return out + "\u00b0";
+    };
+    if (!orientation.empty()) orientation += ", ";
+    orientation += "yaw " + degrees(world.goal_yaw_range->x()) + "\u2013" + degrees(world.goal_yaw_range->y());
+  }
+  return orientation.empty() ? "goal" : "goal: " + orientation;
 }
 
 std::string modeLabel(const ResultFile& result, std::size_t index) {

@@ -62,6 +62,9 @@ struct AnimatedScene {
   std::vector<double> frame_times;          // strictly increasing, from the first sample's time
   std::vector<Eigen::Index> frame_samples;  // the /trajectory row shown at each frame
   std::vector<std::vector<Pose>> tracks;    // [track][frame]: world pose of a moving body
+  // A run without a plan: the moving bodies' world poses at each of result.closest's nodes
+  // (nearest the goal first), in the order of `tracks`; empty when the result has no /closest.
+  std::vector<std::vector<Pose>> node_poses;  // [node][track]
 };
 
 struct SceneOptions {
@@ -73,7 +76,8 @@ struct SceneOptions {
 std::vector<Eigen::Index> frameSamples(const Eigen::VectorXd& t, double frame_rate);
 
 // Throws InputError for a robot whose stored URDF does not rebuild, a visual mesh that does not
-// resolve or read, a trajectory whose columns do not fit the robots, or an empty trajectory.
+// resolve or read, a trajectory (or /closest) whose columns do not fit the robots, or an empty
+// trajectory.
 AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options = {});
 
 // The start state stored in /world as a trajectory of one sample at t = 0: the robots' start
@@ -89,6 +93,10 @@ ResultFile startStateResult(const Scenario& scenario);
 // A link drawn from its collision geometry is in this colour; the page also tints a robot's
 // white and grey visual meshes with it, so that two robots of one kind differ.
 Eigen::Vector3f robotColor(std::size_t robot_index);
+
+// The goal region's label: "goal", plus its orientation when the goal has one, e.g.
+// "goal: -z up, yaw 60°–80°" (the up face as the scenario names it, the yaw range in degrees).
+std::string goalLabel(const WorldData& world);
 
 // Readable name of mode `index`, e.g. "on table, −z face" or "A holds, −z face".
 std::string modeLabel(const ResultFile& result, std::size_t index);
