@@ -10,8 +10,7 @@
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/version.hpp"
-#include "dcgplan/view/export.hpp"
-#include "dcgplan/view/joint_trajectory.hpp"
+#include "dcgplan/view/products.hpp"
 #include "dcgplan/view/page.hpp"
 
 namespace dcgplan::app {
@@ -29,30 +28,20 @@ struct ExportOptions {
 
 int exportResult(const ExportOptions& o) {
   const ResultFile result = readResultFile(o.input);
-  // Everything is made before anything is written: bad input leaves no file behind.
-  std::vector<std::pair<std::string, std::string>> files;
-  if (!o.gltf.empty()) {
-    const view::AnimatedScene scene = view::buildScene(result, view::SceneOptions{o.frame_rate});
-    files.emplace_back(o.gltf, view::gltfBinary(scene, std::string("dcgplan ") + kVersion));
+  view::ExportTargets targets;
+  targets.gltf = o.gltf;
+  targets.csv = o.csv;
+  targets.joint_trajectory = o.joint_trajectory;
+  targets.rate = o.rate;
+  targets.frame_rate = o.frame_rate;
+  const auto files = view::exportFiles(result, targets, std::string("dcgplan ") + kVersion);
+  try {
+    view::writeExportFiles(files, targets);
+  } catch (const std::runtime_error& e) {
+    spdlog::error("{}", e.what());
+    return kExitFailed;
   }
-  if (!o.csv.empty()) files.emplace_back(o.csv, view::trajectoryCsv(result));
-  if (!o.joint_trajectory.empty()) {
-    for (auto& [name, text] : view::jointTrajectoryFiles(result, o.rate))
-      files.emplace_back((std::filesystem::path(o.joint_trajectory) / name).string(), std::move(text));
-    std::error_code ec;  // the folder only once everything is made
-    std::filesystem::create_directories(o.joint_trajectory, ec);
-    if (!std::filesystem::is_directory(o.joint_trajectory))
-      throw InputError(Diagnostic{o.joint_trajectory, 0, 0, "", "--joint-trajectory: not a folder, and it cannot be made one"});
-  }
-  for (const auto& file : files) {
-    try {
-      view::writeFileAtomically(file.first, file.second);
-    } catch (const std::runtime_error& e) {
-      spdlog::error("{}", e.what());
-      return kExitFailed;
-    }
-    spdlog::info("{:.2f} MB -> {}", static_cast<double>(file.second.size()) / 1e6, file.first);
-  }
+  for (const auto& [path, content] : files) spdlog::info("{:.2f} MB -> {}", static_cast<double>(content.size()) / 1e6, path.string());
   return kExitOk;
 }
 

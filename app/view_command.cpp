@@ -12,6 +12,7 @@
 #include "dcgplan/scenario/loader.hpp"
 #include "dcgplan/verify/verify.hpp"
 #include "dcgplan/view/page.hpp"
+#include "dcgplan/view/products.hpp"
 
 namespace dcgplan::app {
 
@@ -32,50 +33,34 @@ bool isHdf5File(const std::string& path) {
   return in.read(head, sizeof head) && std::equal(head, head + 8, kSignature);
 }
 
-std::string verdictOf(const verify::Report& report) {
-  if (report.ok()) return "OK: no violations";
-  std::string kinds;
-  for (int k = 0; k < verify::kNumViolationKinds; ++k) {
-    if (report.counts[k] == 0) continue;
-    kinds += (kinds.empty() ? "" : ", ") + std::string(verify::kindName(static_cast<verify::ViolationKind>(k)));
-  }
-  return "FAILED: " + std::to_string(report.totalViolations()) + " violating samples (" + kinds + ")";
-}
-
 int view(const ViewOptions& o) {
   const bool is_result = isHdf5File(o.input);
-  ResultFile result = is_result ? readResultFile(o.input) : view::startStateResult(loadScenario(o.input));
+  const ResultFile result = is_result ? readResultFile(o.input) : view::startStateResult(loadScenario(o.input));
   const bool no_trajectory = result.trajectory.size() == 0;
-  if (no_trajectory) {  // a run without a solution: its world at the start
+  if (no_trajectory && is_result)  // a run without a solution: its world at the start
     spdlog::warn("{} holds no trajectory (status {}): the page shows the start state", o.input, result.result.status);
-    result.trajectory = view::startTrajectory(result);
-  }
   view::PageOptions page;
   page.title = o.title;
   if (o.verify && is_result && !no_trajectory) {
     const verify::Report report = verify::verifyResult(result);
-    page.verdict = verdictOf(report);
+    page.verdict = verify::verdictLine(report);
     page.verdict_ok = report.ok();
   }
-  view::ThreeJs three;
+  std::string html;
   try {
-    three = view::loadThreeJs();
+    html = view::resultPage(result, page, o.frame_rate);
   } catch (const view::MissingDependency& e) {
     spdlog::error("{}", e.what());
     return kExitFailed;
   }
-  const view::AnimatedScene scene = view::buildScene(result, view::SceneOptions{o.frame_rate});
-  const std::string html = view::viewerPage(result, scene, three, page);
-  const std::string output =
-      o.output.empty() ? std::filesystem::path(o.input).stem().string() + ".html" : o.output;
+  const std::string output = o.output.empty() ? std::filesystem::path(o.input).stem().string() + ".html" : o.output;
   try {
     view::writeFileAtomically(output, html);
   } catch (const std::runtime_error& e) {
     spdlog::error("{}", e.what());
     return kExitFailed;
   }
-  spdlog::info("{} frames of {} bodies, {:.1f} MB -> {}", scene.frame_times.size(), scene.bodies.size(),
-               static_cast<double>(html.size()) / 1e6, output);
+  spdlog::info("{:.1f} MB -> {}", static_cast<double>(html.size()) / 1e6, output);
   return kExitOk;
 }
 

@@ -24,9 +24,9 @@ if(NOT pybind11_FOUND)
 endif()
 message(STATUS "dcgplan: the Python module for ${DCGPLAN_PYTHON} (pybind11 ${pybind11_VERSION})")
 
-pybind11_add_module(dcgplan_python MODULE src/module.cpp src/errors.cpp src/scenario.cpp src/result.cpp src/plan.cpp src/execute.cpp src/simulate.cpp src/arguments.cpp)
+pybind11_add_module(dcgplan_python MODULE src/module.cpp src/errors.cpp src/scenario.cpp src/result.cpp src/plan.cpp src/execute.cpp src/simulate.cpp src/view.cpp src/arguments.cpp)
 set_target_properties(dcgplan_python PROPERTIES OUTPUT_NAME dcgplan LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(dcgplan_python PRIVATE dcgplan::simulate dcgplan::execute dcgplan::run dcgplan::verify dcgplan::crosscheck dcgplan::io dcgplan::scenario dcgplan::modes dcgplan_warnings)
+target_link_libraries(dcgplan_python PRIVATE dcgplan::simulate dcgplan::execute dcgplan::run dcgplan::verify dcgplan::view dcgplan::crosscheck dcgplan::io dcgplan::scenario dcgplan::modes dcgplan_warnings)
 
 # The interpreter's folder for compiled packages relative to the install prefix: sysconfig's
 # platlib of its default scheme (lib/python3.X/site-packages; Debian's default scheme, posix_local,

@@ -1,6 +1,8 @@
 // Arguments read by name, with messages that name them.
 #include "arguments.hpp"
 
+#include <pybind11/stl.h>
+
 #include <algorithm>
 #include <cmath>
 

@@ -5,6 +5,7 @@
 
 namespace dcgplan::python {
 void bindSimulate(py::module_& m);  // simulate.cpp
+void bindView(py::module_& m);      // view.cpp
 }  // namespace dcgplan::python
 
 PYBIND11_MODULE(dcgplan, m) {
@@ -21,7 +22,8 @@ The library behind the `dcgplan` program, for Python:
 load_scenario / Scenario.from_yaml read a scenario (ScenarioError with FILE:LINE:COLUMN
 diagnostics for a bad one); plan searches as `dcgplan run` does, checks every plan with the
 verifier and returns a Result (numpy arrays); read_result reads a result file written by either;
-verify re-checks one as `dcgplan verify` does. Ctrl-C stops plan(): the result so far is written
+verify re-checks one as `dcgplan verify` does; view and export write its page and its exports as
+`dcgplan view` and `dcgplan export` do. Ctrl-C stops plan(): the result so far is written
 (status "interrupted"), then KeyboardInterrupt is raised with the result as its `result`.)";
   m.attr("__version__") = dcgplan::kVersion;
   dcgplan::python::bindErrors(m);
@@ -30,4 +32,5 @@ verify re-checks one as `dcgplan verify` does. Ctrl-C stops plan(): the result s
   dcgplan::python::bindPlan(m);
   dcgplan::python::bindExecute(m);
   dcgplan::python::bindSimulate(m);
+  dcgplan::python::bindView(m);
 }

@@ -12,4 +12,6 @@ endif()
 add_test(NAME python:pytest
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.sh "${DCGPLAN_PYTHON}" ${DCGPLAN_PYTHON_MODULE_DIR} ${module_built}
           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(python:pytest PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS python PROCESSORS 2)
+# The program too, for the tests that compare its files with the module's.
+set_tests_properties(python:pytest PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS python PROCESSORS 2
+                     ENVIRONMENT "DCGPLAN_EXECUTABLE=$<TARGET_FILE:dcgplan>")

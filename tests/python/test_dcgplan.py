@@ -1,5 +1,6 @@
 """The Python module dcgplan: scenarios, planning, result files, the verifier (docs/python.md)."""
 import os
+import subprocess
 import re
 import shutil
 import signal
@@ -371,6 +372,40 @@ def test_plan_takes_a_path_and_a_result_is_saved_afterwards(source_dir, tmp_path
 
 
 # --- result files ---------------------------------------------------------------------------
+
+def test_view_and_export_write_what_the_commands_write(solved, tmp_path):
+    # The same bytes as `dcgplan export` for the CSV and the driver's files; a page of the plan.
+    solved, _, *_ = solved
+    written = dcgplan.export(solved, csv=tmp_path / "traj.csv", joint_trajectory=tmp_path / "driver", rate=50)
+    assert [os.path.basename(p) for p in written] == ["traj.csv", "A.yaml", "A.csv", "B.yaml", "B.csv",
+                                                      "gripper_events.yaml", "gripper_events.csv"]
+    exe = os.environ.get("DCGPLAN_EXECUTABLE")
+    assert exe, "DCGPLAN_EXECUTABLE names the dcgplan program"
+    subprocess.run([exe, "export", solved.file, "--csv", str(tmp_path / "cli.csv"), "--joint-trajectory",
+                    str(tmp_path / "cli"), "--rate", "50"], check=True, capture_output=True)
+    assert (tmp_path / "traj.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+    for name in ["A.yaml", "B.csv", "gripper_events.csv"]:
+        assert (tmp_path / "driver" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    rows = (tmp_path / "traj.csv").read_text().splitlines()
+    assert len(rows) == len(solved.trajectory.t) + 1
+    page = dcgplan.view(solved.file, tmp_path / "plan.html", verify=True, title="my plan")
+    html = (tmp_path / "plan.html").read_text()
+    assert page == tmp_path / "plan.html" and "<title>my plan · dcgplan</title>" in html and "OK: no violations" in html
+    with pytest.raises(ValueError, match="give gltf=, csv= or joint_trajectory="):
+        dcgplan.export(solved)
+    with pytest.raises(OSError):
+        dcgplan.view(solved, tmp_path / "no" / "such" / "page.html")
+
+
+def test_export_of_a_result_without_a_plan_is_refused_and_writes_nothing(source_dir, tmp_path):
+    failed = dcgplan.plan(source_dir / "tests" / "data" / "scenarios" / "enclosed_goal.yaml", seed=1, threads=1, time_limit=0.5)
+    assert not failed.solved
+    with pytest.raises(dcgplan.InputError, match="no trajectory to export"):
+        dcgplan.export(failed, csv=tmp_path / "never.csv", joint_trajectory=tmp_path / "never")
+    assert list(tmp_path.iterdir()) == []
+    dcgplan.view(failed, tmp_path / "failed.html")  # its start, and the nodes nearest the goal
+    assert (tmp_path / "failed.html").stat().st_size > 0
+
 
 def test_read_result_refuses_what_is_not_a_result(tmp_path):
     not_hdf5 = tmp_path / "notes.h5"

@@ -843,6 +843,16 @@ const Violation* firstViolation(const Report& report) {
   return first;
 }
 
+std::string verdictLine(const Report& report) {
+  if (report.ok()) return "OK: no violations";
+  std::string kinds;
+  for (int k = 0; k < kNumViolationKinds; ++k) {
+    if (report.counts[k] == 0) continue;
+    kinds += (kinds.empty() ? "" : ", ") + std::string(kindName(static_cast<ViolationKind>(k)));
+  }
+  return "FAILED: " + std::to_string(report.totalViolations()) + " violating samples (" + kinds + ")";
+}
+
 std::string formatReport(const Report& report, std::size_t max_per_kind) {
   std::ostringstream out;
   out << format("checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu narrow-phase shape pairs) in %.3f s\n",

@@ -17,7 +17,7 @@ else()
 endif()
 
 dcgplan_module(view
-  SOURCES scene.cpp page.cpp gltf.cpp csv.cpp joint_trajectory.cpp
+  SOURCES scene.cpp page.cpp gltf.cpp csv.cpp joint_trajectory.cpp products.cpp
   DEPENDS dcgplan::core dcgplan::kinematics dcgplan::geometry dcgplan::scenario dcgplan::modes dcgplan::io Eigen3::Eigen)
 target_include_directories(dcgplan_view PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(dcgplan_view PRIVATE nlohmann_json::nlohmann_json)

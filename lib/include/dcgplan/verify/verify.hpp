@@ -149,5 +149,7 @@ const Violation* firstViolation(const Report& report);
 // Human-readable report: a summary line, then per kind the first `max_per_kind` runs and a count
 // of the rest.
 std::string formatReport(const Report& report, std::size_t max_per_kind = 5);
+// The verdict in one line: "OK: no violations", or "FAILED: N violating samples (kinds)".
+std::string verdictLine(const Report& report);
 
 }  // namespace dcgplan::verify
