@@ -393,6 +393,7 @@ TABLES = {
     "ompl-sst": lambda d: sst_claim(d, "ompl.csv"),
     "ompl-claim": lambda d: ompl_claim(d, "ompl.csv"),
     "generality": lambda d: generality_table(d, "generality.csv"),
+    "generality-1-10": lambda d: generality_table(d, "generality-1-10.csv"),
     "independent": lambda d: independent_table(d, "independent-verify.csv"),
 }
 
