@@ -135,3 +135,76 @@ TEST_CASE("files are written atomically and an unwritable target leaves nothing 
   CHECK_THROWS(view::writeFileAtomically(dir.path() / "folder", "x"));
   CHECK(dir.entries().size() == 2);
 }
+
+TEST_CASE("the goal's label names its orientation: the up face and the yaw range in degrees") {
+  WorldData world;
+  CHECK(view::goalLabel(world) == "goal");
+  world.goal_up_face = "-z";
+  CHECK(view::goalLabel(world) == "goal: -z up");
+  world.goal_yaw_range = Eigen::Vector2d(1.047, 1.396);
+  CHECK(view::goalLabel(world) == "goal: -z up, yaw 60\u00b0\u201380\u00b0");
+  world.goal_up_face.clear();
+  world.goal_yaw_range = Eigen::Vector2d(-0.2, 0.2);
+  CHECK(view::goalLabel(world) == "goal: yaw -11.5\u00b0\u201311.5\u00b0");
+  world.goal_yaw_range = Eigen::Vector2d(-1e-4, 3.0);
+  CHECK(view::goalLabel(world) == "goal: yaw 0\u00b0\u2013171.9\u00b0");
+}
+
+TEST_CASE("the page carries the goal's orientation: its label, the yaw range and the wedge's frame") {
+  testing::Synthetic s = testing::benchmark1Clean();
+  s.result.world.goal_up_face = "+x";
+  s.result.world.goal_yaw_range = Eigen::Vector2d(-0.5, 0.25);
+  const json goal = embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["goal"];
+  CHECK(goal["label"] == view::goalLabel(s.result.world));
+  CHECK(goal["up_face"] == "+x");
+  CHECK(goal["yaw_range"] == json{-0.5, 0.25});
+  const Eigen::Vector3d centre = 0.5 * (s.result.world.goal_position_min + s.result.world.goal_position_max);
+  const json& pose = goal["wedge"]["pose"];  // x y z qx qy qz qw, on the support's plane
+  CHECK(pose[0].get<double>() == Approx(centre.x()).margin(1e-6));
+  CHECK(pose[1].get<double>() == Approx(centre.y()).margin(1e-6));
+  CHECK(goal["wedge"]["radius"].get<double>() >= 1.2 * s.result.world.object_size.maxCoeff() - 1e-9);
+
+  s.result.world.goal_up_face.clear();
+  s.result.world.goal_yaw_range.reset();
+  const json plain = embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["goal"];
+  CHECK(plain["label"] == "goal");
+  CHECK(plain["yaw_range"].is_null());
+}
+
+TEST_CASE("a run without a plan: every moving body posed at each of /closest's nodes, listed on the page") {
+  testing::Synthetic s = testing::benchmark1Clean();
+  const TrajectoryData& tr = s.result.trajectory;
+  const Eigen::Index last = tr.t.size() - 1;
+  TreeData closest;
+  closest.parent = {-1, 0};
+  closest.mode = {tr.mode[static_cast<std::size_t>(last)], tr.mode[0]};
+  closest.t = Eigen::Vector2d(tr.t[last], tr.t[0]);
+  closest.q.resize(2, tr.q.cols());
+  closest.q << tr.q.row(last), tr.q.row(0);
+  closest.object_pose.resize(2, 7);
+  closest.object_pose << tr.object_pose.row(last), tr.object_pose.row(0);
+  closest.cost_to_go = Eigen::Vector2d(0.5, 1.25);
+  s.result.closest = closest;
+  s.result.result.diagnosis = "the cube was never put down inside the goal region";
+  const view::AnimatedScene scene = view::buildScene(s.result);
+  REQUIRE(scene.node_poses.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    REQUIRE(scene.node_poses[k].size() == scene.tracks.size());
+    const std::size_t frame = k == 0 ? scene.frame_times.size() - 1 : 0;  // the nodes are the last and the first sample
+    for (std::size_t track = 0; track < scene.tracks.size(); ++track)
+      CHECK(scene.node_poses[k][track].isApprox(scene.tracks[track][frame], 1e-12));
+  }
+  const json data = embeddedData(view::viewerPage(s.result, scene, view::ThreeJs{"", ""}, {}));
+  CHECK(data["diagnosis"] == s.result.result.diagnosis);
+  const json& nodes = data["closest"]["nodes"];
+  REQUIRE(nodes.size() == 2);
+  CHECK(nodes[0]["mode_name"] == s.result.modes.name[static_cast<std::size_t>(closest.mode[0])]);
+  CHECK(nodes[1]["t"] == tr.t[0]);
+  CHECK(nodes[1]["cost_to_go"] == 1.25);
+  CHECK(unbase64(data["closest"]["poses"]).size() == 2 * scene.tracks.size() * 7 * 4);
+
+  s.result.closest->q.conservativeResize(2, tr.q.cols() - 1);
+  CHECK_THROWS_WITH(view::buildScene(s.result), Catch::Contains("/closest/q"));
+  s.result.closest.reset();
+  CHECK(embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["closest"].is_null());
+}
