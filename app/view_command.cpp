@@ -38,7 +38,8 @@ int view(const ViewOptions& o) {
   const ResultFile result = is_result ? readResultFile(o.input) : view::startStateResult(loadScenario(o.input));
   const bool no_trajectory = result.trajectory.size() == 0;
   if (no_trajectory && is_result)  // a run without a solution: its world at the start
-    spdlog::warn("{} holds no trajectory (status {}): the page shows the start state", o.input, result.result.status);
+    spdlog::warn("{} holds no trajectory (status {}): the page shows the start state{}", o.input, result.result.status,
+                 result.closest ? " and the " + std::to_string(result.closest->mode.size()) + " nodes nearest the goal" : "");
   view::PageOptions page;
   page.title = o.title;
   if (o.verify && is_result && !no_trajectory) {

@@ -66,3 +66,6 @@ add_test(NAME viewer:browser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_browser.sh
           $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
 set_tests_properties(viewer:browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS viewer PROCESSORS 2)
+if(DCGPLAN_HAVE_ROBOTS)  # the two Pandas' page, told apart by their tints
+  set_tests_properties(viewer:browser PROPERTIES ENVIRONMENT "DCGPLAN_ROBOTS_DIR=${DCGPLAN_ROBOTS_DIR}")
+endif()

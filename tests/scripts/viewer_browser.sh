@@ -3,8 +3,8 @@
 # benchmark 3 (one thread, seed 1), benchmark 1, two goals with an orientation (an up face, a yaw
 # range) and a scenario without a solution (for 2 s), writes their pages (and the start state of
 # benchmark 3's scenario, and of two Pandas when the Panda's description is found: on
-# ROS_PACKAGE_PATH or in DCGPLAN_ROBOTS_DIR, by default the robots folder beside the source
-# tree), checks them in headless Chromium (viewer_browser.py), checks the .glb
+# ROS_PACKAGE_PATH or in DCGPLAN_ROBOTS_DIR, which CMake sets when the robots folder exists, and
+# then the page is required), checks them in headless Chromium (viewer_browser.py), checks the .glb
 # with the Khronos glTF validator and the CSV against /trajectory (h5py). Leaves the screenshots
 # in WORK_DIR (viewer_benchmark3.png is the README's picture). Chromium, the validator and
 # Pillow come from scripts/install-deps.sh; without them the test is skipped, under CI=true it fails.
@@ -37,7 +37,8 @@ expect_rc 0 "$DCGPLAN" view goal_yaw_range.h5 -o goal_yaw_range.html
 expect_rc 0 "$DCGPLAN" view goal_up_face.h5 -o goal_up_face.html
 expect_rc 0 "$DCGPLAN" view failed.h5 -o failed.html
 # Two robots of one URDF with white meshes: the page must tell them apart.
-ROBOTS=${DCGPLAN_ROBOTS_DIR:-$SRC/../shared/robots}
+# DCGPLAN_ROBOTS_DIR is set (by CMake) when the robots folder exists: then the page is required.
+ROBOTS=${DCGPLAN_ROBOTS_DIR:-}
 panda_path=$ROBOTS${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}
 for dir in ${panda_path//:/ }; do
   if [[ -f $dir/example-robot-data/robots/panda_description/urdf/panda.urdf ]]; then
@@ -46,7 +47,10 @@ for dir in ${panda_path//:/ }; do
     break
   fi
 done
-[[ -f two_pandas.html ]] || echo "the Panda's description is not on ROS_PACKAGE_PATH or in $ROBOTS: two Pandas not checked"
+if [[ ! -f two_pandas.html ]]; then
+  [[ -z $ROBOTS ]] || fail "the robots folder $ROBOTS holds no Panda (example-robot-data): two Pandas cannot be checked"
+  echo "no robots folder configured and no Panda on ROS_PACKAGE_PATH: two Pandas not checked"
+fi
 grep -qF "$(head -c 200 "${DCGPLAN_THREE_DIR:-/usr/share/javascript/three}/three.min.js")" benchmark1.html \
   || fail "the page does not embed three.js"
 grep -Eq '(src|href)="(https?:)?//' benchmark1.html && fail "the page loads something from the network"
