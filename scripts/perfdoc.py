@@ -150,6 +150,25 @@ def provenance(data):
                   "machine before / after [control steps/s]", "runs' pace, median [control steps per thread-s]"], out)
 
 
+def beside_previous(data, name):
+    """This version against the previous one, run after run on the same seeds (one thread)."""
+    out = []
+    for (scenario,), rows in by(read_rows(data, name), "scenario").items():
+        pairs = by(rows, "seed")
+        previous = {seed: next(r for r in rs if r["version"] == "previous") for (seed,), rs in pairs.items()}
+        this = {seed: next(r for r in rs if r["version"] == "this") for (seed,), rs in pairs.items()}
+        same = sum(previous[s]["execution_time_s"] == this[s]["execution_time_s"] and
+                   previous[s]["tree_nodes"] == this[s]["tree_nodes"] for s in previous)
+        ratios = [number(this[s]["planning_time_s"]) / number(previous[s]["planning_time_s"]) for s in previous]
+        out.append([benchmark_number(scenario), f"{same}/{len(pairs)}",
+                    median(stats([number(r["planning_time_s"]) for r in previous.values()])),
+                    median(stats([number(r["planning_time_s"]) for r in this.values()])), median(stats(ratios), 2),
+                    median(stats([number(r["execution_time_s"]) for r in previous.values()])),
+                    median(stats([number(r["execution_time_s"]) for r in this.values()]))])
+    return table(["benchmark", "the same plan (execution time and tree)", "planning, previous, median [s]", "this [s]",
+                  "this / previous, median of the runs", "execution, previous, median [s]", "this [s]"], out)
+
+
 def dcg_table(data, name):
     """Planning and execution per benchmark, the solved runs."""
     out = []
@@ -394,6 +413,7 @@ TABLES = {
     "ompl-claim": lambda d: ompl_claim(d, "ompl.csv"),
     "generality": lambda d: generality_table(d, "generality.csv"),
     "generality-1-10": lambda d: generality_table(d, "generality-1-10.csv"),
+    "beside-previous": lambda d: beside_previous(d, "beside-previous.csv"),
     "independent": lambda d: independent_table(d, "independent-verify.csv"),
 }
 
