@@ -206,6 +206,17 @@ TEST_CASE("a run without a plan is diagnosed: the step that never succeeded and 
                                   graph.mode(grasp).name + " -> " + graph.mode(start).name + "), ended in 4 attempts as follows: 75 %"));
     CHECK_THAT(d, Catch::Contains("25 % put the cube down on table outside the goal region (switched)"));
   }
+  SECTION("of two placements, the one whose attempts got under way, not the one a grasp's fingers always covered") {
+    std::vector<int> goal_placements;  // from the grasp mode into goal modes
+    for (int m : graph.neighbours(grasp))
+      if (std::find(system.goalModes().begin(), system.goalModes().end(), m) != system.goalModes().end()) goal_placements.push_back(m);
+    REQUIRE(goal_placements.size() >= 2);
+    const int covered = goal_placements[0], blocked = goal_placements[1];
+    const std::string d = run::diagnoseNoPlan(system, countsOf({{start, grasp, {{"switched", 5}}},
+                                                                {grasp, covered, {{"no_grasp", 40}, {"hopeless", 2}}},
+                                                                {grasp, blocked, {{"hopeless", 9}, {"collision", 1}}}}));
+    CHECK_THAT(d, Catch::Contains("(" + graph.mode(grasp).name + " -> " + graph.mode(blocked).name + "), ended in 10 attempts as follows: 90 %"));
+  }
   SECTION("nothing tried: said so") {
     const std::string d = run::diagnoseNoPlan(system, countsOf({}));
     CHECK_THAT(d, Catch::Contains("never tried"));

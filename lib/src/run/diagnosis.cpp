@@ -69,6 +69,13 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
     const auto it = row_of.find({from, to});
     return it == row_of.end() ? 0 : s.mode_pair_outcomes.row(it->second).cast<std::int64_t>().sum();
   };
+  // Attempts that got under way: a grasp that covers the face to put down (no_grasp) says nothing
+  // of the placement itself.
+  const int no_grasp = column("no_grasp");
+  const auto tried = [&](int from, int to) -> std::int64_t {
+    const auto it = row_of.find({from, to});
+    return attempts(from, to) - (it == row_of.end() || no_grasp < 0 ? 0 : s.mode_pair_outcomes(it->second, no_grasp));
+  };
 
   std::ostringstream out;
   std::vector<std::string> names;
@@ -82,7 +89,7 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
   }
 
   // The step to report: the last one (a placement into a goal mode from a reached grasp) when
-  // some was tried, the one tried most; else the first step of a shortest route to the goal that
+  // some was tried, the one whose attempts got under way most often (then the one tried most); else the first step of a shortest route to the goal that
   // never succeeded: from the reached mode closest to the goal, the step one mode closer, among
   // ties the one tried most. A goal mode reached (the start, or a placement outside the region)
   // is not the goal: the cube must also be put down inside the region.
@@ -92,7 +99,9 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
   bool last_step = false;
   for (const int m : reached)
     for (const int g : graph.neighbours(m))
-      if (is_goal(g) && graph.isGrasp(m) && (from < 0 || attempts(m, g) > attempts(from, to))) from = m, to = g, last_step = true;
+      if (is_goal(g) && graph.isGrasp(m) &&
+          (from < 0 || std::pair(tried(m, g), attempts(m, g)) > std::pair(tried(from, to), attempts(from, to))))
+        from = m, to = g, last_step = true;
   // Switches still needed from a reached mode: a goal mode reached outside the region (d = 0) must
   // be left and entered again, a grasp and a placement.
   const auto still_needed = [&](int m) { return distance[static_cast<std::size_t>(m)] == 0 ? 2 : distance[static_cast<std::size_t>(m)]; };
