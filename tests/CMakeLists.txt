@@ -25,7 +25,10 @@ function(dcgplan_test name)
     DCGPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DCGPLAN_ROBOTS_DIR="${DCGPLAN_ROBOTS_DIR}"
     DCGPLAN_PYTHON="${DCGPLAN_PYTHON}")
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}:")
+  # A name CTest cuts short (a ';' in it) matches no test case, and Catch then exits 0 having run
+  # nothing: that fails here.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}:"
+                       PROPERTIES FAIL_REGULAR_EXPRESSION "No test cases matched")
 endfunction()
 
 # dcgplan_count_allocations(TARGET): the test counts heap allocations (tests/common/allocation_counter.hpp);

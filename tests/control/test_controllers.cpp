@@ -199,7 +199,7 @@ TEST_CASE("placing a grasped cube on the table ends at rest within 0.5 mm / 0.5 
   CHECK((cube.translation() - carry.final_state.object_pose.translation()).head<2>().norm() < 2e-3);  // straight down
 }
 
-TEST_CASE("a placement corrects a tilt of 70 degrees; a face that points up is refused at once") {
+TEST_CASE("a placement corrects a tilt of 70 degrees, a face that points up is refused at once") {
   const Scenario scenario = benchmark(1);
   const System system(scenario);
   Worker worker(system);
@@ -264,7 +264,7 @@ void checkRefusedAtOnce(const Run& run, Outcome refusal) {
   CHECK(!tried.samples.empty());
 }
 
-TEST_CASE("a placement that would put the hand into the table is refused at once; without fail-fast it never switches") {
+TEST_CASE("a placement that would put the hand into the table is refused at once, without fail-fast it never switches") {
   // A's palm on +z, tilted 45 degrees: a side face that the fingers leave free can face down, but
   // the hand, wider than the cube, reaches past that face's plane.
   auto placeOnSide = [](bool fail_fast) {
@@ -286,7 +286,7 @@ TEST_CASE("a placement that would put the hand into the table is refused at once
   checkRefusedAtOnce(placeOnSide, Outcome::kHopeless);
 }
 
-TEST_CASE("a grasp whose hand would reach into the table under the cube is refused at once; without fail-fast it never switches") {
+TEST_CASE("a grasp whose hand would reach into the table under the cube is refused at once, without fail-fast it never switches") {
   // A's palm on the cube's -y face: the fingers close along x, and link 7 (4.5 cm in radius, rigid
   // with the tool) lies behind the palm, lower than the 3 cm half-height of the resting cube.
   auto graspFromSide = [](bool fail_fast) {
@@ -387,7 +387,7 @@ TEST_CASE("benchmark 2: an arm driven towards a target behind the wall stops at 
   CHECK(closest < scenario.controller.collision_margin + 0.02);  // it did get close: the barrier acted
 }
 
-TEST_CASE("a timed random motion moves at the limits to its target; the PD pull stops where its tail begins; both within every limit") {
+TEST_CASE("a timed random motion moves at the limits to its target, the PD pull stops where its tail begins, both within every limit") {
   Scenario scenario = benchmark(1);
   const State start = [&] {
     const System system(scenario);

@@ -284,7 +284,7 @@ TEST_CASE("tampered copies of a planned benchmark 1: both verifiers reject each 
   }
 }
 
-TEST_CASE("a goal with a yaw range as planned passes both verifiers; a range or an up face the cube misses fails both", "[crosscheck]") {
+TEST_CASE("a goal with a yaw range as planned passes both verifiers, a range or an up face the cube misses fails both", "[crosscheck]") {
   const std::filesystem::path good = testing::plannedResult("tests/data/generality/goal_yaw_range.yaml");
   const ResultFile original = readResultFile(good);
   REQUIRE(original.world.goal_yaw_range);

@@ -71,7 +71,7 @@ execute::Options options(int trials) {
 
 }  // namespace
 
-TEST_CASE("perturbations are named NAME=SIZE; bad ones are refused with the reason") {
+TEST_CASE("perturbations are named NAME=SIZE, bad ones are refused with the reason") {
   execute::Perturbation p;
   execute::setPerturbation("cube_position=0.02", p);
   execute::setPerturbation("cube_yaw=0.17", p);

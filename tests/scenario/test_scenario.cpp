@@ -159,7 +159,7 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
   documented(schema, "");
 }
 
-TEST_CASE("parameters given in the file replace the defaults; poses accept rpy or a quaternion") {
+TEST_CASE("parameters given in the file replace the defaults, poses accept rpy or a quaternion") {
   std::ifstream in(benchmark(1));
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   // A quarter turn about z, once as rpy and once as a quaternion.
@@ -242,7 +242,7 @@ TEST_CASE("planner.targets chooses the random controllers' targets (default info
   }
 }
 
-TEST_CASE("planner.preset: paper sets every choice to the paper's; keys next to it override the preset") {
+TEST_CASE("planner.preset: paper sets every choice to the paper's, keys next to it override the preset") {
   const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
   std::ifstream in(source / "tests" / "data" / "scenarios" / "one_arm.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -73,7 +73,7 @@ TEST_CASE("barriers and verifier exclude the same pairs for our arm") {
 }
 
 #ifdef DCGPLAN_TEST_ROBOTS
-TEST_CASE("barriers and verifier exclude the same pairs for two Pandas; link5 and the hand stay checked") {
+TEST_CASE("barriers and verifier exclude the same pairs for two Pandas, link5 and the hand stay checked") {
   setenv("ROS_PACKAGE_PATH", DCGPLAN_ROBOTS_DIR, 1);
   const auto file = std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "two_pandas.yaml";
   checkSamePairs(file);

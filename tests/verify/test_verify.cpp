@@ -216,7 +216,7 @@ TEST_CASE("a cube placed tilted, outside the surface or sliding is reported", "[
   CHECK(report.count(ViolationKind::kPlacementVelocity) == 151);
 }
 
-TEST_CASE("a cube carried rigidly by a gripper passes; a slipping one is reported", "[verify]") {
+TEST_CASE("a cube carried rigidly by a gripper passes, a slipping one is reported", "[verify]") {
   testing::Synthetic s = heldCube();
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));
@@ -295,7 +295,7 @@ TEST_CASE("a grasp may hold the cube anywhere the fingers reach, not only around
   CHECK_THAT(firstOf(through, ViolationKind::kGraspGeometry)->message, Catch::Contains("the tool frame is 6.0 mm outside the cube"));
 }
 
-TEST_CASE("a pick and place with the arm passes; a release from too high is a jump", "[verify]") {
+TEST_CASE("a pick and place with the arm passes, a release from too high is a jump", "[verify]") {
   const testing::Synthetic s = testing::pickAndPlace(0.0003);  // settles by 0.3 mm
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));
@@ -416,7 +416,7 @@ TEST_CASE("a 3000-sample trajectory of two moving arms passes", "[verify]") {
   CHECK(report.distance_evaluations > 0);
 }
 
-TEST_CASE("joint torques: within the effort limits passes; a lower limit is reported; the held cube's mass counts", "[verify]") {
+TEST_CASE("joint torques: within the effort limits passes, a lower limit is reported, the held cube's mass counts", "[verify]") {
   testing::Synthetic s = heldCube();
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));

@@ -72,7 +72,7 @@ TEST_CASE("link poses are the forward kinematics of the trajectory's joints at e
   CHECK(poseDistance(track.front(), track.back()) > 0.05);
 }
 
-TEST_CASE("the object follows /trajectory/object_pose; the static world is where /world puts it") {
+TEST_CASE("the object follows /trajectory/object_pose, the static world is where /world puts it") {
   testing::Synthetic s = testing::pickAndPlace();
   const ResultFile& r = s.result;
   const view::AnimatedScene scene = view::buildScene(r);
@@ -120,7 +120,7 @@ TEST_CASE("an empty trajectory or one that does not fit the robots is an input e
   CHECK_THROWS_WITH(view::buildScene(narrow), Catch::Contains("too few for robot B"));
 }
 
-TEST_CASE("visual geometry: shapes, origins and colours from <visual>; collision shapes where there is none") {
+TEST_CASE("visual geometry: shapes, origins and colours from <visual>, collision shapes where there is none") {
   const std::string urdf = R"(<robot name="r">
     <material name="blue"><color rgba="0 0 1 1"/></material>
     <link name="base">
@@ -182,7 +182,7 @@ TEST_CASE("the Panda's visual COLLADA meshes are read with their materials' colo
 }
 #endif
 
-TEST_CASE("a mesh obstacle is drawn with its stored triangles; a bad vertex index is an input error") {
+TEST_CASE("a mesh obstacle is drawn with its stored triangles, a bad vertex index is an input error") {
   testing::Synthetic s = testing::benchmark1Clean();
   ObstacleWorldData tetrahedron;
   tetrahedron.name = "tetra";
