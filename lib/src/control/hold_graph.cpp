@@ -26,7 +26,7 @@ HoldGraph::HoldGraph(const System& system) {
   const int surfaces = static_cast<int>(scenario.surfaces.size());
   const int robots = static_cast<int>(system.robots().size());
   held_offset_ = surfaces * 6;
-  neighbours_.resize(static_cast<std::size_t>(held_offset_ + robots * 18));
+  into_.resize(static_cast<std::size_t>(held_offset_ + robots * 18));
   const BoxObject& object = system.object();
   auto fits = [&](int robot, int palm, int closing) {
     return closing != BoxObject::axisOfFace(palm) && system.robot(robot).grasps.fit(BoxObject::axisOfFace(palm), closing).fits;
@@ -60,10 +60,7 @@ HoldGraph::HoldGraph(const System& system) {
 
 std::vector<int> HoldGraph::distancesTo(const std::vector<int>& targets) const {
   // Breadth first over the reversed edges.
-  std::vector<std::vector<int>> into(neighbours_.size());
-  for (std::size_t from = 0; from < neighbours_.size(); ++from)
-    for (int to : neighbours_[from]) into[static_cast<std::size_t>(to)].push_back(static_cast<int>(from));
-  std::vector<int> distance(neighbours_.size(), -1);
+  std::vector<int> distance(into_.size(), -1);
   std::deque<int> queue;
   for (int t : targets) {
     distance[static_cast<std::size_t>(t)] = 0;
@@ -72,7 +69,7 @@ std::vector<int> HoldGraph::distancesTo(const std::vector<int>& targets) const {
   while (!queue.empty()) {
     const int state = queue.front();
     queue.pop_front();
-    for (int before : into[static_cast<std::size_t>(state)])
+    for (int before : into_[static_cast<std::size_t>(state)])
       if (distance[static_cast<std::size_t>(before)] < 0) {
         distance[static_cast<std::size_t>(before)] = distance[static_cast<std::size_t>(state)] + 1;
         queue.push_back(before);

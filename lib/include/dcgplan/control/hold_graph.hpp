@@ -27,7 +27,7 @@ class HoldGraph {
   // closing axis).
   int resting(int surface, int face) const { return surface * 6 + face; }
   int held(int robot, int palm_face, int closing_axis) const { return held_offset_ + (robot * 6 + palm_face) * 3 + closing_axis; }
-  int size() const { return static_cast<int>(neighbours_.size()); }
+  int size() const { return static_cast<int>(into_.size()); }
 
   // Fewest switches from every state to one of `targets` (-1: never).
   std::vector<int> distancesTo(const std::vector<int>& targets) const;
@@ -36,10 +36,11 @@ class HoldGraph {
   std::vector<int> goalStates(const Scenario& scenario, int up_face) const;
 
  private:
-  void link(int from, int to) { neighbours_[static_cast<std::size_t>(from)].push_back(to); }
+  // Edges are kept reversed (into each state), the way distancesTo walks them.
+  void link(int from, int to) { into_[static_cast<std::size_t>(to)].push_back(from); }
 
   int held_offset_ = 0;
-  std::vector<std::vector<int>> neighbours_;  // directed
+  std::vector<std::vector<int>> into_;  // per state: the states with an edge into it
 };
 
 }  // namespace dcgplan::control
