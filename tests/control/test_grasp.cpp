@@ -58,6 +58,23 @@ std::string ourArmUrdf() {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// Our arm with its fingers on prismatic joints along x (the right one mimics the left, as grippers'
+// URDFs usually have them), from `lower` to `upper`: at value v the inner faces are at
+// x = +-(kInnerFace + v).
+std::string prismaticFingersUrdf(double lower, double upper) {
+  std::string urdf = ourArmUrdf();
+  const std::string limit = "<axis xyz=\"1 0 0\"/><limit lower=\"" + std::to_string(lower) + "\" upper=\"" + std::to_string(upper) +
+                            "\" velocity=\"0.1\" effort=\"10\"/>";
+  for (const std::string name : {"finger_left_mount", "finger_right_mount"}) {
+    const std::string fixed = "<joint name=\"" + name + "\" type=\"fixed\">";
+    const std::size_t at = urdf.find(fixed);
+    REQUIRE(at != std::string::npos);
+    const std::string mimic = name == "finger_right_mount" ? R"(<mimic joint="finger_left_mount" multiplier="-1"/>)" : "";
+    urdf.replace(at, fixed.size(), "<joint name=\"" + name + "\" type=\"prismatic\">" + limit + mimic);
+  }
+  return urdf;
+}
+
 // The message with which building the system refuses `scenario` (fails the test if it does not).
 std::string refusalOf(const Scenario& scenario) {
   try {
@@ -178,17 +195,7 @@ TEST_CASE("a tool frame turned the wrong way is named, with the axis the palm fa
 }
 
 TEST_CASE("fingers on joints of their own are named, with how to lock them") {
-  // Our arm with its fingers on prismatic joints (the right one mimics the left), as grippers'
-  // URDFs usually have them.
-  std::string urdf = ourArmUrdf();
-  const std::string limit = R"(<axis xyz="1 0 0"/><limit lower="-0.01" upper="0.01" velocity="0.1" effort="10"/>)";
-  for (const std::string name : {"finger_left_mount", "finger_right_mount"}) {
-    const std::string fixed = "<joint name=\"" + name + "\" type=\"fixed\">";
-    const std::size_t at = urdf.find(fixed);
-    REQUIRE(at != std::string::npos);
-    const std::string mimic = name == "finger_right_mount" ? R"(<mimic joint="finger_left_mount" multiplier="-1"/>)" : "";
-    urdf.replace(at, fixed.size(), "<joint name=\"" + name + "\" type=\"prismatic\">" + limit + mimic);
-  }
+  const std::string urdf = prismaticFingersUrdf(-0.01, 0.01);
   TempDir dir;
   const std::string urdf_path = dir.write("moving_fingers.urdf", urdf).string();
   const std::string arm = "urdf: ../../../scenarios/robots/iiwa14_gripper.urdf";
@@ -234,4 +241,99 @@ TEST_CASE("the closing direction is found from where the fingertips are: x for o
     CHECK(std::abs(closing_in_object[choice->closing_axis]) == Approx(1.0));
     CHECK(choice->tool_in_object.col(2).isApprox(-Eigen::Vector3d::UnitZ()));  // palm on +z: approach along -z
   }
+}
+
+namespace {
+
+// cube_50mm with that arm, the finger joint in `start` and `gripper` as given (YAML flow text).
+std::string movingFingersScenario(TempDir& dir, const std::string& gripper, const std::string& extra = "") {
+  // Fingers that open by 1 cm and close by 2 cm.
+  const std::string urdf_path = dir.write("moving_fingers.urdf", prismaticFingersUrdf(-0.02, 0.01)).string();
+  return cube50mmWith({{"urdf: ../../../scenarios/robots/iiwa14_gripper.urdf", "urdf: " + urdf_path},
+                       {"start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0]", "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.01]"},
+                       {"tool_link: tool", "tool_link: tool\n    gripper: " + gripper + extra}});
+}
+
+}  // namespace
+
+TEST_CASE("moving fingers are measured open and close until they touch the box, where the geometry says") {
+  TempDir dir;
+  const Scenario scenario = loadScenario(dir.write("moving.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01}")));
+  REQUIRE(scenario.robots[0].gripper);
+  const System system(scenario);
+  const int finger = 7;  // the robot's eighth coordinate
+  for (int r = 0; r < 2; ++r) {
+    const RobotSystem& robot = system.robot(r);
+    REQUIRE(robot.movingFingers());
+    CHECK(robot.finger_q == std::vector<int>{robot.offset + finger});
+    CHECK(robot.finger_bodies.size() == 2);  // the left finger and its mimic
+    REQUIRE(robot.grasps.canGraspAny());
+    // The 5 cm cube's sides at x = +-0.025 touch the inner faces at v = 0.025 - kInnerFace =
+    // -0.01: two thirds of the way from open (0.01) to the closed end (the lower limit, -0.02),
+    // for every fit alike (a cube).
+    int fits = 0;
+    for (int palm = 0; palm < 3; ++palm)
+      for (int closing = 0; closing < 3; ++closing) {
+        const GraspFit& fit = robot.grasps.fit(palm, closing);
+        if (!fit.fits) continue;
+        ++fits;
+        CHECK(fit.closing == Approx(2.0 / 3.0).margin(1e-4));
+      }
+    CHECK(fits == 6);
+  }
+  // Closed on the cube: only the finger coordinate moves, to where it touches; open: 0.01 kept
+  // 0.5 mm inside the limit.
+  Eigen::VectorXd q = system.startConfiguration(), closed = q;
+  system.closeFingers(0, 2, 0, closed);
+  CHECK(closed[finger] == Approx(0.025 - kInnerFace).margin(1e-5));
+  CHECK(closed[finger] >= 0.025 - kInnerFace - 1e-9);  // never into the cube
+  closed[finger] = q[finger];
+  CHECK(closed == q);
+  system.openFingers(0, q);
+  CHECK(q[finger] == Approx(0.01 - 0.0005));
+  CHECK(system.limitMargin()[finger] == 0.0005);
+  CHECK(system.limitMargin()[0] == 0.01);
+}
+
+TEST_CASE("moving fingers that would stop short of the box cannot grasp it, and the message says so") {
+  TempDir dir;
+  // Closed at 0: the inner faces stay at +-0.035, a centimetre from the 5 cm cube.
+  const Scenario scenario = loadScenario(dir.write("short.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01, closed: 0.0}")));
+  CHECK_THAT(refusalOf(scenario), Catch::Contains("no robot can grasp") && Catch::Contains("the moving fingers of A, B must leave that clearance open") &&
+                                      Catch::Contains("touch the box before they reach their closed end (gripper.closed)"));
+}
+
+TEST_CASE("a gripper entry is refused where it names no finger, a locked one, the tool's chain or values outside the limits") {
+  TempDir dir;
+  // The diagnostic about robots[0].gripper, which must be on its line.
+  const auto first = [&](const std::string& gripper, const std::string& extra = "") {
+    const std::string text = movingFingersScenario(dir, gripper, extra);
+    const std::size_t at = text.find("gripper: ");
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    try {
+      loadScenario(dir.write("bad.yaml", text));
+    } catch (const InputError& e) {
+      for (const Diagnostic& d : e.diagnostics()) {
+        if (d.key.rfind("robots[0].gripper", 0) != 0) continue;
+        CHECK(d.line == line);
+        CHECK(d.column > 0);
+        return d.key + ": " + d.message;
+      }
+      FAIL("no diagnostic about robots[0].gripper: " << e.what());
+    }
+    FAIL("accepted: " << gripper);
+    return std::string();
+  };
+  CHECK(first("{joints: [finger_left_mount], open: 0.01}", "\n    locked_joints: {finger_left_mount: 0.0}") ==
+        "robots[0].gripper.joints[0]: joint 'finger_left_mount' is also in locked_joints: a finger either moves or is locked");
+  CHECK(first("{joints: [nope], open: 0.01}") == "robots[0].gripper.joints[0]: the URDF has no joint 'nope'");
+  CHECK(first("{joints: [finger_right_mount], open: 0.01}") ==
+        "robots[0].gripper.joints[0]: joint 'finger_right_mount' has no coordinate of its own (fixed, locked or a mimic): name the joint it follows");
+  CHECK_THAT(first("{joints: [joint_7], open: 0.01}"), Catch::Contains("joint 'joint_7' moves the tool link 'tool'"));
+  CHECK(first("{joints: [finger_left_mount, finger_left_mount], open: 0.01}") == "robots[0].gripper.joints[1]: joint 'finger_left_mount' is named twice");
+  CHECK(first("{joints: [finger_left_mount], open: 0.05}") ==
+        "robots[0].gripper.open: 0.05 is outside the limits of joint 'finger_left_mount' [-0.02, 0.01]");
+  CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: [-0.02, 0.0]}") ==
+        "robots[0].gripper.closed: expected one closed value (the finger joint's), got 2");
+  CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: 0.01}") == "robots[0].gripper.closed: the fingers would not move: closed equals open");
 }

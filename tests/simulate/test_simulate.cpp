@@ -273,7 +273,7 @@ TEST_CASE("MuJoCo's phantom box-box contact is dropped: a cube at rest stays at 
   CHECK(flung.final_object_error_m > 0.005);
 }
 
-TEST_CASE("torques beyond the effort limits fail the check, and a robot without inertias is refused by name") {
+TEST_CASE("torques beyond the effort limits fail the check, a robot without inertias is refused by name, a mimic joint follows") {
   const ResultFile& plan = benchmark1Plan();
   SECTION("weak motors: the same plan needs more than they give") {
     ResultFile weak = plan;
@@ -303,19 +303,21 @@ TEST_CASE("torques beyond the effort limits fail the check, and a robot without 
       CHECK_THAT(e.diagnostics().front().message, Catch::Contains("robot B") && Catch::Contains("lacks <inertial>"));
     }
   }
-  SECTION("a mimic joint") {
+  SECTION("a mimic joint: no motor of its own, an equality holds it to the joint it follows") {
     ResultFile mimic = plan;
     mimic.world.robots[0].urdf = std::regex_replace(
         mimic.world.robots[0].urdf, std::regex("<joint name=\"finger_left_mount\" type=\"fixed\">"),
         "<joint name=\"finger_left_mount\" type=\"prismatic\"><axis xyz=\"1 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" "
-        "velocity=\"1\"/><mimic joint=\"joint_7\" multiplier=\"0.01\"/>");
+        "velocity=\"1\"/><mimic joint=\"joint_7\" multiplier=\"0.01\" offset=\"0.002\"/>");
     REQUIRE(mimic.world.robots[0].urdf != plan.world.robots[0].urdf);
-    try {
-      simulate::Simulation simulation(mimic, {});
-      FAIL("a mimic joint was accepted");
-    } catch (const InputError& e) {
-      CHECK_THAT(e.diagnostics().front().message, Catch::Contains("robot A: joint finger_left_mount mimics joint_7"));
-    }
+    simulate::Simulation simulation(mimic, {});
+    CHECK_THAT(simulation.mjcf(), Catch::Contains("<joint name=\"mimic/A/finger_left_mount\" joint1=\"A/finger_left_mount\" "
+                                                  "joint2=\"A/joint_7\" polycoef=\"0.002 0.01 0 0 0\"/>"));
+    CHECK_THAT(simulation.mjcf(), !Catch::Contains("<motor name=\"A/finger_left_mount\""));
+    const simulate::Report report = simulation.run();
+    INFO(simulate::reportText(report, "mimic"));
+    CHECK(report.ok());
+    CHECK(report.max_tracking_error_m <= 0.005);
   }
   SECTION("no trajectory") {
     ResultFile empty = plan;

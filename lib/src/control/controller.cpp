@@ -40,6 +40,7 @@ class Simulation {
   SimulationResult run() {
     SimulationResult result;
     w_.scene.forgetLastNormals();  // a controller simulates the same wherever it runs (re-simulation)
+    w_.fingers_closing = -1;
     const double kinematics_before = w_.kinematics_time_s, distance_before = w_.distance_time_s;
     const double horizon = controller_.duration > 0.0 ? std::min(controller_.duration, params_.horizon) : params_.horizon;
     const int max_steps = static_cast<int>(std::ceil(horizon / params_.dt - 1e-9));
@@ -88,6 +89,7 @@ class Simulation {
       ++result.statistics.control_steps;
     }
     result.final_state = state_;  // where it ended; a new state to go on from only when producesState
+    w_.fingers_closing = -1;
     result.statistics.kinematics_time_s = w_.kinematics_time_s - kinematics_before;
     result.statistics.distance_time_s = w_.distance_time_s - distance_before;
     return result;
@@ -132,7 +134,17 @@ class Simulation {
       }
     } else {
       w_.u_ref = -kTransitionDamping * state_.qd;
+      if (system_.movingFingers()) pullFingers();
     }
+  }
+
+  // Moving fingers in a transition: the PD pull towards where the mode and the target's phase
+  // send them (a random controller's target holds them already).
+  void pullFingers() {
+    system_.holdFingers(state_.mode, state_.grasp, w_.finger_setpoint);
+    model_->target()->moveFingers(context_, *model_->targetData(), w_.finger_setpoint);
+    for (int i : system_.fingerCoordinates())
+      w_.u_ref[i] = kPullKp * (w_.finger_setpoint[i] - state_.q[i]) - kPullKd * state_.qd[i];
   }
 
   bool solveStep() {

@@ -38,7 +38,32 @@ Eigen::Vector3d fingertipLine(const std::vector<geometry::PlacedShape>& gripper,
 
 }  // namespace
 
-GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_in_tool, const Eigen::Vector3d& box_size) {
+namespace {
+
+// The closing fraction at which moving fingers touch `box` (at `at`, in the frame `turn` takes the
+// tool frame to): the largest at which no finger shape reaches into it, by bisection; nothing when
+// they reach their closed end without touching.
+std::optional<double> closingToContact(const FingersAt& fingers, const Pose& turn, const geometry::ConvexShape& box, const Pose& at,
+                                       geometry::DistanceSolver& solver) {
+  auto gap = [&](double closing) {
+    double smallest = INFINITY;
+    for (const geometry::PlacedShape& s : fingers(closing))
+      smallest = std::min(smallest, solver.compute(box, at, geometry::ConvexShape(s.shape), turn * s.offset).distance);
+    return smallest;
+  };
+  if (gap(1.0) > kFingerContactTolerance) return std::nullopt;  // they close on nothing
+  double touching = 0.0, inside = 1.0;
+  while (inside - touching > 1e-6) {
+    const double mid = 0.5 * (touching + inside);
+    (gap(mid) >= 0.0 ? touching : inside) = mid;
+  }
+  return touching;
+}
+
+}  // namespace
+
+GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_in_tool, const Eigen::Vector3d& box_size,
+                             const FingersAt& fingers) {
   if (gripper_in_tool.empty()) return;
   double tip = -INFINITY;  // how far the gripper reaches along the approach axis (tool z)
   for (const geometry::PlacedShape& s : gripper_in_tool) tip = std::max(tip, geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()));
@@ -56,6 +81,7 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
   // Fingertips beside the centre line along both axes alike: the line through them may lie
   // between x and y. Then the fits are measured in a frame turned about z onto that line.
   std::vector<geometry::PlacedShape> gripper = gripper_in_tool;
+  Pose turn = Pose::Identity();  // tool frame to the frame the fits are measured in
   if (beside[0] == beside[1]) {
     const Eigen::Vector3d line = fingertipLine(gripper_in_tool, tip);
     const double angle = std::atan2(line.y(), line.x());
@@ -63,7 +89,6 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
     const double from_axis = std::remainder(angle, M_PI / 2);
     if (std::abs(from_axis) > kAxisAligned && line.allFinite()) {
       closing_direction_ = line;
-      Pose turn = Pose::Identity();
       turn.linear() = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       for (geometry::PlacedShape& s : gripper) s.offset = turn * s.offset;
     }
@@ -95,6 +120,11 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
         fit.offset = std::round(d * 1e6) / 1e6;  // micrometres: the same offset for the same geometry
         // Out far enough that the fingertips clear the face before the straight final approach.
         fit.pre_grasp = std::max(tuning::kPreGraspDistance, tip - (d - half) + tuning::kPreGraspFingerClearance);
+        if (fingers) {
+          const std::optional<double> contact = closingToContact(fingers, turn, box, at, solver);
+          fit.fits = contact.has_value();
+          fit.closing = contact.value_or(1.0);
+        }
         break;
       }
     }

@@ -23,7 +23,12 @@ namespace {
 // The scenario's world as the geometry module builds it (shared with the verifier).
 geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader& loader) {
   geometry::WorldLayout layout;
-  for (const RobotSpec& spec : scenario.robots) layout.robots.push_back({spec.name, spec.model.get(), spec.model->linkIndex(spec.tool_link)});
+  for (const RobotSpec& spec : scenario.robots) {
+    std::vector<int> fingers;
+    if (spec.gripper)
+      for (const std::string& joint : spec.gripper->joints) fingers.push_back(spec.model->jointIndex(joint));
+    layout.robots.push_back({spec.name, spec.model.get(), spec.model->linkIndex(spec.tool_link), std::move(fingers)});
+  }
   layout.object_name = scenario.object.name;
   layout.object_size = scenario.object.size;
   for (const SurfaceSpec& surface : scenario.surfaces) layout.surfaces.push_back({surface.name, surface.extent, surface.pose});
@@ -53,6 +58,24 @@ System::System(const Scenario& scenario)
     robot.nq = spec.model->nq();
     robot.bodies = world_.robots[r];
     robot.gripper = world_.grippers[r];
+    if (spec.gripper) {
+      const GripperSpec& fingers = *spec.gripper;
+      robot.finger_open = fingers.open;
+      robot.finger_closed_end.resize(fingers.open.size());
+      for (std::size_t i = 0; i < fingers.coordinates.size(); ++i) {
+        const int c = fingers.coordinates[i];
+        robot.finger_q.push_back(robot.offset + c);
+        finger_q_.push_back(robot.offset + c);
+        const Eigen::Index k = static_cast<Eigen::Index>(i);
+        // "contact": towards the limit farther from the opening.
+        const double lower = spec.position_lower[c], upper = spec.position_upper[c], open = fingers.open[k];
+        robot.finger_closed_end[k] = fingers.closed ? (*fingers.closed)[k] : (open - lower > upper - open ? lower : upper);
+      }
+      for (std::size_t b = 0; b < robot.bodies.bodies.size(); ++b)
+        if (!robot.model->rigidlyConnected(robot.bodies.body_link[b], robot.tool_link) &&
+            geometry::inHand(*robot.model, robot.bodies.body_link[b], robot.tool_link, layout.robots[r].finger_joints))
+          robot.finger_bodies.push_back(robot.bodies.bodies[b]);
+    }
     num_joints_ += robot.nq;
     for (const std::string& joint : spec.model->jointNames()) joint_names_.push_back(spec.name + "/" + joint);
     robots_.push_back(std::move(robot));
@@ -67,6 +90,15 @@ System::System(const Scenario& scenario)
   velocity_limit_ = stack(&RobotSpec::velocity_limit);
   acceleration_limit_ = stack(&RobotSpec::acceleration_limit);
   start_q_ = stack(&RobotSpec::start);
+  limit_margin_.resize(num_joints_);
+  is_finger_.assign(static_cast<std::size_t>(num_joints_), false);
+  for (const RobotSystem& r : robots_) {
+    for (int c = 0; c < r.nq; ++c) {
+      const bool prismatic = r.model->joint(r.model->coordinateJoints()[static_cast<std::size_t>(c)]).type == kinematics::JointType::kPrismatic;
+      limit_margin_[r.offset + c] = prismatic ? tuning::kPrismaticLimitMargin : tuning::kLimitMargin;
+    }
+    for (int i : r.finger_q) is_finger_[static_cast<std::size_t>(i)] = true;
+  }
   indexBodies();
 
   // Pairs that touch in the start state (a robot's base on the table) are never checked: the same
@@ -215,14 +247,37 @@ const char* approachAxisThatFits(const std::vector<geometry::PlacedShape>& hand,
 
 }  // namespace
 
-// The gripper's shapes in the tool frame (they are rigid to it: any configuration gives the same).
+// The gripper's shapes in the tool frame (rigid to it: any configuration gives the same, but for
+// moving fingers, which are measured open and, as they close, until they touch the box).
 void System::fitGrippers(const geometry::SceneDescription& scene) {
   std::string names;
   for (RobotSystem& robot : robots_) {
     kinematics::KinematicData data(*robot.model);
-    kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq));
-    robot.hand = geometry::gripperShapes(scene, robot.bodies, *robot.model, robot.tool_link, data);
-    robot.grasps = GripperGrasps(robot.hand, scenario_.object.size);
+    std::vector<int> finger_joints;
+    if (robot.spec->gripper)
+      for (const std::string& joint : robot.spec->gripper->joints) finger_joints.push_back(robot.model->jointIndex(joint));
+    // The robot's configuration with its fingers a fraction `closing` of the way to their closed end.
+    auto fingersAt = [&](double closing) {
+      Eigen::VectorXd q = start_q_;
+      closeFingersBy(robot, closing, q);
+      return q.segment(robot.offset, robot.nq).eval();
+    };
+    kinematics::forwardKinematics(*robot.model, data, fingersAt(0.0));
+    robot.hand = geometry::gripperShapes(scene, robot.bodies, *robot.model, robot.tool_link, data, finger_joints);
+    FingersAt fingers;
+    if (robot.movingFingers())
+      fingers = [&](double closing) {
+        kinematics::KinematicData at(*robot.model);
+        kinematics::forwardKinematics(*robot.model, at, fingersAt(closing));
+        const Pose tool_inverse = at.link_pose[static_cast<std::size_t>(robot.tool_link)].inverse();
+        std::vector<geometry::PlacedShape> shapes;
+        for (geometry::BodyId body : robot.finger_bodies) {
+          const Pose link_in_tool = tool_inverse * at.link_pose[static_cast<std::size_t>(linkOfBody(body))];
+          for (const geometry::PlacedShape& shape : scene.body(body).shapes) shapes.push_back({shape.shape, link_in_tool * shape.offset});
+        }
+        return shapes;
+      };
+    robot.grasps = GripperGrasps(robot.hand, scenario_.object.size, fingers);
     names += (names.empty() ? "" : ", ") + robot.spec->name;
   }
   if (std::none_of(robots_.begin(), robots_.end(), [](const RobotSystem& r) { return r.grasps.canGraspAny(); })) {
@@ -233,8 +288,12 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
             << " mm clearance (a box too large or too small for the fingers, or a robot without a gripper)";
     // Fingers on joints of their own (a gripper's prismatic fingers) are not rigid to the tool
     // link: the grasps need them locked at an opening that fits the box.
-    std::string moving, example;
+    std::string moving, example, gripping;
     for (const RobotSystem& robot : robots_) {
+      if (robot.movingFingers()) {
+        gripping += (gripping.empty() ? "" : ", ") + robot.spec->name;
+        continue;
+      }
       const std::vector<std::string> fingers = fingerJoints(*robot.model, robot.tool_link);
       if (fingers.empty()) continue;
       std::string list;
@@ -245,6 +304,9 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     if (!moving.empty())
       message << "; the fingers of " << moving << " move on joints of their own: dcgplan grasps with fixed fingers, so lock"
               << " those joints at an opening that fits the box (robots[i].locked_joints, e.g. {" << example << ": VALUE})";
+    if (!gripping.empty())
+      message << "; the moving fingers of " << gripping << " must leave that clearance open (gripper.open) and touch the box"
+              << " before they reach their closed end (gripper.closed)";
     // A tool frame turned the wrong way: the fingers would hold the box about another tool axis.
     std::string turned;
     for (const RobotSystem& robot : robots_)
@@ -254,6 +316,37 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
       message << "; the fingers of " << turned << " would hold it if the tool frame's z axis pointed that way:"
               << " the tool link's z must point out of the palm, between the fingers";
     throw InputError(scenario_.diagnosticAt("/object/size", message.str()));
+  }
+}
+
+void System::closeFingersBy(const RobotSystem& robot, double closing, Eigen::VectorXd& q) const {
+  for (std::size_t i = 0; i < robot.finger_q.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    // Inside the margin the joint limits keep (a finger open at its limit stops there).
+    const int j = robot.finger_q[i];
+    const double value = robot.finger_open[k] + closing * (robot.finger_closed_end[k] - robot.finger_open[k]);
+    q[j] = std::clamp(value, position_lower_[j] + limit_margin_[j], position_upper_[j] - limit_margin_[j]);
+  }
+}
+
+void System::openFingers(int r, Eigen::VectorXd& q) const { closeFingersBy(robot(r), 0.0, q); }
+
+void System::closeFingers(int r, int palm_axis, int closing_axis, Eigen::VectorXd& q) const {
+  const RobotSystem& holder = robot(r);
+  closeFingersBy(holder, holder.grasps.fit(palm_axis, closing_axis).closing, q);
+}
+
+void System::holdFingers(int mode, const Pose& grasp, Eigen::VectorXd& q) const {
+  const int holder = robotOfMode(mode);
+  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+    if (!robot(r).movingFingers()) continue;
+    if (r != holder) {
+      openFingers(r, q);
+      continue;
+    }
+    int palm_face = 0, closing_axis = 0;
+    graspFaces(grasp, robot(r).grasps, palm_face, closing_axis);
+    closeFingers(r, BoxObject::axisOfFace(palm_face), closing_axis, q);
   }
 }
 

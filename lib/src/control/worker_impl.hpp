@@ -45,6 +45,7 @@ struct Worker::Impl {
     s.placeStaticBodies(scene);
     excluded.reserve(64);
     u_ref.resize(s.numJoints());
+    finger_setpoint.resize(s.numJoints());
   }
 
   const System& system;
@@ -58,6 +59,8 @@ struct Worker::Impl {
   std::vector<qp::ActiveSide> warm;
   StepQp qp;
   Eigen::VectorXd c, u_ref;  // the QP's linear cost, the controller's reference input
+  Eigen::VectorXd finger_setpoint;  // where moving fingers are sent this step (their entries only)
+  int fingers_closing = -1;  // the robot whose moving fingers close on the object: they may touch it
 
   // --- per-step evaluation -------------------------------------------------------------------
 
@@ -86,6 +89,7 @@ struct Worker::Impl {
     excluded.clear();
     if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
     else excluded.push_back(orderedPair(system.objectBody(), system.surfaceBody(system.surfaceOfMode(state.mode))));
+    if (fingers_closing >= 0) geometry::appendHeldObjectPairs(system.robot(fingers_closing).finger_bodies, system.objectBody(), excluded);
     geometry::DistanceQuery query;
     query.activation_distance = system.scenario().controller.activation_distance;
     query.also_excluded = excluded;

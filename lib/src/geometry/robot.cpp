@@ -1,5 +1,6 @@
 #include "dcgplan/geometry/robot.hpp"
 
+#include <algorithm>
 #include <memory>
 
 namespace dcgplan::geometry {
@@ -48,20 +49,36 @@ void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinema
     scene.setPose(robot.bodies[i], data.link_pose[static_cast<std::size_t>(robot.body_link[i])]);
 }
 
-std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::KinematicModel& model, int tool_link) {
+bool inHand(const kinematics::KinematicModel& model, int link, int tool_link, std::span<const int> finger_joints) {
+  auto isFinger = [&](int joint) {
+    const kinematics::Joint& j = model.joint(joint);
+    const int driver = j.isMimic() ? j.mimic_of : joint;
+    return std::find(finger_joints.begin(), finger_joints.end(), driver) != finger_joints.end();
+  };
+  // Up from the link until the tool's rigid body: every movable joint on the way is a finger's.
+  for (int l = link; l >= 0; l = model.link(l).parent_link) {
+    if (model.rigidlyConnected(l, tool_link)) return true;
+    const int joint = model.link(l).parent_joint;
+    if (joint < 0 || (model.joint(joint).movable() && !isFinger(joint))) return false;
+  }
+  return false;
+}
+
+std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::KinematicModel& model, int tool_link,
+                                  std::span<const int> finger_joints) {
   std::vector<BodyId> out;
   for (std::size_t i = 0; i < robot.bodies.size(); ++i)
-    if (model.rigidlyConnected(robot.body_link[i], tool_link)) out.push_back(robot.bodies[i]);
+    if (inHand(model, robot.body_link[i], tool_link, finger_joints)) out.push_back(robot.bodies[i]);
   return out;
 }
 
 std::vector<PlacedShape> gripperShapes(const SceneDescription& description, const RobotBodies& robot,
                                        const kinematics::KinematicModel& model, int tool_link,
-                                       const kinematics::KinematicData& data) {
+                                       const kinematics::KinematicData& data, std::span<const int> finger_joints) {
   const Pose tool_inverse = data.link_pose[static_cast<std::size_t>(tool_link)].inverse();
   std::vector<PlacedShape> shapes;
   for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
-    if (!model.rigidlyConnected(robot.body_link[i], tool_link)) continue;
+    if (!inHand(model, robot.body_link[i], tool_link, finger_joints)) continue;
     const Pose link_in_tool = tool_inverse * data.link_pose[static_cast<std::size_t>(robot.body_link[i])];
     for (const PlacedShape& shape : description.body(robot.bodies[i]).shapes) shapes.push_back({shape.shape, link_in_tool * shape.offset});
   }

@@ -8,7 +8,7 @@ World buildWorld(const WorldLayout& layout, MeshLoader& loader) {
   SceneDescription& description = *world.description;
   for (const WorldLayout::Robot& robot : layout.robots) {
     world.robots.push_back(addRobot(description, *robot.model, robot.name + "/", loader));
-    world.grippers.push_back(robot.tool_link >= 0 ? gripperBodies(world.robots.back(), *robot.model, robot.tool_link)
+    world.grippers.push_back(robot.tool_link >= 0 ? gripperBodies(world.robots.back(), *robot.model, robot.tool_link, robot.finger_joints)
                                                   : std::vector<BodyId>{});
   }
   world.object = description.addBody({layout.object_name, {{Box{layout.object_size}, Pose::Identity()}}, false});

@@ -123,6 +123,8 @@ void checkSizes(const ResultFile& r) {
     if (robot.start.size() != 0 && robot.start.size() != n) sizeError(where + ": start must have one value per joint");
     if (robot.locked_values.size() != static_cast<Eigen::Index>(robot.locked_joints.size()))
       sizeError(where + ": locked_joints and locked_values differ in length");
+    if (robot.gripper_open.size() != static_cast<Eigen::Index>(robot.gripper_joints.size()))
+      sizeError(where + ": gripper_joints and gripper_open differ in length");
   }
   for (const ObstacleWorldData& o : r.world.obstacles) {
     if (o.shape != "box" && o.shape != "mesh") sizeError("/world/obstacles/" + o.name + ": shape must be box or mesh");
@@ -158,6 +160,8 @@ void writeWorld(H5::Group& root, const WorldData& world) {
     writeAttr(g, "effort_limit", r.effort_limit);
     writeAttr(g, "locked_joints", r.locked_joints);
     writeAttr(g, "locked_values", r.locked_values);
+    writeAttr(g, "gripper_joints", r.gripper_joints);
+    writeAttr(g, "gripper_open", r.gripper_open);
     writeAttr(g, "urdf_path", r.urdf_path);
     writeAttr(g, "package_paths", r.package_paths);
     writeAttr(g, "start", r.start);
@@ -472,6 +476,10 @@ RobotWorldData readRobotWorld(const H5::Group& g, const std::string& name) {
                                                    : Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   r.locked_joints = h5::readStringsAttr(g, "locked_joints");
   r.locked_values = h5::readDoublesAttr(g, "locked_values", static_cast<long>(r.locked_joints.size()));
+  if (h5::hasAttr(g, "gripper_joints")) {
+    r.gripper_joints = h5::readStringsAttr(g, "gripper_joints");
+    r.gripper_open = h5::readDoublesAttr(g, "gripper_open", static_cast<long>(r.gripper_joints.size()));
+  }
   r.urdf_path = h5::readStringAttr(g, "urdf_path");
   r.package_paths = h5::readStringsAttr(g, "package_paths");
   if (h5::hasAttr(g, "start")) r.start = h5::readDoublesAttr(g, "start");
@@ -702,6 +710,10 @@ WorldData makeWorldData(const Scenario& scenario) {
     for (const auto& [joint, value] : spec.locked_joints) {
       r.locked_joints.push_back(joint);
       r.locked_values[i++] = value;
+    }
+    if (spec.gripper) {
+      r.gripper_joints = spec.gripper->joints;
+      r.gripper_open = spec.gripper->open;
     }
     r.urdf_path = spec.urdf_path.string();
     for (const fs::path& p : scenario.package_paths) r.package_paths.push_back(p.string());

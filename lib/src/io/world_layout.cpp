@@ -30,4 +30,11 @@ geometry::WorldLayout storedWorldLayout(const WorldData& world,
   return layout;
 }
 
+geometry::WorldLayout::Robot storedRobotLayout(const RobotWorldData& robot, const kinematics::KinematicModel* model, int tool_link) {
+  geometry::WorldLayout::Robot out{robot.name, model, tool_link, {}};
+  for (const std::string& joint : robot.gripper_joints)
+    if (const std::optional<int> index = model->findJoint(joint)) out.finger_joints.push_back(*index);
+  return out;
+}
+
 }  // namespace dcgplan

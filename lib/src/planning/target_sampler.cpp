@@ -98,7 +98,8 @@ std::optional<Eigen::VectorXd> TargetSampler::uniformInMode(const control::State
   for (int draw = 0; draw < kUniformDraws; ++draw) {
     ++drawn_;
     for (int i = 0; i < system_.numJoints(); ++i)
-      target.q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
+      if (!system_.isFinger(i)) target.q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
+    system_.holdFingers(state.mode, state.grasp, target.q);
     if (control::satisfiesMode(system_, worker_, target)) return target.q;
     ++rejected_;
   }
@@ -113,7 +114,7 @@ Eigen::VectorXd TargetSampler::uniformSubset(const control::State& state, std::m
     if (!((subset >> r) & 1)) continue;
     const control::RobotSystem& robot = system_.robot(r);
     for (int i = robot.offset; i < robot.offset + robot.nq; ++i)
-      q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
+      if (!system_.isFinger(i)) q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
   }
   return q;
 }
@@ -329,6 +330,14 @@ bool TargetSampler::gripperNearObject(const control::State& state, int robot, st
 }
 
 std::optional<Eigen::VectorXd> TargetSampler::sample(const control::State& state, std::mt19937_64& rng) {
+  std::optional<Eigen::VectorXd> target = drawTarget(state, rng);
+  // Moving fingers: a random motion keeps them where the mode wants them (open, or closed on the
+  // held cube).
+  if (target && system_.movingFingers()) system_.holdFingers(state.mode, state.grasp, *target);
+  return target;
+}
+
+std::optional<Eigen::VectorXd> TargetSampler::drawTarget(const control::State& state, std::mt19937_64& rng) {
   if (mode_ == TargetSampling::kUniform) return uniformInMode(state, rng);
   const double choice = uniformIn(rng, 0.0, 1.0);
   Eigen::VectorXd q = state.q;

@@ -24,6 +24,7 @@ class TargetSampler {
   std::int64_t rejected() const { return rejected_; }  // ... of which violated their mode
 
  private:
+  std::optional<Eigen::VectorXd> drawTarget(const control::State& state, std::mt19937_64& rng);
   // The paper's target: every robot's joints uniform within the limits, drawn again until the
   // configuration satisfies the mode (control::satisfiesMode).
   std::optional<Eigen::VectorXd> uniformInMode(const control::State& state, std::mt19937_64& rng);

@@ -311,12 +311,12 @@ class ScenarioReader {
   }
 
   // One number for all joints, or one per joint.
-  Eigen::VectorXd perJoint(const std::string& pointer, int n, const std::string& what) {
+  Eigen::VectorXd perJoint(const std::string& pointer, int n, const std::string& what, const std::string& each = "actuated joint") {
     const json& node = at(pointer);
     if (node.is_number()) return Eigen::VectorXd::Constant(n, node.get<double>());
     if (static_cast<int>(node.size()) != n) {
-      error(pointer, "expected one " + what + " or " + std::to_string(n) + " (one per actuated joint), got " +
-                         std::to_string(node.size()));
+      error(pointer, "expected one " + what + (n == 1 ? " (the " + each + "'s)" : " or " + std::to_string(n) + " (one per " + each + ")") +
+                         ", got " + std::to_string(node.size()));
       return Eigen::VectorXd::Constant(n, 1.0);
     }
     Eigen::VectorXd values(n);
@@ -343,7 +343,58 @@ class ScenarioReader {
     }
     readLimits(pointer, robot);
     readStart(pointer, robot);
+    if (node.contains("gripper")) readGripper(pointer + "/gripper", robot);
     return robot;
+  }
+
+  // Moving fingers: independent movable joints off the chain to the tool link, with an opening and
+  // a closing inside their limits.
+  void readGripper(const std::string& pointer, RobotSpec& robot) {
+    const json& node = at(pointer);
+    const kinematics::KinematicModel& model = *robot.model;
+    GripperSpec gripper;
+    const json& joints = node["joints"];
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      const std::string name = joints[i].get<std::string>();
+      const std::string at_joint = pointer + "/joints/" + std::to_string(i);
+      const std::optional<int> joint = model.findJoint(name);
+      const auto coordinate = std::find(model.jointNames().begin(), model.jointNames().end(), name);
+      if (!joint) {
+        error(at_joint, "the URDF has no joint '" + name + "'");
+      } else if (robot.locked_joints.contains(name)) {
+        error(at_joint, "joint '" + name + "' is also in locked_joints: a finger either moves or is locked");
+      } else if (coordinate == model.jointNames().end()) {
+        error(at_joint, "joint '" + name + "' has no coordinate of its own (fixed, locked or a mimic): name the joint it follows");
+      } else if (const std::optional<int> tool = model.findLink(robot.tool_link);
+                 tool && model.isAncestor(model.joint(*joint).child_link, *tool)) {
+        error(at_joint, "joint '" + name + "' moves the tool link '" + robot.tool_link + "': fingers hang off the hand, beside the tool frame");
+      } else if (std::find(gripper.joints.begin(), gripper.joints.end(), name) != gripper.joints.end()) {
+        error(at_joint, "joint '" + name + "' is named twice");
+      } else {
+        gripper.joints.push_back(name);
+        gripper.coordinates.push_back(static_cast<int>(coordinate - model.jointNames().begin()));
+      }
+    }
+    if (gripper.joints.size() != joints.size()) return;
+    const int n = static_cast<int>(gripper.joints.size());
+    // Values inside the finger joints' limits: one for all of them, or one per joint.
+    auto values = [&](const std::string& key) {
+      Eigen::VectorXd v = perJoint(pointer + "/" + key, n, key + " value", "finger joint");
+      for (int i = 0; i < std::min<int>(n, static_cast<int>(v.size())); ++i) {
+        const int c = gripper.coordinates[static_cast<std::size_t>(i)];
+        if (v[i] < robot.position_lower[c] || v[i] > robot.position_upper[c])
+          error(pointer + "/" + key, formatNumber(v[i]) + " is outside the limits of joint '" + gripper.joints[static_cast<std::size_t>(i)] +
+                                         "' [" + formatNumber(robot.position_lower[c]) + ", " + formatNumber(robot.position_upper[c]) + "]");
+      }
+      return v;
+    };
+    gripper.open = values("open");
+    if (node.contains("closed") && !node["closed"].is_string()) {
+      gripper.closed = values("closed");
+      if (gripper.closed->size() == gripper.open.size() && (*gripper.closed - gripper.open).cwiseAbs().maxCoeff() < 1e-9)
+        error(pointer + "/closed", "the fingers would not move: closed equals open");
+    }
+    robot.gripper = std::move(gripper);
   }
 
   // Sets robot.urdf_path from a path relative to the scenario file, or package://NAME/... like the

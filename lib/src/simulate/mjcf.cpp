@@ -212,10 +212,17 @@ class Writer {
       if (j.type != kinematics::JointType::kContinuous && std::isfinite(j.limits.lower) && std::isfinite(j.limits.upper))
         body_ << " limited=\"true\" range=\"" << num(j.limits.lower) << " " << num(j.limits.upper) << "\"";
       body_ << "/>\n";
-      const double effort = robot_->effort[j.q_index];
-      actuators_ << "    <motor name=\"" << prefix << escaped(j.name) << "\" joint=\"" << prefix << escaped(j.name) << "\" gear=\"1\"";
-      if (std::isfinite(effort)) actuators_ << " ctrllimited=\"true\" ctrlrange=\"" << num(-effort) << " " << num(effort) << "\"";
-      actuators_ << "/>\n";
+      if (j.isMimic()) {
+        // No motor: an equality keeps it at multiplier * (the joint it follows) + offset.
+        equality_ << "    <joint name=\"mimic/" << prefix << escaped(j.name) << "\" joint1=\"" << prefix << escaped(j.name) << "\" joint2=\""
+                  << prefix << escaped(model.joint(j.mimic_of).name) << "\" polycoef=\"" << num(j.offset) << " " << num(j.multiplier)
+                  << " 0 0 0\"/>\n";
+      } else {
+        const double effort = robot_->effort[j.q_index];
+        actuators_ << "    <motor name=\"" << prefix << escaped(j.name) << "\" joint=\"" << prefix << escaped(j.name) << "\" gear=\"1\"";
+        if (std::isfinite(effort)) actuators_ << " ctrllimited=\"true\" ctrlrange=\"" << num(-effort) << " " << num(effort) << "\"";
+        actuators_ << "/>\n";
+      }
     }
     // The group's links: their mass properties combined, their shapes, the tool site.
     double mass = 0.0;
@@ -306,9 +313,7 @@ WorldModel buildWorldModel(const ResultFile& file) {
       refuse("robot", "robot " + rw.name + ": its URDF (" + (rw.urdf_path.empty() ? "stored" : rw.urdf_path) +
                           ") lacks <inertial> on a link a joint moves; simulate needs every moving link's mass and inertia");
     for (const kinematics::Joint& j : m.joints())
-      if (j.isMimic() && j.movable())
-        refuse("robot", "robot " + rw.name + ": joint " + j.name + " mimics " + m.joint(j.mimic_of).name +
-                            "; simulate does not model mimic joints (lock them in the scenario)");
+      if (j.isMimic() && j.movable()) r.mimics.push_back({rw.name + "/" + j.name, j.q_index, j.multiplier, j.offset});
     const std::optional<int> tool = m.findLink(rw.tool_link);
     if (!tool) refuse("robot", "robot " + rw.name + ": tool link '" + rw.tool_link + "' is not in its URDF");
     r.tool_link = *tool;
@@ -324,7 +329,7 @@ WorldModel buildWorldModel(const ResultFile& file) {
   geometry::WorldLayout layout = storedWorldLayout(w, [](const ObstacleWorldData& o, const std::string& why) {
     refuse("world", "obstacle " + o.name + ": " + why);
   });
-  for (const RobotModel& r : out.robots) layout.robots.push_back({r.world->name, r.model.get(), r.tool_link});
+  for (const RobotModel& r : out.robots) layout.robots.push_back(storedRobotLayout(*r.world, r.model.get(), r.tool_link));
   try {
     geometry::MeshLoader loader;
     out.bodies = geometry::buildWorld(layout, loader);

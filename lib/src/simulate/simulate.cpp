@@ -276,6 +276,7 @@ struct Simulation::Impl {
   // Indices into the MuJoCo model.
   struct RobotIndex {
     std::vector<int> qpos, dof, actuator;  // per actuated joint
+    std::vector<int> mimic_qpos, mimic_dof;  // per mimic joint (RobotModel::mimics)
     int site = -1, weld = -1;
     std::vector<int> gripper_geoms;
   };
@@ -368,6 +369,11 @@ Simulation::Simulation(ResultFile plan, Options options) : plan_(std::move(plan)
       ri.dof.push_back(m->jnt_dofadr[joint]);
       ri.actuator.push_back(id(mjOBJ_ACTUATOR, j));
     }
+    for (const detail::RobotModel::Mimic& mimic : r.mimics) {
+      const int joint = id(mjOBJ_JOINT, mimic.joint);
+      ri.mimic_qpos.push_back(m->jnt_qposadr[joint]);
+      ri.mimic_dof.push_back(m->jnt_dofadr[joint]);
+    }
     ri.site = id(mjOBJ_SITE, r.tool_site);
     ri.weld = id(mjOBJ_EQUALITY, "grasp/" + r.world->name);
     impl.robots.push_back(std::move(ri));
@@ -431,6 +437,11 @@ Report Simulation::run() const {
       for (int j = 0; j < rm.nq; ++j) {
         target->qpos[impl.robots[r].qpos[static_cast<std::size_t>(j)]] = q[rm.offset + j];
         if (qd) target->qvel[impl.robots[r].dof[static_cast<std::size_t>(j)]] = (*qd)[rm.offset + j];
+      }
+      for (std::size_t i = 0; i < rm.mimics.size(); ++i) {
+        const detail::RobotModel::Mimic& mimic = rm.mimics[i];
+        target->qpos[impl.robots[r].mimic_qpos[i]] = mimic.multiplier * q[rm.offset + mimic.coordinate] + mimic.offset;
+        if (qd) target->qvel[impl.robots[r].mimic_dof[i]] = mimic.multiplier * (*qd)[rm.offset + mimic.coordinate];
       }
     }
   };

@@ -276,7 +276,9 @@ class Verifier {
     geometry::WorldLayout layout = storedWorldLayout(world_, [&](const ObstacleWorldData& o, const std::string& why) {
       structure(o.name, "obstacle " + o.name + ": " + why);
     });
-    for (const RobotState& r : robots_) layout.robots.push_back({r.world->name, r.model.get(), r.tool_link});
+    // The hands as the bodies rigid to their tool links: moving fingers stay checked against the
+    // cube they hold (they may touch it, not reach into it).
+    for (const RobotState& r : robots_) layout.robots.push_back({r.world->name, r.model.get(), r.tool_link, {}});
     try {
       geometry::MeshLoader loader;
       bodies_ = geometry::buildWorld(layout, loader);

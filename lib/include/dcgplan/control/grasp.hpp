@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -19,7 +20,14 @@ struct GraspFit {
   bool fits = false;        // the box fits between the fingers with clearance
   double offset = 0.0;      // m: tool origin from the cube centre, along the palm face's outward normal
   double pre_grasp = 0.0;   // m: the pre-grasp pose lies this far farther out along that normal
+  // Moving fingers: how far they close, from open (0) towards their closed end (1), until they
+  // touch the box's side faces at this fit.
+  double closing = 0.0;
 };
+
+// Moving fingers in the tool frame at a closing fraction from open (0) to their closed end (1):
+// the shapes of the bodies the finger joints move.
+using FingersAt = std::function<std::vector<geometry::PlacedShape>(double closing)>;
 
 // How a robot's gripper can hold the box, derived from the collision geometry of the bodies rigidly
 // attached to its tool link (fingers, palm, flange) and from the box's size, never from a
@@ -32,7 +40,10 @@ class GripperGrasps {
  public:
   GripperGrasps() = default;
   // `gripper`: the shapes of the gripper's bodies with their poses in the tool frame.
-  GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size);
+  // `gripper`: the shapes of the gripper's bodies with their poses in the tool frame (moving
+  // fingers open). `fingers`, for moving fingers: where they are as they close; a fit then needs
+  // them to touch the box before their closed end (GraspFit::closing).
+  GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size, const FingersAt& fingers = {});
 
   const GraspFit& fit(int palm_axis, int closing_axis) const { return fits_[static_cast<std::size_t>(3 * palm_axis + closing_axis)]; }
   // The tool-frame axis along which the fingers close: x or y, whichever separates the fingertips
@@ -52,6 +63,7 @@ class GripperGrasps {
 
 // Clearances of the grasp geometry (m).
 inline constexpr double kGraspSideClearance = 0.003;  // box to fingers and palm while held
+inline constexpr double kFingerContactTolerance = 0.0005;  // moving fingers closed this near the box touch it
 inline constexpr double kGraspTipClearance = 0.005;   // fingertips above the face opposite the palm
 inline constexpr double kMinFingerOverlap = 0.02;     // fingers along the side faces (at most half the edge)
 

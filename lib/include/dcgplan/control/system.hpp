@@ -29,6 +29,13 @@ struct RobotSystem {
   std::vector<geometry::BodyId> gripper;  // bodies rigidly attached to the tool link
   std::vector<geometry::PlacedShape> hand;  // their shapes, posed in the tool frame
   GripperGrasps grasps;                   // how the gripper holds the scenario's box
+  // Moving fingers (robots[i].gripper), else all empty: their coordinates in the stacked joint
+  // vector, the bodies they move, their opening and the end they close towards (GraspFit::closing
+  // says how far they get).
+  std::vector<int> finger_q;
+  std::vector<geometry::BodyId> finger_bodies;
+  Eigen::VectorXd finger_open, finger_closed_end;
+  bool movingFingers() const { return !finger_q.empty(); }
 };
 
 class System {
@@ -51,6 +58,9 @@ class System {
   const Eigen::VectorXd& velocityLimit() const { return velocity_limit_; }
   const Eigen::VectorXd& accelerationLimit() const { return acceleration_limit_; }
   const Eigen::VectorXd& startConfiguration() const { return start_q_; }
+  // What the controllers keep from the position limits: kLimitMargin (rad), for a prismatic joint
+  // kPrismaticLimitMargin (m: a finger's whole stroke may be a few centimetres).
+  const Eigen::VectorXd& limitMargin() const { return limit_margin_; }
 
   std::shared_ptr<const geometry::SceneDescription> sceneDescription() const { return world_.description; }
   geometry::BodyId objectBody() const { return world_.object; }
@@ -95,6 +105,18 @@ class System {
            inGoalRegion(object_pose.translation(), margin) && yawInGoal(mode, object_pose.linear(), margin);
   }
 
+  // Moving fingers. Whether any robot has them, and their coordinates in the stacked joint vector.
+  bool movingFingers() const { return !finger_q_.empty(); }
+  const std::vector<int>& fingerCoordinates() const { return finger_q_; }
+  bool isFinger(int coordinate) const { return is_finger_[static_cast<std::size_t>(coordinate)]; }
+  // Robot r's fingers in `q` (stacked): open, or closed on the box held by a grasp whose palm is on
+  // a face of `palm_axis` with the fingers closing along `closing_axis`.
+  void openFingers(int robot, Eigen::VectorXd& q) const;
+  void closeFingers(int robot, int palm_axis, int closing_axis, Eigen::VectorXd& q) const;
+  // Where every robot's fingers belong in a mode: closed on the box (by `grasp`, the cube's pose in
+  // the tool frame) for the robot that holds it, open for the others. Writes only their entries.
+  void holdFingers(int mode, const Pose& grasp, Eigen::VectorXd& q) const;
+
   // Fault injection for tests: the controllers stop keeping these pairs apart (no barrier rows,
   // no collision failure), while the verifier, which builds its own scene, still checks them.
   // Call before making workers (their scenes take the matrix when made).
@@ -106,6 +128,8 @@ class System {
   void indexBodies();
   void excludePairsKeptApart();
   void fitGrippers(const geometry::SceneDescription& scene);
+  // Sets a robot's fingers in `q` a fraction `closing` of the way from open to their closed end.
+  void closeFingersBy(const RobotSystem& robot, double closing, Eigen::VectorXd& q) const;
   void findStartAndGoalModes();
 
   const Scenario& scenario_;
@@ -122,6 +146,9 @@ class System {
   std::vector<int> goal_modes_, goal_distance_;
   HoldGraph holds_;
   std::vector<int> hold_distance_;  // switches from every hold to the goal's up face (with one)
+  std::vector<int> finger_q_;       // all robots' finger coordinates
+  std::vector<bool> is_finger_;     // per coordinate
+  Eigen::VectorXd limit_margin_;
 };
 
 }  // namespace dcgplan::control

@@ -36,14 +36,21 @@ RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicM
 // Sets the poses of the robot's bodies from forward kinematics (data.link_pose).
 void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicData& data);
 
-// The bodies of the gripper: every link rigidly attached to `tool_link` (fingers, palm, flange).
-std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::KinematicModel& model, int tool_link);
+// Whether `link` belongs to the hand of `tool_link`: it is rigidly attached to the tool link, or
+// hangs off the hand through finger joints only (`finger_joints`: joint indices of the model, the
+// moving fingers of a gripper; their mimics count as finger joints too).
+bool inHand(const kinematics::KinematicModel& model, int link, int tool_link, std::span<const int> finger_joints = {});
+
+// The bodies of the gripper: every link of the hand (inHand: palm, flange, fingers).
+std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::KinematicModel& model, int tool_link,
+                                  std::span<const int> finger_joints = {});
 
 // The shapes of the gripper's bodies (those of gripperBodies) in the tool link's frame, from the
-// link poses of any configuration in `data` (the bodies are rigid to the tool link).
+// link poses in `data` (rigid to the tool link, but for moving fingers: they are where `data`
+// puts them).
 std::vector<PlacedShape> gripperShapes(const SceneDescription& description, const RobotBodies& robot,
                                        const kinematics::KinematicModel& model, int tool_link,
-                                       const kinematics::KinematicData& data);
+                                       const kinematics::KinematicData& data, std::span<const int> finger_joints = {});
 
 // Pairs (gripper body, object) to pass as DistanceQuery::also_excluded while the gripper holds the
 // object. Appends to `out` (no allocation when it has capacity).

@@ -29,6 +29,7 @@ struct WorldLayout {
     std::string name;
     const kinematics::KinematicModel* model = nullptr;
     int tool_link = -1;  // the gripper is every body rigidly attached to it
+    std::vector<int> finger_joints;  // and the fingers these joints move (joint indices of the model)
   };
   struct Surface {
     std::string name;
@@ -50,7 +51,7 @@ struct WorldLayout {
 struct World {
   std::shared_ptr<SceneDescription> description;
   std::vector<RobotBodies> robots;         // per robot of the layout
-  std::vector<std::vector<BodyId>> grippers;  // per robot: the bodies rigidly attached to its tool link
+  std::vector<std::vector<BodyId>> grippers;  // per robot: its hand's bodies (geometry::gripperBodies)
   BodyId object = 0;
   std::vector<BodyId> surfaces, obstacles;  // per surface, per obstacle of the layout
 

@@ -24,6 +24,9 @@ struct RobotWorldData {
   Eigen::VectorXd effort_limit;
   std::vector<std::string> locked_joints;
   Eigen::VectorXd locked_values;
+  // Moving fingers (robots[i].gripper): the finger joints and their opening; empty without.
+  std::vector<std::string> gripper_joints;
+  Eigen::VectorXd gripper_open;
   std::string urdf_path;  // absolute, as resolved
   std::vector<std::string> package_paths;
   std::string urdf;  // the URDF text

@@ -20,6 +20,17 @@
 
 namespace dcgplan {
 
+// A gripper whose fingers move on joints of their own (robots[i].gripper): they open for the
+// approach and close on the object in a grasp, as joints of the controllers' QP.
+struct GripperSpec {
+  std::vector<std::string> joints;  // independent finger joints; their mimics follow them
+  std::vector<int> coordinates;     // their entries in the robot's configuration (start, limits)
+  Eigen::VectorXd open;             // one value per finger joint
+  // Where the fingers are sent to close; they stop where they touch the object. Nothing:
+  // "contact", towards the limit farther from `open` (fingers that close until they touch).
+  std::optional<Eigen::VectorXd> closed;
+};
+
 struct RobotSpec {
   std::string name;
   std::filesystem::path urdf_path;  // absolute
@@ -29,6 +40,7 @@ struct RobotSpec {
   std::shared_ptr<const kinematics::KinematicModel> model;  // locked joints already applied
   Eigen::VectorXd start;                 // one value per actuated joint (model->nq())
   std::map<std::string, double, std::less<>> locked_joints;
+  std::optional<GripperSpec> gripper;  // moving fingers; without it any fingers are rigid (locked)
   // Limits per actuated joint as the planner uses them.
   Eigen::VectorXd position_lower, position_upper, velocity_limit, acceleration_limit;
   // Joint torque (force) limits: the URDF's effort, or limits.effort; +inf where neither gives one.

@@ -79,6 +79,9 @@ class TargetConstraint : public ConstraintModel {
   virtual TargetAssessment assess(const StepContext&, ConstraintData&) const = 0;
   // Switches `state` into the target mode, without a jump.
   virtual void enter(const StepContext&, State& state) const = 0;
+  // Moving fingers: where this phase sends them, over the mode's (System::holdFingers) in
+  // `setpoint`; a grasp closes them before it holds, a placement opens them before it lets go.
+  virtual void moveFingers(const StepContext&, const ConstraintData&, Eigen::VectorXd& /*setpoint*/) const {}
 };
 
 // The typed side of a model: its data class, cast here once.

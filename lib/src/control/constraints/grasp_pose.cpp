@@ -75,7 +75,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
     failure = Outcome::kUnreachable;
     return nullptr;
   }
-  return std::unique_ptr<GraspPose>(new GraspPose(to_mode, taker, holder, *choice));
+  return std::unique_ptr<GraspPose>(new GraspPose(to_mode, face, taker, holder, *choice));
 }
 
 std::unique_ptr<ConstraintData> GraspPose::createData(const System& system) const {
@@ -144,9 +144,33 @@ TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& m
   } else if (position < params.switch_position_tolerance && angle < params.switch_angle_tolerance &&
              d.error_rate.head<3>().norm() < params.switch_velocity_tolerance &&
              d.error_rate.tail<3>().norm() < params.switch_angular_velocity_tolerance) {
-    return {TargetAssessment::Status::kReached, 0.0};
+    if (d.phase == 1 && context.system.robot(taker_).movingFingers()) {
+      d.phase = 2;  // at the grasp pose: the fingers close, and may touch the cube
+      context.worker.fingers_closing = taker_;
+      return {TargetAssessment::Status::kRestarted, 0.0};
+    }
+    double finger = 0.0, speed = 0.0;
+    if (d.phase == 2) fingerError(context, finger, speed);
+    if (finger < kFingerTolerance && speed < kFingerVelocityTolerance) return {TargetAssessment::Status::kReached, 0.0};
+    return {TargetAssessment::Status::kApproaching, position + 0.1 * angle + finger};
   }
-  return {TargetAssessment::Status::kApproaching, position + 0.1 * angle};
+  double finger = 0.0, speed = 0.0;
+  if (d.phase == 2) fingerError(context, finger, speed);
+  return {TargetAssessment::Status::kApproaching, position + 0.1 * angle + finger};
+}
+
+void GraspPose::fingerError(const StepContext& context, double& error, double& speed) const {
+  Eigen::VectorXd& closed = context.worker.finger_setpoint;
+  context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, closed);
+  error = speed = 0.0;
+  for (int i : context.system.robot(taker_).finger_q) {
+    error = std::max(error, std::abs(closed[i] - context.state.q[i]));
+    speed = std::max(speed, std::abs(context.state.qd[i]));
+  }
+}
+
+void GraspPose::moveFingers(const StepContext& context, const ConstraintData& model_data, Eigen::VectorXd& setpoint) const {
+  if (data(model_data).phase == 2) context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, setpoint);
 }
 
 void GraspPose::enter(const StepContext& context, State& state) const {

@@ -3,7 +3,8 @@
 // target face, through slacks (six rows, one per pose coordinate),
 //   J_t u_taker - J_d u_holder - s = -Kp e - Kd ė - J̇_t q̇ + a_d,
 // in two approach phases (docs/planner.md, "Grasps"): first to the pre-grasp pose, farther out
-// along the face normal, then straight in. In a hand-over the target moves with the holder's
+// along the face normal, then straight in; moving fingers then close on the cube, the tool held
+// at the grasp pose, in a third. In a hand-over the target moves with the holder's
 // gripper (J_d, a_d); on a belt with the cube.
 
 #include "constraint_model.hpp"
@@ -14,7 +15,7 @@ namespace dcgplan::control {
 struct GraspPoseData : ConstraintData {
   GraspPoseData(int joints, int taker_joints, int holder_joints)
       : taker_jacobian(6, taker_joints), holder_jacobian(6, holder_joints), rows(6, joints) {}
-  int phase = 0;                 // 0: towards the pre-grasp pose, 1: the final approach
+  int phase = 0;                 // 0: towards the pre-grasp pose, 1: the final approach, 2: closing
   Vector6d error, error_rate;    // tool pose minus target pose (position, rotation vector) and rate
   Vector6d rhs;                  // the rows' right-hand sides
   kinematics::Matrix6Xd taker_jacobian, holder_jacobian;
@@ -34,12 +35,18 @@ class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
   void addToQp(const StepContext& context, ConstraintData& data, StepQp& qp) const override;
   TargetAssessment assess(const StepContext& context, ConstraintData& data) const override;
   void enter(const StepContext& context, State& state) const override;
+  void moveFingers(const StepContext& context, const ConstraintData& data, Eigen::VectorXd& setpoint) const override;
 
  private:
-  GraspPose(int to_mode, int taker, int holder, const GraspChoice& choice)
-      : to_mode_(to_mode), taker_(taker), holder_(holder), choice_(choice) {}
+  GraspPose(int to_mode, int face, int taker, int holder, const GraspChoice& choice)
+      : to_mode_(to_mode), face_(face), taker_(taker), holder_(holder), choice_(choice) {}
+
+  // Moving fingers: how far the taker's are from closed on the cube (max over joints) and how fast
+  // they move.
+  void fingerError(const StepContext& context, double& error, double& speed) const;
 
   int to_mode_;
+  int face_;    // the palm's face
   int taker_;   // the robot that grasps
   int holder_;  // the robot that holds the cube now (a hand-over), -1 when it rests on a surface
   GraspChoice choice_;  // the tool frame in the object frame and where the tool sits

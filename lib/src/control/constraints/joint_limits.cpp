@@ -21,15 +21,16 @@ void JointLimits::addToQp(const StepContext& context, ConstraintData&, StepQp& q
   const Eigen::VectorXd& upper = system.positionUpper();
   const Eigen::VectorXd& vmax = system.velocityLimit();
   const Eigen::VectorXd& amax = system.accelerationLimit();
+  const Eigen::VectorXd& margin = system.limitMargin();
   const double dt = context.params.dt;
   for (int i = 0; i < qp.joints; ++i) {
     const double q = context.state.q[i], qd = context.state.qd[i];
     // Braking: the velocity towards a position limit stays below what can still be stopped
     // within the remaining range at a fraction of the acceleration limit.
     const double brake = kBrakingFraction * amax[i];
-    const double room_up = std::max(0.0, upper[i] - kLimitMargin - q);
+    const double room_up = std::max(0.0, upper[i] - margin[i] - q);
     const double v_up = std::min(vmax[i], std::sqrt(2.0 * brake * room_up));
-    const double v_down = std::min(vmax[i], std::sqrt(2.0 * brake * std::max(0.0, q - (lower[i] + kLimitMargin))));
+    const double v_down = std::min(vmax[i], std::sqrt(2.0 * brake * std::max(0.0, q - (lower[i] + margin[i]))));
     double lo = std::max(-amax[i], (-v_down - qd) / dt);
     double hi = std::min(amax[i], (v_up - qd) / dt);
     lo = std::min(lo, amax[i]);   // never ask for more than the actuator can give:

@@ -115,12 +115,31 @@ std::optional<Outcome> Placement::violation(const StepContext& context, const Co
 }
 
 TargetAssessment Placement::assess(const StepContext& context, ConstraintData& model_data) const {
-  const PlacementData& d = data(model_data);
+  PlacementData& d = data(model_data);
   const double height = std::abs(d.height), tilt = d.tilt.norm();
+  // Moving fingers: how far the holder's are from open, and how fast they move.
+  double finger = 0.0, speed = 0.0;
+  if (d.phase == 1) {
+    Eigen::VectorXd& open = context.worker.finger_setpoint;
+    context.system.openFingers(holder_, open);
+    for (int i : context.system.robot(holder_).finger_q) {
+      finger = std::max(finger, std::abs(open[i] - context.state.q[i]));
+      speed = std::max(speed, std::abs(context.state.qd[i]));
+    }
+  }
   if (height < kPlacementHeightTolerance && tilt < kPlacementTiltTolerance && d.velocity.norm() < kPlacementVelocityTolerance &&
-      d.angular.norm() < context.params.switch_angular_velocity_tolerance)
-    return {TargetAssessment::Status::kReached, 0.0};
-  return {TargetAssessment::Status::kApproaching, height + 0.1 * tilt};
+      d.angular.norm() < context.params.switch_angular_velocity_tolerance) {
+    if (d.phase == 0 && context.system.robot(holder_).movingFingers()) {
+      d.phase = 1;  // down and at rest: the fingers let go
+      return {TargetAssessment::Status::kRestarted, 0.0};
+    }
+    if (finger < kFingerTolerance && speed < kFingerVelocityTolerance) return {TargetAssessment::Status::kReached, 0.0};
+  }
+  return {TargetAssessment::Status::kApproaching, height + 0.1 * tilt + finger};
+}
+
+void Placement::moveFingers(const StepContext& context, const ConstraintData& model_data, Eigen::VectorXd& setpoint) const {
+  if (data(model_data).phase == 1) context.system.openFingers(holder_, setpoint);
 }
 
 void Placement::enter(const StepContext& context, State& state) const {

@@ -2,7 +2,8 @@
 // The placement constraint of a transition from a grasp onto a surface (docs/planner.md): through
 // six slacks, PD rows bring the target face's height above the surface and its tilt to zero while
 // the in-plane velocity (relative to a belt's) and the yaw rate are damped. The cube must already
-// be over the surface and face roughly down when it starts.
+// be over the surface and face roughly down when it starts. Moving fingers open, the cube held at
+// rest on the surface, before the mode switches (a second phase).
 
 #include "constraint_model.hpp"
 
@@ -10,6 +11,7 @@ namespace dcgplan::control {
 
 struct PlacementData : ConstraintData {
   explicit PlacementData(int holder_joints) : holder_jacobian(6, holder_joints) {}
+  int phase = 0;  // 0: the cube put down, 1: moving fingers open
   // Residual and rates (m, rad, m/s, rad/s).
   double height = 0.0;                                  // of the target face above the surface
   Eigen::Vector2d tilt = Eigen::Vector2d::Zero();       // face normal × surface normal, in-plane
@@ -42,6 +44,7 @@ class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
   std::optional<Outcome> violation(const StepContext& context, const ConstraintData& data) const override;
   TargetAssessment assess(const StepContext& context, ConstraintData& data) const override;
   void enter(const StepContext& context, State& state) const override;
+  void moveFingers(const StepContext& context, const ConstraintData& data, Eigen::VectorXd& setpoint) const override;
 
  private:
   Placement(int to_mode, int holder, int surface, int face, double half_height)
