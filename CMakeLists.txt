@@ -46,6 +46,9 @@ if(DCGPLAN_FUZZ)
   endif()
   # Coverage feedback and the sanitizers in all our code; the fuzz targets add libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # Eigen's small functions inlined at -O1 too: otherwise every coefficient access is a call with
+  # its own coverage counters, and the planner runs 75 times slower than in Release (20 with this).
+  add_compile_definitions("EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
   add_link_options(-fsanitize=address,undefined)
 endif()
 
