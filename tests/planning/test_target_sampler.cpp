@@ -125,3 +125,65 @@ TEST_CASE("informed targets' parts by name: a comma-separated list, each once, o
   CHECK(informedTargetsFromParts({}) == InformedTargets{false, false, false});
   CHECK_FALSE(informedTargetsFromParts({"grasp", "grasp"}));
 }
+
+TEST_CASE("an enclosed goal: the held box waits in front of the slot, the hand behind it, and from there goes straight in") {
+  // tests/data/generality/slot.yaml: a slot 0.2 m wide (x from -0.65 to -0.45) from y = 0.75 to a
+  // back wall at y = 1.05, its floor at z = 0.2, a board 6 cm above the standing box, open only
+  // towards -y. The goal region: x from -0.58 to -0.52, y from 0.90 to 0.97.
+  const Scenario scenario = loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "slot.yaml");
+  const control::System system(scenario);
+  control::Worker worker(system);
+  // A grasp of the standing box by a side face (the first of +x, -x, +y, -y the arm takes).
+  std::optional<control::State> side;
+  for (int face = 0; face < 4 && !side; ++face) {
+    const control::SimulationResult grasp = control::simulateController(
+        system, worker, control::startState(system), control::Controller::transition(system.graph().find("A", face)));
+    if (grasp.outcome == control::Outcome::kSwitched) side = grasp.final_state;
+  }
+  REQUIRE(side);
+  const control::State held = *side;
+  const double standing = 0.2 + 0.07;  // the box's centre resting on the slot's floor
+  const auto boxAt = [&](const Eigen::VectorXd& q) { return Pose(toolPose(system, 0, q) * held.grasp); };
+  const auto upright = [&](const Pose& box) { return box.linear().col(2).z() > 0.999; };
+  // Waiting: upright, in front of the opening, at the height to go in, the hand behind the box.
+  const auto waiting = [&](const Eigen::VectorXd& q) {
+    const Pose box = boxAt(q), tool = toolPose(system, 0, q);
+    const Eigen::Vector3d c = box.translation();
+    return upright(box) && c.y() < 0.75 - 0.02 && c.y() > 0.5 && std::abs(c.x() + 0.55) < 0.1 && c.z() > standing + 0.005 &&
+           c.z() < standing + 0.065 && tool.translation().y() < c.y() - 0.005;
+  };
+  TargetSampler sampler(system, TargetSampling::kInformed, InformedTargets{}, worker);
+  std::mt19937_64 rng(7);
+  std::optional<Eigen::VectorXd> wait;
+  int waits = 0;
+  for (int i = 0; i < kDraws; ++i) {
+    const std::optional<Eigen::VectorXd> q = sampler.sample(held, rng);
+    REQUIRE(q);
+    if (!waiting(*q)) continue;
+    ++waits;
+    if (!wait) wait = q;
+  }
+  // Few: the goal part's share of the draws, half of it for the wait, and inverse kinematics
+  // reaches the wait (the arm nearly folded, the hand level) from few configurations. Without
+  // these targets none would (the goal part's others hold the box inside the slot, uniform ones
+  // rarely level).
+  INFO(waits << " of " << kDraws << " targets wait in front of the slot");
+  CHECK(waits >= 2);
+  REQUIRE(wait);
+
+  // From there: targets that keep the box's orientation and put it over the goal region inside.
+  control::State waiting_state = held;
+  waiting_state.q = *wait;
+  waiting_state.qd.setZero();
+  waiting_state.object_pose = boxAt(*wait);
+  int in = 0;
+  for (int i = 0; i < kDraws; ++i) {
+    const std::optional<Eigen::VectorXd> q = sampler.sample(waiting_state, rng);
+    REQUIRE(q);
+    const Pose box = boxAt(*q);
+    const double turn = Eigen::AngleAxisd(box.linear() * waiting_state.object_pose.linear().transpose()).angle();
+    if (overGoalRegion(scenario, box.translation()) && turn < 1e-3 && box.translation().z() < standing + 0.065) ++in;
+  }
+  INFO(in << " of " << kDraws << " targets from there go straight in");
+  CHECK(in > kDraws / 20);
+}

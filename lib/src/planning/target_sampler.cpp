@@ -20,6 +20,17 @@ constexpr double kHandOverMinReachShare = 0.3;  // ... and not closer to a shoul
 constexpr double kHandOverSpread = 0.15;        // m, horizontally around the cube's way to the goal
 constexpr double kHandOverHeightShare = 0.4;    // of the height from the floor to the common reach
 constexpr double kGoalYawInset = 0.1;  // rad: goal placements aim this far inside the yaw range (at most a quarter of it)
+// Enclosed goals (docs/planner.md, "Approaches from the free side").
+constexpr double kSweepStep = 0.02;       // m between the poses a sweep checks
+constexpr double kOpenHeadroom = 0.15;    // m the box and the hand rise freely where it is open
+constexpr double kMaxWayOut = 0.5;        // m: an enclosure deeper than this has no way out
+constexpr double kStagingMargin = 0.03;   // m beyond the way out: where the box waits to go in
+constexpr int kApproachYaws = 4;          // random yaws tried per target after the obstacles' sides
+constexpr double kPushInProbability = 0.7;  // a box waiting in front of the way in goes in
+constexpr double kStagedTolerance = 0.03;   // m and rad (tilt, height, aim) to count as waiting there
+// Of the goal targets for an enclosed goal; the others go straight to the goal pose as for an open
+// goal (a shelf open at three sides is often entered that way).
+constexpr double kEnclosedApproachShare = 0.5;
 
 double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
@@ -53,6 +64,141 @@ TargetSampler::TargetSampler(const control::System& system, TargetSampling mode,
       obstacle_poses_.push_back(scenario.obstacles[o].pose * shape.offset);
     }
   }
+  // The obstacles' sides: their frames' axes, both ways, each once.
+  for (const Pose& pose : obstacle_poses_)
+    for (int axis = 0; axis < 3; ++axis)
+      for (const double sign : {1.0, -1.0}) {
+        const Eigen::Vector3d side = sign * pose.linear().col(axis);
+        if (std::none_of(obstacle_sides_.begin(), obstacle_sides_.end(), [&](const Eigen::Vector3d& s) { return s.dot(side) > 0.9999; }))
+          obstacle_sides_.push_back(side);
+      }
+  // Enclosed: the box, resting on its smallest face in the middle of the goal region (or over it
+  // when no surface is named), meets an obstacle when lifted straight up by kOpenHeadroom.
+  const Eigen::Vector3d centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
+  const SurfaceSpec* support = scenario.goal.support.empty() ? surfaceUnder(centre.head<2>()) : scenario.findSurface(scenario.goal.support);
+  if (support != nullptr && !obstacles_.empty()) {
+    Pose box = Pose::Identity();
+    box.translation() = Eigen::Vector3d(centre.x(), centre.y(), support->pose.translation().z() + scenario.object.size.z() / 2 + 0.01);
+    const geometry::ConvexShape shape(geometry::Box{scenario.object.size});
+    for (double up = 0.0; up <= kOpenHeadroom && !goal_enclosed_; up += kSweepStep) {
+      Pose at = box;
+      at.translation().z() += up;
+      for (std::size_t o = 0; o < obstacles_.size() && !goal_enclosed_; ++o)
+        goal_enclosed_ = distance_.compute(shape, at, obstacles_[o], obstacle_poses_[o]).distance <= 0.0;
+    }
+  }
+}
+
+bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps) {
+  const std::vector<geometry::PlacedShape>& hand = system_.robot(robot).hand;  // in the tool frame
+  const geometry::ConvexShape box(geometry::Box{system_.scenario().object.size});
+  const double margin = system_.scenario().controller.collision_margin;
+  for (int k = 0; k <= steps; ++k) {
+    Pose at = object;
+    at.translation() += k * step;
+    const Pose tool = at * tool_in_object;
+    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+      if (distance_.compute(box, at, obstacles_[o], obstacle_poses_[o]).distance <= margin) return false;
+      for (const geometry::PlacedShape& s : hand)
+        if (distance_.compute(geometry::ConvexShape(s.shape), tool * s.offset, obstacles_[o], obstacle_poses_[o]).distance <= margin) return false;
+    }
+  }
+  return true;
+}
+
+std::optional<double> TargetSampler::wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction) {
+  const int rise = static_cast<int>(std::ceil(kOpenHeadroom / kSweepStep));
+  for (double along = 0.0; along <= kMaxWayOut; along += kSweepStep) {
+    Pose at = object;
+    at.translation() += along * direction;
+    if (!sweepsFree(robot, at, tool_in_object, Eigen::Vector3d::Zero(), 0)) return std::nullopt;
+    if (sweepsFree(robot, at, tool_in_object, kSweepStep * Eigen::Vector3d::UnitZ(), rise)) return along;
+  }
+  return std::nullopt;
+}
+
+// An enclosed goal. A held box waiting in front of a way in (its goal face down, at the height to
+// go in, the hand behind it) is pushed in horizontally, keeping its orientation, to a goal position
+// the sweep reaches; otherwise it goes to such a wait: a goal pose (as placeHeldObject draws it)
+// moved out along the direction in which the hand leads, for a yaw whose way out is free.
+bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
+                                            std::mt19937_64& rng, Eigen::VectorXd& q) {
+  const GoalSpec& goal = system_.scenario().goal;
+  const Pose tool_in_object = state.grasp.inverse();
+  const Pose& held = state.object_pose;
+  const Eigen::Matrix3d surface_rotation = surface.pose.linear();
+  const Eigen::Vector3d normal = surface_rotation.col(2);
+  // Where the hand leads out from a box at `rotation`: its palm side, in the surface's plane.
+  const auto leadsOut = [&](const Eigen::Matrix3d& rotation) -> std::optional<Eigen::Vector3d> {
+    Eigen::Vector3d out = -(rotation * tool_in_object.linear()).col(2);
+    out -= out.dot(normal) * normal;
+    if (out.norm() < 0.5) return std::nullopt;  // a hand above (or below) the box
+    return out.normalized();
+  };
+  // The faces the box can go down on: free of the hand, and the goal's.
+  std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
+  std::erase_if(faces, [&](int face) { return !goal.restsWithUpFace(face); });
+  if (faces.empty()) return false;
+  // Between 1 and 6 cm above the surface, as placeHeldObject's.
+  const auto lowest = [&](int face) { return surface.pose.translation().z() + system_.object().restingHeight(face) + 0.01; };
+  constexpr double kRange = 0.05;
+  // In: a box waiting level, on one of those faces, goes to the goal position ahead of it
+  // (opposite the way out).
+  const int down = BoxObject::restingFace(held.linear().transpose() * -normal);
+  const std::optional<Eigen::Vector3d> out = leadsOut(held.linear());
+  if (out && std::find(faces.begin(), faces.end(), down) != faces.end() && uniformIn(rng, 0.0, 1.0) < kPushInProbability) {
+    const double low = lowest(down), high = low + kRange;
+    const double tilt = std::acos(std::clamp((held.linear() * BoxObject::faceNormal(down)).dot(-normal), -1.0, 1.0));
+    const double z = held.translation().z();
+    Pose in = held;
+    in.translation() = Eigen::Vector3d(xy.x(), xy.y(), std::clamp(z, low, high));
+    const Eigen::Vector3d way = in.translation() - held.translation();
+    const double length = way.norm();
+    if (tilt < kStagedTolerance && z > low - kStagedTolerance && z < high + kStagedTolerance && length > 1e-3 &&
+        way.normalized().dot(-*out) > std::cos(kStagedTolerance * 10) &&
+        sweepsFree(robot, held, tool_in_object, way / std::ceil(length / kSweepStep), static_cast<int>(std::ceil(length / kSweepStep)))) {
+      control::IkTarget target;
+      target.full_orientation = true;
+      target.rotation = in.linear() * tool_in_object.linear();
+      target.position = in * tool_in_object.translation();
+      if (solve(robot, target, q)) return true;
+    }
+  }
+  // Out: the wait in front of a way in. The directions tried for it: the obstacles' sides (an
+  // enclosure's walls are usually square to its opening), in random order, then random ones; with
+  // a yaw range, yaws drawn in it.
+  const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
+  Pose at = Pose::Identity();
+  at.translation() = Eigen::Vector3d(xy.x(), xy.y(), lowest(face) + uniformIn(rng, 0.0, kRange));
+  const std::optional<Eigen::Vector3d> unturned = leadsOut(BoxObject::restingRotation(face, 0.0, surface_rotation));
+  if (!unturned) return false;  // the hand is above the box whatever the yaw
+  std::vector<double> yaws;
+  if (goal.yaw_range) {
+    const double inset = std::min(kGoalYawInset, (goal.yaw_range->y() - goal.yaw_range->x()) / 4);
+    for (int k = 0; k < kApproachYaws; ++k) yaws.push_back(uniformIn(rng, goal.yaw_range->x() + inset, goal.yaw_range->y() - inset));
+  } else {
+    const auto yawFor = [&](const Eigen::Vector3d& way) { return std::atan2(unturned->cross(way).dot(normal), unturned->dot(way)); };
+    for (const Eigen::Vector3d& side : obstacle_sides_) {
+      const Eigen::Vector3d in_plane = side - side.dot(normal) * normal;
+      if (in_plane.norm() > 0.5) yaws.push_back(yawFor(in_plane.normalized()));
+    }
+    std::shuffle(yaws.begin(), yaws.end(), rng);
+    for (int k = 0; k < kApproachYaws; ++k) yaws.push_back(uniformIn(rng, -M_PI, M_PI));
+  }
+  for (const double yaw : yaws) {
+    at.linear() = BoxObject::restingRotation(face, yaw, surface_rotation);
+    const Eigen::Vector3d way = *leadsOut(at.linear());
+    const std::optional<double> distance = wayOut(robot, at, tool_in_object, way);
+    if (!distance) continue;
+    Pose wait = at;
+    wait.translation() += (*distance + kStagingMargin) * way;
+    control::IkTarget target;
+    target.full_orientation = true;
+    target.rotation = wait.linear() * tool_in_object.linear();
+    target.position = wait * tool_in_object.translation();
+    return solveFromHereOrStart(robot, target, q);
+  }
+  return false;
 }
 
 bool TargetSampler::sampleHandOverPoint(const control::State& state, const control::RobotSystem& holder,
@@ -127,6 +273,16 @@ bool TargetSampler::solve(int robot, const control::IkTarget& target, Eigen::Vec
   return true;
 }
 
+bool TargetSampler::solveFromHereOrStart(int robot, const control::IkTarget& target, Eigen::VectorXd& q) {
+  if (solve(robot, target, q)) return true;
+  const control::RobotSystem& r = system_.robot(robot);
+  Eigen::VectorXd from_start = q;
+  from_start.segment(r.offset, r.nq) = system_.startConfiguration().segment(r.offset, r.nq);
+  if (!solve(robot, target, from_start)) return false;
+  q = from_start;
+  return true;
+}
+
 // The held object just above a point of a surface: a face the gripper leaves free down, random
 // yaw, so that a placement transition from there is short. For the goal, the face down is the one
 // opposite the goal's up face and the yaw lies in its range, where the goal names them.
@@ -173,7 +329,8 @@ bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std
     // Without a named support, the highest surface there (surfaceUnder leaves the same room).
     const SurfaceSpec* surface = support != nullptr ? support : surfaceUnder(xy);
     if (surface != nullptr && surface->isOver(Eigen::Vector3d(xy.x(), xy.y(), surface->pose.translation().z()), room))
-      return placeHeldObject(state, robot, xy, *surface, true, rng, q);
+      return goal_enclosed_ && uniformIn(rng, 0.0, 1.0) < kEnclosedApproachShare ? heldObjectIntoEnclosure(state, robot, xy, *surface, rng, q)
+                                                                                : placeHeldObject(state, robot, xy, *surface, true, rng, q);
   }
   return false;
 }
@@ -316,15 +473,7 @@ bool TargetSampler::gripperNearObject(const control::State& state, int robot, st
     target.full_orientation = true;
     target.rotation = Eigen::AngleAxisd(yaw - std::atan2(-closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                       Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-    // A whole orientation is harder to reach from afar: from the node's configuration, else from
-    // the start's.
-    if (solve(robot, target, q)) return true;
-    const control::RobotSystem& r = system_.robot(robot);
-    Eigen::VectorXd from_start = q;
-    from_start.segment(r.offset, r.nq) = system_.startConfiguration().segment(r.offset, r.nq);
-    if (!solve(robot, target, from_start)) return false;
-    q = from_start;
-    return true;
+    return solveFromHereOrStart(robot, target, q);
   }
   return solve(robot, target, q);
 }

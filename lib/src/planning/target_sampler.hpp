@@ -34,6 +34,16 @@ class TargetSampler {
   bool placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
                        bool for_goal, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool heldObjectToGoal(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
+  // An enclosed goal (a shelf under a board, a slot): the way in is straight, from a side the
+  // object and the hand can leave by (docs/planner.md, "Approaches from the free side").
+  bool heldObjectIntoEnclosure(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
+                               std::mt19937_64& rng, Eigen::VectorXd& q);
+  // Whether the held object (at `object`) and the hand holding it (`tool_in_object`) stay clear
+  // of the obstacles at every step of `step` from there, `steps` steps.
+  bool sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps);
+  // How far along the horizontal `direction` the held object and the hand go from `object`
+  // until they could rise freely (out of the enclosure); none when an obstacle is in the way.
+  std::optional<double> wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction);
   bool heldObjectToRelay(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   const SurfaceSpec* surfaceUnder(const Eigen::Vector2d& xy) const;
   bool canHandOver(const control::State& state, int holder) const;
@@ -42,6 +52,9 @@ class TargetSampler {
                    std::mt19937_64& rng) const;
   bool gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool solve(int robot, const control::IkTarget& target, Eigen::VectorXd& q);
+  // A whole orientation is harder to reach from afar: from the node's configuration, else from
+  // the start's.
+  bool solveFromHereOrStart(int robot, const control::IkTarget& target, Eigen::VectorXd& q);
 
   // Where a hand-over can happen, from the scenario alone: inside every robot's reach, above the
   // surfaces, with room for the cube and an approaching gripper between the obstacles.
@@ -61,8 +74,10 @@ class TargetSampler {
   std::vector<kinematics::KinematicData> data_;
   std::vector<Reach> reach_;  // per robot
   double highest_surface_ = 0.0;
+  bool goal_enclosed_ = false;  // the box in the middle of the goal region cannot be lifted straight out
   std::vector<geometry::ConvexShape> obstacles_;
   std::vector<Pose> obstacle_poses_;
+  std::vector<Eigen::Vector3d> obstacle_sides_;  // their frames' axes, both ways, each once
   geometry::DistanceSolver distance_;
 };
 
