@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/grasp.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/control/system.hpp"
@@ -336,4 +337,26 @@ TEST_CASE("a gripper entry is refused where it names no finger, a locked one, th
   CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: [-0.02, 0.0]}") ==
         "robots[0].gripper.closed: expected one closed value (the finger joint's), got 2");
   CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: 0.01}") == "robots[0].gripper.closed: the fingers would not move: closed equals open");
+}
+
+TEST_CASE("a finger moving fast towards its limit stops inside the limit, though the margin is less than a step's travel") {
+  TempDir dir;
+  const Scenario scenario = loadScenario(dir.write("moving.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01}")));
+  const System system(scenario);
+  Worker worker(system);
+  const int finger = 7;
+  const double upper = system.positionUpper()[finger], margin = system.limitMargin()[finger];
+  REQUIRE(margin == 0.0005);  // 10 ms at the finger's 0.1 m/s velocity limit cover 1 mm
+  State start = startState(system);
+  start.q[finger] = upper - margin - 0.002;
+  start.qd[finger] = system.velocityLimit()[finger];
+  Eigen::VectorXd target = start.q;
+  target[finger] = upper - margin;
+  const SimulationResult run = simulateController(system, worker, start, Controller::random(target));
+  INFO("outcome " << outcomeName(run.outcome));
+  CHECK(run.outcome != Outcome::kLimit);
+  double highest = -INFINITY;
+  for (const Sample& sample : run.samples) highest = std::max(highest, sample.q[finger]);
+  highest = std::max(highest, run.final_state.q[finger]);
+  CHECK(highest <= upper - margin + 1e-6);
 }

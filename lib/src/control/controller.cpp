@@ -152,6 +152,10 @@ class Simulation {
     qp.begin();
     for (ControllerModel::Entry& c : model_->constraints()) c.model->addToQp(context_, *c.data, qp);
     referenceInput();
+    // Moving fingers follow their reference alone, within the joint limits' bounds: no barrier or
+    // target row moves them, so the fingers of a hand that holds the cube never close farther on it.
+    if (system_.movingFingers())
+      for (int i : system_.fingerCoordinates()) qp.lb[i] = qp.ub[i] = std::clamp(w_.u_ref[i], qp.lb[i], qp.ub[i]);
     w_.c.setZero();
     w_.c.head(J_) = -w_.u_ref;
     const int m = qp.rows;

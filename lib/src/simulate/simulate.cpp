@@ -607,6 +607,30 @@ Report Simulation::run() const {
           tau += mij * a[j];
           feedforward += mij * qdd_ref[rm.offset + j];
         }
+        // Mimic joints have no motor: their joint's accelerates them (times the multiplier) and
+        // carries their load through the equality, so its torque gathers their rows as well.
+        const auto mimicRow = [&](int dof, const Eigen::VectorXd& acceleration, int offset) {
+          double sum = 0.0;
+          for (std::size_t k = 0; k < rm.mimics.size(); ++k)
+            sum += full_m(dof, ri.mimic_dof[k]) * rm.mimics[k].multiplier * acceleration[offset + rm.mimics[k].coordinate];
+          return sum;
+        };
+        if (!rm.mimics.empty()) {
+          tau += mimicRow(di, a, 0);
+          feedforward += mimicRow(di, qdd_ref, rm.offset);
+          for (std::size_t k = 0; k < rm.mimics.size(); ++k) {
+            if (rm.mimics[k].coordinate != i) continue;
+            const int dm = ri.mimic_dof[k];
+            double row = d->qfrc_bias[dm] + mimicRow(dm, a, 0), row_feedforward = d->qfrc_bias[dm] + mimicRow(dm, qdd_ref, rm.offset);
+            for (int j = 0; j < rm.nq; ++j) {
+              const double mmj = full_m(dm, ri.dof[static_cast<std::size_t>(j)]);
+              row += mmj * a[j];
+              row_feedforward += mmj * qdd_ref[rm.offset + j];
+            }
+            tau += rm.mimics[k].multiplier * row;
+            feedforward += rm.mimics[k].multiplier * row_feedforward;
+          }
+        }
         JointTorque& jt = rr.joints[static_cast<std::size_t>(i)];
         if (std::isfinite(jt.limit) && jt.limit > 0.0) jt.max_feedforward_ratio = std::max(jt.max_feedforward_ratio, std::abs(feedforward) / jt.limit);
         if (std::abs(tau) > jt.max_abs) {

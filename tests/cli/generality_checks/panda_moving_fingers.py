@@ -3,10 +3,13 @@
 Every grasp closes the taker's fingers on the 6 cm cube (each finger 3 cm from the hand's centre
 line when it touches) before the mode switches; while a robot holds the cube they never close
 farther; every placement opens them (0.04 m, kept 0.5 mm inside the limit) before it lets go.
-MuJoCo agrees with the plan (`dcgplan simulate`: the fingers and their mimics are joints there).
+MuJoCo agrees with the plan (`dcgplan simulate`: the fingers and their mimics are joints there),
+and in worlds whose cube lies up to 1 cm from the scenario's (`dcgplan execute`) no finger is
+pushed into the held cube or past its limit.
 
 Usage: panda_moving_fingers.py RESULT.h5 DCGPLAN
 """
+import json
 import subprocess
 import sys
 
@@ -48,6 +51,16 @@ if grasps < 2 or releases < 1 or held < 50:
 simulated = subprocess.run([sys.argv[2], "simulate", sys.argv[1]], capture_output=True, text=True)
 if simulated.returncode != 0 or "physics agrees with the plan" not in simulated.stdout:
     failures.append("dcgplan simulate disagrees:\n" + simulated.stdout + simulated.stderr)
+# Executed where the cube lies up to 1 cm off: the plan's joint-space motions may then put it
+# beside the goal (missed_goal), but no trial may push a finger past its limit or into the cube.
+executed = subprocess.run([sys.argv[2], "execute", sys.argv[1], "--trials", "8", "--perturb", "cube_position=0.01", "--json"],
+                          capture_output=True, text=True)
+try:
+    summary = json.loads(executed.stdout)
+    if set(summary["failures"]) & {"limit", "collision"}:
+        failures.append(f"dcgplan execute: fingers failed trials: {summary['failures']}")
+except (ValueError, KeyError):
+    failures.append("dcgplan execute printed no summary:\n" + executed.stdout + executed.stderr)
 if failures:
     print("\n".join(failures[:10]))
     sys.exit(1)

@@ -26,11 +26,17 @@ void JointLimits::addToQp(const StepContext& context, ConstraintData&, StepQp& q
   for (int i = 0; i < qp.joints; ++i) {
     const double q = context.state.q[i], qd = context.state.qd[i];
     // Braking: the velocity towards a position limit stays below what can still be stopped
-    // within the remaining range at a fraction of the acceleration limit.
+    // within the remaining range at a fraction of the acceleration limit, counting the range
+    // this step covers before the braking starts (the step moves by dt (qd + v) / 2): so even a
+    // margin smaller than a step's travel (a finger's) is not overrun.
     const double brake = kBrakingFraction * amax[i];
-    const double room_up = std::max(0.0, upper[i] - margin[i] - q);
-    const double v_up = std::min(vmax[i], std::sqrt(2.0 * brake * room_up));
-    const double v_down = std::min(vmax[i], std::sqrt(2.0 * brake * std::max(0.0, q - (lower[i] + margin[i]))));
+    const auto stoppable = [&](double room, double towards) {
+      const double left = room - 0.5 * dt * towards;
+      if (left <= 0.0) return 0.0;
+      return std::sqrt(0.25 * brake * brake * dt * dt + 2.0 * brake * left) - 0.5 * brake * dt;
+    };
+    const double v_up = std::min(vmax[i], stoppable(std::max(0.0, upper[i] - margin[i] - q), qd));
+    const double v_down = std::min(vmax[i], stoppable(std::max(0.0, q - (lower[i] + margin[i])), -qd));
     double lo = std::max(-amax[i], (-v_down - qd) / dt);
     double hi = std::min(amax[i], (v_up - qd) / dt);
     lo = std::min(lo, amax[i]);   // never ask for more than the actuator can give:
