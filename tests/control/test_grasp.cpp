@@ -336,6 +336,8 @@ TEST_CASE("a gripper entry is refused where it names no finger, a locked one, th
         "robots[0].gripper.open: 0.05 is outside the limits of joint 'finger_left_mount' [-0.02, 0.01]");
   CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: [-0.02, 0.0]}") ==
         "robots[0].gripper.closed: expected one closed value (the finger joint's), got 2");
+  CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: wide}") ==
+        "robots[0].gripper.closed: expected \"contact\", one value or one per finger joint, got the string 'wide'");
   CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: 0.01}") == "robots[0].gripper.closed: the fingers would not move: closed equals open");
 }
 

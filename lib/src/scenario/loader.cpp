@@ -389,6 +389,8 @@ class ScenarioReader {
       return v;
     };
     gripper.open = values("open");
+    if (node.contains("closed") && node["closed"].is_string() && node["closed"].get<std::string>() != "contact")
+      error(pointer + "/closed", "expected \"contact\", one value or one per finger joint, got the string '" + node["closed"].get<std::string>() + "'");
     if (node.contains("closed") && !node["closed"].is_string()) {
       gripper.closed = values("closed");
       if (gripper.closed->size() == gripper.open.size() && (*gripper.closed - gripper.open).cwiseAbs().maxCoeff() < 1e-9)
