@@ -7,7 +7,7 @@ endforeach()
 # A few scenarios of the generality suite end to end, with one thread (deterministic). The whole
 # suite over seeds is a benchmark (scripts/generality.sh), not a test.
 set(generality_runs "cube_20mm 1" "cube_50mm 1" "box_40x60x100 4" "goal_on_belt 1" "goal_over_edge 1" "rotated_bases 1" "three_arms 1"
-    "goal_up_face 1" "goal_yaw_range 1" "open_bin 1" "tall_box_near_base 1" "shelf_under_board 1" "slot 3" "slot_turned 1")
+    "goal_up_face 1" "goal_yaw_range 1" "open_bin 1" "tall_box_near_base 1" "shelf_under_board 1" "slot 3" "slot_turned 1" "slot_out 1")
 if(DCGPLAN_HAVE_ROBOTS)
   list(APPEND generality_runs "panda_and_iiwa 1" "panda_flange 1" "panda_moving_fingers 1")
 endif()

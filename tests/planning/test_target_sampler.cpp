@@ -187,3 +187,22 @@ TEST_CASE("an enclosed goal: the held box waits in front of the slot, the hand b
   INFO(in << " of " << kDraws << " targets from there go straight in");
   CHECK(in > kDraws / 20);
 }
+
+TEST_CASE("a box resting in the slot: free grippers wait in front of it, level, pointing in") {
+  // tests/data/generality/slot_out.yaml: the tall box stands in slot.yaml's slot (its centre at
+  // x = -0.55, y = 0.935), which opens towards -y at y = 0.75.
+  const Scenario scenario = loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "slot_out.yaml");
+  const control::System system(scenario);
+  control::Worker worker(system);
+  const control::State start = control::startState(system);
+  const auto waiting = [&](const Eigen::VectorXd& q) {
+    const Pose tool = toolPose(system, 0, q);
+    const Eigen::Vector3d p = tool.translation();
+    return tool.linear().col(2).y() > 0.99 && p.y() < 0.75 && p.y() > 0.5 && std::abs(p.x() + 0.55) < 0.05 && std::abs(p.z() - 0.27) < 0.05;
+  };
+  const double share = shareOfTargets(system, start, InformedTargets{}, waiting);
+  const double without = shareOfTargets(system, start, InformedTargets{true, true, false}, waiting);
+  INFO("share of targets waiting in front of the slot: " << share << " with the grasp part, " << without << " without");
+  CHECK(share > 0.05);
+  CHECK(without < 0.01);
+}

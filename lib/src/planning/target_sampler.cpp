@@ -28,8 +28,9 @@ constexpr double kStagingMargin = 0.03;   // m beyond the way out: where the box
 constexpr int kApproachYaws = 4;          // random yaws tried per target after the obstacles' sides
 constexpr double kPushInProbability = 0.7;  // a box waiting in front of the way in goes in
 constexpr double kStagedTolerance = 0.03;   // m and rad (tilt, height, aim) to count as waiting there
-// Of the goal targets for an enclosed goal; the others go straight to the goal pose as for an open
-// goal (a shelf open at three sides is often entered that way).
+// Of the goal targets for an enclosed goal, and of the grasp targets for a box that rests under an
+// obstacle; the others are an open goal's and an open box's (a shelf open at three sides is often
+// entered that way).
 constexpr double kEnclosedApproachShare = 0.5;
 
 double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
@@ -73,23 +74,30 @@ TargetSampler::TargetSampler(const control::System& system, TargetSampling mode,
           obstacle_sides_.push_back(side);
       }
   // Enclosed: the box, resting on its smallest face in the middle of the goal region (or over it
-  // when no surface is named), meets an obstacle when lifted straight up by kOpenHeadroom.
+  // when no surface is named), could not be lifted straight out.
   const Eigen::Vector3d centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
   const SurfaceSpec* support = scenario.goal.support.empty() ? surfaceUnder(centre.head<2>()) : scenario.findSurface(scenario.goal.support);
-  if (support != nullptr && !obstacles_.empty()) {
+  if (support != nullptr) {
     Pose box = Pose::Identity();
     box.translation() = Eigen::Vector3d(centre.x(), centre.y(), support->pose.translation().z() + scenario.object.size.z() / 2 + 0.01);
-    const geometry::ConvexShape shape(geometry::Box{scenario.object.size});
-    for (double up = 0.0; up <= kOpenHeadroom && !goal_enclosed_; up += kSweepStep) {
-      Pose at = box;
-      at.translation().z() += up;
-      for (std::size_t o = 0; o < obstacles_.size() && !goal_enclosed_; ++o)
-        goal_enclosed_ = distance_.compute(shape, at, obstacles_[o], obstacle_poses_[o]).distance <= 0.0;
-    }
+    goal_enclosed_ = enclosedAbove(box);
   }
 }
 
-bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps) {
+bool TargetSampler::enclosedAbove(const Pose& box) {
+  if (obstacles_.empty()) return false;
+  const geometry::ConvexShape shape(geometry::Box{system_.scenario().object.size});
+  for (double up = 0.0; up <= kOpenHeadroom; up += kSweepStep) {
+    Pose at = box;
+    at.translation().z() += up;
+    for (std::size_t o = 0; o < obstacles_.size(); ++o)
+      if (distance_.compute(shape, at, obstacles_[o], obstacle_poses_[o]).distance <= 0.0) return true;
+  }
+  return false;
+}
+
+bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps,
+                               bool carrying) {
   const std::vector<geometry::PlacedShape>& hand = system_.robot(robot).hand;  // in the tool frame
   const geometry::ConvexShape box(geometry::Box{system_.scenario().object.size});
   const double margin = system_.scenario().controller.collision_margin;
@@ -98,7 +106,7 @@ bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_i
     at.translation() += k * step;
     const Pose tool = at * tool_in_object;
     for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-      if (distance_.compute(box, at, obstacles_[o], obstacle_poses_[o]).distance <= margin) return false;
+      if (carrying && distance_.compute(box, at, obstacles_[o], obstacle_poses_[o]).distance <= margin) return false;
       for (const geometry::PlacedShape& s : hand)
         if (distance_.compute(geometry::ConvexShape(s.shape), tool * s.offset, obstacles_[o], obstacle_poses_[o]).distance <= margin) return false;
     }
@@ -106,13 +114,14 @@ bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_i
   return true;
 }
 
-std::optional<double> TargetSampler::wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction) {
+std::optional<double> TargetSampler::wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction,
+                                            bool carrying) {
   const int rise = static_cast<int>(std::ceil(kOpenHeadroom / kSweepStep));
   for (double along = 0.0; along <= kMaxWayOut; along += kSweepStep) {
     Pose at = object;
     at.translation() += along * direction;
-    if (!sweepsFree(robot, at, tool_in_object, Eigen::Vector3d::Zero(), 0)) return std::nullopt;
-    if (sweepsFree(robot, at, tool_in_object, kSweepStep * Eigen::Vector3d::UnitZ(), rise)) return along;
+    if (!sweepsFree(robot, at, tool_in_object, Eigen::Vector3d::Zero(), 0, carrying)) return std::nullopt;
+    if (sweepsFree(robot, at, tool_in_object, kSweepStep * Eigen::Vector3d::UnitZ(), rise, carrying)) return along;
   }
   return std::nullopt;
 }
@@ -455,6 +464,48 @@ bool TargetSampler::canHandOver(const control::State& state, int holder) const {
   return false;
 }
 
+// A resting box that cannot be lifted straight out (on a shelf under a board, in a slot): a free
+// gripper waits in front of a way in, turned for a side grasp of it, so that the grasp transition
+// (its pre-grasp pose, then straight in) enters straight. The grasps tried: every one the planner
+// could choose (graspChoices: the fingers along a free axis the box fits across, the hand not
+// into the surface) whose approach is level, in random order; the way in is the hand's way out,
+// swept as for a held box.
+bool TargetSampler::gripperIntoEnclosure(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
+  const control::RobotSystem& r = system_.robot(robot);
+  const Pose& box = state.object_pose;
+  const int surface_index = system_.surfaceOfMode(state.mode);
+  if (surface_index < 0) return false;
+  const SurfaceSpec& surface = system_.scenario().surfaces[static_cast<std::size_t>(surface_index)];
+  const Eigen::Vector3d normal = surface.pose.linear().col(2);
+  const int resting = BoxObject::restingFace(box.linear().transpose() * -normal);
+  const AxisSet busy = AxisSet::of(BoxObject::axisOfFace(resting));
+  std::vector<Pose> tools;  // in the world
+  for (int face = 0; face < BoxObject::kFaceCount; ++face) {
+    if (face == resting) continue;
+    for (const control::GraspChoice& choice : control::graspChoices(face, busy, r.grasps)) {
+      const Pose tool_in_object = control::toolInObject(choice, face);
+      if (!choice.fit.fits || control::handReachesIntoSurface(r.hand, tool_in_object.inverse(), resting, system_.object().restingHeight(resting),
+                                                              surface, box.translation()))
+        continue;
+      const Pose tool = box * tool_in_object;
+      if (std::abs(tool.linear().col(2).dot(normal)) < 0.5) tools.push_back(tool);
+    }
+  }
+  std::shuffle(tools.begin(), tools.end(), rng);
+  for (const Pose& tool : tools) {
+    Eigen::Vector3d way = -tool.linear().col(2);
+    way = (way - way.dot(normal) * normal).normalized();
+    const std::optional<double> distance = wayOut(robot, tool, Pose::Identity(), way, false);
+    if (!distance) continue;
+    control::IkTarget target;
+    target.full_orientation = true;
+    target.rotation = tool.linear();
+    target.position = tool.translation() + (*distance + kStagingMargin) * way;
+    return solveFromHereOrStart(robot, target, q);
+  }
+  return false;
+}
+
 // A free gripper above a resting object (ahead of it on a moving surface), pointing down.
 bool TargetSampler::gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
   control::IkTarget target;
@@ -503,7 +554,9 @@ std::optional<Eigen::VectorXd> TargetSampler::drawTarget(const control::State& s
     }
   } else if (choice < 0.6 && parts_.grasp) {
     const int robot = std::uniform_int_distribution<int>(0, robots - 1)(rng);
-    if (gripperNearObject(state, robot, rng, q)) return q;
+    // Under an obstacle, half of them wait in front of a way in instead (kEnclosedApproachShare).
+    const bool enclosed = enclosedAbove(state.object_pose) && uniformIn(rng, 0.0, 1.0) < kEnclosedApproachShare;
+    if (enclosed ? gripperIntoEnclosure(state, robot, rng, q) : gripperNearObject(state, robot, rng, q)) return q;
   }
   return uniformSubset(state, rng);
 }

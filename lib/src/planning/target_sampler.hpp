@@ -40,10 +40,15 @@ class TargetSampler {
                                std::mt19937_64& rng, Eigen::VectorXd& q);
   // Whether the held object (at `object`) and the hand holding it (`tool_in_object`) stay clear
   // of the obstacles at every step of `step` from there, `steps` steps.
-  bool sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps);
+  // (`carrying` false: the hand alone, at `object` * `tool_in_object`.)
+  bool sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps, bool carrying = true);
   // How far along the horizontal `direction` the held object and the hand go from `object`
   // until they could rise freely (out of the enclosure); none when an obstacle is in the way.
-  std::optional<double> wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction);
+  std::optional<double> wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction,
+                               bool carrying = true);
+  // Whether the box at `box` meets an obstacle when lifted straight up by kOpenHeadroom.
+  bool enclosedAbove(const Pose& box);
+  bool gripperIntoEnclosure(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool heldObjectToRelay(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   const SurfaceSpec* surfaceUnder(const Eigen::Vector2d& xy) const;
   bool canHandOver(const control::State& state, int holder) const;
