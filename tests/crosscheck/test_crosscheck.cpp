@@ -155,8 +155,16 @@ TEST_CASE("a Panda driven into the table: both report the same collisions and pe
           "[crosscheck][robots]") {
   const std::filesystem::path good = testing::plannedResult("tests/data/generality/two_pandas.yaml");
   const ResultFile original = readResultFile(good);
+  // The bump goes where B waits at its start (the first second or so, until A brings the cube;
+  // builds with other rounding plan otherwise after that): from the start pose, 1.4 rad more on
+  // the shoulder puts the hand into the table, whatever the plan does later.
+  const TrajectoryData& tr = original.trajectory;
+  Eigen::Index waits = 0;
+  while (waits + 1 < static_cast<Eigen::Index>(tr.size()) && tr.qd.row(waits + 1).segment(7, 7).cwiseAbs().maxCoeff() < 1e-9) ++waits;
+  const double rest = tr.t[waits] - tr.t[0];
+  REQUIRE(rest > 0.8);
   const auto path = testing::tamperedCopy(good, "panda_into_table",
-                                          [&](H5::H5File& f) { bumpJoint(f, original.trajectory, "B/panda_joint2", 0.9, 0.1, 2.5); });
+                                          [&](H5::H5File& f) { bumpJoint(f, tr, "B/panda_joint2", 1.4, 0.05, rest - 0.1); });
   const BothReports both = checkBoth(path);
   bothReject(both, crosscheck::ViolationKind::kCollision, verify::ViolationKind::kCollision);
   INFO(crosscheck::formatReport(both.independent));
