@@ -3,7 +3,8 @@
 #
 #   scripts/test.sh            everything below in turn: the Release suite; the ASan + UBSan suite
 #                              in the clang build of scripts/fuzz.sh (build-fuzz/); each fuzz target
-#                              for 20 s. About 23 min on 2 cores from a clean clone.
+#                              for 20 s. About 16 min on 2 cores from a clean clone with a warm
+#                              compiler cache (docs/reliability.md, "The CI run").
 #   scripts/test.sh --release  the Release build in build/, every test (about 8 min)
 #   scripts/test.sh --sanitize address,undefined
 #                              g++ ASan + UBSan build in build-asan-ubsan/, every test but the
@@ -22,7 +23,7 @@ while [[ $# -gt 0 ]]; do
     --release) release_only=true; shift ;;
     --sanitize) [[ $# -ge 2 ]] || { echo "test.sh: --sanitize needs a value" >&2; exit 2; }; sanitize=$2; shift 2 ;;
     --sanitize=*) sanitize=${1#--sanitize=}; shift ;;
-    -h | --help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "test.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
