@@ -7,11 +7,11 @@
 #include "dcgplan/control/system.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/version.hpp"
-#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"
-#include "dcgplan/verify/solution_check.hpp"
+#include "dcgplan/run/solution_check.hpp"
 #include "dcgplan/verify/verify.hpp"
 
 int main(int argc, char** argv) {
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     options.threads = 1;
     options.seed = 1;
     options.time_limit = 30.0;
-    options.check_solution = dcgplan::verify::solutionCheck(scenario, system.graph());
+    options.check_solution = dcgplan::run::solutionCheck(scenario, system.graph());
     const dcgplan::planning::PlanOutcome outcome = dcgplan::planning::plan(system, options);
     std::cout << scenario.name << ": " << dcgplan::planning::statusName(outcome.status) << ", "
               << (outcome.path ? outcome.path->samples.size() : 0) << " samples\n";

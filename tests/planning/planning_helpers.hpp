@@ -6,11 +6,11 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"
-#include "dcgplan/verify/solution_check.hpp"
+#include "dcgplan/run/solution_check.hpp"
 #include "dcgplan/verify/verify.hpp"
 
 namespace dcgplan::testing {
@@ -51,7 +51,7 @@ inline Recorded record(const planning::PlanOutcome& outcome, const control::Syst
 
 // planning::plan with every candidate solution verified, as `dcgplan run` plans.
 inline Recorded planned(const control::System& system, planning::PlannerOptions o) {
-  o.check_solution = verify::solutionCheck(system.scenario(), system.graph());
+  o.check_solution = run::solutionCheck(system.scenario(), system.graph());
   return record(planning::plan(system, o), system);
 }
 

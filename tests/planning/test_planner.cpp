@@ -128,7 +128,7 @@ TEST_CASE("planners by name: the search behind the interface is the one plan() r
   const control::System system(s);
   CHECK(planning::makePlanner("no-such-planner", system, options(1, 1)) == nullptr);
   planning::PlannerOptions checked = options(1, 1);
-  checked.check_solution = verify::solutionCheck(s, system.graph());
+  checked.check_solution = run::solutionCheck(s, system.graph());
   const std::unique_ptr<planning::Planner> planner = planning::makePlanner("dcg", system, checked);
   REQUIRE(planner != nullptr);
   CHECK(planner->name() == "dcg");
@@ -253,7 +253,7 @@ TEST_CASE("the solution check decides what counts: without one a plan through th
   REQUIRE(unchecked.path.has_value());
   CHECK(unchecked.statistics.outcomes[static_cast<std::size_t>(control::Outcome::kVerifyFailed)] == 0);
   // The verifier, as the check, finds what the barriers were told to ignore, at a time on the plan.
-  const planning::SolutionCheck check = verify::solutionCheck(s, system.graph());
+  const planning::SolutionCheck check = run::solutionCheck(s, system.graph());
   const std::optional<planning::SolutionDefect> defect = check(*unchecked.path);
   REQUIRE(defect.has_value());
   CHECK_THAT(defect->finding, Catch::Contains("collision") && Catch::Contains("lid"));

@@ -61,7 +61,7 @@ TEST_CASE("a detour inserted into a plan is found and dropped, and the shorter p
   CHECK(again->endTime(start) == shorter.endTime(start));
   // And it passes the verifier.
   const planning::PlannedPath path = planning::simulatePath(system, start, shorter.controllers);
-  CHECK_FALSE(verify::solutionCheck(s, system.graph())(path).has_value());
+  CHECK_FALSE(run::solutionCheck(s, system.graph())(path).has_value());
 }
 
 TEST_CASE("a shortcut search asked to stop returns nothing, and a chain past its deadline is refused") {

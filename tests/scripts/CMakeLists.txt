@@ -32,6 +32,10 @@ endif()
 # The node offers both cores to the array; the local run has two jobs at a time.
 set_tests_properties(scripts:slurm_roundtrip PROPERTIES PROCESSORS 2 TIMEOUT 400)
 
+# docs/architecture.md's module table names exactly the modules each module links in CMake.
+add_test(NAME scripts:architecture_table COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture_table.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts:architecture_table PROPERTIES LABELS scripts)
+
 # The commands of README.md and docs/*.md as a user runs them (the Python module's examples too).
 if(DCGPLAN_BUILD_PYTHON)
   add_test(NAME scripts:docs_commands

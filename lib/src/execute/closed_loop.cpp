@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "dcgplan/run/run.hpp"
-#include "dcgplan/verify/solution_check.hpp"
+#include "dcgplan/run/solution_check.hpp"
 #include "motion.hpp"
 #include "trial.hpp"
 
@@ -115,7 +115,7 @@ class ClosedLoop {
     options.threads = 1;
     options.seed = seed_ + static_cast<std::uint64_t>(motion_.replans);
     options.time_limit = options_.replan_time_limit;
-    options.check_solution = verify::solutionCheck(planning_world, planning_system.graph(), state_);
+    options.check_solution = run::solutionCheck(planning_world, planning_system.graph(), state_);
     planning::Termination termination(options.time_limit);
     const auto started = std::chrono::steady_clock::now();
     const planning::PlanOutcome replanned = planning::DcgPlanner(planning_system, options).solve(termination);

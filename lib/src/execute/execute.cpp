@@ -15,7 +15,7 @@
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/core/error.hpp"
-#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/loader.hpp"

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "dcgplan/crosscheck/crosscheck.hpp"
-#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 
 namespace dcgplan::run {

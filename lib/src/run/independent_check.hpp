@@ -9,7 +9,7 @@
 namespace dcgplan::run {
 
 // The checks of crosscheck::crosscheckResult on the world of `scenario` and the modes of `graph`
-// (torques only when the scenario has torque limits, as verify::solutionCheck); a defect names the
+// (torques only when the scenario has torque limits, as run::solutionCheck); a defect names the
 // earliest violation (its time, "kind: message"). Safe to call from several threads: each call
 // builds its own models.
 planning::SolutionCheck independentSolutionCheck(const Scenario& scenario, const ModeGraph& graph);

@@ -8,10 +8,10 @@
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/core/error.hpp"
-#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/run/diagnosis.hpp"
-#include "dcgplan/verify/solution_check.hpp"
+#include "dcgplan/run/solution_check.hpp"
 #include "independent_check.hpp"
 
 namespace dcgplan::run {
@@ -156,7 +156,7 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   options_.save_tree = choices.save_tree;
   // Success means verified, by the chosen verifier.
   options_.check_solution = choices.verifier == SolutionVerifier::kIndependent ? independentSolutionCheck(scenario_, system_.graph())
-                                                                                : verify::solutionCheck(scenario_, system_.graph());
+                                                                                : run::solutionCheck(scenario_, system_.graph());
   try {  // a planner parameter it does not have fails now, not after loading
     planning::makePlanner(planner_, system_, options_);
   } catch (const std::invalid_argument& e) {

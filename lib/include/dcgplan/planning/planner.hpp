@@ -65,7 +65,7 @@ struct SolutionDefect {
   double t = std::numeric_limits<double>::quiet_NaN();
   std::string finding;
 };
-// Checks a candidate plan before it counts as a solution (verify::solutionCheck gives the
+// Checks a candidate plan before it counts as a solution (run::solutionCheck gives the
 // verifier's checks); nothing when it passes.
 using SolutionCheck = std::function<std::optional<SolutionDefect>(const PlannedPath&)>;
 
@@ -130,7 +130,7 @@ struct PlannerOptions {
   bool prune = true;
   bool save_tree = false;
   // Every candidate solution is re-simulated and, when a check is given, checked before it counts
-  // (verify::solutionCheck: the checks of `dcgplan verify`, as `dcgplan run` does). A plan that
+  // (run::solutionCheck: the checks of `dcgplan verify`, as `dcgplan run` does). A plan that
   // fails is not a solution: the controller where it first fails is discarded with its subtree
   // (counted as the outcome verify_failed) and the search goes on.
   SolutionCheck check_solution;

@@ -1,4 +1,4 @@
-#include "dcgplan/io/plan_record.hpp"
+#include "dcgplan/run/plan_record.hpp"
 
 #include <algorithm>
 #include <cmath>

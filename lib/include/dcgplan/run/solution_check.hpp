@@ -9,7 +9,7 @@
 #include "dcgplan/planning/planner.hpp"
 #include "dcgplan/scenario/scenario.hpp"
 
-namespace dcgplan::verify {
+namespace dcgplan::run {
 
 // The checks of verifyResult on the world of `scenario` and the modes of `graph`; a defect names
 // the earliest violation (its time, "kind: message"). Safe to call from several threads.
@@ -18,4 +18,4 @@ namespace dcgplan::verify {
 planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph& graph,
                                       const std::optional<control::State>& start = std::nullopt);
 
-}  // namespace dcgplan::verify
+}  // namespace dcgplan::run

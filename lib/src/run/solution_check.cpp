@@ -1,13 +1,13 @@
-#include "dcgplan/verify/solution_check.hpp"
+#include "dcgplan/run/solution_check.hpp"
 
 #include <algorithm>
 #include <memory>
 
-#include "dcgplan/io/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/verify/verify.hpp"
 
-namespace dcgplan::verify {
+namespace dcgplan::run {
 
 namespace {
 
@@ -28,20 +28,20 @@ planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph&
   ResultFile skeleton = makeResultSkeleton(scenario, graph);
   if (start) startAt(*start, skeleton);
   auto world = std::make_shared<const ResultFile>(std::move(skeleton));
-  Options options;
+  verify::Options options;
   options.check_torques = scenario.controller.torque_limits;  // a run without them makes no torque promise
   return [world, options](const planning::PlannedPath& path) -> std::optional<planning::SolutionDefect> {
     ResultFile file = *world;  // a copy: the planner's workers check at the same time
     file.trajectory = trajectoryOf(&path, world->trajectory.joint_names);
-    const Report report = verifyResult(file, options);
+    const verify::Report report = verify::verifyResult(file, options);
     if (report.ok()) return std::nullopt;
     planning::SolutionDefect defect;
-    const Violation* first = firstViolation(report);
+    const verify::Violation* first = verify::firstViolation(report);
     if (first != nullptr && first->first_sample >= 0 && !path.samples.empty())
       defect.t = path.samples[std::min(static_cast<std::size_t>(first->first_sample), path.samples.size() - 1)].t;
-    defect.finding = first ? std::string(kindName(first->kind)) + ": " + first->message : "no violation recorded";
+    defect.finding = first ? std::string(verify::kindName(first->kind)) + ": " + first->message : "no violation recorded";
     return defect;
   };
 }
 
-}  // namespace dcgplan::verify
+}  // namespace dcgplan::run
