@@ -190,7 +190,7 @@ class Simulation {
       const double converged_error = profile_ ? kConvergedJointError : kPullConvergedJointError;
       const double converged_velocity = profile_ ? kConvergedJointVelocity : kPullConvergedJointVelocity;
       if (error < converged_error && state_.qd.cwiseAbs().maxCoeff() < converged_velocity) return Outcome::kConverged;
-      return progress(error, kStallWindow, 0.99) ? std::nullopt : std::optional<Outcome>(Outcome::kStalled);
+      return progress(error, kStallWindow, kStallShrink) ? std::nullopt : std::optional<Outcome>(Outcome::kStalled);
     }
     const TargetAssessment assessment = model_->target()->assess(context_, *model_->targetData());
     switch (assessment.status) {

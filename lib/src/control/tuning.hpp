@@ -34,6 +34,7 @@ inline constexpr double kBrakingFraction = 0.5;               // of the accelera
 inline constexpr double kHopelessWindow = 0.5;                // s
 inline constexpr double kHopelessShrink = 0.9;                // residual must fall below this fraction
 inline constexpr double kStallWindow = 0.5;                   // s
+inline constexpr double kStallShrink = 0.99;                  // a random motion's error must fall below this fraction
 inline constexpr double kConvergedJointError = 0.01;          // rad, a timed random motion
 inline constexpr double kConvergedJointVelocity = 0.02;       // rad/s
 inline constexpr double kPullConvergedJointError = 0.05;      // rad, the PD pull: its exponential tail
