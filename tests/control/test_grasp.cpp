@@ -195,7 +195,7 @@ TEST_CASE("a tool frame turned the wrong way is named, with the axis the palm fa
                                     Catch::Contains("z must point out of the palm"));
 }
 
-TEST_CASE("fingers on joints of their own are named, with how to lock them") {
+TEST_CASE("fingers on joints of their own are named, with how to move or lock them") {
   const std::string urdf = prismaticFingersUrdf(-0.01, 0.01);
   TempDir dir;
   const std::string urdf_path = dir.write("moving_fingers.urdf", urdf).string();
@@ -207,6 +207,7 @@ TEST_CASE("fingers on joints of their own are named, with how to lock them") {
                                                                              {start, "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.0]"}})));
   CHECK_THAT(refusalOf(moving), Catch::Contains("no robot can grasp") &&
                                   Catch::Contains("the fingers of A (finger_left_mount), B (finger_left_mount) move on joints of their own") &&
+                                  Catch::Contains("robots[i].gripper, e.g. {joints: [finger_left_mount], open: VALUE}") &&
                                   Catch::Contains("{finger_left_mount: VALUE}"));
   // Locked where the fixed fingers are, the same arm grasps.
   const Scenario locked = loadScenario(dir.write("locked.yaml", cube50mmWith({{arm, "urdf: " + urdf_path + "\n    locked_joints: {finger_left_mount: 0.0}"}})));

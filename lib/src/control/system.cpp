@@ -302,8 +302,9 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
       if (example.empty()) example = fingers.front();
     }
     if (!moving.empty())
-      message << "; the fingers of " << moving << " move on joints of their own: dcgplan grasps with fixed fingers, so lock"
-              << " those joints at an opening that fits the box (robots[i].locked_joints, e.g. {" << example << ": VALUE})";
+      message << "; the fingers of " << moving << " move on joints of their own: name them as moving fingers"
+              << " (robots[i].gripper, e.g. {joints: [" << example << "], open: VALUE}) or lock them at an opening that fits"
+              << " the box (robots[i].locked_joints, e.g. {" << example << ": VALUE})";
     if (!gripping.empty())
       message << "; the moving fingers of " << gripping << " must leave that clearance open (gripper.open) and touch the box"
               << " before they reach their closed end (gripper.closed)";
