@@ -86,14 +86,19 @@ int runCommand(const RunOptions& o) {
 
   const PlannerParameters& chosen = scenario.planner;
   const bool some_parts_off = chosen.targets == SearchStrategy::kInformed && chosen.informed_targets != InformedTargets{};
-  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}{}{}{}{}{}{}", scenario.name,
-               prepared.plannerName() == "dcg" ? "" : prepared.plannerName() + ", ", options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
-               run::strategyName(chosen.targets), some_parts_off ? " (" + informedTargetsName(chosen.informed_targets) + ")" : "",
-               chosen.repeat_transitions ? ", transitions at every expansion" : "",
-               chosen.min_random_duration > 0 ? "" : ", every random motion kept",
-               scenario.controller.fail_fast ? "" : ", no fail-fast",
-               scenario.controller.torque_limits ? ", torque limits" : "", chosen.shortcut ? "" : ", no shortcuts",
-               chosen.prune ? "" : ", no branch and bound");
+  // What the run does otherwise than by default, in the order of the line: the informed targets'
+  // parts (after "targets"), then each switch as ", what".
+  std::string departures = some_parts_off ? " (" + informedTargetsName(chosen.informed_targets) + ")" : "";
+  if (chosen.repeat_transitions) departures += ", transitions at every expansion";
+  if (chosen.min_random_duration <= 0) departures += ", every random motion kept";
+  if (!scenario.controller.fail_fast) departures += ", no fail-fast";
+  if (scenario.controller.torque_limits) departures += ", torque limits";
+  if (!chosen.shortcut) departures += ", no shortcuts";
+  if (!chosen.prune) departures += ", no branch and bound";
+  const std::string planner = prepared.plannerName() == "dcg" ? "" : prepared.plannerName() + ", ";
+  spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}", scenario.name, planner,
+               options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
+               run::strategyName(chosen.targets), departures);
   if (choices.verifier == run::SolutionVerifier::kIndependent)
     spdlog::info("every candidate plan is checked by the independent verifier (verify --independent)");
   run::RunHooks hooks;
