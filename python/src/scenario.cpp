@@ -198,6 +198,19 @@ void bindScenario(py::module_& m) {
                              "World pose of the URDF root: x y z qw qx qy qz.")
       .def_readonly("start", &RobotSpec::start, "Start configuration, one value per actuated joint.")
       .def_readonly("locked_joints", &RobotSpec::locked_joints, "Locked joints and their values.")
+      .def_property_readonly(
+          "gripper",
+          [](const RobotSpec& r) -> py::object {
+            if (!r.gripper) return py::none();
+            py::dict d;
+            d["joints"] = r.gripper->joints;
+            d["open"] = r.gripper->open;
+            if (r.gripper->closed) d["closed"] = *r.gripper->closed;
+            else d["closed"] = "contact";
+            return std::move(d);
+          },
+          "Moving fingers (robots[i].gripper): a dict of 'joints', 'open' (one value per joint) and 'closed' "
+          "('contact' or one value per joint); None when the fingers, if any, are locked.")
       .def_readonly("position_lower", &RobotSpec::position_lower, "Lower position limit per actuated joint.")
       .def_readonly("position_upper", &RobotSpec::position_upper, "Upper position limit per actuated joint.")
       .def_readonly("velocity_limit", &RobotSpec::velocity_limit, "Velocity limit per actuated joint.")

@@ -587,3 +587,30 @@ def test_a_robots_kinematics_from_python_agree_with_finite_differences(benchmark
         robot.forward_kinematics(q, "tcp")
     with pytest.raises(ValueError, match="q must have 7 values"):
         robot.jacobian(q[:3])
+
+
+def test_a_robots_moving_fingers(benchmark1, source_dir, tmp_path):
+    # Our arm with its fingers on prismatic joints, the right one mimicking the left.
+    urdf = (source_dir / "scenarios" / "robots" / "iiwa14_gripper.urdf").read_text()
+    limit = '<axis xyz="1 0 0"/><limit lower="-0.02" upper="0.01" velocity="0.1" effort="10"/>'
+    for name, mimic in (("finger_left_mount", ""), ("finger_right_mount", '<mimic joint="finger_left_mount" multiplier="-1"/>')):
+        fixed = f'<joint name="{name}" type="fixed">'
+        assert fixed in urdf
+        urdf = urdf.replace(fixed, f'<joint name="{name}" type="prismatic">{limit}{mimic}')
+    (tmp_path / "moving.urdf").write_text(urdf)
+    assert benchmark1.robots[0].gripper is None
+    d = benchmark1.to_dict()
+    for robot in d["robots"]:
+        robot["urdf"] = str(tmp_path / "moving.urdf")
+        robot["start"] = list(robot["start"]) + [0.01]
+        robot["gripper"] = {"joints": ["finger_left_mount"], "open": 0.01}
+    s = dcgplan.Scenario.from_dict(d)
+    g = s.robots[0].gripper
+    assert g["joints"] == ["finger_left_mount"] and np.allclose(g["open"], [0.01]) and g["closed"] == "contact"
+    assert s.robots[0].joint_names[-1] == "finger_left_mount"
+    d["robots"][0]["gripper"]["closed"] = -0.01
+    assert np.allclose(dcgplan.Scenario.from_dict(d).robots[0].gripper["closed"], [-0.01])
+    d["robots"][0]["gripper"]["open"] = 0.05
+    with pytest.raises(dcgplan.ScenarioError) as caught:
+        dcgplan.Scenario.from_dict(d)
+    assert "robots[0].gripper.open: 0.05 is outside the limits of joint 'finger_left_mount'" in str(caught.value)
