@@ -54,6 +54,7 @@ System::System(const Scenario& scenario)
     robot.spec = &spec;
     robot.model = spec.model.get();
     robot.tool_link = layout.robots[r].tool_link;
+    robot.finger_joints = layout.robots[r].finger_joints;
     robot.offset = num_joints_;
     robot.nq = spec.model->nq();
     robot.bodies = world_.robots[r];
@@ -73,7 +74,7 @@ System::System(const Scenario& scenario)
       }
       for (std::size_t b = 0; b < robot.bodies.bodies.size(); ++b)
         if (!robot.model->rigidlyConnected(robot.bodies.body_link[b], robot.tool_link) &&
-            geometry::inHand(*robot.model, robot.bodies.body_link[b], robot.tool_link, layout.robots[r].finger_joints))
+            geometry::inHand(*robot.model, robot.bodies.body_link[b], robot.tool_link, robot.finger_joints))
           robot.finger_bodies.push_back(robot.bodies.bodies[b]);
     }
     num_joints_ += robot.nq;
@@ -253,9 +254,6 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
   std::string names;
   for (RobotSystem& robot : robots_) {
     kinematics::KinematicData data(*robot.model);
-    std::vector<int> finger_joints;
-    if (robot.spec->gripper)
-      for (const std::string& joint : robot.spec->gripper->joints) finger_joints.push_back(robot.model->jointIndex(joint));
     // The robot's configuration with its fingers a fraction `closing` of the way to their closed end.
     auto fingersAt = [&](double closing) {
       Eigen::VectorXd q = start_q_;
@@ -263,7 +261,7 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
       return q.segment(robot.offset, robot.nq).eval();
     };
     kinematics::forwardKinematics(*robot.model, data, fingersAt(0.0));
-    robot.hand = geometry::gripperShapes(scene, robot.bodies, *robot.model, robot.tool_link, data, finger_joints);
+    robot.hand = geometry::gripperShapes(scene, robot.bodies, *robot.model, robot.tool_link, data, robot.finger_joints);
     FingersAt fingers;
     if (robot.movingFingers())
       fingers = [&](double closing) {
@@ -349,6 +347,17 @@ void System::holdFingers(int mode, const Pose& grasp, Eigen::VectorXd& q) const 
     graspFaces(grasp, robot(r).grasps, palm_face, closing_axis);
     closeFingers(r, BoxObject::axisOfFace(palm_face), closing_axis, q);
   }
+}
+
+bool System::FingerOffset::settled() const { return error < tuning::kFingerTolerance && speed < tuning::kFingerVelocityTolerance; }
+
+System::FingerOffset System::fingerOffset(int r, const Eigen::VectorXd& setpoint, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  FingerOffset offset;
+  for (int i : robot(r).finger_q) {
+    offset.error = std::max(offset.error, std::abs(setpoint[i] - q[i]));
+    offset.speed = std::max(offset.speed, std::abs(qd[i]));
+  }
+  return offset;
 }
 
 int System::switchesToGoal(int mode, const Pose& grasp) const {

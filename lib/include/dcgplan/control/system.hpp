@@ -32,6 +32,7 @@ struct RobotSystem {
   // Moving fingers (robots[i].gripper), else all empty: their coordinates in the stacked joint
   // vector, the bodies they move, their opening and the end they close towards (GraspFit::closing
   // says how far they get).
+  std::vector<int> finger_joints;  // their joints (indices of the model)
   std::vector<int> finger_q;
   std::vector<geometry::BodyId> finger_bodies;
   Eigen::VectorXd finger_open, finger_closed_end;
@@ -116,6 +117,13 @@ class System {
   // Where every robot's fingers belong in a mode: closed on the box (by `grasp`, the cube's pose in
   // the tool frame) for the robot that holds it, open for the others. Writes only their entries.
   void holdFingers(int mode, const Pose& grasp, Eigen::VectorXd& q) const;
+  // How far robot r's fingers at `q` are from `setpoint` (the largest of them) and how fast they
+  // move at `qd`; settled within the finger tolerances.
+  struct FingerOffset {
+    double error = 0.0, speed = 0.0;
+    bool settled() const;
+  };
+  FingerOffset fingerOffset(int robot, const Eigen::VectorXd& setpoint, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
 
   // Fault injection for tests: the controllers stop keeping these pairs apart (no barrier rows,
   // no collision failure), while the verifier, which builds its own scene, still checks them.

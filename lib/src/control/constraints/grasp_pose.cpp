@@ -135,6 +135,7 @@ TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& m
   GraspPoseData& d = data(model_data);
   const ControllerParameters& params = context.params;
   const double position = d.error.head<3>().norm(), angle = d.error.tail<3>().norm();
+  const System::FingerOffset fingers = d.phase == 2 ? fingerOffset(context) : System::FingerOffset{};
   if (d.phase == 0) {
     if (position < kPreGraspTolerance && angle < kPreGraspAngleTolerance) {
       d.phase = 1;  // the final approach starts, towards the grasp pose itself
@@ -149,24 +150,15 @@ TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& m
       context.worker.fingers_closing = taker_;
       return {TargetAssessment::Status::kRestarted, 0.0};
     }
-    double finger = 0.0, speed = 0.0;
-    if (d.phase == 2) fingerError(context, finger, speed);
-    if (finger < kFingerTolerance && speed < kFingerVelocityTolerance) return {TargetAssessment::Status::kReached, 0.0};
-    return {TargetAssessment::Status::kApproaching, position + 0.1 * angle + finger};
+    if (fingers.settled()) return {TargetAssessment::Status::kReached, 0.0};
   }
-  double finger = 0.0, speed = 0.0;
-  if (d.phase == 2) fingerError(context, finger, speed);
-  return {TargetAssessment::Status::kApproaching, position + 0.1 * angle + finger};
+  return {TargetAssessment::Status::kApproaching, position + 0.1 * angle + fingers.error};
 }
 
-void GraspPose::fingerError(const StepContext& context, double& error, double& speed) const {
+System::FingerOffset GraspPose::fingerOffset(const StepContext& context) const {
   Eigen::VectorXd& closed = context.worker.finger_setpoint;
   context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, closed);
-  error = speed = 0.0;
-  for (int i : context.system.robot(taker_).finger_q) {
-    error = std::max(error, std::abs(closed[i] - context.state.q[i]));
-    speed = std::max(speed, std::abs(context.state.qd[i]));
-  }
+  return context.system.fingerOffset(taker_, closed, context.state.q, context.state.qd);
 }
 
 void GraspPose::moveFingers(const StepContext& context, const ConstraintData& model_data, Eigen::VectorXd& setpoint) const {

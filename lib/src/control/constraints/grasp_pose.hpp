@@ -41,9 +41,8 @@ class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
   GraspPose(int to_mode, int face, int taker, int holder, const GraspChoice& choice)
       : to_mode_(to_mode), face_(face), taker_(taker), holder_(holder), choice_(choice) {}
 
-  // Moving fingers: how far the taker's are from closed on the cube (max over joints) and how fast
-  // they move.
-  void fingerError(const StepContext& context, double& error, double& speed) const;
+  // Moving fingers: how far the taker's are from closed on the cube, and how fast they move.
+  System::FingerOffset fingerOffset(const StepContext& context) const;
 
   int to_mode_;
   int face_;    // the palm's face

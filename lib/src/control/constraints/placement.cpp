@@ -118,14 +118,11 @@ TargetAssessment Placement::assess(const StepContext& context, ConstraintData& m
   PlacementData& d = data(model_data);
   const double height = std::abs(d.height), tilt = d.tilt.norm();
   // Moving fingers: how far the holder's are from open, and how fast they move.
-  double finger = 0.0, speed = 0.0;
+  System::FingerOffset fingers;
   if (d.phase == 1) {
     Eigen::VectorXd& open = context.worker.finger_setpoint;
     context.system.openFingers(holder_, open);
-    for (int i : context.system.robot(holder_).finger_q) {
-      finger = std::max(finger, std::abs(open[i] - context.state.q[i]));
-      speed = std::max(speed, std::abs(context.state.qd[i]));
-    }
+    fingers = context.system.fingerOffset(holder_, open, context.state.q, context.state.qd);
   }
   if (height < kPlacementHeightTolerance && tilt < kPlacementTiltTolerance && d.velocity.norm() < kPlacementVelocityTolerance &&
       d.angular.norm() < context.params.switch_angular_velocity_tolerance) {
@@ -133,9 +130,9 @@ TargetAssessment Placement::assess(const StepContext& context, ConstraintData& m
       d.phase = 1;  // down and at rest: the fingers let go
       return {TargetAssessment::Status::kRestarted, 0.0};
     }
-    if (finger < kFingerTolerance && speed < kFingerVelocityTolerance) return {TargetAssessment::Status::kReached, 0.0};
+    if (fingers.settled()) return {TargetAssessment::Status::kReached, 0.0};
   }
-  return {TargetAssessment::Status::kApproaching, height + 0.1 * tilt + finger};
+  return {TargetAssessment::Status::kApproaching, height + 0.1 * tilt + fingers.error};
 }
 
 void Placement::moveFingers(const StepContext& context, const ConstraintData& model_data, Eigen::VectorXd& setpoint) const {
