@@ -29,7 +29,7 @@ TEST_CASE("a detour inserted into a plan is found and dropped, and the shorter p
   // Before the plan's first random controller (in a grasp mode) insert another random motion in
   // the same mode: the joints of the start configuration, elsewhere than where the plan goes.
   std::size_t k = 0;
-  while (k < original.size() && original[k].kind != control::Controller::Kind::kRandom) ++k;
+  while (k < original.size() && !original[k].isRandom()) ++k;
   REQUIRE(k < original.size());
   std::vector<control::Controller> padded = original;
   padded.insert(padded.begin() + static_cast<std::ptrdiff_t>(k), control::Controller::random(system.startConfiguration()));

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "controller_model.hpp"
-#include "joint_profile.hpp"
 
 namespace dcgplan::control {
 
@@ -30,7 +29,8 @@ const char* outcomeName(Outcome outcome) {
 namespace {
 
 // Runs one controller: each step evaluates the state, calculates the constraint models, checks
-// for failures and the end test, then solves the step's QP and integrates (constraint_model.hpp).
+// for failures and the law's end test, then solves the step's QP around the law's reference input
+// and integrates (constraint_model.hpp). It knows no controller kind: the law tells them apart.
 class Simulation {
  public:
   Simulation(const System& system, Worker::Impl& worker, const State& start, const Controller& controller, bool record)
@@ -51,10 +51,6 @@ class Simulation {
       return result;
     }
     setupQp();
-    if (controller_.kind == Controller::Kind::kRandom && params_.random_motion == RandomMotion::kTimed)
-      profile_.emplace(state_.q, controller_.target_q, kProfileVelocityFraction * system_.velocityLimit(),
-                       kProfileAccelerationFraction * system_.accelerationLimit());
-    profile_start_ = state_.t;
 
     for (int step = 0;; ++step) {
       const std::optional<Pose> true_object_pose = perceiveObject();
@@ -67,7 +63,7 @@ class Simulation {
         result.outcome = *failure;
         break;
       }
-      if (auto end = checkEnd()) {
+      if (auto end = model_->law().end(context_, state_)) {
         result.outcome = *end;
         break;
       }
@@ -115,43 +111,13 @@ class Simulation {
     w_.warm.clear();
     w_.qp.resize(J_, n);
     w_.c.resize(n);
-    window_start_t_ = state_.t;
-    window_start_residual_ = std::numeric_limits<double>::infinity();
-  }
-
-  // The reference input the QP stays closest to: a random controller tracks its timed line (the
-  // line's acceleration plus PD on the tracking error) or is pulled by PD towards its target;
-  // damping in a transition (the target constraint's rows do the steering).
-  void referenceInput() {
-    if (profile_) {
-      profile_->at(state_.t - profile_start_, reference_);
-      w_.u_ref = reference_.qdd + kJointKp * (reference_.q - state_.q) + kJointKd * (reference_.qd - state_.qd);
-    } else if (controller_.kind == Controller::Kind::kRandom) {
-      const double limit = params_.random_max_error > 0 ? params_.random_max_error : INFINITY;
-      for (int i = 0; i < J_; ++i) {
-        const double error = std::clamp(controller_.target_q[i] - state_.q[i], -limit, limit);
-        w_.u_ref[i] = kPullKp * error - kPullKd * state_.qd[i];
-      }
-    } else {
-      w_.u_ref = -kTransitionDamping * state_.qd;
-      if (system_.movingFingers()) pullFingers();
-    }
-  }
-
-  // Moving fingers in a transition: the PD pull towards where the mode and the target's phase
-  // send them (a random controller's target holds them already).
-  void pullFingers() {
-    system_.holdFingers(state_.mode, state_.grasp, w_.finger_setpoint);
-    model_->target()->moveFingers(context_, *model_->targetData(), w_.finger_setpoint);
-    for (int i : system_.fingerCoordinates())
-      w_.u_ref[i] = kPullKp * (w_.finger_setpoint[i] - state_.q[i]) - kPullKd * state_.qd[i];
   }
 
   bool solveStep() {
     StepQp& qp = w_.qp;
     qp.begin();
     for (ControllerModel::Entry& c : model_->constraints()) c.model->addToQp(context_, *c.data, qp);
-    referenceInput();
+    model_->law().reference(context_, w_.u_ref);
     // Moving fingers follow their reference alone, within the joint limits' bounds: no barrier or
     // target row moves them, so the fingers of a hand that holds the cube never close farther on it.
     if (system_.movingFingers())
@@ -176,48 +142,10 @@ class Simulation {
     for (const ControllerModel::Entry& c : model_->constraints()) c.model->advance(system_, state_, dt);
   }
 
-  // --- ending -------------------------------------------------------------------------------
-
   std::optional<Outcome> checkFailure() const {
     for (const ControllerModel::Entry& c : model_->constraints())
       if (auto failure = c.model->violation(context_, *c.data)) return failure;
     return std::nullopt;
-  }
-
-  std::optional<Outcome> checkEnd() {
-    if (controller_.kind == Controller::Kind::kRandom) {
-      const double error = (controller_.target_q - state_.q).cwiseAbs().maxCoeff();
-      const double converged_error = profile_ ? kConvergedJointError : kPullConvergedJointError;
-      const double converged_velocity = profile_ ? kConvergedJointVelocity : kPullConvergedJointVelocity;
-      if (error < converged_error && state_.qd.cwiseAbs().maxCoeff() < converged_velocity) return Outcome::kConverged;
-      return progress(error, kStallWindow, kStallShrink) ? std::nullopt : std::optional<Outcome>(Outcome::kStalled);
-    }
-    const TargetAssessment assessment = model_->target()->assess(context_, *model_->targetData());
-    switch (assessment.status) {
-      case TargetAssessment::Status::kRestarted:
-        // The next phase's residual starts a new window at the next step.
-        window_start_t_ = state_.t;
-        window_start_residual_ = std::numeric_limits<double>::infinity();
-        return std::nullopt;
-      case TargetAssessment::Status::kReached:
-        model_->target()->enter(context_, state_);
-        return Outcome::kSwitched;
-      case TargetAssessment::Status::kApproaching: break;
-    }
-    const bool moving = !params_.fail_fast || progress(assessment.residual, kHopelessWindow, kHopelessShrink);
-    return moving ? std::nullopt : std::optional<Outcome>(Outcome::kHopeless);
-  }
-
-  // False when `residual` has not fallen below `shrink` times its value one window ago.
-  bool progress(double residual, double window, double shrink) {
-    if (state_.t - window_start_t_ < window - 1e-9) {
-      if (!std::isfinite(window_start_residual_)) window_start_residual_ = residual;
-      return true;
-    }
-    const bool moving = residual < shrink * window_start_residual_ || residual < 1e-4;
-    window_start_t_ = state_.t;
-    window_start_residual_ = residual;
-    return moving;
   }
 
   const System& system_;
@@ -230,10 +158,6 @@ class Simulation {
   StepContext context_;
   std::unique_ptr<ControllerModel> model_;
   qp::Solver* solver_ = nullptr;
-  double window_start_t_ = 0.0, window_start_residual_ = 0.0;
-  std::optional<JointProfile> profile_;  // a timed random motion's line
-  double profile_start_ = 0.0;
-  JointProfile::Point reference_;
 };
 
 }  // namespace

@@ -6,43 +6,53 @@
 #include "constraints/placement.hpp"
 #include "constraints/surface_contact.hpp"
 #include "constraints/torque_limits.hpp"
+#include "laws/random.hpp"
+#include "laws/transition.hpp"
 
 namespace dcgplan::control {
 
+namespace {
+
+// The target mode's constraint of a transition from `state`, or nothing with the reason.
+std::unique_ptr<TargetConstraint> targetConstraint(const System& system, Worker::Impl& worker, const State& state, int to_mode,
+                                                   Outcome& failure) {
+  const ControllerParameters& params = system.scenario().controller;
+  if (system.isGrasp(to_mode)) return GraspPose::make(system, worker, state, to_mode, params, failure);
+  return Placement::make(system, state, to_mode, params, failure);
+}
+
+}  // namespace
+
 std::unique_ptr<ControllerModel> ControllerModel::make(const System& system, Worker::Impl& worker, const State& state,
                                                        const Controller& controller, Outcome& failure) {
-  const ControllerParameters& params = system.scenario().controller;
   std::unique_ptr<TargetConstraint> target;
-  int target_surface = -1;  // a placement's: the cube may touch it
-  if (controller.kind == Controller::Kind::kTransition) {
-    const int to = controller.target_mode;
-    if (system.isGrasp(to)) {
-      target = GraspPose::make(system, worker, state, to, params, failure);
-    } else {
-      std::unique_ptr<Placement> placement = Placement::make(system, state, to, params, failure);
-      if (placement) target_surface = placement->surface();
-      target = std::move(placement);
-    }
+  if (!controller.isRandom()) {
+    target = targetConstraint(system, worker, state, controller.targetMode(), failure);
     if (!target) return nullptr;
   }
+  const int target_surface = target ? target->surfaceTouched() : -1;
+
   auto model = std::make_unique<ControllerModel>();
   // The current mode's constraints, then the target mode's (rows and failures in this order).
-  model->add(system, std::make_unique<CollisionBarrier>(target_surface));
+  model->add(system, std::make_unique<CollisionBarrier>(target_surface, worker.pairs.size()));
   model->add(system, std::make_unique<JointLimits>());
-  if (params.torque_limits) model->add(system, std::make_unique<TorqueLimits>());
+  if (system.scenario().controller.torque_limits) model->add(system, std::make_unique<TorqueLimits>());
   if (!system.isGrasp(state.mode)) model->add(system, std::make_unique<SurfaceContact>(system.surfaceOfMode(state.mode)));
   if (target) {
-    model->target_ = target.get();
-    model->add(system, std::move(target));
-    model->target_data_ = model->constraints_.back().data.get();
+    const TargetConstraint& constraint = *target;
+    ConstraintData& data = model->add(system, std::move(target));
+    model->law_ = std::make_unique<TransitionLaw>(system, state, constraint, data);
+  } else {
+    model->law_ = std::make_unique<RandomLaw>(system, state, controller.targetConfiguration());
   }
   model->assignSlackColumns(system.numJoints());
   return model;
 }
 
-void ControllerModel::add(const System& system, std::unique_ptr<ConstraintModel> model) {
+ConstraintData& ControllerModel::add(const System& system, std::unique_ptr<ConstraintModel> model) {
   std::unique_ptr<ConstraintData> data = model->createData(system);
   constraints_.push_back({std::move(model), std::move(data)});
+  return *constraints_.back().data;
 }
 
 // Slack columns are handed out from the last variable backwards, so the barriers' shared slack,

@@ -1,19 +1,22 @@
 #pragma once
-// A controller as the simulation runs it: a reference input, the constraint models (with their
-// data) of the current mode and, for a transition, the target mode's constraint, whose assessment
-// is the end test. controller_model.cpp is where each constraint kind is registered.
+// A controller as the simulation runs it: its law (the reference input and the end test, laws/)
+// and the constraint models (with their data) of the current mode and, for a transition, of the
+// target mode, whose constraint the law assesses. controller_model.cpp is where each controller
+// kind's law and each constraint kind are registered.
 
 #include <memory>
 #include <vector>
 
 #include "constraints/constraint_model.hpp"
+#include "laws/control_law.hpp"
 
 namespace dcgplan::control {
 
 class ControllerModel {
  public:
   // The model of `controller` started from `state`, or nothing with the reason in `failure` when
-  // a transition cannot start (no grasp, out of reach, a hopeless placement).
+  // a transition cannot start (no grasp, out of reach, a hopeless placement). `controller` must
+  // outlive the model.
   static std::unique_ptr<ControllerModel> make(const System& system, Worker::Impl& worker, const State& state,
                                                const Controller& controller, Outcome& failure);
 
@@ -26,17 +29,14 @@ class ControllerModel {
     std::unique_ptr<ConstraintData> data;
   };
   std::vector<Entry>& constraints() { return constraints_; }
-  // The target mode's constraint and its data (a transition), else null.
-  const TargetConstraint* target() const { return target_; }
-  ConstraintData* targetData() const { return target_data_; }
+  ControlLaw& law() { return *law_; }
 
  private:
-  void add(const System& system, std::unique_ptr<ConstraintModel> model);
+  ConstraintData& add(const System& system, std::unique_ptr<ConstraintModel> model);
   void assignSlackColumns(int joints);
 
   std::vector<Entry> constraints_;
-  const TargetConstraint* target_ = nullptr;
-  ConstraintData* target_data_ = nullptr;
+  std::unique_ptr<ControlLaw> law_;
   int variables_ = 0;
 };
 

@@ -10,6 +10,8 @@
 
 namespace dcgplan::control {
 
+using namespace tuning;
+
 Worker::Worker(const System& system) : impl_(std::make_unique<Impl>(system)) {}
 Worker::~Worker() = default;
 

@@ -16,7 +16,6 @@ namespace dcgplan::control {
 
 using geometry::BodyId;
 using kinematics::PointFrame;
-using namespace tuning;
 
 // A point's linear Jacobian (3 x J, nonzero only in the columns of the robot that moves it), its
 // velocity and its bias acceleration. Only the columns last written are cleared for the next
@@ -41,11 +40,10 @@ struct Worker::Impl {
       kinematics.emplace_back(*robot.model);
     }
     pairs.resize(scene.maxPairs());
-    scene.setAccuracy(kDistanceAccuracy);
+    scene.setAccuracy(tuning::kDistanceAccuracy);
     s.placeStaticBodies(scene);
     excluded.reserve(64);
     u_ref.resize(s.numJoints());
-    finger_setpoint.resize(s.numJoints());
   }
 
   const System& system;
@@ -59,7 +57,6 @@ struct Worker::Impl {
   std::vector<qp::ActiveSide> warm;
   StepQp qp;
   Eigen::VectorXd c, u_ref;  // the QP's linear cost, the controller's reference input
-  Eigen::VectorXd finger_setpoint;  // where moving fingers are sent this step (their entries only)
   int fingers_closing = -1;  // the robot whose moving fingers close on the object: they may touch it
 
   // --- per-step evaluation -------------------------------------------------------------------
@@ -120,7 +117,7 @@ struct Worker::Impl {
 
   // Linear Jacobian, velocity and bias acceleration of a point on a body, into `out`. Static
   // bodies and a resting object contribute no input dependence.
-  void pointTerms(const State& state, BodyId body, const Eigen::Vector3d& point, PointTerms& out) {
+  void pointTerms(const State& state, BodyId body, const Eigen::Vector3d& point, PointTerms& out) const {
     out.velocity.setZero();
     out.bias.setZero();
     int robot_index = system.robotOfBody(body);
@@ -153,7 +150,7 @@ struct Worker::Impl {
     const BodyId object = system.objectBody();
     if (a == object || b == object) {
       const BodyId other = a == object ? b : a;
-      if (target_surface >= 0 && other == system.surfaceBody(target_surface)) return kPlacementContactMargin;
+      if (target_surface >= 0 && other == system.surfaceBody(target_surface)) return tuning::kPlacementContactMargin;
       if (system.isGripperBody(other)) return params.gripper_object_margin;
       return params.collision_margin;
     }

@@ -65,14 +65,13 @@ class ClosedLoop {
     planning::PlannedPath& executed = motion_.executed;
     executed.controllers.push_back({controller, state_.mode, r.final_state.mode, state_.t, r.final_state.t});
     executed.samples.insert(executed.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
-    const bool random = controller.kind == control::Controller::Kind::kRandom;
     state_ = r.final_state;
-    if (control::producesState(r.outcome) || (random && r.outcome == control::Outcome::kTimeout)) {
+    if (controller.leavesState(r.outcome)) {
       ++next_;
       return true;
     }
     cause = control::outcomeName(r.outcome);
-    detail = std::string(random ? "a random motion" : "the transition to " + system_.graph().mode(controller.target_mode).name) +
+    detail = std::string(controller.isRandom() ? "a random motion" : "the transition to " + system_.graph().mode(controller.targetMode()).name) +
              " ended as " + cause + " at t = " + std::to_string(state_.t) + " s";
     return false;
   }
@@ -147,7 +146,7 @@ class ClosedLoop {
 
 std::vector<control::Controller> executable(std::vector<control::Controller> planned, double planned_horizon) {
   for (control::Controller& c : planned)
-    if (c.kind == control::Controller::Kind::kRandom && c.duration <= 0.0) c.duration = planned_horizon;
+    if (c.isRandom() && c.duration <= 0.0) c.duration = planned_horizon;
   return planned;
 }
 

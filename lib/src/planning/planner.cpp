@@ -111,8 +111,7 @@ class Search {
         counters.add(moved, state.mode, state.mode);
         // A random motion that runs out of the horizon still moved the system: where it got to is
         // a state like any other (moving, which the next controller takes over).
-        const bool moved_somewhere = control::producesState(moved.outcome) || moved.outcome == control::Outcome::kTimeout;
-        if (moved_somewhere && moved.final_state.t - state.t >= options_.min_random_duration)
+        if (random.leavesState(moved.outcome) && moved.final_state.t - state.t >= options_.min_random_duration)
           considerSolution(addNode({moved.final_state, index, random}).candidate, counters);
       }
       if (!first_expansion) {
@@ -305,7 +304,7 @@ class Search {
       discardSubtree(failed_node);
       const Node& failed = nodes_[static_cast<std::size_t>(failed_node)];
       const Node& parent = nodes_[static_cast<std::size_t>(failed.parent)];
-      const int to = failed.edge.kind == control::Controller::Kind::kTransition ? failed.edge.target_mode : parent.state.mode;
+      const int to = failed.edge.endMode(parent.state.mode);
       counters.countVerifyFailure(parent.state.mode, to);
       return;
     }

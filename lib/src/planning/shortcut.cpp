@@ -26,9 +26,8 @@ std::optional<ControllerChain> simulateChain(const control::System& system, cont
     control::Controller capped = controller;
     if (std::isfinite(budget)) capped.duration = controller.duration > 0.0 ? std::min(controller.duration, budget) : budget;
     const control::SimulationResult r = control::simulateController(system, worker, state, capped, false);
-    const bool random = controller.kind == control::Controller::Kind::kRandom;
-    counters.add(r, state.mode, random ? state.mode : controller.target_mode);
-    if (!control::producesState(r.outcome) && !(random && r.outcome == control::Outcome::kTimeout)) return std::nullopt;
+    counters.add(r, state.mode, controller.endMode(state.mode));
+    if (!controller.leavesState(r.outcome)) return std::nullopt;
     if (r.final_state.t >= deadline) return std::nullopt;
     state = r.final_state;
     chain.controllers.push_back(controller);
@@ -55,14 +54,13 @@ std::optional<Shortcut> findShortcut(const control::System& system, control::Wor
     for (std::size_t j = i + 1; j < n; ++j) {
       const control::Controller& next = plan.controllers[j];
       const int mode = stateBefore(i).mode;
-      const bool fits = next.kind == control::Controller::Kind::kRandom ? stateBefore(j).mode == mode
-                                                                         : system.graph().adjacent(mode, next.target_mode);
+      const bool fits = next.isRandom() ? stateBefore(j).mode == mode : system.graph().adjacent(mode, next.targetMode());
       if (fits) edits.push_back({i, j, std::nullopt, stateBefore(j).t - stateBefore(i).t});
     }
   // A random motion cut short, so that the next controller takes over while the arms still move
   // instead of from rest at the motion's target.
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    if (plan.controllers[i].kind != control::Controller::Kind::kRandom) continue;
+    if (!plan.controllers[i].isRandom()) continue;
     const double duration = plan.states[i].t - stateBefore(i).t;
     for (double fraction : kCutFractions) {
       control::Controller cut = plan.controllers[i];

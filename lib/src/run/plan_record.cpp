@@ -50,14 +50,14 @@ PlanData planOf(const planning::PlannedPath* path, Eigen::Index joints) {
   plan.duration.resize(K);
   for (Eigen::Index row = 0; row < K; ++row) {
     const planning::PlannedController& c = path->controllers[static_cast<std::size_t>(row)];
-    const bool random = c.controller.kind == control::Controller::Kind::kRandom;
+    const bool random = c.controller.isRandom();
     plan.kind.emplace_back(random ? "random" : "transition");
     plan.from_mode.push_back(c.from_mode);
     plan.to_mode.push_back(c.to_mode);
     plan.t_start[row] = c.t_start;
     plan.t_end[row] = c.t_end;
     plan.duration[row] = c.controller.duration;
-    if (random) plan.target_q.row(row) = c.controller.target_q.transpose();
+    if (random) plan.target_q.row(row) = c.controller.targetConfiguration().transpose();
     else plan.target_q.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return plan;
@@ -105,7 +105,7 @@ std::vector<control::Controller> planControllers(const PlanData& plan) {
     // Older files lack durations: a random motion then stops where the plan's did, wherever
     // it ended (the same motion when the world is the planned one).
     if (plan.duration.size() <= row) {
-      if (c.kind == control::Controller::Kind::kRandom) c.duration = plan.t_end[row] - plan.t_start[row];
+      if (c.isRandom()) c.duration = plan.t_end[row] - plan.t_start[row];
     } else {
       c.duration = plan.duration[row];
     }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <variant>
 #include <vector>
 
 #include "dcgplan/control/state.hpp"
@@ -19,19 +20,34 @@
 
 namespace dcgplan::control {
 
+// A controller is one of two laws; the simulation runs either through the same interface
+// (controller_model.hpp), so it knows no kind.
 struct Controller {
-  enum class Kind : std::uint8_t { kRandom, kTransition };
-  Kind kind = Kind::kRandom;
-  Eigen::VectorXd target_q;  // random: the target configuration (J); joints to hold = start values
-  int target_mode = -1;      // transition
+  // randomController(σ): towards a configuration of the same mode.
+  struct Random {
+    Eigen::VectorXd target_q;  // the target configuration (J); joints to hold = their start values
+  };
+  // transitionController(σ, σ'): towards the constraints of an adjacent mode.
+  struct Transition {
+    int target_mode = -1;
+  };
+  std::variant<Random, Transition> law;
   // Stop after this many seconds, wherever the motion is (0: run until the controller ends by
   // itself, within the horizon). Shortcuts cut a random motion short so that the next controller
   // takes over while the arms still move, and stop simulating a chain at the time of the plan it
   // should beat.
   double duration = 0.0;
 
-  static Controller random(Eigen::VectorXd target) { return {Kind::kRandom, std::move(target), -1, 0.0}; }
-  static Controller transition(int to_mode) { return {Kind::kTransition, {}, to_mode, 0.0}; }
+  static Controller random(Eigen::VectorXd target) { return {Random{std::move(target)}, 0.0}; }
+  static Controller transition(int to_mode) { return {Transition{to_mode}, 0.0}; }
+
+  bool isRandom() const { return std::holds_alternative<Random>(law); }
+  const Eigen::VectorXd& targetConfiguration() const { return std::get<Random>(law).target_q; }
+  int targetMode() const { return std::get<Transition>(law).target_mode; }
+  // The mode the controller ends in when it starts in `from_mode` (a random motion stays in it).
+  int endMode(int from_mode) const { return isRandom() ? from_mode : targetMode(); }
+  // Whether an outcome leaves a state to go on from: a random motion cut at its duration does too.
+  bool leavesState(Outcome outcome) const { return producesState(outcome) || (isRandom() && outcome == Outcome::kTimeout); }
 };
 
 struct SimulationStatistics {

@@ -21,12 +21,25 @@
 
 namespace dcgplan::control {
 
-// What every model may read during one control step, after the state was evaluated.
-struct StepContext {
+// What every model may read during one control step, after the state was evaluated, and the two
+// changes a target model may make to the evaluation.
+class StepContext {
+ public:
+  StepContext(const System& system, Worker::Impl& worker, const State& state, const ControllerParameters& params)
+      : system(system), state(state), params(params), evaluation(worker), worker_(worker) {}
+
   const System& system;
-  Worker::Impl& worker;  // this step's kinematics and distances; scratch Jacobians
   const State& state;
   const ControllerParameters& params;
+  const Worker::Impl& evaluation;  // this step's kinematics, distances and point terms
+
+  // Moving fingers that close on the object may touch it from the next evaluation on.
+  void letFingersTouch(int robot) const { worker_.fingers_closing = robot; }
+  // Evaluates `state` again, after a target model switched it into its mode.
+  void reevaluate(State& state) const { worker_.evaluate(state); }
+
+ private:
+  Worker::Impl& worker_;
 };
 
 class ConstraintData {
@@ -74,7 +87,7 @@ struct TargetAssessment {
 class TargetConstraint : public ConstraintModel {
  public:
   // The target mode's rows are steered through slacks, all of one weight.
-  double slackWeight() const override { return kSlackWeight; }
+  double slackWeight() const override { return tuning::kSlackWeight; }
   // May advance an approach phase (and then recalculate `data` for the new phase).
   virtual TargetAssessment assess(const StepContext&, ConstraintData&) const = 0;
   // Switches `state` into the target mode, without a jump.
@@ -82,6 +95,8 @@ class TargetConstraint : public ConstraintModel {
   // Moving fingers: where this phase sends them, over the mode's (System::holdFingers) in
   // `setpoint`; a grasp closes them before it holds, a placement opens them before it lets go.
   virtual void moveFingers(const StepContext&, const ConstraintData&, Eigen::VectorXd& /*setpoint*/) const {}
+  // The surface the cube may touch on its way to the target (a placement's), or -1.
+  virtual int surfaceTouched() const { return -1; }
 };
 
 // The typed side of a model: its data class, cast here once.

@@ -4,6 +4,8 @@
 
 namespace dcgplan::control {
 
+using namespace tuning;
+
 namespace {
 
 // Cube axes another support uses: the face the cube rests on, or the holder's palm and fingers.
@@ -85,7 +87,7 @@ std::unique_ptr<ConstraintData> GraspPose::createData(const System& system) cons
 void GraspPose::calc(const StepContext& context, ConstraintData& model_data) const {
   GraspPoseData& d = data(model_data);
   const State& state = context.state;
-  Worker::Impl& w = context.worker;
+  const Worker::Impl& w = context.evaluation;
   const RobotSystem& robot = context.system.robot(taker_);
   const auto& kinematics = w.kinematics[static_cast<std::size_t>(taker_)];
   const Pose& tool = kinematics.link_pose[static_cast<std::size_t>(robot.tool_link)];
@@ -118,6 +120,7 @@ void GraspPose::calc(const StepContext& context, ConstraintData& model_data) con
   d.error_rate = V_t - V_d;
   Vector6d e_pd;
   e_pd << clampNorm(d.error.head<3>(), kMaxPositionError), clampNorm(d.error.tail<3>(), kMaxAngleError);
+  d.drift = bias_t - a_d;
   d.rhs = -context.params.kp * e_pd - context.params.kd * d.error_rate - bias_t + a_d;
 }
 
@@ -135,7 +138,7 @@ TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& m
   GraspPoseData& d = data(model_data);
   const ControllerParameters& params = context.params;
   const double position = d.error.head<3>().norm(), angle = d.error.tail<3>().norm();
-  const System::FingerOffset fingers = d.phase == 2 ? fingerOffset(context) : System::FingerOffset{};
+  const System::FingerOffset fingers = d.phase == 2 ? fingerOffset(context, d) : System::FingerOffset{};
   if (d.phase == 0) {
     if (position < kPreGraspTolerance && angle < kPreGraspAngleTolerance) {
       d.phase = 1;  // the final approach starts, towards the grasp pose itself
@@ -147,7 +150,7 @@ TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& m
              d.error_rate.tail<3>().norm() < params.switch_angular_velocity_tolerance) {
     if (d.phase == 1 && context.system.robot(taker_).movingFingers()) {
       d.phase = 2;  // at the grasp pose: the fingers close, and may touch the cube
-      context.worker.fingers_closing = taker_;
+      context.letFingersTouch(taker_);
       return {TargetAssessment::Status::kRestarted, 0.0};
     }
     if (fingers.settled()) return {TargetAssessment::Status::kReached, 0.0};
@@ -155,8 +158,8 @@ TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& m
   return {TargetAssessment::Status::kApproaching, position + 0.1 * angle + fingers.error};
 }
 
-System::FingerOffset GraspPose::fingerOffset(const StepContext& context) const {
-  Eigen::VectorXd& closed = context.worker.finger_setpoint;
+System::FingerOffset GraspPose::fingerOffset(const StepContext& context, GraspPoseData& d) const {
+  Eigen::VectorXd& closed = d.fingers;
   context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, closed);
   return context.system.fingerOffset(taker_, closed, context.state.q, context.state.qd);
 }
@@ -167,10 +170,10 @@ void GraspPose::moveFingers(const StepContext& context, const ConstraintData& mo
 
 void GraspPose::enter(const StepContext& context, State& state) const {
   const RobotSystem& robot = context.system.robot(taker_);
-  const Pose& tool = context.worker.kinematics[static_cast<std::size_t>(taker_)].link_pose[static_cast<std::size_t>(robot.tool_link)];
+  const Pose& tool = context.evaluation.kinematics[static_cast<std::size_t>(taker_)].link_pose[static_cast<std::size_t>(robot.tool_link)];
   state.grasp = tool.inverse() * state.object_pose;  // captured now: no jump at the switch
   state.mode = to_mode_;
-  context.worker.evaluate(state);  // the object's twist now follows the gripper
+  context.reevaluate(state);  // the object's twist now follows the gripper
 }
 
 }  // namespace dcgplan::control

@@ -14,12 +14,14 @@ namespace dcgplan::control {
 
 struct GraspPoseData : ConstraintData {
   GraspPoseData(int joints, int taker_joints, int holder_joints)
-      : taker_jacobian(6, taker_joints), holder_jacobian(6, holder_joints), rows(6, joints) {}
+      : taker_jacobian(6, taker_joints), holder_jacobian(6, holder_joints), rows(6, joints), fingers(Eigen::VectorXd::Zero(joints)) {}
   int phase = 0;                 // 0: towards the pre-grasp pose, 1: the final approach, 2: closing
   Vector6d error, error_rate;    // tool pose minus target pose (position, rotation vector) and rate
   Vector6d rhs;                  // the rows' right-hand sides
   kinematics::Matrix6Xd taker_jacobian, holder_jacobian;
   Eigen::MatrixXd rows;          // 6 x J: the rows' input coefficients
+  Vector6d drift;                // the error's second derivative at u = 0
+  Eigen::VectorXd fingers;       // moving fingers closed on the cube (their entries only)
 };
 
 class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
@@ -42,7 +44,7 @@ class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
       : to_mode_(to_mode), face_(face), taker_(taker), holder_(holder), choice_(choice) {}
 
   // Moving fingers: how far the taker's are from closed on the cube, and how fast they move.
-  System::FingerOffset fingerOffset(const StepContext& context) const;
+  System::FingerOffset fingerOffset(const StepContext& context, GraspPoseData& data) const;
 
   int to_mode_;
   int face_;    // the palm's face

@@ -5,6 +5,8 @@
 
 namespace dcgplan::control {
 
+using namespace tuning;
+
 std::unique_ptr<ConstraintData> JointLimits::createData(const System&) const { return std::make_unique<JointLimitsData>(); }
 
 std::optional<Outcome> JointLimits::violation(const StepContext& context, const ConstraintData&) const {

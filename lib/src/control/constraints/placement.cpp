@@ -8,6 +8,8 @@
 
 namespace dcgplan::control {
 
+using namespace tuning;
+
 std::unique_ptr<Placement> Placement::make(const System& system, const State& state, int to_mode,
                                            const ControllerParameters& params, Outcome& failure) {
   const int face = system.graph().mode(to_mode).face;
@@ -47,7 +49,7 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
 }
 
 std::unique_ptr<ConstraintData> Placement::createData(const System& system) const {
-  return std::make_unique<PlacementData>(system.robot(holder_).nq);
+  return std::make_unique<PlacementData>(system.numJoints(), system.robot(holder_).nq);
 }
 
 void Placement::calc(const StepContext& context, ConstraintData& model_data) const {
@@ -55,7 +57,7 @@ void Placement::calc(const StepContext& context, ConstraintData& model_data) con
   const State& state = context.state;
   const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];
   const RobotSystem& robot = context.system.robot(holder_);
-  const auto& kinematics = context.worker.kinematics[static_cast<std::size_t>(holder_)];
+  const auto& kinematics = context.evaluation.kinematics[static_cast<std::size_t>(holder_)];
   const Eigen::Vector3d p_o = state.object_pose.translation();
   kinematics::pointJacobian(*robot.model, kinematics, robot.tool_link, p_o, PointFrame::kWorld, d.holder_jacobian);
   d.bias = kinematics::pointBiasAcceleration(*robot.model, kinematics, robot.tool_link, p_o, PointFrame::kWorld);
@@ -120,7 +122,7 @@ TargetAssessment Placement::assess(const StepContext& context, ConstraintData& m
   // Moving fingers: how far the holder's are from open, and how fast they move.
   System::FingerOffset fingers;
   if (d.phase == 1) {
-    Eigen::VectorXd& open = context.worker.finger_setpoint;
+    Eigen::VectorXd& open = d.fingers;
     context.system.openFingers(holder_, open);
     fingers = context.system.fingerOffset(holder_, open, context.state.q, context.state.qd);
   }

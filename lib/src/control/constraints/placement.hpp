@@ -10,7 +10,7 @@
 namespace dcgplan::control {
 
 struct PlacementData : ConstraintData {
-  explicit PlacementData(int holder_joints) : holder_jacobian(6, holder_joints) {}
+  PlacementData(int joints, int holder_joints) : holder_jacobian(6, holder_joints), fingers(Eigen::VectorXd::Zero(joints)) {}
   int phase = 0;  // 0: the cube put down, 1: moving fingers open
   // Residual and rates (m, rad, m/s, rad/s).
   double height = 0.0;                                  // of the target face above the surface
@@ -23,6 +23,7 @@ struct PlacementData : ConstraintData {
   Eigen::Vector3d n, t1, t2;  // surface normal and in-plane axes
   Eigen::Matrix3d M;          // d(n × m)/dω
   Eigen::Vector3d c, c_dot, c_bias, v, omega, v_rel;
+  Eigen::VectorXd fingers;  // moving fingers open (their entries only)
 };
 
 class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
@@ -34,7 +35,7 @@ class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
   static std::unique_ptr<Placement> make(const System& system, const State& state, int to_mode,
                                          const ControllerParameters& params, Outcome& failure);
 
-  int surface() const { return surface_; }
+  int surfaceTouched() const override { return surface_; }
   int slackCount() const override { return 6; }
   std::unique_ptr<ConstraintData> createData(const System& system) const override;
   void calc(const StepContext& context, ConstraintData& data) const override;

@@ -17,7 +17,7 @@ void TorqueLimits::calc(const StepContext& context, ConstraintData& d) const {
   const ObjectSpec& object = system.scenario().object;
   for (int r = 0; r < static_cast<int>(system.robots().size()); ++r) {
     const RobotSystem& robot = system.robot(r);
-    const kinematics::KinematicData& kinematics = context.worker.kinematics[static_cast<std::size_t>(r)];
+    const kinematics::KinematicData& kinematics = context.evaluation.kinematics[static_cast<std::size_t>(r)];
     kinematics::DynamicsData& dynamics = data.dynamics[static_cast<std::size_t>(r)];
     const kinematics::Payload payload =
         r == holder ? kinematics::heldPayload(robot.tool_link, object.mass, object.inertia(), context.state.grasp) : kinematics::Payload{};

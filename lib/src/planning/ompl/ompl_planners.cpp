@@ -103,11 +103,9 @@ class ControllerPropagator : public oc::StatePropagator {
       controller = control::Controller::transition(neighbours[k - 1]);
     }
     const control::SimulationResult r = control::simulateController(system_, worker_, start, controller, false);
-    const bool random = controller.kind == control::Controller::Kind::kRandom;
-    counters_.add(r, start.mode, random ? start.mode : controller.target_mode);
-    if (!random && on_transition_) on_transition_(start, controller.target_mode, r);
-    const bool valid = control::producesState(r.outcome) || (random && r.outcome == control::Outcome::kTimeout);
-    if (!valid) return invalid(from, result);
+    counters_.add(r, start.mode, controller.endMode(start.mode));
+    if (!controller.isRandom() && on_transition_) on_transition_(start, controller.targetMode(), r);
+    if (!controller.leavesState(r.outcome)) return invalid(from, result);
     out.state = r.final_state;
     out.reached_by = controller;
     out.valid = true;
@@ -306,9 +304,7 @@ class OmplPlanner final : public Planner {
     const std::optional<SolutionDefect> defect = options_.check_solution(candidate);
     if (!defect) return true;
     const PlannedController& failed = candidate.controllers[controllerAt(candidate, defect->t)];
-    counters.countVerifyFailure(failed.from_mode, failed.controller.kind == control::Controller::Kind::kTransition
-                                                      ? failed.controller.target_mode
-                                                      : failed.from_mode);
+    counters.countVerifyFailure(failed.from_mode, failed.controller.endMode(failed.from_mode));
     if (options_.on_verify_failure) options_.on_verify_failure(defect->finding);
     return false;
   }
