@@ -35,6 +35,9 @@ endfunction()
 # Eigen calls malloc directly, so malloc is wrapped at link time.
 function(dcgplan_count_allocations target)
   target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common/allocation_counter.cpp)
+  # Compiled on its own: inlined into a test's unity file, its malloc wrappers meet the tests' news.
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/common/allocation_counter.cpp TARGET_DIRECTORY ${target}
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_link_options(${target} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endfunction()
 

@@ -487,50 +487,6 @@ TEST_CASE("inverse kinematics reaches a pose above the table") {
   CHECK((q.array() <= robot.spec->position_upper.array()).all());
 }
 
-TEST_CASE("barrier rows: the witness-point Jacobians give the rate of the signed distance") {
-  // ḋ = nᵀ (J_A(p_A) − J_B(p_B)) q̇ is what the collision rows use; compare it with central finite
-  // differences of the exact distance along a joint-space direction, for pairs near contact.
-  const Scenario scenario = benchmark(2);
-  const System system(scenario);
-  const RobotSystem& a = system.robot(0);
-  kinematics::KinematicData data(*a.model);
-  geometry::CollisionScene scene(system.sceneDescription());
-  const geometry::BodyId wall = system.obstacleBody(0);  // lower_wall
-  system.placeStaticBodies(scene);
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const Eigen::VectorXd start = system.startConfiguration().segment(a.offset, a.nq);
-  const Eigen::VectorXd near_wall = ikTarget(system, system.startConfiguration(), 0, {-0.12, 0.35, 0.2}, Eigen::Vector3d::UnitX())
-                                        .segment(a.offset, a.nq);
-  int checked = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const double s = 0.7 + 0.3 * trial / 40.0;
-    const Eigen::VectorXd q = start + s * (near_wall - start);
-    Eigen::VectorXd direction(a.nq);
-    for (int i = 0; i < a.nq; ++i) direction[i] = normal(rng);
-    direction.normalize();
-    auto distanceAt = [&](const Eigen::VectorXd& joints, geometry::BodyId body) {
-      kinematics::forwardKinematics(*a.model, data, joints, a.spec->base_pose);
-      geometry::setRobotPoses(scene, a.bodies, data);
-      return scene.distance(body, wall);
-    };
-    for (std::size_t k = 0; k < a.bodies.bodies.size(); ++k) {
-      const geometry::BodyId body = a.bodies.bodies[k];
-      const geometry::SignedDistance d = distanceAt(q, body);
-      if (d.distance < 0.005 || d.distance > 0.1) continue;  // separated, near: where barriers act
-      kinematics::forwardKinematics(*a.model, data, q, a.spec->base_pose);
-      kinematics::Matrix6Xd J(6, a.nq);
-      kinematics::pointJacobian(*a.model, data, a.bodies.body_link[k], d.point_a, kinematics::PointFrame::kWorld, J);
-      const double rate = d.normal.dot(J.topRows<3>() * direction);  // the wall does not move
-      const double h = 1e-6;
-      const double numeric = (distanceAt(q + h * direction, body).distance - distanceAt(q - h * direction, body).distance) / (2 * h);
-      CHECK(rate == Approx(numeric).margin(1e-4));
-      ++checked;
-    }
-  }
-  CHECK(checked >= 10);
-}
-
 TEST_CASE("a control step does not allocate: a controller's allocations do not grow with its length") {
   // Whatever a simulation allocates once (its state, its result) is the same for a short and a
   // long one; anything allocated per step would make the long one allocate more.

@@ -25,6 +25,7 @@ void CollisionBarrier::calc(const StepContext& context, ConstraintData& model_da
     d.margin[d.count] = w.requiredMargin(pair.a, pair.b, target_surface_);
     d.rate[d.count] = n.dot(d.point_a.velocity - d.point_b.velocity);
     d.drift[d.count] = n.dot(d.point_a.bias - d.point_b.bias);
+    d.pair[static_cast<std::size_t>(d.count)] = i;
     ++d.count;
   }
 }
@@ -45,6 +46,23 @@ void CollisionBarrier::addToQp(const StepContext& context, ConstraintData& model
     qp.uA[r] = std::numeric_limits<double>::infinity();
   }
   qp.lb[firstSlack()] = 0.0;  // the barrier slack only relaxes
+}
+
+ResidualTerms CollisionBarrier::residualTerms(const StepContext& context, const ConstraintData& model_data) const {
+  const CollisionBarrierData& d = data(model_data);
+  const Worker::Impl& w = context.evaluation;
+  ResidualTerms terms;
+  for (int k = 0; k < d.count; ++k) {
+    const geometry::PairDistance& pair = w.pairs[d.pair[static_cast<std::size_t>(k)]];
+    const auto& scene = *context.system.sceneDescription();
+    terms.labels.push_back(scene.body(pair.a).name + " and " + scene.body(pair.b).name);
+  }
+  terms.value = d.distance.head(d.count);
+  terms.rate = d.rate.head(d.count);
+  terms.jacobian = d.rows.topRows(d.count);
+  terms.drift = Eigen::VectorXd::Constant(d.count, std::numeric_limits<double>::quiet_NaN());
+  terms.kinks = true;  // polytopes: where the closest features change
+  return terms;
 }
 
 }  // namespace dcgplan::control

@@ -13,13 +13,14 @@ namespace dcgplan::control {
 struct CollisionBarrierData : ConstraintData {
   CollisionBarrierData(int joints, std::size_t max_pairs)
       : point_a(joints), point_b(joints), jacobian_difference(3, joints), rows(static_cast<Eigen::Index>(max_pairs), joints),
-        distance(rows.rows()), margin(rows.rows()), rate(rows.rows()), drift(rows.rows()) {}
+        distance(rows.rows()), margin(rows.rows()), rate(rows.rows()), drift(rows.rows()), pair(max_pairs) {}
   PointTerms point_a, point_b;          // the witness points of a pair (scratch)
   Eigen::MatrixXd jacobian_difference;  // 3 x J (scratch)
   // One entry per pair the robots can act on (the first `count`), in the order of the query.
   int count = 0;
   Eigen::MatrixXd rows;  // n·(J_a - J_b): the Jacobian of the signed distance
   Eigen::VectorXd distance, margin, rate, drift;  // d, d_min, ḋ, n·(a_a - a_b)
+  std::vector<std::size_t> pair;                  // the pair of the distance query
 };
 
 class CollisionBarrier final : public ModelWithData<CollisionBarrierData> {
@@ -34,6 +35,8 @@ class CollisionBarrier final : public ModelWithData<CollisionBarrierData> {
   void calc(const StepContext& context, ConstraintData& data) const override;
   std::optional<Outcome> violation(const StepContext& context, const ConstraintData& data) const override;
   void addToQp(const StepContext& context, ConstraintData& data, StepQp& qp) const override;
+  // One component per row: the pair's signed distance (its drift left out: n is taken as fixed).
+  ResidualTerms residualTerms(const StepContext& context, const ConstraintData& data) const override;
 
  private:
   int target_surface_;

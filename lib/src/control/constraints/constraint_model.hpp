@@ -16,6 +16,8 @@
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "../worker_impl.hpp"
 
@@ -25,8 +27,8 @@ namespace dcgplan::control {
 // changes a target model may make to the evaluation.
 class StepContext {
  public:
-  StepContext(const System& system, Worker::Impl& worker, const State& state, const ControllerParameters& params)
-      : system(system), state(state), params(params), evaluation(worker), worker_(worker) {}
+  StepContext(const System& for_system, Worker::Impl& worker, const State& at, const ControllerParameters& with)
+      : system(for_system), state(at), params(with), evaluation(worker), worker_(worker) {}
 
   const System& system;
   const State& state;
@@ -36,7 +38,7 @@ class StepContext {
   // Moving fingers that close on the object may touch it from the next evaluation on.
   void letFingersTouch(int robot) const { worker_.fingers_closing = robot; }
   // Evaluates `state` again, after a target model switched it into its mode.
-  void reevaluate(State& state) const { worker_.evaluate(state); }
+  void reevaluate(State& switched) const { worker_.evaluate(switched); }
 
  private:
   Worker::Impl& worker_;
@@ -45,6 +47,19 @@ class StepContext {
 class ConstraintData {
  public:
   virtual ~ConstraintData() = default;
+};
+
+// The residual a model's rows act on, as the check of every model against finite differences
+// sees it (tests/control/test_constraint_models.cpp): row k that addToQp adds has the input
+// coefficients jacobian.row(k) = ∂ṙ_k/∂q̇, and r̈_k = jacobian.row(k) u + drift_k.
+struct ResidualTerms {
+  std::vector<std::string> labels;  // one per component, the same from state to state
+  Eigen::VectorXd value;            // r; NaN where a row acts on a rate alone (a damped velocity)
+  Eigen::VectorXd rate;             // ṙ
+  Eigen::MatrixXd jacobian;         // components x J
+  Eigen::VectorXd drift;            // r̈ at u = 0; NaN where the model leaves terms out by design
+  std::vector<Eigen::Index> rotations;  // the first component of each rotation vector log(R R_dᵀ) in `value`
+  bool kinks = false;  // `value` is only piecewise smooth: the rate is the derivative of one side
 };
 
 class ConstraintModel {
@@ -68,6 +83,8 @@ class ConstraintModel {
   virtual void addToQp(const StepContext&, ConstraintData&, StepQp&) const {}
   // What the constraint moves by itself during dt (a belt carries the cube resting on it).
   virtual void advance(const System&, State&, double /*dt*/) const {}
+  // The residual behind the rows, for the checks (empty for a model without residual rows).
+  virtual ResidualTerms residualTerms(const StepContext&, const ConstraintData&) const { return {}; }
 
  private:
   int first_slack_ = -1;

@@ -168,6 +168,19 @@ void GraspPose::moveFingers(const StepContext& context, const ConstraintData& mo
   if (data(model_data).phase == 2) context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, setpoint);
 }
 
+ResidualTerms GraspPose::residualTerms(const StepContext&, const ConstraintData& model_data) const {
+  const GraspPoseData& d = data(model_data);
+  ResidualTerms terms;
+  terms.labels = {"x", "y", "z", "rotation x", "rotation y", "rotation z"};
+  terms.value = d.error;
+  if (holder_ >= 0) terms.value.tail<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+  else terms.rotations = {3};
+  terms.rate = d.error_rate;
+  terms.jacobian = d.rows;
+  terms.drift = d.drift;
+  return terms;
+}
+
 void GraspPose::enter(const StepContext& context, State& state) const {
   const RobotSystem& robot = context.system.robot(taker_);
   const Pose& tool = context.evaluation.kinematics[static_cast<std::size_t>(taker_)].link_pose[static_cast<std::size_t>(robot.tool_link)];

@@ -38,6 +38,9 @@ class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
   TargetAssessment assess(const StepContext& context, ConstraintData& data) const override;
   void enter(const StepContext& context, State& state) const override;
   void moveFingers(const StepContext& context, const ConstraintData& data, Eigen::VectorXd& setpoint) const override;
+  // The tool's position error and rotation vector. In a hand-over the rate's rotation is
+  // ω_t - ω_d, the derivative of log(R_t R_dᵀ) only where the two frames agree: no rotation value.
+  ResidualTerms residualTerms(const StepContext& context, const ConstraintData& data) const override;
 
  private:
   GraspPose(int to_mode, int face, int taker, int holder, const GraspChoice& choice)

@@ -108,6 +108,32 @@ void Placement::addToQp(const StepContext& context, ConstraintData& model_data, 
   row(n.transpose() * Jang, -kd * n.dot(d.omega) - n.dot(d.bias.tail<3>()));
 }
 
+ResidualTerms Placement::residualTerms(const StepContext& context, const ConstraintData& model_data) const {
+  const PlacementData& d = data(model_data);
+  const RobotSystem& robot = context.system.robot(holder_);
+  const auto Jlin = d.holder_jacobian.topRows<3>();
+  const auto Jang = d.holder_jacobian.bottomRows<3>();
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  ResidualTerms terms;
+  terms.labels = {"height", "tilt 1", "tilt 2", "in-plane velocity 1", "in-plane velocity 2", "yaw rate"};
+  terms.value.resize(6);
+  terms.value << d.height, d.tilt, none, none, none;
+  terms.rate.resize(6);
+  terms.rate << d.n.dot(d.v), d.angular.head<2>(), d.velocity.head<2>(), d.angular[2];
+  terms.jacobian = Eigen::MatrixXd::Zero(6, context.system.numJoints());
+  auto columns = terms.jacobian.middleCols(robot.offset, robot.nq);
+  columns.row(0) = d.n.transpose() * Jlin;
+  columns.row(1) = d.t1.transpose() * d.M * Jang;
+  columns.row(2) = d.t2.transpose() * d.M * Jang;
+  columns.row(3) = d.t1.transpose() * Jlin;
+  columns.row(4) = d.t2.transpose() * Jlin;
+  columns.row(5) = d.n.transpose() * Jang;
+  terms.drift.resize(6);
+  terms.drift << d.n.dot(d.bias.head<3>()), d.t1.dot(d.c_bias), d.t2.dot(d.c_bias), d.t1.dot(d.bias.head<3>()),
+      d.t2.dot(d.bias.head<3>()), d.n.dot(d.bias.tail<3>());
+  return terms;
+}
+
 std::optional<Outcome> Placement::violation(const StepContext& context, const ConstraintData& model_data) const {
   // While held, the cube may pass beside the surface; down at its plane, it must be over it.
   if (data(model_data).height >= kPlacementHeightTolerance) return std::nullopt;

@@ -46,6 +46,9 @@ class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
   TargetAssessment assess(const StepContext& context, ConstraintData& data) const override;
   void enter(const StepContext& context, State& state) const override;
   void moveFingers(const StepContext& context, const ConstraintData& data, Eigen::VectorXd& setpoint) const override;
+  // The rows' residuals in their order: height, tilt (2), then the damped in-plane velocity (2)
+  // and yaw rate, which have no value.
+  ResidualTerms residualTerms(const StepContext& context, const ConstraintData& data) const override;
 
  private:
   Placement(int to_mode, int holder, int surface, int face, double half_height)
