@@ -95,7 +95,7 @@ int runCommand(const RunOptions& o) {
   if (scenario.controller.torque_limits) departures += ", torque limits";
   if (!chosen.shortcut) departures += ", no shortcuts";
   if (!chosen.prune) departures += ", no branch and bound";
-  const std::string planner = prepared.plannerName() == "dcg" ? "" : prepared.plannerName() + ", ";
+  const std::string planner = prepared.plannerName() == "dcg" ? "" : std::string(prepared.plannerName()) + ", ";
   spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}", scenario.name, planner,
                options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
                run::strategyName(chosen.targets), departures);
@@ -164,10 +164,10 @@ std::string plannerHelp() {
   std::string help =
       "The planner: dcg, the dynamic constrained graph search (docs/planner.md; its parameters are the options below), or one of "
       "OMPL's control-based planners simulating the same controllers (single-threaded; --planner-param NAME=VALUE):";
-  for (std::string_view name : planning::plannerNames()) {
-    if (name == "dcg") continue;
-    help += "\n  " + std::string(name) + ":";
-    for (const planning::PlannerParameter& p : planning::plannerParameters(name))
+  for (const planning::PlannerEntry& planner : planning::planners()) {
+    if (planner.name == "dcg") continue;
+    help += "\n  " + std::string(planner.name) + ":";
+    for (const planning::PlannerParameter& p : planner.parameters())
       help += " " + p.name + "=" + p.default_value + (p.range.empty() ? "" : " [" + p.range + "]");
   }
   return help;
@@ -181,7 +181,7 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("-o,--output", o->output, "Result file (default: <scenario name>.h5 in the current folder)");
   std::vector<std::string> planners;
-  for (std::string_view name : planning::plannerNames()) planners.emplace_back(name);
+  for (const planning::PlannerEntry& planner : planning::planners()) planners.emplace_back(planner.name);
   cmd->add_option("--planner", o->choices.planner, plannerHelp())->check(CLI::IsMember(planners))->default_str("dcg");
   cmd->add_option("--planner-param", o->planner_parameters,
                   "NAME=VALUE: a parameter of an OMPL planner (listed under --planner); may be given several times")

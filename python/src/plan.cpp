@@ -137,12 +137,7 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
                   const std::map<std::string, double>& controller) {
   if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None");
   run::RunChoices choices;
-  const std::vector<std::string_view> planners = planning::plannerNames();
-  if (std::find(planners.begin(), planners.end(), planner) == planners.end()) {
-    std::string offered;
-    for (std::string_view name : planners) offered += (offered.empty() ? "'" : ", '") + std::string(name) + "'";
-    throw py::value_error("unknown planner '" + planner + "' (offered: " + offered + ")");
-  }
+  if (!planning::findPlanner(planner)) throw py::value_error("unknown planner '" + planner + "' (offered: " + planning::plannerList() + ")");
   choices.planner = planner;
   choices.seed = seed;
   if (threads) {

@@ -15,15 +15,15 @@ namespace {
 
 std::vector<std::string> omplPlanners() {
   std::vector<std::string> names;
-  for (std::string_view name : planning::plannerNames())
-    if (name != "dcg") names.emplace_back(name);
+  for (const planning::PlannerEntry& planner : planning::planners())
+    if (planner.name != "dcg") names.emplace_back(planner.name);
   return names;
 }
 
 Recorded plannedWith(const std::string& planner, const control::System& system, planning::PlannerOptions o) {
   o.check_solution = run::solutionCheck(system.scenario(), system.graph());
   planning::Termination termination(o.time_limit, o.stop, o.optimize_seconds);
-  return record(planning::makePlanner(planner, system, o)->solve(termination), system);
+  return record(planning::findPlanner(planner)->make(system, o)->solve(termination), system);
 }
 
 }  // namespace
@@ -35,13 +35,13 @@ TEST_CASE("the planners offered: dcg first, then OMPL's five, each made by its n
   const Scenario s = scenario("one_arm");
   const control::System system(s);
   for (const std::string& name : names) {
-    const std::unique_ptr<planning::Planner> planner = planning::makePlanner(name, system, options(1, 1));
+    const std::unique_ptr<planning::Planner> planner = planning::findPlanner(name)->make(system, options(1, 1));
     REQUIRE(planner != nullptr);
     CHECK(planner->name() == name);
-    CHECK_FALSE(planning::plannerIsParallel(name));
+    CHECK_FALSE(planning::findPlanner(name)->parallel);
   }
-  CHECK(planning::plannerIsParallel("dcg"));
-  CHECK(planning::makePlanner("ompl-prm", system, options(1, 1)) == nullptr);
+  CHECK(planning::findPlanner("dcg")->parallel);
+  CHECK(planning::findPlanner("ompl-prm") == nullptr);
 }
 
 namespace {
@@ -134,26 +134,26 @@ TEST_CASE("OMPL planners end at the time limit or when stopped, like the dcg sea
 }
 
 TEST_CASE("OMPL planners' parameters: listed with their defaults, set by name, wrong ones refused") {
-  const std::vector<planning::PlannerParameter> rrt = planning::plannerParameters("ompl-rrt");
+  const std::vector<planning::PlannerParameter> rrt = planning::findPlanner("ompl-rrt")->parameters();
   const auto goal_bias = std::find_if(rrt.begin(), rrt.end(), [](const auto& p) { return p.name == "goal_bias"; });
   REQUIRE(goal_bias != rrt.end());
   CHECK(std::stod(goal_bias->default_value) == Approx(0.05));
   std::set<std::string> sst;
-  for (const planning::PlannerParameter& p : planning::plannerParameters("ompl-sst")) sst.insert(p.name);
+  for (const planning::PlannerParameter& p : planning::findPlanner("ompl-sst")->parameters()) sst.insert(p.name);
   CHECK(sst.count("selection_radius") == 1);
   CHECK(sst.count("pruning_radius") == 1);
-  CHECK(planning::plannerParameters("dcg").empty());
+  CHECK(planning::findPlanner("dcg")->parameters().empty());
 
   const Scenario s = scenario("one_arm");
   const control::System system(s);
   planning::PlannerOptions o = options(1, 1);
   o.parameters = {{"selection_radius", "0.5"}};
-  CHECK(planning::makePlanner("ompl-sst", system, o) != nullptr);
+  CHECK(planning::findPlanner("ompl-sst")->make(system, o) != nullptr);
   o.parameters = {{"selection_radius", "wide"}};
-  CHECK_THROWS_AS(planning::makePlanner("ompl-sst", system, o), std::invalid_argument);
+  CHECK_THROWS_AS(planning::findPlanner("ompl-sst")->make(system, o), std::invalid_argument);
   o.parameters = {{"no_such_parameter", "1"}};
-  CHECK_THROWS_WITH(planning::makePlanner("ompl-rrt", system, o), Catch::Contains("no_such_parameter") && Catch::Contains("goal_bias"));
-  CHECK_THROWS_AS(planning::makePlanner("dcg", system, o), std::invalid_argument);
+  CHECK_THROWS_WITH(planning::findPlanner("ompl-rrt")->make(system, o), Catch::Contains("no_such_parameter") && Catch::Contains("goal_bias"));
+  CHECK_THROWS_AS(planning::findPlanner("dcg")->make(system, o), std::invalid_argument);
 }
 
 TEST_CASE("an OMPL planner never reports a plan that fails verification") {

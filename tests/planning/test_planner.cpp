@@ -122,14 +122,13 @@ TEST_CASE("the termination condition: the time limit, the stop flag, the optimis
 }
 
 TEST_CASE("planners by name: the search behind the interface is the one plan() runs") {
-  const std::vector<std::string_view> names = planning::plannerNames();
-  REQUIRE(std::find(names.begin(), names.end(), "dcg") != names.end());
+  REQUIRE(planning::planners().front().name == "dcg");
   const Scenario s = scenario("one_arm");
   const control::System system(s);
-  CHECK(planning::makePlanner("no-such-planner", system, options(1, 1)) == nullptr);
+  CHECK(planning::findPlanner("no-such-planner") == nullptr);
   planning::PlannerOptions checked = options(1, 1);
   checked.check_solution = run::solutionCheck(s, system.graph());
-  const std::unique_ptr<planning::Planner> planner = planning::makePlanner("dcg", system, checked);
+  const std::unique_ptr<planning::Planner> planner = planning::findPlanner("dcg")->make(system, checked);
   REQUIRE(planner != nullptr);
   CHECK(planner->name() == "dcg");
   planning::Termination termination(20.0 * timeScale());
@@ -151,7 +150,7 @@ TEST_CASE("planners by name: the search behind the interface is the one plan() r
 TEST_CASE("the clock starts when solve() starts, not when the termination condition is made") {
   const Scenario s = scenario("unreachable_goal");
   const control::System system(s);
-  const std::unique_ptr<planning::Planner> planner = planning::makePlanner("dcg", system, options(1, 1));
+  const std::unique_ptr<planning::Planner> planner = planning::findPlanner("dcg")->make(system, options(1, 1));
   REQUIRE(planner != nullptr);
   const double limit = 0.5 * timeScale();
   planning::Termination termination(limit);

@@ -458,24 +458,34 @@ PlannerStatus Termination::statusAtEnd(bool solved) const {
 
 PlanOutcome DcgPlanner::solve(Termination& termination) { return Search(system_, options_, termination).run(); }
 
-std::vector<std::string_view> plannerNames() {
-  std::vector<std::string_view> names{"dcg"};
-  for (std::string_view name : omplPlannerNames()) names.push_back(name);
-  return names;
+const std::vector<PlannerEntry>& planners() {
+  static const std::vector<PlannerEntry> registry = [] {
+    std::vector<PlannerEntry> entries;
+    entries.push_back({"dcg", true,
+                       [](const control::System& system, const PlannerOptions& options) -> std::unique_ptr<Planner> {
+                         if (!options.parameters.empty())
+                           throw std::invalid_argument("dcg has no planner parameters (" + options.parameters.begin()->first +
+                                                       "): its choices are options");
+                         return std::make_unique<DcgPlanner>(system, options);
+                       },
+                       [] { return std::vector<PlannerParameter>{}; }});
+    for (PlannerEntry& entry : omplPlanners()) entries.push_back(std::move(entry));
+    return entries;
+  }();
+  return registry;
 }
 
-std::unique_ptr<Planner> makePlanner(std::string_view name, const control::System& system, const PlannerOptions& options) {
-  if (name == "dcg") {
-    if (!options.parameters.empty())
-      throw std::invalid_argument("dcg has no planner parameters (" + options.parameters.begin()->first + "): its choices are options");
-    return std::make_unique<DcgPlanner>(system, options);
-  }
-  return makeOmplPlanner(name, system, options);
+const PlannerEntry* findPlanner(std::string_view name) {
+  for (const PlannerEntry& entry : planners())
+    if (entry.name == name) return &entry;
+  return nullptr;
 }
 
-std::vector<PlannerParameter> plannerParameters(std::string_view name) { return omplPlannerParameters(name); }
-
-bool plannerIsParallel(std::string_view name) { return name == "dcg"; }
+std::string plannerList() {
+  std::string list;
+  for (const PlannerEntry& entry : planners()) list += (list.empty() ? "" : ", ") + std::string(entry.name);
+  return list;
+}
 
 PlanOutcome plan(const control::System& system, const PlannerOptions& options) {
   Termination termination(options.time_limit, options.stop, options.optimize_seconds);

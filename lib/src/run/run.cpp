@@ -24,12 +24,9 @@ const Scenario& withChoices(Scenario& scenario, const RunChoices& choices) {
   return scenario;
 }
 
-std::string knownPlanner(const std::string& name) {
-  const std::vector<std::string_view> names = planning::plannerNames();
-  if (std::find(names.begin(), names.end(), name) != names.end()) return name;
-  std::string offered;
-  for (std::string_view n : names) offered += (offered.empty() ? "" : ", ") + std::string(n);
-  throw InputError(Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + offered + ")"});
+const planning::PlannerEntry& knownPlanner(const std::string& name) {
+  if (const planning::PlannerEntry* entry = planning::findPlanner(name)) return *entry;
+  throw InputError(Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + planning::plannerList() + ")"});
 }
 
 std::string number(double value) {
@@ -147,7 +144,7 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   if (std::vector<Diagnostic> problems = control::reachDiagnostics(system_); !problems.empty()) throw InputError(std::move(problems));
   options_ = searchOptions(scenario_);
   options_.threads = choices.threads > 0 ? choices.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (!planning::plannerIsParallel(planner_)) options_.threads = 1;
+  if (!planner_.parallel) options_.threads = 1;
   if (choices.seed) options_.seed = *choices.seed;
   if (choices.time_limit) options_.time_limit = *choices.time_limit;
   options_.optimize_seconds = choices.optimize_seconds;
@@ -158,7 +155,7 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   options_.check_solution = choices.verifier == SolutionVerifier::kIndependent ? independentSolutionCheck(scenario_, system_.graph())
                                                                                 : run::solutionCheck(scenario_, system_.graph());
   try {  // a planner parameter it does not have fails now, not after loading
-    planning::makePlanner(planner_, system_, options_);
+    planner_.make(system_, options_);
   } catch (const std::invalid_argument& e) {
     throw InputError(Diagnostic{"", 0, 0, "planner-param", e.what()});
   }
@@ -170,14 +167,14 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   options.on_progress = hooks.on_progress;
   options.on_verify_failure = hooks.on_verify_failure;
   options.on_transition = hooks.on_transition;
-  const std::unique_ptr<planning::Planner> planner = planning::makePlanner(planner_, system_, options);
+  const std::unique_ptr<planning::Planner> planner = planner_.make(system_, options);
   planning::Termination termination(options.time_limit, hooks.stop, options.optimize_seconds);
   const planning::PlanOutcome outcome = planner->solve(termination);
 
   RunOutcome run{outcome.status, makeResultSkeleton(scenario_, system_.graph())};
   run.result.info.seed = options.seed;
   run.result.info.threads = options.threads;
-  run.result.info.planner = planner_;
+  run.result.info.planner = planner_.name;
   run.result.info.command_line = command_line;
   run.result.info.settings = settingsDifferingFromPreset(scenario_, options_);
   if (verifier_ != SolutionVerifier::kFast)  // which verifier vouches for the plan is provenance too

@@ -141,8 +141,8 @@ struct PlannerOptions {
   // ended (`dcgplan run --log-level debug` logs them; tests: the transitions of a state are
   // simulated once, however many copies of it are expanded). Called from every search thread.
   std::function<void(const control::State& from, int to_mode, const control::SimulationResult&)> on_transition;
-  // A planner's own parameters by name (OMPL's planners: their ParamSet, see plannerParameters);
-  // makePlanner throws std::invalid_argument for a name the planner does not have. The dcg
+  // A planner's own parameters by name (OMPL's planners: their ParamSet, see PlannerEntry);
+  // its factory throws std::invalid_argument for a name the planner does not have. The dcg
   // search's parameters are the fields above.
   std::map<std::string, std::string> parameters;
 };
@@ -220,19 +220,27 @@ class DcgPlanner final : public Planner {
   PlannerOptions options_;
 };
 
-// The planners `dcgplan run --planner NAME` offers: "dcg", then OMPL's control-based planners
-// "ompl-rrt", "ompl-kpiece", "ompl-sst", "ompl-est", "ompl-pdst" (docs/planner.md). They all
-// simulate the same controllers and write the same result file.
-std::vector<std::string_view> plannerNames();
-// One of them by name (nullptr for a name not in the list); std::invalid_argument for a parameter
-// in options.parameters that it does not have, or a value it refuses. OMPL's planners are
-// single-threaded: they ignore options.threads.
-std::unique_ptr<Planner> makePlanner(std::string_view name, const control::System& system, const PlannerOptions& options);
-// The parameters options.parameters can set for planner `name` (none for dcg, whose parameters
-// are PlannerOptions' fields).
-std::vector<PlannerParameter> plannerParameters(std::string_view name);
-// Whether planner `name` runs several threads (options.threads); OMPL's do not.
-bool plannerIsParallel(std::string_view name);
+// One planner that `dcgplan run --planner NAME` offers: all it takes to add one is an entry in
+// the registry (planners()), in the manner of OMPL's planner specs.
+struct PlannerEntry {
+  std::string_view name;
+  bool parallel = false;  // runs options.threads threads (OMPL's planners run one, whatever it says)
+  // The planner for `system`; std::invalid_argument for a parameter in options.parameters that it
+  // does not have, or a value it refuses.
+  std::function<std::unique_ptr<Planner>(const control::System& system, const PlannerOptions& options)> make;
+  // The parameters options.parameters can set, with their defaults (none for dcg, whose choices
+  // are PlannerOptions' fields).
+  std::function<std::vector<PlannerParameter>()> parameters;
+};
+
+// The registry: "dcg", then OMPL's control-based planners "ompl-rrt", "ompl-kpiece", "ompl-sst",
+// "ompl-est", "ompl-pdst" (docs/planner.md). They all simulate the same controllers and write the
+// same result file.
+const std::vector<PlannerEntry>& planners();
+// The entry named `name`, or nullptr.
+const PlannerEntry* findPlanner(std::string_view name);
+// The names in the registry, comma-separated (for messages).
+std::string plannerList();
 
 // DcgPlanner(system, options).solve() until options.time_limit, options.stop or the end of the
 // options.optimize_seconds window.

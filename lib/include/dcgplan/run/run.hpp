@@ -34,7 +34,7 @@ std::optional<SolutionVerifier> verifierNamed(std::string_view name);
 
 // The choices of a run beyond the scenario's own; an unset one keeps the scenario's value.
 struct RunChoices {
-  std::string planner = "dcg";  // one of planning::plannerNames()
+  std::string planner = "dcg";  // the name of one of planning::planners()
   std::map<std::string, std::string> planner_parameters;  // an OMPL planner's own, by name
   std::optional<std::uint64_t> seed;
   int threads = 0;  // 0: one per core
@@ -104,7 +104,7 @@ class Run {
   const control::System& system() const { return system_; }
   // The planner's options (threads, seed, time limit, ...), with the chosen verifier as solution check.
   const planning::PlannerOptions& options() const { return options_; }
-  const std::string& plannerName() const { return planner_; }
+  std::string_view plannerName() const { return planner_.name; }
 
   // Plans until the time limit, the stop flag or the end of the optimisation window; the result
   // carries `command_line` in its /result info. May be called more than once.
@@ -114,7 +114,7 @@ class Run {
   Scenario scenario_;
   control::System system_;
   planning::PlannerOptions options_;
-  std::string planner_;
+  const planning::PlannerEntry& planner_;  // in the registry
   SolutionVerifier verifier_ = SolutionVerifier::kFast;
 };
 

@@ -54,17 +54,9 @@ template <class P>
 ob::PlannerPtr make(const oc::SpaceInformationPtr& si, std::uint64_t seed) {
   return std::make_shared<Seeded<P>>(si, seed);
 }
-const std::vector<std::pair<std::string_view, PlannerMaker>>& makers() {
-  static const std::vector<std::pair<std::string_view, PlannerMaker>> list = {
-      {"ompl-rrt", &make<oc::RRT>}, {"ompl-kpiece", &make<oc::KPIECE1>}, {"ompl-sst", &make<oc::SST>},
-      {"ompl-est", &make<oc::EST>}, {"ompl-pdst", &make<oc::PDST>}};
-  return list;
-}
-PlannerMaker makerOf(std::string_view name) {
-  for (const auto& [known, maker] : makers())
-    if (known == name) return maker;
-  return nullptr;
-}
+const std::pair<std::string_view, PlannerMaker> kOmplPlanners[] = {
+    {"ompl-rrt", &make<oc::RRT>}, {"ompl-kpiece", &make<oc::KPIECE1>}, {"ompl-sst", &make<oc::SST>},
+    {"ompl-est", &make<oc::EST>}, {"ompl-pdst", &make<oc::PDST>}};
 
 // What the search shares with the propagator while OMPL's solve() runs.
 struct SharedProgress {
@@ -364,29 +356,28 @@ class OmplPlanner final : public Planner {
 
 }  // namespace
 
-std::vector<std::string_view> omplPlannerNames() {
-  std::vector<std::string_view> names;
-  for (const auto& entry : makers()) names.push_back(entry.first);
-  return names;
-}
-
-std::unique_ptr<Planner> makeOmplPlanner(std::string_view name, const control::System& system, const PlannerOptions& options) {
-  const PlannerMaker maker = makerOf(name);
-  if (maker == nullptr) return nullptr;
-  return std::make_unique<OmplPlanner>(name, maker, system, options);
-}
-
-std::vector<PlannerParameter> omplPlannerParameters(std::string_view name) {
-  const PlannerMaker maker = makerOf(name);
-  if (maker == nullptr) return {};
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  // The parameters a planner declares do not depend on the problem: a one-dimensional one will do.
-  auto space = std::make_shared<ob::RealVectorStateSpace>(1);
-  space->setBounds(0.0, 1.0);
-  auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 1);
-  controls->setBounds(ob::RealVectorBounds(1));
-  auto si = std::make_shared<oc::SpaceInformation>(space, controls);
-  return parametersOf(*maker(si, 1));
+std::vector<PlannerEntry> omplPlanners() {
+  std::vector<PlannerEntry> entries;
+  for (const auto& [name, maker] : kOmplPlanners) {
+    const std::string_view planner = name;
+    const PlannerMaker make = maker;
+    entries.push_back({planner, false,
+                       [planner, make](const control::System& system, const PlannerOptions& options) -> std::unique_ptr<Planner> {
+                         return std::make_unique<OmplPlanner>(planner, make, system, options);
+                       },
+                       [make] {
+                         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+                         // The parameters a planner declares do not depend on the problem: a
+                         // one-dimensional one will do.
+                         auto space = std::make_shared<ob::RealVectorStateSpace>(1);
+                         space->setBounds(0.0, 1.0);
+                         auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 1);
+                         controls->setBounds(ob::RealVectorBounds(1));
+                         auto si = std::make_shared<oc::SpaceInformation>(space, controls);
+                         return parametersOf(*make(si, 1));
+                       }});
+  }
+  return entries;
 }
 
 }  // namespace dcgplan::planning
