@@ -64,8 +64,8 @@ struct RunOptions {
 
 int runCommand(const RunOptions& o) {
   run::RunChoices choices = o.choices;
-  if (o.strategy) choices.strategy = run::strategyNamed(*o.strategy);
-  if (o.targets) choices.targets = run::strategyNamed(*o.targets);
+  if (o.strategy) choices.selection = strategyNamed<NodeSelection>(*o.strategy);
+  if (o.targets) choices.targets = strategyNamed<TargetSampling>(*o.targets);
   if (o.informed_targets) choices.informed_targets = informedTargetsNamed(*o.informed_targets);
   if (o.paper) choices.preset = PlannerPreset::kPaper;
   if (o.paper_strict) choices.preset = PlannerPreset::kPaperStrict;
@@ -85,7 +85,7 @@ int runCommand(const RunOptions& o) {
   checkResultFileWritable(output);  // fail before planning, not after
 
   const PlannerParameters& chosen = scenario.planner;
-  const bool some_parts_off = chosen.targets == SearchStrategy::kInformed && chosen.informed_targets != InformedTargets{};
+  const bool some_parts_off = chosen.targets == TargetSampling::kInformed && chosen.informed_targets != InformedTargets{};
   // What the run does otherwise than by default, in the order of the line: the informed targets'
   // parts (after "targets"), then each switch as ", what".
   std::string departures = some_parts_off ? " (" + informedTargetsName(chosen.informed_targets) + ")" : "";
@@ -97,8 +97,8 @@ int runCommand(const RunOptions& o) {
   if (!chosen.prune) departures += ", no branch and bound";
   const std::string planner = prepared.plannerName() == "dcg" ? "" : std::string(prepared.plannerName()) + ", ";
   spdlog::info("planning {} with {}{} thread{}, seed {}, time limit {} s, strategy {}, targets {}{}", scenario.name, planner,
-               options.threads, options.threads == 1 ? "" : "s", options.seed, options.time_limit, run::strategyName(chosen.strategy),
-               run::strategyName(chosen.targets), departures);
+               options.threads, options.threads == 1 ? "" : "s", options.search.seed, options.search.time_limit,
+               strategyName(chosen.selection), strategyName(chosen.targets), departures);
   if (choices.verifier == run::SolutionVerifier::kIndependent)
     spdlog::info("every candidate plan is checked by the independent verifier (verify --independent)");
   run::RunHooks hooks;

@@ -26,8 +26,9 @@ namespace {
 // How often the calling thread looks for a signal (Ctrl-C) while the planner runs.
 constexpr std::chrono::milliseconds kSignalPollPeriod{50};
 
-SearchStrategy strategyArgument(const std::string& value, const char* name) {
-  if (const std::optional<SearchStrategy> s = run::strategyNamed(value)) return *s;
+template <class Choice>
+Choice strategyArgument(const std::string& value, const char* name) {
+  if (const std::optional<Choice> s = strategyNamed<Choice>(value)) return *s;
   throw py::value_error(std::string(name) + " must be 'informed' or 'uniform', not '" + value + "'");
 }
 
@@ -146,8 +147,8 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   }
   if (time_limit && !(*time_limit > 0)) throw py::value_error("time_limit must be positive");
   choices.time_limit = time_limit;
-  if (strategy) choices.strategy = strategyArgument(*strategy, "strategy");
-  if (targets) choices.targets = strategyArgument(*targets, "targets");
+  if (strategy) choices.selection = strategyArgument<NodeSelection>(*strategy, "strategy");
+  if (targets) choices.targets = strategyArgument<TargetSampling>(*targets, "targets");
   if (informed_targets) {
     choices.informed_targets = informedTargetsFromParts(*informed_targets);
     if (!choices.informed_targets)

@@ -144,15 +144,13 @@ py::dict goalDict(const GoalSpec& g) {
   return d;
 }
 
-const char* strategyText(SearchStrategy s) { return s == SearchStrategy::kUniform ? "uniform" : "informed"; }
-
 py::dict plannerDict(const PlannerParameters& p) {
   py::dict d;
   d["time_limit"] = p.time_limit;
   d["seed"] = p.seed;
   d["preset"] = presetName(p.preset);
-  d["strategy"] = strategyText(p.strategy);
-  d["targets"] = strategyText(p.targets);
+  d["strategy"] = strategyName(p.selection);
+  d["targets"] = strategyName(p.targets);
   d["informed_targets"] = informedTargetsParts(p.informed_targets);
   d["repeat_transitions"] = p.repeat_transitions;
   d["min_random_duration"] = p.min_random_duration;

@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
     const dcgplan::control::System system(scenario);
     dcgplan::planning::PlannerOptions options;
     options.threads = 1;
-    options.seed = 1;
-    options.time_limit = 30.0;
+    options.search.seed = 1;
+    options.search.time_limit = 30.0;
     options.check_solution = dcgplan::run::solutionCheck(scenario, system.graph());
     const dcgplan::planning::PlanOutcome outcome = dcgplan::planning::plan(system, options);
     std::cout << scenario.name << ": " << dcgplan::planning::statusName(outcome.status) << ", "

@@ -28,8 +28,8 @@ inline double timeScale() {
 inline planning::PlannerOptions options(int threads, std::uint64_t seed, double time_limit = 20.0) {
   planning::PlannerOptions o;
   o.threads = threads;
-  o.seed = seed;
-  o.time_limit = time_limit * timeScale();
+  o.search.seed = seed;
+  o.search.time_limit = time_limit * timeScale();
   return o;
 }
 

@@ -22,7 +22,7 @@ std::vector<std::string> omplPlanners() {
 
 Recorded plannedWith(const std::string& planner, const control::System& system, planning::PlannerOptions o) {
   o.check_solution = run::solutionCheck(system.scenario(), system.graph());
-  planning::Termination termination(o.time_limit, o.stop, o.optimize_seconds);
+  planning::Termination termination(o.search.time_limit, o.stop, o.optimize_seconds);
   return record(planning::findPlanner(planner)->make(system, o)->solve(termination), system);
 }
 

@@ -54,7 +54,7 @@ TEST_CASE("two threads solve the small problem too, and so does uniform node sel
   // Minutes under a sanitizer; uniform selection runs there in the paper's-loop test below.
   if (test::kInstrumented) return;
   o.threads = 1;
-  o.selection = planning::NodeSelection::kUniform;
+  o.search.selection = NodeSelection::kUniform;
   CHECK(planned(system, o).statistics.status == "solved");
 }
 
@@ -188,7 +188,7 @@ TEST_CASE("branch and bound: once a plan is found no node in the goal is expande
     planning::PlannerOptions o = options(1, 2);
     o.optimize_seconds = 1.0 * timeScale();  // as many expansions as in an uninstrumented second
     o.save_tree = true;
-    o.prune = prune;
+    o.search.prune = prune;
     const planning::PlanOutcome out = planning::plan(system, o);
     REQUIRE(out.status == planning::PlannerStatus::kSolved);
     REQUIRE(out.tree.has_value());
@@ -273,13 +273,13 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
   const Scenario s = scenario("one_arm");
   const control::System system(s);
   planning::PlannerOptions o = options(1, 4, 3.0);
-  o.selection = planning::NodeSelection::kUniform;
-  o.targets = planning::TargetSampling::kUniform;
-  o.min_random_duration = 0.0;
-  o.shortcut = false;  // as the preset: shortened plans would add states of their own
-  o.prune = false;
+  o.search.selection = NodeSelection::kUniform;
+  o.search.targets = TargetSampling::kUniform;
+  o.search.min_random_duration = 0.0;
+  o.search.shortcut = false;  // as the preset: shortened plans would add states of their own
+  o.search.prune = false;
   o.save_tree = true;
-  o.repeat_transitions = true;
+  o.search.repeat_transitions = true;
   // Which (state, mode) transitions the search simulates: each at most once.
   std::map<std::vector<double>, int> simulated;
   o.on_transition = [&](const control::State& from, int to_mode, const control::SimulationResult&) {
@@ -350,7 +350,7 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
     }
   }
   CHECK(compared > 0);
-  o.repeat_transitions = false;
+  o.search.repeat_transitions = false;
   const Recorded once = planned(system, o);
   REQUIRE(once.tree.has_value());
   CHECK(duplicates(*once.tree) == 0);

@@ -91,7 +91,7 @@ TEST_CASE("shortcuts, with and without an optimisation window: never slower than
   const Scenario s = scenario("one_arm");
   const control::System system(s);
   planning::PlannerOptions unshortened = options(1, 1);
-  unshortened.shortcut = false;
+  unshortened.search.shortcut = false;
   const Recorded first = planned(system, unshortened);
   REQUIRE(first.statistics.status == "solved");
 

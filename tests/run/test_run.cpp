@@ -34,33 +34,33 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   choices.threads = 1;
   choices.time_limit = 3.0;
   choices.preset = PlannerPreset::kPaper;  // uniform selection and targets, transitions at every expansion
-  choices.targets = SearchStrategy::kInformed;
+  choices.targets = TargetSampling::kInformed;
   choices.informed_targets = InformedTargets{true, false, false};
   choices.optimize_seconds = 0.5;
   const run::Run prepared(scenario("one_arm"), choices);
   const planning::PlannerOptions& o = prepared.options();
-  CHECK(o.seed == 7);
+  CHECK(o.search.seed == 7);
   CHECK(o.threads == 1);
-  CHECK(o.time_limit == 3.0);
+  CHECK(o.search.time_limit == 3.0);
   CHECK(o.optimize_seconds == 0.5);
-  CHECK(o.selection == planning::NodeSelection::kUniform);
-  CHECK(o.targets == planning::TargetSampling::kInformed);
-  CHECK(o.informed_targets == InformedTargets{true, false, false});
-  CHECK(o.repeat_transitions);
-  CHECK_FALSE(o.shortcut);  // the paper reports its first plan
+  CHECK(o.search.selection == NodeSelection::kUniform);
+  CHECK(o.search.targets == TargetSampling::kInformed);
+  CHECK(o.search.informed_targets == InformedTargets{true, false, false});
+  CHECK(o.search.repeat_transitions);
+  CHECK_FALSE(o.search.shortcut);  // the paper reports its first plan
   CHECK(o.check_solution);  // every plan is verified
-  CHECK(prepared.scenario().planner.strategy == SearchStrategy::kUniform);
+  CHECK(prepared.scenario().planner.selection == NodeSelection::kUniform);
 
   const run::Run defaults(scenario("one_arm"), run::RunChoices{});
-  CHECK(defaults.options().seed == defaults.scenario().planner.seed);
+  CHECK(defaults.options().search.seed == defaults.scenario().planner.seed);
   CHECK(defaults.options().threads >= 1);
-  CHECK(defaults.options().selection == planning::NodeSelection::kInformed);
-  CHECK(defaults.options().shortcut);
-  CHECK(defaults.options().informed_targets == InformedTargets{});
+  CHECK(defaults.options().search.selection == NodeSelection::kInformed);
+  CHECK(defaults.options().search.shortcut);
+  CHECK(defaults.options().search.informed_targets == InformedTargets{});
   run::RunChoices paper_with_shortcuts;
   paper_with_shortcuts.preset = PlannerPreset::kPaper;
   paper_with_shortcuts.shortcut = true;
-  CHECK(run::Run(scenario("one_arm"), paper_with_shortcuts).options().shortcut);
+  CHECK(run::Run(scenario("one_arm"), paper_with_shortcuts).options().search.shortcut);
 }
 
 TEST_CASE("a run's settings name what differs from its preset, in words a CSV field can hold") {

@@ -176,7 +176,7 @@ TEST_CASE("parameters given in the file replace the defaults, poses accept rpy o
   CHECK(s.robots[0].base_pose.linear().col(0).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
   CHECK(s.planner.time_limit == 12.5);
   CHECK(s.planner.seed == 7);
-  CHECK(s.planner.strategy == SearchStrategy::kUniform);
+  CHECK(s.planner.selection == NodeSelection::kUniform);
   CHECK(s.controller.dt == 0.005);
   CHECK(s.controller.kp == 64);
   CHECK(s.controller.kd == 16);
@@ -227,13 +227,13 @@ TEST_CASE("a file larger than the limit is refused unread, one at the limit is p
 
 TEST_CASE("planner.targets chooses the random controllers' targets (default informed)") {
   const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
-  CHECK(loadScenario(source / "scenarios" / "benchmark1.yaml").planner.targets == SearchStrategy::kInformed);
+  CHECK(loadScenario(source / "scenarios" / "benchmark1.yaml").planner.targets == TargetSampling::kInformed);
   std::ifstream in(source / "tests" / "data" / "scenarios" / "one_arm.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string urdf = "../../../scenarios/robots/";
   text.replace(text.find(urdf), urdf.size(), (source / "scenarios" / "robots").string() + "/");
   TempDir dir;
-  CHECK(loadScenario(dir.write("uniform.yaml", text + "planner:\n  targets: uniform\n")).planner.targets == SearchStrategy::kUniform);
+  CHECK(loadScenario(dir.write("uniform.yaml", text + "planner:\n  targets: uniform\n")).planner.targets == TargetSampling::kUniform);
   try {
     loadScenario(dir.write("bad.yaml", text + "planner:\n  targets: random\n"));
     FAIL("planner.targets: random was accepted");
@@ -253,8 +253,8 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's, keys next to 
   CHECK(ours.planner.preset == PlannerPreset::kDefault);
   const Scenario paper = loadScenario(dir.write("paper.yaml", text + "planner:\n  preset: paper\n"));
   CHECK(paper.planner.preset == PlannerPreset::kPaper);
-  CHECK(paper.planner.strategy == SearchStrategy::kUniform);
-  CHECK(paper.planner.targets == SearchStrategy::kUniform);
+  CHECK(paper.planner.selection == NodeSelection::kUniform);
+  CHECK(paper.planner.targets == TargetSampling::kUniform);
   CHECK(paper.planner.repeat_transitions);
   CHECK(paper.planner.min_random_duration == 0.0);
   CHECK_FALSE(paper.planner.shortcut);
@@ -273,8 +273,8 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's, keys next to 
   // paper-strict: the paper preset with the departures that have a switch turned off as well.
   const Scenario strict = loadScenario(dir.write("strict.yaml", text + "planner:\n  preset: paper-strict\n"));
   CHECK(strict.planner.preset == PlannerPreset::kPaperStrict);
-  CHECK(strict.planner.strategy == SearchStrategy::kUniform);
-  CHECK(strict.planner.targets == SearchStrategy::kUniform);
+  CHECK(strict.planner.selection == NodeSelection::kUniform);
+  CHECK(strict.planner.targets == TargetSampling::kUniform);
   CHECK(strict.planner.repeat_transitions);
   CHECK_FALSE(strict.planner.shortcut);
   CHECK(strict.planner.goal_margin == 0.0);
@@ -285,8 +285,8 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's, keys next to 
   CHECK_FALSE(strict.controller.torque_limits);
   const Scenario mixed = loadScenario(dir.write(
       "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\n  prune: true\ncontroller:\n  fail_fast: false\n  skip_kept_apart_pairs: false\n"));
-  CHECK(mixed.planner.strategy == SearchStrategy::kInformed);
-  CHECK(mixed.planner.targets == SearchStrategy::kUniform);
+  CHECK(mixed.planner.selection == NodeSelection::kInformed);
+  CHECK(mixed.planner.targets == TargetSampling::kUniform);
   CHECK_FALSE(mixed.planner.repeat_transitions);
   CHECK(mixed.planner.shortcut);
   CHECK(mixed.planner.prune);

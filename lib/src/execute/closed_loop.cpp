@@ -112,10 +112,10 @@ class ClosedLoop {
     planning::PlannerOptions options = run::searchOptions(planning_world);
     options.start = state_;
     options.threads = 1;
-    options.seed = seed_ + static_cast<std::uint64_t>(motion_.replans);
-    options.time_limit = options_.replan_time_limit;
+    options.search.seed = seed_ + static_cast<std::uint64_t>(motion_.replans);
+    options.search.time_limit = options_.replan_time_limit;
     options.check_solution = run::solutionCheck(planning_world, planning_system.graph(), state_);
-    planning::Termination termination(options.time_limit);
+    planning::Termination termination(options.search.time_limit);
     const auto started = std::chrono::steady_clock::now();
     const planning::PlanOutcome replanned = planning::DcgPlanner(planning_system, options).solve(termination);
     motion_.replanning_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

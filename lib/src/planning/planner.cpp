@@ -66,10 +66,10 @@ class Search {
     std::vector<SearchCounters> counters(static_cast<std::size_t>(threads));
     std::vector<std::mt19937_64> rngs;
     for (int id = 0; id < threads; ++id)
-      rngs.emplace_back(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
+      rngs.emplace_back(options_.search.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     until_first_plan_ = true;
     searchWith(counters, rngs);
-    if (options_.shortcut) shortenUntilDone(counters[0]);
+    if (options_.search.shortcut) shortenUntilDone(counters[0]);
     until_first_plan_ = false;
     if (termination_.optimizeSeconds() > 0 && best_node_ >= 0) searchWith(counters, rngs);
     sampleProgress(true);
@@ -98,10 +98,10 @@ class Search {
 
   void work(int id, SearchCounters& counters, std::mt19937_64& rng) {
     control::Worker worker(system_);
-    TargetSampler sampler(system_, options_.targets, options_.informed_targets, worker);
+    TargetSampler sampler(system_, options_.search.targets, options_.search.informed_targets, worker);
     while (!shouldStop()) {
       if (id == 0) sampleProgress(false);
-      if (id == 0 && options_.shortcut && !until_first_plan_)
+      if (id == 0 && options_.search.shortcut && !until_first_plan_)
         shortenBest(worker, counters, [this] { return shouldStop(); });
       const auto [index, state, first_expansion] = select(rng);
       ++counters.iterations;
@@ -111,14 +111,14 @@ class Search {
         counters.add(moved, state.mode, state.mode);
         // A random motion that runs out of the horizon still moved the system: where it got to is
         // a state like any other (moving, which the next controller takes over).
-        if (random.leavesState(moved.outcome) && moved.final_state.t - state.t >= options_.min_random_duration)
+        if (random.leavesState(moved.outcome) && moved.final_state.t - state.t >= options_.search.min_random_duration)
           considerSolution(addNode({moved.final_state, index, random}).candidate, counters);
       }
       if (!first_expansion) {
-        if (options_.repeat_transitions) addSwitchedAgain(index);
+        if (options_.search.repeat_transitions) addSwitchedAgain(index);
         continue;
       }
-      if (options_.repeat_transitions && addSwitchedAgain(index)) continue;  // a copy's first expansion
+      if (options_.search.repeat_transitions && addSwitchedAgain(index)) continue;  // a copy's first expansion
       bool all_transitions = true;
       for (int next : system_.graph().neighbours(state.mode)) {
         if (shouldStop()) {
@@ -132,13 +132,13 @@ class Search {
         if (options_.on_transition) options_.on_transition(state, next, switched);
         if (switched.outcome != control::Outcome::kSwitched) continue;
         const Added child = addNode({switched.final_state, index, transition});
-        if (options_.repeat_transitions) {
+        if (options_.search.repeat_transitions) {
           std::lock_guard lock(mutex_);
           nodes_[static_cast<std::size_t>(index)].switched.push_back(child.index);
         }
         considerSolution(child.candidate, counters);
       }
-      if (options_.repeat_transitions && all_transitions) {
+      if (options_.search.repeat_transitions && all_transitions) {
         std::lock_guard lock(mutex_);
         Node& node = nodes_[static_cast<std::size_t>(index)];
         node.transitions_done = true;
@@ -228,7 +228,7 @@ class Search {
   // and bound, earlier than the best plan (everything below a node ends later than it; the root,
   // at time 0, always is).
   bool expandable(const Node& node) const {
-    return !node.discarded && !(options_.prune && node.state.t >= best_time_);
+    return !node.discarded && !(options_.search.prune && node.state.t >= best_time_);
   }
 
   // sampleWeighted(N): returns the node's index, a copy of its state and whether this is its
@@ -237,7 +237,7 @@ class Search {
     std::lock_guard lock(mutex_);
     std::int64_t chosen = 0;
     const auto n = static_cast<std::int64_t>(nodes_.size());
-    if (options_.selection == NodeSelection::kUniform || std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
+    if (options_.search.selection == NodeSelection::kUniform || std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
       do chosen = std::uniform_int_distribution<std::int64_t>(0, n - 1)(rng);
       while (!expandable(nodes_[static_cast<std::size_t>(chosen)]));  // the root always is
     } else {
@@ -488,7 +488,7 @@ std::string plannerList() {
 }
 
 PlanOutcome plan(const control::System& system, const PlannerOptions& options) {
-  Termination termination(options.time_limit, options.stop, options.optimize_seconds);
+  Termination termination(options.search.time_limit, options.stop, options.optimize_seconds);
   return DcgPlanner(system, options).solve(termination);
 }
 

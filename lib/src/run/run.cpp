@@ -47,9 +47,9 @@ std::string settingsDifferingFromPreset(const Scenario& scenario, const planning
   auto differs = [&words](const char* key, auto value, auto preset_value, const std::string& text) {
     if (value != preset_value) words.push_back(std::string(key) + "=" + text);
   };
-  differs("time_limit", options.time_limit, planner.time_limit, number(options.time_limit));
+  differs("time_limit", options.search.time_limit, planner.time_limit, number(options.search.time_limit));
   differs("optimize", options.optimize_seconds, 0.0, number(options.optimize_seconds));
-  differs("strategy", p.strategy, planner.strategy, strategyName(p.strategy));
+  differs("strategy", p.selection, planner.selection, strategyName(p.selection));
   differs("targets", p.targets, planner.targets, strategyName(p.targets));
   std::string parts = informedTargetsName(p.informed_targets);
   std::replace(parts.begin(), parts.end(), ',', '+');  // a CSV field
@@ -79,17 +79,9 @@ std::optional<SolutionVerifier> verifierNamed(std::string_view name) {
   return std::nullopt;
 }
 
-const char* strategyName(SearchStrategy strategy) { return strategy == SearchStrategy::kUniform ? "uniform" : "informed"; }
-
-std::optional<SearchStrategy> strategyNamed(std::string_view name) {
-  if (name == "uniform") return SearchStrategy::kUniform;
-  if (name == "informed") return SearchStrategy::kInformed;
-  return std::nullopt;
-}
-
 void applyChoices(const RunChoices& choices, Scenario& scenario) {
   if (choices.preset) applyPreset(*choices.preset, scenario.planner, scenario.controller);
-  if (choices.strategy) scenario.planner.strategy = *choices.strategy;
+  if (choices.selection) scenario.planner.selection = *choices.selection;
   if (choices.targets) scenario.planner.targets = *choices.targets;
   if (choices.informed_targets) scenario.planner.informed_targets = *choices.informed_targets;
   if (choices.repeat_transitions) scenario.planner.repeat_transitions = *choices.repeat_transitions;
@@ -121,17 +113,8 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
 }
 
 planning::PlannerOptions searchOptions(const Scenario& scenario) {
-  const PlannerParameters& p = scenario.planner;
   planning::PlannerOptions options;
-  options.seed = p.seed;
-  options.time_limit = p.time_limit;
-  options.selection = p.strategy == SearchStrategy::kUniform ? planning::NodeSelection::kUniform : planning::NodeSelection::kInformed;
-  options.targets = p.targets == SearchStrategy::kUniform ? planning::TargetSampling::kUniform : planning::TargetSampling::kInformed;
-  options.informed_targets = p.informed_targets;
-  options.repeat_transitions = p.repeat_transitions;
-  options.min_random_duration = p.min_random_duration;
-  options.shortcut = p.shortcut;
-  options.prune = p.prune;
+  options.search = scenario.planner;
   return options;
 }
 
@@ -145,8 +128,8 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   options_ = searchOptions(scenario_);
   options_.threads = choices.threads > 0 ? choices.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!planner_.parallel) options_.threads = 1;
-  if (choices.seed) options_.seed = *choices.seed;
-  if (choices.time_limit) options_.time_limit = *choices.time_limit;
+  if (choices.seed) options_.search.seed = *choices.seed;
+  if (choices.time_limit) options_.search.time_limit = *choices.time_limit;
   options_.optimize_seconds = choices.optimize_seconds;
   options_.parameters = choices.planner_parameters;
   options_.time_weight = choices.time_weight;
@@ -168,11 +151,11 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   options.on_verify_failure = hooks.on_verify_failure;
   options.on_transition = hooks.on_transition;
   const std::unique_ptr<planning::Planner> planner = planner_.make(system_, options);
-  planning::Termination termination(options.time_limit, hooks.stop, options.optimize_seconds);
+  planning::Termination termination(options.search.time_limit, hooks.stop, options.optimize_seconds);
   const planning::PlanOutcome outcome = planner->solve(termination);
 
   RunOutcome run{outcome.status, makeResultSkeleton(scenario_, system_.graph())};
-  run.result.info.seed = options.seed;
+  run.result.info.seed = options.search.seed;
   run.result.info.threads = options.threads;
   run.result.info.planner = planner_.name;
   run.result.info.command_line = command_line;

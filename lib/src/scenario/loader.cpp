@@ -21,8 +21,8 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   const bool paper = preset == PlannerPreset::kPaper || strict;
   const PlannerParameters ours;
   planner.preset = preset;
-  planner.strategy = paper ? SearchStrategy::kUniform : ours.strategy;
-  planner.targets = paper ? SearchStrategy::kUniform : ours.targets;
+  planner.selection = paper ? NodeSelection::kUniform : ours.selection;
+  planner.targets = paper ? TargetSampling::kUniform : ours.targets;
   planner.repeat_transitions = paper || ours.repeat_transitions;
   planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
   planner.shortcut = !paper && ours.shortcut;  // the paper reports its first plan as found
@@ -649,9 +649,9 @@ class ScenarioReader {
     planner.time_limit = node.value("time_limit", planner.time_limit);
     planner.seed = node.value("seed", planner.seed);
     if (node.contains("strategy"))
-      planner.strategy = node["strategy"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
+      planner.selection = node["strategy"] == "uniform" ? NodeSelection::kUniform : NodeSelection::kInformed;
     if (node.contains("targets"))
-      planner.targets = node["targets"] == "uniform" ? SearchStrategy::kUniform : SearchStrategy::kInformed;
+      planner.targets = node["targets"] == "uniform" ? TargetSampling::kUniform : TargetSampling::kInformed;
     if (node.contains("informed_targets"))  // the schema allows only the parts' names, each once
       planner.informed_targets = informedTargetsFromParts(node["informed_targets"].get<std::vector<std::string>>()).value();
     planner.repeat_transitions = node.value("repeat_transitions", planner.repeat_transitions);

@@ -24,18 +24,6 @@
 
 namespace dcgplan::planning {
 
-// How sampleWeighted picks the node to expand.
-enum class NodeSelection {
-  kUniform,   // every node equally likely (the paper's choice)
-  kInformed,  // weight exp(-c) / (1 + expansions), c = mode switches still needed, the cube's
-              // distance to the goal and the node's time (see docs/planner.md)
-};
-// How a random controller's target configuration is chosen.
-enum class TargetSampling {
-  kUniform,   // uniform within the joint limits (the paper's choice)
-  kInformed,  // mostly task-space targets solved by IK: the held cube above the goal or between
-              // the robots, a free gripper near (or ahead of) a resting cube; uniform otherwise
-};
 
 struct ProgressSample {
   double t_wall = 0.0;
@@ -105,29 +93,14 @@ struct PlannerOptions {
   // and cube pose, e.g. the state of an execution that left its plan (dcgplan execute --replan).
   // Unset: the scenario's start state.
   std::optional<control::State> start;
+  // The choices common to every planner: seed, time limit, node selection, targets, shortcuts,
+  // branch and bound (the scenario's `planner:` keys with a run's choices over them).
+  PlannerParameters search;
   int threads = 1;
-  std::uint64_t seed = 1;
-  double time_limit = 60.0;       // s of wall time
   double optimize_seconds = 0.0;  // after the first solution, keep searching this long
-  NodeSelection selection = NodeSelection::kInformed;
   // Informed selection: cost per second of a node's time, added to its cost-to-go. Higher values
   // favour plans that are faster to execute, at some cost in planning time.
   double time_weight = 0.15;
-  TargetSampling targets = TargetSampling::kInformed;
-  InformedTargets informed_targets;  // with informed targets: which parts (the others fall back)
-  // The paper's loop simulates the transitions at every expansion of a node; they are
-  // deterministic, so dcgplan simulates them at the first one. With this set the later expansions
-  // add the same new nodes again (from the first one's results, without simulating): the tree
-  // the paper's loop grows, at no extra simulation.
-  bool repeat_transitions = false;
-  double min_random_duration = 0.1;  // s: shorter random motions add no node (the paper: 0)
-  // Shorten the plans found by dropping a block of their controllers and simulating the rest
-  // from where the block began (docs/planner.md): each new best plan during an optimisation
-  // window, else the first plan until no shortcut helps.
-  bool shortcut = true;
-  // Branch and bound once a plan is found: a node whose time is no earlier than the best plan's is
-  // never expanded again (everything below it ends later; the nodes in the goal are such nodes).
-  bool prune = true;
   bool save_tree = false;
   // Every candidate solution is re-simulated and, when a check is given, checked before it counts
   // (run::solutionCheck: the checks of `dcgplan verify`, as `dcgplan run` does). A plan that

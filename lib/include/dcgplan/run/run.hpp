@@ -32,7 +32,10 @@ enum class SolutionVerifier { kFast, kIndependent };
 const char* verifierName(SolutionVerifier verifier);
 std::optional<SolutionVerifier> verifierNamed(std::string_view name);
 
-// The choices of a run beyond the scenario's own; an unset one keeps the scenario's value.
+// The choices of a run over the scenario's: an unset one keeps the scenario's value. There are
+// two layers of options, not three: the scenario's PlannerParameters (with these applied over
+// them by applyChoices) become PlannerOptions::search unchanged; what only a run decides
+// (threads, the optimisation window, the verifier, a planner's own parameters) is here too.
 struct RunChoices {
   std::string planner = "dcg";  // the name of one of planning::planners()
   std::map<std::string, std::string> planner_parameters;  // an OMPL planner's own, by name
@@ -40,8 +43,8 @@ struct RunChoices {
   int threads = 0;  // 0: one per core
   std::optional<double> time_limit;
   std::optional<PlannerPreset> preset;  // applied over the scenario's, before the choices below
-  std::optional<SearchStrategy> strategy;  // node selection
-  std::optional<SearchStrategy> targets;   // random controllers' targets
+  std::optional<NodeSelection> selection;  // the scenario key `strategy`
+  std::optional<TargetSampling> targets;   // random controllers' targets
   std::optional<InformedTargets> informed_targets;  // ... when informed, which parts
   std::optional<bool> repeat_transitions;
   std::optional<double> min_random_duration;
@@ -62,10 +65,6 @@ struct RunChoices {
 
 // The scenario's choices, then the paper's preset, then the choices given one by one.
 void applyChoices(const RunChoices& choices, Scenario& scenario);
-
-// "informed" or "uniform", and back (nothing for another name).
-const char* strategyName(SearchStrategy strategy);
-std::optional<SearchStrategy> strategyNamed(std::string_view name);
 
 // The search's options as the scenario's planner parameters set them (seed, time limit, node
 // selection, targets, shortcuts, branch and bound); one thread, no solution check.

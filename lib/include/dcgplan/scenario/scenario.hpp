@@ -113,7 +113,29 @@ struct GoalSpec {
   bool restsWithUpFace(int resting_face) const { return up_face < 0 || (up_face ^ 1) == resting_face; }
 };
 
-enum class SearchStrategy { kUniform, kInformed };
+// How the search picks the node to expand.
+enum class NodeSelection {
+  kUniform,   // every node equally likely (the paper's choice)
+  kInformed,  // weight exp(-c) / (1 + expansions), c = mode switches still needed, the cube's
+              // distance to the goal and the node's time (see docs/planner.md)
+};
+// How a random controller's target configuration is chosen.
+enum class TargetSampling {
+  kUniform,   // uniform within the joint limits (the paper's choice)
+  kInformed,  // mostly task-space targets solved by IK: the held cube above the goal or between
+              // the robots, a free gripper near (or ahead of) a resting cube; uniform otherwise
+};
+// Either choice as "uniform" or "informed", and back (nothing for another name).
+template <class Choice>
+const char* strategyName(Choice choice) {
+  return choice == Choice::kUniform ? "uniform" : "informed";
+}
+template <class Choice>
+std::optional<Choice> strategyNamed(std::string_view name) {
+  if (name == "uniform") return Choice::kUniform;
+  if (name == "informed") return Choice::kInformed;
+  return std::nullopt;
+}
 
 // The parts of the informed targets (docs/planner.md); a part switched off leaves its share of
 // the draws to the fallback, a random subset of the robots moving to uniform joint values.
@@ -137,17 +159,28 @@ std::optional<InformedTargets> informedTargetsNamed(std::string_view list);
 // to a preset override it.
 enum class PlannerPreset { kDefault, kPaper, kPaperStrict };
 
+// The search's choices common to every run: the scenario's `planner:` keys, with a run's choices
+// applied over them (run::applyChoices), and planning::PlannerOptions::search.
 struct PlannerParameters {
-  double time_limit = 60.0;
+  double time_limit = 60.0;  // s of wall time
   unsigned long long seed = 1;
   PlannerPreset preset = PlannerPreset::kDefault;
-  SearchStrategy strategy = SearchStrategy::kInformed;  // node selection
-  SearchStrategy targets = SearchStrategy::kInformed;   // random controllers' targets
-  InformedTargets informed_targets;                     // ... and, when informed, which parts
-  bool repeat_transitions = false;    // the paper's loop: transitions at every expansion of a node
-  double min_random_duration = 0.1;   // s: shorter random motions add no node
-  bool shortcut = true;               // shorten plans by dropping blocks of their controllers
-  bool prune = true;                  // branch and bound: never expand a node no earlier than the best plan
+  NodeSelection selection = NodeSelection::kInformed;  // the scenario key `strategy`
+  TargetSampling targets = TargetSampling::kInformed;  // random controllers' targets
+  InformedTargets informed_targets;  // with informed targets: which parts (the others fall back)
+  // The paper's loop simulates the transitions at every expansion of a node; they are
+  // deterministic, so dcgplan simulates them at the first one. With this set the later expansions
+  // add the same new nodes again (from the first one's results, without simulating): the tree
+  // the paper's loop grows, at no extra simulation.
+  bool repeat_transitions = false;
+  double min_random_duration = 0.1;  // s: shorter random motions add no node (the paper: 0)
+  // Shorten the plans found by dropping a block of their controllers and simulating the rest
+  // from where the block began (docs/planner.md): each new best plan during an optimisation
+  // window, else the first plan until no shortcut helps.
+  bool shortcut = true;
+  // Branch and bound once a plan is found: a node whose time is no earlier than the best plan's is
+  // never expanded again (everything below it ends later; the nodes in the goal are such nodes).
+  bool prune = true;
   // m: the planner's goal test wants the cube's centre this far inside the goal region (x and y
   // shrunk by it, at most by a quarter of the region's size), so that a plan still ends in the
   // region when the world differs a little (docs/execution.md); verify checks the region.

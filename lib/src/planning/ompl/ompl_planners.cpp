@@ -198,7 +198,7 @@ class OmplPlanner final : public Planner {
     // Parameters are checked now, on a planner made for the real problem, so that a wrong name
     // fails before any planning.
     const oc::SpaceInformationPtr si = spaceInformation(nullptr);
-    applyParameters(*maker_(si, options_.seed));
+    applyParameters(*maker_(si, options_.search.seed));
   }
 
   std::string_view name() const override { return name_; }
@@ -222,7 +222,7 @@ class OmplPlanner final : public Planner {
     objective->setCostThreshold(termination.optimizeSeconds() > 0 ? objective->identityCost() : objective->infiniteCost());
     pdef->setOptimizationObjective(objective);
 
-    const ob::PlannerPtr planner = maker_(si, options_.seed);
+    const ob::PlannerPtr planner = maker_(si, options_.search.seed);
     applyParameters(*planner);
     planner->setProblemDefinition(pdef);
     planner->setup();
@@ -256,15 +256,15 @@ class OmplPlanner final : public Planner {
  private:
   oc::SpaceInformationPtr spaceInformation(std::shared_ptr<ControllerPropagator>* propagator, const Termination* termination = nullptr,
                                            SharedProgress* progress = nullptr) const {
-    auto space = std::make_shared<ControllerStateSpace>(system_, options_.seed);
-    auto controls = std::make_shared<ControllerControlSpace>(space, options_.seed);
+    auto space = std::make_shared<ControllerStateSpace>(system_, options_.search.seed);
+    auto controls = std::make_shared<ControllerControlSpace>(space, options_.search.seed);
     auto si = std::make_shared<oc::SpaceInformation>(space, controls);
     si->setStateValidityChecker([](const ob::State* state) { return stateOf(state).valid; });
     // One propagation step is one whole controller, however long it runs.
     si->setPropagationStepSize(1.0);
     si->setMinMaxControlDuration(1, 1);
     if (propagator != nullptr) {
-      *propagator = std::make_shared<ControllerPropagator>(si, system_, options_.targets, options_.informed_targets, *termination, *progress, options_);
+      *propagator = std::make_shared<ControllerPropagator>(si, system_, options_.search.targets, options_.search.informed_targets, *termination, *progress, options_);
       si->setStatePropagator(*propagator);
     } else {
       si->setStatePropagator([](const ob::State*, const oc::Control*, double, ob::State*) {});
