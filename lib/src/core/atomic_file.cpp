@@ -49,18 +49,22 @@ void syncFolder(const fs::path& folder) {
   ::close(fd);
 }
 
-void writeFileAtomically(const fs::path& path, std::string_view bytes) {
+void writeFileAtomically(const fs::path& path, std::string_view bytes, const std::function<void()>& before_rename) {
   const fs::path temp = temporaryPathNextTo(path);
   std::error_code ec;
   try {
     if (fs::is_directory(path, ec)) throw std::runtime_error("is a folder");
     writeNewFile(temp, bytes);
+    if (before_rename) before_rename();
     fs::rename(temp, path, ec);
     if (ec) throw std::runtime_error(ec.message());
     syncFolder(path.parent_path());
   } catch (const std::exception& e) {
     fs::remove(temp, ec);
-    throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
+    throw FileWriteError(path, e.what());
+  } catch (...) {
+    fs::remove(temp, ec);
+    throw;
   }
 }
 

@@ -407,31 +407,6 @@ std::vector<char> buildImage(const fs::path& name, const ResultFile& r, const Re
   return image;
 }
 
-// Writes `bytes` into the new file `path` (never over an existing one) and onto the disk
-// (fsync), so that after the rename the final name holds the whole file even after a power loss.
-void writeImage(const fs::path& path, const std::vector<char>& bytes) {
-  auto failure = [](int error) { return std::runtime_error(std::strerror(error)); };
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) throw failure(errno);
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = n < 0 ? errno : EIO;
-      ::close(fd);
-      throw failure(error);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    throw failure(error);
-  }
-  if (::close(fd) != 0) throw failure(errno);
-}
-
 // --------------------------------------------------------------------------------------------
 // Reading.
 
@@ -851,33 +826,21 @@ std::optional<fs::path> writeResultFileElsewhere(const fs::path& wanted, const R
 void writeResultFile(const fs::path& path, const ResultFile& result, const ResultWriteOptions& options) {
   checkSizes(result);
   if (path.filename().empty()) throw ResultWriteError("cannot write result file: empty file name");
-  const fs::path temp = temporaryPathNextTo(path);
   H5::Exception::dontPrint();
-  auto cleanup = [&] {
-    std::error_code ec;
-    fs::remove(temp, ec);
-  };
+  const auto failure = [&](const std::string& reason) { return ResultWriteError("cannot write result file " + path.string() + ": " + reason); };
   try {
-    const std::vector<char> image = buildImage(temp, result, options);
-    writeImage(temp, image);
-    if (options.hook) options.hook("close");
+    // Built in memory (under a name of its own), then written as any file is (core/atomic_file).
+    const std::vector<char> image = buildImage(temporaryPathNextTo(path), result, options);
+    writeFileAtomically(path, std::string_view(image.data(), image.size()), [&] {
+      if (options.hook) options.hook("close");
+    });
   } catch (const H5::Exception& e) {
-    cleanup();
-    throw ResultWriteError("cannot write result file " + path.string() + ": " + e.getDetailMsg());
+    throw failure(e.getDetailMsg());
+  } catch (const FileWriteError& e) {
+    throw failure(e.reason());
   } catch (const std::exception& e) {
-    cleanup();
-    throw ResultWriteError("cannot write result file " + path.string() + ": " + e.what());
-  } catch (...) {
-    cleanup();
-    throw;
+    throw failure(e.what());
   }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    cleanup();
-    throw ResultWriteError("cannot write result file " + path.string() + ": " + ec.message());
-  }
-  syncFolder(path.parent_path());
 }
 
 ResultFile readResultFile(const fs::path& path) {

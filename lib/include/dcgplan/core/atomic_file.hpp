@@ -4,6 +4,9 @@
 // viewer's page and the exports).
 
 #include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace dcgplan {
@@ -15,8 +18,22 @@ std::filesystem::path temporaryPathNextTo(const std::filesystem::path& target);
 // Makes a rename in `folder` durable; best effort (not every file system can sync a folder).
 void syncFolder(const std::filesystem::path& folder);
 
-// Writes `bytes` to `path` atomically. Throws std::runtime_error "cannot write PATH: why" (a
-// missing folder, a folder under that name, a full disk, ...); nothing is left behind then.
-void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+// What writeFileAtomically throws: what() is "cannot write PATH: REASON".
+class FileWriteError : public std::runtime_error {
+ public:
+  FileWriteError(const std::filesystem::path& path, std::string reason)
+      : std::runtime_error("cannot write " + path.string() + ": " + reason), reason_(std::move(reason)) {}
+  const std::string& reason() const { return reason_; }  // a missing folder, a full disk, ...
+
+ private:
+  std::string reason_;
+};
+
+// Writes `bytes` to `path` atomically: a temporary file next to it, written and synced, renamed
+// over it, the folder synced. `before_rename` (if any) runs once the bytes are on the disk (tests
+// inject faults there). Throws FileWriteError (a missing folder, a folder under that name, a full
+// disk, ...); nothing is left behind then, whatever was thrown.
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes,
+                         const std::function<void()>& before_rename = {});
 
 }  // namespace dcgplan
