@@ -15,6 +15,8 @@ packages=(
   catch2 libbenchmark-dev
   # fuzzing (clang with libFuzzer's runtime) and readable sanitizer stacks
   clang libclang-rt-14-dev llvm
+  # the C++ style check (.clang-format; tests/scripts/format_check.sh)
+  clang-format
   # the viewer page (three.js is embedded from here) and its browser test
   libjs-three chromium nodejs python3-pil
   # sweeps and offline analysis (pandas: the examples of docs/result-format.md and docs/python.md)

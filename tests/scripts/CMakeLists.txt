@@ -36,6 +36,10 @@ set_tests_properties(scripts:slurm_roundtrip PROPERTIES PROCESSORS 2 TIMEOUT 400
 add_test(NAME scripts:architecture_table COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture_table.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts:architecture_table PROPERTIES LABELS scripts)
 
+# Every C++ file as .clang-format has it (the files that are not are listed, with the fix).
+add_test(NAME scripts:format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts:format PROPERTIES LABELS scripts SKIP_RETURN_CODE 77)
+
 # The commands of README.md and docs/*.md as a user runs them (the Python module's examples too).
 if(DCGPLAN_BUILD_PYTHON)
   add_test(NAME scripts:docs_commands
