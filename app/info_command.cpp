@@ -11,9 +11,9 @@
 // "torque_ratios" {robot: largest |τ|/τ_max, null when not computed}.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -86,9 +86,12 @@ std::string csvValue(const Value& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, std::string>) return csvField(x);
-        else if constexpr (std::is_same_v<T, double>) return shortest(x);
-        else return std::to_string(x);
+        if constexpr (std::is_same_v<T, std::string>)
+          return csvField(x);
+        else if constexpr (std::is_same_v<T, double>)
+          return shortest(x);
+        else
+          return std::to_string(x);
       },
       v);
 }
@@ -116,8 +119,10 @@ void printJson(const ResultFile& r, const std::string& file) {
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
           if constexpr (std::is_same_v<T, double>) {
-            if (std::isfinite(x)) out[key] = x;
-            else out[key] = nullptr;
+            if (std::isfinite(x))
+              out[key] = x;
+            else
+              out[key] = nullptr;
           } else {
             out[key] = x;
           }
@@ -125,29 +130,43 @@ void printJson(const ResultFile& r, const std::string& file) {
         field.second);
   }
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < r.result.outcome_names.size(); ++i) outcomes[r.result.outcome_names[i]] = r.result.outcome_counts[i];
+  for (std::size_t i = 0; i < r.result.outcome_names.size(); ++i)
+    outcomes[r.result.outcome_names[i]] = r.result.outcome_counts[i];
   out["outcomes"] = outcomes;
   out["diagnosis"] = r.result.diagnosis;
   // Where the search got nearest the goal, without a plan: mode, time and cost to go per node.
   nlohmann::ordered_json closest = nlohmann::ordered_json::array();
   if (r.closest)
     for (std::size_t k = 0; k < r.closest->mode.size(); ++k)
-      closest.push_back({{"mode", r.modes.name[static_cast<std::size_t>(r.closest->mode[k])]},
-                         {"t", r.closest->t[static_cast<Eigen::Index>(k)]},
-                         {"cost_to_go", r.closest->cost_to_go.size() ? nlohmann::ordered_json(r.closest->cost_to_go[static_cast<Eigen::Index>(k)]) : nullptr}});
+      closest.push_back(
+          {{"mode", r.modes.name[static_cast<std::size_t>(r.closest->mode[k])]},
+           {"t", r.closest->t[static_cast<Eigen::Index>(k)]},
+           {"cost_to_go", r.closest->cost_to_go.size()
+                              ? nlohmann::ordered_json(r.closest->cost_to_go[static_cast<Eigen::Index>(k)])
+                              : nullptr}});
   out["closest"] = closest;
   nlohmann::ordered_json torques = nlohmann::ordered_json::object();
-  for (const verify::RobotTorques& robot : peaks) torques[robot.robot] = robot.computed ? nlohmann::ordered_json(robot.maxRatio()) : nullptr;
+  for (const verify::RobotTorques& robot : peaks)
+    torques[robot.robot] = robot.computed ? nlohmann::ordered_json(robot.maxRatio()) : nullptr;
   out["torque_ratios"] = torques;
   if (r.execution) {  // a trial of dcgplan execute
     const ExecutionData& e = *r.execution;
-    out["execution"] = {{"plan_file", e.plan_file}, {"mode", e.mode}, {"replan", e.replan}, {"trial", e.trial}, {"seed", e.seed},
-                        {"outcome", e.outcome}, {"detail", e.detail}, {"replans", e.replans},
-                        {"replanning_time_s", e.replanning_time_s}, {"perturbation", e.perturbation},
-                        {"cube_offset", {e.cube_offset.x(), e.cube_offset.y()}}, {"cube_yaw", e.cube_yaw},
-                        {"belt_factor", e.belt_factor},
-                        {"start_offset", std::vector<double>(e.start_offset.data(), e.start_offset.data() + e.start_offset.size())},
-                        {"redraws", e.redraws}};
+    out["execution"] = {
+        {"plan_file", e.plan_file},
+        {"mode", e.mode},
+        {"replan", e.replan},
+        {"trial", e.trial},
+        {"seed", e.seed},
+        {"outcome", e.outcome},
+        {"detail", e.detail},
+        {"replans", e.replans},
+        {"replanning_time_s", e.replanning_time_s},
+        {"perturbation", e.perturbation},
+        {"cube_offset", {e.cube_offset.x(), e.cube_offset.y()}},
+        {"cube_yaw", e.cube_yaw},
+        {"belt_factor", e.belt_factor},
+        {"start_offset", std::vector<double>(e.start_offset.data(), e.start_offset.data() + e.start_offset.size())},
+        {"redraws", e.redraws}};
   }
   std::cout << out.dump(2) << '\n';
 }
@@ -178,12 +197,14 @@ void printBusiestModePairs(std::ostream& o, const ResultFile& r) {
   o << "  busiest mode pairs (controllers simulated, then their most frequent outcomes):\n";
   for (std::size_t k = 0; k < std::min<std::size_t>(5, order.size()); ++k) {
     const Eigen::Index i = order[k];
-    const std::string pair =
-        modeName(r, s.mode_pair_from[static_cast<std::size_t>(i)]) + " -> " + modeName(r, s.mode_pair_to[static_cast<std::size_t>(i)]);
-    o << "    " << std::left << std::setw(24) << pair << std::right << std::setw(7) << s.mode_pair_outcomes.row(i).sum() << "  ";
+    const std::string pair = modeName(r, s.mode_pair_from[static_cast<std::size_t>(i)]) + " -> " +
+                             modeName(r, s.mode_pair_to[static_cast<std::size_t>(i)]);
+    o << "    " << std::left << std::setw(24) << pair << std::right << std::setw(7) << s.mode_pair_outcomes.row(i).sum()
+      << "  ";
     std::vector<std::pair<std::int32_t, std::size_t>> outcomes;
     for (std::size_t c = 0; c < s.outcome_names.size(); ++c)
-      if (s.mode_pair_outcomes(i, static_cast<Eigen::Index>(c)) > 0) outcomes.emplace_back(s.mode_pair_outcomes(i, static_cast<Eigen::Index>(c)), c);
+      if (s.mode_pair_outcomes(i, static_cast<Eigen::Index>(c)) > 0)
+        outcomes.emplace_back(s.mode_pair_outcomes(i, static_cast<Eigen::Index>(c)), c);
     std::sort(outcomes.rbegin(), outcomes.rend());
     for (std::size_t c = 0; c < std::min<std::size_t>(3, outcomes.size()); ++c)
       o << (c ? ", " : "") << s.outcome_names[outcomes[c].second] << " " << outcomes[c].first;
@@ -199,19 +220,21 @@ void printRouteBound(std::ostream& o, const verify::RouteBound& bound) {
     plan_times += (plan_times.empty() ? "" : " / ") + fixed(c.plan_time, 2);
     earliest_times += (earliest_times.empty() ? "" : " / ") + fixed(c.earliest_time, 2);
   }
-  o << "  bound:      " << fixed(bound.seconds, 3) << " s for this route at the joints' limits (contacts at " << earliest_times
-    << " s; the plan's at " << plan_times << " s)\n";
+  o << "  bound:      " << fixed(bound.seconds, 3) << " s for this route at the joints' limits (contacts at "
+    << earliest_times << " s; the plan's at " << plan_times << " s)\n";
 }
 
 // Where the run came from, how long it took and what it cost.
 void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& file) {
   const RunStatistics& s = r.result;
   o << file << ": " << r.info.scenario_name << ", status " << s.status << "\n";
-  o << "  run:        planner " << r.info.planner << ", seed " << r.info.seed << ", " << r.info.threads << " thread" << (r.info.threads == 1 ? "" : "s")
-    << ", dcgplan " << r.info.dcgplan_version << (r.info.dcgplan_commit.empty() ? "" : " (" + r.info.dcgplan_commit + ")")
-    << ", created " << r.info.created_utc << "\n";
+  o << "  run:        planner " << r.info.planner << ", seed " << r.info.seed << ", " << r.info.threads << " thread"
+    << (r.info.threads == 1 ? "" : "s") << ", dcgplan " << r.info.dcgplan_version
+    << (r.info.dcgplan_commit.empty() ? "" : " (" + r.info.dcgplan_commit + ")") << ", created " << r.info.created_utc
+    << "\n";
   if (!r.info.preset.empty())
-    o << "  settings:   preset " << r.info.preset << (r.info.settings.empty() ? ", nothing else changed" : ", and " + r.info.settings) << "\n";
+    o << "  settings:   preset " << r.info.preset
+      << (r.info.settings.empty() ? ", nothing else changed" : ", and " + r.info.settings) << "\n";
   if (!r.info.command_line.empty()) o << "  command:    " << r.info.command_line << "\n";
   o << "  planning:   " << fixed(s.planning_time_s, 3) << " s (first solution at " << fixed(s.first_solution_time_s, 3)
     << " s)\n";
@@ -224,10 +247,13 @@ void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& fi
   if (!why.empty()) o << "  torques:    not computed, the stored robots cannot be rebuilt here: " << why << "\n";
   for (const verify::RobotTorques& robot : peaks) {
     o << "  torques:    " << robot.robot << ": ";
-    const auto peak = std::max_element(robot.joints.begin(), robot.joints.end(), [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
-    if (!robot.computed || peak == robot.joints.end()) o << "not computed, " << robot.reason << "\n";
-    else o << "at most " << fixed(peak->ratio, 2) << " of the effort limit (" << peak->joint << ", " << fixed(peak->torque, 1) << " of "
-           << fixed(peak->limit, 1) << " N m at t = " << fixed(peak->t, 3) << " s)\n";
+    const auto peak = std::max_element(robot.joints.begin(), robot.joints.end(),
+                                       [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
+    if (!robot.computed || peak == robot.joints.end())
+      o << "not computed, " << robot.reason << "\n";
+    else
+      o << "at most " << fixed(peak->ratio, 2) << " of the effort limit (" << peak->joint << ", "
+        << fixed(peak->torque, 1) << " of " << fixed(peak->limit, 1) << " N m at t = " << fixed(peak->t, 3) << " s)\n";
   }
   o << "  search:     " << s.iterations << " iterations, " << s.tree_nodes << " tree nodes, " << s.controllers_simulated
     << " controllers simulated, " << s.control_steps << " control steps\n";
@@ -236,7 +262,9 @@ void printRunSummary(std::ostream& o, const ResultFile& r, const std::string& fi
   if (s.random_targets_sampled > 0)
     o << "  targets:    " << s.random_targets_sampled << " uniform random targets drawn, " << s.random_targets_rejected
       << " refused as violating their mode ("
-      << fixed(100.0 * static_cast<double>(s.random_targets_rejected) / static_cast<double>(s.random_targets_sampled), 1) << "%)\n";
+      << fixed(100.0 * static_cast<double>(s.random_targets_rejected) / static_cast<double>(s.random_targets_sampled),
+               1)
+      << "%)\n";
 }
 
 // How the simulated controllers ended: a count, a percentage and a bar per outcome.
@@ -249,10 +277,11 @@ void printOutcomes(std::ostream& o, const RunStatistics& s) {
   o << "  outcomes of the simulated controllers (" << total << "):\n";
   for (std::size_t i = 0; i < s.outcome_names.size(); ++i) {
     const std::int64_t c = s.outcome_counts[i];
-    const int bar = total > 0 ? static_cast<int>(std::lround(40.0 * static_cast<double>(c) / static_cast<double>(total))) : 0;
-    o << "    " << std::left << std::setw(static_cast<int>(width)) << s.outcome_names[i] << std::right << std::setw(10) << c
-      << std::setw(7) << fixed(total > 0 ? 100.0 * static_cast<double>(c) / static_cast<double>(total) : 0.0, 1) << "%  "
-      << std::string(static_cast<std::size_t>(bar), '#') << "\n";
+    const int bar =
+        total > 0 ? static_cast<int>(std::lround(40.0 * static_cast<double>(c) / static_cast<double>(total))) : 0;
+    o << "    " << std::left << std::setw(static_cast<int>(width)) << s.outcome_names[i] << std::right << std::setw(10)
+      << c << std::setw(7) << fixed(total > 0 ? 100.0 * static_cast<double>(c) / static_cast<double>(total) : 0.0, 1)
+      << "%  " << std::string(static_cast<std::size_t>(bar), '#') << "\n";
   }
 }
 
@@ -271,7 +300,8 @@ void printTrajectory(std::ostream& o, const ResultFile& r) {
     if (k < tr.size() && tr.mode[k] == tr.mode[begin]) continue;
     const double t0 = tr.t[static_cast<Eigen::Index>(begin)];
     const double t1 = tr.t[static_cast<Eigen::Index>(k - 1)];
-    o << (begin == 0 ? " " : " -> ") << modeName(r, tr.mode[begin]) << " [" << fixed(t0, 2) << "-" << fixed(t1, 2) << " s]";
+    o << (begin == 0 ? " " : " -> ") << modeName(r, tr.mode[begin]) << " [" << fixed(t0, 2) << "-" << fixed(t1, 2)
+      << " s]";
     begin = k;
   }
   o << "\n";
@@ -289,24 +319,28 @@ void printPlan(std::ostream& o, const ResultFile& r) {
     width = std::max({width, modeName(r, p.from_mode[i]).size(), modeName(r, p.to_mode[i]).size()});
   const int w = static_cast<int>(width) + 2;
   o << "  plan: " << p.kind.size() << " controllers\n";
-  o << "    " << std::right << std::setw(4) << "#" << "  " << std::left << std::setw(12) << "kind" << std::setw(w) << "from"
-    << std::setw(w) << "to" << std::right << std::setw(10) << "t_start" << std::setw(10) << "t_end" << "\n";
+  o << "    " << std::right << std::setw(4) << "#"
+    << "  " << std::left << std::setw(12) << "kind" << std::setw(w) << "from" << std::setw(w) << "to" << std::right
+    << std::setw(10) << "t_start" << std::setw(10) << "t_end"
+    << "\n";
   for (std::size_t i = 0; i < p.kind.size(); ++i) {
     o << "    " << std::right << std::setw(4) << i << "  " << std::left << std::setw(12) << p.kind[i] << std::setw(w)
       << modeName(r, p.from_mode[i]) << std::setw(w) << modeName(r, p.to_mode[i]) << std::right << std::setw(10)
-      << fixed(p.t_start[static_cast<Eigen::Index>(i)], 3) << std::setw(10) << fixed(p.t_end[static_cast<Eigen::Index>(i)], 3)
-      << "\n";
+      << fixed(p.t_start[static_cast<Eigen::Index>(i)], 3) << std::setw(10)
+      << fixed(p.t_end[static_cast<Eigen::Index>(i)], 3) << "\n";
   }
 }
 
 // A trial of dcgplan execute: which plan, the world drawn, how it ended.
 void printExecution(std::ostream& o, const ExecutionData& e) {
   o << "  execution trial " << e.trial << " (seed " << e.seed << ") of " << e.plan_file << ", " << e.mode
-    << (e.replan ? " with replanning" : "") << ": " << e.outcome << (e.detail.empty() ? "" : " (" + e.detail + ")") << "\n";
+    << (e.replan ? " with replanning" : "") << ": " << e.outcome << (e.detail.empty() ? "" : " (" + e.detail + ")")
+    << "\n";
   o << "    perturb " << e.perturbation << "; drawn: cube moved (" << fixed(1000 * e.cube_offset.x(), 1) << ", "
-    << fixed(1000 * e.cube_offset.y(), 1) << ") mm, turned " << fixed(e.cube_yaw * 180 / 3.14159265358979, 2) << " deg, belt x"
-    << fixed(e.belt_factor, 3) << ", start offsets up to " << fixed(e.start_offset.size() ? e.start_offset.cwiseAbs().maxCoeff() : 0.0, 3)
-    << " rad; " << e.redraws << " redraws, " << e.replans << " replans (" << fixed(e.replanning_time_s, 3) << " s)\n";
+    << fixed(1000 * e.cube_offset.y(), 1) << ") mm, turned " << fixed(e.cube_yaw * 180 / 3.14159265358979, 2)
+    << " deg, belt x" << fixed(e.belt_factor, 3) << ", start offsets up to "
+    << fixed(e.start_offset.size() ? e.start_offset.cwiseAbs().maxCoeff() : 0.0, 3) << " rad; " << e.redraws
+    << " redraws, " << e.replans << " replans (" << fixed(e.replanning_time_s, 3) << " s)\n";
 }
 
 void printHuman(const ResultFile& r, const std::string& file) {
@@ -340,20 +374,27 @@ void addInfoCommand(CLI::App& app, CommandAction& action) {
   };
   auto options = std::make_shared<Options>();
   cmd->add_option("result", options->file, "Result file (HDF5) written by dcgplan run")->required();
-  auto* csv = cmd->add_flag("--csv", options->csv,
-                            "One CSV header line and one row: scenario, seed, threads, status, planning_time_s, "
-                            "execution_time_s, first_solution_time_s, iterations, tree_nodes, controllers_simulated, "
-                            "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, "
-                            "first_execution_time_s, route_bound_s, max_torque_ratio, dcgplan_commit, preset, settings");
-  auto* json = cmd->add_flag("--json", options->json, "The same fields as one JSON object, plus outcomes, torque_ratios, diagnosis (why a run found no plan; \"\" when it found one) and closest (without a plan: the nodes nearest the goal, their mode, t and cost_to_go)");
+  auto* csv =
+      cmd->add_flag("--csv", options->csv,
+                    "One CSV header line and one row: scenario, seed, threads, status, planning_time_s, "
+                    "execution_time_s, first_solution_time_s, iterations, tree_nodes, controllers_simulated, "
+                    "control_steps, qp_solves, qp_time_s, distance_queries, plan_controllers, dcgplan_version, file, "
+                    "first_execution_time_s, route_bound_s, max_torque_ratio, dcgplan_commit, preset, settings");
+  auto* json = cmd->add_flag(
+      "--json", options->json,
+      "The same fields as one JSON object, plus outcomes, torque_ratios, diagnosis (why a run found no plan; \"\" when "
+      "it found one) and closest (without a plan: the nodes nearest the goal, their mode, t and cost_to_go)");
   csv->excludes(json);
   cmd->callback([&action, options] {
     action = [options] {
       return runReportingInputErrors([&] {
         const ResultFile result = readResultFile(options->file);
-        if (options->csv) printCsv(result, options->file);
-        else if (options->json) printJson(result, options->file);
-        else printHuman(result, options->file);
+        if (options->csv)
+          printCsv(result, options->file);
+        else if (options->json)
+          printJson(result, options->file);
+        else
+          printHuman(result, options->file);
         return int{kExitOk};
       });
     };

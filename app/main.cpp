@@ -5,9 +5,9 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "option_checks.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/version.hpp"
+#include "option_checks.hpp"
 
 namespace dcgplan::app {
 
@@ -78,7 +78,9 @@ int main(int argc, char** argv) {
   if (const std::vector<std::string> extras = app.remaining(true); !extras.empty()) {
     const std::string unknown = unknownOptionMessage(app, extras);
     const std::string command = app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name();
-    std::cerr << (unknown.empty() ? "dcgplan" + command + ": unexpected argument '" + extras.front() + "'; see --help" : unknown) << "\n";
+    std::cerr << (unknown.empty() ? "dcgplan" + command + ": unexpected argument '" + extras.front() + "'; see --help"
+                                  : unknown)
+              << "\n";
     return kExitBadInput;
   }
   spdlog::set_level(spdlog::level::from_str(log_level));

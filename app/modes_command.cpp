@@ -14,8 +14,9 @@ void printTable(const Scenario& scenario, const ModeGraph& graph) {
   std::cout << scenario.name << ": " << graph.numModes() << " modes, " << graph.numEdges() << " edges\n";
   std::size_t width = 4;
   for (const Mode& mode : graph.modes()) width = std::max(width, mode.name.size());
-  std::cout << std::left << std::setw(4) << "#" << std::setw(static_cast<int>(width) + 2) << "mode"
-            << std::setw(9) << "kind" << std::setw(6) << "face" << "neighbours\n";
+  std::cout << std::left << std::setw(4) << "#" << std::setw(static_cast<int>(width) + 2) << "mode" << std::setw(9)
+            << "kind" << std::setw(6) << "face"
+            << "neighbours\n";
   for (int i = 0; i < graph.numModes(); ++i) {
     const Mode& mode = graph.mode(i);
     std::cout << std::setw(4) << i << std::setw(static_cast<int>(width) + 2) << mode.name << std::setw(9)
@@ -41,8 +42,10 @@ void addModesCommand(CLI::App& app, CommandAction& action) {
       return runReportingInputErrors([&] {
         const Scenario scenario = loadScenario(options->file);
         const ModeGraph graph = buildModeGraph(scenario);
-        if (options->dot) std::cout << graph.toDot(scenario.name);
-        else printTable(scenario, graph);
+        if (options->dot)
+          std::cout << graph.toDot(scenario.name);
+        else
+          printTable(scenario, graph);
         return int{kExitOk};
       });
     };

@@ -51,16 +51,18 @@ CLI::Validator nonNegativeNumber(const std::string& of_what) {
 }
 
 CLI::Validator numberFromTo(double lo, double hi, const std::string& what) {
-  return numberCheck(what + " from " + formatNumber(lo) + " to " + formatNumber(hi), [lo, hi](double v) { return v >= lo && v <= hi; });
+  return numberCheck(what + " from " + formatNumber(lo) + " to " + formatNumber(hi),
+                     [lo, hi](double v) { return v >= lo && v <= hi; });
 }
 
 CLI::Validator wholeNumberAtLeast(long long least, const std::string& of_what) {
   return CLI::Validator(
       [least, of_what](std::string& value) {
-        const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos && value.size() < 19;
-        return digits && std::stoll(value) >= least
-                   ? std::string()
-                   : "expected a whole number " + of_what + ", at least " + std::to_string(least) + ", got '" + value + "'";
+        const bool digits =
+            !value.empty() && value.find_first_not_of("0123456789") == std::string::npos && value.size() < 19;
+        return digits && std::stoll(value) >= least ? std::string()
+                                                    : "expected a whole number " + of_what + ", at least " +
+                                                          std::to_string(least) + ", got '" + value + "'";
       },
       "");
 }
@@ -87,7 +89,8 @@ std::string unknownOptionMessage(const CLI::App& app, const std::vector<std::str
   for (const std::string& extra : extras) {
     if (extra.size() < 2 || extra[0] != '-' || numberIn(extra)) continue;
     const std::string name = extra.substr(0, extra.find('='));
-    std::string message = "dcgplan" + (chosen == &app ? std::string() : " " + chosen->get_name()) + ": unknown option '" + name + "'";
+    std::string message =
+        "dcgplan" + (chosen == &app ? std::string() : " " + chosen->get_name()) + ": unknown option '" + name + "'";
     if (const std::optional<std::string> close = closestTo(name, names)) message += " (did you mean '" + *close + "'?)";
     return message + "; see --help";
   }
@@ -96,7 +99,8 @@ std::string unknownOptionMessage(const CLI::App& app, const std::vector<std::str
 
 std::string unknownCommandMessage(const CLI::App& app, int argc, const char* const* argv) {
   std::vector<std::string> commands;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(sub->get_name());
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    commands.push_back(sub->get_name());
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
     if (word.empty() || word[0] == '-') {
@@ -105,8 +109,9 @@ std::string unknownCommandMessage(const CLI::App& app, int argc, const char* con
     }
     if (std::find(commands.begin(), commands.end(), word) != commands.end()) return "";
     // Words a user may try for a command of another name.
-    static const std::map<std::string, std::string> kSynonyms = {
-        {"plan", "run"}, {"solve", "run"}, {"check", "verify"}, {"show", "view"}, {"summary", "info"}, {"replay", "simulate"}};
+    static const std::map<std::string, std::string> kSynonyms = {{"plan", "run"},     {"solve", "run"},
+                                                                 {"check", "verify"}, {"show", "view"},
+                                                                 {"summary", "info"}, {"replay", "simulate"}};
     std::optional<std::string> close = closestTo(word, commands);
     if (const auto synonym = kSynonyms.find(word); !close && synonym != kSynonyms.end()) close = synonym->second;
     std::string message = "dcgplan: unknown command '" + word + "'";

@@ -30,7 +30,9 @@ struct RobotOptions {
   bool json = false;
 };
 
-std::string vec(const Eigen::Vector3d& v) { return formatNumber(v.x()) + " " + formatNumber(v.y()) + " " + formatNumber(v.z()); }
+std::string vec(const Eigen::Vector3d& v) {
+  return formatNumber(v.x()) + " " + formatNumber(v.y()) + " " + formatNumber(v.z());
+}
 
 std::string originText(const Pose& pose) {
   const Eigen::Vector3d ypr = pose.linear().eulerAngles(2, 1, 0);
@@ -76,8 +78,10 @@ ModelOptions modelOptions(const RobotOptions& options) {
 void printTree(const KinematicModel& model, int link, int depth) {
   for (int j : model.link(link).child_joints) {
     const Joint& joint = model.joint(j);
-    std::cout << std::string(static_cast<std::size_t>(2 * depth), ' ') << joint.name << " (" << jointTypeName(joint.type);
-    if (joint.locked_value) std::cout << ", locked " << jointTypeName(joint.urdf_type) << " at " << formatNumber(*joint.locked_value);
+    std::cout << std::string(static_cast<std::size_t>(2 * depth), ' ') << joint.name << " ("
+              << jointTypeName(joint.type);
+    if (joint.locked_value)
+      std::cout << ", locked " << jointTypeName(joint.urdf_type) << " at " << formatNumber(*joint.locked_value);
     if (joint.movable()) std::cout << ", q[" << joint.q_index << "], axis " << vec(joint.axis);
     if (joint.isMimic())
       std::cout << ", mimics " << model.joint(joint.mimic_of).name << " x " << formatNumber(joint.multiplier) << " + "
@@ -88,14 +92,15 @@ void printTree(const KinematicModel& model, int link, int depth) {
 }
 
 void printDescription(const KinematicModel& model) {
-  std::cout << "robot '" << model.name() << "': " << model.numLinks() << " links, " << model.numJoints()
-            << " joints, " << model.nq() << " coordinates in q\n";
+  std::cout << "robot '" << model.name() << "': " << model.numLinks() << " links, " << model.numJoints() << " joints, "
+            << model.nq() << " coordinates in q\n";
   std::cout << "urdf: " << model.urdfPath().string() << "\n";
   double mass = 0.0;  // of the links that move
   for (const Link& link : model.links())
     if (link.inertial && link.rigid_root != model.link(model.rootLink()).rigid_root) mass += link.inertial->mass;
   if (model.hasInertia())
-    std::cout << "inertials: every moving link has mass (" << formatNumber(mass) << " kg moving): torque limits possible\n\n";
+    std::cout << "inertials: every moving link has mass (" << formatNumber(mass)
+              << " kg moving): torque limits possible\n\n";
   else
     std::cout << "inertials: missing for some moving link: no joint torques (controller.torque_limits off)\n\n";
 
@@ -108,12 +113,14 @@ void printDescription(const KinematicModel& model) {
   for (const std::string& name : model.jointNames()) width = std::max(width, name.size());
   const int w = static_cast<int>(width) + 2;
   std::cout << "  " << std::left << std::setw(4) << "q" << std::setw(w) << "joint" << std::setw(12) << "type"
-            << std::setw(12) << "lower" << std::setw(12) << "upper" << std::setw(12) << "velocity" << "effort\n";
+            << std::setw(12) << "lower" << std::setw(12) << "upper" << std::setw(12) << "velocity"
+            << "effort\n";
   for (int i = 0; i < model.nq(); ++i) {
     const Joint& joint = model.joint(model.coordinateJoints()[static_cast<std::size_t>(i)]);
     std::cout << "  " << std::setw(4) << i << std::setw(w) << joint.name << std::setw(12) << jointTypeName(joint.type)
-              << std::setw(12) << formatNumber(model.positionLower()[i]) << std::setw(12) << formatNumber(model.positionUpper()[i])
-              << std::setw(12) << formatNumber(model.velocityLimit()[i]) << formatNumber(model.effortLimit()[i]) << "\n";
+              << std::setw(12) << formatNumber(model.positionLower()[i]) << std::setw(12)
+              << formatNumber(model.positionUpper()[i]) << std::setw(12) << formatNumber(model.velocityLimit()[i])
+              << formatNumber(model.effortLimit()[i]) << "\n";
   }
   std::cout << std::right;
 
@@ -192,8 +199,8 @@ std::vector<double> parseValues(const std::string& text) {
     std::istringstream in(item);
     double v = 0.0;
     if (!(in >> v) || !(in >> std::ws).eof() || !std::isfinite(v))
-      throw InputError(Diagnostic{"", 0, 0, "--q", "value " + std::to_string(values.size() + 1) + " ('" + item +
-                                                       "') is not a finite number"});
+      throw InputError(Diagnostic{
+          "", 0, 0, "--q", "value " + std::to_string(values.size() + 1) + " ('" + item + "') is not a finite number"});
     values.push_back(v);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -233,15 +240,17 @@ int runRobot(const RobotOptions& options) {
     if (static_cast<int>(values.size()) != model.nq()) {
       std::string names;
       for (const std::string& n : model.jointNames()) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(Diagnostic{"", 0, 0, "--q",
-                                  "expected " + std::to_string(model.nq()) + " values (" + names + "), got " +
-                                      std::to_string(values.size())});
+      throw InputError(Diagnostic{
+          "", 0, 0, "--q",
+          "expected " + std::to_string(model.nq()) + " values (" + names + "), got " + std::to_string(values.size())});
     }
     for (int i = 0; i < model.nq(); ++i) q[i] = values[static_cast<std::size_t>(i)];
   }
   const TipResult result = computeTip(model, *tip, q);
-  if (options.json) printTipJson(options.tip, q, result);
-  else printTipText(model, options.tip, q, result);
+  if (options.json)
+    printTipJson(options.tip, q, result);
+  else
+    printTipText(model, options.tip, q, result);
   return kExitOk;
 }
 

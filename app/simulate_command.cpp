@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "command.hpp"
-#include "option_checks.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/simulate/simulate.hpp"
+#include "option_checks.hpp"
 
 namespace dcgplan::app {
 
@@ -52,15 +52,18 @@ int simulateCommand(const SimulateOptions& o) {
       return kExitFailed;
     }
   }
-  if (o.json) std::cout << simulate::reportJson(report) << "\n";
-  else std::cout << simulate::reportText(report, o.file);
+  if (o.json)
+    std::cout << simulate::reportJson(report) << "\n";
+  else
+    std::cout << simulate::reportText(report, o.file);
   return report.ok() ? kExitOk : kExitFailed;
 }
 
 }  // namespace
 
 void addSimulateCommand(CLI::App& app, CommandAction& action) {
-  CLI::App* cmd = app.add_subcommand("simulate", "Replay a plan in a physics engine (MuJoCo): torques, tracking, contacts, where the cube ends");
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Replay a plan in a physics engine (MuJoCo): torques, tracking, contacts, where the cube ends");
   auto o = std::make_shared<SimulateOptions>();
   cmd->add_option("result", o->file, "Result file (HDF5) with a plan, written by dcgplan run")->required();
   cmd->add_flag("--json", o->json, "Print the report as one JSON object");
@@ -72,9 +75,8 @@ void addSimulateCommand(CLI::App& app, CommandAction& action) {
       ->check(numberFromTo(1e-5, 0.01, "a time step in seconds"))
       ->capture_default_str();
   cmd->add_option("--mjcf", o->mjcf, "Also write the generated MuJoCo model (MJCF) to this file");
-  cmd->callback([&action, o] {
-    action = [o] { return runReportingInputErrors([&] { return simulateCommand(*o); }); };
-  });
+  cmd->callback(
+      [&action, o] { action = [o] { return runReportingInputErrors([&] { return simulateCommand(*o); }); }; });
 }
 
 }  // namespace dcgplan::app

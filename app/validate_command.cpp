@@ -18,12 +18,14 @@ void addValidateCommand(CLI::App& app, CommandAction& action) {
         const int result = runReportingInputErrors([&] {
           const Scenario scenario = loadScenario(file);
           const control::System system(scenario);  // the checks of the planning system (grasps)
-          if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system)) throw InputError(*problem);
-          if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty()) throw InputError(std::move(problems));
+          if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system))
+            throw InputError(*problem);
+          if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty())
+            throw InputError(std::move(problems));
           const ModeGraph& graph = system.graph();
-          std::cout << file << ": valid (scenario '" << scenario.name << "': " << scenario.robots.size()
-                    << " robots, " << scenario.surfaces.size() << " surfaces, " << scenario.obstacles.size()
-                    << " obstacles, " << graph.numModes() << " modes)\n";
+          std::cout << file << ": valid (scenario '" << scenario.name << "': " << scenario.robots.size() << " robots, "
+                    << scenario.surfaces.size() << " surfaces, " << scenario.obstacles.size() << " obstacles, "
+                    << graph.numModes() << " modes)\n";
           return int{kExitOk};
         });
         if (result != kExitOk) status = result;

@@ -49,7 +49,8 @@ void addVerifyCommand(CLI::App& app, CommandAction& action) {
       return runReportingInputErrors([&] {
         const ResultFile result = readResultFile(options->file);
         std::cout << options->file << ": " << result.info.scenario_name << " (status " << result.result.status << ")\n";
-        if (options->independent) return printReport(crosscheck::crosscheckResult(result), *options, crosscheck::formatReport);
+        if (options->independent)
+          return printReport(crosscheck::crosscheckResult(result), *options, crosscheck::formatReport);
         return printReport(verify::verifyResult(result), *options, verify::formatReport);
       });
     };

@@ -34,8 +34,8 @@ Arguments::Arguments(std::string function, std::vector<std::string> names, std::
   if (args.size() > positional) {
     std::string list;
     for (std::size_t i = 0; i < positional; ++i) list += (i ? ", " : "") + names_[i];
-    throw py::type_error(function_ + "() takes at most " + std::to_string(positional) + " positional arguments (" + list +
-                         "), got " + std::to_string(args.size()) + "; give the others by keyword");
+    throw py::type_error(function_ + "() takes at most " + std::to_string(positional) + " positional arguments (" +
+                         list + "), got " + std::to_string(args.size()) + "; give the others by keyword");
   }
   for (std::size_t i = 0; i < args.size(); ++i) values_[names_[i]] = py::reinterpret_borrow<py::object>(args[i]);
   for (const auto& [key, value] : kwargs) {
@@ -84,13 +84,17 @@ std::optional<double> Arguments::number(const std::string& name) const {
 
 std::optional<double> Arguments::numberAtLeast(const std::string& name, double least) const {
   const std::optional<double> value = number(name);
-  if (value && *value < least) throw py::value_error(name + " must be " + (least == 0 ? "0 or more" : "at least " + std::string(py::str(py::float_(least)))) + ", not " + std::string(py::str(get(name))));
+  if (value && *value < least)
+    throw py::value_error(name + " must be " +
+                          (least == 0 ? "0 or more" : "at least " + std::string(py::str(py::float_(least)))) +
+                          ", not " + std::string(py::str(get(name))));
   return value;
 }
 
 std::optional<double> Arguments::positive(const std::string& name) const {
   const std::optional<double> value = number(name);
-  if (value && !(*value > 0)) throw py::value_error(name + " must be greater than 0, not " + std::string(py::str(get(name))));
+  if (value && !(*value > 0))
+    throw py::value_error(name + " must be greater than 0, not " + std::string(py::str(get(name))));
   return value;
 }
 
@@ -135,7 +139,8 @@ std::map<std::string, std::string> Arguments::textMap(const std::string& name) c
   for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
     if (!PyUnicode_Check(key.ptr())) throw py::type_error(name + ": keys must be str, not " + describe(key));
     if (!PyUnicode_Check(value.ptr()) && !isNumber(value))
-      throw py::type_error(name + "['" + key.cast<std::string>() + "'] must be a str or a number, not " + describe(value));
+      throw py::type_error(name + "['" + key.cast<std::string>() + "'] must be a str or a number, not " +
+                           describe(value));
     out[key.cast<std::string>()] = py::str(value);
   }
   return out;
@@ -149,7 +154,8 @@ std::map<std::string, double> Arguments::numberMap(const std::string& name) cons
   for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
     if (!PyUnicode_Check(key.ptr())) throw py::type_error(name + ": keys must be str, not " + describe(key));
     if (!isNumber(value) && !isBool(value))
-      throw py::type_error(name + "['" + key.cast<std::string>() + "'] must be a number or True/False, not " + describe(value));
+      throw py::type_error(name + "['" + key.cast<std::string>() + "'] must be a number or True/False, not " +
+                           describe(value));
     out[key.cast<std::string>()] = value.cast<double>();
   }
   return out;

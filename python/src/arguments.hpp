@@ -32,9 +32,9 @@ class Arguments {
   std::optional<double> number(const std::string& name) const;  // an int or a float (never a bool)
   std::optional<double> numberAtLeast(const std::string& name, double least) const;
   std::optional<double> positive(const std::string& name) const;
-  std::optional<bool> flag(const std::string& name) const;        // True or False
+  std::optional<bool> flag(const std::string& name) const;  // True or False
   std::optional<std::string> text(const std::string& name) const;
-  std::optional<std::filesystem::path> path(const std::string& name) const;  // a str or os.PathLike
+  std::optional<std::filesystem::path> path(const std::string& name) const;      // a str or os.PathLike
   std::optional<std::vector<std::string>> texts(const std::string& name) const;  // a list or tuple of str
   // {str: value}: values of str, int or float as text (planner parameters).
   std::map<std::string, std::string> textMap(const std::string& name) const;

@@ -31,18 +31,23 @@ py::dict trialDict(execute::Trial& t) {
   d["cube_offset"] = std::vector<double>{t.draw.cube_offset.x(), t.draw.cube_offset.y()};
   d["cube_yaw"] = t.draw.cube_yaw;
   d["belt_factor"] = t.draw.belt_factor;
-  d["start_offset"] = std::vector<double>(t.draw.start_offset.data(), t.draw.start_offset.data() + t.draw.start_offset.size());
-  d["result"] = t.result ? py::cast(ResultHandle{std::make_shared<const ResultFile>(std::move(*t.result)), std::nullopt}) : py::none();
+  d["start_offset"] =
+      std::vector<double>(t.draw.start_offset.data(), t.draw.start_offset.data() + t.draw.start_offset.size());
+  d["result"] = t.result
+                    ? py::cast(ResultHandle{std::make_shared<const ResultFile>(std::move(*t.result)), std::nullopt})
+                    : py::none();
   return d;
 }
 
-py::dict executePlan(const py::object& result_or_path, int trials, std::uint64_t seed, const std::map<std::string, double>& perturb,
-                     const std::string& mode, bool replan, double replan_time_limit, std::optional<int> threads) {
+py::dict executePlan(const py::object& result_or_path, int trials, std::uint64_t seed,
+                     const std::map<std::string, double>& perturb, const std::string& mode, bool replan,
+                     double replan_time_limit, std::optional<int> threads) {
   execute::Options o;
   if (trials < 1) throw py::value_error("trials must be at least 1, not " + std::to_string(trials));
   o.trials = trials;
   o.seed = seed;
-  if (mode != "closed-loop" && mode != "open-loop") throw py::value_error("mode must be 'closed-loop' or 'open-loop', not '" + mode + "'");
+  if (mode != "closed-loop" && mode != "open-loop")
+    throw py::value_error("mode must be 'closed-loop' or 'open-loop', not '" + mode + "'");
   o.mode = mode == "open-loop" ? execute::Mode::kOpenLoop : execute::Mode::kClosedLoop;
   o.replan = replan;
   if (!(replan_time_limit > 0)) throw py::value_error("replan_time_limit must be positive");
@@ -83,8 +88,8 @@ py::dict executePlan(const py::object& result_or_path, int trials, std::uint64_t
 
 void bindExecute(py::module_& m) {
   m.def("execute", &executePlan, py::arg("result"), py::kw_only(), py::arg("trials") = 100, py::arg("seed") = 1,
-        py::arg("perturb") = std::map<std::string, double>{}, py::arg("mode") = "closed-loop", py::arg("replan") = false,
-        py::arg("replan_time_limit") = 2.0, py::arg("threads") = py::none(),
+        py::arg("perturb") = std::map<std::string, double>{}, py::arg("mode") = "closed-loop",
+        py::arg("replan") = false, py::arg("replan_time_limit") = 2.0, py::arg("threads") = py::none(),
         R"(Runs the plan of `result` (a dcgplan.Result, or the path of a result file) in worlds that differ
 from its scenario, as `dcgplan execute` does (docs/execution.md), and returns its summary as a dict:
 trials, succeeded, success_rate, redraws, replans, trials_replanned, failures {cause: count},

@@ -84,8 +84,8 @@ py::dict progressDict(const planning::ProgressSample& p) {
 // "interrupted") and the exception is kept in `pending`, to be raised after the result was
 // written. Python runs signal handlers in the main thread only; called from another thread, the
 // planner is stopped by its time limit or by `progress`.
-run::RunOutcome solveWatchingPython(const run::Run& prepared, const std::string& command_line, const py::object& progress,
-                                    std::optional<py::error_already_set>& pending) {
+run::RunOutcome solveWatchingPython(const run::Run& prepared, const std::string& command_line,
+                                    const py::object& progress, std::optional<py::error_already_set>& pending) {
   std::atomic<bool> stop{false};
   ProgressMailbox mailbox;
   std::optional<run::RunOutcome> outcome;
@@ -128,17 +128,20 @@ run::RunOutcome solveWatchingPython(const run::Run& prepared, const std::string&
 }
 
 ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, std::optional<int> threads,
-                  std::optional<double> time_limit, std::optional<std::string> strategy, std::optional<std::string> targets,
-                  double optimize, const std::string& planner, std::optional<std::filesystem::path> output, bool paper,
-                  std::optional<bool> repeat_transitions, std::optional<double> min_random_duration,
-                  std::optional<bool> fail_fast, std::optional<double> time_weight, bool save_tree, const py::object& progress,
+                  std::optional<double> time_limit, std::optional<std::string> strategy,
+                  std::optional<std::string> targets, double optimize, const std::string& planner,
+                  std::optional<std::filesystem::path> output, bool paper, std::optional<bool> repeat_transitions,
+                  std::optional<double> min_random_duration, std::optional<bool> fail_fast,
+                  std::optional<double> time_weight, bool save_tree, const py::object& progress,
                   const std::map<std::string, std::string>& planner_parameters, std::optional<bool> shortcut,
                   std::optional<bool> prune, std::optional<std::vector<std::string>> informed_targets,
-                  std::optional<double> goal_margin, std::optional<bool> torque_limits, std::optional<std::string> preset,
-                  const std::map<std::string, double>& controller) {
-  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None");
+                  std::optional<double> goal_margin, std::optional<bool> torque_limits,
+                  std::optional<std::string> preset, const std::map<std::string, double>& controller) {
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("progress must be callable or None");
   run::RunChoices choices;
-  if (!planning::findPlanner(planner)) throw py::value_error("unknown planner '" + planner + "' (offered: " + planning::plannerList() + ")");
+  if (!planning::findPlanner(planner))
+    throw py::value_error("unknown planner '" + planner + "' (offered: " + planning::plannerList() + ")");
   choices.planner = planner;
   choices.seed = seed;
   if (threads) {
@@ -156,15 +159,18 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   }
   if (!(optimize >= 0)) throw py::value_error("optimize must be 0 or more (seconds)");
   choices.optimize_seconds = optimize;
-  if (paper && preset && *preset != "paper") throw py::value_error("paper=True and preset='" + *preset + "' together: give one of them");
+  if (paper && preset && *preset != "paper")
+    throw py::value_error("paper=True and preset='" + *preset + "' together: give one of them");
   if (paper) choices.preset = PlannerPreset::kPaper;
   choices.controller_parameters.assign(controller.begin(), controller.end());
   if (preset) {
     choices.preset = presetNamed(*preset);
-    if (!choices.preset) throw py::value_error("preset must be 'default', 'paper' or 'paper-strict', not '" + *preset + "'");
+    if (!choices.preset)
+      throw py::value_error("preset must be 'default', 'paper' or 'paper-strict', not '" + *preset + "'");
   }
   choices.repeat_transitions = repeat_transitions;
-  if (min_random_duration && !(*min_random_duration >= 0)) throw py::value_error("min_random_duration must be 0 or more");
+  if (min_random_duration && !(*min_random_duration >= 0))
+    throw py::value_error("min_random_duration must be 0 or more");
   choices.min_random_duration = min_random_duration;
   choices.fail_fast = fail_fast;
   choices.torque_limits = torque_limits;
@@ -191,7 +197,8 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
   if (output) checkResultFileWritable(*output);  // fail before planning, not after (InputError)
 
   std::optional<py::error_already_set> pending;
-  run::RunOutcome outcome = solveWatchingPython(*prepared, callText(scenario, choices, strategy, targets, output), progress, pending);
+  run::RunOutcome outcome =
+      solveWatchingPython(*prepared, callText(scenario, choices, strategy, targets, output), progress, pending);
   ResultHandle result{std::make_shared<const ResultFile>(std::move(outcome.result)), std::nullopt};
   if (output) {
     try {
@@ -199,7 +206,8 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
       writeResultFile(*output, *result.data);  // atomic
     } catch (const ResultWriteError& e) {
       // An OSError that keeps the plan: its `result` (save it elsewhere with result.save(path)).
-      py::object error = py::module_::import("builtins").attr("OSError")(std::string(e.what()) + " (the plan is kept: the exception's result)");
+      py::object error = py::module_::import("builtins")
+                             .attr("OSError")(std::string(e.what()) + " (the plan is kept: the exception's result)");
       error.attr("result") = py::cast(result);
       PyErr_SetObject(PyExc_OSError, error.ptr());
       throw py::error_already_set();
@@ -217,27 +225,53 @@ ResultHandle plan(const Scenario& scenario, std::optional<std::uint64_t> seed, s
 // plan()'s arguments read by name, each checked with a message that names it.
 ResultHandle planFromArguments(const py::args& args, const py::kwargs& kwargs) {
   const Arguments a("plan",
-                    {"scenario", "seed", "threads", "time_limit", "strategy", "targets", "optimize", "planner", "output", "paper",
-                     "repeat_transitions", "min_random_duration", "fail_fast", "time_weight", "save_tree", "progress",
-                     "planner_parameters", "shortcut", "prune", "informed_targets", "goal_margin", "torque_limits", "preset",
+                    {"scenario",
+                     "seed",
+                     "threads",
+                     "time_limit",
+                     "strategy",
+                     "targets",
+                     "optimize",
+                     "planner",
+                     "output",
+                     "paper",
+                     "repeat_transitions",
+                     "min_random_duration",
+                     "fail_fast",
+                     "time_weight",
+                     "save_tree",
+                     "progress",
+                     "planner_parameters",
+                     "shortcut",
+                     "prune",
+                     "informed_targets",
+                     "goal_margin",
+                     "torque_limits",
+                     "preset",
                      "controller"},
                     9, args, kwargs);
   const py::object given = a.get("scenario");
-  if (given.is_none()) throw py::type_error("plan() missing its argument 'scenario' (a dcgplan.Scenario or a scenario file's path)");
+  if (given.is_none())
+    throw py::type_error("plan() missing its argument 'scenario' (a dcgplan.Scenario or a scenario file's path)");
   const py::object scenario = py::isinstance<Scenario>(given) ? given : [&] {
     if (!PyUnicode_Check(given.ptr()) && !py::hasattr(given, "__fspath__"))
-      throw py::type_error("scenario must be a dcgplan.Scenario or a scenario file's path (str or os.PathLike), not " + describe(given));
+      throw py::type_error("scenario must be a dcgplan.Scenario or a scenario file's path (str or os.PathLike), not " +
+                           describe(given));
     return py::module_::import("dcgplan").attr("load_scenario")(given);  // ScenarioError for a bad file
   }();
   const std::optional<std::int64_t> seed = a.integer("seed", 0), threads = a.integer("threads", 1);
-  if (threads && *threads > 65536) throw py::value_error("threads must be at most 65536, not " + std::to_string(*threads));
+  if (threads && *threads > 65536)
+    throw py::value_error("threads must be at most 65536, not " + std::to_string(*threads));
   const py::object progress = a.get("progress");
-  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable or None, not " + describe(progress));
-  return plan(scenario.cast<const Scenario&>(), seed ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(*seed)) : std::nullopt,
-              threads ? std::optional<int>(static_cast<int>(*threads)) : std::nullopt, a.positive("time_limit"), a.text("strategy"),
-              a.text("targets"), a.numberAtLeast("optimize", 0).value_or(0.0), a.text("planner").value_or("dcg"), a.path("output"),
-              a.flag("paper").value_or(false), a.flag("repeat_transitions"), a.numberAtLeast("min_random_duration", 0),
-              a.flag("fail_fast"), a.numberAtLeast("time_weight", 0), a.flag("save_tree").value_or(false), progress,
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("progress must be callable or None, not " + describe(progress));
+  return plan(scenario.cast<const Scenario&>(),
+              seed ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(*seed)) : std::nullopt,
+              threads ? std::optional<int>(static_cast<int>(*threads)) : std::nullopt, a.positive("time_limit"),
+              a.text("strategy"), a.text("targets"), a.numberAtLeast("optimize", 0).value_or(0.0),
+              a.text("planner").value_or("dcg"), a.path("output"), a.flag("paper").value_or(false),
+              a.flag("repeat_transitions"), a.numberAtLeast("min_random_duration", 0), a.flag("fail_fast"),
+              a.numberAtLeast("time_weight", 0), a.flag("save_tree").value_or(false), progress,
               a.textMap("planner_parameters"), a.flag("shortcut"), a.flag("prune"), a.texts("informed_targets"),
               a.numberAtLeast("goal_margin", 0), a.flag("torque_limits"), a.text("preset"), a.numberMap("controller"));
 }
@@ -247,8 +281,9 @@ ResultHandle planFromArguments(const py::args& args, const py::kwargs& kwargs) {
 void bindPlan(py::module_& m) {
   py::options options;
   options.disable_function_signatures();  // the signature below: pybind11's would read (*args, **kwargs)
-  m.def("plan", &planFromArguments,
-        R"(plan(scenario, seed=None, threads=None, time_limit=None, strategy=None, targets=None, optimize=0.0, planner='dcg', output=None, *, paper=False, repeat_transitions=None, min_random_duration=None, fail_fast=None, time_weight=None, save_tree=False, progress=None, planner_parameters={}, shortcut=None, prune=None, informed_targets=None, goal_margin=None, torque_limits=None, preset=None, controller={}) -> dcgplan.Result
+  m.def(
+      "plan", &planFromArguments,
+      R"(plan(scenario, seed=None, threads=None, time_limit=None, strategy=None, targets=None, optimize=0.0, planner='dcg', output=None, *, paper=False, repeat_transitions=None, min_random_duration=None, fail_fast=None, time_weight=None, save_tree=False, progress=None, planner_parameters={}, shortcut=None, prune=None, informed_targets=None, goal_margin=None, torque_limits=None, preset=None, controller={}) -> dcgplan.Result
 
 Plans `scenario` (a dcgplan.Scenario, or a scenario file's path) as `dcgplan run` does and returns a dcgplan.Result.
 

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "bindings.hpp"
-#include "dcgplan/io/result_file.hpp"
 #include "dcgplan/crosscheck/crosscheck.hpp"
+#include "dcgplan/io/result_file.hpp"
 #include "dcgplan/verify/route_bound.hpp"
 #include "dcgplan/verify/torques.hpp"
 #include "dcgplan/verify/verify.hpp"
@@ -30,7 +30,6 @@ ResultFile resultArgument(const py::object& result_or_path, std::string* file) {
   }
 }
 
-
 using namespace pybind11::literals;
 
 namespace {
@@ -51,7 +50,9 @@ py::array stringArray(const std::vector<std::string>& values) {
 }
 
 std::string modeName(const ResultFile& r, std::int32_t mode) {
-  return mode >= 0 && static_cast<std::size_t>(mode) < r.modes.name.size() ? r.modes.name[static_cast<std::size_t>(mode)] : "?";
+  return mode >= 0 && static_cast<std::size_t>(mode) < r.modes.name.size()
+             ? r.modes.name[static_cast<std::size_t>(mode)]
+             : "?";
 }
 
 // The times and counts of a run, in the order of `dcgplan info --csv`.
@@ -227,22 +228,31 @@ meshes themselves (NaN when neither body is a mesh).)";
 }  // namespace
 
 void bindResult(py::module_& m) {
-  py::class_<TrajectoryHandle>(m, "Trajectory", R"(The planned trajectory, one row per control step (/trajectory in the result file).
+  py::class_<TrajectoryHandle>(m, "Trajectory",
+                               R"(The planned trajectory, one row per control step (/trajectory in the result file).
 The arrays are read-only numpy views: N samples, J joints (Result.joint_names).)")
-      .def_property_readonly("t", [](const TrajectoryHandle& h) -> const Eigen::VectorXd& { return h.trajectory().t; },
-                             "Time (s) of each sample, from 0, strictly increasing: shape (N,).")
-      .def_property_readonly("q", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().q; },
-                             "Joint positions: shape (N, J), columns joint_names.")
-      .def_property_readonly("qd", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().qd; },
-                             "Joint velocities: shape (N, J).")
-      .def_property_readonly("u", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().u; },
-                             "Joint accelerations (u[k] acts from t[k] to t[k+1]): shape (N, J).")
-      .def_property_readonly("object_pose", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().object_pose; },
-                             "The box centre's pose, x y z qw qx qy qz: shape (N, 7).")
-      .def_property_readonly("object_twist", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().object_twist; },
-                             "The box's twist, vx vy vz wx wy wz (world frame, at the centre): shape (N, 6).")
-      .def_property_readonly("mode", [](const TrajectoryHandle& h) { return arrayOf(h.trajectory().mode); },
-                             "Mode of each sample as an index into Result.modes: int32, shape (N,).")
+      .def_property_readonly(
+          "t", [](const TrajectoryHandle& h) -> const Eigen::VectorXd& { return h.trajectory().t; },
+          "Time (s) of each sample, from 0, strictly increasing: shape (N,).")
+      .def_property_readonly(
+          "q", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().q; },
+          "Joint positions: shape (N, J), columns joint_names.")
+      .def_property_readonly(
+          "qd", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().qd; },
+          "Joint velocities: shape (N, J).")
+      .def_property_readonly(
+          "u", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().u; },
+          "Joint accelerations (u[k] acts from t[k] to t[k+1]): shape (N, J).")
+      .def_property_readonly(
+          "object_pose", [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().object_pose; },
+          "The box centre's pose, x y z qw qx qy qz: shape (N, 7).")
+      .def_property_readonly(
+          "object_twist",
+          [](const TrajectoryHandle& h) -> const Eigen::MatrixXd& { return h.trajectory().object_twist; },
+          "The box's twist, vx vy vz wx wy wz (world frame, at the centre): shape (N, 6).")
+      .def_property_readonly(
+          "mode", [](const TrajectoryHandle& h) { return arrayOf(h.trajectory().mode); },
+          "Mode of each sample as an index into Result.modes: int32, shape (N,).")
       .def_property_readonly(
           "mode_names",
           [](const TrajectoryHandle& h) {
@@ -251,9 +261,11 @@ The arrays are read-only numpy views: N samples, J joints (Result.joint_names).)
             return stringArray(names);
           },
           "Mode of each sample by name, e.g. 'table:-z': numpy str array, shape (N,).")
-      .def_property_readonly("joint_names", [](const TrajectoryHandle& h) { return h.trajectory().joint_names; },
-                             "The columns of q, qd and u: 'robot/joint'.")
-      .def("__len__", [](const TrajectoryHandle& h) { return h.trajectory().size(); }, "The number of samples N.")
+      .def_property_readonly(
+          "joint_names", [](const TrajectoryHandle& h) { return h.trajectory().joint_names; },
+          "The columns of q, qd and u: 'robot/joint'.")
+      .def(
+          "__len__", [](const TrajectoryHandle& h) { return h.trajectory().size(); }, "The number of samples N.")
       .def("__repr__", [](const TrajectoryHandle& h) {
         return "<dcgplan.Trajectory: " + std::to_string(h.trajectory().size()) + " samples, " +
                std::to_string(h.trajectory().joint_names.size()) + " joints>";
@@ -262,12 +274,15 @@ The arrays are read-only numpy views: N samples, J joints (Result.joint_names).)
   py::class_<ResultHandle>(m, "Result", R"(The outcome of a run: what a result file holds (docs/result-format.md).
 Returned by plan() and read_result(); read-only. Times are in seconds; the statistics carry the
 names of the file's /result attributes (and of `dcgplan info --csv`).)")
-      .def_property_readonly("status", [](const ResultHandle& r) { return r.data->result.status; },
-                             "'solved', 'time_limit', 'interrupted' or 'failed'.")
-      .def_property_readonly("solved", [](const ResultHandle& r) { return r.data->result.status == "solved"; },
-                             "Whether a verified plan was found.")
-      .def_property_readonly("file", [](const ResultHandle& r) { return r.file; },
-                             "The result file written by plan(output=...) or read by read_result(), or last saved to, else None.")
+      .def_property_readonly(
+          "status", [](const ResultHandle& r) { return r.data->result.status; },
+          "'solved', 'time_limit', 'interrupted' or 'failed'.")
+      .def_property_readonly(
+          "solved", [](const ResultHandle& r) { return r.data->result.status == "solved"; },
+          "Whether a verified plan was found.")
+      .def_property_readonly(
+          "file", [](const ResultHandle& r) { return r.file; },
+          "The result file written by plan(output=...) or read by read_result(), or last saved to, else None.")
       .def(
           "save",
           [](ResultHandle& r, const std::filesystem::path& path) {
@@ -280,56 +295,77 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
           py::arg("path"),
           "Writes the result file (str or os.PathLike) as `dcgplan run -o` does, atomically, e.g. for a result planned "
           "without output=; `file` then names it.")
-      .def_property_readonly("scenario_name", [](const ResultHandle& r) { return r.data->info.scenario_name; }, "The scenario's name.")
-      .def_property_readonly("scenario_yaml", [](const ResultHandle& r) { return r.data->scenario_yaml; },
-                             "The scenario text exactly as read.")
-      .def_property_readonly("seed", [](const ResultHandle& r) { return r.data->info.seed; }, "The planner's seed.")
-      .def_property_readonly("threads", [](const ResultHandle& r) { return r.data->info.threads; }, "The planner's threads.")
-      .def_property_readonly("command_line", [](const ResultHandle& r) { return r.data->info.command_line; },
-                             "How the run was made: the dcgplan command line, or the plan() call.")
-      .def_property_readonly("created_utc", [](const ResultHandle& r) { return r.data->info.created_utc; },
-                             "When the result was made (ISO 8601, UTC).")
-      .def_property_readonly("dcgplan_version", [](const ResultHandle& r) { return r.data->info.dcgplan_version; },
-                             "The version of dcgplan that planned it.")
-      .def_property_readonly("planning_time_s", [](const ResultHandle& r) { return r.data->result.planning_time_s; },
-                             "Wall time of the search until it stopped (without an optimisation window: until the first solution).")
-      .def_property_readonly("execution_time_s", [](const ResultHandle& r) { return r.data->result.execution_time_s; },
-                             "Duration of the planned motion; NaN without a solution.")
-      .def_property_readonly("first_solution_time_s", [](const ResultHandle& r) { return r.data->result.first_solution_time_s; },
-                             "Wall time when the first solution was found; NaN without one.")
-      .def_property_readonly("iterations", [](const ResultHandle& r) { return r.data->result.iterations; }, "Nodes expanded.")
-      .def_property_readonly("tree_nodes", [](const ResultHandle& r) { return r.data->result.tree_nodes; }, "Nodes of the search tree.")
-      .def_property_readonly("controllers_simulated", [](const ResultHandle& r) { return r.data->result.controllers_simulated; },
-                             "Controllers simulated by the search.")
-      .def_property_readonly("control_steps", [](const ResultHandle& r) { return r.data->result.control_steps; },
-                             "Control steps simulated.")
-      .def_property_readonly("statistics", [](const ResultHandle& r) { return statisticsDict(r.data->result); },
-                             "Every count and time of /result as a dict: planning_time_s, execution_time_s, first_solution_time_s, "
-                             "iterations, tree_nodes, controllers_simulated, control_steps, qp_solves, qp_time_s, distance_queries, "
-                             "random_targets_sampled, random_targets_rejected.")
+      .def_property_readonly(
+          "scenario_name", [](const ResultHandle& r) { return r.data->info.scenario_name; }, "The scenario's name.")
+      .def_property_readonly(
+          "scenario_yaml", [](const ResultHandle& r) { return r.data->scenario_yaml; },
+          "The scenario text exactly as read.")
+      .def_property_readonly(
+          "seed", [](const ResultHandle& r) { return r.data->info.seed; }, "The planner's seed.")
+      .def_property_readonly(
+          "threads", [](const ResultHandle& r) { return r.data->info.threads; }, "The planner's threads.")
+      .def_property_readonly(
+          "command_line", [](const ResultHandle& r) { return r.data->info.command_line; },
+          "How the run was made: the dcgplan command line, or the plan() call.")
+      .def_property_readonly(
+          "created_utc", [](const ResultHandle& r) { return r.data->info.created_utc; },
+          "When the result was made (ISO 8601, UTC).")
+      .def_property_readonly(
+          "dcgplan_version", [](const ResultHandle& r) { return r.data->info.dcgplan_version; },
+          "The version of dcgplan that planned it.")
+      .def_property_readonly(
+          "planning_time_s", [](const ResultHandle& r) { return r.data->result.planning_time_s; },
+          "Wall time of the search until it stopped (without an optimisation window: until the first solution).")
+      .def_property_readonly(
+          "execution_time_s", [](const ResultHandle& r) { return r.data->result.execution_time_s; },
+          "Duration of the planned motion; NaN without a solution.")
+      .def_property_readonly(
+          "first_solution_time_s", [](const ResultHandle& r) { return r.data->result.first_solution_time_s; },
+          "Wall time when the first solution was found; NaN without one.")
+      .def_property_readonly(
+          "iterations", [](const ResultHandle& r) { return r.data->result.iterations; }, "Nodes expanded.")
+      .def_property_readonly(
+          "tree_nodes", [](const ResultHandle& r) { return r.data->result.tree_nodes; }, "Nodes of the search tree.")
+      .def_property_readonly(
+          "controllers_simulated", [](const ResultHandle& r) { return r.data->result.controllers_simulated; },
+          "Controllers simulated by the search.")
+      .def_property_readonly(
+          "control_steps", [](const ResultHandle& r) { return r.data->result.control_steps; },
+          "Control steps simulated.")
+      .def_property_readonly(
+          "statistics", [](const ResultHandle& r) { return statisticsDict(r.data->result); },
+          "Every count and time of /result as a dict: planning_time_s, execution_time_s, first_solution_time_s, "
+          "iterations, tree_nodes, controllers_simulated, control_steps, qp_solves, qp_time_s, distance_queries, "
+          "random_targets_sampled, random_targets_rejected.")
       .def_property_readonly(
           "outcomes",
           [](const ResultHandle& r) {
             py::dict d;
             const RunStatistics& s = r.data->result;
-            for (std::size_t i = 0; i < s.outcome_names.size() && i < s.outcome_counts.size(); ++i) d[py::str(s.outcome_names[i])] = s.outcome_counts[i];
+            for (std::size_t i = 0; i < s.outcome_names.size() && i < s.outcome_counts.size(); ++i)
+              d[py::str(s.outcome_names[i])] = s.outcome_counts[i];
             return d;
           },
           "How every simulated controller ended: {cause: count}, e.g. {'converged': 120, 'collision': 31, ...}.")
-      .def_property_readonly("diagnosis", [](const ResultHandle& r) { return r.data->result.diagnosis; },
-                             "Why the run found no plan, in words (as dcgplan run prints it and dcgplan info repeats it): the modes "
-                             "reached and the first step of the shortest route to the goal that never succeeded, with how its "
-                             "attempts ended; '' for a run with a plan and for older files.")
-      .def_property_readonly("modes", [](const ResultHandle& r) { return r.data->modes.name; },
-                             "The mode graph's modes by name (/modes/name); Trajectory.mode indexes it.")
-      .def_property_readonly("joint_names", [](const ResultHandle& r) { return r.data->trajectory.joint_names; },
-                             "Every actuated joint as 'robot/joint': the columns of the trajectory's q, qd, u.")
-      .def_property_readonly("trajectory", [](const ResultHandle& r) { return TrajectoryHandle{r.data}; },
-                             "The planned trajectory (dcgplan.Trajectory; no samples without a solution).")
-      .def_property_readonly("plan", [](const ResultHandle& r) { return planList(*r.data); },
-                             "The controllers on the solution path, in order: a list of dicts with kind ('random' or "
-                             "'transition'), from_mode, to_mode (names), t_start, t_end, and target_q (a random controller's "
-                             "target configuration, None for transitions). pandas.DataFrame(result.plan) is a table of it.")
+      .def_property_readonly(
+          "diagnosis", [](const ResultHandle& r) { return r.data->result.diagnosis; },
+          "Why the run found no plan, in words (as dcgplan run prints it and dcgplan info repeats it): the modes "
+          "reached and the first step of the shortest route to the goal that never succeeded, with how its "
+          "attempts ended; '' for a run with a plan and for older files.")
+      .def_property_readonly(
+          "modes", [](const ResultHandle& r) { return r.data->modes.name; },
+          "The mode graph's modes by name (/modes/name); Trajectory.mode indexes it.")
+      .def_property_readonly(
+          "joint_names", [](const ResultHandle& r) { return r.data->trajectory.joint_names; },
+          "Every actuated joint as 'robot/joint': the columns of the trajectory's q, qd, u.")
+      .def_property_readonly(
+          "trajectory", [](const ResultHandle& r) { return TrajectoryHandle{r.data}; },
+          "The planned trajectory (dcgplan.Trajectory; no samples without a solution).")
+      .def_property_readonly(
+          "plan", [](const ResultHandle& r) { return planList(*r.data); },
+          "The controllers on the solution path, in order: a list of dicts with kind ('random' or "
+          "'transition'), from_mode, to_mode (names), t_start, t_end, and target_q (a random controller's "
+          "target configuration, None for transitions). pandas.DataFrame(result.plan) is a table of it.")
       .def_property_readonly(
           "progress",
           [](const ResultHandle& r) {
@@ -339,11 +375,13 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
             d["best_execution_time"] = arrayOf(r.data->progress.best_execution_time);
             return d;
           },
-          "The search's progress, every 50 ms for the first 2 s and then once a second: dict of numpy arrays t_wall (s since the start), tree_nodes, "
+          "The search's progress, every 50 ms for the first 2 s and then once a second: dict of numpy arrays t_wall (s "
+          "since the start), tree_nodes, "
           "best_execution_time (NaN until a solution exists).")
       .def("summary", &summaryDict,
            "The fields of `dcgplan info --csv` as a dict (scenario, seed, threads, status, planning_time_s, ..., "
-           "plan_controllers, dcgplan_version, file, first_execution_time_s, route_bound_s, max_torque_ratio, dcgplan_commit, "
+           "plan_controllers, dcgplan_version, file, first_execution_time_s, route_bound_s, max_torque_ratio, "
+           "dcgplan_commit, "
            "preset, settings): one row of a sweep's table, e.g. pandas.DataFrame([r.summary() ...]).")
       .def("__repr__", [](const ResultHandle& r) {
         const RunStatistics& s = r.data->result;
@@ -358,16 +396,18 @@ names of the file's /result attributes (and of `dcgplan info --csv`).)")
 
 Raises ResultFileError (a ValueError) for a missing file, one that is not HDF5, not a dcgplan
 result, of a newer format, or with a missing or malformed part.)");
-  m.def("verify",
-        [](const std::filesystem::path& path, std::size_t max_per_kind, bool independent) {
-          return verifyData(*readResult(path).data, max_per_kind, independent);
-        },
-        py::arg("result"), py::arg("max_per_kind") = 5, py::kw_only(), py::arg("independent") = false, kVerifyDoc);
-  m.def("verify",
-        [](const ResultHandle& result, std::size_t max_per_kind, bool independent) {
-          return verifyData(*result.data, max_per_kind, independent);
-        },
-        py::arg("result"), py::arg("max_per_kind") = 5, py::kw_only(), py::arg("independent") = false);
+  m.def(
+      "verify",
+      [](const std::filesystem::path& path, std::size_t max_per_kind, bool independent) {
+        return verifyData(*readResult(path).data, max_per_kind, independent);
+      },
+      py::arg("result"), py::arg("max_per_kind") = 5, py::kw_only(), py::arg("independent") = false, kVerifyDoc);
+  m.def(
+      "verify",
+      [](const ResultHandle& result, std::size_t max_per_kind, bool independent) {
+        return verifyData(*result.data, max_per_kind, independent);
+      },
+      py::arg("result"), py::arg("max_per_kind") = 5, py::kw_only(), py::arg("independent") = false);
 }
 
 }  // namespace dcgplan::python

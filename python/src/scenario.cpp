@@ -8,8 +8,8 @@
 
 #include "arguments.hpp"
 #include "bindings.hpp"
-#include "dcgplan/modes/scenario_modes.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/modes/scenario_modes.hpp"
 #include "dcgplan/scenario/loader.hpp"
 
 namespace dcgplan::python {
@@ -45,8 +45,10 @@ py::object plainValue(py::handle value) {
 // The scenario a dict describes, checked as a file is. Relative paths resolve against
 // `base_dir`; diagnostics name key paths ("robots[0].start: ...") instead of lines of a file.
 ScenarioPtr scenarioFromDict(const py::handle& description, const std::filesystem::path& base_dir) {
-  if (!PyDict_Check(description.ptr())) throw py::type_error("a scenario description must be a dict, not " + describe(description));
-  const std::string text = py::str(py::module_::import("json").attr("dumps")(description, py::arg("default") = py::cpp_function(&plainValue)));
+  if (!PyDict_Check(description.ptr()))
+    throw py::type_error("a scenario description must be a dict, not " + describe(description));
+  const std::string text = py::str(
+      py::module_::import("json").attr("dumps")(description, py::arg("default") = py::cpp_function(&plainValue)));
   const std::filesystem::path name = base_dir / "<dict>";
   try {
     py::gil_scoped_release release;
@@ -54,7 +56,8 @@ ScenarioPtr scenarioFromDict(const py::handle& description, const std::filesyste
   } catch (const InputError& e) {
     std::vector<Diagnostic> by_key;
     for (Diagnostic d : e.diagnostics()) {
-      if (d.file == name.string()) d.file.clear(), d.line = 0, d.column = 0;  // lines of the JSON text mean nothing to the user
+      if (d.file == name.string())
+        d.file.clear(), d.line = 0, d.column = 0;  // lines of the JSON text mean nothing to the user
       by_key.push_back(std::move(d));
     }
     raiseInputError(ErrorClass::kScenario, InputError(std::move(by_key)));
@@ -85,16 +88,23 @@ void setAtPath(py::object root, const std::string& path, const py::object& value
     const auto& [key, index] = steps[s];
     const bool last = s + 1 == steps.size();
     if (key.empty()) {
-      if (!PyList_Check(at.ptr())) throw py::value_error("key path '" + path + "': [" + std::to_string(index) + "] of something that is not a list");
+      if (!PyList_Check(at.ptr()))
+        throw py::value_error("key path '" + path + "': [" + std::to_string(index) +
+                              "] of something that is not a list");
       const long size = static_cast<long>(py::len(at));
       if (index < 0 || index >= size)
-        throw py::index_error("key path '" + path + "': index " + std::to_string(index) + " of a list of " + std::to_string(size));
-      if (last) at[py::int_(index)] = value;
-      else at = at[py::int_(index)];
+        throw py::index_error("key path '" + path + "': index " + std::to_string(index) + " of a list of " +
+                              std::to_string(size));
+      if (last)
+        at[py::int_(index)] = value;
+      else
+        at = at[py::int_(index)];
     } else {
-      if (!PyDict_Check(at.ptr())) throw py::value_error("key path '" + path + "': '" + key + "' of something that is not a mapping");
+      if (!PyDict_Check(at.ptr()))
+        throw py::value_error("key path '" + path + "': '" + key + "' of something that is not a mapping");
       py::dict mapping = py::reinterpret_borrow<py::dict>(at);
-      if (last) mapping[py::str(key)] = value;
+      if (last)
+        mapping[py::str(key)] = value;
       else {
         if (!mapping.contains(key)) mapping[py::str(key)] = py::dict();
         at = mapping[py::str(key)];
@@ -116,8 +126,8 @@ int linkOf(const RobotSpec& r, const std::optional<std::string>& link) {
 // Forward kinematics of a robot at `q` (one value per actuated joint), from its base pose.
 kinematics::KinematicData kinematicsAt(const RobotSpec& r, const Eigen::VectorXd& q) {
   if (q.size() != r.model->nq())
-    throw py::value_error("q must have " + std::to_string(r.model->nq()) + " values (robot " + r.name + "'s actuated joints), not " +
-                          std::to_string(q.size()));
+    throw py::value_error("q must have " + std::to_string(r.model->nq()) + " values (robot " + r.name +
+                          "'s actuated joints), not " + std::to_string(q.size()));
   kinematics::KinematicData data(*r.model);
   kinematics::forwardKinematics(*r.model, data, q, r.base_pose);
   return data;
@@ -189,11 +199,14 @@ std::vector<std::string> jointNamesOf(const RobotSpec& robot) { return robot.mod
 void bindScenario(py::module_& m) {
   py::class_<RobotSpec>(m, "Robot", "One robot of a scenario, as the planner uses it (see Scenario.robots).")
       .def_readonly("name", &RobotSpec::name, "The robot's name (the prefix of its joints: 'A/joint_1').")
-      .def_property_readonly("urdf_path", [](const RobotSpec& r) { return r.urdf_path.string(); }, "Absolute path of its URDF.")
+      .def_property_readonly(
+          "urdf_path", [](const RobotSpec& r) { return r.urdf_path.string(); }, "Absolute path of its URDF.")
       .def_readonly("tool_link", &RobotSpec::tool_link, "The tool frame's link.")
-      .def_property_readonly("joint_names", &jointNamesOf, "Actuated joints, root to tip (locked and mimic joints left out).")
-      .def_property_readonly("base_pose", [](const RobotSpec& r) { return PoseVector(toPoseVector(r.base_pose)); },
-                             "World pose of the URDF root: x y z qw qx qy qz.")
+      .def_property_readonly("joint_names", &jointNamesOf,
+                             "Actuated joints, root to tip (locked and mimic joints left out).")
+      .def_property_readonly(
+          "base_pose", [](const RobotSpec& r) { return PoseVector(toPoseVector(r.base_pose)); },
+          "World pose of the URDF root: x y z qw qx qy qz.")
       .def_readonly("start", &RobotSpec::start, "Start configuration, one value per actuated joint.")
       .def_readonly("locked_joints", &RobotSpec::locked_joints, "Locked joints and their values.")
       .def_property_readonly(
@@ -203,8 +216,10 @@ void bindScenario(py::module_& m) {
             py::dict d;
             d["joints"] = r.gripper->joints;
             d["open"] = r.gripper->open;
-            if (r.gripper->closed) d["closed"] = *r.gripper->closed;
-            else d["closed"] = "contact";
+            if (r.gripper->closed)
+              d["closed"] = *r.gripper->closed;
+            else
+              d["closed"] = "contact";
             return std::move(d);
           },
           "Moving fingers (robots[i].gripper): a dict of 'joints', 'open' (one value per joint) and 'closed' "
@@ -213,12 +228,16 @@ void bindScenario(py::module_& m) {
       .def_readonly("position_upper", &RobotSpec::position_upper, "Upper position limit per actuated joint.")
       .def_readonly("velocity_limit", &RobotSpec::velocity_limit, "Velocity limit per actuated joint.")
       .def_readonly("acceleration_limit", &RobotSpec::acceleration_limit, "Acceleration limit per actuated joint.")
-      .def_readonly("effort_limit", &RobotSpec::effort_limit, "Torque (effort) limit per actuated joint, N m (inf where none).")
-      .def_property_readonly("link_names", [](const RobotSpec& r) {
+      .def_readonly("effort_limit", &RobotSpec::effort_limit,
+                    "Torque (effort) limit per actuated joint, N m (inf where none).")
+      .def_property_readonly(
+          "link_names",
+          [](const RobotSpec& r) {
             std::vector<std::string> names;
             for (const auto& l : r.model->links()) names.push_back(l.name);
             return names;
-          }, "Every link of the robot's URDF, root first.")
+          },
+          "Every link of the robot's URDF, root first.")
       .def(
           "forward_kinematics",
           [](const RobotSpec& r, const Eigen::VectorXd& q, const std::optional<std::string>& link) {
@@ -239,17 +258,20 @@ void bindScenario(py::module_& m) {
             const int index = linkOf(r, link);
             const kinematics::KinematicData data = kinematicsAt(r, q);
             kinematics::Matrix6Xd jacobian(6, r.model->nq());
-            kinematics::pointJacobian(*r.model, data, index, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink, jacobian);
+            kinematics::pointJacobian(*r.model, data, index, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink,
+                                      jacobian);
             return Eigen::MatrixXd(jacobian);
           },
           py::arg("q"), py::arg("link") = py::none(),
           "The 6 x n geometric Jacobian of `link`'s origin (default: the tool link) at `q`: rows linear x y z, then "
           "angular x y z, in the world frame; one column per actuated joint.")
       .def("__repr__", [](const RobotSpec& r) {
-        return "<dcgplan.Robot '" + r.name + "': " + std::to_string(r.model->nq()) + " joints, tool " + r.tool_link + ">";
+        return "<dcgplan.Robot '" + r.name + "': " + std::to_string(r.model->nq()) + " joints, tool " + r.tool_link +
+               ">";
       });
 
-  py::class_<Scenario, std::shared_ptr<Scenario>>(m, "Scenario", R"(A planning problem read from a scenario file (docs/scenario-format.md), checked and resolved:
+  py::class_<Scenario, std::shared_ptr<Scenario>>(
+      m, "Scenario", R"(A planning problem read from a scenario file (docs/scenario-format.md), checked and resolved:
 every default filled in, every path absolute, every robot's model loaded. Read-only.
 Made by load_scenario(path) or Scenario.from_yaml(text).)")
       .def_static(
@@ -266,7 +288,8 @@ Raises ScenarioError with every FILE:LINE:COLUMN diagnostic when the text is not
       .def_static(
           "from_dict",
           [](const py::object& description, const std::optional<std::filesystem::path>& base_dir) {
-            return scenarioFromDict(description, base_dir ? std::filesystem::absolute(*base_dir) : std::filesystem::current_path());
+            return scenarioFromDict(description,
+                                    base_dir ? std::filesystem::absolute(*base_dir) : std::filesystem::current_path());
           },
           py::arg("description"), py::arg("base_dir") = py::none(),
           R"(The scenario a dict describes, with the keys of a scenario file (docs/scenario-format.md).
@@ -287,7 +310,8 @@ Scenario.from_dict(s.to_dict()) == s for every scenario s.)")
             py::object description = scenarioDict(s);
             if (changes)
               for (const auto& [path, value] : *changes) {
-                if (!PyUnicode_Check(path.ptr())) throw py::type_error("replace(): key paths are str, not " + describe(path));
+                if (!PyUnicode_Check(path.ptr()))
+                  throw py::type_error("replace(): key paths are str, not " + describe(path));
                 setAtPath(description, path.cast<std::string>(), py::reinterpret_borrow<py::object>(value));
               }
             for (const auto& [key, value] : top_level) description[key] = value;
@@ -299,13 +323,19 @@ Scenario.from_dict(s.to_dict()) == s for every scenario s.)")
 `changes` maps key paths to values ({"goal.position_min": [0.1, 0.4, 0.0], "robots[1].start": q,
 "planner.time_limit": 5}); keyword arguments set top-level keys (name="variant", object={...}).
 Relative paths still resolve against this scenario's folder.)")
-      .def("__eq__", [](const Scenario& a, const Scenario& b) { return scenarioJson(a.yaml_text, a.file) == scenarioJson(b.yaml_text, b.file); },
-           "Two scenarios are equal when they describe the same (to_dict() equal).")
+      .def(
+          "__eq__",
+          [](const Scenario& a, const Scenario& b) {
+            return scenarioJson(a.yaml_text, a.file) == scenarioJson(b.yaml_text, b.file);
+          },
+          "Two scenarios are equal when they describe the same (to_dict() equal).")
       .def_readonly("name", &Scenario::name, "The scenario's name (also the default result file name: NAME.h5).")
       .def_readonly("description", &Scenario::description, "Free text.")
-      .def_property_readonly("file", [](const Scenario& s) { return s.file.string(); }, "Absolute path of the scenario file.")
+      .def_property_readonly(
+          "file", [](const Scenario& s) { return s.file.string(); }, "Absolute path of the scenario file.")
       .def_readonly("yaml", &Scenario::yaml_text, "The scenario text exactly as read.")
-      .def_readonly("robots", &Scenario::robots, "The robots (dcgplan.Robot) in scenario order, the order of the joints in results.")
+      .def_readonly("robots", &Scenario::robots,
+                    "The robots (dcgplan.Robot) in scenario order, the order of the joints in results.")
       .def_property_readonly(
           "robot_names",
           [](const Scenario& s) {
@@ -323,11 +353,14 @@ Relative paths still resolve against this scenario's folder.)")
             return names;
           },
           "Every actuated joint as 'robot/joint', robots in order: the columns of Result.trajectory.q.")
-      .def_property_readonly("object", [](const Scenario& s) { return objectDict(s.object); },
-                             "The manipulated box: dict of name, size (3), start_pose (x y z qw qx qy qz), start_support, mass (kg), friction.")
-      .def_property_readonly("goal", [](const Scenario& s) { return goalDict(s.goal); },
-                             "The goal region: dict of position_min (3), position_max (3) of the box centre, and support "
-                             "(a surface name, '' for any surface).")
+      .def_property_readonly(
+          "object", [](const Scenario& s) { return objectDict(s.object); },
+          "The manipulated box: dict of name, size (3), start_pose (x y z qw qx qy qz), start_support, mass (kg), "
+          "friction.")
+      .def_property_readonly(
+          "goal", [](const Scenario& s) { return goalDict(s.goal); },
+          "The goal region: dict of position_min (3), position_max (3) of the box centre, and support "
+          "(a surface name, '' for any surface).")
       .def_property_readonly(
           "surfaces",
           [](const Scenario& s) {
@@ -352,14 +385,18 @@ Relative paths still resolve against this scenario's folder.)")
             for (int i = 0; i < graph.numModes(); ++i) names.push_back(graph.mode(i).name);
             return names;
           },
-          "The modes of contact, e.g. 'table:-z' (resting on a face) or 'A:+x' (held by A), in the result file's order.")
-      .def_property_readonly("mode_count", [](const Scenario& s) { return buildModeGraph(s).numModes(); },
-                             "How many modes the mode graph has.")
-      .def_property_readonly("planner", [](const Scenario& s) { return plannerDict(s.planner); },
-                             "The scenario's planner settings (plan()'s defaults): dict of time_limit, seed, preset, strategy, "
-                             "targets, informed_targets, repeat_transitions, min_random_duration, shortcut, prune.")
-      .def_property_readonly("controller", [](const Scenario& s) { return controllerDict(s.controller); },
-                             "The controllers' parameters (dt, horizon, gains, margins, tolerances, fail_fast, ...) as a dict.")
+          "The modes of contact, e.g. 'table:-z' (resting on a face) or 'A:+x' (held by A), in the result file's "
+          "order.")
+      .def_property_readonly(
+          "mode_count", [](const Scenario& s) { return buildModeGraph(s).numModes(); },
+          "How many modes the mode graph has.")
+      .def_property_readonly(
+          "planner", [](const Scenario& s) { return plannerDict(s.planner); },
+          "The scenario's planner settings (plan()'s defaults): dict of time_limit, seed, preset, strategy, "
+          "targets, informed_targets, repeat_transitions, min_random_duration, shortcut, prune.")
+      .def_property_readonly(
+          "controller", [](const Scenario& s) { return controllerDict(s.controller); },
+          "The controllers' parameters (dt, horizon, gains, margins, tolerances, fail_fast, ...) as a dict.")
       .def("__repr__", [](const Scenario& s) {
         return "<dcgplan.Scenario '" + s.name + "': " + std::to_string(s.robots.size()) + " robots, " +
                std::to_string(buildModeGraph(s).numModes()) + " modes>";
@@ -367,9 +404,7 @@ Relative paths still resolve against this scenario's folder.)")
 
   m.def(
       "load_scenario",
-      [](const std::filesystem::path& path) {
-        return readScenario([&] { return loadScenario(path); });
-      },
+      [](const std::filesystem::path& path) { return readScenario([&] { return loadScenario(path); }); },
       py::arg("path"),
       R"(The scenario in the YAML file `path` (str or os.PathLike), checked as `dcgplan validate` checks it.
 

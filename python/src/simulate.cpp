@@ -29,15 +29,17 @@ py::dict simulatePlan(const py::object& result_or_path, double settle, double ti
   }
   // The keys and values of `dcgplan simulate --json` (one list of them: reportJson).
   py::dict out = py::module_::import("json").attr("loads")(simulate::reportJson(*report));
-  if (trajectory) out["result"] = py::cast(ResultHandle{std::make_shared<const ResultFile>(std::move(*report->trajectory)), std::nullopt});
+  if (trajectory)
+    out["result"] =
+        py::cast(ResultHandle{std::make_shared<const ResultFile>(std::move(*report->trajectory)), std::nullopt});
   return out;
 }
 
 }  // namespace
 
 void bindSimulate(py::module_& m) {
-  m.def("simulate", &simulatePlan, py::arg("result"), py::kw_only(), py::arg("settle") = 1.0, py::arg("timestep") = 0.001,
-        py::arg("trajectory") = false,
+  m.def("simulate", &simulatePlan, py::arg("result"), py::kw_only(), py::arg("settle") = 1.0,
+        py::arg("timestep") = 0.001, py::arg("trajectory") = false,
         R"(Replays the plan of `result` (a dcgplan.Result, or the path of a result file) in MuJoCo, as
 `dcgplan simulate` does (docs/simulate.md), and returns its report as a dict with the keys of
 `dcgplan simulate --json`: goal_reached, goal_detail, ok, failures (the checks that failed:

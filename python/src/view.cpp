@@ -26,8 +26,8 @@ void writingAsOSError(Write&& write) {
   }
 }
 
-std::filesystem::path viewResult(const py::object& result_or_path, const std::filesystem::path& output, bool verify_first,
-                                 double frame_rate, const std::string& title) {
+std::filesystem::path viewResult(const py::object& result_or_path, const std::filesystem::path& output,
+                                 bool verify_first, double frame_rate, const std::string& title) {
   const ResultFile result = resultArgument(result_or_path, nullptr);
   view::PageOptions page;
   page.title = title;
@@ -41,12 +41,15 @@ std::filesystem::path viewResult(const py::object& result_or_path, const std::fi
   return output;
 }
 
-std::vector<std::filesystem::path> exportResult(const py::object& result_or_path, const std::optional<std::filesystem::path>& gltf,
+std::vector<std::filesystem::path> exportResult(const py::object& result_or_path,
+                                                const std::optional<std::filesystem::path>& gltf,
                                                 const std::optional<std::filesystem::path>& csv,
-                                                const std::optional<std::filesystem::path>& joint_trajectory, double rate,
-                                                double frame_rate) {
-  if (!gltf && !csv && !joint_trajectory) throw py::value_error("export(): give gltf=, csv= or joint_trajectory= (where to write)");
-  if (rate < 0) throw py::value_error("export(): rate must be a positive number of samples per second, or 0 for the plan's own");
+                                                const std::optional<std::filesystem::path>& joint_trajectory,
+                                                double rate, double frame_rate) {
+  if (!gltf && !csv && !joint_trajectory)
+    throw py::value_error("export(): give gltf=, csv= or joint_trajectory= (where to write)");
+  if (rate < 0)
+    throw py::value_error("export(): rate must be a positive number of samples per second, or 0 for the plan's own");
   const ResultFile result = resultArgument(result_or_path, nullptr);
   view::ExportTargets targets;
   targets.gltf = gltf.value_or("");
@@ -73,8 +76,9 @@ dcgplan verify first and shows their verdict on the page. Returns `output`.
 
 Raises ResultFileError for a file that is not a dcgplan result, RuntimeError when three.js
 (Debian's libjs-three) is missing, OSError when the page cannot be written.)");
-  m.def("export", &exportResult, py::arg("result"), py::kw_only(), py::arg("gltf") = py::none(), py::arg("csv") = py::none(),
-        py::arg("joint_trajectory") = py::none(), py::arg("rate") = 0.0, py::arg("frame_rate") = view::SceneOptions{}.frame_rate,
+  m.def("export", &exportResult, py::arg("result"), py::kw_only(), py::arg("gltf") = py::none(),
+        py::arg("csv") = py::none(), py::arg("joint_trajectory") = py::none(), py::arg("rate") = 0.0,
+        py::arg("frame_rate") = view::SceneOptions{}.frame_rate,
         R"(Writes a result's plan in other tools' formats, as `dcgplan export` does (docs/viewer.md):
 gltf= an animated glTF binary, csv= the trajectory table, joint_trajectory= a folder with each
 robot's joint trajectory (trajectory_msgs/JointTrajectory as YAML and CSV) and the gripper events,

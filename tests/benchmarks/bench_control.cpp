@@ -16,8 +16,10 @@ namespace {
 
 struct Fixture {
   Fixture(const char* name, Eigen::Vector3d carry_to, bool torque_limits)
-      : scenario(withTorqueLimits(loadScenario(std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/" + name), torque_limits)) {
-    grasped = simulateController(system, worker, start, Controller::transition(system.graph().find("A", 4))).final_state;
+      : scenario(
+            withTorqueLimits(loadScenario(std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/" + name), torque_limits)) {
+    grasped =
+        simulateController(system, worker, start, Controller::transition(system.graph().find("A", 4))).final_state;
     const RobotSystem& a = system.robot(0);
     kinematics::KinematicData data(*a.model);
     Eigen::VectorXd joints = grasped.q.segment(a.offset, a.nq);

@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "../geometry/scene_fixture.hpp"
-#include "dcgplan/geometry/kept_apart.hpp"
 #include "arm_urdf.hpp"
+#include "dcgplan/geometry/kept_apart.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
@@ -22,7 +22,9 @@ std::shared_ptr<SceneDescription> withoutKeptApart(testing::Benchmark3World& wor
 }
 
 struct Setup {
-  explicit Setup(bool skip_kept_apart = false) : scene(skip_kept_apart ? withoutKeptApart(world) : world.description) { pose(); }
+  explicit Setup(bool skip_kept_apart = false) : scene(skip_kept_apart ? withoutKeptApart(world) : world.description) {
+    pose();
+  }
   testing::Benchmark3World world{test::kArmUrdf};
   CollisionScene scene;
   kinematics::KinematicData data_a{world.arm}, data_b{world.arm};

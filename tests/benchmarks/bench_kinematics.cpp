@@ -5,10 +5,10 @@
 
 #include <random>
 
+#include "arm_urdf.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/dynamics.hpp"
 #include "dcgplan/kinematics/model.hpp"
-#include "arm_urdf.hpp"
 
 namespace {
 
@@ -16,8 +16,7 @@ using namespace dcgplan;
 using namespace dcgplan::kinematics;
 
 const KinematicModel& arm() {
-  static const KinematicModel model =
-      KinematicModel::fromUrdfFile(::dcgplan::test::kArmUrdf);
+  static const KinematicModel model = KinematicModel::fromUrdfFile(::dcgplan::test::kArmUrdf);
   return model;
 }
 
@@ -96,7 +95,8 @@ void BM_MassMatrixAndBiasTorques(benchmark::State& state) {
   KinematicData data(model);
   DynamicsData dynamics(model);
   const Pose base = basePose();
-  const Payload cube = heldPayload(model.linkIndex("tool"), 0.2, boxInertia(0.2, Eigen::Vector3d::Constant(0.06)), Pose::Identity());
+  const Payload cube =
+      heldPayload(model.linkIndex("tool"), 0.2, boxInertia(0.2, Eigen::Vector3d::Constant(0.06)), Pose::Identity());
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ & 63;

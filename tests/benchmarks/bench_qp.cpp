@@ -60,7 +60,7 @@ Family makeFamily() {
   Family family;
   Eigen::VectorXd weights(kVariables);
   for (int i = 0; i < kJoints; ++i) weights[i] = 1.0 + 0.1 * i;  // heavier proximal joints
-  weights.tail(kSlacks).setConstant(1e5);                          // slack ≫ motion
+  weights.tail(kSlacks).setConstant(1e5);                        // slack ≫ motion
   family.H = weights.asDiagonal();
 
   // Jacobian-like rows: a base matrix and two drift directions, combined along the loop.
@@ -73,7 +73,7 @@ Family makeFamily() {
   for (int r = 0; r < kCollisionRows; ++r) {
     if (r % 3 == 0) collisionMask.block(r, 7, 1, 7).setZero();  // arm A against the world
     if (r % 3 == 1) collisionMask.block(r, 0, 1, 7).setZero();  // arm B against the world
-    const int links = 2 + r % 5;                                 // nearer the base: fewer joints
+    const int links = 2 + r % 5;                                // nearer the base: fewer joints
     for (int j = links; j < 7; ++j) collisionMask(r, j) = collisionMask(r, 7 + j) = 0.0;
   }
   const Eigen::VectorXd targetRhs = 2.0 * gaussian(kTargetRows, 1);

@@ -7,11 +7,11 @@
 #include "dcgplan/control/system.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/version.hpp"
-#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
-#include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/run/solution_check.hpp"
+#include "dcgplan/scenario/loader.hpp"
 #include "dcgplan/verify/verify.hpp"
 
 int main(int argc, char** argv) {

@@ -10,8 +10,8 @@
 // The models without residual rows have their own oracle here: the torque rows against recursive
 // Newton-Euler, the joint-limit bounds against braking, surface contact against the belt.
 
-#include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 #include <functional>
 #include <map>
 #include <random>
@@ -31,13 +31,15 @@ using namespace dcgplan::control;
 namespace model_checks {
 
 Scenario scenarioOf(int k) {
-  return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / ("benchmark" + std::to_string(k) + ".yaml"));
+  return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" /
+                      ("benchmark" + std::to_string(k) + ".yaml"));
 }
 
 using Prepare = std::function<void(ConstraintData&)>;  // sets a phase in fresh data, before calc
 
 // A model's residual terms at `state`: evaluated, fresh data, calc.
-ResidualTerms termsAt(const System& system, Worker::Impl& worker, const ConstraintModel& model, State state, const Prepare& prepare) {
+ResidualTerms termsAt(const System& system, Worker::Impl& worker, const ConstraintModel& model, State state,
+                      const Prepare& prepare) {
   worker.evaluate(state);
   const StepContext context(system, worker, state, system.scenario().controller);
   const std::unique_ptr<ConstraintData> data = model.createData(system);
@@ -52,7 +54,8 @@ State moved(const System& system, const State& state, double h) {
   out.q += h * state.qd;
   out.t += h;
   if (system.robotOfMode(state.mode) < 0)
-    out.object_pose.translation() += h * system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))].velocity;
+    out.object_pose.translation() +=
+        h * system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))].velocity;
   return out;
 }
 
@@ -63,7 +66,8 @@ Eigen::Matrix3d exponential(const Eigen::Vector3d& v) {
 
 // (after - before) / span, component by component; a rotation vector's block as the rotation
 // from before to after, log(exp(after) exp(before)ᵀ).
-Eigen::VectorXd difference(const ResidualTerms& layout, const Eigen::VectorXd& after, const Eigen::VectorXd& before, double span) {
+Eigen::VectorXd difference(const ResidualTerms& layout, const Eigen::VectorXd& after, const Eigen::VectorXd& before,
+                           double span) {
   Eigen::VectorXd d = (after - before) / span;
   for (Eigen::Index k : layout.rotations) {
     const Eigen::AngleAxisd turn(exponential(after.segment<3>(k)) * exponential(before.segment<3>(k)).transpose());
@@ -90,8 +94,8 @@ struct Report {
 
 // The finite-difference check of one model at one state (see the top of the file).
 // `h`: the step of the differences along the motion (distances are exact to about 1e-10 m).
-Report checkModel(const System& system, Worker::Impl& worker, ConstraintModel& model, const State& state, const Prepare& prepare = {},
-                  double h = 1e-6) {
+Report checkModel(const System& system, Worker::Impl& worker, ConstraintModel& model, const State& state,
+                  const Prepare& prepare = {}, double h = 1e-6) {
   const int J = system.numJoints();
   Report report;
   const ResidualTerms terms = termsAt(system, worker, model, state, prepare);
@@ -118,17 +122,19 @@ Report checkModel(const System& system, Worker::Impl& worker, ConstraintModel& m
     REQUIRE(qp.rows == n);
     for (Eigen::Index k = 0; k < n; ++k)
       for (int i = 0; i < J; ++i)
-        report.compare("row of " + terms.labels[static_cast<std::size_t>(k)] + ", joint " + std::to_string(i), qp.A(k, i), terms.jacobian(k, i),
-                       terms.jacobian.row(k).cwiseAbs().maxCoeff());
+        report.compare("row of " + terms.labels[static_cast<std::size_t>(k)] + ", joint " + std::to_string(i),
+                       qp.A(k, i), terms.jacobian(k, i), terms.jacobian.row(k).cwiseAbs().maxCoeff());
   }
 
   // Components of the terms at another state, by label.
-  const auto matched = [&](const ResidualTerms& other, const Eigen::VectorXd ResidualTerms::*field, Eigen::VectorXd& out) {
+  const auto matched = [&](const ResidualTerms& other, const Eigen::VectorXd ResidualTerms::*field,
+                           Eigen::VectorXd& out) {
     std::map<std::string, Eigen::Index> index;
     for (std::size_t k = 0; k < other.labels.size(); ++k) index[other.labels[k]] = static_cast<Eigen::Index>(k);
     out = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
     for (Eigen::Index k = 0; k < n; ++k)
-      if (auto it = index.find(terms.labels[static_cast<std::size_t>(k)]); it != index.end()) out[k] = (other.*field)[it->second];
+      if (auto it = index.find(terms.labels[static_cast<std::size_t>(k)]); it != index.end())
+        out[k] = (other.*field)[it->second];
   };
   Eigen::VectorXd plus, minus;
 
@@ -141,8 +147,8 @@ Report checkModel(const System& system, Worker::Impl& worker, ConstraintModel& m
     matched(termsAt(system, worker, model, down, prepare), &ResidualTerms::rate, minus);
     const Eigen::VectorXd numeric = (plus - minus) / (2 * h);
     for (Eigen::Index k = 0; k < n; ++k)
-      report.compare("Jacobian of " + terms.labels[static_cast<std::size_t>(k)] + ", joint " + std::to_string(i), terms.jacobian(k, i),
-                     numeric[k], terms.jacobian.row(k).cwiseAbs().maxCoeff());
+      report.compare("Jacobian of " + terms.labels[static_cast<std::size_t>(k)] + ", joint " + std::to_string(i),
+                     terms.jacobian(k, i), numeric[k], terms.jacobian.row(k).cwiseAbs().maxCoeff());
   }
 
   // ṙ and r̈(u = 0) along the motion.
@@ -174,7 +180,8 @@ Report checkModel(const System& system, Worker::Impl& worker, ConstraintModel& m
 // wrong against the finite differences (the test of the test).
 class BrokenJacobian final : public ConstraintModel {
  public:
-  BrokenJacobian(const ConstraintModel& inner, int joint, double offset) : inner_(inner), joint_(joint), offset_(offset) {}
+  BrokenJacobian(const ConstraintModel& inner, int joint, double offset)
+      : inner_(inner), joint_(joint), offset_(offset) {}
   int slackCount() const override { return inner_.slackCount(); }
   double slackWeight() const override { return inner_.slackWeight(); }
   std::unique_ptr<ConstraintData> createData(const System& system) const override { return inner_.createData(system); }
@@ -220,7 +227,8 @@ class StateSampler {
 
 // A grasps the cube from the table (benchmark 1, palm on +z): a held state.
 State heldByA(const System& system, Worker& worker) {
-  const SimulationResult grasp = simulateController(system, worker, startState(system), Controller::transition(system.graph().find("A", 4)));
+  const SimulationResult grasp =
+      simulateController(system, worker, startState(system), Controller::transition(system.graph().find("A", 4)));
   REQUIRE(grasp.outcome == Outcome::kSwitched);
   return grasp.final_state;
 }
@@ -271,10 +279,12 @@ TEST_CASE("constraint models: grasp poses from the table, in a hand-over and fro
     for (int trial = 0; trial < 8; ++trial) {
       const State state = sampler.near(startState(system), 0.3);
       Outcome failure{};
-      const std::unique_ptr<GraspPose> grasp = GraspPose::make(system, worker.impl(), state, system.graph().find("A", 4), params, failure);
+      const std::unique_ptr<GraspPose> grasp =
+          GraspPose::make(system, worker.impl(), state, system.graph().find("A", 4), params, failure);
       REQUIRE(grasp);
       const int phase = trial % 2;
-      const Report report = checkModel(system, worker.impl(), *grasp, state, [phase](ConstraintData& d) { static_cast<GraspPoseData&>(d).phase = phase; });
+      const Report report = checkModel(system, worker.impl(), *grasp, state,
+                                       [phase](ConstraintData& d) { static_cast<GraspPoseData&>(d).phase = phase; });
       INFO("trial " << trial << ", phase " << phase);
       requirePass(report, 6 * 14 + 12);
     }
@@ -289,7 +299,8 @@ TEST_CASE("constraint models: grasp poses from the table, in a hand-over and fro
     for (int trial = 0; trial < 6; ++trial) {
       const State state = sampler.near(held, 0.3);
       Outcome failure{};
-      const std::unique_ptr<GraspPose> grasp = GraspPose::make(system, worker.impl(), state, system.graph().find("B", 5), params, failure);
+      const std::unique_ptr<GraspPose> grasp =
+          GraspPose::make(system, worker.impl(), state, system.graph().find("B", 5), params, failure);
       REQUIRE(grasp);
       INFO("trial " << trial);
       requirePass(checkModel(system, worker.impl(), *grasp, state), 6 * 14 + 9);
@@ -346,7 +357,8 @@ TEST_CASE("constraint models: a broken Jacobian entry fails the check (the test 
   StateSampler sampler(system, 6);
   const State state = sampler.near(startState(system), 0.3);
   Outcome failure{};
-  const std::unique_ptr<GraspPose> grasp = GraspPose::make(system, worker.impl(), state, system.graph().find("A", 4), noFailFast(system), failure);
+  const std::unique_ptr<GraspPose> grasp =
+      GraspPose::make(system, worker.impl(), state, system.graph().find("A", 4), noFailFast(system), failure);
   REQUIRE(grasp);
   CHECK(checkModel(system, worker.impl(), *grasp, state).worst <= 1.0);
   BrokenJacobian broken(*grasp, 2, 0.01);
@@ -405,8 +417,9 @@ TEST_CASE("constraint models: torque rows are the mass matrix and bias torques o
     for (int r = 0; r < static_cast<int>(system.robots().size()); ++r) {
       const RobotSystem& robot = system.robot(r);
       kinematics::DynamicsData dynamics(*robot.model);
-      const kinematics::Payload payload =
-          r == holder ? kinematics::heldPayload(robot.tool_link, scenario.object.mass, scenario.object.inertia(), state.grasp) : kinematics::Payload{};
+      const kinematics::Payload payload = r == holder ? kinematics::heldPayload(robot.tool_link, scenario.object.mass,
+                                                                                scenario.object.inertia(), state.grasp)
+                                                      : kinematics::Payload{};
       const auto& kin = w.kinematics[static_cast<std::size_t>(r)];
       const auto tau = [&](const Eigen::VectorXd& u) {
         kinematics::inverseDynamics(*robot.model, kin, dynamics, u, kinematics::kStandardGravity, &payload);
@@ -430,7 +443,8 @@ TEST_CASE("constraint models: torque rows are the mass matrix and bias torques o
         }
         INFO("robot " << r << " joint " << i);
         REQUIRE(row < qp.rows);
-        CHECK((qp.A.row(row).segment(robot.offset, robot.nq) - M.row(i)).cwiseAbs().maxCoeff() < 1e-9 * (1 + M.row(i).cwiseAbs().maxCoeff()));
+        CHECK((qp.A.row(row).segment(robot.offset, robot.nq) - M.row(i)).cwiseAbs().maxCoeff() <
+              1e-9 * (1 + M.row(i).cwiseAbs().maxCoeff()));
         CHECK(qp.lA[row] == Approx(-limit - bias[i]).margin(1e-9));
         CHECK(qp.uA[row] == Approx(limit - bias[i]).margin(1e-9));
         ++row;

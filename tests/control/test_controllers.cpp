@@ -17,7 +17,8 @@ using namespace dcgplan::control;
 namespace {
 
 Scenario benchmark(int k) {
-  return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / ("benchmark" + std::to_string(k) + ".yaml"));
+  return loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" /
+                      ("benchmark" + std::to_string(k) + ".yaml"));
 }
 
 Pose toolPose(const System& system, int robot, const Eigen::VectorXd& q) {
@@ -61,13 +62,15 @@ double smallestDistance(const System& system, const std::vector<Sample>& samples
   for (const Sample& sample : samples) {
     for (std::size_t r = 0; r < data.size(); ++r) {
       const RobotSystem& robot = system.robots()[r];
-      kinematics::forwardKinematics(*robot.model, data[r], sample.q.segment(robot.offset, robot.nq), robot.spec->base_pose);
+      kinematics::forwardKinematics(*robot.model, data[r], sample.q.segment(robot.offset, robot.nq),
+                                    robot.spec->base_pose);
       geometry::setRobotPoses(scene, robot.bodies, data[r]);
     }
     scene.setPose(system.objectBody(), fromPoseVector(sample.object_pose));
     std::vector<geometry::BodyPair> excluded;
     const int holder = system.robotOfMode(sample.mode);
-    if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
+    if (holder >= 0)
+      geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
     else {
       const geometry::BodyId a = system.objectBody(), b = system.surfaceBody(system.surfaceOfMode(sample.mode));
       excluded.push_back(a < b ? geometry::BodyPair{a, b} : geometry::BodyPair{b, a});
@@ -109,7 +112,8 @@ GraspedState graspFromTable(const System& system, Worker& worker, int face) {
 State carriedTilted(const System& system, Worker& worker, double degrees) {
   const GraspedState grasped = graspFromTable(system, worker, 4);  // A's palm on +z: -z faces the approach
   const double tilt = degrees * M_PI / 180.0;
-  const Eigen::VectorXd target = ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, {std::sin(tilt), 0.0, -std::cos(tilt)});
+  const Eigen::VectorXd target =
+      ikTarget(system, grasped.state.q, 0, {-0.3, 0.45, 0.2}, {std::sin(tilt), 0.0, -std::cos(tilt)});
   const SimulationResult carry = simulateController(system, worker, grasped.state, Controller::random(target));
   REQUIRE(carry.outcome == Outcome::kConverged);
   return carry.final_state;
@@ -155,7 +159,8 @@ TEST_CASE("benchmark 1: hand-over from A to B keeps every constraint and the cub
   }
 
   const int handed = system.graph().find("B", 5);  // B's palm under the cube
-  const SimulationResult handover = simulateController(system, worker, carry.final_state, Controller::transition(handed));
+  const SimulationResult handover =
+      simulateController(system, worker, carry.final_state, Controller::transition(handed));
   INFO("hand-over outcome " << outcomeName(handover.outcome) << " after " << handover.samples.size() << " steps");
   REQUIRE(handover.outcome == Outcome::kSwitched);
   checkLimits(system, handover.samples);
@@ -240,7 +245,8 @@ TEST_CASE("a placement whose cube drifts past the surface's edge fails as object
   const SurfaceSpec& table = *system.scenario().findSurface("table");
   REQUIRE(table.isOver(carried.object_pose.translation(), system.scenario().object.placementRoom()));
 
-  const SimulationResult place = simulateController(system, worker, carried, Controller::transition(system.graph().find("table", 5)));
+  const SimulationResult place =
+      simulateController(system, worker, carried, Controller::transition(system.graph().find("table", 5)));
   INFO("placement outcome " << outcomeName(place.outcome) << " after " << place.samples.size() << " steps");
   CHECK(place.outcome == Outcome::kObjectLost);
   CHECK_FALSE(place.final_state.mode == system.graph().find("table", 5));
@@ -264,7 +270,8 @@ void checkRefusedAtOnce(const Run& run, Outcome refusal) {
   CHECK(!tried.samples.empty());
 }
 
-TEST_CASE("a placement that would put the hand into the table is refused at once, without fail-fast it never switches") {
+TEST_CASE(
+    "a placement that would put the hand into the table is refused at once, without fail-fast it never switches") {
   // A's palm on +z, tilted 45 degrees: a side face that the fingers leave free can face down, but
   // the hand, wider than the cube, reaches past that face's plane.
   auto placeOnSide = [](bool fail_fast) {
@@ -286,7 +293,9 @@ TEST_CASE("a placement that would put the hand into the table is refused at once
   checkRefusedAtOnce(placeOnSide, Outcome::kHopeless);
 }
 
-TEST_CASE("a grasp whose hand would reach into the table under the cube is refused at once, without fail-fast it never switches") {
+TEST_CASE(
+    "a grasp whose hand would reach into the table under the cube is refused at once, without fail-fast it never "
+    "switches") {
   // A's palm on the cube's -y face: the fingers close along x, and link 7 (4.5 cm in radius, rigid
   // with the tool) lies behind the palm, lower than the 3 cm half-height of the resting cube.
   auto graspFromSide = [](bool fail_fast) {
@@ -308,7 +317,8 @@ TEST_CASE("a grasp whose hand would reach into the table under the cube is refus
   const Eigen::Vector3d on_table = scenario.object.start_pose.translation();
   constexpr int kMinusY = 3, kPlusZ = 4, kMinusZ = 5;
   const auto grasp = [&](int palm_face, const GripperGrasps& grasps) {
-    const auto choice = chooseGrasp(palm_face, AxisSet::of(2), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), grasps);
+    const auto choice =
+        chooseGrasp(palm_face, AxisSet::of(2), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), grasps);
     REQUIRE(choice.has_value());
     return toolInObject(*choice, palm_face).inverse();
   };
@@ -344,7 +354,8 @@ TEST_CASE("benchmark 5: grasping the cube from the moving belt") {
     }
   }
   const int grasp_top = system.graph().find("A", 4);
-  const SimulationResult grasp = simulateController(system, worker, waiting.final_state, Controller::transition(grasp_top));
+  const SimulationResult grasp =
+      simulateController(system, worker, waiting.final_state, Controller::transition(grasp_top));
   INFO("belt grasp outcome " << outcomeName(grasp.outcome) << " after " << grasp.samples.size() << " steps");
   REQUIRE(grasp.outcome == Outcome::kSwitched);
   checkLimits(system, grasp.samples);
@@ -356,8 +367,10 @@ TEST_CASE("benchmark 5: grasping the cube from the moving belt") {
   const State& s = grasp.final_state;
   const RobotSystem& a = system.robot(0);
   kinematics::KinematicData data(*a.model);
-  kinematics::forwardKinematics(*a.model, data, s.q.segment(a.offset, a.nq), s.qd.segment(a.offset, a.nq), a.spec->base_pose);
-  const Vector6d tool_twist = kinematics::pointVelocity(*a.model, data, a.tool_link, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink);
+  kinematics::forwardKinematics(*a.model, data, s.q.segment(a.offset, a.nq), s.qd.segment(a.offset, a.nq),
+                                a.spec->base_pose);
+  const Vector6d tool_twist =
+      kinematics::pointVelocity(*a.model, data, a.tool_link, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink);
   CHECK((tool_twist.head<3>() - belt).norm() < 1e-3);
 }
 
@@ -387,7 +400,9 @@ TEST_CASE("benchmark 2: an arm driven towards a target behind the wall stops at 
   CHECK(closest < scenario.controller.collision_margin + 0.02);  // it did get close: the barrier acted
 }
 
-TEST_CASE("a timed random motion moves at the limits to its target, the PD pull stops where its tail begins, both within every limit") {
+TEST_CASE(
+    "a timed random motion moves at the limits to its target, the PD pull stops where its tail begins, both within "
+    "every limit") {
   Scenario scenario = benchmark(1);
   const State start = [&] {
     const System system(scenario);
@@ -412,7 +427,8 @@ TEST_CASE("a timed random motion moves at the limits to its target, the PD pull 
     checkLimits(system, r.samples);
     CHECK(smallestDistance(system, r.samples) > scenario.controller.collision_margin - 1e-3);
     double fastest = 0.0;  // the largest share of its velocity limit any joint reaches
-    for (const Sample& s : r.samples) fastest = std::max(fastest, (s.qd.array() / system.velocityLimit().array()).abs().maxCoeff());
+    for (const Sample& s : r.samples)
+      fastest = std::max(fastest, (s.qd.array() / system.velocityLimit().array()).abs().maxCoeff());
     return std::pair{r.samples.size(), fastest};
   };
   const auto [timed_steps, timed_fastest] = motion(RandomMotion::kTimed, 0.0);
@@ -545,7 +561,8 @@ std::vector<Eigen::VectorXd> torquesOf(const System& system, const std::vector<S
     for (const RobotSystem& r : system.robots()) {
       kinematics::KinematicData kin(*r.model);
       kinematics::DynamicsData dyn(*r.model);
-      kinematics::forwardKinematics(*r.model, kin, s.q.segment(r.offset, r.nq), s.qd.segment(r.offset, r.nq), r.spec->base_pose);
+      kinematics::forwardKinematics(*r.model, kin, s.q.segment(r.offset, r.nq), s.qd.segment(r.offset, r.nq),
+                                    r.spec->base_pose);
       kinematics::inverseDynamics(*r.model, kin, dyn, s.u.segment(r.offset, r.nq));
       tau.segment(r.offset, r.nq) = dyn.tau;
     }
@@ -562,9 +579,15 @@ TEST_CASE("torque limits: the torque rows hold every joint within its effort lim
   const System probe(scenario);
   const State start = startState(probe);
   const Eigen::VectorXd far = ikTarget(probe, start.q, 0, {-0.2, 0.3, 0.3}, -Eigen::Vector3d::UnitZ());
-  const std::vector<Eigen::VectorXd> at_rest = torquesOf(probe, {sampleOf(start, Eigen::VectorXd::Zero(probe.numJoints()))});
+  const std::vector<Eigen::VectorXd> at_rest =
+      torquesOf(probe, {sampleOf(start, Eigen::VectorXd::Zero(probe.numJoints()))});
   for (std::size_t r = 0; r < scenario.robots.size(); ++r)
-    scenario.robots[r].effort_limit = at_rest[0].segment(probe.robot(static_cast<int>(r)).offset, probe.robot(static_cast<int>(r)).nq).cwiseAbs().array() + 4.0;
+    scenario.robots[r].effort_limit =
+        at_rest[0]
+            .segment(probe.robot(static_cast<int>(r)).offset, probe.robot(static_cast<int>(r)).nq)
+            .cwiseAbs()
+            .array() +
+        4.0;
 
   const auto run = [&](bool torque_limits) {
     Scenario s = scenario;
@@ -577,7 +600,9 @@ TEST_CASE("torque limits: the torque rows hold every joint within its effort lim
     for (const Eigen::VectorXd& tau : torquesOf(system, result.samples))
       for (std::size_t r = 0; r < s.robots.size(); ++r) {
         const RobotSystem& robot = system.robot(static_cast<int>(r));
-        worst = std::max(worst, (tau.segment(robot.offset, robot.nq).cwiseAbs().array() / s.robots[r].effort_limit.array()).maxCoeff());
+        worst = std::max(
+            worst,
+            (tau.segment(robot.offset, robot.nq).cwiseAbs().array() / s.robots[r].effort_limit.array()).maxCoeff());
       }
     return worst;
   };
@@ -586,10 +611,12 @@ TEST_CASE("torque limits: the torque rows hold every joint within its effort lim
   REQUIRE(kept < 1.0);
   CHECK(limited <= kept + 1e-9);
   CHECK(limited >= kept - 1e-3);  // it binds
-  CHECK(run(false) > 1.05);  // without the rows the same motion asks for more
+  CHECK(run(false) > 1.05);       // without the rows the same motion asks for more
 }
 
-TEST_CASE("a configuration satisfies its mode exactly when every pair keeps its margin (checked against the scene's distances)") {
+TEST_CASE(
+    "a configuration satisfies its mode exactly when every pair keeps its margin (checked against the scene's "
+    "distances)") {
   const Scenario s = benchmark(2);  // the lower wall between the robots
   const System system(s);
   Worker worker(system);
@@ -633,7 +660,8 @@ TEST_CASE("a held cube under the table does not satisfy its mode even where it t
   CHECK_FALSE(satisfiesMode(system, worker, just_grasped));
   // Lifted 0.25 m, it is clear of everything.
   State lifted = held;
-  lifted.q = ikTarget(system, held.q, 0, held.object_pose.translation() + Eigen::Vector3d(0, 0, 0.25), -Eigen::Vector3d::UnitZ());
+  lifted.q = ikTarget(system, held.q, 0, held.object_pose.translation() + Eigen::Vector3d(0, 0, 0.25),
+                      -Eigen::Vector3d::UnitZ());
   CHECK(satisfiesMode(system, worker, lifted));
   // The same grasp with the cube 0.6 m further along the tool's axis: below the table top, clear
   // of every body.

@@ -1,15 +1,15 @@
 // How a gripper holds boxes of any size (control/grasp.hpp), against the analytic geometry of our
 // arm's gripper (scripts/gen_arm_urdf.py): a palm 0.02 m thick, two fingers 0.06 m long whose
 // inner faces are 0.07 m apart, and the tool frame 0.035 m out from the palm face.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <fstream>
 #include <iterator>
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/grasp.hpp"
-#include "dcgplan/core/error.hpp"
 #include "dcgplan/control/system.hpp"
+#include "dcgplan/core/error.hpp"
 #include "dcgplan/scenario/loader.hpp"
 #include "temp_dir.hpp"
 
@@ -49,7 +49,8 @@ std::string cube50mmWith(const std::vector<std::pair<std::string, std::string>>&
   auto all = replacements;
   all.emplace_back("../../../scenarios/robots/", (source / "scenarios" / "robots").string() + "/");
   for (const auto& [from, to] : all)
-    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
   return text;
 }
 
@@ -64,13 +65,14 @@ std::string ourArmUrdf() {
 // x = +-(kInnerFace + v).
 std::string prismaticFingersUrdf(double lower, double upper) {
   std::string urdf = ourArmUrdf();
-  const std::string limit = "<axis xyz=\"1 0 0\"/><limit lower=\"" + std::to_string(lower) + "\" upper=\"" + std::to_string(upper) +
-                            "\" velocity=\"0.1\" effort=\"10\"/>";
+  const std::string limit = "<axis xyz=\"1 0 0\"/><limit lower=\"" + std::to_string(lower) + "\" upper=\"" +
+                            std::to_string(upper) + "\" velocity=\"0.1\" effort=\"10\"/>";
   for (const std::string name : {"finger_left_mount", "finger_right_mount"}) {
     const std::string fixed = "<joint name=\"" + name + "\" type=\"fixed\">";
     const std::size_t at = urdf.find(fixed);
     REQUIRE(at != std::string::npos);
-    const std::string mimic = name == "finger_right_mount" ? R"(<mimic joint="finger_left_mount" multiplier="-1"/>)" : "";
+    const std::string mimic =
+        name == "finger_right_mount" ? R"(<mimic joint="finger_left_mount" multiplier="-1"/>)" : "";
     urdf.replace(at, fixed.size(), "<joint name=\"" + name + "\" type=\"prismatic\">" + limit + mimic);
   }
   return urdf;
@@ -126,7 +128,7 @@ TEST_CASE("a box wider than the opening minus the clearance is not grasped acros
   // The palm on an end face: the 0.10 m edge along the approach; the palm clearance decides.
   CHECK(box.fit(2, 0).offset == Approx(expectedOffset(0.10)).margin(5e-4));
   CHECK(box.fit(2, 0).offset > 0.0);
-  CHECK(box.unfitClosingAxes(4) == AxisSet());      // palm on +z: closing along x and y both fit
+  CHECK(box.unfitClosingAxes(4) == AxisSet());       // palm on +z: closing along x and y both fit
   CHECK(box.unfitClosingAxes(0) == AxisSet::of(2));  // palm on +x: not across the 0.10 m edge (z)
 }
 
@@ -147,14 +149,16 @@ TEST_CASE("the system derives the grasps from the URDF's collision geometry") {
 }
 
 TEST_CASE("a box no robot can grasp is refused before planning") {
-  const std::string text = cube50mmWith({{"size: [0.05, 0.05, 0.05]", "size: [0.07, 0.07, 0.07]"}, {"0.55, 0.025]", "0.55, 0.035]"}});
+  const std::string text =
+      cube50mmWith({{"size: [0.05, 0.05, 0.05]", "size: [0.07, 0.07, 0.07]"}, {"0.55, 0.025]", "0.55, 0.035]"}});
   TempDir dir;
   const Scenario scenario = loadScenario(dir.write("wide.yaml", text));
   try {
     const System system(scenario);
     FAIL("a 7 cm cube was accepted");
   } catch (const InputError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("object.size") && Catch::Contains("no robot can grasp") && Catch::Contains("A, B"));
+    CHECK_THAT(e.what(),
+               Catch::Contains("object.size") && Catch::Contains("no robot can grasp") && Catch::Contains("A, B"));
     // Too wide, not turned: no hint about the tool frame or moving fingers.
     CHECK_THAT(e.what(), !Catch::Contains("tool frame's z") && !Catch::Contains("joints of their own"));
     // FILE:LINE:COLUMN of the size's value, as every input error says where it is.
@@ -162,7 +166,8 @@ TEST_CASE("a box no robot can grasp is refused before planning") {
     const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(size_at), '\n');
     const std::size_t line_start = text.rfind('\n', size_at) + 1;
     const std::size_t column = text.find('[', size_at) - line_start + 1;
-    CHECK_THAT(e.what(), Catch::Contains("wide.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ": object.size"));
+    CHECK_THAT(e.what(),
+               Catch::Contains("wide.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ": object.size"));
   }
 }
 
@@ -188,11 +193,12 @@ TEST_CASE("a tool frame turned the wrong way is named, with the axis the palm fa
   urdf.replace(at, tool.size(), R"(<origin xyz="0 0 0.055" rpy="0 1.5707963267948966 0"/>)");
   TempDir dir;
   const std::string urdf_path = dir.write("turned_tool.urdf", urdf).string();
-  const Scenario scenario = loadScenario(
-      dir.write("turned.yaml", cube50mmWith({{"urdf: ../../../scenarios/robots/iiwa14_gripper.urdf", "urdf: " + urdf_path}})));
-  CHECK_THAT(refusalOf(scenario), Catch::Contains("no robot can grasp") &&
-                                    Catch::Contains("the fingers of A (along its -x axis), B (along its -x axis) would hold it") &&
-                                    Catch::Contains("z must point out of the palm"));
+  const Scenario scenario = loadScenario(dir.write(
+      "turned.yaml", cube50mmWith({{"urdf: ../../../scenarios/robots/iiwa14_gripper.urdf", "urdf: " + urdf_path}})));
+  CHECK_THAT(refusalOf(scenario),
+             Catch::Contains("no robot can grasp") &&
+                 Catch::Contains("the fingers of A (along its -x axis), B (along its -x axis) would hold it") &&
+                 Catch::Contains("z must point out of the palm"));
 }
 
 TEST_CASE("fingers on joints of their own are named, with how to move or lock them") {
@@ -203,14 +209,18 @@ TEST_CASE("fingers on joints of their own are named, with how to move or lock th
   const std::string start = "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0]";
 
   // Unlocked, the fingers are not rigid to the tool link: no grasp, and the message says why.
-  const Scenario moving = loadScenario(dir.write("moving.yaml", cube50mmWith({{arm, "urdf: " + urdf_path},
-                                                                             {start, "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.0]"}})));
-  CHECK_THAT(refusalOf(moving), Catch::Contains("no robot can grasp") &&
-                                  Catch::Contains("the fingers of A (finger_left_mount), B (finger_left_mount) move on joints of their own") &&
-                                  Catch::Contains("robots[i].gripper, e.g. {joints: [finger_left_mount], open: VALUE}") &&
-                                  Catch::Contains("{finger_left_mount: VALUE}"));
+  const Scenario moving = loadScenario(dir.write(
+      "moving.yaml",
+      cube50mmWith({{arm, "urdf: " + urdf_path}, {start, "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.0]"}})));
+  CHECK_THAT(
+      refusalOf(moving),
+      Catch::Contains("no robot can grasp") &&
+          Catch::Contains("the fingers of A (finger_left_mount), B (finger_left_mount) move on joints of their own") &&
+          Catch::Contains("robots[i].gripper, e.g. {joints: [finger_left_mount], open: VALUE}") &&
+          Catch::Contains("{finger_left_mount: VALUE}"));
   // Locked where the fixed fingers are, the same arm grasps.
-  const Scenario locked = loadScenario(dir.write("locked.yaml", cube50mmWith({{arm, "urdf: " + urdf_path + "\n    locked_joints: {finger_left_mount: 0.0}"}})));
+  const Scenario locked = loadScenario(dir.write(
+      "locked.yaml", cube50mmWith({{arm, "urdf: " + urdf_path + "\n    locked_joints: {finger_left_mount: 0.0}"}})));
   const System system(locked);
   for (const RobotSystem& robot : system.robots()) CHECK(robot.grasps.canGraspAny());
 }
@@ -229,7 +239,8 @@ TEST_CASE("the closing direction is found from where the fingertips are: x for o
     for (geometry::PlacedShape& s : turned) s.offset = turn * s.offset;
     const GripperGrasps rotated(turned, box);
     if (angle == M_PI / 2) CHECK(rotated.closingDirection() == Eigen::Vector3d::UnitY());
-    CHECK(std::abs(rotated.closingDirection().dot(turn.linear() * Eigen::Vector3d::UnitX())) == Approx(1.0).margin(1e-9));
+    CHECK(std::abs(rotated.closingDirection().dot(turn.linear() * Eigen::Vector3d::UnitX())) ==
+          Approx(1.0).margin(1e-9));
     for (int palm = 0; palm < 3; ++palm)
       for (int closing = 0; closing < 3; ++closing) {
         if (palm == closing) continue;
@@ -237,7 +248,8 @@ TEST_CASE("the closing direction is found from where the fingertips are: x for o
         CHECK(rotated.fit(palm, closing).offset == Approx(straight.fit(palm, closing).offset).margin(1e-9));
       }
     // The chosen grasp puts the tool's closing direction along the cube's closing axis.
-    const std::optional<GraspChoice> choice = chooseGrasp(4, AxisSet(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), rotated);
+    const std::optional<GraspChoice> choice =
+        chooseGrasp(4, AxisSet(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), rotated);
     REQUIRE(choice);
     const Eigen::Vector3d closing_in_object = choice->tool_in_object * rotated.closingDirection();
     CHECK(std::abs(closing_in_object[choice->closing_axis]) == Approx(1.0));
@@ -251,16 +263,18 @@ namespace {
 std::string movingFingersScenario(TempDir& dir, const std::string& gripper, const std::string& extra = "") {
   // Fingers that open by 1 cm and close by 2 cm.
   const std::string urdf_path = dir.write("moving_fingers.urdf", prismaticFingersUrdf(-0.02, 0.01)).string();
-  return cube50mmWith({{"urdf: ../../../scenarios/robots/iiwa14_gripper.urdf", "urdf: " + urdf_path},
-                       {"start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0]", "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.01]"},
-                       {"tool_link: tool", "tool_link: tool\n    gripper: " + gripper + extra}});
+  return cube50mmWith(
+      {{"urdf: ../../../scenarios/robots/iiwa14_gripper.urdf", "urdf: " + urdf_path},
+       {"start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0]", "start: [1.5708, 0.3, 0.0, 1.8, 0.0, 1.0416, 0.0, 0.01]"},
+       {"tool_link: tool", "tool_link: tool\n    gripper: " + gripper + extra}});
 }
 
 }  // namespace
 
 TEST_CASE("moving fingers are measured open and close until they touch the box, where the geometry says") {
   TempDir dir;
-  const Scenario scenario = loadScenario(dir.write("moving.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01}")));
+  const Scenario scenario =
+      loadScenario(dir.write("moving.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01}")));
   REQUIRE(scenario.robots[0].gripper);
   const System system(scenario);
   const int finger = 7;  // the robot's eighth coordinate
@@ -300,18 +314,24 @@ TEST_CASE("moving fingers are measured open and close until they touch the box, 
 TEST_CASE("moving fingers that would stop short of the box cannot grasp it, and the message says so") {
   TempDir dir;
   // Closed at 0: the inner faces stay at +-0.035, a centimetre from the 5 cm cube.
-  const Scenario scenario = loadScenario(dir.write("short.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01, closed: 0.0}")));
-  CHECK_THAT(refusalOf(scenario), Catch::Contains("no robot can grasp") && Catch::Contains("the moving fingers of A, B must leave that clearance open") &&
-                                      Catch::Contains("touch the box before they reach their closed end (gripper.closed)"));
+  const Scenario scenario = loadScenario(
+      dir.write("short.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01, closed: 0.0}")));
+  CHECK_THAT(refusalOf(scenario),
+             Catch::Contains("no robot can grasp") &&
+                 Catch::Contains("the moving fingers of A, B must leave that clearance open") &&
+                 Catch::Contains("touch the box before they reach their closed end (gripper.closed)"));
 }
 
-TEST_CASE("a gripper entry is refused where it names no finger, a locked one, the tool's chain or values outside the limits") {
+TEST_CASE(
+    "a gripper entry is refused where it names no finger, a locked one, the tool's chain or values outside the "
+    "limits") {
   TempDir dir;
   // The diagnostic about robots[0].gripper, which must be on its line.
   const auto first = [&](const std::string& gripper, const std::string& extra = "") {
     const std::string text = movingFingersScenario(dir, gripper, extra);
     const std::size_t at = text.find("gripper: ");
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     try {
       loadScenario(dir.write("bad.yaml", text));
     } catch (const InputError& e) {
@@ -327,24 +347,30 @@ TEST_CASE("a gripper entry is refused where it names no finger, a locked one, th
     return std::string();
   };
   CHECK(first("{joints: [finger_left_mount], open: 0.01}", "\n    locked_joints: {finger_left_mount: 0.0}") ==
-        "robots[0].gripper.joints[0]: joint 'finger_left_mount' is also in locked_joints: a finger either moves or is locked");
+        "robots[0].gripper.joints[0]: joint 'finger_left_mount' is also in locked_joints: a finger either moves or is "
+        "locked");
   CHECK(first("{joints: [nope], open: 0.01}") == "robots[0].gripper.joints[0]: the URDF has no joint 'nope'");
   CHECK(first("{joints: [finger_right_mount], open: 0.01}") ==
-        "robots[0].gripper.joints[0]: joint 'finger_right_mount' has no coordinate of its own (fixed, locked or a mimic): name the joint it follows");
+        "robots[0].gripper.joints[0]: joint 'finger_right_mount' has no coordinate of its own (fixed, locked or a "
+        "mimic): name the joint it follows");
   CHECK_THAT(first("{joints: [joint_7], open: 0.01}"), Catch::Contains("joint 'joint_7' moves the tool link 'tool'"));
-  CHECK(first("{joints: [finger_left_mount, finger_left_mount], open: 0.01}") == "robots[0].gripper.joints[1]: joint 'finger_left_mount' is named twice");
+  CHECK(first("{joints: [finger_left_mount, finger_left_mount], open: 0.01}") ==
+        "robots[0].gripper.joints[1]: joint 'finger_left_mount' is named twice");
   CHECK(first("{joints: [finger_left_mount], open: 0.05}") ==
         "robots[0].gripper.open: 0.05 is outside the limits of joint 'finger_left_mount' [-0.02, 0.01]");
   CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: [-0.02, 0.0]}") ==
         "robots[0].gripper.closed: expected one closed value (the finger joint's), got 2");
   CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: wide}") ==
         "robots[0].gripper.closed: expected \"contact\", one value or one per finger joint, got the string 'wide'");
-  CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: 0.01}") == "robots[0].gripper.closed: the fingers would not move: closed equals open");
+  CHECK(first("{joints: [finger_left_mount], open: 0.01, closed: 0.01}") ==
+        "robots[0].gripper.closed: the fingers would not move: closed equals open");
 }
 
-TEST_CASE("a finger moving fast towards its limit stops inside the limit, though the margin is less than a step's travel") {
+TEST_CASE(
+    "a finger moving fast towards its limit stops inside the limit, though the margin is less than a step's travel") {
   TempDir dir;
-  const Scenario scenario = loadScenario(dir.write("moving.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01}")));
+  const Scenario scenario =
+      loadScenario(dir.write("moving.yaml", movingFingersScenario(dir, "{joints: [finger_left_mount], open: 0.01}")));
   const System system(scenario);
   Worker worker(system);
   const int finger = 7;

@@ -16,7 +16,8 @@ constexpr int kPlusZ = 4, kMinusZ = 5, kPlusX = 0;  // BoxObject's face numbers
 // Fewest switches from the cube resting on the table with -z down to resting there with `up` up.
 int switchesToUpFace(const System& system, const HoldGraph& holds, int up) {
   const int table = 0;
-  return holds.distancesTo(holds.goalStates(system.scenario(), up))[static_cast<std::size_t>(holds.resting(table, kMinusZ))];
+  return holds.distancesTo(
+      holds.goalStates(system.scenario(), up))[static_cast<std::size_t>(holds.resting(table, kMinusZ))];
 }
 
 }  // namespace
@@ -42,8 +43,8 @@ TEST_CASE("hold graph of benchmark 1: the cube turns over only by a hand-over, a
 }
 
 TEST_CASE("hold graph of a tall box: held by a side face it can be stood up again or laid down") {
-  const Scenario scenario =
-      loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "tall_box_near_base.yaml");
+  const Scenario scenario = loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" /
+                                         "tall_box_near_base.yaml");
   const System system(scenario);
   const HoldGraph holds(system);
   CHECK(switchesToUpFace(system, holds, kPlusZ) == 0);

@@ -33,7 +33,8 @@ TEST_CASE("a timed line is as fast as its bounds allow, keeps every bound and en
     }
     const JointProfile profile(start, target, velocity, acceleration);
     double slowest = 0.0;
-    for (int i = 0; i < n; ++i) slowest = std::max(slowest, oneJointTime(std::abs(target[i] - start[i]), velocity[i], acceleration[i]));
+    for (int i = 0; i < n; ++i)
+      slowest = std::max(slowest, oneJointTime(std::abs(target[i] - start[i]), velocity[i], acceleration[i]));
     INFO("trial " << trial);
     CHECK(profile.duration() >= slowest * (1 - 1e-9));  // no joint can be faster alone
 
@@ -66,7 +67,8 @@ TEST_CASE("a timed line is as fast as its bounds allow, keeps every bound and en
                                        (p.qdd.array() / acceleration.array()).abs().maxCoeff());
       if (!at_a_corner) CHECK(at_bound == Approx(1.0).epsilon(1e-9));  // time-optimal along the line
       const Eigen::VectorXd along = p.q - start;
-      const double s = (target - start).squaredNorm() > 0 ? along.dot(target - start) / (target - start).squaredNorm() : 0.0;
+      const double s =
+          (target - start).squaredNorm() > 0 ? along.dot(target - start) / (target - start).squaredNorm() : 0.0;
       CHECK((along - s * (target - start)).cwiseAbs().maxCoeff() < 1e-9);
       CHECK(s >= -1e-12);
       CHECK(s <= 1.0 + 1e-12);

@@ -91,7 +91,8 @@ inline void writeDoublesAttribute(H5::H5File& file, const std::string& group, co
 }
 
 // Replaces a string attribute's value (the result file's strings have variable length).
-inline void writeStringAttribute(H5::H5File& file, const std::string& group, const std::string& name, const std::string& value) {
+inline void writeStringAttribute(H5::H5File& file, const std::string& group, const std::string& name,
+                                 const std::string& value) {
   H5::Attribute attribute = file.openGroup(group).openAttribute(name);
   attribute.write(attribute.getStrType(), value);
 }

@@ -24,7 +24,8 @@ crosscheck::Report agree(const ResultFile& file) {
   INFO(verify::formatReport(fast) << crosscheck::formatReport(independent));
   for (int k = 0; k < crosscheck::kNumViolationKinds; ++k) {
     INFO(crosscheck::kindName(static_cast<K>(k)));
-    CHECK(std::string(crosscheck::kindName(static_cast<K>(k))) == verify::kindName(static_cast<verify::ViolationKind>(k)));
+    CHECK(std::string(crosscheck::kindName(static_cast<K>(k))) ==
+          verify::kindName(static_cast<verify::ViolationKind>(k)));
     CHECK(independent.counts[k] == fast.counts[k]);
     std::set<std::tuple<std::string, long, long>> a, b;
     for (const auto& v : fast.violations)
@@ -78,8 +79,8 @@ TEST_CASE("corrupted synthetic trajectories: both verifiers find the same violat
     s.result.world.robots[1].start[2] += 0.01;
     for (std::size_t k = 120; k < tr.mode.size(); ++k) tr.mode[k] = testing::modeIndex(s.result, "belt:-z");
     const crosscheck::Report report = agree(s.result);
-    for (K kind : {K::kVelocityLimit, K::kPositionLimit, K::kAccelerationLimit, K::kJointContinuity, K::kTime, K::kStartState, K::kMode,
-                   K::kPlacementExtent, K::kGoal})
+    for (K kind : {K::kVelocityLimit, K::kPositionLimit, K::kAccelerationLimit, K::kJointContinuity, K::kTime,
+                   K::kStartState, K::kMode, K::kPlacementExtent, K::kGoal})
       CHECK(report.count(kind) > 0);
   }
   SECTION("the cube teleports, turns without angular velocity, sinks, tilts, slides") {
@@ -117,7 +118,8 @@ TEST_CASE("corrupted synthetic trajectories: both verifiers find the same violat
     CHECK(agree(slip.result).count(K::kGraspDrift) > 0);
 
     testing::Synthetic wrong = heldCube();
-    std::fill(wrong.result.trajectory.mode.begin(), wrong.result.trajectory.mode.end(), testing::modeIndex(wrong.result, "A:+x"));
+    std::fill(wrong.result.trajectory.mode.begin(), wrong.result.trajectory.mode.end(),
+              testing::modeIndex(wrong.result, "A:+x"));
     CHECK(agree(wrong.result).count(K::kGraspGeometry) == wrong.result.trajectory.size());
 
     const crosscheck::Report beyond = agree(heldCube(0.07).result);
@@ -147,22 +149,26 @@ TEST_CASE("what the independent verifier cannot check: no trajectory, foreign jo
 
   testing::Synthetic broken = testing::benchmark1Clean();
   broken.result.world.robots[1].urdf = "<robot name='B'><link name=";
-  CHECK_THROWS_WITH(crosscheck::crosscheckResult(broken.result), Contains("robot B: the stored URDF text does not parse"));
+  CHECK_THROWS_WITH(crosscheck::crosscheckResult(broken.result),
+                    Contains("robot B: the stored URDF text does not parse"));
 
   testing::Synthetic missing = testing::benchmark1Clean();
   std::string& urdf = missing.result.world.robots[0].urdf;
   const std::size_t link = urdf.find("</link>");
   REQUIRE(link != std::string::npos);
-  urdf.insert(link, "<collision><geometry><mesh filename='package://no_such_package/hand.stl'/></geometry></collision>");
+  urdf.insert(link,
+              "<collision><geometry><mesh filename='package://no_such_package/hand.stl'/></geometry></collision>");
   try {
     crosscheck::crosscheckResult(missing.result);
     FAIL("a missing mesh was not refused");
   } catch (const InputError& e) {
-    CHECK_THAT(e.diagnostics().front().message, Contains("package://no_such_package/hand.stl") && Contains("no_such_package"));
+    CHECK_THAT(e.diagnostics().front().message,
+               Contains("package://no_such_package/hand.stl") && Contains("no_such_package"));
   }
 }
 
-TEST_CASE("values no plan has (NaN, sizes of zero or below, indices out of range): reported, never a crash", "[crosscheck]") {
+TEST_CASE("values no plan has (NaN, sizes of zero or below, indices out of range): reported, never a crash",
+          "[crosscheck]") {
   using Edit = std::function<void(ResultFile&)>;
   const std::vector<std::pair<std::string, Edit>> edits = {
       {"a NaN joint value", [](ResultFile& r) { r.trajectory.q(40, 2) = NAN; }},
@@ -185,13 +191,15 @@ TEST_CASE("values no plan has (NaN, sizes of zero or below, indices out of range
       {"a NaN time", [](ResultFile& r) { r.trajectory.t[10] = NAN; }},
       {"a NaN effort limit", [](ResultFile& r) { r.world.robots[0].effort_limit[1] = NAN; }},
       {"a NaN cube mass", [](ResultFile& r) { r.world.object_mass = NAN; }},
-      {"a URDF cylinder of radius zero", [](ResultFile& r) {
+      {"a URDF cylinder of radius zero",
+       [](ResultFile& r) {
          std::string& urdf = r.world.robots[0].urdf;
          const std::size_t at = urdf.find("<cylinder radius=\"0.07\"");
          REQUIRE(at != std::string::npos);
          urdf.replace(at, 24, "<cylinder radius=\"0\"");
        }},
-      {"a flat mesh obstacle", [](ResultFile& r) {
+      {"a flat mesh obstacle",
+       [](ResultFile& r) {
          ObstacleWorldData o;
          o.name = "sheet";
          o.shape = "mesh";

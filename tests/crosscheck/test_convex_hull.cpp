@@ -1,6 +1,6 @@
 // The independent verifier's own convex hull (quickhull), which its FCL convex shapes walk.
-#include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 #include <random>
 #include <set>
 
@@ -17,10 +17,12 @@ void isHullOf(const HullMesh& hull, const std::vector<Eigen::Vector3d>& points) 
   std::set<std::pair<int, int>> edges;
   for (const auto& t : hull.triangles) {
     const Eigen::Vector3d& a = hull.vertices[static_cast<std::size_t>(t[0])];
-    const Eigen::Vector3d normal = (hull.vertices[static_cast<std::size_t>(t[1])] - a).cross(hull.vertices[static_cast<std::size_t>(t[2])] - a);
+    const Eigen::Vector3d normal =
+        (hull.vertices[static_cast<std::size_t>(t[1])] - a).cross(hull.vertices[static_cast<std::size_t>(t[2])] - a);
     REQUIRE(normal.norm() > 0.0);
     for (const Eigen::Vector3d& p : points) CHECK(normal.normalized().dot(p - a) <= 1e-9);
-    for (int e = 0; e < 3; ++e) CHECK(edges.emplace(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]).second);
+    for (int e = 0; e < 3; ++e)
+      CHECK(edges.emplace(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]).second);
   }
   for (const auto& [a, b] : edges) CHECK(edges.count({b, a}) == 1);
   const auto v = static_cast<long>(hull.vertices.size()), e = static_cast<long>(edges.size() / 2),
@@ -47,7 +49,8 @@ TEST_CASE("the hull of points on a sphere keeps every point and is closed", "[cr
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
   std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < 500; ++i) points.push_back(0.05 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized());
+  for (int i = 0; i < 500; ++i)
+    points.push_back(0.05 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized());
   const HullMesh hull = convexHull(points);
   CHECK(hull.vertices.size() == points.size());
   isHullOf(hull, points);

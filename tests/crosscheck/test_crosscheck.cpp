@@ -58,8 +58,9 @@ std::set<std::tuple<std::string, long, long>> runs(const Report& report, Kind ki
 // Both verifiers count the same violating samples of every check.
 void sameCounts(const BothReports& both) {
   for (int k = 0; k < crosscheck::kNumViolationKinds; ++k) {
-    INFO(crosscheck::kindName(static_cast<crosscheck::ViolationKind>(k)) << "\n" << verify::formatReport(both.fast)
-                                                                            << crosscheck::formatReport(both.independent));
+    INFO(crosscheck::kindName(static_cast<crosscheck::ViolationKind>(k))
+         << "\n"
+         << verify::formatReport(both.fast) << crosscheck::formatReport(both.independent));
     CHECK(both.independent.counts[k] == both.fast.counts[k]);
   }
   CHECK(std::string(crosscheck::kindName(crosscheck::ViolationKind::kGraspGeometry)) ==
@@ -92,7 +93,8 @@ void agreeOnAPlannedResult(const std::filesystem::path& path) {
     for (std::size_t j = 0; j < fast.joints.size(); ++j) {
       INFO(fast.joints[j].joint);
       CHECK(independent.joints[j].joint == fast.joints[j].joint);
-      CHECK(std::abs(independent.joints[j].torque - fast.joints[j].torque) <= 1e-6 * std::max(1.0, std::abs(fast.joints[j].torque)));
+      CHECK(std::abs(independent.joints[j].torque - fast.joints[j].torque) <=
+            1e-6 * std::max(1.0, std::abs(fast.joints[j].torque)));
     }
   }
 }
@@ -141,7 +143,8 @@ const crosscheck::Violation& firstOf(const crosscheck::Report& report, crosschec
 
 }  // namespace
 
-TEST_CASE("benchmark 1 as planned: both verifiers accept it, check the same pairs and agree on distances and torques", "[crosscheck]") {
+TEST_CASE("benchmark 1 as planned: both verifiers accept it, check the same pairs and agree on distances and torques",
+          "[crosscheck]") {
   agreeOnAPlannedResult(testing::plannedResult("scenarios/benchmark1.yaml"));
 }
 
@@ -151,8 +154,10 @@ TEST_CASE("two Pandas as planned: both verifiers accept them, check the same pai
   agreeOnAPlannedResult(testing::plannedResult("tests/data/generality/two_pandas.yaml"));
 }
 
-TEST_CASE("a Panda driven into the table: both report the same collisions and penetrations, and its meshes overlap the table too",
-          "[crosscheck][robots]") {
+TEST_CASE(
+    "a Panda driven into the table: both report the same collisions and penetrations, and its meshes overlap the table "
+    "too",
+    "[crosscheck][robots]") {
   const std::filesystem::path good = testing::plannedResult("tests/data/generality/two_pandas.yaml");
   const ResultFile original = readResultFile(good);
   // The bump goes where B waits at its start (the first second or so, until A brings the cube;
@@ -160,11 +165,13 @@ TEST_CASE("a Panda driven into the table: both report the same collisions and pe
   // the shoulder puts the hand into the table, whatever the plan does later.
   const TrajectoryData& tr = original.trajectory;
   Eigen::Index waits = 0;
-  while (waits + 1 < static_cast<Eigen::Index>(tr.size()) && tr.qd.row(waits + 1).segment(7, 7).cwiseAbs().maxCoeff() < 1e-9) ++waits;
+  while (waits + 1 < static_cast<Eigen::Index>(tr.size()) &&
+         tr.qd.row(waits + 1).segment(7, 7).cwiseAbs().maxCoeff() < 1e-9)
+    ++waits;
   const double rest = tr.t[waits] - tr.t[0];
   REQUIRE(rest > 0.8);
-  const auto path = testing::tamperedCopy(good, "panda_into_table",
-                                          [&](H5::H5File& f) { bumpJoint(f, tr, "B/panda_joint2", 1.4, 0.05, rest - 0.1); });
+  const auto path = testing::tamperedCopy(
+      good, "panda_into_table", [&](H5::H5File& f) { bumpJoint(f, tr, "B/panda_joint2", 1.4, 0.05, rest - 0.1); });
   const BothReports both = checkBoth(path);
   bothReject(both, crosscheck::ViolationKind::kCollision, verify::ViolationKind::kCollision);
   INFO(crosscheck::formatReport(both.independent));
@@ -172,7 +179,8 @@ TEST_CASE("a Panda driven into the table: both report the same collisions and pe
   for (const verify::Violation& fast : both.fast.violations) {
     if (fast.kind != verify::ViolationKind::kCollision) continue;
     for (const crosscheck::Violation& independent : both.independent.violations)
-      if (independent.kind == crosscheck::ViolationKind::kCollision && orderedPair(independent.subject) == orderedPair(fast.subject) &&
+      if (independent.kind == crosscheck::ViolationKind::kCollision &&
+          orderedPair(independent.subject) == orderedPair(fast.subject) &&
           independent.first_sample == fast.first_sample)
         CHECK(std::abs(independent.worst_excess - fast.worst_excess) <= 1e-4);
   }
@@ -187,8 +195,9 @@ TEST_CASE("a Panda driven into the table: both report the same collisions and pe
 }
 #endif
 
-TEST_CASE("tampered copies of a planned benchmark 1: both verifiers reject each with the check, the time and the subject",
-          "[crosscheck]") {
+TEST_CASE(
+    "tampered copies of a planned benchmark 1: both verifiers reject each with the check, the time and the subject",
+    "[crosscheck]") {
   const std::filesystem::path good = testing::plannedResult("scenarios/benchmark1.yaml");
   const ResultFile original = readResultFile(good);
   const TrajectoryData& tr = original.trajectory;
@@ -196,7 +205,8 @@ TEST_CASE("tampered copies of a planned benchmark 1: both verifiers reject each 
   using K = crosscheck::ViolationKind;
 
   SECTION("collision: robot B's shoulder bent until its gripper hits the table") {
-    const auto path = testing::tamperedCopy(good, "collision", [&](H5::H5File& f) { bumpJoint(f, tr, "B/joint_2", 0.8, 0.2, 1.5); });
+    const auto path =
+        testing::tamperedCopy(good, "collision", [&](H5::H5File& f) { bumpJoint(f, tr, "B/joint_2", 0.8, 0.2, 1.5); });
     const BothReports both = checkBoth(path);
     bothReject(both, K::kCollision, verify::ViolationKind::kCollision);
     const crosscheck::Violation& hit = firstOf(both.independent, K::kCollision);
@@ -260,7 +270,8 @@ TEST_CASE("tampered copies of a planned benchmark 1: both verifiers reject each 
     const crosscheck::Violation& change = firstOf(both.independent, K::kMode);
     CHECK(change.subject == "mode switch");
     CHECK(change.first_sample == k);
-    CHECK_THAT(change.message, Contains(original.modes.name[from] + " -> " + original.modes.name[to]) && Contains("not an edge"));
+    CHECK_THAT(change.message,
+               Contains(original.modes.name[from] + " -> " + original.modes.name[to]) && Contains("not an edge"));
   }
 
   SECTION("a missed goal: the goal box moved 0.3 m away from where the cube ends") {
@@ -292,14 +303,16 @@ TEST_CASE("tampered copies of a planned benchmark 1: both verifiers reject each 
   }
 }
 
-TEST_CASE("a goal with a yaw range as planned passes both verifiers, a range or an up face the cube misses fails both", "[crosscheck]") {
+TEST_CASE("a goal with a yaw range as planned passes both verifiers, a range or an up face the cube misses fails both",
+          "[crosscheck]") {
   const std::filesystem::path good = testing::plannedResult("tests/data/generality/goal_yaw_range.yaml");
   const ResultFile original = readResultFile(good);
   REQUIRE(original.world.goal_yaw_range);
   const TrajectoryData& tr = original.trajectory;
   const long last = static_cast<long>(tr.size()) - 1;
   const Eigen::Matrix<double, 7, 1> final_pose = tr.object_pose.row(last).transpose();
-  const double yaw = GoalSpec::yawOn(fromPoseVector(final_pose).linear(), Eigen::Matrix3d::Identity());  // the table is not turned
+  const double yaw =
+      GoalSpec::yawOn(fromPoseVector(final_pose).linear(), Eigen::Matrix3d::Identity());  // the table is not turned
   {
     const BothReports both = checkBoth(good);
     INFO(verify::formatReport(both.fast) << crosscheck::formatReport(both.independent));
@@ -337,7 +350,8 @@ TEST_CASE("a goal with a yaw range as planned passes both verifiers, a range or 
     up.cwiseAbs().maxCoeff(&axis);
     const std::string ends_up = std::string(up[axis] > 0 ? "+" : "-") + "xyz"[axis];
     const std::string wanted = std::string(up[axis] > 0 ? "-" : "+") + "xyz"[axis];
-    const auto path = testing::tamperedCopy(good, "up_face", [&](H5::H5File& f) { testing::writeStringAttribute(f, "/world/goal", "up_face", wanted); });
+    const auto path = testing::tamperedCopy(
+        good, "up_face", [&](H5::H5File& f) { testing::writeStringAttribute(f, "/world/goal", "up_face", wanted); });
     const BothReports both = checkBoth(path);
     bothReject(both, K::kGoal, verify::ViolationKind::kGoal);
     const crosscheck::Violation& missed = firstOf(both.independent, K::kGoal);
@@ -346,8 +360,10 @@ TEST_CASE("a goal with a yaw range as planned passes both verifiers, a range or 
   }
 }
 
-TEST_CASE("a run with the independent verifier as its solution check: plans pass it, a tampered plan is refused as verify refuses it",
-          "[crosscheck]") {
+TEST_CASE(
+    "a run with the independent verifier as its solution check: plans pass it, a tampered plan is refused as verify "
+    "refuses it",
+    "[crosscheck]") {
   run::RunChoices choices;
   choices.seed = 1;
   choices.threads = 1;
@@ -364,8 +380,9 @@ TEST_CASE("a run with the independent verifier as its solution check: plans pass
   const TrajectoryData& tr = outcome.result.trajectory;
   planning::PlannedPath path;
   for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(tr.size()); ++k)
-    path.samples.push_back({tr.t[k], tr.mode[static_cast<std::size_t>(k)], tr.q.row(k).transpose(), tr.qd.row(k).transpose(),
-                            tr.u.row(k).transpose(), tr.object_pose.row(k).transpose(), tr.object_twist.row(k).transpose()});
+    path.samples.push_back({tr.t[k], tr.mode[static_cast<std::size_t>(k)], tr.q.row(k).transpose(),
+                            tr.qd.row(k).transpose(), tr.u.row(k).transpose(), tr.object_pose.row(k).transpose(),
+                            tr.object_twist.row(k).transpose()});
   CHECK_FALSE(independent.options().check_solution(path).has_value());
   CHECK_FALSE(fast.options().check_solution(path).has_value());
 

@@ -9,7 +9,8 @@
 using namespace dcgplan;
 using Catch::Matchers::Contains;
 
-TEST_CASE("verify --independent: 0 for a planned result, 1 for a tampered copy, 2 for a bad file", "[crosscheck][cli]") {
+TEST_CASE("verify --independent: 0 for a planned result, 1 for a tampered copy, 2 for a bad file",
+          "[crosscheck][cli]") {
   const std::string good = testing::plannedResult("scenarios/benchmark1.yaml").string();
   testing::ProgramRun run = testing::runDcgplan({"verify", "--independent", good, "--list-exclusions"});
   INFO(run.out << run.err);
@@ -21,10 +22,11 @@ TEST_CASE("verify --independent: 0 for a planned result, 1 for a tampered copy, 
   CHECK_THAT(run.out, Contains("OK: no violations"));
 
   const std::string slow = testing::tamperedCopy(good, "cli_velocity", [](H5::H5File& f) {
-    std::vector<double> limit = testing::readDoublesAttribute(f, "/world/robots/A", "velocity_limit");
-    for (double& v : limit) v *= 0.5;
-    testing::writeDoublesAttribute(f, "/world/robots/A", "velocity_limit", limit);
-  }).string();
+                             std::vector<double> limit =
+                                 testing::readDoublesAttribute(f, "/world/robots/A", "velocity_limit");
+                             for (double& v : limit) v *= 0.5;
+                             testing::writeDoublesAttribute(f, "/world/robots/A", "velocity_limit", limit);
+                           }).string();
   run = testing::runDcgplan({"verify", "--independent", slow, "--max-per-kind", "1"});
   INFO(run.out << run.err);
   CHECK(run.exit_code == 1);
@@ -44,8 +46,8 @@ TEST_CASE("run --verify independent: solved and accepted by both verifiers, and 
           "[crosscheck][cli]") {
   const TempDir dir("dcgplan-test-crosscheck-run");
   const std::string out = (dir.path() / "b1.h5").string();
-  testing::ProgramRun run = testing::runDcgplan({"run", DCGPLAN_SOURCE_DIR "/scenarios/benchmark1.yaml", "--threads", "1", "--seed", "2",
-                                                 "--verify", "independent", "-o", out});
+  testing::ProgramRun run = testing::runDcgplan({"run", DCGPLAN_SOURCE_DIR "/scenarios/benchmark1.yaml", "--threads",
+                                                 "1", "--seed", "2", "--verify", "independent", "-o", out});
   INFO(run.out << run.err);
   CHECK(run.exit_code == 0);
   CHECK_THAT(run.err, Contains("checked by the independent verifier"));
@@ -54,7 +56,8 @@ TEST_CASE("run --verify independent: solved and accepted by both verifiers, and 
   CHECK(readResultFile(out).info.command_line.find("--verify independent") != std::string::npos);
   CHECK(readResultFile(out).info.settings.find("verify=independent") != std::string::npos);  // provenance
 
-  run = testing::runDcgplan({"run", DCGPLAN_SOURCE_DIR "/scenarios/benchmark1.yaml", "--verify", "slow", "-o", out + ".never"});
+  run = testing::runDcgplan(
+      {"run", DCGPLAN_SOURCE_DIR "/scenarios/benchmark1.yaml", "--verify", "slow", "-o", out + ".never"});
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.err, Contains("--verify"));
   CHECK_FALSE(std::filesystem::exists(out + ".never"));

@@ -59,7 +59,8 @@ TEST_CASE("shapes at coordinates no world has: FCL cannot measure them, and the 
   turned << -3.5091468672693745463e-06, -0.99999999999325372979, -1.0855063312504665991e-06, 0.95533648911916102531,
       -3.6732051033465739314e-06, 0.29552020665934586319, -0.29552020666133954618, 0.0, 0.95533648912560598099;
   fcl::CollisionObjectd a = placed(std::make_shared<fcl::Cylinderd>(0.07, 0.1575), far);
-  fcl::CollisionObjectd b = placed(std::make_shared<fcl::Cylinderd>(0.065, 0.2045), Eigen::Vector3d(far.x(), 0.030216941130918113789, far.z()), turned);
+  fcl::CollisionObjectd b = placed(std::make_shared<fcl::Cylinderd>(0.065, 0.2045),
+                                   Eigen::Vector3d(far.x(), 0.030216941130918113789, far.z()), turned);
   double d = 0.0;
   CHECK_NOTHROW(d = signedDistance(a, b));
   CHECK(std::isnan(d));

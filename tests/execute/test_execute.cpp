@@ -1,7 +1,7 @@
 // Executing a plan in a world that differs from its scenario: the perturbations' distributions,
 // the exact replay of an unperturbed plan, the verifier's last word on every trial, replanning.
-#include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -59,7 +59,9 @@ const ResultFile& oneArmPlan() {
 }
 
 // Whether two matrices differ (in size or in any entry).
-bool differ(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return a.rows() != b.rows() || a.cols() != b.cols() || a != b; }
+bool differ(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() != b.rows() || a.cols() != b.cols() || a != b;
+}
 
 execute::Options options(int trials) {
   execute::Options o;
@@ -90,7 +92,8 @@ TEST_CASE("perturbations are named NAME=SIZE, bad ones are refused with the reas
     }
     return std::string("accepted");
   };
-  CHECK_THAT(refusal("cube_size=0.1"), Catch::Contains("unknown perturbation 'cube_size'") && Catch::Contains("cube_position"));
+  CHECK_THAT(refusal("cube_size=0.1"),
+             Catch::Contains("unknown perturbation 'cube_size'") && Catch::Contains("cube_position"));
   CHECK_THAT(refusal("cube_yaw=-0.1"), Catch::Contains("must not be negative"));
   CHECK_THAT(refusal("cube_yaw=abc"), Catch::Contains("must be a number"));
   CHECK_THAT(refusal("cube_yaw=0.1x"), Catch::Contains("must be a number"));
@@ -133,7 +136,8 @@ TEST_CASE("each perturbation is drawn from its documented distribution, reproduc
   CHECK(none.start_offset.isZero());
 }
 
-TEST_CASE("the true world moves the cube in its support's plane, turns it about the normal, scales belts and clamps starts") {
+TEST_CASE(
+    "the true world moves the cube in its support's plane, turns it about the normal, scales belts and clamps starts") {
   const Scenario planned = loadScenario(benchmark(5));
   execute::Draw draw;
   draw.cube_offset = {0.015, -0.01};
@@ -178,8 +182,10 @@ TEST_CASE("without differences the closed loop reproduces the plan bit for bit, 
       CHECK(b.u == a.u);
       CHECK(b.mode == a.mode);
       // Open loop recomputes the cube from the arm's kinematics: equal to rounding.
-      if (mode == execute::Mode::kClosedLoop) CHECK(b.object_pose == a.object_pose);
-      else CHECK(b.object_pose.isApprox(a.object_pose, 1e-9));
+      if (mode == execute::Mode::kClosedLoop)
+        CHECK(b.object_pose == a.object_pose);
+      else
+        CHECK(b.object_pose.isApprox(a.object_pose, 1e-9));
       CHECK(trial.result->execution->outcome == "succeeded");
       CHECK(verify::verifyResult(*trial.result).ok());
     }
@@ -313,21 +319,23 @@ TEST_CASE("sensing noise moves what the controllers see, not the cube, and is re
   const execute::Execution execution(oneArmPlan(), o);
   const execute::Trial a = execution.runTrial(0), b = execution.runTrial(0), c = execution.runTrial(1);
   REQUIRE(a.result);
-  CHECK_FALSE(differ(a.result->trajectory.q, b.result->trajectory.q));    // the same noise for the same trial
-  CHECK(differ(a.result->trajectory.q, c.result->trajectory.q));          // another trial, other noise
-  CHECK(differ(a.result->trajectory.q, oneArmPlan().trajectory.q));   // the arm reacts to what it sees
+  CHECK_FALSE(differ(a.result->trajectory.q, b.result->trajectory.q));  // the same noise for the same trial
+  CHECK(differ(a.result->trajectory.q, c.result->trajectory.q));        // another trial, other noise
+  CHECK(differ(a.result->trajectory.q, oneArmPlan().trajectory.q));     // the arm reacts to what it sees
   // The true cube rests where the scenario put it until it is grasped.
   CHECK(a.result->trajectory.object_pose.row(1) == oneArmPlan().trajectory.object_pose.row(1));
 }
 
-TEST_CASE("sensing noise: the estimate's error has the filter's standard deviation, zero mean, and repeats with its seed") {
+TEST_CASE(
+    "sensing noise: the estimate's error has the filter's standard deviation, zero mean, and repeats with its seed") {
   constexpr double kSigma = 0.002, kGain = 0.05;
   control::SensingNoise noise(kSigma, 42, kGain), same(kSigma, 42, kGain), raw(kSigma, 7, 1.0);
   const Eigen::Vector3d first = noise.next();
   CHECK(first == same.next());
   CHECK(first.norm() > 0.0);
   constexpr int kSteps = 200000;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), squares = Eigen::Vector3d::Zero(), raw_squares = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), squares = Eigen::Vector3d::Zero(),
+                  raw_squares = Eigen::Vector3d::Zero();
   for (int i = 0; i < kSteps; ++i) {
     const Eigen::Vector3d e = noise.next();
     REQUIRE(e == same.next());
@@ -352,7 +360,8 @@ TEST_CASE("a draw that leaves the cube off its support is drawn again, and count
   CHECK(report.summary.redraws > 0);
   int redraws = 0;
   const SurfaceSpec table =
-      *loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "scenarios" / "one_arm.yaml").findSurface("table");
+      *loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "scenarios" / "one_arm.yaml")
+           .findSurface("table");
   for (const execute::Trial& t : report.trials) {
     redraws += t.draw.redraws;
     REQUIRE(t.result);

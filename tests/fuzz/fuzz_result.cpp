@@ -229,8 +229,9 @@ void edit(hid_t file, const std::vector<std::string>& objects, Input& in) {
     case 2: H5Adelete(obj, attr.c_str()); break;
     case 3:
     case 4: {
-      static const char* const kNames[] = {"format", "format_version", "names", "columns", "status", "joint_names",
-                                           "seed", "threads", "base_pose", "size", "shape", "start", "extent"};
+      static const char* const kNames[] = {"format",      "format_version", "names",   "columns",   "status",
+                                           "joint_names", "seed",           "threads", "base_pose", "size",
+                                           "shape",       "start",          "extent"};
       const std::string name = op == 3 ? attr : kNames[in.byte() % std::size(kNames)];
       if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
       const hid_t type = anyType(in), space = anySpace(in);
@@ -257,7 +258,8 @@ void edit(hid_t file, const std::vector<std::string>& objects, Input& in) {
           H5Tclose(type);
           return;
         }
-        writeValues(in, type, space, [&](hid_t t, const void* v) { H5Dwrite(obj, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, v); });
+        writeValues(in, type, space,
+                    [&](hid_t t, const void* v) { H5Dwrite(obj, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, v); });
         H5Sclose(space);
         H5Tclose(type);
       }
@@ -297,11 +299,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::optional<ResultFile> result;
   fuzz::expectOnlyInputErrors([&] { result = readResultFile(base.file); },
                               [&](const Diagnostic& d) {
-                                if (d.file != base.file.string()) fuzz::finding("diagnostic does not name the file: " + d.format());
+                                if (d.file != base.file.string())
+                                  fuzz::finding("diagnostic does not name the file: " + d.format());
                               });
   if (!result) return 0;
   // The verifier refuses stored URDF text it cannot rebuild with an InputError naming the robot.
-  fuzz::expectOnlyInputErrors([&] { (void)verify::formatReport(verify::verifyResult(*result)); }, [](const Diagnostic&) {});
-  fuzz::expectOnlyInputErrors([&] { (void)crosscheck::formatReport(crosscheck::crosscheckResult(*result)); }, [](const Diagnostic&) {});
+  fuzz::expectOnlyInputErrors([&] { (void)verify::formatReport(verify::verifyResult(*result)); },
+                              [](const Diagnostic&) {});
+  fuzz::expectOnlyInputErrors([&] { (void)crosscheck::formatReport(crosscheck::crosscheckResult(*result)); },
+                              [](const Diagnostic&) {});
   return 0;
 }

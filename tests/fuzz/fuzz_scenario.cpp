@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expectOnlyInputErrors([&] { (void)parseScenario(yaml, kAnchor); },
                               [&](const Diagnostic& d) {
                                 if (d.file != kAnchor) fuzz::finding("diagnostic names another file: " + d.format());
-                                if (d.line < 1 || d.column < 1) fuzz::finding("diagnostic without a position: " + d.format());
+                                if (d.line < 1 || d.column < 1)
+                                  fuzz::finding("diagnostic without a position: " + d.format());
                               });
   return 0;
 }

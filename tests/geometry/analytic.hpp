@@ -50,7 +50,10 @@ inline double segmentSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p
   for (int i = 0; i < 200; ++i) {
     const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
     double ta, tb;
-    if (inner(a, &ta) < inner(b, &tb)) hi = b; else lo = a;
+    if (inner(a, &ta) < inner(b, &tb))
+      hi = b;
+    else
+      lo = a;
   }
   const double s = 0.5 * (lo + hi);
   const double d2min = inner(s, &t);

@@ -19,8 +19,7 @@ struct Benchmark3World {
   BodyId cube = 0, lower_wall = 0, upper_wall = 0, table = 0, belt = 0;
   std::vector<BodyId> gripper_a, gripper_b;
 
-  explicit Benchmark3World(const std::string& urdf)
-      : arm(kinematics::KinematicModel::fromUrdfFile(urdf)) {
+  explicit Benchmark3World(const std::string& urdf) : arm(kinematics::KinematicModel::fromUrdfFile(urdf)) {
     MeshLoader loader;
     a = addRobot(*description, arm, "A/", loader);
     b = addRobot(*description, arm, "B/", loader);

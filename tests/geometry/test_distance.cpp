@@ -329,7 +329,8 @@ TEST_CASE("a looser accuracy keeps every distance within it (the controllers' 1e
   DistanceSolver loose, exact;
   loose.setAccuracy(kLoose);
   REQUIRE(loose.accuracy() == kLoose);
-  const ConvexShape cylinder(Cylinder{0.06, 0.3}), other(Cylinder{0.045, 0.2}), box(Box{Eigen::Vector3d(0.1, 0.04, 0.2)});
+  const ConvexShape cylinder(Cylinder{0.06, 0.3}), other(Cylinder{0.045, 0.2}),
+      box(Box{Eigen::Vector3d(0.1, 0.04, 0.2)});
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> radius(0.01, 0.1);
   int spheres = 0, pairs = 0;
@@ -376,7 +377,8 @@ TEST_CASE("two cylinders with coplanar axes get GJK's distances from their recta
       return frame * p;
     };
     const double angle_a = M_PI * unit(rng), angle_b = i % 10 == 0 ? angle_a : M_PI * unit(rng);
-    const Eigen::Vector3d centre_a(0.2 * unit(rng), 0.2 * unit(rng), 0.0), centre_b(0.2 * unit(rng), 0.2 * unit(rng), 0.0);
+    const Eigen::Vector3d centre_a(0.2 * unit(rng), 0.2 * unit(rng), 0.0),
+        centre_b(0.2 * unit(rng), 0.2 * unit(rng), 0.0);
     const Pose pa = inPlane(angle_a, centre_a), pb = inPlane(angle_b, centre_b);
     const std::size_t before = shortcut.coplanarCylinderCount();
     const SignedDistance r = shortcut.compute(ConvexShape(a), pa, ConvexShape(b), pb);

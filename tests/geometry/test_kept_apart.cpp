@@ -7,9 +7,9 @@
 #include <random>
 #include <sstream>
 
+#include "arm_urdf.hpp"
 #include "dcgplan/geometry/kept_apart.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
-#include "arm_urdf.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
@@ -28,9 +28,11 @@ std::string twoJointArm(const std::string& second_joint, double limit) {
   <link name="fore"><collision><origin xyz="0.2 0 0"/><geometry><sphere radius="0.05"/></geometry></collision></link>
   <joint name="j1" type="revolute"><parent link="root"/><child link="upper"/><axis xyz="0 0 1"/>
     <limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
-  <joint name="j2" type=")" << second_joint << R"("><parent link="upper"/><child link="fore"/>
+  <joint name="j2" type=")"
+       << second_joint << R"("><parent link="upper"/><child link="fore"/>
     <origin xyz="0.3 0 0"/><axis xyz="0 0 1"/>
-    <limit lower=")" << -limit << R"(" upper=")" << limit << R"(" velocity="1" effort="1"/></joint>
+    <limit lower=")"
+       << -limit << R"(" upper=")" << limit << R"(" velocity="1" effort="1"/></joint>
 </robot>)";
   return urdf.str();
 }
@@ -113,9 +115,9 @@ TEST_CASE("on our arm, no sampled configuration brings a kept-apart pair below i
       closest[k] = std::min(closest[k], scene.distance(kept[k].pair.a, kept[k].pair.b).distance);
   }
   for (std::size_t k = 0; k < kept.size(); ++k) {
-    INFO(arm.description->body(kept[k].pair.a).name << " - " << arm.description->body(kept[k].pair.b).name
-         << ": bound " << kept[k].lower_bound << ", closest sampled " << closest[k] << ", " << kept[k].evaluations
-         << " queries");
+    INFO(arm.description->body(kept[k].pair.a).name << " - " << arm.description->body(kept[k].pair.b).name << ": bound "
+                                                    << kept[k].lower_bound << ", closest sampled " << closest[k] << ", "
+                                                    << kept[k].evaluations << " queries");
     CHECK(kept[k].lower_bound >= clearance);
     CHECK(closest[k] >= kept[k].lower_bound);
   }

@@ -7,9 +7,9 @@
 #include <set>
 
 #include "analytic.hpp"
+#include "arm_urdf.hpp"
 #include "dcgplan/geometry/robot.hpp"
 #include "scene_fixture.hpp"
-#include "arm_urdf.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
@@ -97,7 +97,8 @@ TEST_CASE("allowed-collision matrix of our arm", "[scene][acm]") {
     std::map<std::pair<BodyId, BodyId>, double> rigid_distance;
     pose(Eigen::VectorXd::Zero(model.nq()));
     for (const BodyPair& p : description->acm().excludedPairs())
-      if (description->acm().reason(p.a, p.b) == Exclusion::kRigid) rigid_distance[{p.a, p.b}] = scene.distance(p.a, p.b).distance;
+      if (description->acm().reason(p.a, p.b) == Exclusion::kRigid)
+        rigid_distance[{p.a, p.b}] = scene.distance(p.a, p.b).distance;
     double worst_indirect_adjacent = INFINITY;
     for (int i = 0; i < 1000; ++i) {
       pose(randomConfiguration(model, rng));
@@ -163,8 +164,10 @@ TEST_CASE("broad phase reports exactly the brute-force pairs", "[scene][broadpha
       for (std::size_t k = 0; k < n; ++k) {
         CHECK(warm[k].a == slow[k].a);
         CHECK(warm[k].b == slow[k].b);
-        if (slow[k].result.distance >= 0.0) CHECK(warm[k].result.distance <= slow[k].result.distance + 1e-10);
-        else CHECK(warm[k].result.distance == Approx(slow[k].result.distance).margin(1e-8));
+        if (slow[k].result.distance >= 0.0)
+          CHECK(warm[k].result.distance <= slow[k].result.distance + 1e-10);
+        else
+          CHECK(warm[k].result.distance == Approx(slow[k].result.distance).margin(1e-8));
       }
       total += n;
     }

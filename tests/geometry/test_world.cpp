@@ -3,9 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include "arm_urdf.hpp"
 #include "dcgplan/geometry/world.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
-#include "arm_urdf.hpp"
 
 using namespace dcgplan;
 using namespace dcgplan::geometry;
@@ -33,7 +33,8 @@ struct TwoArms {
 
 }  // namespace
 
-TEST_CASE("the world's bodies: robots' links, the object, surfaces and obstacles, in that order and so named", "[world]") {
+TEST_CASE("the world's bodies: robots' links, the object, surfaces and obstacles, in that order and so named",
+          "[world]") {
   TwoArms w;
   MeshLoader loader;
   const World world = buildWorld(w.layout, loader);
@@ -59,7 +60,8 @@ TEST_CASE("the world's bodies: robots' links, the object, surfaces and obstacles
   CHECK_FALSE(world.grippers[1].empty());
 }
 
-TEST_CASE("static bodies are placed where the layout puts them: distances to the cube agree with the geometry", "[world]") {
+TEST_CASE("static bodies are placed where the layout puts them: distances to the cube agree with the geometry",
+          "[world]") {
   TwoArms w;
   MeshLoader loader;
   const World world = buildWorld(w.layout, loader);

@@ -87,10 +87,12 @@ void setCubeResting(ResultFile& r) {
 
 ToolState toolState(const ResultFile& r, int robot_index, Eigen::Index k) {
   const RobotWorldData& robot = r.world.robots[static_cast<std::size_t>(robot_index)];
-  const auto model = kinematics::KinematicModel::fromUrdfString(robot.urdf, std::filesystem::path(robot.urdf_path).parent_path());
+  const auto model =
+      kinematics::KinematicModel::fromUrdfString(robot.urdf, std::filesystem::path(robot.urdf_path).parent_path());
   kinematics::KinematicData data(model);
   Eigen::Index offset = 0;
-  for (int i = 0; i < robot_index; ++i) offset += static_cast<Eigen::Index>(r.world.robots[static_cast<std::size_t>(i)].joint_names.size());
+  for (int i = 0; i < robot_index; ++i)
+    offset += static_cast<Eigen::Index>(r.world.robots[static_cast<std::size_t>(i)].joint_names.size());
   const auto n = model.nq();
   kinematics::forwardKinematics(model, data, r.trajectory.q.row(k).segment(offset, n).transpose(),
                                 r.trajectory.qd.row(k).segment(offset, n).transpose(), fromPoseVector(robot.base_pose));
@@ -149,7 +151,8 @@ Synthetic benchmark3LongSweep() {
 
 Eigen::VectorXd toolIk(const ResultFile& r, int robot_index, const Pose& target, Eigen::VectorXd q) {
   const RobotWorldData& robot = r.world.robots[static_cast<std::size_t>(robot_index)];
-  const auto model = kinematics::KinematicModel::fromUrdfString(robot.urdf, std::filesystem::path(robot.urdf_path).parent_path());
+  const auto model =
+      kinematics::KinematicModel::fromUrdfString(robot.urdf, std::filesystem::path(robot.urdf_path).parent_path());
   kinematics::KinematicData data(model);
   const int tool = model.linkIndex(robot.tool_link);
   kinematics::Matrix6Xd J(6, model.nq());
@@ -207,9 +210,11 @@ void MotionBuilder::finish(int robot_index) {
   Pose grasp = Pose::Identity();
   for (Eigen::Index k = 0; k < N; ++k) {
     const int m = tr.mode[static_cast<std::size_t>(k)];
-    const bool held = r.modes.support[static_cast<std::size_t>(m)] == r.world.robots[static_cast<std::size_t>(robot_index)].name;
-    const bool was_held = k > 0 && r.modes.support[static_cast<std::size_t>(tr.mode[static_cast<std::size_t>(k - 1)])] ==
-                                       r.world.robots[static_cast<std::size_t>(robot_index)].name;
+    const bool held =
+        r.modes.support[static_cast<std::size_t>(m)] == r.world.robots[static_cast<std::size_t>(robot_index)].name;
+    const bool was_held =
+        k > 0 && r.modes.support[static_cast<std::size_t>(tr.mode[static_cast<std::size_t>(k - 1)])] ==
+                     r.world.robots[static_cast<std::size_t>(robot_index)].name;
     if (held) {
       const ToolState tool = toolState(r, robot_index, k);
       if (!was_held) grasp = tool.pose.inverse() * cube;

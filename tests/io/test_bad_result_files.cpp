@@ -121,7 +121,8 @@ TEST_CASE("bad bytes: empty, random, the signature alone, truncated anywhere", "
     const fs::path p = dir.path() / ("cut-" + std::to_string(length) + ".h5");
     writeBytes(p, whole.substr(0, length));
     const std::string message = refusal(p);
-    CHECK((message.find("not an HDF5 file") != std::string::npos || message.find("truncated or damaged") != std::string::npos));
+    CHECK((message.find("not an HDF5 file") != std::string::npos ||
+           message.find("truncated or damaged") != std::string::npos));
     ++cuts;
   }
   CHECK(cuts == 9);
@@ -139,7 +140,8 @@ TEST_CASE("HDF5 files of another kind", "[io][bad-files]") {
     H5::H5File f((dir.path() / "data.h5").string(), H5F_ACC_TRUNC);
     const hsize_t n = 10;
     const std::vector<double> v(n, 1.0);
-    f.createDataSet("/trajectory", H5::PredType::IEEE_F64LE, H5::DataSpace(1, &n)).write(v.data(), H5::PredType::NATIVE_DOUBLE);
+    f.createDataSet("/trajectory", H5::PredType::IEEE_F64LE, H5::DataSpace(1, &n))
+        .write(v.data(), H5::PredType::NATIVE_DOUBLE);
   }
   const std::string data = refusal(dir.path() / "data.h5");
   CHECK_THAT(data, Contains("not a dcgplan result file (no root attribute 'format')"));
@@ -149,7 +151,8 @@ TEST_CASE("HDF5 files of another kind", "[io][bad-files]") {
   CHECK_THAT(refusal(int_format), Contains("attribute 'format'"));
   commandsRefuse(int_format, refusal(int_format));
 
-  const fs::path no_version = tampered(dir, "no-version", [](H5::H5File& f) { f.openGroup("/").removeAttr("format_version"); });
+  const fs::path no_version =
+      tampered(dir, "no-version", [](H5::H5File& f) { f.openGroup("/").removeAttr("format_version"); });
   CHECK_THAT(refusal(no_version), Contains("format_version"));
 }
 
@@ -167,9 +170,16 @@ TEST_CASE("missing, mistyped and misshapen parts are named", "[io][bad-files]") 
       {"no-modes-face", "/modes/face", [](H5::H5File& f) { f.unlink("/modes/face"); }},
       {"no-status", "status", [](H5::H5File& f) { f.openGroup("/result").removeAttr("status"); }},
       {"q-strings", "/trajectory/q", [](H5::H5File& f) { replaceWithStrings(f, "/trajectory/q"); }},
-      {"t-2d", "/trajectory/t", [](H5::H5File& f) { replaceWithDoubles(f, "/trajectory/t", {4, 2}); }},
-      {"q-columns", "/trajectory/q", [](H5::H5File& f) { replaceWithDoubles(f, "/trajectory/q", {5, 3}); }},
-      {"q-rows", "/trajectory/q", [](H5::H5File& f) {
+      {"t-2d", "/trajectory/t",
+       [](H5::H5File& f) {
+         replaceWithDoubles(f, "/trajectory/t", {4, 2});
+       }},
+      {"q-columns", "/trajectory/q",
+       [](H5::H5File& f) {
+         replaceWithDoubles(f, "/trajectory/q", {5, 3});
+       }},
+      {"q-rows", "/trajectory/q",
+       [](H5::H5File& f) {
          const hsize_t rows = 3;
          const auto J = static_cast<hsize_t>(clean().trajectory.joint_names.size());
          replaceWithDoubles(f, "/trajectory/q", {rows, J});
@@ -177,12 +187,14 @@ TEST_CASE("missing, mistyped and misshapen parts are named", "[io][bad-files]") 
       {"mode-strings", "/trajectory/mode", [](H5::H5File& f) { replaceWithStrings(f, "/trajectory/mode"); }},
       {"status-int", "status", [](H5::H5File& f) { replaceAttrWithInt(f, "/result", "status"); }},
       {"names-int", "names", [](H5::H5File& f) { replaceAttrWithInt(f, "/world/robots", "names"); }},
-      {"pose-short", "base_pose", [](H5::H5File& f) {
+      {"pose-short", "base_pose",
+       [](H5::H5File& f) {
          H5::Group g = f.openGroup("/world/robots/A");
          g.removeAttr("base_pose");
          const hsize_t n = 3;
          const double v[3] = {0, 0, 0};
-         g.createAttribute("base_pose", H5::PredType::IEEE_F64LE, H5::DataSpace(1, &n)).write(H5::PredType::NATIVE_DOUBLE, v);
+         g.createAttribute("base_pose", H5::PredType::IEEE_F64LE, H5::DataSpace(1, &n))
+             .write(H5::PredType::NATIVE_DOUBLE, v);
        }},
       {"adjacency-strings", "/modes/adjacency", [](H5::H5File& f) { replaceWithStrings(f, "/modes/adjacency"); }},
       {"progress-length", "/progress", [](H5::H5File& f) { replaceWithDoubles(f, "/progress/t_wall", {7}); }},

@@ -1,6 +1,6 @@
 // `dcgplan info`: runs the built program on result files written by the library.
-#include "temp_dir.hpp"
 #include <unistd.h>
+#include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -14,7 +14,6 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
-
 
 // Splits one CSV line (fields may be quoted, with "" for a quote).
 std::vector<std::string> splitCsv(const std::string& line) {
@@ -81,11 +80,29 @@ ResultFile solvedResult() {
   return r;
 }
 
-const std::vector<std::string> kColumns = {
-    "scenario",     "seed",        "threads",   "status",       "planning_time_s",  "execution_time_s",
-    "first_solution_time_s", "iterations", "tree_nodes", "controllers_simulated", "control_steps", "qp_solves",
-    "qp_time_s",    "distance_queries", "plan_controllers", "dcgplan_version", "file",
-    "first_execution_time_s", "route_bound_s", "max_torque_ratio", "dcgplan_commit", "preset", "settings"};
+const std::vector<std::string> kColumns = {"scenario",
+                                           "seed",
+                                           "threads",
+                                           "status",
+                                           "planning_time_s",
+                                           "execution_time_s",
+                                           "first_solution_time_s",
+                                           "iterations",
+                                           "tree_nodes",
+                                           "controllers_simulated",
+                                           "control_steps",
+                                           "qp_solves",
+                                           "qp_time_s",
+                                           "distance_queries",
+                                           "plan_controllers",
+                                           "dcgplan_version",
+                                           "file",
+                                           "first_execution_time_s",
+                                           "route_bound_s",
+                                           "max_torque_ratio",
+                                           "dcgplan_commit",
+                                           "preset",
+                                           "settings"};
 
 }  // namespace
 

@@ -1,14 +1,14 @@
 // Result file (docs/result-format.md): field-by-field round trip, the layout as seen by the plain HDF5 C
 // API (names, types, `columns` attributes), empty datasets, the atomic write and reader errors.
-#include "temp_dir.hpp"
 #include <H5Cpp.h>
 #include <hdf5.h>
 #include <unistd.h>
+#include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -45,7 +45,8 @@ void requireSameVector(const V& a, const V& b, const std::string& what) {
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < static_cast<std::size_t>(a.size()); ++i) {
     INFO(what << "[" << i << "]");
-    REQUIRE(same(static_cast<double>(a[static_cast<Eigen::Index>(i)]), static_cast<double>(b[static_cast<Eigen::Index>(i)])));
+    REQUIRE(same(static_cast<double>(a[static_cast<Eigen::Index>(i)]),
+                 static_cast<double>(b[static_cast<Eigen::Index>(i)])));
   }
 }
 template <class T>
@@ -54,8 +55,10 @@ void requireSameStd(const std::vector<T>& a, const std::vector<T>& b, const std:
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     INFO(what << "[" << i << "]");
-    if constexpr (std::is_floating_point_v<T>) REQUIRE(same(a[i], b[i]));
-    else REQUIRE(a[i] == b[i]);
+    if constexpr (std::is_floating_point_v<T>)
+      REQUIRE(same(a[i], b[i]));
+    else
+      REQUIRE(a[i] == b[i]);
   }
 }
 
@@ -261,8 +264,7 @@ herr_t visit(hid_t root, const char* name, const H5O_info_t* info, void* data) {
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space, dims, nullptr);
   const hid_t type = H5Dget_type(ds);
-  if (H5Tget_class(type) == H5T_STRING &&
-      (H5Tis_variable_str(type) <= 0 || H5Tget_cset(type) != H5T_CSET_UTF8))
+  if (H5Tget_class(type) == H5T_STRING && (H5Tis_variable_str(type) <= 0 || H5Tget_cset(type) != H5T_CSET_UTF8))
     ins.problems.push_back(path + ": string dataset is not variable-length UTF-8");
   if (rank == 2) {
     if (H5Aexists(ds, "columns") <= 0) {
@@ -274,7 +276,9 @@ herr_t visit(hid_t root, const char* name, const H5O_info_t* info, void* data) {
       hsize_t n = 0;
       if (H5Sget_simple_extent_ndims(aspace) != 1) ins.problems.push_back(path + ": 'columns' is not 1-D");
       H5Sget_simple_extent_dims(aspace, &n, nullptr);
-      if (n != dims[1]) ins.problems.push_back(path + ": 'columns' has " + std::to_string(n) + " names for " + std::to_string(dims[1]) + " columns");
+      if (n != dims[1])
+        ins.problems.push_back(path + ": 'columns' has " + std::to_string(n) + " names for " + std::to_string(dims[1]) +
+                               " columns");
       if (H5Tget_class(atype) != H5T_STRING || H5Tis_variable_str(atype) <= 0 || H5Tget_cset(atype) != H5T_CSET_UTF8)
         ins.problems.push_back(path + ": 'columns' is not a list of variable-length UTF-8 strings");
       H5Tclose(atype);
@@ -391,7 +395,8 @@ TEST_CASE("skeleton: a mesh obstacle is stored as scaled vertices and triangles"
   for (std::size_t p = 0; (p = yaml.find(relative, p)) != std::string::npos; p += urdf.size())
     yaml.replace(p, relative.size(), "urdf: " + urdf);
   const std::string obstacles =
-      "obstacles:\n  - name: rock\n    pose: {position: [0.0, -0.4, 0.0]}\n    mesh: {file: rock.obj, scale: [0.1, 0.2, 0.3]}\n";
+      "obstacles:\n  - name: rock\n    pose: {position: [0.0, -0.4, 0.0]}\n    mesh: {file: rock.obj, scale: [0.1, "
+      "0.2, 0.3]}\n";
   const std::size_t at = yaml.find("obstacles: []\n");
   REQUIRE(at != std::string::npos);
   yaml.replace(at, 14, obstacles);
@@ -434,18 +439,43 @@ TEST_CASE("layout: names, types and columns as docs/result-format.md says (plain
   CHECK(ins.problems.empty());
   for (const char* g : {"/world", "/world/robots", "/world/robots/A", "/world/robots/B", "/world/object", "/world/goal",
                         "/world/surfaces", "/world/surfaces/table", "/world/surfaces/belt", "/world/obstacles",
-                        "/world/obstacles/lower_wall", "/world/obstacles/tetra", "/modes", "/result", "/trajectory", "/plan",
-                        "/tree", "/progress"}) {
+                        "/world/obstacles/lower_wall", "/world/obstacles/tetra", "/modes", "/result", "/trajectory",
+                        "/plan", "/tree", "/progress"}) {
     INFO(g);
     CHECK(ins.groups.count(g) == 1);
   }
-  for (const char* d : {"/scenario", "/world/robots/A/urdf", "/world/robots/B/urdf", "/world/obstacles/tetra/vertices",
-                        "/world/obstacles/tetra/faces", "/modes/name", "/modes/support", "/modes/face", "/modes/adjacency",
-                        "/result/outcome_names", "/result/outcome_counts", "/trajectory/t", "/trajectory/q",
-                        "/trajectory/qd", "/trajectory/u", "/trajectory/object_pose", "/trajectory/object_twist",
-                        "/trajectory/mode", "/plan/kind", "/plan/from_mode", "/plan/to_mode", "/plan/t_start",
-                        "/plan/t_end", "/plan/target_q", "/tree/parent", "/tree/mode", "/tree/t", "/tree/q",
-                        "/tree/object_pose", "/progress/t_wall", "/progress/tree_nodes", "/progress/best_execution_time"}) {
+  for (const char* d : {"/scenario",
+                        "/world/robots/A/urdf",
+                        "/world/robots/B/urdf",
+                        "/world/obstacles/tetra/vertices",
+                        "/world/obstacles/tetra/faces",
+                        "/modes/name",
+                        "/modes/support",
+                        "/modes/face",
+                        "/modes/adjacency",
+                        "/result/outcome_names",
+                        "/result/outcome_counts",
+                        "/trajectory/t",
+                        "/trajectory/q",
+                        "/trajectory/qd",
+                        "/trajectory/u",
+                        "/trajectory/object_pose",
+                        "/trajectory/object_twist",
+                        "/trajectory/mode",
+                        "/plan/kind",
+                        "/plan/from_mode",
+                        "/plan/to_mode",
+                        "/plan/t_start",
+                        "/plan/t_end",
+                        "/plan/target_q",
+                        "/tree/parent",
+                        "/tree/mode",
+                        "/tree/t",
+                        "/tree/q",
+                        "/tree/object_pose",
+                        "/progress/t_wall",
+                        "/progress/tree_nodes",
+                        "/progress/best_execution_time"}) {
     INFO(d);
     CHECK(ins.datasets.count(d) == 1);
   }
@@ -489,7 +519,8 @@ TEST_CASE("layout: names, types and columns as docs/result-format.md says (plain
     INFO(name);
     CHECK(attrInfo(file, "/result", name).cls == H5T_FLOAT);
   }
-  for (const char* name : {"iterations", "tree_nodes", "controllers_simulated", "control_steps", "qp_solves", "distance_queries"}) {
+  for (const char* name :
+       {"iterations", "tree_nodes", "controllers_simulated", "control_steps", "qp_solves", "distance_queries"}) {
     INFO(name);
     CHECK(attrInfo(file, "/result", name).cls == H5T_INTEGER);
   }
@@ -657,7 +688,8 @@ TEST_CASE("reader: clear errors for missing, non-HDF5 and foreign files", "[io]"
     H5::Group root = f.openGroup("/");
     root.removeAttr("format_version");
     const int v = 2;
-    root.createAttribute("format_version", H5::PredType::STD_I32LE, H5::DataSpace(H5S_SCALAR)).write(H5::PredType::NATIVE_INT, &v);
+    root.createAttribute("format_version", H5::PredType::STD_I32LE, H5::DataSpace(H5S_SCALAR))
+        .write(H5::PredType::NATIVE_INT, &v);
   }
   CHECK_THAT(message(dir.path() / "newer.h5"), Catch::Contains("format_version 2"));
 }
@@ -675,7 +707,7 @@ TEST_CASE("h5py reads the file without dcgplan", "[io][python]") {
   failed.result.status = "time_limit";
   writeResultFile(dir.path() / "failed.h5", failed);
   const std::string script = std::string(DCGPLAN_SOURCE_DIR) + "/tests/io/read_with_h5py.py";
-  const std::string command = kPython + " " + script + " " + (dir.path() / "full.h5").string() + " " +
-                              (dir.path() / "failed.h5").string();
+  const std::string command =
+      kPython + " " + script + " " + (dir.path() / "full.h5").string() + " " + (dir.path() / "failed.h5").string();
   CHECK(std::system(command.c_str()) == 0);
 }

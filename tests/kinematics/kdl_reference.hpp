@@ -74,7 +74,8 @@ inline KdlComparison compareWithKdl(const std::string& urdf_xml, const Kinematic
       const Pose& ours = data.link_pose[static_cast<std::size_t>(l)];
       for (int r = 0; r < 3; ++r) {
         result.position = std::max(result.position, std::abs(ours.translation()[r] - frame.p(r)));
-        for (int c = 0; c < 3; ++c) result.rotation = std::max(result.rotation, std::abs(ours.linear()(r, c) - frame.M(r, c)));
+        for (int c = 0; c < 3; ++c)
+          result.rotation = std::max(result.rotation, std::abs(ours.linear()(r, c) - frame.M(r, c)));
       }
       if (jac_solver.JntToJac(q_kdl, jac_kdl, name) < 0) throw std::runtime_error("KDL Jacobian failed for " + name);
       // Our column k sums multiplier * (KDL column) over the joints driven by coordinate k.
@@ -82,7 +83,8 @@ inline KdlComparison compareWithKdl(const std::string& urdf_xml, const Kinematic
       for (unsigned int i = 0; i < nj; ++i) {
         const Joint& joint = model.joint(kdl_joint[i]);
         if (joint.q_index < 0) continue;
-        for (int r = 0; r < 6; ++r) expected(r, joint.q_index) += joint.multiplier * jac_kdl(static_cast<unsigned int>(r), i);
+        for (int r = 0; r < 6; ++r)
+          expected(r, joint.q_index) += joint.multiplier * jac_kdl(static_cast<unsigned int>(r), i);
       }
       pointJacobian(model, data, l, Eigen::Vector3d::Zero(), PointFrame::kLink, J);
       result.jacobian = std::max(result.jacobian, (J - expected).cwiseAbs().maxCoeff());

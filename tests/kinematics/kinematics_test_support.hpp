@@ -6,9 +6,9 @@
 #include <random>
 #include <string>
 
+#include "arm_urdf.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
-#include "arm_urdf.hpp"
 
 namespace dcgplan::kinematics::test {
 
@@ -40,7 +40,8 @@ inline Eigen::VectorXd randomVelocity(const KinematicModel& model, std::mt19937&
 }
 
 // World pose of `link` at q (base identity unless given).
-inline Pose linkPose(const KinematicModel& model, int link, const Eigen::VectorXd& q, const Pose& base = Pose::Identity()) {
+inline Pose linkPose(const KinematicModel& model, int link, const Eigen::VectorXd& q,
+                     const Pose& base = Pose::Identity()) {
   KinematicData data(model);
   forwardKinematics(model, data, q, base);
   return data.link_pose[static_cast<std::size_t>(link)];
@@ -100,7 +101,8 @@ struct DerivativeErrors {
   double velocity = 0.0;  // |pointVelocity - J qd|
 };
 
-inline DerivativeErrors checkDerivatives(const KinematicModel& model, std::mt19937& rng, int samples, const Pose& base) {
+inline DerivativeErrors checkDerivatives(const KinematicModel& model, std::mt19937& rng, int samples,
+                                         const Pose& base) {
   DerivativeErrors worst;
   KinematicData data(model);
   Matrix6Xd J(6, model.nq());
@@ -112,9 +114,11 @@ inline DerivativeErrors checkDerivatives(const KinematicModel& model, std::mt199
     for (int link = 0; link < model.numLinks(); ++link) {
       for (const Eigen::Vector3d& p : offsets) {
         pointJacobian(model, data, link, p, PointFrame::kLink, J);
-        worst.jacobian = std::max(worst.jacobian, (J - numericalJacobian(model, link, p, q, base)).cwiseAbs().maxCoeff());
+        worst.jacobian =
+            std::max(worst.jacobian, (J - numericalJacobian(model, link, p, q, base)).cwiseAbs().maxCoeff());
         const Vector6d bias = pointBiasAcceleration(model, data, link, p, PointFrame::kLink);
-        worst.bias = std::max(worst.bias, (bias - numericalBiasAcceleration(model, link, p, q, qd, base)).cwiseAbs().maxCoeff());
+        worst.bias =
+            std::max(worst.bias, (bias - numericalBiasAcceleration(model, link, p, q, qd, base)).cwiseAbs().maxCoeff());
         const Vector6d twist = pointVelocity(model, data, link, p, PointFrame::kLink);
         worst.velocity = std::max(worst.velocity, (twist - J * qd).cwiseAbs().maxCoeff());
       }

@@ -3,13 +3,13 @@
 // skew axis, revolute about a skew axis, fixed, two mimic joints (prismatic and revolute) and a
 // second branch from the root. Sibling joints appear in the file out of name order on purpose.
 
-#include "temp_dir.hpp"
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include "temp_dir.hpp"
 
 namespace dcgplan::kinematics::test {
 
@@ -22,7 +22,8 @@ inline std::string syntheticUrdf(const std::string& camera_collision = "") {
   <joint name="z_camera_mount" type="fixed">
     <parent link="base"/><child link="camera"/><origin xyz="0.3 0 0.5" rpy="0 0.5 3.0"/>
   </joint>
-  <link name="camera">)" + camera_collision + R"(</link>
+  <link name="camera">)" +
+         camera_collision + R"(</link>
   <joint name="a_turn" type="continuous">
     <parent link="base"/><child link="turntable"/><origin xyz="0 0 0.1" rpy="0.1 0.2 0.3"/>
     <axis xyz="0 0 1"/>
@@ -71,8 +72,6 @@ inline std::string syntheticUrdf(const std::string& camera_collision = "") {
 )";
 }
 
-
-
 // Sets an environment variable for the scope, restoring the previous value afterwards.
 class ScopedEnv {
  public:
@@ -81,8 +80,10 @@ class ScopedEnv {
     setenv(name, value.c_str(), 1);
   }
   ~ScopedEnv() {
-    if (old_) setenv(name_, old_->c_str(), 1);
-    else unsetenv(name_);
+    if (old_)
+      setenv(name_, old_->c_str(), 1);
+    else
+      unsetenv(name_);
   }
   ScopedEnv(const ScopedEnv&) = delete;
   ScopedEnv& operator=(const ScopedEnv&) = delete;

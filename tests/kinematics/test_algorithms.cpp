@@ -156,7 +156,9 @@ TEST_CASE("threads share one model, each with its own data", "[kinematics][threa
   for (int t = 0; t < kThreads; ++t) workload(static_cast<std::uint32_t>(100 + t), serial[static_cast<std::size_t>(t)]);
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t)
-    threads.emplace_back(workload, static_cast<std::uint32_t>(100 + t), std::ref(parallel[static_cast<std::size_t>(t)]));
+    threads.emplace_back(workload, static_cast<std::uint32_t>(100 + t),
+                         std::ref(parallel[static_cast<std::size_t>(t)]));
   for (std::thread& t : threads) t.join();
-  for (int t = 0; t < kThreads; ++t) CHECK(serial[static_cast<std::size_t>(t)] == parallel[static_cast<std::size_t>(t)]);
+  for (int t = 0; t < kThreads; ++t)
+    CHECK(serial[static_cast<std::size_t>(t)] == parallel[static_cast<std::size_t>(t)]);
 }

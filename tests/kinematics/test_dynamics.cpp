@@ -2,11 +2,11 @@
 // ChainDynParam and ChainIdSolver_RNE on the chain from the root to the tool (side branches such as
 // fingers stripped from the URDF, as a KDL chain has none), TreeIdSolver_RNE on the whole tree, and
 // a held payload against KDL given the payload as one more link.
+#include <tinyxml2.h>
 #include <catch2/catch.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
-#include <tinyxml2.h>
 
 #include <set>
 
@@ -126,7 +126,8 @@ Errors compareChain(const std::string& urdf_xml, const std::string& tip, const M
     massMatrix(model, kin, data);
     e.largest_inertia = std::max(e.largest_inertia, data.mass_matrix.cwiseAbs().maxCoeff());
     e.largest_tau = std::max(e.largest_tau, tau.data.cwiseAbs().maxCoeff());
-    e.mass_matrix = std::max(e.mass_matrix, (data.mass_matrix - map.T.transpose() * m_kdl.data * map.T).cwiseAbs().maxCoeff());
+    e.mass_matrix =
+        std::max(e.mass_matrix, (data.mass_matrix - map.T.transpose() * m_kdl.data * map.T).cwiseAbs().maxCoeff());
     biasTorques(model, kin, data);
     e.bias = std::max(e.bias, (data.tau - map.T.transpose() * (coriolis.data + g.data)).cwiseAbs().maxCoeff());
     inverseDynamics(model, kin, data, qdd);
@@ -144,9 +145,11 @@ Errors compareTree(const std::string& urdf_xml, const ModelOptions& options, int
   std::vector<std::string> kdl_names(tree.getNrOfJoints());
   for (const auto& [name, element] : tree.getSegments()) {
     const KDL::Segment& segment = GetTreeElementSegment(element);
-    if (segment.getJoint().getType() != KDL::Joint::None) kdl_names.at(GetTreeElementQNr(element)) = segment.getJoint().getName();
+    if (segment.getJoint().getType() != KDL::Joint::None)
+      kdl_names.at(GetTreeElementQNr(element)) = segment.getJoint().getName();
   }
-  const KinematicModel model = KinematicModel::fromUrdfString(our_urdf_xml.empty() ? urdf_xml : our_urdf_xml, ".", options);
+  const KinematicModel model =
+      KinematicModel::fromUrdfString(our_urdf_xml.empty() ? urdf_xml : our_urdf_xml, ".", options);
   const JointMap map = mapJoints(model, kdl_names);
   const Payload* carried = payload.link >= 0 ? &payload : nullptr;
   KDL::TreeIdSolver_RNE rne(tree, KDL::Vector(0, 0, -9.81));
@@ -175,7 +178,8 @@ Errors compareTree(const std::string& urdf_xml, const ModelOptions& options, int
       m_kdl.col(k) = column.data;
     }
     massMatrix(model, kin, data, carried);
-    e.mass_matrix = std::max(e.mass_matrix, (data.mass_matrix - map.T.transpose() * m_kdl * map.T).cwiseAbs().maxCoeff());
+    e.mass_matrix =
+        std::max(e.mass_matrix, (data.mass_matrix - map.T.transpose() * m_kdl * map.T).cwiseAbs().maxCoeff());
   }
   return e;
 }
@@ -208,8 +212,9 @@ TEST_CASE("a held payload is the same as one more link for KDL", "[kinematics][k
   payload.link = KinematicModel::fromUrdfString(urdf, ".").linkIndex("tool");
   const double side2 = 0.06 * 0.06, mass = 0.3;
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  payload.inertial = Inertial{mass, Eigen::Vector3d(0.01, -0.02, 0.005),
-                              rotation * Eigen::Vector3d(0.8, 1.0, 1.3).asDiagonal() * (mass * side2 / 6.0) * rotation.transpose()};
+  payload.inertial =
+      Inertial{mass, Eigen::Vector3d(0.01, -0.02, 0.005),
+               rotation * Eigen::Vector3d(0.8, 1.0, 1.3).asDiagonal() * (mass * side2 / 6.0) * rotation.transpose()};
   const Eigen::Matrix3d& i = payload.inertial.inertia;
   std::ostringstream link;
   link.precision(17);
@@ -232,7 +237,8 @@ TEST_CASE("a held payload is the same as one more link for KDL", "[kinematics][k
 }
 
 #ifdef DCGPLAN_TEST_ROBOTS
-TEST_CASE("the Panda's mass matrix and torques agree with KDL at 100 random states", "[kinematics][kdl][dynamics][robots]") {
+TEST_CASE("the Panda's mass matrix and torques agree with KDL at 100 random states",
+          "[kinematics][kdl][dynamics][robots]") {
   const std::string urdf = readText(pandaUrdf());
   ModelOptions options;
   options.package_paths = {DCGPLAN_ROBOTS_DIR};

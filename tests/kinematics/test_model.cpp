@@ -206,10 +206,13 @@ TEST_CASE("mesh URIs: package:// through the search path, file:// and relative p
   tmp.write("other/my_pkg/README", "");  // a second my_pkg without the mesh
   tmp.write("robot/meshes/local.stl", "solid y\nendsolid y\n");
   const std::filesystem::path expected = tmp.path() / "ws/src/my_pkg/meshes/part.stl";
-  const std::string mesh = R"(<collision><geometry><mesh filename="package://my_pkg/meshes/part.stl" scale="1 2 3"/></geometry></collision>)";
+  const std::string mesh =
+      R"(<collision><geometry><mesh filename="package://my_pkg/meshes/part.stl" scale="1 2 3"/></geometry></collision>)";
   const std::filesystem::path urdf = tmp.write("robot/robot.urdf", syntheticUrdf(mesh));
 
-  auto meshOf = [](const KinematicModel& m) { return std::get<Mesh>(m.link(m.linkIndex("camera")).collisions.at(0).geometry); };
+  auto meshOf = [](const KinematicModel& m) {
+    return std::get<Mesh>(m.link(m.linkIndex("camera")).collisions.at(0).geometry);
+  };
 
   SECTION("a folder that contains the package") {
     ModelOptions options;
@@ -244,9 +247,9 @@ TEST_CASE("mesh URIs: package:// through the search path, file:// and relative p
                             Contains("package 'my_pkg' not found"));
   }
   SECTION("relative, file:// relative and file:// absolute paths") {
-    for (const std::string& uri : {std::string("meshes/local.stl"), std::string("file://meshes/local.stl"),
-                                  "file://" + (tmp.path() / "robot/meshes/local.stl").string(),
-                                  std::string("./meshes/../meshes/local.stl")}) {
+    for (const std::string& uri :
+         {std::string("meshes/local.stl"), std::string("file://meshes/local.stl"),
+          "file://" + (tmp.path() / "robot/meshes/local.stl").string(), std::string("./meshes/../meshes/local.stl")}) {
       const std::string c = "<collision><geometry><mesh filename=\"" + uri + "\"/></geometry></collision>";
       const std::filesystem::path u = tmp.write("robot/r.urdf", syntheticUrdf(c));
       const Mesh m = meshOf(KinematicModel::fromUrdfFile(u));
@@ -325,7 +328,8 @@ TEST_CASE("a problem in a URDF is reported at its line and column", "[kinematics
     return head + "  <joint name=\"j\" type=\"" + type + "\">\n    <parent link=\"a\"/>\n    <child link=\"" + child +
            "\"/>\n" + body + "  </joint>\n</robot>\n";
   };
-  const std::string axis = "    <axis xyz=\"0 0 1\"/>\n", limit = "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n";
+  const std::string axis = "    <axis xyz=\"0 0 1\"/>\n",
+                    limit = "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n";
   SECTION("an XML syntax error: where the parser stopped") {
     const Diagnostic d = diagnosticFor(head + "  <joint name=\"j\" type=\"revolute\">\n    <parent link=\"a\"/>\n");
     CHECK_THAT(d.message, Contains("not a valid URDF"));
@@ -343,10 +347,12 @@ TEST_CASE("a problem in a URDF is reported at its line and column", "[kinematics
   SECTION("our own messages: the joint or link they name") {
     CHECK(at(diagnosticFor(joint("floating", "b", ""))) == "5:3");
     CHECK(at(diagnosticFor(joint("prismatic", "b", "    <axis xyz=\"0 0 0\"/>\n" + limit))) == "8:5");
-    const std::string mesh = head + "  <link name=\"c\">\n    <collision>\n      <geometry>\n"
-                                    "        <mesh filename=\"meshes/missing.stl\"/>\n      </geometry>\n    </collision>\n"
-                                    "  </link>\n  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n"
-                                    "  <joint name=\"k\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n</robot>\n";
+    const std::string mesh =
+        head +
+        "  <link name=\"c\">\n    <collision>\n      <geometry>\n"
+        "        <mesh filename=\"meshes/missing.stl\"/>\n      </geometry>\n    </collision>\n"
+        "  </link>\n  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n"
+        "  <joint name=\"k\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n</robot>\n";
     const Diagnostic d = diagnosticFor(mesh);
     CHECK_THAT(d.message, Contains("meshes/missing.stl"));
     CHECK(at(d) == "8:9");  // the <mesh> element

@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -39,7 +38,8 @@ void checkJson(const Run& run, const KinematicModel& model, const std::string& t
   const int link = model.linkIndex(tip);
   const Pose& pose = data.link_pose[static_cast<std::size_t>(link)];
   REQUIRE(j["position"].size() == 3);
-  for (int i = 0; i < 3; ++i) CHECK(j["position"][static_cast<std::size_t>(i)].get<double>() == Approx(pose.translation()[i]).margin(1e-14));
+  for (int i = 0; i < 3; ++i)
+    CHECK(j["position"][static_cast<std::size_t>(i)].get<double>() == Approx(pose.translation()[i]).margin(1e-14));
   const auto& qj = j["quaternion_wxyz"];
   REQUIRE(qj.size() == 4);
   const Eigen::Quaterniond quat(qj[0].get<double>(), qj[1].get<double>(), qj[2].get<double>(), qj[3].get<double>());
@@ -81,7 +81,8 @@ TEST_CASE("dcgplan robot says when a URDF has no inertials", "[kinematics][cli]"
   TempDir tmp;
   std::ifstream in(armUrdf());
   std::string urdf{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  for (std::size_t at; (at = urdf.find("<inertial>")) != std::string::npos;) urdf.erase(at, urdf.find("</inertial>", at) + 11 - at);
+  for (std::size_t at; (at = urdf.find("<inertial>")) != std::string::npos;)
+    urdf.erase(at, urdf.find("</inertial>", at) + 11 - at);
   const std::filesystem::path file = tmp.path() / "massless.urdf";
   std::ofstream(file) << urdf;
   const Run run = runDcgplan({"robot", file.string()});

@@ -43,7 +43,9 @@ TEST_CASE("Panda: package:// meshes resolve, limits and mimic fingers as in the 
   CHECK(model.name() == "panda");
   CHECK(checkMeshes(model) == 9);  // link0..7 and the hand; the fingers are boxes
   const Mesh& hand = std::get<Mesh>(model.link(model.linkIndex("panda_hand")).collisions.at(0).geometry);
-  CHECK(hand.path == std::filesystem::path(robotsPath("example-robot-data/robots/panda_description/meshes/collision/hand.stl")).lexically_normal());
+  CHECK(hand.path ==
+        std::filesystem::path(robotsPath("example-robot-data/robots/panda_description/meshes/collision/hand.stl"))
+            .lexically_normal());
   CHECK(model.link(model.linkIndex("panda_leftfinger")).collisions.size() == 4);
 
   // 7 arm joints + finger joint 1; finger joint 2 mimics it.

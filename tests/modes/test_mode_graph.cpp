@@ -47,8 +47,8 @@ TEST_CASE("benchmark 1 has 24 modes and 150 edges") {
     CHECK_FALSE(graph.adjacent(a, a));
     for (int b = 0; b < graph.numModes(); ++b) {
       CHECK(graph.adjacent(a, b) == graph.adjacent(b, a));
-      const bool expected = graph.mode(a).support != graph.mode(b).support &&
-                            (graph.isGrasp(a) || graph.isGrasp(b)) && graph.mode(a).face != graph.mode(b).face;
+      const bool expected = graph.mode(a).support != graph.mode(b).support && (graph.isGrasp(a) || graph.isGrasp(b)) &&
+                            graph.mode(a).face != graph.mode(b).face;
       CHECK(graph.adjacent(a, b) == expected);
     }
     // Surface modes: 2 grippers x 5 faces; grasp modes: 3 other supports x 5 faces.
@@ -93,8 +93,10 @@ TEST_CASE("the DOT export has one node per mode and one line per edge") {
 
 TEST_CASE("a mode's surface or robot is the support's own index, whatever order the supports come in") {
   // Grippers listed before surfaces, and indices that are not positions in the list.
-  const ModeGraph graph({{"B", SupportKind::kGripper, 1}, {"belt", SupportKind::kSurface, 1},
-                         {"A", SupportKind::kGripper, 0}, {"table", SupportKind::kSurface, 0}});
+  const ModeGraph graph({{"B", SupportKind::kGripper, 1},
+                         {"belt", SupportKind::kSurface, 1},
+                         {"A", SupportKind::kGripper, 0},
+                         {"table", SupportKind::kSurface, 0}});
   const int held_by_b = graph.find("B", 4), on_belt = graph.find("belt", 5), on_table = graph.find("table", 0);
   CHECK(graph.robotOf(held_by_b) == 1);
   CHECK(graph.surfaceOf(held_by_b) == -1);
@@ -107,7 +109,9 @@ TEST_CASE("a mode's surface or robot is the support's own index, whatever order 
   const ModeGraph built = buildModeGraph(scenario);
   for (int m = 0; m < built.numModes(); ++m) {
     const Support& support = built.supportOf(m);
-    if (built.isGrasp(m)) CHECK(scenario.robots[static_cast<std::size_t>(built.robotOf(m))].name == support.name);
-    else CHECK(scenario.surfaces[static_cast<std::size_t>(built.surfaceOf(m))].name == support.name);
+    if (built.isGrasp(m))
+      CHECK(scenario.robots[static_cast<std::size_t>(built.robotOf(m))].name == support.name);
+    else
+      CHECK(scenario.surfaces[static_cast<std::size_t>(built.surfaceOf(m))].name == support.name);
   }
 }

@@ -1,16 +1,16 @@
 #pragma once
 // What the planning tests share: scenarios, options, a planner's outcome as the result file
 // holds it, and the checks every reported plan must pass whichever planner found it.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 
-#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
-#include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/run/solution_check.hpp"
+#include "dcgplan/scenario/loader.hpp"
 #include "dcgplan/verify/verify.hpp"
 
 namespace dcgplan::testing {
@@ -65,7 +65,6 @@ inline void ignoreLidInBarriers(control::System& system) {
   system.ignoreInBarriersForTesting(through_lid);
 }
 
-
 // A solved outcome is a well-formed plan: it starts at the scenario's start, advances by dt,
 // ends resting in the goal region, its modes and controllers chain up along the mode graph, and
 // its statistics add up.
@@ -119,11 +118,13 @@ inline void checkSolvedPlan(const Recorded& out, const control::System& system) 
   for (Eigen::Index k = 0; k < st.mode_pair_outcomes.cols(); ++k)
     CHECK(st.mode_pair_outcomes.col(k).cast<std::int64_t>().sum() == st.outcome_counts[static_cast<std::size_t>(k)]);
   for (std::size_t i = 0; i < st.mode_pair_from.size(); ++i)
-    CHECK((st.mode_pair_from[i] == st.mode_pair_to[i] || system.graph().adjacent(st.mode_pair_from[i], st.mode_pair_to[i])));
+    CHECK((st.mode_pair_from[i] == st.mode_pair_to[i] ||
+           system.graph().adjacent(st.mode_pair_from[i], st.mode_pair_to[i])));
   CHECK(out.statistics.qp_solves == out.statistics.control_steps);
   CHECK(out.statistics.tree_nodes >= static_cast<std::int64_t>(p.kind.size()) + 1);
   CHECK(out.statistics.first_solution_time_s <= out.statistics.planning_time_s + 1e-9);
-  CHECK(out.statistics.execution_time_s <= out.statistics.first_execution_time_s);  // shortcuts and optimisation only improve
+  CHECK(out.statistics.execution_time_s <=
+        out.statistics.first_execution_time_s);  // shortcuts and optimisation only improve
 }
 
 // A solved outcome's trajectory passes the verifier.

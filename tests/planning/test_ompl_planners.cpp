@@ -1,7 +1,7 @@
 // OMPL's control-based planners behind the Planner interface, on the small problems of the dcg
 // search's tests: the same controllers, the same checks, the same result data.
-#include <catch2/catch.hpp>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -52,7 +52,8 @@ void solvesOneArm(const std::string& name) {
   const Recorded out = plannedWith(name, system, options(1, 1, 60.0));
   checkSolvedPlan(out, system);
   checkVerifies(out, system);
-  CHECK(out.statistics.iterations >= out.statistics.controllers_simulated);  // a draw without a target simulates nothing
+  CHECK(out.statistics.iterations >=
+        out.statistics.controllers_simulated);  // a draw without a target simulates nothing
   CHECK(out.statistics.random_targets_sampled >= 0);
   CHECK(!out.progress.t_wall.empty());
 }
@@ -152,7 +153,8 @@ TEST_CASE("OMPL planners' parameters: listed with their defaults, set by name, w
   o.parameters = {{"selection_radius", "wide"}};
   CHECK_THROWS_AS(planning::findPlanner("ompl-sst")->make(system, o), std::invalid_argument);
   o.parameters = {{"no_such_parameter", "1"}};
-  CHECK_THROWS_WITH(planning::findPlanner("ompl-rrt")->make(system, o), Catch::Contains("no_such_parameter") && Catch::Contains("goal_bias"));
+  CHECK_THROWS_WITH(planning::findPlanner("ompl-rrt")->make(system, o),
+                    Catch::Contains("no_such_parameter") && Catch::Contains("goal_bias"));
   CHECK_THROWS_AS(planning::findPlanner("dcg")->make(system, o), std::invalid_argument);
 }
 
@@ -172,9 +174,12 @@ TEST_CASE("an OMPL planner never reports a plan that fails verification") {
   const RunStatistics& r = out.statistics;
   const auto named = std::find(r.outcome_names.begin(), r.outcome_names.end(), "verify_failed");
   REQUIRE(named != r.outcome_names.end());
-  CHECK(r.outcome_counts[static_cast<std::size_t>(named - r.outcome_names.begin())] == static_cast<std::int64_t>(findings.size()));
+  CHECK(r.outcome_counts[static_cast<std::size_t>(named - r.outcome_names.begin())] ==
+        static_cast<std::int64_t>(findings.size()));
   REQUIRE(!findings.empty());  // through the lid is the way the barriers leave open
   for (const std::string& f : findings) CHECK_THAT(f, Catch::Contains("lid"));
-  if (r.status == "solved") checkVerifies(out, system);
-  else CHECK(out.trajectory.size() == 0);
+  if (r.status == "solved")
+    checkVerifies(out, system);
+  else
+    CHECK(out.trajectory.size() == 0);
 }

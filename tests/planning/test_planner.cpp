@@ -1,7 +1,7 @@
 // The planner end to end on small problems (seconds, not minutes).
-#include <catch2/catch.hpp>
 #include <algorithm>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -68,7 +68,8 @@ TEST_CASE("an unreachable goal ends at the time limit with an empty trajectory")
   CHECK(out.plan.kind.empty());
   CHECK(std::isnan(out.statistics.execution_time_s));
   CHECK(out.statistics.planning_time_s >= 1.5);
-  CHECK(out.statistics.planning_time_s < 10.0 * 1.5 * timeScale());  // stops at the limit (loose: the machine may be busy)
+  CHECK(out.statistics.planning_time_s <
+        10.0 * 1.5 * timeScale());  // stops at the limit (loose: the machine may be busy)
   CHECK(!out.progress.t_wall.empty());
 }
 
@@ -112,7 +113,7 @@ TEST_CASE("the termination condition: the time limit, the stop flag, the optimis
   CHECK_FALSE(window.shouldStop(NAN));
   CHECK_FALSE(window.shouldStop(first));  // the window has just begun
   std::this_thread::sleep_for(std::chrono::milliseconds(250));
-  CHECK_FALSE(window.shouldStop(NAN));    // no solution: only the time limit ends it
+  CHECK_FALSE(window.shouldStop(NAN));  // no solution: only the time limit ends it
   CHECK(window.shouldStop(first));
 
   CHECK(std::string(planning::statusName(PlannerStatus::kSolved)) == "solved");
@@ -310,7 +311,8 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
     int count = 0;
     for (std::size_t i = 1; i < tree.parent.size(); ++i)
       for (std::size_t j = 1; j < i; ++j)
-        if (tree.parent[i] == tree.parent[j] && tree.mode[i] == tree.mode[j] && tree.mode[i] != tree.mode[static_cast<std::size_t>(tree.parent[i])] &&
+        if (tree.parent[i] == tree.parent[j] && tree.mode[i] == tree.mode[j] &&
+            tree.mode[i] != tree.mode[static_cast<std::size_t>(tree.parent[i])] &&
             tree.q.row(static_cast<Eigen::Index>(i)) == tree.q.row(static_cast<Eigen::Index>(j)))
           ++count;
     return count;
@@ -332,8 +334,10 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
   std::map<std::size_t, std::set<std::vector<double>>> reached;
   for (std::size_t i = 1; i < tree.parent.size(); ++i) {
     const auto p = static_cast<std::size_t>(tree.parent[i]);
-    if (tree.mode[i] != tree.mode[p]) reached[p].insert(state(i));
-    else reached[p];
+    if (tree.mode[i] != tree.mode[p])
+      reached[p].insert(state(i));
+    else
+      reached[p];
   }
   reached.erase(static_cast<std::size_t>(tree.parent.back()));
   int compared = 0;
@@ -342,7 +346,8 @@ TEST_CASE("the paper's loop: uniform targets drawn until they satisfy the mode, 
     for (std::size_t node : nodes) {
       const auto found = reached.find(node);
       if (found == reached.end()) continue;  // not expanded
-      if (first == nullptr) first = &found->second;
+      if (first == nullptr)
+        first = &found->second;
       else {
         CHECK(found->second == *first);
         compared += !first->empty();

@@ -32,21 +32,24 @@ TEST_CASE("a detour inserted into a plan is found and dropped, and the shorter p
   while (k < original.size() && !original[k].isRandom()) ++k;
   REQUIRE(k < original.size());
   std::vector<control::Controller> padded = original;
-  padded.insert(padded.begin() + static_cast<std::ptrdiff_t>(k), control::Controller::random(system.startConfiguration()));
+  padded.insert(padded.begin() + static_cast<std::ptrdiff_t>(k),
+                control::Controller::random(system.startConfiguration()));
 
   control::Worker worker(system);
   planning::SearchCounters counters;
   const control::State start = control::startState(system);
   const double inf = std::numeric_limits<double>::infinity();
-  const std::optional<planning::ControllerChain> with_detour = planning::simulateChain(system, worker, start, padded, inf, counters);
-  const std::optional<planning::ControllerChain> without = planning::simulateChain(system, worker, start, original, inf, counters);
+  const std::optional<planning::ControllerChain> with_detour =
+      planning::simulateChain(system, worker, start, padded, inf, counters);
+  const std::optional<planning::ControllerChain> without =
+      planning::simulateChain(system, worker, start, original, inf, counters);
   REQUIRE(with_detour.has_value());
   REQUIRE(without.has_value());
   REQUIRE(with_detour->endTime(start) > without->endTime(start));
   CHECK(counters.controllers == static_cast<std::int64_t>(padded.size() + original.size()));
 
-  const std::optional<planning::Shortcut> found =
-      planning::findShortcut(system, worker, start, *with_detour, [] { return false; }, counters);
+  const std::optional<planning::Shortcut> found = planning::findShortcut(
+      system, worker, start, *with_detour, [] { return false; }, counters);
   REQUIRE(found.has_value());
   CHECK(found->first_dropped <= k);  // the block holds the detour
   CHECK(found->first_kept > k);
@@ -56,7 +59,8 @@ TEST_CASE("a detour inserted into a plan is found and dropped, and the shorter p
   CHECK(shorter.endTime(start) < with_detour->endTime(start));
   CHECK(planning::isGoalState(system, shorter.states.back()));
   // The new chain is a plan of the method: simulated again from the start it ends where it says.
-  const std::optional<planning::ControllerChain> again = planning::simulateChain(system, worker, start, shorter.controllers, inf, counters);
+  const std::optional<planning::ControllerChain> again =
+      planning::simulateChain(system, worker, start, shorter.controllers, inf, counters);
   REQUIRE(again.has_value());
   CHECK(again->endTime(start) == shorter.endTime(start));
   // And it passes the verifier.
@@ -76,7 +80,8 @@ TEST_CASE("a shortcut search asked to stop returns nothing, and a chain past its
   const std::optional<planning::ControllerChain> chain =
       planning::simulateChain(system, worker, start, controllers, std::numeric_limits<double>::infinity(), counters);
   REQUIRE(chain.has_value());
-  CHECK_FALSE(planning::simulateChain(system, worker, start, controllers, chain->endTime(start) / 2, counters).has_value());
+  CHECK_FALSE(
+      planning::simulateChain(system, worker, start, controllers, chain->endTime(start) / 2, counters).has_value());
   // Simulated no further than the deadline, a chain that ends before it is the same chain.
   const std::optional<planning::ControllerChain> tight =
       planning::simulateChain(system, worker, start, controllers, chain->endTime(start) + 0.005, counters);
@@ -84,7 +89,9 @@ TEST_CASE("a shortcut search asked to stop returns nothing, and a chain past its
   REQUIRE(tight->states.size() == chain->states.size());
   for (std::size_t k = 0; k < chain->states.size(); ++k) CHECK(tight->states[k].q == chain->states[k].q);
   CHECK(tight->controllers.back().duration == controllers.back().duration);  // stored as given, not capped
-  CHECK_FALSE(planning::findShortcut(system, worker, start, *chain, [] { return true; }, counters).has_value());
+  CHECK_FALSE(planning::findShortcut(
+                  system, worker, start, *chain, [] { return true; }, counters)
+                  .has_value());
 }
 
 TEST_CASE("shortcuts, with and without an optimisation window: never slower than the first plan, and verified") {

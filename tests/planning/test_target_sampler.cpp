@@ -87,7 +87,8 @@ TEST_CASE("informed targets: with the goal part the held cube goes above the goa
   checkPartMatters(system, held, InformedTargets{false, true, true}, above_goal, 0.2);  // the part: 35 % of the draws
 }
 
-TEST_CASE("goal targets over a surface's edge hold the cube only where it can be put down, also without a named support") {
+TEST_CASE(
+    "goal targets over a surface's edge hold the cube only where it can be put down, also without a named support") {
   // The table ends at x = -0.27 inside the goal region (x from -0.35 to -0.25): a placement needs
   // the cube's centre 3 cm inside the edge, so only x <= -0.30 can take it.
   Scenario scenario = testing::scenario("one_arm");
@@ -115,7 +116,8 @@ TEST_CASE("informed targets' parts by name: a comma-separated list, each once, o
   CHECK(informedTargetsName(InformedTargets{false, false, false}) == "none");
   CHECK(informedTargetsNamed("grasp,goal") == InformedTargets{true, false, true});
   CHECK(informedTargetsNamed("none") == InformedTargets{false, false, false});
-  CHECK(informedTargetsNamed(informedTargetsName(InformedTargets{false, true, false})) == InformedTargets{false, true, false});
+  CHECK(informedTargetsNamed(informedTargetsName(InformedTargets{false, true, false})) ==
+        InformedTargets{false, true, false});
   CHECK_FALSE(informedTargetsNamed("goal,goal"));
   CHECK_FALSE(informedTargetsNamed("goal,"));
   CHECK_FALSE(informedTargetsNamed(""));
@@ -126,11 +128,13 @@ TEST_CASE("informed targets' parts by name: a comma-separated list, each once, o
   CHECK_FALSE(informedTargetsFromParts({"grasp", "grasp"}));
 }
 
-TEST_CASE("an enclosed goal: the held box waits in front of the slot, the hand behind it, and from there goes straight in") {
+TEST_CASE(
+    "an enclosed goal: the held box waits in front of the slot, the hand behind it, and from there goes straight in") {
   // tests/data/generality/slot.yaml: a slot 0.2 m wide (x from -0.65 to -0.45) from y = 0.75 to a
   // back wall at y = 1.05, its floor at z = 0.2, a board 6 cm above the standing box, open only
   // towards -y. The goal region: x from -0.58 to -0.52, y from 0.90 to 0.97.
-  const Scenario scenario = loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "slot.yaml");
+  const Scenario scenario =
+      loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "slot.yaml");
   const control::System system(scenario);
   control::Worker worker(system);
   // A grasp of the standing box by a side face (the first of +x, -x, +y, -y the arm takes).
@@ -149,8 +153,8 @@ TEST_CASE("an enclosed goal: the held box waits in front of the slot, the hand b
   const auto waiting = [&](const Eigen::VectorXd& q) {
     const Pose box = boxAt(q), tool = toolPose(system, 0, q);
     const Eigen::Vector3d c = box.translation();
-    return upright(box) && c.y() < 0.75 - 0.02 && c.y() > 0.5 && std::abs(c.x() + 0.55) < 0.1 && c.z() > standing + 0.005 &&
-           c.z() < standing + 0.065 && tool.translation().y() < c.y() - 0.005;
+    return upright(box) && c.y() < 0.75 - 0.02 && c.y() > 0.5 && std::abs(c.x() + 0.55) < 0.1 &&
+           c.z() > standing + 0.005 && c.z() < standing + 0.065 && tool.translation().y() < c.y() - 0.005;
   };
   TargetSampler sampler(system, TargetSampling::kInformed, InformedTargets{}, worker);
   std::mt19937_64 rng(7);
@@ -191,14 +195,16 @@ TEST_CASE("an enclosed goal: the held box waits in front of the slot, the hand b
 TEST_CASE("a box resting in the slot: free grippers wait in front of it, level, pointing in") {
   // tests/data/generality/slot_out.yaml: the tall box stands in slot.yaml's slot (its centre at
   // x = -0.55, y = 0.935), which opens towards -y at y = 0.75.
-  const Scenario scenario = loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "slot_out.yaml");
+  const Scenario scenario =
+      loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "tests" / "data" / "generality" / "slot_out.yaml");
   const control::System system(scenario);
   control::Worker worker(system);
   const control::State start = control::startState(system);
   const auto waiting = [&](const Eigen::VectorXd& q) {
     const Pose tool = toolPose(system, 0, q);
     const Eigen::Vector3d p = tool.translation();
-    return tool.linear().col(2).y() > 0.99 && p.y() < 0.75 && p.y() > 0.5 && std::abs(p.x() + 0.55) < 0.05 && std::abs(p.z() - 0.27) < 0.05;
+    return tool.linear().col(2).y() > 0.99 && p.y() < 0.75 && p.y() > 0.5 && std::abs(p.x() + 0.55) < 0.05 &&
+           std::abs(p.z() - 0.27) < 0.05;
   };
   const double share = shareOfTargets(system, start, InformedTargets{}, waiting);
   const double without = shareOfTargets(system, start, InformedTargets{true, true, false}, waiting);

@@ -27,9 +27,7 @@ struct Problem {
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
-inline int uniformInt(std::mt19937_64& rng, int lo, int hi) {
-  return std::uniform_int_distribution<int>(lo, hi)(rng);
-}
+inline int uniformInt(std::mt19937_64& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 inline Eigen::MatrixXd gaussian(std::mt19937_64& rng, int rows, int cols) {
   std::normal_distribution<double> normal;
   Eigen::MatrixXd M(rows, cols);
@@ -44,17 +42,28 @@ inline Eigen::MatrixXd randomSpd(std::mt19937_64& rng, int n) {
 }
 
 // Sides around a value: two-sided, lower only, upper only, equality, or none.
-inline void randomSides(std::mt19937_64& rng, double value, bool allowFree, double& lower,
-                        double& upper) {
+inline void randomSides(std::mt19937_64& rng, double value, bool allowFree, double& lower, double& upper) {
   const int kind = uniformInt(rng, 0, allowFree ? 4 : 3);
   const double below = value - uniform(rng, 0.0, 1.5);
   const double above = value + uniform(rng, 0.0, 1.5);
   switch (kind) {
-    case 0: lower = below; upper = above; break;
-    case 1: lower = below; upper = kInf; break;
-    case 2: lower = -kInf; upper = above; break;
+    case 0:
+      lower = below;
+      upper = above;
+      break;
+    case 1:
+      lower = below;
+      upper = kInf;
+      break;
+    case 2:
+      lower = -kInf;
+      upper = above;
+      break;
     case 3: lower = upper = value; break;
-    default: lower = -kInf; upper = kInf; break;
+    default:
+      lower = -kInf;
+      upper = kInf;
+      break;
   }
 }
 
@@ -85,8 +94,7 @@ inline Problem randomProblem(std::mt19937_64& rng, int n, int m, const Generator
     } else if (options.wildRowScales && uniform(rng, 0.0, 1.0) < 0.3) {
       p.A.row(j) *= std::pow(10.0, uniform(rng, -4.0, 4.0));
     }
-    const double value = options.guaranteeFeasible ? p.A.row(j).dot(xf)
-                                                   : p.A.row(j).norm() * uniform(rng, -1.0, 1.0);
+    const double value = options.guaranteeFeasible ? p.A.row(j).dot(xf) : p.A.row(j).norm() * uniform(rng, -1.0, 1.0);
     if (uniform(rng, 0.0, 1.0) < options.equalityShare) {
       p.lA[j] = p.uA[j] = value;
     } else {
@@ -111,8 +119,7 @@ inline Problem randomProblem(std::mt19937_64& rng, int n, int m, const Generator
   return p;
 }
 
-inline Status solve(Solver& solver, const Problem& p, Result& result,
-                    std::span<const ActiveSide> warm = {}) {
+inline Status solve(Solver& solver, const Problem& p, Result& result, std::span<const ActiveSide> warm = {}) {
   if (solver.variables() != p.n() || !solver.hasHessian()) {
     solver.resize(p.n(), p.m());
     if (!solver.setHessian(p.H)) return Status::kInvalidInput;

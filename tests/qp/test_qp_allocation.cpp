@@ -8,7 +8,6 @@
 #include "allocation_counter.hpp"
 #include "qp_test_problems.hpp"
 
-
 namespace dcgplan::qp::test {
 
 TEST_CASE("the counters see allocations", "[qp][allocation]") {
@@ -32,8 +31,8 @@ TEST_CASE("solves of a fixed size do not allocate after the first", "[qp][alloca
   Solver solver(n, m);
   REQUIRE(solver.setHessian(problems[0].H));
   Result result;
-  solver.solve(problems[0].c, problems[0].A, problems[0].lA, problems[0].uA, problems[0].lb,
-               problems[0].ub, result);  // warm-up: sizes the result
+  solver.solve(problems[0].c, problems[0].A, problems[0].lA, problems[0].uA, problems[0].lb, problems[0].ub,
+               result);  // warm-up: sizes the result
   std::vector<ActiveSide> warm = result.activeSet();
 
   int infeasible = 0, optimal = 0, warmIterations = 0;

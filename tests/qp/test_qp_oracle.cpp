@@ -117,8 +117,7 @@ struct Tally {
   int infeasible = 0;
 };
 
-void checkAgainstOracle(std::uint64_t seed, const GeneratorOptions& generator, Tally& tally,
-                        bool warmFromRandomSet) {
+void checkAgainstOracle(std::uint64_t seed, const GeneratorOptions& generator, Tally& tally, bool warmFromRandomSet) {
   std::mt19937_64 rng(seed);
   const int n = uniformInt(rng, 1, 6);
   const int m = uniformInt(rng, 0, 8);
@@ -142,13 +141,12 @@ void checkAgainstOracle(std::uint64_t seed, const GeneratorOptions& generator, T
     INFO("solver " << result.x().transpose() << "\noracle " << expected->transpose());
     REQUIRE((result.x() - *expected).lpNorm<Eigen::Infinity>() <= 1e-9 * scale);
     const KktResiduals kkt = residuals(p, result);
-    INFO("stationarity " << kkt.stationarity << " primal " << kkt.primal << " dual " << kkt.dual
-                         << " complementarity " << kkt.complementarity);
+    INFO("stationarity " << kkt.stationarity << " primal " << kkt.primal << " dual " << kkt.dual << " complementarity "
+                         << kkt.complementarity);
     // Residuals scale with the multipliers (complementarity is multiplier × slack), which nearly
     // parallel rows can make huge.
-    const double multiplierScale =
-        std::max({1.0, result.boundMultipliers().lpNorm<Eigen::Infinity>(),
-                  result.rowMultipliers().lpNorm<Eigen::Infinity>()});
+    const double multiplierScale = std::max(
+        {1.0, result.boundMultipliers().lpNorm<Eigen::Infinity>(), result.rowMultipliers().lpNorm<Eigen::Infinity>()});
     REQUIRE(kkt.max() <= 1e-8 * scale * multiplierScale);
   } else {
     ++tally.infeasible;
@@ -172,8 +170,7 @@ TEST_CASE("small random problems match the brute-force oracle", "[qp][oracle]") 
   CHECK(tally.feasible == 3000 / kSeedStride);
 }
 
-TEST_CASE("small problems without a known feasible point: optimum or infeasible as the oracle says",
-          "[qp][oracle]") {
+TEST_CASE("small problems without a known feasible point: optimum or infeasible as the oracle says", "[qp][oracle]") {
   Tally tally;
   GeneratorOptions anywhere;
   anywhere.guaranteeFeasible = false;

@@ -40,8 +40,8 @@ Problem unbounded(const Eigen::MatrixXd& H, const Eigen::VectorXd& c, const Eige
 void requireOptimalWithKkt(const Problem& p, const Result& r, double tolerance = 1e-8) {
   REQUIRE(toString(r.status()) == std::string("optimal"));
   const KktResiduals kkt = residuals(p, r);
-  INFO("stationarity " << kkt.stationarity << " primal " << kkt.primal << " dual " << kkt.dual
-                       << " complementarity " << kkt.complementarity);
+  INFO("stationarity " << kkt.stationarity << " primal " << kkt.primal << " dual " << kkt.dual << " complementarity "
+                       << kkt.complementarity);
   REQUIRE(kkt.max() <= tolerance);
 }
 
@@ -86,8 +86,8 @@ TEST_CASE("infeasible problems are reported infeasible with a conflicting subset
 
   SECTION("a row beyond what the bounds allow") {
     // x0 + x1 ≥ 3 with x ≤ 1.
-    Problem p = boundsOnly(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(),
-                           Eigen::Vector2d::Constant(-kInf), Eigen::Vector2d::Constant(1.0));
+    Problem p = boundsOnly(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(-kInf),
+                           Eigen::Vector2d::Constant(1.0));
     p.A = Eigen::RowVector2d(1.0, 1.0);
     p.lA = Eigen::VectorXd::Constant(1, 3.0);
     p.uA = Eigen::VectorXd::Constant(1, kInf);
@@ -96,14 +96,14 @@ TEST_CASE("infeasible problems are reported infeasible with a conflicting subset
   }
   SECTION("parallel contradicting equalities") {
     Problem p = unbounded(Eigen::Matrix2d::Identity(), Eigen::Vector2d(1.0, -1.0),
-                          (Eigen::Matrix2d() << 1.0, 1.0, 2.0, 2.0).finished(),
-                          Eigen::Vector2d(1.0, 3.0), Eigen::Vector2d(1.0, 3.0));
+                          (Eigen::Matrix2d() << 1.0, 1.0, 2.0, 2.0).finished(), Eigen::Vector2d(1.0, 3.0),
+                          Eigen::Vector2d(1.0, 3.0));
     REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{2, 3});
   }
   SECTION("crossed bounds") {
-    Problem p = boundsOnly(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(),
-                           Eigen::Vector2d(0.0, 2.0), Eigen::Vector2d(1.0, 1.0));
+    Problem p = boundsOnly(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(), Eigen::Vector2d(0.0, 2.0),
+                           Eigen::Vector2d(1.0, 1.0));
     REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{1});
     p.lb = Eigen::Vector2d(kInf, 0.0);  // x0 ≥ +inf
@@ -112,9 +112,8 @@ TEST_CASE("infeasible problems are reported infeasible with a conflicting subset
     CHECK(result.conflicting() == std::vector<int>{0});
   }
   SECTION("a zero row whose bounds exclude zero") {
-    Problem p = unbounded(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(),
-                          Eigen::RowVector2d::Zero(), Eigen::VectorXd::Constant(1, 1.0),
-                          Eigen::VectorXd::Constant(1, kInf));
+    Problem p = unbounded(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(), Eigen::RowVector2d::Zero(),
+                          Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Constant(1, kInf));
     REQUIRE(solve(solver, p, result) == Status::kInfeasible);
     CHECK(result.conflicting() == std::vector<int>{2});
   }
@@ -124,44 +123,44 @@ TEST_CASE("infeasible problems are reported infeasible with a conflicting subset
     // but it must never claim an optimum.
     int failures = 0;
     for (bool wild : {false, true})
-    for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-      std::mt19937_64 rng(seed);
-      const int n = uniformInt(rng, 3, 20);
-      const int m = uniformInt(rng, 5, 30);
-      GeneratorOptions options;
-      options.wildRowScales = wild;
-      Problem p = randomProblem(rng, n, m, options);
-      // Rows 0..k-1 at their lower sides imply Σ λᵢ aᵢᵀx ≥ Σ λᵢ lᵢ; the last row demands less.
-      const int k = uniformInt(rng, 1, std::min(n, m - 1));
-      Eigen::RowVectorXd combined = Eigen::RowVectorXd::Zero(n);
-      double implied = 0.0;
-      for (int i = 0; i < k; ++i) {
-        const double lambda = uniform(rng, 0.1, 2.0);
-        if (!std::isfinite(p.lA[i])) p.lA[i] = std::isfinite(p.uA[i]) ? p.uA[i] - 1.0 : -1.0;
-        combined += lambda * p.A.row(i);
-        implied += lambda * p.lA[i];
+      for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+        std::mt19937_64 rng(seed);
+        const int n = uniformInt(rng, 3, 20);
+        const int m = uniformInt(rng, 5, 30);
+        GeneratorOptions options;
+        options.wildRowScales = wild;
+        Problem p = randomProblem(rng, n, m, options);
+        // Rows 0..k-1 at their lower sides imply Σ λᵢ aᵢᵀx ≥ Σ λᵢ lᵢ; the last row demands less.
+        const int k = uniformInt(rng, 1, std::min(n, m - 1));
+        Eigen::RowVectorXd combined = Eigen::RowVectorXd::Zero(n);
+        double implied = 0.0;
+        for (int i = 0; i < k; ++i) {
+          const double lambda = uniform(rng, 0.1, 2.0);
+          if (!std::isfinite(p.lA[i])) p.lA[i] = std::isfinite(p.uA[i]) ? p.uA[i] - 1.0 : -1.0;
+          combined += lambda * p.A.row(i);
+          implied += lambda * p.lA[i];
+        }
+        p.A.row(m - 1) = combined;
+        p.lA[m - 1] = -kInf;
+        p.uA[m - 1] = implied - uniform(rng, 0.01, 1.0);
+        INFO("seed " << seed << (wild ? ", wild row scales" : ""));
+        Solver fresh;
+        const Status status = solve(fresh, p, result);
+        if (wild && status == Status::kNumericalFailure) {
+          ++failures;
+          continue;
+        }
+        REQUIRE(status == Status::kInfeasible);
+        // The conflict, on its own, is infeasible too.
+        Result sub;
+        Solver other;
+        const Status subStatus = solve(other, restrictedTo(p, result.conflicting()), sub);
+        if (wild && subStatus == Status::kNumericalFailure) {
+          ++failures;
+          continue;
+        }
+        REQUIRE(subStatus == Status::kInfeasible);
       }
-      p.A.row(m - 1) = combined;
-      p.lA[m - 1] = -kInf;
-      p.uA[m - 1] = implied - uniform(rng, 0.01, 1.0);
-      INFO("seed " << seed << (wild ? ", wild row scales" : ""));
-      Solver fresh;
-      const Status status = solve(fresh, p, result);
-      if (wild && status == Status::kNumericalFailure) {
-        ++failures;
-        continue;
-      }
-      REQUIRE(status == Status::kInfeasible);
-      // The conflict, on its own, is infeasible too.
-      Result sub;
-      Solver other;
-      const Status subStatus = solve(other, restrictedTo(p, result.conflicting()), sub);
-      if (wild && subStatus == Status::kNumericalFailure) {
-        ++failures;
-        continue;
-      }
-      REQUIRE(subStatus == Status::kInfeasible);
-    }
     CHECK(failures <= 4);
   }
 }
@@ -345,8 +344,8 @@ TEST_CASE("degenerate input", "[qp]") {
     Eigen::MatrixXd A(2, 2);
     A << 1, 1, 1, -1;
     const Problem p = [&] {
-      Problem q = boundsOnly(I, Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d::Constant(-kInf),
-                             Eigen::Vector2d::Constant(1.0));
+      Problem q =
+          boundsOnly(I, Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d::Constant(-kInf), Eigen::Vector2d::Constant(1.0));
       q.A = A;
       q.lA = Eigen::Vector2d(-kInf, 0.0);
       q.uA = Eigen::Vector2d(2.0, 0.0);
@@ -356,8 +355,7 @@ TEST_CASE("degenerate input", "[qp]") {
     requireOptimalWithKkt(p, result);
     CHECK((result.x() - Eigen::Vector2d(1.0, 1.0)).norm() <= 1e-14);
     // Also from a warm start claiming all of them active.
-    std::vector<ActiveSide> all{ActiveSide::kUpper, ActiveSide::kUpper, ActiveSide::kUpper,
-                                ActiveSide::kEquality};
+    std::vector<ActiveSide> all{ActiveSide::kUpper, ActiveSide::kUpper, ActiveSide::kUpper, ActiveSide::kEquality};
     solve(solver, p, result, all);
     requireOptimalWithKkt(p, result);
     CHECK((result.x() - Eigen::Vector2d(1.0, 1.0)).norm() <= 1e-14);
@@ -435,17 +433,15 @@ TEST_CASE("invalid input and limits are reported, never thrown", "[qp]") {
   const Eigen::RowVector2d A(1.0, 0.0);
   const Eigen::VectorXd lA = Eigen::VectorXd::Constant(1, -1.0), uA = Eigen::VectorXd::Constant(1, 1.0);
 
-  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::kInvalidInput);  // no Hessian yet
+  CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::kInvalidInput);            // no Hessian yet
   CHECK_FALSE(solver.setHessian((Eigen::Matrix2d() << 1.0, 2.0, 2.0, 1.0).finished()));  // indefinite
   CHECK_FALSE(solver.hasHessian());
   CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::kInvalidInput);
   REQUIRE(solver.setHessian(Eigen::Matrix2d::Identity()));
   CHECK(solver.solve(Eigen::Vector3d::Zero(), A, lA, uA, lb, ub, result) == Status::kInvalidInput);
   CHECK(solver.solve(c, A, lA, uA, lb, Eigen::Vector3d::Zero(), result) == Status::kInvalidInput);
-  CHECK(solver.solve(Eigen::Vector2d(std::nan(""), 0.0), A, lA, uA, lb, ub, result) ==
-        Status::kInvalidInput);
-  CHECK(solver.solve(c, A, lA, uA, Eigen::Vector2d(std::nan(""), 0.0), ub, result) ==
-        Status::kInvalidInput);
+  CHECK(solver.solve(Eigen::Vector2d(std::nan(""), 0.0), A, lA, uA, lb, ub, result) == Status::kInvalidInput);
+  CHECK(solver.solve(c, A, lA, uA, Eigen::Vector2d(std::nan(""), 0.0), ub, result) == Status::kInvalidInput);
   CHECK(solver.solve(c, A, lA, uA, lb, ub, result) == Status::kOptimal);
 
   std::mt19937_64 rng(3);

@@ -1,8 +1,8 @@
 // A run as `dcgplan run` and the Python module make it: choices over the scenario's, the checks
 // before planning, the outcome as the result file's data.
-#include <catch2/catch.hpp>
 #include <algorithm>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <map>
 #include <tuple>
@@ -48,7 +48,7 @@ TEST_CASE("the run's choices override the scenario's and the paper's preset come
   CHECK(o.search.informed_targets == InformedTargets{true, false, false});
   CHECK(o.search.repeat_transitions);
   CHECK_FALSE(o.search.shortcut);  // the paper reports its first plan
-  CHECK(o.check_solution);  // every plan is verified
+  CHECK(o.check_solution);         // every plan is verified
   CHECK(prepared.scenario().planner.selection == NodeSelection::kUniform);
 
   const run::Run defaults(scenario("one_arm"), run::RunChoices{});
@@ -102,8 +102,8 @@ TEST_CASE("controller keys set by name come last, and a wrong one is refused wit
   CHECK(tuned.scenario().controller.kp == 100.0);
   CHECK(tuned.scenario().controller.random_motion == RandomMotion::kTimed);
   choices.controller_parameters = {{"kpp", 1.0}};
-  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("'kpp': not a controller key (keys: ") &&
-                                                                Catch::Contains("skip_kept_apart_pairs"));
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices),
+                    Catch::Contains("'kpp': not a controller key (keys: ") && Catch::Contains("skip_kept_apart_pairs"));
   choices.controller_parameters = {{"dt", 0.0}};
   CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("'dt': expected a positive number"));
   choices.controller_parameters = {{"kd", -1.0}};
@@ -113,7 +113,8 @@ TEST_CASE("controller keys set by name come last, and a wrong one is refused wit
 TEST_CASE("a run refuses an unknown planner, a parameter the planner lacks and a goal out of reach before planning") {
   run::RunChoices choices;
   choices.planner = "rrt";
-  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("unknown planner 'rrt' (offered: dcg, ompl-rrt"));
+  CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices),
+                    Catch::Contains("unknown planner 'rrt' (offered: dcg, ompl-rrt"));
   choices.planner = "ompl-sst";
   choices.planner_parameters = {{"radius", "1"}};
   CHECK_THROWS_WITH(run::Run(scenario("one_arm"), choices), Catch::Contains("ompl-sst has no parameter 'radius'"));
@@ -162,9 +163,11 @@ namespace {
 // The counts of a run that tried the given transitions, each with its outcomes.
 RunStatistics countsOf(const std::vector<std::tuple<int, int, std::map<std::string, int>>>& rows) {
   RunStatistics s;
-  for (int o = 0; o < control::kNumOutcomes; ++o) s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(o)));
+  for (int o = 0; o < control::kNumOutcomes; ++o)
+    s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(o)));
   s.outcome_counts.assign(s.outcome_names.size(), 0);
-  s.mode_pair_outcomes.setZero(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(s.outcome_names.size()));
+  s.mode_pair_outcomes.setZero(static_cast<Eigen::Index>(rows.size()),
+                               static_cast<Eigen::Index>(s.outcome_names.size()));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& [from, to, outcomes] = rows[i];
     s.mode_pair_from.push_back(from);
@@ -190,32 +193,40 @@ TEST_CASE("a run without a plan is diagnosed: the step that never succeeded and 
   REQUIRE(graph.isGrasp(grasp));
 
   SECTION("never grasped: the grasp's outcomes, explained for the robot that grasps") {
-    const std::string d = run::diagnoseNoPlan(system, countsOf({{start, grasp, {{"unreachable", 69}, {"hopeless", 31}}}}));
-    CHECK_THAT(d, Catch::Contains("the cube reached 1 of " + std::to_string(graph.numModes()) + " modes (" + graph.mode(start).name + ")"));
-    CHECK_THAT(d, Catch::Contains("never succeeded is A grasping the cube from table (" + graph.mode(start).name + " -> " +
-                                  graph.mode(grasp).name + "): in 100 attempts as follows: 69 % could not reach a grasp pose"));
+    const std::string d =
+        run::diagnoseNoPlan(system, countsOf({{start, grasp, {{"unreachable", 69}, {"hopeless", 31}}}}));
+    CHECK_THAT(d, Catch::Contains("the cube reached 1 of " + std::to_string(graph.numModes()) + " modes (" +
+                                  graph.mode(start).name + ")"));
+    CHECK_THAT(d, Catch::Contains("never succeeded is A grasping the cube from table (" + graph.mode(start).name +
+                                  " -> " + graph.mode(grasp).name +
+                                  "): in 100 attempts as follows: 69 % could not reach a grasp pose"));
     CHECK_THAT(d, Catch::Contains("too close to A's base"));
     CHECK_THAT(d, Catch::Contains("31 % stopped getting closer to the target"));
     CHECK_THAT(d, Catch::Contains("(hopeless)"));
   }
   SECTION("grasped, never put down in the region: the placement is named") {
-    const std::string d = run::diagnoseNoPlan(
-        system, countsOf({{start, grasp, {{"switched", 5}, {"no_grasp", 1}}}, {grasp, start, {{"hopeless", 3}, {"switched", 1}}}}));
+    const std::string d = run::diagnoseNoPlan(system, countsOf({{start, grasp, {{"switched", 5}, {"no_grasp", 1}}},
+                                                                {grasp, start, {{"hopeless", 3}, {"switched", 1}}}}));
     CHECK_THAT(d, Catch::Contains("the cube reached 2 of"));
-    CHECK_THAT(d, Catch::Contains("never put down inside the goal region. The last step, A placing the cube on table (" +
-                                  graph.mode(grasp).name + " -> " + graph.mode(start).name + "), ended in 4 attempts as follows: 75 %"));
+    CHECK_THAT(d,
+               Catch::Contains("never put down inside the goal region. The last step, A placing the cube on table (" +
+                               graph.mode(grasp).name + " -> " + graph.mode(start).name +
+                               "), ended in 4 attempts as follows: 75 %"));
     CHECK_THAT(d, Catch::Contains("25 % put the cube down on table outside the goal region (switched)"));
   }
   SECTION("of two placements, the one whose attempts got under way, not the one a grasp's fingers always covered") {
     std::vector<int> goal_placements;  // from the grasp mode into goal modes
     for (int m : graph.neighbours(grasp))
-      if (std::find(system.goalModes().begin(), system.goalModes().end(), m) != system.goalModes().end()) goal_placements.push_back(m);
+      if (std::find(system.goalModes().begin(), system.goalModes().end(), m) != system.goalModes().end())
+        goal_placements.push_back(m);
     REQUIRE(goal_placements.size() >= 2);
     const int covered = goal_placements[0], blocked = goal_placements[1];
-    const std::string d = run::diagnoseNoPlan(system, countsOf({{start, grasp, {{"switched", 5}}},
-                                                                {grasp, covered, {{"no_grasp", 40}, {"hopeless", 2}}},
-                                                                {grasp, blocked, {{"hopeless", 9}, {"collision", 1}}}}));
-    CHECK_THAT(d, Catch::Contains("(" + graph.mode(grasp).name + " -> " + graph.mode(blocked).name + "), ended in 10 attempts as follows: 90 %"));
+    const std::string d =
+        run::diagnoseNoPlan(system, countsOf({{start, grasp, {{"switched", 5}}},
+                                              {grasp, covered, {{"no_grasp", 40}, {"hopeless", 2}}},
+                                              {grasp, blocked, {{"hopeless", 9}, {"collision", 1}}}}));
+    CHECK_THAT(d, Catch::Contains("(" + graph.mode(grasp).name + " -> " + graph.mode(blocked).name +
+                                  "), ended in 10 attempts as follows: 90 %"));
   }
   SECTION("nothing tried: said so") {
     const std::string d = run::diagnoseNoPlan(system, countsOf({}));

@@ -147,7 +147,7 @@ TEST_CASE("the compiled-in schema is the one in schemas/ and its defaults are th
         kDefaultAccelerationLimit);
   // Every property of every object in the schema is documented.
   std::function<void(const nlohmann::json&, const std::string&)> documented = [&](const nlohmann::json& node,
-                                                                                 const std::string& path) {
+                                                                                  const std::string& path) {
     if (!node.is_object()) return;
     if (node.contains("properties"))
       for (const auto& [name, child] : node["properties"].items()) {
@@ -202,8 +202,7 @@ TEST_CASE("per-joint limit overrides must have one value per actuated joint") {
     INFO(e.what());
     REQUIRE(e.diagnostics().size() == 1);
     CHECK(e.diagnostics()[0].key == "robots[0].limits.acceleration");
-    CHECK(e.diagnostics()[0].message ==
-          "expected one acceleration limit or 7 (one per actuated joint), got 3");
+    CHECK(e.diagnostics()[0].message == "expected one acceleration limit or 7 (one per actuated joint), got 3");
   }
 }
 
@@ -233,7 +232,8 @@ TEST_CASE("planner.targets chooses the random controllers' targets (default info
   const std::string urdf = "../../../scenarios/robots/";
   text.replace(text.find(urdf), urdf.size(), (source / "scenarios" / "robots").string() + "/");
   TempDir dir;
-  CHECK(loadScenario(dir.write("uniform.yaml", text + "planner:\n  targets: uniform\n")).planner.targets == TargetSampling::kUniform);
+  CHECK(loadScenario(dir.write("uniform.yaml", text + "planner:\n  targets: uniform\n")).planner.targets ==
+        TargetSampling::kUniform);
   try {
     loadScenario(dir.write("bad.yaml", text + "planner:\n  targets: random\n"));
     FAIL("planner.targets: random was accepted");
@@ -284,7 +284,8 @@ TEST_CASE("planner.preset: paper sets every choice to the paper's, keys next to 
   CHECK_FALSE(strict.controller.skip_kept_apart_pairs);
   CHECK_FALSE(strict.controller.torque_limits);
   const Scenario mixed = loadScenario(dir.write(
-      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: true\n  prune: true\ncontroller:\n  fail_fast: false\n  skip_kept_apart_pairs: false\n"));
+      "mixed.yaml", text + "planner:\n  preset: paper\n  strategy: informed\n  repeat_transitions: false\n  shortcut: "
+                           "true\n  prune: true\ncontroller:\n  fail_fast: false\n  skip_kept_apart_pairs: false\n"));
   CHECK(mixed.planner.selection == NodeSelection::kInformed);
   CHECK(mixed.planner.targets == TargetSampling::kUniform);
   CHECK_FALSE(mixed.planner.repeat_transitions);
@@ -318,7 +319,8 @@ TEST_CASE("scenario text must be UTF-8: the first bad byte is named at its line 
   std::ifstream in(benchmark(1));
   const std::string valid{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   // Well-formed multi-byte characters anywhere (here in a comment) are text like any other.
-  CHECK_NOTHROW(parseScenario("# caf\xC3\xA9, \xE2\x82\xAC, \xF0\x9F\x98\x80, \xF4\x8F\xBF\xBF\n" + valid, benchmark(1)));
+  CHECK_NOTHROW(
+      parseScenario("# caf\xC3\xA9, \xE2\x82\xAC, \xF0\x9F\x98\x80, \xF4\x8F\xBF\xBF\n" + valid, benchmark(1)));
   // Each broken sequence is refused, the column at its first wrong byte (1-based, in bytes).
   const std::vector<std::pair<std::string, int>> broken = {
       {"\x8A", 3},              // a continuation byte without a lead
@@ -358,8 +360,8 @@ TEST_CASE("a document that expands too far is refused where the expanding text i
     for (int i = 1; i < 9; ++i) levels << ", *l" << k - 1;
     levels << "]\n";
   }
-  for (const auto& [tail, column] : {std::pair{std::string("big: [*l3, *l3, *l3, *l3]\n"), 6},
-                                     std::pair{std::string("alias: *l4\n"), 1}}) {
+  for (const auto& [tail, column] :
+       {std::pair{std::string("big: [*l3, *l3, *l3, *l3]\n"), 6}, std::pair{std::string("alias: *l4\n"), 1}}) {
     try {
       parseScenario(levels.str() + tail, "expanding.yaml");
       FAIL("accepted " << tail);
@@ -373,7 +375,9 @@ TEST_CASE("a document that expands too far is refused where the expanding text i
   }
 }
 
-TEST_CASE("torque limits: on for robots with inertials, the URDF's efforts or limits.effort, the object's mass and friction") {
+TEST_CASE(
+    "torque limits: on for robots with inertials, the URDF's efforts or limits.effort, the object's mass and "
+    "friction") {
   std::ifstream in(benchmark(1));
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   const Scenario plain = parseScenario(text, benchmark(1));
@@ -398,14 +402,17 @@ TEST_CASE("a robot without inertials: torque limits off by default, an error whe
   TempDir dir;
   std::ifstream urdf_in(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios/robots/iiwa14_gripper.urdf");
   std::string urdf{std::istreambuf_iterator<char>(urdf_in), std::istreambuf_iterator<char>()};
-  for (std::size_t at; (at = urdf.find("<inertial>")) != std::string::npos;) urdf.erase(at, urdf.find("</inertial>", at) + 11 - at);
+  for (std::size_t at; (at = urdf.find("<inertial>")) != std::string::npos;)
+    urdf.erase(at, urdf.find("</inertial>", at) + 11 - at);
   const std::filesystem::path massless = dir.write("massless.urdf", urdf);
   std::ifstream in(benchmark(1));
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  const std::string robot_b_urdf = text.substr(text.rfind("urdf: "), text.find('\n', text.rfind("urdf: ")) - text.rfind("urdf: "));
+  const std::string robot_b_urdf =
+      text.substr(text.rfind("urdf: "), text.find('\n', text.rfind("urdf: ")) - text.rfind("urdf: "));
   text.replace(text.rfind("urdf: "), robot_b_urdf.size(), "urdf: " + massless.string());
-  text.replace(text.find("urdf: "), robot_b_urdf.size(),
-               "urdf: " + (std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios/robots/iiwa14_gripper.urdf").string());
+  text.replace(
+      text.find("urdf: "), robot_b_urdf.size(),
+      "urdf: " + (std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios/robots/iiwa14_gripper.urdf").string());
   const std::filesystem::path file = dir.write("scenario.yaml", text);
   CHECK_FALSE(loadScenario(file).controller.torque_limits);
   dir.write("scenario.yaml", text + "controller: {torque_limits: true}\n");

@@ -1,9 +1,9 @@
 // The plan replayed in MuJoCo: a benchmark plan holds up under physics; a cube released above
 // the table falls; a cube put down half over the table's edge topples; the torque check and the
 // inertia requirement.
-#include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <regex>
 
@@ -28,7 +28,8 @@ const ResultFile& benchmark1Plan() {
     choices.seed = 1;
     choices.threads = 1;
     choices.time_limit = 600.0;  // only ends a search gone wrong: the plan is the same at any speed (sanitizers)
-    const run::Run prepared(loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / "benchmark1.yaml"), choices);
+    const run::Run prepared(loadScenario(std::filesystem::path(DCGPLAN_SOURCE_DIR) / "scenarios" / "benchmark1.yaml"),
+                            choices);
     run::RunOutcome outcome = prepared.solve({}, "test");
     REQUIRE(outcome.status == planning::PlannerStatus::kSolved);
     TempDir dir;
@@ -45,14 +46,17 @@ simulate::Report simulated(const ResultFile& file, double settle = 1.0, bool rec
   return simulate::Simulation(file, options).run();
 }
 
-bool grasps(const ResultFile& file, std::int32_t mode) { return file.modes.support[static_cast<std::size_t>(mode)] != "table" &&
-                                                                file.modes.support[static_cast<std::size_t>(mode)] != "belt"; }
+bool grasps(const ResultFile& file, std::int32_t mode) {
+  return file.modes.support[static_cast<std::size_t>(mode)] != "table" &&
+         file.modes.support[static_cast<std::size_t>(mode)] != "belt";
+}
 
 // The last sample at which the plan switches from a grasp to a placement (the put-down).
 Eigen::Index lastRelease(const ResultFile& file) {
   const TrajectoryData& tr = file.trajectory;
   for (Eigen::Index k = static_cast<Eigen::Index>(tr.size()) - 1; k > 0; --k)
-    if (grasps(file, tr.mode[static_cast<std::size_t>(k - 1)]) && !grasps(file, tr.mode[static_cast<std::size_t>(k)])) return k;
+    if (grasps(file, tr.mode[static_cast<std::size_t>(k - 1)]) && !grasps(file, tr.mode[static_cast<std::size_t>(k)]))
+      return k;
   return -1;
 }
 
@@ -73,7 +77,9 @@ ResultFile cutAfter(const ResultFile& file, Eigen::Index last) {
 
 }  // namespace
 
-TEST_CASE("benchmark 1's plan holds up in MuJoCo: the cube ends in the goal, torques within the limits, the tool within 5 mm") {
+TEST_CASE(
+    "benchmark 1's plan holds up in MuJoCo: the cube ends in the goal, torques within the limits, the tool within 5 "
+    "mm") {
   const ResultFile& plan = benchmark1Plan();
   const simulate::Report report = simulated(plan, 1.0, true);
   INFO(simulate::reportText(report, "benchmark1"));
@@ -102,7 +108,8 @@ TEST_CASE("benchmark 1's plan holds up in MuJoCo: the cube ends in the goal, tor
   std::vector<std::unique_ptr<kinematics::KinematicModel>> models;
   for (const RobotWorldData& rw : plan.world.robots) {
     kinematics::ModelOptions mo;
-    for (std::size_t i = 0; i < rw.locked_joints.size(); ++i) mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
+    for (std::size_t i = 0; i < rw.locked_joints.size(); ++i)
+      mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
     models.push_back(std::make_unique<kinematics::KinematicModel>(
         kinematics::KinematicModel::fromUrdfString(rw.urdf, std::filesystem::path(rw.urdf_path).parent_path(), mo)));
   }
@@ -111,7 +118,8 @@ TEST_CASE("benchmark 1's plan holds up in MuJoCo: the cube ends in the goal, tor
     kinematics::KinematicData data(m);
     kinematics::forwardKinematics(m, data, t.q.row(k).segment(robot * 7, 7).transpose(),
                                   fromPoseVector(plan.world.robots[static_cast<std::size_t>(robot)].base_pose));
-    const Pose tool = data.link_pose[static_cast<std::size_t>(m.linkIndex(plan.world.robots[static_cast<std::size_t>(robot)].tool_link))];
+    const Pose tool = data.link_pose[static_cast<std::size_t>(
+        m.linkIndex(plan.world.robots[static_cast<std::size_t>(robot)].tool_link))];
     return Eigen::Vector3d(tool.inverse() * t.object_pose.row(k).head<3>().transpose());
   };
   int held_samples = 0;
@@ -160,9 +168,9 @@ TEST_CASE("physics disagrees with a plan that lets the cube go 5 cm above the ta
   INFO(simulate::reportText(report, "dropped"));
   REQUIRE(!report.grasps.empty());
   CHECK(report.grasps.back().kind == "release");
-  CHECK(report.final_object_pose[2] < release_z - 0.04);        // it fell
+  CHECK(report.final_object_pose[2] < release_z - 0.04);               // it fell
   CHECK(report.final_object_pose[2] == Approx(rest_z).margin(0.003));  // onto the table
-  CHECK(report.final_object_error_m > 0.04);                   // not where the plan leaves it
+  CHECK(report.final_object_error_m > 0.04);                           // not where the plan leaves it
   // The unedited plan leaves it where the plan does (the same measure, the same code).
   CHECK(simulated(plan).final_object_error_m < 0.01);
 }
@@ -197,7 +205,8 @@ TEST_CASE("physics disagrees with a plan that puts the cube down half over the t
   CHECK(whole.final_tilt_rad < 0.01);
 }
 
-TEST_CASE("a moving surface carries what rests on it by friction: a table that moves takes the cube away from the grasp") {
+TEST_CASE(
+    "a moving surface carries what rests on it by friction: a table that moves takes the cube away from the grasp") {
   const ResultFile& plan = benchmark1Plan();
   ResultFile moving = plan;
   for (SurfaceWorldData& s : moving.world.surfaces)
@@ -217,7 +226,8 @@ TEST_CASE("a moving surface carries what rests on it by friction: a table that m
     // meets the cube there), the cube moves with the table.
     const TrajectoryData& sim = report.trajectory->trajectory;
     const Eigen::Index before = first_grasp / 2;
-    CHECK(sim.object_pose(before, 1) - sim.object_pose(0, 1) == Approx(0.05 * (sim.t[before] - sim.t[0])).margin(0.002));
+    CHECK(sim.object_pose(before, 1) - sim.object_pose(0, 1) ==
+          Approx(0.05 * (sim.t[before] - sim.t[0])).margin(0.002));
     CHECK(sim.object_twist(before, 1) == Approx(0.05).margin(0.002));
     REQUIRE(!report.grasps.empty());
     CHECK(report.grasps.front().kind == "grasp");
@@ -245,11 +255,12 @@ TEST_CASE("MuJoCo's phantom box-box contact is dropped: a cube at rest stays at 
   TrajectoryData& tr = rest.trajectory;
   tr.resize(2, 14);
   tr.t << 0.0, 0.01;
-  const double q[14] = {1.4018272185434104, 1.4705199358101038, -1.4265371614363376, 1.2028590713814238, -0.9709391094914085,
-                        0.10832918989919711, 0.2474778495752759, -1.9502381130707196, -1.1892963000995007, -2.5510205396016725,
-                        1.5504470967987294, 2.2148015799838734, -0.7025465362976, 2.6630004473437308};
-  const double pose[7] = {0.5361287943789476, 0.5664606534260093, 0.03, -4.201305509823823e-18, 0.2150285272817712, 0.976607767967792,
-                          -5.089572858685522e-17};
+  const double q[14] = {1.4018272185434104,  1.4705199358101038,  -1.4265371614363376, 1.2028590713814238,
+                        -0.9709391094914085, 0.10832918989919711, 0.2474778495752759,  -1.9502381130707196,
+                        -1.1892963000995007, -2.5510205396016725, 1.5504470967987294,  2.2148015799838734,
+                        -0.7025465362976,    2.6630004473437308};
+  const double pose[7] = {0.5361287943789476, 0.5664606534260093,    0.03, -4.201305509823823e-18, 0.2150285272817712,
+                          0.976607767967792,  -5.089572858685522e-17};
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < 14; ++j) tr.q(k, j) = q[j];
     for (int i = 0; i < 7; ++i) tr.object_pose(k, i) = pose[i];
@@ -273,7 +284,9 @@ TEST_CASE("MuJoCo's phantom box-box contact is dropped: a cube at rest stays at 
   CHECK(flung.final_object_error_m > 0.005);
 }
 
-TEST_CASE("torques beyond the effort limits fail the check, a robot without inertias is refused by name, a mimic joint follows") {
+TEST_CASE(
+    "torques beyond the effort limits fail the check, a robot without inertias is refused by name, a mimic joint "
+    "follows") {
   const ResultFile& plan = benchmark1Plan();
   SECTION("weak motors: the same plan needs more than they give") {
     ResultFile weak = plan;
@@ -287,7 +300,8 @@ TEST_CASE("torques beyond the effort limits fail the check, a robot without iner
   SECTION("a file without stored effort limits: the URDF's") {
     ResultFile old = plan;
     for (RobotWorldData& r : old.world.robots) r.effort_limit.resize(0);
-    old.world.robots[0].urdf = std::regex_replace(old.world.robots[0].urdf, std::regex("effort=\"[0-9.]+\""), "effort=\"5\"");
+    old.world.robots[0].urdf =
+        std::regex_replace(old.world.robots[0].urdf, std::regex("effort=\"[0-9.]+\""), "effort=\"5\"");
     const simulate::Report report = simulated(old, 0.2);
     CHECK(report.robots[0].joints[0].limit == 5.0);
     CHECK(report.robots[1].joints[0].limit == 320.0);
@@ -295,7 +309,8 @@ TEST_CASE("torques beyond the effort limits fail the check, a robot without iner
   }
   SECTION("no <inertial>") {
     ResultFile massless = plan;
-    massless.world.robots[1].urdf = std::regex_replace(massless.world.robots[1].urdf, std::regex("<inertial>[\\s\\S]*?</inertial>"), "");
+    massless.world.robots[1].urdf =
+        std::regex_replace(massless.world.robots[1].urdf, std::regex("<inertial>[\\s\\S]*?</inertial>"), "");
     try {
       simulate::Simulation simulation(massless, {});
       FAIL("a robot without inertias was accepted");
@@ -305,14 +320,16 @@ TEST_CASE("torques beyond the effort limits fail the check, a robot without iner
   }
   SECTION("a mimic joint: no motor of its own, an equality holds it to the joint it follows") {
     ResultFile mimic = plan;
-    mimic.world.robots[0].urdf = std::regex_replace(
-        mimic.world.robots[0].urdf, std::regex("<joint name=\"finger_left_mount\" type=\"fixed\">"),
-        "<joint name=\"finger_left_mount\" type=\"prismatic\"><axis xyz=\"1 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" "
-        "velocity=\"1\"/><mimic joint=\"joint_7\" multiplier=\"0.01\" offset=\"0.002\"/>");
+    mimic.world.robots[0].urdf =
+        std::regex_replace(mimic.world.robots[0].urdf, std::regex("<joint name=\"finger_left_mount\" type=\"fixed\">"),
+                           "<joint name=\"finger_left_mount\" type=\"prismatic\"><axis xyz=\"1 0 0\"/><limit "
+                           "lower=\"-1\" upper=\"1\" effort=\"10\" "
+                           "velocity=\"1\"/><mimic joint=\"joint_7\" multiplier=\"0.01\" offset=\"0.002\"/>");
     REQUIRE(mimic.world.robots[0].urdf != plan.world.robots[0].urdf);
     simulate::Simulation simulation(mimic, {});
-    CHECK_THAT(simulation.mjcf(), Catch::Contains("<joint name=\"mimic/A/finger_left_mount\" joint1=\"A/finger_left_mount\" "
-                                                  "joint2=\"A/joint_7\" polycoef=\"0.002 0.01 0 0 0\"/>"));
+    CHECK_THAT(simulation.mjcf(),
+               Catch::Contains("<joint name=\"mimic/A/finger_left_mount\" joint1=\"A/finger_left_mount\" "
+                               "joint2=\"A/joint_7\" polycoef=\"0.002 0.01 0 0 0\"/>"));
     CHECK_THAT(simulation.mjcf(), !Catch::Contains("<motor name=\"A/finger_left_mount\""));
     const simulate::Report report = simulation.run();
     INFO(simulate::reportText(report, "mimic"));

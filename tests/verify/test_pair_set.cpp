@@ -61,7 +61,9 @@ void checkSamePairs(const std::filesystem::path& scenario_file) {
   const PairSet planner = plannerExclusions(system);
   const PairSet verifier = verifierExclusions(scenario, system);
   CHECK(planner == verifier);
-  CHECK(planner.count({"A/base_link", "surface/table", "touching at start"}) + planner.count({"A/panda_link0", "surface/table", "touching at start"}) == 1);
+  CHECK(planner.count({"A/base_link", "surface/table", "touching at start"}) +
+            planner.count({"A/panda_link0", "surface/table", "touching at start"}) ==
+        1);
 }
 
 }  // namespace

@@ -148,7 +148,8 @@ TEST_CASE("route bound: a belt fixes the time between putting the cube on it and
   CHECK(bound.contacts[1].earliest_time == Approx(4.5));
 }
 
-TEST_CASE("route bound: no contact is no time, and a trajectory that does not fit its world is refused", "[verify][bound]") {
+TEST_CASE("route bound: no contact is no time, and a trajectory that does not fit its world is refused",
+          "[verify][bound]") {
   ResultFile r = twoOneJointRobots();
   CHECK(std::isnan(verify::routeBound(r).seconds));  // no trajectory
   setSamples(r, {{0.0, 0.0, 0.0, 0}, {1.0, 1.0, 1.0, 0}});

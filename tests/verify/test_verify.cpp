@@ -129,7 +129,8 @@ TEST_CASE("accelerations beyond the limit: u and the finite differences of qd", 
 
 TEST_CASE("a cube that teleports is reported", "[verify]") {
   testing::Synthetic s = testing::benchmark1Clean();
-  for (Eigen::Index k = 80; k < s.result.trajectory.object_pose.rows(); ++k) s.result.trajectory.object_pose(k, 0) += 0.05;
+  for (Eigen::Index k = 80; k < s.result.trajectory.object_pose.rows(); ++k)
+    s.result.trajectory.object_pose(k, 0) += 0.05;
   testing::goalAroundFinalCube(s.result);
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));
@@ -205,7 +206,7 @@ TEST_CASE("a cube placed tilted, outside the surface or sliding is reported", "[
   CHECK(report.count(ViolationKind::kPlacementTilt) == 151);
 
   testing::Synthetic t = testing::benchmark1Clean();
-  s.result.world.surfaces[0].extent.y() = 0.5;  // table y in [0.05, 0.55]: the cube at y = 0.55 is on the edge
+  s.result.world.surfaces[0].extent.y() = 0.5;   // table y in [0.05, 0.55]: the cube at y = 0.55 is on the edge
   t.result.world.surfaces[0].extent.y() = 0.49;  // now it is 5 mm beyond it
   report = verify::verifyResult(t.result);
   CHECK(report.count(ViolationKind::kPlacementExtent) == 151);
@@ -288,11 +289,13 @@ TEST_CASE("a grasp may hold the cube anywhere the fingers reach, not only around
   CHECK(at_tips.count(ViolationKind::kGraspGeometry) == 0);
   const verify::Report beyond = heldAt(0.07);
   REQUIRE(beyond.count(ViolationKind::kGraspGeometry) > 0);
-  CHECK_THAT(firstOf(beyond, ViolationKind::kGraspGeometry)->message, Catch::Contains("the fingers end 15.0 mm short of the cube"));
+  CHECK_THAT(firstOf(beyond, ViolationKind::kGraspGeometry)->message,
+             Catch::Contains("the fingers end 15.0 mm short of the cube"));
   // Towards the palm, the tool frame may not leave the cube through its far face.
   const verify::Report through = heldAt(-0.036);
   REQUIRE(through.count(ViolationKind::kGraspGeometry) > 0);
-  CHECK_THAT(firstOf(through, ViolationKind::kGraspGeometry)->message, Catch::Contains("the tool frame is 6.0 mm outside the cube"));
+  CHECK_THAT(firstOf(through, ViolationKind::kGraspGeometry)->message,
+             Catch::Contains("the tool frame is 6.0 mm outside the cube"));
 }
 
 TEST_CASE("a pick and place with the arm passes, a release from too high is a jump", "[verify]") {
@@ -355,7 +358,8 @@ TEST_CASE("time, start state, modes and the goal", "[verify]") {
   CHECK(report.count(ViolationKind::kNoTrajectory) == 1);
 }
 
-TEST_CASE("the goal's up face and yaw range: the final pose's face and its yaw on the table, modulo a turn", "[verify]") {
+TEST_CASE("the goal's up face and yaw range: the final pose's face and its yaw on the table, modulo a turn",
+          "[verify]") {
   // The synthetic plan ends with the cube as it started: +z up, its x axis along the table's.
   struct Case {
     std::string up_face;
@@ -416,7 +420,8 @@ TEST_CASE("a 3000-sample trajectory of two moving arms passes", "[verify]") {
   CHECK(report.distance_evaluations > 0);
 }
 
-TEST_CASE("joint torques: within the effort limits passes, a lower limit is reported, the held cube's mass counts", "[verify]") {
+TEST_CASE("joint torques: within the effort limits passes, a lower limit is reported, the held cube's mass counts",
+          "[verify]") {
   testing::Synthetic s = heldCube();
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));
@@ -425,7 +430,8 @@ TEST_CASE("joint torques: within the effort limits passes, a lower limit is repo
   const verify::RobotTorques& a = report.torques[0];
   REQUIRE(a.computed);
   REQUIRE(a.joints.size() == 7);
-  const auto peak = std::max_element(a.joints.begin(), a.joints.end(), [](const auto& x, const auto& y) { return x.ratio < y.ratio; });
+  const auto peak = std::max_element(a.joints.begin(), a.joints.end(),
+                                     [](const auto& x, const auto& y) { return x.ratio < y.ratio; });
   CHECK(peak->ratio > 0.05);  // gravity alone loads the shoulder
   CHECK(peak->ratio < 1.0);
   CHECK(peak->ratio == Approx(std::abs(peak->torque) / peak->limit));
@@ -455,7 +461,8 @@ TEST_CASE("joint torques: within the effort limits passes, a lower limit is repo
 TEST_CASE("a robot without inertials: its torques are not checked, and the report says so", "[verify]") {
   testing::Synthetic s = testing::benchmark1Clean();
   std::string& urdf = s.result.world.robots[1].urdf;
-  for (std::size_t at; (at = urdf.find("<inertial>")) != std::string::npos;) urdf.erase(at, urdf.find("</inertial>", at) + 11 - at);
+  for (std::size_t at; (at = urdf.find("<inertial>")) != std::string::npos;)
+    urdf.erase(at, urdf.find("</inertial>", at) + 11 - at);
   s.result.world.robots[1].effort_limit.setConstant(1e-3);  // would fail at once if it were checked
   const verify::Report report = verify::verifyResult(s.result);
   INFO(describe(report));

@@ -1,20 +1,19 @@
 // `dcgplan verify`: exit codes 0 (clean), 1 (violations) and 2 (bad file) and the printed report.
-#include "temp_dir.hpp"
 #include <unistd.h>
+#include "temp_dir.hpp"
 
 #include <catch2/catch.hpp>
 #include <iostream>
 #include <random>
 
-#include "run_program.hpp"
 #include "../io/synthetic_result.hpp"
+#include "run_program.hpp"
 
 using namespace dcgplan;
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("verify: 0 for a clean file, 1 with the violations printed, 2 for a bad file", "[verify][cli]") {
   TempDir dir{"dcgplan-test-verify"};

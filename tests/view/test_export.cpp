@@ -145,7 +145,8 @@ TEST_CASE("the glb holds one node per body, accessors whose bounds match their d
   REQUIRE(cube_node > 0);
   for (const json& channel : animation["channels"]) {
     if (channel["target"]["node"] != cube_node || channel["target"]["path"] != "translation") continue;
-    const std::vector<float> values = floatsOf(glb, animation["samplers"][channel["sampler"].get<std::size_t>()]["output"]);
+    const std::vector<float> values =
+        floatsOf(glb, animation["samplers"][channel["sampler"].get<std::size_t>()]["output"]);
     const Eigen::Vector3d last = s.result.trajectory.object_pose.bottomRows(1).leftCols(3).transpose();
     CHECK((Eigen::Map<const Eigen::Vector3f>(values.data() + values.size() - 3).cast<double>() - last).norm() < 1e-6);
   }
@@ -177,7 +178,8 @@ TEST_CASE("the CSV has t, the joints by name, the cube pose and the mode, and re
     const std::vector<std::string> fields = splitLine(line);
     REQUIRE(fields.size() == header.size());
     CHECK(std::stod(fields[0]) == r.trajectory.t[row]);
-    for (Eigen::Index j = 0; j < 14; ++j) CHECK(std::stod(fields[static_cast<std::size_t>(1 + j)]) == r.trajectory.q(row, j));
+    for (Eigen::Index j = 0; j < 14; ++j)
+      CHECK(std::stod(fields[static_cast<std::size_t>(1 + j)]) == r.trajectory.q(row, j));
     for (Eigen::Index c = 0; c < 7; ++c)
       CHECK(std::stod(fields[static_cast<std::size_t>(15 + c)]) == r.trajectory.object_pose(row, c));
     CHECK(fields[22] == r.modes.name[static_cast<std::size_t>(r.trajectory.mode[static_cast<std::size_t>(row)])]);
@@ -202,7 +204,8 @@ TEST_CASE("the CSV names the object's pose after the object, and a result withou
   CHECK_THROWS_WITH(view::trajectoryCsv(s.result), Catch::Contains("no trajectory to export (status time_limit)"));
 }
 
-TEST_CASE("joint trajectories for a driver: resampled on the planned motion, within the limits, with the gripper events") {
+TEST_CASE(
+    "joint trajectories for a driver: resampled on the planned motion, within the limits, with the gripper events") {
   const testing::Synthetic s = testing::pickAndPlace();
   const ResultFile& r = s.result;
   const TrajectoryData& tr = r.trajectory;
@@ -225,7 +228,8 @@ TEST_CASE("joint trajectories for a driver: resampled on the planned motion, wit
         CHECK(x.q.col(column).minCoeff() >= robot.position_lower[j] - tol(robot.position_lower[j]) - 1e-4);
         CHECK(x.q.col(column).maxCoeff() <= robot.position_upper[j] + tol(robot.position_upper[j]) + 1e-4);
         CHECK(x.qd.col(column).cwiseAbs().maxCoeff() <= robot.velocity_limit[j] + tol(robot.velocity_limit[j]));
-        CHECK(x.qdd.col(column).cwiseAbs().maxCoeff() <= robot.acceleration_limit[j] + tol(robot.acceleration_limit[j]));
+        CHECK(x.qdd.col(column).cwiseAbs().maxCoeff() <=
+              robot.acceleration_limit[j] + tol(robot.acceleration_limit[j]));
       }
     // On the planned motion: two resampled points within one step of the plan are joined by that
     // step's constant acceleration (the trapezoid rule is then exact).
@@ -250,7 +254,8 @@ TEST_CASE("joint trajectories for a driver: resampled on the planned motion, wit
   const auto files = view::jointTrajectoryFiles(r, 100.0);
   std::set<std::string> names;
   for (const auto& [name, text] : files) names.insert(name);
-  CHECK(names == std::set<std::string>{"A.yaml", "A.csv", "B.yaml", "B.csv", "gripper_events.yaml", "gripper_events.csv"});
+  CHECK(names ==
+        std::set<std::string>{"A.yaml", "A.csv", "B.yaml", "B.csv", "gripper_events.yaml", "gripper_events.csv"});
   CHECK_THAT(files[0].second, Catch::Contains("joint_names: [joint_1, joint_2"));
   CHECK_THAT(files[0].second, Catch::Contains("time_from_start: {sec: 0, nanosec: 10000000}"));
   CHECK_THAT(files[1].second, Catch::StartsWith("t,q/joint_1,"));

@@ -55,7 +55,8 @@ TEST_CASE("the page embeds three.js, the controls and the plan's data") {
   s.result.world.object_name = "cube</script><b>";  // must not end the data's script element
   const view::AnimatedScene scene = view::buildScene(s.result, view::SceneOptions{10.0});
   const view::ThreeJs three{"var THREE = {}; /* library */ var s = '</script>';", "/* orbit controls */"};
-  const std::string html = view::viewerPage(s.result, scene, three, {"My plan", std::string("OK: no violations"), true});
+  const std::string html =
+      view::viewerPage(s.result, scene, three, {"My plan", std::string("OK: no violations"), true});
   CHECK(html.find("%%") == std::string::npos);
   CHECK(html.find("/* library */") != std::string::npos);
   CHECK(html.find("/* orbit controls */") != std::string::npos);
@@ -154,7 +155,8 @@ TEST_CASE("the page carries the goal's orientation: its label, the yaw range and
   testing::Synthetic s = testing::benchmark1Clean();
   s.result.world.goal_up_face = "+x";
   s.result.world.goal_yaw_range = Eigen::Vector2d(-0.5, 0.25);
-  const json goal = embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["goal"];
+  const json goal =
+      embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["goal"];
   CHECK(goal["label"] == view::goalLabel(s.result.world));
   CHECK(goal["up_face"] == "+x");
   CHECK(goal["yaw_range"] == json{-0.5, 0.25});
@@ -166,7 +168,8 @@ TEST_CASE("the page carries the goal's orientation: its label, the yaw range and
 
   s.result.world.goal_up_face.clear();
   s.result.world.goal_yaw_range.reset();
-  const json plain = embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["goal"];
+  const json plain =
+      embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["goal"];
   CHECK(plain["label"] == "goal");
   CHECK(plain["yaw_range"].is_null());
 }
@@ -206,5 +209,6 @@ TEST_CASE("a run without a plan: every moving body posed at each of /closest's n
   s.result.closest->q.conservativeResize(2, tr.q.cols() - 1);
   CHECK_THROWS_WITH(view::buildScene(s.result), Catch::Contains("/closest/q"));
   s.result.closest.reset();
-  CHECK(embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["closest"].is_null());
+  CHECK(embeddedData(view::viewerPage(s.result, view::buildScene(s.result), view::ThreeJs{"", ""}, {}))["closest"]
+            .is_null());
 }

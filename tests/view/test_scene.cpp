@@ -50,7 +50,8 @@ TEST_CASE("link poses are the forward kinematics of the trajectory's joints at e
   Eigen::Index offset = 0;
   int links_checked = 0;
   for (const RobotWorldData& robot : r.world.robots) {
-    const auto model = kinematics::KinematicModel::fromUrdfString(robot.urdf, std::filesystem::path(robot.urdf_path).parent_path());
+    const auto model =
+        kinematics::KinematicModel::fromUrdfString(robot.urdf, std::filesystem::path(robot.urdf_path).parent_path());
     kinematics::KinematicData data(model);
     for (std::size_t f = 0; f < scene.frame_samples.size(); ++f) {
       const Eigen::VectorXd q = r.trajectory.q.row(scene.frame_samples[f]).segment(offset, model.nq()).transpose();
@@ -59,7 +60,8 @@ TEST_CASE("link poses are the forward kinematics of the trajectory's joints at e
         if (model.link(l).collisions.empty()) continue;
         const view::Body& body = bodyNamed(scene, robot.name + "/" + model.link(l).name);
         REQUIRE(body.track >= 0);
-        CHECK(poseDistance(scene.tracks[static_cast<std::size_t>(body.track)][f], data.link_pose[static_cast<std::size_t>(l)]) < 1e-12);
+        CHECK(poseDistance(scene.tracks[static_cast<std::size_t>(body.track)][f],
+                           data.link_pose[static_cast<std::size_t>(l)]) < 1e-12);
         ++links_checked;
       }
     }
@@ -97,7 +99,8 @@ TEST_CASE("the object follows /trajectory/object_pose, the static world is where
   const view::Body& goal = bodyNamed(scene, "goal");
   CHECK(goal.opacity < 1.0f);
   CHECK((goal.pose.translation() - 0.5 * (r.world.goal_position_min + r.world.goal_position_max)).norm() < 1e-12);
-  for (const ObstacleWorldData& o : r.world.obstacles) CHECK(bodyNamed(scene, "obstacle/" + o.name).mesh.triangles() > 0);
+  for (const ObstacleWorldData& o : r.world.obstacles)
+    CHECK(bodyNamed(scene, "obstacle/" + o.name).mesh.triangles() > 0);
 }
 
 TEST_CASE("a moving surface is listed with its velocity for the stripes") {

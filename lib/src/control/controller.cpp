@@ -42,7 +42,8 @@ class Simulation {
     w_.scene.forgetLastNormals();  // a controller simulates the same wherever it runs (re-simulation)
     w_.fingers_closing = -1;
     const double kinematics_before = w_.kinematics_time_s, distance_before = w_.distance_time_s;
-    const double horizon = controller_.duration > 0.0 ? std::min(controller_.duration, params_.horizon) : params_.horizon;
+    const double horizon =
+        controller_.duration > 0.0 ? std::min(controller_.duration, params_.horizon) : params_.horizon;
     const int max_steps = static_cast<int>(std::ceil(horizon / params_.dt - 1e-9));
     if (record_) result.samples.reserve(static_cast<std::size_t>(max_steps) + 1);
     model_ = ControllerModel::make(system_, w_, state_, controller_, result.outcome);
@@ -73,7 +74,8 @@ class Simulation {
       }
       const auto start_time = std::chrono::steady_clock::now();
       const bool solved = solveStep();
-      result.statistics.qp_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+      result.statistics.qp_time_s +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
       ++result.statistics.qp_solves;
       if (!solved) {
         result.outcome = Outcome::kInfeasibleQp;
@@ -128,7 +130,8 @@ class Simulation {
     const int n = qp.variables;
     std::span<const qp::ActiveSide> warm;
     if (static_cast<int>(w_.warm.size()) == n + m) warm = w_.warm;
-    const qp::Status status = solver_->solve(w_.c, qp.A.topRows(m), qp.lA.head(m), qp.uA.head(m), qp.lb, qp.ub, w_.result, warm);
+    const qp::Status status =
+        solver_->solve(w_.c, qp.A.topRows(m), qp.lA.head(m), qp.uA.head(m), qp.lb, qp.ub, w_.result, warm);
     if (status != qp::Status::kOptimal) return false;
     w_.warm = w_.result.activeSet();
     return true;
@@ -162,8 +165,8 @@ class Simulation {
 
 }  // namespace
 
-SimulationResult simulateController(const System& system, Worker& worker, const State& start, const Controller& controller,
-                                    bool record) {
+SimulationResult simulateController(const System& system, Worker& worker, const State& start,
+                                    const Controller& controller, bool record) {
   return Simulation(system, worker.impl(), start, controller, record).run();
 }
 

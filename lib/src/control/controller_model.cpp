@@ -14,8 +14,8 @@ namespace dcgplan::control {
 namespace {
 
 // The target mode's constraint of a transition from `state`, or nothing with the reason.
-std::unique_ptr<TargetConstraint> targetConstraint(const System& system, Worker::Impl& worker, const State& state, int to_mode,
-                                                   Outcome& failure) {
+std::unique_ptr<TargetConstraint> targetConstraint(const System& system, Worker::Impl& worker, const State& state,
+                                                   int to_mode, Outcome& failure) {
   const ControllerParameters& params = system.scenario().controller;
   if (system.isGrasp(to_mode)) return GraspPose::make(system, worker, state, to_mode, params, failure);
   return Placement::make(system, state, to_mode, params, failure);
@@ -37,7 +37,8 @@ std::unique_ptr<ControllerModel> ControllerModel::make(const System& system, Wor
   model->add(system, std::make_unique<CollisionBarrier>(target_surface, worker.pairs.size()));
   model->add(system, std::make_unique<JointLimits>());
   if (system.scenario().controller.torque_limits) model->add(system, std::make_unique<TorqueLimits>());
-  if (!system.isGrasp(state.mode)) model->add(system, std::make_unique<SurfaceContact>(system.surfaceOfMode(state.mode)));
+  if (!system.isGrasp(state.mode))
+    model->add(system, std::make_unique<SurfaceContact>(system.surfaceOfMode(state.mode)));
   if (target) {
     const TargetConstraint& constraint = *target;
     ConstraintData& data = model->add(system, std::move(target));

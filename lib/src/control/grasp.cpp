@@ -23,7 +23,8 @@ Eigen::Vector3d fingertipLine(const std::vector<geometry::PlacedShape>& gripper,
     Eigen::Vector2d centre;
     for (int axis = 0; axis < 2; ++axis) {
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
-      centre[axis] = 0.5 * (geometry::supportAlong(s.shape, s.offset, e) - geometry::supportAlong(s.shape, s.offset, -e));
+      centre[axis] =
+          0.5 * (geometry::supportAlong(s.shape, s.offset, e) - geometry::supportAlong(s.shape, s.offset, -e));
     }
     centres.push_back(centre);
   }
@@ -43,8 +44,8 @@ namespace {
 // The closing fraction at which moving fingers touch `box` (at `at`, in the frame `turn` takes the
 // tool frame to): the largest at which no finger shape reaches into it, by bisection; nothing when
 // they reach their closed end without touching.
-std::optional<double> closingToContact(const FingersAt& fingers, const Pose& turn, const geometry::ConvexShape& box, const Pose& at,
-                                       geometry::DistanceSolver& solver) {
+std::optional<double> closingToContact(const FingersAt& fingers, const Pose& turn, const geometry::ConvexShape& box,
+                                       const Pose& at, geometry::DistanceSolver& solver) {
   auto gap = [&](double closing) {
     double smallest = INFINITY;
     for (const geometry::PlacedShape& s : fingers(closing))
@@ -66,7 +67,8 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
                              const FingersAt& fingers) {
   if (gripper_in_tool.empty()) return;
   double tip = -INFINITY;  // how far the gripper reaches along the approach axis (tool z)
-  for (const geometry::PlacedShape& s : gripper_in_tool) tip = std::max(tip, geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()));
+  for (const geometry::PlacedShape& s : gripper_in_tool)
+    tip = std::max(tip, geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()));
   // The fingertips (shapes reaching within 1 cm of the tip) lie on both sides of the tool's
   // centre line along the closing axis: an interval along x (or y) that excludes 0.
   int beside[2] = {0, 0};
@@ -74,7 +76,8 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
     if (geometry::supportAlong(s.shape, s.offset, Eigen::Vector3d::UnitZ()) < tip - kFingertipDepth) continue;
     for (int axis = 0; axis < 2; ++axis) {
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
-      if (geometry::supportAlong(s.shape, s.offset, e) < 0.0 || geometry::supportAlong(s.shape, s.offset, -e) < 0.0) ++beside[axis];
+      if (geometry::supportAlong(s.shape, s.offset, e) < 0.0 || geometry::supportAlong(s.shape, s.offset, -e) < 0.0)
+        ++beside[axis];
     }
   }
   if (beside[1] > beside[0]) closing_direction_ = Eigen::Vector3d::UnitY();
@@ -102,8 +105,9 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
     for (int closing = 0; closing < 3; ++closing) {
       if (palm == closing) continue;
       const int third = 3 - palm - closing;
-      const Eigen::Vector3d extent = closes_along_y ? Eigen::Vector3d(box_size[third], box_size[closing], box_size[palm])
-                                                    : Eigen::Vector3d(box_size[closing], box_size[third], box_size[palm]);  // tool frame
+      const Eigen::Vector3d extent =
+          closes_along_y ? Eigen::Vector3d(box_size[third], box_size[closing], box_size[palm])
+                         : Eigen::Vector3d(box_size[closing], box_size[third], box_size[palm]);  // tool frame
       const double half = extent.z() / 2;
       const geometry::ConvexShape box(geometry::Box{extent});
       // The box centre lies at z = d in the tool frame (tool origin = centre + d * face normal).
@@ -154,13 +158,15 @@ std::vector<GraspChoice> graspChoices(int face, AxisSet busy_axes, const Gripper
   // Canonical grasp frame (x = closing, z = approach) to tool frame: a turn about z that takes
   // the gripper's closing direction onto x.
   const Eigen::Vector3d& closing = gripper.closingDirection();
-  const Eigen::Matrix3d canonical_to_tool = Eigen::AngleAxisd(-std::atan2(closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d canonical_to_tool =
+      Eigen::AngleAxisd(-std::atan2(closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const int palm_axis = BoxObject::axisOfFace(face);
   std::vector<GraspChoice> choices;
   for (int axis = 0; axis < 3; ++axis) {
     if (axis == palm_axis || busy_axes.contains(axis)) continue;
     for (double sign : {1.0, -1.0})
-      choices.push_back(GraspChoice{BoxObject::graspFrame(face, axis, sign) * canonical_to_tool, axis, gripper.fit(palm_axis, axis)});
+      choices.push_back(
+          GraspChoice{BoxObject::graspFrame(face, axis, sign) * canonical_to_tool, axis, gripper.fit(palm_axis, axis)});
   }
   return choices;
 }
@@ -217,7 +223,8 @@ bool handReachesIntoSurface(const std::vector<geometry::PlacedShape>& hand, cons
     Eigen::Vector3d corner;  // of the shape's bounding box in the box frame, farthest from the centre
     for (int axis = 0; axis < 3; ++axis) {
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
-      corner[axis] = std::max(std::abs(geometry::supportAlong(shape.shape, pose, e)), std::abs(geometry::supportAlong(shape.shape, pose, -e)));
+      corner[axis] = std::max(std::abs(geometry::supportAlong(shape.shape, pose, e)),
+                              std::abs(geometry::supportAlong(shape.shape, pose, -e)));
     }
     radius = std::max(radius, corner.norm());
   }

@@ -10,11 +10,12 @@ namespace {
 
 // Whether a hand holding the box with the palm on `palm` and the fingers along `closing` (either
 // way round) stays clear of `surface` with the box resting on `face` at the surface's centre.
-bool handClearOf(const RobotSystem& robot, const BoxObject& object, int palm, int closing, int face, const SurfaceSpec& surface) {
+bool handClearOf(const RobotSystem& robot, const BoxObject& object, int palm, int closing, int face,
+                 const SurfaceSpec& surface) {
   const Eigen::Vector3d centre = surface.pose * Eigen::Vector3d(0, 0, object.restingHeight(face));
   for (const GraspChoice& choice : graspChoices(palm, AxisSet(), robot.grasps))
-    if (choice.closing_axis == closing &&
-        !handReachesIntoSurface(robot.hand, toolInObject(choice, palm).inverse(), face, object.restingHeight(face), surface, centre))
+    if (choice.closing_axis == closing && !handReachesIntoSurface(robot.hand, toolInObject(choice, palm).inverse(),
+                                                                  face, object.restingHeight(face), surface, centre))
       return true;
   return false;
 }
@@ -29,7 +30,8 @@ HoldGraph::HoldGraph(const System& system) {
   into_.resize(static_cast<std::size_t>(held_offset_ + robots * 18));
   const BoxObject& object = system.object();
   auto fits = [&](int robot, int palm, int closing) {
-    return closing != BoxObject::axisOfFace(palm) && system.robot(robot).grasps.fit(BoxObject::axisOfFace(palm), closing).fits;
+    return closing != BoxObject::axisOfFace(palm) &&
+           system.robot(robot).grasps.fit(BoxObject::axisOfFace(palm), closing).fits;
   };
   for (int r = 0; r < robots; ++r) {
     const RobotSystem& robot = system.robot(r);
@@ -51,7 +53,8 @@ HoldGraph::HoldGraph(const System& system) {
           if (taker == r) continue;
           for (int taker_palm : free)
             for (int taker_closing = 0; taker_closing < 3; ++taker_closing)
-              if (!busy.contains(taker_closing) && fits(taker, taker_palm, taker_closing)) link(holding, held(taker, taker_palm, taker_closing));
+              if (!busy.contains(taker_closing) && fits(taker, taker_palm, taker_closing))
+                link(holding, held(taker, taker_palm, taker_closing));
         }
       }
     }

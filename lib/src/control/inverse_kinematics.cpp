@@ -31,10 +31,12 @@ bool solveIk(const RobotSystem& robot, kinematics::KinematicData& data, const Ik
       // Only one axis matters: rotate the tool's axis (z by default) onto the direction (two
       // angular rows, the ones orthogonal to the current axis).
       const bool z_axis = target.tool_axis == Eigen::Vector3d::UnitZ();
-      const Eigen::Vector3d z = z_axis ? Eigen::Vector3d(tool.linear().col(2)) : Eigen::Vector3d(tool.linear() * target.tool_axis.normalized());
+      const Eigen::Vector3d z = z_axis ? Eigen::Vector3d(tool.linear().col(2))
+                                       : Eigen::Vector3d(tool.linear() * target.tool_axis.normalized());
       const Eigen::Vector3d rotation = z.cross(approach);
       angle = std::atan2(rotation.norm(), z.dot(approach));
-      const Eigen::Vector3d axis_error = rotation.norm() > 1e-12 ? Eigen::Vector3d(rotation.normalized() * angle) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d axis_error =
+          rotation.norm() > 1e-12 ? Eigen::Vector3d(rotation.normalized() * angle) : Eigen::Vector3d::Zero();
       const Eigen::Vector3d x = z_axis ? Eigen::Vector3d(tool.linear().col(0)) : Eigen::Vector3d(z.unitOrthogonal());
       const Eigen::Vector3d y = z_axis ? Eigen::Vector3d(tool.linear().col(1)) : Eigen::Vector3d(z.cross(x));
       task.row(3) = x.transpose() * J.bottomRows<3>();

@@ -25,10 +25,10 @@ class JointProfile {
 
  private:
   Eigen::VectorXd start_, target_, delta_;
-  double accel_ = 0.0;      // of the path parameter s in [0, 1], 1/s^2
-  double cruise_ = 0.0;     // its largest rate, 1/s
-  double t_accel_ = 0.0;    // s spent accelerating (and as long braking)
-  double t_cruise_ = 0.0;   // s at the cruise rate
+  double accel_ = 0.0;     // of the path parameter s in [0, 1], 1/s^2
+  double cruise_ = 0.0;    // its largest rate, 1/s
+  double t_accel_ = 0.0;   // s spent accelerating (and as long braking)
+  double t_cruise_ = 0.0;  // s at the cruise rate
   double duration_ = 0.0;
 };
 

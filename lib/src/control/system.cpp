@@ -31,7 +31,8 @@ geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader
   }
   layout.object_name = scenario.object.name;
   layout.object_size = scenario.object.size;
-  for (const SurfaceSpec& surface : scenario.surfaces) layout.surfaces.push_back({surface.name, surface.extent, surface.pose});
+  for (const SurfaceSpec& surface : scenario.surfaces)
+    layout.surfaces.push_back({surface.name, surface.extent, surface.pose});
   for (const ObstacleSpec& obstacle : scenario.obstacles) {
     geometry::Shape shape = obstacle.shape == ObstacleSpec::Shape::kBox
                                 ? geometry::Shape{geometry::Box{obstacle.size}}
@@ -70,7 +71,8 @@ System::System(const Scenario& scenario)
         const Eigen::Index k = static_cast<Eigen::Index>(i);
         // "contact": towards the limit farther from the opening.
         const double lower = spec.position_lower[c], upper = spec.position_upper[c], open = fingers.open[k];
-        robot.finger_closed_end[k] = fingers.closed ? (*fingers.closed)[k] : (open - lower > upper - open ? lower : upper);
+        robot.finger_closed_end[k] =
+            fingers.closed ? (*fingers.closed)[k] : (open - lower > upper - open ? lower : upper);
       }
       for (std::size_t b = 0; b < robot.bodies.bodies.size(); ++b)
         if (!robot.model->rigidlyConnected(robot.bodies.body_link[b], robot.tool_link) &&
@@ -95,7 +97,8 @@ System::System(const Scenario& scenario)
   is_finger_.assign(static_cast<std::size_t>(num_joints_), false);
   for (const RobotSystem& r : robots_) {
     for (int c = 0; c < r.nq; ++c) {
-      const bool prismatic = r.model->joint(r.model->coordinateJoints()[static_cast<std::size_t>(c)]).type == kinematics::JointType::kPrismatic;
+      const bool prismatic = r.model->joint(r.model->coordinateJoints()[static_cast<std::size_t>(c)]).type ==
+                             kinematics::JointType::kPrismatic;
       limit_margin_[r.offset + c] = prismatic ? tuning::kPrismaticLimitMargin : tuning::kLimitMargin;
     }
     for (int i : r.finger_q) is_finger_[static_cast<std::size_t>(i)] = true;
@@ -108,7 +111,8 @@ System::System(const Scenario& scenario)
       [&](geometry::CollisionScene& scene) {
         for (const RobotSystem& robot : robots_) {
           kinematics::KinematicData data(*robot.model);
-          kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq), robot.spec->base_pose);
+          kinematics::forwardKinematics(*robot.model, data, start_q_.segment(robot.offset, robot.nq),
+                                        robot.spec->base_pose);
           geometry::setRobotPoses(scene, robot.bodies, data);
         }
         scene.setPose(world_.object, scenario.object.start_pose);
@@ -127,15 +131,17 @@ void System::excludePairsKeptApart() {
   std::vector<std::vector<geometry::KeptApartPair>> kept(robots_.size());
   for (std::size_t r = 0; r < robots_.size(); ++r) {
     const kinematics::KinematicModel& model = *robots_[r].model;
-    const auto same = std::find_if(robots_.begin(), robots_.begin() + static_cast<std::ptrdiff_t>(r), [&](const RobotSystem& other) {
-      return other.model->urdfPath() == model.urdfPath() && other.model->lockedJoints() == model.lockedJoints();
-    });
+    const auto same =
+        std::find_if(robots_.begin(), robots_.begin() + static_cast<std::ptrdiff_t>(r), [&](const RobotSystem& other) {
+          return other.model->urdfPath() == model.urdfPath() && other.model->lockedJoints() == model.lockedJoints();
+        });
     const geometry::RobotBodies& bodies = robots_[r].bodies;
     if (same == robots_.begin() + static_cast<std::ptrdiff_t>(r)) {
       kept[r] = geometry::pairsKeptApartByLimits(scene, bodies, model, scenario_.controller.collision_margin);
     } else {
       kept[r] = kept[static_cast<std::size_t>(same - robots_.begin())];
-      for (geometry::KeptApartPair& pair : kept[r]) pair.pair = {bodies.bodies[pair.index_a], bodies.bodies[pair.index_b]};
+      for (geometry::KeptApartPair& pair : kept[r])
+        pair.pair = {bodies.bodies[pair.index_a], bodies.bodies[pair.index_b]};
     }
     for (const geometry::KeptApartPair& pair : kept[r]) {
       world_.description->acm().exclude(pair.pair.a, pair.pair.b, geometry::Exclusion::kKeptApart);
@@ -167,7 +173,9 @@ void System::findStartAndGoalModes() {
   start_mode_ = graph_.find(start_surface->name, restingFace(scenario_.object.start_pose, *start_surface));
   for (int m = 0; m < graph_.numModes(); ++m) {
     const int s = surfaceOfMode(m);
-    if (s >= 0 && (scenario_.goal.support.empty() || scenario_.surfaces[static_cast<std::size_t>(s)].name == scenario_.goal.support) &&
+    if (s >= 0 &&
+        (scenario_.goal.support.empty() ||
+         scenario_.surfaces[static_cast<std::size_t>(s)].name == scenario_.goal.support) &&
         scenario_.goal.restsWithUpFace(graph_.mode(m).face))
       goal_modes_.push_back(m);
   }
@@ -183,11 +191,14 @@ void System::findStartAndGoalModes() {
   for (int face = 0; face < BoxObject::kFaceCount; ++face)
     if (holds_.distancesTo(holds_.goalStates(scenario_, face))[static_cast<std::size_t>(start)] >= 0)
       possible += (possible.empty() ? "" : ", ") + std::string(BoxObject::faceName(face));
-  const std::string up = std::string(BoxObject::faceName(up_face)), down = std::string(BoxObject::faceName(BoxObject::oppositeFace(up_face)));
+  const std::string up = std::string(BoxObject::faceName(up_face)),
+                    down = std::string(BoxObject::faceName(BoxObject::oppositeFace(up_face)));
   throw InputError(scenario_.diagnosticAt(
-      "/goal/up_face", "the grippers cannot turn the cube to rest with " + up + " up: no sequence of grasps, hand-overs and placements " +
-                           "leads there from the start (a grasp that leaves " + down + " free must keep the hand clear of the surface with " +
-                           "the cube on " + down + ", and a hand-over needs an axis that neither gripper's palm nor fingers use)" +
+      "/goal/up_face", "the grippers cannot turn the cube to rest with " + up +
+                           " up: no sequence of grasps, hand-overs and placements " +
+                           "leads there from the start (a grasp that leaves " + down +
+                           " free must keep the hand clear of the surface with " + "the cube on " + down +
+                           ", and a hand-over needs an axis that neither gripper's palm nor fingers use)" +
                            (possible.empty() ? "" : "; the faces that can end up: " + possible)));
 }
 
@@ -204,7 +215,8 @@ std::vector<std::string> fingerJoints(const kinematics::KinematicModel& model, i
   for (int j = 0; j < model.numJoints(); ++j) {
     const kinematics::Joint& joint = model.joint(j);
     if (!joint.movable() || model.isAncestor(joint.child_link, tool_link)) continue;
-    if (!model.rigidlyConnected(joint.parent_link, tool_link) && !model.isAncestor(tool_link, joint.parent_link)) continue;
+    if (!model.rigidlyConnected(joint.parent_link, tool_link) && !model.isAncestor(tool_link, joint.parent_link))
+      continue;
     ++movable;
     prismatic = prismatic || joint.type == kinematics::JointType::kPrismatic;
     if (!joint.isMimic()) names.push_back(joint.name);
@@ -232,7 +244,8 @@ const char* approachAxisThatFits(const std::vector<geometry::PlacedShape>& hand,
   double reach = -INFINITY;
   for (const Direction& direction : kDirections) {
     double along = -INFINITY;
-    for (const geometry::PlacedShape& shape : hand) along = std::max(along, geometry::supportAlong(shape.shape, shape.offset, direction.axis));
+    for (const geometry::PlacedShape& shape : hand)
+      along = std::max(along, geometry::supportAlong(shape.shape, shape.offset, direction.axis));
     if (along > reach) {
       reach = along;
       farthest = &direction;
@@ -271,7 +284,8 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
         std::vector<geometry::PlacedShape> shapes;
         for (geometry::BodyId body : robot.finger_bodies) {
           const Pose link_in_tool = tool_inverse * at.link_pose[static_cast<std::size_t>(linkOfBody(body))];
-          for (const geometry::PlacedShape& shape : scene.body(body).shapes) shapes.push_back({shape.shape, link_in_tool * shape.offset});
+          for (const geometry::PlacedShape& shape : scene.body(body).shapes)
+            shapes.push_back({shape.shape, link_in_tool * shape.offset});
         }
         return shapes;
       };
@@ -301,10 +315,12 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     }
     if (!moving.empty())
       message << "; the fingers of " << moving << " move on joints of their own: name them as moving fingers"
-              << " (robots[i].gripper, e.g. {joints: [" << example << "], open: VALUE}) or lock them at an opening that fits"
+              << " (robots[i].gripper, e.g. {joints: [" << example
+              << "], open: VALUE}) or lock them at an opening that fits"
               << " the box (robots[i].locked_joints, e.g. {" << example << ": VALUE})";
     if (!gripping.empty())
-      message << "; the moving fingers of " << gripping << " must leave that clearance open (gripper.open) and touch the box"
+      message << "; the moving fingers of " << gripping
+              << " must leave that clearance open (gripper.open) and touch the box"
               << " before they reach their closed end (gripper.closed)";
     // A tool frame turned the wrong way: the fingers would hold the box about another tool axis.
     std::string turned;
@@ -349,9 +365,12 @@ void System::holdFingers(int mode, const Pose& grasp, Eigen::VectorXd& q) const 
   }
 }
 
-bool System::FingerOffset::settled() const { return error < tuning::kFingerTolerance && speed < tuning::kFingerVelocityTolerance; }
+bool System::FingerOffset::settled() const {
+  return error < tuning::kFingerTolerance && speed < tuning::kFingerVelocityTolerance;
+}
 
-System::FingerOffset System::fingerOffset(int r, const Eigen::VectorXd& setpoint, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+System::FingerOffset System::fingerOffset(int r, const Eigen::VectorXd& setpoint, const Eigen::VectorXd& q,
+                                          const Eigen::VectorXd& qd) const {
   FingerOffset offset;
   for (int i : robot(r).finger_q) {
     offset.error = std::max(offset.error, std::abs(setpoint[i] - q[i]));
@@ -372,7 +391,8 @@ int System::switchesToGoal(int mode, const Pose& grasp) const {
 bool System::yawInGoal(int mode, const Eigen::Matrix3d& object_rotation, double margin) const {
   if (!scenario_.goal.yaw_range || isGrasp(mode)) return !scenario_.goal.yaw_range.has_value();
   const SurfaceSpec& surface = scenario_.surfaces[static_cast<std::size_t>(surfaceOfMode(mode))];
-  return scenario_.goal.yawAllowed(GoalSpec::yawOn(object_rotation, surface.pose.linear()), margin > 0.0 ? tuning::kGoalYawMargin : 0.0);
+  return scenario_.goal.yawAllowed(GoalSpec::yawOn(object_rotation, surface.pose.linear()),
+                                   margin > 0.0 ? tuning::kGoalYawMargin : 0.0);
 }
 
 bool System::inGoalRegion(const Eigen::Vector3d& c, double margin) const {

@@ -49,7 +49,8 @@ int jointOutsideLimits(const System& system, const Eigen::VectorXd& q) {
 
 // How far apart the barriers keep a pair. A start state is allowed the smaller gripper margin
 // everywhere (a robot's base on the table, a gripper resting near the cube).
-double pairMargin(const System& system, const Worker::Impl& w, const geometry::PairDistance& pair, bool start_tolerance) {
+double pairMargin(const System& system, const Worker::Impl& w, const geometry::PairDistance& pair,
+                  bool start_tolerance) {
   const double margin = w.requiredMargin(pair.a, pair.b, -1);
   return start_tolerance ? std::min(margin, system.scenario().controller.gripper_object_margin) : margin;
 }
@@ -69,7 +70,8 @@ std::optional<StartProblem> findStartProblem(const System& system, Worker& worke
         << system.positionLower()[i] << ", " << system.positionUpper()[i] << "]";
     int robot = 0;
     while (robot + 1 < static_cast<int>(system.robots().size()) && system.robot(robot + 1).offset <= i) ++robot;
-    return StartProblem{out.str(), "/robots/" + std::to_string(robot) + "/start/" + std::to_string(i - system.robot(robot).offset)};
+    return StartProblem{
+        out.str(), "/robots/" + std::to_string(robot) + "/start/" + std::to_string(i - system.robot(robot).offset)};
   }
   State evaluated = state;
   w.evaluate(evaluated);
@@ -78,8 +80,11 @@ std::optional<StartProblem> findStartProblem(const System& system, Worker& worke
   const auto& pair = w.pairs[static_cast<std::size_t>(too_close)];
   std::ostringstream out;
   out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
-  if (pair.result.distance < 0) out << " are in collision (penetration " << -pair.result.distance << " m)";
-  else out << " are " << pair.result.distance << " m apart (at least " << pairMargin(system, w, pair, true) << " m needed)";
+  if (pair.result.distance < 0)
+    out << " are in collision (penetration " << -pair.result.distance << " m)";
+  else
+    out << " are " << pair.result.distance << " m apart (at least " << pairMargin(system, w, pair, true)
+        << " m needed)";
   // Said at the value that places the moving body: the cube's start pose, else the start of the
   // (first) robot involved.
   std::string pointer = "/object/start_pose";
@@ -101,15 +106,16 @@ namespace {
 
 // Whether some robot's tool gets to `point` (position only: any orientation), by inverse
 // kinematics from the start and from a few more configurations spread over the limits.
-bool robotReaches(const System& system, const RobotSystem& robot, kinematics::KinematicData& data, const IkTarget& target,
-                  const IkOptions& options) {
+bool robotReaches(const System& system, const RobotSystem& robot, kinematics::KinematicData& data,
+                  const IkTarget& target, const IkOptions& options) {
   const Eigen::VectorXd lower = system.positionLower().segment(robot.offset, robot.nq);
   const Eigen::VectorXd upper = system.positionUpper().segment(robot.offset, robot.nq);
   std::mt19937_64 rng(1);
   for (int attempt = 0; attempt < kReachAttempts; ++attempt) {
     Eigen::VectorXd q = system.startConfiguration().segment(robot.offset, robot.nq);
     if (attempt == 1) q = (lower + upper) / 2;
-    for (int i = 0; i < robot.nq && attempt > 1; ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+    for (int i = 0; i < robot.nq && attempt > 1; ++i)
+      q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
     if (solveIk(robot, data, target, q, options)) return true;
   }
   return false;
@@ -133,7 +139,8 @@ bool someRobotReaches(const System& system, const Eigen::Vector3d& point) {
 // orientation, and pre-grasp pose (out along the face by the approach clearance) inverse
 // kinematics reaches. Otherwise the diagnostic's text, naming each robot and the grasps it could
 // not reach.
-std::optional<std::string> graspUnreachable(const System& system, const Pose& object, int resting_face, const SurfaceSpec& surface) {
+std::optional<std::string> graspUnreachable(const System& system, const Pose& object, int resting_face,
+                                            const SurfaceSpec& surface) {
   const AxisSet busy = AxisSet::of(BoxObject::axisOfFace(resting_face));
   IkOptions options = kReachCheck;
   options.position_tolerance = kReachTolerance;
@@ -156,7 +163,8 @@ std::optional<std::string> graspUnreachable(const System& system, const Pose& ob
         target.rotation = tool.linear();
         target.position = tool.translation();
         if (!robotReaches(system, robot, data, target, options)) continue;
-        target.position = tool.translation() - choice.fit.pre_grasp * tool.linear().col(2);  // backed off along the approach
+        target.position =
+            tool.translation() - choice.fit.pre_grasp * tool.linear().col(2);  // backed off along the approach
         if (robotReaches(system, robot, data, target, options)) return std::nullopt;
       }
       if (face_tried) tried.emplace_back(BoxObject::faceName(face));
@@ -190,7 +198,8 @@ std::optional<std::string> goalGraspUnreachable(const System& system, const Eige
     for (double yaw : yaws) {
       Pose object = Pose::Identity();
       object.linear() = BoxObject::restingRotation(face, yaw, surface.pose.linear());
-      object.translation() = Eigen::Vector3d(point.x(), point.y(), surface.pose.translation().z()) + height * surface.pose.linear().col(2);
+      object.translation() =
+          Eigen::Vector3d(point.x(), point.y(), surface.pose.translation().z()) + height * surface.pose.linear().col(2);
       if (!surface.isOver(object.translation(), system.scenario().object.placementRoom())) break;
       std::optional<std::string> why = graspUnreachable(system, object, face, surface);
       if (!why) return std::nullopt;
@@ -222,12 +231,13 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   const Eigen::Vector3d goal(goal_centre.x(), goal_centre.y(),
                              std::clamp(lowest, scenario.goal.position_min.z(), scenario.goal.position_max.z()));
   if (!someRobotReaches(system, goal))
-    problems.push_back(scenario.diagnosticAt("/goal", "no robot's tool reaches the goal region: inverse kinematics for " +
-                                                          formatPoint(goal) + " fails for every robot"));
+    problems.push_back(
+        scenario.diagnosticAt("/goal", "no robot's tool reaches the goal region: inverse kinematics for " +
+                                           formatPoint(goal) + " fails for every robot"));
   // ... and with the pose of some grasp of the cube resting there.
   else if (const std::optional<std::string> why = goalGraspUnreachable(system, goal.head<2>()))
-    problems.push_back(scenario.diagnosticAt("/goal", "no robot can put the cube down in the goal region at " + formatPoint(goal) +
-                                                          " holding it by any grasp, " + *why));
+    problems.push_back(scenario.diagnosticAt("/goal", "no robot can put the cube down in the goal region at " +
+                                                          formatPoint(goal) + " holding it by any grasp, " + *why));
   // The start: where the cube is, or, on a moving surface, anywhere on its way until it leaves.
   const SurfaceSpec* start_surface = scenario.findSurface(scenario.object.start_support);
   const Eigen::Vector3d velocity = start_surface ? start_surface->velocity : Eigen::Vector3d::Zero();
@@ -240,17 +250,19 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
     if (velocity.squaredNorm() == 0.0) break;
   }
   if (!reachable)
-    problems.push_back(scenario.diagnosticAt("/object/start_pose", velocity.squaredNorm() > 0
-                                                                       ? "no robot's tool reaches the cube anywhere on its way along " +
-                                                                             scenario.object.start_support
-                                                                       : "no robot's tool reaches the cube at " + formatPoint(p)));
+    problems.push_back(scenario.diagnosticAt(
+        "/object/start_pose",
+        velocity.squaredNorm() > 0
+            ? "no robot's tool reaches the cube anywhere on its way along " + scenario.object.start_support
+            : "no robot's tool reaches the cube at " + formatPoint(p)));
   // Reaching the position is not enough: some grasp's full pose must be reached (a cube close to
   // a robot's base is reached by the tool's origin, but not with the palm on any face). On a
   // moving surface the position check along the way stands alone.
   else if (velocity.squaredNorm() == 0)
-    if (const std::optional<std::string> why =
-            graspUnreachable(system, scenario.object.start_pose, system.graph().mode(system.startMode()).face, *start_surface))
-      problems.push_back(scenario.diagnosticAt("/object/start_pose", "no robot can take a grasp of the cube at " + formatPoint(p) + ": " + *why));
+    if (const std::optional<std::string> why = graspUnreachable(
+            system, scenario.object.start_pose, system.graph().mode(system.startMode()).face, *start_surface))
+      problems.push_back(scenario.diagnosticAt(
+          "/object/start_pose", "no robot can take a grasp of the cube at " + formatPoint(p) + ": " + *why));
   return problems;
 }
 

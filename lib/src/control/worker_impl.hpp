@@ -78,15 +78,19 @@ struct Worker::Impl {
       state.object_twist = kinematics::pointVelocity(*robot.model, data, robot.tool_link,
                                                      state.object_pose.translation(), PointFrame::kWorld);
     } else {
-      const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))];
+      const SurfaceSpec& surface =
+          system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))];
       state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
     }
     scene.setPose(system.objectBody(), state.object_pose);
 
     excluded.clear();
-    if (holder >= 0) geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
-    else excluded.push_back(orderedPair(system.objectBody(), system.surfaceBody(system.surfaceOfMode(state.mode))));
-    if (fingers_closing >= 0) geometry::appendHeldObjectPairs(system.robot(fingers_closing).finger_bodies, system.objectBody(), excluded);
+    if (holder >= 0)
+      geometry::appendHeldObjectPairs(system.robot(holder).gripper, system.objectBody(), excluded);
+    else
+      excluded.push_back(orderedPair(system.objectBody(), system.surfaceBody(system.surfaceOfMode(state.mode))));
+    if (fingers_closing >= 0)
+      geometry::appendHeldObjectPairs(system.robot(fingers_closing).finger_bodies, system.objectBody(), excluded);
     geometry::DistanceQuery query;
     query.activation_distance = system.scenario().controller.activation_distance;
     query.also_excluded = excluded;
@@ -101,7 +105,9 @@ struct Worker::Impl {
   // Time spent in evaluate() since the worker was made, for the statistics.
   double kinematics_time_s = 0.0, distance_time_s = 0.0;
 
-  static geometry::BodyPair orderedPair(BodyId a, BodyId b) { return a < b ? geometry::BodyPair{a, b} : geometry::BodyPair{b, a}; }
+  static geometry::BodyPair orderedPair(BodyId a, BodyId b) {
+    return a < b ? geometry::BodyPair{a, b} : geometry::BodyPair{b, a};
+  }
 
   double smallestDistance(std::string* which = nullptr) const {
     double smallest = std::numeric_limits<double>::infinity();
@@ -109,7 +115,8 @@ struct Worker::Impl {
       if (pairs[i].result.distance < smallest) {
         smallest = pairs[i].result.distance;
         if (which)
-          *which = system.sceneDescription()->body(pairs[i].a).name + " and " + system.sceneDescription()->body(pairs[i].b).name;
+          *which = system.sceneDescription()->body(pairs[i].a).name + " and " +
+                   system.sceneDescription()->body(pairs[i].b).name;
       }
     }
     return smallest;

@@ -113,7 +113,8 @@ BodyShape CollisionWorld::meshShape(const CollisionElement& element) {
   return s;
 }
 
-CollisionWorld::CollisionWorld(const WorldData& world, std::vector<StoredRobot>& robots, std::vector<std::string>& bad_obstacles) {
+CollisionWorld::CollisionWorld(const WorldData& world, std::vector<StoredRobot>& robots,
+                               std::vector<std::string>& bad_obstacles) {
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const StoredRobot& robot = robots[r];
     robot_links_.emplace_back(robot.links().size(), kNone);
@@ -135,9 +136,12 @@ CollisionWorld::CollisionWorld(const WorldData& world, std::vector<StoredRobot>&
         s.size = e.size;
         s.radius = e.radius;
         s.length = e.length;
-        if (e.kind == CollisionElement::Kind::kBox) s.solid = std::make_shared<fcl::Boxd>(e.size.x(), e.size.y(), e.size.z());
-        else if (e.kind == CollisionElement::Kind::kCylinder) s.solid = std::make_shared<fcl::Cylinderd>(e.radius, e.length);
-        else s.solid = std::make_shared<fcl::Sphered>(e.radius);
+        if (e.kind == CollisionElement::Kind::kBox)
+          s.solid = std::make_shared<fcl::Boxd>(e.size.x(), e.size.y(), e.size.z());
+        else if (e.kind == CollisionElement::Kind::kCylinder)
+          s.solid = std::make_shared<fcl::Cylinderd>(e.radius, e.length);
+        else
+          s.solid = std::make_shared<fcl::Sphered>(e.radius);
         body.shapes.push_back(std::move(s));
       }
       robot_links_[r][l] = addBody(std::move(body), Eigen::Isometry3d::Identity());
@@ -199,8 +203,10 @@ CollisionWorld::CollisionWorld(const WorldData& world, std::vector<StoredRobot>&
         setRule(a, b, PairRule::kStatic);
       } else if (x.robot >= 0 && x.robot == y.robot) {
         const StoredRobot& robot = robots[static_cast<std::size_t>(x.robot)];
-        if (robot.rigid(x.link, y.link)) setRule(a, b, PairRule::kRigid);
-        else if (robot.movingJointsBetween(x.link, y.link) == 1) setRule(a, b, PairRule::kAdjacent);
+        if (robot.rigid(x.link, y.link))
+          setRule(a, b, PairRule::kRigid);
+        else if (robot.movingJointsBetween(x.link, y.link) == 1)
+          setRule(a, b, PairRule::kAdjacent);
       }
     }
   }
@@ -208,7 +214,8 @@ CollisionWorld::CollisionWorld(const WorldData& world, std::vector<StoredRobot>&
     std::vector<std::size_t> gripper;
     const int tool = robots[r].toolLink();
     for (std::size_t l = 0; tool >= 0 && l < robots[r].links().size(); ++l)
-      if (robot_links_[r][l] != kNone && robots[r].rigid(static_cast<int>(l), tool)) gripper.push_back(robot_links_[r][l]);
+      if (robot_links_[r][l] != kNone && robots[r].rigid(static_cast<int>(l), tool))
+        gripper.push_back(robot_links_[r][l]);
     grippers_.push_back(std::move(gripper));
   }
 }
@@ -250,8 +257,10 @@ void CollisionWorld::setPose(std::size_t body, const Eigen::Isometry3d& pose) {
       p.mesh->setTransform(world);
       p.mesh->computeAABB();
     }
-    if (i == 0) box = p.solid->getAABB();
-    else box += p.solid->getAABB();
+    if (i == 0)
+      box = p.solid->getAABB();
+    else
+      box += p.solid->getAABB();
   }
   bounds_[body] = box;
 }
@@ -281,7 +290,8 @@ double measuredDistance(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
   fcl::CollisionResultd contacts;
   fcl::collide(&a, &b, contact_request, contacts);
   double depth = 0.0;
-  for (std::size_t i = 0; i < contacts.numContacts(); ++i) depth = std::max(depth, contacts.getContact(i).penetration_depth);
+  for (std::size_t i = 0; i < contacts.numContacts(); ++i)
+    depth = std::max(depth, contacts.getContact(i).penetration_depth);
   if (depth <= kShallow) return -depth;
   request.enable_signed_distance = true;
   result.clear();

@@ -11,9 +11,9 @@
 // move relative to each other or that one moving joint joins; pairs whose distance lies within
 // +-touching at the start (not the cube's: its contacts depend on the mode).
 
+#include <fcl/fcl.h>
 #include <Eigen/Geometry>
 #include <cstdint>
-#include <fcl/fcl.h>
 #include <map>
 #include <memory>
 #include <optional>
@@ -41,8 +41,8 @@ struct BodyShape {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   double radius = 0.0, length = 0.0;
   std::shared_ptr<const std::vector<Eigen::Vector3d>> hull_vertices;  // meshes
-  std::shared_ptr<fcl::CollisionGeometryd> solid;  // the primitive or the hull
-  std::shared_ptr<fcl::CollisionGeometryd> mesh;   // meshes: the triangles themselves
+  std::shared_ptr<fcl::CollisionGeometryd> solid;                     // the primitive or the hull
+  std::shared_ptr<fcl::CollisionGeometryd> mesh;                      // meshes: the triangles themselves
   // How far the shape at `pose` reaches along the unit vector `direction`.
   double reach(const Eigen::Isometry3d& pose, const Eigen::Vector3d& direction) const;
 };
@@ -61,7 +61,9 @@ class CollisionWorld {
   CollisionWorld(const WorldData& world, std::vector<StoredRobot>& robots, std::vector<std::string>& bad_obstacles);
 
   const std::vector<Body>& bodies() const { return bodies_; }
-  std::size_t robotBody(int robot, int link) const { return robot_links_[static_cast<std::size_t>(robot)][static_cast<std::size_t>(link)]; }
+  std::size_t robotBody(int robot, int link) const {
+    return robot_links_[static_cast<std::size_t>(robot)][static_cast<std::size_t>(link)];
+  }
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::size_t object() const { return object_; }
   std::size_t surface(std::size_t index) const { return surfaces_[index]; }

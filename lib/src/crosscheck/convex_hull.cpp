@@ -13,10 +13,10 @@ namespace {
 struct Face {
   std::array<int, 3> v{};
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  double offset = 0.0;     // normal . x + offset = signed distance of x
+  double offset = 0.0;       // normal . x + offset = signed distance of x
   std::vector<int> outside;  // points above this face, to be added
   bool alive = true;
-  int seen = -1;           // the point whose visible set last reached this face
+  int seen = -1;  // the point whose visible set last reached this face
 };
 
 std::uint64_t edgeKey(int from, int to) {
@@ -50,7 +50,9 @@ class Quickhull {
     f.offset = -f.normal.dot(pa);
     const int id = static_cast<int>(faces_.size());
     faces_.push_back(std::move(f));
-    for (int e = 0; e < 3; ++e) edges_[edgeKey(faces_.back().v[static_cast<std::size_t>(e)], faces_.back().v[static_cast<std::size_t>((e + 1) % 3)])] = id;
+    for (int e = 0; e < 3; ++e)
+      edges_[edgeKey(faces_.back().v[static_cast<std::size_t>(e)],
+                     faces_.back().v[static_cast<std::size_t>((e + 1) % 3)])] = id;
     return id;
   }
 
@@ -88,7 +90,8 @@ class Quickhull {
     for (const auto& s : sides) {
       int x = corner[s[0]], y = corner[s[1]], z = corner[s[2]];
       const Eigen::Vector3d& px = p_[static_cast<std::size_t>(x)];
-      const Eigen::Vector3d side_normal = (p_[static_cast<std::size_t>(y)] - px).cross(p_[static_cast<std::size_t>(z)] - px);
+      const Eigen::Vector3d side_normal =
+          (p_[static_cast<std::size_t>(y)] - px).cross(p_[static_cast<std::size_t>(z)] - px);
       if (side_normal.dot(centre - px) > 0.0) std::swap(y, z);
       makeFace(x, y, z);
     }
@@ -147,7 +150,8 @@ class Quickhull {
       Face& dead = faces_[static_cast<std::size_t>(f)];
       dead.alive = false;
       for (int e = 0; e < 3; ++e) {
-        const auto it = edges_.find(edgeKey(dead.v[static_cast<std::size_t>(e)], dead.v[static_cast<std::size_t>((e + 1) % 3)]));
+        const auto it =
+            edges_.find(edgeKey(dead.v[static_cast<std::size_t>(e)], dead.v[static_cast<std::size_t>((e + 1) % 3)]));
         if (it != edges_.end() && it->second == f) edges_.erase(it);
       }
       for (int o : dead.outside)

@@ -9,7 +9,7 @@
 namespace dcgplan::crosscheck {
 
 struct HullMesh {
-  std::vector<Eigen::Vector3d> vertices;  // the hull's corners only
+  std::vector<Eigen::Vector3d> vertices;      // the hull's corners only
   std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from outside
 };
 

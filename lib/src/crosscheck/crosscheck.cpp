@@ -126,19 +126,27 @@ class Checker {
     };
     // Sizes from 1 µm to 10 km, positions within 10 km of the origin: beyond them FCL's GJK and
     // EPA lose every digit, and throw or crash (a fuzzed cube of 1e188 m).
-    const auto positive = [](const auto& size) { return size.allFinite() && (size.array() >= 1e-6).all() && (size.array() <= 1e4).all(); };
+    const auto positive = [](const auto& size) {
+      return size.allFinite() && (size.array() >= 1e-6).all() && (size.array() <= 1e4).all();
+    };
     const auto pose = [](const Eigen::Matrix<double, 7, 1>& v) {
       return v.allFinite() && v.head<3>().cwiseAbs().maxCoeff() <= 1e4 && v.tail<4>().norm() > 1e-9;
     };
     require(positive(world_.object_size), world_.object_name, "the object's size is not between 1 µm and 10 km");
-    for (const RobotWorldData& r : world_.robots) require(pose(r.base_pose), r.name, "robot " + r.name + ": its base pose is not a finite pose near the origin");
+    for (const RobotWorldData& r : world_.robots)
+      require(pose(r.base_pose), r.name, "robot " + r.name + ": its base pose is not a finite pose near the origin");
     for (const SurfaceWorldData& s : world_.surfaces)
       require(pose(s.pose) && positive(s.extent), "surface/" + s.name,
-              "surface " + s.name + ": its pose is not a finite pose near the origin or its extent not between 1 µm and 10 km");
+              "surface " + s.name +
+                  ": its pose is not a finite pose near the origin or its extent not between 1 µm and 10 km");
     for (const ObstacleWorldData& o : world_.obstacles)
-      require(pose(o.pose) && (o.shape == "box" ? positive(o.size) : o.vertices.allFinite() && (o.vertices.size() == 0 || o.vertices.cwiseAbs().maxCoeff() <= 1e4)),
-              "obstacle/" + o.name,
-              "obstacle " + o.name + ": its pose is not a finite pose near the origin, or its size or vertices not between 1 µm and 10 km");
+      require(
+          pose(o.pose) && (o.shape == "box" ? positive(o.size)
+                                            : o.vertices.allFinite() &&
+                                                  (o.vertices.size() == 0 || o.vertices.cwiseAbs().maxCoeff() <= 1e4)),
+          "obstacle/" + o.name,
+          "obstacle " + o.name +
+              ": its pose is not a finite pose near the origin, or its size or vertices not between 1 µm and 10 km");
     return ok;
   }
 
@@ -155,11 +163,15 @@ class Checker {
       for (std::size_t r = 0; r < world_.robots.size(); ++r)
         if (world_.robots[r].name == support) mode.robot = static_cast<int>(r);
       if (!mode.usable())
-        structure("modes", formatText("mode %zu (%s): its support '%s' is not one surface or robot of /world, or its face %d is not 0..5", i,
-                                  mode.name.c_str(), support.c_str(), mode.face));
+        structure(
+            "modes",
+            formatText(
+                "mode %zu (%s): its support '%s' is not one surface or robot of /world, or its face %d is not 0..5", i,
+                mode.name.c_str(), support.c_str(), mode.face));
       modes_.push_back(mode);
     }
-    if (static_cast<std::size_t>(m.adjacency.rows()) != m.name.size() || static_cast<std::size_t>(m.adjacency.cols()) != m.name.size()) {
+    if (static_cast<std::size_t>(m.adjacency.rows()) != m.name.size() ||
+        static_cast<std::size_t>(m.adjacency.cols()) != m.name.size()) {
       structure("modes", "/modes/adjacency is not one row and column per mode");
       ok = false;
     }
@@ -168,9 +180,8 @@ class Checker {
 
   bool hasTrajectory() {
     if (tr_.size() > 0) return true;
-    log_.add(ViolationKind::kNoTrajectory, "trajectory", -1, 1.0, [&] {
-      return "the file holds no trajectory (status \"" + file_.result.status + "\"): nothing to check";
-    });
+    log_.add(ViolationKind::kNoTrajectory, "trajectory", -1, 1.0,
+             [&] { return "the file holds no trajectory (status \"" + file_.result.status + "\"): nothing to check"; });
     return false;
   }
 
@@ -183,7 +194,8 @@ class Checker {
         torques_.push_back(std::make_unique<JointTorques>(robots_[r], world_.object_mass, world_.object_size));
         const RobotWorldData& stored = robots_[r].stored();
         for (std::size_t j = 0; j < stored.joint_names.size(); ++j)
-          peaks.joints.push_back({stored.name + "/" + stored.joint_names[j], stored.effort_limit[static_cast<Eigen::Index>(j)]});
+          peaks.joints.push_back(
+              {stored.name + "/" + stored.joint_names[j], stored.effort_limit[static_cast<Eigen::Index>(j)]});
       } else {
         torques_.push_back(nullptr);
         peaks.reason = "its URDF has no <inertial> with mass on every moving body";
@@ -197,7 +209,8 @@ class Checker {
   const StoredMode* modeAt(long k) const {
     if (k < 0 || k >= static_cast<long>(tr_.size())) return nullptr;
     const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
-    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size() || !modes_[static_cast<std::size_t>(m)].usable()) return nullptr;
+    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size() || !modes_[static_cast<std::size_t>(m)].usable())
+      return nullptr;
     return &modes_[static_cast<std::size_t>(m)];
   }
 
@@ -223,8 +236,10 @@ class Checker {
     }
     checkTorques(k);
     const StoredMode* mode = modeAt(k);
-    if (mode != nullptr && mode->held()) checkGrasp(k, *mode);
-    else grasp_start_.reset();
+    if (mode != nullptr && mode->held())
+      checkGrasp(k, *mode);
+    else
+      grasp_start_.reset();
     if (mode != nullptr && !mode->held()) checkPlacement(k, *mode);
     checkCollisions(k);
   }
@@ -246,7 +261,8 @@ class Checker {
     const double norm = q.norm();
     if (!v.allFinite() || !(std::abs(norm - 1.0) <= tol_.quaternion_norm)) {
       log_.add(ViolationKind::kQuaternion, "object_pose", k, std::abs(norm - 1.0), [&] {
-        return formatText("the cube's orientation (%.6g %.6g %.6g %.6g) has norm %.9g, not 1", v[3], v[4], v[5], v[6], norm);
+        return formatText("the cube's orientation (%.6g %.6g %.6g %.6g) has norm %.9g, not 1", v[3], v[4], v[5], v[6],
+                          norm);
       });
     }
     cube_rotation_before_ = cube_rotation_;
@@ -275,21 +291,23 @@ class Checker {
         const double vmax = stored.velocity_limit[j];
         if (!(std::abs(qd) <= vmax + slack(vmax))) {
           log_.add(ViolationKind::kVelocityLimit, name, k, std::abs(qd) - vmax, [&] {
-            return formatText("%s velocity %.3f rad/s exceeds limit %.3f by %.3f", name.c_str(), qd, vmax, std::abs(qd) - vmax);
+            return formatText("%s velocity %.3f rad/s exceeds limit %.3f by %.3f", name.c_str(), qd, vmax,
+                              std::abs(qd) - vmax);
           });
         }
         const double amax = stored.acceleration_limit[j];
         if (!(std::abs(u) <= amax + slack(amax))) {
           log_.add(ViolationKind::kAccelerationLimit, name, k, std::abs(u) - amax, [&] {
-            return formatText("%s acceleration u %.3f rad/s^2 exceeds limit %.3f by %.3f", name.c_str(), u, amax, std::abs(u) - amax);
+            return formatText("%s acceleration u %.3f rad/s^2 exceeds limit %.3f by %.3f", name.c_str(), u, amax,
+                              std::abs(u) - amax);
           });
         }
         if (!stepped) continue;
         const double a = (qd - tr_.qd(k - 1, c)) / dt;
         if (!(std::abs(a) <= amax + slack(amax))) {
           log_.add(ViolationKind::kAccelerationFromVelocity, name, k, std::abs(a) - amax, [&] {
-            return formatText("%s velocity changes at %.3f rad/s^2 (qd[k]-qd[k-1])/dt, over limit %.3f by %.3f", name.c_str(), a, amax,
-                          std::abs(a) - amax);
+            return formatText("%s velocity changes at %.3f rad/s^2 (qd[k]-qd[k-1])/dt, over limit %.3f by %.3f",
+                              name.c_str(), a, amax, std::abs(a) - amax);
           });
         }
         // Exact for an acceleration constant over the step: the mean of the two velocities.
@@ -298,7 +316,8 @@ class Checker {
         const double off = std::abs(moved - expected);
         if (!(off <= tol_.joint_continuity)) {
           log_.add(ViolationKind::kJointContinuity, name, k, off, [&] {
-            return formatText("%s moved %.6f rad in one step where its velocities give %.6f: off by %.2e", name.c_str(), moved, expected, off);
+            return formatText("%s moved %.6f rad in one step where its velocities give %.6f: off by %.2e", name.c_str(),
+                              moved, expected, off);
           });
         }
       }
@@ -310,22 +329,25 @@ class Checker {
     const double dt = tr_.t[k] - tr_.t[k - 1];
     if (!(dt > 0.0)) return;
     const Eigen::Vector3d before = tr_.object_pose.row(k - 1).head<3>().transpose();
-    const Eigen::Vector3d v_mean = 0.5 * (tr_.object_twist.row(k - 1).head<3>() + tr_.object_twist.row(k).head<3>()).transpose();
-    const Eigen::Vector3d w_mean = 0.5 * (tr_.object_twist.row(k - 1).tail<3>() + tr_.object_twist.row(k).tail<3>()).transpose();
+    const Eigen::Vector3d v_mean =
+        0.5 * (tr_.object_twist.row(k - 1).head<3>() + tr_.object_twist.row(k).head<3>()).transpose();
+    const Eigen::Vector3d w_mean =
+        0.5 * (tr_.object_twist.row(k - 1).tail<3>() + tr_.object_twist.row(k).tail<3>()).transpose();
     // Released from a grasp onto a surface, the cube may settle onto it by the placement tolerances.
     const StoredMode* was = modeAt(k - 1);
     const StoredMode* is = modeAt(k);
     const bool released = was != nullptr && is != nullptr && was->held() && !is->held();
-    const double position_tolerance =
-        released ? std::max(tol_.object_position_continuity, tol_.release_settle_position) : tol_.object_position_continuity;
-    const double angle_tolerance = released ? std::max(tol_.object_angle_continuity, tol_.release_settle_angle) : tol_.object_angle_continuity;
+    const double position_tolerance = released ? std::max(tol_.object_position_continuity, tol_.release_settle_position)
+                                               : tol_.object_position_continuity;
+    const double angle_tolerance =
+        released ? std::max(tol_.object_angle_continuity, tol_.release_settle_angle) : tol_.object_angle_continuity;
 
     const Eigen::Vector3d moved = cube_.translation() - before;
     const double off = (moved - dt * v_mean).norm();
     if (!(off <= position_tolerance)) {
       log_.add(ViolationKind::kObjectContinuity, "object position", k, off, [&] {
-        return formatText("%s moved %.4f m in one step where its velocity gives %.4f m: off by %.4f m (teleport)", world_.object_name.c_str(),
-                      moved.norm(), (dt * v_mean).norm(), off);
+        return formatText("%s moved %.4f m in one step where its velocity gives %.4f m: off by %.4f m (teleport)",
+                          world_.object_name.c_str(), moved.norm(), (dt * v_mean).norm(), off);
       });
     }
     const Eigen::Quaterniond expected = rotationBy(dt * w_mean) * cube_rotation_before_;
@@ -333,8 +355,8 @@ class Checker {
     if (!(turned_off <= angle_tolerance)) {
       log_.add(ViolationKind::kObjectContinuity, "object orientation", k, turned_off, [&] {
         return formatText("%s turned %.3f deg in one step where its angular velocity gives %.3f deg: off by %.3f deg",
-                      world_.object_name.c_str(), cube_rotation_before_.angularDistance(cube_rotation_) * kDeg,
-                      (dt * w_mean).norm() * kDeg, turned_off * kDeg);
+                          world_.object_name.c_str(), cube_rotation_before_.angularDistance(cube_rotation_) * kDeg,
+                          (dt * w_mean).norm() * kDeg, turned_off * kDeg);
       });
     }
   }
@@ -342,7 +364,8 @@ class Checker {
   void checkMode(long k) {
     const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
     if (m < 0 || static_cast<std::size_t>(m) >= modes_.size()) {
-      log_.add(ViolationKind::kMode, "mode", k, 1.0, [&] { return formatText("mode %d is not one of the %zu modes of /modes", m, modes_.size()); });
+      log_.add(ViolationKind::kMode, "mode", k, 1.0,
+               [&] { return formatText("mode %d is not one of the %zu modes of /modes", m, modes_.size()); });
       return;
     }
     if (k == 0) return;
@@ -350,8 +373,8 @@ class Checker {
     if (before == m || before < 0 || static_cast<std::size_t>(before) >= modes_.size()) return;
     if (file_.modes.adjacency(before, m) == 0) {
       log_.add(ViolationKind::kMode, "mode switch", k, 1.0, [&] {
-        return "mode switch " + modes_[static_cast<std::size_t>(before)].name + " -> " + modes_[static_cast<std::size_t>(m)].name +
-               " is not an edge of /modes/adjacency";
+        return "mode switch " + modes_[static_cast<std::size_t>(before)].name + " -> " +
+               modes_[static_cast<std::size_t>(m)].name + " is not an edge of /modes/adjacency";
       });
     }
   }
@@ -364,12 +387,14 @@ class Checker {
         const double off = std::abs(tr_.q(0, c) - stored.start[j]);
         if (!(off <= tol_.start_position)) {
           log_.add(ViolationKind::kStartState, column(c), 0, off, [&] {
-            return formatText("%s starts at %.6f rad where the scenario starts it at %.6f", column(c).c_str(), tr_.q(0, c), stored.start[j]);
+            return formatText("%s starts at %.6f rad where the scenario starts it at %.6f", column(c).c_str(),
+                              tr_.q(0, c), stored.start[j]);
           });
         }
         if (!(std::abs(tr_.qd(0, c)) <= tol_.start_position)) {
           log_.add(ViolationKind::kStartState, column(c) + " velocity", 0, std::abs(tr_.qd(0, c)), [&] {
-            return formatText("%s starts moving at %.6f rad/s; the scenario starts at rest", column(c).c_str(), tr_.qd(0, c));
+            return formatText("%s starts moving at %.6f rad/s; the scenario starts at rest", column(c).c_str(),
+                              tr_.qd(0, c));
           });
         }
       }
@@ -381,7 +406,8 @@ class Checker {
       const double da = Eigen::Quaterniond(pose.linear()).angularDistance(cube_rotation_);
       if (!(dp <= tol_.start_position) || !(da <= tol_.start_angle)) {
         log_.add(ViolationKind::kStartState, "object", 0, dp + da, [&] {
-          return formatText("%s starts %.2e m and %.2e deg from the scenario's start pose", world_.object_name.c_str(), dp, da * kDeg);
+          return formatText("%s starts %.2e m and %.2e deg from the scenario's start pose", world_.object_name.c_str(),
+                            dp, da * kDeg);
         });
       }
     }
@@ -391,7 +417,8 @@ class Checker {
                                                 : world_.surfaces[static_cast<std::size_t>(mode->surface)].name;
       if (support != world_.object_start_support) {
         log_.add(ViolationKind::kStartState, "mode", 0, 1.0, [&] {
-          return "the first mode " + mode->name + " is not on the scenario's start support " + world_.object_start_support;
+          return "the first mode " + mode->name + " is not on the scenario's start support " +
+                 world_.object_start_support;
         });
       }
     }
@@ -415,9 +442,12 @@ class Checker {
       if (!torques_[r]) continue;
       std::optional<Eigen::Isometry3d> grasp;
       const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
-      const bool holds = m >= 0 && static_cast<std::size_t>(m) < modes_.size() && modes_[static_cast<std::size_t>(m)].robot == static_cast<int>(r);
-      if (holds && robots_[r].toolLink() >= 0) grasp = poses_[r][static_cast<std::size_t>(robots_[r].toolLink())].inverse() * cube_;
-      const Eigen::VectorXd tau = torques_[r]->at(robotColumns(tr_.q, k, r), robotColumns(tr_.qd, k, r), robotColumns(tr_.u, k, r), grasp);
+      const bool holds = m >= 0 && static_cast<std::size_t>(m) < modes_.size() &&
+                         modes_[static_cast<std::size_t>(m)].robot == static_cast<int>(r);
+      if (holds && robots_[r].toolLink() >= 0)
+        grasp = poses_[r][static_cast<std::size_t>(robots_[r].toolLink())].inverse() * cube_;
+      const Eigen::VectorXd tau =
+          torques_[r]->at(robotColumns(tr_.q, k, r), robotColumns(tr_.qd, k, r), robotColumns(tr_.u, k, r), grasp);
       RobotTorques& peaks = report_.torques[r];
       for (int j = 0; j < tau.size(); ++j) {
         JointTorquePeak& peak = peaks.joints[static_cast<std::size_t>(j)];
@@ -430,7 +460,8 @@ class Checker {
         if (std::abs(tau[j]) <= peak.limit + slack(peak.limit)) continue;
         const double by = std::abs(tau[j]) - peak.limit;
         log_.add(ViolationKind::kTorqueLimit, peak.joint, k, by, [&] {
-          return formatText("%s torque %.2f N m exceeds its effort limit %.2f by %.2f", peak.joint.c_str(), tau[j], peak.limit, by);
+          return formatText("%s torque %.2f N m exceeds its effort limit %.2f by %.2f", peak.joint.c_str(), tau[j],
+                            peak.limit, by);
         });
       }
     }
@@ -446,38 +477,41 @@ class Checker {
     const double tilt = angleOf(cube_.linear() * outwardNormal(mode.face), -up);
     if (!(tilt <= tol_.placement_tilt)) {
       log_.add(ViolationKind::kPlacementTilt, s.name, k, tilt - tol_.placement_tilt, [&] {
-        return formatText("%s on %s (face %s down) is tilted %.3f deg from the surface (tolerance %.2f)", cube, s.name.c_str(),
-                      faceText(mode.face), tilt * kDeg, tol_.placement_tilt * kDeg);
+        return formatText("%s on %s (face %s down) is tilted %.3f deg from the surface (tolerance %.2f)", cube,
+                          s.name.c_str(), faceText(mode.face), tilt * kDeg, tol_.placement_tilt * kDeg);
       });
     }
     const double height = relative.dot(up);
     const double resting = 0.5 * world_.object_size[mode.face / 2];
     if (!(std::abs(height - resting) <= tol_.placement_height)) {
       log_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(height - resting) - tol_.placement_height, [&] {
-        return formatText("%s on %s: its centre is %.4f m above the surface where it rests at %.4f m: %s by %.2f mm", cube, s.name.c_str(),
-                      height, resting, height < resting ? "sunk in" : "floating", std::abs(height - resting) * 1e3);
+        return formatText("%s on %s: its centre is %.4f m above the surface where it rests at %.4f m: %s by %.2f mm",
+                          cube, s.name.c_str(), height, resting, height < resting ? "sunk in" : "floating",
+                          std::abs(height - resting) * 1e3);
       });
     }
     const Eigen::Vector3d local = surface.linear().transpose() * relative;
     const double outside = std::max(std::abs(local.x()) - 0.5 * s.extent.x(), std::abs(local.y()) - 0.5 * s.extent.y());
     if (!(outside <= tol_.placement_extent)) {
       log_.add(ViolationKind::kPlacementExtent, s.name, k, outside, [&] {
-        return formatText("%s's centre (%.3f, %.3f) is %.1f mm outside %s", cube, cube_.translation().x(), cube_.translation().y(),
-                      outside * 1e3, s.name.c_str());
+        return formatText("%s's centre (%.3f, %.3f) is %.1f mm outside %s", cube, cube_.translation().x(),
+                          cube_.translation().y(), outside * 1e3, s.name.c_str());
       });
     }
     const Eigen::Vector3d v = tr_.object_twist.row(k).head<3>().transpose();
     const double slip = (v - s.velocity).norm();
     if (!(slip <= tol_.placement_velocity)) {
       log_.add(ViolationKind::kPlacementVelocity, s.name, k, slip - tol_.placement_velocity, [&] {
-        return formatText("%s on %s moves at (%.4f, %.4f, %.4f) m/s, the surface at (%.4f, %.4f, %.4f): it slips at %.1f mm/s", cube,
-                      s.name.c_str(), v.x(), v.y(), v.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), slip * 1e3);
+        return formatText(
+            "%s on %s moves at (%.4f, %.4f, %.4f) m/s, the surface at (%.4f, %.4f, %.4f): it slips at %.1f mm/s", cube,
+            s.name.c_str(), v.x(), v.y(), v.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), slip * 1e3);
       });
     }
     const double spin = tr_.object_twist.row(k).tail<3>().norm();
     if (!(spin <= tol_.placement_spin)) {
       log_.add(ViolationKind::kPlacementSpin, s.name, k, spin - tol_.placement_spin, [&] {
-        return formatText("%s on %s turns at %.4f rad/s (tolerance %.4f)", cube, s.name.c_str(), spin, tol_.placement_spin);
+        return formatText("%s on %s turns at %.4f rad/s (tolerance %.4f)", cube, s.name.c_str(), spin,
+                          tol_.placement_spin);
       });
     }
   }
@@ -490,7 +524,8 @@ class Checker {
     if (robot.toolLink() < 0) return;  // reported as a structure problem
     const Eigen::Isometry3d& tool = poses_[r][static_cast<std::size_t>(robot.toolLink())];
     const Eigen::Isometry3d in_tool = tool.inverse() * cube_;
-    const bool new_segment = k == 0 || tr_.mode[static_cast<std::size_t>(k - 1)] != tr_.mode[static_cast<std::size_t>(k)];
+    const bool new_segment =
+        k == 0 || tr_.mode[static_cast<std::size_t>(k - 1)] != tr_.mode[static_cast<std::size_t>(k)];
     if (new_segment || !grasp_start_) {
       grasp_start_ = in_tool;
       grasp_start_t_ = tr_.t[k];
@@ -500,9 +535,10 @@ class Checker {
     if (!(dp <= tol_.grasp_position) || !(da <= tol_.grasp_angle)) {
       const double excess = std::max(dp / tol_.grasp_position, da / tol_.grasp_angle) - 1.0;
       log_.add(ViolationKind::kGraspDrift, robot.name(), k, excess, [&] {
-        return formatText("%s held by %s has moved %.2f mm / %.3f deg relative to the tool since the grasp began at t=%.3f s "
-                      "(tolerance %.1f mm / %.1f deg)",
-                      cube, holder, dp * 1e3, da * kDeg, grasp_start_t_, tol_.grasp_position * 1e3, tol_.grasp_angle * kDeg);
+        return formatText(
+            "%s held by %s has moved %.2f mm / %.3f deg relative to the tool since the grasp began at t=%.3f s "
+            "(tolerance %.1f mm / %.1f deg)",
+            cube, holder, dp * 1e3, da * kDeg, grasp_start_t_, tol_.grasp_position * 1e3, tol_.grasp_angle * kDeg);
       });
     }
     // The tool frame at the cube: across the palm's axis within the sides, along it no farther out
@@ -517,15 +553,18 @@ class Checker {
     const double outside = beyond.maxCoeff() - tol_.grasp_reach_margin;
     if (outside > 0.0) {
       log_.add(ViolationKind::kGraspGeometry, robot.name() + " reach", k, outside, [&] {
-        if (beyond.maxCoeff() == short_by) return formatText("%s held by %s: the fingers end %.1f mm short of the cube", cube, holder, short_by * 1e3);
-        return formatText("%s held by %s: the tool frame is %.1f mm outside the cube", cube, holder, beyond.maxCoeff() * 1e3);
+        if (beyond.maxCoeff() == short_by)
+          return formatText("%s held by %s: the fingers end %.1f mm short of the cube", cube, holder, short_by * 1e3);
+        return formatText("%s held by %s: the tool frame is %.1f mm outside the cube", cube, holder,
+                          beyond.maxCoeff() * 1e3);
       });
     }
     const double misaligned = angleOf(tool.linear().col(2), -(cube_.linear() * outwardNormal(mode.face)));
     if (!(misaligned <= tol_.grasp_alignment)) {
       log_.add(ViolationKind::kGraspGeometry, robot.name() + " approach", k, misaligned - tol_.grasp_alignment, [&] {
-        return formatText("%s held by %s in mode %s: the palm's axis is %.2f deg off face %s (tolerance %.1f)", cube, holder, mode.name.c_str(),
-                      misaligned * kDeg, faceText(mode.face), tol_.grasp_alignment * kDeg);
+        return formatText("%s held by %s in mode %s: the palm's axis is %.2f deg off face %s (tolerance %.1f)", cube,
+                          holder, mode.name.c_str(), misaligned * kDeg, faceText(mode.face),
+                          tol_.grasp_alignment * kDeg);
       });
     }
   }
@@ -554,8 +593,10 @@ class Checker {
       const StoredMode* m = modeAt(j);
       if (m == nullptr) continue;
       if (j != k && tr_.mode[static_cast<std::size_t>(j)] == tr_.mode[static_cast<std::size_t>(k)]) continue;
-      if (m->held()) holders |= 1u << m->robot;
-      else supports |= 1u << m->surface;
+      if (m->held())
+        holders |= 1u << m->robot;
+      else
+        supports |= 1u << m->surface;
     }
     const std::vector<Body>& bodies = bodies_->bodies();
     const std::size_t cube = bodies_->object();
@@ -576,7 +617,8 @@ class Checker {
         const std::optional<double> d = bodies_->distance(a, b, tol_.clearance_margin);
         if (d && std::isnan(*d)) {
           log_.add(ViolationKind::kCollision, bodies[a].name + " | " + bodies[b].name, k, 1.0, [&] {
-            return formatText("%s and %s: FCL could not measure their distance", bodies[a].name.c_str(), bodies[b].name.c_str());
+            return formatText("%s and %s: FCL could not measure their distance", bodies[a].name.c_str(),
+                              bodies[b].name.c_str());
           });
           continue;
         }
@@ -589,8 +631,8 @@ class Checker {
         }
         if (*d < -tol_.penetration) {
           log_.add(ViolationKind::kCollision, bodies[a].name + " | " + bodies[b].name, k, -*d - tol_.penetration, [&] {
-            return formatText("%s and %s penetrate by %.1f mm (tolerance %.1f mm)", bodies[a].name.c_str(), bodies[b].name.c_str(), -*d * 1e3,
-                          tol_.penetration * 1e3);
+            return formatText("%s and %s penetrate by %.1f mm (tolerance %.1f mm)", bodies[a].name.c_str(),
+                              bodies[b].name.c_str(), -*d * 1e3, tol_.penetration * 1e3);
           });
         }
       }
@@ -616,22 +658,28 @@ class Checker {
     if (mode == nullptr) return;  // a mode violation already
     if (mode->held()) {
       log_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
-        return formatText("the final mode %s holds the cube in a gripper; the goal has it rest on %s", mode->name.c_str(),
-                      world_.goal_support.empty() ? "a surface" : world_.goal_support.c_str());
+        return formatText("the final mode %s holds the cube in a gripper; the goal has it rest on %s",
+                          mode->name.c_str(), world_.goal_support.empty() ? "a surface" : world_.goal_support.c_str());
       });
-    } else if (!world_.goal_support.empty() && world_.surfaces[static_cast<std::size_t>(mode->surface)].name != world_.goal_support) {
+    } else if (!world_.goal_support.empty() &&
+               world_.surfaces[static_cast<std::size_t>(mode->surface)].name != world_.goal_support) {
       log_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
-        return "the final mode " + mode->name + " rests on " + world_.surfaces[static_cast<std::size_t>(mode->surface)].name +
-               ", the goal's support is " + world_.goal_support;
+        return "the final mode " + mode->name + " rests on " +
+               world_.surfaces[static_cast<std::size_t>(mode->surface)].name + ", the goal's support is " +
+               world_.goal_support;
       });
     }
     const Eigen::Vector3d p = cube_.translation();
-    const double outside = std::max((world_.goal_position_min - p).maxCoeff(), (p - world_.goal_position_max).maxCoeff());
+    const double outside =
+        std::max((world_.goal_position_min - p).maxCoeff(), (p - world_.goal_position_max).maxCoeff());
     if (outside > 0.0) {
       log_.add(ViolationKind::kGoal, "goal region", k, outside, [&] {
-        return formatText("the cube's final centre (%.3f, %.3f, %.3f) at t=%.3f s is %.1f mm outside the goal box [%.3f %.3f %.3f]..[%.3f %.3f %.3f]",
-                      p.x(), p.y(), p.z(), tr_.t[k], outside * 1e3, world_.goal_position_min.x(), world_.goal_position_min.y(),
-                      world_.goal_position_min.z(), world_.goal_position_max.x(), world_.goal_position_max.y(), world_.goal_position_max.z());
+        return formatText(
+            "the cube's final centre (%.3f, %.3f, %.3f) at t=%.3f s is %.1f mm outside the goal box [%.3f %.3f "
+            "%.3f]..[%.3f %.3f %.3f]",
+            p.x(), p.y(), p.z(), tr_.t[k], outside * 1e3, world_.goal_position_min.x(), world_.goal_position_min.y(),
+            world_.goal_position_min.z(), world_.goal_position_max.x(), world_.goal_position_max.y(),
+            world_.goal_position_max.z());
       });
     }
     if (!mode->held()) checkGoalOrientation(k, world_.surfaces[static_cast<std::size_t>(mode->surface)]);
@@ -662,8 +710,8 @@ class Checker {
     if (shifted <= hi + kRoundOff) return;
     const double outside = std::min(shifted - hi, lo + 2 * M_PI - shifted);
     log_.add(ViolationKind::kGoal, "goal yaw", k, outside, [&] {
-      return formatText("the cube's yaw on %s at the end is %.3f rad, %.1f degrees outside the goal's range %.3f..%.3f", surface_data.name.c_str(),
-                        yaw, outside * 180 / M_PI, lo, hi);
+      return formatText("the cube's yaw on %s at the end is %.3f rad, %.1f degrees outside the goal's range %.3f..%.3f",
+                        surface_data.name.c_str(), yaw, outside * 180 / M_PI, lo, hi);
     });
   }
 
@@ -686,7 +734,8 @@ class Checker {
   std::vector<std::unique_ptr<JointTorques>> torques_;
   std::vector<std::vector<Eigen::Isometry3d>> poses_;  // per robot, per link, at this sample
   Eigen::Isometry3d cube_ = Eigen::Isometry3d::Identity();
-  Eigen::Quaterniond cube_rotation_ = Eigen::Quaterniond::Identity(), cube_rotation_before_ = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond cube_rotation_ = Eigen::Quaterniond::Identity(),
+                     cube_rotation_before_ = Eigen::Quaterniond::Identity();
   std::optional<Eigen::Isometry3d> grasp_start_;  // the cube in the tool's frame when the grasp began
   double grasp_start_t_ = 0.0;
   std::vector<std::optional<double>> reach_;

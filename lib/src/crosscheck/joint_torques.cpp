@@ -19,7 +19,8 @@ KDL::Frame kdlFrame(const Eigen::Isometry3d& pose) {
 
 JointTorques::JointTorques(const StoredRobot& robot, double object_mass, const Eigen::Vector3d& object_size)
     : robot_(robot), mass_(object_mass), size_(object_size) {
-  const Eigen::Vector3d down = poseOf(robot.stored().base_pose).linear().transpose() * Eigen::Vector3d(0.0, 0.0, -kGravity);
+  const Eigen::Vector3d down =
+      poseOf(robot.stored().base_pose).linear().transpose() * Eigen::Vector3d(0.0, 0.0, -kGravity);
   gravity_ = KDL::Vector(down.x(), down.y(), down.z());
   free_ = std::make_unique<KDL::TreeIdSolver_RNE>(robot.tree(), gravity_);
 }
@@ -33,7 +34,8 @@ void JointTorques::hold(const Eigen::Isometry3d& grasp) {
   const Eigen::Vector3d s2 = size_.cwiseProduct(size_);
   const KDL::RotationalInertia box(mass_ / 12.0 * (s2.y() + s2.z()), mass_ / 12.0 * (s2.x() + s2.z()),
                                    mass_ / 12.0 * (s2.x() + s2.y()), 0.0, 0.0, 0.0);
-  const KDL::Segment cube(kPayload, KDL::Joint(KDL::Joint::None), kdlFrame(grasp), KDL::RigidBodyInertia(mass_, KDL::Vector::Zero(), box));
+  const KDL::Segment cube(kPayload, KDL::Joint(KDL::Joint::None), kdlFrame(grasp),
+                          KDL::RigidBodyInertia(mass_, KDL::Vector::Zero(), box));
   const std::string& tool = robot_.links()[static_cast<std::size_t>(robot_.toolLink())].name;
   if (!held_tree_.addSegment(cube, tool)) throw std::logic_error("KDL refused the held cube on " + tool);
   held_ = std::make_unique<KDL::TreeIdSolver_RNE>(held_tree_, gravity_);
@@ -51,7 +53,8 @@ Eigen::VectorXd JointTorques::at(const Eigen::VectorXd& q, const Eigen::VectorXd
     hold(*grasp);
     solver = held_.get();
   }
-  if (solver->CartToJnt(q_, qd_, qdd_, KDL::WrenchMap{}, tau_) < 0) throw std::logic_error("KDL's inverse dynamics failed");
+  if (solver->CartToJnt(q_, qd_, qdd_, KDL::WrenchMap{}, tau_) < 0)
+    throw std::logic_error("KDL's inverse dynamics failed");
   return robot_.coordinateTorques(tau_);
 }
 

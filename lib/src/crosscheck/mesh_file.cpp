@@ -1,9 +1,9 @@
 #include "mesh_file.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <cstdlib>
 #include <sstream>
 
@@ -45,7 +45,8 @@ void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices == 3)
-        soup.triangles.push_back({first + static_cast<int>(face.mIndices[0]), first + static_cast<int>(face.mIndices[1]),
+        soup.triangles.push_back({first + static_cast<int>(face.mIndices[0]),
+                                  first + static_cast<int>(face.mIndices[1]),
                                   first + static_cast<int>(face.mIndices[2])});
     }
   }
@@ -108,7 +109,8 @@ TriangleSoup readMeshFile(const fs::path& file, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr) refuse(file, std::string("cannot read the mesh: ") + importer.GetErrorString());
+  if (scene == nullptr || scene->mRootNode == nullptr)
+    refuse(file, std::string("cannot read the mesh: ") + importer.GetErrorString());
   TriangleSoup soup;
   appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), soup);
   if (soup.triangles.empty()) refuse(file, "the mesh has no triangles");

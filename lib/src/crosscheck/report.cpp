@@ -58,20 +58,24 @@ std::size_t Report::totalViolations() const {
 const Violation* firstViolation(const Report& report) {
   const Violation* first = nullptr;
   for (const Violation& v : report.violations) {
-    if (first == nullptr) first = &v;
-    else if (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample)) first = &v;
+    if (first == nullptr)
+      first = &v;
+    else if (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))
+      first = &v;
   }
   return first;
 }
 
 std::string formatReport(const Report& report, std::size_t max_per_kind) {
   std::ostringstream out;
-  out << formatText("checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu FCL distance queries) in %.3f s\n",
-                    report.samples, report.joints, report.bodies, report.checked_pairs, report.distance_evaluations, report.seconds);
+  out << formatText(
+      "checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu FCL distance queries) in %.3f s\n",
+      report.samples, report.joints, report.bodies, report.checked_pairs, report.distance_evaluations, report.seconds);
   if (report.min_distance < 1e299) {
-    out << formatText("closest approach: %.1f mm (%s at t=%.3f s)", report.min_distance * 1e3, report.min_distance_pair.c_str(),
-                      report.min_distance_t);
-    if (!std::isnan(report.min_distance_mesh)) out << formatText("; %.1f mm between the meshes themselves", report.min_distance_mesh * 1e3);
+    out << formatText("closest approach: %.1f mm (%s at t=%.3f s)", report.min_distance * 1e3,
+                      report.min_distance_pair.c_str(), report.min_distance_t);
+    if (!std::isnan(report.min_distance_mesh))
+      out << formatText("; %.1f mm between the meshes themselves", report.min_distance_mesh * 1e3);
     out << "\n";
   }
   for (const RobotTorques& robot : report.torques) {
@@ -79,11 +83,12 @@ std::string formatReport(const Report& report, std::size_t max_per_kind) {
       out << formatText("torques of %s: not checked, %s\n", robot.robot.c_str(), robot.reason.c_str());
       continue;
     }
-    const auto peak = std::max_element(robot.joints.begin(), robot.joints.end(),
-                                       [](const JointTorquePeak& a, const JointTorquePeak& b) { return a.ratio < b.ratio; });
+    const auto peak =
+        std::max_element(robot.joints.begin(), robot.joints.end(),
+                         [](const JointTorquePeak& a, const JointTorquePeak& b) { return a.ratio < b.ratio; });
     if (peak != robot.joints.end())
-      out << formatText("largest torque of %s: %.2f of its limit (%s, %.1f of %.1f N m at t=%.3f s)\n", robot.robot.c_str(), peak->ratio,
-                        peak->joint.c_str(), peak->torque, peak->limit, peak->t);
+      out << formatText("largest torque of %s: %.2f of its limit (%s, %.1f of %.1f N m at t=%.3f s)\n",
+                        robot.robot.c_str(), peak->ratio, peak->joint.c_str(), peak->torque, peak->limit, peak->t);
   }
   if (report.ok()) {
     out << "OK: no violations\n";
@@ -99,13 +104,17 @@ std::string formatReport(const Report& report, std::size_t max_per_kind) {
       ++runs;
       if (shown == max_per_kind) continue;
       ++shown;
-      if (v.first_sample < 0) lines << "  " << v.message << "\n";
-      else if (v.samples <= 1) lines << formatText("  t=%.3f s: ", v.t_first) << v.message << "\n";
+      if (v.first_sample < 0)
+        lines << "  " << v.message << "\n";
+      else if (v.samples <= 1)
+        lines << formatText("  t=%.3f s: ", v.t_first) << v.message << "\n";
       else
-        lines << formatText("  t=%.3f-%.3f s (%zu samples), worst at t=%.3f s: ", v.t_first, v.t_last, v.samples, v.worst_t) << v.message
-              << "\n";
+        lines << formatText("  t=%.3f-%.3f s (%zu samples), worst at t=%.3f s: ", v.t_first, v.t_last, v.samples,
+                            v.worst_t)
+              << v.message << "\n";
     }
-    out << formatText("%s: %zu violating samples in %zu runs", kindName(static_cast<ViolationKind>(k)), report.counts[k], runs);
+    out << formatText("%s: %zu violating samples in %zu runs", kindName(static_cast<ViolationKind>(k)),
+                      report.counts[k], runs);
     if (runs > shown) out << formatText(" (first %zu shown)", shown);
     out << "\n" << lines.str();
   }

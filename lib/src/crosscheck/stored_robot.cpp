@@ -1,11 +1,11 @@
 #include "stored_robot.hpp"
 
+#include <urdf_parser/urdf_parser.h>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <kdl_parser/kdl_parser.hpp>
 #include <map>
-#include <urdf_parser/urdf_parser.h>
 
 #include "dcgplan/core/error.hpp"
 #include "mesh_file.hpp"
@@ -16,7 +16,8 @@ namespace {
 
 Eigen::Isometry3d poseOfUrdf(const urdf::Pose& p) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  pose.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   pose.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return pose;
 }
@@ -64,7 +65,8 @@ StoredRobot::StoredRobot(const RobotWorldData& stored) : stored_(&stored), base_
                                           ? stored.locked_values[static_cast<Eigen::Index>(i)]
                                           : 0.0;
   std::map<std::string, JointSource> source;
-  std::function<JointSource(const std::string&, int)> resolve = [&](const std::string& joint, int depth) -> JointSource {
+  std::function<JointSource(const std::string&, int)> resolve = [&](const std::string& joint,
+                                                                    int depth) -> JointSource {
     if (const auto known = source.find(joint); known != source.end()) return known->second;
     JointSource s;  // a constant 0 unless found otherwise
     const auto it = model->joints_.find(joint);
@@ -87,14 +89,17 @@ StoredRobot::StoredRobot(const RobotWorldData& stored) : stored_(&stored), base_
     if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR)
       problems_.push_back("robot " + stored.name + ": joint " + name + " is floating or planar");
     if (movableType(joint->type) && !joint->mimic && !locked.count(name) && !column.count(name))
-      problems_.push_back("robot " + stored.name + ": joint " + name + " moves but is not among the stored joint_names");
+      problems_.push_back("robot " + stored.name + ": joint " + name +
+                          " moves but is not among the stored joint_names");
   }
   for (const auto& [name, value] : locked)
-    if (!model->joints_.count(name)) problems_.push_back("robot " + stored.name + ": locked joint " + name + " is not in its URDF");
+    if (!model->joints_.count(name))
+      problems_.push_back("robot " + stored.name + ": locked joint " + name + " is not in its URDF");
   for (const std::string& name : stored.joint_names) {
     const auto it = model->joints_.find(name);
     if (it == model->joints_.end() || !movableType(it->second->type) || it->second->mimic || locked.count(name))
-      problems_.push_back("robot " + stored.name + ": stored joint " + name + " is not a joint of its URDF that moves on its own");
+      problems_.push_back("robot " + stored.name + ": stored joint " + name +
+                          " is not a joint of its URDF that moves on its own");
   }
   const auto n = static_cast<Eigen::Index>(stored.joint_names.size());
   if (stored.position_lower.size() != n || stored.position_upper.size() != n || stored.velocity_limit.size() != n ||
@@ -142,20 +147,22 @@ StoredRobot::StoredRobot(const RobotWorldData& stored) : stored_(&stored), base_
           e.kind = CollisionElement::Kind::kMesh;
           e.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
           std::string why;
-          const std::optional<std::filesystem::path> file = resolveMeshUri(m.filename, urdf_folder, stored.package_paths, why);
+          const std::optional<std::filesystem::path> file =
+              resolveMeshUri(m.filename, urdf_folder, stored.package_paths, why);
           if (!file) refuse(stored, "link " + link.name + ": collision mesh '" + m.filename + "': " + why);
           e.mesh_file = *file;
           break;
         }
-        default:
-          continue;
+        default: continue;
       }
       // From 1 µm to 10 km, as FCL can measure them.
       const auto fits = [](double x) { return std::isfinite(x) && std::abs(x) >= 1e-6 && std::abs(x) <= 1e4; };
-      const bool sized = e.kind == CollisionElement::Kind::kBox    ? fits(e.size.x()) && fits(e.size.y()) && fits(e.size.z()) && (e.size.array() > 0.0).all()
-                         : e.kind == CollisionElement::Kind::kMesh ? fits(e.scale.x()) && fits(e.scale.y()) && fits(e.scale.z())
-                                                                   : fits(e.radius) && e.radius > 0.0 &&
-                                                                         (e.kind == CollisionElement::Kind::kSphere || (fits(e.length) && e.length > 0.0));
+      const bool sized = e.kind == CollisionElement::Kind::kBox
+                             ? fits(e.size.x()) && fits(e.size.y()) && fits(e.size.z()) && (e.size.array() > 0.0).all()
+                         : e.kind == CollisionElement::Kind::kMesh
+                             ? fits(e.scale.x()) && fits(e.scale.y()) && fits(e.scale.z())
+                             : fits(e.radius) && e.radius > 0.0 &&
+                                   (e.kind == CollisionElement::Kind::kSphere || (fits(e.length) && e.length > 0.0));
       if (!sized || !e.origin.matrix().allFinite() || e.origin.translation().cwiseAbs().maxCoeff() > 1e4)
         problems_.push_back("robot " + stored.name + ": a collision element of link " + link.name +
                             " has a size or pose that is not finite or not between 1 µm and 10 km");
@@ -171,14 +178,17 @@ StoredRobot::StoredRobot(const RobotWorldData& stored) : stored_(&stored), base_
     }
   };
   visit(*model->getRoot(), -1);
-  if (const std::optional<int> tool = findLink(stored.tool_link)) tool_link_ = *tool;
-  else problems_.push_back("robot " + stored.name + ": tool link '" + stored.tool_link + "' is not in its URDF");
+  if (const std::optional<int> tool = findLink(stored.tool_link))
+    tool_link_ = *tool;
+  else
+    problems_.push_back("robot " + stored.name + ": tool link '" + stored.tool_link + "' is not in its URDF");
 
   // KDL ignores the root link's inertia (it is fixed to the base) and warns about it: drop it.
   const urdf::LinkSharedPtr root = std::const_pointer_cast<urdf::Link>(model->getRoot());
   root->inertial.reset();
   tree_ = std::make_unique<KDL::Tree>();
-  if (!kdl_parser::treeFromUrdfModel(*model, *tree_)) refuse(stored, "robot " + stored.name + ": kdl_parser cannot make a tree of its URDF");
+  if (!kdl_parser::treeFromUrdfModel(*model, *tree_))
+    refuse(stored, "robot " + stored.name + ": kdl_parser cannot make a tree of its URDF");
   sources_.assign(tree_->getNrOfJoints(), JointSource{});
   for (const auto& [segment_name, element] : tree_->getSegments()) {
     const KDL::Joint& joint = GetTreeElementSegment(element).getJoint();
@@ -232,7 +242,8 @@ void StoredRobot::kdlJoints(const Eigen::VectorXd& x, KDL::JntArray& out, bool r
 Eigen::VectorXd StoredRobot::coordinateTorques(const KDL::JntArray& kdl_torques) const {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(joints());
   for (std::size_t i = 0; i < sources_.size(); ++i)
-    if (sources_[i].column >= 0 && sources_[i].column < tau.size()) tau[sources_[i].column] += sources_[i].gain * kdl_torques(static_cast<unsigned>(i));
+    if (sources_[i].column >= 0 && sources_[i].column < tau.size())
+      tau[sources_[i].column] += sources_[i].gain * kdl_torques(static_cast<unsigned>(i));
   return tau;
 }
 

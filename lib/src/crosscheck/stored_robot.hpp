@@ -32,11 +32,11 @@ struct CollisionElement {
 
 struct RobotLink {
   std::string name;
-  int parent = -1;               // link index, -1 for the root
-  bool joint_moves = false;      // its parent joint moves: not fixed, not locked
-  int rigid_root = 0;            // the top link of the rigid body it belongs to
-  int depth = 0;                 // links above it
-  bool massive = false;          // an <inertial> with a positive mass
+  int parent = -1;           // link index, -1 for the root
+  bool joint_moves = false;  // its parent joint moves: not fixed, not locked
+  int rigid_root = 0;        // the top link of the rigid body it belongs to
+  int depth = 0;             // links above it
+  bool massive = false;      // an <inertial> with a positive mass
   std::vector<CollisionElement> collisions;
 };
 
@@ -57,7 +57,9 @@ class StoredRobot {
   const std::vector<std::string>& problems() const { return problems_; }
 
   // The two links never move relative to each other (joined by fixed or locked joints only).
-  bool rigid(int a, int b) const { return links_[static_cast<std::size_t>(a)].rigid_root == links_[static_cast<std::size_t>(b)].rigid_root; }
+  bool rigid(int a, int b) const {
+    return links_[static_cast<std::size_t>(a)].rigid_root == links_[static_cast<std::size_t>(b)].rigid_root;
+  }
   // Joints that move on the tree path between the two links.
   int movingJointsBetween(int a, int b) const;
   // Every joint that moves carries a link with mass (on its own rigid body): torques are possible.

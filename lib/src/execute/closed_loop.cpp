@@ -18,8 +18,8 @@ constexpr double kProtectiveStopStep = 0.1;  // s between the samples a protecti
 class ClosedLoop {
  public:
   ClosedLoop(const PlanContext& context, const TrialWorld& world, std::uint64_t seed)
-      : context_(context), options_(context.options), system_(world.system), worker_(world.worker), kinematics_(world.system),
-        seed_(seed), state_(world.start), controllers_(context.controllers) {}
+      : context_(context), options_(context.options), system_(world.system), worker_(world.worker),
+        kinematics_(world.system), seed_(seed), state_(world.start), controllers_(context.controllers) {}
 
   Motion run() {
     while (!motion_.failed()) {
@@ -33,7 +33,8 @@ class ClosedLoop {
         detail = "the plan ended with the cube outside the goal (its region, up face or yaw)";
       }
       if (!options_.replan || motion_.replans >= options_.max_replans) {
-        motion_.fail(cause, detail + (options_.replan ? " (after " + std::to_string(motion_.replans) + " replans)" : ""));
+        motion_.fail(cause,
+                     detail + (options_.replan ? " (after " + std::to_string(motion_.replans) + " replans)" : ""));
         break;
       }
       if (!protectiveStop()) {
@@ -42,12 +43,15 @@ class ClosedLoop {
       }
       holdStill(system_, kinematics_, options_.replan_time_limit, state_, motion_.executed.samples);
       if (system_.robotOfMode(state_.mode) < 0 &&
-          !system_.scenario().surfaces[static_cast<std::size_t>(system_.surfaceOfMode(state_.mode))].isOver(state_.object_pose.translation())) {
-        motion_.fail("object_lost", "the cube rode off " + system_.graph().mode(state_.mode).name + " while the planner planned again");
+          !system_.scenario().surfaces[static_cast<std::size_t>(system_.surfaceOfMode(state_.mode))].isOver(
+              state_.object_pose.translation())) {
+        motion_.fail("object_lost", "the cube rode off " + system_.graph().mode(state_.mode).name +
+                                        " while the planner planned again");
         break;
       }
       if (!replan()) {
-        motion_.fail("replan_failed", detail + "; planning again found no plan within " + std::to_string(options_.replan_time_limit) + " s");
+        motion_.fail("replan_failed", detail + "; planning again found no plan within " +
+                                          std::to_string(options_.replan_time_limit) + " s");
         break;
       }
     }
@@ -64,15 +68,18 @@ class ClosedLoop {
     control::SimulationResult r = control::simulateController(system_, worker_, state_, controller, true);
     planning::PlannedPath& executed = motion_.executed;
     executed.controllers.push_back({controller, state_.mode, r.final_state.mode, state_.t, r.final_state.t});
-    executed.samples.insert(executed.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
+    executed.samples.insert(executed.samples.end(), std::make_move_iterator(r.samples.begin()),
+                            std::make_move_iterator(r.samples.end()));
     state_ = r.final_state;
     if (controller.leavesState(r.outcome)) {
       ++next_;
       return true;
     }
     cause = control::outcomeName(r.outcome);
-    detail = std::string(controller.isRandom() ? "a random motion" : "the transition to " + system_.graph().mode(controller.targetMode()).name) +
-             " ended as " + cause + " at t = " + std::to_string(state_.t) + " s";
+    detail =
+        std::string(controller.isRandom() ? "a random motion"
+                                          : "the transition to " + system_.graph().mode(controller.targetMode()).name) +
+        " ended as " + cause + " at t = " + std::to_string(state_.t) + " s";
     return false;
   }
 
@@ -87,8 +94,10 @@ class ClosedLoop {
   bool protectiveStop() {
     std::vector<control::Sample>& samples = motion_.executed.samples;
     const std::size_t end = samples.size();
-    const std::size_t first = next_ < controllers_.size() ? controller_first_sample_ : end;  // the plan's end: stop there
-    const std::size_t back = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kProtectiveStopStep / system_.scenario().controller.dt)));
+    const std::size_t first =
+        next_ < controllers_.size() ? controller_first_sample_ : end;  // the plan's end: stop there
+    const std::size_t back = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::lround(kProtectiveStopStep / system_.scenario().controller.dt)));
     for (std::size_t from = end;; from = from >= first + back ? from - back : first) {
       control::State braked = from == end ? state_ : control::stateOf(samples[from], controller_start_.grasp);
       std::vector<control::Sample> braking;
@@ -136,8 +145,8 @@ class ClosedLoop {
   std::uint64_t seed_;
   control::State state_;
   std::vector<control::Controller> controllers_;
-  std::size_t next_ = 0;                  // the next controller to run
-  control::State controller_start_;        // where the last controller run began
+  std::size_t next_ = 0;                     // the next controller to run
+  control::State controller_start_;          // where the last controller run began
   std::size_t controller_first_sample_ = 0;  // its first sample
   Motion motion_;
 };

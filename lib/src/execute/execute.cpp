@@ -15,9 +15,9 @@
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/core/error.hpp"
-#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/planning/planner.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/scenario/loader.hpp"
 #include "dcgplan/verify/verify.hpp"
 #include "trial.hpp"
@@ -26,11 +26,13 @@ namespace dcgplan::execute {
 
 namespace {
 
-constexpr int kMaxDraws = 1000;  // per trial: draws of an invalid start state before giving up
+constexpr int kMaxDraws = 1000;                  // per trial: draws of an invalid start state before giving up
 constexpr double kExecutionHorizonFactor = 2.0;  // a transition runs at most this many planning horizons
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-[[noreturn]] void refuse(const std::string& key, const std::string& message) { throw InputError(Diagnostic{"", 0, 0, key, message}); }
+[[noreturn]] void refuse(const std::string& key, const std::string& message) {
+  throw InputError(Diagnostic{"", 0, 0, key, message});
+}
 
 // The stream of trial `index`: the same whichever thread runs it (splitmix64 of seed and index).
 std::uint64_t trialSeed(std::uint64_t seed, int index) {
@@ -48,8 +50,6 @@ std::string causeOf(verify::ViolationKind kind) {
   return verify::kindName(kind);
 }
 
-
-
 }  // namespace
 
 const char* modeName(Mode mode) { return mode == Mode::kOpenLoop ? "open-loop" : "closed-loop"; }
@@ -57,7 +57,7 @@ const char* modeName(Mode mode) { return mode == Mode::kOpenLoop ? "open-loop" :
 struct Execution::Impl {
   Scenario scenario;  // the plan's world, as planned
   std::unique_ptr<control::System> system;
-  ControllerParameters planned_controller;  // as the plan was simulated (scenario.controller: as executed)
+  ControllerParameters planned_controller;       // as the plan was simulated (scenario.controller: as executed)
   std::vector<control::Controller> controllers;  // the plan's, as executed
 
   // One trial's world: the scenario with the draw applied, its system (the plan's own when the
@@ -87,18 +87,21 @@ struct Execution::Impl {
     w.start = control::startState(*w.system);
     w.start.q = Eigen::VectorXd(w.system->numJoints());
     for (std::size_t r = 0; r < truth.robots.size(); ++r)
-      w.start.q.segment(w.system->robot(static_cast<int>(r)).offset, truth.robots[r].start.size()) = truth.robots[r].start;
+      w.start.q.segment(w.system->robot(static_cast<int>(r)).offset, truth.robots[r].start.size()) =
+          truth.robots[r].start;
     w.start.object_pose = truth.object.start_pose;
     if (!control::checkStartState(*w.system, *w.worker, w.start).empty()) return std::nullopt;
     return w;
   }
 };
 
-Execution::Execution(ResultFile plan, Options options) : plan_(std::move(plan)), options_(std::move(options)), impl_(std::make_unique<Impl>()) {
+Execution::Execution(ResultFile plan, Options options)
+    : plan_(std::move(plan)), options_(std::move(options)), impl_(std::make_unique<Impl>()) {
   if (options_.trials < 1) refuse("trials", "must be at least 1, got " + std::to_string(options_.trials));
   if (!(options_.replan_time_limit > 0.0)) refuse("replan-time-limit", "must be positive");
   if (options_.max_replans < 0) refuse("max-replans", "must not be negative");
-  if (options_.replan && options_.mode == Mode::kOpenLoop) refuse("replan", "replanning needs the closed loop (--mode closed-loop)");
+  if (options_.replan && options_.mode == Mode::kOpenLoop)
+    refuse("replan", "replanning needs the closed loop (--mode closed-loop)");
   if (plan_.plan.kind.empty() || plan_.trajectory.size() == 0)
     refuse("plan", "the result file has no plan to execute (status '" + plan_.result.status + "')");
   if (plan_.info.scenario_file.empty())
@@ -144,11 +147,13 @@ Trial Execution::runTrial(int index) const {
   }
   trial.draw.start_offset = world->start.q - planned.startConfiguration();  // after clamping into the limits
   const control::System& system = *world->system;
-  world->worker->setObjectSensingNoise(options_.perturbation.sensing, trial.draw.sensing_seed, options_.sensing_filter_gain);
+  world->worker->setObjectSensingNoise(options_.perturbation.sensing, trial.draw.sensing_seed,
+                                       options_.sensing_filter_gain);
   const detail::PlanContext context{plan_, options_, impl.planned_controller, impl.controllers};
   const detail::TrialWorld true_world{system, *world->worker, world->start, trial.draw.start_offset};
-  detail::Motion motion = options_.mode == Mode::kClosedLoop ? detail::runClosedLoop(context, true_world, trialSeed(options_.seed, index))
-                                                             : detail::replayOpenLoop(context, true_world);
+  detail::Motion motion = options_.mode == Mode::kClosedLoop
+                              ? detail::runClosedLoop(context, true_world, trialSeed(options_.seed, index))
+                              : detail::replayOpenLoop(context, true_world);
   trial.replans = motion.replans;
   trial.replanning_time_s = motion.replanning_time_s;
   trial.cause = motion.cause;
@@ -167,7 +172,8 @@ Trial Execution::runTrial(int index) const {
   recordOutcome(outcome, system.jointNames(), file);
   file.plan.controller = plan_.plan.controller;
   if (options_.inject_fault) options_.inject_fault(file);
-  trial.execution_time_s = file.trajectory.size() ? file.trajectory.t[static_cast<Eigen::Index>(file.trajectory.size()) - 1] : 0.0;
+  trial.execution_time_s =
+      file.trajectory.size() ? file.trajectory.t[static_cast<Eigen::Index>(file.trajectory.size()) - 1] : 0.0;
   if (trial.cause.empty()) {  // the motion went through: the verifier has the last word
     const verify::Report report = verify::verifyResult(file);
     if (!report.ok()) {
@@ -203,8 +209,9 @@ Report Execution::run(const std::function<void(const Trial&)>& on_trial) const {
   const auto started = std::chrono::steady_clock::now();
   Report report;
   report.trials.resize(static_cast<std::size_t>(options_.trials));
-  const int threads = std::clamp(options_.threads > 0 ? options_.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
-                                 1, options_.trials);
+  const int threads = std::clamp(
+      options_.threads > 0 ? options_.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), 1,
+      options_.trials);
   std::atomic<int> next{0};
   std::mutex report_mutex;
   std::exception_ptr error;
@@ -256,7 +263,9 @@ Summary summarize(const std::vector<Trial>& trials) {
 }
 
 std::string summaryJson(const Summary& s, const Options& options) {
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  const auto number = [](double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  };
   nlohmann::ordered_json out;
   out["trials"] = s.trials;
   out["succeeded"] = s.succeeded;

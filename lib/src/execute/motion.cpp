@@ -12,8 +12,8 @@ Kinematics::Kinematics(const control::System& system) : system_(system) {
 void Kinematics::update(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   for (std::size_t r = 0; r < data_.size(); ++r) {
     const control::RobotSystem& robot = system_.robots()[r];
-    kinematics::forwardKinematics(*robot.model, data_[r], q.segment(robot.offset, robot.nq), qd.segment(robot.offset, robot.nq),
-                                  robot.spec->base_pose);
+    kinematics::forwardKinematics(*robot.model, data_[r], q.segment(robot.offset, robot.nq),
+                                  qd.segment(robot.offset, robot.nq), robot.spec->base_pose);
   }
 }
 
@@ -57,7 +57,8 @@ void step(const control::System& system, Kinematics& kinematics, const Eigen::Ve
 
 }  // namespace
 
-void brakeToRest(const control::System& system, Kinematics& kinematics, control::State& state, std::vector<control::Sample>& samples) {
+void brakeToRest(const control::System& system, Kinematics& kinematics, control::State& state,
+                 std::vector<control::Sample>& samples) {
   const double dt = system.scenario().controller.dt;
   const Eigen::VectorXd& a = system.accelerationLimit();
   Eigen::VectorXd u(system.numJoints());

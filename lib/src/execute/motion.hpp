@@ -28,7 +28,8 @@ class Kinematics {
 void rideSurface(const control::System& system, double dt, control::State& state);
 
 // Brakes every joint at its acceleration limit until all are at rest, recording the samples.
-void brakeToRest(const control::System& system, Kinematics& kinematics, control::State& state, std::vector<control::Sample>& samples);
+void brakeToRest(const control::System& system, Kinematics& kinematics, control::State& state,
+                 std::vector<control::Sample>& samples);
 
 // Holds the arms still for `seconds` while a resting cube rides its surface.
 void holdStill(const control::System& system, Kinematics& kinematics, double seconds, control::State& state,

@@ -13,14 +13,18 @@ namespace dcgplan::execute {
 namespace {
 
 constexpr std::pair<const char*, double Perturbation::*> kSizes[] = {
-    {"cube_position", &Perturbation::cube_position}, {"cube_yaw", &Perturbation::cube_yaw},
-    {"belt_speed", &Perturbation::belt_speed},       {"start_q", &Perturbation::start_q},
+    {"cube_position", &Perturbation::cube_position},
+    {"cube_yaw", &Perturbation::cube_yaw},
+    {"belt_speed", &Perturbation::belt_speed},
+    {"start_q", &Perturbation::start_q},
     {"sensing", &Perturbation::sensing},
 };
 
 [[noreturn]] void refuse(const std::string& message) { throw InputError(Diagnostic{"", 0, 0, "perturb", message}); }
 
-double uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 
 }  // namespace
 
@@ -93,7 +97,9 @@ Scenario trueWorld(const Scenario& planned, const Draw& draw) {
   for (RobotSpec& robot : world.robots) {
     const Eigen::Index n = robot.start.size();
     if (draw.start_offset.size() >= offset + n)
-      robot.start = (robot.start + draw.start_offset.segment(offset, n)).cwiseMax(robot.position_lower).cwiseMin(robot.position_upper);
+      robot.start = (robot.start + draw.start_offset.segment(offset, n))
+                        .cwiseMax(robot.position_lower)
+                        .cwiseMin(robot.position_upper);
     offset += n;
   }
   return world;

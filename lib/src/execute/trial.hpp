@@ -16,7 +16,7 @@ namespace dcgplan::execute::detail {
 struct PlanContext {
   const ResultFile& plan;
   const Options& options;
-  const ControllerParameters& planned_controller;     // as the plan was simulated
+  const ControllerParameters& planned_controller;       // as the plan was simulated
   const std::vector<control::Controller>& controllers;  // the plan's, as executed (executable())
 };
 

@@ -1,5 +1,5 @@
-#include "dcgplan/core/overloaded.hpp"
 #include "dcgplan/geometry/distance.hpp"
+#include "dcgplan/core/overloaded.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
@@ -32,39 +32,41 @@ btTransform toBt(const Pose& pose) {
 }
 
 void requirePositive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) throw std::invalid_argument(std::string(what) + " must be positive and finite");
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw std::invalid_argument(std::string(what) + " must be positive and finite");
 }
 
 std::unique_ptr<btConvexShape> makeBullet(const Shape& description) {
-  std::unique_ptr<btConvexShape> shape = std::visit(
-      Overloaded{
-          [](const Box& b) -> std::unique_ptr<btConvexShape> {
-            for (int i = 0; i < 3; ++i) requirePositive(b.size(i), "box size");
-            return std::make_unique<btBoxShape>(toBt(0.5 * b.size));
-          },
-          [](const Sphere& s) -> std::unique_ptr<btConvexShape> {
-            requirePositive(s.radius, "sphere radius");
-            return std::make_unique<btSphereShape>(s.radius);  // a point with the radius as margin
-          },
-          [](const Cylinder& c) -> std::unique_ptr<btConvexShape> {
-            requirePositive(c.radius, "cylinder radius");
-            requirePositive(c.length, "cylinder length");
-            return std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, 0.5 * c.length));
-          },
-          [](const Capsule& c) -> std::unique_ptr<btConvexShape> {
-            requirePositive(c.radius, "capsule radius");
-            if (!(c.length >= 0.0)) throw std::invalid_argument("capsule length must be non-negative");
-            return std::make_unique<btCapsuleShapeZ>(c.radius, c.length);  // a segment, radius as margin
-          },
-          [](const ConvexHull& h) -> std::unique_ptr<btConvexShape> {
-            if (!h.vertices || h.vertices->size() < 4) throw std::invalid_argument("convex hull needs at least 4 vertices");
-            auto hull = std::make_unique<btConvexHullShape>();
-            for (const Eigen::Vector3d& v : *h.vertices) hull->addPoint(toBt(v), false);
-            hull->recalcLocalAabb();
-            return hull;
-          },
-      },
-      description);
+  std::unique_ptr<btConvexShape> shape =
+      std::visit(Overloaded{
+                     [](const Box& b) -> std::unique_ptr<btConvexShape> {
+                       for (int i = 0; i < 3; ++i) requirePositive(b.size(i), "box size");
+                       return std::make_unique<btBoxShape>(toBt(0.5 * b.size));
+                     },
+                     [](const Sphere& s) -> std::unique_ptr<btConvexShape> {
+                       requirePositive(s.radius, "sphere radius");
+                       return std::make_unique<btSphereShape>(s.radius);  // a point with the radius as margin
+                     },
+                     [](const Cylinder& c) -> std::unique_ptr<btConvexShape> {
+                       requirePositive(c.radius, "cylinder radius");
+                       requirePositive(c.length, "cylinder length");
+                       return std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, 0.5 * c.length));
+                     },
+                     [](const Capsule& c) -> std::unique_ptr<btConvexShape> {
+                       requirePositive(c.radius, "capsule radius");
+                       if (!(c.length >= 0.0)) throw std::invalid_argument("capsule length must be non-negative");
+                       return std::make_unique<btCapsuleShapeZ>(c.radius, c.length);  // a segment, radius as margin
+                     },
+                     [](const ConvexHull& h) -> std::unique_ptr<btConvexShape> {
+                       if (!h.vertices || h.vertices->size() < 4)
+                         throw std::invalid_argument("convex hull needs at least 4 vertices");
+                       auto hull = std::make_unique<btConvexHullShape>();
+                       for (const Eigen::Vector3d& v : *h.vertices) hull->addPoint(toBt(v), false);
+                       hull->recalcLocalAabb();
+                       return hull;
+                     },
+                 },
+                 description);
   // Zero margin for boxes, cylinders and hulls (Bullet keeps the full extents when the margin
   // changes). Spheres and capsules ignore this: their margin is their radius, which is exact.
   shape->setMargin(0.0);
@@ -232,7 +234,7 @@ bool coplanarCylinderDistance(const Cylinder& a, const Pose& pose_a, const Cylin
   const Eigen::Vector3d axis_a = pose_a.linear().col(2), axis_b = pose_b.linear().col(2);
   const Eigen::Vector3d between = pose_b.translation() - pose_a.translation();
   Eigen::Vector3d plane_normal = axis_a.cross(axis_b);
-  if (plane_normal.norm() < 1e-9) plane_normal = axis_a.cross(between);  // parallel axes
+  if (plane_normal.norm() < 1e-9) plane_normal = axis_a.cross(between);    // parallel axes
   if (plane_normal.norm() < 1e-9) plane_normal = axis_a.unitOrthogonal();  // the same line
   plane_normal.normalize();
   if (std::abs(plane_normal.dot(between)) > 1e-12) return false;  // skew axes
@@ -262,7 +264,8 @@ bool coplanarCylinderDistance(const Cylinder& a, const Pose& pose_a, const Cylin
   constexpr std::array<std::array<int, 2>, 4> kEdges{{{0, 1}, {1, 3}, {3, 2}, {2, 0}}};
   double best = INFINITY;
   Eigen::Vector2d on_a, on_b;
-  const auto consider = [&](const Eigen::Vector2d& corner, const std::array<Eigen::Vector2d, 4>& other, bool corner_of_a) {
+  const auto consider = [&](const Eigen::Vector2d& corner, const std::array<Eigen::Vector2d, 4>& other,
+                            bool corner_of_a) {
     for (const auto& [i, j] : kEdges) {
       const Eigen::Vector2d p = other[static_cast<std::size_t>(i)], edge = other[static_cast<std::size_t>(j)] - p;
       const double t = std::clamp((corner - p).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
@@ -278,7 +281,9 @@ bool coplanarCylinderDistance(const Cylinder& a, const Pose& pose_a, const Cylin
   for (const Eigen::Vector2d& corner : corners_a) consider(corner, corners_b, true);
   for (const Eigen::Vector2d& corner : corners_b) consider(corner, corners_a, false);
   if (!(best > 1e-12)) return false;  // touching: no normal
-  const auto inWorld = [&](const Eigen::Vector2d& p) { return Eigen::Vector3d(pose_a.translation() + p.x() * axis_a + p.y() * across); };
+  const auto inWorld = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector3d(pose_a.translation() + p.x() * axis_a + p.y() * across);
+  };
   out->point_a = inWorld(on_a);
   out->point_b = inWorld(on_b);
   out->distance = best;
@@ -303,8 +308,8 @@ bool DistanceSolver::fartherThan(const ConvexShape& a, const Pose& pose_a, const
   return -overlapAlong(a.bullet(), toBt(pose_a), b.bullet(), toBt(pose_b), between / length) > margin;
 }
 
-SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
-                                   const Pose& pose_b, Eigen::Vector3d guess, bool* ok, double* lower_out) {
+SignedDistance DistanceSolver::gjk(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
+                                   Eigen::Vector3d guess, bool* ok, double* lower_out) {
   // btGjkPairDetector always starts from the axis (0, 1, 0). Started far from the answer it can
   // stop on a degenerate simplex several µm short on curved surfaces, so solve in a rotated frame
   // whose y axis is the best guess of the normal, and repeat from the result while the
@@ -378,7 +383,8 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
     const auto* cylinder_a = std::get_if<Cylinder>(&a.description());
     const auto* cylinder_b = std::get_if<Cylinder>(&b.description());
     SignedDistance planar;
-    if (cylinder_a != nullptr && cylinder_b != nullptr && coplanarCylinderDistance(*cylinder_a, pose_a, *cylinder_b, pose_b, &planar)) {
+    if (cylinder_a != nullptr && cylinder_b != nullptr &&
+        coplanarCylinderDistance(*cylinder_a, pose_a, *cylinder_b, pose_b, &planar)) {
       ++coplanar_cylinder_hits_;
       return planar;
     }
@@ -386,13 +392,14 @@ SignedDistance DistanceSolver::compute(const ConvexShape& a, const Pose& pose_a,
   const bool hinted = normal_hint != nullptr && normal_hint->squaredNorm() > 0.25;
   bool ok = false;
   double lower = 0.0;
-  SignedDistance r = gjk(a, pose_a, b, pose_b, hinted ? *normal_hint : Eigen::Vector3d(centre_a - centre_b), &ok, &lower);
+  SignedDistance r =
+      gjk(a, pose_a, b, pose_b, hinted ? *normal_hint : Eigen::Vector3d(centre_a - centre_b), &ok, &lower);
   const btTransform ta = toBt(pose_a), tb = toBt(pose_b);
   if (!ok) {
     ++fallbacks_;  // not seen in the tests; the refinement below still gives a lower bound
     r = SignedDistance{};
     r.normal = (centre_a - centre_b).norm() > 1e-12 ? Eigen::Vector3d((centre_a - centre_b).normalized())
-                                                   : Eigen::Vector3d::UnitZ();
+                                                    : Eigen::Vector3d::UnitZ();
     r.distance = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);
   }
   if (!ok || r.distance < 0.0) lower = -overlapAlong(a.bullet(), ta, b.bullet(), tb, r.normal);

@@ -39,7 +39,8 @@ std::vector<Eigen::Vector3d> bodyCorners(const BodyDescription& body) {
     const ConvexShape shape(placed.shape);  // a mesh's hull: made once per body
     const Aabb& bounds = shape.localBounds();
     for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector3d local((corner & 1) ? bounds.max.x() : bounds.min.x(), (corner & 2) ? bounds.max.y() : bounds.min.y(),
+      const Eigen::Vector3d local((corner & 1) ? bounds.max.x() : bounds.min.x(),
+                                  (corner & 2) ? bounds.max.y() : bounds.min.y(),
                                   (corner & 4) ? bounds.max.z() : bounds.min.z());
       corners.push_back(placed.offset * local);
     }
@@ -57,8 +58,8 @@ double distanceToLine(const Eigen::Vector3d& point, const Eigen::Vector3d& on_li
 // `reference` holds the link poses of any one configuration. Up to the first movable joint k on
 // the way from j to x everything is rigid with j's axis, so the distance is exact there; beyond
 // it, the frame offsets to x add up. A body rigid with the joint's side: the corners' distance.
-double axisReach(const kinematics::KinematicModel& model, const kinematics::KinematicData& reference, int j,
-                 int x, const std::vector<Eigen::Vector3d>& corners) {
+double axisReach(const kinematics::KinematicModel& model, const kinematics::KinematicData& reference, int j, int x,
+                 const std::vector<Eigen::Vector3d>& corners) {
   const kinematics::Joint& joint = model.joint(j);
   const Pose& child = reference.link_pose[static_cast<std::size_t>(joint.child_link)];
   const Eigen::Vector3d on_axis = child.translation(), direction = (child.linear() * joint.axis).normalized();
@@ -73,7 +74,8 @@ double axisReach(const kinematics::KinematicModel& model, const kinematics::Kine
   }
   const Pose& link = reference.link_pose[static_cast<std::size_t>(x)];
   double reach = 0.0;
-  for (const Eigen::Vector3d& corner : corners) reach = std::max(reach, distanceToLine(link * corner, on_axis, direction));
+  for (const Eigen::Vector3d& corner : corners)
+    reach = std::max(reach, distanceToLine(link * corner, on_axis, direction));
   return reach;
 }
 
@@ -89,7 +91,8 @@ struct ByBound {
 
 class PairProof {
  public:
-  PairProof(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicModel& model, Eigen::VectorXd base_q)
+  PairProof(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicModel& model,
+            Eigen::VectorXd base_q)
       : scene_(scene), robot_(robot), model_(model), data_(model), reference_(model), q_(std::move(base_q)) {
     kinematics::forwardKinematics(model_, reference_, q_);
     for (BodyId body : robot_.bodies) corners_.push_back(bodyCorners(scene_.description().body(body)));

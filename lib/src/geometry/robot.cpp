@@ -13,8 +13,8 @@ Shape shapeFromGeometry(const kinematics::Geometry& geometry, MeshLoader& loader
   return loader.load(m.path.string(), m.scale);
 }
 
-RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicModel& model,
-                     std::string_view prefix, MeshLoader& loader) {
+RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicModel& model, std::string_view prefix,
+                     MeshLoader& loader) {
   RobotBodies robot;
   robot.prefix = std::string(prefix);
   robot.link_body.assign(static_cast<std::size_t>(model.numLinks()), std::nullopt);
@@ -80,7 +80,8 @@ std::vector<PlacedShape> gripperShapes(const SceneDescription& description, cons
   for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
     if (!inHand(model, robot.body_link[i], tool_link, finger_joints)) continue;
     const Pose link_in_tool = tool_inverse * data.link_pose[static_cast<std::size_t>(robot.body_link[i])];
-    for (const PlacedShape& shape : description.body(robot.bodies[i]).shapes) shapes.push_back({shape.shape, link_in_tool * shape.offset});
+    for (const PlacedShape& shape : description.body(robot.bodies[i]).shapes)
+      shapes.push_back({shape.shape, link_in_tool * shape.offset});
   }
   return shapes;
 }

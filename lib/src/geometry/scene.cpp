@@ -91,7 +91,9 @@ CollisionScene::CollisionScene(std::shared_ptr<const SceneDescription> descripti
   last_normals_.assign(shapes_.size() * shapes_.size(), Eigen::Vector3d::Zero());
 }
 
-void CollisionScene::forgetLastNormals() { std::fill(last_normals_.begin(), last_normals_.end(), Eigen::Vector3d::Zero()); }
+void CollisionScene::forgetLastNormals() {
+  std::fill(last_normals_.begin(), last_normals_.end(), Eigen::Vector3d::Zero());
+}
 
 void CollisionScene::setPose(BodyId body, const Pose& pose) {
   poses_.at(body) = pose;
@@ -149,7 +151,8 @@ bool CollisionScene::excludedNow(const DistanceQuery& query, BodyId a, BodyId b)
 }
 
 std::size_t CollisionScene::computeDistances(const DistanceQuery& query, std::span<PairDistance> out) {
-  if (out.size() < candidates_.size()) throw std::length_error("CollisionScene::computeDistances: buffer smaller than maxPairs()");
+  if (out.size() < candidates_.size())
+    throw std::length_error("CollisionScene::computeDistances: buffer smaller than maxPairs()");
   last_narrow_phase_ = 0;
   const double margin = query.activation_distance;
   std::size_t n = 0;
@@ -172,7 +175,8 @@ std::span<const PairDistance> CollisionScene::computeDistances(const DistanceQue
 }
 
 std::size_t CollisionScene::computeDistancesBruteForce(const DistanceQuery& query, std::span<PairDistance> out) {
-  if (out.size() < candidates_.size()) throw std::length_error("CollisionScene::computeDistancesBruteForce: buffer smaller than maxPairs()");
+  if (out.size() < candidates_.size())
+    throw std::length_error("CollisionScene::computeDistancesBruteForce: buffer smaller than maxPairs()");
   last_narrow_phase_ = 0;
   std::size_t n = 0;
   for (const BodyPair& pair : candidates_) {
@@ -188,7 +192,8 @@ std::size_t CollisionScene::computeDistancesBruteForce(const DistanceQuery& quer
 }
 
 SignedDistance CollisionScene::distance(BodyId a, BodyId b) {
-  if (a >= ranges_.size() || b >= ranges_.size()) throw std::out_of_range("CollisionScene::distance: body id out of range");
+  if (a >= ranges_.size() || b >= ranges_.size())
+    throw std::out_of_range("CollisionScene::distance: body id out of range");
   SignedDistance d;
   if (!bodyDistance(a, b, 0.0, false, d)) throw std::invalid_argument("CollisionScene::distance: a body has no shapes");
   return d;
@@ -204,7 +209,9 @@ std::vector<BodyPair> touchingPairs(CollisionScene& scene, double tolerance) {
 
 std::vector<BodyPair> excludeTouchingPairs(SceneDescription& description, CollisionScene& scene,
                                            std::span<const BodyId> mode_dependent, double tolerance) {
-  auto involved = [&](BodyId body) { return std::find(mode_dependent.begin(), mode_dependent.end(), body) != mode_dependent.end(); };
+  auto involved = [&](BodyId body) {
+    return std::find(mode_dependent.begin(), mode_dependent.end(), body) != mode_dependent.end();
+  };
   std::vector<BodyPair> excluded;
   for (const BodyPair& pair : touchingPairs(scene, tolerance)) {
     if (involved(pair.a) || involved(pair.b) || scene.distance(pair.a, pair.b).distance < -tolerance) continue;

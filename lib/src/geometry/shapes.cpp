@@ -1,13 +1,13 @@
-#include "dcgplan/core/overloaded.hpp"
 #include "dcgplan/geometry/shapes.hpp"
+#include "dcgplan/core/overloaded.hpp"
 
 #include <LinearMath/btConvexHullComputer.h>
 
-#include <Eigen/SVD>
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <Eigen/SVD>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -38,7 +38,8 @@ void collectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x
       out.vertices.emplace_back(p.x, p.y, p.z);
     }
     aiColor4D diffuse(1.0f, 1.0f, 1.0f, 1.0f);
-    if (mesh.mMaterialIndex < scene.mNumMaterials) scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse);
+    if (mesh.mMaterialIndex < scene.mNumMaterials)
+      scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse);
     out.vertex_colors.resize(out.vertices.size(), Eigen::Vector4f(diffuse.r, diffuse.g, diffuse.b, diffuse.a));
     for (unsigned k = 0; k < mesh.mNumFaces; ++k) {
       const aiFace& face = mesh.mFaces[k];
@@ -77,9 +78,7 @@ Aabb localBounds(const Shape& shape) {
           [](const Box& b) { return symmetric(0.5 * b.size); },
           [](const Sphere& s) { return symmetric(Eigen::Vector3d::Constant(s.radius)); },
           [](const Cylinder& c) { return symmetric(Eigen::Vector3d(c.radius, c.radius, 0.5 * c.length)); },
-          [](const Capsule& c) {
-            return symmetric(Eigen::Vector3d(c.radius, c.radius, 0.5 * c.length + c.radius));
-          },
+          [](const Capsule& c) { return symmetric(Eigen::Vector3d(c.radius, c.radius, 0.5 * c.length + c.radius)); },
           [](const ConvexHull& h) {
             Aabb box{Eigen::Vector3d::Constant(INFINITY), Eigen::Vector3d::Constant(-INFINITY)};
             if (h.vertices) {
@@ -134,8 +133,8 @@ ConvexHull convexHullOf(const std::vector<Eigen::Vector3d>& points, std::string 
   if (!(sv(0) > 0.0) || sv(2) <= 1e-12 * sv(0)) throw std::invalid_argument(what + ": points are flat, no solid hull");
 
   btConvexHullComputer computer;
-  computer.compute(points.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)),
-                   static_cast<int>(points.size()), 0.0, 0.0);
+  computer.compute(points.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)), static_cast<int>(points.size()),
+                   0.0, 0.0);
   auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>();
   vertices->reserve(static_cast<std::size_t>(computer.vertices.size()));
   for (int i = 0; i < computer.vertices.size(); ++i) {
@@ -151,7 +150,8 @@ ConvexHull MeshLoader::load(const std::string& path, const Eigen::Vector3d& scal
   const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
   const std::string key = ec ? path : canonical.string();
   if (!std::filesystem::is_regular_file(key, ec)) throwMeshError(path, "mesh file not found");
-  if (!(scale.array() != 0.0).all() || !scale.allFinite()) throwMeshError(path, "mesh scale must be finite and non-zero");
+  if (!(scale.array() != 0.0).all() || !scale.allFinite())
+    throwMeshError(path, "mesh scale must be finite and non-zero");
 
   auto it = unscaled_.find(key);
   if (it == unscaled_.end()) {
@@ -159,8 +159,8 @@ ConvexHull MeshLoader::load(const std::string& path, const Eigen::Vector3d& scal
     try {
       it = unscaled_.emplace(key, convexHullOf(vertices, key)).first;
     } catch (const std::invalid_argument&) {
-      throwMeshError(path, std::string("mesh has no solid convex hull (") +
-                               std::to_string(vertices.size()) + " vertices)");
+      throwMeshError(path,
+                     std::string("mesh has no solid convex hull (") + std::to_string(vertices.size()) + " vertices)");
     }
   }
   if (scale == Eigen::Vector3d::Ones()) return it->second;

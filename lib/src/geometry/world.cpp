@@ -8,8 +8,9 @@ World buildWorld(const WorldLayout& layout, MeshLoader& loader) {
   SceneDescription& description = *world.description;
   for (const WorldLayout::Robot& robot : layout.robots) {
     world.robots.push_back(addRobot(description, *robot.model, robot.name + "/", loader));
-    world.grippers.push_back(robot.tool_link >= 0 ? gripperBodies(world.robots.back(), *robot.model, robot.tool_link, robot.finger_joints)
-                                                  : std::vector<BodyId>{});
+    world.grippers.push_back(
+        robot.tool_link >= 0 ? gripperBodies(world.robots.back(), *robot.model, robot.tool_link, robot.finger_joints)
+                             : std::vector<BodyId>{});
   }
   world.object = description.addBody({layout.object_name, {{Box{layout.object_size}, Pose::Identity()}}, false});
   world.static_poses.assign(description.bodyCount(), Pose::Identity());
@@ -19,10 +20,11 @@ World buildWorld(const WorldLayout& layout, MeshLoader& loader) {
     return id;
   };
   for (const WorldLayout::Surface& surface : layout.surfaces)
-    world.surfaces.push_back(
-        addStatic({"surface/" + surface.name, {surfaceSlab(surface.extent.x(), surface.extent.y())}, true}, surface.pose));
+    world.surfaces.push_back(addStatic(
+        {"surface/" + surface.name, {surfaceSlab(surface.extent.x(), surface.extent.y())}, true}, surface.pose));
   for (const WorldLayout::Obstacle& obstacle : layout.obstacles)
-    world.obstacles.push_back(addStatic({"obstacle/" + obstacle.name, {{obstacle.shape, Pose::Identity()}}, true}, obstacle.pose));
+    world.obstacles.push_back(
+        addStatic({"obstacle/" + obstacle.name, {{obstacle.shape, Pose::Identity()}}, true}, obstacle.pose));
   return world;
 }
 
@@ -31,7 +33,8 @@ void World::placeStaticBodies(CollisionScene& scene) const {
   for (BodyId body : obstacles) scene.setPose(body, static_poses[body]);
 }
 
-std::vector<BodyPair> World::excludeTouchingAtStart(const std::function<void(CollisionScene&)>& place_moving, double tolerance) {
+std::vector<BodyPair> World::excludeTouchingAtStart(const std::function<void(CollisionScene&)>& place_moving,
+                                                    double tolerance) {
   CollisionScene scene(description);
   place_moving(scene);
   placeStaticBodies(scene);

@@ -39,7 +39,9 @@ std::vector<hsize_t> dimsOf(const H5::DataSpace& space) {
   return dims;
 }
 
-std::string attrWhere(const H5::H5Object& obj, const std::string& name) { return pathOf(obj) + " attribute '" + name + "'"; }
+std::string attrWhere(const H5::H5Object& obj, const std::string& name) {
+  return pathOf(obj) + " attribute '" + name + "'";
+}
 std::string dsWhere(const H5::Group& group, const std::string& name) {
   std::string base = pathOf(group);
   if (base.empty() || base.back() != '/') base += '/';
@@ -126,7 +128,7 @@ std::vector<T> readDataset1D(const H5::Group& group, const std::string& name, co
 
 template <class Scalar>
 Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> readDataset2D(const H5::Group& group, const std::string& name,
-                                                                   const H5::PredType& mem, long columns) {
+                                                                    const H5::PredType& mem, long columns) {
   const std::string where = dsWhere(group, name);
   const H5::DataSet ds = openDs(group, name);
   const std::vector<hsize_t> dims = dimsOf(ds.getSpace());
@@ -222,7 +224,9 @@ void writeAttr(H5::H5Object& obj, const std::string& name, const std::string& va
   a.write(type, value);
 }
 
-void writeAttr(H5::H5Object& obj, const std::string& name, const char* value) { writeAttr(obj, name, std::string(value)); }
+void writeAttr(H5::H5Object& obj, const std::string& name, const char* value) {
+  writeAttr(obj, name, std::string(value));
+}
 
 void writeAttr(H5::H5Object& obj, const std::string& name, const std::vector<std::string>& values) {
   const H5::StrType type = utf8String();
@@ -337,7 +341,8 @@ Eigen::VectorXd readDoublesAttr(const H5::H5Object& obj, const std::string& name
   const std::string where = attrWhere(obj, name);
   const H5::Attribute a = openAttr(obj, name);
   if (dimsOf(a.getSpace()).size() > 1) fail(where, "must be 1-D");
-  const std::vector<double> v = readNumericElements<AttrReader, double>(AttrReader{a}, H5::PredType::NATIVE_DOUBLE, where);
+  const std::vector<double> v =
+      readNumericElements<AttrReader, double>(AttrReader{a}, H5::PredType::NATIVE_DOUBLE, where);
   if (expected >= 0 && v.size() != static_cast<std::size_t>(expected))
     fail(where, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(expected));
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -376,11 +381,11 @@ Eigen::MatrixXd readMatrix(const H5::Group& group, const std::string& name, long
   return readDataset2D<double>(group, name, H5::PredType::NATIVE_DOUBLE, columns);
 }
 Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> readMatrixInt32(const H5::Group& group,
-                                                                             const std::string& name, long columns) {
+                                                                            const std::string& name, long columns) {
   return readDataset2D<std::int32_t>(group, name, H5::PredType::NATIVE_INT32, columns);
 }
 Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> readMatrixUint8(const H5::Group& group,
-                                                                             const std::string& name, long columns) {
+                                                                            const std::string& name, long columns) {
   return readDataset2D<std::uint8_t>(group, name, H5::PredType::NATIVE_UINT8, columns);
 }
 

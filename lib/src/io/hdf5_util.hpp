@@ -69,11 +69,9 @@ std::vector<std::int64_t> readInt64s(const H5::Group& group, const std::string& 
 // A 2-D dataset; `columns` >= 0 checks the number of columns.
 Eigen::MatrixXd readMatrix(const H5::Group& group, const std::string& name, long columns = -1);
 Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic> readMatrixInt32(const H5::Group& group,
-                                                                             const std::string& name,
-                                                                             long columns = -1);
+                                                                            const std::string& name, long columns = -1);
 Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> readMatrixUint8(const H5::Group& group,
-                                                                             const std::string& name,
-                                                                             long columns = -1);
+                                                                            const std::string& name, long columns = -1);
 
 // Full HDF5 path of an object, for messages.
 std::string pathOf(const H5::H5Object& obj);

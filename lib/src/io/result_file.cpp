@@ -5,14 +5,14 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
-#include <limits>
-#include <optional>
 #include <ctime>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <system_error>
@@ -73,7 +73,8 @@ void checkSizes(const ResultFile& r) {
   checkRows("/trajectory/u", tr.u.rows(), tr.u.cols(), N, J);
   checkRows("/trajectory/object_pose", tr.object_pose.rows(), tr.object_pose.cols(), N, 7);
   checkRows("/trajectory/object_twist", tr.object_twist.rows(), tr.object_twist.cols(), N, 6);
-  if (tr.mode.size() != N) sizeError("/trajectory/mode has " + std::to_string(tr.mode.size()) + " entries, expected " + std::to_string(N));
+  if (tr.mode.size() != N)
+    sizeError("/trajectory/mode has " + std::to_string(tr.mode.size()) + " entries, expected " + std::to_string(N));
 
   const PlanData& p = r.plan;
   const std::size_t K = p.kind.size();
@@ -111,7 +112,8 @@ void checkSizes(const ResultFile& r) {
   const std::size_t M = r.modes.name.size();
   if (r.modes.support.size() != M || r.modes.face.size() != M)
     sizeError("/modes: name, support and face must have the same length");
-  if (static_cast<std::size_t>(r.modes.adjacency.rows()) != M || static_cast<std::size_t>(r.modes.adjacency.cols()) != M)
+  if (static_cast<std::size_t>(r.modes.adjacency.rows()) != M ||
+      static_cast<std::size_t>(r.modes.adjacency.cols()) != M)
     sizeError("/modes/adjacency must be M x M with M = " + std::to_string(M));
 
   for (const RobotWorldData& robot : r.world.robots) {
@@ -325,7 +327,8 @@ void writePlan(H5::Group& root, const PlanData& p, const std::vector<std::string
   h5::writeVector(g, "t_end", p.t_end);
   h5::writeMatrix(g, "target_q", p.target_q, joint_names);
   // A plan made without durations (a writer of synthetic files) ran every controller to its end.
-  h5::writeVector(g, "duration", p.duration.size() > 0 ? p.duration : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.kind.size())));
+  h5::writeVector(g, "duration",
+                  p.duration.size() > 0 ? p.duration : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.kind.size())));
   H5::Group controller = g.createGroup("controller");
   for (const auto& [key, value] : p.controller) writeAttr(controller, key, value);
 }
@@ -447,8 +450,9 @@ RobotWorldData readRobotWorld(const H5::Group& g, const std::string& name) {
   r.position_upper = h5::readDoublesAttr(g, "position_upper", n);
   r.velocity_limit = h5::readDoublesAttr(g, "velocity_limit", n);
   r.acceleration_limit = h5::readDoublesAttr(g, "acceleration_limit", n);
-  r.effort_limit = h5::hasAttr(g, "effort_limit") ? h5::readDoublesAttr(g, "effort_limit", n)
-                                                   : Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  r.effort_limit = h5::hasAttr(g, "effort_limit")
+                       ? h5::readDoublesAttr(g, "effort_limit", n)
+                       : Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   r.locked_joints = h5::readStringsAttr(g, "locked_joints");
   r.locked_values = h5::readDoublesAttr(g, "locked_values", static_cast<long>(r.locked_joints.size()));
   if (h5::hasAttr(g, "gripper_joints")) {
@@ -792,15 +796,16 @@ void checkResultFileWritable(const fs::path& path) {
   if (path.filename().empty()) bad("output file name is empty");
   if (!fs::is_directory(folder, ec)) bad("cannot write result file: folder '" + folder.string() + "' does not exist");
   if (fs::is_directory(path, ec)) bad("cannot write result file: it is a folder");
-  if (::access(folder.c_str(), W_OK) != 0) bad("cannot write result file: folder '" + folder.string() + "' is not writable");
+  if (::access(folder.c_str(), W_OK) != 0)
+    bad("cannot write result file: folder '" + folder.string() + "' is not writable");
   // The temporary file written first is named ".NAME.tmp-PID-COUNT-RANDOM" (core/atomic_file.cpp).
   constexpr std::size_t kTemporaryAdditions = 40;
   const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
   const std::size_t length = path.filename().string().size();
   if (name_max > 0 && length + kTemporaryAdditions > static_cast<std::size_t>(name_max))
     bad("cannot write result file: its name has " + std::to_string(length) + " characters; this file system allows " +
-        std::to_string(name_max - static_cast<long>(kTemporaryAdditions)) + " for a result (" + std::to_string(name_max) +
-        " for any file name, less the temporary file's additions)");
+        std::to_string(name_max - static_cast<long>(kTemporaryAdditions)) + " for a result (" +
+        std::to_string(name_max) + " for any file name, less the temporary file's additions)");
 }
 
 std::optional<fs::path> writeResultFileElsewhere(const fs::path& wanted, const ResultFile& result) {
@@ -827,7 +832,9 @@ void writeResultFile(const fs::path& path, const ResultFile& result, const Resul
   checkSizes(result);
   if (path.filename().empty()) throw ResultWriteError("cannot write result file: empty file name");
   H5::Exception::dontPrint();
-  const auto failure = [&](const std::string& reason) { return ResultWriteError("cannot write result file " + path.string() + ": " + reason); };
+  const auto failure = [&](const std::string& reason) {
+    return ResultWriteError("cannot write result file " + path.string() + ": " + reason);
+  };
   try {
     // Built in memory (under a name of its own), then written as any file is (core/atomic_file).
     const std::vector<char> image = buildImage(temporaryPathNextTo(path), result, options);
@@ -879,7 +886,9 @@ ResultFile readResultFile(const fs::path& path) {
 
     ResultFile r;
     r.info.dcgplan_version = h5::readStringAttr(root, "dcgplan_version");
-    for (auto [name, field] : {std::pair{"dcgplan_commit", &r.info.dcgplan_commit}, {"preset", &r.info.preset}, {"settings", &r.info.settings}})
+    for (auto [name, field] : {std::pair{"dcgplan_commit", &r.info.dcgplan_commit},
+                               {"preset", &r.info.preset},
+                               {"settings", &r.info.settings}})
       if (h5::hasAttr(root, name)) *field = h5::readStringAttr(root, name);  // files before 0.1.0's provenance: ""
     r.info.scenario_name = h5::readStringAttr(root, "scenario_name");
     r.info.seed = h5::readUint64Attr(root, "seed");

@@ -7,12 +7,13 @@
 
 namespace dcgplan {
 
-geometry::WorldLayout storedWorldLayout(const WorldData& world,
-                                        const std::function<void(const ObstacleWorldData&, const std::string&)>& bad_obstacle) {
+geometry::WorldLayout storedWorldLayout(
+    const WorldData& world, const std::function<void(const ObstacleWorldData&, const std::string&)>& bad_obstacle) {
   geometry::WorldLayout layout;
   if (!world.object_name.empty()) layout.object_name = world.object_name;
   layout.object_size = world.object_size;
-  for (const SurfaceWorldData& s : world.surfaces) layout.surfaces.push_back({s.name, s.extent, fromPoseVector(s.pose)});
+  for (const SurfaceWorldData& s : world.surfaces)
+    layout.surfaces.push_back({s.name, s.extent, fromPoseVector(s.pose)});
   for (const ObstacleWorldData& o : world.obstacles) {
     geometry::Shape shape = geometry::Box{o.size};
     if (o.shape != "box") {
@@ -30,7 +31,8 @@ geometry::WorldLayout storedWorldLayout(const WorldData& world,
   return layout;
 }
 
-geometry::WorldLayout::Robot storedRobotLayout(const RobotWorldData& robot, const kinematics::KinematicModel* model, int tool_link) {
+geometry::WorldLayout::Robot storedRobotLayout(const RobotWorldData& robot, const kinematics::KinematicModel* model,
+                                               int tool_link) {
   geometry::WorldLayout::Robot out{robot.name, model, tool_link, {}};
   for (const std::string& joint : robot.gripper_joints)
     if (const std::optional<int> index = model->findJoint(joint)) out.finger_joints.push_back(*index);

@@ -59,9 +59,7 @@ void propagate(const KinematicModel& model, KinematicData& data, const Eigen::Re
     Eigen::Vector3d axis = Eigen::Vector3d::Zero();
     double value = 0.0, rate = 0.0;
     switch (joint.type) {
-      case JointType::kFixed:
-        child.linear() = r_joint;
-        break;
+      case JointType::kFixed: child.linear() = r_joint; break;
       case JointType::kRevolute:
       case JointType::kContinuous:
         value = joint.multiplier * q[joint.q_index] + joint.offset;
@@ -115,13 +113,11 @@ inline Eigen::Vector3d worldPoint(const KinematicData& data, int link, const Eig
 
 KinematicData::KinematicData(const KinematicModel& model)
     : link_pose(static_cast<std::size_t>(model.numLinks()), Pose::Identity()),
-      joint_value(Eigen::VectorXd::Zero(model.numJoints())),
-      joint_axis(Eigen::Matrix3Xd::Zero(3, model.numJoints())),
+      joint_value(Eigen::VectorXd::Zero(model.numJoints())), joint_axis(Eigen::Matrix3Xd::Zero(3, model.numJoints())),
       link_linear_velocity(Eigen::Matrix3Xd::Zero(3, model.numLinks())),
       link_angular_velocity(Eigen::Matrix3Xd::Zero(3, model.numLinks())),
       link_linear_bias(Eigen::Matrix3Xd::Zero(3, model.numLinks())),
-      link_angular_bias(Eigen::Matrix3Xd::Zero(3, model.numLinks())),
-      qd(Eigen::VectorXd::Zero(model.nq())) {}
+      link_angular_bias(Eigen::Matrix3Xd::Zero(3, model.numLinks())), qd(Eigen::VectorXd::Zero(model.nq())) {}
 
 void forwardKinematics(const KinematicModel& model, KinematicData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                        const Pose& base) {
@@ -155,8 +151,9 @@ namespace {
 
 // The point Jacobian's rows: 3 (linear) or 6 (linear, then angular).
 template <int Rows>
-void accumulatePointJacobian(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
-                             PointFrame frame, Eigen::Ref<Eigen::Matrix<double, Rows, Eigen::Dynamic>> J, const char* what) {
+void accumulatePointJacobian(const KinematicModel& model, const KinematicData& data, int link,
+                             const Eigen::Vector3d& point, PointFrame frame,
+                             Eigen::Ref<Eigen::Matrix<double, Rows, Eigen::Dynamic>> J, const char* what) {
   checkLink(model, link, what);
   if (J.cols() != model.nq()) sizeError(what, "J (columns)", model.nq(), J.cols());
   const Eigen::Vector3d x = worldPoint(data, link, point, frame);
@@ -192,7 +189,8 @@ Vector6d pointVelocity(const KinematicModel& model, const KinematicData& data, i
                        PointFrame frame) {
   checkLink(model, link, "pointVelocity");
   if (!data.has_velocity) throw std::invalid_argument("pointVelocity: call forwardKinematics with qd first");
-  const Eigen::Vector3d r = worldPoint(data, link, point, frame) - data.link_pose[static_cast<std::size_t>(link)].translation();
+  const Eigen::Vector3d r =
+      worldPoint(data, link, point, frame) - data.link_pose[static_cast<std::size_t>(link)].translation();
   const Eigen::Vector3d w = data.link_angular_velocity.col(link);
   Vector6d twist;
   twist.head<3>() = data.link_linear_velocity.col(link) + w.cross(r);
@@ -204,7 +202,8 @@ Vector6d pointBiasAcceleration(const KinematicModel& model, const KinematicData&
                                const Eigen::Vector3d& point, PointFrame frame) {
   checkLink(model, link, "pointBiasAcceleration");
   if (!data.has_velocity) throw std::invalid_argument("pointBiasAcceleration: call forwardKinematics with qd first");
-  const Eigen::Vector3d r = worldPoint(data, link, point, frame) - data.link_pose[static_cast<std::size_t>(link)].translation();
+  const Eigen::Vector3d r =
+      worldPoint(data, link, point, frame) - data.link_pose[static_cast<std::size_t>(link)].translation();
   const Eigen::Vector3d w = data.link_angular_velocity.col(link);
   const Eigen::Vector3d al = data.link_angular_bias.col(link);
   Vector6d acc;

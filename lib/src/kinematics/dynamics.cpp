@@ -24,13 +24,15 @@ void addAboutOrigin(const Inertial& body, const Pose& pose, double& mass, Eigen:
   const Eigen::Vector3d c = pose.translation() + r * body.com;
   mass += body.mass;
   first_moment += body.mass * c;
-  rotational += r * body.inertia * r.transpose() + body.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  rotational += r * body.inertia * r.transpose() +
+                body.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
 }
 
 // The wrench (force, moment about the link origin) that moves a body on a link whose origin
 // accelerates at `a`, spins at ω and accelerates angularly at α (world frame).
 void addBodyWrench(const Inertial& body, const Pose& pose, const Eigen::Vector3d& a, const Eigen::Vector3d& w,
-                   const Eigen::Vector3d& alpha, Eigen::Ref<Eigen::Vector3d> force, Eigen::Ref<Eigen::Vector3d> moment) {
+                   const Eigen::Vector3d& alpha, Eigen::Ref<Eigen::Vector3d> force,
+                   Eigen::Ref<Eigen::Vector3d> moment) {
   const Eigen::Matrix3d& r = pose.linear();
   const Eigen::Vector3d d = r * body.com;
   const Eigen::Vector3d a_com = a + alpha.cross(d) + w.cross(w.cross(d));
@@ -43,16 +45,11 @@ void addBodyWrench(const Inertial& body, const Pose& pose, const Eigen::Vector3d
 }  // namespace
 
 DynamicsData::DynamicsData(const KinematicModel& model)
-    : mass_matrix(Eigen::MatrixXd::Zero(model.nq(), model.nq())),
-      tau(Eigen::VectorXd::Zero(model.nq())),
-      mass(static_cast<std::size_t>(model.numLinks()), 0.0),
-      first_moment(3, model.numLinks()),
+    : mass_matrix(Eigen::MatrixXd::Zero(model.nq(), model.nq())), tau(Eigen::VectorXd::Zero(model.nq())),
+      mass(static_cast<std::size_t>(model.numLinks()), 0.0), first_moment(3, model.numLinks()),
       rotational(static_cast<std::size_t>(model.numLinks()), Eigen::Matrix3d::Zero()),
-      angular_velocity(3, model.numLinks()),
-      angular_acceleration(3, model.numLinks()),
-      linear_acceleration(3, model.numLinks()),
-      force(3, model.numLinks()),
-      moment(3, model.numLinks()),
+      angular_velocity(3, model.numLinks()), angular_acceleration(3, model.numLinks()),
+      linear_acceleration(3, model.numLinks()), force(3, model.numLinks()), moment(3, model.numLinks()),
       zero_qdd(Eigen::VectorXd::Zero(model.nq())) {}
 
 Eigen::Matrix3d boxInertia(double mass, const Eigen::Vector3d& size) {
@@ -64,7 +61,8 @@ Payload heldPayload(int link, double mass, const Eigen::Matrix3d& inertia, const
   return Payload{link, Inertial{mass, pose.translation(), pose.linear() * inertia * pose.linear().transpose()}};
 }
 
-void massMatrix(const KinematicModel& model, const KinematicData& kinematics, DynamicsData& data, const Payload* payload) {
+void massMatrix(const KinematicModel& model, const KinematicData& kinematics, DynamicsData& data,
+                const Payload* payload) {
   checkSizes(model, kinematics, "massMatrix");
   const int links = model.numLinks();
   // Each link's own inertia about the world origin, then the composite of its subtree.
@@ -74,8 +72,10 @@ void massMatrix(const KinematicModel& model, const KinematicData& kinematics, Dy
     data.first_moment.col(l).setZero();
     data.rotational[i].setZero();
     const Pose& pose = kinematics.link_pose[i];
-    if (const auto& own = model.link(l).inertial) addAboutOrigin(*own, pose, data.mass[i], data.first_moment.col(l), data.rotational[i]);
-    if (const Inertial* carried = payloadOn(payload, l)) addAboutOrigin(*carried, pose, data.mass[i], data.first_moment.col(l), data.rotational[i]);
+    if (const auto& own = model.link(l).inertial)
+      addAboutOrigin(*own, pose, data.mass[i], data.first_moment.col(l), data.rotational[i]);
+    if (const Inertial* carried = payloadOn(payload, l))
+      addAboutOrigin(*carried, pose, data.mass[i], data.first_moment.col(l), data.rotational[i]);
   }
   for (int l = links - 1; l > 0; --l) {
     const auto parent = static_cast<std::size_t>(model.link(l).parent_link);
@@ -118,7 +118,8 @@ void massMatrix(const KinematicModel& model, const KinematicData& kinematics, Dy
 }
 
 void inverseDynamics(const KinematicModel& model, const KinematicData& kinematics, DynamicsData& data,
-                     const Eigen::Ref<const Eigen::VectorXd>& qdd, const Eigen::Vector3d& gravity, const Payload* payload) {
+                     const Eigen::Ref<const Eigen::VectorXd>& qdd, const Eigen::Vector3d& gravity,
+                     const Payload* payload) {
   checkSizes(model, kinematics, "inverseDynamics");
   if (!kinematics.has_velocity) throw std::invalid_argument("inverseDynamics: needs forwardKinematics with qd");
   if (qdd.size() != model.nq())
@@ -160,8 +161,10 @@ void inverseDynamics(const KinematicModel& model, const KinematicData& kinematic
     data.moment.col(l).setZero();
     const Eigen::Vector3d a = data.linear_acceleration.col(l), w = data.angular_velocity.col(l),
                           alpha = data.angular_acceleration.col(l);
-    if (const auto& own = model.link(l).inertial) addBodyWrench(*own, pose, a, w, alpha, data.force.col(l), data.moment.col(l));
-    if (const Inertial* carried = payloadOn(payload, l)) addBodyWrench(*carried, pose, a, w, alpha, data.force.col(l), data.moment.col(l));
+    if (const auto& own = model.link(l).inertial)
+      addBodyWrench(*own, pose, a, w, alpha, data.force.col(l), data.moment.col(l));
+    if (const Inertial* carried = payloadOn(payload, l))
+      addBodyWrench(*carried, pose, a, w, alpha, data.force.col(l), data.moment.col(l));
   }
   data.tau.setZero();
   for (std::size_t j = joints.size(); j-- > 0;) {

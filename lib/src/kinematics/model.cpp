@@ -56,7 +56,8 @@ urdf::ModelInterfaceSharedPtr parseUrdfCapturing(const std::string& xml, std::ve
 Pose toPose(const urdf::Pose& p) {
   Pose pose = Pose::Identity();
   pose.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  pose.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  pose.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   return pose;
 }
 
@@ -133,7 +134,8 @@ std::vector<fs::path> PackageResolver::findPackage(std::string_view name) const 
   return found;
 }
 
-std::optional<fs::path> PackageResolver::resolve(std::string_view uri, const fs::path& base_dir, std::string* why) const {
+std::optional<fs::path> PackageResolver::resolve(std::string_view uri, const fs::path& base_dir,
+                                                 std::string* why) const {
   auto fail = [why](std::string reason) -> std::optional<fs::path> {
     if (why) *why = std::move(reason);
     return std::nullopt;
@@ -210,7 +212,9 @@ class ModelBuilder {
     throw InputError(Diagnostic{source_, at.line, at.column, "", message});
   }
   // A problem of what the caller asked for (locked joints), not of the URDF's text.
-  [[noreturn]] void requestError(const std::string& message) const { throw InputError(Diagnostic{source_, 0, 0, "", message}); }
+  [[noreturn]] void requestError(const std::string& message) const {
+    throw InputError(Diagnostic{source_, 0, 0, "", message});
+  }
 
   // Depth-first pre-order; siblings by joint name.
   void addLink(const urdf::Link& ulink, int parent_joint) {
@@ -316,8 +320,8 @@ class ModelBuilder {
       case urdf::Geometry::MESH: {  // an unresolved URI leaves the path empty (see VisualShape)
         const auto& mesh = static_cast<const urdf::Mesh&>(g);
         const std::optional<fs::path> path = resolver_.resolve(mesh.filename, base_dir_);
-        shape.geometry = Mesh{path.value_or(fs::path()), mesh.filename,
-                              Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)};
+        shape.geometry =
+            Mesh{path.value_or(fs::path()), mesh.filename, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)};
         break;
       }
       default: return std::nullopt;  // nothing to draw
@@ -381,10 +385,10 @@ class ModelBuilder {
       int current = j;
       std::shared_ptr<urdf::JointMimic> step = mimic;
       for (int hops = 0;; ++hops) {
-        if (hops > static_cast<int>(m_.joints_.size())) error("joint '" + joint(j).name + "': mimic joints form a cycle");
+        if (hops > static_cast<int>(m_.joints_.size()))
+          error("joint '" + joint(j).name + "': mimic joints form a cycle");
         const std::optional<int> master = m_.findJoint(step->joint_name);
-        if (!master)
-          error("joint '" + joint(current).name + "' mimics unknown joint '" + step->joint_name + "'");
+        if (!master) error("joint '" + joint(current).name + "' mimics unknown joint '" + step->joint_name + "'");
         // value(current) = step.multiplier * value(master) + step.offset
         offset = multiplier * step->offset + offset;
         multiplier = multiplier * step->multiplier;
@@ -519,23 +523,25 @@ int KinematicModel::linkIndex(std::string_view name) const {
   if (std::optional<int> i = findLink(name)) return *i;
   std::vector<std::string> names;
   for (const Link& l : links_) names.push_back(l.name);
-  throw InputError(Diagnostic{"", 0, 0, "",
-                              "robot '" + name_ + "' has no link '" + std::string(name) + "'; links are: " + joinNames(names)});
+  throw InputError(Diagnostic{
+      "", 0, 0, "", "robot '" + name_ + "' has no link '" + std::string(name) + "'; links are: " + joinNames(names)});
 }
 
 int KinematicModel::jointIndex(std::string_view name) const {
   if (std::optional<int> i = findJoint(name)) return *i;
   std::vector<std::string> names;
   for (const Joint& j : joints_) names.push_back(j.name);
-  throw InputError(Diagnostic{"", 0, 0, "",
-                              "robot '" + name_ + "' has no joint '" + std::string(name) + "'; joints are: " + joinNames(names)});
+  throw InputError(Diagnostic{
+      "", 0, 0, "", "robot '" + name_ + "' has no joint '" + std::string(name) + "'; joints are: " + joinNames(names)});
 }
 
 int KinematicModel::commonAncestor(int a, int b) const {
   (void)link(a);
   (void)link(b);  // range checks
-  while (depth_[static_cast<std::size_t>(a)] > depth_[static_cast<std::size_t>(b)]) a = links_[static_cast<std::size_t>(a)].parent_link;
-  while (depth_[static_cast<std::size_t>(b)] > depth_[static_cast<std::size_t>(a)]) b = links_[static_cast<std::size_t>(b)].parent_link;
+  while (depth_[static_cast<std::size_t>(a)] > depth_[static_cast<std::size_t>(b)])
+    a = links_[static_cast<std::size_t>(a)].parent_link;
+  while (depth_[static_cast<std::size_t>(b)] > depth_[static_cast<std::size_t>(a)])
+    b = links_[static_cast<std::size_t>(b)].parent_link;
   while (a != b) {
     a = links_[static_cast<std::size_t>(a)].parent_link;
     b = links_[static_cast<std::size_t>(b)].parent_link;

@@ -13,7 +13,8 @@ namespace {
 TextPosition positionOf(const TiXmlNode& node) { return {node.Row(), node.Column()}; }
 
 // The first element below `root` (at any depth) named `tag` whose `attribute` equals `value`.
-const TiXmlElement* findElement(const TiXmlElement& root, const char* tag, const char* attribute, std::string_view value) {
+const TiXmlElement* findElement(const TiXmlElement& root, const char* tag, const char* attribute,
+                                std::string_view value) {
   for (const TiXmlElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const char* found = e->Attribute(attribute);
     if (e->ValueStr() == tag && found != nullptr && value == found) return e;
@@ -33,13 +34,13 @@ const TiXmlElement& narrowed(const TiXmlElement& element, const std::string& mes
     const char* tag;
   };
   static constexpr std::array<Mention, 8> kMentions{{{"child link", "child"},
-                                                      {"parent link", "parent"},
-                                                      {"limit", "limit"},
-                                                      {"axis", "axis"},
-                                                      {"mimic", "mimic"},
-                                                      {"dynamics", "dynamics"},
-                                                      {"safety", "safety_controller"},
-                                                      {"calibration", "calibration"}}};
+                                                     {"parent link", "parent"},
+                                                     {"limit", "limit"},
+                                                     {"axis", "axis"},
+                                                     {"mimic", "mimic"},
+                                                     {"dynamics", "dynamics"},
+                                                     {"safety", "safety_controller"},
+                                                     {"calibration", "calibration"}}};
   for (const Mention& mention : kMentions)
     if (message.find(mention.words) != std::string::npos)
       if (const TiXmlElement* child = element.FirstChildElement(mention.tag)) return *child;
@@ -58,7 +59,8 @@ TextPosition locateInUrdf(const std::string& xml, const std::string& message) {
   for (auto it = std::sregex_iterator(message.begin(), message.end(), named); it != std::sregex_iterator(); ++it) {
     const std::string kind = (*it)[1].str()[0] == 'j' || (*it)[1].str()[0] == 'J' ? "joint" : "link";
     const std::string name = (*it)[2].str();
-    for (const TiXmlElement* e = robot->FirstChildElement(kind.c_str()); e != nullptr; e = e->NextSiblingElement(kind.c_str())) {
+    for (const TiXmlElement* e = robot->FirstChildElement(kind.c_str()); e != nullptr;
+         e = e->NextSiblingElement(kind.c_str())) {
       const char* element_name = e->Attribute("name");
       if (element_name != nullptr && name == element_name) return positionOf(narrowed(*e, message));
     }

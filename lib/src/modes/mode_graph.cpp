@@ -8,7 +8,8 @@ namespace dcgplan {
 ModeGraph::ModeGraph(std::vector<Support> supports) : supports_(std::move(supports)) {
   for (int s = 0; s < static_cast<int>(supports_.size()); ++s)
     for (int face = 0; face < BoxObject::kFaceCount; ++face)
-      modes_.push_back({s, face, supports_[static_cast<std::size_t>(s)].name + ":" + std::string(BoxObject::faceName(face))});
+      modes_.push_back(
+          {s, face, supports_[static_cast<std::size_t>(s)].name + ":" + std::string(BoxObject::faceName(face))});
 
   const int n = numModes();
   adjacency_.assign(static_cast<std::size_t>(n * n), 0);

@@ -18,10 +18,12 @@ PlannedPath simulatePath(const control::System& system, const control::State& st
   for (const control::Controller& controller : controllers) {
     control::SimulationResult r = control::simulateController(system, worker, state, controller, true);
     path.controllers.push_back({controller, state.mode, r.final_state.mode, state.t, r.final_state.t});
-    path.samples.insert(path.samples.end(), std::make_move_iterator(r.samples.begin()), std::make_move_iterator(r.samples.end()));
+    path.samples.insert(path.samples.end(), std::make_move_iterator(r.samples.begin()),
+                        std::make_move_iterator(r.samples.end()));
     state = r.final_state;
   }
-  path.samples.push_back(control::sampleOf(state, Eigen::VectorXd::Zero(system.numJoints())));  // the final state, at rest
+  path.samples.push_back(
+      control::sampleOf(state, Eigen::VectorXd::Zero(system.numJoints())));  // the final state, at rest
   return path;
 }
 

@@ -32,8 +32,8 @@ struct Node {
   std::int64_t parent = -1;
   control::Controller edge;  // the controller that reached this node from its parent
   int expansions = 0;
-  double cost_to_go = 0.0;   // heuristic of the informed selection, set when added
-  bool discarded = false;    // on a plan that failed verification: never expanded again
+  double cost_to_go = 0.0;               // heuristic of the informed selection, set when added
+  bool discarded = false;                // on a plan that failed verification: never expanded again
   std::vector<std::int64_t> switched{};  // children reached by transitions at the first expansion
   bool transitions_done = false;         // all of them (repeat_transitions)
   std::int64_t original = -1;            // the node this one is a copy of (the same state), if any
@@ -66,7 +66,8 @@ class Search {
     std::vector<SearchCounters> counters(static_cast<std::size_t>(threads));
     std::vector<std::mt19937_64> rngs;
     for (int id = 0; id < threads; ++id)
-      rngs.emplace_back(options_.search.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
+      rngs.emplace_back(options_.search.seed * 0x9E3779B97F4A7C15ull +
+                        static_cast<std::uint64_t>(id) * 0xBF58476D1CE4E5B9ull + 1);
     until_first_plan_ = true;
     searchWith(counters, rngs);
     if (options_.search.shortcut) shortenUntilDone(counters[0]);
@@ -127,7 +128,8 @@ class Search {
         }
         if (id == 0) sampleProgress(false);
         const control::Controller transition = control::Controller::transition(next);
-        const control::SimulationResult switched = control::simulateController(system_, worker, state, transition, false);
+        const control::SimulationResult switched =
+            control::simulateController(system_, worker, state, transition, false);
         counters.add(switched, state.mode, next);
         if (options_.on_transition) options_.on_transition(state, next, switched);
         if (switched.outcome != control::Outcome::kSwitched) continue;
@@ -203,7 +205,8 @@ class Search {
       const Node& node = nodes_[static_cast<std::size_t>(parent)];
       own = node.transitions_done;
       const std::int64_t source =
-          own ? parent : nodes_[static_cast<std::size_t>(node.original >= 0 ? node.original : parent)].transitions_of_family;
+          own ? parent
+              : nodes_[static_cast<std::size_t>(node.original >= 0 ? node.original : parent)].transitions_of_family;
       if (source < 0) return false;
       for (std::int64_t child : nodes_[static_cast<std::size_t>(source)].switched) {
         const Node& original = nodes_[static_cast<std::size_t>(child)];
@@ -214,7 +217,8 @@ class Search {
       }
     }
     std::vector<std::int64_t> added;
-    for (Node& copy : copies) added.push_back(addNode(std::move(copy)).index);  // never a candidate: the original was first
+    for (Node& copy : copies)
+      added.push_back(addNode(std::move(copy)).index);  // never a candidate: the original was first
     if (!own) {
       std::lock_guard lock(mutex_);
       Node& node = nodes_[static_cast<std::size_t>(parent)];
@@ -237,7 +241,8 @@ class Search {
     std::lock_guard lock(mutex_);
     std::int64_t chosen = 0;
     const auto n = static_cast<std::int64_t>(nodes_.size());
-    if (options_.search.selection == NodeSelection::kUniform || std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
+    if (options_.search.selection == NodeSelection::kUniform ||
+        std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
       do chosen = std::uniform_int_distribution<std::int64_t>(0, n - 1)(rng);
       while (!expandable(nodes_[static_cast<std::size_t>(chosen)]));  // the root always is
     } else {
@@ -261,10 +266,12 @@ class Search {
   double costToGo(const control::State& state, bool goal) const {
     if (goal) return 0.0;
     const int surface = system_.surfaceOfMode(state.mode);
-    const double switches = surface >= 0 ? std::max(2, system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)])
-                                         : system_.switchesToGoal(state.mode, state.grasp);
+    const double switches = surface >= 0
+                                ? std::max(2, system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)])
+                                : system_.switchesToGoal(state.mode, state.grasp);
     const Eigen::Vector3d centre = (system_.scenario().goal.position_min + system_.scenario().goal.position_max) / 2;
-    return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm() + options_.time_weight * state.t;
+    return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm() +
+           options_.time_weight * state.t;
   }
 
   struct Added {
@@ -329,7 +336,8 @@ class Search {
   void discardSubtree(std::int64_t root) {
     nodes_[static_cast<std::size_t>(root)].discarded = true;
     for (std::size_t i = static_cast<std::size_t>(root) + 1; i < nodes_.size(); ++i)
-      if (nodes_[i].parent >= 0 && nodes_[static_cast<std::size_t>(nodes_[i].parent)].discarded) nodes_[i].discarded = true;
+      if (nodes_[i].parent >= 0 && nodes_[static_cast<std::size_t>(nodes_[i].parent)].discarded)
+        nodes_[i].discarded = true;
   }
 
   void sampleProgress(bool final) {
@@ -376,9 +384,11 @@ class Search {
     control::State start;
     {  // the path, copied under the lock (other workers add nodes meanwhile)
       std::lock_guard lock(mutex_);
-      for (std::int64_t i = goal_node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) solution.nodes.push_back(i);
+      for (std::int64_t i = goal_node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent)
+        solution.nodes.push_back(i);
       std::reverse(solution.nodes.begin(), solution.nodes.end());
-      for (std::size_t k = 1; k < solution.nodes.size(); ++k) edges.push_back(nodes_[static_cast<std::size_t>(solution.nodes[k])].edge);
+      for (std::size_t k = 1; k < solution.nodes.size(); ++k)
+        edges.push_back(nodes_[static_cast<std::size_t>(solution.nodes[k])].edge);
       start = nodes_[static_cast<std::size_t>(solution.nodes.front())].state;
     }
     solution.path = simulatePath(system_, start, edges);
@@ -391,13 +401,15 @@ class Search {
     std::vector<std::pair<double, std::size_t>> order;
     order.reserve(nodes_.size());
     for (std::size_t i = 0; i < nodes_.size(); ++i)
-      if (nodes_[i].original < 0) order.emplace_back(nodes_[i].cost_to_go - options_.time_weight * nodes_[i].state.t, i);
+      if (nodes_[i].original < 0)
+        order.emplace_back(nodes_[i].cost_to_go - options_.time_weight * nodes_[i].state.t, i);
     const std::size_t kept = std::min(kClosest, order.size());
     std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(kept), order.end());
     std::vector<TreeNode> closest;
     for (std::size_t k = 0; k < kept; ++k) {
       const Node& node = nodes_[order[k].second];
-      closest.push_back({node.parent, node.state.mode, node.state.t, node.state.q, node.state.object_pose, order[k].first});
+      closest.push_back(
+          {node.parent, node.state.mode, node.state.t, node.state.q, node.state.object_pose, order[k].first});
     }
     return closest;
   }
@@ -405,7 +417,8 @@ class Search {
   std::vector<TreeNode> tree() const {
     std::vector<TreeNode> tree;
     tree.reserve(nodes_.size());
-    for (const Node& node : nodes_) tree.push_back({node.parent, node.state.mode, node.state.t, node.state.q, node.state.object_pose});
+    for (const Node& node : nodes_)
+      tree.push_back({node.parent, node.state.mode, node.state.t, node.state.q, node.state.object_pose});
     return tree;
   }
 
@@ -421,9 +434,9 @@ class Search {
   double best_time_ = std::numeric_limits<double>::infinity();
   Solution best_;  // the best plan that passed its check
   double first_solution_time_ = kNaN;
-  double best_found_time_ = kNaN;  // when the best plan so far was found
+  double best_found_time_ = kNaN;       // when the best plan so far was found
   double first_execution_time_ = kNaN;  // of the first plan found
-  bool until_first_plan_ = true;  // the search's first phase; set only while no worker runs
+  bool until_first_plan_ = true;        // the search's first phase; set only while no worker runs
   ProgressSchedule progress_schedule_;
   std::vector<ProgressSample> progress_;
 };
@@ -464,7 +477,8 @@ const std::vector<PlannerEntry>& planners() {
     entries.push_back({"dcg", true,
                        [](const control::System& system, const PlannerOptions& options) -> std::unique_ptr<Planner> {
                          if (!options.parameters.empty())
-                           throw std::invalid_argument("dcg has no planner parameters (" + options.parameters.begin()->first +
+                           throw std::invalid_argument("dcg has no planner parameters (" +
+                                                       options.parameters.begin()->first +
                                                        "): its choices are options");
                          return std::make_unique<DcgPlanner>(system, options);
                        },

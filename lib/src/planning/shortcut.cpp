@@ -14,7 +14,8 @@ constexpr double kCutFractions[] = {0.4, 0.6, 0.8};
 
 }  // namespace
 
-std::optional<ControllerChain> simulateChain(const control::System& system, control::Worker& worker, const control::State& start,
+std::optional<ControllerChain> simulateChain(const control::System& system, control::Worker& worker,
+                                             const control::State& start,
                                              const std::vector<control::Controller>& controllers, double deadline,
                                              SearchCounters& counters) {
   ControllerChain chain;
@@ -24,7 +25,8 @@ std::optional<ControllerChain> simulateChain(const control::System& system, cont
     const double budget = deadline - state.t;
     if (budget <= 0.0) return std::nullopt;
     control::Controller capped = controller;
-    if (std::isfinite(budget)) capped.duration = controller.duration > 0.0 ? std::min(controller.duration, budget) : budget;
+    if (std::isfinite(budget))
+      capped.duration = controller.duration > 0.0 ? std::min(controller.duration, budget) : budget;
     const control::SimulationResult r = control::simulateController(system, worker, state, capped, false);
     counters.add(r, state.mode, controller.endMode(state.mode));
     if (!controller.leavesState(r.outcome)) return std::nullopt;
@@ -37,8 +39,9 @@ std::optional<ControllerChain> simulateChain(const control::System& system, cont
   return chain;
 }
 
-std::optional<Shortcut> findShortcut(const control::System& system, control::Worker& worker, const control::State& start,
-                                     const ControllerChain& plan, const std::function<bool()>& stop, SearchCounters& counters) {
+std::optional<Shortcut> findShortcut(const control::System& system, control::Worker& worker,
+                                     const control::State& start, const ControllerChain& plan,
+                                     const std::function<bool()>& stop, SearchCounters& counters) {
   const std::size_t n = plan.controllers.size();
   const auto stateBefore = [&](std::size_t k) -> const control::State& { return k == 0 ? start : plan.states[k - 1]; };
   // Edits, most time saved first: simulate from the state before controller i the controllers
@@ -54,7 +57,8 @@ std::optional<Shortcut> findShortcut(const control::System& system, control::Wor
     for (std::size_t j = i + 1; j < n; ++j) {
       const control::Controller& next = plan.controllers[j];
       const int mode = stateBefore(i).mode;
-      const bool fits = next.isRandom() ? stateBefore(j).mode == mode : system.graph().adjacent(mode, next.targetMode());
+      const bool fits =
+          next.isRandom() ? stateBefore(j).mode == mode : system.graph().adjacent(mode, next.targetMode());
       if (fits) edits.push_back({i, j, std::nullopt, stateBefore(j).t - stateBefore(i).t});
     }
   // A random motion cut short, so that the next controller takes over while the arms still move
@@ -78,7 +82,8 @@ std::optional<Shortcut> findShortcut(const control::System& system, control::Wor
     std::optional<ControllerChain> tail = simulateChain(system, worker, stateBefore(edit.i), rest, best, counters);
     if (!tail) continue;
     Shortcut found{edit.i, edit.j, {}};
-    found.chain.controllers.assign(plan.controllers.begin(), plan.controllers.begin() + static_cast<std::ptrdiff_t>(edit.i));
+    found.chain.controllers.assign(plan.controllers.begin(),
+                                   plan.controllers.begin() + static_cast<std::ptrdiff_t>(edit.i));
     found.chain.states.assign(plan.states.begin(), plan.states.begin() + static_cast<std::ptrdiff_t>(edit.i));
     found.chain.controllers.insert(found.chain.controllers.end(), tail->controllers.begin(), tail->controllers.end());
     found.chain.states.insert(found.chain.states.end(), tail->states.begin(), tail->states.end());

@@ -27,7 +27,8 @@ struct ControllerChain {
 // state the search would keep (a random motion may run out of its horizon), when a state is
 // reached after `deadline`, or when the last state is not in the goal. Every simulation is
 // counted in `counters`.
-std::optional<ControllerChain> simulateChain(const control::System& system, control::Worker& worker, const control::State& start,
+std::optional<ControllerChain> simulateChain(const control::System& system, control::Worker& worker,
+                                             const control::State& start,
                                              const std::vector<control::Controller>& controllers, double deadline,
                                              SearchCounters& counters);
 
@@ -43,7 +44,8 @@ struct Shortcut {
 // it: a random controller in the same mode, a transition to a neighbouring mode. A random motion
 // that another controller follows may be cut short (Controller::duration), so that the next one
 // takes over while the arms still move. `stop` is asked between simulations.
-std::optional<Shortcut> findShortcut(const control::System& system, control::Worker& worker, const control::State& start,
-                                     const ControllerChain& plan, const std::function<bool()>& stop, SearchCounters& counters);
+std::optional<Shortcut> findShortcut(const control::System& system, control::Worker& worker,
+                                     const control::State& start, const ControllerChain& plan,
+                                     const std::function<bool()>& stop, SearchCounters& counters);
 
 }  // namespace dcgplan::planning

@@ -13,19 +13,20 @@ constexpr int kHandOverAttempts = 6;
 constexpr double kHandOverStandOff = 0.12;  // m: the taker waits this far out along the face normal
 constexpr int kHandOverPointAttempts = 50;
 constexpr int kRelayAttempts = 20;
-constexpr int kGoalAttempts = 20;  // goal positions drawn until one leaves room for the box
-constexpr double kRelayReachShare = 0.8;  // of both robots' reach: where a relay placement goes
+constexpr int kGoalAttempts = 20;               // goal positions drawn until one leaves room for the box
+constexpr double kRelayReachShare = 0.8;        // of both robots' reach: where a relay placement goes
 constexpr double kHandOverReachShare = 0.9;     // of each robot's reach: the hand-over region
 constexpr double kHandOverMinReachShare = 0.3;  // ... and not closer to a shoulder than this
 constexpr double kHandOverSpread = 0.15;        // m, horizontally around the cube's way to the goal
 constexpr double kHandOverHeightShare = 0.4;    // of the height from the floor to the common reach
-constexpr double kGoalYawInset = 0.1;  // rad: goal placements aim this far inside the yaw range (at most a quarter of it)
+constexpr double kGoalYawInset =
+    0.1;  // rad: goal placements aim this far inside the yaw range (at most a quarter of it)
 // Enclosed goals (docs/planner.md, "Approaches from the free side").
-constexpr double kSweepStep = 0.02;       // m between the poses a sweep checks
-constexpr double kOpenHeadroom = 0.15;    // m the box and the hand rise freely where it is open
-constexpr double kMaxWayOut = 0.5;        // m: an enclosure deeper than this has no way out
-constexpr double kStagingMargin = 0.03;   // m beyond the way out: where the box waits to go in
-constexpr int kApproachYaws = 4;          // random yaws tried per target after the obstacles' sides
+constexpr double kSweepStep = 0.02;         // m between the poses a sweep checks
+constexpr double kOpenHeadroom = 0.15;      // m the box and the hand rise freely where it is open
+constexpr double kMaxWayOut = 0.5;          // m: an enclosure deeper than this has no way out
+constexpr double kStagingMargin = 0.03;     // m beyond the way out: where the box waits to go in
+constexpr int kApproachYaws = 4;            // random yaws tried per target after the obstacles' sides
 constexpr double kPushInProbability = 0.7;  // a box waiting in front of the way in goes in
 constexpr double kStagedTolerance = 0.03;   // m and rad (tilt, height, aim) to count as waiting there
 // Of the goal targets for an enclosed goal, and of the grasp targets for a box that rests under an
@@ -33,11 +34,14 @@ constexpr double kStagedTolerance = 0.03;   // m and rad (tilt, height, aim) to 
 // entered that way).
 constexpr double kEnclosedApproachShare = 0.5;
 
-double uniformIn(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+double uniformIn(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 
 }  // namespace
 
-TargetSampler::TargetSampler(const control::System& system, TargetSampling mode, InformedTargets parts, control::Worker& worker)
+TargetSampler::TargetSampler(const control::System& system, TargetSampling mode, InformedTargets parts,
+                             control::Worker& worker)
     : system_(system), mode_(mode), parts_(parts), worker_(worker) {
   for (const control::RobotSystem& robot : system.robots()) {
     data_.emplace_back(*robot.model);
@@ -57,7 +61,8 @@ TargetSampler::TargetSampler(const control::System& system, TargetSampling mode,
   }
   const Scenario& scenario = system.scenario();
   highest_surface_ = -INFINITY;
-  for (const SurfaceSpec& surface : scenario.surfaces) highest_surface_ = std::max(highest_surface_, surface.pose.translation().z());
+  for (const SurfaceSpec& surface : scenario.surfaces)
+    highest_surface_ = std::max(highest_surface_, surface.pose.translation().z());
   const auto& description = *system.sceneDescription();
   for (std::size_t o = 0; o < scenario.obstacles.size(); ++o) {
     for (const geometry::PlacedShape& shape : description.body(system.obstacleBody(static_cast<int>(o))).shapes) {
@@ -70,16 +75,19 @@ TargetSampler::TargetSampler(const control::System& system, TargetSampling mode,
     for (int axis = 0; axis < 3; ++axis)
       for (const double sign : {1.0, -1.0}) {
         const Eigen::Vector3d side = sign * pose.linear().col(axis);
-        if (std::none_of(obstacle_sides_.begin(), obstacle_sides_.end(), [&](const Eigen::Vector3d& s) { return s.dot(side) > 0.9999; }))
+        if (std::none_of(obstacle_sides_.begin(), obstacle_sides_.end(),
+                         [&](const Eigen::Vector3d& s) { return s.dot(side) > 0.9999; }))
           obstacle_sides_.push_back(side);
       }
   // Enclosed: the box, resting on its smallest face in the middle of the goal region (or over it
   // when no surface is named), could not be lifted straight out.
   const Eigen::Vector3d centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
-  const SurfaceSpec* support = scenario.goal.support.empty() ? surfaceUnder(centre.head<2>()) : scenario.findSurface(scenario.goal.support);
+  const SurfaceSpec* support =
+      scenario.goal.support.empty() ? surfaceUnder(centre.head<2>()) : scenario.findSurface(scenario.goal.support);
   if (support != nullptr) {
     Pose box = Pose::Identity();
-    box.translation() = Eigen::Vector3d(centre.x(), centre.y(), support->pose.translation().z() + scenario.object.size.z() / 2 + 0.01);
+    box.translation() =
+        Eigen::Vector3d(centre.x(), centre.y(), support->pose.translation().z() + scenario.object.size.z() / 2 + 0.01);
     goal_enclosed_ = enclosedAbove(box);
   }
 }
@@ -96,8 +104,8 @@ bool TargetSampler::enclosedAbove(const Pose& box) {
   return false;
 }
 
-bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps,
-                               bool carrying) {
+bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step,
+                               int steps, bool carrying) {
   const std::vector<geometry::PlacedShape>& hand = system_.robot(robot).hand;  // in the tool frame
   const geometry::ConvexShape box(geometry::Box{system_.scenario().object.size});
   const double margin = system_.scenario().controller.collision_margin;
@@ -108,14 +116,16 @@ bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_i
     for (std::size_t o = 0; o < obstacles_.size(); ++o) {
       if (carrying && distance_.compute(box, at, obstacles_[o], obstacle_poses_[o]).distance <= margin) return false;
       for (const geometry::PlacedShape& s : hand)
-        if (distance_.compute(geometry::ConvexShape(s.shape), tool * s.offset, obstacles_[o], obstacle_poses_[o]).distance <= margin) return false;
+        if (distance_.compute(geometry::ConvexShape(s.shape), tool * s.offset, obstacles_[o], obstacle_poses_[o])
+                .distance <= margin)
+          return false;
     }
   }
   return true;
 }
 
-std::optional<double> TargetSampler::wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction,
-                                            bool carrying) {
+std::optional<double> TargetSampler::wayOut(int robot, const Pose& object, const Pose& tool_in_object,
+                                            const Eigen::Vector3d& direction, bool carrying) {
   const int rise = static_cast<int>(std::ceil(kOpenHeadroom / kSweepStep));
   for (double along = 0.0; along <= kMaxWayOut; along += kSweepStep) {
     Pose at = object;
@@ -130,8 +140,8 @@ std::optional<double> TargetSampler::wayOut(int robot, const Pose& object, const
 // go in, the hand behind it) is pushed in horizontally, keeping its orientation, to a goal position
 // the sweep reaches; otherwise it goes to such a wait: a goal pose (as placeHeldObject draws it)
 // moved out along the direction in which the hand leads, for a yaw whose way out is free.
-bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
-                                            std::mt19937_64& rng, Eigen::VectorXd& q) {
+bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int robot, const Eigen::Vector2d& xy,
+                                            const SurfaceSpec& surface, std::mt19937_64& rng, Eigen::VectorXd& q) {
   const GoalSpec& goal = system_.scenario().goal;
   const Pose tool_in_object = state.grasp.inverse();
   const Pose& held = state.object_pose;
@@ -149,13 +159,16 @@ bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int rob
   std::erase_if(faces, [&](int face) { return !goal.restsWithUpFace(face); });
   if (faces.empty()) return false;
   // Between 1 and 6 cm above the surface, as placeHeldObject's.
-  const auto lowest = [&](int face) { return surface.pose.translation().z() + system_.object().restingHeight(face) + 0.01; };
+  const auto lowest = [&](int face) {
+    return surface.pose.translation().z() + system_.object().restingHeight(face) + 0.01;
+  };
   constexpr double kRange = 0.05;
   // In: a box waiting level, on one of those faces, goes to the goal position ahead of it
   // (opposite the way out).
   const int down = BoxObject::restingFace(held.linear().transpose() * -normal);
   const std::optional<Eigen::Vector3d> out = leadsOut(held.linear());
-  if (out && std::find(faces.begin(), faces.end(), down) != faces.end() && uniformIn(rng, 0.0, 1.0) < kPushInProbability) {
+  if (out && std::find(faces.begin(), faces.end(), down) != faces.end() &&
+      uniformIn(rng, 0.0, 1.0) < kPushInProbability) {
     const double low = lowest(down), high = low + kRange;
     const double tilt = std::acos(std::clamp((held.linear() * BoxObject::faceNormal(down)).dot(-normal), -1.0, 1.0));
     const double z = held.translation().z();
@@ -165,7 +178,8 @@ bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int rob
     const double length = way.norm();
     if (tilt < kStagedTolerance && z > low - kStagedTolerance && z < high + kStagedTolerance && length > 1e-3 &&
         way.normalized().dot(-*out) > std::cos(kStagedTolerance * 10) &&
-        sweepsFree(robot, held, tool_in_object, way / std::ceil(length / kSweepStep), static_cast<int>(std::ceil(length / kSweepStep)))) {
+        sweepsFree(robot, held, tool_in_object, way / std::ceil(length / kSweepStep),
+                   static_cast<int>(std::ceil(length / kSweepStep)))) {
       control::IkTarget target;
       target.full_orientation = true;
       target.rotation = in.linear() * tool_in_object.linear();
@@ -184,9 +198,12 @@ bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int rob
   std::vector<double> yaws;
   if (goal.yaw_range) {
     const double inset = std::min(kGoalYawInset, (goal.yaw_range->y() - goal.yaw_range->x()) / 4);
-    for (int k = 0; k < kApproachYaws; ++k) yaws.push_back(uniformIn(rng, goal.yaw_range->x() + inset, goal.yaw_range->y() - inset));
+    for (int k = 0; k < kApproachYaws; ++k)
+      yaws.push_back(uniformIn(rng, goal.yaw_range->x() + inset, goal.yaw_range->y() - inset));
   } else {
-    const auto yawFor = [&](const Eigen::Vector3d& way) { return std::atan2(unturned->cross(way).dot(normal), unturned->dot(way)); };
+    const auto yawFor = [&](const Eigen::Vector3d& way) {
+      return std::atan2(unturned->cross(way).dot(normal), unturned->dot(way));
+    };
     for (const Eigen::Vector3d& side : obstacle_sides_) {
       const Eigen::Vector3d in_plane = side - side.dot(normal) * normal;
       if (in_plane.norm() > 0.5) yaws.push_back(yawFor(in_plane.normalized()));
@@ -211,7 +228,8 @@ bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int rob
 }
 
 bool TargetSampler::sampleHandOverPoint(const control::State& state, const control::RobotSystem& holder,
-                                        const control::RobotSystem& taker, std::mt19937_64& rng, Eigen::Vector3d& point) {
+                                        const control::RobotSystem& taker, std::mt19937_64& rng,
+                                        Eigen::Vector3d& point) {
   // Well inside both reaches (a stretched arm has no dexterity left), and not so close to a
   // shoulder that the arm folds onto itself.
   const Reach& a = reach_[static_cast<std::size_t>(&holder - system_.robots().data())];
@@ -235,11 +253,14 @@ bool TargetSampler::sampleHandOverPoint(const control::State& state, const contr
                             along.y() + uniformIn(rng, -kHandOverSpread, kHandOverSpread),
                             floor + uniformIn(rng, 0.0, kHandOverHeightShare) * height);
     if ((p - a.shoulder).norm() > ra || (p - b.shoulder).norm() > rb) continue;
-    if ((p - a.shoulder).norm() < kHandOverMinReachShare * a.radius || (p - b.shoulder).norm() < kHandOverMinReachShare * b.radius) continue;
+    if ((p - a.shoulder).norm() < kHandOverMinReachShare * a.radius ||
+        (p - b.shoulder).norm() < kHandOverMinReachShare * b.radius)
+      continue;
     Pose at = Pose::Identity();
     at.translation() = p;
     bool free = true;
-    for (std::size_t o = 0; o < obstacles_.size() && free; ++o) free = distance_.compute(ball, at, obstacles_[o], obstacle_poses_[o]).distance > 0.0;
+    for (std::size_t o = 0; o < obstacles_.size() && free; ++o)
+      free = distance_.compute(ball, at, obstacles_[o], obstacle_poses_[o]).distance > 0.0;
     if (!free) continue;
     point = p;
     return true;
@@ -253,7 +274,9 @@ std::optional<Eigen::VectorXd> TargetSampler::uniformInMode(const control::State
   for (int draw = 0; draw < kUniformDraws; ++draw) {
     ++drawn_;
     for (int i = 0; i < system_.numJoints(); ++i)
-      if (!system_.isFinger(i)) target.q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
+      if (!system_.isFinger(i))
+        target.q[i] =
+            uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
     system_.holdFingers(state.mode, state.grasp, target.q);
     if (control::satisfiesMode(system_, worker_, target)) return target.q;
     ++rejected_;
@@ -269,7 +292,8 @@ Eigen::VectorXd TargetSampler::uniformSubset(const control::State& state, std::m
     if (!((subset >> r) & 1)) continue;
     const control::RobotSystem& robot = system_.robot(r);
     for (int i = robot.offset; i < robot.offset + robot.nq; ++i)
-      if (!system_.isFinger(i)) q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
+      if (!system_.isFinger(i))
+        q[i] = uniformIn(rng, system_.positionLower()[i] + kLimitMargin, system_.positionUpper()[i] - kLimitMargin);
   }
   return q;
 }
@@ -295,20 +319,24 @@ bool TargetSampler::solveFromHereOrStart(int robot, const control::IkTarget& tar
 // The held object just above a point of a surface: a face the gripper leaves free down, random
 // yaw, so that a placement transition from there is short. For the goal, the face down is the one
 // opposite the goal's up face and the yaw lies in its range, where the goal names them.
-bool TargetSampler::placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
-                                    bool for_goal, std::mt19937_64& rng, Eigen::VectorXd& q) {
+bool TargetSampler::placeHeldObject(const control::State& state, int robot, const Eigen::Vector2d& xy,
+                                    const SurfaceSpec& surface, bool for_goal, std::mt19937_64& rng,
+                                    Eigen::VectorXd& q) {
   const GoalSpec& goal = system_.scenario().goal;
   std::vector<int> faces = control::freeFaces(state.grasp, system_.robot(robot).grasps);
   // A relay placement puts the goal's resting face down where it can (another gripper then takes
   // the cube from above and keeps it so).
-  const bool goal_face_free = std::any_of(faces.begin(), faces.end(), [&](int face) { return goal.up_face >= 0 && goal.restsWithUpFace(face); });
+  const bool goal_face_free = std::any_of(faces.begin(), faces.end(),
+                                          [&](int face) { return goal.up_face >= 0 && goal.restsWithUpFace(face); });
   if (for_goal || goal_face_free) std::erase_if(faces, [&](int face) { return !goal.restsWithUpFace(face); });
   if (faces.empty()) return false;
   const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
   const double half = system_.object().restingHeight(face);
-  const Eigen::Vector3d object_position(xy.x(), xy.y(), surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
+  const Eigen::Vector3d object_position(xy.x(), xy.y(),
+                                        surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
   const Eigen::Matrix3d down = rotationBetween(BoxObject::faceNormal(face), -Eigen::Vector3d::UnitZ());
-  Eigen::Matrix3d object_rotation = Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
+  Eigen::Matrix3d object_rotation =
+      Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
   if (for_goal && goal.yaw_range) {  // turned about the surface's normal to a yaw in the range
     const double inset = std::min(kGoalYawInset, (goal.yaw_range->y() - goal.yaw_range->x()) / 4);
     const double yaw = uniformIn(rng, goal.yaw_range->x() + inset, goal.yaw_range->y() - inset);
@@ -338,8 +366,9 @@ bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std
     // Without a named support, the highest surface there (surfaceUnder leaves the same room).
     const SurfaceSpec* surface = support != nullptr ? support : surfaceUnder(xy);
     if (surface != nullptr && surface->isOver(Eigen::Vector3d(xy.x(), xy.y(), surface->pose.translation().z()), room))
-      return goal_enclosed_ && uniformIn(rng, 0.0, 1.0) < kEnclosedApproachShare ? heldObjectIntoEnclosure(state, robot, xy, *surface, rng, q)
-                                                                                : placeHeldObject(state, robot, xy, *surface, true, rng, q);
+      return goal_enclosed_ && uniformIn(rng, 0.0, 1.0) < kEnclosedApproachShare
+                 ? heldObjectIntoEnclosure(state, robot, xy, *surface, rng, q)
+                 : placeHeldObject(state, robot, xy, *surface, true, rng, q);
   }
   return false;
 }
@@ -347,7 +376,8 @@ bool TargetSampler::heldObjectToGoal(const control::State& state, int robot, std
 // The held object above a surface where it and another robot both reach well: a relay placement,
 // for when no hand-over is possible (no free face fits the other gripper) or the arms cannot
 // reach around an obstacle together.
-bool TargetSampler::heldObjectToRelay(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
+bool TargetSampler::heldObjectToRelay(const control::State& state, int robot, std::mt19937_64& rng,
+                                      Eigen::VectorXd& q) {
   const int robots = static_cast<int>(reach_.size());
   if (robots < 2) return false;
   const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
@@ -365,7 +395,8 @@ bool TargetSampler::heldObjectToRelay(const control::State& state, int robot, st
   for (int attempt = 0; attempt < kRelayAttempts; ++attempt) {
     const Eigen::Vector2d xy(uniformIn(rng, lo.x(), hi.x()), uniformIn(rng, lo.y(), hi.y()));
     if ((xy - a.shoulder.head<2>()).norm() > ra || (xy - b.shoulder.head<2>()).norm() > rb) continue;
-    if (const SurfaceSpec* surface = surfaceUnder(xy)) return placeHeldObject(state, robot, xy, *surface, false, rng, q);
+    if (const SurfaceSpec* surface = surfaceUnder(xy))
+      return placeHeldObject(state, robot, xy, *surface, false, rng, q);
   }
   return false;
 }
@@ -415,19 +446,23 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
     if (!solve(robot, target, candidate)) continue;
     // Where the object would be, and a free face the taker can reach there.
     auto& holder_data = data_[static_cast<std::size_t>(robot)];
-    kinematics::forwardKinematics(*holder.model, holder_data, candidate.segment(holder.offset, holder.nq), holder.spec->base_pose);
+    kinematics::forwardKinematics(*holder.model, holder_data, candidate.segment(holder.offset, holder.nq),
+                                  holder.spec->base_pose);
     const Pose object = holder_data.link_pose[static_cast<std::size_t>(holder.tool_link)] * state.grasp;
     auto& taker_data = data_[static_cast<std::size_t>(other)];
-    kinematics::forwardKinematics(*taker.model, taker_data, candidate.segment(taker.offset, taker.nq), taker.spec->base_pose);
+    kinematics::forwardKinematics(*taker.model, taker_data, candidate.segment(taker.offset, taker.nq),
+                                  taker.spec->base_pose);
     const Eigen::Matrix3d taker_tool = taker_data.link_pose[static_cast<std::size_t>(taker.tool_link)].linear();
     for (int face : control::freeFaces(state.grasp, holder.grasps)) {
-      const std::optional<control::GraspChoice> choice = control::chooseGrasp(face, busy, object.linear(), taker_tool, taker.grasps);
+      const std::optional<control::GraspChoice> choice =
+          control::chooseGrasp(face, busy, object.linear(), taker_tool, taker.grasps);
       if (!choice) continue;
       const control::GraspFit& fit = choice->fit;
       control::IkTarget pre;
       pre.full_orientation = true;
       pre.rotation = object.linear() * choice->tool_in_object;
-      pre.position = object.translation() + (fit.offset + std::max(kHandOverStandOff, fit.pre_grasp)) * (object.linear() * BoxObject::faceNormal(face));
+      pre.position = object.translation() + (fit.offset + std::max(kHandOverStandOff, fit.pre_grasp)) *
+                                                (object.linear() * BoxObject::faceNormal(face));
       if (solve(other, pre, candidate)) {
         q = candidate;
         return true;
@@ -439,8 +474,8 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
 
 // A face of the held object that the taker can grasp: the one opposite the holder's palm when it
 // can (the shortest hand-over), else a random one; -1 if none.
-int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker,
-                                AxisSet busy, std::mt19937_64& rng) const {
+int TargetSampler::faceForTaker(const Pose& grasp, const control::RobotSystem& holder,
+                                const control::RobotSystem& taker, AxisSet busy, std::mt19937_64& rng) const {
   int palm_face = 0, closing_axis = 0;
   control::graspFaces(grasp, holder.grasps, palm_face, closing_axis);
   const int opposite = palm_face ^ 1;
@@ -470,7 +505,8 @@ bool TargetSampler::canHandOver(const control::State& state, int holder) const {
 // could choose (graspChoices: the fingers along a free axis the box fits across, the hand not
 // into the surface) whose approach is level, in random order; the way in is the hand's way out,
 // swept as for a held box.
-bool TargetSampler::gripperIntoEnclosure(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
+bool TargetSampler::gripperIntoEnclosure(const control::State& state, int robot, std::mt19937_64& rng,
+                                         Eigen::VectorXd& q) {
   const control::RobotSystem& r = system_.robot(robot);
   const Pose& box = state.object_pose;
   const int surface_index = system_.surfaceOfMode(state.mode);
@@ -484,8 +520,9 @@ bool TargetSampler::gripperIntoEnclosure(const control::State& state, int robot,
     if (face == resting) continue;
     for (const control::GraspChoice& choice : control::graspChoices(face, busy, r.grasps)) {
       const Pose tool_in_object = control::toolInObject(choice, face);
-      if (!choice.fit.fits || control::handReachesIntoSurface(r.hand, tool_in_object.inverse(), resting, system_.object().restingHeight(resting),
-                                                              surface, box.translation()))
+      if (!choice.fit.fits ||
+          control::handReachesIntoSurface(r.hand, tool_in_object.inverse(), resting,
+                                          system_.object().restingHeight(resting), surface, box.translation()))
         continue;
       const Pose tool = box * tool_in_object;
       if (std::abs(tool.linear().col(2).dot(normal)) < 0.5) tools.push_back(tool);
@@ -507,11 +544,13 @@ bool TargetSampler::gripperIntoEnclosure(const control::State& state, int robot,
 }
 
 // A free gripper above a resting object (ahead of it on a moving surface), pointing down.
-bool TargetSampler::gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q) {
+bool TargetSampler::gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng,
+                                      Eigen::VectorXd& q) {
   control::IkTarget target;
   const Eigen::Vector3d velocity = state.object_twist.head<3>();
-  target.position = state.object_pose.translation() + velocity * uniformIn(rng, 0.5, 6.0) +
-                    Eigen::Vector3d(uniformIn(rng, -0.05, 0.05), uniformIn(rng, -0.05, 0.05), uniformIn(rng, 0.1, 0.25));
+  target.position =
+      state.object_pose.translation() + velocity * uniformIn(rng, 0.5, 6.0) +
+      Eigen::Vector3d(uniformIn(rng, -0.05, 0.05), uniformIn(rng, -0.05, 0.05), uniformIn(rng, 0.1, 0.25));
   target.approach = -Eigen::Vector3d::UnitZ();
   // A goal face up can need the fingers along one cube axis rather than the other (the face to
   // rest on must stay free of them, in this grasp or a hand-over's): half the targets then turn the
@@ -522,8 +561,9 @@ bool TargetSampler::gripperNearObject(const control::State& state, int robot, st
     const double yaw = std::atan2(cube_x.y(), cube_x.x()) + M_PI / 2 * std::uniform_int_distribution<int>(0, 3)(rng);
     const Eigen::Vector3d& closing = system_.robot(robot).grasps.closingDirection();  // in the tool frame
     target.full_orientation = true;
-    target.rotation = Eigen::AngleAxisd(yaw - std::atan2(-closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                      Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+    target.rotation =
+        Eigen::AngleAxisd(yaw - std::atan2(-closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
     return solveFromHereOrStart(robot, target, q);
   }
   return solve(robot, target, q);
@@ -549,7 +589,8 @@ std::optional<Eigen::VectorXd> TargetSampler::drawTarget(const control::State& s
     if (choice >= 0.35 && choice < 0.7 && parts_.handover) {
       // With a goal face up, half of them relay: a hand-over can leave the face to rest on under
       // the taker's fingers, a relay placement puts it down (placeHeldObject).
-      const bool relay = !canHandOver(state, holder) || (system_.scenario().goal.up_face >= 0 && uniformIn(rng, 0.0, 1.0) < 0.5);
+      const bool relay =
+          !canHandOver(state, holder) || (system_.scenario().goal.up_face >= 0 && uniformIn(rng, 0.0, 1.0) < 0.5);
       if (relay ? heldObjectToRelay(state, holder, rng, q) : handOverPose(state, holder, rng, q)) return q;
     }
   } else if (choice < 0.6 && parts_.grasp) {

@@ -36,16 +36,17 @@ class TargetSampler {
   bool heldObjectToGoal(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   // An enclosed goal (a shelf under a board, a slot): the way in is straight, from a side the
   // object and the hand can leave by (docs/planner.md, "Approaches from the free side").
-  bool heldObjectIntoEnclosure(const control::State& state, int robot, const Eigen::Vector2d& xy, const SurfaceSpec& surface,
-                               std::mt19937_64& rng, Eigen::VectorXd& q);
+  bool heldObjectIntoEnclosure(const control::State& state, int robot, const Eigen::Vector2d& xy,
+                               const SurfaceSpec& surface, std::mt19937_64& rng, Eigen::VectorXd& q);
   // Whether the held object (at `object`) and the hand holding it (`tool_in_object`) stay clear
   // of the obstacles at every step of `step` from there, `steps` steps.
   // (`carrying` false: the hand alone, at `object` * `tool_in_object`.)
-  bool sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps, bool carrying = true);
+  bool sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step, int steps,
+                  bool carrying = true);
   // How far along the horizontal `direction` the held object and the hand go from `object`
   // until they could rise freely (out of the enclosure); none when an obstacle is in the way.
-  std::optional<double> wayOut(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& direction,
-                               bool carrying = true);
+  std::optional<double> wayOut(int robot, const Pose& object, const Pose& tool_in_object,
+                               const Eigen::Vector3d& direction, bool carrying = true);
   // Whether the box at `box` meets an obstacle when lifted straight up by kOpenHeadroom.
   bool enclosedAbove(const Pose& box);
   bool gripperIntoEnclosure(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
@@ -53,8 +54,8 @@ class TargetSampler {
   const SurfaceSpec* surfaceUnder(const Eigen::Vector2d& xy) const;
   bool canHandOver(const control::State& state, int holder) const;
   bool handOverPose(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
-  int faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker, AxisSet busy,
-                   std::mt19937_64& rng) const;
+  int faceForTaker(const Pose& grasp, const control::RobotSystem& holder, const control::RobotSystem& taker,
+                   AxisSet busy, std::mt19937_64& rng) const;
   bool gripperNearObject(const control::State& state, int robot, std::mt19937_64& rng, Eigen::VectorXd& q);
   bool solve(int robot, const control::IkTarget& target, Eigen::VectorXd& q);
   // A whole orientation is harder to reach from afar: from the node's configuration, else from
@@ -63,8 +64,8 @@ class TargetSampler {
 
   // Where a hand-over can happen, from the scenario alone: inside every robot's reach, above the
   // surfaces, with room for the cube and an approaching gripper between the obstacles.
-  bool sampleHandOverPoint(const control::State& state, const control::RobotSystem& holder, const control::RobotSystem& taker,
-                           std::mt19937_64& rng, Eigen::Vector3d& point);
+  bool sampleHandOverPoint(const control::State& state, const control::RobotSystem& holder,
+                           const control::RobotSystem& taker, std::mt19937_64& rng, Eigen::Vector3d& point);
 
   struct Reach {
     Eigen::Vector3d shoulder;  // world position of the second joint on the way to the tool

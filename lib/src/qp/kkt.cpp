@@ -35,8 +35,7 @@ KktResiduals kktResiduals(const KktProblem& problem, const KktCandidate& candida
   for (Eigen::Index i = 0; i < x.size(); ++i) accumulate(x[i], lb[i], ub[i], boundMultipliers[i], r);
   if (A.rows() > 0) {
     const Eigen::VectorXd values = A * x;
-    for (Eigen::Index j = 0; j < A.rows(); ++j)
-      accumulate(values[j], lA[j], uA[j], rowMultipliers[j], r);
+    for (Eigen::Index j = 0; j < A.rows(); ++j) accumulate(values[j], lA[j], uA[j], rowMultipliers[j], r);
   }
   return r;
 }

@@ -203,9 +203,7 @@ void Solver::transformNormal(int k, double sign) {
   }
 }
 
-double Solver::normalDotX(int k) const {
-  return k < n_ ? x_[k] : A_->row(k - n_).dot(x_) * inverseRowScale_[k - n_];
-}
+double Solver::normalDotX(int k) const { return k < n_ ? x_[k] : A_->row(k - n_).dot(x_) * inverseRowScale_[k - n_]; }
 
 bool Solver::appendToFactors(int constraint, double sign, double multiplier) {
   const int q = activeCount_;
@@ -370,14 +368,13 @@ void Solver::formExplicitFactors() {
     if (swapWith_[j] >= 0)
       J_.col(j).swap(J_.col(swapWith_[j]));
     else
-      J_.rightCols(n_ - j).applyHouseholderOnTheRight(initialFactors_.col(j).tail(n_ - j - 1),
-                                                      householderCoeffs_[j], work_.data());
+      J_.rightCols(n_ - j).applyHouseholderOnTheRight(initialFactors_.col(j).tail(n_ - j - 1), householderCoeffs_[j],
+                                                      work_.data());
   }
   factorsExplicit_ = true;
 }
 
-Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
-                                   std::span<const ActiveSide> warmStart) {
+Status Solver::setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c, std::span<const ActiveSide> warmStart) {
   // The initial set is factorised as a QR of L⁻¹ N kept in Householder form; J is formed only when
   // the iteration needs it. A warm start that is already optimal never pays for J.
   factorsExplicit_ = false;
@@ -440,8 +437,7 @@ Status Solver::verifyFeasible() const {
   for (int k = 0; k < n_ + m_; ++k) {
     if (kind_[k] == Kind::kFree) continue;
     const double value = k < n_ ? x_[k] : rowValues_[k - n_];  // x is unchanged since the scan
-    if (lower_[k] - value > tol * (1.0 + std::abs(lower_[k])) ||
-        value - upper_[k] > tol * (1.0 + std::abs(upper_[k])))
+    if (lower_[k] - value > tol * (1.0 + std::abs(lower_[k])) || value - upper_[k] > tol * (1.0 + std::abs(upper_[k])))
       return Status::kNumericalFailure;
   }
   return Status::kOptimal;
@@ -449,8 +445,7 @@ Status Solver::verifyFeasible() const {
 
 Status Solver::iterate() {
   const int total = n_ + m_;
-  const int maxIterations =
-      options_.maxIterations > 0 ? options_.maxIterations : 10 * total + 10;
+  const int maxIterations = options_.maxIterations > 0 ? options_.maxIterations : 10 * total + 10;
   const double tol = options_.primalTolerance;
   const double dependence2 = options_.dependenceTolerance * options_.dependenceTolerance;
   for (;;) {
@@ -540,8 +535,7 @@ Status Solver::iterate() {
   }
 }
 
-void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status status,
-                         Result& result) {
+void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status status, Result& result) {
   result.status_ = status;
   result.iterations_ = iterations_;
   result.x_ = x_;
@@ -559,8 +553,8 @@ void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status stat
     else
       result.rowMultipliers_[k - n_] = value / rowScale_[k - n_];
     result.activeSet_[k] = kind_[k] == Kind::kEquality ? ActiveSide::kEquality
-                           : activeSign_[i] > 0       ? ActiveSide::kLower
-                                                      : ActiveSide::kUpper;
+                           : activeSign_[i] > 0        ? ActiveSide::kLower
+                                                       : ActiveSide::kUpper;
   }
   result.conflicting_.reserve(n_ + maxRows_ + 1);
   result.conflicting_.assign(conflict_.begin(), conflict_.end());
@@ -574,19 +568,16 @@ void Solver::writeResult(const Eigen::Ref<const Eigen::VectorXd>& c, Status stat
   }
 }
 
-Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
-                     const Eigen::Ref<const Eigen::MatrixXd>& A,
-                     const Eigen::Ref<const Eigen::VectorXd>& lA,
-                     const Eigen::Ref<const Eigen::VectorXd>& uA,
-                     const Eigen::Ref<const Eigen::VectorXd>& lb,
-                     const Eigen::Ref<const Eigen::VectorXd>& ub, Result& result,
-                     std::span<const ActiveSide> warmStart) {
+Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                     const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
+                     const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
+                     Result& result, std::span<const ActiveSide> warmStart) {
   iterations_ = 0;
   activeCount_ = 0;
   conflict_.clear();
   const auto m = static_cast<int>(A.rows());
-  const bool shapesMatch = c.size() == n_ && (m == 0 || A.cols() == n_) && lA.size() == m &&
-                           uA.size() == m && lb.size() == n_ && ub.size() == n_;
+  const bool shapesMatch = c.size() == n_ && (m == 0 || A.cols() == n_) && lA.size() == m && uA.size() == m &&
+                           lb.size() == n_ && ub.size() == n_;
   if (!hessianValid_ || !shapesMatch || !c.allFinite()) {
     m_ = 0;
     x_.setZero();
@@ -599,7 +590,8 @@ Status Solver::solve(const Eigen::Ref<const Eigen::VectorXd>& c,
   A_ = &A;
 
   Status status = prepareConstraints(A, lA, uA, lb, ub);
-  if (status == Status::kOptimal) status = setInitialActiveSet(c, warmStart);
+  if (status == Status::kOptimal)
+    status = setInitialActiveSet(c, warmStart);
   else {
     J_ = invLt_;
     factorsExplicit_ = true;

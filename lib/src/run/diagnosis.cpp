@@ -29,9 +29,11 @@ std::string explain(const std::string& outcome, const std::string& robot) {
   if (outcome == "unreachable")
     return "could not reach a grasp pose (inverse kinematics found none): the cube may be too close to " + robot +
            "'s base or too far from it, or in a pose its wrist cannot take";
-  if (outcome == "no_grasp") return "found no grasp whose finger faces are free for this step (the surface or the other gripper covers them)";
+  if (outcome == "no_grasp")
+    return "found no grasp whose finger faces are free for this step (the surface or the other gripper covers them)";
   if (outcome == "hopeless")
-    return "stopped getting closer to the target (the approach is blocked, or the target is at the edge of " + robot + "'s reach)";
+    return "stopped getting closer to the target (the approach is blocked, or the target is at the edge of " + robot +
+           "'s reach)";
   if (outcome == "collision") return "ended in a collision";
   if (outcome == "infeasible_qp") return "found no motion that keeps every constraint (the bounds conflict)";
   if (outcome == "cube_lost") return "lost the cube off its surface (e.g. at the end of the belt)";
@@ -89,10 +91,10 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
   }
 
   // The step to report: the last one (a placement into a goal mode from a reached grasp) when
-  // some was tried, the one whose attempts got under way most often (then the one tried most); else the first step of a shortest route to the goal that
-  // never succeeded: from the reached mode closest to the goal, the step one mode closer, among
-  // ties the one tried most. A goal mode reached (the start, or a placement outside the region)
-  // is not the goal: the cube must also be put down inside the region.
+  // some was tried, the one whose attempts got under way most often (then the one tried most); else the first step of a
+  // shortest route to the goal that never succeeded: from the reached mode closest to the goal, the step one mode
+  // closer, among ties the one tried most. A goal mode reached (the start, or a placement outside the region) is not
+  // the goal: the cube must also be put down inside the region.
   const std::vector<int>& goals = system.goalModes();
   const auto is_goal = [&](int m) { return std::find(goals.begin(), goals.end(), m) != goals.end(); };
   int from = -1, to = -1;
@@ -104,7 +106,9 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
         from = m, to = g, last_step = true;
   // Switches still needed from a reached mode: a goal mode reached outside the region (d = 0) must
   // be left and entered again, a grasp and a placement.
-  const auto still_needed = [&](int m) { return distance[static_cast<std::size_t>(m)] == 0 ? 2 : distance[static_cast<std::size_t>(m)]; };
+  const auto still_needed = [&](int m) {
+    return distance[static_cast<std::size_t>(m)] == 0 ? 2 : distance[static_cast<std::size_t>(m)];
+  };
   if (from < 0)
     for (const int m : reached) {
       const int d = still_needed(m);
@@ -130,13 +134,15 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
   const Eigen::Index row = row_of.at({from, to});
   std::vector<std::pair<std::int64_t, std::size_t>> ranked;
   for (std::size_t c = 0; c < s.outcome_names.size(); ++c)
-    if (const std::int64_t n = s.mode_pair_outcomes(row, static_cast<Eigen::Index>(c)); n > 0) ranked.emplace_back(n, c);
+    if (const std::int64_t n = s.mode_pair_outcomes(row, static_cast<Eigen::Index>(c)); n > 0)
+      ranked.emplace_back(n, c);
   std::sort(ranked.rbegin(), ranked.rend());
   out << (last_step ? " ended" : ":") << " in " << total << " attempt" << (total == 1 ? "" : "s") << " as follows:";
   for (std::size_t i = 0; i < std::min<std::size_t>(3, ranked.size()); ++i) {
     const std::string& outcome = s.outcome_names[ranked[i].second];
-    const std::string words = outcome == "switched" ? "put the cube down on " + graph.supportOf(to).name + " outside the goal region"
-                                                    : explain(outcome, acting.name);
+    const std::string words = outcome == "switched"
+                                  ? "put the cube down on " + graph.supportOf(to).name + " outside the goal region"
+                                  : explain(outcome, acting.name);
     out << (i ? ";" : "") << " " << percent(ranked[i].first, total) << " " << words << " (" << outcome << ")";
   }
   return out.str();

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "dcgplan/crosscheck/crosscheck.hpp"
-#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
+#include "dcgplan/run/plan_record.hpp"
 
 namespace dcgplan::run {
 
@@ -22,7 +22,8 @@ planning::SolutionCheck independentSolutionCheck(const Scenario& scenario, const
     const crosscheck::Violation* first = crosscheck::firstViolation(report);
     if (first != nullptr && first->first_sample >= 0 && !path.samples.empty())
       defect.t = path.samples[std::min(static_cast<std::size_t>(first->first_sample), path.samples.size() - 1)].t;
-    defect.finding = first ? std::string(crosscheck::kindName(first->kind)) + ": " + first->message : "no violation recorded";
+    defect.finding =
+        first ? std::string(crosscheck::kindName(first->kind)) + ": " + first->message : "no violation recorded";
     return defect;
   };
 }

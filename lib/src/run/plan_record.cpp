@@ -34,7 +34,8 @@ RunStatistics statisticsOf(const planning::PlanOutcome& outcome) {
   for (const planning::SearchStatistics::ModePair& pair : from.mode_pairs) {
     s.mode_pair_from.push_back(pair.from);
     s.mode_pair_to.push_back(pair.to);
-    for (int i = 0; i < control::kNumOutcomes; ++i) s.mode_pair_outcomes(row, i) = pair.outcomes[static_cast<std::size_t>(i)];
+    for (int i = 0; i < control::kNumOutcomes; ++i)
+      s.mode_pair_outcomes(row, i) = pair.outcomes[static_cast<std::size_t>(i)];
     s.mode_pair_steps.push_back(pair.control_steps);
     ++row;
   }
@@ -57,8 +58,10 @@ PlanData planOf(const planning::PlannedPath* path, Eigen::Index joints) {
     plan.t_start[row] = c.t_start;
     plan.t_end[row] = c.t_end;
     plan.duration[row] = c.controller.duration;
-    if (random) plan.target_q.row(row) = c.controller.targetConfiguration().transpose();
-    else plan.target_q.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (random)
+      plan.target_q.row(row) = c.controller.targetConfiguration().transpose();
+    else
+      plan.target_q.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return plan;
 }
@@ -77,7 +80,8 @@ TreeData treeOf(const std::vector<planning::TreeNode>& nodes, Eigen::Index joint
     tree.q.row(i) = node.q.transpose();
     tree.object_pose.row(i) = toPoseVector(node.object_pose).transpose();
   }
-  if (std::none_of(nodes.begin(), nodes.end(), [](const planning::TreeNode& node) { return std::isnan(node.cost_to_go); })) {
+  if (std::none_of(nodes.begin(), nodes.end(),
+                   [](const planning::TreeNode& node) { return std::isnan(node.cost_to_go); })) {
     tree.cost_to_go.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) tree.cost_to_go[i] = nodes[static_cast<std::size_t>(i)].cost_to_go;
   }
@@ -133,7 +137,8 @@ TrajectoryData trajectoryOf(const planning::PlannedPath* path, const std::vector
   return t;
 }
 
-void recordOutcome(const planning::PlanOutcome& outcome, const std::vector<std::string>& joint_names, ResultFile& file) {
+void recordOutcome(const planning::PlanOutcome& outcome, const std::vector<std::string>& joint_names,
+                   ResultFile& file) {
   const planning::PlannedPath* path = outcome.path ? &*outcome.path : nullptr;
   const auto J = static_cast<Eigen::Index>(joint_names.size());
   file.result = statisticsOf(outcome);

@@ -8,9 +8,9 @@
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/core/error.hpp"
-#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/run/diagnosis.hpp"
+#include "dcgplan/run/plan_record.hpp"
 #include "dcgplan/run/solution_check.hpp"
 #include "independent_check.hpp"
 
@@ -26,7 +26,8 @@ const Scenario& withChoices(Scenario& scenario, const RunChoices& choices) {
 
 const planning::PlannerEntry& knownPlanner(const std::string& name) {
   if (const planning::PlannerEntry* entry = planning::findPlanner(name)) return *entry;
-  throw InputError(Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + planning::plannerList() + ")"});
+  throw InputError(
+      Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + planning::plannerList() + ")"});
 }
 
 std::string number(double value) {
@@ -70,8 +71,9 @@ std::string settingsDifferingFromPreset(const Scenario& scenario, const planning
   return text;
 }
 
-
-const char* verifierName(SolutionVerifier verifier) { return verifier == SolutionVerifier::kIndependent ? "independent" : "fast"; }
+const char* verifierName(SolutionVerifier verifier) {
+  return verifier == SolutionVerifier::kIndependent ? "independent" : "fast";
+}
 
 std::optional<SolutionVerifier> verifierNamed(std::string_view name) {
   if (name == "fast") return SolutionVerifier::kFast;
@@ -97,7 +99,9 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
   if (choices.prune) scenario.planner.prune = *choices.prune;
   if (choices.goal_margin) scenario.planner.goal_margin = *choices.goal_margin;
   for (const auto& [key, value] : choices.controller_parameters) {
-    auto refuse = [&key = key](const std::string& why) { throw InputError(Diagnostic{"", 0, 0, "controller", "'" + key + "': " + why}); };
+    auto refuse = [&key = key](const std::string& why) {
+      throw InputError(Diagnostic{"", 0, 0, "controller", "'" + key + "': " + why});
+    };
     if (!std::isfinite(value) || value < 0) refuse("expected a number of 0 or more");
     if ((key == "dt" || key == "horizon") && value <= 0) refuse("expected a positive number");
     ControllerParameters changed = scenario.controller;
@@ -107,7 +111,8 @@ void applyChoices(const RunChoices& choices, Scenario& scenario) {
       refuse("not a controller key (keys: " + keys + ")");
     }
     if (changed.torque_limits && !scenario.controller.torque_limits)
-      if (const std::optional<std::string> why = torqueLimitsUnavailable(scenario)) refuse("no torque limits possible: " + *why);
+      if (const std::optional<std::string> why = torqueLimitsUnavailable(scenario))
+        refuse("no torque limits possible: " + *why);
     scenario.controller = changed;
   }
 }
@@ -119,14 +124,14 @@ planning::PlannerOptions searchOptions(const Scenario& scenario) {
 }
 
 Run::Run(Scenario scenario, const RunChoices& choices)
-    : scenario_(std::move(scenario)),
-      system_(withChoices(scenario_, choices)),
-      planner_(knownPlanner(choices.planner)),
+    : scenario_(std::move(scenario)), system_(withChoices(scenario_, choices)), planner_(knownPlanner(choices.planner)),
       verifier_(choices.verifier) {
   if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system_)) throw InputError(*problem);
-  if (std::vector<Diagnostic> problems = control::reachDiagnostics(system_); !problems.empty()) throw InputError(std::move(problems));
+  if (std::vector<Diagnostic> problems = control::reachDiagnostics(system_); !problems.empty())
+    throw InputError(std::move(problems));
   options_ = searchOptions(scenario_);
-  options_.threads = choices.threads > 0 ? choices.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options_.threads =
+      choices.threads > 0 ? choices.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!planner_.parallel) options_.threads = 1;
   if (choices.seed) options_.search.seed = *choices.seed;
   if (choices.time_limit) options_.search.time_limit = *choices.time_limit;
@@ -135,8 +140,9 @@ Run::Run(Scenario scenario, const RunChoices& choices)
   options_.time_weight = choices.time_weight;
   options_.save_tree = choices.save_tree;
   // Success means verified, by the chosen verifier.
-  options_.check_solution = choices.verifier == SolutionVerifier::kIndependent ? independentSolutionCheck(scenario_, system_.graph())
-                                                                                : run::solutionCheck(scenario_, system_.graph());
+  options_.check_solution = choices.verifier == SolutionVerifier::kIndependent
+                                ? independentSolutionCheck(scenario_, system_.graph())
+                                : run::solutionCheck(scenario_, system_.graph());
   try {  // a planner parameter it does not have fails now, not after loading
     planner_.make(system_, options_);
   } catch (const std::invalid_argument& e) {
@@ -161,9 +167,11 @@ RunOutcome Run::solve(const RunHooks& hooks, const std::string& command_line) co
   run.result.info.command_line = command_line;
   run.result.info.settings = settingsDifferingFromPreset(scenario_, options_);
   if (verifier_ != SolutionVerifier::kFast)  // which verifier vouches for the plan is provenance too
-    run.result.info.settings += std::string(run.result.info.settings.empty() ? "" : " ") + "verify=" + verifierName(verifier_);
+    run.result.info.settings +=
+        std::string(run.result.info.settings.empty() ? "" : " ") + "verify=" + verifierName(verifier_);
   recordOutcome(outcome, system_.jointNames(), run.result);
-  if (outcome.status != planning::PlannerStatus::kSolved) run.result.result.diagnosis = diagnoseNoPlan(system_, run.result.result);
+  if (outcome.status != planning::PlannerStatus::kSolved)
+    run.result.result.diagnosis = diagnoseNoPlan(system_, run.result.result);
   run.result.plan.controller = controllerParameterValues(scenario_.controller);  // to rebuild the plan's controllers
   return run;
 }

@@ -24,7 +24,8 @@ void startAt(const control::State& start, ResultFile& file) {
 
 }  // namespace
 
-planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph& graph, const std::optional<control::State>& start) {
+planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph& graph,
+                                      const std::optional<control::State>& start) {
   ResultFile skeleton = makeResultSkeleton(scenario, graph);
   if (start) startAt(*start, skeleton);
   auto world = std::make_shared<const ResultFile>(std::move(skeleton));
@@ -39,7 +40,8 @@ planning::SolutionCheck solutionCheck(const Scenario& scenario, const ModeGraph&
     const verify::Violation* first = verify::firstViolation(report);
     if (first != nullptr && first->first_sample >= 0 && !path.samples.empty())
       defect.t = path.samples[std::min(static_cast<std::size_t>(first->first_sample), path.samples.size() - 1)].t;
-    defect.finding = first ? std::string(verify::kindName(first->kind)) + ": " + first->message : "no violation recorded";
+    defect.finding =
+        first ? std::string(verify::kindName(first->kind)) + ": " + first->message : "no violation recorded";
     return defect;
   };
 }

@@ -25,9 +25,9 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
   planner.targets = paper ? TargetSampling::kUniform : ours.targets;
   planner.repeat_transitions = paper || ours.repeat_transitions;
   planner.min_random_duration = paper ? 0.0 : ours.min_random_duration;
-  planner.shortcut = !paper && ours.shortcut;  // the paper reports its first plan as found
-  planner.prune = !paper && ours.prune;        // the paper's loop has no bound
-  planner.goal_margin = paper ? 0.0 : ours.goal_margin;  // the paper's goal test is the region
+  planner.shortcut = !paper && ours.shortcut;                          // the paper reports its first plan as found
+  planner.prune = !paper && ours.prune;                                // the paper's loop has no bound
+  planner.goal_margin = paper ? 0.0 : ours.goal_margin;                // the paper's goal test is the region
   controller.fail_fast = !strict && ControllerParameters{}.fail_fast;  // on in --paper: see docs/planner.md
   controller.skip_kept_apart_pairs = !strict && ControllerParameters{}.skip_kept_apart_pairs;
   controller.random_motion = paper ? RandomMotion::kPd : ControllerParameters{}.random_motion;
@@ -124,7 +124,8 @@ std::vector<std::string> informedTargetsParts(const InformedTargets& parts) {
 std::optional<InformedTargets> informedTargetsFromParts(const std::vector<std::string>& names) {
   InformedTargets parts{false, false, false};
   for (const std::string& name : names) {
-    const auto* part = std::find_if(std::begin(kInformedParts), std::end(kInformedParts), [&](const auto& p) { return name == p.first; });
+    const auto* part = std::find_if(std::begin(kInformedParts), std::end(kInformedParts),
+                                    [&](const auto& p) { return name == p.first; });
     if (part == std::end(kInformedParts) || parts.*part->second) return std::nullopt;  // unknown, or named twice
     parts.*part->second = true;
   }
@@ -153,7 +154,8 @@ constexpr std::string_view kFaceNames[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
 }  // namespace
 
 std::string_view objectFaceName(int face) {
-  if (face < 0 || face >= static_cast<int>(std::size(kFaceNames))) throw std::out_of_range("object face index out of range");
+  if (face < 0 || face >= static_cast<int>(std::size(kFaceNames)))
+    throw std::out_of_range("object face index out of range");
   return kFaceNames[face];
 }
 
@@ -257,9 +259,7 @@ class ScenarioReader {
     return v;
   }
 
-  fs::path resolvePath(const std::string& relative) const {
-    return fs::absolute(dir_ / relative).lexically_normal();
-  }
+  fs::path resolvePath(const std::string& relative) const { return fs::absolute(dir_ / relative).lexically_normal(); }
 
   Pose readPose(const std::string& pointer) {
     const json& node = at(pointer);
@@ -285,7 +285,8 @@ class ScenarioReader {
     for (std::size_t i = 0; i < root_["package_paths"].size(); ++i) {
       const std::string pointer = "/package_paths/" + std::to_string(i);
       const fs::path path = resolvePath(at(pointer).get<std::string>());
-      if (!fs::is_directory(path)) error(pointer, "folder '" + at(pointer).get<std::string>() + "' not found (looked for " + path.string() + ")");
+      if (!fs::is_directory(path))
+        error(pointer, "folder '" + at(pointer).get<std::string>() + "' not found (looked for " + path.string() + ")");
       scenario.package_paths.push_back(path);
     }
   }
@@ -300,8 +301,7 @@ class ScenarioReader {
         const std::string pointer = std::string("/") + list + "/" + std::to_string(i) + "/name";
         const std::string name = at(pointer).get<std::string>();
         auto [it, inserted] = seen.emplace(name, pointer);
-        if (!inserted)
-          error(pointer, "name '" + name + "' is already used by " + YamlDocument::dottedPath(it->second));
+        if (!inserted) error(pointer, "name '" + name + "' is already used by " + YamlDocument::dottedPath(it->second));
       }
     };
     check(supports, "robots");
@@ -311,11 +311,13 @@ class ScenarioReader {
   }
 
   // One number for all joints, or one per joint.
-  Eigen::VectorXd perJoint(const std::string& pointer, int n, const std::string& what, const std::string& each = "actuated joint") {
+  Eigen::VectorXd perJoint(const std::string& pointer, int n, const std::string& what,
+                           const std::string& each = "actuated joint") {
     const json& node = at(pointer);
     if (node.is_number()) return Eigen::VectorXd::Constant(n, node.get<double>());
     if (static_cast<int>(node.size()) != n) {
-      error(pointer, "expected one " + what + (n == 1 ? " (the " + each + "'s)" : " or " + std::to_string(n) + " (one per " + each + ")") +
+      error(pointer, "expected one " + what +
+                         (n == 1 ? " (the " + each + "'s)" : " or " + std::to_string(n) + " (one per " + each + ")") +
                          ", got " + std::to_string(node.size()));
       return Eigen::VectorXd::Constant(n, 1.0);
     }
@@ -364,10 +366,12 @@ class ScenarioReader {
       } else if (robot.locked_joints.contains(name)) {
         error(at_joint, "joint '" + name + "' is also in locked_joints: a finger either moves or is locked");
       } else if (coordinate == model.jointNames().end()) {
-        error(at_joint, "joint '" + name + "' has no coordinate of its own (fixed, locked or a mimic): name the joint it follows");
+        error(at_joint, "joint '" + name +
+                            "' has no coordinate of its own (fixed, locked or a mimic): name the joint it follows");
       } else if (const std::optional<int> tool = model.findLink(robot.tool_link);
                  tool && model.isAncestor(model.joint(*joint).child_link, *tool)) {
-        error(at_joint, "joint '" + name + "' moves the tool link '" + robot.tool_link + "': fingers hang off the hand, beside the tool frame");
+        error(at_joint, "joint '" + name + "' moves the tool link '" + robot.tool_link +
+                            "': fingers hang off the hand, beside the tool frame");
       } else if (std::find(gripper.joints.begin(), gripper.joints.end(), name) != gripper.joints.end()) {
         error(at_joint, "joint '" + name + "' is named twice");
       } else {
@@ -383,17 +387,20 @@ class ScenarioReader {
       for (int i = 0; i < std::min<int>(n, static_cast<int>(v.size())); ++i) {
         const int c = gripper.coordinates[static_cast<std::size_t>(i)];
         if (v[i] < robot.position_lower[c] || v[i] > robot.position_upper[c])
-          error(pointer + "/" + key, formatNumber(v[i]) + " is outside the limits of joint '" + gripper.joints[static_cast<std::size_t>(i)] +
-                                         "' [" + formatNumber(robot.position_lower[c]) + ", " + formatNumber(robot.position_upper[c]) + "]");
+          error(pointer + "/" + key,
+                formatNumber(v[i]) + " is outside the limits of joint '" + gripper.joints[static_cast<std::size_t>(i)] +
+                    "' [" + formatNumber(robot.position_lower[c]) + ", " + formatNumber(robot.position_upper[c]) + "]");
       }
       return v;
     };
     gripper.open = values("open");
     if (node.contains("closed") && node["closed"].is_string() && node["closed"].get<std::string>() != "contact")
-      error(pointer + "/closed", "expected \"contact\", one value or one per finger joint, got the string '" + node["closed"].get<std::string>() + "'");
+      error(pointer + "/closed", "expected \"contact\", one value or one per finger joint, got the string '" +
+                                     node["closed"].get<std::string>() + "'");
     if (node.contains("closed") && !node["closed"].is_string()) {
       gripper.closed = values("closed");
-      if (gripper.closed->size() == gripper.open.size() && (*gripper.closed - gripper.open).cwiseAbs().maxCoeff() < 1e-9)
+      if (gripper.closed->size() == gripper.open.size() &&
+          (*gripper.closed - gripper.open).cwiseAbs().maxCoeff() < 1e-9)
         error(pointer + "/closed", "the fingers would not move: closed equals open");
     }
     robot.gripper = std::move(gripper);
@@ -432,9 +439,8 @@ class ScenarioReader {
     options.package_paths = package_paths;
     options.locked_joints = robot.locked_joints;
     try {
-      robot.model = std::make_shared<const kinematics::KinematicModel>(
-          kinematics::KinematicModel::fromUrdfString(robot.urdf_text, robot.urdf_path.parent_path(), options,
-                                                     robot.urdf_path.string()));
+      robot.model = std::make_shared<const kinematics::KinematicModel>(kinematics::KinematicModel::fromUrdfString(
+          robot.urdf_text, robot.urdf_path.parent_path(), options, robot.urdf_path.string()));
     } catch (const InputError& e) {
       for (const Diagnostic& d : e.diagnostics()) error(pointer + "/urdf", "cannot load the URDF: " + d.format());
       return false;
@@ -453,7 +459,8 @@ class ScenarioReader {
     robot.acceleration_limit = Eigen::VectorXd::Constant(n, kDefaultAccelerationLimit);
     robot.effort_limit = model.effortLimit();
     if (node.contains("limits")) {
-      if (node["limits"].contains("effort")) robot.effort_limit = perJoint(pointer + "/limits/effort", n, "effort limit");
+      if (node["limits"].contains("effort"))
+        robot.effort_limit = perJoint(pointer + "/limits/effort", n, "effort limit");
       if (node["limits"].contains("acceleration"))
         robot.acceleration_limit = perJoint(pointer + "/limits/acceleration", n, "acceleration limit");
       if (node["limits"].contains("velocity"))
@@ -461,8 +468,8 @@ class ScenarioReader {
     }
     for (int i = 0; i < n; ++i)
       if (!std::isfinite(robot.velocity_limit[i]) || robot.velocity_limit[i] <= 0)
-        error(pointer + "/urdf", "joint '" + model.jointNames()[i] +
-                                     "' has no positive velocity limit; give one in limits.velocity");
+        error(pointer + "/urdf",
+              "joint '" + model.jointNames()[i] + "' has no positive velocity limit; give one in limits.velocity");
   }
 
   // One start value per actuated joint, each within its joint's position limits.
@@ -519,8 +526,8 @@ class ScenarioReader {
       obstacle.mesh_path = resolvePath(node["mesh"]["file"].get<std::string>());
       if (node["mesh"].contains("scale")) obstacle.mesh_scale = vector<3>(pointer + "/mesh/scale");
       if (!fs::is_regular_file(obstacle.mesh_path))
-        error(pointer + "/mesh/file", "mesh file '" + node["mesh"]["file"].get<std::string>() + "' not found (looked for " +
-                                          obstacle.mesh_path.string() + ")");
+        error(pointer + "/mesh/file", "mesh file '" + node["mesh"]["file"].get<std::string>() +
+                                          "' not found (looked for " + obstacle.mesh_path.string() + ")");
     }
     return obstacle;
   }
@@ -571,11 +578,13 @@ class ScenarioReader {
     goal.position_min = vector<3>("/goal/position_min");
     goal.position_max = vector<3>("/goal/position_max");
     goal.support = at("/goal").value("support", std::string());
-    if (at("/goal").contains("up_face")) goal.up_face = objectFaceNamed(at("/goal/up_face").get<std::string>()).value_or(-1);
+    if (at("/goal").contains("up_face"))
+      goal.up_face = objectFaceNamed(at("/goal/up_face").get<std::string>()).value_or(-1);
     if (at("/goal").contains("yaw_range")) {
       const Eigen::Vector2d range = vector<2>("/goal/yaw_range");
       if (!(range.y() > range.x()))
-        error("/goal/yaw_range/1", "the yaw range is empty: " + formatNumber(range.y()) + " is not greater than " + formatNumber(range.x()));
+        error("/goal/yaw_range/1",
+              "the yaw range is empty: " + formatNumber(range.y()) + " is not greater than " + formatNumber(range.x()));
       else if (range.y() - range.x() > 2 * M_PI + 1e-9)
         error("/goal/yaw_range", "the yaw range is wider than a full turn (" + formatNumber(range.y() - range.x()) +
                                      " rad): leave yaw_range out for any yaw");
@@ -605,7 +614,8 @@ class ScenarioReader {
       Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = Eigen::Vector2d::Constant(-INFINITY);
       for (double x : {goal.position_min.x(), goal.position_max.x()})
         for (double y : {goal.position_min.y(), goal.position_max.y()}) {
-          const Eigen::Vector2d local = (surface.pose.inverse() * Eigen::Vector3d(x, y, surface.pose.translation().z())).head<2>();
+          const Eigen::Vector2d local =
+              (surface.pose.inverse() * Eigen::Vector3d(x, y, surface.pose.translation().z())).head<2>();
           lo = lo.cwiseMin(local);
           hi = hi.cwiseMax(local);
         }
@@ -628,19 +638,22 @@ class ScenarioReader {
       const int axis = goal.up_face / 2;
       std::ostringstream message;
       message << "the cube cannot rest in the goal region on " << where << " with " << objectFaceName(goal.up_face)
-              << " up: its centre is then " << formatNumber(scenario.object.size[axis] / 2) << " m above the surface (half its "
+              << " up: its centre is then " << formatNumber(scenario.object.size[axis] / 2)
+              << " m above the surface (half its "
               << "xyz"[axis] << " edge), outside the region's heights " << formatNumber(goal.position_min.z()) << ".."
               << formatNumber(goal.position_max.z());
       error("/goal/up_face", message.str());
     } else if (!on_a_surface) {
-      error("/goal", "the cube cannot rest in the goal region on " + where + ": no face's resting height lies inside it");
+      error("/goal",
+            "the cube cannot rest in the goal region on " + where + ": no face's resting height lies inside it");
     }
     return goal;
   }
 
   PlannerPreset readPreset() const {
     if (!root_.contains("planner")) return PlannerPreset::kDefault;
-    return presetNamed(root_["planner"].value("preset", std::string("default"))).value_or(PlannerPreset::kDefault);  // the schema checked the name
+    return presetNamed(root_["planner"].value("preset", std::string("default")))
+        .value_or(PlannerPreset::kDefault);  // the schema checked the name
   }
 
   void readPlanner(PlannerParameters& planner) const {
@@ -653,7 +666,8 @@ class ScenarioReader {
     if (node.contains("targets"))
       planner.targets = node["targets"] == "uniform" ? TargetSampling::kUniform : TargetSampling::kInformed;
     if (node.contains("informed_targets"))  // the schema allows only the parts' names, each once
-      planner.informed_targets = informedTargetsFromParts(node["informed_targets"].get<std::vector<std::string>>()).value();
+      planner.informed_targets =
+          informedTargetsFromParts(node["informed_targets"].get<std::vector<std::string>>()).value();
     planner.repeat_transitions = node.value("repeat_transitions", planner.repeat_transitions);
     planner.min_random_duration = node.value("min_random_duration", planner.min_random_duration);
     planner.shortcut = node.value("shortcut", planner.shortcut);
@@ -665,7 +679,8 @@ class ScenarioReader {
     if (!root_.contains("controller")) return;
     const json& node = root_["controller"];
     for (const auto& [key, member] : kControllerFlags) c.*member = node.value(key, c.*member);
-    if (node.contains("random_motion")) c.random_motion = node["random_motion"] == "pd" ? RandomMotion::kPd : RandomMotion::kTimed;
+    if (node.contains("random_motion"))
+      c.random_motion = node["random_motion"] == "pd" ? RandomMotion::kPd : RandomMotion::kTimed;
     // The schema has checked the numbers' types.
     for (const auto& [key, member] : kControllerNumbers) c.*member = node.value(key, c.*member);
     if (c.kd * c.kd < 4.0 * c.kp)
@@ -705,7 +720,8 @@ std::size_t firstInvalidUtf8(std::string_view text) {
     }
     std::size_t length = 0;
     unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
-    if (lead >= 0xC2 && lead <= 0xDF) length = 2;
+    if (lead >= 0xC2 && lead <= 0xDF)
+      length = 2;
     else if (lead >= 0xE0 && lead <= 0xEF) {
       length = 3;
       if (lead == 0xE0) low = 0xA0;
@@ -745,7 +761,8 @@ nlohmann::json scenarioJson(const std::string& yaml_text, const fs::path& file) 
       if (robot.is_object() && robot.contains("urdf")) absolute(robot["urdf"]);
   if (json.is_object() && json.contains("obstacles") && json["obstacles"].is_array())
     for (nlohmann::json& obstacle : json["obstacles"])
-      if (obstacle.is_object() && obstacle.contains("mesh") && obstacle["mesh"].is_object() && obstacle["mesh"].contains("file"))
+      if (obstacle.is_object() && obstacle.contains("mesh") && obstacle["mesh"].is_object() &&
+          obstacle["mesh"].contains("file"))
         absolute(obstacle["mesh"]["file"]);
   return json;
 }
@@ -761,7 +778,8 @@ void emitYaml(YAML::Emitter& out, const nlohmann::json& value) {
     }
     out << YAML::EndMap;
   } else if (value.is_array()) {
-    const bool scalars = std::all_of(value.begin(), value.end(), [](const nlohmann::json& v) { return v.is_primitive(); });
+    const bool scalars =
+        std::all_of(value.begin(), value.end(), [](const nlohmann::json& v) { return v.is_primitive(); });
     out << (scalars && value.size() <= 16 ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
     for (const nlohmann::json& item : value) emitYaml(out, item);
     out << YAML::EndSeq;
@@ -796,18 +814,22 @@ Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
   // YAML text is UTF-8 here; the schema validator would misread other bytes in strings.
   if (const std::size_t bad = firstInvalidUtf8(yaml_text); bad != std::string_view::npos) {
     const std::size_t line_start = yaml_text.rfind('\n', bad == 0 ? 0 : bad - 1);
-    const int line = 1 + static_cast<int>(std::count(yaml_text.begin(), yaml_text.begin() + static_cast<long>(bad), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(yaml_text.begin(), yaml_text.begin() + static_cast<long>(bad), '\n'));
     const int column = static_cast<int>(line_start == std::string::npos || bad == 0 ? bad + 1 : bad - line_start);
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(yaml_text[bad])));
-    throw InputError(Diagnostic{file_name, line, column, "", std::string("not UTF-8 text (byte ") + byte + "): scenario files are UTF-8"});
+    throw InputError(Diagnostic{file_name, line, column, "",
+                                std::string("not UTF-8 text (byte ") + byte + "): scenario files are UTF-8"});
   }
   const YamlDocument document = YamlDocument::parse(yaml_text, file_name, errors);
   if (!errors.empty()) throw InputError(std::move(errors));
   if (document.root().is_null())
-    throw InputError(Diagnostic{file_name, 1, 1, "", "the file is empty: expected a scenario (a mapping with name, robots, ...)"});
+    throw InputError(
+        Diagnostic{file_name, 1, 1, "", "the file is empty: expected a scenario (a mapping with name, robots, ...)"});
   if (!document.root().is_object())
-    throw InputError(Diagnostic{file_name, 1, 1, "", "expected a scenario (a mapping with name, robots, ...) at the top level"});
+    throw InputError(
+        Diagnostic{file_name, 1, 1, "", "expected a scenario (a mapping with name, robots, ...) at the top level"});
 
   scenario::detail::validateAgainstSchema(document, errors);
   if (!errors.empty()) throw InputError(std::move(errors));
@@ -824,7 +846,8 @@ Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
 
 Scenario loadScenario(const fs::path& file) {
   std::error_code ec;
-  if (fs::is_directory(file, ec)) throw InputError(Diagnostic{file.string(), 0, 0, "", "is a folder, not a scenario file"});
+  if (fs::is_directory(file, ec))
+    throw InputError(Diagnostic{file.string(), 0, 0, "", "is a folder, not a scenario file"});
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(Diagnostic{file.string(), 0, 0, "", "cannot open the file"});
   // Read at most one byte more than the limit: a huge file (or /dev/zero) is refused, not read.
@@ -832,8 +855,9 @@ Scenario loadScenario(const fs::path& file) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxScenarioBytes)
-    throw InputError(Diagnostic{file.string(), 1, 1, "",
-                                "larger than " + std::to_string(kMaxScenarioBytes / (1024 * 1024)) + " MiB: not a scenario file"});
+    throw InputError(
+        Diagnostic{file.string(), 1, 1, "",
+                   "larger than " + std::to_string(kMaxScenarioBytes / (1024 * 1024)) + " MiB: not a scenario file"});
   return parseScenario(text, file);
 }
 

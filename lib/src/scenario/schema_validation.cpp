@@ -55,10 +55,12 @@ const json* schemaAt(const std::string& pointer) {
   for (const std::string& token : pointerTokens(pointer)) {
     if (!node) return nullptr;
     const json* next = nullptr;
-    if (node->contains("properties") && (*node)["properties"].contains(token)) next = &(*node)["properties"][token];
+    if (node->contains("properties") && (*node)["properties"].contains(token))
+      next = &(*node)["properties"][token];
     else if (node->contains("additionalProperties") && (*node)["additionalProperties"].is_object())
       next = &(*node)["additionalProperties"];
-    else if (node->contains("items")) next = &(*node)["items"];
+    else if (node->contains("items"))
+      next = &(*node)["items"];
     node = resolveRef(next);
   }
   return node;
@@ -153,9 +155,12 @@ bool describe(const YamlDocument& document, const std::string& pointer, const st
     } else if (starts("Array should contain no")) {
       const auto min_items = s.value("minItems", 0), max_items = s.value("maxItems", -1);
       const std::string got = ", got " + std::to_string(value.size());
-      if (min_items == max_items) message = "expected " + std::to_string(min_items) + " values" + got;
-      else if (starts("Array should contain no fewer")) message = "expected at least " + std::to_string(min_items) + " value" + (min_items == 1 ? "" : "s") + got;
-      else message = "expected at most " + std::to_string(max_items) + " values" + got;
+      if (min_items == max_items)
+        message = "expected " + std::to_string(min_items) + " values" + got;
+      else if (starts("Array should contain no fewer"))
+        message = "expected at least " + std::to_string(min_items) + " value" + (min_items == 1 ? "" : "s") + got;
+      else
+        message = "expected at most " + std::to_string(max_items) + " values" + got;
     } else if (starts("String should be no fewer")) {
       message = "must not be empty";
     } else if (starts("Failed to match against any enum values")) {

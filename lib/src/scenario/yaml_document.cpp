@@ -16,9 +16,12 @@ Mark toMark(const YAML::Mark& mark) { return {mark.line + 1, mark.column + 1}; }
 std::string escapePointerToken(const std::string& token) {
   std::string out;
   for (char c : token) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -49,8 +52,9 @@ class YamlToJson {
     // file and 387 million values. Count every value as it is made, and the nesting; a limit is
     // reported where the text that expands so far is written.
     if (++values_ > kMaxYamlValues)
-      throw LimitExceeded{written, pointer,
-                          "more than " + std::to_string(kMaxYamlValues) + " values (with aliases expanded): not a scenario"};
+      throw LimitExceeded{
+          written, pointer,
+          "more than " + std::to_string(kMaxYamlValues) + " values (with aliases expanded): not a scenario"};
     if (depth > kMaxYamlDepth)
       throw LimitExceeded{written, pointer, "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep"};
     document_.value_marks_[pointer] = toMark(node.Mark());
@@ -71,7 +75,8 @@ class YamlToJson {
   }
 
  private:
-  nlohmann::json convertMap(const YAML::Node& node, const std::string& pointer, int depth, Mark written, bool in_alias) {
+  nlohmann::json convertMap(const YAML::Node& node, const std::string& pointer, int depth, Mark written,
+                            bool in_alias) {
     nlohmann::json object = nlohmann::json::object();
     for (const auto& member : node) {
       const YAML::Node& key = member.first;
@@ -105,7 +110,8 @@ class YamlToJson {
     if (kFalse.count(text)) return false;
     static const std::regex kInteger{R"([-+]?[0-9]+)"};
     static const std::regex kFloat{R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)"};
-    static const std::regex kNonFinite{R"([-+]?(\.inf|\.Inf|\.INF|inf|Inf|INF|infinity)|\.nan|\.NaN|\.NAN|nan|NaN|NAN)"};
+    static const std::regex kNonFinite{
+        R"([-+]?(\.inf|\.Inf|\.INF|inf|Inf|INF|infinity)|\.nan|\.NaN|\.NAN|nan|NaN|NAN)"};
     if (std::regex_match(text, kInteger)) {
       long long value = 0;
       const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
@@ -125,8 +131,8 @@ class YamlToJson {
   }
 
   void report(Mark mark, const std::string& pointer, std::string message) {
-    diagnostics_.push_back({document_.file_, mark.line, mark.column, YamlDocument::dottedPath(pointer),
-                            std::move(message)});
+    diagnostics_.push_back(
+        {document_.file_, mark.line, mark.column, YamlDocument::dottedPath(pointer), std::move(message)});
   }
 
   YamlDocument& document_;
@@ -195,8 +201,10 @@ std::string YamlDocument::dottedPath(const std::string& pointer) {
       }
     }
     const bool is_index = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
-    if (is_index) out += "[" + token + "]";
-    else out += (out.empty() ? "" : ".") + token;
+    if (is_index)
+      out += "[" + token + "]";
+    else
+      out += (out.empty() ? "" : ".") + token;
     start = end + 1;
   }
   return out;

@@ -25,8 +25,7 @@ class YamlDocument {
  public:
   // Parses `text` (the content of `file`). Syntax errors, duplicate keys and non-finite numbers
   // are collected into `diagnostics` (parsing goes on where it can).
-  static YamlDocument parse(const std::string& text, const std::string& file,
-                            std::vector<Diagnostic>& diagnostics);
+  static YamlDocument parse(const std::string& text, const std::string& file, std::vector<Diagnostic>& diagnostics);
 
   const nlohmann::json& root() const { return root_; }
   const std::string& file() const { return file_; }

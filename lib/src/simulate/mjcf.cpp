@@ -12,11 +12,11 @@
 #include <limits>
 #include <sstream>
 
-#include "dcgplan/io/world_layout.hpp"
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/core/overloaded.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/shapes.hpp"
+#include "dcgplan/io/world_layout.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/simulate/simulate.hpp"
 
@@ -36,7 +36,9 @@ namespace {
 constexpr double kSurfaceSlab = geometry::kSurfaceSlabThickness;
 constexpr double kBeltMass = 1000.0;  // kg: the contacts barely push it (its velocity is set every step anyway)
 
-[[noreturn]] void refuse(const std::string& key, const std::string& message) { throw InputError(Diagnostic{"", 0, 0, key, message}); }
+[[noreturn]] void refuse(const std::string& key, const std::string& message) {
+  throw InputError(Diagnostic{"", 0, 0, key, message});
+}
 
 std::string num(double v) {
   char buf[32];
@@ -54,11 +56,16 @@ std::string posQuat(const Pose& p) { return "pos=\"" + vec(p.translation()) + "\
 std::string escaped(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -67,15 +74,17 @@ kinematics::KinematicModel storedModel(const RobotWorldData& rw) {
   kinematics::ModelOptions mo;
   for (const std::string& p : rw.package_paths) mo.package_paths.emplace_back(p);
   for (std::size_t i = 0; i < rw.locked_joints.size(); ++i)
-    if (static_cast<Eigen::Index>(i) < rw.locked_values.size()) mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
+    if (static_cast<Eigen::Index>(i) < rw.locked_values.size())
+      mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
   const std::filesystem::path urdf_path(rw.urdf_path);
-  return kinematics::KinematicModel::fromUrdfString(rw.urdf, urdf_path.parent_path(), mo,
-                                                    rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
+  return kinematics::KinematicModel::fromUrdfString(
+      rw.urdf, urdf_path.parent_path(), mo, rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
 }
 
 class Writer {
  public:
-  Writer(const ResultFile& file, const WorldModel& world, const MjcfOptions& options) : file_(file), world_(world), options_(options) {}
+  Writer(const ResultFile& file, const WorldModel& world, const MjcfOptions& options)
+      : file_(file), world_(world), options_(options) {}
 
   std::string write() {
     const WorldData& w = file_.world;
@@ -88,7 +97,8 @@ class Writer {
 
     std::ostringstream out;
     out << "<mujoco model=\"dcgplan\">\n"
-        << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"true\" boundmass=\"1e-6\" boundinertia=\"1e-9\"/>\n"
+        << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"true\" boundmass=\"1e-6\" "
+           "boundinertia=\"1e-9\"/>\n"
         << "  <option timestep=\"" << num(options_.timestep) << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
         << "  <size njmax=\"4000\" nconmax=\"1000\"/>\n"
         // Contacts: friction is the larger of the two geoms' (every geom but the cube has none),
@@ -105,25 +115,27 @@ class Writer {
   }
 
  private:
-  std::string geomName(geometry::BodyId body) { return "b" + std::to_string(body) + "/" + std::to_string(geom_count_[body]++); }
+  std::string geomName(geometry::BodyId body) {
+    return "b" + std::to_string(body) + "/" + std::to_string(geom_count_[body]++);
+  }
 
   void geomOf(geometry::BodyId body, const geometry::Shape& shape, const Pose& pose, const std::string& indent) {
     std::visit(Overloaded{
                    [&](const geometry::Box& b) {
-                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"box\" size=\"" << vec(b.size / 2) << "\" "
-                           << posQuat(pose) << "/>\n";
+                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"box\" size=\""
+                           << vec(b.size / 2) << "\" " << posQuat(pose) << "/>\n";
                    },
                    [&](const geometry::Sphere& s) {
-                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"sphere\" size=\"" << num(s.radius) << "\" "
-                           << posQuat(pose) << "/>\n";
+                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"sphere\" size=\""
+                           << num(s.radius) << "\" " << posQuat(pose) << "/>\n";
                    },
                    [&](const geometry::Cylinder& c) {
-                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"cylinder\" size=\"" << num(c.radius) << " "
-                           << num(c.length / 2) << "\" " << posQuat(pose) << "/>\n";
+                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"cylinder\" size=\""
+                           << num(c.radius) << " " << num(c.length / 2) << "\" " << posQuat(pose) << "/>\n";
                    },
                    [&](const geometry::Capsule& c) {
-                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"capsule\" size=\"" << num(c.radius) << " "
-                           << num(c.length / 2) << "\" " << posQuat(pose) << "/>\n";
+                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"capsule\" size=\""
+                           << num(c.radius) << " " << num(c.length / 2) << "\" " << posQuat(pose) << "/>\n";
                    },
                    [&](const geometry::ConvexHull& h) {
                      // MuJoCo collides a mesh as its convex hull: the hull's vertices are enough.
@@ -131,8 +143,8 @@ class Writer {
                      assets_ << "    <mesh name=\"" << mesh << "\" vertex=\"";
                      for (const Eigen::Vector3d& v : *h.vertices) assets_ << vec(v) << " ";
                      assets_ << "\"/>\n";
-                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"mesh\" mesh=\"" << mesh << "\" " << posQuat(pose)
-                           << "/>\n";
+                     body_ << indent << "<geom name=\"" << geomName(body) << "\" type=\"mesh\" mesh=\"" << mesh << "\" "
+                           << posQuat(pose) << "/>\n";
                    },
                },
                shape);
@@ -140,7 +152,8 @@ class Writer {
 
   // The shapes of a geometry body (as the collision scene has them) at `pose` in the MJCF body.
   void geomsOf(geometry::BodyId body, const Pose& pose, const std::string& indent) {
-    for (const geometry::PlacedShape& s : world_.bodies.description->body(body).shapes) geomOf(body, s.shape, pose * s.offset, indent);
+    for (const geometry::PlacedShape& s : world_.bodies.description->body(body).shapes)
+      geomOf(body, s.shape, pose * s.offset, indent);
   }
 
   void surface(std::size_t s) {
@@ -155,18 +168,22 @@ class Writer {
       // distance it travels, so that its top covers the surface's extent the whole time.
       const Eigen::Vector3d axis = pose.linear().transpose() * sw.velocity / speed;
       const double travel = speed * options_.duration;
-      const Eigen::Vector3d size(sw.extent.x() + travel * std::abs(axis.x()), sw.extent.y() + travel * std::abs(axis.y()), kSurfaceSlab);
-      const Eigen::Vector3d centre = -0.5 * travel * Eigen::Vector3d(axis.x(), axis.y(), 0.0) + Eigen::Vector3d(0, 0, -kSurfaceSlab / 2);
+      const Eigen::Vector3d size(sw.extent.x() + travel * std::abs(axis.x()),
+                                 sw.extent.y() + travel * std::abs(axis.y()), kSurfaceSlab);
+      const Eigen::Vector3d centre =
+          -0.5 * travel * Eigen::Vector3d(axis.x(), axis.y(), 0.0) + Eigen::Vector3d(0, 0, -kSurfaceSlab / 2);
       body_ << "      <joint name=\"belt/" << escaped(sw.name) << "\" type=\"slide\" axis=\"" << vec(axis) << "\"/>\n"
             << "      <inertial pos=\"0 0 0\" mass=\"" << num(kBeltMass) << "\" diaginertia=\"1 1 1\"/>\n"
-            << "      <geom name=\"" << geomName(id) << "\" type=\"box\" size=\"" << vec(size / 2) << "\" pos=\"" << vec(centre)
-            << "\"/>\n";
+            << "      <geom name=\"" << geomName(id) << "\" type=\"box\" size=\"" << vec(size / 2) << "\" pos=\""
+            << vec(centre) << "\"/>\n";
       // It touches the table it lies flush with, and every static body is welded to the world.
-      for (const std::string& other : static_bodies_) excludes_ << "    <exclude body1=\"" << name << "\" body2=\"" << other << "\"/>\n";
+      for (const std::string& other : static_bodies_)
+        excludes_ << "    <exclude body1=\"" << name << "\" body2=\"" << other << "\"/>\n";
       moving_.push_back(name);
     } else {
       geomsOf(id, Pose::Identity(), "      ");
-      for (const std::string& belt : moving_) excludes_ << "    <exclude body1=\"" << belt << "\" body2=\"" << name << "\"/>\n";
+      for (const std::string& belt : moving_)
+        excludes_ << "    <exclude body1=\"" << belt << "\" body2=\"" << name << "\"/>\n";
       static_bodies_.push_back(name);
     }
     body_ << "    </body>\n";
@@ -179,7 +196,8 @@ class Writer {
     body_ << "    <body name=\"" << name << "\" " << posQuat(fromPoseVector(ow.pose)) << ">\n";
     geomsOf(world_.bodies.obstacles[o], Pose::Identity(), "      ");
     body_ << "    </body>\n";
-    for (const std::string& belt : moving_) excludes_ << "    <exclude body1=\"" << belt << "\" body2=\"" << name << "\"/>\n";
+    for (const std::string& belt : moving_)
+      excludes_ << "    <exclude body1=\"" << belt << "\" body2=\"" << name << "\"/>\n";
     static_bodies_.push_back(name);
   }
 
@@ -203,24 +221,28 @@ class Writer {
     const std::string inner = indent + "  ";
     const Pose root_pose = data_->link_pose[static_cast<std::size_t>(root)];
     if (fixed_to_world) {
-      for (const std::string& belt : moving_) excludes_ << "    <exclude body1=\"" << belt << "\" body2=\"" << name << "\"/>\n";
+      for (const std::string& belt : moving_)
+        excludes_ << "    <exclude body1=\"" << belt << "\" body2=\"" << name << "\"/>\n";
     } else {
       const kinematics::Joint& j = model.joint(model.link(root).parent_joint);
       const bool prismatic = j.type == kinematics::JointType::kPrismatic;
-      body_ << inner << "<joint name=\"" << prefix << escaped(j.name) << "\" type=\"" << (prismatic ? "slide" : "hinge") << "\" axis=\""
-            << vec(j.axis) << "\"";
-      if (j.type != kinematics::JointType::kContinuous && std::isfinite(j.limits.lower) && std::isfinite(j.limits.upper))
+      body_ << inner << "<joint name=\"" << prefix << escaped(j.name) << "\" type=\"" << (prismatic ? "slide" : "hinge")
+            << "\" axis=\"" << vec(j.axis) << "\"";
+      if (j.type != kinematics::JointType::kContinuous && std::isfinite(j.limits.lower) &&
+          std::isfinite(j.limits.upper))
         body_ << " limited=\"true\" range=\"" << num(j.limits.lower) << " " << num(j.limits.upper) << "\"";
       body_ << "/>\n";
       if (j.isMimic()) {
         // No motor: an equality keeps it at multiplier * (the joint it follows) + offset.
-        equality_ << "    <joint name=\"mimic/" << prefix << escaped(j.name) << "\" joint1=\"" << prefix << escaped(j.name) << "\" joint2=\""
-                  << prefix << escaped(model.joint(j.mimic_of).name) << "\" polycoef=\"" << num(j.offset) << " " << num(j.multiplier)
-                  << " 0 0 0\"/>\n";
+        equality_ << "    <joint name=\"mimic/" << prefix << escaped(j.name) << "\" joint1=\"" << prefix
+                  << escaped(j.name) << "\" joint2=\"" << prefix << escaped(model.joint(j.mimic_of).name)
+                  << "\" polycoef=\"" << num(j.offset) << " " << num(j.multiplier) << " 0 0 0\"/>\n";
       } else {
         const double effort = robot_->effort[j.q_index];
-        actuators_ << "    <motor name=\"" << prefix << escaped(j.name) << "\" joint=\"" << prefix << escaped(j.name) << "\" gear=\"1\"";
-        if (std::isfinite(effort)) actuators_ << " ctrllimited=\"true\" ctrlrange=\"" << num(-effort) << " " << num(effort) << "\"";
+        actuators_ << "    <motor name=\"" << prefix << escaped(j.name) << "\" joint=\"" << prefix << escaped(j.name)
+                   << "\" gear=\"1\"";
+        if (std::isfinite(effort))
+          actuators_ << " ctrllimited=\"true\" ctrlrange=\"" << num(-effort) << " " << num(effort) << "\"";
         actuators_ << "/>\n";
       }
     }
@@ -245,15 +267,17 @@ class Writer {
         if (!in || !(in->mass > 0.0)) continue;
         const Eigen::Matrix3d r = in_group.linear();
         const Eigen::Vector3d d = in_group * in->com - com;
-        inertia += r * in->inertia * r.transpose() + in->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+        inertia += r * in->inertia * r.transpose() +
+                   in->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
       }
-      body_ << inner << "<inertial pos=\"" << vec(com) << "\" mass=\"" << num(mass) << "\" fullinertia=\"" << num(inertia(0, 0)) << " "
-            << num(inertia(1, 1)) << " " << num(inertia(2, 2)) << " " << num(inertia(0, 1)) << " " << num(inertia(0, 2)) << " "
-            << num(inertia(1, 2)) << "\"/>\n";
+      body_ << inner << "<inertial pos=\"" << vec(com) << "\" mass=\"" << num(mass) << "\" fullinertia=\""
+            << num(inertia(0, 0)) << " " << num(inertia(1, 1)) << " " << num(inertia(2, 2)) << " " << num(inertia(0, 1))
+            << " " << num(inertia(0, 2)) << " " << num(inertia(1, 2)) << "\"/>\n";
     }
     for (const auto& [l, in_group] : links) {
       if (const auto& body = robot_bodies_->link_body[static_cast<std::size_t>(l)]) geomsOf(*body, in_group, inner);
-      if (l == robot_->tool_link) body_ << inner << "<site name=\"" << escaped(robot_->tool_site) << "\" " << posQuat(in_group) << "/>\n";
+      if (l == robot_->tool_link)
+        body_ << inner << "<site name=\"" << escaped(robot_->tool_site) << "\" " << posQuat(in_group) << "/>\n";
     }
     if (model.link(robot_->tool_link).rigid_root == root) {
       equality_ << "    <weld name=\"grasp/" << escaped(robot_->world->name) << "\" body1=\"" << name << "\" body2=\""
@@ -264,7 +288,8 @@ class Writer {
       for (int j : model.link(l).child_joints) {
         const kinematics::Joint& joint = model.joint(j);
         if (!joint.movable()) continue;
-        group(joint.child_link, root_pose.inverse() * data_->link_pose[static_cast<std::size_t>(joint.child_link)], inner, false);
+        group(joint.child_link, root_pose.inverse() * data_->link_pose[static_cast<std::size_t>(joint.child_link)],
+              inner, false);
       }
     body_ << indent << "</body>\n";
   }
@@ -276,12 +301,15 @@ class Writer {
     const TrajectoryData& tr = file_.trajectory;
     const Pose start = fromPoseVector(tr.object_pose.row(0).transpose());
     const Eigen::Vector3d s2 = w.object_size.cwiseProduct(w.object_size);
-    const Eigen::Vector3d inertia = Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()) * (w.object_mass / 12.0);
+    const Eigen::Vector3d inertia =
+        Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()) * (w.object_mass / 12.0);
     body_ << "    <body name=\"" << escaped(objectName()) << "\" " << posQuat(start) << ">\n"
           << "      <freejoint name=\"" << escaped(objectName()) << "\"/>\n"
-          << "      <inertial pos=\"0 0 0\" mass=\"" << num(w.object_mass) << "\" diaginertia=\"" << vec(inertia) << "\"/>\n"
-          << "      <geom name=\"" << geomName(world_.bodies.object) << "\" type=\"box\" size=\"" << vec(w.object_size / 2)
-          << "\" friction=\"" << num(w.object_friction) << " 0.005 0.0001\" rgba=\"0.9 0.3 0.2 1\"/>\n"
+          << "      <inertial pos=\"0 0 0\" mass=\"" << num(w.object_mass) << "\" diaginertia=\"" << vec(inertia)
+          << "\"/>\n"
+          << "      <geom name=\"" << geomName(world_.bodies.object) << "\" type=\"box\" size=\""
+          << vec(w.object_size / 2) << "\" friction=\"" << num(w.object_friction)
+          << " 0.005 0.0001\" rgba=\"0.9 0.3 0.2 1\"/>\n"
           << "    </body>\n";
   }
 
@@ -310,8 +338,9 @@ WorldModel buildWorldModel(const ResultFile& file) {
     r.model = std::make_unique<kinematics::KinematicModel>(storedModel(rw));
     const kinematics::KinematicModel& m = *r.model;
     if (!m.hasInertia())
-      refuse("robot", "robot " + rw.name + ": its URDF (" + (rw.urdf_path.empty() ? "stored" : rw.urdf_path) +
-                          ") lacks <inertial> on a link a joint moves; simulate needs every moving link's mass and inertia");
+      refuse("robot",
+             "robot " + rw.name + ": its URDF (" + (rw.urdf_path.empty() ? "stored" : rw.urdf_path) +
+                 ") lacks <inertial> on a link a joint moves; simulate needs every moving link's mass and inertia");
     for (const kinematics::Joint& j : m.joints())
       if (j.isMimic() && j.movable()) r.mimics.push_back({rw.name + "/" + j.name, j.q_index, j.multiplier, j.offset});
     const std::optional<int> tool = m.findLink(rw.tool_link);
@@ -329,7 +358,8 @@ WorldModel buildWorldModel(const ResultFile& file) {
   geometry::WorldLayout layout = storedWorldLayout(w, [](const ObstacleWorldData& o, const std::string& why) {
     refuse("world", "obstacle " + o.name + ": " + why);
   });
-  for (const RobotModel& r : out.robots) layout.robots.push_back(storedRobotLayout(*r.world, r.model.get(), r.tool_link));
+  for (const RobotModel& r : out.robots)
+    layout.robots.push_back(storedRobotLayout(*r.world, r.model.get(), r.tool_link));
   try {
     geometry::MeshLoader loader;
     out.bodies = geometry::buildWorld(layout, loader);

@@ -21,15 +21,15 @@ struct RobotModel {
   int offset = 0;  // first column in /trajectory q
   int nq = 0;
   int tool_link = -1;
-  Eigen::VectorXd effort;                // tau_max per actuated joint
-  std::vector<std::string> joint_names;  // MJCF joint (and motor) names, "robot/joint"
-  std::string tool_body;                 // MJCF body carrying the tool link (its rigid group)
-  std::string tool_site;                 // MJCF site at the tool link frame
+  Eigen::VectorXd effort;                   // tau_max per actuated joint
+  std::vector<std::string> joint_names;     // MJCF joint (and motor) names, "robot/joint"
+  std::string tool_body;                    // MJCF body carrying the tool link (its rigid group)
+  std::string tool_site;                    // MJCF site at the tool link frame
   std::vector<std::string> gripper_bodies;  // MJCF bodies rigidly attached to the tool link (one)
   // Mimic joints (a gripper's second finger): no motor, an equality holds each at
   // multiplier * q[coordinate] + offset.
   struct Mimic {
-    std::string joint;  // MJCF joint name
+    std::string joint;    // MJCF joint name
     int coordinate = -1;  // of the robot's actuated joints
     double multiplier = 1.0, offset = 0.0;
   };
@@ -43,7 +43,8 @@ struct WorldModel {
   geometry::World bodies;
 };
 
-// Rebuilds the robots (InputError naming a robot without inertias or a URDF that does not load) and the collision bodies of the stored world.
+// Rebuilds the robots (InputError naming a robot without inertias or a URDF that does not load) and the collision
+// bodies of the stored world.
 WorldModel buildWorldModel(const ResultFile& file);
 
 struct MjcfOptions {

@@ -11,9 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <mutex>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "dcgplan/core/error.hpp"
@@ -40,7 +40,9 @@ constexpr std::size_t kMaxContactRuns = 1000;
 constexpr int kWeldData = 11;      // MuJoCo 2.2.2's weld: anchor[3], relpose pos[3] quat[4], torquescale
 constexpr double kGravity = 9.81;  // m/s^2, along -z (the MJCF's <option gravity>)
 
-[[noreturn]] void refuse(const std::string& key, const std::string& message) { throw InputError(Diagnostic{"", 0, 0, key, message}); }
+[[noreturn]] void refuse(const std::string& key, const std::string& message) {
+  throw InputError(Diagnostic{"", 0, 0, key, message});
+}
 
 // MuJoCo 2.2.2's box-box collider now and then returns, next to the true contacts of two boxes
 // resting face to face, a phantom one as deep as a box is wide (google-deepmind/mujoco#3476 reports
@@ -95,7 +97,6 @@ bool over(const SurfaceWorldData& s, const Eigen::Vector3d& p) {
   return std::abs(local.x()) <= s.extent.x() / 2 && std::abs(local.y()) <= s.extent.y() / 2;
 }
 
-
 // The held cube's load, which the arm's own mass matrix does not know: the joint torques of the
 // force and torque that give the cube the acceleration the commanded joint accelerations `a` give
 // the tool (through MuJoCo's Jacobian of the cube's centre on the tool body), against gravity.
@@ -107,9 +108,9 @@ struct HeldLoadState {
   bool jacobians_valid = false;
 };
 
-Eigen::VectorXd heldLoad(const mjModel* m, const mjData* d, const std::vector<int>& dofs, int object_body, int tool_body,
-                         const Eigen::VectorXd& a, double mass, const Eigen::Matrix3d& inertia_in_body, double h,
-                         HeldLoadState& state) {
+Eigen::VectorXd heldLoad(const mjModel* m, const mjData* d, const std::vector<int>& dofs, int object_body,
+                         int tool_body, const Eigen::VectorXd& a, double mass, const Eigen::Matrix3d& inertia_in_body,
+                         double h, HeldLoadState& state) {
   const auto n = static_cast<Eigen::Index>(dofs.size());
   mj_jac(m, d, state.jac_p.data(), state.jac_r.data(), d->xpos + 3 * object_body, tool_body);
   Eigen::Matrix<double, 3, Eigen::Dynamic> jp(3, n), jr(3, n);
@@ -149,7 +150,8 @@ void scanContacts(const mjData* d, const std::vector<geometry::BodyId>& geom_bod
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (!(con.dist < 0.0)) continue;
-    geometry::BodyId a = geom_body[static_cast<std::size_t>(con.geom1)], b = geom_body[static_cast<std::size_t>(con.geom2)];
+    geometry::BodyId a = geom_body[static_cast<std::size_t>(con.geom1)],
+                     b = geom_body[static_cast<std::size_t>(con.geom2)];
     if (a > b) std::swap(a, b);
     if (a == b || acm.excluded(a, b)) continue;
     const geometry::BodyId object = bodies.object;
@@ -205,7 +207,8 @@ void judgeEnd(const mjData* d, int object_body, int object_qpos, int object_dof,
   }
   report.final_tilt_rad = tilt;
   report.final_speed_mps = v.norm();
-  const bool in_box = (p.array() >= world.goal_position_min.array()).all() && (p.array() <= world.goal_position_max.array()).all();
+  const bool in_box =
+      (p.array() >= world.goal_position_min.array()).all() && (p.array() <= world.goal_position_max.array()).all();
   std::string rests_on;
   for (const SurfaceWorldData& s : world.surfaces) {
     const double height = (fromPoseVector(s.pose).inverse() * p).z();
@@ -215,10 +218,12 @@ void judgeEnd(const mjData* d, int object_body, int object_qpos, int object_dof,
   }
   char where[96];
   std::snprintf(where, sizeof where, "(%.3f, %.3f, %.3f)", p.x(), p.y(), p.z());
-  if (report.final_held) report.goal_detail = "the cube is still held by " + holder;
+  if (report.final_held)
+    report.goal_detail = "the cube is still held by " + holder;
   else if (rests_on.empty()) {
     char why[320];
-    std::snprintf(why, sizeof why, "the cube does not rest on a surface at the end: at %s, tilted %.1f deg, moving %.3f m/s", where,
+    std::snprintf(why, sizeof why,
+                  "the cube does not rest on a surface at the end: at %s, tilted %.1f deg, moving %.3f m/s", where,
                   tilt * 180.0 / M_PI, v.norm());
     report.goal_detail = why;
   } else if (!world.goal_support.empty() && rests_on != world.goal_support)
@@ -240,7 +245,8 @@ void summarise(const Options& options, Report& report) {
       rr.max_feedforward_torque_ratio = std::max(rr.max_feedforward_torque_ratio, jt.max_feedforward_ratio);
     }
     rr.max_torque_ratio = ratio;
-    report.max_feedforward_torque_ratio = std::max(report.max_feedforward_torque_ratio, rr.max_feedforward_torque_ratio);
+    report.max_feedforward_torque_ratio =
+        std::max(report.max_feedforward_torque_ratio, rr.max_feedforward_torque_ratio);
     report.max_torque_ratio = std::max(report.max_torque_ratio, ratio);
     report.max_tracking_error_m = std::max(report.max_tracking_error_m, rr.max_tracking_error_m);
   }
@@ -248,7 +254,8 @@ void summarise(const Options& options, Report& report) {
   if (report.max_torque_ratio > 1.0) report.failures.push_back("torque");
   if (report.max_tracking_error_m > options.tracking_tolerance) report.failures.push_back("tracking");
   if (!report.contacts.empty()) report.failures.push_back("contacts");
-  if (std::any_of(report.grasps.begin(), report.grasps.end(), [](const GraspEvent& e) { return !e.engaged; })) report.failures.push_back("grasp");
+  if (std::any_of(report.grasps.begin(), report.grasps.end(), [](const GraspEvent& e) { return !e.engaged; }))
+    report.failures.push_back("grasp");
   if (report.max_slip_speed_mps > options.slip_tolerance) report.failures.push_back("slip");
 }
 
@@ -265,8 +272,8 @@ using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 }  // namespace detail
-using detail::ModelPtr;
 using detail::DataPtr;
+using detail::ModelPtr;
 
 struct Simulation::Impl {
   detail::WorldModel world;
@@ -275,38 +282,46 @@ struct Simulation::Impl {
   std::vector<ModeInfo> modes;
   // Indices into the MuJoCo model.
   struct RobotIndex {
-    std::vector<int> qpos, dof, actuator;  // per actuated joint
+    std::vector<int> qpos, dof, actuator;    // per actuated joint
     std::vector<int> mimic_qpos, mimic_dof;  // per mimic joint (RobotModel::mimics)
     int site = -1, weld = -1;
     std::vector<int> gripper_geoms;
   };
   std::vector<RobotIndex> robots;
   int object_body = -1, object_qpos = -1, object_dof = -1, object_geom = -1;
-  std::vector<geometry::BodyId> geom_body;   // per MuJoCo geom
-  std::vector<int> belt_dof;                 // per surface, -1 when it stands still
+  std::vector<geometry::BodyId> geom_body;  // per MuJoCo geom
+  std::vector<int> belt_dof;                // per surface, -1 when it stands still
   double plan_dt = 0.01;
 
   ~Impl() = default;
 };
 
-Simulation::Simulation(ResultFile plan, Options options) : plan_(std::move(plan)), options_(std::move(options)), impl_(std::make_unique<Impl>()) {
-  if (!(options_.settle >= 0.0) || !std::isfinite(options_.settle)) refuse("settle", "must be a number of seconds >= 0");
+Simulation::Simulation(ResultFile plan, Options options)
+    : plan_(std::move(plan)), options_(std::move(options)), impl_(std::make_unique<Impl>()) {
+  if (!(options_.settle >= 0.0) || !std::isfinite(options_.settle))
+    refuse("settle", "must be a number of seconds >= 0");
   if (!(options_.timestep > 0.0 && options_.timestep <= 0.01)) refuse("timestep", "must be in (0, 0.01] s");
   if (!(options_.kp > 0.0 && options_.kd > 0.0)) refuse("gains", "kp and kd must be positive");
   // MuJoCo's pyramidal friction cones misbehave without friction (a frictionless cube on a moving
   // surface is flung off at several times its speed).
-  if (!(plan_.world.object_friction >= 1e-3)) refuse("world", "the object's friction must be at least 0.001 for simulate (MuJoCo), got " + formatNumber(plan_.world.object_friction));
-  if (!(plan_.world.object_mass > 0.0)) refuse("world", "the object's mass must be positive, got " + formatNumber(plan_.world.object_mass));
+  if (!(plan_.world.object_friction >= 1e-3))
+    refuse("world", "the object's friction must be at least 0.001 for simulate (MuJoCo), got " +
+                        formatNumber(plan_.world.object_friction));
+  if (!(plan_.world.object_mass > 0.0))
+    refuse("world", "the object's mass must be positive, got " + formatNumber(plan_.world.object_mass));
   const TrajectoryData& tr = plan_.trajectory;
-  if (tr.size() < 2) refuse("plan", "the result file has no trajectory to simulate (status '" + plan_.result.status + "')");
+  if (tr.size() < 2)
+    refuse("plan", "the result file has no trajectory to simulate (status '" + plan_.result.status + "')");
   Impl& impl = *impl_;
   impl.world = detail::buildWorldModel(plan_);
   std::vector<std::string> joints;
-  for (const detail::RobotModel& r : impl.world.robots) joints.insert(joints.end(), r.joint_names.begin(), r.joint_names.end());
+  for (const detail::RobotModel& r : impl.world.robots)
+    joints.insert(joints.end(), r.joint_names.begin(), r.joint_names.end());
   const auto N = static_cast<Eigen::Index>(tr.size());
   const auto J = static_cast<Eigen::Index>(joints.size());
-  if (tr.joint_names != joints || tr.q.rows() != N || tr.q.cols() != J || tr.qd.rows() != N || tr.qd.cols() != J || tr.u.rows() != N ||
-      tr.u.cols() != J || tr.object_pose.rows() != N || tr.object_twist.rows() != N || tr.mode.size() != tr.size())
+  if (tr.joint_names != joints || tr.q.rows() != N || tr.q.cols() != J || tr.qd.rows() != N || tr.qd.cols() != J ||
+      tr.u.rows() != N || tr.u.cols() != J || tr.object_pose.rows() != N || tr.object_twist.rows() != N ||
+      tr.mode.size() != tr.size())
     refuse("plan", "the trajectory does not fit the world's robots (joint names or sizes differ)");
   for (Eigen::Index k = 1; k < N; ++k)
     if (!(tr.t[k] > tr.t[k - 1])) refuse("plan", "the trajectory's times do not increase");
@@ -318,11 +333,14 @@ Simulation::Simulation(ResultFile plan, Options options) : plan_(std::move(plan)
       if (plan_.world.surfaces[s].name == support) info.surface = static_cast<int>(s);
     for (std::size_t r = 0; r < plan_.world.robots.size(); ++r)
       if (plan_.world.robots[r].name == support) info.robot = static_cast<int>(r);
-    if ((info.surface >= 0) == (info.robot >= 0)) refuse("plan", "mode " + plan_.modes.name[i] + ": its support '" + support + "' is neither a surface nor a robot");
+    if ((info.surface >= 0) == (info.robot >= 0))
+      refuse("plan",
+             "mode " + plan_.modes.name[i] + ": its support '" + support + "' is neither a surface nor a robot");
     impl.modes.push_back(info);
   }
   for (std::int32_t m : tr.mode)
-    if (m < 0 || static_cast<std::size_t>(m) >= impl.modes.size()) refuse("plan", "the trajectory names a mode that /modes lacks");
+    if (m < 0 || static_cast<std::size_t>(m) >= impl.modes.size())
+      refuse("plan", "the trajectory names a mode that /modes lacks");
 
   // The pairs touching at the start are never checked (as the planner and the verifier do).
   std::vector<std::unique_ptr<kinematics::KinematicData>> start_data;
@@ -331,7 +349,8 @@ Simulation::Simulation(ResultFile plan, Options options) : plan_(std::move(plan)
         for (std::size_t r = 0; r < impl.world.robots.size(); ++r) {
           const detail::RobotModel& rm = impl.world.robots[r];
           kinematics::KinematicData data(*rm.model);
-          kinematics::forwardKinematics(*rm.model, data, tr.q.row(0).segment(rm.offset, rm.nq).transpose(), fromPoseVector(rm.world->base_pose));
+          kinematics::forwardKinematics(*rm.model, data, tr.q.row(0).segment(rm.offset, rm.nq).transpose(),
+                                        fromPoseVector(rm.world->base_pose));
           geometry::setRobotPoses(scene, impl.world.bodies.robots[r], data);
         }
         scene.setPose(impl.world.bodies.object, fromPoseVector(tr.object_pose.row(0).transpose()));
@@ -348,7 +367,8 @@ Simulation::Simulation(ResultFile plan, Options options) : plan_(std::move(plan)
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "dcgplan.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(impl.xml.size())) != 0) refuse("simulate", "MuJoCo's file system refused the model");
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(impl.xml.size())) != 0)
+    refuse("simulate", "MuJoCo's file system refused the model");
   std::memcpy(vfs->filedata[vfs->nfile - 1], impl.xml.data(), impl.xml.size());
   char error[1000] = "";
   impl.model.reset(mj_loadXML(name, vfs.get(), error, sizeof error));
@@ -426,7 +446,8 @@ Report Simulation::run() const {
   for (const detail::RobotModel& r : impl.world.robots) {
     RobotReport rr;
     rr.name = r.world->name;
-    for (int j = 0; j < r.nq; ++j) rr.joints.push_back({r.joint_names[static_cast<std::size_t>(j)], r.effort[j], 0.0, 0.0, 0.0});
+    for (int j = 0; j < r.nq; ++j)
+      rr.joints.push_back({r.joint_names[static_cast<std::size_t>(j)], r.effort[j], 0.0, 0.0, 0.0});
     report.robots.push_back(std::move(rr));
   }
 
@@ -472,7 +493,8 @@ Report Simulation::run() const {
   const auto setHolder = [&](int robot) {
     if (holder >= 0) {
       m->eq_active[impl.robots[static_cast<std::size_t>(holder)].weld] = 0;
-      for (int g : impl.robots[static_cast<std::size_t>(holder)].gripper_geoms) m->geom_contype[g] = m->geom_conaffinity[g] = 1;
+      for (int g : impl.robots[static_cast<std::size_t>(holder)].gripper_geoms)
+        m->geom_contype[g] = m->geom_conaffinity[g] = 1;
       m->geom_contype[impl.object_geom] = m->geom_conaffinity[impl.object_geom] = 1;
     }
     holder = robot;
@@ -503,8 +525,12 @@ Report Simulation::run() const {
     const Impl::RobotIndex& ri = impl.robots[static_cast<std::size_t>(robot)];
     const Pose planned = sitePose(ref, ri.site).inverse() * fromPoseVector(tr.object_pose.row(k).transpose());
     const Pose actual = sitePose(d, ri.site).inverse() * bodyPose(d, impl.object_body);
-    GraspEvent e{world.robots[static_cast<std::size_t>(robot)].name, "grasp", t, (actual.translation() - planned.translation()).norm(),
-                 angleOf(planned.linear().transpose() * actual.linear()), false};
+    GraspEvent e{world.robots[static_cast<std::size_t>(robot)].name,
+                 "grasp",
+                 t,
+                 (actual.translation() - planned.translation()).norm(),
+                 angleOf(planned.linear().transpose() * actual.linear()),
+                 false};
     e.engaged = e.offset_m <= options_.grasp_position_tolerance && e.angle_rad <= options_.grasp_angle_tolerance;
     report.grasps.push_back(e);
     if (e.engaged) setHolder(robot);
@@ -558,7 +584,9 @@ Report Simulation::run() const {
       }
     }
     if (record) {  // at one of the plan's samples: the cube against the plan's
-      const double error = (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * impl.object_body) - tr.object_pose.row(k).head<3>().transpose()).norm();
+      const double error = (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * impl.object_body) -
+                            tr.object_pose.row(k).head<3>().transpose())
+                               .norm();
       if (error > report.max_object_error_m) report.max_object_error_m = error, report.object_error_time = t;
     }
     if (k == N - 1 && t >= next_settle_record - 0.5 * h) {
@@ -594,10 +622,10 @@ Report Simulation::run() const {
         const double ed = qd_ref[rm.offset + j] - d->qvel[dof];
         a[j] = qdd_ref[rm.offset + j] + options_.kp * e + options_.kd * ed;
       }
-      const Eigen::VectorXd payload =
-          static_cast<int>(r) == holder
-              ? heldLoad(m, d, ri.dof, impl.object_body, m->eq_obj1id[ri.weld], a, world.object_mass, cube_inertia, h, held)
-              : Eigen::VectorXd::Zero(rm.nq);
+      const Eigen::VectorXd payload = static_cast<int>(r) == holder
+                                          ? heldLoad(m, d, ri.dof, impl.object_body, m->eq_obj1id[ri.weld], a,
+                                                     world.object_mass, cube_inertia, h, held)
+                                          : Eigen::VectorXd::Zero(rm.nq);
       for (int i = 0; i < rm.nq; ++i) {
         const int di = ri.dof[static_cast<std::size_t>(i)];
         double tau = d->qfrc_bias[di] + payload[i];
@@ -612,7 +640,8 @@ Report Simulation::run() const {
         const auto mimicRow = [&](int dof, const Eigen::VectorXd& acceleration, int offset) {
           double sum = 0.0;
           for (std::size_t k = 0; k < rm.mimics.size(); ++k)
-            sum += full_m(dof, ri.mimic_dof[k]) * rm.mimics[k].multiplier * acceleration[offset + rm.mimics[k].coordinate];
+            sum +=
+                full_m(dof, ri.mimic_dof[k]) * rm.mimics[k].multiplier * acceleration[offset + rm.mimics[k].coordinate];
           return sum;
         };
         if (!rm.mimics.empty()) {
@@ -621,7 +650,8 @@ Report Simulation::run() const {
           for (std::size_t k = 0; k < rm.mimics.size(); ++k) {
             if (rm.mimics[k].coordinate != i) continue;
             const int dm = ri.mimic_dof[k];
-            double row = d->qfrc_bias[dm] + mimicRow(dm, a, 0), row_feedforward = d->qfrc_bias[dm] + mimicRow(dm, qdd_ref, rm.offset);
+            double row = d->qfrc_bias[dm] + mimicRow(dm, a, 0),
+                   row_feedforward = d->qfrc_bias[dm] + mimicRow(dm, qdd_ref, rm.offset);
             for (int j = 0; j < rm.nq; ++j) {
               const double mmj = full_m(dm, ri.dof[static_cast<std::size_t>(j)]);
               row += mmj * a[j];
@@ -632,7 +662,8 @@ Report Simulation::run() const {
           }
         }
         JointTorque& jt = rr.joints[static_cast<std::size_t>(i)];
-        if (std::isfinite(jt.limit) && jt.limit > 0.0) jt.max_feedforward_ratio = std::max(jt.max_feedforward_ratio, std::abs(feedforward) / jt.limit);
+        if (std::isfinite(jt.limit) && jt.limit > 0.0)
+          jt.max_feedforward_ratio = std::max(jt.max_feedforward_ratio, std::abs(feedforward) / jt.limit);
         if (std::abs(tau) > jt.max_abs) {
           jt.max_abs = std::abs(tau);
           jt.max_ratio = std::isfinite(jt.limit) && jt.limit > 0.0 ? jt.max_abs / jt.limit : 0.0;
@@ -641,7 +672,9 @@ Report Simulation::run() const {
         const double limit = rm.effort[i];
         d->ctrl[ri.actuator[static_cast<std::size_t>(i)]] = std::isfinite(limit) ? std::clamp(tau, -limit, limit) : tau;
       }
-      const double error = (Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * ri.site) - Eigen::Map<const Eigen::Vector3d>(ref->site_xpos + 3 * ri.site)).norm();
+      const double error = (Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * ri.site) -
+                            Eigen::Map<const Eigen::Vector3d>(ref->site_xpos + 3 * ri.site))
+                               .norm();
       if (error > rr.max_tracking_error_m) {
         rr.max_tracking_error_m = error;
         rr.tracking_error_time = t;
@@ -650,7 +683,8 @@ Report Simulation::run() const {
 
     // Contacts between bodies the plan keeps apart.
     const ModeInfo& mode = impl.modes[static_cast<std::size_t>(tr.mode[static_cast<std::size_t>(k)])];
-    scanContacts(d, impl.geom_body, impl.world.bodies, mode, options_.penetration_tolerance, step, t, open_runs, report);
+    scanContacts(d, impl.geom_body, impl.world.bodies, mode, options_.penetration_tolerance, step, t, open_runs,
+                 report);
 
     // Slip on a moving surface the plan has the cube resting on.
     if (mode.surface >= 0 && holder < 0 && impl.belt_dof[static_cast<std::size_t>(mode.surface)] >= 0) {
@@ -706,8 +740,10 @@ Report Simulation::run() const {
       st.t[i] = rec_t[si];
       st.q.row(i) = rec_q[si].transpose();
       st.qd.row(i) = rec_qd[si].transpose();
-      if (i + 1 < n) st.u.row(i) = ((rec_qd[si + 1] - rec_qd[si]) / (rec_t[si + 1] - rec_t[si])).transpose();
-      else st.u.row(i).setZero();
+      if (i + 1 < n)
+        st.u.row(i) = ((rec_qd[si + 1] - rec_qd[si]) / (rec_t[si + 1] - rec_t[si])).transpose();
+      else
+        st.u.row(i).setZero();
       st.object_pose.row(i) = rec_pose[si].transpose();
       st.object_twist.row(i) = rec_twist[si].transpose();
       st.mode[si] = rec_mode[si];
@@ -733,9 +769,12 @@ std::string reportJson(const Report& r) {
   out["max_tracking_error_m"] = r.max_tracking_error_m;
   out["robots"] = json::array();
   for (const RobotReport& rr : r.robots) {
-    json robot{{"name", rr.name}, {"max_torque_ratio", rr.max_torque_ratio}, {"max_feedforward_torque_ratio", rr.max_feedforward_torque_ratio},
+    json robot{{"name", rr.name},
+               {"max_torque_ratio", rr.max_torque_ratio},
+               {"max_feedforward_torque_ratio", rr.max_feedforward_torque_ratio},
                {"max_tracking_error_m", rr.max_tracking_error_m},
-               {"tracking_error_time", rr.tracking_error_time}, {"joints", json::array()}};
+               {"tracking_error_time", rr.tracking_error_time},
+               {"joints", json::array()}};
     for (const JointTorque& jt : rr.joints)
       robot["joints"].push_back({{"joint", jt.joint},
                                  {"limit", std::isfinite(jt.limit) ? json(jt.limit) : json(nullptr)},
@@ -747,14 +786,23 @@ std::string reportJson(const Report& r) {
   }
   out["contacts"] = json::array();
   for (const Contact& c : r.contacts)
-    out["contacts"].push_back({{"bodies", {c.body_a, c.body_b}}, {"time", c.time}, {"depth", c.depth}, {"t_first", c.t_first}, {"t_last", c.t_last}});
+    out["contacts"].push_back({{"bodies", {c.body_a, c.body_b}},
+                               {"time", c.time},
+                               {"depth", c.depth},
+                               {"t_first", c.t_first},
+                               {"t_last", c.t_last}});
   out["contacts_left_off"] = r.contacts_left_off;
   out["max_penetration_m"] = r.max_penetration_m;
   out["max_penetration_bodies"] = r.max_penetration_bodies;
   out["max_penetration_time"] = r.max_penetration_time;
   out["grasps"] = json::array();
   for (const GraspEvent& g : r.grasps)
-    out["grasps"].push_back({{"robot", g.robot}, {"kind", g.kind}, {"time", g.time}, {"offset_m", g.offset_m}, {"angle_rad", g.angle_rad}, {"engaged", g.engaged}});
+    out["grasps"].push_back({{"robot", g.robot},
+                             {"kind", g.kind},
+                             {"time", g.time},
+                             {"offset_m", g.offset_m},
+                             {"angle_rad", g.angle_rad},
+                             {"engaged", g.engaged}});
   out["max_object_error_m"] = r.max_object_error_m;
   out["object_error_time"] = r.object_error_time;
   out["max_slip_speed_mps"] = r.max_slip_speed_mps;
@@ -777,45 +825,57 @@ std::string reportText(const Report& r, const std::string& file) {
   std::string out;
   char line[400];
   std::snprintf(line, sizeof line, "%s: %s (MuJoCo %s, %.2f s simulated in %.2f s)\n", file.c_str(),
-                r.ok() ? "physics agrees with the plan" : "physics disagrees with the plan", mj_versionString(), r.simulated_s, r.seconds);
+                r.ok() ? "physics agrees with the plan" : "physics disagrees with the plan", mj_versionString(),
+                r.simulated_s, r.seconds);
   out += line;
-  std::snprintf(line, sizeof line, "  goal        %s: %s\n", r.goal_reached ? "reached" : "NOT reached", r.goal_detail.c_str());
+  std::snprintf(line, sizeof line, "  goal        %s: %s\n", r.goal_reached ? "reached" : "NOT reached",
+                r.goal_detail.c_str());
   out += line;
   for (const RobotReport& rr : r.robots) {
     const JointTorque* worst = nullptr;
     for (const JointTorque& jt : rr.joints)
       if (!worst || jt.max_ratio > worst->max_ratio) worst = &jt;
-    std::snprintf(line, sizeof line, "  robot %-5s max |tau|/tau_max %.2f (%s, %.1f N m at %.2f s; the plan's alone %.2f), tool tracking error %.1f mm\n",
-                  rr.name.c_str(), rr.max_torque_ratio, worst ? worst->joint.c_str() : "-", worst ? worst->max_abs : 0.0, worst ? worst->time : 0.0,
-                  rr.max_feedforward_torque_ratio, rr.max_tracking_error_m * 1e3);
+    std::snprintf(line, sizeof line,
+                  "  robot %-5s max |tau|/tau_max %.2f (%s, %.1f N m at %.2f s; the plan's alone %.2f), tool tracking "
+                  "error %.1f mm\n",
+                  rr.name.c_str(), rr.max_torque_ratio, worst ? worst->joint.c_str() : "-",
+                  worst ? worst->max_abs : 0.0, worst ? worst->time : 0.0, rr.max_feedforward_torque_ratio,
+                  rr.max_tracking_error_m * 1e3);
     out += line;
   }
-  std::snprintf(line, sizeof line, "  contacts    %zu deeper than %.1f mm between bodies the plan keeps apart (deepest of any: %.2f mm%s%s)\n",
-                r.contacts.size() + r.contacts_left_off, r.penetration_tolerance * 1e3, r.max_penetration_m * 1e3,
-                r.max_penetration_bodies.empty() ? "" : ", ", r.max_penetration_bodies.c_str());
+  std::snprintf(
+      line, sizeof line,
+      "  contacts    %zu deeper than %.1f mm between bodies the plan keeps apart (deepest of any: %.2f mm%s%s)\n",
+      r.contacts.size() + r.contacts_left_off, r.penetration_tolerance * 1e3, r.max_penetration_m * 1e3,
+      r.max_penetration_bodies.empty() ? "" : ", ", r.max_penetration_bodies.c_str());
   out += line;
   for (std::size_t i = 0; i < r.contacts.size() && i < 5; ++i) {
     const Contact& c = r.contacts[i];
-    std::snprintf(line, sizeof line, "    %s | %s: %.1f mm at %.2f s (%.2f..%.2f s)\n", c.body_a.c_str(), c.body_b.c_str(), c.depth * 1e3, c.time,
-                  c.t_first, c.t_last);
+    std::snprintf(line, sizeof line, "    %s | %s: %.1f mm at %.2f s (%.2f..%.2f s)\n", c.body_a.c_str(),
+                  c.body_b.c_str(), c.depth * 1e3, c.time, c.t_first, c.t_last);
     out += line;
   }
   for (const GraspEvent& g : r.grasps) {
     if (g.kind != "grasp") continue;
-    std::snprintf(line, sizeof line, "  grasp       %s at %.2f s: cube %.1f mm / %.1f deg from the plan's grasp%s\n", g.robot.c_str(), g.time,
-                  g.offset_m * 1e3, g.angle_rad * 180.0 / M_PI, g.engaged ? "" : ", MISSED");
+    std::snprintf(line, sizeof line, "  grasp       %s at %.2f s: cube %.1f mm / %.1f deg from the plan's grasp%s\n",
+                  g.robot.c_str(), g.time, g.offset_m * 1e3, g.angle_rad * 180.0 / M_PI, g.engaged ? "" : ", MISSED");
     out += line;
   }
   if (r.max_slip_speed_mps > 0.0) {
-    std::snprintf(line, sizeof line, "  slip        %.1f mm/s along the moving surface (at %.2f s)\n", r.max_slip_speed_mps * 1e3, r.slip_time);
+    std::snprintf(line, sizeof line, "  slip        %.1f mm/s along the moving surface (at %.2f s)\n",
+                  r.max_slip_speed_mps * 1e3, r.slip_time);
     out += line;
   }
   const auto& p = r.final_object_pose;
-  std::snprintf(line, sizeof line, "  cube        at most %.1f mm from the plan (at %.2f s); ends at (%.3f, %.3f, %.3f), %.1f mm from the plan's end, tilted %.1f deg\n",
-                r.max_object_error_m * 1e3, r.object_error_time, p[0], p[1], p[2], r.final_object_error_m * 1e3, r.final_tilt_rad * 180.0 / M_PI);
+  std::snprintf(line, sizeof line,
+                "  cube        at most %.1f mm from the plan (at %.2f s); ends at (%.3f, %.3f, %.3f), %.1f mm from the "
+                "plan's end, tilted %.1f deg\n",
+                r.max_object_error_m * 1e3, r.object_error_time, p[0], p[1], p[2], r.final_object_error_m * 1e3,
+                r.final_tilt_rad * 180.0 / M_PI);
   out += line;
   if (r.phantom_contacts_dropped > 0) {
-    std::snprintf(line, sizeof line, "  MuJoCo      %ld phantom box-box contacts dropped (docs/simulate.md)\n", r.phantom_contacts_dropped);
+    std::snprintf(line, sizeof line, "  MuJoCo      %ld phantom box-box contacts dropped (docs/simulate.md)\n",
+                  r.phantom_contacts_dropped);
     out += line;
   }
   std::string failures;

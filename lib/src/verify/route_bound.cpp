@@ -13,7 +13,8 @@ double minimumTravelTime(double distance, double velocity_limit, double accelera
   if (std::isinf(v_max) && std::isinf(a_max)) return 0.0;
   // Speeds the joint can actually use at either end: no more than its limit, and no more than it
   // can still change by within the distance.
-  const double start = std::min({std::max(start_speed, 0.0), v_max, std::sqrt(end_speed * end_speed + 2.0 * a_max * d)});
+  const double start =
+      std::min({std::max(start_speed, 0.0), v_max, std::sqrt(end_speed * end_speed + 2.0 * a_max * d)});
   const double end = std::min({std::max(end_speed, 0.0), v_max, std::sqrt(start * start + 2.0 * a_max * d)});
   // Accelerate to a peak speed, then brake: d = (peak² − start²)/2a + (peak² − end²)/2a.
   const double peak = std::sqrt(a_max * d + 0.5 * (start * start + end * end));
@@ -65,9 +66,9 @@ RouteBound routeBound(const ResultFile& r) {
     double time = 0.0;
     for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(robot.joint_names.size()); ++j) {
       const Eigen::Index c = first_column[i] + j;
-      time = std::max(time, minimumTravelTime(std::abs(tr.q(b, c) - tr.q(a, c)), robot.velocity_limit[j],
-                                              robot.acceleration_limit[j], std::abs(tr.qd(a, c)),
-                                              std::abs(tr.qd(b, c))));
+      time =
+          std::max(time, minimumTravelTime(std::abs(tr.q(b, c) - tr.q(a, c)), robot.velocity_limit[j],
+                                           robot.acceleration_limit[j], std::abs(tr.qd(a, c)), std::abs(tr.qd(b, c))));
     }
     return time;
   };
@@ -87,7 +88,8 @@ RouteBound routeBound(const ResultFile& r) {
     double earliest = previous_earliest;
     // A belt carries the cube from the contact before to this one in a time the two positions fix.
     contact.carried_by_surface = onMovingSurface(r, from);
-    if (contact.carried_by_surface) earliest = std::max(earliest, previous_earliest + contact.plan_time - previous_plan_time);
+    if (contact.carried_by_surface)
+      earliest = std::max(earliest, previous_earliest + contact.plan_time - previous_plan_time);
     std::vector<std::size_t> robots;
     for (int holder : {holderOf(r, from), holderOf(r, to)})
       if (holder >= 0 && std::find(robots.begin(), robots.end(), static_cast<std::size_t>(holder)) == robots.end())

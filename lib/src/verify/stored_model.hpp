@@ -16,8 +16,8 @@ inline kinematics::KinematicModel storedModel(const RobotWorldData& rw) {
       mo.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
   }
   const std::filesystem::path urdf_path(rw.urdf_path);
-  return kinematics::KinematicModel::fromUrdfString(rw.urdf, urdf_path.parent_path(), mo,
-                                                    rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
+  return kinematics::KinematicModel::fromUrdfString(
+      rw.urdf, urdf_path.parent_path(), mo, rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
 }
 
 }  // namespace dcgplan::verify

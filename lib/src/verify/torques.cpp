@@ -48,8 +48,8 @@ TorqueProfile::TorqueProfile(const ResultFile& file) : impl_(std::make_unique<Im
     r.offset = offset;
     offset += r.model->nq();
     r.tool_link = r.model->findLink(rw.tool_link).value_or(-1);
-    r.limit = rw.effort_limit.size() == r.model->nq() ? rw.effort_limit
-                                                       : Eigen::VectorXd::Constant(r.model->nq(), INFINITY);
+    r.limit =
+        rw.effort_limit.size() == r.model->nq() ? rw.effort_limit : Eigen::VectorXd::Constant(r.model->nq(), INFINITY);
     RobotTorques peak;
     peak.robot = rw.name;
     peak.computed = r.model->hasInertia();
@@ -86,8 +86,8 @@ const Eigen::VectorXd& TorqueProfile::at(long k, int index) {
                                 tr.qd.row(k).segment(r.offset, n).transpose(), r.base);
   kinematics::Payload payload;
   const std::int32_t mode = tr.mode[static_cast<std::size_t>(k)];
-  if (mode >= 0 && static_cast<std::size_t>(mode) < impl_->holder.size() && impl_->holder[static_cast<std::size_t>(mode)] == index &&
-      r.tool_link >= 0) {
+  if (mode >= 0 && static_cast<std::size_t>(mode) < impl_->holder.size() &&
+      impl_->holder[static_cast<std::size_t>(mode)] == index && r.tool_link >= 0) {
     const Eigen::Matrix<double, 7, 1> v = tr.object_pose.row(k).transpose();
     const Pose grasp = r.kinematics->link_pose[static_cast<std::size_t>(r.tool_link)].inverse() * fromPoseVector(v);
     payload = kinematics::heldPayload(r.tool_link, impl_->file.world.object_mass, impl_->object_inertia, grasp);

@@ -1,5 +1,5 @@
-#include "dcgplan/io/world_layout.hpp"
 #include "dcgplan/verify/verify.hpp"
+#include "dcgplan/io/world_layout.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -23,9 +23,9 @@
 #include "dcgplan/geometry/world.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
-#include "stored_model.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
 #include "dcgplan/scenario/scenario.hpp"
+#include "stored_model.hpp"
 
 namespace dcgplan::verify {
 
@@ -205,8 +205,8 @@ class Verifier {
     const RobotWorldData& rw = *r.world;
     bool ok = true;
     if (r.model->jointNames() != rw.joint_names) {
-      structure(rw.name, "robot " + rw.name + ": the stored URDF's actuated joints differ from /world/robots/" + rw.name +
-                             " joint_names");
+      structure(rw.name, "robot " + rw.name + ": the stored URDF's actuated joints differ from /world/robots/" +
+                             rw.name + " joint_names");
       ok = false;
     }
     if (rw.position_lower.size() != r.nq || rw.position_upper.size() != r.nq || rw.velocity_limit.size() != r.nq ||
@@ -226,7 +226,8 @@ class Verifier {
   bool checkTrajectoryShape(const std::vector<std::string>& joint_names) {
     bool ok = true;
     if (tr_.joint_names != joint_names) {
-      structure("trajectory", "/trajectory joint_names do not list the robots' actuated joints as robot/joint in order");
+      structure("trajectory",
+                "/trajectory joint_names do not list the robots' actuated joints as robot/joint in order");
       ok = false;
     }
     const auto J = static_cast<Eigen::Index>(joint_names.size());
@@ -269,7 +270,6 @@ class Verifier {
     return true;
   }
 
-
   // The bodies as the controllers build them (geometry::buildWorld). An obstacle whose mesh has no
   // hull is reported and left out; a world that cannot be built at all fails the setup.
   bool buildBodies() {
@@ -294,14 +294,17 @@ class Verifier {
   // Excludes the pairs touching at the start (the shared rule), then makes the scene that checks
   // every sample. Needs the first sample's poses (kinematics and object already read).
   void prepareCollisionScene() {
-    bodies_.excludeTouchingAtStart([&](geometry::CollisionScene& start) { placeMovingBodies(start); }, opt_.touching_tolerance);
+    bodies_.excludeTouchingAtStart([&](geometry::CollisionScene& start) { placeMovingBodies(start); },
+                                   opt_.touching_tolerance);
     for (const geometry::BodyPair& pair : bodies_.description->acm().excludedPairs()) {
       const geometry::Exclusion reason = bodies_.description->acm().reason(pair.a, pair.b);
       const char* why = reason == geometry::Exclusion::kRigid      ? "rigid"
                         : reason == geometry::Exclusion::kAdjacent ? "adjacent"
                         : reason == geometry::Exclusion::kTouching ? "touching at start"
                                                                    : nullptr;
-      if (why) report_.excluded_pairs.push_back({bodies_.description->body(pair.a).name, bodies_.description->body(pair.b).name, why});
+      if (why)
+        report_.excluded_pairs.push_back(
+            {bodies_.description->body(pair.a).name, bodies_.description->body(pair.b).name, why});
     }
     scene_.emplace(bodies_.description);
     bodies_.placeStaticBodies(*scene_);
@@ -312,7 +315,8 @@ class Verifier {
   // Surfaces and obstacles: placed once per scene.
   // The poses at the current sample: robots (forward kinematics already computed), the object.
   void placeMovingBodies(geometry::CollisionScene& scene) const {
-    for (std::size_t r = 0; r < robots_.size(); ++r) geometry::setRobotPoses(scene, bodies_.robots[r], *robots_[r].data);
+    for (std::size_t r = 0; r < robots_.size(); ++r)
+      geometry::setRobotPoses(scene, bodies_.robots[r], *robots_[r].data);
     scene.setPose(bodies_.object, object_pose_);
   }
 
@@ -336,7 +340,8 @@ class Verifier {
   const ModeInfo* modeAt(long k) const {
     if (k < 0 || k >= static_cast<long>(tr_.size())) return nullptr;
     const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
-    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size() || !modes_[static_cast<std::size_t>(m)].valid) return nullptr;
+    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size() || !modes_[static_cast<std::size_t>(m)].valid)
+      return nullptr;
     return &modes_[static_cast<std::size_t>(m)];
   }
 
@@ -346,7 +351,8 @@ class Verifier {
     const double norm = q.norm();
     if (!v.allFinite() || std::abs(norm - 1.0) > opt_.quaternion_norm_tolerance) {
       rec_.add(ViolationKind::kQuaternion, "object_pose", k, std::abs(norm - 1.0), [&] {
-        return format("object_pose quaternion (%.6g %.6g %.6g %.6g) has norm %.9g, not 1", v[3], v[4], v[5], v[6], norm);
+        return format("object_pose quaternion (%.6g %.6g %.6g %.6g) has norm %.9g, not 1", v[3], v[4], v[5], v[6],
+                      norm);
       });
     }
     if (!(norm > 0.0) || !v.allFinite()) q = Eigen::Quaterniond::Identity();
@@ -403,8 +409,9 @@ class Verifier {
           if (!(std::abs(a) <= amax + tol(amax))) {
             const double by = std::abs(a) - amax;
             rec_.add(ViolationKind::kAccelerationFromVelocity, name, k, by, [&] {
-              return format("%s acceleration from velocities (qd[k]-qd[k-1])/dt = %.3f rad/s^2 exceeds limit %.3f by %.3f",
-                            name.c_str(), a, amax, by);
+              return format(
+                  "%s acceleration from velocities (qd[k]-qd[k-1])/dt = %.3f rad/s^2 exceeds limit %.3f by %.3f",
+                  name.c_str(), a, amax, by);
             });
           }
           const double step = q - tr_.q(k - 1, c);
@@ -436,17 +443,18 @@ class Verifier {
     const ModeInfo* before = modeAt(k - 1);
     const ModeInfo* after = modeAt(k);
     const bool release = before != nullptr && after != nullptr && before->grasp && !after->grasp;
-    const double position_tolerance = release ? std::max(opt_.object_position_continuity_tolerance,
-                                                         opt_.release_settle_position_tolerance)
-                                              : opt_.object_position_continuity_tolerance;
-    const double angle_tolerance = release ? std::max(opt_.object_angle_continuity_tolerance, opt_.release_settle_angle_tolerance)
-                                           : opt_.object_angle_continuity_tolerance;
+    const double position_tolerance =
+        release ? std::max(opt_.object_position_continuity_tolerance, opt_.release_settle_position_tolerance)
+                : opt_.object_position_continuity_tolerance;
+    const double angle_tolerance =
+        release ? std::max(opt_.object_angle_continuity_tolerance, opt_.release_settle_angle_tolerance)
+                : opt_.object_angle_continuity_tolerance;
     const Eigen::Vector3d predicted = 0.5 * dt * (v0 + v1);
     const double err = ((p1 - p0) - predicted).norm();
     if (!(err <= position_tolerance)) {
       rec_.add(ViolationKind::kObjectContinuity, "object position", k, err, [&] {
-        return format("cube moved %.4f m in one step, its velocity gives %.4f m: off by %.4f m (teleport)", (p1 - p0).norm(),
-                      predicted.norm(), err);
+        return format("cube moved %.4f m in one step, its velocity gives %.4f m: off by %.4f m (teleport)",
+                      (p1 - p0).norm(), predicted.norm(), err);
       });
     }
     const Eigen::Quaterniond predicted_q = expMap(0.5 * dt * (w0 + w1)) * object_quat_prev_;
@@ -454,8 +462,8 @@ class Verifier {
     if (!(angle_err <= angle_tolerance)) {
       rec_.add(ViolationKind::kObjectContinuity, "object orientation", k, angle_err, [&] {
         return format("cube turned %.3f deg in one step, its angular velocity gives %.3f deg: off by %.3f deg",
-                      object_quat_prev_.angularDistance(object_quat_) * kRadToDeg, (0.5 * dt * (w0 + w1)).norm() * kRadToDeg,
-                      angle_err * kRadToDeg);
+                      object_quat_prev_.angularDistance(object_quat_) * kRadToDeg,
+                      (0.5 * dt * (w0 + w1)).norm() * kRadToDeg, angle_err * kRadToDeg);
       });
     }
   }
@@ -477,7 +485,8 @@ class Verifier {
         if (!(vel <= opt_.start_position_tolerance)) {
           const std::string& name = tr_.joint_names[static_cast<std::size_t>(c)];
           rec_.add(ViolationKind::kStartState, name + " velocity", 0, vel, [&] {
-            return format("%s starts with velocity %.6f rad/s, the scenario starts at rest", name.c_str(), tr_.qd(0, c));
+            return format("%s starts with velocity %.6f rad/s, the scenario starts at rest", name.c_str(),
+                          tr_.qd(0, c));
           });
         }
       }
@@ -499,7 +508,8 @@ class Verifier {
                                               : world_.surfaces[static_cast<std::size_t>(mode->surface)].name;
       if (support != world_.object_start_support) {
         rec_.add(ViolationKind::kStartState, "mode", 0, 1.0, [&] {
-          return "first mode " + mode->name + " does not have the scenario's start support " + world_.object_start_support;
+          return "first mode " + mode->name + " does not have the scenario's start support " +
+                 world_.object_start_support;
         });
       }
     }
@@ -516,8 +526,8 @@ class Verifier {
     if (prev == m || prev < 0 || static_cast<std::size_t>(prev) >= modes_.size()) return;
     if (file_.modes.adjacency(prev, m) == 0) {
       rec_.add(ViolationKind::kMode, "mode switch", k, 1.0, [&] {
-        return "mode switch " + modes_[static_cast<std::size_t>(prev)].name + " -> " + modes_[static_cast<std::size_t>(m)].name +
-               " is not an edge of the mode graph";
+        return "mode switch " + modes_[static_cast<std::size_t>(prev)].name + " -> " +
+               modes_[static_cast<std::size_t>(m)].name + " is not an edge of the mode graph";
       });
     }
   }
@@ -533,8 +543,9 @@ class Verifier {
     const double tilt = angleBetween(down, -n);
     if (!(tilt <= opt_.placement_tilt_tolerance)) {
       rec_.add(ViolationKind::kPlacementTilt, s.name, k, tilt - opt_.placement_tilt_tolerance, [&] {
-        return format("%s on %s (face %s down): face tilted %.3f deg from the surface (tolerance %.2f)", cube, s.name.c_str(),
-                      faceLabel(mode.face), tilt * kRadToDeg, opt_.placement_tilt_tolerance * kRadToDeg);
+        return format("%s on %s (face %s down): face tilted %.3f deg from the surface (tolerance %.2f)", cube,
+                      s.name.c_str(), faceLabel(mode.face), tilt * kRadToDeg,
+                      opt_.placement_tilt_tolerance * kRadToDeg);
       });
     }
     const double height = rel.dot(n);
@@ -542,8 +553,8 @@ class Verifier {
     const double dh = height - resting;
     if (!(std::abs(dh) <= opt_.placement_height_tolerance)) {
       rec_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(dh) - opt_.placement_height_tolerance, [&] {
-        return format("%s on %s: centre %.4f m above the surface, resting height %.4f m: %s by %.2f mm", cube, s.name.c_str(),
-                      height, resting, dh < 0 ? "sunk in" : "floating", std::abs(dh) * 1e3);
+        return format("%s on %s: centre %.4f m above the surface, resting height %.4f m: %s by %.2f mm", cube,
+                      s.name.c_str(), height, resting, dh < 0 ? "sunk in" : "floating", std::abs(dh) * 1e3);
       });
     }
     const Eigen::Vector3d local = surface.linear().transpose() * rel;
@@ -559,14 +570,16 @@ class Verifier {
     const double slip = (v - s.velocity).norm();
     if (!(slip <= opt_.placement_velocity_tolerance)) {
       rec_.add(ViolationKind::kPlacementVelocity, s.name, k, slip - opt_.placement_velocity_tolerance, [&] {
-        return format("%s on %s moves at (%.4f, %.4f, %.4f) m/s, the surface at (%.4f, %.4f, %.4f): slips at %.1f mm/s", cube,
-                      s.name.c_str(), v.x(), v.y(), v.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), slip * 1e3);
+        return format("%s on %s moves at (%.4f, %.4f, %.4f) m/s, the surface at (%.4f, %.4f, %.4f): slips at %.1f mm/s",
+                      cube, s.name.c_str(), v.x(), v.y(), v.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(),
+                      slip * 1e3);
       });
     }
     const double spin = w.norm();
     if (!(spin <= opt_.placement_spin_tolerance)) {
       rec_.add(ViolationKind::kPlacementSpin, s.name, k, spin - opt_.placement_spin_tolerance, [&] {
-        return format("%s on %s turns at %.4f rad/s (tolerance %.4f)", cube, s.name.c_str(), spin, opt_.placement_spin_tolerance);
+        return format("%s on %s turns at %.4f rad/s (tolerance %.4f)", cube, s.name.c_str(), spin,
+                      opt_.placement_spin_tolerance);
       });
     }
   }
@@ -587,10 +600,11 @@ class Verifier {
     if (!(dp <= opt_.grasp_position_tolerance) || !(da <= opt_.grasp_angle_tolerance)) {
       const double excess = std::max(dp / opt_.grasp_position_tolerance, da / opt_.grasp_angle_tolerance) - 1.0;
       rec_.add(ViolationKind::kGraspDrift, r.world->name, k, excess, [&] {
-        return format("%s held by %s moved %.2f mm / %.3f deg relative to the tool since the grasp began at t=%.3f s "
-                      "(tolerance %.1f mm / %.1f deg)",
-                      cube, robot, dp * 1e3, da * kRadToDeg, grasp_reference_t_, opt_.grasp_position_tolerance * 1e3,
-                      opt_.grasp_angle_tolerance * kRadToDeg);
+        return format(
+            "%s held by %s moved %.2f mm / %.3f deg relative to the tool since the grasp began at t=%.3f s "
+            "(tolerance %.1f mm / %.1f deg)",
+            cube, robot, dp * 1e3, da * kRadToDeg, grasp_reference_t_, opt_.grasp_position_tolerance * 1e3,
+            opt_.grasp_angle_tolerance * kRadToDeg);
       });
     }
     // The tool frame is at the cube: across the palm's axis within the cube's sides, and along it
@@ -609,16 +623,19 @@ class Verifier {
       rec_.add(ViolationKind::kGraspGeometry, r.world->name + " reach", k, outside, [&] {
         if (excess.maxCoeff() == short_by)
           return format("%s held by %s: the fingers end %.1f mm short of the cube", cube, robot, short_by * 1e3);
-        return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot, excess.maxCoeff() * 1e3);
+        return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot,
+                      excess.maxCoeff() * 1e3);
       });
     }
     const Eigen::Vector3d face_out = object_pose_.linear() * BoxObject::faceNormal(mode.face);
     const double misalign = angleBetween(tool.linear().col(2), -face_out);
     if (!(misalign <= opt_.grasp_alignment_tolerance)) {
-      rec_.add(ViolationKind::kGraspGeometry, r.world->name + " approach", k, misalign - opt_.grasp_alignment_tolerance, [&] {
-        return format("%s held by %s in mode %s: the palm axis is %.2f deg off the face %s (tolerance %.1f)", cube, robot,
-                      mode.name.c_str(), misalign * kRadToDeg, faceLabel(mode.face), opt_.grasp_alignment_tolerance * kRadToDeg);
-      });
+      rec_.add(ViolationKind::kGraspGeometry, r.world->name + " approach", k, misalign - opt_.grasp_alignment_tolerance,
+               [&] {
+                 return format("%s held by %s in mode %s: the palm axis is %.2f deg off the face %s (tolerance %.1f)",
+                               cube, robot, mode.name.c_str(), misalign * kRadToDeg, faceLabel(mode.face),
+                               opt_.grasp_alignment_tolerance * kRadToDeg);
+               });
     }
   }
 
@@ -629,8 +646,9 @@ class Verifier {
     if (reach) return *reach;
     const RobotState& robot = robots_[static_cast<std::size_t>(r)];
     double farthest = 0.0;
-    for (const geometry::PlacedShape& shape : geometry::gripperShapes(*bodies_.description, bodies_.robots[static_cast<std::size_t>(r)],
-                                                                      *robot.model, robot.tool_link, *robot.data))
+    for (const geometry::PlacedShape& shape :
+         geometry::gripperShapes(*bodies_.description, bodies_.robots[static_cast<std::size_t>(r)], *robot.model,
+                                 robot.tool_link, *robot.data))
       farthest = std::max(farthest, geometry::supportAlong(shape.shape, shape.offset, Eigen::Vector3d::UnitZ()));
     reach = farthest;
     return farthest;
@@ -644,8 +662,10 @@ class Verifier {
       const ModeInfo* m = modeAt(j);
       if (m == nullptr) continue;
       if (j != k && tr_.mode[static_cast<std::size_t>(j)] == tr_.mode[static_cast<std::size_t>(k)]) continue;
-      if (m->grasp) holding |= 1u << m->robot;
-      else resting |= 1u << m->surface;
+      if (m->grasp)
+        holding |= 1u << m->robot;
+      else
+        resting |= 1u << m->surface;
     }
     mode_excluded_.clear();
     for (std::size_t r = 0; r < robots_.size(); ++r)
@@ -686,7 +706,8 @@ class Verifier {
       for (Eigen::Index j = 0; j < tau.size(); ++j) {
         const double limit = w.effort_limit[j];
         if (std::abs(tau[j]) <= limit + tol(limit)) continue;
-        const std::string& name = tr_.joint_names[static_cast<std::size_t>(robots_[static_cast<std::size_t>(r)].offset + j)];
+        const std::string& name =
+            tr_.joint_names[static_cast<std::size_t>(robots_[static_cast<std::size_t>(r)].offset + j)];
         const double by = std::abs(tau[j]) - limit;
         rec_.add(ViolationKind::kTorqueLimit, name, k, by, [&] {
           return format("%s torque %.2f N m exceeds its effort limit %.2f by %.2f", name.c_str(), tau[j], limit, by);
@@ -712,8 +733,10 @@ class Verifier {
       }
       const ModeInfo* mode = modeAt(k);
       if (mode != nullptr) {
-        if (mode->grasp) checkGrasp(k, *mode);
-        else checkPlacement(k, *mode);
+        if (mode->grasp)
+          checkGrasp(k, *mode);
+        else
+          checkPlacement(k, *mode);
       }
       if (mode == nullptr || !mode->grasp) grasp_reference_.reset();
       checkCollisions(k);
@@ -734,8 +757,9 @@ class Verifier {
     } else if (!world_.goal_support.empty() &&
                world_.surfaces[static_cast<std::size_t>(mode->surface)].name != world_.goal_support) {
       rec_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
-        return "final mode " + mode->name + " rests on " + world_.surfaces[static_cast<std::size_t>(mode->surface)].name +
-               ", the goal support is " + world_.goal_support;
+        return "final mode " + mode->name + " rests on " +
+               world_.surfaces[static_cast<std::size_t>(mode->surface)].name + ", the goal support is " +
+               world_.goal_support;
       });
     }
     const Eigen::Vector3d p = object_pose_.translation();
@@ -743,11 +767,13 @@ class Verifier {
         std::max((world_.goal_position_min - p).maxCoeff(), (p - world_.goal_position_max).maxCoeff());
     if (outside > 0.0) {
       rec_.add(ViolationKind::kGoal, "goal region", k, outside, [&] {
-        return format("final cube centre (%.3f, %.3f, %.3f) at t=%.3f s is outside the goal box [%.3f %.3f %.3f]..[%.3f %.3f %.3f] "
-                      "by %.1f mm",
-                      p.x(), p.y(), p.z(), t, world_.goal_position_min.x(), world_.goal_position_min.y(),
-                      world_.goal_position_min.z(), world_.goal_position_max.x(), world_.goal_position_max.y(),
-                      world_.goal_position_max.z(), outside * 1e3);
+        return format(
+            "final cube centre (%.3f, %.3f, %.3f) at t=%.3f s is outside the goal box [%.3f %.3f %.3f]..[%.3f %.3f "
+            "%.3f] "
+            "by %.1f mm",
+            p.x(), p.y(), p.z(), t, world_.goal_position_min.x(), world_.goal_position_min.y(),
+            world_.goal_position_min.z(), world_.goal_position_max.x(), world_.goal_position_max.y(),
+            world_.goal_position_max.z(), outside * 1e3);
       });
     }
     if (!mode->grasp) checkGoalOrientation(k, world_.surfaces[static_cast<std::size_t>(mode->surface)]);
@@ -759,10 +785,11 @@ class Verifier {
     const Eigen::Vector3d up_in_object = object_pose_.linear().transpose() * surface_rotation.col(2);
     const int up = BoxObject::restingFace(up_in_object);  // the face whose normal points most nearly up
     if (!world_.goal_up_face.empty() && BoxObject::faceName(up) != world_.goal_up_face) {
-      const double tilt = std::acos(std::clamp(up_in_object.dot(BoxObject::faceNormal(*objectFaceNamed(world_.goal_up_face))), -1.0, 1.0));
+      const double tilt = std::acos(
+          std::clamp(up_in_object.dot(BoxObject::faceNormal(*objectFaceNamed(world_.goal_up_face))), -1.0, 1.0));
       rec_.add(ViolationKind::kGoal, "goal up face", k, tilt, [&] {
-        return format("the cube ends with its %s face up; the goal wants %s up (%.1f degrees away)", BoxObject::faceName(up).data(),
-                      world_.goal_up_face.c_str(), tilt * 180.0 / M_PI);
+        return format("the cube ends with its %s face up; the goal wants %s up (%.1f degrees away)",
+                      BoxObject::faceName(up).data(), world_.goal_up_face.c_str(), tilt * 180.0 / M_PI);
       });
     }
     if (!world_.goal_yaw_range) return;
@@ -771,10 +798,11 @@ class Verifier {
     const double yaw = GoalSpec::yawOn(object_pose_.linear(), surface_rotation);
     if (goal.yawAllowed(yaw)) return;
     const double lo = world_.goal_yaw_range->x(), hi = world_.goal_yaw_range->y();
-    const double off = std::min(std::abs(std::remainder(yaw - lo, 2 * M_PI)), std::abs(std::remainder(yaw - hi, 2 * M_PI)));
+    const double off =
+        std::min(std::abs(std::remainder(yaw - lo, 2 * M_PI)), std::abs(std::remainder(yaw - hi, 2 * M_PI)));
     rec_.add(ViolationKind::kGoal, "goal yaw", k, off, [&] {
-      return format("the cube's final yaw on %s is %.3f rad, %.1f degrees outside the goal's range [%.3f, %.3f]", surface.name.c_str(), yaw,
-                    off * 180.0 / M_PI, lo, hi);
+      return format("the cube's final yaw on %s is %.3f rad, %.1f degrees outside the goal's range [%.3f, %.3f]",
+                    surface.name.c_str(), yaw, off * 180.0 / M_PI, lo, hi);
     });
   }
 
@@ -788,7 +816,7 @@ class Verifier {
   Report report_;
   std::vector<RobotState> robots_;
   std::vector<ModeInfo> modes_;
-  geometry::World bodies_;  // the collision bodies of the stored world
+  geometry::World bodies_;                         // the collision bodies of the stored world
   std::optional<geometry::CollisionScene> scene_;  // made at the first sample
   std::vector<geometry::PairDistance> distances_;
   std::vector<geometry::BodyPair> mode_excluded_;
@@ -841,7 +869,8 @@ Report verifyResult(const ResultFile& file, const Options& options) { return Ver
 const Violation* firstViolation(const Report& report) {
   const Violation* first = nullptr;
   for (const Violation& v : report.violations)
-    if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample))) first = &v;
+    if (first == nullptr || (v.first_sample >= 0 && (first->first_sample < 0 || v.first_sample < first->first_sample)))
+      first = &v;
   return first;
 }
 
@@ -857,21 +886,22 @@ std::string verdictLine(const Report& report) {
 
 std::string formatReport(const Report& report, std::size_t max_per_kind) {
   std::ostringstream out;
-  out << format("checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu narrow-phase shape pairs) in %.3f s\n",
-                report.samples, report.joints, report.bodies, report.checked_pairs, report.distance_evaluations,
-                report.seconds);
+  out << format(
+      "checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu narrow-phase shape pairs) in %.3f s\n",
+      report.samples, report.joints, report.bodies, report.checked_pairs, report.distance_evaluations, report.seconds);
   if (report.min_distance < 1e299)
-    out << format("closest approach: %.1f mm (%s at t=%.3f s)\n", report.min_distance * 1e3, report.min_distance_pair.c_str(),
-                  report.min_distance_t);
+    out << format("closest approach: %.1f mm (%s at t=%.3f s)\n", report.min_distance * 1e3,
+                  report.min_distance_pair.c_str(), report.min_distance_t);
   for (const RobotTorques& r : report.torques) {
     if (!r.computed) {
       out << format("torques of %s: not checked, %s\n", r.robot.c_str(), r.reason.c_str());
       continue;
     }
-    const auto peak = std::max_element(r.joints.begin(), r.joints.end(), [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
+    const auto peak = std::max_element(r.joints.begin(), r.joints.end(),
+                                       [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
     if (peak != r.joints.end())
-      out << format("largest torque of %s: %.2f of its limit (%s, %.1f of %.1f N m at t=%.3f s)\n", r.robot.c_str(), peak->ratio,
-                    peak->joint.c_str(), peak->torque, peak->limit, peak->t);
+      out << format("largest torque of %s: %.2f of its limit (%s, %.1f of %.1f N m at t=%.3f s)\n", r.robot.c_str(),
+                    peak->ratio, peak->joint.c_str(), peak->torque, peak->limit, peak->t);
   }
   if (report.ok()) {
     out << "OK: no violations\n";

@@ -38,7 +38,8 @@ void appendField(std::string& out, const std::string& field) {
 std::string trajectoryCsv(const ResultFile& result) {
   const TrajectoryData& trajectory = result.trajectory;
   if (trajectory.size() == 0)  // a header alone would read as an empty plan
-    throw InputError(Diagnostic{"/trajectory", 0, 0, "", "the result holds no trajectory to export (status " + result.result.status + ")"});
+    throw InputError(Diagnostic{"/trajectory", 0, 0, "",
+                                "the result holds no trajectory to export (status " + result.result.status + ")"});
   std::string out = "t";
   for (const std::string& joint : trajectory.joint_names) {
     out += ',';

@@ -12,7 +12,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kGlbMagic = 0x46546C67;   // "glTF"
 constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
 constexpr int kFloat = 5126, kUnsignedInt = 5125;
@@ -94,7 +94,8 @@ void appendChunk(std::string& out, std::uint32_t type, std::string data, char pa
 std::string gltfBinary(const AnimatedScene& scene, const std::string& generator) {
   BufferBuilder buffer;
   json nodes = json::array(), meshes = json::array(), materials = json::array();
-  json root = {{"name", "world (z up)"}, {"rotation", {-0.70710678118654752, 0.0, 0.0, 0.70710678118654752}},
+  json root = {{"name", "world (z up)"},
+               {"rotation", {-0.70710678118654752, 0.0, 0.0, 0.70710678118654752}},
                {"children", json::array()}};
   nodes.push_back(root);
   std::vector<std::pair<int, int>> animated;  // (node, track)
@@ -104,19 +105,23 @@ std::string gltfBinary(const AnimatedScene& scene, const std::string& generator)
     const int normal = buffer.add(flat(vertexNormals(body.mesh)), 3, kFloat, kArrayBuffer);
     const int color = buffer.add(flat(body.mesh.colors), 3, kFloat, kArrayBuffer);
     const int indices = buffer.add(body.mesh.indices, 1, kUnsignedInt, kElementArrayBuffer);
-    json material = {{"name", body.name},
-                     {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, body.opacity}}, {"metallicFactor", 0.0},
-                                               {"roughnessFactor", 0.8}}},
-                     {"doubleSided", true}};
+    json material = {
+        {"name", body.name},
+        {"pbrMetallicRoughness",
+         {{"baseColorFactor", {1.0, 1.0, 1.0, body.opacity}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}},
+        {"doubleSided", true}};
     if (body.opacity < 1.0f) material["alphaMode"] = "BLEND";
     materials.push_back(material);
     meshes.push_back({{"name", body.name},
-                      {"primitives", {{{"attributes", {{"POSITION", position}, {"NORMAL", normal}, {"COLOR_0", color}}},
-                                       {"indices", indices},
-                                       {"material", materials.size() - 1},
-                                       {"mode", kTriangles}}}}});
+                      {"primitives",
+                       {{{"attributes", {{"POSITION", position}, {"NORMAL", normal}, {"COLOR_0", color}}},
+                         {"indices", indices},
+                         {"material", materials.size() - 1},
+                         {"mode", kTriangles}}}}});
     const Pose& pose = body.track >= 0 ? scene.tracks[static_cast<std::size_t>(body.track)].front() : body.pose;
-    nodes.push_back({{"name", body.name}, {"mesh", meshes.size() - 1}, {"translation", translation(pose)},
+    nodes.push_back({{"name", body.name},
+                     {"mesh", meshes.size() - 1},
+                     {"translation", translation(pose)},
                      {"rotation", rotationXyzw(pose)}});
     nodes[0]["children"].push_back(nodes.size() - 1);
     if (body.track >= 0) animated.emplace_back(static_cast<int>(nodes.size()) - 1, body.track);
@@ -141,9 +146,11 @@ std::string gltfBinary(const AnimatedScene& scene, const std::string& generator)
         for (const float v : translation(pose)) translations.push_back(v);
         for (const float v : rotationXyzw(pose)) rotations.push_back(v);
       }
-      samplers.push_back({{"input", input}, {"output", buffer.add(translations, 3, kFloat, 0)}, {"interpolation", "LINEAR"}});
+      samplers.push_back(
+          {{"input", input}, {"output", buffer.add(translations, 3, kFloat, 0)}, {"interpolation", "LINEAR"}});
       channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", "translation"}}}});
-      samplers.push_back({{"input", input}, {"output", buffer.add(rotations, 4, kFloat, 0)}, {"interpolation", "LINEAR"}});
+      samplers.push_back(
+          {{"input", input}, {"output", buffer.add(rotations, 4, kFloat, 0)}, {"interpolation", "LINEAR"}});
       channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", "rotation"}}}});
     }
     gltf["animations"] = {{{"name", "plan"}, {"samplers", samplers}, {"channels", channels}}};

@@ -35,7 +35,8 @@ std::string yamlName(const std::string& text) {
 }
 
 std::string modeName(const ResultFile& r, std::int32_t m) {
-  return m >= 0 && static_cast<std::size_t>(m) < r.modes.name.size() ? r.modes.name[static_cast<std::size_t>(m)] : "#" + std::to_string(m);
+  return m >= 0 && static_cast<std::size_t>(m) < r.modes.name.size() ? r.modes.name[static_cast<std::size_t>(m)]
+                                                                     : "#" + std::to_string(m);
 }
 
 // The robot holding the object in a mode ("" on a surface): grasp modes' supports are robots.
@@ -75,7 +76,8 @@ ResampledJoints resampleJoints(const TrajectoryData& tr, double rate) {
     if (n == 1 || t >= end) {  // the last sample: at rest where the plan ends
       out.q.row(i) = tr.q.row(n - 1);
       out.qd.row(i) = tr.qd.row(n - 1);
-      if (n > 1 && tr.t[n - 1] > tr.t[n - 2]) out.qdd.row(i) = (tr.qd.row(n - 1) - tr.qd.row(n - 2)) / (tr.t[n - 1] - tr.t[n - 2]);
+      if (n > 1 && tr.t[n - 1] > tr.t[n - 2])
+        out.qdd.row(i) = (tr.qd.row(n - 1) - tr.qd.row(n - 2)) / (tr.t[n - 1] - tr.t[n - 2]);
       continue;
     }
     const double dt = tr.t[k + 1] - tr.t[k], tau = t - tr.t[k];
@@ -95,8 +97,10 @@ std::vector<GripperEvent> gripperEvents(const ResultFile& r) {
     const std::string before = holderOf(r, tr.mode[k - 1]), after = holderOf(r, tr.mode[k]);
     const double t = tr.t[static_cast<Eigen::Index>(k)];
     // In a hand-over the taker grasps first: the two events at the same time, grasp listed first.
-    if (!after.empty() && after != before) events.push_back({t, after, "grasp", modeName(r, tr.mode[k - 1]), modeName(r, tr.mode[k])});
-    if (!before.empty() && before != after) events.push_back({t, before, "release", modeName(r, tr.mode[k - 1]), modeName(r, tr.mode[k])});
+    if (!after.empty() && after != before)
+      events.push_back({t, after, "grasp", modeName(r, tr.mode[k - 1]), modeName(r, tr.mode[k])});
+    if (!before.empty() && before != after)
+      events.push_back({t, before, "release", modeName(r, tr.mode[k - 1]), modeName(r, tr.mode[k])});
   }
   return events;
 }
@@ -104,7 +108,8 @@ std::vector<GripperEvent> gripperEvents(const ResultFile& r) {
 std::vector<std::pair<std::string, std::string>> jointTrajectoryFiles(const ResultFile& r, double rate) {
   const TrajectoryData& tr = r.trajectory;
   if (tr.size() == 0)
-    throw InputError(Diagnostic{"/trajectory", 0, 0, "", "the result holds no trajectory to export (status " + r.result.status + ")"});
+    throw InputError(Diagnostic{"/trajectory", 0, 0, "",
+                                "the result holds no trajectory to export (status " + r.result.status + ")"});
   const ResampledJoints s = resampleJoints(tr, rate);
   std::vector<std::pair<std::string, std::string>> files;
   for (const RobotWorldData& robot : r.world.robots) {
@@ -133,8 +138,9 @@ std::vector<std::pair<std::string, std::string>> jointTrajectoryFiles(const Resu
       auto sec = static_cast<long long>(std::floor(t));
       auto nanosec = static_cast<long long>(std::llround((t - static_cast<double>(sec)) * 1e9));
       if (nanosec >= 1000000000) ++sec, nanosec -= 1000000000;
-      yaml += "  - positions: " + list(row(s.q, i)) + "\n    velocities: " + list(row(s.qd, i)) + "\n    accelerations: " +
-              list(row(s.qdd, i)) + "\n    time_from_start: {sec: " + std::to_string(sec) + ", nanosec: " + std::to_string(nanosec) + "}\n";
+      yaml += "  - positions: " + list(row(s.q, i)) + "\n    velocities: " + list(row(s.qd, i)) +
+              "\n    accelerations: " + list(row(s.qdd, i)) + "\n    time_from_start: {sec: " + std::to_string(sec) +
+              ", nanosec: " + std::to_string(nanosec) + "}\n";
       csv += number(t);
       for (const Eigen::MatrixXd* m : {&s.q, &s.qd, &s.qdd})
         for (const Eigen::Index c : columns) csv += "," + number((*m)(i, c));
@@ -143,13 +149,14 @@ std::vector<std::pair<std::string, std::string>> jointTrajectoryFiles(const Resu
     files.emplace_back(robot.name + ".yaml", yaml);
     files.emplace_back(robot.name + ".csv", csv);
   }
-  std::string yaml = "# When a gripper grasps or releases the object (dcgplan export --joint-trajectory); t from the start\nevents:\n";
+  std::string yaml =
+      "# When a gripper grasps or releases the object (dcgplan export --joint-trajectory); t from the start\nevents:\n";
   std::string csv = "t,robot,event,from_mode,to_mode\n";
   const double t0 = tr.t[0];
   const std::vector<GripperEvent> events = gripperEvents(r);
   for (const GripperEvent& e : events) {
-    yaml += "  - {t: " + number(e.t - t0) + ", robot: " + yamlName(e.robot) + ", event: " + e.event + ", from_mode: \"" + e.from_mode +
-            "\", to_mode: \"" + e.to_mode + "\"}\n";
+    yaml += "  - {t: " + number(e.t - t0) + ", robot: " + yamlName(e.robot) + ", event: " + e.event +
+            ", from_mode: \"" + e.from_mode + "\", to_mode: \"" + e.to_mode + "\"}\n";
     csv += number(e.t - t0) + "," + e.robot + "," + e.event + "," + e.from_mode + "," + e.to_mode + "\n";
   }
   if (events.empty()) yaml = yaml.substr(0, yaml.size() - 1) + " []\n";

@@ -53,16 +53,12 @@ json bodyJson(const Body& body) {
   std::vector<std::uint8_t> colors;
   for (const Eigen::Vector3f& p : body.mesh.positions) positions.insert(positions.end(), {p.x(), p.y(), p.z()});
   for (const Eigen::Vector3f& c : body.mesh.colors) {
-    for (int k = 0; k < 3; ++k) colors.push_back(static_cast<std::uint8_t>(std::lround(std::clamp(c[k], 0.0f, 1.0f) * 255.0f)));
+    for (int k = 0; k < 3; ++k)
+      colors.push_back(static_cast<std::uint8_t>(std::lround(std::clamp(c[k], 0.0f, 1.0f) * 255.0f)));
   }
-  return {{"name", body.name},
-          {"kind", bodyKindName(body.kind)},
-          {"opacity", body.opacity},
-          {"track", body.track},
-          {"pose", poseJson(body.pose)},
-          {"positions", base64Of(positions)},
-          {"colors", base64Of(colors)},
-          {"indices", base64Of(body.mesh.indices)}};
+  return {{"name", body.name},          {"kind", bodyKindName(body.kind)},       {"opacity", body.opacity},
+          {"track", body.track},        {"pose", poseJson(body.pose)},           {"positions", base64Of(positions)},
+          {"colors", base64Of(colors)}, {"indices", base64Of(body.mesh.indices)}};
 }
 
 // Contiguous runs of one mode in the trajectory, each until the next run starts.
@@ -73,7 +69,8 @@ json modeSegments(const TrajectoryData& trajectory) {
   for (std::size_t k = 1; k <= n; ++k) {
     if (k < n && trajectory.mode[k] == trajectory.mode[start]) continue;
     const double t_end = trajectory.t[static_cast<Eigen::Index>(k < n ? k : n - 1)];
-    segments.push_back({{"mode", trajectory.mode[start]}, {"t0", trajectory.t[static_cast<Eigen::Index>(start)]}, {"t1", t_end}});
+    segments.push_back(
+        {{"mode", trajectory.mode[start]}, {"t0", trajectory.t[static_cast<Eigen::Index>(start)]}, {"t1", t_end}});
     start = k;
   }
   return segments;
@@ -136,12 +133,13 @@ json closestJson(const ResultFile& result, const AnimatedScene& scene) {
     const std::int32_t mode = k < closest.mode.size() ? closest.mode[k] : -1;
     const bool known = mode >= 0 && static_cast<std::size_t>(mode) < result.modes.name.size();
     const double cost = row < closest.cost_to_go.size() ? closest.cost_to_go[row] : std::nan("");
-    nodes.push_back({{"mode", mode},
-                     {"mode_name", known ? result.modes.name[static_cast<std::size_t>(mode)] : "mode " + std::to_string(mode)},
-                     {"mode_label", known ? modeLabel(result, static_cast<std::size_t>(mode)) : "mode " + std::to_string(mode)},
-                     {"t", numberOrNull(closest.t[row])},
-                     {"cost_to_go", numberOrNull(cost)},
-                     {"object_pose", poseJson(scene.node_poses[k].back())}});
+    nodes.push_back(
+        {{"mode", mode},
+         {"mode_name", known ? result.modes.name[static_cast<std::size_t>(mode)] : "mode " + std::to_string(mode)},
+         {"mode_label", known ? modeLabel(result, static_cast<std::size_t>(mode)) : "mode " + std::to_string(mode)},
+         {"t", numberOrNull(closest.t[row])},
+         {"cost_to_go", numberOrNull(cost)},
+         {"object_pose", poseJson(scene.node_poses[k].back())}});
   }
   std::vector<float> poses;  // [node][track][7]
   for (const std::vector<Pose>& node : scene.node_poses) {
@@ -196,7 +194,9 @@ json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOp
   data["bodies"] = bodies;
   json belts = json::array();
   for (const MovingSurface& s : scene.moving_surfaces) {
-    belts.push_back({{"name", s.name}, {"pose", poseJson(s.pose)}, {"extent", {s.extent.x(), s.extent.y()}},
+    belts.push_back({{"name", s.name},
+                     {"pose", poseJson(s.pose)},
+                     {"extent", {s.extent.x(), s.extent.y()}},
                      {"velocity", {s.velocity.x(), s.velocity.y(), s.velocity.z()}}});
   }
   data["moving_surfaces"] = belts;
@@ -208,7 +208,8 @@ json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOp
     const RobotWorldData& robot = result.world.robots[r];
     const Eigen::Vector3d base = fromPoseVector(robot.base_pose).translation();
     const Eigen::Vector3f color = robotColor(r);
-    robots.push_back({{"name", robot.name}, {"base", {base.x(), base.y(), base.z()}}, {"color", {color.x(), color.y(), color.z()}}});
+    robots.push_back(
+        {{"name", robot.name}, {"base", {base.x(), base.y(), base.z()}}, {"color", {color.x(), color.y(), color.z()}}});
   }
   data["robots"] = robots;
   json surfaces = json::array();
@@ -230,7 +231,8 @@ json pageData(const ResultFile& result, const AnimatedScene& scene, const PageOp
     for (Eigen::Index k = 0; k < result.tree->object_pose.rows(); ++k) {
       for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(result.tree->object_pose(k, c)));
     }
-    data["tree"] = {{"count", result.tree->mode.size()}, {"positions", base64Of(positions)}, {"mode", base64Of(result.tree->mode)}};
+    data["tree"] = {
+        {"count", result.tree->mode.size()}, {"positions", base64Of(positions)}, {"mode", base64Of(result.tree->mode)}};
   } else {
     data["tree"] = nullptr;
   }
@@ -319,14 +321,16 @@ ThreeJs loadThreeJs(const fs::path& folder) {
   for (const fs::path& file : {library, controls}) {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec))
-      throw MissingDependency(file.string() + " not found: the viewer page embeds three.js from Debian's package libjs-three "
+      throw MissingDependency(file.string() +
+                              " not found: the viewer page embeds three.js from Debian's package libjs-three "
                               "(apt-get install libjs-three), or set DCGPLAN_THREE_DIR to a folder with three.min.js "
                               "and examples/js/controls/OrbitControls.js");
   }
   return ThreeJs{readWholeFile(library), readWholeFile(controls)};
 }
 
-std::string viewerPage(const ResultFile& result, const AnimatedScene& scene, const ThreeJs& three, const PageOptions& options) {
+std::string viewerPage(const ResultFile& result, const AnimatedScene& scene, const ThreeJs& three,
+                       const PageOptions& options) {
   const json data = pageData(result, scene, options);
   return fillTemplate(kViewerTemplate, {{"TITLE", htmlEscaped(data["title"].get<std::string>())},
                                         {"THREE_JS", codeScriptSafe(three.library)},

@@ -14,8 +14,9 @@ std::string resultPage(ResultFile result, const PageOptions& page, double frame_
   return viewerPage(result, scene, three, page);
 }
 
-std::vector<std::pair<std::filesystem::path, std::string>> exportFiles(const ResultFile& result, const ExportTargets& targets,
-                                                                        const std::string& generator) {
+std::vector<std::pair<std::filesystem::path, std::string>> exportFiles(const ResultFile& result,
+                                                                       const ExportTargets& targets,
+                                                                       const std::string& generator) {
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (!targets.gltf.empty()) {
     SceneOptions options;
@@ -24,16 +25,19 @@ std::vector<std::pair<std::filesystem::path, std::string>> exportFiles(const Res
   }
   if (!targets.csv.empty()) files.emplace_back(targets.csv, trajectoryCsv(result));
   if (!targets.joint_trajectory.empty())
-    for (auto& [name, text] : jointTrajectoryFiles(result, targets.rate)) files.emplace_back(targets.joint_trajectory / name, std::move(text));
+    for (auto& [name, text] : jointTrajectoryFiles(result, targets.rate))
+      files.emplace_back(targets.joint_trajectory / name, std::move(text));
   return files;
 }
 
-void writeExportFiles(const std::vector<std::pair<std::filesystem::path, std::string>>& files, const ExportTargets& targets) {
+void writeExportFiles(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
+                      const ExportTargets& targets) {
   if (!targets.joint_trajectory.empty()) {
     std::error_code ec;  // the folder only once everything is made
     std::filesystem::create_directories(targets.joint_trajectory, ec);
     if (!std::filesystem::is_directory(targets.joint_trajectory))
-      throw InputError(Diagnostic{targets.joint_trajectory.string(), 0, 0, "", "--joint-trajectory: not a folder, and it cannot be made one"});
+      throw InputError(Diagnostic{targets.joint_trajectory.string(), 0, 0, "",
+                                  "--joint-trajectory: not a folder, and it cannot be made one"});
   }
   for (const auto& [path, content] : files) writeFileAtomically(path, content);
 }

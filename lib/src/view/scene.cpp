@@ -28,7 +28,8 @@ const Color kSurfaceColor(0.62f, 0.55f, 0.45f);
 const Color kMovingSurfaceColor(0.25f, 0.25f, 0.28f);
 const Color kObstacleColor(0.55f, 0.62f, 0.70f);
 const Color kGoalColor(0.15f, 0.75f, 0.30f);
-const Color kRobotColors[] = {{0.95f, 0.60f, 0.15f}, {0.20f, 0.45f, 0.90f}, {0.60f, 0.35f, 0.80f}, {0.30f, 0.70f, 0.70f}};
+const Color kRobotColors[] = {
+    {0.95f, 0.60f, 0.15f}, {0.20f, 0.45f, 0.90f}, {0.60f, 0.35f, 0.80f}, {0.30f, 0.70f, 0.70f}};
 constexpr float kGoalOpacity = 0.3f;
 constexpr int kRoundSegments = 24;  // around a cylinder or a sphere
 
@@ -80,8 +81,10 @@ Mesh cylinderMesh(double radius, double length, const Color& color) {
     }
     for (std::uint32_t k = 0; k < kRoundSegments; ++k) {
       const std::uint32_t a = centre + 1 + k, b = centre + 1 + (k + 1) % kRoundSegments;
-      if (cap == 0) mesh.indices.insert(mesh.indices.end(), {centre, a, b});
-      else mesh.indices.insert(mesh.indices.end(), {centre, b, a});
+      if (cap == 0)
+        mesh.indices.insert(mesh.indices.end(), {centre, a, b});
+      else
+        mesh.indices.insert(mesh.indices.end(), {centre, b, a});
     }
   }
   const auto side = static_cast<std::uint32_t>(mesh.positions.size());  // side: its own ring pairs
@@ -104,7 +107,8 @@ Mesh sphereMesh(double radius, const Color& color) {
     const double polar = std::numbers::pi * i / rings;
     for (int k = 0; k <= kRoundSegments; ++k) {
       const double a = 2 * std::numbers::pi * k / kRoundSegments;
-      addVertex(mesh, radius * Eigen::Vector3d(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar)),
+      addVertex(mesh,
+                radius * Eigen::Vector3d(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar)),
                 color);
     }
   }
@@ -119,7 +123,8 @@ Mesh sphereMesh(double radius, const Color& color) {
 
 // A mesh file's triangles, scaled; its materials' colours unless the URDF gives one.
 Mesh fileMesh(const kinematics::Mesh& m, const std::optional<Color>& urdf_color, const std::string& where) {
-  if (m.path.empty()) fail(where, "cannot resolve visual mesh '" + m.uri + "' (set ROS_PACKAGE_PATH to the folder of its package)");
+  if (m.path.empty())
+    fail(where, "cannot resolve visual mesh '" + m.uri + "' (set ROS_PACKAGE_PATH to the folder of its package)");
   const geometry::TriangleMesh file = geometry::readTriangleMesh(m.path.string());
   // Vertices that differ only in what a viewer does not use (normals, texture coordinates) become
   // one: a COLLADA arm link has several times fewer distinct positions than vertices.
@@ -182,8 +187,9 @@ kinematics::KinematicModel storedModel(const RobotWorldData& rw) {
   for (std::size_t i = 0; i < rw.locked_joints.size() && static_cast<Eigen::Index>(i) < rw.locked_values.size(); ++i)
     options.locked_joints[rw.locked_joints[i]] = rw.locked_values[static_cast<Eigen::Index>(i)];
   const std::filesystem::path urdf_path(rw.urdf_path);
-  return kinematics::KinematicModel::fromUrdfString(rw.urdf, urdf_path.parent_path(), options,
-                                                    rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
+  return kinematics::KinematicModel::fromUrdfString(
+      rw.urdf, urdf_path.parent_path(), options,
+      rw.urdf_path.empty() ? "/world/robots/" + rw.name + "/urdf" : rw.urdf_path);
 }
 
 Pose poseOf(const Eigen::Matrix<double, 7, 1>& v) { return fromPoseVector(v); }
@@ -242,7 +248,8 @@ std::vector<Eigen::Index> frameSamples(const Eigen::VectorXd& t, double frame_ra
 AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) {
   const TrajectoryData& trajectory = result.trajectory;
   const WorldData& world = result.world;
-  if (trajectory.size() == 0) fail("/trajectory", "the result holds no trajectory to show (status " + result.result.status + ")");
+  if (trajectory.size() == 0)
+    fail("/trajectory", "the result holds no trajectory to show (status " + result.result.status + ")");
   AnimatedScene scene;
   scene.frame_samples = frameSamples(trajectory.t, options.frame_rate);
   for (const Eigen::Index row : scene.frame_samples) scene.frame_times.push_back(trajectory.t[row]);
@@ -252,10 +259,11 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
   if (closest) {
     const auto nodes = static_cast<Eigen::Index>(closest->t.size());
     if (closest->q.rows() != nodes || closest->q.cols() != trajectory.q.cols())
-      fail("/closest/q", "is " + std::to_string(closest->q.rows()) + " x " + std::to_string(closest->q.cols()) + ", not " +
-                             std::to_string(nodes) + " x " + std::to_string(trajectory.q.cols()));
+      fail("/closest/q", "is " + std::to_string(closest->q.rows()) + " x " + std::to_string(closest->q.cols()) +
+                             ", not " + std::to_string(nodes) + " x " + std::to_string(trajectory.q.cols()));
     if (closest->object_pose.rows() != nodes || closest->object_pose.cols() != 7)
-      fail("/closest/object_pose", "has " + std::to_string(closest->object_pose.rows()) + " rows for " + std::to_string(nodes) + " nodes");
+      fail("/closest/object_pose",
+           "has " + std::to_string(closest->object_pose.rows()) + " rows for " + std::to_string(nodes) + " nodes");
     scene.node_poses.resize(static_cast<std::size_t>(nodes));
   }
 
@@ -272,7 +280,11 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
     const Color color = robotColor(r);
     std::vector<int> link_track(static_cast<std::size_t>(model.numLinks()), -1);
     for (int l = 0; l < model.numLinks(); ++l) {
-      Body body{rw.name + "/" + model.link(l).name, BodyKind::kLink, linkMesh(model.link(l), color, where), 1.0f, -1,
+      Body body{rw.name + "/" + model.link(l).name,
+                BodyKind::kLink,
+                linkMesh(model.link(l), color, where),
+                1.0f,
+                -1,
                 Pose::Identity()};
       if (body.mesh.positions.empty()) continue;  // nothing to draw (a frame-only link)
       body.track = static_cast<int>(scene.tracks.size());
@@ -292,17 +304,23 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
       const Eigen::VectorXd q = closest->q.row(static_cast<Eigen::Index>(k)).segment(offset, model.nq()).transpose();
       kinematics::forwardKinematics(model, data, q, base);
       for (int l = 0; l < model.numLinks(); ++l) {
-        if (link_track[static_cast<std::size_t>(l)] >= 0) scene.node_poses[k].push_back(data.link_pose[static_cast<std::size_t>(l)]);
+        if (link_track[static_cast<std::size_t>(l)] >= 0)
+          scene.node_poses[k].push_back(data.link_pose[static_cast<std::size_t>(l)]);
       }
     }
     offset += model.nq();
   }
   if (offset != trajectory.q.cols())
-    fail("/trajectory/q", "has " + std::to_string(trajectory.q.cols()) + " columns, the robots have " + std::to_string(offset) + " joints");
+    fail("/trajectory/q", "has " + std::to_string(trajectory.q.cols()) + " columns, the robots have " +
+                              std::to_string(offset) + " joints");
 
   // The object.
-  Body object{world.object_name, BodyKind::kObject, boxMesh(world.object_size, kObjectColor), 1.0f,
-              static_cast<int>(scene.tracks.size()), Pose::Identity()};
+  Body object{world.object_name,
+              BodyKind::kObject,
+              boxMesh(world.object_size, kObjectColor),
+              1.0f,
+              static_cast<int>(scene.tracks.size()),
+              Pose::Identity()};
   scene.tracks.emplace_back(frames);
   for (std::size_t f = 0; f < frames; ++f)
     scene.tracks.back()[f] = poseOf(trajectory.object_pose.row(scene.frame_samples[f]).transpose());
@@ -326,11 +344,13 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
     if (o.shape == "box") {
       mesh = boxMesh(o.size, kObstacleColor);
     } else {
-      for (Eigen::Index v = 0; v < o.vertices.rows(); ++v) addVertex(mesh, o.vertices.row(v).transpose(), kObstacleColor);
+      for (Eigen::Index v = 0; v < o.vertices.rows(); ++v)
+        addVertex(mesh, o.vertices.row(v).transpose(), kObstacleColor);
       for (Eigen::Index k = 0; k < o.faces.rows(); ++k) {
         for (int c = 0; c < 3; ++c) {
           if (o.faces(k, c) < 0 || o.faces(k, c) >= o.vertices.rows())
-            fail("/world/obstacles/" + o.name + "/faces", "vertex index " + std::to_string(o.faces(k, c)) + " out of range");
+            fail("/world/obstacles/" + o.name + "/faces",
+                 "vertex index " + std::to_string(o.faces(k, c)) + " out of range");
           mesh.indices.push_back(static_cast<std::uint32_t>(o.faces(k, c)));
         }
       }
@@ -354,7 +374,8 @@ TrajectoryData startTrajectory(const ResultFile& result) {
   trajectory.q = Eigen::MatrixXd::Zero(1, joints);
   Eigen::Index offset = 0;
   for (const RobotWorldData& robot : world.robots) {
-    if (offset + robot.start.size() > joints) fail("/world/robots/" + robot.name, "start has more values than the robot has joints");
+    if (offset + robot.start.size() > joints)
+      fail("/world/robots/" + robot.name, "start has more values than the robot has joints");
     trajectory.q.block(0, offset, 1, robot.start.size()) = robot.start.transpose();
     offset += robot.start.size();
   }

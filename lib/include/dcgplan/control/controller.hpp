@@ -47,7 +47,9 @@ struct Controller {
   // The mode the controller ends in when it starts in `from_mode` (a random motion stays in it).
   int endMode(int from_mode) const { return isRandom() ? from_mode : targetMode(); }
   // Whether an outcome leaves a state to go on from: a random motion cut at its duration does too.
-  bool leavesState(Outcome outcome) const { return producesState(outcome) || (isRandom() && outcome == Outcome::kTimeout); }
+  bool leavesState(Outcome outcome) const {
+    return producesState(outcome) || (isRandom() && outcome == Outcome::kTimeout);
+  }
 };
 
 struct SimulationStatistics {

@@ -17,9 +17,9 @@ namespace dcgplan::control {
 // Where a gripper holds the box with its palm on a face of one cube axis and the fingers closing
 // along another.
 struct GraspFit {
-  bool fits = false;        // the box fits between the fingers with clearance
-  double offset = 0.0;      // m: tool origin from the cube centre, along the palm face's outward normal
-  double pre_grasp = 0.0;   // m: the pre-grasp pose lies this far farther out along that normal
+  bool fits = false;       // the box fits between the fingers with clearance
+  double offset = 0.0;     // m: tool origin from the cube centre, along the palm face's outward normal
+  double pre_grasp = 0.0;  // m: the pre-grasp pose lies this far farther out along that normal
   // Moving fingers: how far they close, from open (0) towards their closed end (1), until they
   // touch the box's side faces at this fit.
   double closing = 0.0;
@@ -43,9 +43,12 @@ class GripperGrasps {
   // `gripper`: the shapes of the gripper's bodies with their poses in the tool frame (moving
   // fingers open). `fingers`, for moving fingers: where they are as they close; a fit then needs
   // them to touch the box before their closed end (GraspFit::closing).
-  GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size, const FingersAt& fingers = {});
+  GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size,
+                const FingersAt& fingers = {});
 
-  const GraspFit& fit(int palm_axis, int closing_axis) const { return fits_[static_cast<std::size_t>(3 * palm_axis + closing_axis)]; }
+  const GraspFit& fit(int palm_axis, int closing_axis) const {
+    return fits_[static_cast<std::size_t>(3 * palm_axis + closing_axis)];
+  }
   // The tool-frame axis along which the fingers close: x or y, whichever separates the fingertips
   // (our arm closes along x, the Panda's hand along y).
   const Eigen::Vector3d& closingDirection() const { return closing_direction_; }
@@ -62,10 +65,10 @@ class GripperGrasps {
 };
 
 // Clearances of the grasp geometry (m).
-inline constexpr double kGraspSideClearance = 0.003;  // box to fingers and palm while held
+inline constexpr double kGraspSideClearance = 0.003;       // box to fingers and palm while held
 inline constexpr double kFingerContactTolerance = 0.0005;  // moving fingers closed this near the box touch it
-inline constexpr double kGraspTipClearance = 0.005;   // fingertips above the face opposite the palm
-inline constexpr double kMinFingerOverlap = 0.02;     // fingers along the side faces (at most half the edge)
+inline constexpr double kGraspTipClearance = 0.005;        // fingertips above the face opposite the palm
+inline constexpr double kMinFingerOverlap = 0.02;          // fingers along the side faces (at most half the edge)
 
 // A grasp chosen for a palm on a face: the tool frame in the object frame, the cube axis the
 // fingers close along, and where the tool sits.

@@ -26,7 +26,9 @@ class HoldGraph {
   // The index of a resting state (surface index, resting face) or a held one (robot, palm face,
   // closing axis).
   int resting(int surface, int face) const { return surface * 6 + face; }
-  int held(int robot, int palm_face, int closing_axis) const { return held_offset_ + (robot * 6 + palm_face) * 3 + closing_axis; }
+  int held(int robot, int palm_face, int closing_axis) const {
+    return held_offset_ + (robot * 6 + palm_face) * 3 + closing_axis;
+  }
   int size() const { return static_cast<int>(into_.size()); }
 
   // Fewest switches from every state to one of `targets` (-1: never).

@@ -69,6 +69,8 @@ enum class Outcome : std::uint8_t {
 };
 inline constexpr int kNumOutcomes = 12;
 const char* outcomeName(Outcome outcome);  // "converged", "stalled", ..., snake_case
-inline bool producesState(Outcome o) { return o == Outcome::kConverged || o == Outcome::kStalled || o == Outcome::kSwitched; }
+inline bool producesState(Outcome o) {
+  return o == Outcome::kConverged || o == Outcome::kStalled || o == Outcome::kSwitched;
+}
 
 }  // namespace dcgplan::control

@@ -26,9 +26,9 @@ struct RobotSystem {
   int offset = 0;  // first index of this robot's joints in the stacked joint vector
   int nq = 0;
   geometry::RobotBodies bodies;
-  std::vector<geometry::BodyId> gripper;  // bodies rigidly attached to the tool link
+  std::vector<geometry::BodyId> gripper;    // bodies rigidly attached to the tool link
   std::vector<geometry::PlacedShape> hand;  // their shapes, posed in the tool frame
-  GripperGrasps grasps;                   // how the gripper holds the scenario's box
+  GripperGrasps grasps;                     // how the gripper holds the scenario's box
   // Moving fingers (robots[i].gripper), else all empty: their coordinates in the stacked joint
   // vector, the bodies they move, their opening and the end they close towards (GraspFit::closing
   // says how far they get).
@@ -50,7 +50,7 @@ class System {
   const ModeGraph& graph() const { return graph_; }
   const std::vector<RobotSystem>& robots() const { return robots_; }
   const RobotSystem& robot(int index) const { return robots_.at(static_cast<std::size_t>(index)); }
-  int numJoints() const { return num_joints_; }  // J: all robots' actuated joints
+  int numJoints() const { return num_joints_; }                                // J: all robots' actuated joints
   const std::vector<std::string>& jointNames() const { return joint_names_; }  // "robot/joint"
 
   // Stacked limits (size J).
@@ -123,7 +123,8 @@ class System {
     double error = 0.0, speed = 0.0;
     bool settled() const;
   };
-  FingerOffset fingerOffset(int robot, const Eigen::VectorXd& setpoint, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  FingerOffset fingerOffset(int robot, const Eigen::VectorXd& setpoint, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& qd) const;
 
   // Fault injection for tests: the controllers stop keeping these pairs apart (no barrier rows,
   // no collision failure), while the verifier, which builds its own scene, still checks them.

@@ -2,18 +2,18 @@
 // Errors in user input (scenario files, URDFs, result files, command-line values). They are thrown
 // at the boundary, before anything runs, and printed as `FILE:LINE:COLUMN: path.to.key: message`.
 
-#include <stdexcept>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace dcgplan {
 
 struct Diagnostic {
-  std::string file;     // empty when the input is not a file
-  int line = 0;         // 1-based; 0 when unknown
-  int column = 0;       // 1-based; 0 when unknown
-  std::string key;      // dotted path of the offending key, e.g. robots[0].start; may be empty
+  std::string file;  // empty when the input is not a file
+  int line = 0;      // 1-based; 0 when unknown
+  int column = 0;    // 1-based; 0 when unknown
+  std::string key;   // dotted path of the offending key, e.g. robots[0].start; may be empty
   std::string message;
 
   // FILE:LINE:COLUMN: key: message (parts that are unknown are left out).

@@ -27,10 +27,10 @@ namespace dcgplan::crosscheck {
 
 // The checks, with the names `dcgplan verify` uses for them (kindName).
 enum class ViolationKind : std::uint8_t {
-  kStructure,                 // the file's parts do not fit together
-  kNoTrajectory,              // nothing to check
-  kTime,                      // t not finite or not strictly increasing
-  kStartState,                // the first sample is not the scenario's start
+  kStructure,     // the file's parts do not fit together
+  kNoTrajectory,  // nothing to check
+  kTime,          // t not finite or not strictly increasing
+  kStartState,    // the first sample is not the scenario's start
   kPositionLimit,
   kVelocityLimit,
   kAccelerationLimit,         // u
@@ -46,8 +46,8 @@ enum class ViolationKind : std::uint8_t {
   kPlacementExtent,
   kPlacementVelocity,
   kPlacementSpin,
-  kGraspDrift,                // the cube moved relative to the tool during a grasp
-  kGraspGeometry,             // the tool is not at the cube, or the palm not at the mode's face
+  kGraspDrift,     // the cube moved relative to the tool during a grasp
+  kGraspGeometry,  // the tool is not at the cube, or the palm not at the mode's face
   kGoal,
 };
 inline constexpr int kNumViolationKinds = static_cast<int>(ViolationKind::kGoal) + 1;
@@ -58,27 +58,27 @@ const char* kindName(ViolationKind kind);
 // The tolerances of the checks: the values of verify::Options, defined here again.
 struct Tolerances {
   static constexpr double kDegree = 3.14159265358979323846 / 180.0;
-  double limit_relative = 1e-6;             // |v| <= limit + this * max(|limit|, 1)
-  double penetration = 1e-3;                // signed distance >= -this
-  double touching = 1e-3;                   // pairs within +-this at the start are never checked
+  double limit_relative = 1e-6;  // |v| <= limit + this * max(|limit|, 1)
+  double penetration = 1e-3;     // signed distance >= -this
+  double touching = 1e-3;        // pairs within +-this at the start are never checked
   double placement_height = 5e-4;
   double placement_tilt = 0.5 * kDegree;
   double placement_extent = 1e-9;
-  double placement_velocity = 1e-3;         // m/s
-  double placement_spin = 1e-3;             // rad/s
+  double placement_velocity = 1e-3;  // m/s
+  double placement_spin = 1e-3;      // rad/s
   double grasp_position = 5e-4;
   double grasp_angle = 0.5 * kDegree;
-  double grasp_reach_margin = 2e-3;         // the tool frame within the cube grown by this
-  double grasp_alignment = 2.0 * kDegree;   // the palm's axis against the face's normal
-  double joint_continuity = 1e-5;           // rad (or m) per step
+  double grasp_reach_margin = 2e-3;          // the tool frame within the cube grown by this
+  double grasp_alignment = 2.0 * kDegree;    // the palm's axis against the face's normal
+  double joint_continuity = 1e-5;            // rad (or m) per step
   double object_position_continuity = 1e-4;  // m per step
   double object_angle_continuity = 1e-3;     // rad per step
   double release_settle_position = 5e-4;     // the step from a grasp to a placement
   double release_settle_angle = 0.5 * kDegree;
-  double start_position = 1e-6;             // joint values, the cube's position
-  double start_angle = 1e-5;                // the cube's orientation
+  double start_position = 1e-6;  // joint values, the cube's position
+  double start_angle = 1e-5;     // the cube's orientation
   double quaternion_norm = 1e-6;
-  double clearance_margin = 5e-3;           // pairs nearer than this count for the closest approach
+  double clearance_margin = 5e-3;  // pairs nearer than this count for the closest approach
 };
 
 struct Options {
@@ -90,8 +90,8 @@ struct Options {
 // Consecutive samples with the same violation of the same subject, told at the worst of them.
 struct Violation {
   ViolationKind kind = ViolationKind::kStructure;
-  std::string subject;      // "A/joint_4", "A/link_5 | obstacle/lower_wall", "object position", ...
-  long first_sample = -1;   // -1: not tied to a sample
+  std::string subject;     // "A/joint_4", "A/link_5 | obstacle/lower_wall", "object position", ...
+  long first_sample = -1;  // -1: not tied to a sample
   long last_sample = -1;
   double t_first = 0.0, t_last = 0.0;
   std::size_t samples = 0;
@@ -135,8 +135,8 @@ struct Report {
   // The same pair at the same time with the meshes themselves (FCL's BVH of the triangles): never
   // less than min_distance (a hull holds its mesh). NaN when neither body of the pair is a mesh.
   double min_distance_mesh = std::numeric_limits<double>::quiet_NaN();
-  std::vector<Violation> violations;  // grouped by kind (in kind order), in time order
-  std::vector<RobotTorques> torques;  // empty when torques are not checked
+  std::vector<Violation> violations;            // grouped by kind (in kind order), in time order
+  std::vector<RobotTorques> torques;            // empty when torques are not checked
   std::size_t counts[kNumViolationKinds] = {};  // violating samples per kind
   double seconds = 0.0;
 

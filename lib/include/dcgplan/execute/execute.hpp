@@ -28,11 +28,12 @@ namespace dcgplan::execute {
 
 // The sizes of the differences (--perturb NAME=SIZE); 0 leaves that part of the world as planned.
 struct Perturbation {
-  double cube_position = 0.0;  // m: the cube's start moved by a uniform point of a disc of this radius in its support's plane
-  double cube_yaw = 0.0;       // rad: the cube turned about its support's normal by a uniform angle in [-A, A]
-  double belt_speed = 0.0;     // every moving surface's velocity scaled by one uniform factor in [1-F, 1+F]
-  double start_q = 0.0;        // rad: each joint's start moved by a uniform value in [-A, A] (kept inside its limits)
-  double sensing = 0.0;        // m: the controllers measure a resting cube with Gaussian noise of this per axis, every step
+  double cube_position =
+      0.0;  // m: the cube's start moved by a uniform point of a disc of this radius in its support's plane
+  double cube_yaw = 0.0;    // rad: the cube turned about its support's normal by a uniform angle in [-A, A]
+  double belt_speed = 0.0;  // every moving surface's velocity scaled by one uniform factor in [1-F, 1+F]
+  double start_q = 0.0;     // rad: each joint's start moved by a uniform value in [-A, A] (kept inside its limits)
+  double sensing = 0.0;  // m: the controllers measure a resting cube with Gaussian noise of this per axis, every step
   bool operator==(const Perturbation&) const = default;
 };
 
@@ -73,16 +74,16 @@ struct Options {
   std::uint64_t seed = 1;
   Perturbation perturbation;
   Mode mode = Mode::kClosedLoop;
-  bool replan = false;              // closed loop: plan again when a controller fails
-  double replan_time_limit = 2.0;   // s, each replan's time limit (and the time the world moves on meanwhile)
-  int max_replans = 5;              // per trial
-  int threads = 0;                  // trials run in parallel; 0: one per core
+  bool replan = false;             // closed loop: plan again when a controller fails
+  double replan_time_limit = 2.0;  // s, each replan's time limit (and the time the world moves on meanwhile)
+  int max_replans = 5;             // per trial
+  int threads = 0;                 // trials run in parallel; 0: one per core
   // With sensing noise: each step the controllers' estimate of the cube moves this share of the
   // way to the new measurement (a first-order filter; 1: they see the raw measurements).
   double sensing_filter_gain = 0.05;
-  bool keep_results = false;        // keep each trial's result file in Trial::result (for --out-dir)
-  std::string plan_file;            // the executed result file's name, recorded in each trial's /result
-  std::string command_line;         // recorded in each trial's file
+  bool keep_results = false;  // keep each trial's result file in Trial::result (for --out-dir)
+  std::string plan_file;      // the executed result file's name, recorded in each trial's /result
+  std::string command_line;   // recorded in each trial's file
   // For tests: the trial's trajectory is corrupted before it is judged (a fault the verifier must
   // catch: a trial that this makes fail must not count as a success).
   std::function<void(ResultFile&)> inject_fault;
@@ -108,9 +109,9 @@ struct Summary {
   int redraws = 0;
   int replans = 0;
   int trials_replanned = 0;
-  std::map<std::string, int> failures;  // cause -> trials
+  std::map<std::string, int> failures;                               // cause -> trials
   double execution_time_median_s = 0.0, execution_time_max_s = 0.0;  // of the succeeded trials (NaN without)
-  double seconds = 0.0;  // wall time of the whole execution
+  double seconds = 0.0;                                              // wall time of the whole execution
 };
 
 struct Report {

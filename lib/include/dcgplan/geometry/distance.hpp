@@ -36,7 +36,7 @@ class ConvexShape {
 };
 
 struct SignedDistance {
-  double distance = 0.0;  // > 0 separated, < 0 penetrating (minus the penetration depth)
+  double distance = 0.0;                              // > 0 separated, < 0 penetrating (minus the penetration depth)
   Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // witness on A's surface, world frame
   Eigen::Vector3d point_b = Eigen::Vector3d::Zero();  // witness on B's surface, world frame
   // Unit normal from B towards A: moving A along it by -distance (or B against it) makes them
@@ -56,8 +56,8 @@ class DistanceSolver {
   // `normal_hint`, when given and not zero, starts GJK from that normal (from b towards a) instead
   // of the line between the centres: the last normal of a pair that moved a little is close to
   // the answer, and GJK then needs few iterations.
-  SignedDistance compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b,
-                         const Pose& pose_b, const Eigen::Vector3d* normal_hint = nullptr);
+  SignedDistance compute(const ConvexShape& a, const Pose& pose_a, const ConvexShape& b, const Pose& pose_b,
+                         const Eigen::Vector3d* normal_hint = nullptr);
 
   // True when the two shapes are proven to be more than `margin` apart: their support gap along
   // the line between their centres (a lower bound of the distance, two support points) exceeds it.

@@ -27,15 +27,15 @@
 namespace dcgplan::geometry {
 
 struct KeptApartOptions {
-  int max_coordinates = 3;       // joint coordinates on the path between the two links
-  int max_evaluations = 20000;   // distance queries per pair before giving up
+  int max_coordinates = 3;      // joint coordinates on the path between the two links
+  int max_evaluations = 20000;  // distance queries per pair before giving up
 };
 
 struct KeptApartPair {
   BodyPair pair;
   std::size_t index_a = 0, index_b = 0;  // of the two bodies in RobotBodies::bodies
-  double lower_bound = 0.0;  // proved: the pair's distance is at least this (>= the clearance)
-  int evaluations = 0;       // distance queries the proof took
+  double lower_bound = 0.0;              // proved: the pair's distance is at least this (>= the clearance)
+  int evaluations = 0;                   // distance queries the proof took
 };
 
 // The pairs of `robot`'s bodies, not excluded yet, that the joint limits of `model` keep at least

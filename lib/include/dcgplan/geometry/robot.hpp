@@ -21,7 +21,7 @@ namespace dcgplan::geometry {
 Shape shapeFromGeometry(const kinematics::Geometry& geometry, MeshLoader& loader);
 
 struct RobotBodies {
-  std::string prefix;                           // body names are prefix + link name
+  std::string prefix;                            // body names are prefix + link name
   std::vector<std::optional<BodyId>> link_body;  // [link index] -> body, nullopt without geometry
   std::vector<BodyId> bodies;                    // all bodies of the robot, in link order
   std::vector<int> body_link;                    // [i] link index of bodies[i]
@@ -30,8 +30,8 @@ struct RobotBodies {
 // Adds the robot's links as bodies and excludes their rigid (kRigid) and adjacent (kAdjacent)
 // pairs, using the model's topology: links joined by fixed joints only, or whose rigid bodies are
 // joined by exactly one movable joint.
-RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicModel& model,
-                     std::string_view prefix, MeshLoader& loader);
+RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicModel& model, std::string_view prefix,
+                     MeshLoader& loader);
 
 // Sets the poses of the robot's bodies from forward kinematics (data.link_pose).
 void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicData& data);

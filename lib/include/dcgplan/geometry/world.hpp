@@ -28,7 +28,7 @@ struct WorldLayout {
   struct Robot {
     std::string name;
     const kinematics::KinematicModel* model = nullptr;
-    int tool_link = -1;  // the gripper is every body rigidly attached to it
+    int tool_link = -1;              // the gripper is every body rigidly attached to it
     std::vector<int> finger_joints;  // and the fingers these joints move (joint indices of the model)
   };
   struct Surface {
@@ -44,13 +44,13 @@ struct WorldLayout {
   std::vector<Robot> robots;
   std::string object_name = "object";
   Eigen::Vector3d object_size = Eigen::Vector3d::Zero();  // the box's edges
-  std::vector<Surface> surfaces;  // slabs of kSurfaceSlabThickness under their top face
+  std::vector<Surface> surfaces;                          // slabs of kSurfaceSlabThickness under their top face
   std::vector<Obstacle> obstacles;
 };
 
 struct World {
   std::shared_ptr<SceneDescription> description;
-  std::vector<RobotBodies> robots;         // per robot of the layout
+  std::vector<RobotBodies> robots;            // per robot of the layout
   std::vector<std::vector<BodyId>> grippers;  // per robot: its hand's bodies (geometry::gripperBodies)
   BodyId object = 0;
   std::vector<BodyId> surfaces, obstacles;  // per surface, per obstacle of the layout
@@ -61,7 +61,8 @@ struct World {
   // Excludes from every check the pairs that touch in the start state (geometry::excludeTouchingPairs:
   // a robot's base on the table, a real arm's meshes meeting at a joint; the object's pairs are kept).
   // `place_moving` sets the robots' and the object's start poses in the scene it is given.
-  std::vector<BodyPair> excludeTouchingAtStart(const std::function<void(CollisionScene&)>& place_moving, double tolerance);
+  std::vector<BodyPair> excludeTouchingAtStart(const std::function<void(CollisionScene&)>& place_moving,
+                                               double tolerance);
 
   std::vector<Pose> static_poses;  // [body id] for static bodies, identity for the others
 };

@@ -29,7 +29,7 @@ struct RobotWorldData {
   Eigen::VectorXd gripper_open;
   std::string urdf_path;  // absolute, as resolved
   std::vector<std::string> package_paths;
-  std::string urdf;  // the URDF text
+  std::string urdf;       // the URDF text
   Eigen::VectorXd start;  // start configuration, one value per actuated joint (attr `start`)
 };
 
@@ -44,8 +44,8 @@ struct ObstacleWorldData {
   std::string name;
   std::string shape;  // "box" | "mesh"
   Eigen::Matrix<double, 7, 1> pose = Eigen::Matrix<double, 7, 1>::Zero();
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box
-  Eigen::MatrixXd vertices;                        // mesh: V x 3, scaled, in the obstacle frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();        // box
+  Eigen::MatrixXd vertices;                              // mesh: V x 3, scaled, in the obstacle frame
   Eigen::Matrix<std::int32_t, Eigen::Dynamic, 3> faces;  // mesh: F x 3 vertex indices
 };
 
@@ -59,8 +59,8 @@ struct WorldData {
   double object_mass = 0.2, object_friction = 0.5;  // attrs mass (kg), friction (Coulomb)
   Eigen::Vector3d goal_position_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_position_max = Eigen::Vector3d::Zero();
-  std::string goal_support;  // "" for any surface
-  std::string goal_up_face;  // attr up_face: "+x" ... "-z", "" for any
+  std::string goal_support;                       // "" for any surface
+  std::string goal_up_face;                       // attr up_face: "+x" ... "-z", "" for any
   std::optional<Eigen::Vector2d> goal_yaw_range;  // attr yaw_range [lo, hi] rad, absent for any yaw
   std::vector<SurfaceWorldData> surfaces;
   std::vector<ObstacleWorldData> obstacles;
@@ -127,7 +127,7 @@ struct TrajectoryData {
   }
 };
 
-struct PlanData {  // one row per controller on the solution path
+struct PlanData {                 // one row per controller on the solution path
   std::vector<std::string> kind;  // "random" | "transition"
   std::vector<std::int32_t> from_mode, to_mode;
   Eigen::VectorXd t_start, t_end;
@@ -159,16 +159,16 @@ struct ProgressData {
 // A trial of `dcgplan execute` (attributes execution_* of /result): which plan it executed in
 // which mode, the differences drawn, and how it ended.
 struct ExecutionData {
-  std::string plan_file;     // the result file whose plan was executed
-  std::string mode;          // "closed-loop" | "open-loop"
+  std::string plan_file;  // the result file whose plan was executed
+  std::string mode;       // "closed-loop" | "open-loop"
   bool replan = false;
   std::int32_t trial = 0;
-  std::uint64_t seed = 0;    // of the execution (each trial draws from its own stream of it)
-  std::string outcome;       // "succeeded" or the cause of the failure ("hopeless", "missed_grasp", ...)
-  std::string detail;        // what went wrong, in words ("" on success)
+  std::uint64_t seed = 0;  // of the execution (each trial draws from its own stream of it)
+  std::string outcome;     // "succeeded" or the cause of the failure ("hopeless", "missed_grasp", ...)
+  std::string detail;      // what went wrong, in words ("" on success)
   std::int32_t replans = 0;
   double replanning_time_s = 0.0;
-  std::string perturbation;  // the sizes, "cube_position=0.02 cube_yaw=0.17" or "none"
+  std::string perturbation;                               // the sizes, "cube_position=0.02 cube_yaw=0.17" or "none"
   Eigen::Vector2d cube_offset = Eigen::Vector2d::Zero();  // drawn: m in the support's x, y
   double cube_yaw = 0.0;                                  // drawn: rad about the support's normal
   double belt_factor = 1.0;                               // drawn: moving surfaces' speed factor
@@ -179,7 +179,7 @@ struct ExecutionData {
 struct RunInfo {
   std::string dcgplan_version;
   std::string dcgplan_commit;  // `git describe` of the build ("" in older files)
-  std::string preset;    // the planner preset the run used: default, paper, paper-strict ("" in older files)
+  std::string preset;          // the planner preset the run used: default, paper, paper-strict ("" in older files)
   // Every planner and controller setting that differs from the preset's, as `key=value` words
   // separated by spaces (e.g. "optimize=30 fail_fast=0"); "" when none does.
   std::string settings;
@@ -189,7 +189,7 @@ struct RunInfo {
   std::string planner = "dcg";  // the --planner that wrote the file
   std::string command_line;
   std::string scenario_file;  // absolute path of the scenario file as read ("" in older files)
-  std::string created_utc;  // ISO 8601, e.g. 2026-12-12T20:15:00Z
+  std::string created_utc;    // ISO 8601, e.g. 2026-12-12T20:15:00Z
 };
 
 struct ResultFile {

@@ -74,7 +74,8 @@ void checkResultFileWritable(const std::filesystem::path& path);
 // When writing to the asked-for path failed after planning: the same result under a fallback
 // name, dcgplan-result-<UTC time>-<pid>.h5, in that path's folder, else in the system's temporary
 // folder. Returns where it was written; nullopt when neither worked.
-std::optional<std::filesystem::path> writeResultFileElsewhere(const std::filesystem::path& wanted, const ResultFile& result);
+std::optional<std::filesystem::path> writeResultFileElsewhere(const std::filesystem::path& wanted,
+                                                              const ResultFile& result);
 
 // Reads a whole result file back. Throws InputError naming the file for a missing file, a file
 // that is not HDF5, one whose root attribute `format` is not "dcgplan-result", a newer

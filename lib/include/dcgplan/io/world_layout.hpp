@@ -13,11 +13,12 @@ namespace dcgplan {
 
 // An obstacle whose vertices have no hull is left out and handed to `bad_obstacle` with the reason
 // (which may throw to refuse the world instead).
-geometry::WorldLayout storedWorldLayout(const WorldData& world,
-                                        const std::function<void(const ObstacleWorldData&, const std::string&)>& bad_obstacle);
+geometry::WorldLayout storedWorldLayout(
+    const WorldData& world, const std::function<void(const ObstacleWorldData&, const std::string&)>& bad_obstacle);
 
 // A stored robot laid out for geometry::buildWorld, with the model its caller built: its hand
 // includes the moving fingers the file names (/world/robots/<name> gripper_joints).
-geometry::WorldLayout::Robot storedRobotLayout(const RobotWorldData& robot, const kinematics::KinematicModel* model, int tool_link);
+geometry::WorldLayout::Robot storedRobotLayout(const RobotWorldData& robot, const kinematics::KinematicModel* model,
+                                               int tool_link);
 
 }  // namespace dcgplan

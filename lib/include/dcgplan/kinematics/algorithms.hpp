@@ -35,18 +35,18 @@ struct KinematicData {
   explicit KinematicData(const KinematicModel& model);
 
   // After forwardKinematics(..., q, ...):
-  Pose base = Pose::Identity();   // world pose of the root link
-  std::vector<Pose> link_pose;    // [link] world pose of each link frame
-  Eigen::VectorXd joint_value;    // [joint] position of every joint (mimics included; 0 if fixed)
-  Eigen::Matrix3Xd joint_axis;    // [joint] world direction of each joint's axis (zero if fixed)
+  Pose base = Pose::Identity();  // world pose of the root link
+  std::vector<Pose> link_pose;   // [link] world pose of each link frame
+  Eigen::VectorXd joint_value;   // [joint] position of every joint (mimics included; 0 if fixed)
+  Eigen::Matrix3Xd joint_axis;   // [joint] world direction of each joint's axis (zero if fixed)
   // After forwardKinematics(..., q, qd, ...) only (has_velocity is then true):
   bool has_velocity = false;
   Eigen::Matrix3Xd link_linear_velocity;   // [link] velocity of the link frame's origin
   Eigen::Matrix3Xd link_angular_velocity;  // [link]
   // Bias (velocity-product) accelerations with qdd = 0: d/dt of the link twist minus J qdd.
-  Eigen::Matrix3Xd link_linear_bias;       // [link] of the link frame's origin
-  Eigen::Matrix3Xd link_angular_bias;      // [link]
-  Eigen::VectorXd qd;                       // the qd of the last call
+  Eigen::Matrix3Xd link_linear_bias;   // [link] of the link frame's origin
+  Eigen::Matrix3Xd link_angular_bias;  // [link]
+  Eigen::VectorXd qd;                  // the qd of the last call
 };
 
 // Forward kinematics of all links for configuration q (size nq), with the root link at `base` in
@@ -74,8 +74,8 @@ void pointLinearJacobian(const KinematicModel& model, const KinematicData& data,
                          PointFrame frame, Eigen::Ref<Eigen::Matrix3Xd> J);
 
 // Twist of the point: J qd (needs forwardKinematics with qd).
-Vector6d pointVelocity(const KinematicModel& model, const KinematicData& data, int link,
-                       const Eigen::Vector3d& point, PointFrame frame);
+Vector6d pointVelocity(const KinematicModel& model, const KinematicData& data, int link, const Eigen::Vector3d& point,
+                       PointFrame frame);
 
 // Bias acceleration J̇ qd of the point, so that its acceleration is J qdd + J̇ qd
 // (needs forwardKinematics with qd).

@@ -40,11 +40,11 @@ struct DynamicsData {
   Eigen::VectorXd tau;          // nq, after inverseDynamics() / biasTorques()
 
   // Scratch, per link, world frame.
-  std::vector<double> mass;                      // composite or own mass
-  Eigen::Matrix3Xd first_moment;                 // mass times centre of mass (about the world origin)
-  std::vector<Eigen::Matrix3d> rotational;       // inertia about the world origin
+  std::vector<double> mass;                 // composite or own mass
+  Eigen::Matrix3Xd first_moment;            // mass times centre of mass (about the world origin)
+  std::vector<Eigen::Matrix3d> rotational;  // inertia about the world origin
   Eigen::Matrix3Xd angular_velocity, angular_acceleration, linear_acceleration;  // of the link origin
-  Eigen::Matrix3Xd force, moment;                // the wrench the parent exerts (moment about the link origin)
+  Eigen::Matrix3Xd force, moment;  // the wrench the parent exerts (moment about the link origin)
   Eigen::VectorXd zero_qdd;
 };
 

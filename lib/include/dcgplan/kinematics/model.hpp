@@ -51,8 +51,8 @@ struct Sphere {
   double radius = 0.0;
 };
 struct Mesh {
-  std::filesystem::path path;                      // absolute path of an existing file
-  std::string uri;                                 // the filename attribute as written in the URDF
+  std::filesystem::path path;                       // absolute path of an existing file
+  std::string uri;                                  // the filename attribute as written in the URDF
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();  // per-axis scale of the mesh vertices
 };
 using Geometry = std::variant<Box, Cylinder, Sphere, Mesh>;
@@ -77,9 +77,9 @@ const char* geometryTypeName(const Geometry& geometry);
 
 // The mass properties of a link (URDF <inertial>), in the link's frame.
 struct Inertial {
-  double mass = 0.0;                                     // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();          // centre of mass
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      // about the centre of mass, link axes
+  double mass = 0.0;                                  // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // centre of mass
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the centre of mass, link axes
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -114,7 +114,7 @@ struct Joint {
   int q_index = -1;
   double multiplier = 1.0;
   double offset = 0.0;
-  int mimic_of = -1;                    // joint index of the mimicked joint, -1 if not a mimic
+  int mimic_of = -1;                   // joint index of the mimicked joint, -1 if not a mimic
   std::optional<double> locked_value;  // set when the joint was locked at this value
 
   bool movable() const { return type != JointType::kFixed; }
@@ -152,8 +152,7 @@ struct ModelOptions {
 class PackageResolver {
  public:
   // Reads ROS_PACKAGE_PATH once, now, if use_ros_package_path.
-  explicit PackageResolver(std::vector<std::filesystem::path> package_paths = {},
-                           bool use_ros_package_path = true);
+  explicit PackageResolver(std::vector<std::filesystem::path> package_paths = {}, bool use_ros_package_path = true);
 
   // The folders searched, in order: the given package paths, then ROS_PACKAGE_PATH's entries.
   const std::vector<std::filesystem::path>& searchPath() const { return search_path_; }

@@ -60,7 +60,9 @@ class BoxObject {
   // face), in the box's frame.
   static Eigen::Matrix3d graspFrame(int face, int closing_axis, double sign);
   // The axes a grasp uses: its palm's and its fingers'.
-  static AxisSet graspAxes(int palm_face, int closing_axis) { return AxisSet::of(axisOfFace(palm_face)).with(closing_axis); }
+  static AxisSet graspAxes(int palm_face, int closing_axis) {
+    return AxisSet::of(axisOfFace(palm_face)).with(closing_axis);
+  }
   // The faces a grasp leaves free for another support: all but the palm's and the fingers'.
   static std::vector<int> freeFaces(int palm_face, int closing_axis);
 

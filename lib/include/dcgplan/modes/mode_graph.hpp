@@ -21,7 +21,7 @@ enum class SupportKind { kSurface, kGripper };
 struct Support {
   std::string name;  // a surface's name, or the name of the robot whose gripper it is
   SupportKind kind = SupportKind::kSurface;
-  int index = 0;     // which surface (kSurface) or which robot (kGripper), in the scenario's lists
+  int index = 0;  // which surface (kSurface) or which robot (kGripper), in the scenario's lists
 };
 
 struct Mode {
@@ -39,7 +39,9 @@ class ModeGraph {
   const std::vector<Mode>& modes() const { return modes_; }
   int numModes() const { return static_cast<int>(modes_.size()); }
   const Mode& mode(int index) const { return modes_.at(static_cast<std::size_t>(index)); }
-  const Support& supportOf(int mode_index) const { return supports_.at(static_cast<std::size_t>(mode(mode_index).support)); }
+  const Support& supportOf(int mode_index) const {
+    return supports_.at(static_cast<std::size_t>(mode(mode_index).support));
+  }
   bool isGrasp(int mode_index) const { return supportOf(mode_index).kind == SupportKind::kGripper; }
   // The surface a mode rests on (-1 in a grasp mode), the robot holding the cube (-1 on a surface).
   int surfaceOf(int mode_index) const { return isGrasp(mode_index) ? -1 : supportOf(mode_index).index; }
@@ -49,7 +51,9 @@ class ModeGraph {
   int find(std::string_view support, int face) const;
 
   bool adjacent(int a, int b) const { return adjacency_[static_cast<std::size_t>(a * numModes() + b)] != 0; }
-  const std::vector<int>& neighbours(int mode_index) const { return neighbours_.at(static_cast<std::size_t>(mode_index)); }
+  const std::vector<int>& neighbours(int mode_index) const {
+    return neighbours_.at(static_cast<std::size_t>(mode_index));
+  }
   // Number of undirected edges.
   int numEdges() const;
 

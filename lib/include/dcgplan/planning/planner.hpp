@@ -24,7 +24,6 @@
 
 namespace dcgplan::planning {
 
-
 struct ProgressSample {
   double t_wall = 0.0;
   std::int64_t tree_nodes = 0;
@@ -72,8 +71,8 @@ struct TreeNode {
 // What a search counted.
 struct SearchStatistics {
   double planning_time_s = 0.0;
-  double execution_time_s = std::numeric_limits<double>::quiet_NaN();       // of the plan; NaN without one
-  double first_solution_time_s = std::numeric_limits<double>::quiet_NaN();  // when the first plan was found
+  double execution_time_s = std::numeric_limits<double>::quiet_NaN();        // of the plan; NaN without one
+  double first_solution_time_s = std::numeric_limits<double>::quiet_NaN();   // when the first plan was found
   double first_execution_time_s = std::numeric_limits<double>::quiet_NaN();  // the first plan's execution time
   std::int64_t iterations = 0, tree_nodes = 0, controllers_simulated = 0, control_steps = 0, qp_solves = 0;
   std::int64_t distance_queries = 0, random_targets_sampled = 0, random_targets_rejected = 0;
@@ -108,8 +107,8 @@ struct PlannerOptions {
   // (counted as the outcome verify_failed) and the search goes on.
   SolutionCheck check_solution;
   std::function<void(const std::string&)> on_verify_failure;  // the check's finding, per rejected plan
-  const std::atomic<bool>* stop = nullptr;  // set from elsewhere (Ctrl-C): end now, keep results
-  std::function<void(const ProgressSample&)> on_progress;  // about once a second
+  const std::atomic<bool>* stop = nullptr;                    // set from elsewhere (Ctrl-C): end now, keep results
+  std::function<void(const ProgressSample&)> on_progress;     // about once a second
   // Each transition the search simulates, once simulated: from which state, to which mode, how it
   // ended (`dcgplan run --log-level debug` logs them; tests: the transitions of a state are
   // simulated once, however many copies of it are expanded). Called from every search thread.
@@ -165,9 +164,9 @@ class Termination {
 struct PlanOutcome {
   PlannerStatus status = PlannerStatus::kFailed;
   SearchStatistics statistics;
-  std::optional<PlannedPath> path;       // the best plan, when solved
+  std::optional<PlannedPath> path;            // the best plan, when solved
   std::optional<std::vector<TreeNode>> tree;  // with PlannerOptions::save_tree
-  std::vector<TreeNode> closest;  // without a plan: the nodes nearest the goal (at most 10), nearest first
+  std::vector<TreeNode> closest;              // without a plan: the nodes nearest the goal (at most 10), nearest first
   std::vector<ProgressSample> progress;  // every 50 ms for 2 s, then once a second, and at the end (ProgressSchedule)
 };
 

@@ -63,7 +63,7 @@ class Result {
   Status status() const { return status_; }
   const Eigen::VectorXd& x() const { return x_; }  // n; for non-optimal statuses the last iterate
   const Eigen::VectorXd& boundMultipliers() const { return boundMultipliers_; }  // n, zb above
-  Eigen::Map<const Eigen::VectorXd> rowMultipliers() const {  // m, zA above
+  Eigen::Map<const Eigen::VectorXd> rowMultipliers() const {                     // m, zA above
     return {rowMultipliers_.data(), static_cast<Eigen::Index>(rowMultipliers_.size())};
   }
   // n + m sides, bounds first; pass it to the next solve as its warm start.
@@ -71,7 +71,7 @@ class Result {
   // Infeasible: sorted constraint indices that cannot hold together (a subset, as far as the method
   // can tell: the violated constraint and the active ones it is a combination of).
   const std::vector<int>& conflicting() const { return conflicting_; }
-  int iterations() const { return iterations_; }  // active-set changes after the initial set
+  int iterations() const { return iterations_; }   // active-set changes after the initial set
   double objective() const { return objective_; }  // ½ xᵀHx + cᵀx (+inf when infeasible)
 
  private:
@@ -109,8 +109,8 @@ class Solver {
   // The return value equals result.status().
   Status solve(const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::MatrixXd>& A,
                const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
-               const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub,
-               Result& result, std::span<const ActiveSide> warmStart = {});
+               const Eigen::Ref<const Eigen::VectorXd>& lb, const Eigen::Ref<const Eigen::VectorXd>& ub, Result& result,
+               std::span<const ActiveSide> warmStart = {});
 
   Options& options() { return options_; }
   const Options& options() const { return options_; }
@@ -120,14 +120,11 @@ class Solver {
  private:
   enum class Kind : std::uint8_t { kFree, kInequality, kEquality };
 
-  Status prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                          const Eigen::Ref<const Eigen::VectorXd>& lA,
-                          const Eigen::Ref<const Eigen::VectorXd>& uA,
-                          const Eigen::Ref<const Eigen::VectorXd>& lb,
-                          const Eigen::Ref<const Eigen::VectorXd>& ub);
+  Status prepareConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& lA,
+                            const Eigen::Ref<const Eigen::VectorXd>& uA, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                            const Eigen::Ref<const Eigen::VectorXd>& ub);
   void classify(int constraint, double lower, double upper);
-  Status setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c,
-                             std::span<const ActiveSide> warmStart);
+  Status setInitialActiveSet(const Eigen::Ref<const Eigen::VectorXd>& c, std::span<const ActiveSide> warmStart);
   void solveActiveSubproblem(const Eigen::Ref<const Eigen::VectorXd>& c);
   void applyInverseFactor(Eigen::Ref<Eigen::VectorXd> v);  // v ← L⁻¹ v
   void appendInitial(int constraint, double sign);
@@ -137,7 +134,7 @@ class Solver {
   void growRows(int maxRows);
   Status iterate();
   Status verifyFeasible() const;
-  void transformNormal(int constraint, double sign);  // d = Jᵀ (sign · normal)
+  void transformNormal(int constraint, double sign);                     // d = Jᵀ (sign · normal)
   bool appendToFactors(int constraint, double sign, double multiplier);  // uses d_; false: dependent
   void removeFromFactors(int position);
   double normalDotX(int constraint) const;
@@ -153,48 +150,48 @@ class Solver {
   int m_ = 0;
   bool hessianValid_ = false;
 
-  Eigen::MatrixXd hessian_;          // n×n, kept for the objective value
-  Eigen::LLT<Eigen::MatrixXd> llt_;  // H = L Lᵀ
-  Eigen::MatrixXd invLt_;            // L⁻ᵀ (upper triangular): the factor J of an empty active set
-  bool hessianDiagonal_ = false;     // then L⁻ᵀ = diag(inverseSqrtDiagonal_)
+  Eigen::MatrixXd hessian_;              // n×n, kept for the objective value
+  Eigen::LLT<Eigen::MatrixXd> llt_;      // H = L Lᵀ
+  Eigen::MatrixXd invLt_;                // L⁻ᵀ (upper triangular): the factor J of an empty active set
+  bool hessianDiagonal_ = false;         // then L⁻ᵀ = diag(inverseSqrtDiagonal_)
   Eigen::VectorXd inverseSqrtDiagonal_;  // n, diagonal of L⁻ᵀ
 
   // Constraints, bounds first. Row j of A is used as the unit normal A.row(j) / ‖A.row(j)‖ without
   // being copied: A_ points at the caller's matrix during solve().
   const Eigen::Ref<const Eigen::MatrixXd>* A_ = nullptr;
-  Eigen::VectorXd rowScale_;         // maxRows, ‖row j‖ (1 for a zero row)
-  Eigen::VectorXd inverseRowScale_;  // maxRows, 1 / ‖row j‖ (0 for a zero row)
-  Eigen::VectorXd lower_, upper_;    // n + maxRows, scaled like the rows
-  std::vector<Kind> kind_;           // n + maxRows
+  Eigen::VectorXd rowScale_;           // maxRows, ‖row j‖ (1 for a zero row)
+  Eigen::VectorXd inverseRowScale_;    // maxRows, 1 / ‖row j‖ (0 for a zero row)
+  Eigen::VectorXd lower_, upper_;      // n + maxRows, scaled like the rows
+  std::vector<Kind> kind_;             // n + maxRows
   std::vector<int> positionInActive_;  // n + maxRows, −1 when inactive
 
   // Goldfarb–Idnani factors of the q active normals N (n×q, signed): with H = L Lᵀ and
   // L⁻¹ N = Q [R; 0] (Q orthogonal), J = L⁻ᵀ Q. Then Jᵀ N = [R; 0]: the first q columns of J span
   // the active normals' range, the others their null space, both orthonormal in the metric of H.
-  Eigen::MatrixXd J_;                // n×n
-  Eigen::MatrixXd R_;                // n×n, upper triangular in its leading q×q block
-  int activeCount_ = 0;              // q
+  Eigen::MatrixXd J_;    // n×n
+  Eigen::MatrixXd R_;    // n×n, upper triangular in its leading q×q block
+  int activeCount_ = 0;  // q
   // The initial active set is factorised first as L⁻¹ N = T₀ … T_{q−1} [R; 0], each T_j a swap of
   // entries j and swapWith_[j] or a Householder reflection (essential part below the diagonal of
   // initialFactors_, coefficient householderCoeffs_[j]); J_ is formed from them only once the
   // iteration needs it (factorsExplicit_).
-  Eigen::MatrixXd initialFactors_;   // n×n
+  Eigen::MatrixXd initialFactors_;     // n×n
   Eigen::VectorXd householderCoeffs_;  // n
-  std::vector<int> swapWith_;        // n, −1 for a reflection
+  std::vector<int> swapWith_;          // n, −1 for a reflection
   bool factorsExplicit_ = false;
-  std::vector<int> activeIndex_;     // n, constraint index of each active position
-  Eigen::VectorXd activeSign_;       // n, +1: lower side (normal +a), −1: upper side (normal −a)
-  Eigen::VectorXd multipliers_;      // n, ≥ 0 for inequalities (in the signed-normal convention)
+  std::vector<int> activeIndex_;  // n, constraint index of each active position
+  Eigen::VectorXd activeSign_;    // n, +1: lower side (normal +a), −1: upper side (normal −a)
+  Eigen::VectorXd multipliers_;   // n, ≥ 0 for inequalities (in the signed-normal convention)
 
-  Eigen::VectorXd x_;                // n, current iterate
-  Eigen::VectorXd d_;                // n, Jᵀ n_p
-  Eigen::VectorXd step_;             // n, primal direction J₂ d₂
-  Eigen::VectorXd dualStep_;         // n, R⁻¹ d₁
-  Eigen::VectorXd work_;             // n
-  Eigen::VectorXd normal_;           // n, a row's unit normal, gathered contiguously
-  Eigen::VectorXd scratch_;          // n, target of triangular products
-  Eigen::VectorXd rowValues_;        // maxRows, unit-normal rows times x
-  std::vector<int> conflict_;        // n + maxRows + 1 capacity
+  Eigen::VectorXd x_;          // n, current iterate
+  Eigen::VectorXd d_;          // n, Jᵀ n_p
+  Eigen::VectorXd step_;       // n, primal direction J₂ d₂
+  Eigen::VectorXd dualStep_;   // n, R⁻¹ d₁
+  Eigen::VectorXd work_;       // n
+  Eigen::VectorXd normal_;     // n, a row's unit normal, gathered contiguously
+  Eigen::VectorXd scratch_;    // n, target of triangular products
+  Eigen::VectorXd rowValues_;  // maxRows, unit-normal rows times x
+  std::vector<int> conflict_;  // n + maxRows + 1 capacity
   int iterations_ = 0;
 };
 

@@ -37,22 +37,22 @@ std::optional<SolutionVerifier> verifierNamed(std::string_view name);
 // them by applyChoices) become PlannerOptions::search unchanged; what only a run decides
 // (threads, the optimisation window, the verifier, a planner's own parameters) is here too.
 struct RunChoices {
-  std::string planner = "dcg";  // the name of one of planning::planners()
+  std::string planner = "dcg";                            // the name of one of planning::planners()
   std::map<std::string, std::string> planner_parameters;  // an OMPL planner's own, by name
   std::optional<std::uint64_t> seed;
   int threads = 0;  // 0: one per core
   std::optional<double> time_limit;
-  std::optional<PlannerPreset> preset;  // applied over the scenario's, before the choices below
-  std::optional<NodeSelection> selection;  // the scenario key `strategy`
-  std::optional<TargetSampling> targets;   // random controllers' targets
+  std::optional<PlannerPreset> preset;              // applied over the scenario's, before the choices below
+  std::optional<NodeSelection> selection;           // the scenario key `strategy`
+  std::optional<TargetSampling> targets;            // random controllers' targets
   std::optional<InformedTargets> informed_targets;  // ... when informed, which parts
   std::optional<bool> repeat_transitions;
   std::optional<double> min_random_duration;
   std::optional<bool> fail_fast;
   std::optional<bool> torque_limits;  // on needs every robot's inertias (InputError otherwise)
   double optimize_seconds = 0.0;
-  std::optional<bool> shortcut;  // shorten the plans found
-  std::optional<bool> prune;     // branch and bound on the best plan's time
+  std::optional<bool> shortcut;       // shorten the plans found
+  std::optional<bool> prune;          // branch and bound on the best plan's time
   std::optional<double> goal_margin;  // m the goal test keeps inside the goal region
   double time_weight = planning::PlannerOptions{}.time_weight;
   bool save_tree = false;

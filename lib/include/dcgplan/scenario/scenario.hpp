@@ -38,7 +38,7 @@ struct RobotSpec {
   Pose base_pose = Pose::Identity();
   std::string tool_link;
   std::shared_ptr<const kinematics::KinematicModel> model;  // locked joints already applied
-  Eigen::VectorXd start;                 // one value per actuated joint (model->nq())
+  Eigen::VectorXd start;                                    // one value per actuated joint (model->nq())
   std::map<std::string, double, std::less<>> locked_joints;
   std::optional<GripperSpec> gripper;  // moving fingers; without it any fingers are rigid (locked)
   // Limits per actuated joint as the planner uses them.
@@ -167,7 +167,7 @@ struct PlannerParameters {
   PlannerPreset preset = PlannerPreset::kDefault;
   NodeSelection selection = NodeSelection::kInformed;  // the scenario key `strategy`
   TargetSampling targets = TargetSampling::kInformed;  // random controllers' targets
-  InformedTargets informed_targets;  // with informed targets: which parts (the others fall back)
+  InformedTargets informed_targets;                    // with informed targets: which parts (the others fall back)
   // The paper's loop simulates the transitions at every expansion of a node; they are
   // deterministic, so dcgplan simulates them at the first one. With this set the later expansions
   // add the same new nodes again (from the first one's results, without simulating): the tree
@@ -238,16 +238,15 @@ void applyPreset(PlannerPreset preset, PlannerParameters& planner, ControllerPar
 const char* presetName(PlannerPreset preset);  // "default" | "paper" | "paper-strict"
 std::optional<PlannerPreset> presetNamed(std::string_view name);
 
-
 // The default acceleration limit of every joint (URDF has none), rad/s^2.
 inline constexpr double kDefaultAccelerationLimit = 8.0;
 
 struct Scenario {
   std::string name;
   std::string description;
-  std::filesystem::path file;  // absolute path of the scenario file
-  std::string display_name;    // the file as it was named (in messages)
-  std::string yaml_text;       // the file exactly as read
+  std::filesystem::path file;                        // absolute path of the scenario file
+  std::string display_name;                          // the file as it was named (in messages)
+  std::string yaml_text;                             // the file exactly as read
   std::vector<std::filesystem::path> package_paths;  // absolute
   std::vector<RobotSpec> robots;
   ObjectSpec object;

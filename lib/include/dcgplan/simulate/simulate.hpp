@@ -24,25 +24,26 @@
 namespace dcgplan::simulate {
 
 struct Options {
-  double settle = 1.0;        // s the world runs on after the plan's end
-  double timestep = 0.001;    // s, MuJoCo's step (the controller runs every step)
+  double settle = 1.0;      // s the world runs on after the plan's end
+  double timestep = 0.001;  // s, MuJoCo's step (the controller runs every step)
   // Computed-torque gains: critically damped at 40 rad/s (the error's time constant is 25 ms).
-  double kp = 1600.0;         // 1/s^2
-  double kd = 80.0;           // 1/s
+  double kp = 1600.0;  // 1/s^2
+  double kd = 80.0;    // 1/s
   // The checks (docs/simulate.md, "Report").
   double penetration_tolerance = 1e-3;  // m: a contact deeper than this between bodies the plan keeps apart
   double tracking_tolerance = 0.01;     // m: the tool link's position against the plan's
-  double grasp_position_tolerance = 0.01;  // m: a grasp engages only with the cube this near where the plan has it in the gripper
-  double grasp_angle_tolerance = 0.1;      // rad: ... and turned by at most this
-  double slip_tolerance = 0.01;         // m/s: the cube's speed along the moving surface it rests on, relative to it
-  double rest_tilt_tolerance = 0.035;   // rad: the cube rests on a face (about 2 degrees)
-  double rest_height_tolerance = 0.002; // m: ... at its height on the surface
-  double rest_speed_tolerance = 0.01;   // m/s: ... and moves with it
+  double grasp_position_tolerance =
+      0.01;  // m: a grasp engages only with the cube this near where the plan has it in the gripper
+  double grasp_angle_tolerance = 0.1;    // rad: ... and turned by at most this
+  double slip_tolerance = 0.01;          // m/s: the cube's speed along the moving surface it rests on, relative to it
+  double rest_tilt_tolerance = 0.035;    // rad: the cube rests on a face (about 2 degrees)
+  double rest_height_tolerance = 0.002;  // m: ... at its height on the surface
+  double rest_speed_tolerance = 0.01;    // m/s: ... and moves with it
   // Drop the phantom contacts of MuJoCo 2.2.2's box-box collider (deeper than the thinner box;
   // docs/simulate.md). Off only for the test that shows them.
   bool drop_phantom_contacts = true;
-  bool record = false;                  // keep the simulated trajectory as a result file (Report::trajectory)
-  std::string command_line;             // recorded in that file
+  bool record = false;       // keep the simulated trajectory as a result file (Report::trajectory)
+  std::string command_line;  // recorded in that file
 };
 
 // The effort limit of each of a robot's actuated joints (N m or N), as the simulation saturates
@@ -51,11 +52,11 @@ struct Options {
 Eigen::VectorXd effortLimits(const RobotWorldData& robot, const kinematics::KinematicModel& model);
 
 struct JointTorque {
-  std::string joint;        // "robot/joint"
-  double limit = 0.0;       // tau_max
-  double max_abs = 0.0;     // largest |tau| the controller asked for (before saturation)
-  double max_ratio = 0.0;   // max_abs / limit
-  double time = 0.0;        // s, when
+  std::string joint;       // "robot/joint"
+  double limit = 0.0;      // tau_max
+  double max_abs = 0.0;    // largest |tau| the controller asked for (before saturation)
+  double max_ratio = 0.0;  // max_abs / limit
+  double time = 0.0;       // s, when
   // The same for the plan's own torque, M q''_ref + b (+ the held cube): without the feedback on
   // the tracking error, the torque the planned motion needs by MuJoCo's dynamics.
   double max_feedforward_ratio = 0.0;
@@ -82,7 +83,7 @@ struct Contact {
 // A switch of the holder at one of the plan's mode switches.
 struct GraspEvent {
   std::string robot;
-  std::string kind;        // "grasp" | "release"
+  std::string kind;  // "grasp" | "release"
   double time = 0.0;
   double offset_m = 0.0;   // grasp: the cube's position in the tool frame against the plan's
   double angle_rad = 0.0;  // ... and its orientation
@@ -97,7 +98,7 @@ struct Report {
   double max_tracking_error_m = 0.0;
   std::vector<RobotReport> robots;
   std::vector<Contact> contacts;
-  std::size_t contacts_left_off = 0;  // runs beyond the first 1000
+  std::size_t contacts_left_off = 0;   // runs beyond the first 1000
   double penetration_tolerance = 0.0;  // m, Options::penetration_tolerance
   // The deepest contact of any depth between bodies the plan keeps apart (0 without one).
   double max_penetration_m = 0.0;
@@ -116,10 +117,10 @@ struct Report {
   bool final_held = false;            // a weld still holds the cube
   long phantom_contacts_dropped = 0;  // MuJoCo's (Options::drop_phantom_contacts)
   double plan_duration_s = 0.0;
-  double simulated_s = 0.0;           // plan plus settle
-  double seconds = 0.0;               // wall time
+  double simulated_s = 0.0;  // plan plus settle
+  double seconds = 0.0;      // wall time
   long steps = 0;
-  std::vector<std::string> failures;  // failed checks: "goal", "torque", "tracking", "contacts", "grasp", "slip"
+  std::vector<std::string> failures;     // failed checks: "goal", "torque", "tracking", "contacts", "grasp", "slip"
   std::optional<ResultFile> trajectory;  // with Options::record
 
   bool ok() const { return failures.empty(); }

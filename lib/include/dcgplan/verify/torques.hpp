@@ -14,16 +14,16 @@
 namespace dcgplan::verify {
 
 struct JointTorquePeak {
-  std::string joint;       // "robot/joint"
-  double limit = 0.0;      // τ_max (N m; +inf when the file gives none)
-  double torque = 0.0;     // the τ of largest |τ| / τ_max
-  double ratio = 0.0;      // |τ| / τ_max there
-  double t = 0.0;          // when
+  std::string joint;    // "robot/joint"
+  double limit = 0.0;   // τ_max (N m; +inf when the file gives none)
+  double torque = 0.0;  // the τ of largest |τ| / τ_max
+  double ratio = 0.0;   // |τ| / τ_max there
+  double t = 0.0;       // when
 };
 
 struct RobotTorques {
   std::string robot;
-  bool computed = false;   // false: the robot's URDF has no inertials (see `reason`)
+  bool computed = false;  // false: the robot's URDF has no inertials (see `reason`)
   std::string reason;
   std::vector<JointTorquePeak> joints;
   double maxRatio() const;  // largest over the joints (0 when not computed)

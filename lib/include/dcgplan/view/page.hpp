@@ -39,7 +39,7 @@ class MissingDependency : public std::runtime_error {
 ThreeJs loadThreeJs(const std::filesystem::path& folder = threeJsFolder());
 
 struct PageOptions {
-  std::string title;                  // default: the scenario's name
+  std::string title;                   // default: the scenario's name
   std::optional<std::string> verdict;  // the verifier's verdict; "not verified" when not given
   bool verdict_ok = false;
 };

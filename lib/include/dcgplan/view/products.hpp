@@ -26,11 +26,13 @@ struct ExportTargets {
 
 // The files of an export, as (path, content). Throws InputError for a result without a
 // trajectory.
-std::vector<std::pair<std::filesystem::path, std::string>> exportFiles(const ResultFile& result, const ExportTargets& targets,
-                                                                        const std::string& generator);
+std::vector<std::pair<std::filesystem::path, std::string>> exportFiles(const ResultFile& result,
+                                                                       const ExportTargets& targets,
+                                                                       const std::string& generator);
 
 // Writes the files atomically, making the joint trajectory's folder first (InputError when it
 // cannot be one); a write that fails throws std::runtime_error.
-void writeExportFiles(const std::vector<std::pair<std::filesystem::path, std::string>>& files, const ExportTargets& targets);
+void writeExportFiles(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
+                      const ExportTargets& targets);
 
 }  // namespace dcgplan::view

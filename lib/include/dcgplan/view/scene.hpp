@@ -26,8 +26,8 @@ namespace dcgplan::view {
 // Triangles with one colour per vertex, in the body frame.
 struct Mesh {
   std::vector<Eigen::Vector3f> positions;
-  std::vector<Eigen::Vector3f> colors;   // rgb in [0, 1], one per position
-  std::vector<std::uint32_t> indices;    // three per triangle
+  std::vector<Eigen::Vector3f> colors;  // rgb in [0, 1], one per position
+  std::vector<std::uint32_t> indices;   // three per triangle
   std::size_t triangles() const { return indices.size() / 3; }
   // Appends `other` placed at `pose` (in this mesh's frame).
   void append(const Mesh& other, const Pose& pose);
@@ -43,8 +43,8 @@ struct Body {
   std::string name;  // "A/link_3", the object's name, "surface/table", "obstacle/wall", "goal"
   BodyKind kind = BodyKind::kLink;
   Mesh mesh;
-  float opacity = 1.0f;         // the goal region is translucent
-  int track = -1;               // index into AnimatedScene::tracks for a moving body, -1 if static
+  float opacity = 1.0f;          // the goal region is translucent
+  int track = -1;                // index into AnimatedScene::tracks for a moving body, -1 if static
   Pose pose = Pose::Identity();  // world pose of a static body
 };
 

@@ -12,13 +12,14 @@ namespace dcgplan::control {
 
 struct CollisionBarrierData : ConstraintData {
   CollisionBarrierData(int joints, std::size_t max_pairs)
-      : point_a(joints), point_b(joints), jacobian_difference(3, joints), rows(static_cast<Eigen::Index>(max_pairs), joints),
-        distance(rows.rows()), margin(rows.rows()), rate(rows.rows()), drift(rows.rows()), pair(max_pairs) {}
+      : point_a(joints), point_b(joints), jacobian_difference(3, joints),
+        rows(static_cast<Eigen::Index>(max_pairs), joints), distance(rows.rows()), margin(rows.rows()),
+        rate(rows.rows()), drift(rows.rows()), pair(max_pairs) {}
   PointTerms point_a, point_b;          // the witness points of a pair (scratch)
   Eigen::MatrixXd jacobian_difference;  // 3 x J (scratch)
   // One entry per pair the robots can act on (the first `count`), in the order of the query.
   int count = 0;
-  Eigen::MatrixXd rows;  // n·(J_a - J_b): the Jacobian of the signed distance
+  Eigen::MatrixXd rows;                           // n·(J_a - J_b): the Jacobian of the signed distance
   Eigen::VectorXd distance, margin, rate, drift;  // d, d_min, ḋ, n·(a_a - a_b)
   std::vector<std::size_t> pair;                  // the pair of the distance query
 };
@@ -27,7 +28,8 @@ class CollisionBarrier final : public ModelWithData<CollisionBarrierData> {
  public:
   // `target_surface`: the surface a placement puts the cube on (the cube may touch it), or -1;
   // `max_pairs`: how many pairs the distance query can report.
-  CollisionBarrier(int target_surface, std::size_t max_pairs) : target_surface_(target_surface), max_pairs_(max_pairs) {}
+  CollisionBarrier(int target_surface, std::size_t max_pairs)
+      : target_surface_(target_surface), max_pairs_(max_pairs) {}
 
   int slackCount() const override { return 1; }
   double slackWeight() const override;

@@ -53,13 +53,13 @@ class ConstraintData {
 // sees it (tests/control/test_constraint_models.cpp): row k that addToQp adds has the input
 // coefficients jacobian.row(k) = ∂ṙ_k/∂q̇, and r̈_k = jacobian.row(k) u + drift_k.
 struct ResidualTerms {
-  std::vector<std::string> labels;  // one per component, the same from state to state
-  Eigen::VectorXd value;            // r; NaN where a row acts on a rate alone (a damped velocity)
-  Eigen::VectorXd rate;             // ṙ
-  Eigen::MatrixXd jacobian;         // components x J
-  Eigen::VectorXd drift;            // r̈ at u = 0; NaN where the model leaves terms out by design
+  std::vector<std::string> labels;      // one per component, the same from state to state
+  Eigen::VectorXd value;                // r; NaN where a row acts on a rate alone (a damped velocity)
+  Eigen::VectorXd rate;                 // ṙ
+  Eigen::MatrixXd jacobian;             // components x J
+  Eigen::VectorXd drift;                // r̈ at u = 0; NaN where the model leaves terms out by design
   std::vector<Eigen::Index> rotations;  // the first component of each rotation vector log(R R_dᵀ) in `value`
-  bool kinks = false;  // `value` is only piecewise smooth: the rate is the derivative of one side
+  bool kinks = false;                   // `value` is only piecewise smooth: the rate is the derivative of one side
 };
 
 class ConstraintModel {

@@ -51,7 +51,8 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
   const RobotSystem& robot = system.robot(taker);
   State state = start;
   w.evaluate(state);
-  const Eigen::Matrix3d tool = w.kinematics[static_cast<std::size_t>(taker)].link_pose[static_cast<std::size_t>(robot.tool_link)].linear();
+  const Eigen::Matrix3d tool =
+      w.kinematics[static_cast<std::size_t>(taker)].link_pose[static_cast<std::size_t>(robot.tool_link)].linear();
   const std::optional<GraspChoice> choice =
       chooseGrasp(face, busyAxes(system, state, holder), state.object_pose.linear(), tool, robot.grasps);
   if (!choice) {
@@ -63,9 +64,10 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
   if (params.fail_fast && holder < 0) {
     const int surface = system.surfaceOfMode(state.mode);
     const int resting_face = system.graph().mode(state.mode).face;
-    if (surface >= 0 &&
-        handReachesIntoSurface(robot.hand, toolInObject(*choice, face).inverse(), resting_face, system.object().restingHeight(resting_face),
-                               system.scenario().surfaces[static_cast<std::size_t>(surface)], state.object_pose.translation())) {
+    if (surface >= 0 && handReachesIntoSurface(robot.hand, toolInObject(*choice, face).inverse(), resting_face,
+                                               system.object().restingHeight(resting_face),
+                                               system.scenario().surfaces[static_cast<std::size_t>(surface)],
+                                               state.object_pose.translation())) {
       failure = Outcome::kNoGrasp;
       return nullptr;
     }
@@ -81,7 +83,8 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
 }
 
 std::unique_ptr<ConstraintData> GraspPose::createData(const System& system) const {
-  return std::make_unique<GraspPoseData>(system.numJoints(), system.robot(taker_).nq, holder_ >= 0 ? system.robot(holder_).nq : 0);
+  return std::make_unique<GraspPoseData>(system.numJoints(), system.robot(taker_).nq,
+                                         holder_ >= 0 ? system.robot(holder_).nq : 0);
 }
 
 void GraspPose::calc(const StepContext& context, ConstraintData& model_data) const {
@@ -99,8 +102,8 @@ void GraspPose::calc(const StepContext& context, ConstraintData& model_data) con
   kinematics::Matrix6Xd& Jt = d.taker_jacobian;
   kinematics::pointJacobian(*robot.model, kinematics, robot.tool_link, Eigen::Vector3d::Zero(), PointFrame::kLink, Jt);
   const Vector6d V_t = Jt * state.qd.segment(robot.offset, robot.nq);
-  const Vector6d bias_t =
-      kinematics::pointBiasAcceleration(*robot.model, kinematics, robot.tool_link, Eigen::Vector3d::Zero(), PointFrame::kLink);
+  const Vector6d bias_t = kinematics::pointBiasAcceleration(*robot.model, kinematics, robot.tool_link,
+                                                            Eigen::Vector3d::Zero(), PointFrame::kLink);
   d.rows.setZero();
   d.rows.middleCols(robot.offset, robot.nq) = Jt;
 
@@ -164,8 +167,10 @@ System::FingerOffset GraspPose::fingerOffset(const StepContext& context, GraspPo
   return context.system.fingerOffset(taker_, closed, context.state.q, context.state.qd);
 }
 
-void GraspPose::moveFingers(const StepContext& context, const ConstraintData& model_data, Eigen::VectorXd& setpoint) const {
-  if (data(model_data).phase == 2) context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, setpoint);
+void GraspPose::moveFingers(const StepContext& context, const ConstraintData& model_data,
+                            Eigen::VectorXd& setpoint) const {
+  if (data(model_data).phase == 2)
+    context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, setpoint);
 }
 
 ResidualTerms GraspPose::residualTerms(const StepContext&, const ConstraintData& model_data) const {
@@ -173,8 +178,10 @@ ResidualTerms GraspPose::residualTerms(const StepContext&, const ConstraintData&
   ResidualTerms terms;
   terms.labels = {"x", "y", "z", "rotation x", "rotation y", "rotation z"};
   terms.value = d.error;
-  if (holder_ >= 0) terms.value.tail<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
-  else terms.rotations = {3};
+  if (holder_ >= 0)
+    terms.value.tail<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+  else
+    terms.rotations = {3};
   terms.rate = d.error_rate;
   terms.jacobian = d.rows;
   terms.drift = d.drift;
@@ -183,7 +190,8 @@ ResidualTerms GraspPose::residualTerms(const StepContext&, const ConstraintData&
 
 void GraspPose::enter(const StepContext& context, State& state) const {
   const RobotSystem& robot = context.system.robot(taker_);
-  const Pose& tool = context.evaluation.kinematics[static_cast<std::size_t>(taker_)].link_pose[static_cast<std::size_t>(robot.tool_link)];
+  const Pose& tool = context.evaluation.kinematics[static_cast<std::size_t>(taker_)]
+                         .link_pose[static_cast<std::size_t>(robot.tool_link)];
   state.grasp = tool.inverse() * state.object_pose;  // captured now: no jump at the switch
   state.mode = to_mode_;
   context.reevaluate(state);  // the object's twist now follows the gripper

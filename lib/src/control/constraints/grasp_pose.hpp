@@ -14,14 +14,15 @@ namespace dcgplan::control {
 
 struct GraspPoseData : ConstraintData {
   GraspPoseData(int joints, int taker_joints, int holder_joints)
-      : taker_jacobian(6, taker_joints), holder_jacobian(6, holder_joints), rows(6, joints), fingers(Eigen::VectorXd::Zero(joints)) {}
-  int phase = 0;                 // 0: towards the pre-grasp pose, 1: the final approach, 2: closing
-  Vector6d error, error_rate;    // tool pose minus target pose (position, rotation vector) and rate
-  Vector6d rhs;                  // the rows' right-hand sides
+      : taker_jacobian(6, taker_joints), holder_jacobian(6, holder_joints), rows(6, joints),
+        fingers(Eigen::VectorXd::Zero(joints)) {}
+  int phase = 0;               // 0: towards the pre-grasp pose, 1: the final approach, 2: closing
+  Vector6d error, error_rate;  // tool pose minus target pose (position, rotation vector) and rate
+  Vector6d rhs;                // the rows' right-hand sides
   kinematics::Matrix6Xd taker_jacobian, holder_jacobian;
-  Eigen::MatrixXd rows;          // 6 x J: the rows' input coefficients
-  Vector6d drift;                // the error's second derivative at u = 0
-  Eigen::VectorXd fingers;       // moving fingers closed on the cube (their entries only)
+  Eigen::MatrixXd rows;     // 6 x J: the rows' input coefficients
+  Vector6d drift;           // the error's second derivative at u = 0
+  Eigen::VectorXd fingers;  // moving fingers closed on the cube (their entries only)
 };
 
 class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
@@ -50,9 +51,9 @@ class GraspPose final : public ModelWithData<GraspPoseData, TargetConstraint> {
   System::FingerOffset fingerOffset(const StepContext& context, GraspPoseData& data) const;
 
   int to_mode_;
-  int face_;    // the palm's face
-  int taker_;   // the robot that grasps
-  int holder_;  // the robot that holds the cube now (a hand-over), -1 when it rests on a surface
+  int face_;            // the palm's face
+  int taker_;           // the robot that grasps
+  int holder_;          // the robot that holds the cube now (a hand-over), -1 when it rests on a surface
   GraspChoice choice_;  // the tool frame in the object frame and where the tool sits
 };
 

@@ -7,7 +7,9 @@ namespace dcgplan::control {
 
 using namespace tuning;
 
-std::unique_ptr<ConstraintData> JointLimits::createData(const System&) const { return std::make_unique<JointLimitsData>(); }
+std::unique_ptr<ConstraintData> JointLimits::createData(const System&) const {
+  return std::make_unique<JointLimitsData>();
+}
 
 std::optional<Outcome> JointLimits::violation(const StepContext& context, const ConstraintData&) const {
   const System& system = context.system;

@@ -152,7 +152,8 @@ TargetAssessment Placement::assess(const StepContext& context, ConstraintData& m
     context.system.openFingers(holder_, open);
     fingers = context.system.fingerOffset(holder_, open, context.state.q, context.state.qd);
   }
-  if (height < kPlacementHeightTolerance && tilt < kPlacementTiltTolerance && d.velocity.norm() < kPlacementVelocityTolerance &&
+  if (height < kPlacementHeightTolerance && tilt < kPlacementTiltTolerance &&
+      d.velocity.norm() < kPlacementVelocityTolerance &&
       d.angular.norm() < context.params.switch_angular_velocity_tolerance) {
     if (d.phase == 0 && context.system.robot(holder_).movingFingers()) {
       d.phase = 1;  // down and at rest: the fingers let go
@@ -163,7 +164,8 @@ TargetAssessment Placement::assess(const StepContext& context, ConstraintData& m
   return {TargetAssessment::Status::kApproaching, height + 0.1 * tilt + fingers.error};
 }
 
-void Placement::moveFingers(const StepContext& context, const ConstraintData& model_data, Eigen::VectorXd& setpoint) const {
+void Placement::moveFingers(const StepContext& context, const ConstraintData& model_data,
+                            Eigen::VectorXd& setpoint) const {
   if (data(model_data).phase == 1) context.system.openFingers(holder_, setpoint);
 }
 

@@ -10,13 +10,14 @@
 namespace dcgplan::control {
 
 struct PlacementData : ConstraintData {
-  PlacementData(int joints, int holder_joints) : holder_jacobian(6, holder_joints), fingers(Eigen::VectorXd::Zero(joints)) {}
+  PlacementData(int joints, int holder_joints)
+      : holder_jacobian(6, holder_joints), fingers(Eigen::VectorXd::Zero(joints)) {}
   int phase = 0;  // 0: the cube put down, 1: moving fingers open
   // Residual and rates (m, rad, m/s, rad/s).
-  double height = 0.0;                                  // of the target face above the surface
-  Eigen::Vector2d tilt = Eigen::Vector2d::Zero();       // face normal × surface normal, in-plane
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();   // in-plane relative to the surface, then normal
-  Eigen::Vector3d angular = Eigen::Vector3d::Zero();    // tilt rate (2), then yaw rate
+  double height = 0.0;                                 // of the target face above the surface
+  Eigen::Vector2d tilt = Eigen::Vector2d::Zero();      // face normal × surface normal, in-plane
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // in-plane relative to the surface, then normal
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero();   // tilt rate (2), then yaw rate
   // What the rows are made of.
   kinematics::Matrix6Xd holder_jacobian;  // of the cube's centre on the holder's tool link
   Vector6d bias;

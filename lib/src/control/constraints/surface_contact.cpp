@@ -2,7 +2,9 @@
 
 namespace dcgplan::control {
 
-std::unique_ptr<ConstraintData> SurfaceContact::createData(const System&) const { return std::make_unique<SurfaceContactData>(); }
+std::unique_ptr<ConstraintData> SurfaceContact::createData(const System&) const {
+  return std::make_unique<SurfaceContactData>();
+}
 
 std::optional<Outcome> SurfaceContact::violation(const StepContext& context, const ConstraintData&) const {
   const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];

@@ -20,7 +20,8 @@ void TorqueLimits::calc(const StepContext& context, ConstraintData& d) const {
     const kinematics::KinematicData& kinematics = context.evaluation.kinematics[static_cast<std::size_t>(r)];
     kinematics::DynamicsData& dynamics = data.dynamics[static_cast<std::size_t>(r)];
     const kinematics::Payload payload =
-        r == holder ? kinematics::heldPayload(robot.tool_link, object.mass, object.inertia(), context.state.grasp) : kinematics::Payload{};
+        r == holder ? kinematics::heldPayload(robot.tool_link, object.mass, object.inertia(), context.state.grasp)
+                    : kinematics::Payload{};
     kinematics::massMatrix(*robot.model, kinematics, dynamics, &payload);
     kinematics::biasTorques(*robot.model, kinematics, dynamics, kinematics::kStandardGravity, &payload);
   }

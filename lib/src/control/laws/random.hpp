@@ -4,8 +4,8 @@
 // PD on the tracking error), or, with controller.random_motion: pull, a clamped PD pull towards
 // it. It ends converged at the target, or stalled when the largest joint error stops falling.
 
-#include "control_law.hpp"
 #include "../joint_profile.hpp"
+#include "control_law.hpp"
 
 namespace dcgplan::control {
 

@@ -4,7 +4,8 @@ namespace dcgplan::control {
 
 using namespace tuning;
 
-TransitionLaw::TransitionLaw(const System& system, const State& start, const TargetConstraint& target, ConstraintData& target_data)
+TransitionLaw::TransitionLaw(const System& system, const State& start, const TargetConstraint& target,
+                             ConstraintData& target_data)
     : target_(target), target_data_(target_data), finger_setpoint_(Eigen::VectorXd::Zero(system.numJoints())),
       hopeless_(kHopelessWindow, kHopelessShrink, start.t) {}
 
@@ -25,9 +26,7 @@ std::optional<Outcome> TransitionLaw::end(const StepContext& context, State& sta
     case TargetAssessment::Status::kRestarted:
       hopeless_.restart(state.t);  // the next phase's residual starts a new window at the next step
       return std::nullopt;
-    case TargetAssessment::Status::kReached:
-      target_.enter(context, state);
-      return Outcome::kSwitched;
+    case TargetAssessment::Status::kReached: target_.enter(context, state); return Outcome::kSwitched;
     case TargetAssessment::Status::kApproaching: break;
   }
   if (context.params.fail_fast && !hopeless_.progress(state.t, assessment.residual)) return Outcome::kHopeless;

@@ -36,8 +36,12 @@ using ompl_adapter::ControllerStateSpace;
 
 namespace {
 
-const ControllerStateSpace::StateType& stateOf(const ob::State* state) { return *static_cast<const ControllerStateSpace::StateType*>(state); }
-ControllerStateSpace::StateType& stateOf(ob::State* state) { return *static_cast<ControllerStateSpace::StateType*>(state); }
+const ControllerStateSpace::StateType& stateOf(const ob::State* state) {
+  return *static_cast<const ControllerStateSpace::StateType*>(state);
+}
+ControllerStateSpace::StateType& stateOf(ob::State* state) {
+  return *static_cast<ControllerStateSpace::StateType*>(state);
+}
 
 // OMPL's planner P drawing from its own generator seeded with --seed: reproducible, also with
 // several plans in one process (OMPL's process-wide seed can be set only before the first draw).
@@ -54,9 +58,11 @@ template <class P>
 ob::PlannerPtr make(const oc::SpaceInformationPtr& si, std::uint64_t seed) {
   return std::make_shared<Seeded<P>>(si, seed);
 }
-const std::pair<std::string_view, PlannerMaker> kOmplPlanners[] = {
-    {"ompl-rrt", &make<oc::RRT>}, {"ompl-kpiece", &make<oc::KPIECE1>}, {"ompl-sst", &make<oc::SST>},
-    {"ompl-est", &make<oc::EST>}, {"ompl-pdst", &make<oc::PDST>}};
+const std::pair<std::string_view, PlannerMaker> kOmplPlanners[] = {{"ompl-rrt", &make<oc::RRT>},
+                                                                   {"ompl-kpiece", &make<oc::KPIECE1>},
+                                                                   {"ompl-sst", &make<oc::SST>},
+                                                                   {"ompl-est", &make<oc::EST>},
+                                                                   {"ompl-pdst", &make<oc::PDST>}};
 
 // What the search shares with the propagator while OMPL's solve() runs.
 struct SharedProgress {
@@ -74,9 +80,11 @@ struct SharedProgress {
 class ControllerPropagator : public oc::StatePropagator {
  public:
   ControllerPropagator(const oc::SpaceInformationPtr& si, const control::System& system, TargetSampling targets,
-                       InformedTargets parts, const Termination& termination, SharedProgress& progress, const PlannerOptions& options)
-      : StatePropagator(si), system_(system), worker_(system), sampler_(system, targets, parts, worker_), termination_(termination),
-        progress_(progress), on_progress_(options.on_progress), on_transition_(options.on_transition) {}
+                       InformedTargets parts, const Termination& termination, SharedProgress& progress,
+                       const PlannerOptions& options)
+      : StatePropagator(si), system_(system), worker_(system), sampler_(system, targets, parts, worker_),
+        termination_(termination), progress_(progress), on_progress_(options.on_progress),
+        on_transition_(options.on_transition) {}
 
   void propagate(const ob::State* from, const oc::Control* control, double, ob::State* result) const override {
     const control::State& start = stateOf(from).state;
@@ -84,7 +92,8 @@ class ControllerPropagator : public oc::StatePropagator {
     ControllerStateSpace::StateType& out = stateOf(result);
     ++counters_.iterations;
     const std::vector<int>& neighbours = system_.graph().neighbours(start.mode);
-    const auto k = std::min(static_cast<std::size_t>(recipe.choice * static_cast<double>(neighbours.size() + 1)), neighbours.size());
+    const auto k = std::min(static_cast<std::size_t>(recipe.choice * static_cast<double>(neighbours.size() + 1)),
+                            neighbours.size());
     control::Controller controller;
     if (k == 0) {
       std::mt19937_64 rng(recipe.seed);
@@ -115,7 +124,8 @@ class ControllerPropagator : public oc::StatePropagator {
     ProgressSample sample;
     sample.t_wall = now;
     sample.tree_nodes = progress_.states_reached;
-    sample.modes_reached = static_cast<int>(std::count(progress_.mode_reached.begin(), progress_.mode_reached.end(), 1));
+    sample.modes_reached =
+        static_cast<int>(std::count(progress_.mode_reached.begin(), progress_.mode_reached.end(), 1));
     sample.nodes_per_second = now > 0 ? static_cast<double>(sample.tree_nodes) / now : 0.0;
     sample.best_execution_time = progress_.best_execution_time;
     progress_.samples.push_back(sample);
@@ -219,7 +229,8 @@ class OmplPlanner final : public Planner {
     pdef->setGoal(std::make_shared<TaskGoal>(si, system_));
     auto objective = std::make_shared<ExecutionTimeObjective>(si);
     // Without an optimisation window any plan is good enough (SST then stops at its first one).
-    objective->setCostThreshold(termination.optimizeSeconds() > 0 ? objective->identityCost() : objective->infiniteCost());
+    objective->setCostThreshold(termination.optimizeSeconds() > 0 ? objective->identityCost()
+                                                                  : objective->infiniteCost());
     pdef->setOptimizationObjective(objective);
 
     const ob::PlannerPtr planner = maker_(si, options_.search.seed);
@@ -254,7 +265,8 @@ class OmplPlanner final : public Planner {
   }
 
  private:
-  oc::SpaceInformationPtr spaceInformation(std::shared_ptr<ControllerPropagator>* propagator, const Termination* termination = nullptr,
+  oc::SpaceInformationPtr spaceInformation(std::shared_ptr<ControllerPropagator>* propagator,
+                                           const Termination* termination = nullptr,
                                            SharedProgress* progress = nullptr) const {
     auto space = std::make_shared<ControllerStateSpace>(system_, options_.search.seed);
     auto controls = std::make_shared<ControllerControlSpace>(space, options_.search.seed);
@@ -264,7 +276,8 @@ class OmplPlanner final : public Planner {
     si->setPropagationStepSize(1.0);
     si->setMinMaxControlDuration(1, 1);
     if (propagator != nullptr) {
-      *propagator = std::make_shared<ControllerPropagator>(si, system_, options_.search.targets, options_.search.informed_targets, *termination, *progress, options_);
+      *propagator = std::make_shared<ControllerPropagator>(
+          si, system_, options_.search.targets, options_.search.informed_targets, *termination, *progress, options_);
       si->setStatePropagator(*propagator);
     } else {
       si->setStatePropagator([](const ob::State*, const oc::Control*, double, ob::State*) {});
@@ -285,7 +298,8 @@ class OmplPlanner final : public Planner {
         accepted = planner.params().setParam(key, value);
       } catch (const std::exception&) {  // OMPL converts with boost::lexical_cast
       }
-      if (!accepted) throw std::invalid_argument(std::string(name_) + ": '" + value + "' is not a valid value of " + key);
+      if (!accepted)
+        throw std::invalid_argument(std::string(name_) + ": '" + value + "' is not a valid value of " + key);
     }
   }
 
@@ -361,21 +375,22 @@ std::vector<PlannerEntry> omplPlanners() {
   for (const auto& [name, maker] : kOmplPlanners) {
     const std::string_view planner = name;
     const PlannerMaker make = maker;
-    entries.push_back({planner, false,
-                       [planner, make](const control::System& system, const PlannerOptions& options) -> std::unique_ptr<Planner> {
-                         return std::make_unique<OmplPlanner>(planner, make, system, options);
-                       },
-                       [make] {
-                         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-                         // The parameters a planner declares do not depend on the problem: a
-                         // one-dimensional one will do.
-                         auto space = std::make_shared<ob::RealVectorStateSpace>(1);
-                         space->setBounds(0.0, 1.0);
-                         auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 1);
-                         controls->setBounds(ob::RealVectorBounds(1));
-                         auto si = std::make_shared<oc::SpaceInformation>(space, controls);
-                         return parametersOf(*make(si, 1));
-                       }});
+    entries.push_back(
+        {planner, false,
+         [planner, make](const control::System& system, const PlannerOptions& options) -> std::unique_ptr<Planner> {
+           return std::make_unique<OmplPlanner>(planner, make, system, options);
+         },
+         [make] {
+           ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+           // The parameters a planner declares do not depend on the problem: a
+           // one-dimensional one will do.
+           auto space = std::make_shared<ob::RealVectorStateSpace>(1);
+           space->setBounds(0.0, 1.0);
+           auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 1);
+           controls->setBounds(ob::RealVectorBounds(1));
+           auto si = std::make_shared<oc::SpaceInformation>(space, controls);
+           return parametersOf(*make(si, 1));
+         }});
   }
   return entries;
 }

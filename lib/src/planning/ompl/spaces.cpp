@@ -10,7 +10,9 @@ namespace {
 const ControllerStateSpace::StateType& stateOf(const ompl::base::State* state) {
   return *static_cast<const ControllerStateSpace::StateType*>(state);
 }
-ControllerStateSpace::StateType& stateOf(ompl::base::State* state) { return *static_cast<ControllerStateSpace::StateType*>(state); }
+ControllerStateSpace::StateType& stateOf(ompl::base::State* state) {
+  return *static_cast<ControllerStateSpace::StateType*>(state);
+}
 
 }  // namespace
 
@@ -38,8 +40,8 @@ unsigned int ControllerStateSpace::getDimension() const {
 }
 
 double ControllerStateSpace::getMaximumExtent() const {
-  return (system_.positionUpper() - system_.positionLower()).norm() + kObjectWeight * (bounds_.upper - bounds_.lower).norm() +
-         kModePenalty;
+  return (system_.positionUpper() - system_.positionLower()).norm() +
+         kObjectWeight * (bounds_.upper - bounds_.lower).norm() + kModePenalty;
 }
 
 ompl::base::State* ControllerStateSpace::allocState() const {
@@ -79,7 +81,9 @@ ompl::base::StateSamplerPtr ControllerStateSpace::allocDefaultStateSampler() con
   return std::make_shared<ControllerStateSampler>(this);
 }
 
-void ControllerStateSpace::registerProjections() { registerDefaultProjection(std::make_shared<CubeAndModeProjection>(this)); }
+void ControllerStateSpace::registerProjections() {
+  registerDefaultProjection(std::make_shared<CubeAndModeProjection>(this));
+}
 
 ControllerStateSampler::ControllerStateSampler(const ControllerStateSpace* space)
     : StateSampler(space), system_(space->system()), bounds_(space->objectBounds()), rng_(space->nextSeed()) {}
@@ -98,14 +102,15 @@ void ControllerStateSampler::sampleUniform(ompl::base::State* state) {
   stateOf(state).valid = true;
 }
 
-void ControllerStateSampler::sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) {
+void ControllerStateSampler::sampleUniformNear(ompl::base::State* state, const ompl::base::State* near,
+                                               double distance) {
   // Each joint and each coordinate of the cube within `distance` (its share of it) of `near`'s, the same mode.
   const control::State& centre = stateOf(near).state;
   control::State& s = stateOf(state).state;
   s = centre;
   for (Eigen::Index j = 0; j < s.q.size(); ++j)
-    s.q[j] = std::clamp(centre.q[j] + std::uniform_real_distribution<double>(-distance, distance)(rng_), system_.positionLower()[j],
-                        system_.positionUpper()[j]);
+    s.q[j] = std::clamp(centre.q[j] + std::uniform_real_distribution<double>(-distance, distance)(rng_),
+                        system_.positionLower()[j], system_.positionUpper()[j]);
   const double reach = distance / ControllerStateSpace::kObjectWeight;
   for (int k = 0; k < 3; ++k)
     s.object_pose.translation()[k] += std::uniform_real_distribution<double>(-reach, reach)(rng_);
@@ -153,7 +158,8 @@ ControllerControlSpace::ControllerControlSpace(const std::shared_ptr<ControllerS
   setName("dcgplan-controllers");
 }
 
-void ControllerControlSpace::copyControl(ompl::control::Control* destination, const ompl::control::Control* source) const {
+void ControllerControlSpace::copyControl(ompl::control::Control* destination,
+                                         const ompl::control::Control* source) const {
   static_cast<ControlType*>(destination)->recipe = static_cast<const ControlType*>(source)->recipe;
 }
 
@@ -161,7 +167,9 @@ bool ControllerControlSpace::equalControls(const ompl::control::Control* a, cons
   return static_cast<const ControlType*>(a)->recipe == static_cast<const ControlType*>(b)->recipe;
 }
 
-void ControllerControlSpace::nullControl(ompl::control::Control* control) const { static_cast<ControlType*>(control)->recipe = {}; }
+void ControllerControlSpace::nullControl(ompl::control::Control* control) const {
+  static_cast<ControlType*>(control)->recipe = {};
+}
 
 ompl::control::ControlSamplerPtr ControllerControlSpace::allocDefaultControlSampler() const {
   return std::make_shared<ControllerControlSampler>(this, seed_ * 0xBF58476D1CE4E5B9ull + ++samplers_made_);

@@ -54,7 +54,8 @@ class ControllerStateSpace : public ompl::base::StateSpace {
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
   bool equalStates(const ompl::base::State* a, const ompl::base::State* b) const override;
   // Controllers connect states, straight lines do not: `from` up to the middle, then `to`.
-  void interpolate(const ompl::base::State* from, const ompl::base::State* to, double t, ompl::base::State* state) const override;
+  void interpolate(const ompl::base::State* from, const ompl::base::State* to, double t,
+                   ompl::base::State* state) const override;
   ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
   ompl::base::State* allocState() const override;  // joints sized, at zero
   void freeState(ompl::base::State* state) const override { delete static_cast<StateType*>(state); }
@@ -122,7 +123,8 @@ class ControllerControlSpace : public ompl::control::ControlSpace {
 
 class ControllerControlSampler : public ompl::control::ControlSampler {
  public:
-  ControllerControlSampler(const ompl::control::ControlSpace* space, std::uint64_t seed) : ControlSampler(space), rng_(seed) {}
+  ControllerControlSampler(const ompl::control::ControlSpace* space, std::uint64_t seed)
+      : ControlSampler(space), rng_(seed) {}
   using ompl::control::ControlSampler::sample;
   void sample(ompl::control::Control* control) override;
 
