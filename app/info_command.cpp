@@ -22,6 +22,7 @@
 #include <variant>
 
 #include "command.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/verify/route_bound.hpp"
 #include "dcgplan/verify/torques.hpp"
@@ -139,7 +140,7 @@ void printJson(const ResultFile& r, const std::string& file) {
   if (r.closest)
     for (std::size_t k = 0; k < r.closest->mode.size(); ++k)
       closest.push_back(
-          {{"mode", r.modes.name[static_cast<std::size_t>(r.closest->mode[k])]},
+          {{"mode", at(r.modes.name, r.closest->mode[k])},
            {"t", r.closest->t[static_cast<Eigen::Index>(k)]},
            {"cost_to_go", r.closest->cost_to_go.size()
                               ? nlohmann::ordered_json(r.closest->cost_to_go[static_cast<Eigen::Index>(k)])
@@ -179,7 +180,7 @@ std::string fixed(double v, int digits) {
 }
 
 std::string modeName(const ResultFile& r, std::int32_t m) {
-  if (m >= 0 && static_cast<std::size_t>(m) < r.modes.name.size()) return r.modes.name[static_cast<std::size_t>(m)];
+  if (m >= 0 && static_cast<std::size_t>(m) < r.modes.name.size()) return at(r.modes.name, m);
   return "#" + std::to_string(m);
 }
 
@@ -197,8 +198,7 @@ void printBusiestModePairs(std::ostream& o, const ResultFile& r) {
   o << "  busiest mode pairs (controllers simulated, then their most frequent outcomes):\n";
   for (std::size_t k = 0; k < std::min<std::size_t>(5, order.size()); ++k) {
     const Eigen::Index i = order[k];
-    const std::string pair = modeName(r, s.mode_pair_from[static_cast<std::size_t>(i)]) + " -> " +
-                             modeName(r, s.mode_pair_to[static_cast<std::size_t>(i)]);
+    const std::string pair = modeName(r, at(s.mode_pair_from, i)) + " -> " + modeName(r, at(s.mode_pair_to, i));
     o << "    " << std::left << std::setw(24) << pair << std::right << std::setw(7) << s.mode_pair_outcomes.row(i).sum()
       << "  ";
     std::vector<std::pair<std::int32_t, std::size_t>> outcomes;
@@ -352,8 +352,8 @@ void printHuman(const ResultFile& r, const std::string& file) {
     const TreeData& c = *r.closest;
     const Eigen::Vector3d cube = c.object_pose.row(0).head<3>().transpose();
     const Eigen::Vector3d goal = (r.world.goal_position_min + r.world.goal_position_max) / 2;
-    o << "  nearest the goal: " << r.modes.name[static_cast<std::size_t>(c.mode[0])] << " at t = " << fixed(c.t[0], 2)
-      << " s, the cube " << fixed((cube - goal).head<2>().norm(), 3) << " m from the goal's centre (" << c.mode.size()
+    o << "  nearest the goal: " << at(r.modes.name, c.mode[0]) << " at t = " << fixed(c.t[0], 2) << " s, the cube "
+      << fixed((cube - goal).head<2>().norm(), 3) << " m from the goal's centre (" << c.mode.size()
       << " nodes in /closest; dcgplan view shows them)\n";
   }
   printOutcomes(o, r.result);

@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "dcgplan/core/error.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
 
@@ -116,7 +117,7 @@ void printDescription(const KinematicModel& model) {
             << std::setw(12) << "lower" << std::setw(12) << "upper" << std::setw(12) << "velocity"
             << "effort\n";
   for (int i = 0; i < model.nq(); ++i) {
-    const Joint& joint = model.joint(model.coordinateJoints()[static_cast<std::size_t>(i)]);
+    const Joint& joint = model.joint(at(model.coordinateJoints(), i));
     std::cout << "  " << std::setw(4) << i << std::setw(w) << joint.name << std::setw(12) << jointTypeName(joint.type)
               << std::setw(12) << formatNumber(model.positionLower()[i]) << std::setw(12)
               << formatNumber(model.positionUpper()[i]) << std::setw(12) << formatNumber(model.velocityLimit()[i])
@@ -148,7 +149,7 @@ TipResult computeTip(const KinematicModel& model, int tip, const Eigen::VectorXd
   KinematicData data(model);
   forwardKinematics(model, data, q);
   TipResult r;
-  const Pose& pose = data.link_pose[static_cast<std::size_t>(tip)];
+  const Pose& pose = data.linkPose(tip);
   r.position = pose.translation();
   r.orientation = Eigen::Quaterniond(pose.linear()).normalized();
   if (r.orientation.w() < 0) r.orientation.coeffs() *= -1.0;  // canonical sign: w >= 0
@@ -166,7 +167,7 @@ void printTipJson(const std::string& tip, const Eigen::VectorXd& q, const TipRes
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (int i = 0; i < 6; ++i) {
     std::vector<double> row(static_cast<std::size_t>(r.jacobian.cols()));
-    for (Eigen::Index k = 0; k < r.jacobian.cols(); ++k) row[static_cast<std::size_t>(k)] = r.jacobian(i, k);
+    for (Eigen::Index k = 0; k < r.jacobian.cols(); ++k) at(row, k) = r.jacobian(i, k);
     rows.push_back(row);
   }
   out["jacobian"] = rows;
@@ -244,7 +245,7 @@ int runRobot(const RobotOptions& options) {
           "", 0, 0, "--q",
           "expected " + std::to_string(model.nq()) + " values (" + names + "), got " + std::to_string(values.size())});
     }
-    for (int i = 0; i < model.nq(); ++i) q[i] = values[static_cast<std::size_t>(i)];
+    for (int i = 0; i < model.nq(); ++i) q[i] = at(values, i);
   }
   const TipResult result = computeTip(model, *tip, q);
   if (options.json)

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "bindings.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/crosscheck/crosscheck.hpp"
 #include "dcgplan/io/result_file.hpp"
 #include "dcgplan/verify/route_bound.hpp"
@@ -50,9 +51,7 @@ py::array stringArray(const std::vector<std::string>& values) {
 }
 
 std::string modeName(const ResultFile& r, std::int32_t mode) {
-  return mode >= 0 && static_cast<std::size_t>(mode) < r.modes.name.size()
-             ? r.modes.name[static_cast<std::size_t>(mode)]
-             : "?";
+  return mode >= 0 && static_cast<std::size_t>(mode) < r.modes.name.size() ? at(r.modes.name, mode) : "?";
 }
 
 // The times and counts of a run, in the order of `dcgplan info --csv`.

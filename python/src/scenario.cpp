@@ -244,8 +244,8 @@ void bindScenario(py::module_& m) {
             const int index = linkOf(r, link);
             const kinematics::KinematicData data = kinematicsAt(r, q);
             Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
-            pose.topLeftCorner<3, 3>() = data.link_pose[static_cast<std::size_t>(index)].linear();
-            pose.topRightCorner<3, 1>() = data.link_pose[static_cast<std::size_t>(index)].translation();
+            pose.topLeftCorner<3, 3>() = data.linkPose(index).linear();
+            pose.topRightCorner<3, 1>() = data.linkPose(index).translation();
             return pose;
           },
           py::arg("q"), py::arg("link") = py::none(),

@@ -1,4 +1,5 @@
 #include "dcgplan/control/grasp.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -119,7 +120,7 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
         for (std::size_t i = 0; i < shapes.size() && clear; ++i)
           clear = solver.compute(box, at, shapes[i], gripper[i].offset).distance >= kGraspSideClearance;
         if (!clear) continue;
-        GraspFit& fit = fits_[static_cast<std::size_t>(3 * palm + closing)];
+        GraspFit& fit = dcgplan::at(fits_, 3 * palm + closing);
         fit.fits = true;
         fit.offset = std::round(d * 1e6) / 1e6;  // micrometres: the same offset for the same geometry
         // Out far enough that the fingertips clear the face before the straight final approach.

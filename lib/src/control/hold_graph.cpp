@@ -1,4 +1,5 @@
 #include "dcgplan/control/hold_graph.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <deque>
 
@@ -43,7 +44,7 @@ HoldGraph::HoldGraph(const System& system) {
         // Grasps of the resting cube and placements: the faces the grasp leaves free.
         for (int s = 0; s < surfaces; ++s)
           for (int face : free)
-            if (handClearOf(robot, object, palm, closing, face, scenario.surfaces[static_cast<std::size_t>(s)])) {
+            if (handClearOf(robot, object, palm, closing, face, at(scenario.surfaces, s))) {
               link(resting(s, face), holding);
               link(holding, resting(s, face));
             }
@@ -66,15 +67,15 @@ std::vector<int> HoldGraph::distancesTo(const std::vector<int>& targets) const {
   std::vector<int> distance(into_.size(), -1);
   std::deque<int> queue;
   for (int t : targets) {
-    distance[static_cast<std::size_t>(t)] = 0;
+    at(distance, t) = 0;
     queue.push_back(t);
   }
   while (!queue.empty()) {
     const int state = queue.front();
     queue.pop_front();
-    for (int before : into_[static_cast<std::size_t>(state)])
-      if (distance[static_cast<std::size_t>(before)] < 0) {
-        distance[static_cast<std::size_t>(before)] = distance[static_cast<std::size_t>(state)] + 1;
+    for (int before : at(into_, state))
+      if (at(distance, before) < 0) {
+        at(distance, before) = at(distance, state) + 1;
         queue.push_back(before);
       }
   }

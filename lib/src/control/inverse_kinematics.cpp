@@ -16,7 +16,7 @@ bool solveIk(const RobotSystem& robot, kinematics::KinematicData& data, const Ik
   Eigen::VectorXd error(rows);
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     kinematics::forwardKinematics(model, data, q, robot.spec->base_pose);
-    const Pose& tool = data.link_pose[static_cast<std::size_t>(robot.tool_link)];
+    const Pose& tool = data.linkPose(robot.tool_link);
     kinematics::pointJacobian(model, data, robot.tool_link, Eigen::Vector3d::Zero(), kinematics::PointFrame::kLink, J);
     const Eigen::Vector3d position_error = target.position - tool.translation();
     task.topRows<3>() = J.topRows<3>();

@@ -1,4 +1,5 @@
 #include "dcgplan/control/system.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -97,11 +98,11 @@ System::System(const Scenario& scenario)
   is_finger_.assign(static_cast<std::size_t>(num_joints_), false);
   for (const RobotSystem& r : robots_) {
     for (int c = 0; c < r.nq; ++c) {
-      const bool prismatic = r.model->joint(r.model->coordinateJoints()[static_cast<std::size_t>(c)]).type ==
-                             kinematics::JointType::kPrismatic;
+      const bool prismatic =
+          r.model->joint(at(r.model->coordinateJoints(), c)).type == kinematics::JointType::kPrismatic;
       limit_margin_[r.offset + c] = prismatic ? tuning::kPrismaticLimitMargin : tuning::kLimitMargin;
     }
-    for (int i : r.finger_q) is_finger_[static_cast<std::size_t>(i)] = true;
+    for (int i : r.finger_q) at(is_finger_, i) = true;
   }
   indexBodies();
 
@@ -139,7 +140,7 @@ void System::excludePairsKeptApart() {
     if (same == robots_.begin() + static_cast<std::ptrdiff_t>(r)) {
       kept[r] = geometry::pairsKeptApartByLimits(scene, bodies, model, scenario_.controller.collision_margin);
     } else {
-      kept[r] = kept[static_cast<std::size_t>(same - robots_.begin())];
+      kept[r] = at(kept, same - robots_.begin());
       for (geometry::KeptApartPair& pair : kept[r])
         pair.pair = {bodies.bodies[pair.index_a], bodies.bodies[pair.index_b]};
     }
@@ -158,7 +159,7 @@ void System::indexBodies() {
   robot_of_body_.assign(bodies, -1);
   link_of_body_.assign(bodies, -1);
   for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
-    const RobotSystem& robot = robots_[static_cast<std::size_t>(r)];
+    const RobotSystem& robot = at(robots_, r);
     for (std::size_t i = 0; i < robot.bodies.bodies.size(); ++i) {
       robot_of_body_[robot.bodies.bodies[i]] = r;
       link_of_body_[robot.bodies.bodies[i]] = robot.bodies.body_link[i];
@@ -173,9 +174,7 @@ void System::findStartAndGoalModes() {
   start_mode_ = graph_.find(start_surface->name, restingFace(scenario_.object.start_pose, *start_surface));
   for (int m = 0; m < graph_.numModes(); ++m) {
     const int s = surfaceOfMode(m);
-    if (s >= 0 &&
-        (scenario_.goal.support.empty() ||
-         scenario_.surfaces[static_cast<std::size_t>(s)].name == scenario_.goal.support) &&
+    if (s >= 0 && (scenario_.goal.support.empty() || at(scenario_.surfaces, s).name == scenario_.goal.support) &&
         scenario_.goal.restsWithUpFace(graph_.mode(m).face))
       goal_modes_.push_back(m);
   }
@@ -186,10 +185,10 @@ void System::findStartAndGoalModes() {
   holds_ = HoldGraph(*this);
   hold_distance_ = holds_.distancesTo(holds_.goalStates(scenario_, up_face));
   const int start = holds_.resting(surfaceOfMode(start_mode_), graph_.mode(start_mode_).face);
-  if (hold_distance_[static_cast<std::size_t>(start)] >= 0) return;
+  if (at(hold_distance_, start) >= 0) return;
   std::string possible;
   for (int face = 0; face < BoxObject::kFaceCount; ++face)
-    if (holds_.distancesTo(holds_.goalStates(scenario_, face))[static_cast<std::size_t>(start)] >= 0)
+    if (at(holds_.distancesTo(holds_.goalStates(scenario_, face)), start) >= 0)
       possible += (possible.empty() ? "" : ", ") + std::string(BoxObject::faceName(face));
   const std::string up = std::string(BoxObject::faceName(up_face)),
                     down = std::string(BoxObject::faceName(BoxObject::oppositeFace(up_face)));
@@ -280,10 +279,10 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
       fingers = [&](double closing) {
         kinematics::KinematicData at(*robot.model);
         kinematics::forwardKinematics(*robot.model, at, fingersAt(closing));
-        const Pose tool_inverse = at.link_pose[static_cast<std::size_t>(robot.tool_link)].inverse();
+        const Pose tool_inverse = at.linkPose(robot.tool_link).inverse();
         std::vector<geometry::PlacedShape> shapes;
         for (geometry::BodyId body : robot.finger_bodies) {
-          const Pose link_in_tool = tool_inverse * at.link_pose[static_cast<std::size_t>(linkOfBody(body))];
+          const Pose link_in_tool = tool_inverse * at.linkPose(linkOfBody(body));
           for (const geometry::PlacedShape& shape : scene.body(body).shapes)
             shapes.push_back({shape.shape, link_in_tool * shape.offset});
         }
@@ -380,17 +379,17 @@ System::FingerOffset System::fingerOffset(int r, const Eigen::VectorXd& setpoint
 }
 
 int System::switchesToGoal(int mode, const Pose& grasp) const {
-  const int distance = goal_distance_[static_cast<std::size_t>(mode)];
+  const int distance = at(goal_distance_, mode);
   const int holder = robotOfMode(mode);
   if (holder < 0 || hold_distance_.empty() || distance < 0) return distance;
   int palm_face = 0, closing_axis = 0;
   graspFaces(grasp, robot(holder).grasps, palm_face, closing_axis);
-  return std::max(distance, hold_distance_[static_cast<std::size_t>(holds_.held(holder, palm_face, closing_axis))]);
+  return std::max(distance, at(hold_distance_, holds_.held(holder, palm_face, closing_axis)));
 }
 
 bool System::yawInGoal(int mode, const Eigen::Matrix3d& object_rotation, double margin) const {
   if (!scenario_.goal.yaw_range || isGrasp(mode)) return !scenario_.goal.yaw_range.has_value();
-  const SurfaceSpec& surface = scenario_.surfaces[static_cast<std::size_t>(surfaceOfMode(mode))];
+  const SurfaceSpec& surface = at(scenario_.surfaces, surfaceOfMode(mode));
   return scenario_.goal.yawAllowed(GoalSpec::yawOn(object_rotation, surface.pose.linear()),
                                    margin > 0.0 ? tuning::kGoalYawMargin : 0.0);
 }

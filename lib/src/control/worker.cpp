@@ -5,6 +5,7 @@
 
 #include "dcgplan/control/grasp.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
+#include "dcgplan/core/index.hpp"
 #include "tuning.hpp"
 #include "worker_impl.hpp"
 
@@ -66,8 +67,8 @@ std::optional<StartProblem> findStartProblem(const System& system, Worker& worke
   Worker::Impl& w = worker.impl();
   if (const int i = jointOutsideLimits(system, state.q); i >= 0) {
     std::ostringstream out;
-    out << system.jointNames()[static_cast<std::size_t>(i)] << " = " << state.q[i] << " is outside its limits ["
-        << system.positionLower()[i] << ", " << system.positionUpper()[i] << "]";
+    out << at(system.jointNames(), i) << " = " << state.q[i] << " is outside its limits [" << system.positionLower()[i]
+        << ", " << system.positionUpper()[i] << "]";
     int robot = 0;
     while (robot + 1 < static_cast<int>(system.robots().size()) && system.robot(robot + 1).offset <= i) ++robot;
     return StartProblem{
@@ -77,7 +78,7 @@ std::optional<StartProblem> findStartProblem(const System& system, Worker& worke
   w.evaluate(evaluated);
   const int too_close = pairTooClose(system, w, true);
   if (too_close < 0) return std::nullopt;
-  const auto& pair = w.pairs[static_cast<std::size_t>(too_close)];
+  const auto& pair = at(w.pairs, too_close);
   std::ostringstream out;
   out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
   if (pair.result.distance < 0)
@@ -192,7 +193,7 @@ std::optional<std::string> goalGraspUnreachable(const System& system, const Eige
   std::stable_partition(modes.begin(), modes.end(), [&](int m) { return system.graph().mode(m).face == start_face; });
   std::optional<std::string> first;
   for (int m : modes) {
-    const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(m))];
+    const SurfaceSpec& surface = system.surface(system.surfaceOfMode(m));
     const int face = system.graph().mode(m).face;
     const double height = system.object().restingHeight(face);
     for (double yaw : yaws) {
@@ -225,7 +226,7 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   const Eigen::Vector3d goal_centre = (scenario.goal.position_min + scenario.goal.position_max) / 2;
   double lowest = INFINITY;
   for (int m : system.goalModes()) {
-    const SurfaceSpec& surface = scenario.surfaces[static_cast<std::size_t>(system.surfaceOfMode(m))];
+    const SurfaceSpec& surface = at(scenario.surfaces, system.surfaceOfMode(m));
     lowest = std::min(lowest, surface.pose.translation().z() + scenario.object.size.minCoeff() / 2);
   }
   const Eigen::Vector3d goal(goal_centre.x(), goal_centre.y(),

@@ -7,6 +7,7 @@
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/sensing.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/qp/solver.hpp"
 #include "step_qp.hpp"
@@ -73,13 +74,12 @@ struct Worker::Impl {
     const int holder = system.robotOfMode(state.mode);
     if (holder >= 0) {
       const RobotSystem& robot = system.robot(holder);
-      const auto& data = kinematics[static_cast<std::size_t>(holder)];
-      state.object_pose = data.link_pose[static_cast<std::size_t>(robot.tool_link)] * state.grasp;
+      const auto& data = at(kinematics, holder);
+      state.object_pose = data.linkPose(robot.tool_link) * state.grasp;
       state.object_twist = kinematics::pointVelocity(*robot.model, data, robot.tool_link,
                                                      state.object_pose.translation(), PointFrame::kWorld);
     } else {
-      const SurfaceSpec& surface =
-          system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))];
+      const SurfaceSpec& surface = system.surface(system.surfaceOfMode(state.mode));
       state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
     }
     scene.setPose(system.objectBody(), state.object_pose);
@@ -143,7 +143,7 @@ struct Worker::Impl {
       return;
     }
     const RobotSystem& robot = system.robot(robot_index);
-    const auto& data = kinematics[static_cast<std::size_t>(robot_index)];
+    const auto& data = at(kinematics, robot_index);
     if (out.robot != robot_index) out.clearJacobian(system);
     auto J = out.jacobian.middleCols(robot.offset, robot.nq);
     kinematics::pointLinearJacobian(*robot.model, data, link, point, PointFrame::kWorld, J);

@@ -43,8 +43,7 @@ class ClosedLoop {
       }
       holdStill(system_, kinematics_, options_.replan_time_limit, state_, motion_.executed.samples);
       if (system_.robotOfMode(state_.mode) < 0 &&
-          !system_.scenario().surfaces[static_cast<std::size_t>(system_.surfaceOfMode(state_.mode))].isOver(
-              state_.object_pose.translation())) {
+          !system_.surface(system_.surfaceOfMode(state_.mode)).isOver(state_.object_pose.translation())) {
         motion_.fail("object_lost", "the cube rode off " + system_.graph().mode(state_.mode).name +
                                         " while the planner planned again");
         break;

@@ -2,6 +2,7 @@
 // replanning when one fails), open loop (the planned joint accelerations replayed), each judged
 // by the verifier on its own result file.
 #include "dcgplan/execute/execute.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -221,7 +222,7 @@ Report Execution::run(const std::function<void(const Trial&)>& on_trial) const {
         Trial trial = runTrial(i);
         std::lock_guard lock(report_mutex);
         if (on_trial) on_trial(trial);
-        report.trials[static_cast<std::size_t>(i)] = std::move(trial);
+        at(report.trials, i) = std::move(trial);
       } catch (...) {
         std::lock_guard lock(report_mutex);
         if (!error) error = std::current_exception();

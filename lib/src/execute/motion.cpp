@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "dcgplan/core/index.hpp"
 
 namespace dcgplan::execute::detail {
 
@@ -17,19 +18,17 @@ void Kinematics::update(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   }
 }
 
-Pose Kinematics::tool(int robot) const {
-  return data_[static_cast<std::size_t>(robot)].link_pose[static_cast<std::size_t>(system_.robot(robot).tool_link)];
-}
+Pose Kinematics::tool(int robot) const { return at(data_, robot).linkPose(system_.robot(robot).tool_link); }
 
 void Kinematics::held(int robot, const Pose& grasp, control::State& state) const {
   const control::RobotSystem& r = system_.robot(robot);
   state.object_pose = tool(robot) * grasp;
-  state.object_twist = kinematics::pointVelocity(*r.model, data_[static_cast<std::size_t>(robot)], r.tool_link,
+  state.object_twist = kinematics::pointVelocity(*r.model, at(data_, robot), r.tool_link,
                                                  state.object_pose.translation(), kinematics::PointFrame::kWorld);
 }
 
 void rideSurface(const control::System& system, double dt, control::State& state) {
-  const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(system.surfaceOfMode(state.mode))];
+  const SurfaceSpec& surface = system.surface(system.surfaceOfMode(state.mode));
   state.object_pose.translation() += surface.velocity * dt;
   state.object_twist << surface.velocity, Eigen::Vector3d::Zero();
 }

@@ -89,7 +89,7 @@ class OpenLoop {
   bool release(Eigen::Index row, int mode) {
     const verify::Options tolerances;
     const Pose planned_object = fromPoseVector(plan_.trajectory.object_pose.row(row).transpose());
-    const SurfaceSpec& surface = system_.scenario().surfaces[static_cast<std::size_t>(system_.surfaceOfMode(mode))];
+    const SurfaceSpec& surface = system_.surface(system_.surfaceOfMode(mode));
     const Eigen::Vector3d normal = surface.pose.linear().col(2);
     const double dh = normal.dot(state_.object_pose.translation() - planned_object.translation());
     const Eigen::Vector3d down =

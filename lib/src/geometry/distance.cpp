@@ -1,4 +1,5 @@
 #include "dcgplan/geometry/distance.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/core/overloaded.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
@@ -258,8 +259,8 @@ bool coplanarCylinderDistance(const Cylinder& a, const Pose& pose_a, const Cylin
   std::array<Eigen::Vector2d, 4> corners_a, corners_b;
   for (int k = 0; k < 4; ++k) {
     const double sx = (k & 1) ? 1.0 : -1.0, sy = (k & 2) ? 1.0 : -1.0;
-    corners_a[static_cast<std::size_t>(k)] = Eigen::Vector2d(sx * half_a.x(), sy * half_a.y());
-    corners_b[static_cast<std::size_t>(k)] = centre_b + sx * half_b.x() * along_b + sy * half_b.y() * side_b;
+    at(corners_a, k) = Eigen::Vector2d(sx * half_a.x(), sy * half_a.y());
+    at(corners_b, k) = centre_b + sx * half_b.x() * along_b + sy * half_b.y() * side_b;
   }
   constexpr std::array<std::array<int, 2>, 4> kEdges{{{0, 1}, {1, 3}, {3, 2}, {2, 0}}};
   double best = INFINITY;
@@ -267,7 +268,7 @@ bool coplanarCylinderDistance(const Cylinder& a, const Pose& pose_a, const Cylin
   const auto consider = [&](const Eigen::Vector2d& corner, const std::array<Eigen::Vector2d, 4>& other,
                             bool corner_of_a) {
     for (const auto& [i, j] : kEdges) {
-      const Eigen::Vector2d p = other[static_cast<std::size_t>(i)], edge = other[static_cast<std::size_t>(j)] - p;
+      const Eigen::Vector2d p = at(other, i), edge = at(other, j) - p;
       const double t = std::clamp((corner - p).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
       const Eigen::Vector2d nearest = p + t * edge;
       const double d = (corner - nearest).norm();

@@ -1,4 +1,5 @@
 #include "dcgplan/geometry/kept_apart.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +62,7 @@ double distanceToLine(const Eigen::Vector3d& point, const Eigen::Vector3d& on_li
 double axisReach(const kinematics::KinematicModel& model, const kinematics::KinematicData& reference, int j, int x,
                  const std::vector<Eigen::Vector3d>& corners) {
   const kinematics::Joint& joint = model.joint(j);
-  const Pose& child = reference.link_pose[static_cast<std::size_t>(joint.child_link)];
+  const Pose& child = reference.linkPose(joint.child_link);
   const Eigen::Vector3d on_axis = child.translation(), direction = (child.linear() * joint.axis).normalized();
   const int side = model.isAncestor(joint.child_link, x) ? joint.child_link : joint.parent_link;
   for (int k : pathJoints(model, side, x)) {
@@ -69,10 +70,10 @@ double axisReach(const kinematics::KinematicModel& model, const kinematics::Kine
     const int pivot = model.joint(k).child_link;  // k turns about its child frame's origin
     double radius = 0.0;
     for (const Eigen::Vector3d& corner : corners) radius = std::max(radius, corner.norm());
-    return distanceToLine(reference.link_pose[static_cast<std::size_t>(pivot)].translation(), on_axis, direction) +
+    return distanceToLine(reference.linkPose(pivot).translation(), on_axis, direction) +
            frameDistanceBound(model, pivot, x) + radius;
   }
-  const Pose& link = reference.link_pose[static_cast<std::size_t>(x)];
+  const Pose& link = reference.linkPose(x);
   double reach = 0.0;
   for (const Eigen::Vector3d& corner : corners)
     reach = std::max(reach, distanceToLine(link * corner, on_axis, direction));
@@ -126,7 +127,7 @@ class PairProof {
       const double reach = std::min(axisReach(model_, reference_, j, la, corners_[body_a]),
                                     axisReach(model_, reference_, j, lb, corners_[body_b]));
       const auto at = std::find(coordinates_.begin(), coordinates_.end(), joint.q_index);
-      lipschitz_[static_cast<std::size_t>(at - coordinates_.begin())] += std::abs(joint.multiplier) * reach;
+      dcgplan::at(lipschitz_, at - coordinates_.begin()) += std::abs(joint.multiplier) * reach;
     }
 
     Cell root;
@@ -179,8 +180,8 @@ class PairProof {
   bool evaluate(Cell& cell, double clearance, KeptApartPair& result) {
     for (std::size_t i = 0; i < coordinates_.size(); ++i) q_[coordinates_[i]] = cell.centre[i];
     kinematics::forwardKinematics(model_, data_, q_);
-    scene_.setPose(a_, data_.link_pose[static_cast<std::size_t>(link_a_)]);  // only the pair: a mesh's
-    scene_.setPose(b_, data_.link_pose[static_cast<std::size_t>(link_b_)]);  // bounds cost its vertices
+    scene_.setPose(a_, data_.linkPose(link_a_));  // only the pair: a mesh's
+    scene_.setPose(b_, data_.linkPose(link_b_));  // bounds cost its vertices
     cell.distance = scene_.distance(a_, b_).distance;
     ++result.evaluations;
     double spread = kSolverTolerance;

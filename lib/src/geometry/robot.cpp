@@ -1,4 +1,5 @@
 #include "dcgplan/geometry/robot.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -27,7 +28,7 @@ RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicM
       body.shapes.push_back(PlacedShape{shapeFromGeometry(c.geometry, loader), c.origin});
     }
     const BodyId id = description.addBody(std::move(body));
-    robot.link_body[static_cast<std::size_t>(l)] = id;
+    at(robot.link_body, l) = id;
     robot.bodies.push_back(id);
     robot.body_link.push_back(l);
   }
@@ -46,7 +47,7 @@ RobotBodies addRobot(SceneDescription& description, const kinematics::KinematicM
 
 void setRobotPoses(CollisionScene& scene, const RobotBodies& robot, const kinematics::KinematicData& data) {
   for (std::size_t i = 0; i < robot.bodies.size(); ++i)
-    scene.setPose(robot.bodies[i], data.link_pose[static_cast<std::size_t>(robot.body_link[i])]);
+    scene.setPose(robot.bodies[i], data.linkPose(robot.body_link[i]));
 }
 
 bool inHand(const kinematics::KinematicModel& model, int link, int tool_link, std::span<const int> finger_joints) {
@@ -75,11 +76,11 @@ std::vector<BodyId> gripperBodies(const RobotBodies& robot, const kinematics::Ki
 std::vector<PlacedShape> gripperShapes(const SceneDescription& description, const RobotBodies& robot,
                                        const kinematics::KinematicModel& model, int tool_link,
                                        const kinematics::KinematicData& data, std::span<const int> finger_joints) {
-  const Pose tool_inverse = data.link_pose[static_cast<std::size_t>(tool_link)].inverse();
+  const Pose tool_inverse = data.linkPose(tool_link).inverse();
   std::vector<PlacedShape> shapes;
   for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
     if (!inHand(model, robot.body_link[i], tool_link, finger_joints)) continue;
-    const Pose link_in_tool = tool_inverse * data.link_pose[static_cast<std::size_t>(robot.body_link[i])];
+    const Pose link_in_tool = tool_inverse * data.linkPose(robot.body_link[i]);
     for (const PlacedShape& shape : description.body(robot.bodies[i]).shapes)
       shapes.push_back({shape.shape, link_in_tool * shape.offset});
   }

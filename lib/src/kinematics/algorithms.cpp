@@ -1,4 +1,5 @@
 #include "dcgplan/kinematics/algorithms.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -51,9 +52,9 @@ void propagate(const KinematicModel& model, KinematicData& data, const Eigen::Re
   const std::vector<Joint>& joints = model.joints();
   const Eigen::Index n = static_cast<Eigen::Index>(joints.size());
   for (Eigen::Index j = 0; j < n; ++j) {
-    const Joint& joint = joints[static_cast<std::size_t>(j)];
-    const Pose& parent = data.link_pose[static_cast<std::size_t>(joint.parent_link)];
-    Pose& child = data.link_pose[static_cast<std::size_t>(joint.child_link)];
+    const Joint& joint = at(joints, j);
+    const Pose& parent = data.linkPose(joint.parent_link);
+    Pose& child = at(data.link_pose, joint.child_link);
     const Eigen::Matrix3d r_joint = parent.linear() * joint.origin.linear();  // joint frame at value 0
     Eigen::Vector3d p_child = parent.linear() * joint.origin.translation() + parent.translation();
     Eigen::Vector3d axis = Eigen::Vector3d::Zero();
@@ -106,7 +107,7 @@ void propagate(const KinematicModel& model, KinematicData& data, const Eigen::Re
 }
 
 inline Eigen::Vector3d worldPoint(const KinematicData& data, int link, const Eigen::Vector3d& point, PointFrame frame) {
-  return frame == PointFrame::kWorld ? point : Eigen::Vector3d(data.link_pose[static_cast<std::size_t>(link)] * point);
+  return frame == PointFrame::kWorld ? point : Eigen::Vector3d(data.linkPose(link) * point);
 }
 
 }  // namespace
@@ -160,13 +161,13 @@ void accumulatePointJacobian(const KinematicModel& model, const KinematicData& d
   J.setZero();
   const std::vector<Joint>& joints = model.joints();
   for (int j : model.supportingJoints(link)) {
-    const Joint& joint = joints[static_cast<std::size_t>(j)];
+    const Joint& joint = at(joints, j);
     const Eigen::Vector3d a = joint.multiplier * data.joint_axis.col(j);
     auto column = J.col(joint.q_index);
     if (joint.type == JointType::kPrismatic) {
       column.template head<3>() += a;
     } else {
-      const Eigen::Vector3d& origin = data.link_pose[static_cast<std::size_t>(joint.child_link)].translation();
+      const Eigen::Vector3d& origin = data.linkPose(joint.child_link).translation();
       column.template head<3>() += a.cross(x - origin);
       if constexpr (Rows == 6) column.template tail<3>() += a;
     }
@@ -189,8 +190,7 @@ Vector6d pointVelocity(const KinematicModel& model, const KinematicData& data, i
                        PointFrame frame) {
   checkLink(model, link, "pointVelocity");
   if (!data.has_velocity) throw std::invalid_argument("pointVelocity: call forwardKinematics with qd first");
-  const Eigen::Vector3d r =
-      worldPoint(data, link, point, frame) - data.link_pose[static_cast<std::size_t>(link)].translation();
+  const Eigen::Vector3d r = worldPoint(data, link, point, frame) - data.linkPose(link).translation();
   const Eigen::Vector3d w = data.link_angular_velocity.col(link);
   Vector6d twist;
   twist.head<3>() = data.link_linear_velocity.col(link) + w.cross(r);
@@ -202,8 +202,7 @@ Vector6d pointBiasAcceleration(const KinematicModel& model, const KinematicData&
                                const Eigen::Vector3d& point, PointFrame frame) {
   checkLink(model, link, "pointBiasAcceleration");
   if (!data.has_velocity) throw std::invalid_argument("pointBiasAcceleration: call forwardKinematics with qd first");
-  const Eigen::Vector3d r =
-      worldPoint(data, link, point, frame) - data.link_pose[static_cast<std::size_t>(link)].translation();
+  const Eigen::Vector3d r = worldPoint(data, link, point, frame) - data.linkPose(link).translation();
   const Eigen::Vector3d w = data.link_angular_velocity.col(link);
   const Eigen::Vector3d al = data.link_angular_bias.col(link);
   Vector6d acc;

@@ -1,4 +1,5 @@
 #include "dcgplan/kinematics/dynamics.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -79,9 +80,9 @@ void massMatrix(const KinematicModel& model, const KinematicData& kinematics, Dy
   }
   for (int l = links - 1; l > 0; --l) {
     const auto parent = static_cast<std::size_t>(model.link(l).parent_link);
-    data.mass[parent] += data.mass[static_cast<std::size_t>(l)];
+    data.mass[parent] += at(data.mass, l);
     data.first_moment.col(static_cast<Eigen::Index>(parent)) += data.first_moment.col(l);
-    data.rotational[parent] += data.rotational[static_cast<std::size_t>(l)];
+    data.rotational[parent] += at(data.rotational, l);
   }
 
   // M[j][k] = S_jᵀ I_c(j) S_k for every joint k that supports joint j's child link, with S the
@@ -94,7 +95,7 @@ void massMatrix(const KinematicModel& model, const KinematicData& kinematics, Dy
       v = z;
     } else {
       w = z;
-      v = kinematics.link_pose[static_cast<std::size_t>(joint.child_link)].translation().cross(z);
+      v = kinematics.linkPose(joint.child_link).translation().cross(z);
     }
   };
   data.mass_matrix.setZero();
@@ -135,8 +136,7 @@ void inverseDynamics(const KinematicModel& model, const KinematicData& kinematic
     const Joint& joint = joints[j];
     const int p = joint.parent_link, c = joint.child_link;
     const Eigen::Vector3d w = data.angular_velocity.col(p), alpha = data.angular_acceleration.col(p);
-    const Eigen::Vector3d r = kinematics.link_pose[static_cast<std::size_t>(c)].translation() -
-                              kinematics.link_pose[static_cast<std::size_t>(p)].translation();
+    const Eigen::Vector3d r = kinematics.linkPose(c).translation() - kinematics.linkPose(p).translation();
     Eigen::Vector3d a = data.linear_acceleration.col(p) + alpha.cross(r) + w.cross(w.cross(r));
     Eigen::Vector3d w_child = w, alpha_child = alpha;
     if (joint.movable()) {
@@ -156,7 +156,7 @@ void inverseDynamics(const KinematicModel& model, const KinematicData& kinematic
   }
   // Each link's wrench, then backwards: a link's wrench carries its subtree.
   for (int l = 0; l < model.numLinks(); ++l) {
-    const Pose& pose = kinematics.link_pose[static_cast<std::size_t>(l)];
+    const Pose& pose = kinematics.linkPose(l);
     data.force.col(l).setZero();
     data.moment.col(l).setZero();
     const Eigen::Vector3d a = data.linear_acceleration.col(l), w = data.angular_velocity.col(l),
@@ -175,8 +175,7 @@ void inverseDynamics(const KinematicModel& model, const KinematicData& kinematic
       const Eigen::Vector3d z = kinematics.joint_axis.col(static_cast<Eigen::Index>(j));
       data.tau[joint.q_index] += joint.multiplier * (joint.type == JointType::kPrismatic ? z.dot(f) : z.dot(n));
     }
-    const Eigen::Vector3d r = kinematics.link_pose[static_cast<std::size_t>(c)].translation() -
-                              kinematics.link_pose[static_cast<std::size_t>(p)].translation();
+    const Eigen::Vector3d r = kinematics.linkPose(c).translation() - kinematics.linkPose(p).translation();
     data.force.col(p) += f;
     data.moment.col(p) += n + r.cross(f);
   }

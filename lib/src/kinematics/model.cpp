@@ -1,4 +1,5 @@
 #include "dcgplan/kinematics/model.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -222,7 +223,7 @@ class ModelBuilder {
     Link link;
     link.name = ulink.name;
     link.parent_joint = parent_joint;
-    link.parent_link = parent_joint >= 0 ? m_.joints_[static_cast<std::size_t>(parent_joint)].parent_link : -1;
+    link.parent_link = parent_joint >= 0 ? at(m_.joints_, parent_joint).parent_link : -1;
     for (const urdf::CollisionSharedPtr& c : ulink.collision_array) {
       if (!c || !c->geometry) continue;
       link.collisions.push_back(convertCollision(ulink.name, *c));
@@ -239,13 +240,13 @@ class ModelBuilder {
       link.inertial = Inertial{u.mass, frame.translation(), frame.linear() * inertia * frame.linear().transpose()};
     }
     m_.links_.push_back(std::move(link));
-    if (parent_joint >= 0) m_.joints_[static_cast<std::size_t>(parent_joint)].child_link = index;
+    if (parent_joint >= 0) at(m_.joints_, parent_joint).child_link = index;
 
     std::vector<urdf::JointSharedPtr> children = ulink.child_joints;
     std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
     for (const urdf::JointSharedPtr& ujoint : children) {
       const int j = addJoint(*ujoint, index);
-      m_.links_[static_cast<std::size_t>(index)].child_joints.push_back(j);
+      at(m_.links_, index).child_joints.push_back(j);
       const urdf::LinkConstSharedPtr child = urdf_.getLink(ujoint->child_link_name);
       if (!child) error("joint '" + ujoint->name + "' has unknown child link '" + ujoint->child_link_name + "'");
       addLink(*child, j);
@@ -353,7 +354,7 @@ class ModelBuilder {
     return shape;
   }
 
-  Joint& joint(int j) { return m_.joints_[static_cast<std::size_t>(j)]; }
+  Joint& joint(int j) { return at(m_.joints_, j); }
 
   void lock(int j, double value) {
     Joint& jt = joint(j);
@@ -432,7 +433,7 @@ class ModelBuilder {
     m_.velocity_limit_.resize(nq);
     m_.effort_limit_.resize(nq);
     for (Eigen::Index i = 0; i < nq; ++i) {
-      const JointLimits& lim = joint(m_.q_joints_[static_cast<std::size_t>(i)]).limits;
+      const JointLimits& lim = joint(at(m_.q_joints_, i)).limits;
       m_.position_lower_[i] = lim.lower;
       m_.position_upper_[i] = lim.upper;
       m_.velocity_limit_[i] = lim.velocity;
@@ -538,13 +539,11 @@ int KinematicModel::jointIndex(std::string_view name) const {
 int KinematicModel::commonAncestor(int a, int b) const {
   (void)link(a);
   (void)link(b);  // range checks
-  while (depth_[static_cast<std::size_t>(a)] > depth_[static_cast<std::size_t>(b)])
-    a = links_[static_cast<std::size_t>(a)].parent_link;
-  while (depth_[static_cast<std::size_t>(b)] > depth_[static_cast<std::size_t>(a)])
-    b = links_[static_cast<std::size_t>(b)].parent_link;
+  while (at(depth_, a) > at(depth_, b)) a = at(links_, a).parent_link;
+  while (at(depth_, b) > at(depth_, a)) b = at(links_, b).parent_link;
   while (a != b) {
-    a = links_[static_cast<std::size_t>(a)].parent_link;
-    b = links_[static_cast<std::size_t>(b)].parent_link;
+    a = at(links_, a).parent_link;
+    b = at(links_, b).parent_link;
   }
   return a;
 }
@@ -554,8 +553,8 @@ int KinematicModel::movableJointsBetween(int a, int b) const {
   int count = 0;
   for (int l : {a, b}) {
     while (l != top) {
-      const Link& lk = links_[static_cast<std::size_t>(l)];
-      if (joints_[static_cast<std::size_t>(lk.parent_joint)].movable()) ++count;
+      const Link& lk = at(links_, l);
+      if (at(joints_, lk.parent_joint).movable()) ++count;
       l = lk.parent_link;
     }
   }
@@ -567,7 +566,7 @@ bool KinematicModel::isAncestor(int ancestor, int l) const {
   (void)link(l);
   while (l >= 0) {
     if (l == ancestor) return true;
-    l = links_[static_cast<std::size_t>(l)].parent_link;
+    l = at(links_, l).parent_link;
   }
   return false;
 }
@@ -575,9 +574,9 @@ bool KinematicModel::isAncestor(int ancestor, int l) const {
 bool KinematicModel::hasInertia() const {
   std::vector<bool> massive(links_.size(), false);  // by rigid_root
   for (const Link& l : links_)
-    if (l.inertial && l.inertial->mass > 0.0) massive[static_cast<std::size_t>(l.rigid_root)] = true;
+    if (l.inertial && l.inertial->mass > 0.0) at(massive, l.rigid_root) = true;
   for (const Joint& j : joints_)
-    if (j.movable() && !massive[static_cast<std::size_t>(link(j.child_link).rigid_root)]) return false;
+    if (j.movable() && !at(massive, link(j.child_link).rigid_root)) return false;
   return true;
 }
 

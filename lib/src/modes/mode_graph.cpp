@@ -1,4 +1,5 @@
 #include "dcgplan/modes/mode_graph.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <deque>
 #include <stdexcept>
@@ -8,20 +9,19 @@ namespace dcgplan {
 ModeGraph::ModeGraph(std::vector<Support> supports) : supports_(std::move(supports)) {
   for (int s = 0; s < static_cast<int>(supports_.size()); ++s)
     for (int face = 0; face < BoxObject::kFaceCount; ++face)
-      modes_.push_back(
-          {s, face, supports_[static_cast<std::size_t>(s)].name + ":" + std::string(BoxObject::faceName(face))});
+      modes_.push_back({s, face, at(supports_, s).name + ":" + std::string(BoxObject::faceName(face))});
 
   const int n = numModes();
   adjacency_.assign(static_cast<std::size_t>(n * n), 0);
   neighbours_.assign(static_cast<std::size_t>(n), {});
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b < n; ++b) {
-      const Mode& ma = modes_[static_cast<std::size_t>(a)];
-      const Mode& mb = modes_[static_cast<std::size_t>(b)];
+      const Mode& ma = at(modes_, a);
+      const Mode& mb = at(modes_, b);
       const bool some_gripper = isGrasp(a) || isGrasp(b);
       if (ma.support != mb.support && some_gripper && ma.face != mb.face) {
-        adjacency_[static_cast<std::size_t>(a * n + b)] = 1;
-        neighbours_[static_cast<std::size_t>(a)].push_back(b);
+        at(adjacency_, a * n + b) = 1;
+        at(neighbours_, a).push_back(b);
       }
     }
   }
@@ -50,8 +50,8 @@ std::vector<int> ModeGraph::distancesTo(const std::vector<int>& targets) const {
     const int m = queue.front();
     queue.pop_front();
     for (int next : neighbours(m)) {
-      if (distance[static_cast<std::size_t>(next)] >= 0) continue;
-      distance[static_cast<std::size_t>(next)] = distance[static_cast<std::size_t>(m)] + 1;
+      if (at(distance, next) >= 0) continue;
+      at(distance, next) = at(distance, m) + 1;
       queue.push_back(next);
     }
   }
@@ -61,7 +61,7 @@ std::vector<int> ModeGraph::distancesTo(const std::vector<int>& targets) const {
 std::string ModeGraph::toDot(std::string_view graph_name) const {
   std::string out = "graph \"" + std::string(graph_name) + "\" {\n  node [shape=box, fontname=\"Helvetica\"];\n";
   for (int s = 0; s < static_cast<int>(supports_.size()); ++s) {
-    const Support& support = supports_[static_cast<std::size_t>(s)];
+    const Support& support = at(supports_, s);
     out += "  subgraph \"cluster_" + support.name + "\" {\n    label=\"" + support.name +
            (support.kind == SupportKind::kGripper ? " (gripper)" : " (surface)") + "\";\n";
     for (int i = 0; i < numModes(); ++i)

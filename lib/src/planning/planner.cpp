@@ -1,4 +1,5 @@
 #include "dcgplan/planning/planner.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -136,15 +137,15 @@ class Search {
         const Added child = addNode({switched.final_state, index, transition});
         if (options_.search.repeat_transitions) {
           std::lock_guard lock(mutex_);
-          nodes_[static_cast<std::size_t>(index)].switched.push_back(child.index);
+          at(nodes_, index).switched.push_back(child.index);
         }
         considerSolution(child.candidate, counters);
       }
       if (options_.search.repeat_transitions && all_transitions) {
         std::lock_guard lock(mutex_);
-        Node& node = nodes_[static_cast<std::size_t>(index)];
+        Node& node = at(nodes_, index);
         node.transitions_done = true;
-        Node& family = nodes_[static_cast<std::size_t>(node.original >= 0 ? node.original : index)];
+        Node& family = at(nodes_, node.original >= 0 ? node.original : index);
         if (family.transitions_of_family < 0) family.transitions_of_family = index;
       }
     }
@@ -162,11 +163,11 @@ class Search {
       std::lock_guard lock(mutex_);
       if (best_node_ < 0 || best_node_ == shortened_) return;
       shortened_ = best_node_;
-      for (std::int64_t i = best_node_; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) path.push_back(i);
+      for (std::int64_t i = best_node_; i >= 0; i = at(nodes_, i).parent) path.push_back(i);
       std::reverse(path.begin(), path.end());
-      start = nodes_[static_cast<std::size_t>(path.front())].state;
+      start = at(nodes_, path.front()).state;
       for (std::size_t k = 1; k < path.size(); ++k) {
-        const Node& node = nodes_[static_cast<std::size_t>(path[k])];
+        const Node& node = at(nodes_, path[k]);
         plan.controllers.push_back(node.edge);
         plan.states.push_back(node.state);
       }
@@ -202,14 +203,13 @@ class Search {
     bool own = true;
     {
       std::lock_guard lock(mutex_);
-      const Node& node = nodes_[static_cast<std::size_t>(parent)];
+      const Node& node = at(nodes_, parent);
       own = node.transitions_done;
       const std::int64_t source =
-          own ? parent
-              : nodes_[static_cast<std::size_t>(node.original >= 0 ? node.original : parent)].transitions_of_family;
+          own ? parent : at(nodes_, node.original >= 0 ? node.original : parent).transitions_of_family;
       if (source < 0) return false;
-      for (std::int64_t child : nodes_[static_cast<std::size_t>(source)].switched) {
-        const Node& original = nodes_[static_cast<std::size_t>(child)];
+      for (std::int64_t child : at(nodes_, source).switched) {
+        const Node& original = at(nodes_, child);
         Node copy{original.state, parent, original.edge};
         copy.discarded = original.discarded;  // the same controller from the same state fails the same check
         copy.original = original.original >= 0 ? original.original : child;
@@ -221,7 +221,7 @@ class Search {
       added.push_back(addNode(std::move(copy)).index);  // never a candidate: the original was first
     if (!own) {
       std::lock_guard lock(mutex_);
-      Node& node = nodes_[static_cast<std::size_t>(parent)];
+      Node& node = at(nodes_, parent);
       node.switched = std::move(added);
       node.transitions_done = true;
     }
@@ -244,20 +244,20 @@ class Search {
     if (options_.search.selection == NodeSelection::kUniform ||
         std::uniform_real_distribution<double>(0, 1)(rng) < kUniformShare) {
       do chosen = std::uniform_int_distribution<std::int64_t>(0, n - 1)(rng);
-      while (!expandable(nodes_[static_cast<std::size_t>(chosen)]));  // the root always is
+      while (!expandable(at(nodes_, chosen)));  // the root always is
     } else {
       weights_.resize(static_cast<std::size_t>(n));
       double total = 0.0;
       for (std::int64_t i = 0; i < n; ++i) {
-        const Node& node = nodes_[static_cast<std::size_t>(i)];
+        const Node& node = at(nodes_, i);
         if (expandable(node)) total += std::exp(-node.cost_to_go) / (1.0 + node.expansions);
-        weights_[static_cast<std::size_t>(i)] = total;
+        at(weights_, i) = total;
       }
       const double pick = std::uniform_real_distribution<double>(0.0, total)(rng);
       chosen = std::lower_bound(weights_.begin(), weights_.end(), pick) - weights_.begin();
       chosen = std::min(chosen, n - 1);
     }
-    Node& node = nodes_[static_cast<std::size_t>(chosen)];
+    Node& node = at(nodes_, chosen);
     return {chosen, node.state, node.expansions++ == 0};
   }
 
@@ -266,9 +266,8 @@ class Search {
   double costToGo(const control::State& state, bool goal) const {
     if (goal) return 0.0;
     const int surface = system_.surfaceOfMode(state.mode);
-    const double switches = surface >= 0
-                                ? std::max(2, system_.modeDistanceToGoal()[static_cast<std::size_t>(state.mode)])
-                                : system_.switchesToGoal(state.mode, state.grasp);
+    const double switches = surface >= 0 ? std::max(2, at(system_.modeDistanceToGoal(), state.mode))
+                                         : system_.switchesToGoal(state.mode, state.grasp);
     const Eigen::Vector3d centre = (system_.scenario().goal.position_min + system_.scenario().goal.position_max) / 2;
     return switches + kCostPerMeter * (state.object_pose.translation() - centre).head<2>().norm() +
            options_.time_weight * state.t;
@@ -283,8 +282,8 @@ class Search {
   Added addNode(Node node) {
     std::lock_guard lock(mutex_);
     const auto index = static_cast<std::int64_t>(nodes_.size());
-    if (node.parent >= 0 && nodes_[static_cast<std::size_t>(node.parent)].discarded) node.discarded = true;
-    mode_reached_[static_cast<std::size_t>(node.state.mode)] = 1;
+    if (node.parent >= 0 && at(nodes_, node.parent).discarded) node.discarded = true;
+    at(mode_reached_, node.state.mode) = 1;
     const bool goal = isGoalState(system_, node.state);
     node.cost_to_go = costToGo(node.state, goal);
     const bool candidate = goal && !node.discarded && node.state.t < best_time_;
@@ -309,13 +308,13 @@ class Search {
     std::lock_guard lock(mutex_);
     if (failed_node >= 0) {
       discardSubtree(failed_node);
-      const Node& failed = nodes_[static_cast<std::size_t>(failed_node)];
-      const Node& parent = nodes_[static_cast<std::size_t>(failed.parent)];
+      const Node& failed = at(nodes_, failed_node);
+      const Node& parent = at(nodes_, failed.parent);
       const int to = failed.edge.endMode(parent.state.mode);
       counters.countVerifyFailure(parent.state.mode, to);
       return;
     }
-    const double t = nodes_[static_cast<std::size_t>(goal_node)].state.t;
+    const double t = at(nodes_, goal_node).state.t;
     if (t >= best_time_) return;  // another worker found a faster plan meanwhile
     if (best_node_ < 0) {
       first_solution_time_ = elapsed();
@@ -334,10 +333,9 @@ class Search {
 
   // Children always come after their parents, so one pass over the later nodes finds the subtree.
   void discardSubtree(std::int64_t root) {
-    nodes_[static_cast<std::size_t>(root)].discarded = true;
+    at(nodes_, root).discarded = true;
     for (std::size_t i = static_cast<std::size_t>(root) + 1; i < nodes_.size(); ++i)
-      if (nodes_[i].parent >= 0 && nodes_[static_cast<std::size_t>(nodes_[i].parent)].discarded)
-        nodes_[i].discarded = true;
+      if (nodes_[i].parent >= 0 && at(nodes_, nodes_[i].parent).discarded) nodes_[i].discarded = true;
   }
 
   void sampleProgress(bool final) {
@@ -384,12 +382,10 @@ class Search {
     control::State start;
     {  // the path, copied under the lock (other workers add nodes meanwhile)
       std::lock_guard lock(mutex_);
-      for (std::int64_t i = goal_node; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent)
-        solution.nodes.push_back(i);
+      for (std::int64_t i = goal_node; i >= 0; i = at(nodes_, i).parent) solution.nodes.push_back(i);
       std::reverse(solution.nodes.begin(), solution.nodes.end());
-      for (std::size_t k = 1; k < solution.nodes.size(); ++k)
-        edges.push_back(nodes_[static_cast<std::size_t>(solution.nodes[k])].edge);
-      start = nodes_[static_cast<std::size_t>(solution.nodes.front())].state;
+      for (std::size_t k = 1; k < solution.nodes.size(); ++k) edges.push_back(at(nodes_, solution.nodes[k]).edge);
+      start = at(nodes_, solution.nodes.front()).state;
     }
     solution.path = simulatePath(system_, start, edges);
     return solution;

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "dcgplan/control/controller.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/planning/planner.hpp"
 
 namespace dcgplan::planning {
@@ -36,14 +37,14 @@ struct SearchCounters {
   }
   void add(const control::SimulationResult& r, int from_mode, int to_mode) {
     PairCounts& pair = by_mode_pair[{from_mode, to_mode}];
-    ++pair.outcomes[static_cast<std::size_t>(r.outcome)];
+    ++at(pair.outcomes, r.outcome);
     pair.control_steps += r.statistics.control_steps;
     ++controllers;
     control_steps += r.statistics.control_steps;
     qp_solves += r.statistics.qp_solves;
     qp_time_s += r.statistics.qp_time_s;
     distance_queries += r.statistics.distance_queries;
-    ++outcomes[static_cast<std::size_t>(r.outcome)];
+    ++at(outcomes, r.outcome);
   }
   void merge(const SearchCounters& o) {
     iterations += o.iterations, controllers += o.controllers, control_steps += o.control_steps;

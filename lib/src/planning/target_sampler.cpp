@@ -1,6 +1,7 @@
 #include "target_sampler.hpp"
 
 #include "dcgplan/control/grasp.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/modes/mode_graph.hpp"
 
 namespace dcgplan::planning {
@@ -52,8 +53,8 @@ TargetSampler::TargetSampler(const control::System& system, TargetSampling mode,
                                   robot.spec->base_pose);
     std::vector<Eigen::Vector3d> chain;
     for (int joint : robot.model->supportingJoints(robot.tool_link))
-      chain.push_back(data.link_pose[static_cast<std::size_t>(robot.model->joint(joint).child_link)].translation());
-    chain.push_back(data.link_pose[static_cast<std::size_t>(robot.tool_link)].translation());
+      chain.push_back(data.linkPose(robot.model->joint(joint).child_link).translation());
+    chain.push_back(data.linkPose(robot.tool_link).translation());
     const std::size_t shoulder = chain.size() > 2 ? 1 : 0;
     Reach reach{chain[shoulder], 0.0};
     for (std::size_t i = shoulder + 1; i < chain.size(); ++i) reach.radius += (chain[i] - chain[i - 1]).norm();
@@ -232,8 +233,8 @@ bool TargetSampler::sampleHandOverPoint(const control::State& state, const contr
                                         Eigen::Vector3d& point) {
   // Well inside both reaches (a stretched arm has no dexterity left), and not so close to a
   // shoulder that the arm folds onto itself.
-  const Reach& a = reach_[static_cast<std::size_t>(&holder - system_.robots().data())];
-  const Reach& b = reach_[static_cast<std::size_t>(&taker - system_.robots().data())];
+  const Reach& a = at(reach_, &holder - system_.robots().data());
+  const Reach& b = at(reach_, &taker - system_.robots().data());
   const double ra = kHandOverReachShare * a.radius, rb = kHandOverReachShare * b.radius;
   const Scenario& scenario = system_.scenario();
   // Room for the cube and the taker's fingers around it: half the cube's diagonal plus a margin,
@@ -301,7 +302,7 @@ Eigen::VectorXd TargetSampler::uniformSubset(const control::State& state, std::m
 bool TargetSampler::solve(int robot, const control::IkTarget& target, Eigen::VectorXd& q) {
   const control::RobotSystem& r = system_.robot(robot);
   Eigen::VectorXd joints = q.segment(r.offset, r.nq);
-  if (!control::solveIk(r, data_[static_cast<std::size_t>(robot)], target, joints)) return false;
+  if (!control::solveIk(r, at(data_, robot), target, joints)) return false;
   q.segment(r.offset, r.nq) = joints;
   return true;
 }
@@ -382,8 +383,8 @@ bool TargetSampler::heldObjectToRelay(const control::State& state, int robot, st
   if (robots < 2) return false;
   const int other = (robot + 1 + std::uniform_int_distribution<int>(0, robots - 2)(rng)) % robots;
   // The discs that the two reaches cut from the plane of the highest surface.
-  const Reach& a = reach_[static_cast<std::size_t>(robot)];
-  const Reach& b = reach_[static_cast<std::size_t>(other)];
+  const Reach& a = at(reach_, robot);
+  const Reach& b = at(reach_, other);
   auto disc = [&](const Reach& r) {
     const double radius = kRelayReachShare * r.radius, drop = r.shoulder.z() - highest_surface_;
     return radius > std::abs(drop) ? std::sqrt(radius * radius - drop * drop) : 0.0;
@@ -445,14 +446,14 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
     Eigen::VectorXd candidate = q;
     if (!solve(robot, target, candidate)) continue;
     // Where the object would be, and a free face the taker can reach there.
-    auto& holder_data = data_[static_cast<std::size_t>(robot)];
+    auto& holder_data = at(data_, robot);
     kinematics::forwardKinematics(*holder.model, holder_data, candidate.segment(holder.offset, holder.nq),
                                   holder.spec->base_pose);
-    const Pose object = holder_data.link_pose[static_cast<std::size_t>(holder.tool_link)] * state.grasp;
-    auto& taker_data = data_[static_cast<std::size_t>(other)];
+    const Pose object = holder_data.linkPose(holder.tool_link) * state.grasp;
+    auto& taker_data = at(data_, other);
     kinematics::forwardKinematics(*taker.model, taker_data, candidate.segment(taker.offset, taker.nq),
                                   taker.spec->base_pose);
-    const Eigen::Matrix3d taker_tool = taker_data.link_pose[static_cast<std::size_t>(taker.tool_link)].linear();
+    const Eigen::Matrix3d taker_tool = taker_data.linkPose(taker.tool_link).linear();
     for (int face : control::freeFaces(state.grasp, holder.grasps)) {
       const std::optional<control::GraspChoice> choice =
           control::chooseGrasp(face, busy, object.linear(), taker_tool, taker.grasps);
@@ -511,7 +512,7 @@ bool TargetSampler::gripperIntoEnclosure(const control::State& state, int robot,
   const Pose& box = state.object_pose;
   const int surface_index = system_.surfaceOfMode(state.mode);
   if (surface_index < 0) return false;
-  const SurfaceSpec& surface = system_.scenario().surfaces[static_cast<std::size_t>(surface_index)];
+  const SurfaceSpec& surface = system_.surface(surface_index);
   const Eigen::Vector3d normal = surface.pose.linear().col(2);
   const int resting = BoxObject::restingFace(box.linear().transpose() * -normal);
   const AxisSet busy = AxisSet::of(BoxObject::axisOfFace(resting));

@@ -1,5 +1,6 @@
 // The diagnosis of a run without a plan, from the outcome counts per mode pair.
 #include "dcgplan/run/diagnosis.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -85,7 +86,7 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
   out << "the cube reached " << reached.size() << " of " << graph.numModes() << " modes (";
   for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
   out << ")";
-  if (distance[static_cast<std::size_t>(system.startMode())] < 0) {
+  if (at(distance, system.startMode()) < 0) {
     out << "; no route of the mode graph leads from the start to a goal mode (dcgplan modes shows the graph)";
     return out.str();
   }
@@ -106,14 +107,12 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
         from = m, to = g, last_step = true;
   // Switches still needed from a reached mode: a goal mode reached outside the region (d = 0) must
   // be left and entered again, a grasp and a placement.
-  const auto still_needed = [&](int m) {
-    return distance[static_cast<std::size_t>(m)] == 0 ? 2 : distance[static_cast<std::size_t>(m)];
-  };
+  const auto still_needed = [&](int m) { return at(distance, m) == 0 ? 2 : at(distance, m); };
   if (from < 0)
     for (const int m : reached) {
       const int d = still_needed(m);
       for (const int n : graph.neighbours(m)) {
-        if (distance[static_cast<std::size_t>(n)] != d - 1 || reached.count(n)) continue;
+        if (at(distance, n) != d - 1 || reached.count(n)) continue;
         const bool closer = from < 0 || d < still_needed(from);
         const bool tie = from >= 0 && d == still_needed(from);
         if (closer || (tie && attempts(m, n) > attempts(from, to))) from = m, to = n;

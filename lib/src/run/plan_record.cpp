@@ -1,4 +1,5 @@
 #include "dcgplan/run/plan_record.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,15 +28,14 @@ RunStatistics statisticsOf(const planning::PlanOutcome& outcome) {
   s.random_targets_rejected = from.random_targets_rejected;
   for (int i = 0; i < control::kNumOutcomes; ++i) {
     s.outcome_names.emplace_back(control::outcomeName(static_cast<control::Outcome>(i)));
-    s.outcome_counts.push_back(from.outcomes[static_cast<std::size_t>(i)]);
+    s.outcome_counts.push_back(at(from.outcomes, i));
   }
   s.mode_pair_outcomes.resize(static_cast<Eigen::Index>(from.mode_pairs.size()), control::kNumOutcomes);
   Eigen::Index row = 0;
   for (const planning::SearchStatistics::ModePair& pair : from.mode_pairs) {
     s.mode_pair_from.push_back(pair.from);
     s.mode_pair_to.push_back(pair.to);
-    for (int i = 0; i < control::kNumOutcomes; ++i)
-      s.mode_pair_outcomes(row, i) = pair.outcomes[static_cast<std::size_t>(i)];
+    for (int i = 0; i < control::kNumOutcomes; ++i) s.mode_pair_outcomes(row, i) = at(pair.outcomes, i);
     s.mode_pair_steps.push_back(pair.control_steps);
     ++row;
   }
@@ -50,7 +50,7 @@ PlanData planOf(const planning::PlannedPath* path, Eigen::Index joints) {
   plan.target_q.resize(K, joints);
   plan.duration.resize(K);
   for (Eigen::Index row = 0; row < K; ++row) {
-    const planning::PlannedController& c = path->controllers[static_cast<std::size_t>(row)];
+    const planning::PlannedController& c = at(path->controllers, row);
     const bool random = c.controller.isRandom();
     plan.kind.emplace_back(random ? "random" : "transition");
     plan.from_mode.push_back(c.from_mode);
@@ -73,7 +73,7 @@ TreeData treeOf(const std::vector<planning::TreeNode>& nodes, Eigen::Index joint
   tree.q.resize(n, joints);
   tree.object_pose.resize(n, 7);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const planning::TreeNode& node = nodes[static_cast<std::size_t>(i)];
+    const planning::TreeNode& node = at(nodes, i);
     tree.parent.push_back(node.parent);
     tree.mode.push_back(node.mode);
     tree.t[i] = node.t;
@@ -83,7 +83,7 @@ TreeData treeOf(const std::vector<planning::TreeNode>& nodes, Eigen::Index joint
   if (std::none_of(nodes.begin(), nodes.end(),
                    [](const planning::TreeNode& node) { return std::isnan(node.cost_to_go); })) {
     tree.cost_to_go.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) tree.cost_to_go[i] = nodes[static_cast<std::size_t>(i)].cost_to_go;
+    for (Eigen::Index i = 0; i < n; ++i) tree.cost_to_go[i] = at(nodes, i).cost_to_go;
   }
   return tree;
 }
@@ -125,14 +125,14 @@ TrajectoryData trajectoryOf(const planning::PlannedPath* path, const std::vector
   const auto N = path ? static_cast<Eigen::Index>(path->samples.size()) : 0;
   t.resize(N, J);
   for (Eigen::Index i = 0; i < N; ++i) {
-    const control::Sample& s = path->samples[static_cast<std::size_t>(i)];
+    const control::Sample& s = at(path->samples, i);
     t.t[i] = s.t;
     t.q.row(i) = s.q.transpose();
     t.qd.row(i) = s.qd.transpose();
     t.u.row(i) = s.u.transpose();
     t.object_pose.row(i) = s.object_pose.transpose();
     t.object_twist.row(i) = s.object_twist.transpose();
-    t.mode[static_cast<std::size_t>(i)] = s.mode;
+    at(t.mode, i) = s.mode;
   }
   return t;
 }

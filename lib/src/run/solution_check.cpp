@@ -1,4 +1,5 @@
 #include "dcgplan/run/solution_check.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -19,7 +20,7 @@ void startAt(const control::State& start, ResultFile& file) {
     offset += robot.start.size();
   }
   file.world.object_start_pose = toPoseVector(start.object_pose);
-  file.world.object_start_support = file.modes.support[static_cast<std::size_t>(start.mode)];
+  file.world.object_start_support = at(file.modes.support, start.mode);
 }
 
 }  // namespace

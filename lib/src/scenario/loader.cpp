@@ -1,4 +1,5 @@
 #include "dcgplan/scenario/loader.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,7 +89,7 @@ std::optional<std::string> torqueLimitsUnavailable(const Scenario& scenario) {
       return "robot '" + robot.name + "' has no mass: its URDF lacks an <inertial> for some moving link";
     for (int j = 0; j < robot.effort_limit.size(); ++j)
       if (!std::isfinite(robot.effort_limit[j]) || robot.effort_limit[j] <= 0)
-        return "joint '" + robot.model->jointNames()[static_cast<std::size_t>(j)] + "' of robot '" + robot.name +
+        return "joint '" + at(robot.model->jointNames(), j) + "' of robot '" + robot.name +
                "' has no effort limit (give one in limits.effort)";
   }
   return std::nullopt;
@@ -255,7 +256,7 @@ class ScenarioReader {
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const std::string& pointer) const {
     Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = at(pointer)[static_cast<std::size_t>(i)].get<double>();
+    for (int i = 0; i < N; ++i) v[i] = dcgplan::at(at(pointer), i).get<double>();
     return v;
   }
 
@@ -322,7 +323,7 @@ class ScenarioReader {
       return Eigen::VectorXd::Constant(n, 1.0);
     }
     Eigen::VectorXd values(n);
-    for (int i = 0; i < n; ++i) values[i] = node[static_cast<std::size_t>(i)].get<double>();
+    for (int i = 0; i < n; ++i) values[i] = dcgplan::at(node, i).get<double>();
     return values;
   }
 
@@ -385,11 +386,11 @@ class ScenarioReader {
     auto values = [&](const std::string& key) {
       Eigen::VectorXd v = perJoint(pointer + "/" + key, n, key + " value", "finger joint");
       for (int i = 0; i < std::min<int>(n, static_cast<int>(v.size())); ++i) {
-        const int c = gripper.coordinates[static_cast<std::size_t>(i)];
+        const int c = dcgplan::at(gripper.coordinates, i);
         if (v[i] < robot.position_lower[c] || v[i] > robot.position_upper[c])
           error(pointer + "/" + key,
-                formatNumber(v[i]) + " is outside the limits of joint '" + gripper.joints[static_cast<std::size_t>(i)] +
-                    "' [" + formatNumber(robot.position_lower[c]) + ", " + formatNumber(robot.position_upper[c]) + "]");
+                formatNumber(v[i]) + " is outside the limits of joint '" + dcgplan::at(gripper.joints, i) + "' [" +
+                    formatNumber(robot.position_lower[c]) + ", " + formatNumber(robot.position_upper[c]) + "]");
       }
       return v;
     };
@@ -486,7 +487,7 @@ class ScenarioReader {
     }
     robot.start.resize(n);
     for (int i = 0; i < n; ++i) {
-      const double value = start[static_cast<std::size_t>(i)].get<double>();
+      const double value = dcgplan::at(start, i).get<double>();
       robot.start[i] = value;
       if (value < robot.position_lower[i] || value > robot.position_upper[i])
         error(pointer + "/start/" + std::to_string(i),

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "dcgplan/core/error.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/core/overloaded.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/shapes.hpp"
@@ -219,7 +220,7 @@ class Writer {
     const std::string name = prefix + escaped(model.link(root).name);
     body_ << indent << "<body name=\"" << name << "\" " << posQuat(pose) << ">\n";
     const std::string inner = indent + "  ";
-    const Pose root_pose = data_->link_pose[static_cast<std::size_t>(root)];
+    const Pose root_pose = at(data_->link_pose, root);
     if (fixed_to_world) {
       for (const std::string& belt : moving_)
         excludes_ << "    <exclude body1=\"" << belt << "\" body2=\"" << name << "\"/>\n";
@@ -252,7 +253,7 @@ class Writer {
     std::vector<std::pair<int, Pose>> links;
     for (int l = 0; l < model.numLinks(); ++l) {
       if (model.link(l).rigid_root != root) continue;
-      const Pose in_group = root_pose.inverse() * data_->link_pose[static_cast<std::size_t>(l)];
+      const Pose in_group = root_pose.inverse() * at(data_->link_pose, l);
       links.emplace_back(l, in_group);
       if (const auto& in = model.link(l).inertial; in && in->mass > 0.0) {
         mass += in->mass;
@@ -275,7 +276,7 @@ class Writer {
             << " " << num(inertia(0, 2)) << " " << num(inertia(1, 2)) << "\"/>\n";
     }
     for (const auto& [l, in_group] : links) {
-      if (const auto& body = robot_bodies_->link_body[static_cast<std::size_t>(l)]) geomsOf(*body, in_group, inner);
+      if (const auto& body = at(robot_bodies_->link_body, l)) geomsOf(*body, in_group, inner);
       if (l == robot_->tool_link)
         body_ << inner << "<site name=\"" << escaped(robot_->tool_site) << "\" " << posQuat(in_group) << "/>\n";
     }
@@ -288,8 +289,7 @@ class Writer {
       for (int j : model.link(l).child_joints) {
         const kinematics::Joint& joint = model.joint(j);
         if (!joint.movable()) continue;
-        group(joint.child_link, root_pose.inverse() * data_->link_pose[static_cast<std::size_t>(joint.child_link)],
-              inner, false);
+        group(joint.child_link, root_pose.inverse() * at(data_->link_pose, joint.child_link), inner, false);
       }
     body_ << indent << "</body>\n";
   }

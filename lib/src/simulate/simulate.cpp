@@ -2,6 +2,7 @@
 // planned joint trajectory, welds switched at the plan's mode switches, and the checks of the
 // report (docs/simulate.md).
 #include "dcgplan/simulate/simulate.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <mujoco/mujoco.h>
 
@@ -116,7 +117,7 @@ Eigen::VectorXd heldLoad(const mjModel* m, const mjData* d, const std::vector<in
   Eigen::Matrix<double, 3, Eigen::Dynamic> jp(3, n), jr(3, n);
   Eigen::VectorXd qd(n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    const int dof = dofs[static_cast<std::size_t>(j)];
+    const int dof = at(dofs, j);
     jp.col(j) = state.jac_p.col(dof);
     jr.col(j) = state.jac_r.col(dof);
     qd[j] = d->qvel[dof];
@@ -150,17 +151,16 @@ void scanContacts(const mjData* d, const std::vector<geometry::BodyId>& geom_bod
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (!(con.dist < 0.0)) continue;
-    geometry::BodyId a = geom_body[static_cast<std::size_t>(con.geom1)],
-                     b = geom_body[static_cast<std::size_t>(con.geom2)];
+    geometry::BodyId a = at(geom_body, con.geom1), b = at(geom_body, con.geom2);
     if (a > b) std::swap(a, b);
     if (a == b || acm.excluded(a, b)) continue;
     const geometry::BodyId object = bodies.object;
     if (a == object || b == object) {
       const geometry::BodyId other = a == object ? b : a;
       if (mode.robot >= 0) {
-        const auto& gripper = bodies.grippers[static_cast<std::size_t>(mode.robot)];
+        const auto& gripper = at(bodies.grippers, mode.robot);
         if (std::find(gripper.begin(), gripper.end(), other) != gripper.end()) continue;
-      } else if (other == bodies.surfaces[static_cast<std::size_t>(mode.surface)]) {
+      } else if (other == at(bodies.surfaces, mode.surface)) {
         continue;
       }
     }
@@ -406,11 +406,11 @@ Simulation::Simulation(ResultFile plan, Options options)
   impl.geom_body.resize(static_cast<std::size_t>(m->ngeom));
   for (int g = 0; g < m->ngeom; ++g) {
     const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
-    impl.geom_body[static_cast<std::size_t>(g)] = static_cast<geometry::BodyId>(std::strtoul(gname + 1, nullptr, 10));
-    if (impl.geom_body[static_cast<std::size_t>(g)] == impl.world.bodies.object) impl.object_geom = g;
+    at(impl.geom_body, g) = static_cast<geometry::BodyId>(std::strtoul(gname + 1, nullptr, 10));
+    if (at(impl.geom_body, g) == impl.world.bodies.object) impl.object_geom = g;
     for (std::size_t r = 0; r < impl.robots.size(); ++r) {
       const auto& gripper = impl.world.bodies.grippers[r];
-      if (std::find(gripper.begin(), gripper.end(), impl.geom_body[static_cast<std::size_t>(g)]) != gripper.end())
+      if (std::find(gripper.begin(), gripper.end(), at(impl.geom_body, g)) != gripper.end())
         impl.robots[r].gripper_geoms.push_back(g);
     }
   }
@@ -446,8 +446,7 @@ Report Simulation::run() const {
   for (const detail::RobotModel& r : impl.world.robots) {
     RobotReport rr;
     rr.name = r.world->name;
-    for (int j = 0; j < r.nq; ++j)
-      rr.joints.push_back({r.joint_names[static_cast<std::size_t>(j)], r.effort[j], 0.0, 0.0, 0.0});
+    for (int j = 0; j < r.nq; ++j) rr.joints.push_back({at(r.joint_names, j), r.effort[j], 0.0, 0.0, 0.0});
     report.robots.push_back(std::move(rr));
   }
 
@@ -456,8 +455,8 @@ Report Simulation::run() const {
     for (std::size_t r = 0; r < impl.robots.size(); ++r) {
       const detail::RobotModel& rm = impl.world.robots[r];
       for (int j = 0; j < rm.nq; ++j) {
-        target->qpos[impl.robots[r].qpos[static_cast<std::size_t>(j)]] = q[rm.offset + j];
-        if (qd) target->qvel[impl.robots[r].dof[static_cast<std::size_t>(j)]] = (*qd)[rm.offset + j];
+        target->qpos[at(impl.robots[r].qpos, j)] = q[rm.offset + j];
+        if (qd) target->qvel[at(impl.robots[r].dof, j)] = (*qd)[rm.offset + j];
       }
       for (std::size_t i = 0; i < rm.mimics.size(); ++i) {
         const detail::RobotModel::Mimic& mimic = rm.mimics[i];
@@ -492,15 +491,14 @@ Report Simulation::run() const {
   const double h = options_.timestep;
   const auto setHolder = [&](int robot) {
     if (holder >= 0) {
-      m->eq_active[impl.robots[static_cast<std::size_t>(holder)].weld] = 0;
-      for (int g : impl.robots[static_cast<std::size_t>(holder)].gripper_geoms)
-        m->geom_contype[g] = m->geom_conaffinity[g] = 1;
+      m->eq_active[at(impl.robots, holder).weld] = 0;
+      for (int g : at(impl.robots, holder).gripper_geoms) m->geom_contype[g] = m->geom_conaffinity[g] = 1;
       m->geom_contype[impl.object_geom] = m->geom_conaffinity[impl.object_geom] = 1;
     }
     holder = robot;
     held.jacobians_valid = false;
     if (robot < 0) return;
-    const Impl::RobotIndex& ri = impl.robots[static_cast<std::size_t>(robot)];
+    const Impl::RobotIndex& ri = at(impl.robots, robot);
     const int body1 = m->eq_obj1id[ri.weld];
     const Pose relative = bodyPose(d, body1).inverse() * bodyPose(d, impl.object_body);
     mjtNum* eq = m->eq_data + kWeldData * ri.weld;
@@ -518,14 +516,14 @@ Report Simulation::run() const {
   // has it on the cube.
   const auto switchAt = [&](Eigen::Index k, int robot, double t) {
     if (holder >= 0) {
-      report.grasps.push_back({world.robots[static_cast<std::size_t>(holder)].name, "release", t, 0.0, 0.0, true});
+      report.grasps.push_back({at(world.robots, holder).name, "release", t, 0.0, 0.0, true});
       setHolder(-1);
     }
     if (robot < 0) return;
-    const Impl::RobotIndex& ri = impl.robots[static_cast<std::size_t>(robot)];
+    const Impl::RobotIndex& ri = at(impl.robots, robot);
     const Pose planned = sitePose(ref, ri.site).inverse() * fromPoseVector(tr.object_pose.row(k).transpose());
     const Pose actual = sitePose(d, ri.site).inverse() * bodyPose(d, impl.object_body);
-    GraspEvent e{world.robots[static_cast<std::size_t>(robot)].name,
+    GraspEvent e{at(world.robots, robot).name,
                  "grasp",
                  t,
                  (actual.translation() - planned.translation()).norm(),
@@ -573,7 +571,7 @@ Report Simulation::run() const {
     while (k + 1 < N && tr.t[k + 1] <= t + 0.5 * h) {
       ++k;
       record = true;
-      const int robot = impl.modes[static_cast<std::size_t>(tr.mode[static_cast<std::size_t>(k)])].robot;
+      const int robot = at(impl.modes, at(tr.mode, k)).robot;
       if (robot != planned_holder) {  // the plan switches holder here (a missed grasp stays missed)
         planned_holder = robot;
         // The reference kinematics at the switch (the planned tool pose).
@@ -617,8 +615,8 @@ Report Simulation::run() const {
       RobotReport& rr = report.robots[r];
       Eigen::VectorXd a(rm.nq);
       for (int j = 0; j < rm.nq; ++j) {
-        const int dof = ri.dof[static_cast<std::size_t>(j)];
-        const double e = q_ref[rm.offset + j] - d->qpos[ri.qpos[static_cast<std::size_t>(j)]];
+        const int dof = at(ri.dof, j);
+        const double e = q_ref[rm.offset + j] - d->qpos[at(ri.qpos, j)];
         const double ed = qd_ref[rm.offset + j] - d->qvel[dof];
         a[j] = qdd_ref[rm.offset + j] + options_.kp * e + options_.kd * ed;
       }
@@ -627,11 +625,11 @@ Report Simulation::run() const {
                                                      world.object_mass, cube_inertia, h, held)
                                           : Eigen::VectorXd::Zero(rm.nq);
       for (int i = 0; i < rm.nq; ++i) {
-        const int di = ri.dof[static_cast<std::size_t>(i)];
+        const int di = at(ri.dof, i);
         double tau = d->qfrc_bias[di] + payload[i];
         double feedforward = tau;  // the plan's own torque: no feedback on the error
         for (int j = 0; j < rm.nq; ++j) {
-          const double mij = full_m(di, ri.dof[static_cast<std::size_t>(j)]);
+          const double mij = full_m(di, at(ri.dof, j));
           tau += mij * a[j];
           feedforward += mij * qdd_ref[rm.offset + j];
         }
@@ -653,7 +651,7 @@ Report Simulation::run() const {
             double row = d->qfrc_bias[dm] + mimicRow(dm, a, 0),
                    row_feedforward = d->qfrc_bias[dm] + mimicRow(dm, qdd_ref, rm.offset);
             for (int j = 0; j < rm.nq; ++j) {
-              const double mmj = full_m(dm, ri.dof[static_cast<std::size_t>(j)]);
+              const double mmj = full_m(dm, at(ri.dof, j));
               row += mmj * a[j];
               row_feedforward += mmj * qdd_ref[rm.offset + j];
             }
@@ -661,7 +659,7 @@ Report Simulation::run() const {
             feedforward += rm.mimics[k].multiplier * row_feedforward;
           }
         }
-        JointTorque& jt = rr.joints[static_cast<std::size_t>(i)];
+        JointTorque& jt = at(rr.joints, i);
         if (std::isfinite(jt.limit) && jt.limit > 0.0)
           jt.max_feedforward_ratio = std::max(jt.max_feedforward_ratio, std::abs(feedforward) / jt.limit);
         if (std::abs(tau) > jt.max_abs) {
@@ -670,7 +668,7 @@ Report Simulation::run() const {
           jt.time = t;
         }
         const double limit = rm.effort[i];
-        d->ctrl[ri.actuator[static_cast<std::size_t>(i)]] = std::isfinite(limit) ? std::clamp(tau, -limit, limit) : tau;
+        d->ctrl[at(ri.actuator, i)] = std::isfinite(limit) ? std::clamp(tau, -limit, limit) : tau;
       }
       const double error = (Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * ri.site) -
                             Eigen::Map<const Eigen::Vector3d>(ref->site_xpos + 3 * ri.site))
@@ -682,15 +680,15 @@ Report Simulation::run() const {
     }
 
     // Contacts between bodies the plan keeps apart.
-    const ModeInfo& mode = impl.modes[static_cast<std::size_t>(tr.mode[static_cast<std::size_t>(k)])];
+    const ModeInfo& mode = at(impl.modes, at(tr.mode, k));
     scanContacts(d, impl.geom_body, impl.world.bodies, mode, options_.penetration_tolerance, step, t, open_runs,
                  report);
 
     // Slip on a moving surface the plan has the cube resting on.
-    if (mode.surface >= 0 && holder < 0 && impl.belt_dof[static_cast<std::size_t>(mode.surface)] >= 0) {
+    if (mode.surface >= 0 && holder < 0 && at(impl.belt_dof, mode.surface) >= 0) {
       const Eigen::Vector3d v(d->qvel[impl.object_dof], d->qvel[impl.object_dof + 1], d->qvel[impl.object_dof + 2]);
       // Along the surface: the cube's settling onto it (a step of gravity at the start) is no slip.
-      const SurfaceWorldData& surface = world.surfaces[static_cast<std::size_t>(mode.surface)];
+      const SurfaceWorldData& surface = at(world.surfaces, mode.surface);
       const Eigen::Vector3d normal = fromPoseVector(surface.pose).linear().col(2);
       const Eigen::Vector3d relative = v - surface.velocity;
       const double slip = (relative - relative.dot(normal) * normal).norm();
@@ -703,8 +701,8 @@ Report Simulation::run() const {
       for (std::size_t r = 0; r < impl.robots.size(); ++r) {
         const detail::RobotModel& rm = impl.world.robots[r];
         for (int j = 0; j < rm.nq; ++j) {
-          q[rm.offset + j] = d->qpos[impl.robots[r].qpos[static_cast<std::size_t>(j)]];
-          qd[rm.offset + j] = d->qvel[impl.robots[r].dof[static_cast<std::size_t>(j)]];
+          q[rm.offset + j] = d->qpos[at(impl.robots[r].qpos, j)];
+          qd[rm.offset + j] = d->qvel[at(impl.robots[r].dof, j)];
         }
       }
       rec_q.push_back(q);
@@ -713,7 +711,7 @@ Report Simulation::run() const {
       for (int i = 0; i < 7; ++i) pose[i] = d->qpos[impl.object_qpos + i];
       rec_pose.push_back(pose);
       rec_twist.push_back(objectTwist());
-      rec_mode.push_back(tr.mode[static_cast<std::size_t>(k)]);
+      rec_mode.push_back(at(tr.mode, k));
     }
     if (step + 1 < steps) mj_step2(m, d);
     ++report.steps;
@@ -722,7 +720,7 @@ Report Simulation::run() const {
   report.phantom_contacts_dropped = t_phantoms;
 
   judgeEnd(d, impl.object_body, impl.object_qpos, impl.object_dof, tr, world, options_,
-           holder >= 0 ? world.robots[static_cast<std::size_t>(holder)].name : std::string(), report);
+           holder >= 0 ? at(world.robots, holder).name : std::string(), report);
 
   summarise(options_, report);
 

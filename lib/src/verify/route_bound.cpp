@@ -1,4 +1,5 @@
 #include "dcgplan/verify/route_bound.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,7 +80,7 @@ RouteBound routeBound(const ResultFile& r) {
   std::vector<double> last_time(r.world.robots.size(), 0.0);
   double previous_plan_time = tr.t[0], previous_earliest = 0.0;
   for (Eigen::Index k = 1; k < static_cast<Eigen::Index>(tr.size()); ++k) {
-    const std::int32_t from = tr.mode[static_cast<std::size_t>(k - 1)], to = tr.mode[static_cast<std::size_t>(k)];
+    const std::int32_t from = at(tr.mode, k - 1), to = at(tr.mode, k);
     if (from == to) continue;
     RouteContact contact;
     contact.from_mode = from;

@@ -1,4 +1,5 @@
 #include "dcgplan/verify/torques.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -56,7 +57,7 @@ TorqueProfile::TorqueProfile(const ResultFile& file) : impl_(std::make_unique<Im
     if (peak.computed) {
       r.dynamics = std::make_unique<kinematics::DynamicsData>(*r.model);
       for (int j = 0; j < r.model->nq(); ++j)
-        peak.joints.push_back({rw.name + "/" + r.model->jointNames()[static_cast<std::size_t>(j)], r.limit[j]});
+        peak.joints.push_back({rw.name + "/" + dcgplan::at(r.model->jointNames(), j), r.limit[j]});
     } else {
       peak.reason = "its URDF has no <inertial> for every moving link";
     }
@@ -85,18 +86,18 @@ const Eigen::VectorXd& TorqueProfile::at(long k, int index) {
   kinematics::forwardKinematics(*r.model, *r.kinematics, tr.q.row(k).segment(r.offset, n).transpose(),
                                 tr.qd.row(k).segment(r.offset, n).transpose(), r.base);
   kinematics::Payload payload;
-  const std::int32_t mode = tr.mode[static_cast<std::size_t>(k)];
-  if (mode >= 0 && static_cast<std::size_t>(mode) < impl_->holder.size() &&
-      impl_->holder[static_cast<std::size_t>(mode)] == index && r.tool_link >= 0) {
+  const std::int32_t mode = dcgplan::at(tr.mode, k);
+  if (mode >= 0 && static_cast<std::size_t>(mode) < impl_->holder.size() && dcgplan::at(impl_->holder, mode) == index &&
+      r.tool_link >= 0) {
     const Eigen::Matrix<double, 7, 1> v = tr.object_pose.row(k).transpose();
-    const Pose grasp = r.kinematics->link_pose[static_cast<std::size_t>(r.tool_link)].inverse() * fromPoseVector(v);
+    const Pose grasp = dcgplan::at(r.kinematics->link_pose, r.tool_link).inverse() * fromPoseVector(v);
     payload = kinematics::heldPayload(r.tool_link, impl_->file.world.object_mass, impl_->object_inertia, grasp);
   }
   kinematics::inverseDynamics(*r.model, *r.kinematics, *r.dynamics, tr.u.row(k).segment(r.offset, n).transpose(),
                               kinematics::kStandardGravity, &payload);
-  RobotTorques& peak = impl_->peaks[static_cast<std::size_t>(index)];
+  RobotTorques& peak = dcgplan::at(impl_->peaks, index);
   for (int j = 0; j < n; ++j) {
-    JointTorquePeak& p = peak.joints[static_cast<std::size_t>(j)];
+    JointTorquePeak& p = dcgplan::at(peak.joints, j);
     const double tau = r.dynamics->tau[j];
     const double ratio = std::abs(tau) / p.limit;
     if (ratio > p.ratio || (std::isnan(ratio) && !std::isnan(p.ratio))) {

@@ -1,4 +1,5 @@
 #include "dcgplan/verify/verify.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/io/world_layout.hpp"
 
 #include <Eigen/Geometry>
@@ -339,10 +340,9 @@ class Verifier {
 
   const ModeInfo* modeAt(long k) const {
     if (k < 0 || k >= static_cast<long>(tr_.size())) return nullptr;
-    const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
-    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size() || !modes_[static_cast<std::size_t>(m)].valid)
-      return nullptr;
-    return &modes_[static_cast<std::size_t>(m)];
+    const std::int32_t m = at(tr_.mode, k);
+    if (m < 0 || static_cast<std::size_t>(m) >= modes_.size() || !at(modes_, m).valid) return nullptr;
+    return &at(modes_, m);
   }
 
   void readObject(long k) {
@@ -381,7 +381,7 @@ class Verifier {
       const RobotWorldData& w = *r.world;
       for (int j = 0; j < r.nq; ++j) {
         const Eigen::Index c = r.offset + j;
-        const std::string& name = tr_.joint_names[static_cast<std::size_t>(c)];
+        const std::string& name = at(tr_.joint_names, c);
         const double q = tr_.q(k, c), qd = tr_.qd(k, c), u = tr_.u(k, c);
         const double lo = w.position_lower[j], hi = w.position_upper[j];
         if (!(q >= lo - tol(lo)) || !(q <= hi + tol(hi))) {
@@ -477,13 +477,13 @@ class Verifier {
         const double err = std::abs(tr_.q(0, c) - w.start[j]);
         const double vel = std::abs(tr_.qd(0, c));
         if (!(err <= opt_.start_position_tolerance)) {
-          const std::string& name = tr_.joint_names[static_cast<std::size_t>(c)];
+          const std::string& name = at(tr_.joint_names, c);
           rec_.add(ViolationKind::kStartState, name, 0, err, [&] {
             return format("%s starts at %.6f rad, the scenario start is %.6f", name.c_str(), tr_.q(0, c), w.start[j]);
           });
         }
         if (!(vel <= opt_.start_position_tolerance)) {
-          const std::string& name = tr_.joint_names[static_cast<std::size_t>(c)];
+          const std::string& name = at(tr_.joint_names, c);
           rec_.add(ViolationKind::kStartState, name + " velocity", 0, vel, [&] {
             return format("%s starts with velocity %.6f rad/s, the scenario starts at rest", name.c_str(),
                           tr_.qd(0, c));
@@ -504,8 +504,8 @@ class Verifier {
     }
     const ModeInfo* mode = modeAt(0);
     if (mode != nullptr && !world_.object_start_support.empty()) {
-      const std::string support = mode->grasp ? world_.robots[static_cast<std::size_t>(mode->robot)].name
-                                              : world_.surfaces[static_cast<std::size_t>(mode->surface)].name;
+      const std::string support =
+          mode->grasp ? at(world_.robots, mode->robot).name : at(world_.surfaces, mode->surface).name;
       if (support != world_.object_start_support) {
         rec_.add(ViolationKind::kStartState, "mode", 0, 1.0, [&] {
           return "first mode " + mode->name + " does not have the scenario's start support " +
@@ -516,24 +516,24 @@ class Verifier {
   }
 
   void checkMode(long k) {
-    const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
+    const std::int32_t m = at(tr_.mode, k);
     if (m < 0 || static_cast<std::size_t>(m) >= modes_.size()) {
       rec_.add(ViolationKind::kMode, "mode", k, 1.0, [&] { return format("mode index %d is not in /modes", m); });
       return;
     }
     if (k == 0) return;
-    const std::int32_t prev = tr_.mode[static_cast<std::size_t>(k - 1)];
+    const std::int32_t prev = at(tr_.mode, k - 1);
     if (prev == m || prev < 0 || static_cast<std::size_t>(prev) >= modes_.size()) return;
     if (file_.modes.adjacency(prev, m) == 0) {
       rec_.add(ViolationKind::kMode, "mode switch", k, 1.0, [&] {
-        return "mode switch " + modes_[static_cast<std::size_t>(prev)].name + " -> " +
-               modes_[static_cast<std::size_t>(m)].name + " is not an edge of the mode graph";
+        return "mode switch " + at(modes_, prev).name + " -> " + at(modes_, m).name +
+               " is not an edge of the mode graph";
       });
     }
   }
 
   void checkPlacement(long k, const ModeInfo& mode) {
-    const SurfaceWorldData& s = world_.surfaces[static_cast<std::size_t>(mode.surface)];
+    const SurfaceWorldData& s = at(world_.surfaces, mode.surface);
     const Pose surface = fromPoseVector(s.pose);
     const Eigen::Vector3d n = surface.linear().col(2);
     const Eigen::Vector3d down = object_pose_.linear() * BoxObject::faceNormal(mode.face);
@@ -585,13 +585,13 @@ class Verifier {
   }
 
   void checkGrasp(long k, const ModeInfo& mode) {
-    const RobotState& r = robots_[static_cast<std::size_t>(mode.robot)];
-    const Pose& tool = r.data->link_pose[static_cast<std::size_t>(r.tool_link)];
+    const RobotState& r = at(robots_, mode.robot);
+    const Pose& tool = at(r.data->link_pose, r.tool_link);
     const Pose relative = tool.inverse() * object_pose_;
     const char* cube = world_.object_name.c_str();
     const char* robot = r.world->name.c_str();
-    const std::int32_t m = tr_.mode[static_cast<std::size_t>(k)];
-    if (k == 0 || tr_.mode[static_cast<std::size_t>(k - 1)] != m || !grasp_reference_) {
+    const std::int32_t m = at(tr_.mode, k);
+    if (k == 0 || at(tr_.mode, k - 1) != m || !grasp_reference_) {
       grasp_reference_ = relative;
       grasp_reference_t_ = tr_.t[k];
     }
@@ -642,13 +642,12 @@ class Verifier {
   // How far robot r's gripper (the bodies rigid to its tool link) reaches beyond the tool origin
   // along the tool's z axis: its fingertips. At least 0 (a tool frame at the fingertips).
   double fingerReach(int r) {
-    std::optional<double>& reach = finger_reach_[static_cast<std::size_t>(r)];
+    std::optional<double>& reach = at(finger_reach_, r);
     if (reach) return *reach;
-    const RobotState& robot = robots_[static_cast<std::size_t>(r)];
+    const RobotState& robot = at(robots_, r);
     double farthest = 0.0;
-    for (const geometry::PlacedShape& shape :
-         geometry::gripperShapes(*bodies_.description, bodies_.robots[static_cast<std::size_t>(r)], *robot.model,
-                                 robot.tool_link, *robot.data))
+    for (const geometry::PlacedShape& shape : geometry::gripperShapes(*bodies_.description, at(bodies_.robots, r),
+                                                                      *robot.model, robot.tool_link, *robot.data))
       farthest = std::max(farthest, geometry::supportAlong(shape.shape, shape.offset, Eigen::Vector3d::UnitZ()));
     reach = farthest;
     return farthest;
@@ -661,7 +660,7 @@ class Verifier {
     for (long j = k - 1; j <= k + 1; ++j) {
       const ModeInfo* m = modeAt(j);
       if (m == nullptr) continue;
-      if (j != k && tr_.mode[static_cast<std::size_t>(j)] == tr_.mode[static_cast<std::size_t>(k)]) continue;
+      if (j != k && at(tr_.mode, j) == at(tr_.mode, k)) continue;
       if (m->grasp)
         holding |= 1u << m->robot;
       else
@@ -702,12 +701,11 @@ class Verifier {
     if (!opt_.check_torques) return;  // the planner's check of a run without torque limits
     for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
       const Eigen::VectorXd& tau = torques_->at(k, r);
-      const RobotWorldData& w = *robots_[static_cast<std::size_t>(r)].world;
+      const RobotWorldData& w = *at(robots_, r).world;
       for (Eigen::Index j = 0; j < tau.size(); ++j) {
         const double limit = w.effort_limit[j];
         if (std::abs(tau[j]) <= limit + tol(limit)) continue;
-        const std::string& name =
-            tr_.joint_names[static_cast<std::size_t>(robots_[static_cast<std::size_t>(r)].offset + j)];
+        const std::string& name = at(tr_.joint_names, at(robots_, r).offset + j);
         const double by = std::abs(tau[j]) - limit;
         rec_.add(ViolationKind::kTorqueLimit, name, k, by, [&] {
           return format("%s torque %.2f N m exceeds its effort limit %.2f by %.2f", name.c_str(), tau[j], limit, by);
@@ -754,12 +752,10 @@ class Verifier {
         return format("final mode %s holds the cube in a gripper; the goal needs it resting on %s", mode->name.c_str(),
                       world_.goal_support.empty() ? "a surface" : world_.goal_support.c_str());
       });
-    } else if (!world_.goal_support.empty() &&
-               world_.surfaces[static_cast<std::size_t>(mode->surface)].name != world_.goal_support) {
+    } else if (!world_.goal_support.empty() && at(world_.surfaces, mode->surface).name != world_.goal_support) {
       rec_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
-        return "final mode " + mode->name + " rests on " +
-               world_.surfaces[static_cast<std::size_t>(mode->surface)].name + ", the goal support is " +
-               world_.goal_support;
+        return "final mode " + mode->name + " rests on " + at(world_.surfaces, mode->surface).name +
+               ", the goal support is " + world_.goal_support;
       });
     }
     const Eigen::Vector3d p = object_pose_.translation();
@@ -776,7 +772,7 @@ class Verifier {
             world_.goal_position_max.z(), outside * 1e3);
       });
     }
-    if (!mode->grasp) checkGoalOrientation(k, world_.surfaces[static_cast<std::size_t>(mode->surface)]);
+    if (!mode->grasp) checkGoalOrientation(k, at(world_.surfaces, mode->surface));
   }
 
   // The goal's up face and yaw range, measured on the final pose against the surface it rests on.

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "dcgplan/core/error.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/view/export.hpp"
 
 namespace dcgplan::view {
@@ -61,7 +62,7 @@ std::string trajectoryCsv(const ResultFile& result) {
       appendNumber(out, trajectory.object_pose(k, c));
     }
     out += ',';
-    const std::size_t mode = static_cast<std::size_t>(trajectory.mode[static_cast<std::size_t>(k)]);
+    const std::size_t mode = static_cast<std::size_t>(at(trajectory.mode, k));
     appendField(out, mode < result.modes.name.size() ? result.modes.name[mode] : std::to_string(mode));
     out += '\n';
   }

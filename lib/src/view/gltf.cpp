@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/view/export.hpp"
 
 namespace dcgplan::view {
@@ -36,7 +37,7 @@ class BufferBuilder {
     const std::size_t count = values.size() / static_cast<std::size_t>(components);
     json min = json::array(), max = json::array();
     for (int c = 0; c < components; ++c) {
-      T lo = values[static_cast<std::size_t>(c)], hi = lo;
+      T lo = at(values, c), hi = lo;
       for (std::size_t k = static_cast<std::size_t>(c); k < values.size(); k += static_cast<std::size_t>(components)) {
         lo = std::min(lo, values[k]);
         hi = std::max(hi, values[k]);
@@ -118,7 +119,7 @@ std::string gltfBinary(const AnimatedScene& scene, const std::string& generator)
                          {"indices", indices},
                          {"material", materials.size() - 1},
                          {"mode", kTriangles}}}}});
-    const Pose& pose = body.track >= 0 ? scene.tracks[static_cast<std::size_t>(body.track)].front() : body.pose;
+    const Pose& pose = body.track >= 0 ? at(scene.tracks, body.track).front() : body.pose;
     nodes.push_back({{"name", body.name},
                      {"mesh", meshes.size() - 1},
                      {"translation", translation(pose)},
@@ -142,7 +143,7 @@ std::string gltfBinary(const AnimatedScene& scene, const std::string& generator)
     json samplers = json::array(), channels = json::array();
     for (const auto& [node, track] : animated) {
       std::vector<float> translations, rotations;
-      for (const Pose& pose : scene.tracks[static_cast<std::size_t>(track)]) {
+      for (const Pose& pose : at(scene.tracks, track)) {
         for (const float v : translation(pose)) translations.push_back(v);
         for (const float v : rotationXyzw(pose)) rotations.push_back(v);
       }

@@ -1,5 +1,6 @@
 // The plan as per-robot joint trajectories and gripper events.
 #include "dcgplan/view/joint_trajectory.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -35,14 +36,13 @@ std::string yamlName(const std::string& text) {
 }
 
 std::string modeName(const ResultFile& r, std::int32_t m) {
-  return m >= 0 && static_cast<std::size_t>(m) < r.modes.name.size() ? r.modes.name[static_cast<std::size_t>(m)]
-                                                                     : "#" + std::to_string(m);
+  return m >= 0 && static_cast<std::size_t>(m) < r.modes.name.size() ? at(r.modes.name, m) : "#" + std::to_string(m);
 }
 
 // The robot holding the object in a mode ("" on a surface): grasp modes' supports are robots.
 std::string holderOf(const ResultFile& r, std::int32_t m) {
   if (m < 0 || static_cast<std::size_t>(m) >= r.modes.support.size()) return "";
-  const std::string& support = r.modes.support[static_cast<std::size_t>(m)];
+  const std::string& support = at(r.modes.support, m);
   for (const RobotWorldData& robot : r.world.robots)
     if (robot.name == support) return support;
   return "";
@@ -70,7 +70,7 @@ ResampledJoints resampleJoints(const TrajectoryData& tr, double rate) {
   out.qdd.setZero(m, joints);
   Eigen::Index k = 0;  // the plan's interval [t[k], t[k+1]) holding the time (never empty: equal times are passed)
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double t = times[static_cast<std::size_t>(i)];
+    const double t = at(times, i);
     while (k + 1 < n - 1 && tr.t[k + 1] <= t) ++k;
     out.t[i] = t;
     if (n == 1 || t >= end) {  // the last sample: at rest where the plan ends

@@ -1,4 +1,5 @@
 #include "dcgplan/view/page.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -81,7 +82,7 @@ json sceneBounds(const AnimatedScene& scene) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
   for (const Body& body : scene.bodies) {
     if (body.kind == BodyKind::kGoal) continue;
-    const std::vector<Pose>* track = body.track >= 0 ? &scene.tracks[static_cast<std::size_t>(body.track)] : nullptr;
+    const std::vector<Pose>* track = body.track >= 0 ? &at(scene.tracks, body.track) : nullptr;
     const Pose pose = track ? track->front() : body.pose;
     for (const Eigen::Vector3f& p : body.mesh.positions) {
       const Eigen::Vector3d w = pose * p.cast<double>();
@@ -135,7 +136,7 @@ json closestJson(const ResultFile& result, const AnimatedScene& scene) {
     const double cost = row < closest.cost_to_go.size() ? closest.cost_to_go[row] : std::nan("");
     nodes.push_back(
         {{"mode", mode},
-         {"mode_name", known ? result.modes.name[static_cast<std::size_t>(mode)] : "mode " + std::to_string(mode)},
+         {"mode_name", known ? at(result.modes.name, mode) : "mode " + std::to_string(mode)},
          {"mode_label", known ? modeLabel(result, static_cast<std::size_t>(mode)) : "mode " + std::to_string(mode)},
          {"t", numberOrNull(closest.t[row])},
          {"cost_to_go", numberOrNull(cost)},

@@ -1,4 +1,5 @@
 #include "dcgplan/view/scene.hpp"
+#include "dcgplan/core/index.hpp"
 
 #include <array>
 #include <cmath>
@@ -143,8 +144,7 @@ Mesh fileMesh(const kinematics::Mesh& m, const std::optional<Color>& urdf_color,
     merged[i] = it->second;
   }
   for (const Eigen::Vector3i& t : file.triangles) {
-    const std::uint32_t a = merged[static_cast<std::size_t>(t[0])], b = merged[static_cast<std::size_t>(t[1])],
-                        c = merged[static_cast<std::size_t>(t[2])];
+    const std::uint32_t a = at(merged, t[0]), b = at(merged, t[1]), c = at(merged, t[2]);
     if (a != b && b != c && a != c) mesh.indices.insert(mesh.indices.end(), {a, b, c});  // no area, nothing to draw
   }
   return mesh;
@@ -288,7 +288,7 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
                 Pose::Identity()};
       if (body.mesh.positions.empty()) continue;  // nothing to draw (a frame-only link)
       body.track = static_cast<int>(scene.tracks.size());
-      link_track[static_cast<std::size_t>(l)] = body.track;
+      at(link_track, l) = body.track;
       scene.tracks.emplace_back(frames);
       scene.bodies.push_back(std::move(body));
     }
@@ -296,16 +296,15 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
       const Eigen::VectorXd q = trajectory.q.row(scene.frame_samples[f]).segment(offset, model.nq()).transpose();
       kinematics::forwardKinematics(model, data, q, base);
       for (int l = 0; l < model.numLinks(); ++l) {
-        const int track = link_track[static_cast<std::size_t>(l)];
-        if (track >= 0) scene.tracks[static_cast<std::size_t>(track)][f] = data.link_pose[static_cast<std::size_t>(l)];
+        const int track = at(link_track, l);
+        if (track >= 0) at(scene.tracks, track)[f] = data.linkPose(l);
       }
     }
     for (std::size_t k = 0; k < scene.node_poses.size(); ++k) {  // tracks are numbered in link order
       const Eigen::VectorXd q = closest->q.row(static_cast<Eigen::Index>(k)).segment(offset, model.nq()).transpose();
       kinematics::forwardKinematics(model, data, q, base);
       for (int l = 0; l < model.numLinks(); ++l) {
-        if (link_track[static_cast<std::size_t>(l)] >= 0)
-          scene.node_poses[k].push_back(data.link_pose[static_cast<std::size_t>(l)]);
+        if (at(link_track, l) >= 0) scene.node_poses[k].push_back(data.linkPose(l));
       }
     }
     offset += model.nq();

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/shapes.hpp"
 #include "dcgplan/modes/box_object.hpp"
@@ -46,9 +47,7 @@ class GripperGrasps {
   GripperGrasps(const std::vector<geometry::PlacedShape>& gripper, const Eigen::Vector3d& box_size,
                 const FingersAt& fingers = {});
 
-  const GraspFit& fit(int palm_axis, int closing_axis) const {
-    return fits_[static_cast<std::size_t>(3 * palm_axis + closing_axis)];
-  }
+  const GraspFit& fit(int palm_axis, int closing_axis) const { return at(fits_, 3 * palm_axis + closing_axis); }
   // The tool-frame axis along which the fingers close: x or y, whichever separates the fingertips
   // (our arm closes along x, the Panda's hand along y).
   const Eigen::Vector3d& closingDirection() const { return closing_direction_; }

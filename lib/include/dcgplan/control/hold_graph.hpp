@@ -11,6 +11,7 @@
 
 #include <vector>
 
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/scenario/scenario.hpp"
 
 namespace dcgplan::control {
@@ -39,7 +40,7 @@ class HoldGraph {
 
  private:
   // Edges are kept reversed (into each state), the way distancesTo walks them.
-  void link(int from, int to) { into_[static_cast<std::size_t>(to)].push_back(from); }
+  void link(int from, int to) { at(into_, to).push_back(from); }
 
   int held_offset_ = 0;
   std::vector<std::vector<int>> into_;  // per state: the states with an edge into it

@@ -10,6 +10,7 @@
 
 #include "dcgplan/control/grasp.hpp"
 #include "dcgplan/control/hold_graph.hpp"
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/core/pose.hpp"
 #include "dcgplan/geometry/robot.hpp"
 #include "dcgplan/geometry/scene.hpp"
@@ -46,6 +47,7 @@ class System {
   explicit System(const Scenario& scenario);
 
   const Scenario& scenario() const { return scenario_; }
+  const SurfaceSpec& surface(int index) const { return scenario_.surfaces[static_cast<std::size_t>(index)]; }
   const BoxObject& object() const { return object_; }  // the manipulated box
   const ModeGraph& graph() const { return graph_; }
   const std::vector<RobotSystem>& robots() const { return robots_; }
@@ -109,7 +111,7 @@ class System {
   // Moving fingers. Whether any robot has them, and their coordinates in the stacked joint vector.
   bool movingFingers() const { return !finger_q_.empty(); }
   const std::vector<int>& fingerCoordinates() const { return finger_q_; }
-  bool isFinger(int coordinate) const { return is_finger_[static_cast<std::size_t>(coordinate)]; }
+  bool isFinger(int coordinate) const { return at(is_finger_, coordinate); }
   // Robot r's fingers in `q` (stacked): open, or closed on the box held by a grasp whose palm is on
   // a face of `palm_axis` with the fingers closing along `closing_axis`.
   void openFingers(int robot, Eigen::VectorXd& q) const;

@@ -47,6 +47,8 @@ struct KinematicData {
   Eigen::Matrix3Xd link_linear_bias;   // [link] of the link frame's origin
   Eigen::Matrix3Xd link_angular_bias;  // [link]
   Eigen::VectorXd qd;                  // the qd of the last call
+
+  const Pose& linkPose(int link) const { return link_pose[static_cast<std::size_t>(link)]; }
 };
 
 // Forward kinematics of all links for configuration q (size nq), with the root link at `base` in

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dcgplan/core/index.hpp"
 #include "dcgplan/modes/box_object.hpp"
 
 namespace dcgplan {
@@ -50,7 +51,7 @@ class ModeGraph {
   // Index of the mode (support name, face), or -1.
   int find(std::string_view support, int face) const;
 
-  bool adjacent(int a, int b) const { return adjacency_[static_cast<std::size_t>(a * numModes() + b)] != 0; }
+  bool adjacent(int a, int b) const { return at(adjacency_, a * numModes() + b) != 0; }
   const std::vector<int>& neighbours(int mode_index) const {
     return neighbours_.at(static_cast<std::size_t>(mode_index));
   }

@@ -1,4 +1,5 @@
 #include "collision_barrier.hpp"
+#include "dcgplan/core/index.hpp"
 
 namespace dcgplan::control {
 
@@ -25,7 +26,7 @@ void CollisionBarrier::calc(const StepContext& context, ConstraintData& model_da
     d.margin[d.count] = w.requiredMargin(pair.a, pair.b, target_surface_);
     d.rate[d.count] = n.dot(d.point_a.velocity - d.point_b.velocity);
     d.drift[d.count] = n.dot(d.point_a.bias - d.point_b.bias);
-    d.pair[static_cast<std::size_t>(d.count)] = i;
+    at(d.pair, d.count) = i;
     ++d.count;
   }
 }
@@ -53,7 +54,7 @@ ResidualTerms CollisionBarrier::residualTerms(const StepContext& context, const 
   const Worker::Impl& w = context.evaluation;
   ResidualTerms terms;
   for (int k = 0; k < d.count; ++k) {
-    const geometry::PairDistance& pair = w.pairs[d.pair[static_cast<std::size_t>(k)]];
+    const geometry::PairDistance& pair = w.pairs[at(d.pair, k)];
     const auto& scene = *context.system.sceneDescription();
     terms.labels.push_back(scene.body(pair.a).name + " and " + scene.body(pair.b).name);
   }

@@ -1,6 +1,7 @@
 #include "grasp_pose.hpp"
 
 #include "dcgplan/control/inverse_kinematics.hpp"
+#include "dcgplan/core/index.hpp"
 
 namespace dcgplan::control {
 
@@ -28,7 +29,7 @@ bool graspReachable(const System& system, Worker::Impl& w, const State& state, i
     if (ahead > 0 && (!moving || ahead > params.horizon)) break;
     reach.position = tool.translation() + state.object_twist.head<3>() * ahead;
     Eigen::VectorXd joints = state.q.segment(robot.offset, robot.nq);
-    if (solveIk(robot, w.kinematics[static_cast<std::size_t>(taker)], reach, joints, kReachCheck)) return true;
+    if (solveIk(robot, at(w.kinematics, taker), reach, joints, kReachCheck)) return true;
   }
   return false;
 }
@@ -51,8 +52,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
   const RobotSystem& robot = system.robot(taker);
   State state = start;
   w.evaluate(state);
-  const Eigen::Matrix3d tool =
-      w.kinematics[static_cast<std::size_t>(taker)].link_pose[static_cast<std::size_t>(robot.tool_link)].linear();
+  const Eigen::Matrix3d tool = at(w.kinematics, taker).linkPose(robot.tool_link).linear();
   const std::optional<GraspChoice> choice =
       chooseGrasp(face, busyAxes(system, state, holder), state.object_pose.linear(), tool, robot.grasps);
   if (!choice) {
@@ -65,8 +65,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
     const int surface = system.surfaceOfMode(state.mode);
     const int resting_face = system.graph().mode(state.mode).face;
     if (surface >= 0 && handReachesIntoSurface(robot.hand, toolInObject(*choice, face).inverse(), resting_face,
-                                               system.object().restingHeight(resting_face),
-                                               system.scenario().surfaces[static_cast<std::size_t>(surface)],
+                                               system.object().restingHeight(resting_face), system.surface(surface),
                                                state.object_pose.translation())) {
       failure = Outcome::kNoGrasp;
       return nullptr;
@@ -92,8 +91,8 @@ void GraspPose::calc(const StepContext& context, ConstraintData& model_data) con
   const State& state = context.state;
   const Worker::Impl& w = context.evaluation;
   const RobotSystem& robot = context.system.robot(taker_);
-  const auto& kinematics = w.kinematics[static_cast<std::size_t>(taker_)];
-  const Pose& tool = kinematics.link_pose[static_cast<std::size_t>(robot.tool_link)];
+  const auto& kinematics = at(w.kinematics, taker_);
+  const Pose& tool = kinematics.linkPose(robot.tool_link);
   const Eigen::Matrix3d R_d = state.object_pose.linear() * choice_.tool_in_object;
   const Eigen::Vector3d out = -R_d.col(2);  // the face normal in the world
   const double offset = choice_.fit.offset + (d.phase == 0 ? choice_.fit.pre_grasp : 0.0);
@@ -110,7 +109,7 @@ void GraspPose::calc(const StepContext& context, ConstraintData& model_data) con
   Vector6d V_d = Vector6d::Zero(), a_d = Vector6d::Zero();
   if (holder_ >= 0) {  // hand-over: the target moves with the other arm
     const RobotSystem& other = context.system.robot(holder_);
-    const auto& other_kinematics = w.kinematics[static_cast<std::size_t>(holder_)];
+    const auto& other_kinematics = at(w.kinematics, holder_);
     kinematics::Matrix6Xd& Jo = d.holder_jacobian;
     kinematics::pointJacobian(*other.model, other_kinematics, other.tool_link, p_d, PointFrame::kWorld, Jo);
     V_d = Jo * state.qd.segment(other.offset, other.nq);
@@ -190,8 +189,7 @@ ResidualTerms GraspPose::residualTerms(const StepContext&, const ConstraintData&
 
 void GraspPose::enter(const StepContext& context, State& state) const {
   const RobotSystem& robot = context.system.robot(taker_);
-  const Pose& tool = context.evaluation.kinematics[static_cast<std::size_t>(taker_)]
-                         .link_pose[static_cast<std::size_t>(robot.tool_link)];
+  const Pose& tool = at(context.evaluation.kinematics, taker_).linkPose(robot.tool_link);
   state.grasp = tool.inverse() * state.object_pose;  // captured now: no jump at the switch
   state.mode = to_mode_;
   context.reevaluate(state);  // the object's twist now follows the gripper

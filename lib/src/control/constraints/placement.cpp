@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dcgplan/control/grasp.hpp"
+#include "dcgplan/core/index.hpp"
 
 namespace dcgplan::control {
 
@@ -24,7 +25,7 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
   const double half_height = system.object().restingHeight(face);
   // Fail fast: the placement turns the cube as it descends (tilts up to 90 degrees are corrected);
   // a face that points up would need the cube turned over in the hand, a regrasp.
-  const SurfaceSpec& surface = system.scenario().surfaces[static_cast<std::size_t>(surface_index)];
+  const SurfaceSpec& surface = system.surface(surface_index);
   const Eigen::Vector3d face_normal = state.object_pose.linear() * BoxObject::faceNormal(face);
   if (params.fail_fast && face_normal.dot(-surface.pose.linear().col(2)) < std::cos(kMaxPlacementTilt)) {
     failure = Outcome::kHopeless;
@@ -55,9 +56,9 @@ std::unique_ptr<ConstraintData> Placement::createData(const System& system) cons
 void Placement::calc(const StepContext& context, ConstraintData& model_data) const {
   PlacementData& d = data(model_data);
   const State& state = context.state;
-  const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];
+  const SurfaceSpec& surface = context.system.surface(surface_);
   const RobotSystem& robot = context.system.robot(holder_);
-  const auto& kinematics = context.evaluation.kinematics[static_cast<std::size_t>(holder_)];
+  const auto& kinematics = at(context.evaluation.kinematics, holder_);
   const Eigen::Vector3d p_o = state.object_pose.translation();
   kinematics::pointJacobian(*robot.model, kinematics, robot.tool_link, p_o, PointFrame::kWorld, d.holder_jacobian);
   d.bias = kinematics::pointBiasAcceleration(*robot.model, kinematics, robot.tool_link, p_o, PointFrame::kWorld);
@@ -137,7 +138,7 @@ ResidualTerms Placement::residualTerms(const StepContext& context, const Constra
 std::optional<Outcome> Placement::violation(const StepContext& context, const ConstraintData& model_data) const {
   // While held, the cube may pass beside the surface; down at its plane, it must be over it.
   if (data(model_data).height >= kPlacementHeightTolerance) return std::nullopt;
-  const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];
+  const SurfaceSpec& surface = context.system.surface(surface_);
   if (!surface.isOver(context.state.object_pose.translation())) return Outcome::kObjectLost;
   return std::nullopt;
 }
@@ -170,7 +171,7 @@ void Placement::moveFingers(const StepContext& context, const ConstraintData& mo
 }
 
 void Placement::enter(const StepContext& context, State& state) const {
-  const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];
+  const SurfaceSpec& surface = context.system.surface(surface_);
   // Put the object exactly at rest on the surface (the residual is below 0.25 mm / 0.25 deg).
   const Eigen::Vector3d n = surface.pose.linear().col(2);
   const Eigen::Vector3d m = state.object_pose.linear() * BoxObject::faceNormal(face_);

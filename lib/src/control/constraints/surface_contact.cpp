@@ -7,7 +7,7 @@ std::unique_ptr<ConstraintData> SurfaceContact::createData(const System&) const 
 }
 
 std::optional<Outcome> SurfaceContact::violation(const StepContext& context, const ConstraintData&) const {
-  const SurfaceSpec& surface = context.system.scenario().surfaces[static_cast<std::size_t>(surface_)];
+  const SurfaceSpec& surface = context.system.surface(surface_);
   if (!surface.isOver(context.state.object_pose.translation())) return Outcome::kObjectLost;
   return std::nullopt;
 }

@@ -1,6 +1,7 @@
 #include "torque_limits.hpp"
 
 #include <cmath>
+#include "dcgplan/core/index.hpp"
 
 namespace dcgplan::control {
 
@@ -17,8 +18,8 @@ void TorqueLimits::calc(const StepContext& context, ConstraintData& d) const {
   const ObjectSpec& object = system.scenario().object;
   for (int r = 0; r < static_cast<int>(system.robots().size()); ++r) {
     const RobotSystem& robot = system.robot(r);
-    const kinematics::KinematicData& kinematics = context.evaluation.kinematics[static_cast<std::size_t>(r)];
-    kinematics::DynamicsData& dynamics = data.dynamics[static_cast<std::size_t>(r)];
+    const kinematics::KinematicData& kinematics = at(context.evaluation.kinematics, r);
+    kinematics::DynamicsData& dynamics = at(data.dynamics, r);
     const kinematics::Payload payload =
         r == holder ? kinematics::heldPayload(robot.tool_link, object.mass, object.inertia(), context.state.grasp)
                     : kinematics::Payload{};

@@ -25,6 +25,7 @@
 #include "../progress_schedule.hpp"
 #include "../search_counters.hpp"
 #include "../target_sampler.hpp"
+#include "dcgplan/core/index.hpp"
 #include "spaces.hpp"
 
 namespace dcgplan::planning {
@@ -111,7 +112,7 @@ class ControllerPropagator : public oc::StatePropagator {
     out.reached_by = controller;
     out.valid = true;
     ++progress_.states_reached;
-    progress_.mode_reached[static_cast<std::size_t>(out.state.mode)] = 1;
+    at(progress_.mode_reached, out.state.mode) = 1;
     sampleProgress(false);
   }
 
@@ -170,7 +171,7 @@ class TaskGoal : public ob::Goal {
       const Eigen::Vector3d& p = s.object_pose.translation();
       const Eigen::Vector3d outside =
           (system_.scenario().goal.position_min - p).cwiseMax(p - system_.scenario().goal.position_max).cwiseMax(0.0);
-      *distance = goal ? 0.0 : system_.modeDistanceToGoal()[static_cast<std::size_t>(s.mode)] + outside.norm();
+      *distance = goal ? 0.0 : at(system_.modeDistanceToGoal(), s.mode) + outside.norm();
     }
     return goal;
   }
@@ -217,7 +218,7 @@ class OmplPlanner final : public Planner {
     termination.start();
     SharedProgress progress;
     progress.mode_reached.assign(static_cast<std::size_t>(system_.graph().numModes()), 0);
-    progress.mode_reached[static_cast<std::size_t>(system_.startMode())] = 1;
+    at(progress.mode_reached, system_.startMode()) = 1;
     std::shared_ptr<ControllerPropagator> propagator;
     const oc::SpaceInformationPtr si = spaceInformation(&propagator, &termination, &progress);
 
@@ -357,7 +358,7 @@ class OmplPlanner final : public Planner {
     // Parents: every edge's source.
     for (const auto& [v, index] : index_of) {
       data.getEdges(v, children);
-      for (const unsigned child : children) tree[static_cast<std::size_t>(index_of.at(child))].parent = index;
+      for (const unsigned child : children) at(tree, index_of.at(child)).parent = index;
     }
     return tree;
   }
