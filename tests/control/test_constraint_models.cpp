@@ -239,6 +239,18 @@ ControllerParameters noFailFast(const System& system) {
   return params;
 }
 
+// A benchmark's system with a worker, a state sampler and controller parameters without fail-fast.
+struct Cell {
+  Cell(int benchmark, std::uint64_t seed)
+      : scenario(scenarioOf(benchmark)), system(scenario), worker(system), sampler(system, seed),
+        params(noFailFast(system)) {}
+  const Scenario scenario;
+  const System system;
+  Worker worker;
+  StateSampler sampler;
+  const ControllerParameters params;
+};
+
 void requirePass(const Report& report, int at_least) {
   INFO(report.where);
   CHECK(report.worst <= 1.0);
@@ -271,11 +283,8 @@ TEST_CASE("constraint models: collision barriers match finite differences of the
 
 TEST_CASE("constraint models: grasp poses from the table, in a hand-over and from the belt match finite differences") {
   SECTION("from the table, both approach phases") {
-    const Scenario scenario = scenarioOf(1);
-    const System system(scenario);
-    Worker worker(system);
-    StateSampler sampler(system, 2);
-    const ControllerParameters params = noFailFast(system);
+    Cell cell(1, 2);
+    auto& [scenario, system, worker, sampler, params] = cell;
     for (int trial = 0; trial < 8; ++trial) {
       const State state = sampler.near(startState(system), 0.3);
       Outcome failure{};
@@ -290,11 +299,8 @@ TEST_CASE("constraint models: grasp poses from the table, in a hand-over and fro
     }
   }
   SECTION("a hand-over from A to B: the target moves with A's gripper") {
-    const Scenario scenario = scenarioOf(1);
-    const System system(scenario);
-    Worker worker(system);
-    StateSampler sampler(system, 3);
-    const ControllerParameters params = noFailFast(system);
+    Cell cell(1, 3);
+    auto& [scenario, system, worker, sampler, params] = cell;
     const State held = heldByA(system, worker);
     for (int trial = 0; trial < 6; ++trial) {
       const State state = sampler.near(held, 0.3);
@@ -307,11 +313,8 @@ TEST_CASE("constraint models: grasp poses from the table, in a hand-over and fro
     }
   }
   SECTION("from the moving belt of benchmark 5") {
-    const Scenario scenario = scenarioOf(5);
-    const System system(scenario);
-    Worker worker(system);
-    StateSampler sampler(system, 4);
-    const ControllerParameters params = noFailFast(system);
+    Cell cell(5, 4);
+    auto& [scenario, system, worker, sampler, params] = cell;
     const State start = startState(system);
     REQUIRE(scenario.surfaces[static_cast<std::size_t>(system.surfaceOfMode(start.mode))].velocity.norm() > 0.0);
     int checked = 0;
@@ -329,11 +332,8 @@ TEST_CASE("constraint models: grasp poses from the table, in a hand-over and fro
 }
 
 TEST_CASE("constraint models: placements match finite differences of height, tilt and the damped velocities") {
-  const Scenario scenario = scenarioOf(1);
-  const System system(scenario);
-  Worker worker(system);
-  StateSampler sampler(system, 5);
-  const ControllerParameters params = noFailFast(system);
+  Cell cell(1, 5);
+  auto& [scenario, system, worker, sampler, params] = cell;
   const State held = heldByA(system, worker);
   const int table = system.graph().find("table", 5);
   int checked = 0;
@@ -351,10 +351,8 @@ TEST_CASE("constraint models: placements match finite differences of height, til
 }
 
 TEST_CASE("constraint models: a broken Jacobian entry fails the check (the test of the test)") {
-  const Scenario scenario = scenarioOf(1);
-  const System system(scenario);
-  Worker worker(system);
-  StateSampler sampler(system, 6);
+  Cell cell(1, 6);
+  auto& [scenario, system, worker, sampler, params] = cell;
   const State state = sampler.near(startState(system), 0.3);
   Outcome failure{};
   const std::unique_ptr<GraspPose> grasp =
