@@ -220,7 +220,7 @@ void bindScenario(py::module_& m) {
               d["closed"] = *r.gripper->closed;
             else
               d["closed"] = "contact";
-            return std::move(d);
+            return d;
           },
           "Moving fingers (robots[i].gripper): a dict of 'joints', 'open' (one value per joint) and 'closed' "
           "('contact' or one value per joint); None when the fingers, if any, are locked.")

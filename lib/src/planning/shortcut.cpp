@@ -47,9 +47,9 @@ std::optional<Shortcut> findShortcut(const control::System& system, control::Wor
   // Edits, most time saved first: simulate from the state before controller i the controllers
   // from j on, after `cut` if there is one.
   struct Edit {
-    std::size_t i, j;
+    std::size_t i = 0, j = 0;
     std::optional<control::Controller> cut;
-    double saved;
+    double saved = 0.0;
   };
   std::vector<Edit> edits;
   // A block [i, j) dropped, when its next controller can start where the block begins.

@@ -637,17 +637,17 @@ Report Simulation::run() const {
         // carries their load through the equality, so its torque gathers their rows as well.
         const auto mimicRow = [&](int dof, const Eigen::VectorXd& acceleration, int offset) {
           double sum = 0.0;
-          for (std::size_t k = 0; k < rm.mimics.size(); ++k)
-            sum +=
-                full_m(dof, ri.mimic_dof[k]) * rm.mimics[k].multiplier * acceleration[offset + rm.mimics[k].coordinate];
+          for (std::size_t mimic = 0; mimic < rm.mimics.size(); ++mimic)
+            sum += full_m(dof, ri.mimic_dof[mimic]) * rm.mimics[mimic].multiplier *
+                   acceleration[offset + rm.mimics[mimic].coordinate];
           return sum;
         };
         if (!rm.mimics.empty()) {
           tau += mimicRow(di, a, 0);
           feedforward += mimicRow(di, qdd_ref, rm.offset);
-          for (std::size_t k = 0; k < rm.mimics.size(); ++k) {
-            if (rm.mimics[k].coordinate != i) continue;
-            const int dm = ri.mimic_dof[k];
+          for (std::size_t mk = 0; mk < rm.mimics.size(); ++mk) {
+            if (rm.mimics[mk].coordinate != i) continue;
+            const int dm = ri.mimic_dof[mk];
             double row = d->qfrc_bias[dm] + mimicRow(dm, a, 0),
                    row_feedforward = d->qfrc_bias[dm] + mimicRow(dm, qdd_ref, rm.offset);
             for (int j = 0; j < rm.nq; ++j) {
@@ -655,8 +655,8 @@ Report Simulation::run() const {
               row += mmj * a[j];
               row_feedforward += mmj * qdd_ref[rm.offset + j];
             }
-            tau += rm.mimics[k].multiplier * row;
-            feedforward += rm.mimics[k].multiplier * row_feedforward;
+            tau += rm.mimics[mk].multiplier * row;
+            feedforward += rm.mimics[mk].multiplier * row_feedforward;
           }
         }
         JointTorque& jt = at(rr.joints, i);

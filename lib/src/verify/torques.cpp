@@ -17,7 +17,7 @@ double RobotTorques::maxRatio() const {
   return ratio;
 }
 
-namespace {
+namespace detail {
 
 struct RobotDynamics {
   std::unique_ptr<kinematics::KinematicModel> model;
@@ -28,14 +28,16 @@ struct RobotDynamics {
   Eigen::VectorXd limit, none;
 };
 
-}  // namespace
+}  // namespace detail
+
+using detail::RobotDynamics;
 
 struct TorqueProfile::Impl {
   const ResultFile& file;
   std::vector<RobotDynamics> robots;
   std::vector<RobotTorques> peaks;
   std::vector<int> holder;  // per mode: robot index, -1 when resting
-  Eigen::Matrix3d object_inertia;
+  Eigen::Matrix3d object_inertia = Eigen::Matrix3d::Zero();
 };
 
 TorqueProfile::TorqueProfile(const ResultFile& file) : impl_(std::make_unique<Impl>(Impl{file, {}, {}, {}, {}})) {
