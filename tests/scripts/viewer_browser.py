@@ -164,7 +164,7 @@ def close_to(pixels, colour, tolerance=40):
     return np.abs(pixels[..., :3].astype(int) - np.array(colour)).sum(axis=-1) < tolerance
 
 
-def check_cube(image, centre, box, label):
+def check_cube(image, centre, box, label, held=False):
     h, w, _ = image.shape
     x0, y0, x1, y1 = (int(round(v)) for v in box)
     x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w - 1), min(y1, h - 1)
@@ -178,8 +178,9 @@ def check_cube(image, centre, box, label):
     near = is_red(image[max(cy - 3, 0):cy + 4, max(cx - 3, 0):cx + 4]).any()
     print(f"{label}: cube at pixel ({cx}, {cy}), box {x1 - x0}x{y1 - y0} px, {100 * inside:.0f}% of it red, "
           f"{red_inside}/{red_total} red pixels inside it, colour at the centre {tuple(image[cy, cx])}")
-    check(near, f"{label}: no cube red within 3 px of the cube's projected centre ({cx}, {cy})")
-    # A held cube is partly hidden by the fingers and the hand: a tenth of its box is enough there.
+    # A held cube is partly hidden by the fingers and the hand: its centre may be behind them, and
+    # a tenth of its box is enough there.
+    check(near or held, f"{label}: no cube red within 3 px of the cube's projected centre ({cx}, {cy})")
     check(inside > 0.1, f"{label}: only {100 * inside:.0f}% of the cube's projected box is cube red")
     check(red_total > 0 and red_inside / red_total > 0.8, f"{label}: cube red elsewhere than at the cube's pose "
           f"({red_inside} of {red_total} red pixels inside its box)")
@@ -677,6 +678,7 @@ def check_closest(browser, work, h5_path, label):
         diagnosis = text_of(f["result"].attrs.get("diagnosis", ""))
         status = text_of(f["result"].attrs["status"])
         size = f["world/object"].attrs["size"][()]
+        robots = set(f["world/robots"].keys())
     k = len(nodes["t"])
     print(f"{label}: status {status}, {k} nodes nearest the goal: " +
           ", ".join(f"{m} t={t:.2f} cost {c:.3f}" for m, t, c in zip(nodes["mode"], nodes["t"], nodes["cost"])))
@@ -723,7 +725,7 @@ def check_closest(browser, work, h5_path, label):
         check(f"node 2 of {k}" in mode_now and nodes["mode"][1] in mode_now, f"{label}: under the timeline: {mode_now!r}")
         image = canvas_only(browser, screenshot(browser, work, "closest_second.png"))
         centre, box = cube_box(browser, want, size)
-        check_cube(image, centre, box, f"{label}, second node")
+        check_cube(image, centre, box, f"{label}, second node", held=nodes["mode"][1].split(":")[0] in robots)
         moved = np.linalg.norm(nodes["pose"][1][:3] - nodes["pose"][0][:3])
         changed = (np.abs(first.astype(int) - image.astype(int)).sum(axis=-1) > 30).sum()
         print(f"{label}: the second node's cube is {100 * moved:.1f} cm from the first's; {changed} pixels change")
