@@ -692,6 +692,16 @@ TEST_CASE("reader: clear errors for missing, non-HDF5 and foreign files", "[io]"
         .write(H5::PredType::NATIVE_INT, &v);
   }
   CHECK_THAT(message(dir.path() / "newer.h5"), Catch::Contains("format_version 2"));
+  // A goal face that is not a face of the cube is refused where it is read (the fuzzer's finding:
+  // verify took it for one).
+  ResultFile sideways = testing::skeleton("benchmark1").result;
+  sideways.world.goal_up_face = "sideways";
+  writeResultFile(dir.path() / "sideways.h5", sideways);
+  CHECK_THAT(message(dir.path() / "sideways.h5"),
+             Catch::Contains("/world/goal/up_face") && Catch::Contains("sideways"));
+  sideways.world.goal_up_face = "-y";
+  writeResultFile(dir.path() / "minus_y.h5", sideways);
+  CHECK(readResultFile(dir.path() / "minus_y.h5").world.goal_up_face == "-y");
 }
 
 TEST_CASE("h5py reads the file without dcgplan", "[io][python]") {

@@ -511,6 +511,9 @@ WorldData readWorld(const H5::Group& root) {
   world.goal_position_max = vec3(goal, "position_max");
   world.goal_support = h5::readStringAttr(goal, "support");
   if (h5::hasAttr(goal, "up_face")) world.goal_up_face = h5::readStringAttr(goal, "up_face");
+  if (!world.goal_up_face.empty() && !objectFaceNamed(world.goal_up_face))
+    throw h5::ReadError("/world/goal/up_face is '" + world.goal_up_face +
+                        "', not a face of the cube (+x, -x, +y, -y, +z, -z)");
   if (h5::hasAttr(goal, "yaw_range")) {
     const Eigen::VectorXd range = h5::readDoublesAttr(goal, "yaw_range", 2);
     world.goal_yaw_range = Eigen::Vector2d(range[0], range[1]);
