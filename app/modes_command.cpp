@@ -17,10 +17,11 @@ void printTable(const Scenario& scenario, const ModeGraph& graph) {
   std::cout << std::left << std::setw(4) << "#" << std::setw(static_cast<int>(width) + 2) << "mode" << std::setw(9)
             << "kind" << std::setw(6) << "face"
             << "neighbours\n";
+  const std::shared_ptr<const ObjectShape> object = makeObjectShape(scenario.object);
   for (int i = 0; i < graph.numModes(); ++i) {
     const Mode& mode = graph.mode(i);
     std::cout << std::setw(4) << i << std::setw(static_cast<int>(width) + 2) << mode.name << std::setw(9)
-              << (graph.isGrasp(i) ? "grasp" : "placed") << std::setw(6) << BoxObject::faceName(mode.face);
+              << (graph.isGrasp(i) ? "grasp" : "placed") << std::setw(6) << object->faceName(mode.face);
     for (int neighbour : graph.neighbours(i)) std::cout << neighbour << ' ';
     std::cout << '\n';
   }

@@ -83,10 +83,11 @@ double smallestDistance(const System& system, const std::vector<Sample>& samples
 
 // Tool frame in the object's frame must be one of the grasp frames of `face`, within 1 mm / 0.5 deg.
 void checkGraspPose(const Pose& tool, const Pose& object, int face) {
+  const BoxShape box(Eigen::Vector3d::Constant(0.06));  // the face numbering
   const Pose relative = object.inverse() * tool;
   CHECK(relative.translation().norm() < 1e-3);
   const Eigen::Vector3d approach = relative.linear().col(2);
-  CHECK(approach.dot(-BoxObject::faceNormal(face)) > std::cos(0.0087));
+  CHECK(approach.dot(-box.faceNormal(face)) > std::cos(0.0087));
   const Eigen::Vector3d closing = relative.linear().col(0);
   CHECK(closing.cwiseAbs().maxCoeff() > std::cos(0.0087));
 }
@@ -209,7 +210,7 @@ TEST_CASE("a placement corrects a tilt of 70 degrees, a face that points up is r
   const System system(scenario);
   Worker worker(system);
   const State carried = carriedTilted(system, worker, 70.0);
-  const Eigen::Vector3d down_face = carried.object_pose.linear() * BoxObject::faceNormal(5);
+  const Eigen::Vector3d down_face = carried.object_pose.linear() * system.object().faceNormal(5);
   CHECK(std::acos(-down_face.z()) == Approx(70.0 * M_PI / 180.0).margin(0.02));
 
   const int placed = system.graph().find("table", 5);
@@ -282,10 +283,11 @@ TEST_CASE(
     const State carried = carriedTilted(system, worker, 45.0);
     int palm_face = 0, closing_axis = 0;
     graspFaces(carried.grasp, system.robot(0).grasps, palm_face, closing_axis);
-    REQUIRE(BoxObject::axisOfFace(palm_face) == 2);
-    const int side_axis = 3 - BoxObject::axisOfFace(palm_face) - closing_axis;  // neither the palm's nor the fingers'
+    REQUIRE(system.object().axisOfFace(palm_face) == 2);
+    const int side_axis =
+        3 - system.object().axisOfFace(palm_face) - closing_axis;  // neither the palm's nor the fingers'
     int face = 2 * side_axis;
-    auto downward = [&](int f) { return -(carried.object_pose.linear() * BoxObject::faceNormal(f)).z(); };
+    auto downward = [&](int f) { return -(carried.object_pose.linear() * system.object().faceNormal(f)).z(); };
     if (downward(face + 1) > downward(face)) face += 1;
     REQUIRE(downward(face) > 0.5);  // facing down within 60 degrees: the tilt rule lets it through
     return simulateController(system, worker, carried, Controller::transition(system.graph().find("table", face)));
@@ -320,15 +322,16 @@ TEST_CASE(
     const auto choice =
         chooseGrasp(palm_face, AxisSet::of(2), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), grasps);
     REQUIRE(choice.has_value());
-    return toolInObject(*choice, palm_face).inverse();
+    return toolInObject(*choice).inverse();
   };
-  CHECK(handReachesIntoSurface(arm.hand, grasp(kMinusY, arm.grasps), kMinusZ, 0.03, table, on_table));
-  CHECK_FALSE(handReachesIntoSurface(arm.hand, grasp(kPlusZ, arm.grasps), kMinusZ, 0.03, table, on_table));
-  const GripperGrasps tall(arm.hand, Eigen::Vector3d(0.06, 0.06, 0.12));
-  CHECK_FALSE(handReachesIntoSurface(arm.hand, grasp(kMinusY, tall), kMinusZ, 0.06, table, on_table));
+  const ObjectShape& cube = system.object();
+  CHECK(handReachesIntoSurface(arm.hand, cube, grasp(kMinusY, arm.grasps), kMinusZ, table, on_table));
+  CHECK_FALSE(handReachesIntoSurface(arm.hand, cube, grasp(kPlusZ, arm.grasps), kMinusZ, table, on_table));
+  const GripperGrasps tall(arm.hand, std::make_shared<BoxShape>(Eigen::Vector3d(0.06, 0.06, 0.12)));
+  CHECK_FALSE(handReachesIntoSurface(arm.hand, tall.object(), grasp(kMinusY, tall), kMinusZ, table, on_table));
   // Beyond the table's edge the hand has room below the surface's plane.
   const Eigen::Vector3d at_edge(0.0, 1.2, 0.03);
-  CHECK_FALSE(handReachesIntoSurface(arm.hand, grasp(kMinusY, arm.grasps), kMinusZ, 0.03, table, at_edge));
+  CHECK_FALSE(handReachesIntoSurface(arm.hand, cube, grasp(kMinusY, arm.grasps), kMinusZ, table, at_edge));
 }
 
 TEST_CASE("benchmark 5: grasping the cube from the moving belt") {

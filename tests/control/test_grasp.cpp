@@ -93,7 +93,7 @@ std::string refusalOf(const Scenario& scenario) {
 
 TEST_CASE("cubes that fit between the fingers are held deeper the smaller they are") {
   for (double edge : {0.04, 0.05, 0.06}) {
-    const GripperGrasps grasps(ourGripper(), Eigen::Vector3d::Constant(edge));
+    const GripperGrasps grasps(ourGripper(), std::make_shared<BoxShape>(Eigen::Vector3d::Constant(edge)));
     INFO("edge " << edge);
     CHECK(grasps.canGraspAny());
     for (int palm = 0; palm < 3; ++palm)
@@ -109,17 +109,18 @@ TEST_CASE("cubes that fit between the fingers are held deeper the smaller they a
       }
   }
   // The benchmarks' 6 cm cube sits exactly at the tool frame, as the arm was designed.
-  CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.06)).fit(2, 0).offset == 0.0);
+  CHECK(GripperGrasps(ourGripper(), std::make_shared<BoxShape>(Eigen::Vector3d::Constant(0.06))).fit(2, 0).offset ==
+        0.0);
 }
 
 TEST_CASE("a box wider than the opening minus the clearance is not grasped across that width") {
-  const GripperGrasps seven(ourGripper(), Eigen::Vector3d::Constant(0.07));
+  const GripperGrasps seven(ourGripper(), std::make_shared<BoxShape>(Eigen::Vector3d::Constant(0.07)));
   CHECK_FALSE(seven.canGraspAny());
   // 2 * (0.035 - 0.003) = 0.064 m is the widest that fits.
-  CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.0635)).canGraspAny());
-  CHECK_FALSE(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.0645)).canGraspAny());
+  CHECK(GripperGrasps(ourGripper(), std::make_shared<BoxShape>(Eigen::Vector3d::Constant(0.0635))).canGraspAny());
+  CHECK_FALSE(GripperGrasps(ourGripper(), std::make_shared<BoxShape>(Eigen::Vector3d::Constant(0.0645))).canGraspAny());
 
-  const GripperGrasps box(ourGripper(), Eigen::Vector3d(0.04, 0.06, 0.10));
+  const GripperGrasps box(ourGripper(), std::make_shared<BoxShape>(Eigen::Vector3d(0.04, 0.06, 0.10)));
   for (int palm = 0; palm < 3; ++palm) {
     CHECK_FALSE(box.fit(palm, 2).fits);  // never across the 0.10 m edge
     for (int closing = 0; closing < 2; ++closing)
@@ -137,7 +138,7 @@ TEST_CASE("the system derives the grasps from the URDF's collision geometry") {
   for (const char* name : {"cube_40mm", "cube_50mm"}) {
     const Scenario scenario = loadScenario(source / "tests" / "data" / "generality" / (std::string(name) + ".yaml"));
     const System system(scenario);
-    const GripperGrasps reference(ourGripper(), scenario.object.size);
+    const GripperGrasps reference(ourGripper(), makeObjectShape(scenario.object));
     for (const RobotSystem& robot : system.robots())
       for (int palm = 0; palm < 3; ++palm)
         for (int closing = 0; closing < 3; ++closing) {
@@ -226,9 +227,10 @@ TEST_CASE("fingers on joints of their own are named, with how to move or lock th
 }
 
 TEST_CASE("the closing direction is found from where the fingertips are: x for our arm, y or a diagonal when turned") {
-  CHECK(GripperGrasps(ourGripper(), Eigen::Vector3d::Constant(0.05)).closingDirection() == Eigen::Vector3d::UnitX());
+  CHECK(GripperGrasps(ourGripper(), std::make_shared<BoxShape>(Eigen::Vector3d::Constant(0.05))).closingDirection() ==
+        Eigen::Vector3d::UnitX());
   const Eigen::Vector3d box(0.04, 0.06, 0.10);
-  const GripperGrasps straight(ourGripper(), box);
+  const GripperGrasps straight(ourGripper(), std::make_shared<BoxShape>(box));
   // The same gripper turned about the approach axis: by 90 degrees it closes along the tool's y,
   // by 45 or -30 degrees along the line through its fingertips, with the same fits.
   for (const double angle : {M_PI / 2, M_PI / 4, -M_PI / 6}) {
@@ -237,7 +239,7 @@ TEST_CASE("the closing direction is found from where the fingertips are: x for o
     Pose turn = Pose::Identity();
     turn.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (geometry::PlacedShape& s : turned) s.offset = turn * s.offset;
-    const GripperGrasps rotated(turned, box);
+    const GripperGrasps rotated(turned, std::make_shared<BoxShape>(box));
     if (angle == M_PI / 2) CHECK(rotated.closingDirection() == Eigen::Vector3d::UnitY());
     CHECK(std::abs(rotated.closingDirection().dot(turn.linear() * Eigen::Vector3d::UnitX())) ==
           Approx(1.0).margin(1e-9));

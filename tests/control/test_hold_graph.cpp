@@ -11,13 +11,13 @@ using namespace dcgplan::control;
 
 namespace {
 
-constexpr int kPlusZ = 4, kMinusZ = 5, kPlusX = 0;  // BoxObject's face numbers
+constexpr int kPlusZ = 4, kMinusZ = 5, kPlusX = 0;  // BoxShape's face numbers
 
 // Fewest switches from the cube resting on the table with -z down to resting there with `up` up.
 int switchesToUpFace(const System& system, const HoldGraph& holds, int up) {
   const int table = 0;
-  return holds.distancesTo(
-      holds.goalStates(system.scenario(), up))[static_cast<std::size_t>(holds.resting(table, kMinusZ))];
+  return holds.distancesTo(holds.goalStates(system.scenario(), system.object(),
+                                            up))[static_cast<std::size_t>(holds.resting(table, kMinusZ))];
 }
 
 }  // namespace
@@ -35,10 +35,11 @@ TEST_CASE("hold graph of benchmark 1: the cube turns over only by a hand-over, a
   // beside it, and the hand with the wrist it is fixed to is wider than the cube.
   for (int face = 0; face < 4; ++face) CHECK(switchesToUpFace(system, holds, face) == -1);
   // A held cube: from A's palm on +z with the fingers along y, a hand-over and a placement.
-  const std::vector<int> flipped = holds.distancesTo(holds.goalStates(scenario, kMinusZ));
+  const std::vector<int> flipped = holds.distancesTo(holds.goalStates(scenario, system.object(), kMinusZ));
   CHECK(flipped[static_cast<std::size_t>(holds.held(0, kPlusZ, 1))] == 2);
   // ... and a grasp whose fingers close along z does not exist (the palm's axis).
-  CHECK(holds.distancesTo(holds.goalStates(scenario, -1))[static_cast<std::size_t>(holds.held(0, kPlusZ, 2))] == -1);
+  CHECK(holds.distancesTo(
+            holds.goalStates(scenario, system.object(), -1))[static_cast<std::size_t>(holds.held(0, kPlusZ, 2))] == -1);
   CHECK(switchesToUpFace(system, holds, kPlusX) == -1);
 }
 

@@ -25,7 +25,7 @@ struct TwoArms {
     const int tool = arm.linkIndex("tool");
     layout.robots = {{"A", &arm, tool}, {"B", &arm, tool}};
     layout.object_name = "cube";
-    layout.object_size = Eigen::Vector3d::Constant(0.06);
+    layout.object_shape = geometry::Box{Eigen::Vector3d::Constant(0.06)};
     layout.surfaces = {{"table", {1.6, 1.8}, at(0, 0.3, 0)}, {"belt", {0.3, 1.8}, at(-0.95, 0.3, 0)}};
     layout.obstacles = {{"wall", Box{Eigen::Vector3d(0.04, 2.5, 0.25)}, at(0, 0.25, 0.125)}};
   }

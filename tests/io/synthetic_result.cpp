@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "dcgplan/io/world_layout.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
-#include "dcgplan/modes/box_object.hpp"
+#include "dcgplan/modes/object_shape.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
 #include "dcgplan/scenario/loader.hpp"
 
@@ -76,8 +77,9 @@ void setCubeResting(ResultFile& r) {
   SurfaceSpec support;
   for (const SurfaceWorldData& s : r.world.surfaces)
     if (s.name == r.world.object_start_support) support.pose = fromPoseVector(s.pose);
-  const int face = restingFace(fromPoseVector(r.world.object_start_pose), support);
-  const int mode = modeIndex(r, r.world.object_start_support + ":" + std::string(BoxObject::faceName(face)));
+  const int face = restingFace(*storedObjectShape(r.world), fromPoseVector(r.world.object_start_pose), support);
+  const int mode =
+      modeIndex(r, r.world.object_start_support + ":" + std::string(storedObjectShape(r.world)->faceName(face)));
   for (Eigen::Index k = 0; k < N; ++k) {
     tr.object_pose.row(k) = r.world.object_start_pose.transpose();
     tr.object_twist.row(k).setZero();
@@ -224,7 +226,7 @@ void MotionBuilder::finish(int robot_index) {
     } else if (was_held) {
       // Settle on the surface: the face of the mode flat, at its resting height (table top z = 0).
       const int face = r.modes.face[static_cast<std::size_t>(m)];
-      const Eigen::Vector3d down = cube.linear() * BoxObject::faceNormal(face);
+      const Eigen::Vector3d down = cube.linear() * storedObjectShape(r.world)->faceNormal(face);
       cube.linear() = rotationBetween(down, -Eigen::Vector3d::UnitZ()) * cube.linear();
       cube.translation().z() = 0.5 * r.world.object_size[face / 2];
     }

@@ -12,17 +12,6 @@ std::filesystem::path benchmark(int k) {
 }
 }  // namespace
 
-TEST_CASE("faces are numbered by outward normal +x -x +y -y +z -z") {
-  const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  for (int f = 0; f < BoxObject::kFaceCount; ++f) {
-    CHECK(BoxObject::faceName(f) == names[f]);
-    CHECK(BoxObject::faceNormal(f).norm() == 1.0);
-    CHECK(BoxObject::faceNormal(BoxObject::oppositeFace(f)) == -BoxObject::faceNormal(f));
-  }
-  CHECK(BoxObject::faceNormal(4) == Eigen::Vector3d::UnitZ());
-  CHECK(BoxObject::faceNormal(3) == -Eigen::Vector3d::UnitY());
-}
-
 TEST_CASE("benchmark 1 has 24 modes and 150 edges") {
   const Scenario scenario = loadScenario(benchmark(1));
   const ModeGraph graph = buildModeGraph(scenario);
@@ -63,7 +52,7 @@ TEST_CASE("benchmark 1 has 24 modes and 150 edges") {
 TEST_CASE("distances in the mode graph") {
   const ModeGraph graph = buildModeGraph(loadScenario(benchmark(1)));
   std::vector<int> goal;
-  for (int face = 0; face < BoxObject::kFaceCount; ++face) goal.push_back(graph.find("table", face));
+  for (int face = 0; face < 6; ++face) goal.push_back(graph.find("table", face));
   const std::vector<int> distance = graph.distancesTo(goal);
   CHECK(distance[static_cast<std::size_t>(graph.find("table", 5))] == 0);
   CHECK(distance[static_cast<std::size_t>(graph.find("A", 4))] == 1);
@@ -73,12 +62,13 @@ TEST_CASE("distances in the mode graph") {
 TEST_CASE("the resting face follows the object's orientation") {
   SurfaceSpec table;
   table.name = "table";
+  const BoxShape box(Eigen::Vector3d::Constant(0.06));
   Pose cube = Pose::Identity();
-  CHECK(restingFace(cube, table) == 5);  // -z down
+  CHECK(restingFace(box, cube, table) == 5);  // -z down
   cube.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  CHECK(restingFace(cube, table) == 3);  // -y now points down
+  CHECK(restingFace(box, cube, table) == 3);  // -y now points down
   cube.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  CHECK(restingFace(cube, table) == 4);
+  CHECK(restingFace(box, cube, table) == 4);
 }
 
 TEST_CASE("the DOT export has one node per mode and one line per edge") {
@@ -96,7 +86,8 @@ TEST_CASE("a mode's surface or robot is the support's own index, whatever order 
   const ModeGraph graph({{"B", SupportKind::kGripper, 1},
                          {"belt", SupportKind::kSurface, 1},
                          {"A", SupportKind::kGripper, 0},
-                         {"table", SupportKind::kSurface, 0}});
+                         {"table", SupportKind::kSurface, 0}},
+                        BoxShape(Eigen::Vector3d::Constant(0.06)));
   const int held_by_b = graph.find("B", 4), on_belt = graph.find("belt", 5), on_table = graph.find("table", 0);
   CHECK(graph.robotOf(held_by_b) == 1);
   CHECK(graph.surfaceOf(held_by_b) == -1);

@@ -64,8 +64,11 @@ std::optional<double> closingToContact(const FingersAt& fingers, const Pose& tur
 
 }  // namespace
 
-GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_in_tool, const Eigen::Vector3d& box_size,
-                             const FingersAt& fingers) {
+GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_in_tool,
+                             std::shared_ptr<const ObjectShape> object, const FingersAt& fingers)
+    : object_(std::move(object)) {
+  const int axes = object_->axisCount();
+  fits_.assign(static_cast<std::size_t>(axes * axes), GraspFit{});
   if (gripper_in_tool.empty()) return;
   double tip = -INFINITY;  // how far the gripper reaches along the approach axis (tool z)
   for (const geometry::PlacedShape& s : gripper_in_tool)
@@ -102,16 +105,23 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
   const bool closes_along_y = closing_direction_.y() > 1.0 - 1e-12;
   geometry::DistanceSolver solver;
   constexpr double kStep = 0.0005;
-  for (int palm = 0; palm < 3; ++palm) {
-    for (int closing = 0; closing < 3; ++closing) {
+  for (int palm = 0; palm < axes; ++palm) {
+    for (int closing = 0; closing < axes; ++closing) {
       if (palm == closing) continue;
-      const int third = 3 - palm - closing;
-      const Eigen::Vector3d extent =
-          closes_along_y ? Eigen::Vector3d(box_size[third], box_size[closing], box_size[palm])
-                         : Eigen::Vector3d(box_size[closing], box_size[third], box_size[palm]);  // tool frame
-      const double half = extent.z() / 2;
-      const geometry::ConvexShape box(geometry::Box{extent});
-      // The box centre lies at z = d in the tool frame (tool origin = centre + d * face normal).
+      // The object as the tool frame sees it: the closing axis along the fingers, the palm's along z.
+      Eigen::Matrix3d tool_axes;
+      tool_axes.col(2) = object_->axisDirection(palm);
+      if (closes_along_y) {
+        tool_axes.col(1) = object_->axisDirection(closing);
+        tool_axes.col(0) = tool_axes.col(1).cross(tool_axes.col(2));
+      } else {
+        tool_axes.col(0) = object_->axisDirection(closing);
+        tool_axes.col(1) = tool_axes.col(2).cross(tool_axes.col(0));
+      }
+      const geometry::Shape held = object_->collisionShapeIn(tool_axes);
+      const double half = geometry::localBounds(held).max.z();
+      const geometry::ConvexShape box(held);
+      // The object's centre lies at z = d in the tool frame (tool origin = centre + d * face normal).
       const double shallowest = tip + half - std::min(kMinFingerOverlap, half);
       for (double d = tip - half + kGraspTipClearance; d <= shallowest + 1e-12; d += kStep) {
         Pose at = Pose::Identity();
@@ -120,7 +130,7 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
         for (std::size_t i = 0; i < shapes.size() && clear; ++i)
           clear = solver.compute(box, at, shapes[i], gripper[i].offset).distance >= kGraspSideClearance;
         if (!clear) continue;
-        GraspFit& fit = dcgplan::at(fits_, 3 * palm + closing);
+        GraspFit& fit = dcgplan::at(fits_, axes * palm + closing);
         fit.fits = true;
         fit.offset = std::round(d * 1e6) / 1e6;  // micrometres: the same offset for the same geometry
         // Out far enough that the fingertips clear the face before the straight final approach.
@@ -137,15 +147,15 @@ GripperGrasps::GripperGrasps(const std::vector<geometry::PlacedShape>& gripper_i
 }
 
 AxisSet GripperGrasps::unfitClosingAxes(int face) const {
-  const int palm_axis = BoxObject::axisOfFace(face);
+  const int palm_axis = object_->axisOfFace(face);
   AxisSet unfit;
-  for (int axis = 0; axis < 3; ++axis)
+  for (int axis = 0; axis < object_->axisCount(); ++axis)
     if (axis != palm_axis && !fit(palm_axis, axis).fits) unfit = unfit.with(axis);
   return unfit;
 }
 
 bool GripperGrasps::canGrasp(int face, AxisSet busy_axes) const {
-  return !(busy_axes | unfitClosingAxes(face)).with(BoxObject::axisOfFace(face)).all();
+  return !(busy_axes | unfitClosingAxes(face)).with(object_->axisOfFace(face)).holdsAll(object_->axisCount());
 }
 
 bool GripperGrasps::canGraspAny() const {
@@ -161,13 +171,14 @@ std::vector<GraspChoice> graspChoices(int face, AxisSet busy_axes, const Gripper
   const Eigen::Vector3d& closing = gripper.closingDirection();
   const Eigen::Matrix3d canonical_to_tool =
       Eigen::AngleAxisd(-std::atan2(closing.y(), closing.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const int palm_axis = BoxObject::axisOfFace(face);
+  const ObjectShape& object = gripper.object();
+  const int palm_axis = object.axisOfFace(face);
   std::vector<GraspChoice> choices;
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < object.axisCount(); ++axis) {
     if (axis == palm_axis || busy_axes.contains(axis)) continue;
     for (double sign : {1.0, -1.0})
-      choices.push_back(
-          GraspChoice{BoxObject::graspFrame(face, axis, sign) * canonical_to_tool, axis, gripper.fit(palm_axis, axis)});
+      choices.push_back(GraspChoice{object.graspFrame(face, axis, sign) * canonical_to_tool, object.faceNormal(face),
+                                    axis, gripper.fit(palm_axis, axis)});
   }
   return choices;
 }
@@ -187,35 +198,39 @@ void graspFaces(const Pose& grasp, const GripperGrasps& gripper, int& palm_face,
   const Eigen::Matrix3d tool_in_object = grasp.linear().transpose();
   const Eigen::Vector3d approach = tool_in_object.col(2);  // = -normal of the palm face
   const Eigen::Vector3d closing = tool_in_object * gripper.closingDirection();
-  int axis = 0;
-  approach.cwiseAbs().maxCoeff(&axis);
-  palm_face = 2 * axis + (approach[axis] < 0 ? 0 : 1);  // approach = -n  =>  n = -approach
-  closing.cwiseAbs().maxCoeff(&closing_axis);
+  const ObjectShape& object = gripper.object();
+  palm_face = object.restingFace(-approach);  // the face whose normal is nearest -approach
+  closing_axis = 0;
+  for (int axis = 1; axis < object.axisCount(); ++axis)
+    if (std::abs(closing.dot(object.axisDirection(axis))) > std::abs(closing.dot(object.axisDirection(closing_axis))))
+      closing_axis = axis;
 }
 
 std::vector<int> freeFaces(const Pose& grasp, const GripperGrasps& gripper) {
   int palm_face = 0, closing_axis = 0;
   graspFaces(grasp, gripper, palm_face, closing_axis);
-  return BoxObject::freeFaces(palm_face, closing_axis);
+  return gripper.object().freeFaces(palm_face, closing_axis);
 }
 
 AxisSet heldAxes(const Pose& grasp, const GripperGrasps& gripper) {
   int palm_face = 0, closing_axis = 0;
   graspFaces(grasp, gripper, palm_face, closing_axis);
-  return BoxObject::graspAxes(palm_face, closing_axis);
+  return gripper.object().graspAxes(palm_face, closing_axis);
 }
 
-Pose toolInObject(const GraspChoice& choice, int face) {
+Pose toolInObject(const GraspChoice& choice) {
   Pose tool = Pose::Identity();
   tool.linear() = choice.tool_in_object;
-  tool.translation() = choice.fit.offset * BoxObject::faceNormal(face);
+  tool.translation() = choice.fit.offset * choice.palm_normal;
   return tool;
 }
 
-bool handReachesIntoSurface(const std::vector<geometry::PlacedShape>& hand, const Pose& grasp, int face,
-                            double half_height, const SurfaceSpec& surface, const Eigen::Vector3d& box_position) {
+bool handReachesIntoSurface(const std::vector<geometry::PlacedShape>& hand, const ObjectShape& object,
+                            const Pose& grasp, int face, const SurfaceSpec& surface,
+                            const Eigen::Vector3d& object_position) {
   const Pose tool_in_box = grasp.inverse();
-  const Eigen::Vector3d normal = BoxObject::faceNormal(face);
+  const Eigen::Vector3d normal = object.faceNormal(face);
+  const double half_height = object.restingHeight(face);
   double past_face = -INFINITY;  // how far the hand reaches past the face's plane
   double radius = 0.0;           // about the box's centre, holding all of the hand
   for (const geometry::PlacedShape& shape : hand) {
@@ -229,7 +244,7 @@ bool handReachesIntoSurface(const std::vector<geometry::PlacedShape>& hand, cons
     }
     radius = std::max(radius, corner.norm());
   }
-  return past_face > -tuning::kFailDistance && surface.isOver(box_position, radius);
+  return past_face > -tuning::kFailDistance && surface.isOver(object_position, radius);
 }
 
 }  // namespace dcgplan::control

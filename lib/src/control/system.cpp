@@ -31,7 +31,7 @@ geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader
     layout.robots.push_back({spec.name, spec.model.get(), spec.model->linkIndex(spec.tool_link), std::move(fingers)});
   }
   layout.object_name = scenario.object.name;
-  layout.object_size = scenario.object.size;
+  layout.object_shape = makeObjectShape(scenario.object)->collisionShape();
   for (const SurfaceSpec& surface : scenario.surfaces)
     layout.surfaces.push_back({surface.name, surface.extent, surface.pose});
   for (const ObstacleSpec& obstacle : scenario.obstacles) {
@@ -46,7 +46,7 @@ geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader
 }  // namespace
 
 System::System(const Scenario& scenario)
-    : scenario_(scenario), object_(scenario.object.size), graph_(buildModeGraph(scenario)) {
+    : scenario_(scenario), object_(makeObjectShape(scenario.object)), graph_(buildModeGraph(scenario)) {
   geometry::MeshLoader loader;
   const geometry::WorldLayout layout = worldLayout(scenario, loader);
   world_ = geometry::buildWorld(layout, loader);
@@ -171,7 +171,7 @@ void System::indexBodies() {
 
 void System::findStartAndGoalModes() {
   const SurfaceSpec* start_surface = scenario_.findSurface(scenario_.object.start_support);
-  start_mode_ = graph_.find(start_surface->name, restingFace(scenario_.object.start_pose, *start_surface));
+  start_mode_ = graph_.find(start_surface->name, restingFace(*object_, scenario_.object.start_pose, *start_surface));
   for (int m = 0; m < graph_.numModes(); ++m) {
     const int s = surfaceOfMode(m);
     if (s >= 0 && (scenario_.goal.support.empty() || at(scenario_.surfaces, s).name == scenario_.goal.support) &&
@@ -183,15 +183,15 @@ void System::findStartAndGoalModes() {
   const int up_face = scenario_.goal.up_face;
   if (up_face < 0) return;
   holds_ = HoldGraph(*this);
-  hold_distance_ = holds_.distancesTo(holds_.goalStates(scenario_, up_face));
+  hold_distance_ = holds_.distancesTo(holds_.goalStates(scenario_, *object_, up_face));
   const int start = holds_.resting(surfaceOfMode(start_mode_), graph_.mode(start_mode_).face);
   if (at(hold_distance_, start) >= 0) return;
   std::string possible;
-  for (int face = 0; face < BoxObject::kFaceCount; ++face)
-    if (at(holds_.distancesTo(holds_.goalStates(scenario_, face)), start) >= 0)
-      possible += (possible.empty() ? "" : ", ") + std::string(BoxObject::faceName(face));
-  const std::string up = std::string(BoxObject::faceName(up_face)),
-                    down = std::string(BoxObject::faceName(BoxObject::oppositeFace(up_face)));
+  for (int face = 0; face < object_->faceCount(); ++face)
+    if (at(holds_.distancesTo(holds_.goalStates(scenario_, *object_, face)), start) >= 0)
+      possible += (possible.empty() ? "" : ", ") + std::string(object_->faceName(face));
+  const std::string up = std::string(object_->faceName(up_face)),
+                    down = std::string(object_->faceName(object_->oppositeFace(up_face)));
   throw InputError(scenario_.diagnosticAt(
       "/goal/up_face", "the grippers cannot turn the cube to rest with " + up +
                            " up: no sequence of grasps, hand-overs and placements " +
@@ -228,7 +228,8 @@ std::vector<std::string> fingerJoints(const kinematics::KinematicModel& model, i
 // between the fingers with the tool's z turned onto it; else nothing. In a tool frame as dcgplan
 // takes it, the hand (palm, flange) reaches farthest behind the tool origin, along -z; a hand that
 // reaches farthest along another axis a faces along -a.
-const char* approachAxisThatFits(const std::vector<geometry::PlacedShape>& hand, const Eigen::Vector3d& box_size) {
+const char* approachAxisThatFits(const std::vector<geometry::PlacedShape>& hand,
+                                 const std::shared_ptr<const ObjectShape>& object) {
   struct Direction {
     const char* facing;  // the axis opposite this direction
     Eigen::Vector3d axis;
@@ -255,7 +256,7 @@ const char* approachAxisThatFits(const std::vector<geometry::PlacedShape>& hand,
   turn.linear() = Eigen::Quaterniond::FromTwoVectors(-farthest->axis, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   std::vector<geometry::PlacedShape> turned = hand;
   for (geometry::PlacedShape& shape : turned) shape.offset = turn * shape.offset;
-  return GripperGrasps(turned, box_size).canGraspAny() ? farthest->facing : nullptr;
+  return GripperGrasps(turned, object).canGraspAny() ? farthest->facing : nullptr;
 }
 
 }  // namespace
@@ -288,7 +289,7 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
         }
         return shapes;
       };
-    robot.grasps = GripperGrasps(robot.hand, scenario_.object.size, fingers);
+    robot.grasps = GripperGrasps(robot.hand, object_, fingers);
     names += (names.empty() ? "" : ", ") + robot.spec->name;
   }
   if (std::none_of(robots_.begin(), robots_.end(), [](const RobotSystem& r) { return r.grasps.canGraspAny(); })) {
@@ -324,7 +325,7 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     // A tool frame turned the wrong way: the fingers would hold the box about another tool axis.
     std::string turned;
     for (const RobotSystem& robot : robots_)
-      if (const char* axis = approachAxisThatFits(robot.hand, scenario_.object.size))
+      if (const char* axis = approachAxisThatFits(robot.hand, object_))
         turned += (turned.empty() ? "" : ", ") + robot.spec->name + " (along its " + axis + " axis)";
     if (!turned.empty())
       message << "; the fingers of " << turned << " would hold it if the tool frame's z axis pointed that way:"
@@ -360,7 +361,7 @@ void System::holdFingers(int mode, const Pose& grasp, Eigen::VectorXd& q) const 
     }
     int palm_face = 0, closing_axis = 0;
     graspFaces(grasp, robot(r).grasps, palm_face, closing_axis);
-    closeFingers(r, BoxObject::axisOfFace(palm_face), closing_axis, q);
+    closeFingers(r, object_->axisOfFace(palm_face), closing_axis, q);
   }
 }
 

@@ -142,7 +142,7 @@ bool someRobotReaches(const System& system, const Eigen::Vector3d& point) {
 // not reach.
 std::optional<std::string> graspUnreachable(const System& system, const Pose& object, int resting_face,
                                             const SurfaceSpec& surface) {
-  const AxisSet busy = AxisSet::of(BoxObject::axisOfFace(resting_face));
+  const AxisSet busy = AxisSet::of(system.object().axisOfFace(resting_face));
   IkOptions options = kReachCheck;
   options.position_tolerance = kReachTolerance;
   std::string why;
@@ -153,12 +153,11 @@ std::optional<std::string> graspUnreachable(const System& system, const Pose& ob
       if (face == resting_face) continue;
       bool face_tried = false;
       for (const GraspChoice& choice : graspChoices(face, busy, robot.grasps)) {
-        if (!choice.fit.fits ||
-            handReachesIntoSurface(robot.hand, toolInObject(choice, face).inverse(), resting_face,
-                                   system.object().restingHeight(resting_face), surface, object.translation()))
+        if (!choice.fit.fits || handReachesIntoSurface(robot.hand, system.object(), toolInObject(choice).inverse(),
+                                                       resting_face, surface, object.translation()))
           continue;
         face_tried = true;
-        const Pose tool = object * toolInObject(choice, face);
+        const Pose tool = object * toolInObject(choice);
         IkTarget target;
         target.full_orientation = true;
         target.rotation = tool.linear();
@@ -168,7 +167,7 @@ std::optional<std::string> graspUnreachable(const System& system, const Pose& ob
             tool.translation() - choice.fit.pre_grasp * tool.linear().col(2);  // backed off along the approach
         if (robotReaches(system, robot, data, target, options)) return std::nullopt;
       }
-      if (face_tried) tried.emplace_back(BoxObject::faceName(face));
+      if (face_tried) tried.emplace_back(system.object().faceName(face));
     }
     std::string faces;
     for (const std::string& f : tried) faces += (faces.empty() ? "" : ", ") + f;
@@ -198,13 +197,14 @@ std::optional<std::string> goalGraspUnreachable(const System& system, const Eige
     const double height = system.object().restingHeight(face);
     for (double yaw : yaws) {
       Pose object = Pose::Identity();
-      object.linear() = BoxObject::restingRotation(face, yaw, surface.pose.linear());
+      object.linear() = system.object().restingRotation(face, yaw, surface.pose.linear());
       object.translation() =
           Eigen::Vector3d(point.x(), point.y(), surface.pose.translation().z()) + height * surface.pose.linear().col(2);
       if (!surface.isOver(object.translation(), system.scenario().object.placementRoom())) break;
       std::optional<std::string> why = graspUnreachable(system, object, face, surface);
       if (!why) return std::nullopt;
-      if (!first) first = "with " + std::string(BoxObject::faceName(face)) + " down on " + surface.name + ": " + *why;
+      if (!first)
+        first = "with " + std::string(system.object().faceName(face)) + " down on " + surface.name + ": " + *why;
     }
   }
   return first;
@@ -227,7 +227,7 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   double lowest = INFINITY;
   for (int m : system.goalModes()) {
     const SurfaceSpec& surface = at(scenario.surfaces, system.surfaceOfMode(m));
-    lowest = std::min(lowest, surface.pose.translation().z() + scenario.object.size.minCoeff() / 2);
+    lowest = std::min(lowest, surface.pose.translation().z() + system.object().smallestRestingHeight());
   }
   const Eigen::Vector3d goal(goal_centre.x(), goal_centre.y(),
                              std::clamp(lowest, scenario.goal.position_min.z(), scenario.goal.position_max.z()));

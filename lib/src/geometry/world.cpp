@@ -12,7 +12,7 @@ World buildWorld(const WorldLayout& layout, MeshLoader& loader) {
         robot.tool_link >= 0 ? gripperBodies(world.robots.back(), *robot.model, robot.tool_link, robot.finger_joints)
                              : std::vector<BodyId>{});
   }
-  world.object = description.addBody({layout.object_name, {{Box{layout.object_size}, Pose::Identity()}}, false});
+  world.object = description.addBody({layout.object_name, {{layout.object_shape, Pose::Identity()}}, false});
   world.static_poses.assign(description.bodyCount(), Pose::Identity());
   auto addStatic = [&](BodyDescription body, const Pose& pose) {
     const BodyId id = description.addBody(std::move(body));

@@ -7,11 +7,15 @@
 
 namespace dcgplan {
 
+std::shared_ptr<const ObjectShape> storedObjectShape(const WorldData& world) {
+  return std::make_shared<const BoxShape>(world.object_size);
+}
+
 geometry::WorldLayout storedWorldLayout(
     const WorldData& world, const std::function<void(const ObstacleWorldData&, const std::string&)>& bad_obstacle) {
   geometry::WorldLayout layout;
   if (!world.object_name.empty()) layout.object_name = world.object_name;
-  layout.object_size = world.object_size;
+  layout.object_shape = storedObjectShape(world)->collisionShape();
   for (const SurfaceWorldData& s : world.surfaces)
     layout.surfaces.push_back({s.name, s.extent, fromPoseVector(s.pose)});
   for (const ObstacleWorldData& o : world.obstacles) {

@@ -6,10 +6,10 @@
 
 namespace dcgplan {
 
-ModeGraph::ModeGraph(std::vector<Support> supports) : supports_(std::move(supports)) {
+ModeGraph::ModeGraph(std::vector<Support> supports, const ObjectShape& object) : supports_(std::move(supports)) {
   for (int s = 0; s < static_cast<int>(supports_.size()); ++s)
-    for (int face = 0; face < BoxObject::kFaceCount; ++face)
-      modes_.push_back({s, face, at(supports_, s).name + ":" + std::string(BoxObject::faceName(face))});
+    for (int face = 0; face < object.faceCount(); ++face)
+      modes_.push_back({s, face, at(supports_, s).name + ":" + std::string(object.faceName(face))});
 
   const int n = numModes();
   adjacency_.assign(static_cast<std::size_t>(n * n), 0);

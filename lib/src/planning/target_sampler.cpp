@@ -86,16 +86,18 @@ TargetSampler::TargetSampler(const control::System& system, TargetSampling mode,
   const SurfaceSpec* support =
       scenario.goal.support.empty() ? surfaceUnder(centre.head<2>()) : scenario.findSurface(scenario.goal.support);
   if (support != nullptr) {
+    const double upright_height =
+        system_.object().restingHeight(system_.object().restingFace(-Eigen::Vector3d::UnitZ()));
     Pose box = Pose::Identity();
     box.translation() =
-        Eigen::Vector3d(centre.x(), centre.y(), support->pose.translation().z() + scenario.object.size.z() / 2 + 0.01);
+        Eigen::Vector3d(centre.x(), centre.y(), support->pose.translation().z() + upright_height + 0.01);
     goal_enclosed_ = enclosedAbove(box);
   }
 }
 
 bool TargetSampler::enclosedAbove(const Pose& box) {
   if (obstacles_.empty()) return false;
-  const geometry::ConvexShape shape(geometry::Box{system_.scenario().object.size});
+  const geometry::ConvexShape shape(system_.object().collisionShape());
   for (double up = 0.0; up <= kOpenHeadroom; up += kSweepStep) {
     Pose at = box;
     at.translation().z() += up;
@@ -108,7 +110,7 @@ bool TargetSampler::enclosedAbove(const Pose& box) {
 bool TargetSampler::sweepsFree(int robot, const Pose& object, const Pose& tool_in_object, const Eigen::Vector3d& step,
                                int steps, bool carrying) {
   const std::vector<geometry::PlacedShape>& hand = system_.robot(robot).hand;  // in the tool frame
-  const geometry::ConvexShape box(geometry::Box{system_.scenario().object.size});
+  const geometry::ConvexShape box(system_.object().collisionShape());
   const double margin = system_.scenario().controller.collision_margin;
   for (int k = 0; k <= steps; ++k) {
     Pose at = object;
@@ -166,12 +168,13 @@ bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int rob
   constexpr double kRange = 0.05;
   // In: a box waiting level, on one of those faces, goes to the goal position ahead of it
   // (opposite the way out).
-  const int down = BoxObject::restingFace(held.linear().transpose() * -normal);
+  const int down = system_.object().restingFace(held.linear().transpose() * -normal);
   const std::optional<Eigen::Vector3d> out = leadsOut(held.linear());
   if (out && std::find(faces.begin(), faces.end(), down) != faces.end() &&
       uniformIn(rng, 0.0, 1.0) < kPushInProbability) {
     const double low = lowest(down), high = low + kRange;
-    const double tilt = std::acos(std::clamp((held.linear() * BoxObject::faceNormal(down)).dot(-normal), -1.0, 1.0));
+    const double tilt =
+        std::acos(std::clamp((held.linear() * system_.object().faceNormal(down)).dot(-normal), -1.0, 1.0));
     const double z = held.translation().z();
     Pose in = held;
     in.translation() = Eigen::Vector3d(xy.x(), xy.y(), std::clamp(z, low, high));
@@ -194,7 +197,8 @@ bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int rob
   const int face = faces[std::uniform_int_distribution<std::size_t>(0, faces.size() - 1)(rng)];
   Pose at = Pose::Identity();
   at.translation() = Eigen::Vector3d(xy.x(), xy.y(), lowest(face) + uniformIn(rng, 0.0, kRange));
-  const std::optional<Eigen::Vector3d> unturned = leadsOut(BoxObject::restingRotation(face, 0.0, surface_rotation));
+  const std::optional<Eigen::Vector3d> unturned =
+      leadsOut(system_.object().restingRotation(face, 0.0, surface_rotation));
   if (!unturned) return false;  // the hand is above the box whatever the yaw
   std::vector<double> yaws;
   if (goal.yaw_range) {
@@ -213,7 +217,7 @@ bool TargetSampler::heldObjectIntoEnclosure(const control::State& state, int rob
     for (int k = 0; k < kApproachYaws; ++k) yaws.push_back(uniformIn(rng, -M_PI, M_PI));
   }
   for (const double yaw : yaws) {
-    at.linear() = BoxObject::restingRotation(face, yaw, surface_rotation);
+    at.linear() = system_.object().restingRotation(face, yaw, surface_rotation);
     const Eigen::Vector3d way = *leadsOut(at.linear());
     const std::optional<double> distance = wayOut(robot, at, tool_in_object, way);
     if (!distance) continue;
@@ -239,7 +243,7 @@ bool TargetSampler::sampleHandOverPoint(const control::State& state, const contr
   const Scenario& scenario = system_.scenario();
   // Room for the cube and the taker's fingers around it: half the cube's diagonal plus a margin,
   // and above the surfaces the stand-off of the taker's approach from below.
-  const double room = 0.5 * scenario.object.size.norm() + scenario.controller.collision_margin;
+  const double room = system_.object().boundingRadius() + scenario.controller.collision_margin;
   const double floor = highest_surface_ + room + kHandOverStandOff;
   // On the way of the cube: near the segment from where it is to the goal, spread over the
   // lower part of the common reach.
@@ -335,13 +339,13 @@ bool TargetSampler::placeHeldObject(const control::State& state, int robot, cons
   const double half = system_.object().restingHeight(face);
   const Eigen::Vector3d object_position(xy.x(), xy.y(),
                                         surface.pose.translation().z() + half + uniformIn(rng, 0.01, 0.06));
-  const Eigen::Matrix3d down = rotationBetween(BoxObject::faceNormal(face), -Eigen::Vector3d::UnitZ());
+  const Eigen::Matrix3d down = rotationBetween(system_.object().faceNormal(face), -Eigen::Vector3d::UnitZ());
   Eigen::Matrix3d object_rotation =
       Eigen::AngleAxisd(uniformIn(rng, -M_PI, M_PI), Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
   if (for_goal && goal.yaw_range) {  // turned about the surface's normal to a yaw in the range
     const double inset = std::min(kGoalYawInset, (goal.yaw_range->y() - goal.yaw_range->x()) / 4);
     const double yaw = uniformIn(rng, goal.yaw_range->x() + inset, goal.yaw_range->y() - inset);
-    object_rotation = BoxObject::restingRotation(face, yaw, surface.pose.linear());
+    object_rotation = system_.object().restingRotation(face, yaw, surface.pose.linear());
   }
   const Pose tool_in_object = state.grasp.inverse();
   control::IkTarget target;
@@ -439,7 +443,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
       const int face = faceForTaker(state.grasp, holder, taker, busy, rng);
       if (towards.norm() > 1e-9 && face >= 0) {
         target.approach = towards.normalized();
-        target.tool_axis = state.grasp.linear() * BoxObject::faceNormal(face);
+        target.tool_axis = state.grasp.linear() * system_.object().faceNormal(face);
       }
     }
     target.position = object_position + (tool.translation() - state.object_pose.translation());
@@ -463,7 +467,7 @@ bool TargetSampler::handOverPose(const control::State& state, int robot, std::mt
       pre.full_orientation = true;
       pre.rotation = object.linear() * choice->tool_in_object;
       pre.position = object.translation() + (fit.offset + std::max(kHandOverStandOff, fit.pre_grasp)) *
-                                                (object.linear() * BoxObject::faceNormal(face));
+                                                (object.linear() * system_.object().faceNormal(face));
       if (solve(other, pre, candidate)) {
         q = candidate;
         return true;
@@ -514,16 +518,15 @@ bool TargetSampler::gripperIntoEnclosure(const control::State& state, int robot,
   if (surface_index < 0) return false;
   const SurfaceSpec& surface = system_.surface(surface_index);
   const Eigen::Vector3d normal = surface.pose.linear().col(2);
-  const int resting = BoxObject::restingFace(box.linear().transpose() * -normal);
-  const AxisSet busy = AxisSet::of(BoxObject::axisOfFace(resting));
+  const int resting = system_.object().restingFace(box.linear().transpose() * -normal);
+  const AxisSet busy = AxisSet::of(system_.object().axisOfFace(resting));
   std::vector<Pose> tools;  // in the world
-  for (int face = 0; face < BoxObject::kFaceCount; ++face) {
+  for (int face = 0; face < system_.object().faceCount(); ++face) {
     if (face == resting) continue;
     for (const control::GraspChoice& choice : control::graspChoices(face, busy, r.grasps)) {
-      const Pose tool_in_object = control::toolInObject(choice, face);
-      if (!choice.fit.fits ||
-          control::handReachesIntoSurface(r.hand, tool_in_object.inverse(), resting,
-                                          system_.object().restingHeight(resting), surface, box.translation()))
+      const Pose tool_in_object = control::toolInObject(choice);
+      if (!choice.fit.fits || control::handReachesIntoSurface(r.hand, system_.object(), tool_in_object.inverse(),
+                                                              resting, surface, box.translation()))
         continue;
       const Pose tool = box * tool_in_object;
       if (std::abs(tool.linear().col(2).dot(normal)) < 0.5) tools.push_back(tool);

@@ -50,7 +50,9 @@ __attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
   return big;
 }
 
-const char* faceLabel(int face) { return BoxObject::isFace(face) ? BoxObject::faceName(face).data() : "?"; }
+const char* faceLabel(const ObjectShape& object, int face) {
+  return object.isFace(face) ? object.faceName(face).data() : "?";
+}
 
 double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
@@ -146,7 +148,7 @@ struct ModeInfo {
 class Verifier {
  public:
   Verifier(const ResultFile& file, const Options& options)
-      : file_(file), world_(file.world), object_(file.world.object_size), tr_(file.trajectory), opt_(options),
+      : file_(file), world_(file.world), object_(storedObjectShape(file.world)), tr_(file.trajectory), opt_(options),
         rec_(options, file.trajectory.t) {}
 
   Report run() {
@@ -256,7 +258,7 @@ class Verifier {
       for (std::size_t r = 0; r < world_.robots.size(); ++r)
         if (world_.robots[r].name == support) info.robot = static_cast<int>(r);
       info.grasp = info.robot >= 0;
-      info.valid = (info.surface >= 0) != (info.robot >= 0) && BoxObject::isFace(info.face);
+      info.valid = (info.surface >= 0) != (info.robot >= 0) && object_->isFace(info.face);
       if (!info.valid) {
         structure("modes", "mode " + std::to_string(i) + " (" + info.name + "): support '" + support +
                                "' is neither a surface nor a robot, or face out of range");
@@ -536,7 +538,7 @@ class Verifier {
     const SurfaceWorldData& s = at(world_.surfaces, mode.surface);
     const Pose surface = fromPoseVector(s.pose);
     const Eigen::Vector3d n = surface.linear().col(2);
-    const Eigen::Vector3d down = object_pose_.linear() * BoxObject::faceNormal(mode.face);
+    const Eigen::Vector3d down = object_pose_.linear() * object_->faceNormal(mode.face);
     const Eigen::Vector3d rel = object_pose_.translation() - surface.translation();
     const char* cube = world_.object_name.c_str();
 
@@ -544,12 +546,12 @@ class Verifier {
     if (!(tilt <= opt_.placement_tilt_tolerance)) {
       rec_.add(ViolationKind::kPlacementTilt, s.name, k, tilt - opt_.placement_tilt_tolerance, [&] {
         return format("%s on %s (face %s down): face tilted %.3f deg from the surface (tolerance %.2f)", cube,
-                      s.name.c_str(), faceLabel(mode.face), tilt * kRadToDeg,
+                      s.name.c_str(), faceLabel(*object_, mode.face), tilt * kRadToDeg,
                       opt_.placement_tilt_tolerance * kRadToDeg);
       });
     }
     const double height = rel.dot(n);
-    const double resting = object_.restingHeight(mode.face);
+    const double resting = object_->restingHeight(mode.face);
     const double dh = height - resting;
     if (!(std::abs(dh) <= opt_.placement_height_tolerance)) {
       rec_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(dh) - opt_.placement_height_tolerance, [&] {
@@ -614,8 +616,8 @@ class Verifier {
     const Eigen::Vector3d tool_in_cube = object_pose_.inverse() * tool.translation();
     const Eigen::Vector3d half = 0.5 * world_.object_size;
     Eigen::Vector3d excess = tool_in_cube.cwiseAbs() - half;
-    const int palm_axis = BoxObject::axisOfFace(mode.face);
-    const double out_of_palm_face = BoxObject::faceNormal(mode.face).dot(tool_in_cube);  // > 0 on the palm's side
+    const int palm_axis = object_->axisOfFace(mode.face);
+    const double out_of_palm_face = object_->faceNormal(mode.face).dot(tool_in_cube);  // > 0 on the palm's side
     const double short_by = out_of_palm_face - half[palm_axis] - fingerReach(mode.robot);
     excess[palm_axis] = std::max(-out_of_palm_face - half[palm_axis], short_by);
     const double outside = excess.maxCoeff() - opt_.grasp_reach_margin;
@@ -627,13 +629,13 @@ class Verifier {
                       excess.maxCoeff() * 1e3);
       });
     }
-    const Eigen::Vector3d face_out = object_pose_.linear() * BoxObject::faceNormal(mode.face);
+    const Eigen::Vector3d face_out = object_pose_.linear() * object_->faceNormal(mode.face);
     const double misalign = angleBetween(tool.linear().col(2), -face_out);
     if (!(misalign <= opt_.grasp_alignment_tolerance)) {
       rec_.add(ViolationKind::kGraspGeometry, r.world->name + " approach", k, misalign - opt_.grasp_alignment_tolerance,
                [&] {
                  return format("%s held by %s in mode %s: the palm axis is %.2f deg off the face %s (tolerance %.1f)",
-                               cube, robot, mode.name.c_str(), misalign * kRadToDeg, faceLabel(mode.face),
+                               cube, robot, mode.name.c_str(), misalign * kRadToDeg, faceLabel(*object_, mode.face),
                                opt_.grasp_alignment_tolerance * kRadToDeg);
                });
     }
@@ -779,13 +781,13 @@ class Verifier {
   void checkGoalOrientation(long k, const SurfaceWorldData& surface) {
     const Eigen::Matrix3d surface_rotation = fromPoseVector(surface.pose).linear();
     const Eigen::Vector3d up_in_object = object_pose_.linear().transpose() * surface_rotation.col(2);
-    const int up = BoxObject::restingFace(up_in_object);  // the face whose normal points most nearly up
-    if (!world_.goal_up_face.empty() && BoxObject::faceName(up) != world_.goal_up_face) {
+    const int up = object_->restingFace(up_in_object);  // the face whose normal points most nearly up
+    if (!world_.goal_up_face.empty() && object_->faceName(up) != world_.goal_up_face) {
       const double tilt = std::acos(
-          std::clamp(up_in_object.dot(BoxObject::faceNormal(*objectFaceNamed(world_.goal_up_face))), -1.0, 1.0));
+          std::clamp(up_in_object.dot(object_->faceNormal(*objectFaceNamed(world_.goal_up_face))), -1.0, 1.0));
       rec_.add(ViolationKind::kGoal, "goal up face", k, tilt, [&] {
         return format("the cube ends with its %s face up; the goal wants %s up (%.1f degrees away)",
-                      BoxObject::faceName(up).data(), world_.goal_up_face.c_str(), tilt * 180.0 / M_PI);
+                      object_->faceName(up).data(), world_.goal_up_face.c_str(), tilt * 180.0 / M_PI);
       });
     }
     if (!world_.goal_yaw_range) return;
@@ -805,7 +807,7 @@ class Verifier {
   std::optional<TorqueProfile> torques_;
   const ResultFile& file_;
   const WorldData& world_;
-  const BoxObject object_;  // the stored box
+  const std::shared_ptr<const ObjectShape> object_;  // the stored object's shape
   const TrajectoryData& tr_;
   const Options& opt_;
   Recorder rec_;

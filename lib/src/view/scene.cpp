@@ -12,9 +12,10 @@
 #include "dcgplan/core/overloaded.hpp"
 #include "dcgplan/geometry/shapes.hpp"
 #include "dcgplan/io/result_file.hpp"
+#include "dcgplan/io/world_layout.hpp"
 #include "dcgplan/kinematics/algorithms.hpp"
 #include "dcgplan/kinematics/model.hpp"
-#include "dcgplan/modes/box_object.hpp"
+#include "dcgplan/modes/object_shape.hpp"
 #include "dcgplan/modes/scenario_modes.hpp"
 
 namespace dcgplan::view {
@@ -120,6 +121,25 @@ Mesh sphereMesh(double radius, const Color& color) {
     }
   }
   return mesh;
+}
+
+// The object's collision shape (ObjectShape::collisionShape) as drawn.
+Mesh objectMesh(const geometry::Shape& shape, const Color& color) {
+  return std::visit(Overloaded{
+                        [&](const geometry::Box& b) { return boxMesh(b.size, color); },
+                        [&](const geometry::Cylinder& c) { return cylinderMesh(c.radius, c.length, color); },
+                        [&](const geometry::Sphere& s) { return sphereMesh(s.radius, color); },
+                        [&](const geometry::Capsule& c) {
+                          Mesh mesh = cylinderMesh(c.radius, c.length, color);
+                          for (const double end : {-0.5, 0.5})
+                            mesh.append(sphereMesh(c.radius, color), Pose(Eigen::Translation3d(0, 0, end * c.length)));
+                          return mesh;
+                        },
+                        [&](const geometry::ConvexHull&) -> Mesh {
+                          throw std::logic_error("the viewer draws an object of primitive shape only");
+                        },
+                    },
+                    shape);
 }
 
 // A mesh file's triangles, scaled; its materials' colours unless the URDF gives one.
@@ -316,7 +336,7 @@ AnimatedScene buildScene(const ResultFile& result, const SceneOptions& options) 
   // The object.
   Body object{world.object_name,
               BodyKind::kObject,
-              boxMesh(world.object_size, kObjectColor),
+              objectMesh(storedObjectShape(world)->collisionShape(), kObjectColor),
               1.0f,
               static_cast<int>(scene.tracks.size()),
               Pose::Identity()};
@@ -387,7 +407,7 @@ TrajectoryData startTrajectory(const ResultFile& result) {
   for (const SurfaceWorldData& surface : world.surfaces) {
     if (surface.name != world.object_start_support) continue;
     const Eigen::Vector3d down = -poseOf(surface.pose).linear().col(2);
-    const int face = BoxObject::restingFace(object.linear().transpose() * down);
+    const int face = storedObjectShape(world)->restingFace(object.linear().transpose() * down);
     for (std::size_t m = 0; m < result.modes.name.size(); ++m) {
       if (result.modes.support[m] == surface.name && result.modes.face[m] == face) start_mode = static_cast<int>(m);
     }

@@ -29,7 +29,7 @@ struct RobotSystem {
   geometry::RobotBodies bodies;
   std::vector<geometry::BodyId> gripper;    // bodies rigidly attached to the tool link
   std::vector<geometry::PlacedShape> hand;  // their shapes, posed in the tool frame
-  GripperGrasps grasps;                     // how the gripper holds the scenario's box
+  GripperGrasps grasps;                     // how the gripper holds the scenario's object
   // Moving fingers (robots[i].gripper), else all empty: their coordinates in the stacked joint
   // vector, the bodies they move, their opening and the end they close towards (GraspFit::closing
   // says how far they get).
@@ -42,13 +42,13 @@ struct RobotSystem {
 
 class System {
  public:
-  // Throws InputError when no robot's gripper can hold the box (no pair of opposite faces fits
+  // Throws InputError when no robot's gripper can hold the object (no pair of opposite faces fits
   // between its fingers).
   explicit System(const Scenario& scenario);
 
   const Scenario& scenario() const { return scenario_; }
   const SurfaceSpec& surface(int index) const { return scenario_.surfaces[static_cast<std::size_t>(index)]; }
-  const BoxObject& object() const { return object_; }  // the manipulated box
+  const ObjectShape& object() const { return *object_; }  // the manipulated object's shape
   const ModeGraph& graph() const { return graph_; }
   const std::vector<RobotSystem>& robots() const { return robots_; }
   const RobotSystem& robot(int index) const { return robots_.at(static_cast<std::size_t>(index)); }
@@ -144,7 +144,7 @@ class System {
   void findStartAndGoalModes();
 
   const Scenario& scenario_;
-  BoxObject object_;
+  std::shared_ptr<const ObjectShape> object_;
   ModeGraph graph_;
   std::vector<RobotSystem> robots_;
   int num_joints_ = 0;

@@ -43,8 +43,8 @@ struct WorldLayout {
   };
   std::vector<Robot> robots;
   std::string object_name = "object";
-  Eigen::Vector3d object_size = Eigen::Vector3d::Zero();  // the box's edges
-  std::vector<Surface> surfaces;                          // slabs of kSurfaceSlabThickness under their top face
+  Shape object_shape = Box{};     // the object's collision shape (ObjectShape::collisionShape)
+  std::vector<Surface> surfaces;  // slabs of kSurfaceSlabThickness under their top face
   std::vector<Obstacle> obstacles;
 };
 

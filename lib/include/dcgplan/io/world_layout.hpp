@@ -4,12 +4,17 @@
 // caller adds the robots, whose models it builds itself.
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "dcgplan/geometry/world.hpp"
 #include "dcgplan/io/result_data.hpp"
+#include "dcgplan/modes/object_shape.hpp"
 
 namespace dcgplan {
+
+// The shape of the object a result file stores (/world/object: a box of edges `size`).
+std::shared_ptr<const ObjectShape> storedObjectShape(const WorldData& world);
 
 // An obstacle whose vertices have no hull is left out and handed to `bad_obstacle` with the reason
 // (which may throw to refuse the world instead).

@@ -1,10 +1,10 @@
 #pragma once
-// The dynamic constrained graph's discrete part: one mode per (support, cube face), where the
+// The dynamic constrained graph's discrete part: one mode per (support, object face), where the
 // supports are the placement surfaces and the robots' grippers. Two modes are neighbours when the
 // cube can pass from one support to the other: the supports differ, at least one is a gripper,
 // and the faces differ (two supports cannot hold the same face).
 //
-// Faces are the box's (BoxObject). For a surface the face is the one lying on it; for a gripper
+// Faces are the object's (ObjectShape). For a surface the face is the one lying on it; for a gripper
 // it is the face the palm approaches (the fingers close on two faces orthogonal to it).
 
 #include <Eigen/Core>
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "dcgplan/core/index.hpp"
-#include "dcgplan/modes/box_object.hpp"
+#include "dcgplan/modes/object_shape.hpp"
 
 namespace dcgplan {
 
@@ -33,8 +33,8 @@ struct Mode {
 
 class ModeGraph {
  public:
-  // Modes are ordered support by support (in the given order), then face 0..5.
-  explicit ModeGraph(std::vector<Support> supports);
+  // Modes are ordered support by support (in the given order), then by the object's faces.
+  ModeGraph(std::vector<Support> supports, const ObjectShape& object);
 
   const std::vector<Support>& supports() const { return supports_; }
   const std::vector<Mode>& modes() const { return modes_; }

@@ -9,6 +9,6 @@ namespace dcgplan {
 ModeGraph buildModeGraph(const Scenario& scenario);
 
 // The face of the object that lies on its start support (from its start pose).
-int restingFace(const Pose& object_pose, const SurfaceSpec& surface);
+int restingFace(const ObjectShape& object, const Pose& object_pose, const SurfaceSpec& surface);
 
 }  // namespace dcgplan

@@ -89,7 +89,7 @@ struct ObstacleSpec {
 };
 
 // The object's faces by their outward normal in its frame: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z
-// (the numbering BoxObject and the mode graph use). The name of a face, and back (nothing for
+// (the numbering BoxShape and the mode graph use). The name of a face, and back (nothing for
 // another word).
 std::string_view objectFaceName(int face);
 std::optional<int> objectFaceNamed(std::string_view name);
@@ -109,7 +109,7 @@ struct GoalSpec {
   // Whether a yaw lies in yaw_range shrunk by `inset` at both ends (at most a quarter of its
   // width); true without a range.
   bool yawAllowed(double yaw, double inset = 0.0) const;
-  // Whether an object resting on `face` (the face down, BoxObject's numbering) has the goal's face up.
+  // Whether an object resting on `face` (the face down, BoxShape's numbering) has the goal's face up.
   bool restsWithUpFace(int resting_face) const { return up_face < 0 || (up_face ^ 1) == resting_face; }
 };
 

@@ -9,18 +9,18 @@ using namespace tuning;
 
 namespace {
 
-// Cube axes another support uses: the face the cube rests on, or the holder's palm and fingers.
+// The axes another support uses: the face the object rests on, or the holder's palm and fingers.
 AxisSet busyAxes(const System& system, const State& state, int holder) {
   if (holder >= 0) return heldAxes(state.grasp, system.robot(holder).grasps);
-  return AxisSet::of(BoxObject::axisOfFace(system.graph().mode(state.mode).face));
+  return AxisSet::of(system.object().axisOfFace(system.graph().mode(state.mode).face));
 }
 
 // Fail fast: whether the taker's tool reaches the grasp pose by inverse kinematics where the cube
 // is now (on a moving surface: where it will be within the horizon).
-bool graspReachable(const System& system, Worker::Impl& w, const State& state, int taker, int face, int holder,
+bool graspReachable(const System& system, Worker::Impl& w, const State& state, int taker, int holder,
                     const GraspChoice& choice, const ControllerParameters& params) {
   const RobotSystem& robot = system.robot(taker);
-  const Pose tool = state.object_pose * toolInObject(choice, face);
+  const Pose tool = state.object_pose * toolInObject(choice);
   IkTarget reach;
   reach.full_orientation = true;
   reach.rotation = tool.linear();
@@ -44,7 +44,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
   if (holder >= 0) {
     int palm_face = 0, closing_axis = 0;
     graspFaces(start.grasp, system.robot(holder).grasps, palm_face, closing_axis);
-    if (BoxObject::axisOfFace(face) == closing_axis) {
+    if (system.object().axisOfFace(face) == closing_axis) {
       failure = Outcome::kNoGrasp;  // the palm would land on the other gripper's finger
       return nullptr;
     }
@@ -64,9 +64,9 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
   if (params.fail_fast && holder < 0) {
     const int surface = system.surfaceOfMode(state.mode);
     const int resting_face = system.graph().mode(state.mode).face;
-    if (surface >= 0 && handReachesIntoSurface(robot.hand, toolInObject(*choice, face).inverse(), resting_face,
-                                               system.object().restingHeight(resting_face), system.surface(surface),
-                                               state.object_pose.translation())) {
+    if (surface >= 0 &&
+        handReachesIntoSurface(robot.hand, system.object(), toolInObject(*choice).inverse(), resting_face,
+                               system.surface(surface), state.object_pose.translation())) {
       failure = Outcome::kNoGrasp;
       return nullptr;
     }
@@ -74,7 +74,7 @@ std::unique_ptr<GraspPose> GraspPose::make(const System& system, Worker::Impl& w
   // In a hand-over the holder also moves the cube towards the taker in the same QP, so where the
   // cube is now is only a heuristic there (controller.handover_reach_check).
   const bool check_reach = params.fail_fast && (holder < 0 || params.handover_reach_check);
-  if (check_reach && !graspReachable(system, w, state, taker, face, holder, *choice, params)) {
+  if (check_reach && !graspReachable(system, w, state, taker, holder, *choice, params)) {
     failure = Outcome::kUnreachable;
     return nullptr;
   }
@@ -162,14 +162,14 @@ TargetAssessment GraspPose::assess(const StepContext& context, ConstraintData& m
 
 System::FingerOffset GraspPose::fingerOffset(const StepContext& context, GraspPoseData& d) const {
   Eigen::VectorXd& closed = d.fingers;
-  context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, closed);
+  context.system.closeFingers(taker_, context.system.object().axisOfFace(face_), choice_.closing_axis, closed);
   return context.system.fingerOffset(taker_, closed, context.state.q, context.state.qd);
 }
 
 void GraspPose::moveFingers(const StepContext& context, const ConstraintData& model_data,
                             Eigen::VectorXd& setpoint) const {
   if (data(model_data).phase == 2)
-    context.system.closeFingers(taker_, BoxObject::axisOfFace(face_), choice_.closing_axis, setpoint);
+    context.system.closeFingers(taker_, context.system.object().axisOfFace(face_), choice_.closing_axis, setpoint);
 }
 
 ResidualTerms GraspPose::residualTerms(const StepContext&, const ConstraintData& model_data) const {

@@ -18,7 +18,7 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
   const int surface_index = system.surfaceOfMode(to_mode);
   int palm_face = 0, closing_axis = 0;
   graspFaces(state.grasp, system.robot(holder).grasps, palm_face, closing_axis);
-  if (BoxObject::axisOfFace(face) == closing_axis) {
+  if (system.object().axisOfFace(face) == closing_axis) {
     failure = Outcome::kNoGrasp;  // the fingers would be under the cube
     return nullptr;
   }
@@ -26,7 +26,7 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
   // Fail fast: the placement turns the cube as it descends (tilts up to 90 degrees are corrected);
   // a face that points up would need the cube turned over in the hand, a regrasp.
   const SurfaceSpec& surface = system.surface(surface_index);
-  const Eigen::Vector3d face_normal = state.object_pose.linear() * BoxObject::faceNormal(face);
+  const Eigen::Vector3d face_normal = state.object_pose.linear() * system.object().faceNormal(face);
   if (params.fail_fast && face_normal.dot(-surface.pose.linear().col(2)) < std::cos(kMaxPlacementTilt)) {
     failure = Outcome::kHopeless;
     return nullptr;
@@ -41,7 +41,7 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
   // that face's plane (a palm on a side face of a box smaller than the hand) would end inside the
   // surface wherever all of it is over the surface.
   if (params.fail_fast) {
-    if (handReachesIntoSurface(system.robot(holder).hand, state.grasp, face, half_height, surface, cube)) {
+    if (handReachesIntoSurface(system.robot(holder).hand, system.object(), state.grasp, face, surface, cube)) {
       failure = Outcome::kHopeless;
       return nullptr;
     }
@@ -71,7 +71,7 @@ void Placement::calc(const StepContext& context, ConstraintData& model_data) con
   const Eigen::Vector3d& n = d.n;
 
   d.height = n.dot(p_o - surface.pose.translation()) - half_height_;
-  const Eigen::Vector3d m = state.object_pose.linear() * BoxObject::faceNormal(face_);
+  const Eigen::Vector3d m = state.object_pose.linear() * context.system.object().faceNormal(face_);
   d.c = n.cross(m);  // zero when the face lies flat on the surface
   d.M = n.dot(m) * Eigen::Matrix3d::Identity() - m * n.transpose();
   const Eigen::Vector3d m_dot = d.omega.cross(m);
@@ -174,7 +174,7 @@ void Placement::enter(const StepContext& context, State& state) const {
   const SurfaceSpec& surface = context.system.surface(surface_);
   // Put the object exactly at rest on the surface (the residual is below 0.25 mm / 0.25 deg).
   const Eigen::Vector3d n = surface.pose.linear().col(2);
-  const Eigen::Vector3d m = state.object_pose.linear() * BoxObject::faceNormal(face_);
+  const Eigen::Vector3d m = state.object_pose.linear() * context.system.object().faceNormal(face_);
   state.object_pose.linear() = rotationBetween(m, -n) * state.object_pose.linear();
   Eigen::Vector3d p = state.object_pose.translation();
   p += (half_height_ - n.dot(p - surface.pose.translation())) * n;
