@@ -1,6 +1,7 @@
 // `dcgplan execute RESULT.h5`: run a plan in worlds that differ from its scenario (docs/execution.md)
 // and print how often it succeeds. Exit 0 when it ran (whatever the success rate), 1 when no trial
 // could be drawn, 2 for bad input.
+#include <fmt/core.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -28,11 +29,7 @@ struct ExecuteOptions {
   execute::Options options;
 };
 
-std::string trialFileName(int index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "trial-%03d.h5", index);
-  return name;
-}
+std::string trialFileName(int index) { return fmt::format("trial-{:03}.h5", index); }
 
 void printTable(const std::string& file, const execute::Summary& s, const execute::Options& o) {
   std::printf("%s: %s, %d trials, perturb %s%s\n", file.c_str(), execute::modeName(o.mode), s.trials,

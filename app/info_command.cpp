@@ -9,6 +9,7 @@
 // commit, the planner preset, the settings that differ from the preset's).
 // --json prints the same as one object (NaN as null) plus "outcomes" {cause: count} and
 // "torque_ratios" {robot: largest |τ|/τ_max, null when not computed}.
+#include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -18,7 +19,6 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
-#include <sstream>
 #include <variant>
 
 #include "command.hpp"
@@ -174,9 +174,7 @@ void printJson(const ResultFile& r, const std::string& file) {
 
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return std::isnan(v) ? "n/a" : (v > 0 ? "inf" : "-inf");
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
+  return fmt::format("{:.{}f}", v, digits);
 }
 
 std::string modeName(const ResultFile& r, std::int32_t m) {

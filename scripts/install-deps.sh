@@ -8,7 +8,7 @@ packages=(
   # build
   build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libassimp-dev libyaml-cpp-dev
-  libcli11-dev libspdlog-dev libhdf5-dev hdf5-tools libvalijson-dev nlohmann-json3-dev libompl-dev libmujoco-dev
+  libcli11-dev libspdlog-dev libfmt-dev libhdf5-dev hdf5-tools libvalijson-dev nlohmann-json3-dev libompl-dev libmujoco-dev
   # the second verifier (verify --independent): KDL, kdl_parser, FCL
   liborocos-kdl-dev libkdl-parser-dev libfcl-dev
   # tests and benchmarks

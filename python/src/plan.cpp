@@ -1,4 +1,5 @@
 // dcgplan.plan: one run as `dcgplan run` makes it (run::Run), without the GIL, stopped by Ctrl-C.
+#include <fmt/core.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -8,7 +9,6 @@
 #include <future>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -35,19 +35,17 @@ Choice strategyArgument(const std::string& value, const char* name) {
 // The call as it would be typed, for the result's command_line.
 std::string callText(const Scenario& scenario, const run::RunChoices& c, const std::optional<std::string>& strategy,
                      const std::optional<std::string>& targets, const std::optional<std::filesystem::path>& output) {
-  std::ostringstream out;
-  out << "dcgplan.plan(" << scenario.name;
-  if (c.seed) out << ", seed=" << *c.seed;
-  if (c.threads > 0) out << ", threads=" << c.threads;
-  if (c.time_limit) out << ", time_limit=" << *c.time_limit;
-  if (strategy) out << ", strategy='" << *strategy << "'";
-  if (targets) out << ", targets='" << *targets << "'";
-  if (c.optimize_seconds > 0) out << ", optimize=" << c.optimize_seconds;
-  if (c.planner != "dcg") out << ", planner='" << c.planner << "'";
-  if (c.preset) out << ", preset='" << presetName(*c.preset) << "'";
-  if (output) out << ", output='" << output->string() << "'";
-  out << ")";
-  return out.str();
+  std::string out = "dcgplan.plan(" + scenario.name;
+  if (c.seed) out += fmt::format(", seed={}", *c.seed);
+  if (c.threads > 0) out += fmt::format(", threads={}", c.threads);
+  if (c.time_limit) out += fmt::format(", time_limit={:g}", *c.time_limit);
+  if (strategy) out += fmt::format(", strategy='{}'", *strategy);
+  if (targets) out += fmt::format(", targets='{}'", *targets);
+  if (c.optimize_seconds > 0) out += fmt::format(", optimize={:g}", c.optimize_seconds);
+  if (c.planner != "dcg") out += fmt::format(", planner='{}'", c.planner);
+  if (c.preset) out += fmt::format(", preset='{}'", presetName(*c.preset));
+  if (output) out += fmt::format(", output='{}'", output->string());
+  return out + ")";
 }
 
 // The planner's progress samples, handed from its threads to the calling thread.

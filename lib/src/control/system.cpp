@@ -1,11 +1,11 @@
 #include "dcgplan/control/system.hpp"
 #include "dcgplan/core/index.hpp"
 
+#include <fmt/core.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 
 #include "dcgplan/core/error.hpp"
 #include "dcgplan/geometry/kept_apart.hpp"
@@ -293,11 +293,12 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
     names += (names.empty() ? "" : ", ") + robot.spec->name;
   }
   if (std::none_of(robots_.begin(), robots_.end(), [](const RobotSystem& r) { return r.grasps.canGraspAny(); })) {
-    std::ostringstream message;
-    message << "no robot can grasp the " << scenario_.object.size.x() << " x " << scenario_.object.size.y() << " x "
-            << scenario_.object.size.z() << " m box: the bodies rigid to the tool link of " << names
-            << " hold no pair of fingers that closes on two opposite faces of it with " << kGraspSideClearance * 1000
-            << " mm clearance (a box too large or too small for the fingers, or a robot without a gripper)";
+    const Eigen::Vector3d& size = scenario_.object.size;
+    std::string message = fmt::format(
+        "no robot can grasp the {:g} x {:g} x {:g} m box: the bodies rigid to the tool link of {} hold no pair of "
+        "fingers that closes on two opposite faces of it with {:g} mm clearance (a box too large or too small for "
+        "the fingers, or a robot without a gripper)",
+        size.x(), size.y(), size.z(), names, kGraspSideClearance * 1000);
     // Fingers on joints of their own (a gripper's prismatic fingers) are not rigid to the tool
     // link: the grasps need them locked at an opening that fits the box.
     std::string moving, example, gripping;
@@ -314,23 +315,25 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
       if (example.empty()) example = fingers.front();
     }
     if (!moving.empty())
-      message << "; the fingers of " << moving << " move on joints of their own: name them as moving fingers"
-              << " (robots[i].gripper, e.g. {joints: [" << example
-              << "], open: VALUE}) or lock them at an opening that fits"
-              << " the box (robots[i].locked_joints, e.g. {" << example << ": VALUE})";
+      message += fmt::format(
+          "; the fingers of {0} move on joints of their own: name them as moving fingers (robots[i].gripper, e.g. "
+          "{{joints: [{1}], open: VALUE}}) or lock them at an opening that fits the box (robots[i].locked_joints, "
+          "e.g. {{{1}: VALUE}})",
+          moving, example);
     if (!gripping.empty())
-      message << "; the moving fingers of " << gripping
-              << " must leave that clearance open (gripper.open) and touch the box"
-              << " before they reach their closed end (gripper.closed)";
+      message += "; the moving fingers of " + gripping +
+                 " must leave that clearance open (gripper.open) and touch the box before they reach their closed end"
+                 " (gripper.closed)";
     // A tool frame turned the wrong way: the fingers would hold the box about another tool axis.
     std::string turned;
     for (const RobotSystem& robot : robots_)
       if (const char* axis = approachAxisThatFits(robot.hand, object_))
         turned += (turned.empty() ? "" : ", ") + robot.spec->name + " (along its " + axis + " axis)";
     if (!turned.empty())
-      message << "; the fingers of " << turned << " would hold it if the tool frame's z axis pointed that way:"
-              << " the tool link's z must point out of the palm, between the fingers";
-    throw InputError(scenario_.diagnosticAt("/object/size", message.str()));
+      message += "; the fingers of " + turned +
+                 " would hold it if the tool frame's z axis pointed that way: the tool link's z must point out of the"
+                 " palm, between the fingers";
+    throw InputError(scenario_.diagnosticAt("/object/size", message));
   }
 }
 

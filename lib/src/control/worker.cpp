@@ -1,7 +1,7 @@
+#include <fmt/core.h>
 #include <algorithm>
 #include <optional>
 #include <random>
-#include <sstream>
 
 #include "dcgplan/control/grasp.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
@@ -66,26 +66,25 @@ int pairTooClose(const System& system, const Worker::Impl& w, bool start_toleran
 std::optional<StartProblem> findStartProblem(const System& system, Worker& worker, const State& state) {
   Worker::Impl& w = worker.impl();
   if (const int i = jointOutsideLimits(system, state.q); i >= 0) {
-    std::ostringstream out;
-    out << at(system.jointNames(), i) << " = " << state.q[i] << " is outside its limits [" << system.positionLower()[i]
-        << ", " << system.positionUpper()[i] << "]";
+    const std::string out = fmt::format("{} = {:g} is outside its limits [{:g}, {:g}]", at(system.jointNames(), i),
+                                        state.q[i], system.positionLower()[i], system.positionUpper()[i]);
     int robot = 0;
     while (robot + 1 < static_cast<int>(system.robots().size()) && system.robot(robot + 1).offset <= i) ++robot;
     return StartProblem{
-        out.str(), "/robots/" + std::to_string(robot) + "/start/" + std::to_string(i - system.robot(robot).offset)};
+        out, "/robots/" + std::to_string(robot) + "/start/" + std::to_string(i - system.robot(robot).offset)};
   }
   State evaluated = state;
   w.evaluate(evaluated);
   const int too_close = pairTooClose(system, w, true);
   if (too_close < 0) return std::nullopt;
   const auto& pair = at(w.pairs, too_close);
-  std::ostringstream out;
-  out << system.sceneDescription()->body(pair.a).name << " and " << system.sceneDescription()->body(pair.b).name;
+  std::string out =
+      system.sceneDescription()->body(pair.a).name + " and " + system.sceneDescription()->body(pair.b).name;
   if (pair.result.distance < 0)
-    out << " are in collision (penetration " << -pair.result.distance << " m)";
+    out += fmt::format(" are in collision (penetration {:g} m)", -pair.result.distance);
   else
-    out << " are " << pair.result.distance << " m apart (at least " << pairMargin(system, w, pair, true)
-        << " m needed)";
+    out += fmt::format(" are {:g} m apart (at least {:g} m needed)", pair.result.distance,
+                       pairMargin(system, w, pair, true));
   // Said at the value that places the moving body: the cube's start pose, else the start of the
   // (first) robot involved.
   std::string pointer = "/object/start_pose";
@@ -93,7 +92,7 @@ std::optional<StartProblem> findStartProblem(const System& system, Worker& worke
     const int robot = system.robotOfBody(pair.a) >= 0 ? system.robotOfBody(pair.a) : system.robotOfBody(pair.b);
     pointer = "/robots/" + std::to_string(std::max(robot, 0)) + "/start";
   }
-  return StartProblem{out.str(), pointer};
+  return StartProblem{out, pointer};
 }
 
 }  // namespace
@@ -211,10 +210,7 @@ std::optional<std::string> goalGraspUnreachable(const System& system, const Eige
 }
 
 std::string formatPoint(const Eigen::Vector3d& p) {
-  std::ostringstream out;
-  out.precision(3);
-  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return out.str();
+  return fmt::format("({:.3g}, {:.3g}, {:.3g})", p.x(), p.y(), p.z());
 }
 
 }  // namespace

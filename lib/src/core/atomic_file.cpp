@@ -1,13 +1,13 @@
 #include "dcgplan/core/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <fmt/core.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 
 namespace dcgplan {
@@ -39,9 +39,8 @@ void writeNewFile(const fs::path& path, std::string_view bytes) {
 fs::path temporaryPathNextTo(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
   std::random_device rd;
-  std::ostringstream name;
-  name << '.' << target.filename().string() << ".tmp-" << ::getpid() << '-' << counter++ << '-' << std::hex << rd();
-  return target.parent_path() / name.str();
+  return target.parent_path() /
+         fmt::format(".{}.tmp-{}-{}-{:x}", target.filename().string(), ::getpid(), counter++, rd());
 }
 
 void syncFolder(const fs::path& folder) {

@@ -1,28 +1,26 @@
 #include "dcgplan/core/error.hpp"
 
+#include <fmt/core.h>
 #include <algorithm>
-#include <sstream>
 #include <vector>
 
 namespace dcgplan {
 
 std::string Diagnostic::format() const {
-  std::ostringstream out;
-  if (!file.empty()) {
-    out << file;
-    if (line > 0) out << ':' << line << ':' << (column > 0 ? column : 1);
-    out << ": ";
-  }
-  if (!key.empty()) out << key << ": ";
-  out << message;
-  return out.str();
+  std::string out;
+  if (!file.empty()) out += line > 0 ? fmt::format("{}:{}:{}: ", file, line, column > 0 ? column : 1) : file + ": ";
+  if (!key.empty()) out += key + ": ";
+  return out + message;
 }
 
 namespace {
 std::string joinFormatted(const std::vector<Diagnostic>& diagnostics) {
-  std::ostringstream out;
-  for (std::size_t i = 0; i < diagnostics.size(); ++i) out << (i == 0 ? "" : "\n") << diagnostics[i].format();
-  return out.str();
+  std::string out;
+  for (const Diagnostic& diagnostic : diagnostics) {
+    if (!out.empty()) out += '\n';
+    out += diagnostic.format();
+  }
+  return out;
 }
 }  // namespace
 
@@ -46,11 +44,6 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
+std::string formatNumber(double value) { return fmt::format("{:g}", value); }
 
 }  // namespace dcgplan

@@ -6,11 +6,11 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fmt/core.h>
 #include <Eigen/SVD>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
 #include "dcgplan/core/error.hpp"
@@ -165,14 +165,12 @@ ConvexHull MeshLoader::load(const std::string& path, const Eigen::Vector3d& scal
   }
   if (scale == Eigen::Vector3d::Ones()) return it->second;
 
-  std::ostringstream scaled_key;
-  scaled_key.precision(17);
-  scaled_key << key << '|' << scale.x() << ',' << scale.y() << ',' << scale.z();
-  auto sit = scaled_.find(scaled_key.str());
+  const std::string scaled_key = fmt::format("{}|{:.17g},{:.17g},{:.17g}", key, scale.x(), scale.y(), scale.z());
+  auto sit = scaled_.find(scaled_key);
   if (sit == scaled_.end()) {
     auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(*it->second.vertices);
     for (auto& v : *vertices) v = v.cwiseProduct(scale);  // a linear map keeps hull vertices
-    sit = scaled_.emplace(scaled_key.str(), ConvexHull{std::move(vertices), key}).first;
+    sit = scaled_.emplace(scaled_key, ConvexHull{std::move(vertices), key}).first;
   }
   return sit->second;
 }

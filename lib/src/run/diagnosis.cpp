@@ -2,11 +2,11 @@
 #include "dcgplan/run/diagnosis.hpp"
 #include "dcgplan/core/index.hpp"
 
+#include <fmt/core.h>
 #include <algorithm>
 #include <cstdint>
 #include <map>
 #include <set>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -80,16 +80,11 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
     return attempts(from, to) - (it == row_of.end() || no_grasp < 0 ? 0 : s.mode_pair_outcomes(it->second, no_grasp));
   };
 
-  std::ostringstream out;
-  std::vector<std::string> names;
-  for (int m : reached) names.push_back(graph.mode(m).name);
-  out << "the cube reached " << reached.size() << " of " << graph.numModes() << " modes (";
-  for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
-  out << ")";
-  if (at(distance, system.startMode()) < 0) {
-    out << "; no route of the mode graph leads from the start to a goal mode (dcgplan modes shows the graph)";
-    return out.str();
-  }
+  std::string names;
+  for (int m : reached) names += (names.empty() ? "" : ", ") + graph.mode(m).name;
+  std::string out = fmt::format("the cube reached {} of {} modes ({})", reached.size(), graph.numModes(), names);
+  if (at(distance, system.startMode()) < 0)
+    return out + "; no route of the mode graph leads from the start to a goal mode (dcgplan modes shows the graph)";
 
   // The step to report: the last one (a placement into a goal mode from a reached grasp) when
   // some was tried, the one whose attempts got under way most often (then the one tried most); else the first step of a
@@ -118,17 +113,17 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
         if (closer || (tie && attempts(m, n) > attempts(from, to))) from = m, to = n;
       }
     }
-  if (from < 0) return out.str();
+  if (from < 0) return out;
   const Support& acting = graph.supportOf(graph.isGrasp(from) && !graph.isGrasp(to) ? from : to);
-  out << (last_step ? "; the cube was never put down inside the goal region. The last step, "
-                    : "; the first step of the shortest route to the goal that never succeeded is ")
-      << transitionWords(graph, from, to) << " (" << graph.mode(from).name << " -> " << graph.mode(to).name << ")"
-      << (last_step ? "," : "");
+  out +=
+      fmt::format("{}{} ({} -> {}){}",
+                  last_step ? "; the cube was never put down inside the goal region. The last step, "
+                            : "; the first step of the shortest route to the goal that never succeeded is ",
+                  transitionWords(graph, from, to), graph.mode(from).name, graph.mode(to).name, last_step ? "," : "");
   const std::int64_t total = attempts(from, to);
   if (total == 0) {
-    out << (last_step ? " was" : ":") << " never tried (the search did not expand a node of " << graph.mode(from).name
-        << " into it before the run ended)";
-    return out.str();
+    return out + fmt::format("{} never tried (the search did not expand a node of {} into it before the run ended)",
+                             last_step ? " was" : ":", graph.mode(from).name);
   }
   const Eigen::Index row = row_of.at({from, to});
   std::vector<std::pair<std::int64_t, std::size_t>> ranked;
@@ -136,15 +131,15 @@ std::string diagnoseNoPlan(const control::System& system, const RunStatistics& s
     if (const std::int64_t n = s.mode_pair_outcomes(row, static_cast<Eigen::Index>(c)); n > 0)
       ranked.emplace_back(n, c);
   std::sort(ranked.rbegin(), ranked.rend());
-  out << (last_step ? " ended" : ":") << " in " << total << " attempt" << (total == 1 ? "" : "s") << " as follows:";
+  out += fmt::format("{} in {} attempt{} as follows:", last_step ? " ended" : ":", total, total == 1 ? "" : "s");
   for (std::size_t i = 0; i < std::min<std::size_t>(3, ranked.size()); ++i) {
     const std::string& outcome = s.outcome_names[ranked[i].second];
     const std::string words = outcome == "switched"
                                   ? "put the cube down on " + graph.supportOf(to).name + " outside the goal region"
                                   : explain(outcome, acting.name);
-    out << (i ? ";" : "") << " " << percent(ranked[i].first, total) << " " << words << " (" << outcome << ")";
+    out += fmt::format("{} {} {} ({})", i ? ";" : "", percent(ranked[i].first, total), words, outcome);
   }
-  return out.str();
+  return out;
 }
 
 }  // namespace dcgplan::run

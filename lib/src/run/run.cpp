@@ -1,8 +1,8 @@
 #include "dcgplan/run/run.hpp"
 
+#include <fmt/core.h>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -30,11 +30,7 @@ const planning::PlannerEntry& knownPlanner(const std::string& name) {
       Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + planning::plannerList() + ")"});
 }
 
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
+std::string number(double value) { return formatNumber(value); }
 
 }  // namespace
 

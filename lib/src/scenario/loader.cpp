@@ -1,12 +1,12 @@
 #include "dcgplan/scenario/loader.hpp"
 #include "dcgplan/core/index.hpp"
 
+#include <fmt/core.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string_view>
 #include <utility>
 
@@ -631,19 +631,16 @@ class ScenarioReader {
     }
     const std::string where = goal.support.empty() ? "any surface" : "'" + goal.support + "'";
     if (!over_a_surface) {
-      std::ostringstream message;
-      message << "the goal region lies off " << where << " or too near its edges: a placement needs the cube's centre "
-              << room << " m (half the box's longest edge) inside them";
-      error("/goal", message.str());
+      error("/goal", fmt::format("the goal region lies off {} or too near its edges: a placement needs the cube's "
+                                 "centre {:g} m (half the box's longest edge) inside them",
+                                 where, room));
     } else if (!on_a_surface && goal.up_face >= 0) {
       const int axis = goal.up_face / 2;
-      std::ostringstream message;
-      message << "the cube cannot rest in the goal region on " << where << " with " << objectFaceName(goal.up_face)
-              << " up: its centre is then " << formatNumber(scenario.object.size[axis] / 2)
-              << " m above the surface (half its "
-              << "xyz"[axis] << " edge), outside the region's heights " << formatNumber(goal.position_min.z()) << ".."
-              << formatNumber(goal.position_max.z());
-      error("/goal/up_face", message.str());
+      error("/goal/up_face",
+            fmt::format("the cube cannot rest in the goal region on {} with {} up: its centre is then {:g} m above "
+                        "the surface (half its {} edge), outside the region's heights {:g}..{:g}",
+                        where, objectFaceName(goal.up_face), scenario.object.size[axis] / 2, "xyz"[axis],
+                        goal.position_min.z(), goal.position_max.z()));
     } else if (!on_a_surface) {
       error("/goal",
             "the cube cannot rest in the goal region on " + where + ": no face's resting height lies inside it");
@@ -818,10 +815,9 @@ Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
     const int line =
         1 + static_cast<int>(std::count(yaml_text.begin(), yaml_text.begin() + static_cast<long>(bad), '\n'));
     const int column = static_cast<int>(line_start == std::string::npos || bad == 0 ? bad + 1 : bad - line_start);
-    char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(yaml_text[bad])));
     throw InputError(Diagnostic{file_name, line, column, "",
-                                std::string("not UTF-8 text (byte ") + byte + "): scenario files are UTF-8"});
+                                fmt::format("not UTF-8 text (byte 0x{:02X}): scenario files are UTF-8",
+                                            static_cast<unsigned>(static_cast<unsigned char>(yaml_text[bad])))});
   }
   const YamlDocument document = YamlDocument::parse(yaml_text, file_name, errors);
   if (!errors.empty()) throw InputError(std::move(errors));

@@ -4,6 +4,7 @@
 // per gripper.
 #include "mjcf.hpp"
 
+#include <fmt/core.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -41,11 +42,7 @@ constexpr double kBeltMass = 1000.0;  // kg: the contacts barely push it (its ve
   throw InputError(Diagnostic{"", 0, 0, key, message});
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string num(double v) { return fmt::format("{:.10g}", v); }
 std::string vec(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 std::string quat(const Eigen::Matrix3d& r) {
   const Eigen::Quaterniond q(r);

@@ -4,6 +4,7 @@
 #include "dcgplan/simulate/simulate.hpp"
 #include "dcgplan/core/index.hpp"
 
+#include <fmt/core.h>
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
@@ -216,16 +217,13 @@ void judgeEnd(const mjData* d, int object_body, int object_qpos, int object_dof,
         (v - s.velocity).norm() <= options.rest_speed_tolerance && tilt <= options.rest_tilt_tolerance)
       rests_on = s.name;
   }
-  char where[96];
-  std::snprintf(where, sizeof where, "(%.3f, %.3f, %.3f)", p.x(), p.y(), p.z());
+  const std::string where = fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x(), p.y(), p.z());
   if (report.final_held)
     report.goal_detail = "the cube is still held by " + holder;
   else if (rests_on.empty()) {
-    char why[320];
-    std::snprintf(why, sizeof why,
-                  "the cube does not rest on a surface at the end: at %s, tilted %.1f deg, moving %.3f m/s", where,
-                  tilt * 180.0 / M_PI, v.norm());
-    report.goal_detail = why;
+    report.goal_detail =
+        fmt::format("the cube does not rest on a surface at the end: at {}, tilted {:.1f} deg, moving {:.3f} m/s",
+                    where, tilt * 180.0 / M_PI, v.norm());
   } else if (!world.goal_support.empty() && rests_on != world.goal_support)
     report.goal_detail = "the cube rests on " + rests_on + ", the goal support is " + world.goal_support;
   else if (!in_box)
@@ -821,60 +819,49 @@ std::string reportJson(const Report& r) {
 
 std::string reportText(const Report& r, const std::string& file) {
   std::string out;
-  char line[400];
-  std::snprintf(line, sizeof line, "%s: %s (MuJoCo %s, %.2f s simulated in %.2f s)\n", file.c_str(),
-                r.ok() ? "physics agrees with the plan" : "physics disagrees with the plan", mj_versionString(),
-                r.simulated_s, r.seconds);
-  out += line;
-  std::snprintf(line, sizeof line, "  goal        %s: %s\n", r.goal_reached ? "reached" : "NOT reached",
-                r.goal_detail.c_str());
-  out += line;
+  out += fmt::format("{}: {} (MuJoCo {}, {:.2f} s simulated in {:.2f} s)\n", file.c_str(),
+                     r.ok() ? "physics agrees with the plan" : "physics disagrees with the plan", mj_versionString(),
+                     r.simulated_s, r.seconds);
+  out += fmt::format("  goal        {}: {}\n", r.goal_reached ? "reached" : "NOT reached", r.goal_detail.c_str());
   for (const RobotReport& rr : r.robots) {
     const JointTorque* worst = nullptr;
     for (const JointTorque& jt : rr.joints)
       if (!worst || jt.max_ratio > worst->max_ratio) worst = &jt;
-    std::snprintf(line, sizeof line,
-                  "  robot %-5s max |tau|/tau_max %.2f (%s, %.1f N m at %.2f s; the plan's alone %.2f), tool tracking "
-                  "error %.1f mm\n",
-                  rr.name.c_str(), rr.max_torque_ratio, worst ? worst->joint.c_str() : "-",
-                  worst ? worst->max_abs : 0.0, worst ? worst->time : 0.0, rr.max_feedforward_torque_ratio,
-                  rr.max_tracking_error_m * 1e3);
-    out += line;
+    out += fmt::format(
+        "  robot {:<5} max |tau|/tau_max {:.2f} ({}, {:.1f} N m at {:.2f} s; the plan's alone {:.2f}), tool tracking "
+        "error {:.1f} mm\n",
+        rr.name.c_str(), rr.max_torque_ratio, worst ? worst->joint.c_str() : "-", worst ? worst->max_abs : 0.0,
+        worst ? worst->time : 0.0, rr.max_feedforward_torque_ratio, rr.max_tracking_error_m * 1e3);
   }
-  std::snprintf(
-      line, sizeof line,
-      "  contacts    %zu deeper than %.1f mm between bodies the plan keeps apart (deepest of any: %.2f mm%s%s)\n",
+  out += fmt::format(
+      "  contacts    {} deeper than {:.1f} mm between bodies the plan keeps apart (deepest of any: {:.2f} mm{}{})\n",
       r.contacts.size() + r.contacts_left_off, r.penetration_tolerance * 1e3, r.max_penetration_m * 1e3,
       r.max_penetration_bodies.empty() ? "" : ", ", r.max_penetration_bodies.c_str());
-  out += line;
   for (std::size_t i = 0; i < r.contacts.size() && i < 5; ++i) {
     const Contact& c = r.contacts[i];
-    std::snprintf(line, sizeof line, "    %s | %s: %.1f mm at %.2f s (%.2f..%.2f s)\n", c.body_a.c_str(),
-                  c.body_b.c_str(), c.depth * 1e3, c.time, c.t_first, c.t_last);
-    out += line;
+    out += fmt::format("    {} | {}: {:.1f} mm at {:.2f} s ({:.2f}..{:.2f} s)\n", c.body_a.c_str(), c.body_b.c_str(),
+                       c.depth * 1e3, c.time, c.t_first, c.t_last);
   }
   for (const GraspEvent& g : r.grasps) {
     if (g.kind != "grasp") continue;
-    std::snprintf(line, sizeof line, "  grasp       %s at %.2f s: cube %.1f mm / %.1f deg from the plan's grasp%s\n",
-                  g.robot.c_str(), g.time, g.offset_m * 1e3, g.angle_rad * 180.0 / M_PI, g.engaged ? "" : ", MISSED");
-    out += line;
+    out +=
+        fmt::format("  grasp       {} at {:.2f} s: cube {:.1f} mm / {:.1f} deg from the plan's grasp{}\n",
+                    g.robot.c_str(), g.time, g.offset_m * 1e3, g.angle_rad * 180.0 / M_PI, g.engaged ? "" : ", MISSED");
   }
   if (r.max_slip_speed_mps > 0.0) {
-    std::snprintf(line, sizeof line, "  slip        %.1f mm/s along the moving surface (at %.2f s)\n",
-                  r.max_slip_speed_mps * 1e3, r.slip_time);
-    out += line;
+    out += fmt::format("  slip        {:.1f} mm/s along the moving surface (at {:.2f} s)\n", r.max_slip_speed_mps * 1e3,
+                       r.slip_time);
   }
   const auto& p = r.final_object_pose;
-  std::snprintf(line, sizeof line,
-                "  cube        at most %.1f mm from the plan (at %.2f s); ends at (%.3f, %.3f, %.3f), %.1f mm from the "
-                "plan's end, tilted %.1f deg\n",
-                r.max_object_error_m * 1e3, r.object_error_time, p[0], p[1], p[2], r.final_object_error_m * 1e3,
-                r.final_tilt_rad * 180.0 / M_PI);
-  out += line;
+  out += fmt::format(
+      "  cube        at most {:.1f} mm from the plan (at {:.2f} s); ends at ({:.3f}, {:.3f}, {:.3f}), {:.1f} mm from "
+      "the "
+      "plan's end, tilted {:.1f} deg\n",
+      r.max_object_error_m * 1e3, r.object_error_time, p[0], p[1], p[2], r.final_object_error_m * 1e3,
+      r.final_tilt_rad * 180.0 / M_PI);
   if (r.phantom_contacts_dropped > 0) {
-    std::snprintf(line, sizeof line, "  MuJoCo      %ld phantom box-box contacts dropped (docs/simulate.md)\n",
-                  r.phantom_contacts_dropped);
-    out += line;
+    out += fmt::format("  MuJoCo      {} phantom box-box contacts dropped (docs/simulate.md)\n",
+                       r.phantom_contacts_dropped);
   }
   std::string failures;
   for (const std::string& f : r.failures) failures += (failures.empty() ? "" : ", ") + f;

@@ -2,6 +2,7 @@
 #include "dcgplan/core/index.hpp"
 #include "dcgplan/io/world_layout.hpp"
 
+#include <fmt/core.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
@@ -12,7 +13,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <utility>
 
 #include "dcgplan/core/error.hpp"
@@ -33,22 +33,6 @@ namespace dcgplan::verify {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, fmt);
-  const int n = std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  if (n < 0) return {};
-  if (static_cast<std::size_t>(n) < sizeof buf) return std::string(buf, static_cast<std::size_t>(n));
-  std::string big(static_cast<std::size_t>(n) + 1, '\0');
-  va_start(args, fmt);
-  std::vsnprintf(big.data(), big.size(), fmt, args);
-  va_end(args);
-  big.resize(static_cast<std::size_t>(n));
-  return big;
-}
 
 const char* faceLabel(const ObjectShape& object, int face) {
   return object.isFace(face) ? object.faceName(face).data() : "?";
@@ -353,8 +337,8 @@ class Verifier {
     const double norm = q.norm();
     if (!v.allFinite() || std::abs(norm - 1.0) > opt_.quaternion_norm_tolerance) {
       rec_.add(ViolationKind::kQuaternion, "object_pose", k, std::abs(norm - 1.0), [&] {
-        return format("object_pose quaternion (%.6g %.6g %.6g %.6g) has norm %.9g, not 1", v[3], v[4], v[5], v[6],
-                      norm);
+        return fmt::format("object_pose quaternion ({:.6g} {:.6g} {:.6g} {:.6g}) has norm {:.9g}, not 1", v[3], v[4],
+                           v[5], v[6], norm);
       });
     }
     if (!(norm > 0.0) || !v.allFinite()) q = Eigen::Quaterniond::Identity();
@@ -368,10 +352,11 @@ class Verifier {
   void checkTime(long k) {
     const double t = tr_.t[k];
     if (!std::isfinite(t)) {
-      rec_.add(ViolationKind::kTime, "t", k, 1.0, [&] { return format("t[%ld] is not finite", k); });
+      rec_.add(ViolationKind::kTime, "t", k, 1.0, [&] { return fmt::format("t[{}] is not finite", k); });
     } else if (k > 0 && !(t > tr_.t[k - 1])) {
       rec_.add(ViolationKind::kTime, "t", k, tr_.t[k - 1] - t, [&] {
-        return format("time not strictly increasing: t[%ld] = %.6f s after t[%ld] = %.6f s", k, t, k - 1, tr_.t[k - 1]);
+        return fmt::format("time not strictly increasing: t[{}] = {:.6f} s after t[{}] = {:.6f} s", k, t, k - 1,
+                           tr_.t[k - 1]);
       });
     }
   }
@@ -389,21 +374,23 @@ class Verifier {
         if (!(q >= lo - tol(lo)) || !(q <= hi + tol(hi))) {
           const double by = std::isfinite(q) ? std::max(lo - q, q - hi) : INFINITY;
           rec_.add(ViolationKind::kPositionLimit, name, k, by, [&] {
-            return format("%s position %.4f rad outside [%.4f, %.4f] by %.4f", name.c_str(), q, lo, hi, by);
+            return fmt::format("{} position {:.4f} rad outside [{:.4f}, {:.4f}] by {:.4f}", name.c_str(), q, lo, hi,
+                               by);
           });
         }
         const double vmax = w.velocity_limit[j];
         if (!(std::abs(qd) <= vmax + tol(vmax))) {
           const double by = std::abs(qd) - vmax;
           rec_.add(ViolationKind::kVelocityLimit, name, k, by, [&] {
-            return format("%s velocity %.3f rad/s exceeds limit %.3f by %.3f", name.c_str(), qd, vmax, by);
+            return fmt::format("{} velocity {:.3f} rad/s exceeds limit {:.3f} by {:.3f}", name.c_str(), qd, vmax, by);
           });
         }
         const double amax = w.acceleration_limit[j];
         if (!(std::abs(u) <= amax + tol(amax))) {
           const double by = std::abs(u) - amax;
           rec_.add(ViolationKind::kAccelerationLimit, name, k, by, [&] {
-            return format("%s acceleration u %.3f rad/s^2 exceeds limit %.3f by %.3f", name.c_str(), u, amax, by);
+            return fmt::format("{} acceleration u {:.3f} rad/s^2 exceeds limit {:.3f} by {:.3f}", name.c_str(), u, amax,
+                               by);
           });
         }
         if (have_dt) {
@@ -411,8 +398,8 @@ class Verifier {
           if (!(std::abs(a) <= amax + tol(amax))) {
             const double by = std::abs(a) - amax;
             rec_.add(ViolationKind::kAccelerationFromVelocity, name, k, by, [&] {
-              return format(
-                  "%s acceleration from velocities (qd[k]-qd[k-1])/dt = %.3f rad/s^2 exceeds limit %.3f by %.3f",
+              return fmt::format(
+                  "{} acceleration from velocities (qd[k]-qd[k-1])/dt = {:.3f} rad/s^2 exceeds limit {:.3f} by {:.3f}",
                   name.c_str(), a, amax, by);
             });
           }
@@ -421,8 +408,8 @@ class Verifier {
           const double err = std::abs(step - predicted);
           if (!(err <= opt_.joint_continuity_tolerance)) {
             rec_.add(ViolationKind::kJointContinuity, name, k, err, [&] {
-              return format("%s moved %.6f rad in one step, its velocities give %.6f: off by %.2e", name.c_str(), step,
-                            predicted, err);
+              return fmt::format("{} moved {:.6f} rad in one step, its velocities give {:.6f}: off by {:.2e}",
+                                 name.c_str(), step, predicted, err);
             });
           }
         }
@@ -455,17 +442,18 @@ class Verifier {
     const double err = ((p1 - p0) - predicted).norm();
     if (!(err <= position_tolerance)) {
       rec_.add(ViolationKind::kObjectContinuity, "object position", k, err, [&] {
-        return format("cube moved %.4f m in one step, its velocity gives %.4f m: off by %.4f m (teleport)",
-                      (p1 - p0).norm(), predicted.norm(), err);
+        return fmt::format("cube moved {:.4f} m in one step, its velocity gives {:.4f} m: off by {:.4f} m (teleport)",
+                           (p1 - p0).norm(), predicted.norm(), err);
       });
     }
     const Eigen::Quaterniond predicted_q = expMap(0.5 * dt * (w0 + w1)) * object_quat_prev_;
     const double angle_err = predicted_q.angularDistance(object_quat_);
     if (!(angle_err <= angle_tolerance)) {
       rec_.add(ViolationKind::kObjectContinuity, "object orientation", k, angle_err, [&] {
-        return format("cube turned %.3f deg in one step, its angular velocity gives %.3f deg: off by %.3f deg",
-                      object_quat_prev_.angularDistance(object_quat_) * kRadToDeg,
-                      (0.5 * dt * (w0 + w1)).norm() * kRadToDeg, angle_err * kRadToDeg);
+        return fmt::format(
+            "cube turned {:.3f} deg in one step, its angular velocity gives {:.3f} deg: off by {:.3f} deg",
+            object_quat_prev_.angularDistance(object_quat_) * kRadToDeg, (0.5 * dt * (w0 + w1)).norm() * kRadToDeg,
+            angle_err * kRadToDeg);
       });
     }
   }
@@ -481,14 +469,15 @@ class Verifier {
         if (!(err <= opt_.start_position_tolerance)) {
           const std::string& name = at(tr_.joint_names, c);
           rec_.add(ViolationKind::kStartState, name, 0, err, [&] {
-            return format("%s starts at %.6f rad, the scenario start is %.6f", name.c_str(), tr_.q(0, c), w.start[j]);
+            return fmt::format("{} starts at {:.6f} rad, the scenario start is {:.6f}", name.c_str(), tr_.q(0, c),
+                               w.start[j]);
           });
         }
         if (!(vel <= opt_.start_position_tolerance)) {
           const std::string& name = at(tr_.joint_names, c);
           rec_.add(ViolationKind::kStartState, name + " velocity", 0, vel, [&] {
-            return format("%s starts with velocity %.6f rad/s, the scenario starts at rest", name.c_str(),
-                          tr_.qd(0, c));
+            return fmt::format("{} starts with velocity {:.6f} rad/s, the scenario starts at rest", name.c_str(),
+                               tr_.qd(0, c));
           });
         }
       }
@@ -500,7 +489,8 @@ class Verifier {
       const double da = Eigen::Quaterniond(start.linear()).angularDistance(object_quat_);
       if (!(dp <= opt_.start_position_tolerance) || !(da <= opt_.start_angle_tolerance)) {
         rec_.add(ViolationKind::kStartState, "object", 0, dp + da, [&] {
-          return format("cube starts %.2e m / %.2e deg away from the scenario's start pose", dp, da * kRadToDeg);
+          return fmt::format("cube starts {:.2e} m / {:.2e} deg away from the scenario's start pose", dp,
+                             da * kRadToDeg);
         });
       }
     }
@@ -520,7 +510,7 @@ class Verifier {
   void checkMode(long k) {
     const std::int32_t m = at(tr_.mode, k);
     if (m < 0 || static_cast<std::size_t>(m) >= modes_.size()) {
-      rec_.add(ViolationKind::kMode, "mode", k, 1.0, [&] { return format("mode index %d is not in /modes", m); });
+      rec_.add(ViolationKind::kMode, "mode", k, 1.0, [&] { return fmt::format("mode index {} is not in /modes", m); });
       return;
     }
     if (k == 0) return;
@@ -545,9 +535,9 @@ class Verifier {
     const double tilt = angleBetween(down, -n);
     if (!(tilt <= opt_.placement_tilt_tolerance)) {
       rec_.add(ViolationKind::kPlacementTilt, s.name, k, tilt - opt_.placement_tilt_tolerance, [&] {
-        return format("%s on %s (face %s down): face tilted %.3f deg from the surface (tolerance %.2f)", cube,
-                      s.name.c_str(), faceLabel(*object_, mode.face), tilt * kRadToDeg,
-                      opt_.placement_tilt_tolerance * kRadToDeg);
+        return fmt::format("{} on {} (face {} down): face tilted {:.3f} deg from the surface (tolerance {:.2f})", cube,
+                           s.name.c_str(), faceLabel(*object_, mode.face), tilt * kRadToDeg,
+                           opt_.placement_tilt_tolerance * kRadToDeg);
       });
     }
     const double height = rel.dot(n);
@@ -555,16 +545,17 @@ class Verifier {
     const double dh = height - resting;
     if (!(std::abs(dh) <= opt_.placement_height_tolerance)) {
       rec_.add(ViolationKind::kPlacementHeight, s.name, k, std::abs(dh) - opt_.placement_height_tolerance, [&] {
-        return format("%s on %s: centre %.4f m above the surface, resting height %.4f m: %s by %.2f mm", cube,
-                      s.name.c_str(), height, resting, dh < 0 ? "sunk in" : "floating", std::abs(dh) * 1e3);
+        return fmt::format("{} on {}: centre {:.4f} m above the surface, resting height {:.4f} m: {} by {:.2f} mm",
+                           cube, s.name.c_str(), height, resting, dh < 0 ? "sunk in" : "floating", std::abs(dh) * 1e3);
       });
     }
     const Eigen::Vector3d local = surface.linear().transpose() * rel;
     const double outside = std::max(std::abs(local.x()) - 0.5 * s.extent.x(), std::abs(local.y()) - 0.5 * s.extent.y());
     if (!(outside <= opt_.placement_extent_tolerance)) {
       rec_.add(ViolationKind::kPlacementExtent, s.name, k, outside, [&] {
-        return format("%s centre (%.3f, %.3f) is outside %s's extent by %.1f mm", cube, object_pose_.translation().x(),
-                      object_pose_.translation().y(), s.name.c_str(), outside * 1e3);
+        return fmt::format("{} centre ({:.3f}, {:.3f}) is outside {}'s extent by {:.1f} mm", cube,
+                           object_pose_.translation().x(), object_pose_.translation().y(), s.name.c_str(),
+                           outside * 1e3);
       });
     }
     const Eigen::Vector3d v = tr_.object_twist.row(k).head<3>().transpose();
@@ -572,16 +563,17 @@ class Verifier {
     const double slip = (v - s.velocity).norm();
     if (!(slip <= opt_.placement_velocity_tolerance)) {
       rec_.add(ViolationKind::kPlacementVelocity, s.name, k, slip - opt_.placement_velocity_tolerance, [&] {
-        return format("%s on %s moves at (%.4f, %.4f, %.4f) m/s, the surface at (%.4f, %.4f, %.4f): slips at %.1f mm/s",
-                      cube, s.name.c_str(), v.x(), v.y(), v.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(),
-                      slip * 1e3);
+        return fmt::format(
+            "{} on {} moves at ({:.4f}, {:.4f}, {:.4f}) m/s, the surface at ({:.4f}, {:.4f}, {:.4f}): slips at {:.1f} "
+            "mm/s",
+            cube, s.name.c_str(), v.x(), v.y(), v.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), slip * 1e3);
       });
     }
     const double spin = w.norm();
     if (!(spin <= opt_.placement_spin_tolerance)) {
       rec_.add(ViolationKind::kPlacementSpin, s.name, k, spin - opt_.placement_spin_tolerance, [&] {
-        return format("%s on %s turns at %.4f rad/s (tolerance %.4f)", cube, s.name.c_str(), spin,
-                      opt_.placement_spin_tolerance);
+        return fmt::format("{} on {} turns at {:.4f} rad/s (tolerance {:.4f})", cube, s.name.c_str(), spin,
+                           opt_.placement_spin_tolerance);
       });
     }
   }
@@ -602,9 +594,9 @@ class Verifier {
     if (!(dp <= opt_.grasp_position_tolerance) || !(da <= opt_.grasp_angle_tolerance)) {
       const double excess = std::max(dp / opt_.grasp_position_tolerance, da / opt_.grasp_angle_tolerance) - 1.0;
       rec_.add(ViolationKind::kGraspDrift, r.world->name, k, excess, [&] {
-        return format(
-            "%s held by %s moved %.2f mm / %.3f deg relative to the tool since the grasp began at t=%.3f s "
-            "(tolerance %.1f mm / %.1f deg)",
+        return fmt::format(
+            "{} held by {} moved {:.2f} mm / {:.3f} deg relative to the tool since the grasp began at t={:.3f} s "
+            "(tolerance {:.1f} mm / {:.1f} deg)",
             cube, robot, dp * 1e3, da * kRadToDeg, grasp_reference_t_, opt_.grasp_position_tolerance * 1e3,
             opt_.grasp_angle_tolerance * kRadToDeg);
       });
@@ -624,9 +616,9 @@ class Verifier {
     if (outside > 0.0) {
       rec_.add(ViolationKind::kGraspGeometry, r.world->name + " reach", k, outside, [&] {
         if (excess.maxCoeff() == short_by)
-          return format("%s held by %s: the fingers end %.1f mm short of the cube", cube, robot, short_by * 1e3);
-        return format("%s held by %s: the tool frame is %.1f mm outside the cube", cube, robot,
-                      excess.maxCoeff() * 1e3);
+          return fmt::format("{} held by {}: the fingers end {:.1f} mm short of the cube", cube, robot, short_by * 1e3);
+        return fmt::format("{} held by {}: the tool frame is {:.1f} mm outside the cube", cube, robot,
+                           excess.maxCoeff() * 1e3);
       });
     }
     const Eigen::Vector3d face_out = object_pose_.linear() * object_->faceNormal(mode.face);
@@ -634,9 +626,10 @@ class Verifier {
     if (!(misalign <= opt_.grasp_alignment_tolerance)) {
       rec_.add(ViolationKind::kGraspGeometry, r.world->name + " approach", k, misalign - opt_.grasp_alignment_tolerance,
                [&] {
-                 return format("%s held by %s in mode %s: the palm axis is %.2f deg off the face %s (tolerance %.1f)",
-                               cube, robot, mode.name.c_str(), misalign * kRadToDeg, faceLabel(*object_, mode.face),
-                               opt_.grasp_alignment_tolerance * kRadToDeg);
+                 return fmt::format(
+                     "{} held by {} in mode {}: the palm axis is {:.2f} deg off the face {} (tolerance {:.1f})", cube,
+                     robot, mode.name.c_str(), misalign * kRadToDeg, faceLabel(*object_, mode.face),
+                     opt_.grasp_alignment_tolerance * kRadToDeg);
                });
     }
   }
@@ -691,8 +684,8 @@ class Verifier {
       }
       if (d < -opt_.penetration_tolerance) {
         rec_.add(ViolationKind::kCollision, a + " | " + b, k, -d - opt_.penetration_tolerance, [&] {
-          return format("%s and %s penetrate by %.1f mm (tolerance %.1f mm)", a.c_str(), b.c_str(), -d * 1e3,
-                        opt_.penetration_tolerance * 1e3);
+          return fmt::format("{} and {} penetrate by {:.1f} mm (tolerance {:.1f} mm)", a.c_str(), b.c_str(), -d * 1e3,
+                             opt_.penetration_tolerance * 1e3);
         });
       }
     }
@@ -710,7 +703,8 @@ class Verifier {
         const std::string& name = at(tr_.joint_names, at(robots_, r).offset + j);
         const double by = std::abs(tau[j]) - limit;
         rec_.add(ViolationKind::kTorqueLimit, name, k, by, [&] {
-          return format("%s torque %.2f N m exceeds its effort limit %.2f by %.2f", name.c_str(), tau[j], limit, by);
+          return fmt::format("{} torque {:.2f} N m exceeds its effort limit {:.2f} by {:.2f}", name.c_str(), tau[j],
+                             limit, by);
         });
       }
     }
@@ -751,8 +745,8 @@ class Verifier {
     if (mode == nullptr) return;  // reported as a mode violation
     if (mode->grasp) {
       rec_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
-        return format("final mode %s holds the cube in a gripper; the goal needs it resting on %s", mode->name.c_str(),
-                      world_.goal_support.empty() ? "a surface" : world_.goal_support.c_str());
+        return fmt::format("final mode {} holds the cube in a gripper; the goal needs it resting on {}",
+                           mode->name.c_str(), world_.goal_support.empty() ? "a surface" : world_.goal_support.c_str());
       });
     } else if (!world_.goal_support.empty() && at(world_.surfaces, mode->surface).name != world_.goal_support) {
       rec_.add(ViolationKind::kGoal, "goal support", k, 1.0, [&] {
@@ -765,10 +759,11 @@ class Verifier {
         std::max((world_.goal_position_min - p).maxCoeff(), (p - world_.goal_position_max).maxCoeff());
     if (outside > 0.0) {
       rec_.add(ViolationKind::kGoal, "goal region", k, outside, [&] {
-        return format(
-            "final cube centre (%.3f, %.3f, %.3f) at t=%.3f s is outside the goal box [%.3f %.3f %.3f]..[%.3f %.3f "
-            "%.3f] "
-            "by %.1f mm",
+        return fmt::format(
+            "final cube centre ({:.3f}, {:.3f}, {:.3f}) at t={:.3f} s is outside the goal box [{:.3f} {:.3f} "
+            "{:.3f}]..[{:.3f} {:.3f} "
+            "{:.3f}] "
+            "by {:.1f} mm",
             p.x(), p.y(), p.z(), t, world_.goal_position_min.x(), world_.goal_position_min.y(),
             world_.goal_position_min.z(), world_.goal_position_max.x(), world_.goal_position_max.y(),
             world_.goal_position_max.z(), outside * 1e3);
@@ -786,8 +781,8 @@ class Verifier {
       const double tilt = std::acos(
           std::clamp(up_in_object.dot(object_->faceNormal(*objectFaceNamed(world_.goal_up_face))), -1.0, 1.0));
       rec_.add(ViolationKind::kGoal, "goal up face", k, tilt, [&] {
-        return format("the cube ends with its %s face up; the goal wants %s up (%.1f degrees away)",
-                      object_->faceName(up).data(), world_.goal_up_face.c_str(), tilt * 180.0 / M_PI);
+        return fmt::format("the cube ends with its {} face up; the goal wants {} up ({:.1f} degrees away)",
+                           object_->faceName(up).data(), world_.goal_up_face.c_str(), tilt * 180.0 / M_PI);
       });
     }
     if (!world_.goal_yaw_range) return;
@@ -799,8 +794,9 @@ class Verifier {
     const double off =
         std::min(std::abs(std::remainder(yaw - lo, 2 * M_PI)), std::abs(std::remainder(yaw - hi, 2 * M_PI)));
     rec_.add(ViolationKind::kGoal, "goal yaw", k, off, [&] {
-      return format("the cube's final yaw on %s is %.3f rad, %.1f degrees outside the goal's range [%.3f, %.3f]",
-                    surface.name.c_str(), yaw, off * 180.0 / M_PI, lo, hi);
+      return fmt::format(
+          "the cube's final yaw on {} is {:.3f} rad, {:.1f} degrees outside the goal's range [{:.3f}, {:.3f}]",
+          surface.name.c_str(), yaw, off * 180.0 / M_PI, lo, hi);
     });
   }
 
@@ -883,55 +879,56 @@ std::string verdictLine(const Report& report) {
 }
 
 std::string formatReport(const Report& report, std::size_t max_per_kind) {
-  std::ostringstream out;
-  out << format(
-      "checked %zu samples, %zu joints, %zu bodies, %zu body pairs (%zu narrow-phase shape pairs) in %.3f s\n",
+  std::string out;
+  out += fmt::format(
+      "checked {} samples, {} joints, {} bodies, {} body pairs ({} narrow-phase shape pairs) in {:.3f} s\n",
       report.samples, report.joints, report.bodies, report.checked_pairs, report.distance_evaluations, report.seconds);
   if (report.min_distance < 1e299)
-    out << format("closest approach: %.1f mm (%s at t=%.3f s)\n", report.min_distance * 1e3,
-                  report.min_distance_pair.c_str(), report.min_distance_t);
+    out += fmt::format("closest approach: {:.1f} mm ({} at t={:.3f} s)\n", report.min_distance * 1e3,
+                       report.min_distance_pair.c_str(), report.min_distance_t);
   for (const RobotTorques& r : report.torques) {
     if (!r.computed) {
-      out << format("torques of %s: not checked, %s\n", r.robot.c_str(), r.reason.c_str());
+      out += fmt::format("torques of {}: not checked, {}\n", r.robot.c_str(), r.reason.c_str());
       continue;
     }
     const auto peak = std::max_element(r.joints.begin(), r.joints.end(),
                                        [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
     if (peak != r.joints.end())
-      out << format("largest torque of %s: %.2f of its limit (%s, %.1f of %.1f N m at t=%.3f s)\n", r.robot.c_str(),
-                    peak->ratio, peak->joint.c_str(), peak->torque, peak->limit, peak->t);
+      out += fmt::format("largest torque of {}: {:.2f} of its limit ({}, {:.1f} of {:.1f} N m at t={:.3f} s)\n",
+                         r.robot.c_str(), peak->ratio, peak->joint.c_str(), peak->torque, peak->limit, peak->t);
   }
   if (report.ok()) {
-    out << "OK: no violations\n";
-    return out.str();
+    out += "OK: no violations\n";
+    return out;
   }
-  out << format("FAILED: %zu violations\n", report.totalViolations());
+  out += fmt::format("FAILED: {} violations\n", report.totalViolations());
   std::size_t index = 0;
   for (int k = 0; k < kNumViolationKinds; ++k) {
     const std::size_t count = report.counts[k];
     if (count == 0) continue;
     std::size_t runs = 0;
     std::size_t shown = 0;
-    std::ostringstream lines;
+    std::string lines;
     for (; index < report.violations.size() && static_cast<int>(report.violations[index].kind) == k; ++index) {
       const Violation& v = report.violations[index];
       ++runs;
       if (shown >= max_per_kind) continue;
       ++shown;
       if (v.first_sample < 0) {
-        lines << "  " << v.message << "\n";
+        lines += "  " + v.message + "\n";
       } else if (v.samples <= 1) {
-        lines << format("  t=%.3f s: ", v.t_first) << v.message << "\n";
+        lines += fmt::format("  t={:.3f} s: ", v.t_first) + v.message + "\n";
       } else {
-        lines << format("  t=%.3f-%.3f s (%zu samples), worst at t=%.3f s: ", v.t_first, v.t_last, v.samples, v.worst_t)
-              << v.message << "\n";
+        lines += fmt::format("  t={:.3f}-{:.3f} s ({} samples), worst at t={:.3f} s: ", v.t_first, v.t_last, v.samples,
+                             v.worst_t) +
+                 v.message + "\n";
       }
     }
-    out << format("%s: %zu violating samples in %zu runs%s\n", kindName(static_cast<ViolationKind>(k)), count, runs,
-                  runs > shown ? format(" (first %zu shown)", shown).c_str() : "");
-    out << lines.str();
+    out += fmt::format("{}: {} violating samples in {} runs{}\n", kindName(static_cast<ViolationKind>(k)), count, runs,
+                       runs > shown ? fmt::format(" (first {} shown)", shown).c_str() : "");
+    out += lines;
   }
-  return out.str();
+  return out;
 }
 
 }  // namespace dcgplan::verify

@@ -1,6 +1,7 @@
 #include "dcgplan/view/scene.hpp"
 #include "dcgplan/core/index.hpp"
 
+#include <fmt/core.h>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -429,9 +430,7 @@ std::string goalLabel(const WorldData& world) {
   if (!world.goal_up_face.empty()) orientation = world.goal_up_face + " up";
   if (world.goal_yaw_range) {
     const auto degrees = [](double radians) {  // one decimal, none when it is 0
-      char text[32];
-      std::snprintf(text, sizeof text, "%.1f", radians * 180.0 / std::numbers::pi);
-      std::string out = text;
+      std::string out = fmt::format("{:.1f}", radians * 180.0 / std::numbers::pi);
       if (out.size() > 2 && out.compare(out.size() - 2, 2, ".0") == 0) out.resize(out.size() - 2);
       if (out == "-0") out = "0";
       return out + "\u00b0";
