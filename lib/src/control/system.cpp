@@ -46,7 +46,8 @@ geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader
 }  // namespace
 
 System::System(const Scenario& scenario)
-    : scenario_(scenario), object_(makeObjectShape(scenario.object)), graph_(buildModeGraph(scenario)) {
+    : scenario_(scenario), object_(makeObjectShape(scenario.object)),
+      object_inertia_(object_->inertia(scenario.object.mass)), graph_(buildModeGraph(scenario)) {
   geometry::MeshLoader loader;
   const geometry::WorldLayout layout = worldLayout(scenario, loader);
   world_ = geometry::buildWorld(layout, loader);

@@ -48,7 +48,8 @@ class System {
 
   const Scenario& scenario() const { return scenario_; }
   const SurfaceSpec& surface(int index) const { return scenario_.surfaces[static_cast<std::size_t>(index)]; }
-  const ObjectShape& object() const { return *object_; }  // the manipulated object's shape
+  const ObjectShape& object() const { return *object_; }                    // the manipulated object's shape
+  const Eigen::Matrix3d& objectInertia() const { return object_inertia_; }  // about its centre, its frame
   const ModeGraph& graph() const { return graph_; }
   const std::vector<RobotSystem>& robots() const { return robots_; }
   const RobotSystem& robot(int index) const { return robots_.at(static_cast<std::size_t>(index)); }
@@ -145,6 +146,7 @@ class System {
 
   const Scenario& scenario_;
   std::shared_ptr<const ObjectShape> object_;
+  Eigen::Matrix3d object_inertia_;  // of the scenario's mass
   ModeGraph graph_;
   std::vector<RobotSystem> robots_;
   int num_joints_ = 0;

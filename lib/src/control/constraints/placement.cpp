@@ -46,7 +46,8 @@ std::unique_ptr<Placement> Placement::make(const System& system, const State& st
       return nullptr;
     }
   }
-  return std::unique_ptr<Placement>(new Placement(to_mode, holder, surface_index, face, half_height));
+  return std::unique_ptr<Placement>(
+      new Placement(to_mode, holder, surface_index, face, system.object().faceNormal(face), half_height));
 }
 
 std::unique_ptr<ConstraintData> Placement::createData(const System& system) const {
@@ -71,7 +72,7 @@ void Placement::calc(const StepContext& context, ConstraintData& model_data) con
   const Eigen::Vector3d& n = d.n;
 
   d.height = n.dot(p_o - surface.pose.translation()) - half_height_;
-  const Eigen::Vector3d m = state.object_pose.linear() * context.system.object().faceNormal(face_);
+  const Eigen::Vector3d m = state.object_pose.linear() * face_normal_;
   d.c = n.cross(m);  // zero when the face lies flat on the surface
   d.M = n.dot(m) * Eigen::Matrix3d::Identity() - m * n.transpose();
   const Eigen::Vector3d m_dot = d.omega.cross(m);
@@ -174,7 +175,7 @@ void Placement::enter(const StepContext& context, State& state) const {
   const SurfaceSpec& surface = context.system.surface(surface_);
   // Put the object exactly at rest on the surface (the residual is below 0.25 mm / 0.25 deg).
   const Eigen::Vector3d n = surface.pose.linear().col(2);
-  const Eigen::Vector3d m = state.object_pose.linear() * context.system.object().faceNormal(face_);
+  const Eigen::Vector3d m = state.object_pose.linear() * face_normal_;
   state.object_pose.linear() = rotationBetween(m, -n) * state.object_pose.linear();
   Eigen::Vector3d p = state.object_pose.translation();
   p += (half_height_ - n.dot(p - surface.pose.translation())) * n;

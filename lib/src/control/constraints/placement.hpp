@@ -52,14 +52,16 @@ class Placement final : public ModelWithData<PlacementData, TargetConstraint> {
   ResidualTerms residualTerms(const StepContext& context, const ConstraintData& data) const override;
 
  private:
-  Placement(int to_mode, int holder, int surface, int face, double half_height)
-      : to_mode_(to_mode), holder_(holder), surface_(surface), face_(face), half_height_(half_height) {}
+  Placement(int to_mode, int holder, int surface, int face, const Eigen::Vector3d& face_normal, double half_height)
+      : to_mode_(to_mode), holder_(holder), surface_(surface), face_(face), face_normal_(face_normal),
+        half_height_(half_height) {}
 
   int to_mode_;
   int holder_;
   int surface_;
   int face_;
-  double half_height_;  // half the object's size along the face normal
+  Eigen::Vector3d face_normal_;  // the face's outward normal in the object's frame
+  double half_height_;           // half the object's size along the face normal
 };
 
 }  // namespace dcgplan::control

@@ -21,8 +21,7 @@ void TorqueLimits::calc(const StepContext& context, ConstraintData& d) const {
     const kinematics::KinematicData& kinematics = at(context.evaluation.kinematics, r);
     kinematics::DynamicsData& dynamics = at(data.dynamics, r);
     const kinematics::Payload payload =
-        r == holder ? kinematics::heldPayload(robot.tool_link, object.mass, system.object().inertia(object.mass),
-                                              context.state.grasp)
+        r == holder ? kinematics::heldPayload(robot.tool_link, object.mass, system.objectInertia(), context.state.grasp)
                     : kinematics::Payload{};
     kinematics::massMatrix(*robot.model, kinematics, dynamics, &payload);
     kinematics::biasTorques(*robot.model, kinematics, dynamics, kinematics::kStandardGravity, &payload);
