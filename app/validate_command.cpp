@@ -17,15 +17,23 @@ void addValidateCommand(CLI::App& app, CommandAction& action) {
       for (const std::string& file : *files) {
         const int result = runReportingInputErrors([&] {
           const Scenario scenario = loadScenario(file);
-          const control::System system(scenario);  // the checks of the planning system (grasps)
-          if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system))
-            throw InputError(*problem);
-          if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty())
-            throw InputError(std::move(problems));
-          const ModeGraph& graph = system.graph();
+          // The checks of the planning system (grasps, start state, reach), for each object alone.
+          int modes = 0;
+          for (int k = 0; k < scenario.numObjects(); ++k) {
+            const Scenario one = scenario.withOnlyObject(k);
+            const control::System system(one);
+            if (const std::optional<Diagnostic> problem = control::startStateDiagnostic(system))
+              throw InputError(*problem);
+            if (std::vector<Diagnostic> problems = control::reachDiagnostics(system); !problems.empty())
+              throw InputError(std::move(problems));
+            modes = system.graph().numModes();
+          }
           std::cout << file << ": valid (scenario '" << scenario.name << "': " << scenario.robots.size() << " robots, "
-                    << scenario.surfaces.size() << " surfaces, " << scenario.obstacles.size() << " obstacles, "
-                    << graph.numModes() << " modes)\n";
+                    << scenario.surfaces.size() << " surfaces, " << scenario.obstacles.size() << " obstacles, ";
+          if (scenario.numObjects() == 1)
+            std::cout << modes << " modes)\n";
+          else
+            std::cout << scenario.numObjects() << " objects of " << modes << " modes each)\n";
           return int{kExitOk};
         });
         if (result != kExitOk) status = result;

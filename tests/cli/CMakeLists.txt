@@ -1,5 +1,5 @@
 # End-to-end checks of the dcgplan executable: exit codes, messages, files written or not.
-foreach(check usage validate modes run execute simulate torques interrupt)
+foreach(check usage validate modes objects run execute simulate torques interrupt)
   add_test(NAME cli:${check}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${check} $<TARGET_FILE:dcgplan> ${PROJECT_SOURCE_DIR})
 endforeach()

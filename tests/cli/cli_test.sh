@@ -337,6 +337,40 @@ interrupt)
   [ ! -e killed.h5 ] || fail "a killed run left killed.h5"
   ls -a | grep -q 'killed' && fail "a killed run left a temporary file: $(ls -a)"
   ;;
+objects)
+  # Several objects: validate checks each, modes shows their modes and the product, run refuses.
+  expect 0 "$dcgplan" validate "$src/tests/data/scenarios/two_cubes.yaml"
+  contains out "2 objects of 24 modes each"
+  expect 0 "$dcgplan" modes "$src/tests/data/scenarios/two_cubes.yaml"
+  contains out "2 objects (red, blue)"
+  contains out "(504 modes)"
+  contains out "each object: 24 modes, 150 edges"
+  expect 0 "$dcgplan" modes "$src/tests/data/scenarios/two_cubes.yaml" --dot
+  [ "$(grep -c ' -- ' out)" -eq 150 ] || fail "expected the 150 DOT edges of one object's graph"
+  expect 2 "$dcgplan" run "$src/tests/data/scenarios/two_cubes.yaml" -o two.h5
+  contains err "two_cubes.yaml:23:5: objects[1]: dcgplan plans one object, this scenario has 2"
+  [ -e two.h5 ] && fail "a refused run wrote its output file"
+  # A list of one object is the one-object form: the same plan as benchmark 1's, sample for sample.
+  expect 0 "$dcgplan" run "$src/scenarios/benchmark1.yaml" --threads 1 --seed 3 -o single.h5
+  expect 0 "$dcgplan" run "$src/tests/data/scenarios/benchmark1_listed.yaml" --threads 1 --seed 3 -o listed.h5
+  /usr/bin/python3 - single.h5 listed.h5 <<'PY' || fail "benchmark 1 as a list of one object planned differently"
+import sys
+import h5py
+import numpy as np
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+compared = 0
+for group in ("trajectory", "plan", "modes"):
+    for name, data in a[group].items():
+        if not isinstance(data, h5py.Dataset):
+            continue
+        x, y = data[()], b[group][name][()]
+        same = np.array_equal(x, y, equal_nan=x.dtype.kind == "f") if isinstance(x, np.ndarray) else x == y
+        if not same:
+            sys.exit(f"/{group}/{name} differs")
+        compared += 1
+sys.exit(0 if compared > 10 else "too few datasets compared")
+PY
+  ;;
 *) fail "unknown check $check" ;;
 esac
 echo "cli $check: OK"

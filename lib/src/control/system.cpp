@@ -45,8 +45,21 @@ geometry::WorldLayout worldLayout(const Scenario& scenario, geometry::MeshLoader
 
 }  // namespace
 
+namespace {
+
+const Scenario& planningOneObject(const Scenario& scenario) {
+  if (scenario.further_objects.empty()) return scenario;
+  throw InputError(scenario.diagnosticAt(
+      scenario.further_objects.front().object.pointer,
+      fmt::format("dcgplan plans one object, this scenario has {} (dcgplan validate checks each of them, "
+                  "dcgplan modes shows their modes)",
+                  scenario.numObjects())));
+}
+
+}  // namespace
+
 System::System(const Scenario& scenario)
-    : scenario_(scenario), object_(makeObjectShape(scenario.object)),
+    : scenario_(planningOneObject(scenario)), object_(makeObjectShape(scenario.object)),
       object_inertia_(object_->inertia(scenario.object.mass)), graph_(buildModeGraph(scenario)) {
   geometry::MeshLoader loader;
   const geometry::WorldLayout layout = worldLayout(scenario, loader);
@@ -193,13 +206,14 @@ void System::findStartAndGoalModes() {
       possible += (possible.empty() ? "" : ", ") + std::string(object_->faceName(face));
   const std::string up = std::string(object_->faceName(up_face)),
                     down = std::string(object_->faceName(object_->oppositeFace(up_face)));
-  throw InputError(scenario_.diagnosticAt(
-      "/goal/up_face", "the grippers cannot turn the cube to rest with " + up +
-                           " up: no sequence of grasps, hand-overs and placements " +
-                           "leads there from the start (a grasp that leaves " + down +
-                           " free must keep the hand clear of the surface with " + "the cube on " + down +
-                           ", and a hand-over needs an axis that neither gripper's palm nor fingers use)" +
-                           (possible.empty() ? "" : "; the faces that can end up: " + possible)));
+  throw InputError(
+      scenario_.diagnosticAt(scenario_.goal.pointer + "/up_face",
+                             "the grippers cannot turn the cube to rest with " + up +
+                                 " up: no sequence of grasps, hand-overs and placements " +
+                                 "leads there from the start (a grasp that leaves " + down +
+                                 " free must keep the hand clear of the surface with " + "the cube on " + down +
+                                 ", and a hand-over needs an axis that neither gripper's palm nor fingers use)" +
+                                 (possible.empty() ? "" : "; the faces that can end up: " + possible)));
 }
 
 namespace {
@@ -334,7 +348,7 @@ void System::fitGrippers(const geometry::SceneDescription& scene) {
       message += "; the fingers of " + turned +
                  " would hold it if the tool frame's z axis pointed that way: the tool link's z must point out of the"
                  " palm, between the fingers";
-    throw InputError(scenario_.diagnosticAt("/object/size", message));
+    throw InputError(scenario_.diagnosticAt(scenario_.object.pointer + "/size", message));
   }
 }
 

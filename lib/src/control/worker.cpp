@@ -87,7 +87,7 @@ std::optional<StartProblem> findStartProblem(const System& system, Worker& worke
                        pairMargin(system, w, pair, true));
   // Said at the value that places the moving body: the cube's start pose, else the start of the
   // (first) robot involved.
-  std::string pointer = "/object/start_pose";
+  std::string pointer = system.scenario().object.pointer + "/start_pose";
   if (pair.a != system.objectBody() && pair.b != system.objectBody()) {
     const int robot = system.robotOfBody(pair.a) >= 0 ? system.robotOfBody(pair.a) : system.robotOfBody(pair.b);
     pointer = "/robots/" + std::to_string(std::max(robot, 0)) + "/start";
@@ -228,13 +228,14 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   const Eigen::Vector3d goal(goal_centre.x(), goal_centre.y(),
                              std::clamp(lowest, scenario.goal.position_min.z(), scenario.goal.position_max.z()));
   if (!someRobotReaches(system, goal))
-    problems.push_back(
-        scenario.diagnosticAt("/goal", "no robot's tool reaches the goal region: inverse kinematics for " +
-                                           formatPoint(goal) + " fails for every robot"));
+    problems.push_back(scenario.diagnosticAt(
+        scenario.goal.pointer, "no robot's tool reaches the goal region: inverse kinematics for " + formatPoint(goal) +
+                                   " fails for every robot"));
   // ... and with the pose of some grasp of the cube resting there.
   else if (const std::optional<std::string> why = goalGraspUnreachable(system, goal.head<2>()))
-    problems.push_back(scenario.diagnosticAt("/goal", "no robot can put the cube down in the goal region at " +
-                                                          formatPoint(goal) + " holding it by any grasp, " + *why));
+    problems.push_back(
+        scenario.diagnosticAt(scenario.goal.pointer, "no robot can put the cube down in the goal region at " +
+                                                         formatPoint(goal) + " holding it by any grasp, " + *why));
   // The start: where the cube is, or, on a moving surface, anywhere on its way until it leaves.
   const SurfaceSpec* start_surface = scenario.findSurface(scenario.object.start_support);
   const Eigen::Vector3d velocity = start_surface ? start_surface->velocity : Eigen::Vector3d::Zero();
@@ -248,7 +249,7 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   }
   if (!reachable)
     problems.push_back(scenario.diagnosticAt(
-        "/object/start_pose",
+        scenario.object.pointer + "/start_pose",
         velocity.squaredNorm() > 0
             ? "no robot's tool reaches the cube anywhere on its way along " + scenario.object.start_support
             : "no robot's tool reaches the cube at " + formatPoint(p)));
@@ -258,8 +259,9 @@ std::vector<Diagnostic> reachDiagnostics(const System& system) {
   else if (velocity.squaredNorm() == 0)
     if (const std::optional<std::string> why = graspUnreachable(
             system, scenario.object.start_pose, system.graph().mode(system.startMode()).face, *start_surface))
-      problems.push_back(scenario.diagnosticAt(
-          "/object/start_pose", "no robot can take a grasp of the cube at " + formatPoint(p) + ": " + *why));
+      problems.push_back(
+          scenario.diagnosticAt(scenario.object.pointer + "/start_pose",
+                                "no robot can take a grasp of the cube at " + formatPoint(p) + ": " + *why));
   return problems;
 }
 

@@ -6,7 +6,7 @@ configure_file(schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @O
 
 dcgplan_module(scenario
   SOURCES loader.cpp schema_validation.cpp yaml_document.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
-  DEPENDS dcgplan::core dcgplan::kinematics Eigen3::Eigen nlohmann_json::nlohmann_json)
+  DEPENDS dcgplan::core dcgplan::kinematics dcgplan::geometry Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_include_directories(dcgplan_scenario PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dcgplan_scenario PRIVATE yaml-cpp valijson)
 # GCC 12 reports a false -Wrestrict inside valijson's json_pointer helpers, inlined into this file.

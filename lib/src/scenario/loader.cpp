@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "dcgplan/geometry/distance.hpp"
 #include "schema_validation.hpp"
 #include "yaml_document.hpp"
 
@@ -197,6 +198,17 @@ const RobotSpec* Scenario::findRobot(const std::string& robot_name) const {
   return nullptr;
 }
 
+Scenario Scenario::withOnlyObject(int k) const {
+  Scenario one = *this;
+  if (k > 0) {
+    const FurtherObject& chosen = further_objects.at(static_cast<std::size_t>(k - 1));
+    one.object = chosen.object;
+    one.goal = chosen.goal;
+  }
+  one.further_objects.clear();
+  return one;
+}
+
 Diagnostic Scenario::diagnosticAt(const std::string& pointer, std::string message) const {
   std::pair<int, int> mark{0, 0};
   for (std::string p = pointer;; p = p.substr(0, p.rfind('/'))) {
@@ -237,8 +249,7 @@ class ScenarioReader {
     if (root_.contains("obstacles"))
       for (std::size_t i = 0; i < root_["obstacles"].size(); ++i)
         scenario.obstacles.push_back(readObstacle("/obstacles/" + std::to_string(i)));
-    scenario.object = readObject(scenario);
-    scenario.goal = readGoal(scenario);
+    readObjects(scenario);
     // The preset first, then the keys that override it.
     applyPreset(readPreset(), scenario.planner, scenario.controller);
     readPlanner(scenario.planner);
@@ -307,6 +318,7 @@ class ScenarioReader {
     };
     check(supports, "robots");
     check(supports, "surfaces");
+    check(supports, "objects");
     std::map<std::string, std::string> obstacles;
     check(obstacles, "obstacles");
   }
@@ -533,9 +545,54 @@ class ScenarioReader {
     return obstacle;
   }
 
-  ObjectSpec readObject(const Scenario& scenario) {
-    const std::string pointer = "/object";
+  // The one-object form (object and goal) or a list (objects, each with its goal).
+  void readObjects(Scenario& scenario) {
+    const bool one = root_.contains("object") || root_.contains("goal"), list = root_.contains("objects");
+    if (one && list) {
+      error(root_.contains("object") ? "/object" : "/goal", "give either object and goal, or objects, not both", true);
+      return;
+    }
+    if (!list) {
+      if (!one) error("", "the scenario needs object and goal, or objects");
+      if (one && !root_.contains("goal")) error("/object", "object needs its goal next to it (a key goal)", true);
+      if (one && !root_.contains("object")) error("/goal", "goal needs the object it is for (a key object)", true);
+      if (!root_.contains("object") || !root_.contains("goal")) return;
+      scenario.object = readObject(scenario, "/object");
+      scenario.goal = readGoal(scenario, scenario.object, "/goal");
+      return;
+    }
+    for (std::size_t k = 0; k < root_["objects"].size(); ++k) {
+      const std::string pointer = "/objects/" + std::to_string(k);
+      ObjectSpec object = readObject(scenario, pointer);
+      GoalSpec goal = readGoal(scenario, object, pointer + "/goal");
+      if (k == 0) {
+        scenario.object = std::move(object);
+        scenario.goal = std::move(goal);
+      } else {
+        scenario.further_objects.push_back({std::move(object), std::move(goal)});
+      }
+    }
+    checkObjectsApart(scenario);
+  }
+
+  // No two objects overlap at the start (their boxes, by their signed distance).
+  void checkObjectsApart(const Scenario& scenario) {
+    std::vector<const ObjectSpec*> objects{&scenario.object};
+    for (const Scenario::FurtherObject& further : scenario.further_objects) objects.push_back(&further.object);
+    geometry::DistanceSolver solver;
+    for (std::size_t a = 0; a < objects.size(); ++a)
+      for (std::size_t b = a + 1; b < objects.size(); ++b) {
+        const geometry::ConvexShape box_a(geometry::Box{objects[a]->size}), box_b(geometry::Box{objects[b]->size});
+        const double distance = solver.compute(box_a, objects[a]->start_pose, box_b, objects[b]->start_pose).distance;
+        if (distance < 0.0)
+          error(objects[b]->pointer + "/start_pose", fmt::format("'{}' overlaps '{}' at the start (by {:.1f} mm)",
+                                                                 objects[b]->name, objects[a]->name, -distance * 1e3));
+      }
+  }
+
+  ObjectSpec readObject(const Scenario& scenario, const std::string& pointer) {
     ObjectSpec object;
+    object.pointer = pointer;
     object.name = at(pointer).value("name", std::string("cube"));
     object.size = vector<3>(pointer + "/size");
     object.start_pose = readPose(pointer + "/start_pose");
@@ -574,37 +631,39 @@ class ScenarioReader {
     return object;
   }
 
-  GoalSpec readGoal(const Scenario& scenario) {
+  GoalSpec readGoal(const Scenario& scenario, const ObjectSpec& object, const std::string& pointer) {
     GoalSpec goal;
-    goal.position_min = vector<3>("/goal/position_min");
-    goal.position_max = vector<3>("/goal/position_max");
-    goal.support = at("/goal").value("support", std::string());
-    if (at("/goal").contains("up_face"))
-      goal.up_face = objectFaceNamed(at("/goal/up_face").get<std::string>()).value_or(-1);
-    if (at("/goal").contains("yaw_range")) {
-      const Eigen::Vector2d range = vector<2>("/goal/yaw_range");
+    goal.pointer = pointer;
+    goal.position_min = vector<3>(pointer + "/position_min");
+    goal.position_max = vector<3>(pointer + "/position_max");
+    goal.support = at(pointer).value("support", std::string());
+    if (at(pointer).contains("up_face"))
+      goal.up_face = objectFaceNamed(at(pointer + "/up_face").get<std::string>()).value_or(-1);
+    if (at(pointer).contains("yaw_range")) {
+      const Eigen::Vector2d range = vector<2>(pointer + "/yaw_range");
       if (!(range.y() > range.x()))
-        error("/goal/yaw_range/1",
+        error(pointer + "/yaw_range/1",
               "the yaw range is empty: " + formatNumber(range.y()) + " is not greater than " + formatNumber(range.x()));
       else if (range.y() - range.x() > 2 * M_PI + 1e-9)
-        error("/goal/yaw_range", "the yaw range is wider than a full turn (" + formatNumber(range.y() - range.x()) +
-                                     " rad): leave yaw_range out for any yaw");
+        error(pointer + "/yaw_range", "the yaw range is wider than a full turn (" +
+                                          formatNumber(range.y() - range.x()) +
+                                          " rad): leave yaw_range out for any yaw");
       goal.yaw_range = range;
     }
     for (int i = 0; i < 3; ++i)
       if (!(goal.position_max[i] > goal.position_min[i]))
-        error("/goal/position_max/" + std::to_string(i),
+        error(pointer + "/position_max/" + std::to_string(i),
               "the goal region is empty: " + formatNumber(goal.position_max[i]) + " is not greater than position_min[" +
                   std::to_string(i) + "] = " + formatNumber(goal.position_min[i]));
     if (!goal.support.empty() && !scenario.findSurface(goal.support)) {
-      error("/goal/support", "no surface is named '" + goal.support + "'");
+      error(pointer + "/support", "no surface is named '" + goal.support + "'");
       return goal;
     }
     // The cube can rest in the region: on the support (or some surface), its centre inside the
     // box at the resting height of one of its faces and over the surface's extent. (Checked for
     // horizontal surfaces; a tilted one is taken as it is.)
     // A placement needs the box's half longest edge between the cube's centre and the edges.
-    const double room = scenario.object.placementRoom();
+    const double room = object.placementRoom();
     bool on_a_surface = false, over_a_surface = false;
     for (const SurfaceSpec& surface : scenario.surfaces) {
       if (!goal.support.empty() && surface.name != goal.support) continue;
@@ -625,24 +684,24 @@ class ScenarioReader {
       over_a_surface = true;
       for (int axis = 0; axis < 3; ++axis) {
         if (goal.up_face >= 0 && axis != goal.up_face / 2) continue;  // the up face's axis is the vertical one
-        const double rest = surface.pose.translation().z() + scenario.object.size[axis] / 2;
+        const double rest = surface.pose.translation().z() + object.size[axis] / 2;
         if (rest >= goal.position_min.z() - 1e-9 && rest <= goal.position_max.z() + 1e-9) on_a_surface = true;
       }
     }
     const std::string where = goal.support.empty() ? "any surface" : "'" + goal.support + "'";
     if (!over_a_surface) {
-      error("/goal", fmt::format("the goal region lies off {} or too near its edges: a placement needs the cube's "
+      error(pointer, fmt::format("the goal region lies off {} or too near its edges: a placement needs the cube's "
                                  "centre {:g} m (half the box's longest edge) inside them",
                                  where, room));
     } else if (!on_a_surface && goal.up_face >= 0) {
       const int axis = goal.up_face / 2;
-      error("/goal/up_face",
+      error(pointer + "/up_face",
             fmt::format("the cube cannot rest in the goal region on {} with {} up: its centre is then {:g} m above "
                         "the surface (half its {} edge), outside the region's heights {:g}..{:g}",
-                        where, objectFaceName(goal.up_face), scenario.object.size[axis] / 2, "xyz"[axis],
-                        goal.position_min.z(), goal.position_max.z()));
+                        where, objectFaceName(goal.up_face), object.size[axis] / 2, "xyz"[axis], goal.position_min.z(),
+                        goal.position_max.z()));
     } else if (!on_a_surface) {
-      error("/goal",
+      error(pointer,
             "the cube cannot rest in the goal region on " + where + ": no face's resting height lies inside it");
     }
     return goal;

@@ -49,6 +49,7 @@ struct RobotSpec {
 
 struct ObjectSpec {
   std::string name = "cube";
+  std::string pointer = "/object";  // where it is in the file: /object, or /objects/K
   Eigen::Vector3d size = Eigen::Vector3d::Constant(0.06);
   Pose start_pose = Pose::Identity();
   std::string start_support;
@@ -95,6 +96,7 @@ std::string_view objectFaceName(int face);
 std::optional<int> objectFaceNamed(std::string_view name);
 
 struct GoalSpec {
+  std::string pointer = "/goal";  // where it is in the file: /goal, or /objects/K/goal
   Eigen::Vector3d position_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_max = Eigen::Vector3d::Zero();
   std::string support;  // empty: any surface
@@ -249,10 +251,20 @@ struct Scenario {
   std::string yaml_text;                             // the file exactly as read
   std::vector<std::filesystem::path> package_paths;  // absolute
   std::vector<RobotSpec> robots;
-  ObjectSpec object;
+  ObjectSpec object;  // the object (the first of an objects: list)
   std::vector<SurfaceSpec> surfaces;
   std::vector<ObstacleSpec> obstacles;
-  GoalSpec goal;
+  GoalSpec goal;  // the object's goal
+  // The objects after the first of an objects: list, each with its goal. The planner plans one
+  // object: System refuses a scenario with more (dcgplan validate and modes read them).
+  struct FurtherObject {
+    ObjectSpec object;
+    GoalSpec goal;
+  };
+  std::vector<FurtherObject> further_objects;
+  int numObjects() const { return 1 + static_cast<int>(further_objects.size()); }
+  // This scenario with object `k` (0: the first) and its goal as its one object.
+  Scenario withOnlyObject(int k) const;
   PlannerParameters planner;
   ControllerParameters controller;
 
