@@ -1,4 +1,4 @@
-set(sources test_distance.cpp test_scene.cpp test_world.cpp test_kept_apart.cpp)
+set(sources test_distance.cpp test_hull_support.cpp test_scene.cpp test_world.cpp test_kept_apart.cpp)
 if(DCGPLAN_HAVE_ROBOTS)
   list(APPEND sources test_mesh.cpp)  # third-party meshes (Panda, iiwa)
 endif()

@@ -1,6 +1,8 @@
 #include "dcgplan/geometry/distance.hpp"
+
 #include "dcgplan/core/index.hpp"
 #include "dcgplan/core/overloaded.hpp"
+#include "hull_shape.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
@@ -61,6 +63,7 @@ std::unique_ptr<btConvexShape> makeBullet(const Shape& description) {
                      [](const ConvexHull& h) -> std::unique_ptr<btConvexShape> {
                        if (!h.vertices || h.vertices->size() < 4)
                          throw std::invalid_argument("convex hull needs at least 4 vertices");
+                       if (h.neighbours) return std::make_unique<detail::HullShape>(*h.vertices, h.neighbours);
                        auto hull = std::make_unique<btConvexHullShape>();
                        for (const Eigen::Vector3d& v : *h.vertices) hull->addPoint(toBt(v), false);
                        hull->recalcLocalAabb();
@@ -112,7 +115,12 @@ Aabb ConvexShape::worldBounds(const Pose& pose) const {
     half.setConstant(s->radius);
   } else if (const auto* h = std::get_if<ConvexHull>(&description_)) {
     // Exact: the extremes of the hull's vertices (the rotated local box can be far larger, and
-    // every overlap of loose boxes costs a narrow-phase query).
+    // every overlap of loose boxes costs a narrow-phase query), found by climbing its edges.
+    if (h->neighbours) {
+      Eigen::Vector3d lo, hi;
+      static_cast<const detail::HullShape&>(*shape_).worldBounds(r, t, lo, hi);
+      return {lo, hi};
+    }
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
     for (const Eigen::Vector3d& v : *h->vertices) {
       const Eigen::Vector3d w = r * v;

@@ -142,7 +142,12 @@ ConvexHull convexHullOf(const std::vector<Eigen::Vector3d>& points, std::string 
     vertices->emplace_back(v.x(), v.y(), v.z());
   }
   if (vertices->size() < 4) throw std::invalid_argument(what + ": degenerate hull");
-  return ConvexHull{std::move(vertices), std::move(source)};
+  auto neighbours = std::make_shared<std::vector<std::vector<int>>>(vertices->size());
+  for (int e = 0; e < computer.edges.size(); ++e) {
+    const btConvexHullComputer::Edge& edge = computer.edges[e];
+    (*neighbours)[static_cast<std::size_t>(edge.getSourceVertex())].push_back(edge.getTargetVertex());
+  }
+  return ConvexHull{std::move(vertices), std::move(source), std::move(neighbours)};
 }
 
 ConvexHull MeshLoader::load(const std::string& path, const Eigen::Vector3d& scale) {
@@ -170,7 +175,7 @@ ConvexHull MeshLoader::load(const std::string& path, const Eigen::Vector3d& scal
   if (sit == scaled_.end()) {
     auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(*it->second.vertices);
     for (auto& v : *vertices) v = v.cwiseProduct(scale);  // a linear map keeps hull vertices
-    sit = scaled_.emplace(scaled_key, ConvexHull{std::move(vertices), key}).first;
+    sit = scaled_.emplace(scaled_key, ConvexHull{std::move(vertices), key, it->second.neighbours}).first;
   }
   return sit->second;
 }

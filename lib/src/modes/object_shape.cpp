@@ -65,13 +65,15 @@ geometry::Shape BoxShape::collisionShapeIn(const Eigen::Matrix3d& frame) const {
   for (int k = 0; k < 3; ++k) {
     int axis = 0;
     const double largest = frame.col(k).cwiseAbs().maxCoeff(&axis);
-    if (largest != 1.0) {  // the eight corners are the hull's vertices
+    if (largest != 1.0) {  // the eight corners are the hull's vertices, its edges join them
       auto corners = std::make_shared<std::vector<Eigen::Vector3d>>();
+      auto edges = std::make_shared<std::vector<std::vector<int>>>();
       for (int c = 0; c < 8; ++c) {
         const Eigen::Vector3d corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
         corners->push_back(frame.transpose() * corner.cwiseProduct(size_));
+        edges->push_back({c ^ 1, c ^ 2, c ^ 4});  // the corners that differ in one coordinate
       }
-      return geometry::ConvexHull{std::move(corners), "box"};
+      return geometry::ConvexHull{std::move(corners), "box", std::move(edges)};
     }
     edges[k] = size_[axis];
   }

@@ -40,6 +40,9 @@ struct Capsule {
 struct ConvexHull {
   std::shared_ptr<const std::vector<Eigen::Vector3d>> vertices;
   std::string source;  // mesh file (for messages), may be empty
+  // Per vertex, the vertices the hull's edges join it to (convexHullOf fills it): the distance
+  // queries then find support points by climbing the edges. Without it they scan the vertices.
+  std::shared_ptr<const std::vector<std::vector<int>>> neighbours;
 };
 
 using Shape = std::variant<Box, Sphere, Cylinder, Capsule, ConvexHull>;
