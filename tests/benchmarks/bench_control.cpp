@@ -3,7 +3,11 @@
 // (in benchmark 3 a hand-over needs a side grasp through the window). Reported per control step,
 // with the time split into kinematics, distances and QP. The argument is controller.torque_limits
 // (1: the default, the torque rows in every step; 0: without them), for the cost of those rows.
+// With the robot descriptions at hand, the same hand-over by two Franka Pandas (links as convex
+// hulls of meshes) in benchmark 1's world (tests/data/generality/two_pandas.yaml).
 #include <benchmark/benchmark.h>
+
+#include <cstdlib>
 
 #include "dcgplan/control/controller.hpp"
 #include "dcgplan/control/inverse_kinematics.hpp"
@@ -15,9 +19,8 @@ using namespace dcgplan::control;
 namespace {
 
 struct Fixture {
-  Fixture(const char* name, Eigen::Vector3d carry_to, bool torque_limits)
-      : scenario(
-            withTorqueLimits(loadScenario(std::string(DCGPLAN_SOURCE_DIR) + "/scenarios/" + name), torque_limits)) {
+  Fixture(const std::string& file, Eigen::Vector3d carry_to, bool torque_limits)
+      : scenario(withTorqueLimits(loadScenario(std::string(DCGPLAN_SOURCE_DIR) + "/" + file), torque_limits)) {
     grasped =
         simulateController(system, worker, start, Controller::transition(system.graph().find("A", 4))).final_state;
     const RobotSystem& a = system.robot(0);
@@ -43,13 +46,23 @@ struct Fixture {
 };
 
 Fixture& walls(bool torque_limits) {
-  static Fixture with("benchmark3.yaml", {-0.2, 0.4, 0.3}, true), without("benchmark3.yaml", {-0.2, 0.4, 0.3}, false);
+  static Fixture with("scenarios/benchmark3.yaml", {-0.2, 0.4, 0.3}, true),
+      without("scenarios/benchmark3.yaml", {-0.2, 0.4, 0.3}, false);
   return torque_limits ? with : without;
 }
 Fixture& open(bool torque_limits) {
-  static Fixture with("benchmark1.yaml", {0.0, 0.4, 0.45}, true), without("benchmark1.yaml", {0.0, 0.4, 0.45}, false);
+  static Fixture with("scenarios/benchmark1.yaml", {0.0, 0.4, 0.45}, true),
+      without("scenarios/benchmark1.yaml", {0.0, 0.4, 0.45}, false);
   return torque_limits ? with : without;
 }
+#ifdef DCGPLAN_ROBOTS_DIR
+Fixture& pandas(bool torque_limits) {
+  setenv("ROS_PACKAGE_PATH", DCGPLAN_ROBOTS_DIR, 0);  // for package://example-robot-data/...
+  static Fixture with("tests/data/generality/two_pandas.yaml", {0.0, 0.4, 0.45}, true),
+      without("tests/data/generality/two_pandas.yaml", {0.0, 0.4, 0.45}, false);
+  return torque_limits ? with : without;
+}
+#endif
 
 void report(benchmark::State& state, const SimulationStatistics& total) {
   const double steps = static_cast<double>(total.control_steps);
@@ -85,10 +98,19 @@ void BM_HandOver_Benchmark1(benchmark::State& state) {
   Fixture& f = open(state.range(0) != 0);
   run(state, f, f.carried, Controller::transition(f.system.graph().find("B", 5)));
 }
+#ifdef DCGPLAN_ROBOTS_DIR
+void BM_HandOver_TwoPandas(benchmark::State& state) {
+  Fixture& f = pandas(state.range(0) != 0);
+  run(state, f, f.carried, Controller::transition(f.system.graph().find("B", 5)));
+}
+#endif
 
 }  // namespace
 
 BENCHMARK(BM_GraspFromTable_Benchmark3)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CarryHeldCube_Benchmark3)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandOver_Benchmark1)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+#ifdef DCGPLAN_ROBOTS_DIR
+BENCHMARK(BM_HandOver_TwoPandas)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+#endif
 BENCHMARK_MAIN();
