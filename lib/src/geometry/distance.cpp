@@ -95,6 +95,11 @@ Eigen::Matrix3d rotationTakingToY(const Eigen::Vector3d& n) {
 ConvexShape::ConvexShape(const Shape& description)
     : description_(description), local_bounds_(geometry::localBounds(description)), shape_(makeBullet(description)) {}
 ConvexShape::~ConvexShape() = default;
+
+void ConvexShape::resetSupportStarts() const {
+  if (const auto* h = std::get_if<ConvexHull>(&description_); h && h->neighbours)
+    static_cast<const detail::HullShape&>(*shape_).resetStarts();
+}
 ConvexShape::ConvexShape(ConvexShape&&) noexcept = default;
 ConvexShape& ConvexShape::operator=(ConvexShape&&) noexcept = default;
 

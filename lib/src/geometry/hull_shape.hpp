@@ -29,6 +29,11 @@ class HullShape final : public btConvexInternalShape {
   const char* getName() const override { return "dcgplan hull"; }
   void getAabb(const btTransform& t, btVector3& aabb_min, btVector3& aabb_max) const override;
 
+  void resetStarts() const {
+    start_ = 0;
+    bound_start_.fill(0);
+  }
+
   // World bounds at rotation `r` and translation `t`, exact (the extreme vertices along the axes).
   void worldBounds(const Eigen::Matrix3d& r, const Eigen::Vector3d& t, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
 

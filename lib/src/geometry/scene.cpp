@@ -93,6 +93,7 @@ CollisionScene::CollisionScene(std::shared_ptr<const SceneDescription> descripti
 
 void CollisionScene::forgetLastNormals() {
   std::fill(last_normals_.begin(), last_normals_.end(), Eigen::Vector3d::Zero());
+  for (const ShapeInstance& s : shapes_) s.shape.resetSupportStarts();
 }
 
 void CollisionScene::setPose(BodyId body, const Pose& pose) {

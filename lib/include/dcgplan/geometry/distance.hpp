@@ -28,6 +28,10 @@ class ConvexShape {
   // World bounds at a pose (tight for every kind of shape; a hull's from its vertices).
   Aabb worldBounds(const Pose& pose) const;
   const btConvexShape& bullet() const { return *shape_; }
+  // A hull with edges climbs to its support points from where its last query ended
+  // (hull_shape.hpp); this forgets those starts, so that the queries after it give the same
+  // support points (also where several vertices tie) whatever came before.
+  void resetSupportStarts() const;
 
  private:
   Shape description_;

@@ -141,7 +141,8 @@ class CollisionScene {
   std::size_t fallbackCount() const { return solver_.fallbackCount(); }
   // computeDistances starts each shape pair's GJK from the normal it found for that pair last
   // time. The distances then depend on the queries before, within DistanceSolver's accuracy:
-  // forgetting them makes a sequence of queries give the same results wherever it runs.
+  // forgetting them makes a sequence of queries give the same results wherever it runs (as does
+  // forgetting where the hulls start climbing to their support points).
   void forgetLastNormals();
   // See DistanceSolver::setAccuracy.
   void setAccuracy(double accuracy) { solver_.setAccuracy(accuracy); }
