@@ -427,3 +427,37 @@ TEST_CASE("a robot without inertials: torque limits off by default, an error whe
     CHECK(e.diagnostics()[0].line > 0);
   }
 }
+
+TEST_CASE("objects: a list of two, touching is not overlapping, each with its own pointer and goal") {
+  const auto source = std::filesystem::path(DCGPLAN_SOURCE_DIR);
+  std::ifstream in(source / "tests" / "data" / "scenarios" / "two_cubes.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = text.find("../../../scenarios/robots/")) != std::string::npos;)
+    text.replace(at, std::string("../../../scenarios/robots/").size(),
+                 (source / "scenarios" / "robots").string() + "/");
+  TempDir dir;
+  const Scenario two = loadScenario(dir.write("two.yaml", text));
+  REQUIRE(two.numObjects() == 2);
+  CHECK(two.object.name == "red");
+  CHECK(two.object.pointer == "/objects/0");
+  CHECK(two.goal.pointer == "/objects/0/goal");
+  CHECK(two.further_objects[0].object.name == "blue");
+  CHECK(two.further_objects[0].goal.position_min.x() == -0.60);
+  const Scenario blue = two.withOnlyObject(1);
+  CHECK(blue.numObjects() == 1);
+  CHECK(blue.object.name == "blue");
+  CHECK(blue.goal.position_max.x() == -0.50);
+  // Blue moved against red's +x face: touching, accepted; a millimetre further in, refused.
+  const std::string blue_at = "position: [0.55, 0.55, 0.03]";
+  REQUIRE(text.find(blue_at) != std::string::npos);
+  std::string touching = text, overlapping = text;
+  touching.replace(touching.find(blue_at), blue_at.size(), "position: [-0.49, 0.55, 0.03]");
+  overlapping.replace(overlapping.find(blue_at), blue_at.size(), "position: [-0.491, 0.55, 0.03]");
+  CHECK(loadScenario(dir.write("touching.yaml", touching)).numObjects() == 2);
+  try {
+    loadScenario(dir.write("overlapping.yaml", overlapping));
+    FAIL("two cubes overlapping by 1 mm were accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("objects[1].start_pose: 'blue' overlaps 'red' at the start (by 1.0 mm)"));
+  }
+}

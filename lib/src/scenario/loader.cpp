@@ -575,7 +575,8 @@ class ScenarioReader {
     checkObjectsApart(scenario);
   }
 
-  // No two objects overlap at the start (their boxes, by their signed distance).
+  // No two objects overlap at the start (their boxes, by their signed distance; touching is fine,
+  // to a micrometre).
   void checkObjectsApart(const Scenario& scenario) {
     std::vector<const ObjectSpec*> objects{&scenario.object};
     for (const Scenario::FurtherObject& further : scenario.further_objects) objects.push_back(&further.object);
@@ -584,7 +585,7 @@ class ScenarioReader {
       for (std::size_t b = a + 1; b < objects.size(); ++b) {
         const geometry::ConvexShape box_a(geometry::Box{objects[a]->size}), box_b(geometry::Box{objects[b]->size});
         const double distance = solver.compute(box_a, objects[a]->start_pose, box_b, objects[b]->start_pose).distance;
-        if (distance < 0.0)
+        if (distance < -1e-6)
           error(objects[b]->pointer + "/start_pose", fmt::format("'{}' overlaps '{}' at the start (by {:.1f} mm)",
                                                                  objects[b]->name, objects[a]->name, -distance * 1e3));
       }
