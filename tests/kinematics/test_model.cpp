@@ -284,6 +284,11 @@ TEST_CASE("a bad URDF is an InputError naming the file", "[kinematics][model]") 
   std::string file;
   CHECK_THAT(errorFor("<robot name='x'><link name='a'>", &file), Contains("not a valid URDF"));
   CHECK_THAT(errorFor("<nothing/>", &file), Contains("not a valid URDF"));
+  // Not UTF-8 (a lead byte at the very end announces bytes that are not there; TinyXML would read
+  // past the text): refused at its line and column before the XML parser sees it.
+  CHECK_THAT(errorFor("<robot name='x'>\n  <link name='a'/> <!-- \xE8", &file),
+             Contains(":2:25: not UTF-8 text (byte 0xE8): URDF files are read as UTF-8"));
+  CHECK(KinematicModel::fromUrdfString("<robot name='x'><link name='a\xC3\xA9'/></robot>", ".").numLinks() == 1);
   CHECK_THAT(errorFor(R"(<robot name="x"><link name="a"/><link name="b"/>
       <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>)",
                       &file),

@@ -477,6 +477,9 @@ class ModelBuilder {
 KinematicModel KinematicModel::fromUrdfString(std::string_view urdf_xml, const fs::path& base_dir,
                                               const ModelOptions& options, std::string source_name) {
   std::vector<std::string> messages;
+  // TinyXML trusts a UTF-8 lead byte and reads the bytes it announces, past the end of the text.
+  if (std::optional<Diagnostic> bad = notUtf8(urdf_xml, source_name, "URDF files are read as UTF-8"))
+    throw InputError(*bad);
   const std::string xml(urdf_xml);
   const urdf::ModelInterfaceSharedPtr urdf = parseUrdfCapturing(xml, messages);
   if (!urdf) {

@@ -766,41 +766,6 @@ class ScenarioReader {
   std::vector<Diagnostic>& errors_;
 };
 
-// The offset of the first byte that does not belong to well-formed UTF-8 (no overlong forms, no
-// surrogates, nothing above U+10FFFF), or npos.
-std::size_t firstInvalidUtf8(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto lead = static_cast<unsigned char>(text[i]);
-    if (lead < 0x80) {
-      ++i;
-      continue;
-    }
-    std::size_t length = 0;
-    unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
-    if (lead >= 0xC2 && lead <= 0xDF)
-      length = 2;
-    else if (lead >= 0xE0 && lead <= 0xEF) {
-      length = 3;
-      if (lead == 0xE0) low = 0xA0;
-      if (lead == 0xED) high = 0x9F;
-    } else if (lead >= 0xF0 && lead <= 0xF4) {
-      length = 4;
-      if (lead == 0xF0) low = 0x90;
-      if (lead == 0xF4) high = 0x8F;
-    } else {
-      return i;
-    }
-    if (i + length > text.size()) return i;
-    for (std::size_t k = 1; k < length; ++k) {
-      const auto c = static_cast<unsigned char>(text[i + k]);
-      if (k == 1 ? (c < low || c > high) : (c & 0xC0) != 0x80) return i + k;
-    }
-    i += length;
-  }
-  return std::string_view::npos;
-}
-
 }  // namespace
 
 nlohmann::json scenarioJson(const std::string& yaml_text, const fs::path& file) {
@@ -870,15 +835,7 @@ Scenario parseScenario(const std::string& yaml_text, const fs::path& file) {
     throw InputError(Diagnostic{file_name, 1, 1, "", "not a text file (it contains NUL bytes)"});
   }
   // YAML text is UTF-8 here; the schema validator would misread other bytes in strings.
-  if (const std::size_t bad = firstInvalidUtf8(yaml_text); bad != std::string_view::npos) {
-    const std::size_t line_start = yaml_text.rfind('\n', bad == 0 ? 0 : bad - 1);
-    const int line =
-        1 + static_cast<int>(std::count(yaml_text.begin(), yaml_text.begin() + static_cast<long>(bad), '\n'));
-    const int column = static_cast<int>(line_start == std::string::npos || bad == 0 ? bad + 1 : bad - line_start);
-    throw InputError(Diagnostic{file_name, line, column, "",
-                                fmt::format("not UTF-8 text (byte 0x{:02X}): scenario files are UTF-8",
-                                            static_cast<unsigned>(static_cast<unsigned char>(yaml_text[bad])))});
-  }
+  if (std::optional<Diagnostic> bad = notUtf8(yaml_text, file_name, "scenario files are UTF-8")) throw InputError(*bad);
   const YamlDocument document = YamlDocument::parse(yaml_text, file_name, errors);
   if (!errors.empty()) throw InputError(std::move(errors));
   if (document.root().is_null())

@@ -3,8 +3,10 @@
 // at the boundary, before anything runs, and printed as `FILE:LINE:COLUMN: path.to.key: message`.
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace dcgplan {
@@ -23,6 +25,11 @@ struct Diagnostic {
 // A number for a message: the shortest of up to 6 significant digits (0.55, 1e-09, 2.5).
 // Levenshtein distance: the edits from one word to another, for "did you mean" in messages.
 std::size_t editDistance(const std::string& a, const std::string& b);
+
+// Where `text` (the contents of `file`) stops being well-formed UTF-8 (no overlong forms, no
+// surrogates, nothing above U+10FFFF), as a diagnostic at that byte saying `why` it must be;
+// nothing when all of it is.
+std::optional<Diagnostic> notUtf8(std::string_view text, const std::string& file, std::string_view why);
 
 std::string formatNumber(double value);
 
