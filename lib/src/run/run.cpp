@@ -30,8 +30,6 @@ const planning::PlannerEntry& knownPlanner(const std::string& name) {
       Diagnostic{"", 0, 0, "planner", "unknown planner '" + name + "' (offered: " + planning::plannerList() + ")"});
 }
 
-std::string number(double value) { return formatNumber(value); }
-
 }  // namespace
 
 std::string settingsDifferingFromPreset(const Scenario& scenario, const planning::PlannerOptions& options) {
@@ -44,23 +42,25 @@ std::string settingsDifferingFromPreset(const Scenario& scenario, const planning
   auto differs = [&words](const char* key, auto value, auto preset_value, const std::string& text) {
     if (value != preset_value) words.push_back(std::string(key) + "=" + text);
   };
-  differs("time_limit", options.search.time_limit, planner.time_limit, number(options.search.time_limit));
-  differs("optimize", options.optimize_seconds, 0.0, number(options.optimize_seconds));
+  differs("time_limit", options.search.time_limit, planner.time_limit, formatNumber(options.search.time_limit));
+  differs("optimize", options.optimize_seconds, 0.0, formatNumber(options.optimize_seconds));
   differs("strategy", p.selection, planner.selection, strategyName(p.selection));
   differs("targets", p.targets, planner.targets, strategyName(p.targets));
   std::string parts = informedTargetsName(p.informed_targets);
   std::replace(parts.begin(), parts.end(), ',', '+');  // a CSV field
   differs("informed_targets", p.informed_targets, planner.informed_targets, parts);
-  differs("repeat_transitions", p.repeat_transitions, planner.repeat_transitions, number(p.repeat_transitions));
-  differs("min_random_duration", p.min_random_duration, planner.min_random_duration, number(p.min_random_duration));
-  differs("shortcut", p.shortcut, planner.shortcut, number(p.shortcut));
-  differs("prune", p.prune, planner.prune, number(p.prune));
-  differs("goal_margin", p.goal_margin, planner.goal_margin, number(p.goal_margin));
-  differs("time_weight", options.time_weight, planning::PlannerOptions{}.time_weight, number(options.time_weight));
+  differs("repeat_transitions", p.repeat_transitions, planner.repeat_transitions, formatNumber(p.repeat_transitions));
+  differs("min_random_duration", p.min_random_duration, planner.min_random_duration,
+          formatNumber(p.min_random_duration));
+  differs("shortcut", p.shortcut, planner.shortcut, formatNumber(p.shortcut));
+  differs("prune", p.prune, planner.prune, formatNumber(p.prune));
+  differs("goal_margin", p.goal_margin, planner.goal_margin, formatNumber(p.goal_margin));
+  differs("time_weight", options.time_weight, planning::PlannerOptions{}.time_weight,
+          formatNumber(options.time_weight));
   const auto values = controllerParameterValues(scenario.controller);
   const auto preset_values = controllerParameterValues(controller);
   for (std::size_t i = 0; i < values.size(); ++i)
-    differs(values[i].first.c_str(), values[i].second, preset_values[i].second, number(values[i].second));
+    differs(values[i].first.c_str(), values[i].second, preset_values[i].second, formatNumber(values[i].second));
   for (const auto& [name, value] : options.parameters) words.push_back(name + "=" + value);  // an OMPL planner's own
   std::string text;
   for (const std::string& word : words) text += (text.empty() ? "" : " ") + word;
